@@ -1,0 +1,43 @@
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir) -DPKGDATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = -std=c99 $(WARN_CFLAGS) $(SAN_CFLAGS)
+AM_LDFLAGS = $(SAN_CFLAGS)
+
+# The model: pure C99 on <math.h>, no I/O, no curses, no readline.
+noinst_LIBRARIES = model/libmodel.a
+model_libmodel_a_SOURCES = \
+	model/model.h
+
+# Everything that talks to a person.
+bin_PROGRAMS = steerlab
+TUI_CORE_SRC = \
+	tui/main.c tui/cmd.h tui/out.h tui/session.h
+TUI_PLOT_SRC = \
+	tui/plot.h
+TUI_SCREEN_SRC =
+TUI_LESSON_SRC =
+TUI_STATE_SRC =
+steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
+	$(TUI_LESSON_SRC) $(TUI_STATE_SRC)
+steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
+steerlab_LDADD = model/libmodel.a $(CURSES_LIBS) $(READLINE_LIBS) -lm
+
+# Lessons are package data.
+dist_pkgdata_DATA =
+
+# Tests: TAP throughout.
+MODEL_TESTS =
+TUI_TESTS =
+SCREEN_TESTS =
+LESSON_TESTS =
+STATE_TESTS =
+check_PROGRAMS =
+TESTS = $(MODEL_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
+EXTRA_DIST = autogen.sh tests/tap.h tests/lib.sh
+TEST_EXTENSIONS = .sh
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+SH_LOG_DRIVER = $(LOG_DRIVER)
+AM_TESTS_ENVIRONMENT = \
+	STEERLAB='$(abs_top_builddir)/steerlab'; export STEERLAB; \
+	srcdir='$(abs_top_srcdir)'; export srcdir; \
+	LESSONDIR='$(abs_top_srcdir)/lessons'; export LESSONDIR;

@@ -1,0 +1,69 @@
+# lib.sh -- shared helpers for the shell tests, which speak TAP.
+#
+# Source it from a test script: it sets STEERLAB (the binary under test),
+# a private scratch directory with its own HOME and XDG directories, and
+# counts results; call tap_done at the end.
+
+: "${STEERLAB:=$(pwd)/steerlab}"
+: "${srcdir:=$(cd "$(dirname "$0")/.." && pwd)}"
+: "${LESSONDIR:=$srcdir/lessons}"
+export STEERLAB srcdir LESSONDIR
+
+TAP_N=0
+TAP_FAILED=0
+
+T=$(mktemp -d "${TMPDIR:-/tmp}/steerlab-test.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+export HOME="$T/home" XDG_STATE_HOME="$T/state" XDG_CONFIG_HOME="$T/config"
+mkdir -p "$HOME" "$XDG_STATE_HOME" "$XDG_CONFIG_HOME"
+export LC_ALL=C.UTF-8
+unset STEERLAB_RESTRICTED NO_COLOR COLUMNS LINES STEERLAB_LESSONS
+
+# ok COND-STATUS NAME: report the result of the last command.
+ok() {
+	TAP_N=$((TAP_N + 1))
+	if [ "$1" -eq 0 ]; then
+		echo "ok $TAP_N - $2"
+	else
+		echo "not ok $TAP_N - $2"
+		TAP_FAILED=$((TAP_FAILED + 1))
+	fi
+}
+
+# check NAME CMD...: run CMD and report whether it succeeded.
+check() {
+	name=$1
+	shift
+	if "$@"; then ok 0 "$name"; else ok 1 "$name"; fi
+}
+
+# run ARGS...: run steerlab with stdin from nowhere; leaves $out, $err, $rc.
+run() {
+	"$STEERLAB" "$@" </dev/null >"$T/out" 2>"$T/err"
+	rc=$?
+	out=$(cat "$T/out")
+	err=$(cat "$T/err")
+}
+
+# runin INPUT ARGS...: the same with INPUT on stdin.
+runin() {
+	input=$1
+	shift
+	printf '%s\n' "$input" | "$STEERLAB" "$@" >"$T/out" 2>"$T/err"
+	rc=$?
+	out=$(cat "$T/out")
+	err=$(cat "$T/err")
+}
+
+# has TEXT: does the last stdout contain TEXT (a fixed string)?
+has() { printf '%s\n' "$out" | grep -qF -- "$1"; }
+# has_err TEXT: does the last stderr contain TEXT?
+has_err() { printf '%s\n' "$err" | grep -qF -- "$1"; }
+
+# diag TEXT...: a TAP comment, shown by the driver on failure.
+diag() { printf '%s\n' "$@" | sed 's/^/# /'; }
+
+tap_done() {
+	echo "1..$TAP_N"
+	[ "$TAP_FAILED" -eq 0 ]
+}

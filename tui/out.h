@@ -1,0 +1,25 @@
+/*
+ * out.h -- where a command's output goes.  The REPL and batch mode write
+ * to stdout, the TUI collects into a buffer for its pop-up, and a
+ * transcript may see everything that was written.
+ */
+
+#ifndef STEERLAB_OUT_H
+#define STEERLAB_OUT_H
+
+#include <stddef.h>
+
+struct out {
+	void	(*write)(void *ctx, const char *s, size_t len);
+	void	 *ctx;
+	int	  ascii;	/* plots in ASCII only */
+	int	  width;	/* columns available for plots */
+};
+
+/* Write formatted text to o. */
+void	out_printf(struct out *o, const char *fmt, ...)
+	    __attribute__((format(printf, 2, 3)));
+/* Write len bytes of s to o. */
+void	out_write(struct out *o, const char *s, size_t len);
+
+#endif /* STEERLAB_OUT_H */

@@ -1,0 +1,31 @@
+/*
+ * session.h -- the state a student works on: the vehicle, the steer law,
+ * the speed and the step, and what the last command computed.  Every face
+ * of steerlab (REPL, batch, TUI, lessons) acts on one struct session
+ * through cmd_execute().
+ */
+
+#ifndef STEERLAB_SESSION_H
+#define STEERLAB_SESSION_H
+
+#include "model/model.h"
+
+struct session {
+	struct veh_params	veh;
+	struct law		law;
+	double			u;		/* forward speed [m/s] */
+	double			df;		/* front steer step amplitude [rad] */
+	char			preset[32];	/* last preset loaded, or "" */
+	int			dirty;		/* changed since last save */
+	int			restricted;	/* no file writes, reads only of lessons */
+	struct mdl_readouts	ro;		/* readouts of the current state */
+	int			ro_ok;		/* ro is valid */
+	const char		*ro_why;	/* why not, when !ro_ok */
+};
+
+/* The paper's conditions: Table 1, front steer only, 25 m/s, 1 deg. */
+void	session_init(struct session *);
+/* Recompute the readouts after any change of state. */
+void	session_update(struct session *);
+
+#endif /* STEERLAB_SESSION_H */
