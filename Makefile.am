@@ -11,7 +11,8 @@ model_libmodel_a_SOURCES = \
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
 TUI_CORE_SRC = \
-	tui/main.c tui/cmd.h tui/out.h tui/session.h
+	tui/main.c tui/cmd.h tui/out.c tui/out.h tui/session.h \
+	tui/util.c tui/util.h
 TUI_PLOT_SRC = \
 	tui/plot.h
 TUI_SCREEN_SRC =

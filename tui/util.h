@@ -1,0 +1,31 @@
+/*
+ * util.h -- allocation that cannot fail, formatted strings, and the one
+ * fatal-error path.  Allocation failure ends the program through fatal(),
+ * which restores the terminal first, so callers never check for NULL.
+ */
+
+#ifndef STEERLAB_UTIL_H
+#define STEERLAB_UTIL_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+void	*xmalloc(size_t);
+void	*xcalloc(size_t, size_t);
+void	*xrealloc(void *, size_t);
+char	*xstrdup(const char *);
+char	*xstrndup(const char *, size_t);
+int	 xasprintf(char **, const char *, ...)
+	    __attribute__((format(printf, 2, 3)));
+int	 xvasprintf(char **, const char *, va_list)
+	    __attribute__((format(printf, 2, 0)));
+
+/*
+ * Called by fatal() before it prints, to give the terminal back; the
+ * screen code sets it while curses is active.
+ */
+extern void	(*fatal_cleanup)(void);
+void	 fatal(const char *, ...)
+	    __attribute__((format(printf, 1, 2), noreturn));
+
+#endif /* STEERLAB_UTIL_H */
