@@ -15,8 +15,10 @@ TUI_CORE_SRC = \
 	tui/util.c tui/util.h
 TUI_PLOT_SRC = \
 	tui/plot.h
-TUI_SCREEN_SRC =
-TUI_LESSON_SRC =
+TUI_SCREEN_SRC = \
+	tui/screen.c tui/screen.h
+TUI_LESSON_SRC = \
+	tui/lesson.c tui/lesson.h
 TUI_STATE_SRC =
 steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
 	$(TUI_LESSON_SRC) $(TUI_STATE_SRC)
