@@ -21,6 +21,7 @@ struct session {
 	struct mdl_readouts	ro;		/* readouts of the current state */
 	int			ro_ok;		/* ro is valid */
 	const char		*ro_why;	/* why not, when !ro_ok */
+	struct dataset		*last;		/* last table computed, for export */
 };
 
 /* The paper's conditions: Table 1, front steer only, 25 m/s, 1 deg. */
