@@ -1,0 +1,47 @@
+/*
+ * policy.h -- restricted mode, for lab accounts on a shared server.
+ *
+ * In restricted mode (--restricted, or STEERLAB_RESTRICTED set to anything
+ * but "" or "0" in the environment, in the spirit of less's LESSSECURE)
+ * steerlab writes no file at all (save, export, record, report, history,
+ * the resume file) and reads files only inside the lesson directories.
+ * The command line and the environment belong to whoever starts steerlab
+ * (the administrator's wrapper for a lab account): restricted mode governs
+ * what can be done from inside a session, so directories given with
+ * --lesson-dir or STEERLAB_LESSONS at start are lesson directories.
+ *
+ * Every command that opens a file calls policy_check_write() or
+ * policy_check_read() first; a refusal's *cause says that restricted mode
+ * refused it.
+ */
+
+#ifndef STEERLAB_POLICY_H
+#define STEERLAB_POLICY_H
+
+#include "session.h"
+
+/* Does the environment ask for restricted mode (STEERLAB_RESTRICTED)? */
+int	policy_env_restricted(void);
+
+/*
+ * Add a directory whose files restricted mode may read (the installed
+ * lessons, --lesson-dir, STEERLAB_LESSONS).  Call before any command runs.
+ */
+void	policy_add_lesson_dir(const char *dir);
+/* The number of lesson directories, and the i-th (0-based), or NULL. */
+int	policy_lesson_dir_count(void);
+const char *policy_lesson_dir(int i);
+
+/* May s write path?  0, or -1 with *cause allocated. */
+int	policy_check_write(const struct session *, const char *path,
+	    char **cause);
+/*
+ * May s read path?  Always 0 outside restricted mode; in restricted mode
+ * only when the file's real path lies inside a lesson directory.
+ */
+int	policy_check_read(const struct session *, const char *path,
+	    char **cause);
+/* May s keep a readline history file?  0, or -1 with *cause allocated. */
+int	policy_check_history(const struct session *, char **cause);
+
+#endif /* STEERLAB_POLICY_H */
