@@ -41,6 +41,13 @@ int	policy_check_write(const struct session *, const char *path,
  */
 int	policy_check_read(const struct session *, const char *path,
 	    char **cause);
+/*
+ * A copy of user text fit for a message: in double quotes, control
+ * characters, quotes and bytes that are not ASCII as \xNN escapes, cut
+ * to 60 bytes with "..." after; allocated.
+ */
+char	*policy_quote(const char *);
+
 /* May s keep a readline history file?  0, or -1 with *cause allocated. */
 int	policy_check_history(const struct session *, char **cause);
 

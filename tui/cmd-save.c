@@ -1,0 +1,69 @@
+/*
+ * cmd-save.c -- save FILE and load FILE: the whole state (vehicle, law
+ * and its table, u, df) in the text format of statefile.c.
+ */
+
+#include "config.h"
+
+#include <stdlib.h>
+
+#include "cmd.h"
+#include "policy.h"
+#include "statefile.h"
+#include "util.h"
+
+static enum cmd_retval	cmd_save_exec(struct session *, int, char **,
+			    struct out *, char **);
+static enum cmd_retval	cmd_load_exec(struct session *, int, char **,
+			    struct out *, char **);
+
+const struct cmd_entry cmd_save_entry = {
+	"save", NULL, 1, 1,
+	"save FILE",
+	"save the vehicle, law, u and df to FILE (atomically, mode 0600)",
+	cmd_save_exec
+};
+
+const struct cmd_entry cmd_load_entry = {
+	"load", NULL, 1, 1,
+	"load FILE",
+	"load a state saved with save; a bad file changes nothing",
+	cmd_load_exec
+};
+
+/* Write the session's state to the file named by argv[1]. */
+static enum cmd_retval
+cmd_save_exec(struct session *s, int argc, char **argv, struct out *o,
+    char **cause)
+{
+	char *q;
+
+	(void)argc;
+	if (policy_check_write(s, argv[1], cause) != 0)
+		return (CMD_ERROR);
+	if (statefile_save(s, argv[1], cause) != 0)
+		return (CMD_ERROR);
+	s->dirty = 0;
+	q = policy_quote(argv[1]);
+	out_printf(o, "saved to %s\n", q);
+	free(q);
+	return (CMD_OK);
+}
+
+/* Replace the session's state by the file named by argv[1]. */
+static enum cmd_retval
+cmd_load_exec(struct session *s, int argc, char **argv, struct out *o,
+    char **cause)
+{
+	char *q;
+
+	(void)argc;
+	if (policy_check_read(s, argv[1], cause) != 0)
+		return (CMD_ERROR);
+	if (statefile_load(s, argv[1], cause) != 0)
+		return (CMD_ERROR);
+	q = policy_quote(argv[1]);
+	out_printf(o, "loaded %s\n", q);
+	free(q);
+	return (CMD_OK);
+}
