@@ -28,7 +28,8 @@ steerlab=${1:-${STEERLAB:-./steerlab}}
 sl_runs=${SL_RUNS:-5}
 oct_runs=${OCT_RUNS:-3}
 oct_dts=${OCT_DTS:-0.001 0.01}
-sweep='law front; sweep df 0.1 4 400; law zs; sweep df 0.1 4 400; law honda; sweep df 0.1 4 400'
+one='sweep df 0.1 4 400 --no-plot'
+sweep="law front; $one; law zs; $one; law honda; $one"
 octave="octave-cli --no-init-file --no-history --quiet"
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/steerlab-cmp.XXXXXX") || exit 1
@@ -56,15 +57,6 @@ median() {
 	sort -n | awk '{ v[NR] = $1 }
 	    END { if (NR % 2) print v[(NR + 1) / 2];
 		else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-
-# machine: the lines that say where the figures came from.
-machine() {
-	cpu=$(sed -n 's/^model name[[:space:]]*: *//p' /proc/cpuinfo 2>/dev/null |
-	    head -n 1)
-	os=$(. /etc/os-release 2>/dev/null && echo "$PRETTY_NAME")
-	echo "machine: $(nproc) cores, ${cpu:-unknown CPU}, ${os:-$(uname -s)}," \
-	    "Linux $(uname -r)"
 }
 
 if ! [ -x "$steerlab" ]; then
@@ -105,6 +97,7 @@ steerlab_table() {
 			if (h == "t90_r") {
 				t++
 				delete c
+				nf = NF
 				for (j = 1; j <= NF; j++) {
 					h = $j
 					sub(/\[.*$/, "", h)
@@ -114,7 +107,7 @@ steerlab_table() {
 			}
 		}
 	}
-	t > 0 && $1 ~ /^-?[0-9.]+$/ && ("t90_Ay" in c) && ("k" in c) &&
+	t > 0 && NF == nf && $1 ~ /^-?[0-9.]+$/ && ("t90_Ay" in c) && ("k" in c) &&
 	    ("df" in c) {
 		print (t <= nlaw ? law[t] : "law" t), $c["df"], $c["k"],
 		    $c["t90_r"], $c["t90_Ay"]
@@ -146,7 +139,7 @@ fi
 sl_ns=$(median <"$tmp/sl.ns")
 
 status=0
-machine
+sh "$here/machine.sh"
 echo "octave: $($octave --eval 'disp(version)' 2>/dev/null)," \
     "control $($octave --eval 'pkg load control; v = pkg("list", "control"); disp(v{1}.version)' 2>/dev/null)"
 printf 'steerlab: whole process, median of %d: %.2f ms (%s)\n' "$sl_runs" \
