@@ -1,0 +1,396 @@
+/*
+ * cmd-export.c -- export: the session's last dataset (step response,
+ * sweep, virtual test or frequency response) written as CSV, as a gnuplot
+ * script that draws it, or as an Octave/MATLAB script that builds the
+ * same state-space model from (7) and runs step() on it.
+ *
+ * Every file goes through statefile_write_atomic() after the restricted
+ * mode check.  Text that a person could have typed (a --title) reaches
+ * the scripts only inside single-quoted strings, with quotes doubled and
+ * control characters replaced: gnuplot expands neither backquotes nor
+ * macros there, and Octave has no escapes in them.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "dataset.h"
+#include "fmt.h"
+#include "policy.h"
+#include "statefile.h"
+#include "util.h"
+
+#ifndef M_PI
+#define M_PI		3.14159265358979323846
+#endif
+
+static enum cmd_retval	cmd_export_exec(struct session *, int, char **,
+			    struct out *, char **);
+
+const struct cmd_entry cmd_export_entry = {
+	"export", NULL, 2, 2,
+	"csv|gnuplot|octave FILE",
+	"write the last step, sweep, test or freq result to a file",
+	cmd_export_exec
+};
+
+/* A growing text buffer. */
+struct ebuf {
+	char	*s;
+	size_t	 len, size;
+};
+
+/* Append formatted text to b. */
+static void __attribute__((format(printf, 2, 3)))
+ebuf_printf(struct ebuf *b, const char *fmt, ...)
+{
+	va_list ap;
+	char *t;
+	int n;
+
+	va_start(ap, fmt);
+	n = xvasprintf(&t, fmt, ap);
+	va_end(ap);
+	if (b->len + (size_t)n + 1 > b->size) {
+		b->size = (b->len + (size_t)n + 1) * 2;
+		b->s = xrealloc(b->s, b->size);
+	}
+	memcpy(b->s + b->len, t, (size_t)n + 1);
+	b->len += (size_t)n;
+	free(t);
+}
+
+/* Append text as a single-quoted gnuplot or Octave string. */
+static void
+ebuf_quote(struct ebuf *b, const char *s)
+{
+	const unsigned char *p;
+
+	ebuf_printf(b, "'");
+	for (p = (const unsigned char *)s; *p != '\0'; p++) {
+		if (*p == '\'')
+			ebuf_printf(b, "''");
+		else if (*p < 0x20 || *p == 0x7f)
+			ebuf_printf(b, "?");
+		else
+			ebuf_printf(b, "%c", *p);
+	}
+	ebuf_printf(b, "'");
+}
+
+/* Append a CSV field, quoted when it holds a comma, quote or blank. */
+static void
+ebuf_csv_field(struct ebuf *b, const char *s)
+{
+	const char *p;
+
+	if (strpbrk(s, ",\"\r\n") == NULL) {
+		ebuf_printf(b, "%s", s);
+		return;
+	}
+	ebuf_printf(b, "\"");
+	for (p = s; *p != '\0'; p++) {
+		if (*p == '"')
+			ebuf_printf(b, "\"\"");
+		else
+			ebuf_printf(b, "%c", *p);
+	}
+	ebuf_printf(b, "\"");
+}
+
+/* Append a number that reads back to nearly every bit, or missing. */
+static void
+ebuf_num(struct ebuf *b, double v, const char *missing)
+{
+	if (isfinite(v))
+		ebuf_printf(b, "%.10g", v == 0 ? 0.0 : v);
+	else
+		ebuf_printf(b, "%s", missing);
+}
+
+/* The CSV text: a header of "name [unit]" and one line per row. */
+static void
+export_csv(struct ebuf *b, const struct dataset *ds)
+{
+	char head[160];
+	size_t i, j;
+
+	for (j = 0; j < ds->ncol; j++) {
+		if (j > 0)
+			ebuf_printf(b, ",");
+		snprintf(head, sizeof head, "%s [%s]", ds->col[j].name,
+		    ds->col[j].unit);
+		ebuf_csv_field(b, head);
+	}
+	ebuf_printf(b, "\n");
+	for (i = 0; i < ds->n; i++) {
+		for (j = 0; j < ds->ncol; j++) {
+			if (j > 0)
+				ebuf_printf(b, ",");
+			ebuf_num(b, ds->col[j].v[i], "");
+		}
+		ebuf_printf(b, "\n");
+	}
+}
+
+/* The gnuplot script: the data inline, then one plot per panel. */
+static void
+export_gnuplot(struct ebuf *b, const struct dataset *ds)
+{
+	const struct dataset_col *xc = &ds->col[ds->xcol];
+	char text[160];
+	size_t i, j;
+	int p, k;
+
+	ebuf_printf(b, "# %s: a gnuplot script drawing the last computed "
+	    "result.\n", PACKAGE_STRING);
+	ebuf_printf(b, "# Run it with gnuplot -persist followed by this "
+	    "file's name.\n");
+	ebuf_printf(b, "# The data follow inline, one column per quantity:\n");
+	for (j = 0; j < ds->ncol; j++)
+		ebuf_printf(b, "#   column %zu: %s [%s]\n", j + 1,
+		    ds->col[j].name, ds->col[j].unit);
+	ebuf_printf(b, "$steerlab << EOD\n");
+	for (i = 0; i < ds->n; i++) {
+		for (j = 0; j < ds->ncol; j++) {
+			if (j > 0)
+				ebuf_printf(b, " ");
+			ebuf_num(b, ds->col[j].v[i], "NaN");
+		}
+		ebuf_printf(b, "\n");
+	}
+	ebuf_printf(b, "EOD\n\n");
+	ebuf_printf(b, "set grid\nset key top right\n");
+	if (ds->npanel > 1)
+		ebuf_printf(b, "set multiplot layout %d,1 title ", ds->npanel);
+	else
+		ebuf_printf(b, "set title ");
+	ebuf_quote(b, ds->title);
+	ebuf_printf(b, " noenhanced\n");
+	snprintf(text, sizeof text, "%s [%s]", xc->name, xc->unit);
+	ebuf_printf(b, "set xlabel ");
+	ebuf_quote(b, text);
+	ebuf_printf(b, " noenhanced\n");
+	for (p = 0; p < ds->npanel; p++) {
+		const struct dataset_panel *pp = &ds->panel[p];
+
+		ebuf_printf(b, "%sset logscale x\n", pp->xlog ? "" : "un");
+		ebuf_printf(b, "set ylabel ");
+		ebuf_quote(b, pp->ylabel);
+		ebuf_printf(b, " noenhanced\nplot ");
+		for (k = 0; k < pp->ny; k++) {
+			ebuf_printf(b, "%s$steerlab using %zu:%zu with lines "
+			    "title ", k > 0 ? ", \\\n     " : "",
+			    ds->xcol + 1, pp->y[k] + 1);
+			ebuf_quote(b, ds->col[pp->y[k]].label);
+			ebuf_printf(b, " noenhanced");
+		}
+		ebuf_printf(b, "\n");
+	}
+	if (ds->npanel > 1)
+		ebuf_printf(b, "unset multiplot\n");
+}
+
+/* Append a Octave/MATLAB row vector of one column. */
+static void
+export_octave_col(struct ebuf *b, const char *var, const double *v,
+    size_t n)
+{
+	size_t i;
+
+	ebuf_printf(b, "%s = [", var);
+	for (i = 0; i < n; i++) {
+		ebuf_printf(b, "%s", i == 0 ? "" : (i % 8 == 0 ? " ...\n  " :
+		    " "));
+		ebuf_num(b, v[i], "NaN");
+	}
+	ebuf_printf(b, "]';\n");
+}
+
+/*
+ * The Octave/MATLAB script: the parameters, the state-space model of (7)
+ * with the law's rear path, its step response, and, for a step dataset,
+ * the largest difference from steerlab's numbers.
+ */
+static int
+export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
+{
+	const struct veh_params *v = &ds->veh;
+	const char *why;
+	double k, kL, T;
+	size_t j;
+	char var[32];
+	int c;
+
+	if (law_ratio(&ds->law, v, ds->u, ds->df, &k, &kL, &why) != 0) {
+		xasprintf(cause, "law %s: %s", ds->lawname, why);
+		return (-1);
+	}
+	ebuf_printf(b, "%% %s: the linear model of SAE 880643, (7), as a "
+	    "state-space system.\n", PACKAGE_STRING);
+	ebuf_printf(b, "%% Run it in GNU Octave (with the control package) "
+	    "or in MATLAB.\n");
+	ebuf_printf(b, "%% States x = [beta; r] (rad, rad/s); outputs beta "
+	    "[rad], r [rad/s], Ay [m/s^2].\n\n");
+	ebuf_printf(b, "if exist('OCTAVE_VERSION', 'builtin')\n"
+	    "  pkg load control\nend\n\n");
+	ebuf_printf(b, "titletext = ");
+	ebuf_quote(b, ds->title);
+	ebuf_printf(b, ";\nlawtext = ");
+	ebuf_quote(b, ds->lawname);
+	ebuf_printf(b, ";\n\n");
+	ebuf_printf(b, "M = %.17g;     %% mass [kg]\n", v->M);
+	ebuf_printf(b, "a = %.17g;     %% cg to front axle [m]\n", v->a);
+	ebuf_printf(b, "b = %.17g;     %% cg to rear axle [m]\n", v->b);
+	ebuf_printf(b, "I = %.17g;     %% yaw inertia [kg m^2]\n", v->I);
+	ebuf_printf(b, "Caf = %.17g;   %% front cornering stiffness [N/rad]\n",
+	    v->Caf);
+	ebuf_printf(b, "Car = %.17g;   %% rear cornering stiffness [N/rad]\n",
+	    v->Car);
+	ebuf_printf(b, "Cf = %.17g;    %% front steering compliance [rad/N]\n",
+	    v->Cf);
+	ebuf_printf(b, "Cr = %.17g;    %% rear steering compliance [rad/N]\n",
+	    v->Cr);
+	ebuf_printf(b, "u = %.17g;     %% forward speed [m/s]\n", ds->u);
+	ebuf_printf(b, "df = %.17g;    %% front steer step [rad]\n", ds->df);
+	ebuf_printf(b, "k = %.17g;     %% rear/front steer ratio of the law "
+	    "at this u and df\n", k);
+	ebuf_printf(b, "delay = %.17g; %% rear path delay [s]\n",
+	    ds->law.delay);
+	ebuf_printf(b, "lag = %.17g;   %% rear path first-order lag [s]\n",
+	    ds->law.lag);
+	ebuf_printf(b, "kr = %.17g;    %% yaw-rate feedback [rad per rad/s]\n\n",
+	    ds->law.kr);
+
+	ebuf_printf(b,
+	    "Cafe = Caf / (1 + Caf * Cf);   %% (6a)\n"
+	    "Care = Car / (1 + Car * Cr);   %% (6b)\n"
+	    "%% (7a) and (7b) solved for dbeta/dt and dr/dt:\n"
+	    "A = [-(Cafe + Care) / (M * u), -1 - (a * Cafe - b * Care) / "
+	    "(M * u^2);\n"
+	    "     -(a * Cafe - b * Care) / I, -(a^2 * Cafe + b^2 * Care) / "
+	    "(I * u)];\n"
+	    "Bf = [Cafe / (M * u); a * Cafe / I];    %% front steer input\n"
+	    "Br = [Care / (M * u); -b * Care / I];   %% rear steer input\n"
+	    "A = A + Br * [0 kr];                    %% dr = ... + kr r\n"
+	    "if lag > 0\n"
+	    "  %% a lag state z: dz/dt = (k df(t - delay) - z) / lag, dr = z\n"
+	    "  A = [A, Br; 0, 0, -1 / lag];\n"
+	    "  B = [Bf, [0; 0]; 0, k / lag];\n"
+	    "else\n"
+	    "  B = [Bf, k * Br];\n"
+	    "end\n"
+	    "n = size(A, 1);\n"
+	    "%% Ay = u (dbeta/dt + r)\n"
+	    "C = [eye(2), zeros(2, n - 2); u * A(1, :) + u * [0, 1, "
+	    "zeros(1, n - 2)]];\n"
+	    "D = [zeros(2, 2); u * B(1, :)];\n\n");
+
+	T = 2.5;
+	if (ds->kind == DATASET_STEP && ds->n > 1)
+		T = ds->col[ds->xcol].v[ds->n - 1];
+	if (ds->kind == DATASET_STEP)
+		export_octave_col(b, "t", ds->col[ds->xcol].v, ds->n);
+	else
+		ebuf_printf(b, "t = linspace(0, %.17g, 2501)';\n", T);
+	ebuf_printf(b,
+	    "if delay == 0\n"
+	    "  %% inputs df and k df act together: one input, step()\n"
+	    "  sys = ss(A, B * [1; 1], C, D * [1; 1]);\n"
+	    "  y = df * squeeze(step(sys, t));\n"
+	    "else\n"
+	    "  %% the rear path starts delay seconds later: lsim()\n"
+	    "  sys = ss(A, B, C, D);\n"
+	    "  y = lsim(sys, df * [ones(size(t)), double(t >= delay)], t);\n"
+	    "end\n"
+	    "beta = y(:, 1) * 180 / pi;   %% [deg]\n"
+	    "r = y(:, 2) * 180 / pi;      %% [deg/s]\n"
+	    "Ay = y(:, 3) / 9.81;         %% [g]\n"
+	    "fprintf('%%s\\n', titletext);\n"
+	    "fprintf('law %%s: steady state r = %%.6g deg/s, Ay = %%.6g g\\n', "
+	    "lawtext, r(end), Ay(end));\n");
+
+	if (ds->kind == DATASET_STEP) {
+		ebuf_printf(b, "\n%% steerlab's own numbers for the same law, "
+		    "and the largest differences:\n");
+		for (j = 0; j < ds->ncol; j++) {
+			const char *nm = ds->col[j].name;
+
+			if (strcmp(nm, "r") != 0 && strcmp(nm, "Ay") != 0 &&
+			    strcmp(nm, "beta") != 0)
+				continue;
+			snprintf(var, sizeof var, "steerlab_%s", nm);
+			export_octave_col(b, var, ds->col[j].v, ds->n);
+			ebuf_printf(b, "fprintf('largest difference in %s: "
+			    "%%.3g %s\\n', max(abs(%s - %s)));\n", nm,
+			    ds->col[j].unit, var, nm);
+		}
+	}
+	ebuf_printf(b, "\nfigure;\n");
+	c = 0;
+	for (j = 0; j < ds->ncol; j++) {
+		if (ds->kind == DATASET_STEP &&
+		    strcmp(ds->col[j].name, "Ay") == 0)
+			c = 1;
+	}
+	ebuf_printf(b, "plot(t, %s);\nxlabel('t [s]');\nylabel(%s);\n"
+	    "title(titletext);\ngrid on;\n", c ? "Ay" : "r",
+	    c ? "'Ay [g]'" : "'r [deg/s]'");
+	return (0);
+}
+
+/* Write the last dataset as csv, gnuplot or octave. */
+static enum cmd_retval
+cmd_export_exec(struct session *s, int argc, char **argv, struct out *out,
+    char **cause)
+{
+	struct ebuf b = { NULL, 0, 0 };
+	const char *fmt = argv[1], *path = argv[2];
+	char *e;
+	int rc;
+
+	(void)argc;
+	if (strcmp(fmt, "csv") != 0 && strcmp(fmt, "gnuplot") != 0 &&
+	    strcmp(fmt, "octave") != 0 && strcmp(fmt, "matlab") != 0) {
+		e = fmt_escape(fmt, strlen(fmt) > 40 ? 40 : strlen(fmt));
+		xasprintf(cause, "unknown format '%s'; allowed are csv, "
+		    "gnuplot, octave", e);
+		free(e);
+		return (CMD_ERROR);
+	}
+	if (s->last == NULL) {
+		xasprintf(cause, "nothing to export yet: run step, sweep, test "
+		    "or freq first");
+		return (CMD_ERROR);
+	}
+	if (*path == '\0') {
+		xasprintf(cause, "empty file name");
+		return (CMD_ERROR);
+	}
+	if (policy_check_write(s, path, cause) != 0)
+		return (CMD_ERROR);
+
+	if (strcmp(fmt, "csv") == 0)
+		export_csv(&b, s->last);
+	else if (strcmp(fmt, "gnuplot") == 0)
+		export_gnuplot(&b, s->last);
+	else if (export_octave(&b, s->last, cause) != 0) {
+		free(b.s);
+		return (CMD_ERROR);
+	}
+	rc = statefile_write_atomic(path, b.s, b.len, cause);
+	free(b.s);
+	if (rc != 0)
+		return (CMD_ERROR);
+	e = fmt_escape(path, strlen(path));
+	out_printf(out, "exported %s (%zu rows, %zu columns) as %s to %s\n",
+	    s->last->title, s->last->n, s->last->ncol, fmt, e);
+	free(e);
+	return (CMD_OK);
+}

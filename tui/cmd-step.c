@@ -1,0 +1,256 @@
+/*
+ * cmd-step.c -- step: the exact step response of (7) to a front steer
+ * step of df at the current speed, for the session's law and any --vs
+ * laws, as text plots with the metrics of each curve (the paper's
+ * Figures 7 and 9).
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "dataset.h"
+#include "fmt.h"
+#include "util.h"
+
+#ifndef M_PI
+#define M_PI		3.14159265358979323846
+#endif
+#define STEP_DEG	(M_PI / 180.0)
+#define STEP_N		2501	/* samples over the time window */
+#define STEP_T		2.5	/* default window [s], as in the paper */
+
+static enum cmd_retval	cmd_step_exec(struct session *, int, char **,
+			    struct out *, char **);
+
+const struct cmd_entry cmd_step_entry = {
+	"step", NULL, 0, -1,
+	"[r|Ay|beta|all] [--vs LAW]... [--time T] [--size WxH] "
+	"[--ascii] [--no-plot] [--title TEXT]",
+	"plot the step response at the current speed and df, with metrics",
+	cmd_step_exec
+};
+
+/* One output of the response: its name, unit and scale from SI. */
+struct step_var {
+	const char	*name;		/* column and selector name */
+	const char	*what;		/* words for the heading */
+	const char	*unit;
+	double		 scale;		/* display unit per SI unit */
+	enum resp_var	 rv;
+};
+
+static const struct step_var step_vars[] = {
+	{ "r", "yaw rate", "deg/s", 1 / STEP_DEG, RESP_R },
+	{ "Ay", "lateral acceleration", "g", 1 / MDL_G, RESP_AY },
+	{ "beta", "sideslip", "deg", 1 / STEP_DEG, RESP_BETA },
+};
+
+/* Which outputs a selector names: a bit per step_vars entry, 0 if none. */
+static int
+step_select(const char *s)
+{
+	if (strcmp(s, "r") == 0 || strcmp(s, "yaw") == 0)
+		return (1);
+	if (strcmp(s, "Ay") == 0 || strcmp(s, "ay") == 0)
+		return (2);
+	if (strcmp(s, "beta") == 0 || strcmp(s, "b") == 0)
+		return (4);
+	if (strcmp(s, "all") == 0)
+		return (7);
+	return (0);
+}
+
+/* Print a metric, or none with the reason. */
+static void
+step_cell(struct out *out, const struct mdl_opt *m, double scale,
+    int width)
+{
+	char buf[FMT_NUMLEN];
+
+	if (m->none != NULL)
+		out_printf(out, "%*s", width, "none");
+	else
+		out_printf(out, "%*s", width,
+		    fmt_num(buf, m->value * scale));
+}
+
+/* Print the metrics of one output for every law. */
+static void
+step_metrics(struct out *out, const struct step_var *v,
+    const struct calc_opts *o, const struct resp_metrics *m)
+{
+	const char *names[] = { "steady", "t90", "peak time", "peak",
+	    "overshoot" };
+	int i, j;
+
+	out_printf(out, "%s %s [%s]: steady state, 90%% time t90 [s], "
+	    "first peak time [s], peak, overshoot [%%]\n", v->what, v->name,
+	    v->unit);
+	out_printf(out, "  %-24s%10s%10s%11s%10s%11s\n", "law", "steady",
+	    "t90", "peak time", "peak", "overshoot");
+	for (i = 0; i < o->nlaw; i++) {
+		out_printf(out, "  %-24.24s", o->lawname[i]);
+		step_cell(out, &m[i].ss, v->scale, 10);
+		step_cell(out, &m[i].t90, 1, 10);
+		step_cell(out, &m[i].tpeak, 1, 11);
+		step_cell(out, &m[i].peak, v->scale, 10);
+		step_cell(out, &m[i].overshoot, 100, 11);
+		out_printf(out, "\n");
+	}
+	for (i = 0; i < o->nlaw; i++) {
+		const struct mdl_opt *f[5] = { &m[i].ss, &m[i].t90,
+		    &m[i].tpeak, &m[i].peak, &m[i].overshoot };
+
+		for (j = 0; j < 5; j++) {
+			if (f[j]->none == NULL)
+				continue;
+			/* One line per reason: the first metric it hides. */
+			if (j > 0 && f[j - 1]->none != NULL &&
+			    strcmp(f[j - 1]->none, f[j]->none) == 0)
+				continue;
+			out_printf(out, "  %s: %s none: %s\n", o->lawname[i],
+			    names[j], f[j]->none);
+		}
+	}
+}
+
+/* The level beyond which unstable curves are clipped in the plot. */
+static double
+step_clip(const struct resp *R, int nlaw, double *const *y, size_t n)
+{
+	double m = 0, early = 0;
+	size_t i;
+	int j, unstable = 0;
+
+	for (j = 0; j < nlaw; j++) {
+		if (!R[j].stable) {
+			unstable = 1;
+			for (i = 0; i < n / 10; i++)
+				early = fmax(early, fabs(y[j][i]));
+			continue;
+		}
+		for (i = 0; i < n; i++)
+			m = fmax(m, fabs(y[j][i]));
+	}
+	if (!unstable)
+		return (0);
+	return (m > 0 ? 3 * m : 10 * early);
+}
+
+/* Compute, print and keep the step response. */
+static enum cmd_retval
+cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
+    char **cause)
+{
+	struct calc_opts o;
+	struct resp R[DATASET_MAX_LAWS];
+	struct resp_metrics m[DATASET_MAX_LAWS];
+	struct dataset *ds;
+	const char *why;
+	char title[256], name[96], b1[FMT_NUMLEN], b2[FMT_NUMLEN], note[160];
+	double T, dt, *t, *y[DATASET_MAX_LAWS], *tmp[3], hl[PLOT_MAX_HLINES];
+	size_t i, col0;
+	int sel, j, k, p, nhl, nunst;
+
+	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
+	    CALC_OPT_TIME, &o, cause) != 0)
+		return (CMD_ERROR);
+	sel = 1;
+	if (o.npos > 1) {
+		xasprintf(cause, "too many arguments; usage: %s %s",
+		    cmd_step_entry.name, cmd_step_entry.usage);
+		goto fail;
+	}
+	if (o.npos == 1 && (sel = step_select(o.pos[0])) == 0) {
+		char *q = xstrdup(o.pos[0]);
+
+		for (i = 0; q[i] != '\0'; i++) {
+			if (q[i] < 0x20 || q[i] >= 0x7f)
+				q[i] = '?';
+		}
+		xasprintf(cause, "unknown output '%.40s'; allowed are r, Ay, "
+		    "beta, all", q);
+		free(q);
+		goto fail;
+	}
+	for (j = 0; j < o.nlaw; j++) {
+		if (resp_init(&R[j], &s->veh, &o.law[j], s->u, s->df,
+		    &why) != 0) {
+			xasprintf(cause, "law %s: %s", o.lawname[j], why);
+			goto fail;
+		}
+	}
+
+	T = o.time > 0 ? o.time : STEP_T;
+	dt = T / (STEP_N - 1);
+	snprintf(title, sizeof title, "step response: law %s, u = %s m/s, "
+	    "df = %s deg", o.lawname[0], fmt_num(b1, s->u),
+	    fmt_num(b2, s->df / STEP_DEG));
+	ds = dataset_new(DATASET_STEP, STEP_N, s, title);
+	ds->xcol = dataset_add(ds, "t", "s", "t");
+	t = dataset_col(ds, ds->xcol);
+	for (i = 0; i < STEP_N; i++)
+		t[i] = (double)i * dt;
+
+	out_printf(out, "%s\n", title);
+	for (k = 0; k < 3; k++) {
+		const struct step_var *v = &step_vars[k];
+		char ylabel[64];
+
+		if (!(sel & (1 << k)))
+			continue;
+		snprintf(ylabel, sizeof ylabel, "%s [%s]", v->name, v->unit);
+		p = dataset_add_panel(ds, ylabel, 0);
+		col0 = ds->ncol;
+		for (j = 0; j < o.nlaw; j++) {
+			calc_colname(name, sizeof name, v->name,
+			    j == 0 ? NULL : o.lawname[j]);
+			dataset_panel_add(ds, p,
+			    dataset_add(ds, name, v->unit, o.lawname[j]));
+		}
+		nhl = nunst = 0;
+		for (j = 0; j < o.nlaw; j++) {
+			y[j] = dataset_col(ds, col0 + (size_t)j);
+			tmp[0] = tmp[1] = tmp[2] = NULL;
+			tmp[v->rv == RESP_BETA ? 0 : v->rv == RESP_R ? 1 : 2] =
+			    y[j];
+			resp_grid(&R[j], dt, STEP_N, tmp[0], tmp[1], tmp[2]);
+			for (i = 0; i < STEP_N; i++)
+				y[j][i] *= v->scale;
+			if (resp_metrics(&R[j], v->rv, &m[j], &why) != 0) {
+				xasprintf(cause, "law %s: %s", o.lawname[j],
+				    why);
+				dataset_free(ds);
+				goto fail;
+			}
+			if (m[j].ss.none == NULL && nhl < PLOT_MAX_HLINES)
+				hl[nhl++] = m[j].ss.value * v->scale;
+			if (!R[j].stable)
+				nunst++;
+		}
+		ds->panel[p].clip = step_clip(R, o.nlaw, y, STEP_N);
+		if (nunst > 0)
+			snprintf(note, sizeof note, "unstable: no steady state "
+			    "(u above u_crit); growing curve clipped");
+		else
+			snprintf(note, sizeof note, "dashed: steady state");
+		if (!o.noplot && calc_plot(ds, p, &o, out, hl, nhl, note,
+		    cause) != 0) {
+			dataset_free(ds);
+			goto fail;
+		}
+		step_metrics(out, v, &o, m);
+	}
+	dataset_retitle(ds, o.title);
+	dataset_keep(s, ds);
+	calc_opts_free(&o);
+	return (CMD_OK);
+fail:
+	calc_opts_free(&o);
+	return (CMD_ERROR);
+}

@@ -1,0 +1,345 @@
+/*
+ * cmd-sweep.c -- sweep: the readouts k, t*, t90_r, t90_Ay, r_ss and
+ * Ay_ss over a range of front steer steps df or of speeds u, as a table
+ * and a plot of one or more columns (the paper's Figures 8a and 8b, and
+ * k against speed for the zero-sideslip law).
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "dataset.h"
+#include "fmt.h"
+#include "units.h"
+#include "util.h"
+
+#ifndef M_PI
+#define M_PI		3.14159265358979323846
+#endif
+#define SWEEP_DEG	(M_PI / 180.0)
+#define SWEEP_NMAX	500	/* most points in a sweep */
+#define SWEEP_NCOL	6
+
+static enum cmd_retval	cmd_sweep_exec(struct session *, int, char **,
+			    struct out *, char **);
+
+const struct cmd_entry cmd_sweep_entry = {
+	"sweep", NULL, 4, -1,
+	"df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
+	"[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	"tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss over a range of df or u",
+	cmd_sweep_exec
+};
+
+/* The columns of a sweep: name, unit, display scale from SI. */
+static const struct {
+	const char	*name;
+	const char	*unit;
+	double		 scale;
+} sweep_cols[SWEEP_NCOL] = {
+	{ "k", "-", 1 },
+	{ "t*", "s", 1 },
+	{ "t90_r", "s", 1 },
+	{ "t90_Ay", "s", 1 },
+	{ "r_ss", "deg/s", 1 / SWEEP_DEG },
+	{ "Ay_ss", "g", 1 / MDL_G },
+};
+
+/* The column a name (or alias) names, or -1. */
+static int
+sweep_colfind(const char *s)
+{
+	int i;
+
+	if (strcmp(s, "tstar") == 0)
+		return (1);
+	for (i = 0; i < SWEEP_NCOL; i++) {
+		if (strcmp(s, sweep_cols[i].name) == 0)
+			return (i);
+	}
+	return (-1);
+}
+
+/* Parse the --plot list into column numbers; returns how many. */
+static int
+sweep_parse_series(const char *s, int *cols, char **cause)
+{
+	char *copy, *p, *next, *q;
+	int n = 0, c;
+
+	copy = xstrdup(s);
+	for (p = copy; p != NULL; p = next) {
+		if ((next = strchr(p, ',')) != NULL)
+			*next++ = '\0';
+		if ((c = sweep_colfind(p)) < 0) {
+			q = fmt_escape(p, strlen(p) > 40 ? 40 : strlen(p));
+			xasprintf(cause, "unknown column '%s'; allowed are k, "
+			    "t*, t90_r, t90_Ay, r_ss, Ay_ss", q);
+			free(q);
+			n = -1;
+			break;
+		}
+		if (n == SWEEP_NCOL)
+			break;
+		cols[n++] = c;
+		if (n > 1 && strcmp(sweep_cols[c].unit,
+		    sweep_cols[cols[0]].unit) != 0) {
+			xasprintf(cause, "--plot: %s [%s] and %s [%s] have "
+			    "different units and cannot share a plot",
+			    sweep_cols[cols[0]].name, sweep_cols[cols[0]].unit,
+			    sweep_cols[c].name, sweep_cols[c].unit);
+			n = -1;
+			break;
+		}
+	}
+	free(copy);
+	return (n);
+}
+
+/* Store one readout, NaN where it does not exist; keep the first reason. */
+static void
+sweep_store(double *v, const struct mdl_opt *m, double scale,
+    const char **why)
+{
+	if (m->none != NULL) {
+		*v = NAN;
+		if (*why == NULL)
+			*why = m->none;
+	} else
+		*v = m->value * scale;
+}
+
+/* Print the table of the session's law: names, then units, then rows. */
+static void
+sweep_table(struct out *out, const struct dataset *ds, size_t c0,
+    const char **why)
+{
+	char buf[FMT_NUMLEN], unit[32];
+	const struct dataset_col *xc = &ds->col[ds->xcol];
+	size_t i;
+	int j;
+
+	out_printf(out, "%10s", xc->name);
+	for (j = 0; j < SWEEP_NCOL; j++)
+		out_printf(out, "%11s", sweep_cols[j].name);
+	out_printf(out, "\n");
+	snprintf(unit, sizeof unit, "[%s]", xc->unit);
+	out_printf(out, "%10s", unit);
+	for (j = 0; j < SWEEP_NCOL; j++) {
+		snprintf(unit, sizeof unit, "[%s]", sweep_cols[j].unit);
+		out_printf(out, "%11s", unit);
+	}
+	out_printf(out, "\n");
+	for (i = 0; i < ds->n; i++) {
+		out_printf(out, "%10s", fmt_num(buf, xc->v[i]));
+		for (j = 0; j < SWEEP_NCOL; j++)
+			out_printf(out, "%11s",
+			    fmt_num(buf, ds->col[c0 + (size_t)j].v[i]));
+		out_printf(out, "\n");
+	}
+	for (j = 0; j < SWEEP_NCOL; j++) {
+		if (why[j] != NULL)
+			out_printf(out, "  %s none: %s\n", sweep_cols[j].name,
+			    why[j]);
+	}
+}
+
+/* Print the plotted columns side by side for every law. */
+static void
+sweep_compare(struct out *out, const struct dataset *ds,
+    const struct dataset_panel *pp)
+{
+	char buf[FMT_NUMLEN], head[32];
+	const struct dataset_col *xc = &ds->col[ds->xcol];
+	size_t i;
+	int j;
+
+	snprintf(head, sizeof head, "%s [%s]", xc->name, xc->unit);
+	out_printf(out, "%12s", head);
+	for (j = 0; j < pp->ny; j++)
+		out_printf(out, " %15.15s", ds->col[pp->y[j]].label);
+	out_printf(out, "\n");
+	for (i = 0; i < ds->n; i++) {
+		out_printf(out, "%12s", fmt_num(buf, xc->v[i]));
+		for (j = 0; j < pp->ny; j++)
+			out_printf(out, " %15s",
+			    fmt_num(buf, ds->col[pp->y[j]].v[i]));
+		out_printf(out, "\n");
+	}
+}
+
+/* Compute, print and keep a sweep. */
+static enum cmd_retval
+cmd_sweep_exec(struct session *s, int argc, char **argv, struct out *out,
+    char **cause)
+{
+	struct calc_opts o;
+	struct mdl_readouts ro;
+	struct dataset *ds;
+	const struct unit *un;
+	const char *why, *none[DATASET_MAX_LAWS][SWEEP_NCOL], *var;
+	char title[256], name[96], label[96], ylabel[64], b1[FMT_NUMLEN],
+	    b2[FMT_NUMLEN], b3[FMT_NUMLEN];
+	double from, to, x, u, df, *xv, v[SWEEP_NCOL], lo, hi;
+	size_t i, c0[DATASET_MAX_LAWS];
+	int n, byu, j, l, p, cols[SWEEP_NCOL], ncols;
+
+	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
+	    CALC_OPT_SERIES, &o, cause) != 0)
+		return (CMD_ERROR);
+	if (o.npos < 4 || o.npos > 5) {
+		xasprintf(cause, "expected df or u, FROM, TO, N and an "
+		    "optional unit; usage: %s %s", cmd_sweep_entry.name,
+		    cmd_sweep_entry.usage);
+		goto fail;
+	}
+	var = o.pos[0];
+	if (strcmp(var, "u") == 0)
+		byu = 1;
+	else if (strcmp(var, "df") == 0)
+		byu = 0;
+	else {
+		char *q = fmt_escape(var, strlen(var) > 40 ? 40 : strlen(var));
+
+		xasprintf(cause, "cannot sweep '%s'; allowed are df and u", q);
+		free(q);
+		goto fail;
+	}
+	if (calc_number(o.pos[1], &from, "sweep FROM", cause) != 0 ||
+	    calc_number(o.pos[2], &to, "sweep TO", cause) != 0 ||
+	    (n = calc_count(o.pos[3], 2, SWEEP_NMAX, "sweep N", cause)) < 0)
+		goto fail;
+	un = units_find(byu ? UNIT_SPEED : UNIT_ANGLE,
+	    o.npos == 5 ? o.pos[4] : byu ? "m/s" : "deg");
+	if (un == NULL) {
+		char *list = units_list(byu ? UNIT_SPEED : UNIT_ANGLE);
+		char *q = fmt_escape(o.pos[4], strlen(o.pos[4]) > 40 ? 40 :
+		    strlen(o.pos[4]));
+
+		xasprintf(cause, "unknown unit '%s' for %s; allowed are %s",
+		    q, var, list);
+		free(list);
+		free(q);
+		goto fail;
+	}
+	if (!(from < to)) {
+		xasprintf(cause, "sweep FROM must be below TO (got %s to %s)",
+		    fmt_num(b1, from), fmt_num(b2, to));
+		goto fail;
+	}
+	from *= un->si;
+	to *= un->si;
+	if (byu) {
+		if (veh_validate_speed(from, &why) != 0) {
+			xasprintf(cause, "sweep u from %s m/s: %s",
+			    fmt_num(b1, from), why);
+			goto fail;
+		}
+		lo = from;
+		hi = to;
+	} else {
+		lo = from / SWEEP_DEG;
+		hi = to / SWEEP_DEG;
+	}
+	ncols = 1;
+	cols[0] = byu ? 0 : 2;	/* k against u; t90_r against df */
+	if (o.series != NULL &&
+	    (ncols = sweep_parse_series(o.series, cols, cause)) < 0)
+		goto fail;
+	if (ncols * o.nlaw > PLOT_MAX_SERIES) {
+		xasprintf(cause, "--plot: %d columns for %d laws make more "
+		    "than %d curves", ncols, o.nlaw, PLOT_MAX_SERIES);
+		goto fail;
+	}
+
+	snprintf(title, sizeof title, "sweep of %s from %s to %s %s: law %s, "
+	    "%s = %s %s", var, fmt_num(b1, lo), fmt_num(b2, hi),
+	    byu ? "m/s" : "deg", o.lawname[0], byu ? "df" : "u",
+	    fmt_num(b3, byu ? s->df / SWEEP_DEG : s->u), byu ? "deg" : "m/s");
+	ds = dataset_new(DATASET_SWEEP, (size_t)n, s, title);
+	ds->xcol = dataset_add(ds, var, byu ? "m/s" : "deg", var);
+	xv = dataset_col(ds, ds->xcol);
+	for (l = 0; l < o.nlaw; l++) {
+		c0[l] = ds->ncol;
+		for (j = 0; j < SWEEP_NCOL; j++) {
+			calc_colname(name, sizeof name, sweep_cols[j].name,
+			    l == 0 ? NULL : o.lawname[l]);
+			snprintf(label, sizeof label, "%s%s%s",
+			    ncols > 1 ? sweep_cols[j].name : "",
+			    ncols > 1 ? ", " : "", o.lawname[l]);
+			dataset_add(ds, name, sweep_cols[j].unit, label);
+			none[l][j] = NULL;
+		}
+	}
+
+	for (i = 0; i < (size_t)n; i++) {
+		x = from + (to - from) * (double)i / (double)(n - 1);
+		xv[i] = byu ? x : x / SWEEP_DEG;
+		u = byu ? x : s->u;
+		df = byu ? s->df : x;
+		for (l = 0; l < o.nlaw; l++) {
+			if (mdl_update(&s->veh, &o.law[l], u, df, &ro,
+			    &why) != 0) {
+				xasprintf(cause, "law %s at %s = %s %s: %s",
+				    o.lawname[l], var, fmt_num(b1, xv[i]),
+				    byu ? "m/s" : "deg", why);
+				dataset_free(ds);
+				goto fail;
+			}
+			v[0] = ro.k;
+			sweep_store(&v[1], &ro.tstar, 1, &none[l][1]);
+			sweep_store(&v[2], &ro.t90_r, 1, &none[l][2]);
+			sweep_store(&v[3], &ro.t90_Ay, 1, &none[l][3]);
+			sweep_store(&v[4], &ro.r_ss, sweep_cols[4].scale,
+			    &none[l][4]);
+			sweep_store(&v[5], &ro.Ay_ss, sweep_cols[5].scale,
+			    &none[l][5]);
+			for (j = 0; j < SWEEP_NCOL; j++)
+				ds->col[c0[l] + (size_t)j].v[i] = v[j];
+		}
+	}
+
+	if (ncols == 1)
+		snprintf(ylabel, sizeof ylabel, "%s [%s]",
+		    sweep_cols[cols[0]].name, sweep_cols[cols[0]].unit);
+	else
+		snprintf(ylabel, sizeof ylabel, "[%s]",
+		    sweep_cols[cols[0]].unit);
+	p = dataset_add_panel(ds, ylabel, 0);
+	for (l = 0; l < o.nlaw; l++) {
+		for (j = 0; j < ncols; j++)
+			dataset_panel_add(ds, p, c0[l] + (size_t)cols[j]);
+	}
+
+	out_printf(out, "%s\n", title);
+	sweep_table(out, ds, c0[0], none[0]);
+	if (o.nlaw > 1) {
+		out_printf(out, "\nby law:\n");
+		sweep_compare(out, ds, &ds->panel[p]);
+		for (l = 1; l < o.nlaw; l++) {
+			for (j = 0; j < ncols; j++) {
+				if (none[l][cols[j]] != NULL)
+					out_printf(out, "  %s.%s none: %s\n",
+					    sweep_cols[cols[j]].name,
+					    o.lawname[l], none[l][cols[j]]);
+			}
+		}
+	}
+	if (!o.noplot && calc_plot(ds, p, &o, out, NULL, 0, NULL,
+	    cause) != 0) {
+		dataset_free(ds);
+		goto fail;
+	}
+	dataset_retitle(ds, o.title);
+	dataset_keep(s, ds);
+	calc_opts_free(&o);
+	return (CMD_OK);
+fail:
+	calc_opts_free(&o);
+	return (CMD_ERROR);
+}

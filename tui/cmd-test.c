@@ -1,0 +1,328 @@
+/*
+ * cmd-test.c -- test: the paper's virtual test procedures (constant
+ * radius, constant speed, constant steer) run on the model at Ay/g from 0
+ * to 0.5, with the fitted slopes and the understeer gradient K each test
+ * recovers, shown next to K from (11) (Figures 5 and 6).
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "dataset.h"
+#include "fmt.h"
+#include "units.h"
+#include "util.h"
+
+#ifndef M_PI
+#define M_PI		3.14159265358979323846
+#endif
+#define TEST_DEG	(M_PI / 180.0)
+#define TEST_N		11	/* levels of Ay/g: 0, 0.05, ..., 0.5 */
+#define TEST_AYMAX	0.5	/* highest Ay/g */
+#define TEST_NCOL	7
+
+static enum cmd_retval	cmd_test_exec(struct session *, int, char **,
+			    struct out *, char **);
+
+const struct cmd_entry cmd_test_entry = {
+	"test", NULL, 2, -1,
+	"constant-radius R [m] | constant-speed U [m/s] | "
+	"constant-steer DF [deg] [--plot df|dr|net|LR] [--vs LAW]... "
+	"[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	"run a virtual test procedure and recover K from it",
+	cmd_test_exec
+};
+
+/* The procedures: names, the held quantity and its unit. */
+static const struct {
+	const char	*name;
+	const char	*alias;
+	enum vtest_kind	 kind;
+	const char	*held;		/* words for the title */
+	const char	*sym;
+	enum unit_dim	 dim;
+	const char	*unit;		/* default unit */
+	double		 show;		/* display unit per SI unit */
+	int		 plot;		/* default plotted column */
+} test_kinds[] = {
+	{ "constant-radius", "radius", VTEST_RADIUS, "constant radius", "R",
+	    UNIT_LENGTH, "m", 1, 2 },
+	{ "constant-speed", "speed", VTEST_SPEED, "constant speed", "U",
+	    UNIT_SPEED, "m/s", 1, 2 },
+	{ "constant-steer", "steer", VTEST_STEER, "constant front steer",
+	    "DF", UNIT_ANGLE, "deg", 1 / TEST_DEG, 5 },
+};
+
+/* The columns of a test. */
+static const struct {
+	const char	*name;
+	const char	*unit;
+	const char	*words;
+} test_cols[TEST_NCOL] = {
+	{ "Ay", "g", "lateral acceleration Ay/g" },
+	{ "u", "m/s", "speed" },
+	{ "df", "deg", "front steer" },
+	{ "dr", "deg", "rear steer" },
+	{ "df-dr", "deg", "net steer" },
+	{ "L/R", "deg", "L/R" },
+	{ "k_L", "-", "local ratio (24)" },
+};
+
+/* The column a --plot name names, or -1. */
+static int
+test_colfind(const char *s)
+{
+	if (strcmp(s, "df") == 0)
+		return (2);
+	if (strcmp(s, "dr") == 0)
+		return (3);
+	if (strcmp(s, "net") == 0 || strcmp(s, "df-dr") == 0)
+		return (4);
+	if (strcmp(s, "LR") == 0 || strcmp(s, "L/R") == 0)
+		return (5);
+	return (-1);
+}
+
+/* Fill the columns of law l from a test result. */
+static void
+test_fill(struct dataset *ds, size_t c0, const struct vtest_result *res)
+{
+	const struct vtest_row *w;
+	int i;
+
+	for (i = 0; i < res->n; i++) {
+		w = &res->row[i];
+		ds->col[c0 + 0].v[i] = w->ay_g;
+		ds->col[c0 + 1].v[i] = w->u;
+		ds->col[c0 + 2].v[i] = w->df / TEST_DEG;
+		ds->col[c0 + 3].v[i] = w->dr / TEST_DEG;
+		ds->col[c0 + 4].v[i] = (w->df - w->dr) / TEST_DEG;
+		ds->col[c0 + 5].v[i] = w->L_R / TEST_DEG;
+		ds->col[c0 + 6].v[i] = w->kL;
+	}
+}
+
+/* Print the table of one law's test. */
+static void
+test_table(struct out *out, const struct vtest_result *res)
+{
+	char b[TEST_NCOL][FMT_NUMLEN], unit[16];
+	const struct vtest_row *w;
+	int i, j;
+
+	for (j = 0; j < TEST_NCOL; j++)
+		out_printf(out, "%10s", test_cols[j].name);
+	out_printf(out, "\n");
+	for (j = 0; j < TEST_NCOL; j++) {
+		snprintf(unit, sizeof unit, "[%s]", test_cols[j].unit);
+		out_printf(out, "%10s", unit);
+	}
+	out_printf(out, "\n");
+	for (i = 0; i < res->n; i++) {
+		w = &res->row[i];
+		out_printf(out, "%10s%10s%10s%10s%10s%10s%10s\n",
+		    fmt_num(b[0], w->ay_g), fmt_num(b[1], w->u),
+		    fmt_num(b[2], w->df / TEST_DEG),
+		    fmt_num(b[3], w->dr / TEST_DEG),
+		    fmt_num(b[4], (w->df - w->dr) / TEST_DEG),
+		    fmt_num(b[5], w->L_R / TEST_DEG), fmt_num(b[6], w->kL));
+	}
+}
+
+/* Does k_L stay the same over the test (so (27) applies as one line)? */
+static int
+test_kL_const(const struct vtest_result *res)
+{
+	int i;
+
+	for (i = 1; i < res->n; i++) {
+		if (fabs(res->row[i].kL - res->row[0].kL) > 1e-9)
+			return (0);
+	}
+	return (res->n > 0);
+}
+
+/* Explain how the test gave K: the slopes and the equation used. */
+static void
+test_explain(struct out *out, const struct vtest_result *res,
+    const struct veh_params *veh, const struct law *law)
+{
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN], b4[FMT_NUMLEN];
+	double sdf = res->slope_df / TEST_DEG, snet = res->slope_net / TEST_DEG;
+	double slr = res->slope_LR / TEST_DEG, gl, kL;
+	int front = law->kind == LAW_FRONT;
+
+	out_printf(out, "slopes fitted against Ay/g [deg/g]: d(df) = %s, "
+	    "d(df-dr) = %s, d(L/R) = %s\n", fmt_num(b1, sdf),
+	    fmt_num(b2, snet), fmt_num(b3, slr));
+	switch (res->kind) {
+	case VTEST_RADIUS:
+		out_printf(out, "  radius held, so L/R is fixed: by %s, "
+		    "K = d(%s) - d(L/R) = %s - %s\n", front ? "(15)" : "(18)",
+		    front ? "df" : "df-dr", fmt_num(b1, front ? sdf : snet),
+		    fmt_num(b2, slr));
+		break;
+	case VTEST_SPEED:
+		gl = MDL_G * veh_L(veh) / (res->arg * res->arg) / TEST_DEG;
+		if (front)
+			out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: "
+			    "by (17), K = d(df) - gL/u^2 = %s - %s\n",
+			    fmt_num(b1, gl), fmt_num(b2, sdf), fmt_num(b3, gl));
+		else {
+			out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: "
+			    "by (19), K = d(df-dr) - gL/u^2 = %s - %s\n",
+			    fmt_num(b1, gl), fmt_num(b2, snet),
+			    fmt_num(b3, gl));
+			if (test_kL_const(res)) {
+				kL = res->row[0].kL;
+				out_printf(out, "  and by (27), with k_L = %s: "
+				    "K = d(df) (1 - k_L) - gL/u^2 = %s\n",
+				    fmt_num(b1, kL),
+				    fmt_num(b4, sdf * (1 - kL) - gl));
+			}
+		}
+		break;
+	case VTEST_STEER:
+		out_printf(out, "  front steer held: by %s, K = d(df-dr) - "
+		    "d(L/R) = %s - (%s)\n", front ? "(12)" : "(18)",
+		    fmt_num(b1, snet), fmt_num(b2, slr));
+		break;
+	}
+	out_printf(out, "  K from this test = %s deg/g;  K from (11), "
+	    "Wf/C'af - Wr/C'ar = %s deg/g\n", fmt_num(b1, res->K_fit /
+	    TEST_DEG), fmt_num(b2, res->K_11 / TEST_DEG));
+}
+
+/* Run, print and keep a virtual test. */
+static enum cmd_retval
+cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
+    char **cause)
+{
+	struct calc_opts o;
+	struct vtest_result *res;
+	struct dataset *ds;
+	const struct unit *un;
+	const char *why;
+	char title[256], name[96], ylabel[64], b1[FMT_NUMLEN], *q;
+	double arg;
+	size_t c0[DATASET_MAX_LAWS];
+	int t, j, l, p, col;
+
+	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
+	    CALC_OPT_SERIES, &o, cause) != 0)
+		return (CMD_ERROR);
+	if (o.npos < 2 || o.npos > 3) {
+		xasprintf(cause, "expected a procedure and its value; "
+		    "usage: %s %s",
+		    cmd_test_entry.name, cmd_test_entry.usage);
+		goto fail;
+	}
+	for (t = 0; t < 3; t++) {
+		if (strcmp(o.pos[0], test_kinds[t].name) == 0 ||
+		    strcmp(o.pos[0], test_kinds[t].alias) == 0)
+			break;
+	}
+	if (t == 3) {
+		q = fmt_escape(o.pos[0], strlen(o.pos[0]) > 40 ? 40 :
+		    strlen(o.pos[0]));
+		xasprintf(cause, "unknown test '%s'; allowed are "
+		    "constant-radius R, constant-speed U, constant-steer DF", q);
+		free(q);
+		goto fail;
+	}
+	if (calc_number(o.pos[1], &arg, test_kinds[t].sym, cause) != 0)
+		goto fail;
+	un = units_find(test_kinds[t].dim,
+	    o.npos == 3 ? o.pos[2] : test_kinds[t].unit);
+	if (un == NULL) {
+		char *list = units_list(test_kinds[t].dim);
+
+		q = fmt_escape(o.pos[2], strlen(o.pos[2]) > 40 ? 40 :
+		    strlen(o.pos[2]));
+		xasprintf(cause, "unknown unit '%s' for %s; allowed are %s", q,
+		    test_kinds[t].sym, list);
+		free(list);
+		free(q);
+		goto fail;
+	}
+	arg *= un->si;
+	if (!(arg > 0)) {
+		xasprintf(cause, "%s must be > 0 %s (got %s)",
+		    test_kinds[t].sym, test_kinds[t].unit,
+		    fmt_num(b1, arg * test_kinds[t].show));
+		goto fail;
+	}
+	col = test_kinds[t].plot;
+	if (o.series != NULL && (col = test_colfind(o.series)) < 0) {
+		q = fmt_escape(o.series, strlen(o.series) > 40 ? 40 :
+		    strlen(o.series));
+		xasprintf(cause, "unknown column '%s'; allowed are df, dr, "
+		    "net (df-dr), LR (L/R)", q);
+		free(q);
+		goto fail;
+	}
+
+	res = xcalloc((size_t)o.nlaw, sizeof *res);
+	for (l = 0; l < o.nlaw; l++) {
+		if (vtest_run(&s->veh, &o.law[l], test_kinds[t].kind, arg,
+		    TEST_N, TEST_AYMAX, &res[l], &why) != 0) {
+			xasprintf(cause, "%s test with law %s: %s",
+			    test_kinds[t].name, o.lawname[l], why);
+			free(res);
+			goto fail;
+		}
+	}
+
+	snprintf(title, sizeof title, "%s test, %s = %s %s: law %s",
+	    test_kinds[t].held, test_kinds[t].sym,
+	    fmt_num(b1, arg * test_kinds[t].show), test_kinds[t].unit,
+	    o.lawname[0]);
+	ds = dataset_new(DATASET_TEST, (size_t)res[0].n, s, title);
+	for (l = 0; l < o.nlaw; l++) {
+		c0[l] = ds->ncol;
+		for (j = 0; j < TEST_NCOL; j++) {
+			calc_colname(name, sizeof name, test_cols[j].name,
+			    l == 0 ? NULL : o.lawname[l]);
+			dataset_add(ds, name, test_cols[j].unit, o.lawname[l]);
+		}
+		if (res[l].n == res[0].n)
+			test_fill(ds, c0[l], &res[l]);
+		else {
+			for (j = 0; j < TEST_NCOL; j++)
+				dataset_fill_nan(ds, c0[l] + (size_t)j);
+		}
+	}
+	ds->xcol = 0;
+	snprintf(ylabel, sizeof ylabel, "%s [%s]", test_cols[col].name,
+	    test_cols[col].unit);
+	p = dataset_add_panel(ds, ylabel, 0);
+	for (l = 0; l < o.nlaw; l++)
+		dataset_panel_add(ds, p, c0[l] + (size_t)col);
+
+	out_printf(out, "%s, Ay/g from 0 to %g\n", title, TEST_AYMAX);
+	for (l = 0; l < o.nlaw; l++) {
+		if (l > 0)
+			out_printf(out, "\nthe same test, law %s\n",
+			    o.lawname[l]);
+		test_table(out, &res[l]);
+		test_explain(out, &res[l], &s->veh, &o.law[l]);
+	}
+	free(res);
+	if (!o.noplot && calc_plot(ds, p, &o, out, NULL, 0, NULL,
+	    cause) != 0) {
+		dataset_free(ds);
+		goto fail;
+	}
+	dataset_retitle(ds, o.title);
+	dataset_keep(s, ds);
+	calc_opts_free(&o);
+	return (CMD_OK);
+fail:
+	calc_opts_free(&o);
+	return (CMD_ERROR);
+}

@@ -1,0 +1,537 @@
+/*
+ * dataset.c -- the last computed table of a session, and what the
+ * computing commands (step, sweep, test, freq) share: their options, the
+ * --vs law syntax, strict numbers, and plots of a dataset's columns.
+ */
+
+#include "config.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dataset.h"
+#include "fmt.h"
+#include "lawtext.h"
+#include "units.h"
+#include "util.h"
+
+#define CALC_DEG	(M_PI / 180.0)
+#define CALC_LAWS_ALLOWED \
+	"front, zs, honda, const K, phase [F], speed-table U:K U:K ..., " \
+	"steer-table DF:DR DF:DR ... (quoted, or as const:0.3, " \
+	"speed-table:10:0.1,30:0.3), with delay T, lag T, feedback KR"
+#define CALC_HEIGHT	20	/* default plot height [rows] */
+
+#ifndef M_PI
+#define M_PI		3.14159265358979323846
+#endif
+
+/* A new empty dataset of n rows computed at the session's state. */
+struct dataset *
+dataset_new(enum dataset_kind kind, size_t n, const struct session *s,
+    const char *title)
+{
+	struct dataset *ds;
+
+	ds = xcalloc(1, sizeof *ds);
+	ds->kind = kind;
+	ds->title = xstrdup(title);
+	ds->n = n;
+	ds->veh = s->veh;
+	ds->law = s->law;
+	calc_law_name(&s->law, ds->lawname, sizeof ds->lawname);
+	ds->u = s->u;
+	ds->df = s->df;
+	return (ds);
+}
+
+/* Add a column of zeros and return its index. */
+size_t
+dataset_add(struct dataset *ds, const char *name, const char *unit,
+    const char *label)
+{
+	struct dataset_col *c;
+
+	ds->col = xrealloc(ds->col, (ds->ncol + 1) * sizeof *ds->col);
+	c = &ds->col[ds->ncol];
+	c->name = xstrdup(name);
+	c->unit = xstrdup(unit);
+	c->label = xstrdup(label != NULL ? label : name);
+	c->v = xcalloc(ds->n, sizeof *c->v);
+	return (ds->ncol++);
+}
+
+/* Set every value of column i to NaN. */
+void
+dataset_fill_nan(struct dataset *ds, size_t i)
+{
+	size_t j;
+
+	for (j = 0; j < ds->n; j++)
+		ds->col[i].v[j] = NAN;
+}
+
+/* The values of column i. */
+double *
+dataset_col(struct dataset *ds, size_t i)
+{
+	return (ds->col[i].v);
+}
+
+/* Find a column by name; -1 if there is none. */
+int
+dataset_find(const struct dataset *ds, const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < ds->ncol; i++) {
+		if (strcmp(ds->col[i].name, name) == 0)
+			return ((int)i);
+	}
+	return (-1);
+}
+
+/* Add a panel and return its index. */
+int
+dataset_add_panel(struct dataset *ds, const char *ylabel, int xlog)
+{
+	struct dataset_panel *p;
+
+	if (ds->npanel == DATASET_MAX_PANELS)
+		fatal("too many panels in a dataset");
+	p = &ds->panel[ds->npanel];
+	p->ylabel = xstrdup(ylabel);
+	p->xlog = xlog;
+	p->ny = 0;
+	p->clip = 0;
+	return (ds->npanel++);
+}
+
+/* Add column i to panel p. */
+void
+dataset_panel_add(struct dataset *ds, int p, size_t i)
+{
+	struct dataset_panel *pp = &ds->panel[p];
+
+	if (pp->ny < PLOT_MAX_SERIES)
+		pp->y[pp->ny++] = i;
+}
+
+/* Replace the title, if t is not NULL. */
+void
+dataset_retitle(struct dataset *ds, const char *t)
+{
+	if (t == NULL)
+		return;
+	free(ds->title);
+	ds->title = xstrdup(t);
+}
+
+/* Free a dataset and everything it holds. */
+void
+dataset_free(struct dataset *ds)
+{
+	size_t i;
+	int p;
+
+	if (ds == NULL)
+		return;
+	for (i = 0; i < ds->ncol; i++) {
+		free(ds->col[i].name);
+		free(ds->col[i].unit);
+		free(ds->col[i].label);
+		free(ds->col[i].v);
+	}
+	for (p = 0; p < ds->npanel; p++)
+		free(ds->panel[p].ylabel);
+	free(ds->col);
+	free(ds->title);
+	free(ds);
+}
+
+/* Make ds the session's last dataset, freeing the one before. */
+void
+dataset_keep(struct session *s, struct dataset *ds)
+{
+	if (s->last != ds)
+		dataset_free(s->last);
+	s->last = ds;
+}
+
+/* ------------------------------------------------------------- helpers */
+
+/* A copy of user text fit for a message: short and printable. */
+static char *
+calc_quote(const char *s)
+{
+	char *q, *r;
+	size_t n;
+
+	n = strlen(s);
+	q = fmt_escape(s, n > 40 ? 40 : n);
+	if (n <= 40)
+		return (q);
+	xasprintf(&r, "%s...", q);
+	free(q);
+	return (r);
+}
+
+/* Set *cause to "BEFORE'TEXT'AFTER", TEXT being the user's, made safe. */
+static int
+calc_bad(char **cause, const char *before, const char *text,
+    const char *after)
+{
+	char *q;
+
+	q = calc_quote(text);
+	xasprintf(cause, "%s'%s'%s", before, q, after);
+	free(q);
+	return (-1);
+}
+
+/* Parse a finite number strictly. */
+int
+calc_number(const char *s, double *v, const char *what, char **cause)
+{
+	const char *why;
+	char *q;
+
+	if (units_number(s, v, &why) != 0) {
+		q = calc_quote(s);
+		xasprintf(cause, "%s: bad number '%s': %s", what, q, why);
+		free(q);
+		return (-1);
+	}
+	return (0);
+}
+
+/* Parse a count between lo and hi. */
+int
+calc_count(const char *s, int lo, int hi, const char *what, char **cause)
+{
+	double x;
+
+	if (calc_number(s, &x, what, cause) != 0)
+		return (-1);
+	if (x != floor(x) || x < lo || x > hi) {
+		char *q = calc_quote(s);
+
+		xasprintf(cause, "%s must be a whole number from %d to %d "
+		    "(got %s)", what, lo, hi, q);
+		free(q);
+		return (-1);
+	}
+	return ((int)x);
+}
+
+/* ---------------------------------------------------------------- laws */
+
+/* The law in the law command's syntax, cut to namesize bytes. */
+void
+calc_law_name(const struct law *l, char *name, size_t namesize)
+{
+	char *s;
+
+	s = lawtext_format(l, 4);
+	snprintf(name, namesize, "%s", s);
+	free(s);
+}
+
+/* Split text at blanks into an allocated word list; returns the count. */
+static int
+calc_words(char *text, char ***argv)
+{
+	char *p;
+	int n = 0;
+
+	*argv = xcalloc(strlen(text) / 2 + 2, sizeof **argv);
+	for (p = strtok(text, " \t"); p != NULL; p = strtok(NULL, " \t"))
+		(*argv)[n++] = p;
+	return (n);
+}
+
+/*
+ * Parse a law given to --vs: the law command's words in one argument
+ * ('const 0.3', 'speed-table 10:0.1 30:0.3 delay 0.05'), or the compact
+ * form NAME:ARG,ARG,... (const:0.3, speed-table:10:0.1,30:0.3).
+ */
+int
+calc_parse_law(const char *s, const struct veh_params *veh, struct law *l,
+    char *name, size_t namesize, char **cause)
+{
+	char *copy, **argv, *colon, *c, *e;
+	const char *why;
+	double k, kL;
+	int argc, rc = -1;
+
+	copy = xmalloc(2 * strlen(s) + 1);
+	strcpy(copy, s);
+	colon = strchr(copy, ':');
+	if (strchr(copy, ' ') == NULL && colon != NULL) {
+		*colon = '\0';
+		if (lawtext_find(copy) != NULL) {
+			*colon = ' ';
+			for (c = colon; *c != '\0'; c++) {
+				if (*c == ',')
+					*c = ' ';
+			}
+		} else
+			*colon = ':';
+	}
+	argc = calc_words(copy, &argv);
+	if (argc == 0) {
+		xasprintf(cause, "--vs needs a law: %s", CALC_LAWS_ALLOWED);
+		goto out;
+	}
+	if (lawtext_parse(argc, argv, l, cause) != 0)
+		goto out;
+	/* A law that cannot give a ratio for this car is refused now. */
+	if (law_ratio(l, veh, 25.0, CALC_DEG, &k, &kL, &why) != 0) {
+		e = calc_quote(s);
+		xasprintf(cause, "law '%s': %s", e, why);
+		free(e);
+		goto out;
+	}
+	calc_law_name(l, name, namesize);
+	rc = 0;
+out:
+	free(argv);
+	free(copy);
+	return (rc);
+}
+
+/* ------------------------------------------------------------- options */
+
+/* Does option s (without its value) match name, as --name or --name=? */
+static int
+calc_optmatch(const char *s, const char *name, const char **val)
+{
+	size_t n = strlen(name);
+
+	if (strncmp(s, name, n) != 0)
+		return (0);
+	if (s[n] == '\0') {
+		*val = NULL;
+		return (1);
+	}
+	if (s[n] == '=') {
+		*val = s + n + 1;
+		return (1);
+	}
+	return (0);
+}
+
+/* Parse --size WxH. */
+static int
+calc_parse_size(const char *s, struct calc_opts *o, char **cause)
+{
+	char *copy, *x;
+	int w, h, rc = -1;
+
+	copy = xstrdup(s);
+	if ((x = strchr(copy, 'x')) == NULL) {
+		calc_bad(cause, "--size: ", s,
+		    " is not WxH (for example 80x20)");
+		goto out;
+	}
+	*x++ = '\0';
+	if ((w = calc_count(copy, 30, 400, "--size width", cause)) < 0 ||
+	    (h = calc_count(x, 8, 200, "--size height", cause)) < 0)
+		goto out;
+	o->width = w;
+	o->height = h;
+	rc = 0;
+out:
+	free(copy);
+	return (rc);
+}
+
+/* Parse a computing command's arguments. */
+int
+calc_parse(struct session *s, int argc, char **argv, int flags,
+    struct calc_opts *o, char **cause)
+{
+	const char *cmd = argv[0], *val;
+	int i, vs;
+	double t;
+
+	memset(o, 0, sizeof *o);
+	o->pos = xcalloc((size_t)argc + 1, sizeof *o->pos);
+	o->law[0] = s->law;
+	calc_law_name(&s->law, o->lawname[0], sizeof o->lawname[0]);
+	o->nlaw = 1;
+
+	for (i = 1; i < argc; i++) {
+		const char *a = argv[i];
+
+		if (a[0] != '-' || a[1] != '-') {
+			o->pos[o->npos++] = argv[i];
+			continue;
+		}
+		val = NULL;
+		if ((flags & CALC_OPT_PLOT) && strcmp(a, "--ascii") == 0) {
+			o->ascii = 1;
+			continue;
+		}
+		if ((flags & CALC_OPT_PLOT) && strcmp(a, "--no-plot") == 0) {
+			o->noplot = 1;
+			continue;
+		}
+		vs = 0;
+		if (!((flags & CALC_OPT_PLOT) &&
+		    (calc_optmatch(a, "--size", &val) ||
+		    calc_optmatch(a, "--title", &val))) &&
+		    !((flags & CALC_OPT_VS) &&
+		    (vs = calc_optmatch(a, "--vs", &val))) &&
+		    !((flags & CALC_OPT_TIME) &&
+		    calc_optmatch(a, "--time", &val)) &&
+		    !((flags & CALC_OPT_SERIES) &&
+		    calc_optmatch(a, "--plot", &val))) {
+			char *q = calc_quote(a);
+
+			xasprintf(cause, "unknown option '%s'; %s takes%s%s%s"
+			    "%s%s", q, cmd,
+			    (flags & CALC_OPT_PLOT) ?
+			    " --size WxH, --ascii, --no-plot, --title TEXT" : "",
+			    (flags & CALC_OPT_VS) ? ", --vs LAW" : "",
+			    (flags & CALC_OPT_TIME) ? ", --time T" : "",
+			    (flags & CALC_OPT_SERIES) ? ", --plot NAME" : "",
+			    (flags == 0) ? " no options" : "");
+			free(q);
+			goto fail;
+		}
+		if (val == NULL) {
+			if (i + 1 == argc) {
+				char *q = calc_quote(a);
+
+				xasprintf(cause, "option %s needs a value", q);
+				free(q);
+				goto fail;
+			}
+			val = argv[++i];
+		}
+		if (strncmp(a, "--size", 6) == 0) {
+			if (calc_parse_size(val, o, cause) != 0)
+				goto fail;
+		} else if (strncmp(a, "--title", 7) == 0) {
+			o->title = val;
+		} else if (vs) {
+			if (o->nlaw == DATASET_MAX_LAWS) {
+				xasprintf(cause, "at most %d --vs laws",
+				    DATASET_MAX_LAWS - 1);
+				goto fail;
+			}
+			if (calc_parse_law(val, &s->veh, &o->law[o->nlaw],
+			    o->lawname[o->nlaw], sizeof o->lawname[0],
+			    cause) != 0)
+				goto fail;
+			o->nlaw++;
+		} else if (strncmp(a, "--time", 6) == 0) {
+			if (calc_number(val, &t, "--time", cause) != 0)
+				goto fail;
+			if (!(t >= 0.01 && t <= 100)) {
+				xasprintf(cause, "--time must be from 0.01 to "
+				    "100 s (got %g)", t);
+				goto fail;
+			}
+			o->time = t;
+		} else
+			o->series = val;
+	}
+	return (0);
+fail:
+	calc_opts_free(o);
+	return (-1);
+}
+
+/* Free what calc_parse allocated. */
+void
+calc_opts_free(struct calc_opts *o)
+{
+	free(o->pos);
+	o->pos = NULL;
+}
+
+/* --------------------------------------------------------------- plots */
+
+/* Print panel p of ds as a text plot. */
+int
+calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
+    struct out *out, const double *hline, int nhline, const char *note,
+    char **cause)
+{
+	const struct dataset_panel *pp = &ds->panel[p];
+	const struct dataset_col *xc = &ds->col[ds->xcol];
+	struct plot_spec spec;
+	struct plot_grid grid;
+	char xlabel[128];
+	double v;
+	size_t i;
+	int j, any = 0;
+
+	memset(&spec, 0, sizeof spec);
+	spec.width = o->width > 0 ? o->width :
+	    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
+	spec.height = o->height > 0 ? o->height : CALC_HEIGHT;
+	spec.ascii = o->ascii || out->ascii;
+	spec.title = o->title != NULL ? o->title : ds->title;
+	snprintf(xlabel, sizeof xlabel, "%s [%s]", xc->name, xc->unit);
+	spec.xlabel = xlabel;
+	spec.ylabel = pp->ylabel;
+	spec.xlog = pp->xlog;
+	spec.note = note;
+	for (j = 0; j < nhline && j < PLOT_MAX_HLINES; j++)
+		spec.hline[spec.nhlines++] = hline[j];
+	for (j = 0; j < pp->ny; j++) {
+		spec.series[j].x = xc->v;
+		spec.series[j].y = ds->col[pp->y[j]].v;
+		spec.series[j].n = ds->n;
+		spec.series[j].label = ds->col[pp->y[j]].label;
+	}
+	spec.nseries = pp->ny;
+
+	/* Clipped: the y range of what lies within the clip level. */
+	if (pp->clip > 0) {
+		spec.clip = 1;
+		spec.ymin = spec.ymax = 0;
+		for (j = 0; j < pp->ny; j++) {
+			for (i = 0; i < ds->n; i++) {
+				v = ds->col[pp->y[j]].v[i];
+				if (!isfinite(v) || fabs(v) > pp->clip)
+					continue;
+				spec.ymin = fmin(spec.ymin, v);
+				spec.ymax = fmax(spec.ymax, v);
+				any = 1;
+			}
+		}
+		if (!any || !(spec.ymax > spec.ymin))
+			spec.clip = 0;
+	}
+
+	if (plot_render(&spec, &grid, cause) != 0)
+		return (-1);
+	for (j = 0; j < grid.height; j++)
+		out_printf(out, "%s\n", grid.line[j]);
+	plot_free(&grid);
+	return (0);
+}
+
+/* A column name: base, or base.LAW with the law's blanks as '_'. */
+void
+calc_colname(char *buf, size_t size, const char *base, const char *law)
+{
+	char *p;
+
+	if (law == NULL)
+		snprintf(buf, size, "%s", base);
+	else
+		snprintf(buf, size, "%s.%s", base, law);
+	for (p = buf; *p != '\0'; p++) {
+		if (*p == ' ' || *p == ',')
+			*p = '_';
+	}
+}

@@ -1,0 +1,144 @@
+/*
+ * dataset.h -- the last table a computing command produced (a step
+ * response, a sweep, a virtual test or a frequency response), kept in the
+ * session so that export can write it out, and the pieces the computing
+ * commands share: their option parser, the --vs law syntax, and turning
+ * columns of a dataset into text plots.
+ *
+ * A dataset is a set of named columns of equal length, each with a unit,
+ * plus the panels a plot of it shows and the state (vehicle, law, speed,
+ * step) it was computed at.  A value that does not exist (t* with
+ * 1 - Qk <= 0, a t90 of an unstable response) is stored as NaN; the CSV
+ * export writes it as an empty field.
+ */
+
+#ifndef STEERLAB_DATASET_H
+#define STEERLAB_DATASET_H
+
+#include <stddef.h>
+
+#include "model/model.h"
+#include "out.h"
+#include "plot.h"
+#include "session.h"
+
+#define DATASET_MAX_PANELS	4
+#define DATASET_MAX_LAWS	4	/* the session's law and three --vs laws */
+
+enum dataset_kind {
+	DATASET_STEP,		/* step response against time */
+	DATASET_SWEEP,		/* readouts against df or u */
+	DATASET_TEST,		/* virtual test against Ay/g */
+	DATASET_FREQ		/* frequency response against f */
+};
+
+struct dataset_col {
+	char	*name;		/* short, no spaces or commas: "t", "r.front" */
+	char	*unit;		/* "s", "deg/s", "-" for a pure number */
+	char	*label;		/* legend text: "r, law front" */
+	double	*v;		/* n values, NaN where none exists */
+};
+
+/* One plot of a dataset: columns against the x column. */
+struct dataset_panel {
+	char	*ylabel;	/* with unit: "r [deg/s]" */
+	int	 xlog;		/* logarithmic x axis */
+	int	 ny;
+	size_t	 y[PLOT_MAX_SERIES];	/* column indices */
+	double	 clip;		/* text plot: y range of the data within +-clip; 0: all */
+};
+
+struct dataset {
+	enum dataset_kind	 kind;
+	char			*title;		/* one line: what was computed */
+	size_t			 n;		/* rows */
+	size_t			 ncol;
+	struct dataset_col	*col;
+	size_t			 xcol;		/* the x column of every panel */
+	int			 npanel;
+	struct dataset_panel	 panel[DATASET_MAX_PANELS];
+
+	/* The state the dataset was computed at. */
+	struct veh_params	 veh;
+	struct law		 law;
+	char			 lawname[64];	/* canonical law text */
+	double			 u;		/* speed [m/s] */
+	double			 df;		/* front steer step [rad] */
+};
+
+/* A new empty dataset of n rows computed at the session's state. */
+struct dataset	*dataset_new(enum dataset_kind, size_t n,
+		    const struct session *, const char *title);
+/* Add a column (values zeroed) and return its index. */
+size_t		 dataset_add(struct dataset *, const char *name,
+		    const char *unit, const char *label);
+/* Set every value of column i to NaN (none). */
+void		 dataset_fill_nan(struct dataset *, size_t i);
+/* The values of column i. */
+double		*dataset_col(struct dataset *, size_t i);
+/* Find a column by name; -1 if there is none. */
+int		 dataset_find(const struct dataset *, const char *name);
+/* Add a panel showing the given columns; returns its index. */
+int		 dataset_add_panel(struct dataset *, const char *ylabel,
+		    int xlog);
+/* Add column i to panel p (at most PLOT_MAX_SERIES). */
+void		 dataset_panel_add(struct dataset *, int p, size_t i);
+/* Replace the title (with a --title given by the user), if t is not NULL. */
+void		 dataset_retitle(struct dataset *, const char *t);
+void		 dataset_free(struct dataset *);
+/* Make ds the session's last dataset, freeing the one before. */
+void		 dataset_keep(struct session *, struct dataset *ds);
+
+/* ------------------------------------------------- the computing commands */
+
+/* Which options a command accepts. */
+#define CALC_OPT_PLOT	0x01	/* --size, --ascii, --no-plot, --title */
+#define CALC_OPT_VS	0x02	/* --vs LAW, repeatable */
+#define CALC_OPT_TIME	0x04	/* --time T */
+#define CALC_OPT_SERIES	0x08	/* --plot NAME[,NAME...] */
+
+struct calc_opts {
+	int		 width, height;	/* plot size [cells]; 0: default */
+	int		 ascii;		/* only ASCII bytes in plots */
+	int		 noplot;	/* the table only */
+	const char	*title;		/* --title, or NULL */
+	const char	*series;	/* --plot argument, or NULL */
+	double		 time;		/* --time [s]; 0: default */
+	int		 nlaw;		/* laws to compute: 1 + number of --vs */
+	struct law	 law[DATASET_MAX_LAWS];	/* [0] is the session's law */
+	char		 lawname[DATASET_MAX_LAWS][64];
+	int		 npos;		/* positional arguments left */
+	char		**pos;
+};
+
+/*
+ * Parse a computing command's arguments (argv[0] is the command name):
+ * the options allowed by flags anywhere, everything else positional.
+ * Fills law[0] from the session.  On error *cause says what was wrong.
+ */
+int	calc_parse(struct session *, int argc, char **argv, int flags,
+	    struct calc_opts *, char **cause);
+void	calc_opts_free(struct calc_opts *);
+/*
+ * Parse a law in the --vs syntax: front, zs, honda, const:K, phase[:F],
+ * speed-table:U1:K1,U2:K2,... [m/s:-], steer-table:DF1:DR1,... [deg:deg].
+ * Fills the canonical name (which holds no text of the user's).
+ */
+int	calc_parse_law(const char *, const struct veh_params *, struct law *,
+	    char *name, size_t namesize, char **cause);
+/* The canonical name of a law, in the --vs syntax. */
+void	calc_law_name(const struct law *, char *name, size_t namesize);
+/* Parse a finite number strictly (no junk, nan, inf, hex, overflow). */
+int	calc_number(const char *, double *, const char *what, char **cause);
+/* Parse a count between lo and hi. */
+int	calc_count(const char *, int lo, int hi, const char *what,
+	    char **cause);
+/* A column name: base, or base.LAW with blanks and commas made '_'. */
+void	calc_colname(char *buf, size_t size, const char *base,
+	    const char *law);
+/* Print panel p of ds as a text plot with the options' size and mode. */
+int	calc_plot(const struct dataset *, int p, const struct calc_opts *,
+	    struct out *, const double *hline, int nhline, const char *note,
+	    char **cause);
+
+#endif /* STEERLAB_DATASET_H */
