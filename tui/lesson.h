@@ -77,6 +77,9 @@ int		 lesson_step_task(const struct lesson *, int i);
  */
 int		 lesson_step_run(struct lesson *, int i, struct session *,
 		     struct out *);
+/* The same with the narration in the transcript (headless, the REPL). */
+int		 lesson_step_play(struct lesson *, int i, struct session *,
+		     struct out *, int narrate);
 /*
  * Check the task of step i on the student's state s: 0 when it is done,
  * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
