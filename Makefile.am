@@ -11,8 +11,13 @@ model_libmodel_a_SOURCES = \
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
 TUI_CORE_SRC = \
-	tui/main.c tui/cmd.h tui/out.c tui/out.h tui/session.h \
-	tui/util.c tui/util.h
+	tui/main.c tui/session.c tui/session.h tui/cmd.c tui/cmd.h \
+	tui/cmd-expect.c tui/cmd-help.c tui/cmd-law.c tui/cmd-preset.c \
+	tui/cmd-quit.c tui/cmd-set.c tui/cmd-show.c \
+	tui/param.c tui/param.h tui/units.c tui/units.h tui/fmt.c tui/fmt.h \
+	tui/readout.c tui/readout.h tui/lawtext.c tui/lawtext.h \
+	tui/repl.c tui/repl.h tui/batch.c tui/batch.h \
+	tui/out.c tui/out.h tui/util.c tui/util.h
 TUI_PLOT_SRC = \
 	tui/plot.h
 TUI_SCREEN_SRC = \

@@ -1,10 +1,283 @@
+/*
+ * main.c -- start-up: the options, the starting state, and the choice of
+ * face: batch (-c, -f, or commands on a pipe), the line-mode prompt
+ * (--repl, or a terminal the full screen cannot use), or the full-screen
+ * simulator.
+ */
+
 #include "config.h"
 
+#include <errno.h>
+#include <getopt.h>
+#include <locale.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
-int
-main(void)
+#include "batch.h"
+#include "cmd.h"
+#include "lesson.h"
+#include "out.h"
+#include "repl.h"
+#include "screen.h"
+#include "session.h"
+#include "util.h"
+
+#define EXIT_USAGE	2
+
+/* One -c or -f, in the order given. */
+struct source {
+	int		 file;	/* -f: arg is a file name ("-": stdin) */
+	const char	*arg;
+};
+
+static const char *main_usage_text =
+"Usage: steerlab [OPTION]...\n"
+"A simulator of the linear vehicle with four-wheel steering of SAE paper\n"
+"880643, driven by commands.  With a terminal it starts the full-screen\n"
+"simulator; with commands on a pipe it runs them and exits.\n"
+"\n"
+"  -c, --command=CMDS     run CMDS (commands separated by ';') and exit\n"
+"  -f, --file=FILE        run the commands in FILE ('-': stdin) and exit\n"
+"  -e, --exit-on-error    stop at the first command that fails\n"
+"      --repl             use the line-mode prompt, not the full screen\n"
+"      --lesson=NAME      start lesson NAME\n"
+"      --check            with --lesson: play it headless and check it\n"
+"      --list-lessons     list the lessons and exit\n"
+"      --lesson-dir=DIR   look for lessons in DIR as well (repeatable)\n"
+"      --resume           restore the state saved when a session was cut off\n"
+"      --restricted       write no files, read only lessons\n"
+"      --record=FILE      keep a transcript of the session in FILE\n"
+"      --ascii            only ASCII characters in plots and on the screen\n"
+"      --mono             no colour\n"
+"  -h, --help             show this help and exit\n"
+"  -V, --version          show the version and exit\n"
+"\n"
+"-c and -f may be given several times and run in order.  Exit status: 0\n"
+"when every command succeeded, 1 when one failed, 2 for a usage error.\n"
+"Type help at the prompt for the commands; see steerlab(1).\n";
+
+enum {
+	OPT_REPL = 256,
+	OPT_LESSON,
+	OPT_CHECK,
+	OPT_LIST_LESSONS,
+	OPT_LESSON_DIR,
+	OPT_RESUME,
+	OPT_RESTRICTED,
+	OPT_RECORD,
+	OPT_ASCII,
+	OPT_MONO
+};
+
+static const struct option main_options[] = {
+	{ "command",		required_argument,	NULL, 'c' },
+	{ "file",		required_argument,	NULL, 'f' },
+	{ "exit-on-error",	no_argument,		NULL, 'e' },
+	{ "repl",		no_argument,		NULL, OPT_REPL },
+	{ "lesson",		required_argument,	NULL, OPT_LESSON },
+	{ "check",		no_argument,		NULL, OPT_CHECK },
+	{ "list-lessons",	no_argument,		NULL, OPT_LIST_LESSONS },
+	{ "lesson-dir",		required_argument,	NULL, OPT_LESSON_DIR },
+	{ "resume",		no_argument,		NULL, OPT_RESUME },
+	{ "restricted",		no_argument,		NULL, OPT_RESTRICTED },
+	{ "record",		required_argument,	NULL, OPT_RECORD },
+	{ "ascii",		no_argument,		NULL, OPT_ASCII },
+	{ "mono",		no_argument,		NULL, OPT_MONO },
+	{ "help",		no_argument,		NULL, 'h' },
+	{ "version",		no_argument,		NULL, 'V' },
+	{ NULL,			0,			NULL, 0 }
+};
+
+/* Say how to get help after a usage error, and exit 2. */
+static void __attribute__((noreturn))
+main_usage_error(const char *msg)
 {
-	puts(PACKAGE_STRING);
-	return (0);
+	if (msg != NULL)
+		fprintf(stderr, "steerlab: %s\n", msg);
+	fprintf(stderr, "Try 'steerlab --help' for more information.\n");
+	exit(EXIT_USAGE);
+}
+
+/* Is the environment variable name set to something other than "" or "0"? */
+static int
+main_env_flag(const char *name)
+{
+	const char *v = getenv(name);
+
+	return (v != NULL && *v != '\0' && strcmp(v, "0") != 0);
+}
+
+/* Run the -c and -f sources in order; the exit status. */
+static int
+main_batch(struct session *s, struct source *src, int nsrc, struct out *o)
+{
+	struct batch_state st = { 0, 0, s->opts.exit_on_error };
+	FILE *f;
+	char name[32];
+	int i, ncmd = 0;
+
+	for (i = 0; i < nsrc && !st.quit; i++) {
+		if (!src[i].file) {
+			ncmd++;
+			snprintf(name, sizeof name, "-c");
+			batch_line(s, src[i].arg, name, ncmd, o, &st);
+			continue;
+		}
+		if (strcmp(src[i].arg, "-") == 0) {
+			batch_file(s, stdin, "<stdin>", o, &st);
+			continue;
+		}
+		if ((f = fopen(src[i].arg, "r")) == NULL) {
+			fprintf(stderr, "steerlab: %s: cannot open: %s\n",
+			    src[i].arg, strerror(errno));
+			st.failed = 1;
+			if (st.stop)
+				break;
+			continue;
+		}
+		batch_file(s, f, src[i].arg, o, &st);
+		fclose(f);
+	}
+	fflush(stdout);
+	return (st.failed ? 1 : 0);
+}
+
+/* --lesson NAME without --check, in the line modes: start it. */
+static void
+main_lesson(struct session *s, struct out *o, struct batch_state *st)
+{
+	char *argv[3], *cause = NULL;
+
+	if (s->opts.lesson == NULL)
+		return;
+	argv[0] = (char *)"lesson";
+	argv[1] = (char *)s->opts.lesson;
+	argv[2] = NULL;
+	if (cmd_run(s, 2, argv, o, &cause) == CMD_ERROR) {
+		batch_error("--lesson", 1, cause);
+		st->failed = 1;
+	}
+	free(cause);
+	fflush(stdout);
+}
+
+/* Parse the options, set up the session, and run the chosen face. */
+int
+main(int argc, char **argv)
+{
+	static struct session s;
+	struct opts opts;
+	struct out o;
+	struct source *src;
+	struct screen_opts so;
+	struct batch_state st = { 0, 0, 0 };
+	const char *why;
+	int c, nsrc = 0, repl = 0, list = 0, restricted = 0, rv;
+
+	setlocale(LC_CTYPE, "");
+
+	memset(&opts, 0, sizeof opts);
+	src = xcalloc((size_t)argc, sizeof *src);
+	while ((c = getopt_long(argc, argv, "c:f:ehV", main_options,
+	    NULL)) != -1) {
+		switch (c) {
+		case 'c':
+		case 'f':
+			src[nsrc].file = c == 'f';
+			src[nsrc].arg = optarg;
+			nsrc++;
+			break;
+		case 'e':
+			opts.exit_on_error = 1;
+			break;
+		case OPT_REPL:
+			repl = 1;
+			break;
+		case OPT_LESSON:
+			opts.lesson = optarg;
+			break;
+		case OPT_CHECK:
+			opts.check = 1;
+			break;
+		case OPT_LIST_LESSONS:
+			list = 1;
+			break;
+		case OPT_LESSON_DIR:
+			lesson_add_dir(optarg);
+			break;
+		case OPT_RESUME:
+			opts.resume = 1;
+			break;
+		case OPT_RESTRICTED:
+			restricted = 1;
+			break;
+		case OPT_RECORD:
+			opts.record = optarg;
+			break;
+		case OPT_ASCII:
+			opts.ascii = 1;
+			break;
+		case OPT_MONO:
+			opts.mono = 1;
+			break;
+		case 'h':
+			fputs(main_usage_text, stdout);
+			return (0);
+		case 'V':
+			printf("%s\n", PACKAGE_STRING);
+			return (0);
+		default:
+			main_usage_error(NULL);
+		}
+	}
+	if (optind < argc) {
+		fprintf(stderr, "steerlab: unexpected argument: %s\n",
+		    argv[optind]);
+		main_usage_error(NULL);
+	}
+	if (opts.check && opts.lesson == NULL)
+		main_usage_error("--check needs --lesson NAME");
+	if (repl && nsrc > 0)
+		main_usage_error("--repl cannot be used with -c or -f");
+	if (main_env_flag("NO_COLOR"))
+		opts.mono = 1;
+	opts.batch = nsrc > 0 || (!repl && !isatty(STDIN_FILENO));
+
+	session_init(&s);
+	s.opts = opts;
+	s.restricted = restricted || main_env_flag("STEERLAB_RESTRICTED");
+	out_stdout(&o, opts.ascii);
+
+	if (list)
+		return (lesson_list_main(&o));
+	if (opts.lesson != NULL && opts.check)
+		return (lesson_check_main(&s, opts.lesson, &o));
+
+	if (nsrc > 0) {
+		rv = main_batch(&s, src, nsrc, &o);
+		free(src);
+		return (rv);
+	}
+	free(src);
+
+	if (!repl && !isatty(STDIN_FILENO)) {
+		main_lesson(&s, &o, &st);
+		batch_file(&s, stdin, "<stdin>", &o, &st);
+		fflush(stdout);
+		return (st.failed ? 1 : 0);
+	}
+
+	if (!repl && isatty(STDOUT_FILENO)) {
+		if (screen_usable(&why)) {
+			so.ascii = opts.ascii;
+			so.mono = opts.mono;
+			return (screen_run(&s, &so));
+		}
+		fprintf(stderr, "steerlab: %s; using the line-mode prompt\n",
+		    why);
+	}
+	main_lesson(&s, &o, &st);
+	return (repl_run(&s, &o));
 }

@@ -4,13 +4,21 @@
 
 #include "config.h"
 
+#include <sys/ioctl.h>
+
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+#ifdef HAVE_LANGINFO_H
+#include <langinfo.h>
+#endif
 
 #include "out.h"
 #include "util.h"
 
+/* Send len bytes to the sink. */
 void
 out_write(struct out *o, const char *s, size_t len)
 {
@@ -18,6 +26,7 @@ out_write(struct out *o, const char *s, size_t len)
 		o->write(o->ctx, s, len);
 }
 
+/* Format into the sink. */
 void
 out_printf(struct out *o, const char *fmt, ...)
 {
@@ -30,4 +39,46 @@ out_printf(struct out *o, const char *fmt, ...)
 	va_end(ap);
 	out_write(o, s, (size_t)n);
 	free(s);
+}
+
+/* Write to stdout. */
+static void
+out_stdout_write(void *ctx, const char *s, size_t len)
+{
+	(void)ctx;
+	fwrite(s, 1, len, stdout);
+}
+
+/* Is the locale's character set UTF-8? */
+static int
+out_utf8(void)
+{
+#if defined(HAVE_LANGINFO_H) && defined(HAVE_NL_LANGINFO)
+	const char *cs = nl_langinfo(CODESET);
+
+	return (cs != NULL && (strcmp(cs, "UTF-8") == 0 ||
+	    strcmp(cs, "utf8") == 0));
+#else
+	return (0);
+#endif
+}
+
+/* Set up an out for stdout. */
+void
+out_stdout(struct out *o, int ascii)
+{
+	struct winsize ws;
+	const char *cols;
+	long n;
+
+	o->write = out_stdout_write;
+	o->ctx = NULL;
+	o->ascii = ascii || !out_utf8();
+	o->width = 80;
+	if (isatty(STDOUT_FILENO) &&
+	    ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0)
+		o->width = ws.ws_col;
+	else if ((cols = getenv("COLUMNS")) != NULL &&
+	    (n = strtol(cols, NULL, 10)) >= 20 && n <= 1000)
+		o->width = (int)n;
 }

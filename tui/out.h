@@ -21,5 +21,11 @@ void	out_printf(struct out *o, const char *fmt, ...)
 	    __attribute__((format(printf, 2, 3)));
 /* Write len bytes of s to o. */
 void	out_write(struct out *o, const char *s, size_t len);
+/*
+ * An out that writes to stdout: plots in ASCII when ascii is set or the
+ * locale's character set is not UTF-8; width from the terminal on stdout,
+ * else COLUMNS, else 80.
+ */
+void	out_stdout(struct out *o, int ascii);
 
 #endif /* STEERLAB_OUT_H */

@@ -3,12 +3,27 @@
  * the speed and the step, and what the last command computed.  Every face
  * of steerlab (REPL, batch, TUI, lessons) acts on one struct session
  * through cmd_execute().
+ *
+ * The options main() parsed from the command line live in s->opts, for
+ * the code that acts on them later (resume, transcripts, the screen).
  */
 
 #ifndef STEERLAB_SESSION_H
 #define STEERLAB_SESSION_H
 
 #include "model/model.h"
+
+/* What the command line asked for; all zero/NULL by default. */
+struct opts {
+	int		 resume;	/* --resume: restore the resume file first */
+	const char	*record;	/* --record FILE: keep a transcript, or NULL */
+	int		 ascii;		/* --ascii: only ASCII in plots and screen */
+	int		 mono;		/* --mono or NO_COLOR: no colour */
+	const char	*lesson;	/* --lesson NAME, or NULL */
+	int		 check;		/* --check: play the lesson headless */
+	int		 batch;		/* commands from -c, -f or a pipe */
+	int		 exit_on_error;	/* -e: stop at the first failed command */
+};
 
 struct session {
 	struct veh_params	veh;
@@ -22,9 +37,13 @@ struct session {
 	int			ro_ok;		/* ro is valid */
 	const char		*ro_why;	/* why not, when !ro_ok */
 	struct dataset		*last;		/* last table computed, for export */
+	struct opts		opts;		/* the command-line options */
 };
 
-/* The paper's conditions: Table 1, front steer only, 25 m/s, 1 deg. */
+/*
+ * The paper's conditions: Table 1, front steer only, 25 m/s, 1 deg, with
+ * the readouts computed.  Clears everything else, opts included.
+ */
 void	session_init(struct session *);
 /* Recompute the readouts after any change of state. */
 void	session_update(struct session *);

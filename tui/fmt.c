@@ -1,0 +1,193 @@
+/*
+ * fmt.c -- number formatting and safe echoing of what a person typed.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmt.h"
+#include "util.h"
+
+/* Format v with at least digits significant digits. */
+const char *
+fmt_num_digits(char *buf, double v, int digits)
+{
+	char tmp[FMT_NUMLEN];
+	int exp10, prec;
+
+	if (digits < 1)
+		digits = 1;
+	if (digits > 17)
+		digits = 17;
+	if (!isfinite(v)) {
+		snprintf(buf, FMT_NUMLEN, "none");
+		return (buf);
+	}
+	if (v == 0.0) {
+		snprintf(buf, FMT_NUMLEN, "0");
+		return (buf);
+	}
+
+	/* The decimal exponent after rounding to digits places. */
+	snprintf(tmp, sizeof tmp, "%.*e", digits - 1, v);
+	exp10 = atoi(strchr(tmp, 'e') + 1);
+
+	/* Keep every integer digit of a big number, up to 10^9. */
+	prec = digits;
+	if (exp10 >= digits && exp10 < 9)
+		prec = exp10 + 1;
+	snprintf(buf, FMT_NUMLEN, "%.*g", prec, v);
+	if (strcmp(buf, "-0") == 0)
+		snprintf(buf, FMT_NUMLEN, "0");
+	return (buf);
+}
+
+/* Format v with four significant digits at least. */
+const char *
+fmt_num(char *buf, double v)
+{
+	return (fmt_num_digits(buf, v, 4));
+}
+
+/* "VALUE UNIT", allocated. */
+char *
+fmt_value(double v, const char *unit)
+{
+	char buf[FMT_NUMLEN];
+	char *s;
+
+	if (!isfinite(v))
+		return (fmt_none("not a finite number"));
+	fmt_num(buf, v);
+	if (unit == NULL || *unit == '\0')
+		xasprintf(&s, "%s", buf);
+	else
+		xasprintf(&s, "%s %s", buf, unit);
+	return (s);
+}
+
+/* "none (REASON)", allocated. */
+char *
+fmt_none(const char *reason)
+{
+	char *s;
+
+	if (reason == NULL || *reason == '\0')
+		xasprintf(&s, "none");
+	else
+		xasprintf(&s, "none (%s)", reason);
+	return (s);
+}
+
+/* An optional model value, scaled by mul into unit. */
+char *
+fmt_opt(const struct mdl_opt *o, double mul, const char *unit)
+{
+	if (o->none != NULL)
+		return (fmt_none(o->none));
+	return (fmt_value(o->value * mul, unit));
+}
+
+/* Length of the valid UTF-8 sequence at s (at most n bytes), or 0. */
+static size_t
+fmt_utf8_len(const unsigned char *s, size_t n)
+{
+	size_t len, i;
+	unsigned int c;
+
+	if (s[0] < 0x80)
+		return (1);
+	if (s[0] >= 0xc2 && s[0] <= 0xdf) {
+		len = 2;
+		c = s[0] & 0x1f;
+	} else if (s[0] >= 0xe0 && s[0] <= 0xef) {
+		len = 3;
+		c = s[0] & 0x0f;
+	} else if (s[0] >= 0xf0 && s[0] <= 0xf4) {
+		len = 4;
+		c = s[0] & 0x07;
+	} else
+		return (0);
+	if (len > n)
+		return (0);
+	for (i = 1; i < len; i++) {
+		if ((s[i] & 0xc0) != 0x80)
+			return (0);
+		c = (c << 6) | (s[i] & 0x3f);
+	}
+	/* Overlong forms, surrogates, and beyond U+10FFFF. */
+	if ((len == 3 && c < 0x800) || (len == 4 && c < 0x10000) ||
+	    (c >= 0xd800 && c <= 0xdfff) || c > 0x10ffff)
+		return (0);
+	/* C1 control characters count as invalid text here. */
+	if (c >= 0x80 && c <= 0x9f)
+		return (0);
+	return (len);
+}
+
+/* Escape n bytes of s for a message. */
+char *
+fmt_escape(const char *s, size_t n)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	size_t i, len, o = 0;
+	char *r;
+
+	r = xmalloc(4 * n + 1);
+	for (i = 0; i < n; i += len) {
+		len = fmt_utf8_len(p + i, n - i);
+		if (len > 1) {
+			memcpy(r + o, p + i, len);
+			o += len;
+			continue;
+		}
+		len = 1;
+		if (p[i] == '\n') {
+			memcpy(r + o, "\\n", 2);
+			o += 2;
+		} else if (p[i] == '\t') {
+			memcpy(r + o, "\\t", 2);
+			o += 2;
+		} else if (p[i] == '\\') {
+			memcpy(r + o, "\\\\", 2);
+			o += 2;
+		} else if (p[i] < 0x20 || p[i] >= 0x7f) {
+			snprintf(r + o, 5, "\\x%02x", p[i]);
+			o += 4;
+		} else
+			r[o++] = (char)p[i];
+	}
+	r[o] = '\0';
+	return (r);
+}
+
+/* Refuse invalid UTF-8 and control characters, naming the first one. */
+int
+fmt_check_text(const char *s, size_t n, char **cause)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	size_t i, len;
+
+	for (i = 0; i < n; i += len) {
+		len = fmt_utf8_len(p + i, n - i);
+		if (len == 0) {
+			xasprintf(cause, "invalid UTF-8 (byte \\x%02x at "
+			    "column %zu)", p[i], i + 1);
+			return (-1);
+		}
+		if (len == 1 && p[i] == '\0') {
+			xasprintf(cause, "NUL byte at column %zu", i + 1);
+			return (-1);
+		}
+		if (len == 1 && p[i] != '\t' && (p[i] < 0x20 || p[i] == 0x7f)) {
+			xasprintf(cause, "control character \\x%02x at "
+			    "column %zu", p[i], i + 1);
+			return (-1);
+		}
+	}
+	return (0);
+}

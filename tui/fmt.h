@@ -1,0 +1,47 @@
+/*
+ * fmt.h -- the one way numbers are shown.  show, the TUI panels, expect,
+ * lessons and reports all format through here, so that a value reads the
+ * same everywhere: at least four significant digits, no exponent for
+ * ordinary magnitudes, never "-0", never "nan", and "none (reason)" where
+ * a quantity does not exist.
+ */
+
+#ifndef STEERLAB_FMT_H
+#define STEERLAB_FMT_H
+
+#include <stddef.h>
+
+#include "model/model.h"
+
+#define FMT_NUMLEN	40	/* enough for any fmt_num() result */
+
+/*
+ * Format v with at least 4 significant digits into buf (FMT_NUMLEN
+ * bytes): 1360, 61170, 0.3861, 2.643, 1.2e-05.  Integers up to 10^9 keep
+ * every digit.  A value that is not finite gives "none".  Returns buf.
+ */
+const char	*fmt_num(char *buf, double v);
+/* The same with at least digits significant digits (1 to 17). */
+const char	*fmt_num_digits(char *buf, double v, int digits);
+/*
+ * An allocated "VALUE UNIT" (unit may be NULL or "" for none) or
+ * "none (REASON)".
+ */
+char		*fmt_value(double v, const char *unit);
+char		*fmt_none(const char *reason);
+/* An optional value scaled by mul into unit: the two cases above. */
+char		*fmt_opt(const struct mdl_opt *, double mul, const char *unit);
+/*
+ * A printable, allocated copy of n bytes of s for messages: control
+ * characters, backslashes and bytes that are not valid UTF-8 become \xHH
+ * (or \n, \t, \\), valid UTF-8 stays as it is.
+ */
+char		*fmt_escape(const char *s, size_t n);
+/*
+ * Check that s holds valid UTF-8 and no control characters (tab is
+ * allowed).  Returns 0, or -1 with *cause allocated naming the bad byte
+ * and its column.
+ */
+int		 fmt_check_text(const char *s, size_t n, char **cause);
+
+#endif /* STEERLAB_FMT_H */

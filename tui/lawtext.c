@@ -1,0 +1,327 @@
+/*
+ * lawtext.c -- parsing and writing steer laws in the law command's syntax.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmt.h"
+#include "lawtext.h"
+#include "units.h"
+#include "util.h"
+
+#define PI	3.14159265358979323846
+#define DEG	(PI / 180.0)
+
+const struct lawtext_kind lawtext_kinds[] = {
+	{ "front", LAW_FRONT, "",
+	  "front steer only: k = 0" },
+	{ "const", LAW_CONST, "K",
+	  "constant ratio k of rear to front steer" },
+	{ "zs", LAW_ZS, "",
+	  "zero steady-state sideslip at every speed, equation (1)" },
+	{ "honda", LAW_HONDA, "",
+	  "Honda's amplitude law: in phase at small steer, counter phase at "
+	  "large" },
+	{ "phase", LAW_PHASE, "[F [Hz]]",
+	  "k(u) that makes the phase lags of yaw rate and lateral "
+	  "acceleration equal at F Hz" },
+	{ "speed-table", LAW_SPEED_TABLE, "U1:K1 U2:K2 ...",
+	  "k against speed: points of speed [m/s] and ratio, held beyond the "
+	  "ends" },
+	{ "steer-table", LAW_STEER_TABLE, "DF1:DR1 DF2:DR2 ...",
+	  "rear against front steer angle [deg], odd in the front angle" },
+	{ NULL, LAW_FRONT, NULL, NULL }
+};
+
+/* Find a law kind by name. */
+const struct lawtext_kind *
+lawtext_find(const char *name)
+{
+	const struct lawtext_kind *k;
+
+	for (k = lawtext_kinds; k->name != NULL; k++)
+		if (strcmp(k->name, name) == 0)
+			return (k);
+	return (NULL);
+}
+
+/* The name of a law kind. */
+const char *
+lawtext_name(enum law_kind kind)
+{
+	const struct lawtext_kind *k;
+
+	for (k = lawtext_kinds; k->name != NULL; k++)
+		if (k->kind == kind)
+			return (k->name);
+	return ("unknown");
+}
+
+/* Parse one number for the law, naming what it is on error. */
+static int
+lawtext_number(const char *s, const char *what, double *v, char **cause)
+{
+	const char *why;
+	char *e;
+
+	if (units_number(s, v, &why) != 0) {
+		e = fmt_escape(s, strlen(s));
+		xasprintf(cause, "%s must be a number (got \"%s\": %s)", what,
+		    e, why);
+		free(e);
+		return (-1);
+	}
+	return (0);
+}
+
+/* Is w one of the option words that follow a law's own arguments? */
+static int
+lawtext_is_option(const char *w)
+{
+	return (strcmp(w, "delay") == 0 || strcmp(w, "lag") == 0 ||
+	    strcmp(w, "feedback") == 0);
+}
+
+/* Parse a table point "X:Y" into x and y, scaled to SI. */
+static int
+lawtext_point(const char *w, int steer, double *x, double *y, char **cause)
+{
+	const char *colon, *why;
+	char *xs, *e;
+	int rv;
+
+	colon = strchr(w, ':');
+	if (colon == NULL || strchr(colon + 1, ':') != NULL)
+		goto bad;
+	xs = xstrndup(w, (size_t)(colon - w));
+	rv = units_number(xs, x, &why);
+	free(xs);
+	if (rv != 0 || units_number(colon + 1, y, &why) != 0)
+		goto bad;
+	if (steer) {
+		*x *= DEG;
+		*y *= DEG;
+	}
+	return (0);
+
+bad:
+	e = fmt_escape(w, strlen(w));
+	xasprintf(cause, "bad table point \"%s\" (want %s, for example %s)",
+	    e, steer ? "DF:DR in deg" : "U:K with U in m/s",
+	    steer ? "10:2.5" : "20:0.1");
+	free(e);
+	return (-1);
+}
+
+/* Parse a time option (delay, lag) with an optional s or ms. */
+static int
+lawtext_time(int argc, char **argv, int *i, const char *what, double *v,
+    char **cause)
+{
+	const struct unit *un;
+	char *e;
+
+	if (*i + 1 >= argc) {
+		xasprintf(cause, "%s needs a time in s", what);
+		return (-1);
+	}
+	if (lawtext_number(argv[*i + 1], what, v, cause) != 0)
+		return (-1);
+	*i += 2;
+	if (*i < argc && (un = units_find(UNIT_TIME, argv[*i])) != NULL) {
+		*v *= un->si;
+		(*i)++;
+	} else if (*i < argc && !lawtext_is_option(argv[*i])) {
+		e = fmt_escape(argv[*i], strlen(argv[*i]));
+		xasprintf(cause, "unexpected \"%s\" after %s (units: s, ms)",
+		    e, what);
+		free(e);
+		return (-1);
+	}
+	if (*v < 0.0) {
+		xasprintf(cause, "%s must be >= 0 s", what);
+		return (-1);
+	}
+	return (0);
+}
+
+/* Parse a law command's words into a validated law. */
+int
+lawtext_parse(int argc, char **argv, struct law *out, char **cause)
+{
+	const struct lawtext_kind *k;
+	struct law l;
+	const char *why;
+	char *e, *names;
+	int i, have_delay = 0, have_lag = 0, have_fb = 0;
+	size_t len;
+
+	if (argc < 1) {
+		xasprintf(cause, "no law given");
+		return (-1);
+	}
+	if ((k = lawtext_find(argv[0])) == NULL) {
+		len = 1;
+		for (k = lawtext_kinds; k->name != NULL; k++)
+			len += strlen(k->name) + 2;
+		names = xmalloc(len);
+		*names = '\0';
+		for (k = lawtext_kinds; k->name != NULL; k++) {
+			if (*names != '\0')
+				strcat(names, ", ");
+			strcat(names, k->name);
+		}
+		e = fmt_escape(argv[0], strlen(argv[0]));
+		xasprintf(cause, "unknown law: %s (laws: %s)", e, names);
+		free(e);
+		free(names);
+		return (-1);
+	}
+	law_init(&l, k->kind);
+
+	i = 1;
+	switch (k->kind) {
+	case LAW_CONST:
+		if (i >= argc || lawtext_is_option(argv[i])) {
+			xasprintf(cause, "const needs a ratio: law const K");
+			return (-1);
+		}
+		if (lawtext_number(argv[i++], "K", &l.k, cause) != 0)
+			return (-1);
+		break;
+	case LAW_PHASE:
+		if (i < argc && !lawtext_is_option(argv[i])) {
+			if (lawtext_number(argv[i++], "F", &l.f_eq, cause) != 0)
+				return (-1);
+			if (i < argc && units_find(UNIT_FREQ, argv[i]) != NULL)
+				i++;
+		}
+		break;
+	case LAW_SPEED_TABLE:
+	case LAW_STEER_TABLE:
+		l.n = 0;
+		for (; i < argc && !lawtext_is_option(argv[i]); i++) {
+			if (l.n == LAW_TABLE_MAX) {
+				xasprintf(cause, "a table has at most %d points",
+				    LAW_TABLE_MAX);
+				return (-1);
+			}
+			if (lawtext_point(argv[i], k->kind == LAW_STEER_TABLE,
+			    &l.x[l.n], &l.y[l.n], cause) != 0)
+				return (-1);
+			l.n++;
+		}
+		if (l.n == 0) {
+			xasprintf(cause, "%s needs points: law %s %s", k->name,
+			    k->name, k->args);
+			return (-1);
+		}
+		break;
+	default:
+		break;
+	}
+
+	while (i < argc) {
+		if (strcmp(argv[i], "delay") == 0 && !have_delay) {
+			have_delay = 1;
+			if (lawtext_time(argc, argv, &i, "delay", &l.delay,
+			    cause) != 0)
+				return (-1);
+		} else if (strcmp(argv[i], "lag") == 0 && !have_lag) {
+			have_lag = 1;
+			if (lawtext_time(argc, argv, &i, "lag", &l.lag,
+			    cause) != 0)
+				return (-1);
+		} else if (strcmp(argv[i], "feedback") == 0 && !have_fb) {
+			have_fb = 1;
+			if (i + 1 >= argc) {
+				xasprintf(cause, "feedback needs a gain KR "
+				    "[rad per rad/s]");
+				return (-1);
+			}
+			if (lawtext_number(argv[i + 1], "feedback", &l.kr,
+			    cause) != 0)
+				return (-1);
+			i += 2;
+			if (i < argc && strcmp(argv[i], "s") == 0)
+				i++;
+		} else {
+			e = fmt_escape(argv[i], strlen(argv[i]));
+			if (lawtext_is_option(argv[i]))
+				xasprintf(cause, "%s given twice", e);
+			else
+				xasprintf(cause, "unexpected \"%s\" (usage: "
+				    "law %s%s%s [delay T] [lag T] [feedback KR])",
+				    e, k->name, *k->args != '\0' ? " " : "",
+				    k->args);
+			free(e);
+			return (-1);
+		}
+	}
+
+	if (law_validate(&l, &why) != 0) {
+		xasprintf(cause, "%s", why);
+		return (-1);
+	}
+	*out = l;
+	return (0);
+}
+
+/* Append " WORD" to an allocated string. */
+static void
+lawtext_add(char **s, const char *fmt, const char *word)
+{
+	char *t;
+
+	xasprintf(&t, fmt, *s, word);
+	free(*s);
+	*s = t;
+}
+
+/* Write a law back in the law command's syntax. */
+char *
+lawtext_format(const struct law *l, int digits)
+{
+	char a[FMT_NUMLEN], b[FMT_NUMLEN], *pt, *s;
+	int i;
+
+	s = xstrdup(lawtext_name(l->kind));
+	switch (l->kind) {
+	case LAW_CONST:
+		lawtext_add(&s, "%s %s", fmt_num_digits(a, l->k, digits));
+		break;
+	case LAW_PHASE:
+		lawtext_add(&s, "%s %s Hz", fmt_num_digits(a, l->f_eq, digits));
+		break;
+	case LAW_SPEED_TABLE:
+	case LAW_STEER_TABLE:
+		for (i = 0; i < l->n && i < LAW_TABLE_MAX; i++) {
+			if (l->kind == LAW_STEER_TABLE) {
+				fmt_num_digits(a, l->x[i] / DEG, digits);
+				fmt_num_digits(b, l->y[i] / DEG, digits);
+			} else {
+				fmt_num_digits(a, l->x[i], digits);
+				fmt_num_digits(b, l->y[i], digits);
+			}
+			xasprintf(&pt, "%s:%s", a, b);
+			lawtext_add(&s, "%s %s", pt);
+			free(pt);
+		}
+		break;
+	default:
+		break;
+	}
+	if (l->delay != 0.0)
+		lawtext_add(&s, "%s delay %s s",
+		    fmt_num_digits(a, l->delay, digits));
+	if (l->lag != 0.0)
+		lawtext_add(&s, "%s lag %s s", fmt_num_digits(a, l->lag, digits));
+	if (l->kr != 0.0)
+		lawtext_add(&s, "%s feedback %s",
+		    fmt_num_digits(a, l->kr, digits));
+	return (s);
+}

@@ -1,0 +1,210 @@
+/*
+ * param.c -- the parameter table and the one place that sets a parameter.
+ *
+ * Ranges are generous bounds on a road vehicle, wide enough for every
+ * preset and lesson but narrow enough to keep the model away from
+ * meaningless corners (a 1 g car, a 1 km wheelbase).
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmt.h"
+#include "param.h"
+#include "util.h"
+
+#define PI	3.14159265358979323846
+#define DEG	(PI / 180.0)
+
+#define OFF(f)	offsetof(struct session, f)
+
+const struct param param_table[] = {
+	{ "M", "mass", "kg", UNIT_MASS, 1.0,
+	  100.0, 100000.0, 10.0, 100.0,
+	  "vehicle mass", OFF(veh.M), 1 },
+	{ "a", "cg to front axle", "m", UNIT_LENGTH, 1.0,
+	  0.1, 10.0, 0.01, 0.1,
+	  "distance from the centre of gravity to the front axle",
+	  OFF(veh.a), 1 },
+	{ "b", "cg to rear axle", "m", UNIT_LENGTH, 1.0,
+	  0.1, 10.0, 0.01, 0.1,
+	  "distance from the centre of gravity to the rear axle",
+	  OFF(veh.b), 1 },
+	{ "I", "yaw inertia", "kg m^2", UNIT_INERTIA, 1.0,
+	  10.0, 1000000.0, 10.0, 100.0,
+	  "yaw moment of inertia about the centre of gravity",
+	  OFF(veh.I), 1 },
+	{ "Caf", "front cornering stiffness", "N/rad", UNIT_STIFFNESS, 1.0,
+	  1000.0, 10000000.0, 500.0, 5000.0,
+	  "cornering stiffness of the front axle (both tyres)",
+	  OFF(veh.Caf), 1 },
+	{ "Car", "rear cornering stiffness", "N/rad", UNIT_STIFFNESS, 1.0,
+	  1000.0, 10000000.0, 500.0, 5000.0,
+	  "cornering stiffness of the rear axle (both tyres)",
+	  OFF(veh.Car), 1 },
+	{ "Cf", "front steer compliance", "rad/N", UNIT_COMPLIANCE, 1.0,
+	  0.0, 0.001, 1e-7, 1e-6,
+	  "front steer angle per newton of front lateral force",
+	  OFF(veh.Cf), 1 },
+	{ "Cr", "rear steer compliance", "rad/N", UNIT_COMPLIANCE, 1.0,
+	  0.0, 0.001, 1e-7, 1e-6,
+	  "rear steer angle per newton of rear lateral force",
+	  OFF(veh.Cr), 1 },
+	{ "u", "speed", "m/s", UNIT_SPEED, 1.0,
+	  MDL_U_MIN, 100.0, 0.5, 5.0,
+	  "forward speed", OFF(u), 0 },
+	{ "df", "front steer step", "deg", UNIT_ANGLE, DEG,
+	  -45.0, 45.0, 0.1, 1.0,
+	  "amplitude of the front steer step (road wheel angle)",
+	  OFF(df), 0 },
+	{ NULL, NULL, NULL, UNIT_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, 0, 0 }
+};
+
+/* Look a parameter up by its exact name. */
+const struct param *
+param_find(const char *name)
+{
+	const struct param *p;
+
+	for (p = param_table; p->name != NULL; p++)
+		if (strcmp(p->name, name) == 0)
+			return (p);
+	return (NULL);
+}
+
+/* The SI field of p in s. */
+static double *
+param_field(const struct param *p, struct session *s)
+{
+	return ((double *)((char *)s + p->off));
+}
+
+/* Read p from s in its display unit. */
+double
+param_get(const struct param *p, const struct session *s)
+{
+	const double *f = (const double *)((const char *)s + p->off);
+
+	return (*f / p->scale);
+}
+
+/* Format p's value with its unit. */
+char *
+param_format(const struct param *p, const struct session *s)
+{
+	return (fmt_value(param_get(p, s), p->unit));
+}
+
+/* The range of p in words. */
+char *
+param_range(const struct param *p)
+{
+	char lo[FMT_NUMLEN], hi[FMT_NUMLEN];
+	char *r;
+
+	xasprintf(&r, "between %s and %s %s", fmt_num(lo, p->min),
+	    fmt_num(hi, p->max), p->unit);
+	return (r);
+}
+
+/* Set p to v in display units, refusing anything out of range. */
+int
+param_set(const struct param *p, struct session *s, double v,
+    const char *given, char **cause)
+{
+	struct session t;
+	char buf[FMT_NUMLEN], *range;
+	const char *why;
+
+	if (!isfinite(v) || v < p->min || v > p->max) {
+		range = param_range(p);
+		if (given == NULL)
+			given = fmt_num(buf, v);
+		xasprintf(cause, "%s must be %s (got %s)", p->name, range,
+		    given);
+		free(range);
+		return (-1);
+	}
+
+	t = *s;
+	*param_field(p, &t) = v * p->scale;
+	if (p->vehicle && veh_validate(&t.veh, &why) != 0) {
+		xasprintf(cause, "%s = %s %s refused: %s", p->name,
+		    given != NULL ? given : fmt_num(buf, v), p->unit, why);
+		return (-1);
+	}
+	if (veh_validate_speed(t.u, &why) != 0 ||
+	    veh_validate_steer(t.df, &why) != 0) {
+		xasprintf(cause, "%s refused: %s", p->name, why);
+		return (-1);
+	}
+
+	*param_field(p, s) = v * p->scale;
+	if (p->vehicle)
+		s->preset[0] = '\0';
+	s->dirty = 1;
+	session_update(s);
+	return (0);
+}
+
+/* Parse a typed value and unit for p, then set it. */
+int
+param_set_text(const struct param *p, struct session *s, const char *text,
+    const char *unit, char **cause)
+{
+	const struct unit *un;
+	char *range, *list, *given, *etext;
+	const char *why;
+	double v;
+	int rv;
+
+	if (units_number(text, &v, &why) != 0) {
+		range = param_range(p);
+		etext = fmt_escape(text, strlen(text));
+		xasprintf(cause, "%s must be a number %s (got \"%s\": %s)",
+		    p->name, range, etext, why);
+		free(etext);
+		free(range);
+		return (-1);
+	}
+	if (unit == NULL || strcmp(unit, p->unit) == 0)
+		return (param_set(p, s, v, text, cause));
+
+	if ((un = units_find(p->dim, unit)) == NULL) {
+		list = units_list(p->dim);
+		etext = fmt_escape(unit, strlen(unit));
+		xasprintf(cause, "unknown unit for %s: %s (use %s)", p->name,
+		    etext, list);
+		free(etext);
+		free(list);
+		return (-1);
+	}
+	xasprintf(&given, "%s %s", text, un->name);
+	rv = param_set(p, s, v * un->si / p->scale, given, cause);
+	free(given);
+	return (rv);
+}
+
+/* Every parameter name, as an allocated "M, a, b, ..." for messages. */
+char *
+param_names(void)
+{
+	const struct param *p;
+	size_t len = 1;
+	char *s;
+
+	for (p = param_table; p->name != NULL; p++)
+		len += strlen(p->name) + 2;
+	s = xmalloc(len);
+	*s = '\0';
+	for (p = param_table; p->name != NULL; p++) {
+		if (p != param_table)
+			strcat(s, ", ");
+		strcat(s, p->name);
+	}
+	return (s);
+}

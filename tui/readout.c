@@ -1,0 +1,191 @@
+/*
+ * readout.c -- the readout table: what each number means and where the
+ * model keeps it.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmt.h"
+#include "readout.h"
+#include "util.h"
+
+#define PI	3.14159265358979323846
+#define R2D	(180.0 / PI)
+
+#define OFF(f)	offsetof(struct mdl_readouts, f)
+
+const struct readout readout_table[] = {
+	{ "k", "steer ratio", "", "(20)",
+	  "The ratio k = delta_r / delta_f of rear to front steer angle that "
+	  "the steer law gives at the current speed and front steer. Positive "
+	  "k steers the rear wheels the same way as the front (in phase), "
+	  "negative k the opposite way (counter phase); front steer only has "
+	  "k = 0.",
+	  READOUT_DOUBLE, OFF(k), 1.0 },
+	{ "k_L", "local steer ratio", "", "(24)",
+	  "The local, incremental ratio k_L = d delta_r / d delta_f: how much "
+	  "more rear steer a little more front steer brings. It equals k for "
+	  "a law that is linear in the steer angle (front, constant, zero "
+	  "sideslip) and differs from k for the Honda law, whose rear angle "
+	  "bends over at large front angles. The slope of a constant-speed "
+	  "test is divided by 1 - k_L, not 1 - k, (27).",
+	  READOUT_DOUBLE, OFF(kL), 1.0 },
+	{ "K", "understeer gradient", "deg/g", "(11)",
+	  "The understeer gradient K = Wf/C'af - Wr/C'ar: the extra steer, "
+	  "beyond the geometric L/R, needed per g of lateral acceleration "
+	  "(10). K > 0 is understeer, K < 0 oversteer, K = 0 neutral steer. "
+	  "It is a property of the vehicle alone: rear steer does not change "
+	  "K, it changes what the driver must do to get a given turn.",
+	  READOUT_DOUBLE, OFF(K), R2D },
+	{ "Q", "response-time factor", "", "(42)",
+	  "Q = b C'ar / (a C'af) decides how rear steer changes the response "
+	  "time (41): with Q > 1 (an understeering car) in-phase rear steer "
+	  "slows the yaw response, with Q < 1 it quickens it, and at Q = 1 "
+	  "t* does not depend on k.",
+	  READOUT_DOUBLE, OFF(Q), 1.0 },
+	{ "t*", "response time", "s", "(36)-(41)",
+	  "The yaw response time t* = r_ss / m, where m is the slope of the "
+	  "yaw rate just after the step (37): the time the yaw rate would "
+	  "take to reach steady state if it kept its first rate of rise. "
+	  "With rear steer t* = t*_front (1 - k) / (1 - Q k); it has no "
+	  "meaning when 1 - Q k <= 0, since the first yaw motion is then zero "
+	  "or the wrong way.",
+	  READOUT_OPT, OFF(tstar), 1.0 },
+	{ "u_char", "characteristic speed", "m/s", "(29), (33)",
+	  "The characteristic speed: the speed at which, for a fixed front "
+	  "steer, the turn radius is twice its very-low-speed radius. For a "
+	  "law whose k does not depend on speed it is sqrt(g L / K) (29); for "
+	  "zero sideslip it is sqrt(g a / (Wf/C'af)) (33), much lower. Only an "
+	  "understeering vehicle has one.",
+	  READOUT_OPT, OFF(uchar), 1.0 },
+	{ "u_crit", "critical speed", "m/s", "(35)",
+	  "The critical speed sqrt(-g L / K) of an oversteering vehicle (35): "
+	  "the steady-state steering sensitivity grows without bound as the "
+	  "speed approaches it, and above it the vehicle is unstable. An "
+	  "understeering or neutral vehicle has none (with yaw-rate feedback "
+	  "the closed-loop limit is used).",
+	  READOUT_OPT, OFF(ucrit), 1.0 },
+	{ "r_ss", "steady yaw rate", "deg/s", "(8)",
+	  "The steady-state yaw rate after the step: r = u (delta_f - "
+	  "delta_r) / (L + K u^2 / g) (8). None when there is no steady "
+	  "state (k = 1, or above the critical speed).",
+	  READOUT_OPT, OFF(r_ss), R2D },
+	{ "Ay_ss", "steady lateral acceleration", "g", "(9)",
+	  "The steady-state lateral acceleration u r of (9), in units of g.",
+	  READOUT_OPT, OFF(Ay_ss), 1.0 / MDL_G },
+	{ "beta_ss", "steady sideslip", "deg", "(7a)",
+	  "The steady-state sideslip angle of the centre of gravity, from "
+	  "(7a) in steady state. The zero-sideslip law makes it zero at every "
+	  "speed; with front steer it changes sign near the speed "
+	  "sqrt(b C'ar L / (M a)).",
+	  READOUT_OPT, OFF(beta_ss), R2D },
+	{ "R", "turn radius", "m", "(28)",
+	  "The steady turn radius R = u / r_ss, (28).",
+	  READOUT_OPT, OFF(R), 1.0 },
+	{ "t90_r", "yaw-rate response time", "s", "",
+	  "The time the yaw rate takes to first reach 90% of its steady "
+	  "value after the step, as in Figures 7 to 9 of the paper.",
+	  READOUT_OPT, OFF(t90_r), 1.0 },
+	{ "t90_Ay", "lateral-acceleration response time", "s", "",
+	  "The time the lateral acceleration takes to first reach 90% of its "
+	  "steady value. Zero when the response starts at or above 90%, as "
+	  "it does with strong in-phase rear steer: the rear tyres act at "
+	  "once (Figures 8b and 9).",
+	  READOUT_OPT, OFF(t90_Ay), 1.0 },
+	{ "wn", "natural frequency", "rad/s", "(7)",
+	  "The undamped natural frequency of the two-degree-of-freedom "
+	  "system (7): the square root of the product of its eigenvalues.",
+	  READOUT_OPT, OFF(wn), 1.0 },
+	{ "zeta", "damping ratio", "", "(7)",
+	  "The damping ratio of (7). Below 1 the step response overshoots; "
+	  "at or above 1 it does not.",
+	  READOUT_OPT, OFF(zeta), 1.0 },
+	{ "stable", "stable", "", "(7)",
+	  "Whether both eigenvalues of (7) lie in the left half plane, so "
+	  "that the response settles to a steady state.",
+	  READOUT_BOOL, OFF(stable), 1.0 },
+	{ "L", "wheelbase", "m", "",
+	  "The wheelbase L = a + b.",
+	  READOUT_DOUBLE, OFF(L), 1.0 },
+	{ "Wf", "front axle load", "N", "",
+	  "The static front axle load Wf = M g b / L.",
+	  READOUT_DOUBLE, OFF(Wf), 1.0 },
+	{ "Wr", "rear axle load", "N", "",
+	  "The static rear axle load Wr = M g a / L.",
+	  READOUT_DOUBLE, OFF(Wr), 1.0 },
+	{ "Caf_eff", "effective front stiffness", "N/rad", "(6a)",
+	  "The effective front cornering stiffness C'af = Caf / (1 + Caf Cf), "
+	  "lowered by steering compliance (6a).",
+	  READOUT_DOUBLE, OFF(Caf_eff), 1.0 },
+	{ "Car_eff", "effective rear stiffness", "N/rad", "(6b)",
+	  "The effective rear cornering stiffness C'ar = Car / (1 + Car Cr), "
+	  "(6b).",
+	  READOUT_DOUBLE, OFF(Car_eff), 1.0 },
+	{ NULL, NULL, NULL, NULL, NULL, READOUT_DOUBLE, 0, 0.0 }
+};
+
+/* Look a readout up by its exact name. */
+const struct readout *
+readout_find(const char *name)
+{
+	const struct readout *r;
+
+	for (r = readout_table; r->name != NULL; r++)
+		if (strcmp(r->name, name) == 0)
+			return (r);
+	return (NULL);
+}
+
+/* Fetch a readout's value in its display unit, or why it has none. */
+int
+readout_value(const struct readout *r, const struct session *s, double *v,
+    const char **none)
+{
+	const char *base = (const char *)&s->ro + r->off;
+	const struct mdl_opt *o;
+
+	if (!s->ro_ok) {
+		*none = s->ro_why != NULL ? s->ro_why : "no readouts";
+		return (-1);
+	}
+	switch (r->type) {
+	case READOUT_DOUBLE:
+		*v = *(const double *)base * r->mul;
+		break;
+	case READOUT_OPT:
+		o = (const struct mdl_opt *)base;
+		if (o->none != NULL) {
+			*none = o->none;
+			return (-1);
+		}
+		*v = o->value * r->mul;
+		break;
+	case READOUT_BOOL:
+		*v = *(const int *)base != 0;
+		break;
+	}
+	if (!isfinite(*v)) {
+		*none = "not a finite number";
+		return (-1);
+	}
+	return (0);
+}
+
+/* Format a readout as the show command prints it. */
+char *
+readout_format(const struct readout *r, const struct session *s)
+{
+	const char *none;
+	double v;
+
+	if (readout_value(r, s, &v, &none) != 0)
+		return (fmt_none(none));
+	if (r->type == READOUT_BOOL)
+		return (xstrdup(v != 0.0 ? "yes" : "no"));
+	return (fmt_value(v, r->unit));
+}

@@ -1,0 +1,45 @@
+/*
+ * session.c -- the starting state and the readouts of the current state.
+ */
+
+#include "config.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "session.h"
+#include "util.h"
+
+#define PI	3.14159265358979323846
+
+/* Start where the paper starts: Table 1, front steer, 25 m/s, 1 deg. */
+void
+session_init(struct session *s)
+{
+	const struct veh_preset *p;
+
+	memset(s, 0, sizeof *s);
+	if ((p = veh_preset_find("table1")) == NULL)
+		fatal("the table1 vehicle is missing from the preset table");
+	s->veh = p->p;
+	snprintf(s->preset, sizeof s->preset, "%s", p->name);
+	law_init(&s->law, LAW_FRONT);
+	s->u = 25.0;
+	s->df = 1.0 * PI / 180.0;
+	session_update(s);
+}
+
+/* Recompute every readout; on failure keep the model's reason. */
+void
+session_update(struct session *s)
+{
+	const char *why = NULL;
+
+	if (mdl_update(&s->veh, &s->law, s->u, s->df, &s->ro, &why) == 0) {
+		s->ro_ok = 1;
+		s->ro_why = NULL;
+	} else {
+		s->ro_ok = 0;
+		s->ro_why = why != NULL ? why : "the model gave no readouts";
+	}
+}

@@ -1,0 +1,201 @@
+/*
+ * units.c -- strict number parsing and the unit table.
+ *
+ * Numbers are checked against a small grammar before strtod() sees them,
+ * so that "0x1p3", "nan", "inf" and "12abc" are refused whatever the C
+ * library would accept, and the point is mapped to the locale's decimal
+ * point so that LC_NUMERIC can never change what "1.5" means.
+ */
+
+#include "config.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <float.h>
+#include <locale.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "units.h"
+#include "util.h"
+
+#define PI	3.14159265358979323846
+
+static const struct unit units_table[] = {
+	{ "kg",		UNIT_MASS,	 1.0 },
+	{ "t",		UNIT_MASS,	 1000.0 },
+	{ "m",		UNIT_LENGTH,	 1.0 },
+	{ "cm",		UNIT_LENGTH,	 0.01 },
+	{ "mm",		UNIT_LENGTH,	 0.001 },
+	{ "kg m^2",	UNIT_INERTIA,	 1.0 },
+	{ "kg*m^2",	UNIT_INERTIA,	 1.0 },
+	{ "kgm^2",	UNIT_INERTIA,	 1.0 },
+	{ "N/rad",	UNIT_STIFFNESS,	 1.0 },
+	{ "N/deg",	UNIT_STIFFNESS,	 180.0 / PI },
+	{ "kN/rad",	UNIT_STIFFNESS,	 1000.0 },
+	{ "kN/deg",	UNIT_STIFFNESS,	 1000.0 * 180.0 / PI },
+	{ "rad/N",	UNIT_COMPLIANCE, 1.0 },
+	{ "deg/N",	UNIT_COMPLIANCE, PI / 180.0 },
+	{ "rad/kN",	UNIT_COMPLIANCE, 0.001 },
+	{ "deg/kN",	UNIT_COMPLIANCE, PI / 180.0 / 1000.0 },
+	{ "m/s",	UNIT_SPEED,	 1.0 },
+	{ "km/h",	UNIT_SPEED,	 1.0 / 3.6 },
+	{ "kph",	UNIT_SPEED,	 1.0 / 3.6 },
+	{ "mph",	UNIT_SPEED,	 0.44704 },
+	{ "rad",	UNIT_ANGLE,	 1.0 },
+	{ "deg",	UNIT_ANGLE,	 PI / 180.0 },
+	{ "s",		UNIT_TIME,	 1.0 },
+	{ "ms",		UNIT_TIME,	 0.001 },
+	{ "Hz",		UNIT_FREQ,	 1.0 },
+};
+#define NUNITS	(sizeof units_table / sizeof units_table[0])
+
+/* Check s against the decimal grammar; say whether the mantissa is nonzero. */
+static int
+units_grammar(const char *s, int *nonzero, const char **why)
+{
+	const char *p = s;
+	int digits = 0;
+
+	*nonzero = 0;
+	if (*p == '+' || *p == '-')
+		p++;
+	if (strncasecmp(p, "nan", 3) == 0 || strncasecmp(p, "inf", 3) == 0) {
+		*why = "not a finite number";
+		return (-1);
+	}
+	if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+		*why = "hexadecimal numbers are not accepted";
+		return (-1);
+	}
+	for (; isdigit((unsigned char)*p); p++, digits++)
+		if (*p != '0')
+			*nonzero = 1;
+	if (*p == '.') {
+		for (p++; isdigit((unsigned char)*p); p++, digits++)
+			if (*p != '0')
+				*nonzero = 1;
+	}
+	if (digits == 0) {
+		*why = "not a number";
+		return (-1);
+	}
+	if (*p == 'e' || *p == 'E') {
+		p++;
+		if (*p == '+' || *p == '-')
+			p++;
+		if (!isdigit((unsigned char)*p)) {
+			*why = "junk after the number";
+			return (-1);
+		}
+		while (isdigit((unsigned char)*p))
+			p++;
+	}
+	if (*p != '\0') {
+		*why = "junk after the number";
+		return (-1);
+	}
+	return (0);
+}
+
+/* Parse a strict decimal number, whatever the locale. */
+int
+units_number(const char *s, double *v, const char **why)
+{
+	const char *dp;
+	char *copy, *end, *q;
+	size_t dplen, n;
+	double x;
+	int nonzero;
+
+	if (s == NULL || *s == '\0') {
+		*why = "empty";
+		return (-1);
+	}
+	if (units_grammar(s, &nonzero, why) != 0)
+		return (-1);
+
+	/* Spell the point the way this locale's strtod() wants it. */
+	dp = localeconv()->decimal_point;
+	if (dp == NULL || *dp == '\0')
+		dp = ".";
+	dplen = strlen(dp);
+	n = strlen(s);
+	copy = xmalloc(n * dplen + 1);
+	for (q = copy; *s != '\0'; s++) {
+		if (*s == '.') {
+			memcpy(q, dp, dplen);
+			q += dplen;
+		} else
+			*q++ = *s;
+	}
+	*q = '\0';
+
+	errno = 0;
+	x = strtod(copy, &end);
+	if (*end != '\0') {
+		free(copy);
+		*why = "not a number";
+		return (-1);
+	}
+	free(copy);
+	if (!isfinite(x) || (errno == ERANGE && fabs(x) >= 1.0)) {
+		*why = "too large";
+		return (-1);
+	}
+	if (nonzero && (x == 0.0 || errno == ERANGE || fabs(x) < DBL_MIN)) {
+		*why = "too small: it underflows to zero";
+		return (-1);
+	}
+	*v = x == 0.0 ? 0.0 : x;	/* no negative zero */
+	return (0);
+}
+
+/* Find a unit of one dimension by name. */
+const struct unit *
+units_find(enum unit_dim dim, const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < NUNITS; i++) {
+		if (units_table[i].dim == dim &&
+		    strcasecmp(units_table[i].name, name) == 0)
+			return (&units_table[i]);
+	}
+	return (NULL);
+}
+
+/* Walk the unit table. */
+const struct unit *
+units_at(int i)
+{
+	if (i < 0 || (size_t)i >= NUNITS)
+		return (NULL);
+	return (&units_table[i]);
+}
+
+/* List the units of one dimension, for messages. */
+char *
+units_list(enum unit_dim dim)
+{
+	size_t i, len = 0;
+	char *s;
+
+	for (i = 0; i < NUNITS; i++)
+		if (units_table[i].dim == dim)
+			len += strlen(units_table[i].name) + 2;
+	s = xmalloc(len + 1);
+	*s = '\0';
+	for (i = 0; i < NUNITS; i++) {
+		if (units_table[i].dim != dim)
+			continue;
+		if (*s != '\0')
+			strcat(s, ", ");
+		strcat(s, units_table[i].name);
+	}
+	if (*s == '\0')
+		strcpy(s, "none");
+	return (s);
+}
