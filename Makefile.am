@@ -25,7 +25,8 @@ TUI_SCREEN_SRC = \
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h
 TUI_STATE_SRC = \
-	tui/policy.h tui/signals.h tui/statefile.h
+	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
+	tui/statefile.c tui/statefile.h
 steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
 	$(TUI_LESSON_SRC) $(TUI_STATE_SRC)
 steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
