@@ -21,7 +21,9 @@ TUI_CORE_SRC = \
 TUI_PLOT_SRC = \
 	tui/plot.h
 TUI_SCREEN_SRC = \
-	tui/screen.c tui/screen.h
+	tui/screen.c tui/screen.h tui/screen-cmdline.c tui/crt.c tui/crt.h \
+	tui/view.h tui/view-panel.c tui/view-readout.c tui/view-plot.c \
+	tui/view-narr.c
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h
 TUI_STATE_SRC = \

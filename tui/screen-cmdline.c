@@ -1,0 +1,423 @@
+/*
+ * screen-cmdline.c -- the ':' line of the full-screen simulator.
+ *
+ * GNU readline does the editing, the history and the completion through
+ * its callback interface, while curses keeps the terminal: readline gets
+ * no terminal set-up, no signal handlers and no output stream of its
+ * own.  Keys come from curses; the few that curses decodes (arrows, Home,
+ * End, Delete, Backspace) are turned back into the sequences readline
+ * binds by default and fed to it one byte at a time.  Readline's
+ * redisplay only marks the status pane for the next frame, which draws
+ * the prompt and the line, scrolled so that the cursor stays in view.
+ */
+
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <readline/readline.h>
+#include <readline/history.h>
+
+#include "cmd.h"
+#include "lesson.h"
+#include "util.h"
+#include "view.h"
+
+#define CL_QUEUE	64
+
+static struct scr	*cl_scr;
+static int		 cl_inited;
+static int		 cl_on;		/* a line is being edited */
+static unsigned char	 cl_queue[CL_QUEUE];
+static int		 cl_head, cl_tail;
+static char		*cl_prompt;
+static cmdline_done_fn	 cl_done;
+static void		*cl_arg;
+static char		*cl_matches;	/* completions on show, or NULL */
+static FILE		*cl_null;	/* readline's output goes nowhere */
+
+/* Hand readline the next queued byte. */
+static int
+cl_getc(FILE *f)
+{
+	(void)f;
+	if (cl_head == cl_tail)
+		return (EOF);
+	return (cl_queue[cl_head++ % CL_QUEUE]);
+}
+
+/* Are there bytes queued for readline? */
+static int
+cl_avail(void)
+{
+	return (cl_head != cl_tail);
+}
+
+/* Readline wants the line shown: draw it in the next frame. */
+static void
+cl_redisplay(void)
+{
+	if (cl_scr != NULL)
+		scr_mark(cl_scr, PANE_STATUS);
+}
+
+/* Readline has a whole line, or NULL at end of input (Ctrl-D). */
+static void
+cl_accept(char *line)
+{
+	struct scr *scr = cl_scr;
+	cmdline_done_fn done = cl_done;
+	void *arg = cl_arg;
+
+	rl_callback_handler_remove();
+	cl_on = 0;
+	free(cl_matches);
+	cl_matches = NULL;
+	curs_set(0);
+	scr_mark(scr, PANE_STATUS);
+	scr_mark(scr, PANE_PLOT_R);
+	scr_mark(scr, PANE_PLOT_AY);
+	scr_mark(scr, PANE_NARR);
+	if (line == NULL)
+		return;
+	if (*line != '\0')
+		add_history(line);
+	done(scr, line, arg);
+	free(line);
+}
+
+/* Show several completions on the line above the status line. */
+static void
+cl_show_matches(char **matches, int n, int maxlen)
+{
+	size_t len;
+	int i;
+
+	(void)maxlen;
+	free(cl_matches);
+	len = 1;
+	for (i = 1; i <= n; i++)
+		len += strlen(matches[i]) + 2;
+	cl_matches = xmalloc(len);
+	cl_matches[0] = '\0';
+	for (i = 1; i <= n; i++) {
+		strcat(cl_matches, matches[i]);
+		if (i < n)
+			strcat(cl_matches, "  ");
+	}
+	scr_mark(cl_scr, PANE_PLOT_R);
+	scr_mark(cl_scr, PANE_PLOT_AY);
+	scr_mark(cl_scr, PANE_NARR);
+	scr_mark(cl_scr, PANE_STATUS);
+}
+
+static int	cl_word_index;	/* the argument being completed: 0 = command */
+static char	**cl_lessons;	/* lesson names, read once per completion */
+
+/* The i-th candidate for the word being completed, or NULL. */
+static const char *
+cl_candidate(int i)
+{
+	const char *first;
+	int n;
+
+	if (cl_word_index == 0) {
+		n = 0;
+		while (cmd_table[n] != NULL)
+			n++;
+		if (i < n)
+			return (cmd_table[i]->name);
+		i -= n;
+		for (n = 0; cmd_table[n] != NULL; n++) {
+			if (cmd_table[n]->alias == NULL)
+				continue;
+			if (i-- == 0)
+				return (cmd_table[n]->alias);
+		}
+		return (NULL);
+	}
+	if (cl_word_index != 1)
+		return (NULL);
+	first = rl_line_buffer;
+	while (*first == ' ')
+		first++;
+	if (strncmp(first, "set ", 4) == 0 || strncmp(first, "show ", 5) == 0)
+		return (i < view_param_count() ? view_param_name(i) : NULL);
+	if (strncmp(first, "law ", 4) == 0)
+		return (i < view_law_count() ? view_law_word(i) : NULL);
+	if (strncmp(first, "lesson ", 7) == 0 && cl_lessons != NULL) {
+		for (n = 0; cl_lessons[n] != NULL; n++)
+			if (n == i)
+				return (cl_lessons[n]);
+	}
+	return (NULL);
+}
+
+/* Readline's generator: the candidates that start with text. */
+static char *
+cl_generate(const char *text, int state)
+{
+	static int i;
+	const char *c;
+	size_t len;
+
+	if (state == 0)
+		i = 0;
+	len = strlen(text);
+	while ((c = cl_candidate(i++)) != NULL) {
+		if (strncmp(c, text, len) == 0)
+			return (xstrdup(c));
+	}
+	return (NULL);
+}
+
+/* Complete command names, then parameter, law and lesson names. */
+static char **
+cl_complete(const char *text, int start, int end)
+{
+	char **m;
+	int i, inword;
+
+	(void)end;
+	rl_attempted_completion_over = 1;
+	cl_word_index = 0;
+	inword = 0;
+	for (i = 0; i < start; i++) {
+		if (rl_line_buffer[i] == ';') {
+			cl_word_index = 0;
+			inword = 0;
+		} else if (rl_line_buffer[i] == ' ') {
+			if (inword)
+				cl_word_index++;
+			inword = 0;
+		} else
+			inword = 1;
+	}
+	cl_lessons = cl_word_index == 1 ? lesson_names() : NULL;
+	m = rl_completion_matches(text, cl_generate);
+	if (cl_lessons != NULL)
+		lesson_names_free(cl_lessons);
+	cl_lessons = NULL;
+	return (m);
+}
+
+/* Set readline up once to live inside curses. */
+static void
+cl_init(void)
+{
+	if (cl_inited)
+		return;
+	cl_inited = 1;
+	rl_readline_name = "steerlab";
+	rl_catch_signals = 0;
+	rl_catch_sigwinch = 0;
+	rl_change_environment = 0;
+	rl_prep_term_function = NULL;
+	rl_deprep_term_function = NULL;
+	rl_getc_function = cl_getc;
+	rl_input_available_hook = cl_avail;
+	rl_redisplay_function = cl_redisplay;
+	rl_attempted_completion_function = cl_complete;
+	rl_completion_display_matches_hook = cl_show_matches;
+	if ((cl_null = fopen("/dev/null", "w")) != NULL)
+		rl_outstream = cl_null;
+	rl_variable_bind("bell-style", "none");
+	rl_variable_bind("enable-bracketed-paste", "off");
+	rl_variable_bind("horizontal-scroll-mode", "on");
+}
+
+void
+cmdline_open(struct scr *scr, const char *prompt, const char *prefill,
+    cmdline_done_fn done, void *arg)
+{
+	cl_init();
+	if (cl_on)
+		rl_callback_handler_remove();
+	cl_scr = scr;
+	cl_done = done;
+	cl_arg = arg;
+	cl_head = cl_tail = 0;
+	free(cl_prompt);
+	cl_prompt = xstrdup(prompt);
+	/* The prompt is drawn by us; readline sees none. */
+	rl_callback_handler_install("", cl_accept);
+	cl_on = 1;
+	if (prefill != NULL && *prefill != '\0') {
+		rl_replace_line(prefill, 0);
+		rl_point = rl_end;
+	}
+	scr_mark(scr, PANE_STATUS);
+}
+
+int
+cmdline_active(void)
+{
+	return (cl_on);
+}
+
+void
+cmdline_cancel(struct scr *scr)
+{
+	if (!cl_on)
+		return;
+	rl_callback_handler_remove();
+	cl_on = 0;
+	free(cl_matches);
+	cl_matches = NULL;
+	curs_set(0);
+	scr_mark(scr, PANE_STATUS);
+	scr_mark(scr, PANE_PLOT_R);
+	scr_mark(scr, PANE_PLOT_AY);
+	scr_mark(scr, PANE_NARR);
+}
+
+/* Queue the bytes of s for readline. */
+static void
+cl_push(const char *s)
+{
+	while (*s != '\0' && cl_tail - cl_head < CL_QUEUE)
+		cl_queue[cl_tail++ % CL_QUEUE] = (unsigned char)*s++;
+}
+
+void
+cmdline_key(struct scr *scr, int key)
+{
+	char one[2];
+
+	if (!cl_on)
+		return;
+	if (cl_matches != NULL && key != '\t') {
+		free(cl_matches);
+		cl_matches = NULL;
+		scr_mark(scr, PANE_PLOT_R);
+		scr_mark(scr, PANE_PLOT_AY);
+		scr_mark(scr, PANE_NARR);
+	}
+	switch (key) {
+	case 27:
+	case 7:		/* Ctrl-G, as in readline and emacs */
+		cmdline_cancel(scr);
+		return;
+	case KEY_UP:
+		cl_push("\033[A");
+		break;
+	case KEY_DOWN:
+		cl_push("\033[B");
+		break;
+	case KEY_RIGHT:
+		cl_push("\033[C");
+		break;
+	case KEY_LEFT:
+		cl_push("\033[D");
+		break;
+	case KEY_HOME:
+		cl_push("\001");
+		break;
+	case KEY_END:
+		cl_push("\005");
+		break;
+	case KEY_DC:
+		if (rl_point < rl_end)
+			cl_push("\004");
+		break;
+	case KEY_BACKSPACE:
+	case 8:
+		if (rl_end == 0) {	/* backspace on an empty line leaves it */
+			cmdline_cancel(scr);
+			return;
+		}
+		cl_push("\177");
+		break;
+	case KEY_ENTER:
+	case '\n':
+		cl_push("\r");
+		break;
+	default:
+		if (key < 0 || key > 255)
+			return;
+		one[0] = (char)key;
+		one[1] = '\0';
+		if (key == 0)
+			return;
+		cl_push(one);
+		break;
+	}
+	while (cl_on && cl_avail())
+		rl_callback_read_char();
+	if (cl_on)
+		scr_mark(scr, PANE_STATUS);
+}
+
+/* The width of the first n bytes of s. */
+static int
+cl_width(const char *s, size_t n)
+{
+	char *t;
+	int w;
+
+	t = xstrndup(s, n);
+	w = crt_width(t);
+	free(t);
+	return (w);
+}
+
+void
+cmdline_draw(struct scr *scr, struct scr_pane_win *p)
+{
+	const char *buf;
+	size_t start, point, len;
+	int pw, room, cx;
+
+	(void)scr;
+	werase(p->win);
+	wattrset(p->win, crt_attr(CRT_STATUS));
+	wmove(p->win, 0, 0);
+	pw = crt_addstr(p->win, cl_prompt, p->w / 2);
+	buf = rl_line_buffer != NULL ? rl_line_buffer : "";
+	len = strlen(buf);
+	point = (size_t)rl_point <= len ? (size_t)rl_point : len;
+	room = p->w - pw - 1;
+	start = 0;
+	while (start < point && cl_width(buf + start, point - start) > room) {
+		start++;
+		while (start < point && ((unsigned char)buf[start] & 0xc0) ==
+		    0x80)
+			start++;
+	}
+	crt_addstr(p->win, buf + start, room);
+	cx = pw + cl_width(buf + start, point - start);
+	wmove(p->win, 0, cx < p->w ? cx : p->w - 1);
+}
+
+const char *
+cmdline_matches(void)
+{
+	return (cl_matches);
+}
+
+void
+cmdline_free(void)
+{
+	if (cl_on)
+		rl_callback_handler_remove();
+	cl_on = 0;
+	free(cl_prompt);
+	cl_prompt = NULL;
+	free(cl_matches);
+	cl_matches = NULL;
+	if (cl_null != NULL) {
+		rl_outstream = NULL;
+		fclose(cl_null);
+		cl_null = NULL;
+	}
+	rl_getc_function = rl_getc;
+	rl_input_available_hook = NULL;
+	rl_redisplay_function = rl_redisplay;
+	rl_prep_term_function = rl_prep_terminal;
+	rl_deprep_term_function = rl_deprep_terminal;
+	rl_attempted_completion_function = NULL;
+	rl_completion_display_matches_hook = NULL;
+	cl_inited = 0;
+}

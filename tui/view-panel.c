@@ -1,0 +1,270 @@
+/*
+ * view-panel.c -- the parameter panel and the steer-law chooser.
+ *
+ * The panel walks param_table[]: one row per parameter, its value in the
+ * display unit.  Every change, by a step key or typed, becomes a "set"
+ * or "law" command run through cmd_execute(), so that the screen checks
+ * and refuses values exactly as the REPL does.
+ */
+
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmt.h"
+#include "lawtext.h"
+#include "param.h"
+#include "util.h"
+#include "view.h"
+
+int
+view_param_count(void)
+{
+	int n;
+
+	for (n = 0; param_table[n].name != NULL; n++)
+		;
+	return (n);
+}
+
+const char *
+view_param_name(int i)
+{
+	return (param_table[i].name);
+}
+
+/* The name of a parameter as shown: Greek letters when UTF-8 is on. */
+static const char *
+view_param_label(const struct param *p, char *buf, size_t len)
+{
+	if (strcmp(p->name, "Caf") == 0 || strcmp(p->name, "Car") == 0) {
+		snprintf(buf, len, "C%s%s", crt_glyph->alpha, p->name + 2);
+		return (buf);
+	}
+	if (strcmp(p->name, "df") == 0) {
+		snprintf(buf, len, "%sf", crt_glyph->delta);
+		return (buf);
+	}
+	return (p->name);
+}
+
+void
+view_param_draw(struct scr *scr, struct scr_pane_win *pw)
+{
+	const struct param *p;
+	char num[FMT_NUMLEN], lab[16];
+	attr_t sel;
+	int i, y, vw;
+
+	werase(pw->win);
+	wattrset(pw->win, crt_attr(CRT_HEAD));
+	mvwaddstr(pw->win, 0, 1, "Vehicle");
+	wattrset(pw->win, crt_attr(CRT_NORMAL));
+	if (scr->s->preset[0] != '\0') {
+		wprintw(pw->win, " ");
+		crt_addstr(pw->win, scr->s->preset, pw->w - 10);
+	}
+	sel = crt_attr(scr->focus == FOCUS_PARAM ? CRT_SELECT :
+	    CRT_SELECT_IDLE);
+	vw = pw->w - 1 - 1 - 5 - 7;	/* room for the value */
+	for (i = 0, y = 1; param_table[i].name != NULL && y < pw->h; i++, y++) {
+		p = &param_table[i];
+		wmove(pw->win, y, 0);
+		wattrset(pw->win, i == scr->psel ? sel : crt_attr(CRT_LABEL));
+		waddch(pw->win, ' ');
+		crt_addstr(pw->win, view_param_label(p, lab, sizeof lab), 4);
+		while (getcurx(pw->win) < 6)
+			waddch(pw->win, ' ');
+		if (i != scr->psel)
+			wattrset(pw->win, crt_attr(CRT_NORMAL));
+		fmt_num(num, param_get(p, scr->s));
+		wprintw(pw->win, "%*.*s ", vw, vw, num);
+		if (i != scr->psel)
+			wattrset(pw->win, crt_attr(CRT_UNIT));
+		crt_addstr(pw->win, p->unit, pw->w - 1 - getcurx(pw->win));
+		if (i == scr->psel)
+			while (getcurx(pw->win) < pw->w - 1)
+				waddch(pw->win, ' ');
+	}
+	wattrset(pw->win, crt_attr(CRT_FRAME));
+	for (y = 0; y < pw->h; y++) {
+		wmove(pw->win, y, pw->w - 1);
+		waddstr(pw->win, crt_glyph->vline);
+	}
+}
+
+/* Run "set NAME VALUE UNIT" for the selected parameter. */
+static void
+view_param_set(struct scr *scr, const struct param *p, const char *value)
+{
+	char *line;
+
+	xasprintf(&line, "set %s %s %s", p->name, value, p->unit);
+	scr_run_command(scr, line, 0);
+	free(line);
+}
+
+void
+view_param_step(struct scr *scr, int dir, int coarse)
+{
+	const struct param *p = &param_table[scr->psel];
+	char num[64];
+	double v;
+
+	v = param_get(p, scr->s) + dir * (coarse ? p->coarse : p->fine);
+	/* Twelve digits drop the binary noise of the sum (1.1400000001). */
+	snprintf(num, sizeof num, "%.12g", v);
+	if (strcmp(num, "-0") == 0)
+		strcpy(num, "0");
+	view_param_set(scr, p, num);
+}
+
+/* The typed value of a parameter has arrived. */
+static void
+view_param_typed(struct scr *scr, const char *text, void *arg)
+{
+	const struct param *p = arg;
+	char *line;
+
+	while (*text == ' ')
+		text++;
+	if (*text == '\0')
+		return;
+	xasprintf(&line, "set %s %s", p->name, text);
+	scr_run_command(scr, line, 0);
+	free(line);
+}
+
+void
+view_param_edit(struct scr *scr)
+{
+	const struct param *p = &param_table[scr->psel];
+	char *prompt, *range;
+
+	range = param_range(p);
+	xasprintf(&prompt, "%s (%s; default unit %s) = ", p->name, range,
+	    p->unit);
+	cmdline_open(scr, prompt, NULL, view_param_typed, (void *)p);
+	free(prompt);
+	free(range);
+}
+
+int
+view_law_count(void)
+{
+	int n;
+
+	for (n = 0; lawtext_kinds[n].name != NULL; n++)
+		;
+	return (n);
+}
+
+const char *
+view_law_word(int i)
+{
+	return (lawtext_kinds[i].name);
+}
+
+int
+view_law_index(const struct law *l)
+{
+	int i;
+
+	for (i = 0; lawtext_kinds[i].name != NULL; i++)
+		if (lawtext_kinds[i].kind == l->kind)
+			return (i);
+	return (0);
+}
+
+/* Is law kind i a table that needs points before it can be chosen? */
+static int
+view_law_is_table(int i)
+{
+	return (lawtext_kinds[i].kind == LAW_SPEED_TABLE ||
+	    lawtext_kinds[i].kind == LAW_STEER_TABLE);
+}
+
+/* The text of a law command for kind i, keeping the current settings. */
+static char *
+view_law_line(struct scr *scr, int i)
+{
+	struct law l;
+	char *text, *line;
+
+	if (lawtext_kinds[i].kind == scr->s->law.kind)
+		l = scr->s->law;
+	else {
+		law_init(&l, lawtext_kinds[i].kind);
+		if (l.kind == LAW_CONST && scr->s->law.kind != LAW_FRONT &&
+		    scr->s->ro_ok)
+			l.k = scr->s->ro.k;	/* start from the ratio in force */
+	}
+	text = lawtext_format(&l, 6);
+	xasprintf(&line, "law %s", text);
+	free(text);
+	return (line);
+}
+
+/* A law command typed on the ':' line has arrived. */
+static void
+view_law_typed(struct scr *scr, const char *text, void *arg)
+{
+	(void)arg;
+	scr_run_command(scr, text, 0);
+}
+
+void
+view_law_choose(struct scr *scr, int i)
+{
+	char *line;
+
+	scr->lsel = i;
+	if (view_law_is_table(i) && lawtext_kinds[i].kind !=
+	    scr->s->law.kind) {
+		/* A table needs its points: offer the defaults to edit. */
+		line = view_law_line(scr, i);
+		cmdline_open(scr, ":", line, view_law_typed, NULL);
+		free(line);
+		scr_set_status(scr, 0, "edit the points, then Enter "
+		    "(Esc leaves the law as it is)");
+		return;
+	}
+	line = view_law_line(scr, i);
+	scr_run_command(scr, line, 0);
+	free(line);
+}
+
+void
+view_law_edit(struct scr *scr)
+{
+	char *line;
+
+	line = view_law_line(scr, view_law_index(&scr->s->law));
+	cmdline_open(scr, ":", line, view_law_typed, NULL);
+	free(line);
+}
+
+void
+view_law_step(struct scr *scr, int dir, int coarse)
+{
+	struct law l;
+	char *text, *line, num[64];
+
+	if (scr->s->law.kind != LAW_CONST) {
+		scr_set_status(scr, 1, "+ and - change k of the const law; "
+		    "Enter edits the %s law", lawtext_name(scr->s->law.kind));
+		return;
+	}
+	l = scr->s->law;
+	l.k += dir * (coarse ? 0.1 : 0.01);
+	/* Round away the binary noise of repeated steps. */
+	snprintf(num, sizeof num, "%.12g", l.k);
+	l.k = strtod(num, NULL);
+	text = lawtext_format(&l, 6);
+	xasprintf(&line, "law %s", text);
+	scr_run_command(scr, line, 0);
+	free(text);
+	free(line);
+}

@@ -1,0 +1,276 @@
+/*
+ * view-plot.c -- the yaw-rate and lateral-acceleration step responses.
+ *
+ * The model gives the exact response of (7) on a time grid (resp_grid);
+ * this file picks the time span, converts to display units, and hands
+ * the curves to plot_render, colouring each cell by the curve that owns
+ * it.  Under the current response goes the front-steer response of the
+ * same car at the same speed and step, and, when pinned, an earlier
+ * response kept for comparison.  Above u_crit the curves grow without
+ * bound, so they are clipped at a few times the stable levels and the
+ * plot says so.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot.h"
+#include "util.h"
+#include "view.h"
+
+#define PLOT_PTS	1025	/* samples per curve, at most */
+#define RAD2DEG		(180.0 / 3.14159265358979323846)
+
+enum { CURVE_NOW, CURVE_REF, CURVE_PIN, CURVE_N };
+
+/* Samples shared by both plots; one frame draws them in turn. */
+static double	plot_t[PLOT_PTS];
+static double	plot_y[CURVE_N][PLOT_PTS];
+
+/* The smallest 1-2-5 number at or above x. */
+static double
+plot_nice(double x)
+{
+	double p, m;
+
+	p = pow(10.0, floor(log10(x)));
+	m = x / p;
+	if (m <= 1.0)
+		return (p);
+	if (m <= 2.0)
+		return (2.0 * p);
+	if (m <= 5.0)
+		return (5.0 * p);
+	return (10.0 * p);
+}
+
+/*
+ * The time span: about five times the slowest time constant of (7),
+ * from the model's eigenvalues, rounded to a 1-2-5 number of seconds.
+ */
+static double
+plot_span(const struct session *s)
+{
+	double slow;
+
+	if (!s->ro_ok)
+		return (2.0);
+	slow = fabs(s->ro.eig_re[0]) < fabs(s->ro.eig_re[1]) ?
+	    fabs(s->ro.eig_re[0]) : fabs(s->ro.eig_re[1]);
+	if (!s->ro.stable || slow < 1e-3)
+		return (2.0);
+	return (fmin(20.0, fmax(0.5, plot_nice(5.0 / slow))));
+}
+
+/* Sample one response's output var into y, in display units. */
+static void
+plot_sample(const struct resp *r, enum resp_var var, double dt, size_t n,
+    double *y)
+{
+	size_t i;
+
+	if (var == RESP_R) {
+		resp_grid(r, dt, n, NULL, y, NULL);
+		for (i = 0; i < n; i++)
+			y[i] *= RAD2DEG;
+	} else {
+		resp_grid(r, dt, n, NULL, NULL, y);
+		for (i = 0; i < n; i++)
+			y[i] /= MDL_G;
+	}
+}
+
+/* Clip an unstable curve to +-lim so that the stable ones stay legible. */
+static int
+plot_clip(double *y, size_t n, double lim)
+{
+	size_t i;
+	int clipped = 0;
+
+	for (i = 0; i < n; i++) {
+		if (!isfinite(y[i]) || y[i] > lim) {
+			y[i] = lim;
+			clipped = 1;
+		} else if (y[i] < -lim) {
+			y[i] = -lim;
+			clipped = 1;
+		}
+	}
+	return (clipped);
+}
+
+/* The largest magnitude of y[0..n-1]. */
+static double
+plot_maxabs(const double *y, size_t n)
+{
+	double m = 0.0;
+	size_t i;
+
+	for (i = 0; i < n; i++)
+		if (isfinite(y[i]) && fabs(y[i]) > m)
+			m = fabs(y[i]);
+	return (m);
+}
+
+int
+view_plot_pin(struct scr *scr)
+{
+	const char *why;
+
+	if (scr->pinned) {
+		scr->pinned = 0;
+		return (0);
+	}
+	if (resp_init(&scr->pin, &scr->s->veh, &scr->s->law, scr->s->u,
+	    scr->s->df, &why) != 0) {
+		scr_set_status(scr, 1, "cannot pin: %s", why);
+		return (-1);
+	}
+	scr->pinned = 1;
+	return (1);
+}
+
+void
+view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
+{
+	struct session *s = scr->s;
+	struct plot_spec spec;
+	struct plot_grid g;
+	struct resp now, ref;
+	struct law front;
+	const char *why;
+	char *cause, note[128];
+	attr_t role[PLOT_MAX_SERIES];
+	double T, dt, lim;
+	size_t n, i;
+	int have_now, have_ref, row, col, clipped, unstable;
+
+	werase(pw->win);
+	memset(&spec, 0, sizeof spec);
+	spec.width = pw->w;
+	spec.height = pw->h;
+	spec.ascii = scr->ascii;
+	spec.xlabel = "t [s]";
+	if (var == RESP_R) {
+		spec.title = "yaw rate r, step in front steer";
+		spec.ylabel = "r [deg/s]";
+	} else {
+		spec.title = "lateral acceleration Ay, step in front steer";
+		spec.ylabel = "Ay [g]";
+	}
+
+	T = plot_span(s);
+	n = (size_t)(2 * pw->w + 1);
+	if (n > PLOT_PTS)
+		n = PLOT_PTS;
+	dt = T / (double)(n - 1);
+	for (i = 0; i < n; i++)
+		plot_t[i] = (double)i * dt;
+
+	have_now = resp_init(&now, &s->veh, &s->law, s->u, s->df, &why) == 0;
+	law_init(&front, LAW_FRONT);
+	have_ref = scr->show_ref && s->law.kind != LAW_FRONT &&
+	    resp_init(&ref, &s->veh, &front, s->u, s->df, &why) == 0;
+	if (!have_now) {
+		wattrset(pw->win, crt_attr(CRT_ERROR));
+		mvwprintw(pw->win, pw->h / 2, 1, "no response: ");
+		crt_addstr(pw->win, why, pw->w - 15);
+		return;
+	}
+
+	/* Clip what grows without bound to a few times the stable levels. */
+	unstable = !now.stable;
+	plot_sample(&now, var, dt, n, plot_y[CURVE_NOW]);
+	lim = 0.0;
+	if (have_ref) {
+		plot_sample(&ref, var, dt, n, plot_y[CURVE_REF]);
+		if (ref.stable)
+			lim = fmax(lim, plot_maxabs(plot_y[CURVE_REF], n));
+	}
+	if (scr->pinned) {
+		plot_sample(&scr->pin, var, dt, n, plot_y[CURVE_PIN]);
+		if (scr->pin.stable)
+			lim = fmax(lim, plot_maxabs(plot_y[CURVE_PIN], n));
+	}
+	if (now.stable)
+		lim = fmax(lim, plot_maxabs(plot_y[CURVE_NOW], n));
+	else if (lim == 0.0)
+		lim = plot_maxabs(plot_y[CURVE_NOW], n / 3 + 1);
+	lim = lim > 0.0 ? 3.0 * lim : 1.0;
+	clipped = 0;
+	if (!now.stable)
+		clipped |= plot_clip(plot_y[CURVE_NOW], n, lim);
+	if (have_ref && !ref.stable)
+		clipped |= plot_clip(plot_y[CURVE_REF], n, lim);
+	if (scr->pinned && !scr->pin.stable)
+		clipped |= plot_clip(plot_y[CURVE_PIN], n, lim);
+
+	/* The series, current first so that it is drawn on top. */
+	spec.nseries = 0;
+	spec.series[spec.nseries] = (struct plot_series){ plot_t,
+	    plot_y[CURVE_NOW], n, s->law.kind == LAW_FRONT ? "front" :
+	    "4WS" };
+	role[spec.nseries++] = crt_attr(CRT_CURVE);
+	if (scr->pinned) {
+		spec.series[spec.nseries] = (struct plot_series){ plot_t,
+		    plot_y[CURVE_PIN], n, "pinned" };
+		role[spec.nseries++] = crt_attr(CRT_PIN);
+	}
+	if (have_ref) {
+		spec.series[spec.nseries] = (struct plot_series){ plot_t,
+		    plot_y[CURVE_REF], n, "front only" };
+		role[spec.nseries++] = crt_attr(CRT_REF);
+	}
+	/* The steady state of the current law, from the readouts. */
+	if (s->ro_ok && var == RESP_R && s->ro.r_ss.none == NULL) {
+		spec.nhlines = 1;
+		spec.hline[0] = s->ro.r_ss.value * RAD2DEG;
+	} else if (s->ro_ok && var == RESP_AY && s->ro.Ay_ss.none == NULL) {
+		spec.nhlines = 1;
+		spec.hline[0] = s->ro.Ay_ss.value / MDL_G;
+	}
+	if (unstable || clipped) {
+		snprintf(note, sizeof note, "UNSTABLE above u_crit: "
+		    "the response grows without bound (clipped)");
+		spec.note = note;
+	}
+
+	if (plot_render(&spec, &g, &cause) != 0) {
+		wattrset(pw->win, crt_attr(CRT_ERROR));
+		mvwaddstr(pw->win, 0, 0, "");
+		crt_addstr(pw->win, cause, pw->w);
+		free(cause);
+		return;
+	}
+
+	/* Draw the grid in runs of cells that share an owner. */
+	for (row = 0; row < g.height && row < pw->h; row++) {
+		const char *p = g.line[row], *run;
+		int owner, len;
+
+		wmove(pw->win, row, 0);
+		col = 0;
+		while (*p != '\0' && col < g.width && col < pw->w) {
+			owner = g.owner[row * g.width + col];
+			run = p;
+			do {
+				len = 1;
+				if ((unsigned char)*p >= 0xc0)
+					while (((unsigned char)p[len] & 0xc0) ==
+					    0x80)
+						len++;
+				p += len;
+				col++;
+			} while (*p != '\0' && col < g.width && col < pw->w &&
+			    g.owner[row * g.width + col] == owner);
+			wattrset(pw->win, owner == 0 || owner > spec.nseries ?
+			    crt_attr(CRT_FRAME) : role[owner - 1]);
+			waddnstr(pw->win, run, (int)(p - run));
+		}
+	}
+	plot_free(&g);
+}

@@ -1,0 +1,228 @@
+/*
+ * view-readout.c -- the law chooser line and the live readouts.
+ *
+ * Every number here is a field of the session's struct mdl_readouts,
+ * named, scaled and explained by readout_table[]; this file only lays
+ * them out.  A quantity that does not exist in the current state shows
+ * "none" and the model's reason, and the explain key shows the paper's
+ * equation and the paragraph behind the selected readout.
+ */
+
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmt.h"
+#include "lawtext.h"
+#include "readout.h"
+#include "util.h"
+#include "view.h"
+
+/* The readouts on the screen, in order, in two columns. */
+static const char *const view_readouts[] = {
+	"K", "u_char", "u_crit", "Q", "t*", "k", "r_ss",
+	"Ay_ss", "beta_ss", "R", "t90_r", "t90_Ay", "wn", "zeta"
+};
+#define VIEW_NREADOUTS	((int)(sizeof view_readouts / sizeof view_readouts[0]))
+#define VIEW_RO_ROWS	7
+
+int
+view_readout_count(void)
+{
+	return (VIEW_NREADOUTS);
+}
+
+/* The readout's name as shown: Greek letters when UTF-8 is on. */
+static const char *
+view_readout_label(const char *name, char *buf, size_t len)
+{
+	if (strcmp(name, "beta_ss") == 0)
+		snprintf(buf, len, "%s_ss", crt_glyph->beta);
+	else if (strcmp(name, "wn") == 0)
+		snprintf(buf, len, "%sn", crt_glyph->omega);
+	else if (strcmp(name, "zeta") == 0)
+		snprintf(buf, len, "%s", crt_glyph->zeta);
+	else
+		snprintf(buf, len, "%s", name);
+	return (buf);
+}
+
+/* Draw the law chooser: every kind, the one in force marked. */
+static void
+view_law_draw(struct scr *scr, struct scr_pane_win *pw)
+{
+	const struct lawtext_kind *k;
+	int i, cur, room;
+	char num[FMT_NUMLEN], *text;
+	WINDOW *w = pw->win;
+
+	cur = view_law_index(&scr->s->law);
+	wmove(w, 0, 1);
+	wattrset(w, crt_attr(CRT_HEAD));
+	waddstr(w, "Law");
+	for (i = 0; (k = &lawtext_kinds[i])->name != NULL; i++) {
+		if (getcurx(w) + (int)strlen(k->name) + 3 > pw->w)
+			break;
+		wattrset(w, crt_attr(CRT_NORMAL));
+		waddch(w, i == cur ? '[' : ' ');
+		if (scr->focus == FOCUS_LAW && i == scr->lsel)
+			wattrset(w, crt_attr(CRT_SELECT));
+		else if (i == cur)
+			wattrset(w, crt_attr(CRT_CHOSEN));
+		waddstr(w, k->name);
+		wattrset(w, crt_attr(CRT_NORMAL));
+		waddch(w, i == cur ? ']' : ' ');
+	}
+
+	/* The ratio in force and the law's settings. */
+	wmove(w, 1, 1);
+	wattrset(w, crt_attr(CRT_LABEL));
+	waddstr(w, "k ");
+	wattrset(w, crt_attr(CRT_NORMAL));
+	waddstr(w, scr->s->ro_ok ? fmt_num(num, scr->s->ro.k) : "none");
+	wattrset(w, crt_attr(CRT_LABEL));
+	waddstr(w, "  k_L ");
+	wattrset(w, crt_attr(CRT_NORMAL));
+	waddstr(w, scr->s->ro_ok ? fmt_num(num, scr->s->ro.kL) : "none");
+	waddstr(w, "  ");
+	room = pw->w - getcurx(w) - 1;
+	if (room > 4) {
+		text = lawtext_format(&scr->s->law, 4);
+		wattrset(w, crt_attr(CRT_UNIT));
+		if (crt_width(text) > room) {
+			crt_addstr(w, text, room - crt_width(crt_glyph->ellipsis));
+			waddstr(w, crt_glyph->ellipsis);
+		} else
+			crt_addstr(w, text, room);
+		free(text);
+	}
+}
+
+/* Draw readout i at (y, x), cw cells wide. */
+static void
+view_readout_cell(struct scr *scr, WINDOW *w, int i, int y, int x, int cw)
+{
+	const struct readout *r;
+	const char *none;
+	char num[FMT_NUMLEN], lab[16], *text;
+	double v;
+	int used, selected;
+
+	selected = i == scr->rsel;
+	wmove(w, y, x);
+	wattrset(w, selected ? crt_attr(scr->focus == FOCUS_READOUT ?
+	    CRT_SELECT : CRT_SELECT_IDLE) : crt_attr(CRT_LABEL));
+	if ((r = readout_find(view_readouts[i])) == NULL) {
+		crt_addstr(w, view_readouts[i], cw);
+		return;
+	}
+	used = crt_addstr(w, view_readout_label(r->name, lab, sizeof lab), 7);
+	for (; used < 8; used++)
+		waddch(w, ' ');
+	if (readout_value(r, scr->s, &v, &none) == 0) {
+		if (!selected)
+			wattrset(w, crt_attr(CRT_NORMAL));
+		fmt_num(num, v);
+		used += crt_addstr(w, num, cw - used);
+		if (*r->unit != '\0' && used + 1 < cw) {
+			waddch(w, ' ');
+			used++;
+			if (!selected)
+				wattrset(w, crt_attr(CRT_UNIT));
+			used += crt_addstr(w, r->unit, cw - used);
+		}
+	} else {
+		if (!selected)
+			wattrset(w, crt_attr(CRT_NONE));
+		xasprintf(&text, "none (%s)", none);
+		if (crt_width(text) > cw - used) {
+			used += crt_addstr(w, text, cw - used -
+			    crt_width(crt_glyph->ellipsis));
+			waddstr(w, crt_glyph->ellipsis);
+			used += crt_width(crt_glyph->ellipsis);
+		} else
+			used += crt_addstr(w, text, cw - used);
+		free(text);
+	}
+	if (selected)
+		for (; used < cw - 1; used++)
+			waddch(w, ' ');
+}
+
+void
+view_info_draw(struct scr *scr, struct scr_pane_win *pw)
+{
+	struct session *s = scr->s;
+	WINDOW *w = pw->win;
+	char num[FMT_NUMLEN], num2[FMT_NUMLEN];
+	int i, cw, y;
+
+	werase(w);
+	view_law_draw(scr, pw);
+	cw = (pw->w - 1) / 2;
+	for (i = 0; i < VIEW_NREADOUTS; i++) {
+		y = 2 + i % VIEW_RO_ROWS;
+		if (y >= pw->h)
+			continue;
+		view_readout_cell(scr, w, i, y, 1 + (i / VIEW_RO_ROWS) * cw,
+		    cw);
+	}
+
+	/* The stability flag, where nobody can miss it. */
+	y = 2 + VIEW_RO_ROWS;
+	if (y >= pw->h)
+		return;
+	wmove(w, y, 1);
+	if (!s->ro_ok) {
+		wattrset(w, crt_attr(CRT_ERROR));
+		crt_addstr(w, s->ro_why, pw->w - 2);
+	} else if (!s->ro.stable) {
+		wattrset(w, crt_attr(CRT_UNSTABLE));
+		waddstr(w, " UNSTABLE ");
+		wattrset(w, crt_attr(CRT_ERROR));
+		waddch(w, ' ');
+		if (s->ro.ucrit.none == NULL) {
+			wprintw(w, "u = %s m/s is above u_crit = %s m/s",
+			    fmt_num(num, s->u), fmt_num(num2,
+			    s->ro.ucrit.value));
+		} else
+			crt_addstr(w, "the response grows without bound",
+			    pw->w - getcurx(w) - 1);
+	} else {
+		wattrset(w, crt_attr(CRT_NONE));
+		wprintw(w, "stable: eigenvalues %s", fmt_num(num,
+		    s->ro.eig_re[0]));
+		if (s->ro.eig_im[0] != 0.0)
+			wprintw(w, " %s %sj", s->ro.eig_im[0] < 0 ? "-" : "+",
+			    fmt_num(num2, s->ro.eig_im[0] < 0 ?
+			    -s->ro.eig_im[0] : s->ro.eig_im[0]));
+		else
+			wprintw(w, ", %s", fmt_num(num2, s->ro.eig_re[1]));
+		waddstr(w, " 1/s");
+	}
+}
+
+void
+view_readout_explain(struct scr *scr)
+{
+	const struct readout *r;
+	char *value, *title, *body;
+
+	if ((r = readout_find(view_readouts[scr->rsel])) == NULL)
+		return;
+	value = readout_format(r, scr->s);
+	if (*r->eq != '\0')
+		xasprintf(&title, "%s: %s, equation %s", r->name, r->label,
+		    r->eq);
+	else
+		xasprintf(&title, "%s: %s", r->name, r->label);
+	xasprintf(&body, "%s = %s\n\n%s%s%s%s", r->name, value, r->text,
+	    *r->eq != '\0' ? "\n\nPaper equation: " : "", r->eq,
+	    *r->eq != '\0' ? " (SAE 880643)." : "");
+	scr_popup(scr, title, body);
+	free(value);
+	free(title);
+	free(body);
+}
