@@ -15,8 +15,10 @@
 extern const struct cmd_entry cmd_expect_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_law_entry;
+extern const struct cmd_entry cmd_load_entry;
 extern const struct cmd_entry cmd_preset_entry;
 extern const struct cmd_entry cmd_quit_entry;
+extern const struct cmd_entry cmd_save_entry;
 extern const struct cmd_entry cmd_set_entry;
 extern const struct cmd_entry cmd_show_entry;
 
@@ -24,8 +26,10 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_expect_entry,
 	&cmd_help_entry,
 	&cmd_law_entry,
+	&cmd_load_entry,
 	&cmd_preset_entry,
 	&cmd_quit_entry,
+	&cmd_save_entry,
 	&cmd_set_entry,
 	&cmd_show_entry,
 	NULL
