@@ -42,7 +42,8 @@ MODEL_TESTS =
 TUI_TESTS =
 SCREEN_TESTS =
 LESSON_TESTS =
-STATE_TESTS =
+STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
+	tests/badinput.sh tests/signals.sh tests/load.sh
 check_PROGRAMS =
 TESTS = $(MODEL_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
 EXTRA_DIST = autogen.sh tests/tap.h tests/lib.sh
@@ -53,3 +54,34 @@ AM_TESTS_ENVIRONMENT = \
 	STEERLAB='$(abs_top_builddir)/steerlab'; export STEERLAB; \
 	srcdir='$(abs_top_srcdir)'; export srcdir; \
 	LESSONDIR='$(abs_top_srcdir)/lessons'; export LESSONDIR;
+
+# libFuzzer harnesses: ./configure --enable-fuzzing CC=clang.  They link
+# a library of every TUI source built with main() renamed (libFuzzer
+# brings its own) and file writes compiled out (STEERLAB_FUZZING).
+if FUZZING
+FUZZ_CFLAGS = -fsanitize=fuzzer-no-link,address,undefined \
+	-fno-omit-frame-pointer
+FUZZ_LINK = -fsanitize=fuzzer,address,undefined
+noinst_LIBRARIES += fuzz/libfuzztui.a
+fuzz_libfuzztui_a_SOURCES = $(steerlab_SOURCES)
+fuzz_libfuzztui_a_CPPFLAGS = $(AM_CPPFLAGS) -DSTEERLAB_FUZZING \
+	-Dmain=steerlab_main
+fuzz_libfuzztui_a_CFLAGS = $(AM_CFLAGS) -Wno-missing-prototypes \
+	$(FUZZ_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
+FUZZ_LDADD = fuzz/libfuzztui.a model/libmodel.a $(CURSES_LIBS) \
+	$(READLINE_LIBS) -lm
+noinst_PROGRAMS = fuzz/cmd_fuzzer fuzz/lesson_fuzzer fuzz/state_fuzzer
+fuzz_cmd_fuzzer_SOURCES = fuzz/cmd_fuzzer.c
+fuzz_cmd_fuzzer_CFLAGS = $(AM_CFLAGS) $(FUZZ_CFLAGS)
+fuzz_cmd_fuzzer_LDFLAGS = $(FUZZ_LINK)
+fuzz_cmd_fuzzer_LDADD = $(FUZZ_LDADD)
+fuzz_lesson_fuzzer_SOURCES = fuzz/lesson_fuzzer.c
+fuzz_lesson_fuzzer_CFLAGS = $(AM_CFLAGS) $(FUZZ_CFLAGS)
+fuzz_lesson_fuzzer_LDFLAGS = $(FUZZ_LINK)
+fuzz_lesson_fuzzer_LDADD = $(FUZZ_LDADD)
+fuzz_state_fuzzer_SOURCES = fuzz/state_fuzzer.c
+fuzz_state_fuzzer_CFLAGS = $(AM_CFLAGS) $(FUZZ_CFLAGS)
+fuzz_state_fuzzer_LDFLAGS = $(FUZZ_LINK)
+fuzz_state_fuzzer_LDADD = $(FUZZ_LDADD)
+endif
+EXTRA_DIST += fuzz/cmd.dict fuzz/corpus-cmd fuzz/corpus-lesson fuzz/corpus-state

@@ -1,0 +1,171 @@
+#!/bin/sh
+# restricted.sh -- restricted mode (--restricted, STEERLAB_RESTRICTED):
+# every file write is refused, every read outside the lesson directories
+# is refused, each with a message saying restricted mode refused it; and
+# no mode of steerlab runs a shell or another program.
+
+. "${srcdir:-.}/tests/lib.sh"
+
+cd "$T" || exit 1
+
+lessons=$T/lessons
+mkdir -p "$lessons"
+"$STEERLAB" -c 'set u 33; save lessons/lab.state' </dev/null >/dev/null 2>&1
+"$STEERLAB" -c 'set u 34; save outside.state' </dev/null >/dev/null 2>&1
+check "setup: files to load exist" [ -f lessons/lab.state ]
+check "setup: file outside exists" [ -f outside.state ]
+ln -s "$T/outside.state" "$lessons/sneaky.state"
+ln -s "$T" "$lessons/up"
+
+# snapshot: every file under T except the output files of run.
+snapshot() {
+	find "$T" -path "$T/out" -prune -o -path "$T/err" -prune -o \
+	    -path "$T/snap.*" -prune -o -print | sort
+	find "$T" -type f ! -name out ! -name err ! -name 'snap.*' \
+	    -exec cksum {} + | sort
+}
+
+# refused HOW CMD WHAT: CMD is refused in restricted mode (HOW: flag or
+# env), the message says so, and the session goes on.
+refused() {
+	how=$1
+	cmd=$2
+	what=$3
+	snapshot >"$T/snap.before"
+	if [ "$how" = flag ]; then
+		runin "$(printf '%s\nshow u\n' "$cmd")" --restricted \
+		    --lesson-dir "$lessons"
+	else
+		printf '%s\nshow u\n' "$cmd" | STEERLAB_RESTRICTED=1 \
+		    STEERLAB_LESSONS=$lessons "$STEERLAB" >"$T/out" 2>"$T/err"
+		rc=$?
+		out=$(cat "$T/out")
+		err=$(cat "$T/err")
+	fi
+	snapshot >"$T/snap.after"
+	if [ "$rc" -ne 0 ] && has_err "restricted mode" && has "u = 25 m/s" &&
+	    cmp -s "$T/snap.before" "$T/snap.after"; then
+		ok 0 "restricted ($how): $what refused"
+	else
+		ok 1 "restricted ($how): $what refused"
+		diag "rc=$rc" "$err" "$out"
+		diff "$T/snap.before" "$T/snap.after" | diag
+	fi
+}
+
+for how in flag env; do
+	refused $how "save new.state" "save to a new file"
+	refused $how "save outside.state" "save over a file"
+	refused $how "save $lessons/lab.state" "save into a lesson directory"
+	refused $how "load outside.state" "load outside the lesson directories"
+	refused $how "load $lessons/sneaky.state" "load through a link out"
+	refused $how "load $lessons/up/outside.state" "load through a dir link"
+	refused $how "load $lessons/../outside.state" "load with .."
+	refused $how "load /etc/passwd" "load of a system file"
+	refused $how "load nosuch.state" "load of a missing file"
+	refused $how "step; export csv out.csv" "export csv"
+	refused $how "step; export gnuplot out.gp" "export gnuplot"
+	refused $how "step; export octave out.m" "export octave"
+	refused $how "record transcript.txt" "record"
+	refused $how "report report.md" "report"
+done
+
+# Loading from a lesson directory is allowed.
+runin "$(printf 'load %s\nshow u\n' "$lessons/lab.state")" --restricted \
+    --lesson-dir "$lessons"
+check "restricted: load inside a lesson directory works" has "u = 33 m/s"
+printf 'load %s\nshow u\n' "$lessons/lab.state" | STEERLAB_RESTRICTED=1 \
+    STEERLAB_LESSONS=$lessons "$STEERLAB" >"$T/out" 2>"$T/err"
+out=$(cat "$T/out")
+check "restricted (env): load inside STEERLAB_LESSONS works" \
+    has "u = 33 m/s"
+
+# STEERLAB_RESTRICTED=0 or empty does not restrict.
+for v in 0 ''; do
+	rm -f free.state
+	STEERLAB_RESTRICTED=$v "$STEERLAB" -c 'save free.state' \
+	    </dev/null >/dev/null 2>&1
+	check "STEERLAB_RESTRICTED='$v' does not restrict" [ -f free.state ]
+done
+
+# Command-line writes: --record and --resume.
+snapshot >"$T/snap.before"
+run --restricted --record rec.txt -c 'show u'
+snapshot >"$T/snap.after"
+check "restricted: --record refused" has_err "restricted mode"
+check "restricted: --record wrote nothing" \
+    cmp -s "$T/snap.before" "$T/snap.after"
+"$STEERLAB" -c 'set u 29; save x.state' </dev/null >/dev/null 2>&1
+run --restricted --resume -c 'show u'
+check "restricted: --resume refused" has_err "restricted mode"
+
+# A hang-up in restricted mode saves nothing.
+rm -rf "$XDG_STATE_HOME/steerlab"
+mkfifo "$T/in"
+STEERLAB_RESTRICTED=1 "$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
+pid=$!
+exec 3>"$T/in"
+echo 'show u' >&3
+deadline=$(($(date +%s) + 20))
+until grep -q 'u = ' "$T/out" 2>/dev/null || [ "$(date +%s)" -ge "$deadline" ]
+do
+	sleep 0.05
+done
+kill -HUP "$pid"
+wait "$pid"
+exec 3>&-
+err=$(cat "$T/err")
+check "restricted: hang-up says nothing is saved" has_err "not saved"
+check "restricted: hang-up wrote no resume file" \
+    [ ! -e "$XDG_STATE_HOME/steerlab/resume.state" ]
+
+# The REPL keeps a history file, mode 0600, except in restricted mode
+# (checked when tmux is here to give the REPL a terminal).
+# repl ENV...: type two commands into a REPL run with ENV, then quit.
+repl() {
+	sock=steerlab-restricted-$$
+	rm -rf "$XDG_STATE_HOME/steerlab"
+	tmux -L "$sock" -f /dev/null new-session -d -x 80 -y 24 \
+	    "env $* $STEERLAB --repl"
+	tmux -L "$sock" send-keys 'set u 26' Enter 'show u' Enter
+	deadline=$(($(date +%s) + 20))
+	until tmux -L "$sock" capture-pane -p 2>/dev/null |
+	    grep -q 'u = 26 m/s' || [ "$(date +%s)" -ge "$deadline" ]; do
+		sleep 0.1
+	done
+	tmux -L "$sock" send-keys 'quit' Enter
+	deadline=$(($(date +%s) + 20))
+	while tmux -L "$sock" has-session 2>/dev/null &&
+	    [ "$(date +%s)" -lt "$deadline" ]; do
+		sleep 0.1
+	done
+	tmux -L "$sock" kill-server 2>/dev/null
+	hist=$(ls "$XDG_STATE_HOME"/steerlab/*hist* 2>/dev/null | head -n 1)
+}
+if command -v tmux >/dev/null 2>&1; then
+	repl STEERLAB_RESTRICTED=0
+	check "REPL: keeps a history file" [ -n "$hist" ]
+	check "REPL: the history file is mode 0600" \
+	    [ "$(stat -c %a "$hist" 2>/dev/null)" = 600 ]
+	repl STEERLAB_RESTRICTED=1
+	check "restricted REPL: no history file" [ -z "$hist" ]
+else
+	for t in "REPL: history" "restricted REPL: no history"; do
+		TAP_N=$((TAP_N + 1))
+		echo "ok $TAP_N - $t # SKIP no tmux"
+	done
+fi
+
+# No mode runs a shell or another program: the source calls none of the
+# functions that would.
+src=$srcdir
+hits=$(grep -nE '\b(system|popen|execl|execlp|execle|execv|execvp|execvpe|fexecve|posix_spawnp?|fork|vfork|wordexp)[[:space:]]*\(' \
+    "$src"/tui/*.c "$src"/model/*.c 2>/dev/null |
+    grep -vE '^[^:]+:[0-9]+:[[:space:]]*(/?\*|//)')
+check "no system, popen, exec, spawn or fork in the source" [ -z "$hits" ]
+[ -n "$hits" ] && diag "$hits"
+check "the binary imports none of them" sh -c '! nm -D "$1" 2>/dev/null |
+    grep -qwE "U (system|popen|execl|execlp|execle|execv|execvp|execvpe|posix_spawn|posix_spawnp|fork|vfork|wordexp)(@.*)?"' \
+    sh "$STEERLAB"
+
+tap_done
