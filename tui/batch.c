@@ -11,6 +11,7 @@
 
 #include "batch.h"
 #include "cmd.h"
+#include "signals.h"
 #include "util.h"
 
 /* Print NAME:LINE: MESSAGE on stderr. */
@@ -44,6 +45,7 @@ batch_line(struct session *s, const char *line, const char *name,
 		return;
 	}
 	for (i = 0; i < list.n && !st->quit; i++) {
+		signals_check(s);
 		cause = NULL;
 		rv = cmd_run(s, list.cmd[i].argc, list.cmd[i].argv, o, &cause);
 		if (rv == CMD_ERROR) {
@@ -57,7 +59,7 @@ batch_line(struct session *s, const char *line, const char *name,
 		free(cause);
 	}
 	cmd_list_free(&list);
-	fflush(stdout);
+	signals_flush_stdout(s);
 }
 
 /* Read one line, however long, keeping at most CMD_LINE_MAX + 1 bytes. */
@@ -105,6 +107,7 @@ batch_file(struct session *s, FILE *f, const char *name, struct out *o,
 	int nul;
 
 	while (!st->quit && batch_read_line(f, &line, &len, &nul) == 0) {
+		signals_check(s);
 		lineno++;
 		if (len > CMD_LINE_MAX || nul) {
 			if (nul)

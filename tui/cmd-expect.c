@@ -32,8 +32,7 @@ const struct cmd_entry cmd_expect_entry = {
 	.lower = 3,
 	.upper = 3,
 	.usage = "NAME VALUE TOL",
-	.help = "check that a parameter or readout is VALUE within TOL "
-	    "(absolute, or N%)",
+	.help = "check that a parameter or readout is VALUE within TOL (or N%)",
 	.exec = cmd_expect_exec
 };
 

@@ -24,34 +24,96 @@ const struct cmd_entry cmd_help_entry = {
 	.lower = 0,
 	.upper = 1,
 	.usage = "[COMMAND | NAME]",
-	.help = "list the commands, or explain a command, parameter, readout "
-	    "or law",
+	.help = "list the commands, or explain a command, parameter or readout",
 	.exec = cmd_help_exec
 };
 
-/* Print every command with its one-line help. */
+/* Order commands by name. */
+static int
+cmd_help_cmp(const void *a, const void *b)
+{
+	const struct cmd_entry *const *x = a, *const *y = b;
+
+	return (strcmp((*x)->name, (*y)->name));
+}
+
+/* Print text indented, wrapped to fit width columns. */
+static void
+cmd_help_wrap(struct out *o, const char *text, int indent, int width)
+{
+	const char *p = text, *end, *brk;
+	int room = width - indent;
+
+	if (room < 20)
+		room = 20;
+	while (*p != '\0') {
+		end = p + strlen(p);
+		if (end - p > room) {
+			for (brk = p + room; brk > p && *brk != ' '; brk--)
+				continue;
+			if (brk == p)
+				brk = p + room;
+			end = brk;
+		}
+		out_printf(o, "%*s%.*s\n", indent, "", (int)(end - p), p);
+		p = end;
+		while (*p == ' ')
+			p++;
+	}
+}
+
+/* Print a heading and the names of the readouts, laws or parameters. */
+static void
+cmd_help_names(struct out *o, const char *heading, const struct readout *r,
+    const struct lawtext_kind *k)
+{
+	const struct param *p;
+	char *list = xstrdup(""), *t;
+
+	if (r != NULL) {
+		for (; r->name != NULL; r++) {
+			xasprintf(&t, "%s%s%s", list, *list ? " " : "", r->name);
+			free(list);
+			list = t;
+		}
+	} else if (k != NULL) {
+		for (; k->name != NULL; k++) {
+			xasprintf(&t, "%s%s%s", list, *list ? " " : "", k->name);
+			free(list);
+			list = t;
+		}
+	} else {
+		for (p = param_table; p->name != NULL; p++) {
+			xasprintf(&t, "%s%s%s", list, *list ? " " : "", p->name);
+			free(list);
+			list = t;
+		}
+	}
+	out_printf(o, "%s\n", heading);
+	cmd_help_wrap(o, list, 2, o->width > 0 ? o->width : 80);
+	free(list);
+}
+
+/* Print every command with its one-line help, then the names. */
 static void
 cmd_help_list(struct out *o)
 {
-	const struct cmd_entry **ce;
-	const struct param *p;
-	const struct readout *r;
-	const struct lawtext_kind *k;
+	const struct cmd_entry **ce, **sorted;
+	size_t n = 0, i;
 
+	for (ce = cmd_table; *ce != NULL; ce++)
+		n++;
+	sorted = xcalloc(n, sizeof *sorted);
+	memcpy(sorted, cmd_table, n * sizeof *sorted);
+	qsort(sorted, n, sizeof *sorted, cmd_help_cmp);
 	out_printf(o, "Commands (a unique prefix is enough; "
 	    "help COMMAND for more):\n");
-	for (ce = cmd_table; *ce != NULL; ce++)
-		out_printf(o, "  %-8s %s\n", (*ce)->name, (*ce)->help);
-	out_printf(o, "Parameters:");
-	for (p = param_table; p->name != NULL; p++)
-		out_printf(o, " %s", p->name);
-	out_printf(o, "\nReadouts:");
-	for (r = readout_table; r->name != NULL; r++)
-		out_printf(o, " %s", r->name);
-	out_printf(o, "\nLaws:");
-	for (k = lawtext_kinds; k->name != NULL; k++)
-		out_printf(o, " %s", k->name);
-	out_printf(o, "\n");
+	for (i = 0; i < n; i++)
+		out_printf(o, "  %-8s %s\n", sorted[i]->name, sorted[i]->help);
+	free(sorted);
+	cmd_help_names(o, "Parameters:", NULL, NULL);
+	cmd_help_names(o, "Readouts:", readout_table, NULL);
+	cmd_help_names(o, "Laws:", NULL, lawtext_kinds);
 }
 
 /* Print one command's usage and help. */
@@ -92,16 +154,20 @@ cmd_help_exec(struct session *s, int argc, char **argv, struct out *o,
 	}
 	if ((p = param_find(argv[1])) != NULL) {
 		range = param_range(p);
-		out_printf(o, "%s [%s]: %s; %s\n", p->name, p->unit, p->text,
-		    range);
+		out_printf(o, "%s [%s]: %s\n", p->name, p->unit, p->label);
+		xasprintf(&c, "%s; %s.", p->text, range);
+		cmd_help_wrap(o, c, 2, o->width > 0 ? o->width : 80);
+		free(c);
+		c = NULL;
 		free(range);
 		return (CMD_OK);
 	}
 	if ((r = readout_find(argv[1])) != NULL) {
-		out_printf(o, "%s%s%s%s%s%s: %s\n", r->name,
+		out_printf(o, "%s%s%s%s: %s%s%s\n", r->name,
 		    *r->unit != '\0' ? " [" : "", r->unit,
-		    *r->unit != '\0' ? "]" : "",
-		    *r->eq != '\0' ? ", equation " : "", r->eq, r->text);
+		    *r->unit != '\0' ? "]" : "", r->label,
+		    *r->eq != '\0' ? ", equation " : "", r->eq);
+		cmd_help_wrap(o, r->text, 2, o->width > 0 ? o->width : 80);
 		return (CMD_OK);
 	}
 	if ((k = lawtext_find(argv[1])) != NULL) {

@@ -20,8 +20,7 @@ const struct cmd_entry cmd_law_entry = {
 	.lower = 0,
 	.upper = -1,
 	.usage = "[NAME [ARGS]] [delay T] [lag T] [feedback KR]",
-	.help = "choose the steer law: front, const K, zs, honda, phase [F], "
-	    "speed-table, steer-table",
+	.help = "choose the steer law (front, const, zs, honda, phase, tables)",
 	.exec = cmd_law_exec
 };
 

@@ -7,6 +7,8 @@
 
 #include "config.h"
 
+#include <sys/stat.h>
+
 #include <errno.h>
 #include <getopt.h>
 #include <locale.h>
@@ -19,9 +21,12 @@
 #include "cmd.h"
 #include "lesson.h"
 #include "out.h"
+#include "policy.h"
 #include "repl.h"
 #include "screen.h"
 #include "session.h"
+#include "signals.h"
+#include "statefile.h"
 #include "util.h"
 
 #define EXIT_USAGE	2
@@ -100,48 +105,63 @@ main_usage_error(const char *msg)
 	exit(EXIT_USAGE);
 }
 
-/* Is the environment variable name set to something other than "" or "0"? */
-static int
-main_env_flag(const char *name)
+/* Open a -f file, refusing what is not a readable regular file. */
+static FILE *
+main_open(const struct session *s, const char *path)
 {
-	const char *v = getenv(name);
+	struct stat sb;
+	FILE *f;
+	char *cause = NULL;
 
-	return (v != NULL && *v != '\0' && strcmp(v, "0") != 0);
+	if (policy_check_read(s, path, &cause) != 0) {
+		fprintf(stderr, "steerlab: %s\n", cause);
+		free(cause);
+		return (NULL);
+	}
+	if ((f = fopen(path, "r")) == NULL) {
+		fprintf(stderr, "steerlab: %s: cannot open: %s\n", path,
+		    strerror(errno));
+		return (NULL);
+	}
+	if (fstat(fileno(f), &sb) != 0 || !S_ISREG(sb.st_mode)) {
+		fprintf(stderr, "steerlab: %s: not a regular file\n", path);
+		fclose(f);
+		return (NULL);
+	}
+	return (f);
 }
 
 /* Run the -c and -f sources in order; the exit status. */
 static int
-main_batch(struct session *s, struct source *src, int nsrc, struct out *o)
+main_batch(struct session *s, struct source *src, int nsrc, struct out *o,
+    struct batch_state *st)
 {
-	struct batch_state st = { 0, 0, s->opts.exit_on_error };
 	FILE *f;
 	char name[32];
 	int i, ncmd = 0;
 
-	for (i = 0; i < nsrc && !st.quit; i++) {
+	for (i = 0; i < nsrc && !st->quit; i++) {
 		if (!src[i].file) {
 			ncmd++;
 			snprintf(name, sizeof name, "-c");
-			batch_line(s, src[i].arg, name, ncmd, o, &st);
+			batch_line(s, src[i].arg, name, ncmd, o, st);
 			continue;
 		}
 		if (strcmp(src[i].arg, "-") == 0) {
-			batch_file(s, stdin, "<stdin>", o, &st);
+			batch_file(s, stdin, "<stdin>", o, st);
 			continue;
 		}
-		if ((f = fopen(src[i].arg, "r")) == NULL) {
-			fprintf(stderr, "steerlab: %s: cannot open: %s\n",
-			    src[i].arg, strerror(errno));
-			st.failed = 1;
-			if (st.stop)
+		if ((f = main_open(s, src[i].arg)) == NULL) {
+			st->failed = 1;
+			if (st->stop)
 				break;
 			continue;
 		}
-		batch_file(s, f, src[i].arg, o, &st);
+		batch_file(s, f, src[i].arg, o, st);
 		fclose(f);
 	}
-	fflush(stdout);
-	return (st.failed ? 1 : 0);
+	signals_flush_stdout(s);
+	return (st->failed ? 1 : 0);
 }
 
 /* --lesson NAME without --check, in the line modes: start it. */
@@ -174,6 +194,7 @@ main(int argc, char **argv)
 	struct screen_opts so;
 	struct batch_state st = { 0, 0, 0 };
 	const char *why;
+	char *cause = NULL;
 	int c, nsrc = 0, repl = 0, list = 0, restricted = 0, rv;
 
 	setlocale(LC_CTYPE, "");
@@ -206,6 +227,7 @@ main(int argc, char **argv)
 			break;
 		case OPT_LESSON_DIR:
 			lesson_add_dir(optarg);
+			policy_add_lesson_dir(optarg);
 			break;
 		case OPT_RESUME:
 			opts.resume = 1;
@@ -241,13 +263,15 @@ main(int argc, char **argv)
 		main_usage_error("--check needs --lesson NAME");
 	if (repl && nsrc > 0)
 		main_usage_error("--repl cannot be used with -c or -f");
-	if (main_env_flag("NO_COLOR"))
+	if ((why = getenv("NO_COLOR")) != NULL && *why != '\0')
 		opts.mono = 1;
 	opts.batch = nsrc > 0 || (!repl && !isatty(STDIN_FILENO));
 
 	session_init(&s);
 	s.opts = opts;
-	s.restricted = restricted || main_env_flag("STEERLAB_RESTRICTED");
+	st.stop = opts.exit_on_error;
+	s.restricted = restricted || policy_env_restricted();
+	lesson_set_restricted(s.restricted);
 	out_stdout(&o, opts.ascii);
 
 	if (list)
@@ -255,8 +279,16 @@ main(int argc, char **argv)
 	if (opts.lesson != NULL && opts.check)
 		return (lesson_check_main(&s, opts.lesson, &o));
 
+	if (opts.resume && statefile_load_resume(&s, &cause) != 0) {
+		fprintf(stderr, "steerlab: --resume: %s\n", cause);
+		free(cause);
+		st.failed = 1;
+	}
+
+	if (nsrc > 0 || !isatty(STDIN_FILENO) || repl)
+		signals_init();
 	if (nsrc > 0) {
-		rv = main_batch(&s, src, nsrc, &o);
+		rv = main_batch(&s, src, nsrc, &o, &st);
 		free(src);
 		return (rv);
 	}
@@ -265,7 +297,7 @@ main(int argc, char **argv)
 	if (!repl && !isatty(STDIN_FILENO)) {
 		main_lesson(&s, &o, &st);
 		batch_file(&s, stdin, "<stdin>", &o, &st);
-		fflush(stdout);
+		signals_flush_stdout(&s);
 		return (st.failed ? 1 : 0);
 	}
 

@@ -28,9 +28,13 @@
 #include "batch.h"
 #include "cmd.h"
 #include "lawtext.h"
+#include "lesson.h"
 #include "param.h"
+#include "policy.h"
 #include "readout.h"
 #include "repl.h"
+#include "signals.h"
+#include "statefile.h"
 #include "units.h"
 #include "util.h"
 
@@ -42,6 +46,7 @@ static int			 repl_done;	/* a line (or EOF) arrived */
 /* The candidates of the completion in progress. */
 static const char	**repl_cand;
 static size_t		  repl_ncand, repl_candsize;
+static char		**repl_lessons;	/* lesson names, read once */
 
 /* Note a Ctrl-C; the loop acts on it. */
 static void
@@ -160,6 +165,11 @@ repl_fill(char **words, int nword)
 	} else if (strcmp(ce->name, "preset") == 0 && nword == 1) {
 		for (vp = veh_presets; vp->name != NULL; vp++)
 			repl_cand_add(vp->name);
+	} else if (strcmp(ce->name, "lesson") == 0 && nword == 1) {
+		if (repl_lessons == NULL)
+			repl_lessons = lesson_names();
+		for (i = 0; repl_lessons[i] != NULL; i++)
+			repl_cand_add(repl_lessons[i]);
 	} else
 		return (-1);
 	return (0);
@@ -199,35 +209,18 @@ repl_complete(const char *text, int start, int end)
 	return (m);
 }
 
-/* The history file's path, with its directory made private; or NULL. */
+/* The history file's path in the private state directory, or NULL. */
 static char *
-repl_history_path(void)
+repl_history_path(const struct session *s)
 {
-	const char *base, *home;
-	char *dir, *path, *p;
+	char *path, *cause = NULL;
 	int fd;
 
-	if ((base = getenv("XDG_STATE_HOME")) != NULL && *base == '/')
-		xasprintf(&dir, "%s/steerlab", base);
-	else if ((home = getenv("HOME")) != NULL && *home == '/')
-		xasprintf(&dir, "%s/.local/state/steerlab", home);
-	else
+	if (policy_check_history(s, &cause) != 0 ||
+	    statefile_path("history", &path, &cause) != 0) {
+		free(cause);
 		return (NULL);
-
-	/* Make the parents as needed, and the last one private. */
-	for (p = dir + 1; *p != '\0'; p++) {
-		if (*p != '/')
-			continue;
-		*p = '\0';
-		if (mkdir(dir, 0755) != 0 && errno != EEXIST)
-			goto fail;
-		*p = '/';
 	}
-	if (mkdir(dir, 0700) != 0 && errno != EEXIST)
-		goto fail;
-
-	xasprintf(&path, "%s/history", dir);
-	free(dir);
 	fd = open(path, O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW, 0600);
 	if (fd == -1) {
 		free(path);
@@ -236,10 +229,6 @@ repl_history_path(void)
 	(void)fchmod(fd, 0600);
 	close(fd);
 	return (path);
-
-fail:
-	free(dir);
-	return (NULL);
 }
 
 /* readline has a whole line (or EOF): keep it for the loop. */
@@ -273,6 +262,7 @@ repl_readline(void)
 			rl_callback_handler_remove();
 			return (NULL);
 		}
+		signals_check(repl_session);
 		if (repl_sigint) {
 			/* Abandon the line and start afresh. */
 			repl_sigint = 0;
@@ -319,7 +309,7 @@ repl_tty(struct session *s, struct out *o)
 	rl_attempted_completion_function = repl_complete;
 	rl_basic_word_break_characters = " \t;";
 
-	hist = s->restricted ? NULL : repl_history_path();
+	hist = repl_history_path(s);
 	using_history();
 	stifle_history(REPL_HISTORY_MAX);
 	if (hist != NULL)
@@ -346,6 +336,7 @@ repl_tty(struct session *s, struct out *o)
 					    REPL_HISTORY_MAX);
 			}
 		}
+		signals_check(s);
 		if (repl_execute(s, line, o)) {
 			free(line);
 			break;
@@ -358,6 +349,9 @@ repl_tty(struct session *s, struct out *o)
 	free(hist);
 	free(repl_cand);
 	repl_cand = NULL;
+	if (repl_lessons != NULL)
+		lesson_names_free(repl_lessons);
+	repl_lessons = NULL;
 	repl_ncand = repl_candsize = 0;
 	return (0);
 }
@@ -375,6 +369,7 @@ repl_plain(struct session *s, struct out *o)
 		fflush(stdout);
 		if (batch_read_line(stdin, &line, &len, &nul) != 0)
 			break;
+		signals_check(s);
 		if (len > CMD_LINE_MAX || nul) {
 			if (nul)
 				msg = xstrdup("NUL byte in the line");
