@@ -6,7 +6,9 @@ AM_LDFLAGS = $(SAN_CFLAGS)
 # The model: pure C99 on <math.h>, no I/O, no curses, no readline.
 noinst_LIBRARIES = model/libmodel.a
 model_libmodel_a_SOURCES = \
-	model/model.h
+	model/model.h model/model_int.h model/veh.c model/law.c \
+	model/resp.c model/freq.c model/mdl.c model/vtest.c \
+	model/preset.c model/num.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -17,9 +19,11 @@ TUI_CORE_SRC = \
 	tui/param.c tui/param.h tui/units.c tui/units.h tui/fmt.c tui/fmt.h \
 	tui/readout.c tui/readout.h tui/lawtext.c tui/lawtext.h \
 	tui/repl.c tui/repl.h tui/batch.c tui/batch.h \
-	tui/out.c tui/out.h tui/util.c tui/util.h
+	tui/out.c tui/out.h tui/util.c tui/util.h \
+	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
+	tui/cmd-freq.c tui/cmd-export.c
 TUI_PLOT_SRC = \
-	tui/plot.h
+	tui/plot.c tui/plot.h
 TUI_SCREEN_SRC = \
 	tui/screen.c tui/screen.h tui/screen-cmdline.c tui/crt.c tui/crt.h \
 	tui/view.h tui/view-panel.c tui/view-readout.c tui/view-plot.c \
@@ -38,13 +42,21 @@ steerlab_LDADD = model/libmodel.a $(CURSES_LIBS) $(READLINE_LIBS) -lm
 dist_pkgdata_DATA =
 
 # Tests: TAP throughout.
-MODEL_TESTS =
-TUI_TESTS =
+MODEL_TESTS = tests/test_model
+TUI_TESTS = tests/test_plot \
+	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
+	tests/cli-export.sh tests/cli-freq.sh
 SCREEN_TESTS =
 LESSON_TESTS =
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh
-check_PROGRAMS =
+check_PROGRAMS = tests/test_model tests/test_plot
+tests_test_model_SOURCES = tests/test_model.c tests/tap.h
+tests_test_model_LDADD = model/libmodel.a -lm
+tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
+	tui/plot.c tui/plot.h tui/util.c tui/util.h
+tests_test_plot_LDADD = -lm
+EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
 EXTRA_DIST = autogen.sh tests/tap.h tests/lib.sh
 TEST_EXTENSIONS = .sh
@@ -54,6 +66,14 @@ AM_TESTS_ENVIRONMENT = \
 	STEERLAB='$(abs_top_builddir)/steerlab'; export STEERLAB; \
 	srcdir='$(abs_top_srcdir)'; export srcdir; \
 	LESSONDIR='$(abs_top_srcdir)/lessons'; export LESSONDIR;
+
+# Benchmarks: built and run only by "make bench", never by make check.
+EXTRA_PROGRAMS = bench/bench_model
+bench_bench_model_SOURCES = bench/bench_model.c
+bench_bench_model_LDADD = model/libmodel.a -lm
+bench: bench/bench_model$(EXEEXT)
+	./bench/bench_model$(EXEEXT)
+.PHONY: bench
 
 # libFuzzer harnesses: ./configure --enable-fuzzing CC=clang.  They link
 # a library of every TUI source built with main() renamed (libFuzzer

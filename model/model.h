@@ -22,6 +22,23 @@
 
 #define MDL_G		9.81	/* gravity [m/s^2], as in the paper */
 #define MDL_U_MIN	1.0	/* lowest speed the model accepts [m/s] */
+#define MDL_U_SEARCH	150.0	/* top of the speed searches (u_char, u_crit) [m/s] */
+#define MDL_DF_MAX	0.785398163397448	/* largest front steer accepted, 45 deg [rad] */
+#define MDL_F_EQ	1.0	/* default frequency of the phase readouts [Hz] */
+
+/*
+ * The low-speed limit.  Equations (3) and (7) divide by u: the slip
+ * angles beta + a r / u and beta - b r / u, the damping terms
+ * (C'af + C'ar) / (M u) and the 1/u^2 coupling all grow without bound as
+ * the car slows, so near standstill the eigenvalues of (7) run off to
+ * -infinity and the tyre slip angles are no longer small: the linear tyre
+ * (2) and the small-angle geometry stop describing the car, which then
+ * follows the kinematic (Ackermann) path R = L / (delta_f - delta_r) of
+ * (13).  Tyre lag (relaxation length), ignored by the paper, also matters
+ * more and more there.  The model therefore refuses u < MDL_U_MIN; the
+ * "very low speed" limits of the paper (radius L / delta, k -> -b/a for
+ * zero sideslip) are taken as limits of the formulas, not simulated.
+ */
 
 /*
  * An optional number: value is meaningful only when none is NULL;
@@ -48,8 +65,10 @@ struct veh_params {
 
 /* Check that every parameter is finite and in range (> 0, or >= 0 for C_f, C_r). */
 int	veh_validate(const struct veh_params *, const char **why);
-/* Check a forward speed: finite and >= MDL_U_MIN. */
+/* Check a forward speed: finite and >= MDL_U_MIN (see the low-speed limit). */
 int	veh_validate_speed(double u, const char **why);
+/* Check a front steer amplitude: finite and |df| <= MDL_DF_MAX. */
+int	veh_validate_steer(double df, const char **why);
 
 double	veh_L(const struct veh_params *);	/* wheelbase a + b [m] */
 double	veh_Wf(const struct veh_params *);	/* front static load M g b / L [N] */
@@ -59,9 +78,29 @@ double	veh_Car_eff(const struct veh_params *);	/* (6b) C'ar = Car / (1 + Car C_r
 double	veh_K(const struct veh_params *);	/* (11) K = Wf/C'af - Wr/C'ar [rad per g] */
 double	veh_Q(const struct veh_params *);	/* (42) Q = b C'ar / (a C'af) */
 
+/* A named vehicle: Table 1 and a few documented others (preset.c). */
+struct veh_preset {
+	const char		*name;		/* what "preset NAME" takes */
+	const char		*desc;		/* one line */
+	const char		*source;	/* where the numbers come from */
+	struct veh_params	 p;
+};
+
+extern const struct veh_preset	veh_presets[];	/* ends with a NULL name */
+/* The preset called name, or NULL. */
+const struct veh_preset	*veh_preset_find(const char *name);
+
 /* ------------------------------------------------------------- steer laws */
 
 #define LAW_TABLE_MAX	32
+#define LAW_K_MAX	10.0	/* largest |k| of a constant or speed-table law [-] */
+#define LAW_DELAY_MAX	2.0	/* longest rear-path delay [s] */
+#define LAW_LAG_MAX	2.0	/* longest rear-path lag time constant [s] */
+#define LAW_KR_MAX	5.0	/* largest |kr| of the yaw-rate feedback [s] */
+#define LAW_F_EQ_MIN	0.01	/* LAW_PHASE frequency range [Hz] */
+#define LAW_F_EQ_MAX	20.0
+#define LAW_PHASE_KMIN	(-1.0)	/* LAW_PHASE looks for k in this bracket [-] */
+#define LAW_PHASE_KMAX	1.0
 
 enum law_kind {
 	LAW_FRONT,		/* front steer only: k = 0 */
@@ -78,8 +117,29 @@ enum law_kind {
  * with k = k(u, delta_f); the optional dynamics (beyond the paper) act on
  * that feed-forward path, and kr adds yaw-rate feedback:
  *	delta_r(t) = k * lag(delta_f(t - delay)) + kr * r(t).
- * Tables hold x strictly increasing; steer tables are odd in delta_f and
- * pass through the origin.  Outside a table the end value is held.
+ * Tables hold x strictly increasing and are interpolated by the
+ * Fritsch-Carlson monotone cubic (PCHIP): no overshoot between knots.
+ * Outside a table the end value is held.  A steer table (LAW_STEER_TABLE,
+ * LAW_HONDA) gives the rear angle against the front angle for df >= 0,
+ * starts at the origin (x[0] = y[0] = 0) and is extended as an odd
+ * function to df < 0.  A speed table gives k against u.
+ *
+ * LAW_HONDA is preloaded by law_init() with a teaching curve shaped to the
+ * paper's description of its Figure 1 (about 0.55 at small angles, through
+ * zero near 12 deg to counter-phase), with the published Prelude figures
+ * at the ends (1.5 deg in phase at most, 5.3 deg counter-phase at lock).
+ * It is not measured Honda data.
+ *
+ * LAW_PHASE, in the spirit of Takiguchi et al. (whose criterion the paper
+ * names only in words): at each speed, the k in [LAW_PHASE_KMIN,
+ * LAW_PHASE_KMAX] for which r and Ay have the same phase lag at f_eq.
+ * Re(beta conj(r)) = 0 there, which is quadratic in k, so the roots are
+ * found exactly; of two, the smaller |k| is taken.
+ *
+ * The rear-path dynamics act on the feed-forward part only: delay is a
+ * pure time delay, lag a first-order lag k / (1 + lag s).  kr feeds the
+ * yaw rate back to the rear wheels; it is folded into the state matrix of
+ * (7) and so, unlike any feed-forward law, moves the eigenvalues.
  */
 struct law {
 	enum law_kind	kind;
@@ -93,8 +153,15 @@ struct law {
 	double		kr;		/* yaw-rate feedback gain [rad per rad/s] */
 };
 
-/* Fill *l with a law of the given kind and its default settings. */
+/*
+ * Fill *l with a law of the given kind and its default settings: k = 0,
+ * f_eq = MDL_F_EQ, no dynamics; LAW_HONDA and LAW_STEER_TABLE get the
+ * Honda curve, LAW_SPEED_TABLE an illustrative speed-sensing curve
+ * (counter-phase below about 10 m/s, in phase above).
+ */
 void	law_init(struct law *, enum law_kind);
+/* The law's name as the command line spells it ("front", "zs", ...). */
+const char	*law_name(enum law_kind);
 /* Check a law's settings and table. */
 int	law_validate(const struct law *, const char **why);
 /* Does k depend on speed (zs, speed table, phase law)? */
@@ -106,23 +173,25 @@ int	law_speed_dependent(const struct law *);
  */
 int	law_ratio(const struct law *, const struct veh_params *, double u,
 	    double df, double *k, double *kL, const char **why);
-/* (1) Sano's zero-sideslip ratio at speed u. */
+/* (1) Sano's zero-sideslip ratio at speed u (u = 0 gives -b/a). */
 double	law_zs_k(const struct veh_params *, double u);
 
 /* ------------------------------------------------------ steady state (8-9) */
 
 struct veh_steady {
-	double	k;	/* ratio used [-] */
+	double	k;	/* feed-forward ratio used [-] */
+	double	dr;	/* rear steer in the steady turn, feedback included [rad] */
 	double	r;	/* yaw rate [rad/s] */
 	double	Ay;	/* lateral acceleration [m/s^2] */
 	double	beta;	/* sideslip [rad] */
-	double	R;	/* turn radius [m]; +inf is never returned: see why */
+	double	R;	/* turn radius u / r, signed like r [m]; +inf is never returned: see why */
 };
 
 /*
  * Closed-form steady turn for steer df at speed u: (8) r, (9) Ay, beta
- * from (7a), R = u / r (28).  Fails where there is no steady state
- * (k = 1: no yaw; u >= u_crit: unstable).
+ * from (7a), R = u / r (28).  With yaw-rate feedback the closed-loop
+ * steady state -A^-1 B of (7) is used instead.  Fails where there is no
+ * steady turn (df = 0: straight ahead; k = 1: no yaw; unstable speed).
  */
 int	veh_steady(const struct veh_params *, const struct law *, double u,
 	    double df, struct veh_steady *, const char **why);
@@ -138,24 +207,40 @@ enum resp_var {
 /*
  * A linear system (7) prepared for one vehicle, law, speed and step
  * amplitude, so that its exact step response can be evaluated at any time.
- * The fields are the library's; callers only pass the struct around.
+ * Callers may read the documented fields; the rest are the library's.
+ *
+ * The solution is closed form: with s = tr A / 2, p = s^2 - det A and
+ * P = A - s I (so that P^2 = p I),
+ *	e^{At} = e^{st} [cosh(sqrt(p) t) I + sinh(sqrt(p) t)/sqrt(p) P]
+ * (cos and sin when p < 0, series near p t^2 = 0), and the response to a
+ * step input b is int_0^t e^{A s} ds b, evaluated without dividing by
+ * det A so that it stays finite at u_crit.  A delayed rear step is the
+ * same response shifted; a lagged one adds the exact response to
+ * e^{-t/lag}.  Values at t = 0 (and at the delay) are those just after
+ * the step.
  */
 struct resp {
-	double	u, df, dr;		/* speed [m/s], step amplitudes [rad] */
+	double	u, df, dr;		/* speed [m/s], step amplitudes [rad], dr = k df */
+	double	k, kL;			/* ratio and local ratio used [-] */
 	double	A[2][2];		/* state matrix, feedback included */
 	double	bf[2], br[2];		/* input columns for delta_f and delta_r */
 	double	delay, lag;		/* rear-path dynamics [s] */
-	double	lre[2], lim[2];		/* eigenvalues of A */
-	double	xss[2];			/* steady state of beta, r, if stable */
+	double	lre[2], lim[2];		/* eigenvalues of A [1/s] */
+	double	xss[2];			/* steady state of beta, r, if has_ss */
 	int	stable;			/* both eigenvalues in the left half plane */
-	int	has_ss;			/* a steady state exists */
-	double	scratch[16];		/* precomputed terms of the solution */
+	int	has_ss;			/* a steady state exists (stable) */
+	/* the library's: */
+	double	s, p, det;		/* tr A / 2, s^2 - det A, det A */
+	double	mu;			/* -1 / lag, or 0 */
+	double	b0[2], pb0[2];		/* input acting from t = 0, and P b0 */
+	double	b1[2], pb1[2];		/* delayed or lagged rear input, P b1 */
+	int	rear;			/* 0: folded into b0, 1: delayed, 2: lagged */
 };
 
-/* Prepare the step response of (7) to delta_f = df, delta_r = k df. */
+/* Prepare the step response of (7) to delta_f = df, delta_r = k df (+ kr r). */
 int	resp_init(struct resp *, const struct veh_params *, const struct law *,
 	    double u, double df, const char **why);
-/* The exact response at time t >= 0: any output pointer may be NULL. */
+/* The exact response at time t >= 0 (t < 0 is taken as 0): any output pointer may be NULL. */
 void	resp_at(const struct resp *, double t, double *beta, double *r,
 	    double *Ay);
 /* Derivatives at time t (dbeta/dt, dr/dt); at t = 0+ dr/dt is (37). */
@@ -163,7 +248,9 @@ void	resp_rate_at(const struct resp *, double t, double *dbeta, double *dr);
 /*
  * The exact response at t = i dt for i = 0 .. n-1, stepped with the
  * transition matrix e^{A dt}: a few multiply-adds a sample, no
- * integration error.  Any output array may be NULL.
+ * integration error.  Any output array may be NULL.  A rear delay that
+ * falls between samples is handled exactly (the state is re-seeded from
+ * the closed form at the first sample after it).
  */
 void	resp_grid(const struct resp *, double dt, size_t n, double *beta,
 	    double *r, double *Ay);
@@ -171,12 +258,19 @@ void	resp_grid(const struct resp *, double dt, size_t n, double *beta,
 struct resp_metrics {
 	struct mdl_opt	ss;		/* steady-state value */
 	struct mdl_opt	t90;		/* first time at 90% of ss [s]; 0 if it starts there */
-	struct mdl_opt	tpeak;		/* time of the first peak [s] */
-	struct mdl_opt	peak;		/* value at the first peak */
+	struct mdl_opt	tpeak;		/* time of the first peak above ss [s] */
+	struct mdl_opt	peak;		/* value at that peak */
 	struct mdl_opt	overshoot;	/* (peak - ss) / ss [-] */
 };
 
-/* ISO 7401 style metrics of one output, found on the closed form. */
+/*
+ * ISO 7401 style metrics of one output, found on the closed form by
+ * bracketing (a scan whose step follows the eigenvalues) and a root
+ * search, with the response normalised by its steady state (so negative
+ * steps work).  The peak is the first local maximum above the steady
+ * state; none where there is no steady state, where it is zero, or where
+ * the response never passes it (overdamped).
+ */
 int	resp_metrics(const struct resp *, enum resp_var,
 	    struct resp_metrics *, const char **why);
 
@@ -189,7 +283,14 @@ struct freq_point {
 	double	beta_gain, beta_phase;	/* beta/delta_f [-], phase [rad] */
 };
 
-/* Gain and phase of (7) with the law's rear path, at frequency f [Hz]. */
+/*
+ * Gain and phase of (7) with the law's rear path, at frequency f [Hz]:
+ * with w = 2 pi f and D(jw) = e^{-jw delay} / (1 + jw lag),
+ *	[beta, r]^T = (jw I - A)^-1 (bf + k D(jw) br) delta_f,
+ *	Ay = u (jw beta + r),
+ * A including the feedback.  Phases are principal values in (-pi, pi]
+ * (negative: the output lags); k = k(u, df) for an amplitude law.
+ */
 int	freq_at(const struct veh_params *, const struct law *, double u,
 	    double df, double f, struct freq_point *, const char **why);
 
@@ -220,11 +321,21 @@ struct vtest_result {
 	double			slope_df;	/* fitted d delta_f / d(Ay/g) [rad] */
 	double			slope_net;	/* fitted d(delta_f - delta_r) / d(Ay/g) [rad] */
 	double			slope_LR;	/* fitted d(L/R) / d(Ay/g) [rad] */
-	double			K_fit;		/* K recovered from the test [rad per g] */
+	double			K_fit;		/* (15), (18), (19): slope_net - slope_LR [rad per g] */
+	double			K_front;	/* (15), (17) read on delta_f alone: slope_df - slope_LR */
+	double			K_27;		/* (27): slope_df (1 - mean k_L) - slope_LR */
+	double			kL_mean;	/* mean k_L of the rows [-] */
 	double			K_11;		/* K from (11), for comparison */
 };
 
-/* Run a virtual test at n levels of Ay/g from 0 to ay_max, on the model. */
+/*
+ * Run a virtual test at n (2 .. VTEST_MAX) levels of Ay/g evenly spaced in
+ * (0, ay_max], ay_max <= 2, on the model: each row is the simulated steady
+ * state -A^-1 B of (7) (not the closed form (8)), the unknown (speed or
+ * steer) found by root search.  The slopes are least-squares fits over
+ * the rows.  Every K estimate is K = (delta_f - delta_r)' - (L/R)', the
+ * derivative form of (18), read the way each test reads it.
+ */
 int	vtest_run(const struct veh_params *, const struct law *,
 	    enum vtest_kind, double arg, int n, double ay_max,
 	    struct vtest_result *, const char **why);
@@ -249,16 +360,32 @@ struct mdl_readouts {
 	struct mdl_opt	wn, zeta;	/* natural frequency [rad/s], damping [-] */
 	double		eig_re[2], eig_im[2];	/* eigenvalues of (7) [1/s] */
 	int		stable;
+	double		f_lag;		/* frequency of the phase readouts [Hz] */
+	struct freq_point fr;		/* frequency response at f_lag */
+	double		lag_r, lag_Ay;	/* phase lags of r and Ay at f_lag [rad], > 0: lags */
 };
 
-/* Compute every readout: one call per change of state. */
+/*
+ * Compute every readout: one call per change of state.  The phase
+ * readouts are at the law's f_eq (MDL_F_EQ when it is not set).
+ */
 int	mdl_update(const struct veh_params *, const struct law *, double u,
 	    double df, struct mdl_readouts *, const char **why);
 
-/* Characteristic speed: (29), (33) for zero sideslip, else by search. */
+/*
+ * Characteristic speed: (29) for a law whose k does not depend on speed,
+ * (33) for zero sideslip, else (speed tables, the phase law, feedback)
+ * by search from its definition: the speed, up to MDL_U_SEARCH and below
+ * u_crit, at which for fixed df the radius is twice its very-low-speed
+ * value L / (df (1 - k(0))).  For the phase law k(0) is taken at MDL_U_MIN.
+ */
 int	mdl_uchar(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);
-/* Critical speed: (35), or the closed-loop stability limit with feedback. */
+/*
+ * Critical speed: (35) u_crit = sqrt(-g L / K), none for K >= 0; with
+ * yaw-rate feedback the lowest speed up to MDL_U_SEARCH where the closed
+ * loop loses stability, found by search.
+ */
 int	mdl_ucrit(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);
 

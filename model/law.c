@@ -1,0 +1,345 @@
+/*
+ * law.c -- the rear/front steer laws: the ratio k = delta_r / delta_f
+ * and the local ratio k_L = d delta_r / d delta_f (24) of each law, the
+ * monotone cubic interpolation of the user tables, and their validation.
+ */
+
+#include <math.h>
+
+#include "model/model.h"
+#include "model/model_int.h"
+
+#define DEG	(MDL_PI / 180)
+
+/*
+ * The Honda amplitude law, front deg -> rear deg: a teaching curve shaped
+ * to the paper's description of its Figure 1 (k about 0.55 at small
+ * angles, through zero to counter-phase), with the published Prelude
+ * figures at the ends (at most 1.5 deg in phase, 5.3 deg counter-phase at
+ * full lock).  It is not measured Honda data.
+ */
+static const double honda_front[] = {
+	0, 1, 2, 3, 4, 6, 8, 10, 12, 16, 20, 25, 30
+};
+static const double honda_rear[] = {
+	0, 0.55, 1.0, 1.3, 1.45, 1.5, 1.2, 0.6, 0, -1.4, -2.8, -4.3, -5.3
+};
+
+/*
+ * An illustrative speed-sensing curve, u [m/s] -> k: counter-phase at
+ * parking speeds, through zero near 10 m/s (about 35 km/h, where the 1988
+ * speed-sensing systems are described as changing phase), in phase above.
+ * The levels are illustrative, not any maker's data.
+ */
+static const double speed_u[] = { 2, 10, 20, 30 };
+static const double speed_k[] = { -0.3, 0, 0.15, 0.25 };
+
+/* Fill *l with a law of the given kind and its default settings. */
+void
+law_init(struct law *l, enum law_kind kind)
+{
+	int	i;
+
+	l->kind = kind;
+	l->k = 0;
+	l->f_eq = MDL_F_EQ;
+	l->n = 0;
+	for (i = 0; i < LAW_TABLE_MAX; i++)
+		l->x[i] = l->y[i] = 0;
+	l->delay = l->lag = l->kr = 0;
+	if (kind == LAW_HONDA || kind == LAW_STEER_TABLE) {
+		l->n = sizeof(honda_front) / sizeof(honda_front[0]);
+		for (i = 0; i < l->n; i++) {
+			l->x[i] = honda_front[i] * DEG;
+			l->y[i] = honda_rear[i] * DEG;
+		}
+	} else if (kind == LAW_SPEED_TABLE) {
+		l->n = sizeof(speed_u) / sizeof(speed_u[0]);
+		for (i = 0; i < l->n; i++) {
+			l->x[i] = speed_u[i];
+			l->y[i] = speed_k[i];
+		}
+	}
+}
+
+/* The law's name as the command line spells it. */
+const char *
+law_name(enum law_kind kind)
+{
+	switch (kind) {
+	case LAW_FRONT:
+		return ("front");
+	case LAW_CONST:
+		return ("const");
+	case LAW_ZS:
+		return ("zs");
+	case LAW_HONDA:
+		return ("honda");
+	case LAW_SPEED_TABLE:
+		return ("speed-table");
+	case LAW_STEER_TABLE:
+		return ("steer-table");
+	case LAW_PHASE:
+		return ("phase");
+	}
+	return ("?");
+}
+
+/* Check a table: size, finite values, x strictly increasing. */
+static int
+table_validate(const struct law *l, const char **why)
+{
+	int	i;
+
+	if (l->n < 2 || l->n > LAW_TABLE_MAX) {
+		*why = "a table needs 2 to 32 points";
+		return (-1);
+	}
+	for (i = 0; i < l->n; i++) {
+		if (!isfinite(l->x[i]) || !isfinite(l->y[i])) {
+			*why = "table values must be finite";
+			return (-1);
+		}
+		if (i > 0 && !(l->x[i] > l->x[i - 1])) {
+			*why = "table x values must be strictly increasing";
+			return (-1);
+		}
+	}
+	return (0);
+}
+
+/* Check a law's settings and table. */
+int
+law_validate(const struct law *l, const char **why)
+{
+	int	i;
+
+	switch (l->kind) {
+	case LAW_FRONT:
+	case LAW_ZS:
+		break;
+	case LAW_CONST:
+		if (!isfinite(l->k) || fabs(l->k) > LAW_K_MAX) {
+			*why = "k must be finite and between -10 and 10";
+			return (-1);
+		}
+		break;
+	case LAW_HONDA:
+	case LAW_STEER_TABLE:
+		if (table_validate(l, why) == -1)
+			return (-1);
+		if (l->x[0] != 0 || l->y[0] != 0) {
+			*why = "a steer table starts at the origin (0 -> 0): it "
+			    "is odd in the front angle";
+			return (-1);
+		}
+		for (i = 0; i < l->n; i++) {
+			if (l->x[i] > MDL_PI / 2 || fabs(l->y[i]) > MDL_PI / 2) {
+				*why = "steer table angles must be within 90 deg";
+				return (-1);
+			}
+		}
+		break;
+	case LAW_SPEED_TABLE:
+		if (table_validate(l, why) == -1)
+			return (-1);
+		for (i = 0; i < l->n; i++) {
+			if (l->x[i] < 0 || fabs(l->y[i]) > LAW_K_MAX) {
+				*why = "a speed table needs speeds >= 0 m/s and "
+				    "|k| <= 10";
+				return (-1);
+			}
+		}
+		break;
+	case LAW_PHASE:
+		if (!isfinite(l->f_eq) || l->f_eq < LAW_F_EQ_MIN ||
+		    l->f_eq > LAW_F_EQ_MAX) {
+			*why = "f_eq (phase law frequency) must be between 0.01 "
+			    "and 20 Hz";
+			return (-1);
+		}
+		break;
+	default:
+		*why = "unknown steer law";
+		return (-1);
+	}
+	if (!isfinite(l->delay) || l->delay < 0 || l->delay > LAW_DELAY_MAX) {
+		*why = "delay must be between 0 and 2 s";
+		return (-1);
+	}
+	if (!isfinite(l->lag) || l->lag < 0 || l->lag > LAW_LAG_MAX) {
+		*why = "lag must be between 0 and 2 s";
+		return (-1);
+	}
+	if (!isfinite(l->kr) || fabs(l->kr) > LAW_KR_MAX) {
+		*why = "kr (yaw-rate feedback) must be between -5 and 5 s";
+		return (-1);
+	}
+	return (0);
+}
+
+/* Validate everything a model call takes. */
+int
+law_check_args(const struct veh_params *v, const struct law *l, double u,
+    double df, const char **why)
+{
+	if (veh_validate(v, why) == -1 || veh_validate_speed(u, why) == -1 ||
+	    veh_validate_steer(df, why) == -1 || law_validate(l, why) == -1)
+		return (-1);
+	return (0);
+}
+
+/* Does k depend on speed? */
+int
+law_speed_dependent(const struct law *l)
+{
+	return (l->kind == LAW_ZS || l->kind == LAW_SPEED_TABLE ||
+	    l->kind == LAW_PHASE);
+}
+
+/* (1) Sano's zero-sideslip ratio at speed u. */
+double
+law_zs_k(const struct veh_params *v, double u)
+{
+	double	L, u2;
+
+	L = veh_L(v);
+	u2 = u * u;
+	return ((-v->b + v->M * v->a * u2 / (veh_Car_eff(v) * L)) /
+	    (v->a + v->M * v->b * u2 / (veh_Caf_eff(v) * L)));
+}
+
+/* Sign of x as -1, 0, 1. */
+static int
+sgn(double x)
+{
+	return ((x > 0) - (x < 0));
+}
+
+/*
+ * The Fritsch-Carlson (PCHIP) slope at knot i of a table; odd says the
+ * table continues as an odd function below x[0] = 0.
+ */
+static double
+pchip_slope(const double *x, const double *y, int n, int i, int odd)
+{
+	double	h0, h1, d0, d1, w1, w2, m;
+
+	if (n == 2)
+		return ((y[1] - y[0]) / (x[1] - x[0]));
+	if (i == 0 && odd)
+		return ((y[1] - y[0]) / (x[1] - x[0]));	/* mirror slope equals it */
+	if (i == 0 || i == n - 1) {
+		/* The one-sided three-point end formula, kept shape-preserving. */
+		if (i == 0) {
+			h0 = x[1] - x[0];
+			h1 = x[2] - x[1];
+			d0 = (y[1] - y[0]) / h0;
+			d1 = (y[2] - y[1]) / h1;
+		} else {
+			h0 = x[n - 1] - x[n - 2];
+			h1 = x[n - 2] - x[n - 3];
+			d0 = (y[n - 1] - y[n - 2]) / h0;
+			d1 = (y[n - 2] - y[n - 3]) / h1;
+		}
+		m = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+		if (sgn(m) != sgn(d0))
+			m = 0;
+		else if (sgn(d0) != sgn(d1) && fabs(m) > 3 * fabs(d0))
+			m = 3 * d0;
+		return (m);
+	}
+	h0 = x[i] - x[i - 1];
+	h1 = x[i + 1] - x[i];
+	d0 = (y[i] - y[i - 1]) / h0;
+	d1 = (y[i + 1] - y[i]) / h1;
+	if (d0 * d1 <= 0)
+		return (0);
+	w1 = 2 * h1 + h0;
+	w2 = h1 + 2 * h0;
+	return ((w1 + w2) / (w1 / d0 + w2 / d1));
+}
+
+/* The table value and slope at xv, end values held outside. */
+static void
+pchip_eval(const double *x, const double *y, int n, int odd, double xv,
+    double *yv, double *dy)
+{
+	double	h, t, m0, m1;
+	int	lo, hi, mid;
+
+	if (xv <= x[0]) {
+		*yv = y[0];
+		*dy = odd && xv == x[0] ? pchip_slope(x, y, n, 0, odd) : 0;
+		return;
+	}
+	if (xv >= x[n - 1]) {
+		*yv = y[n - 1];
+		*dy = 0;
+		return;
+	}
+	lo = 0;
+	hi = n - 1;
+	while (hi - lo > 1) {
+		mid = (lo + hi) / 2;
+		if (x[mid] <= xv)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	h = x[hi] - x[lo];
+	t = (xv - x[lo]) / h;
+	m0 = pchip_slope(x, y, n, lo, odd);
+	m1 = pchip_slope(x, y, n, hi, odd);
+	/* The cubic Hermite basis on [x_lo, x_hi]. */
+	*yv = (1 + 2 * t) * (1 - t) * (1 - t) * y[lo] +
+	    t * (1 - t) * (1 - t) * h * m0 +
+	    t * t * (3 - 2 * t) * y[hi] + t * t * (t - 1) * h * m1;
+	*dy = (6 * t * t - 6 * t) * (y[lo] - y[hi]) / h +
+	    (3 * t * t - 4 * t + 1) * m0 + (3 * t * t - 2 * t) * m1;
+}
+
+/* The ratio k and the local ratio k_L (24) at speed u and front steer df. */
+int
+law_ratio(const struct law *l, const struct veh_params *v, double u,
+    double df, double *k, double *kL, const char **why)
+{
+	struct sys	sy;
+	double		rear, slope, a;
+
+	switch (l->kind) {
+	case LAW_FRONT:
+		*k = *kL = 0;
+		return (0);
+	case LAW_CONST:
+		*k = *kL = l->k;
+		return (0);
+	case LAW_ZS:
+		*k = *kL = law_zs_k(v, u);
+		return (0);
+	case LAW_SPEED_TABLE:
+		pchip_eval(l->x, l->y, l->n, 0, u, k, &slope);
+		*kL = *k;
+		return (0);
+	case LAW_HONDA:
+	case LAW_STEER_TABLE:
+		/* Odd in df: evaluate at |df| and carry the sign. */
+		a = fabs(df);
+		if (a < 1e-12) {
+			*k = *kL = pchip_slope(l->x, l->y, l->n, 0, 1);
+			return (0);
+		}
+		pchip_eval(l->x, l->y, l->n, 1, a, &rear, &slope);
+		*k = rear / a;
+		*kL = slope;
+		return (0);
+	case LAW_PHASE:
+		sys_build(v, l, u, &sy);
+		if (law_phase_k(l, &sy, k, why) == -1)
+			return (-1);
+		*kL = *k;
+		return (0);
+	}
+	*why = "unknown steer law";
+	return (-1);
+}

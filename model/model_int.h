@@ -1,0 +1,45 @@
+/*
+ * model_int.h -- what the files of the model library share and nobody
+ * else needs: the state-space form of (7) for one vehicle, law and speed,
+ * its steady state and eigenvalues, and a few numeric helpers.
+ */
+
+#ifndef STEERLAB_MODEL_INT_H
+#define STEERLAB_MODEL_INT_H
+
+#include "model/model.h"
+
+#define MDL_PI	3.14159265358979323846
+
+/* (7) as x' = A x + bf delta_f + br delta_r, x = (beta, r). */
+struct sys {
+	double	u;		/* speed [m/s] */
+	double	A[2][2];	/* state matrix, yaw-rate feedback folded in */
+	double	bf[2], br[2];	/* input columns per rad of delta_f, delta_r */
+	double	s, p, det;	/* tr A / 2, s^2 - det A, det A */
+};
+
+void	sys_build(const struct veh_params *, const struct law *, double u,
+	    struct sys *);
+int	sys_stable(const struct sys *);
+void	sys_eig(const struct sys *, double re[2], double im[2]);
+int	sys_steady(const struct sys *, double df, double dr, double x[2]);
+int	law_check_args(const struct veh_params *, const struct law *,
+	    double u, double df, const char **why);
+int	law_phase_k(const struct law *, const struct sys *, double *k,
+	    const char **why);
+void	freq_sys(const struct sys *, const struct law *, double k, double w,
+	    double beta[2], double r[2]);
+int	steady_sys(const struct veh_params *, const struct law *,
+	    const struct sys *, double k, double df, struct veh_steady *,
+	    const char **why);
+int	resp_t90(const struct resp *, enum resp_var, struct mdl_opt *);
+int	uchar_sys(const struct veh_params *, const struct law *, double df,
+	    double k, struct mdl_opt *, const char **why);
+
+/* A function of one variable for the root finder. */
+typedef double	(*mdl_fn)(double, const void *);
+double	mdl_root(mdl_fn, const void *, double a, double b, double fa,
+	    double fb);
+
+#endif /* STEERLAB_MODEL_INT_H */

@@ -1,0 +1,229 @@
+/*
+ * vtest.c -- the paper's virtual tests run on the model: constant
+ * radius (15), (18), constant speed (17), (19), (27) and constant steer
+ * (Figure 6).  Each test point is the simulated steady state -A^-1 B of
+ * (7), not the closed form (8), so that the two can be compared.
+ */
+
+#include <math.h>
+
+#include "model/model.h"
+#include "model/model_int.h"
+
+/* One steady test point. */
+struct pt {
+	double	u, df, k, kL, dr, r;
+};
+
+/* The steady state at (u, df); -1 if the law fails or it is unstable. */
+static int
+point(const struct veh_params *v, const struct law *l, double u, double df,
+    struct pt *pt, const char **why)
+{
+	struct sys	sy;
+	double		x[2];
+
+	if (law_ratio(l, v, u, df, &pt->k, &pt->kL, why) == -1)
+		return (-1);
+	sys_build(v, l, u, &sy);
+	if (!sys_stable(&sy)) {
+		*why = "a test point lies at an unstable speed (at or above "
+		    "u_crit)";
+		return (-1);
+	}
+	sys_steady(&sy, df, pt->k * df, x);
+	pt->u = u;
+	pt->df = df;
+	pt->r = x[1];
+	pt->dr = pt->k * df + l->kr * x[1];
+	return (0);
+}
+
+struct fn_arg {
+	const struct veh_params	*v;
+	const struct law	*l;
+	double			 fixed;		/* u or df held */
+	double			 target;	/* Ay [m/s^2] */
+	int			 vary_u;
+};
+
+/* Steady Ay minus the target, with df or u varied. */
+static double
+ay_fn(double x, const void *arg)
+{
+	const struct fn_arg	*a = arg;
+	struct pt		 pt;
+	const char		*why;
+
+	if (a->vary_u) {
+		if (point(a->v, a->l, x, a->fixed, &pt, &why) == -1)
+			return (NAN);
+		return (x * pt.r - a->target);
+	}
+	if (point(a->v, a->l, a->fixed, x, &pt, &why) == -1)
+		return (NAN);
+	return (a->fixed * pt.r - a->target);
+}
+
+/* Scan [lo, hi] in n steps for the first rise through 0 and solve. */
+static int
+first_root(const struct fn_arg *a, double lo, double hi, int n, double *x)
+{
+	double	x0, x1, f0, f1;
+	int	i;
+
+	x0 = lo;
+	f0 = ay_fn(x0, a);
+	if (!isfinite(f0))
+		return (-1);
+	for (i = 1; i <= n; i++) {
+		x1 = lo + (hi - lo) * i / n;
+		f1 = ay_fn(x1, a);
+		if (!isfinite(f1))
+			return (-1);
+		if (f0 < 0 && f1 >= 0) {
+			*x = mdl_root(ay_fn, a, x0, x1, f0, f1);
+			return (0);
+		}
+		x0 = x1;
+		f0 = f1;
+	}
+	return (-1);
+}
+
+/* The least-squares slope of y against x. */
+static double
+slope(const double *x, const double *y, int n)
+{
+	double	mx, my, sxy, sxx;
+	int	i;
+
+	mx = my = 0;
+	for (i = 0; i < n; i++) {
+		mx += x[i];
+		my += y[i];
+	}
+	mx /= n;
+	my /= n;
+	sxy = sxx = 0;
+	for (i = 0; i < n; i++) {
+		sxy += (x[i] - mx) * (y[i] - my);
+		sxx += (x[i] - mx) * (x[i] - mx);
+	}
+	return (sxy / sxx);
+}
+
+/* Run a virtual test at n levels of Ay/g in (0, ay_max], on the model. */
+int
+vtest_run(const struct veh_params *v, const struct law *l,
+    enum vtest_kind kind, double arg, int n, double ay_max,
+    struct vtest_result *res, const char **why)
+{
+	struct fn_arg	fa;
+	struct pt	pt;
+	struct mdl_opt	uc;
+	double		ay, target, u, df, top, L, x[VTEST_MAX], yd[VTEST_MAX];
+	double		yn[VTEST_MAX], yl[VTEST_MAX], sum;
+	int		i;
+
+	if (veh_validate(v, why) == -1 || law_validate(l, why) == -1)
+		return (-1);
+	if (n < 2 || n > VTEST_MAX) {
+		*why = "a virtual test needs 2 to 64 levels";
+		return (-1);
+	}
+	if (!isfinite(ay_max) || ay_max <= 0 || ay_max > 2) {
+		*why = "the top Ay level must be > 0 and at most 2 g";
+		return (-1);
+	}
+	switch (kind) {
+	case VTEST_RADIUS:
+		if (!isfinite(arg) || arg <= 0 || arg > 10000) {
+			*why = "the test radius must be > 0 and at most 10000 m";
+			return (-1);
+		}
+		break;
+	case VTEST_SPEED:
+		if (veh_validate_speed(arg, why) == -1)
+			return (-1);
+		break;
+	case VTEST_STEER:
+		if (veh_validate_steer(arg, why) == -1)
+			return (-1);
+		if (!(arg > 0)) {
+			*why = "the constant-steer test needs a front steer > 0";
+			return (-1);
+		}
+		break;
+	default:
+		*why = "unknown virtual test";
+		return (-1);
+	}
+	L = veh_L(v);
+	res->kind = kind;
+	res->arg = arg;
+	res->n = n;
+	fa.v = v;
+	fa.l = l;
+	for (i = 0; i < n; i++) {
+		ay = ay_max * (i + 1) / n;
+		target = ay * MDL_G;
+		fa.target = target;
+		if (kind == VTEST_STEER) {
+			df = arg;
+			fa.fixed = df;
+			fa.vary_u = 1;
+			if (mdl_ucrit(v, l, df, &uc, why) == -1)
+				return (-1);
+			top = uc.none == NULL ? fmin(uc.value * (1 - 1e-9),
+			    MDL_U_SEARCH) : MDL_U_SEARCH;
+			if (first_root(&fa, MDL_U_MIN, top, 300, &u) == -1) {
+				*why = "constant-steer test: an Ay level is not "
+				    "reached at any stable speed (lower the top "
+				    "level or raise the steer)";
+				return (-1);
+			}
+		} else {
+			u = kind == VTEST_SPEED ? arg : sqrt(target * arg);
+			if (u < MDL_U_MIN) {
+				*why = "constant-radius test: the lowest Ay level "
+				    "needs a speed under 1 m/s (radius too small)";
+				return (-1);
+			}
+			fa.fixed = u;
+			fa.vary_u = 0;
+			if (point(v, l, u, 0, &pt, why) == -1)
+				return (-1);
+			if (first_root(&fa, 0, MDL_DF_MAX, 180, &df) == -1) {
+				*why = "an Ay level needs more than 45 deg of "
+				    "front steer";
+				return (-1);
+			}
+		}
+		if (point(v, l, u, df, &pt, why) == -1)
+			return (-1);
+		res->row[i].ay_g = u * pt.r / MDL_G;
+		res->row[i].u = u;
+		res->row[i].df = df;
+		res->row[i].dr = pt.dr;
+		res->row[i].kL = pt.kL;
+		res->row[i].L_R = L * pt.r / u;
+		x[i] = res->row[i].ay_g;
+		yd[i] = df;
+		yn[i] = df - pt.dr;
+		yl[i] = res->row[i].L_R;
+	}
+	res->slope_df = slope(x, yd, n);
+	res->slope_net = slope(x, yn, n);
+	res->slope_LR = slope(x, yl, n);
+	sum = 0;
+	for (i = 0; i < n; i++)
+		sum += res->row[i].kL;
+	res->kL_mean = sum / n;
+	/* (18): K = (df - dr)' - (L/R)'; (15), (17) read df alone; (27) */
+	res->K_fit = res->slope_net - res->slope_LR;
+	res->K_front = res->slope_df - res->slope_LR;
+	res->K_27 = res->slope_df * (1 - res->kL_mean) - res->slope_LR;
+	res->K_11 = veh_K(v);
+	return (0);
+}
