@@ -29,7 +29,7 @@ TUI_SCREEN_SRC = \
 	tui/view.h tui/view-panel.c tui/view-readout.c tui/view-plot.c \
 	tui/view-narr.c
 TUI_LESSON_SRC = \
-	tui/lesson.c tui/lesson.h
+	tui/lesson.c tui/lesson.h tui/cmd-lesson.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
 	tui/statefile.c tui/statefile.h

@@ -4,6 +4,26 @@
  * legend.  The REPL prints the grid; the TUI draws it, colouring each cell
  * by the series that owns it.  In ASCII mode every byte is ASCII; otherwise
  * braille cells (2x4 dots) give the curves their resolution.
+ *
+ * The layout, top to bottom: a title row (only when the title and the
+ * y label do not share a line), a header row (y label at the left, the
+ * title centred, the legend at the right when it fits there), the plot
+ * area with the y tick labels on its left, the x axis, the x tick labels,
+ * the x label (centred on its own row, or at the right of the tick row
+ * when height is short), the legend rows (when it did not fit in the
+ * header) and the note.  Rows with nothing to show are left out.
+ *
+ * Ranges: x spans the finite data, widened to whole ticks (whole decades
+ * on a log axis).  y spans the finite data and the reference levels,
+ * widened to whole ticks; it also takes in 0 when the data lies within
+ * half its magnitude of it (0 < min <= max / 2, or the mirror image), so
+ * a step response from rest always shows its start.  With clip set, y
+ * spans [ymin, ymax] instead and what lies beyond is cut off at the edge.
+ *
+ * Text is drawn as one cell per code point: labels should hold narrow
+ * characters only.  Control characters and malformed UTF-8 become '?',
+ * and so does every non-ASCII character in ASCII mode.  Numbers are
+ * formatted without regard to the locale.
  */
 
 #ifndef STEERLAB_PLOT_H
@@ -14,39 +34,58 @@
 #define PLOT_MAX_SERIES	8
 #define PLOT_MAX_HLINES	4
 
+#define PLOT_MIN_WIDTH	20	/* smaller sizes are refused */
+#define PLOT_MIN_HEIGHT	6
+#define PLOT_MAX_WIDTH	1000	/* larger sizes are refused */
+#define PLOT_MAX_HEIGHT	1000
+
+/* The pen of series i in ASCII mode, and its marker in UTF-8 mode. */
+#define PLOT_PENS	"*#o+x%@&"
+
 struct plot_series {
-	const double	*x, *y;		/* n points, x increasing */
+	const double	*x, *y;		/* n points; NaN or Inf ones skipped */
 	size_t		 n;
-	const char	*label;		/* legend text */
+	const char	*label;		/* legend text, or NULL: not in it */
 };
 
 struct plot_spec {
 	int			 width, height;	/* whole plot in cells, legend included */
 	int			 ascii;		/* only ASCII bytes */
-	const char		*title;
-	const char		*xlabel;	/* with unit: "t [s]" */
-	const char		*ylabel;	/* with unit: "r [deg/s]" */
-	int			 nseries;
+	const char		*title;		/* or NULL */
+	const char		*xlabel;	/* with unit: "t [s]", or NULL */
+	const char		*ylabel;	/* with unit: "r [deg/s]", or NULL */
+	int			 nseries;	/* 0 to PLOT_MAX_SERIES */
 	struct plot_series	 series[PLOT_MAX_SERIES];
 	int			 nhlines;	/* dashed reference levels */
 	double			 hline[PLOT_MAX_HLINES];
+	const char		*hlabel[PLOT_MAX_HLINES]; /* or NULL: the value */
 	const char		*note;		/* one line under the plot, or NULL */
+	int			 xlog;		/* log10 x axis; every x must be > 0 */
+	int			 clip;		/* y range fixed to [ymin, ymax] */
+	double			 ymin, ymax;	/* used only with clip */
 };
 
 /*
  * The rendered plot: height lines of NUL-terminated UTF-8 text, and for
  * each cell the series that owns it (0: frame, text or empty; 1 + i:
- * series i), for colour.
+ * series i), for colour.  Lines carry no trailing spaces, so a line may
+ * be shorter than width; owner[] covers the full width * height.
  */
 struct plot_grid {
 	int		  width, height;
 	char		**line;
 	unsigned char	 *owner;	/* width * height, row-major */
+	int		  area_x, area_y;	/* the curves' cells: first column, row */
+	int		  area_w, area_h;	/* and their number */
+	size_t		  nclipped;	/* with clip: samples beyond the y axis */
 };
 
-/* Render spec into grid; on failure *cause is an allocated message. */
+/*
+ * Render spec into grid; returns 0, or -1 with *cause an allocated
+ * message (too small, bad data) and grid holding nothing to free.
+ */
 int	plot_render(const struct plot_spec *, struct plot_grid *, char **cause);
-/* Free what plot_render allocated. */
+/* Free what plot_render allocated; safe on a zeroed or freed grid. */
 void	plot_free(struct plot_grid *);
 
 #endif /* STEERLAB_PLOT_H */
