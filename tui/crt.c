@@ -377,6 +377,39 @@ crt_width(const char *s)
 	return (w);
 }
 
+void
+crt_box(WINDOW *w)
+{
+	const char *h, *v, *c[4];
+	int y, x, rows, cols;
+
+	getmaxyx(w, rows, cols);
+	if (crt_utf8) {
+		h = "\xe2\x94\x80";
+		v = "\xe2\x94\x82";
+		c[0] = "\xe2\x94\x8c";
+		c[1] = "\xe2\x94\x90";
+		c[2] = "\xe2\x94\x94";
+		c[3] = "\xe2\x94\x98";
+	} else {
+		h = "-";
+		v = "|";
+		c[0] = c[1] = c[2] = c[3] = "+";
+	}
+	for (x = 1; x < cols - 1; x++) {
+		mvwaddstr(w, 0, x, h);
+		mvwaddstr(w, rows - 1, x, h);
+	}
+	for (y = 1; y < rows - 1; y++) {
+		mvwaddstr(w, y, 0, v);
+		mvwaddstr(w, y, cols - 1, v);
+	}
+	mvwaddstr(w, 0, 0, c[0]);
+	mvwaddstr(w, 0, cols - 1, c[1]);
+	mvwaddstr(w, rows - 1, 0, c[2]);
+	mvwaddstr(w, rows - 1, cols - 1, c[3]);
+}
+
 int
 crt_addstr(WINDOW *w, const char *s, int maxw)
 {

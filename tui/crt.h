@@ -97,4 +97,10 @@ int	crt_width(const char *s);
  */
 int	crt_addstr(WINDOW *w, const char *s, int maxw);
 
+/*
+ * Draw a frame round the edge of w in the glyph set's own characters
+ * (not the alternate character set, which some terminals lack).
+ */
+void	crt_box(WINDOW *w);
+
 #endif /* STEERLAB_CRT_H */

@@ -271,10 +271,7 @@ scr_popup_draw(struct scr *scr)
 	}
 	werase(scr->popup);
 	wattrset(scr->popup, crt_attr(CRT_POPUP));
-	if (crt_utf8)
-		box(scr->popup, 0, 0);
-	else
-		wborder(scr->popup, '|', '|', '-', '-', '+', '+', '+', '+');
+	crt_box(scr->popup);
 	wattrset(scr->popup, crt_attr(CRT_HEAD));
 	wmove(scr->popup, 0, 2);
 	waddch(scr->popup, ' ');
@@ -442,7 +439,7 @@ scr_draw_title(struct scr *scr, struct scr_pane_win *pw)
 {
 	struct session *s = scr->s;
 	char u[FMT_NUMLEN], df[FMT_NUMLEN];
-	const char *help = "?:help  :  command  q:quit ";
+	const char *help = "? help  : command  q quit ";
 	int room;
 
 	wbkgdset(pw->win, ' ' | crt_attr(CRT_TITLE));
@@ -478,8 +475,8 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 		return;
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
-	crt_addstr(pw->win, "Tab pane  j/k select  +/- change  Enter type  "
-	    "e explain  p pin  r ref  : cmd  ? help", pw->w - 1);
+	crt_addstr(pw->win, "Tab pane  j/k move  +/- change  Enter edit  "
+	    "e explain  p pin  : command  ? help", pw->w - 1);
 }
 
 /* The completions readline offers, on the row above the status line. */

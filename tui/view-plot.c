@@ -7,8 +7,8 @@
  * it.  Under the current response goes the front-steer response of the
  * same car at the same speed and step, and, when pinned, an earlier
  * response kept for comparison.  Above u_crit the curves grow without
- * bound, so they are clipped at a few times the stable levels and the
- * plot says so.
+ * bound, so the plot is clipped at a few times the stable levels and
+ * says so.
  */
 
 #include "config.h"
@@ -84,25 +84,6 @@ plot_sample(const struct resp *r, enum resp_var var, double dt, size_t n,
 	}
 }
 
-/* Clip an unstable curve to +-lim so that the stable ones stay legible. */
-static int
-plot_clip(double *y, size_t n, double lim)
-{
-	size_t i;
-	int clipped = 0;
-
-	for (i = 0; i < n; i++) {
-		if (!isfinite(y[i]) || y[i] > lim) {
-			y[i] = lim;
-			clipped = 1;
-		} else if (y[i] < -lim) {
-			y[i] = -lim;
-			clipped = 1;
-		}
-	}
-	return (clipped);
-}
-
 /* The largest magnitude of y[0..n-1]. */
 static double
 plot_maxabs(const double *y, size_t n)
@@ -147,7 +128,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	attr_t role[PLOT_MAX_SERIES];
 	double T, dt, lim;
 	size_t n, i;
-	int have_now, have_ref, row, col, clipped, unstable;
+	int have_now, have_ref, row, col, unstable;
 
 	werase(pw->win);
 	memset(&spec, 0, sizeof spec);
@@ -156,10 +137,10 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	spec.ascii = scr->ascii;
 	spec.xlabel = "t [s]";
 	if (var == RESP_R) {
-		spec.title = "yaw rate r, step in front steer";
+		spec.title = "yaw rate r";
 		spec.ylabel = "r [deg/s]";
 	} else {
-		spec.title = "lateral acceleration Ay, step in front steer";
+		spec.title = "lateral acceleration Ay";
 		spec.ylabel = "Ay [g]";
 	}
 
@@ -201,13 +182,13 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	else if (lim == 0.0)
 		lim = plot_maxabs(plot_y[CURVE_NOW], n / 3 + 1);
 	lim = lim > 0.0 ? 3.0 * lim : 1.0;
-	clipped = 0;
-	if (!now.stable)
-		clipped |= plot_clip(plot_y[CURVE_NOW], n, lim);
-	if (have_ref && !ref.stable)
-		clipped |= plot_clip(plot_y[CURVE_REF], n, lim);
-	if (scr->pinned && !scr->pin.stable)
-		clipped |= plot_clip(plot_y[CURVE_PIN], n, lim);
+	if (!now.stable || (have_ref && !ref.stable) || (scr->pinned &&
+	    !scr->pin.stable)) {
+		/* A step from rest goes the way of the steer. */
+		spec.clip = 1;
+		spec.ymin = s->df >= 0.0 ? 0.0 : -lim;
+		spec.ymax = s->df >= 0.0 ? lim : 0.0;
+	}
 
 	/* The series, current first so that it is drawn on top. */
 	spec.nseries = 0;
@@ -233,9 +214,9 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		spec.nhlines = 1;
 		spec.hline[0] = s->ro.Ay_ss.value / MDL_G;
 	}
-	if (unstable || clipped) {
-		snprintf(note, sizeof note, "UNSTABLE above u_crit: "
-		    "the response grows without bound (clipped)");
+	if (unstable) {
+		snprintf(note, sizeof note, "UNSTABLE: grows without bound, "
+		    "clipped");
 		spec.note = note;
 	}
 

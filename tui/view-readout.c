@@ -59,25 +59,29 @@ view_law_draw(struct scr *scr, struct scr_pane_win *pw)
 	WINDOW *w = pw->win;
 
 	cur = view_law_index(&scr->s->law);
-	wmove(w, 0, 1);
-	wattrset(w, crt_attr(CRT_HEAD));
-	waddstr(w, "Law");
+	wmove(w, 0, 0);
 	for (i = 0; (k = &lawtext_kinds[i])->name != NULL; i++) {
-		if (getcurx(w) + (int)strlen(k->name) + 3 > pw->w)
+		if (getcurx(w) + (int)strlen(k->name) + 2 > pw->w)
 			break;
 		wattrset(w, crt_attr(CRT_NORMAL));
-		waddch(w, i == cur ? '[' : ' ');
+		if (i == cur)
+			waddch(w, '[');
+		else if (i == 0 || i - 1 != cur)
+			waddch(w, ' ');
 		if (scr->focus == FOCUS_LAW && i == scr->lsel)
 			wattrset(w, crt_attr(CRT_SELECT));
 		else if (i == cur)
 			wattrset(w, crt_attr(CRT_CHOSEN));
 		waddstr(w, k->name);
 		wattrset(w, crt_attr(CRT_NORMAL));
-		waddch(w, i == cur ? ']' : ' ');
+		if (i == cur)
+			waddch(w, ']');
 	}
 
 	/* The ratio in force and the law's settings. */
 	wmove(w, 1, 1);
+	wattrset(w, crt_attr(CRT_HEAD));
+	waddstr(w, "Law ");
 	wattrset(w, crt_attr(CRT_LABEL));
 	waddstr(w, "k ");
 	wattrset(w, crt_attr(CRT_NORMAL));

@@ -18,7 +18,7 @@
 #include "session.h"
 
 /* Smallest usable window, in cells. */
-#define SCR_MIN_W	78
+#define SCR_MIN_W	80
 #define SCR_MIN_H	20
 
 enum scr_pane {
