@@ -55,9 +55,15 @@ Car = 76470;	# rear axle cornering stiffness [N/rad]
 L = a + b;	# wheelbase [m]
 u = 25;		# forward speed [m/s]
 
-## The Honda law: front angle [deg] -> rear angle [deg].
+## The Honda law: front angle [deg] -> rear angle [deg].  Steering left or
+## right is the same law, so the table is odd in the front angle: mirrored
+## through the origin, pchip's slope at 0 is the 0.55 of the first knot
+## (k about 0.55 at small angles, as the paper says), where a table that
+## starts at 0 would get pchip's one-sided end slope (k -> 0.6).
 honda_f = [0 1 2 3 4 6 8 10 12 16 20 25 30];
 honda_r = [0 0.55 1.0 1.3 1.45 1.5 1.2 0.6 0 -1.4 -2.8 -4.3 -5.3];
+honda_f = [-fliplr(honda_f(2:end)), honda_f];
+honda_r = [-fliplr(honda_r(2:end)), honda_r];
 
 ## Sano's zero-sideslip ratio (1), no compliance.
 k_zs = (-b + M * a * u^2 / (Car * L)) / (a + M * b * u^2 / (Caf * L));
