@@ -84,17 +84,24 @@ static void
 step_metrics(struct out *out, const struct step_var *v,
     const struct calc_opts *o, const struct resp_metrics *m)
 {
-	const char *names[] = { "steady", "t90", "peak time", "peak",
+	const char *names[] = { "steady state", "t90", "peak time", "peak",
 	    "overshoot" };
-	int i, j;
+	char unit[32];
+	int i, j, w;
 
-	out_printf(out, "%s %s [%s]: steady state, 90%% time t90 [s], "
-	    "first peak time [s], peak, overshoot [%%]\n", v->what, v->name,
-	    v->unit);
-	out_printf(out, "  %-24s%10s%10s%11s%10s%11s\n", "law", "steady",
-	    "t90", "peak time", "peak", "overshoot");
+	out_printf(out, "%s %s: steady state, time to 90%% of it, first peak, "
+	    "overshoot\n", v->what, v->name);
+	for (i = 0, w = 12; i < o->nlaw; i++) {
+		if ((int)strlen(o->lawname[i]) + 1 > w)
+			w = (int)strlen(o->lawname[i]) + 1;
+	}
+	out_printf(out, "  %-*s%10s%10s%11s%10s%11s\n", w, "law", "steady",
+	    "t90", "peak at", "peak", "overshoot");
+	snprintf(unit, sizeof unit, "[%s]", v->unit);
+	out_printf(out, "  %-*s%10s%10s%11s%10s%11s\n", w, "", unit, "[s]",
+	    "[s]", unit, "[%]");
 	for (i = 0; i < o->nlaw; i++) {
-		out_printf(out, "  %-24.24s", o->lawname[i]);
+		out_printf(out, "  %-*s", w, o->lawname[i]);
 		step_cell(out, &m[i].ss, v->scale, 10);
 		step_cell(out, &m[i].t90, 1, 10);
 		step_cell(out, &m[i].tpeak, 1, 11);
@@ -113,7 +120,7 @@ step_metrics(struct out *out, const struct step_var *v,
 			if (j > 0 && f[j - 1]->none != NULL &&
 			    strcmp(f[j - 1]->none, f[j]->none) == 0)
 				continue;
-			out_printf(out, "  %s: %s none: %s\n", o->lawname[i],
+			out_printf(out, "  %s: %s: none (%s)\n", o->lawname[i],
 			    names[j], f[j]->none);
 		}
 	}

@@ -207,9 +207,9 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct vtest_result *res;
 	struct dataset *ds;
 	const struct unit *un;
-	const char *why;
+	const char *why, *firstwhy = NULL;
 	char title[256], name[96], ylabel[64], b1[FMT_NUMLEN], *q;
-	double arg;
+	double arg, aymax;
 	size_t c0[DATASET_MAX_LAWS];
 	int t, j, l, p, col;
 
@@ -267,15 +267,27 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 		goto fail;
 	}
 
+	/*
+	 * At constant steer an understeer car has a top Ay/g it reaches only
+	 * at infinite speed; then the test stops lower, in steps of 0.1.
+	 */
 	res = xcalloc((size_t)o.nlaw, sizeof *res);
-	for (l = 0; l < o.nlaw; l++) {
-		if (vtest_run(&s->veh, &o.law[l], test_kinds[t].kind, arg,
-		    TEST_N, TEST_AYMAX, &res[l], &why) != 0) {
-			xasprintf(cause, "%s test with law %s: %s",
-			    test_kinds[t].name, o.lawname[l], why);
-			free(res);
-			goto fail;
+	for (aymax = TEST_AYMAX; aymax > 0.05; aymax -= 0.1) {
+		for (l = 0; l < o.nlaw; l++) {
+			if (vtest_run(&s->veh, &o.law[l], test_kinds[t].kind,
+			    arg, TEST_N, aymax, &res[l], &why) != 0)
+				break;
 		}
+		if (l == o.nlaw || test_kinds[t].kind != VTEST_STEER)
+			break;
+		if (firstwhy == NULL)
+			firstwhy = why;
+	}
+	if (l < o.nlaw) {
+		xasprintf(cause, "%s test with law %s: %s", test_kinds[t].name,
+		    o.lawname[l], firstwhy != NULL ? firstwhy : why);
+		free(res);
+		goto fail;
 	}
 
 	snprintf(title, sizeof title, "%s test, %s = %s %s: law %s",
@@ -304,7 +316,10 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 	for (l = 0; l < o.nlaw; l++)
 		dataset_panel_add(ds, p, c0[l] + (size_t)col);
 
-	out_printf(out, "%s, Ay/g from 0 to %g\n", title, TEST_AYMAX);
+	out_printf(out, "%s, Ay/g from 0 to %g\n", title, aymax);
+	if (aymax < TEST_AYMAX)
+		out_printf(out, "  (Ay/g = %g is not reached at this steer at "
+		    "any stable speed)\n", TEST_AYMAX);
 	for (l = 0; l < o.nlaw; l++) {
 		if (l > 0)
 			out_printf(out, "\nthe same test, law %s\n",

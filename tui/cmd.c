@@ -21,6 +21,11 @@ extern const struct cmd_entry cmd_quit_entry;
 extern const struct cmd_entry cmd_save_entry;
 extern const struct cmd_entry cmd_set_entry;
 extern const struct cmd_entry cmd_show_entry;
+extern const struct cmd_entry cmd_step_entry;
+extern const struct cmd_entry cmd_sweep_entry;
+extern const struct cmd_entry cmd_test_entry;
+extern const struct cmd_entry cmd_export_entry;
+extern const struct cmd_entry cmd_freq_entry;
 
 const struct cmd_entry *cmd_table[] = {
 	&cmd_expect_entry,
@@ -32,6 +37,11 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_save_entry,
 	&cmd_set_entry,
 	&cmd_show_entry,
+	&cmd_step_entry,
+	&cmd_sweep_entry,
+	&cmd_test_entry,
+	&cmd_export_entry,
+	&cmd_freq_entry,
 	NULL
 };
 

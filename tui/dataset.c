@@ -478,7 +478,7 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 	    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
 	spec.height = o->height > 0 ? o->height : CALC_HEIGHT;
 	spec.ascii = o->ascii || out->ascii;
-	spec.title = o->title != NULL ? o->title : ds->title;
+	spec.title = o->title;	/* the command printed ds->title above */
 	snprintf(xlabel, sizeof xlabel, "%s [%s]", xc->name, xc->unit);
 	spec.xlabel = xlabel;
 	spec.ylabel = pp->ylabel;
