@@ -71,9 +71,13 @@ AM_TESTS_ENVIRONMENT = \
 EXTRA_PROGRAMS = bench/bench_model
 bench_bench_model_SOURCES = bench/bench_model.c
 bench_bench_model_LDADD = model/libmodel.a -lm
-bench: bench/bench_model$(EXEEXT)
-	./bench/bench_model$(EXEEXT)
+bench: bench/bench_model$(EXEEXT) steerlab$(EXEEXT)
+	STEERLAB='$(abs_top_builddir)/steerlab$(EXEEXT)' \
+	BENCH_MODEL='$(abs_top_builddir)/bench/bench_model$(EXEEXT)' \
+	$(SHELL) $(top_srcdir)/bench/run.sh
 .PHONY: bench
+EXTRA_DIST += bench/run.sh bench/machine.sh bench/tui.sh \
+	bench/compare-octave.sh bench/fig8_sweep.m
 
 # libFuzzer harnesses: ./configure --enable-fuzzing CC=clang.  They link
 # a library of every TUI source built with main() renamed (libFuzzer
