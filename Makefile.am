@@ -39,7 +39,17 @@ steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
 steerlab_LDADD = model/libmodel.a $(CURSES_LIBS) $(READLINE_LIBS) -lm
 
 # Lessons are package data.
-dist_pkgdata_DATA =
+dist_pkgdata_DATA = \
+	lessons/00-lessons.lesson \
+	lessons/01-model.lesson \
+	lessons/02-motion.lesson \
+	lessons/03-understeer.lesson \
+	lessons/04-tests.lesson \
+	lessons/05-fourwheel.lesson \
+	lessons/06-speeds.lesson \
+	lessons/07-response-time.lesson \
+	lessons/08-figures.lesson \
+	lessons/09-feedforward.lesson
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model
@@ -47,7 +57,7 @@ TUI_TESTS = tests/test_plot \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh
 SCREEN_TESTS =
-LESSON_TESTS =
+LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh
 check_PROGRAMS = tests/test_model tests/test_plot

@@ -20,7 +20,7 @@ static enum cmd_retval	cmd_lesson_exec(struct session *, int, char **,
 
 const struct cmd_entry cmd_lesson_entry = {
 	"lesson", NULL, 0, 1,
-	"lesson [NAME | next | back | again | check | solve | stop]",
+	"[NAME | next | back | again | check | solve | stop]",
 	"list the lessons, or play one step by step",
 	cmd_lesson_exec
 };

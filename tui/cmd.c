@@ -15,6 +15,7 @@
 extern const struct cmd_entry cmd_expect_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_law_entry;
+extern const struct cmd_entry cmd_lesson_entry;
 extern const struct cmd_entry cmd_load_entry;
 extern const struct cmd_entry cmd_preset_entry;
 extern const struct cmd_entry cmd_quit_entry;
@@ -31,6 +32,7 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_expect_entry,
 	&cmd_help_entry,
 	&cmd_law_entry,
+	&cmd_lesson_entry,
 	&cmd_load_entry,
 	&cmd_preset_entry,
 	&cmd_quit_entry,

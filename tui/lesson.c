@@ -62,7 +62,8 @@ enum node_kind {
 	N_SOLVE,	/* solve(NAME, LO, HI, EXPR) */
 	N_EXISTS,	/* exists(NAME) */
 	N_CMP,		/* a comparison, possibly with a tolerance */
-	N_AND
+	N_AND,
+	N_OR
 };
 
 enum cmp_op { OP_LT, OP_LE, OP_GT, OP_GE, OP_EQ, OP_NE };
@@ -1404,9 +1405,9 @@ xp_cmp(struct xparse *x)
 	return (c);
 }
 
-/* cond := cmp { and cmp } */
+/* conj := cmp { and cmp } */
 static struct node *
-xp_cond(struct xparse *x)
+xp_conj(struct xparse *x)
 {
 	struct node *n, *a;
 
@@ -1416,6 +1417,26 @@ xp_cond(struct xparse *x)
 		a = node_new(N_AND);
 		a->arg[0] = n;
 		if ((a->arg[1] = xp_cmp(x)) == NULL) {
+			node_free(a);
+			return (NULL);
+		}
+		n = a;
+	}
+	return (n);
+}
+
+/* cond := conj { or conj } */
+static struct node *
+xp_cond(struct xparse *x)
+{
+	struct node *n, *a;
+
+	if ((n = xp_conj(x)) == NULL)
+		return (NULL);
+	while (xp_word(x, "or")) {
+		a = node_new(N_OR);
+		a->arg[0] = n;
+		if ((a->arg[1] = xp_conj(x)) == NULL) {
 			node_free(a);
 			return (NULL);
 		}
@@ -1660,6 +1681,12 @@ expr_eval(struct evalctx *c, const struct node *n, double *v)
 			return (-1);
 		*v = a[0] != 0 && a[1] != 0;
 		return (0);
+	case N_OR:
+		if (expr_eval(c, n->arg[0], &a[0]) != 0 ||
+		    expr_eval(c, n->arg[1], &a[1]) != 0)
+			return (-1);
+		*v = a[0] != 0 || a[1] != 0;
+		return (0);
 	}
 	return (-1);
 }
@@ -1871,6 +1898,7 @@ parse_let(struct parser *p, struct item *it, const char *arg)
 	it->var = xstrndup(arg, len);
 	if (builtin_find(it->var) != NULL || func_find(it->var) != NULL ||
 	    strcmp(it->var, "within") == 0 || strcmp(it->var, "and") == 0 ||
+	    strcmp(it->var, "or") == 0 ||
 	    strcmp(it->var, "solve") == 0 || strcmp(it->var, "exists") == 0)
 		return (parse_fail(p, it->file, it->line, "let: %s is a "
 		    "built-in name; pick another", it->var));
@@ -2407,6 +2435,7 @@ play_wrap(struct out *o, const char *prefix, const char *text)
 {
 	const char *p = text, *q, *brk;
 	size_t width = LESSON_WRAP - strlen(prefix);
+	int first = 1;
 
 	while (*p != '\0') {
 		brk = NULL;
@@ -2418,7 +2447,9 @@ play_wrap(struct out *o, const char *prefix, const char *text)
 		}
 		if (*q == '\0' || *q == '\n' || brk == NULL)
 			brk = q;
-		out_printf(o, "%s%.*s\n", prefix, (int)(brk - p), p);
+		out_printf(o, "%*s%.*s\n", first ? 0 : (int)strlen(prefix),
+		    first ? prefix : "", (int)(brk - p), p);
+		first = 0;
 		p = brk;
 		if (*p == ' ' || *p == '\n')
 			p++;
@@ -2445,7 +2476,7 @@ play_interp(struct evalctx *c, const char *text, char **res)
 			return (-1);
 		}
 		node_free(n);
-		snprintf(num, sizeof num, "%.10g", v);
+		snprintf(num, sizeof num, "%.17g", v);
 		xasprintf(&tmp, "%s%.*s%s", out, (int)(open - q), q, num);
 		free(out);
 		out = tmp;
@@ -2532,11 +2563,11 @@ play_cond(struct evalctx *c, const struct node *n, struct out *o,
 	double x, y, tol = 0, v;
 	int r0, r1;
 
-	if (n->kind == N_AND) {
+	if (n->kind == N_AND || n->kind == N_OR) {
 		if ((r0 = play_cond(c, n->arg[0], o, where)) < 0 ||
 		    (r1 = play_cond(c, n->arg[1], o, where)) < 0)
 			return (-1);
-		return (r0 && r1);
+		return (n->kind == N_AND ? r0 && r1 : r0 || r1);
 	}
 	if (expr_eval(c, n, &v) != 0 || expr_eval(c, n->arg[0], &x) != 0 ||
 	    expr_eval(c, n->arg[1], &y) != 0 ||
@@ -2613,6 +2644,8 @@ lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
 		switch (it->kind) {
 		case IT_TEXT:
 			if (narrate) {
+				if (j > 0 && st->item[j - 1].kind != IT_TEXT)
+					out_printf(o, "\n");
 				play_wrap(o, "", it->text);
 				out_printf(o, "\n");
 			}
