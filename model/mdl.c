@@ -112,8 +112,10 @@ uchar_sys(const struct veh_params *v, const struct law *l, double df,
 	}
 	/* The definition: R(u) = 2 R(0), R(0) = L / (df (1 - k(0))). */
 	if (law_ratio(l, v, l->kind == LAW_PHASE ? MDL_U_MIN : 0, df, &k0, &kL,
-	    why) == -1)
-		return (-1);
+	    why) == -1) {
+		o->none = "the law has no k at low speed, so no low-speed radius";
+		return (0);
+	}
 	if (fabs(1 - k0) < 1e-12) {
 		o->none = "k = 1 at low speed: no turn radius";
 		return (0);

@@ -23,7 +23,7 @@
 #define MDL_G		9.81	/* gravity [m/s^2], as in the paper */
 #define MDL_U_MIN	1.0	/* lowest speed the model accepts [m/s] */
 #define MDL_U_SEARCH	150.0	/* top of the speed searches (u_char, u_crit) [m/s] */
-#define MDL_DF_MAX	0.785398163397448	/* largest front steer accepted, 45 deg [rad] */
+#define MDL_DF_MAX	(45 * 3.14159265358979323846 / 180)	/* largest front steer, 45 deg [rad] */
 #define MDL_F_EQ	1.0	/* default frequency of the phase readouts [Hz] */
 
 /*

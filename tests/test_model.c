@@ -1,25 +1,233 @@
 /*
  * test_model.c -- unit tests of the model library: the paper's numbers
- * for Table 1, its closed forms against the exact simulation, and the
- * exact simulation against an independent numerical integration.
+ * for Table 1, its closed forms against the exact simulation, the exact
+ * simulation against an independent numerical integration (RK4 written
+ * here from (7) itself), the frequency response against the simulated
+ * sinusoidal steady state, and every validation failure.
  */
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "model/model.h"
 #include "tests/tap.h"
 
-#define DEG	(3.14159265358979323846 / 180)
+#define PI	3.14159265358979323846
+#define DEG	(PI / 180)
 
-static struct veh_params	T1 = {
+static const struct veh_params	T1 = {
 	1360, 1.113, 1.427, 2500, 61170, 76470, 0, 0
 };
+
+/* ------------------------------------------------ an independent model */
+
+/* (7) written out again, with the rear path simulated as it is defined. */
+struct ode {
+	struct veh_params	v;
+	double			u, df, k, delay, lag, kr;
+	int			sine;	/* delta_f = df sin(w t) instead of a step */
+	double			w;	/* [rad/s] */
+	int			on;	/* step input: the delayed rear step is on */
+};
+
+/* The front steer input at t (zero before 0). */
+static double
+ode_df(const struct ode *o, double t)
+{
+	if (t < 0)
+		return (0);
+	return (o->sine ? o->df * sin(o->w * t) : o->df);
+}
+
+/*
+ * The delayed front steer that drives the rear path.  For a step it is
+ * switched per integration step (o->on), so that the switch falls on a
+ * step boundary and RK4 keeps its order.
+ */
+static double
+ode_dfd(const struct ode *o, double t)
+{
+	if (o->sine)
+		return (ode_df(o, t - o->delay));
+	return (o->on ? o->df : 0);
+}
+
+/*
+ * Derivatives of (beta, r, w): w is the lagged rear feed-forward state
+ * when o->lag > 0; delta_r = (lagged or delayed k delta_f) + kr r.
+ * The delay is exact when it falls on a step boundary.
+ */
+static void
+ode_rhs(const struct ode *o, double t, const double x[3], double dx[3],
+    double *Ay)
+{
+	double	c1, c2, M, a, b, I, u, df, ff, dr;
+
+	c1 = o->v.Caf / (1 + o->v.Caf * o->v.Cf);	/* (6a) */
+	c2 = o->v.Car / (1 + o->v.Car * o->v.Cr);	/* (6b) */
+	M = o->v.M;
+	a = o->v.a;
+	b = o->v.b;
+	I = o->v.I;
+	u = o->u;
+	df = ode_df(o, t);
+	if (o->lag > 0) {
+		ff = x[2];
+		dx[2] = (o->k * ode_dfd(o, t) - x[2]) / o->lag;
+	} else {
+		ff = o->k * ode_dfd(o, t);
+		dx[2] = 0;
+	}
+	dr = ff + o->kr * x[1];
+	dx[0] = (c1 * df + c2 * dr - (c1 + c2) * x[0] -
+	    (u * M + (a * c1 - b * c2) / u) * x[1]) / (u * M);
+	dx[1] = (a * c1 * df - b * c2 * dr - (a * c1 - b * c2) * x[0] -
+	    (a * a * c1 + b * b * c2) / u * x[1]) / I;
+	if (Ay != NULL)
+		*Ay = u * (dx[0] + x[1]);
+}
+
+/* One classical Runge-Kutta step of size h. */
+static void
+rk4_step(const struct ode *o, double t, double x[3], double h)
+{
+	double	k1[3], k2[3], k3[3], k4[3], y[3];
+	int	i;
+
+	ode_rhs(o, t, x, k1, NULL);
+	for (i = 0; i < 3; i++)
+		y[i] = x[i] + h / 2 * k1[i];
+	ode_rhs(o, t + h / 2, y, k2, NULL);
+	for (i = 0; i < 3; i++)
+		y[i] = x[i] + h / 2 * k2[i];
+	ode_rhs(o, t + h / 2, y, k3, NULL);
+	for (i = 0; i < 3; i++)
+		y[i] = x[i] + h * k3[i];
+	ode_rhs(o, t + h, y, k4, NULL);
+	for (i = 0; i < 3; i++)
+		x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+}
+
+/*
+ * Compare the exact step response with RK4 at h = 1e-4 over [0, T]:
+ * the largest difference relative to the largest value, per output, at
+ * every 100th step, both for resp_at and for resp_grid.
+ */
+static void
+check_rk4(const char *name, const struct veh_params *v,
+    const struct law *l, double u, double df, double T)
+{
+	struct resp	rp;
+	struct ode	o;
+	const char	*why = "";
+	double		x[3], dx[3], h, t, ay, b, r, a, emax[3], gmax[3], ymax[3];
+	double		gb[401], gr[401], gay[401], kL, k;
+	long		i, n, every, non;
+	int		j;
+
+	if (!tap_ok(resp_init(&rp, v, l, u, df, &why) == 0, "%s: resp_init",
+	    name)) {
+		printf("#   %s\n", why);
+		return;
+	}
+	law_ratio(l, v, u, df, &k, &kL, &why);
+	o.v = *v;
+	o.u = u;
+	o.df = df;
+	o.k = k;
+	o.delay = l->delay;
+	o.lag = l->lag;
+	o.kr = l->kr;
+	o.sine = 0;
+	o.w = 0;
+	h = 1e-4;
+	n = lround(T / h);
+	non = lround(l->delay / h);
+	every = n / 400;
+	resp_grid(&rp, every * h, 401, gb, gr, gay);
+	x[0] = x[1] = x[2] = 0;
+	for (j = 0; j < 3; j++)
+		emax[j] = gmax[j] = ymax[j] = 0;
+	for (i = 0; i <= n; i++) {
+		t = i * h;
+		o.on = i >= non;
+		if (i % every == 0 && i / every <= 400) {
+			/* just after the step: the RHS at t with the input on */
+			ode_rhs(&o, t, x, dx, &ay);
+			resp_at(&rp, t, &b, &r, &a);
+			emax[0] = fmax(emax[0], fabs(b - x[0]));
+			emax[1] = fmax(emax[1], fabs(r - x[1]));
+			emax[2] = fmax(emax[2], fabs(a - ay));
+			j = (int)(i / every);
+			gmax[0] = fmax(gmax[0], fabs(gb[j] - x[0]));
+			gmax[1] = fmax(gmax[1], fabs(gr[j] - x[1]));
+			gmax[2] = fmax(gmax[2], fabs(gay[j] - ay));
+			ymax[0] = fmax(ymax[0], fabs(x[0]));
+			ymax[1] = fmax(ymax[1], fabs(x[1]));
+			ymax[2] = fmax(ymax[2], fabs(ay));
+		}
+		rk4_step(&o, t, x, h);
+	}
+	tap_ok(emax[0] <= 1e-8 * ymax[0] && emax[1] <= 1e-8 * ymax[1] &&
+	    emax[2] <= 1e-8 * ymax[2],
+	    "%s: exact response = RK4 to 1e-8 (rel. %.1e %.1e %.1e)", name,
+	    emax[0] / ymax[0], emax[1] / ymax[1], emax[2] / ymax[2]);
+	tap_ok(gmax[0] <= 1e-8 * ymax[0] && gmax[1] <= 1e-8 * ymax[1] &&
+	    gmax[2] <= 1e-8 * ymax[2],
+	    "%s: resp_grid = RK4 to 1e-8 (rel. %.1e %.1e %.1e)", name,
+	    gmax[0] / ymax[0], gmax[1] / ymax[1], gmax[2] / ymax[2]);
+}
+
+/* ------------------------------------------------------------- helpers */
+
+/* A law of a kind with k set. */
+static struct law
+mklaw(enum law_kind kind, double k)
+{
+	struct law	l;
+
+	law_init(&l, kind);
+	l.k = k;
+	return (l);
+}
+
+/* The preset's parameters, or Table 1 if it is missing (and say so). */
+static struct veh_params
+preset(const char *name)
+{
+	const struct veh_preset	*p;
+
+	p = veh_preset_find(name);
+	if (p == NULL) {
+		printf("# preset %s missing\n", name);
+		return (T1);
+	}
+	return (p->p);
+}
+
+/* (8) written out: r = u (df - dr) / (L + u^2/g (Wf/C'af - Wr/C'ar)). */
+static double
+r8(const struct veh_params *v, double u, double df, double dr)
+{
+	double	L, c1, c2, Wf, Wr;
+
+	L = v->a + v->b;
+	c1 = v->Caf / (1 + v->Caf * v->Cf);
+	c2 = v->Car / (1 + v->Car * v->Cr);
+	Wf = v->M * MDL_G * v->b / L;
+	Wr = v->M * MDL_G * v->a / L;
+	return (u * (df - dr) / (L + u * u / MDL_G * (Wf / c1 - Wr / c2)));
+}
+
+/* ----------------------------------------------------------------- tests */
 
 /* Table 1: K = 2.64 deg/g, Q, and the zero-sideslip k at 25 m/s. */
 static void
 test_table1(void)
 {
+	struct veh_params	v;
+
 	tap_abs(veh_K(&T1) / DEG, 2.64, 0.005, "Table 1: K = 2.64 deg/g (11)");
 	tap_abs(veh_Q(&T1), 1.603, 0.001, "Table 1: Q = 1.603 (42)");
 	tap_abs(law_zs_k(&T1, 25), 0.386, 0.0005,
@@ -27,11 +235,931 @@ test_table1(void)
 	tap_rel(veh_L(&T1), 2.54, 1e-15, "L = a + b");
 	tap_rel(veh_Wf(&T1) + veh_Wr(&T1), 1360 * MDL_G, 1e-14,
 	    "Wf + Wr = M g");
+	tap_rel(veh_Caf_eff(&T1), T1.Caf, 1e-15, "(6a) no compliance: C'af = Caf");
+	v = T1;
+	v.Cf = 2e-6;
+	v.Cr = 1e-6;
+	tap_rel(veh_Caf_eff(&v), 61170 / (1 + 61170 * 2e-6), 1e-15,
+	    "(6a) C'af = Caf / (1 + Caf Cf)");
+	tap_rel(veh_Car_eff(&v), 76470 / (1 + 76470 * 1e-6), 1e-15,
+	    "(6b) C'ar = Car / (1 + Car Cr)");
+	tap_ok(veh_K(&v) > veh_K(&T1), "front compliance adds understeer");
+}
+
+/* The steady state of the simulated step equals (8) and (9). */
+static void
+test_steady(void)
+{
+	struct law		laws[4];
+	struct resp		rp;
+	struct veh_steady	st;
+	const char		*why = "", *names[4] = { "front", "k=0.3", "zs",
+				    "honda" };
+	double			us[3] = { 10, 25, 40 }, b, r, a, k, kL, rr;
+	int			i, j;
+
+	laws[0] = mklaw(LAW_FRONT, 0);
+	laws[1] = mklaw(LAW_CONST, 0.3);
+	laws[2] = mklaw(LAW_ZS, 0);
+	laws[3] = mklaw(LAW_HONDA, 0);
+	for (i = 0; i < 4; i++) {
+		for (j = 0; j < 3; j++) {
+			resp_init(&rp, &T1, &laws[i], us[j], 2 * DEG, &why);
+			resp_at(&rp, 30, &b, &r, &a);
+			law_ratio(&laws[i], &T1, us[j], 2 * DEG, &k, &kL, &why);
+			rr = r8(&T1, us[j], 2 * DEG, k * 2 * DEG);
+			tap_rel(r, rr, 1e-9, "%s, %g m/s: simulated r(30 s) = (8)",
+			    names[i], us[j]);
+			tap_rel(a, us[j] * rr, 1e-9,
+			    "%s, %g m/s: simulated Ay(30 s) = (9)", names[i], us[j]);
+			veh_steady(&T1, &laws[i], us[j], 2 * DEG, &st, &why);
+			tap_abs(st.beta, b, 1e-9 * fabs(rr), "%s, %g m/s: beta_ss "
+			    "closed form = simulated", names[i], us[j]);
+			tap_rel(st.R, us[j] / rr, 1e-12, "%s, %g m/s: R = u / r (28)",
+			    names[i], us[j]);
+		}
+	}
+	tap_ok(veh_steady(&T1, &laws[0], 25, 0, &st, &why) == -1,
+	    "no steady turn with df = 0 (%s)", why);
+	laws[1].k = 1;
+	tap_ok(veh_steady(&T1, &laws[1], 25, DEG, &st, &why) == -1 &&
+	    strstr(why, "k = 1") != NULL, "no steady turn with k = 1 (%s)", why);
+}
+
+/* The initial yaw acceleration is (37); t* from the simulation is (41). */
+static void
+test_tstar(void)
+{
+	struct law		l;
+	struct resp		rp;
+	struct mdl_readouts	ro;
+	const char		*why = "";
+	double			ks[4] = { -0.5, 0, 0.3, 0.55 }, m, m37, r, tbar, t;
+	double			Q, b, a;
+	int			i;
+
+	Q = veh_Q(&T1);
+	l = mklaw(LAW_FRONT, 0);
+	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_rate_at(&rp, 0, NULL, &m);
+	resp_at(&rp, 30, NULL, &r, NULL);
+	tbar = r / m;
+	for (i = 0; i < 4; i++) {
+		l = mklaw(LAW_CONST, ks[i]);
+		resp_init(&rp, &T1, &l, 25, DEG, &why);
+		resp_rate_at(&rp, 0, &b, &m);
+		m37 = (T1.a * T1.Caf * DEG - T1.b * T1.Car * ks[i] * DEG) / T1.I;
+		tap_rel(m, m37, 1e-12, "k = %g: dr/dt(0+) = (37)", ks[i]);
+		/* (38) m = m_bar (1 - Qk) */
+		tap_rel(m, T1.a * T1.Caf * DEG / T1.I * (1 - Q * ks[i]), 1e-12,
+		    "k = %g: (38) m = m_bar (1 - Qk)", ks[i]);
+		resp_at(&rp, 30, NULL, &r, &a);
+		t = r / m;
+		tap_rel(t, tbar * (1 - ks[i]) / (1 - Q * ks[i]), 1e-9,
+		    "k = %g: simulated t* = (41)", ks[i]);
+		mdl_update(&T1, &l, 25, DEG, &ro, &why);
+		tap_rel(ro.tstar.value, t, 1e-9, "k = %g: readout t* = r_ss / m",
+		    ks[i]);
+	}
+	l = mklaw(LAW_CONST, 0.7);	/* Q k = 1.12 */
+	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	tap_ok(ro.tstar.none != NULL, "t* is undefined when 1 - Qk <= 0 (%s)",
+	    ro.tstar.none ? ro.tstar.none : "defined");
+}
+
+/* The zero-sideslip law: beta_ss = 0, -b/a at low speed, 1/Q at high. */
+static void
+test_zs(void)
+{
+	struct law		l;
+	struct resp		rp;
+	struct mdl_readouts	ro;
+	const char		*why = "";
+	double			b, u, c1, c2;
+	int			i;
+
+	l = mklaw(LAW_ZS, 0);
+	for (i = 0; i < 4; i++) {
+		u = 5 + 12 * i;
+		resp_init(&rp, &T1, &l, u, DEG, &why);
+		resp_at(&rp, 40, &b, NULL, NULL);
+		tap_abs(b, 0, 1e-14, "zs, %g m/s: simulated beta_ss = 0", u);
+	}
+	tap_rel(law_zs_k(&T1, 1e-4), -T1.b / T1.a, 1e-8, "zs: k -> -b/a as u -> 0");
+	tap_rel(law_zs_k(&T1, 1e5), 1 / veh_Q(&T1), 1e-6,
+	    "zs: k -> a C'af / (b C'ar) = 1/Q as u -> inf");
+	/* (33) equals the definition: R = 2 R(0) = 2 a / df at u_char (31) */
+	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	c1 = T1.Caf;
+	u = ro.uchar.value;
+	tap_rel(u, sqrt(T1.a * c1 * 2.54 / (T1.M * T1.b)), 1e-12,
+	    "zs: u_char = (32) = (33)");
+	resp_init(&rp, &T1, &l, u, DEG, &why);
+	resp_at(&rp, 60, NULL, &b, NULL);
+	tap_rel(u / b, 2 * T1.a / DEG, 1e-8,
+	    "zs: at u_char the simulated radius is twice a / df");
+	c2 = T1.Car;
+	(void)c2;
+}
+
+/* u_crit (35): just above it the oversteer car is unstable, just below stable. */
+static void
+test_ucrit(void)
+{
+	struct veh_params	v;
+	struct law		l;
+	struct mdl_readouts	ro;
+	struct resp		rp;
+	struct mdl_opt		o;
+	const char		*why = "";
+	double			uc, t, b, r, a;
+	int			finite;
+
+	v = preset("oversteer");
+	l = mklaw(LAW_FRONT, 0);
+	tap_ok(veh_K(&v) < 0, "the oversteer preset has K < 0");
+	mdl_ucrit(&v, &l, DEG, &o, &why);
+	uc = o.value;
+	tap_ok(o.none == NULL && uc > 30 && uc < 40,
+	    "oversteer preset: u_crit = %.2f m/s in 30..40", uc);
+	tap_rel(uc, sqrt(-MDL_G * veh_L(&v) / veh_K(&v)), 1e-14, "(35)");
+	mdl_update(&v, &l, uc * 1.01, DEG, &ro, &why);
+	tap_ok(!ro.stable && ro.eig_re[0] > 0, "1%% above u_crit: unstable");
+	tap_ok(ro.r_ss.none != NULL && ro.t90_r.none != NULL &&
+	    ro.wn.none != NULL, "above u_crit: no steady state, t90, wn");
+	mdl_update(&v, &l, uc * 0.99, DEG, &ro, &why);
+	tap_ok(ro.stable && ro.eig_re[0] < 0, "1%% below u_crit: stable");
+	mdl_ucrit(&T1, &l, DEG, &o, &why);
+	tap_ok(o.none != NULL, "understeer: no u_crit (%s)", o.none);
+	/* never NaN or Inf: at u_crit exactly and well above it */
+	finite = 1;
+	resp_init(&rp, &v, &l, uc, DEG, &why);
+	for (t = 0; t <= 10; t += 0.01) {
+		resp_at(&rp, t, &b, &r, &a);
+		finite &= isfinite(b) && isfinite(r) && isfinite(a);
+	}
+	resp_init(&rp, &v, &l, 2 * uc, DEG, &why);
+	for (t = 0; t <= 10; t += 0.01) {
+		resp_at(&rp, t, &b, &r, &a);
+		finite &= isfinite(b) && isfinite(r) && isfinite(a);
+	}
+	tap_ok(finite && !rp.has_ss, "responses stay finite at and above u_crit");
+}
+
+/* A feed-forward k does not move the eigenvalues; feedback does. */
+static void
+test_eig(void)
+{
+	struct law		l[5];
+	struct mdl_readouts	ro0, ro;
+	const char		*why = "";
+	double			dev;
+	int			i;
+
+	l[0] = mklaw(LAW_FRONT, 0);
+	l[1] = mklaw(LAW_CONST, 0.5);
+	l[2] = mklaw(LAW_ZS, 0);
+	l[3] = mklaw(LAW_HONDA, 0);
+	l[4] = mklaw(LAW_CONST, -0.4);
+	l[4].delay = 0.05;
+	l[4].lag = 0.1;
+	mdl_update(&T1, &l[0], 25, 2 * DEG, &ro0, &why);
+	for (i = 1; i < 5; i++) {
+		mdl_update(&T1, &l[i], 25, 2 * DEG, &ro, &why);
+		dev = fabs(ro.eig_re[0] - ro0.eig_re[0]) +
+		    fabs(ro.eig_im[0] - ro0.eig_im[0]) +
+		    fabs(ro.eig_re[1] - ro0.eig_re[1]) +
+		    fabs(ro.eig_im[1] - ro0.eig_im[1]);
+		tap_ok(dev == 0, "feed-forward %s: eigenvalues unchanged",
+		    law_name(l[i].kind));
+	}
+	l[1].kr = 0.1;
+	mdl_update(&T1, &l[1], 25, 2 * DEG, &ro, &why);
+	tap_ok(fabs(ro.eig_re[0] - ro0.eig_re[0]) > 0.1,
+	    "yaw-rate feedback moves the eigenvalues (%.3f -> %.3f)",
+	    ro0.eig_re[0], ro.eig_re[0]);
+}
+
+/* The feedback eigenvalues are roots of the characteristic polynomial. */
+static void
+test_feedback_poly(void)
+{
+	struct veh_params	v;
+	struct law		l;
+	struct mdl_readouts	ro;
+	struct mdl_opt		o;
+	const char		*why = "";
+	double			krs[3] = { 0.2, -0.05, -0.3 }, u, M, a, b, I, c1, c2;
+	double			p2, p1, p0, re, im, pr, pi, scale, kr;
+	int			i, j;
+
+	v = preset("table1-comp");
+	c1 = v.Caf / (1 + v.Caf * v.Cf);
+	c2 = v.Car / (1 + v.Car * v.Cr);
+	M = v.M;
+	a = v.a;
+	b = v.b;
+	I = v.I;
+	u = 30;
+	for (i = 0; i < 3; i++) {
+		kr = krs[i];
+		l = mklaw(LAW_CONST, 0.2);
+		l.kr = kr;
+		mdl_update(&v, &l, u, DEG, &ro, &why);
+		/*
+		 * det [[M u s + c1 + c2, M u + (a c1 - b c2)/u - c2 kr],
+		 *      [a c1 - b c2,     I s + (a^2 c1 + b^2 c2)/u + b c2 kr]]
+		 */
+		p2 = M * u * I;
+		p1 = M * u * ((a * a * c1 + b * b * c2) / u + b * c2 * kr) +
+		    (c1 + c2) * I;
+		p0 = (c1 + c2) * ((a * a * c1 + b * b * c2) / u + b * c2 * kr) -
+		    (a * c1 - b * c2) * (M * u + (a * c1 - b * c2) / u - c2 * kr);
+		for (j = 0; j < 2; j++) {
+			re = ro.eig_re[j];
+			im = ro.eig_im[j];
+			pr = p2 * (re * re - im * im) + p1 * re + p0;
+			pi = p2 * 2 * re * im + p1 * im;
+			scale = p2 * (re * re + im * im) + fabs(p1) *
+			    hypot(re, im) + fabs(p0);
+			tap_ok(hypot(pr, pi) <= 1e-12 * scale,
+			    "kr = %g: eigenvalue %d is a root of the closed-loop "
+			    "polynomial (rel. %.1e)", kr, j, hypot(pr, pi) / scale);
+		}
+		tap_rel(ro.eig_re[0] + ro.eig_re[1], -p1 / p2, 1e-12,
+		    "kr = %g: eigenvalue sum = -p1/p2", kr);
+	}
+	/* closed-loop u_crit: the speed where p0 crosses zero */
+	l = mklaw(LAW_FRONT, 0);
+	l.kr = -0.05;
+	mdl_ucrit(&T1, &l, DEG, &o, &why);
+	tap_ok(o.none == NULL, "negative kr makes Table 1 unstable at speed");
+	if (o.none == NULL) {
+		mdl_update(&T1, &l, o.value * (1 - 1e-6), DEG, &ro, &why);
+		i = ro.stable;
+		mdl_update(&T1, &l, o.value * (1 + 1e-6), DEG, &ro, &why);
+		tap_ok(i && !ro.stable, "closed-loop u_crit = %.4f m/s: "
+		    "stable just below, unstable just above", o.value);
+	}
+}
+
+/* The exact responses against RK4, for every kind of rear path. */
+static void
+test_vs_rk4(void)
+{
+	struct veh_params	ov, cp;
+	struct law		l;
+	double			uc;
+
+	ov = preset("oversteer");
+	cp = preset("table1-comp");
+	uc = sqrt(-MDL_G * veh_L(&ov) / veh_K(&ov));
+	l = mklaw(LAW_FRONT, 0);
+	check_rk4("front 25 m/s", &T1, &l, 25, DEG, 3);
+	check_rk4("front 3 m/s (overdamped)", &T1, &l, 3, DEG, 1);
+	check_rk4("front, negative step", &T1, &l, 25, -2 * DEG, 3);
+	check_rk4("oversteer at u_crit", &ov, &l, uc, DEG, 3);
+	check_rk4("oversteer above u_crit", &ov, &l, 1.3 * uc, DEG, 3);
+	check_rk4("compliance", &cp, &l, 30, DEG, 3);
+	l = mklaw(LAW_CONST, 0.4);
+	check_rk4("k = 0.4", &T1, &l, 25, DEG, 3);
+	l = mklaw(LAW_ZS, 0);
+	check_rk4("zs 10 m/s", &T1, &l, 10, DEG, 3);
+	l = mklaw(LAW_HONDA, 0);
+	check_rk4("honda 15 deg", &T1, &l, 20, 15 * DEG, 3);
+	l = mklaw(LAW_CONST, 0.3);
+	l.delay = 0.1;
+	check_rk4("delay 0.1 s", &T1, &l, 25, DEG, 3);
+	l.delay = 0;
+	l.lag = 0.15;
+	check_rk4("lag 0.15 s (3-state)", &T1, &l, 25, DEG, 3);
+	l.delay = 0.05;
+	check_rk4("delay 0.05 s + lag 0.15 s", &T1, &l, 25, DEG, 3);
+	l.delay = 0;
+	l.lag = 0.01;
+	check_rk4("lag 0.01 s", &T1, &l, 25, DEG, 3);
+	l.lag = 0;
+	l.kr = 0.15;
+	check_rk4("feedback kr = 0.15", &T1, &l, 25, DEG, 3);
+	l.kr = -0.3;
+	check_rk4("feedback kr = -0.3 (unstable)", &T1, &l, 30, DEG, 3);
+	l.kr = 0.1;
+	l.lag = 0.05;
+	l.delay = 0.02;
+	check_rk4("feedback + lag + delay", &cp, &l, 30, DEG, 3);
+}
+
+/* The delayed step response is the undelayed one shifted. */
+static void
+test_delay_shift(void)
+{
+	struct law	ld, lf, l0;
+	struct resp	rd, rf, r0;
+	const char	*why = "";
+	double		d, t, bd, rdl, ad, bf, rfr, af, b0, rr0, a0, bf2, rf2, af2;
+	double		err, scale;
+
+	d = 0.137;
+	ld = mklaw(LAW_CONST, 0.4);
+	ld.delay = d;
+	l0 = mklaw(LAW_CONST, 0.4);
+	lf = mklaw(LAW_FRONT, 0);
+	resp_init(&rd, &T1, &ld, 25, DEG, &why);
+	resp_init(&r0, &T1, &l0, 25, DEG, &why);
+	resp_init(&rf, &T1, &lf, 25, DEG, &why);
+	err = scale = 0;
+	for (t = 0; t < 3; t += 0.01) {
+		resp_at(&rd, t, &bd, &rdl, &ad);
+		resp_at(&rf, t, &bf, &rfr, &af);
+		if (t >= d) {
+			/* front part now + (full - front) shifted by d */
+			resp_at(&r0, t - d, &b0, &rr0, &a0);
+			resp_at(&rf, t - d, &bf2, &rf2, &af2);
+			bf += b0 - bf2;
+			rfr += rr0 - rf2;
+			af += a0 - af2;
+		}
+		err = fmax(err, fabs(rdl - rfr) + fabs(ad - af) * 0.01 +
+		    fabs(bd - bf));
+		scale = fmax(scale, fabs(rdl));
+	}
+	tap_ok(err <= 1e-13 * (1 + scale) * 10,
+	    "delayed response = front part + shifted rear part (err %.1e)", err);
+	resp_at(&rd, d * (1 - 1e-12), NULL, &rdl, &ad);
+	resp_at(&rf, d * (1 - 1e-12), NULL, &rfr, &af);
+	tap_rel(ad, af, 1e-9, "before the delay only the front acts");
+}
+
+/* The frequency response against the simulated sinusoidal steady state. */
+static void
+check_freq(const char *name, const struct veh_params *v,
+    const struct law *l, double u, double f)
+{
+	struct freq_point	fp;
+	struct ode		o;
+	const char		*why = "";
+	double			x[3], dx[3], h, t, ay, T, sr, cr, sa, ca, k, kL;
+	double			gr, pr, ga, pa, wt;
+	long			i, n, n0;
+
+	if (!tap_ok(freq_at(v, l, u, DEG, f, &fp, &why) == 0, "%s: freq_at",
+	    name))
+		return;
+	law_ratio(l, v, u, DEG, &k, &kL, &why);
+	o.v = *v;
+	o.u = u;
+	o.df = 1;
+	o.k = k;
+	o.delay = l->delay;
+	o.lag = l->lag;
+	o.kr = l->kr;
+	o.sine = 1;
+	o.on = 1;
+	o.w = 2 * PI * f;
+	T = 1 / f;
+	h = T / 2000;
+	/* settle for 12 s worth of whole periods, then project over 2 periods */
+	n0 = 2000 * (long)ceil(12 * f);
+	n = n0 + 4000;
+	x[0] = x[1] = x[2] = 0;
+	sr = cr = sa = ca = 0;
+	for (i = 0; i < n; i++) {
+		t = i * h;
+		if (i >= n0) {
+			ode_rhs(&o, t, x, dx, &ay);
+			wt = o.w * t;
+			sr += x[1] * sin(wt);
+			cr += x[1] * cos(wt);
+			sa += ay * sin(wt);
+			ca += ay * cos(wt);
+		}
+		rk4_step(&o, t, x, h);
+	}
+	/* y = G sin(wt + phi): sum y sin -> G cos(phi) N/2, y cos -> G sin(phi) N/2 */
+	gr = hypot(sr, cr) * 2 / 4000;
+	pr = atan2(cr, sr);
+	ga = hypot(sa, ca) * 2 / 4000;
+	pa = atan2(ca, sa);
+	tap_rel(fp.r_gain, gr, 1e-7, "%s, %g Hz: |r/df| = simulated amplitude",
+	    name, f);
+	tap_abs(remainder(fp.r_phase - pr, 2 * PI), 0, 1e-7,
+	    "%s, %g Hz: phase of r/df = simulated", name, f);
+	tap_rel(fp.ay_gain, ga, 1e-7, "%s, %g Hz: |Ay/df| = simulated amplitude",
+	    name, f);
+	tap_abs(remainder(fp.ay_phase - pa, 2 * PI), 0, 1e-7,
+	    "%s, %g Hz: phase of Ay/df = simulated", name, f);
+}
+
+/* Frequency responses for the rear paths, and the phase law. */
+static void
+test_freq(void)
+{
+	struct law		l;
+	struct freq_point	fp;
+	struct mdl_readouts	ro;
+	const char		*why = "";
+	double			k, kL;
+	int			fails;
+
+	l = mklaw(LAW_FRONT, 0);
+	check_freq("front", &T1, &l, 25, 1);
+	check_freq("front", &T1, &l, 25, 0.3);
+	l = mklaw(LAW_CONST, 0.3);
+	l.delay = 0.08;
+	check_freq("delay", &T1, &l, 25, 1);
+	l.delay = 0;
+	l.lag = 0.2;
+	check_freq("lag", &T1, &l, 25, 2);
+	l.lag = 0;
+	l.kr = 0.1;
+	check_freq("feedback", &T1, &l, 25, 1);
+
+	/* The phase law: equal lags of r and Ay at f_eq. */
+	l = mklaw(LAW_PHASE, 0);
+	k = 0;
+	fails = law_ratio(&l, &T1, 25, DEG, &k, &kL, &why) == -1;
+	if (tap_ok(!fails && k > -1 && k < 1, "phase law at 25 m/s: k = %.4f",
+	    k)) {
+		freq_at(&T1, &l, 25, DEG, 1, &fp, &why);
+		tap_abs(remainder(fp.r_phase - fp.ay_phase, 2 * PI), 0, 1e-10,
+		    "phase law: r and Ay lag alike at 1 Hz");
+		mdl_update(&T1, &l, 25, DEG, &ro, &why);
+		tap_abs(ro.lag_r - ro.lag_Ay, 0, 1e-10,
+		    "phase law: the lag readouts agree");
+	}
+	/* with the const law at that k, front steer is not equal */
+	l = mklaw(LAW_FRONT, 0);
+	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	tap_ok(fabs(ro.lag_r - ro.lag_Ay) > 0.05,
+	    "front steer: r and Ay lag differently at 1 Hz");
+	/* where no k in [-1, 1] exists, a clear message */
+	l = mklaw(LAW_PHASE, 0);
+	fails = law_ratio(&l, &T1, 1, DEG, &k, &kL, &why) == -1;
+	tap_ok(fails && strstr(why, "no k") != NULL,
+	    "phase law without a root says so (%s)", fails ? why : "found");
+}
+
+/* The Honda table: knots, monotone pieces, odd symmetry, slopes, ends. */
+static void
+test_honda(void)
+{
+	static const double	fd[] = { 0, 1, 2, 3, 4, 6, 8, 10, 12, 16, 20,
+				    25, 30 };
+	static const double	rd[] = { 0, 0.55, 1.0, 1.3, 1.45, 1.5, 1.2,
+				    0.6, 0, -1.4, -2.8, -4.3, -5.3 };
+	struct law		l;
+	const char		*why = "";
+	double			k, kL, kn, kLn, x, y, lo, hi, h, yp, ym;
+	int			i, j, knots, mono, odd, slope;
+
+	l = mklaw(LAW_HONDA, 0);
+	tap_ok(l.n == 13 && law_validate(&l, &why) == 0, "honda table preloaded");
+	knots = 1;
+	for (i = 1; i < 13; i++) {
+		law_ratio(&l, &T1, 25, fd[i] * DEG, &k, &kL, &why);
+		knots &= fabs(k * fd[i] - rd[i]) < 1e-12;
+	}
+	tap_ok(knots, "honda: passes through every knot");
+	law_ratio(&l, &T1, 25, 0, &k, &kL, &why);
+	tap_rel(k, 0.55, 1e-12, "honda: k(0) = small-angle slope 0.55");
+	tap_rel(kL, 0.55, 1e-12, "honda: k_L(0) = small-angle slope 0.55");
+	mono = odd = slope = 1;
+	for (i = 0; i < 12; i++) {
+		lo = fmin(rd[i], rd[i + 1]);
+		hi = fmax(rd[i], rd[i + 1]);
+		for (j = 1; j < 20; j++) {
+			x = (fd[i] + (fd[i + 1] - fd[i]) * j / 20) * DEG;
+			law_ratio(&l, &T1, 25, x, &k, &kL, &why);
+			y = k * x / DEG;
+			mono &= y >= lo - 1e-12 && y <= hi + 1e-12;
+			law_ratio(&l, &T1, 25, -x, &kn, &kLn, &why);
+			odd &= fabs(kn - k) < 1e-14 && fabs(kLn - kL) < 1e-12;
+			h = 1e-6;
+			law_ratio(&l, &T1, 25, x + h, &kn, &kLn, &why);
+			yp = kn * (x + h);
+			law_ratio(&l, &T1, 25, x - h, &kn, &kLn, &why);
+			ym = kn * (x - h);
+			slope &= fabs((yp - ym) / (2 * h) - kL) < 1e-6;
+		}
+	}
+	tap_ok(mono, "honda: no overshoot between knots (monotone cubic)");
+	tap_ok(odd, "honda: k and k_L are even in df (rear angle odd)");
+	tap_ok(slope, "honda: k_L = d delta_r / d delta_f (24)");
+	law_ratio(&l, &T1, 25, 40 * DEG, &k, &kL, &why);
+	tap_ok(fabs(k * 40 + 5.3) < 1e-12 && kL == 0,
+	    "honda: end value held beyond 30 deg");
+}
+
+/* A speed table: knots, held ends, numeric u_char against (29) and (33). */
+static void
+test_speed_table(void)
+{
+	struct veh_params	v;
+	struct law		l, lz;
+	struct mdl_opt		o, oz;
+	const char		*why = "";
+	double			k, kL;
+	int			i;
+
+	law_init(&l, LAW_SPEED_TABLE);
+	tap_ok(law_validate(&l, &why) == 0 && law_speed_dependent(&l),
+	    "speed table: default valid and speed dependent");
+	law_ratio(&l, &T1, 0.5, DEG, &k, &kL, &why);
+	tap_rel(k, l.y[0], 1e-15, "speed table: first value held below");
+	law_ratio(&l, &T1, 90, DEG, &k, &kL, &why);
+	tap_rel(k, l.y[l.n - 1], 1e-15, "speed table: last value held above");
+	/* constant table: the numeric u_char is (29) */
+	l.n = 2;
+	l.x[0] = 1;
+	l.x[1] = 100;
+	l.y[0] = l.y[1] = 0.3;
+	mdl_uchar(&T1, &l, DEG, &o, &why);
+	tap_rel(o.value, sqrt(MDL_G * 2.54 / veh_K(&T1)), 1e-9,
+	    "numeric u_char of a flat table = (29)");
+	/* the zs law sampled finely: the numeric u_char approaches (33) */
+	l.n = 32;
+	for (i = 0; i < 32; i++) {
+		l.x[i] = i * 1.0;
+		l.y[i] = law_zs_k(&T1, l.x[i]);
+	}
+	lz = mklaw(LAW_ZS, 0);
+	mdl_uchar(&T1, &l, DEG, &o, &why);
+	mdl_uchar(&T1, &lz, DEG, &oz, &why);
+	tap_rel(o.value, oz.value, 1e-3,
+	    "numeric u_char of a sampled zs table = (33) (%.4f vs %.4f)",
+	    o.value, oz.value);
+	l = mklaw(LAW_FRONT, 0);
+	mdl_uchar(&T1, &l, DEG, &o, &why);
+	tap_rel(o.value, sqrt(MDL_G * 2.54 / veh_K(&T1)), 1e-14,
+	    "front steer: u_char = (29)");
+	v = preset("oversteer");
+	mdl_uchar(&v, &l, DEG, &o, &why);
+	tap_ok(o.none != NULL, "oversteer: no u_char (%s)", o.none ? o.none : "");
+}
+
+/* Response metrics: t90, peak, overshoot, and where they do not exist. */
+static void
+test_metrics(void)
+{
+	struct veh_params	v;
+	struct law		l;
+	struct resp		rp, rn;
+	struct resp_metrics	m, mn;
+	const char		*why = "";
+	double			y, t, ymax, tmax, yb;
+	int			below, ok, i, mono;
+
+	l = mklaw(LAW_FRONT, 0);
+	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_metrics(&rp, RESP_R, &m, &why);
+	resp_at(&rp, m.t90.value, NULL, &y, NULL);
+	tap_rel(y / m.ss.value, 0.9, 1e-10, "t90_r: r(t90) = 0.9 r_ss");
+	below = 1;
+	for (t = 0; t < m.t90.value * (1 - 1e-9); t += m.t90.value / 1000) {
+		resp_at(&rp, t, NULL, &y, NULL);
+		below &= y < 0.9 * m.ss.value;
+	}
+	tap_ok(below, "t90_r: below 90%% before it (dense check)");
+	ymax = tmax = 0;
+	for (t = 0; t < 3; t += 1e-4) {
+		resp_at(&rp, t, NULL, &y, NULL);
+		if (y > ymax) {
+			ymax = y;
+			tmax = t;
+		}
+	}
+	tap_abs(m.tpeak.value, tmax, 2e-4, "r peak time = dense-grid maximum");
+	tap_ok(m.peak.value >= ymax && m.peak.value - ymax < 1e-9 * ymax,
+	    "r peak value = dense-grid maximum");
+	tap_rel(m.overshoot.value, (m.peak.value - m.ss.value) / m.ss.value,
+	    1e-12, "overshoot = (peak - ss) / ss");
+	/* a negative step gives the same times */
+	resp_init(&rn, &T1, &l, 25, -DEG, &why);
+	resp_metrics(&rn, RESP_R, &mn, &why);
+	tap_rel(mn.t90.value, m.t90.value, 1e-9, "negative df: same t90");
+	tap_rel(mn.tpeak.value, m.tpeak.value, 1e-9, "negative df: same peak time");
+	tap_rel(mn.peak.value, -m.peak.value, 1e-9, "negative df: peak negated");
+	/* Ay with the zs law starts above 90%: t90 = 0 (Figures 8b, 9) */
+	l = mklaw(LAW_ZS, 0);
+	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_metrics(&rp, RESP_AY, &m, &why);
+	resp_at(&rp, 0, NULL, NULL, &y);
+	tap_ok(m.t90.none == NULL && m.t90.value == 0 && y >= 0.9 * m.ss.value,
+	    "zs Ay starts at %.0f%% of steady state: t90 = 0",
+	    100 * y / m.ss.value);
+	/* overdamped and monotone at low speed: no peak */
+	l = mklaw(LAW_FRONT, 0);
+	ok = 0;
+	for (i = 0; i < 20 && !ok; i++) {
+		resp_init(&rp, &T1, &l, 2 + i, DEG, &why);
+		if (rp.lim[0] != 0)
+			break;
+		mono = 1;
+		yb = 0;
+		for (t = 0; t < 5; t += 1e-3) {
+			resp_at(&rp, t, NULL, &y, NULL);
+			mono &= y >= yb && y <= rp.xss[1] * (1 + 1e-12);
+			yb = y;
+		}
+		if (mono) {
+			resp_metrics(&rp, RESP_R, &m, &why);
+			ok = m.tpeak.none != NULL && m.overshoot.none != NULL;
+			tap_ok(ok, "monotone r at %d m/s: no peak (%s)", 2 + i,
+			    m.tpeak.none ? m.tpeak.none : "peak found");
+		}
+	}
+	if (!ok)
+		tap_ok(0, "found a monotone overdamped case");
+	/* unstable: none */
+	v = preset("oversteer");
+	resp_init(&rp, &v, &l, 40, DEG, &why);
+	resp_metrics(&rp, RESP_R, &m, &why);
+	tap_ok(m.ss.none != NULL && m.t90.none != NULL && m.peak.none != NULL,
+	    "unstable: no ss, t90 or peak (%s)", m.t90.none ? m.t90.none : "");
+	/* delay: the Ay jump at the delay can be the 90% time */
+	l = mklaw(LAW_CONST, 0.5);
+	l.delay = 0.2;
+	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_metrics(&rp, RESP_AY, &m, &why);
+	resp_at(&rp, m.t90.value, NULL, NULL, &y);
+	tap_ok(m.t90.none == NULL && m.t90.value <= 0.2 + 1e-12 &&
+	    y >= 0.9 * m.ss.value * (1 - 1e-9),
+	    "delayed k = 0.5: Ay reaches 90%% at or before the delay (t90 = %.4f)",
+	    m.t90.value);
+	tap_ok(resp_metrics(&rp, (enum resp_var)7, &m, &why) == -1,
+	    "metrics of an unknown output fail (%s)", why);
+}
+
+/* resp_grid equals resp_at, a delay between samples included. */
+static void
+test_grid(void)
+{
+	struct law	l;
+	struct resp	rp;
+	const char	*why = "";
+	double		b[2501], r[2501], a[2501], bb, rr, aa, err, sc;
+	int		i, c;
+
+	for (c = 0; c < 3; c++) {
+		l = mklaw(LAW_CONST, 0.3);
+		if (c == 1)
+			l.delay = 0.1234;
+		if (c == 2) {
+			l.delay = 0.0555;
+			l.lag = 0.08;
+			l.kr = 0.05;
+		}
+		resp_init(&rp, &T1, &l, 25, DEG, &why);
+		resp_grid(&rp, 0.001, 2501, b, r, a);
+		err = sc = 0;
+		for (i = 0; i < 2501; i++) {
+			resp_at(&rp, i * 0.001, &bb, &rr, &aa);
+			err = fmax(err, fabs(rr - r[i]) / 0.08 + fabs(aa - a[i]) / 2 +
+			    fabs(bb - b[i]) / 0.01);
+		}
+		(void)sc;
+		tap_ok(err < 1e-11, "grid = closed form, case %d (err %.1e)", c, err);
+	}
+}
+
+/* The virtual tests recover K. */
+static void
+test_vtest(void)
+{
+	struct veh_params	v;
+	struct law		l;
+	struct vtest_result	res;
+	struct veh_steady	st;
+	const char		*why = "";
+	double			K, kL;
+	int			i, ok;
+
+	K = veh_K(&T1);
+	l = mklaw(LAW_FRONT, 0);
+	tap_ok(vtest_run(&T1, &l, VTEST_RADIUS, 100, 8, 0.5, &res, &why) == 0,
+	    "constant radius runs");
+	tap_rel(res.K_fit, K, 1e-9, "constant radius, front: K by (15)");
+	tap_rel(res.slope_df, K, 1e-9, "constant radius, front: slope of df = K");
+	ok = 1;
+	for (i = 0; i < res.n; i++) {
+		veh_steady(&T1, &l, res.row[i].u, res.row[i].df, &st, &why);
+		ok &= fabs(st.Ay / MDL_G - res.row[i].ay_g) < 1e-12 &&
+		    fabs(res.row[i].ay_g - 0.5 * (i + 1) / 8) < 1e-9;
+	}
+	tap_ok(ok, "constant radius: the rows are steady states at the levels");
+	vtest_run(&T1, &l, VTEST_SPEED, 25, 8, 0.5, &res, &why);
+	tap_rel(res.K_front, K, 1e-9, "constant speed, front: K by (17)");
+	tap_rel(res.slope_LR, MDL_G * 2.54 / 625, 1e-9, "(16) (L/R)' = g L / u^2");
+	l = mklaw(LAW_ZS, 0);
+	vtest_run(&T1, &l, VTEST_SPEED, 25, 8, 0.5, &res, &why);
+	tap_rel(res.K_fit, K, 1e-9, "constant speed, zs: K by (19)");
+	tap_rel(res.K_27, K, 1e-9, "constant speed, zs: K by (27)");
+	tap_rel(res.slope_df * (1 - law_zs_k(&T1, 25)), MDL_G * 2.54 / 625 + K,
+	    1e-9, "Figure 5: zs slope of df is (gL/u^2 + K) / (1 - k_L)");
+	tap_ok(fabs(res.K_front - K) > 0.01,
+	    "constant speed, zs: reading df alone does not give K");
+	l = mklaw(LAW_HONDA, 0);
+	vtest_run(&T1, &l, VTEST_STEER, 2.5 * DEG, 8, 0.3, &res, &why);
+	tap_rel(-res.slope_LR, K, 1e-9, "Figure 6: constant steer, honda: "
+	    "(L/R)' = -K");
+	law_ratio(&l, &T1, 25, 2.5 * DEG, &res.kL_mean, &kL, &why);
+	l = mklaw(LAW_FRONT, 0);
+	vtest_run(&T1, &l, VTEST_STEER, 2.5 * DEG, 8, 0.3, &res, &why);
+	tap_rel(res.K_fit, K, 1e-9, "Figure 6: constant steer, front: K");
+	l = mklaw(LAW_HONDA, 0);
+	vtest_run(&T1, &l, VTEST_SPEED, 25, 10, 0.6, &res, &why);
+	tap_rel(res.K_fit, K, 1e-9, "constant speed, honda: K by (19)");
+	l = mklaw(LAW_CONST, 0.2);
+	l.kr = 0.1;
+	vtest_run(&T1, &l, VTEST_RADIUS, 80, 6, 0.4, &res, &why);
+	tap_rel(res.K_fit, K, 1e-9, "constant radius with feedback: K by (18)");
+	l = mklaw(LAW_FRONT, 0);
+	tap_ok(vtest_run(&T1, &l, VTEST_STEER, 1 * DEG, 8, 1.5, &res, &why) ==
+	    -1, "constant steer: unreachable level refused (%s)", why);
+	tap_ok(vtest_run(&T1, &l, VTEST_RADIUS, 0.01, 8, 0.5, &res, &why) == -1,
+	    "constant radius below 1 m/s refused (%s)", why);
+	tap_ok(vtest_run(&T1, &l, VTEST_SPEED, 25, 1, 0.5, &res, &why) == -1,
+	    "one level refused (%s)", why);
+	tap_ok(vtest_run(&T1, &l, VTEST_SPEED, 25, 8, 3, &res, &why) == -1,
+	    "ay_max 3 g refused (%s)", why);
+	v = preset("oversteer");
+	tap_ok(vtest_run(&v, &l, VTEST_SPEED, 40, 8, 0.5, &res, &why) == -1,
+	    "test above u_crit refused (%s)", why);
+}
+
+/* Every validation failure, each with its own reason. */
+static void
+test_validation(void)
+{
+	static const char	*seen[64];
+	struct veh_params	v;
+	struct law		l;
+	struct mdl_readouts	ro;
+	struct resp		rp;
+	struct freq_point	fp;
+	const char		*why;
+	double			bad[3] = { 0, -1, NAN };
+	double			*f[8];
+	const char		*names[8] = { "M", "a", "b", "I", "Caf", "Car",
+				    "Cf", "Cr" };
+	int			i, j, nseen, fails, distinct;
+
+	nseen = 0;
+	tap_ok(veh_validate(&T1, &why) == 0, "Table 1 is valid");
+	for (i = 0; i < 8; i++) {
+		v = T1;
+		f[0] = &v.M;
+		f[1] = &v.a;
+		f[2] = &v.b;
+		f[3] = &v.I;
+		f[4] = &v.Caf;
+		f[5] = &v.Car;
+		f[6] = &v.Cf;
+		f[7] = &v.Cr;
+		for (j = 0; j < 3; j++) {
+			if (i >= 6 && j == 0)
+				continue;	/* compliance may be 0 */
+			*f[i] = bad[j];
+			why = NULL;
+			fails = veh_validate(&v, &why) == -1;
+			tap_ok(fails && why != NULL &&
+			    strncmp(why, names[i], strlen(names[i])) == 0,
+			    "%s = %g refused: %s", names[i], bad[j],
+			    why ? why : "(no reason)");
+			if (fails && why != NULL && j == 1)
+				seen[nseen++] = why;
+		}
+		*f[i] = INFINITY;
+		tap_ok(veh_validate(&v, &why) == -1, "%s = inf refused", names[i]);
+	}
+	distinct = 1;
+	for (i = 0; i < nseen; i++)
+		for (j = 0; j < i; j++)
+			distinct &= strcmp(seen[i], seen[j]) != 0;
+	tap_ok(distinct && nseen == 8, "each parameter has its own reason");
+	v = T1;
+	v.Cf = 0;
+	tap_ok(veh_validate(&v, &why) == 0, "Cf = 0 allowed");
+	tap_ok(veh_validate_speed(0.5, &why) == -1 && strstr(why, "1 m/s"),
+	    "u = 0.5 refused: %s", why);
+	tap_ok(veh_validate_speed(NAN, &why) == -1, "u = NaN refused");
+	tap_ok(veh_validate_speed(INFINITY, &why) == -1, "u = inf refused");
+	tap_ok(veh_validate_speed(MDL_U_MIN, &why) == 0, "u = 1 m/s allowed");
+	tap_ok(veh_validate_steer(NAN, &why) == -1, "df = NaN refused");
+	tap_ok(veh_validate_steer(50 * DEG, &why) == -1, "df = 50 deg refused");
+	tap_ok(veh_validate_steer(-45 * DEG, &why) == 0, "df = -45 deg allowed");
+
+	l = mklaw(LAW_CONST, NAN);
+	tap_ok(law_validate(&l, &why) == -1, "k = NaN refused: %s", why);
+	l.k = 11;
+	tap_ok(law_validate(&l, &why) == -1, "k = 11 refused: %s", why);
+	l = mklaw(LAW_HONDA, 0);
+	l.n = 1;
+	tap_ok(law_validate(&l, &why) == -1, "a 1-point table refused: %s", why);
+	l.n = 33;
+	tap_ok(law_validate(&l, &why) == -1, "a 33-point table refused");
+	l = mklaw(LAW_STEER_TABLE, 0);
+	l.x[3] = l.x[2];
+	tap_ok(law_validate(&l, &why) == -1, "non-increasing x refused: %s", why);
+	l = mklaw(LAW_STEER_TABLE, 0);
+	l.y[0] = 0.01;
+	tap_ok(law_validate(&l, &why) == -1, "steer table off the origin "
+	    "refused: %s", why);
+	l = mklaw(LAW_STEER_TABLE, 0);
+	l.y[4] = NAN;
+	tap_ok(law_validate(&l, &why) == -1, "NaN in a table refused: %s", why);
+	l = mklaw(LAW_STEER_TABLE, 0);
+	l.x[12] = 2;
+	tap_ok(law_validate(&l, &why) == -1, "steer angle > 90 deg refused: %s",
+	    why);
+	law_init(&l, LAW_SPEED_TABLE);
+	l.x[0] = -1;
+	tap_ok(law_validate(&l, &why) == -1, "negative table speed refused: %s",
+	    why);
+	law_init(&l, LAW_SPEED_TABLE);
+	l.y[1] = 20;
+	tap_ok(law_validate(&l, &why) == -1, "table k = 20 refused");
+	l = mklaw(LAW_PHASE, 0);
+	l.f_eq = 0;
+	tap_ok(law_validate(&l, &why) == -1, "f_eq = 0 refused: %s", why);
+	l.f_eq = 30;
+	tap_ok(law_validate(&l, &why) == -1, "f_eq = 30 Hz refused");
+	l = mklaw(LAW_FRONT, 0);
+	l.delay = -0.1;
+	tap_ok(law_validate(&l, &why) == -1, "delay < 0 refused: %s", why);
+	l.delay = 3;
+	tap_ok(law_validate(&l, &why) == -1, "delay 3 s refused");
+	l.delay = 0;
+	l.lag = -1;
+	tap_ok(law_validate(&l, &why) == -1, "lag < 0 refused: %s", why);
+	l.lag = NAN;
+	tap_ok(law_validate(&l, &why) == -1, "lag NaN refused");
+	l.lag = 0;
+	l.kr = 6;
+	tap_ok(law_validate(&l, &why) == -1, "kr = 6 refused: %s", why);
+	l.kr = 0;
+	l.kind = (enum law_kind)42;
+	tap_ok(law_validate(&l, &why) == -1, "unknown law refused: %s", why);
+
+	/* every entry point refuses and says why */
+	l = mklaw(LAW_FRONT, 0);
+	v = T1;
+	v.M = -1;
+	why = NULL;
+	tap_ok(mdl_update(&v, &l, 25, DEG, &ro, &why) == -1 && why != NULL,
+	    "mdl_update refuses a bad vehicle");
+	tap_ok(resp_init(&rp, &T1, &l, 0, DEG, &why) == -1,
+	    "resp_init refuses u = 0");
+	tap_ok(freq_at(&T1, &l, 25, DEG, -1, &fp, &why) == -1,
+	    "freq_at refuses f < 0: %s", why);
+	tap_ok(freq_at(&T1, &l, 25, DEG, NAN, &fp, &why) == -1,
+	    "freq_at refuses f = NaN");
+}
+
+/* Presets: valid, documented, findable. */
+static void
+test_presets(void)
+{
+	const struct veh_preset	*p;
+	const char		*why = "";
+	int			n, ok, comp;
+
+	n = 0;
+	ok = 1;
+	comp = 0;
+	for (p = veh_presets; p->name != NULL; p++) {
+		n++;
+		ok &= veh_validate(&p->p, &why) == 0 && p->desc[0] != '\0' &&
+		    strlen(p->source) > 20 && veh_preset_find(p->name) == p;
+		comp |= p->p.Cf > 0 || p->p.Cr > 0;
+	}
+	tap_ok(n >= 3 && ok, "%d presets, each valid, described and sourced", n);
+	tap_ok(comp, "a preset has steering compliance");
+	p = veh_preset_find("table1");
+	tap_ok(p != NULL && memcmp(&p->p, &T1, sizeof(T1)) == 0,
+	    "table1 is Table 1");
+	tap_ok(veh_preset_find("nosuch") == NULL, "unknown preset: NULL");
 }
 
 int
 main(void)
 {
 	test_table1();
+	test_steady();
+	test_tstar();
+	test_zs();
+	test_ucrit();
+	test_eig();
+	test_feedback_poly();
+	test_vs_rk4();
+	test_delay_shift();
+	test_freq();
+	test_honda();
+	test_speed_table();
+	test_metrics();
+	test_grid();
+	test_vtest();
+	test_validation();
+	test_presets();
 	return (tap_done());
 }
