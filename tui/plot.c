@@ -6,7 +6,8 @@
  * ASCII), and the cells are then composed by priority: text beats curve
  * markers, markers beat curves, curves beat reference levels, and those
  * beat the frame.  A cell shared by several series goes to the one with
- * the most dots in it, the later one on a tie.
+ * the most dots in it, the one listed first on a tie (so series 0 is
+ * drawn on top).
  */
 
 #include "config.h"
@@ -598,17 +599,23 @@ data_ranges(struct canvas *cv, char **cause)
 				    i + 1, v, j + 1);
 				return (-1);
 			}
-			if (sp->xlog)
-				x = log10(x);
-			xlo = fmin(xlo, x);
-			xhi = fmax(xhi, x);
-			ylo = fmin(ylo, y);
-			yhi = fmax(yhi, y);
+			if (x < xlo)
+				xlo = x;
+			if (x > xhi)
+				xhi = x;
+			if (y < ylo)
+				ylo = y;
+			if (y > yhi)
+				yhi = y;
 		}
 	}
 	if (xlo > xhi) {
 		xasprintf(cause, "nothing to plot: no series has a finite point");
 		return (-1);
+	}
+	if (sp->xlog) {
+		xlo = log10(xlo);
+		xhi = log10(xhi);
 	}
 	if (sp->clip) {
 		if (!isfinite(sp->ymin) || !isfinite(sp->ymax) ||
@@ -830,6 +837,8 @@ layout(struct canvas *cv, char **cause)
 struct raster {
 	int		 C, dw, dh, sx, sy, clip, xlog;
 	double		 x0, xs, y0, y1, ys;	/* y0, y1: the y axis ends */
+	double		 cache_lo, cache_hi;	/* x bounds of log dot column */
+	int		 cache_ix;
 	unsigned char	*mask;		/* the current series' cells */
 	unsigned char	*top, *bot;	/* clip marks per column: 1 + series */
 	int		 owner;
@@ -898,7 +907,8 @@ clip_mark(struct raster *r, double fx, double fy)
 
 /*
  * Draw the segment between two mapped points (the same point for a lone
- * one), clipping it to the raster's height when clip is on.
+ * one), clipped to the raster's height, marking where it leaves or
+ * enters.
  */
 static void
 segment(struct raster *r, double ax, double ay, double bx, double by,
@@ -909,7 +919,7 @@ segment(struct raster *r, double ax, double ay, double bx, double by,
 
 	ain = ay >= lo && ay < hi;
 	bin = by >= lo && by < hi;
-	if (!r->clip || (ain && bin)) {
+	if (ain && bin) {
 		dot_line(r, dot_round(ax, r->dw), dot_round(ay, r->dh),
 		    dot_round(bx, r->dw), dot_round(by, r->dh));
 		return;
@@ -920,8 +930,12 @@ segment(struct raster *r, double ax, double ay, double bx, double by,
 		return;
 	ta = (lo - ay) / (by - ay);
 	tb = (hi - ay) / (by - ay);
-	t0 = fmax(0.0, fmin(ta, tb));
-	t1 = fmin(1.0, fmax(ta, tb));
+	t0 = ta < tb ? ta : tb;
+	t1 = ta < tb ? tb : ta;
+	if (t0 < 0)
+		t0 = 0;
+	if (t1 > 1)
+		t1 = 1;
 	if (t0 > t1)
 		return;
 	dot_line(r, dot_round(ax + t0 * (bx - ax), r->dw),
@@ -934,14 +948,37 @@ segment(struct raster *r, double ax, double ay, double bx, double by,
 		clip_mark(r, ax + t1 * (bx - ax), by);
 }
 
+/*
+ * The dot column of log axis value x (> 0).  Consecutive samples mostly
+ * fall in the same column, so the column's bounds are kept and log10 is
+ * only taken when x leaves them.
+ */
+static double
+log_dot(struct raster *r, double x)
+{
+	double	f;
+	int	ix;
+
+	if (x >= r->cache_lo && x < r->cache_hi)
+		return (r->cache_ix);
+	f = (log10(x) - r->x0) * r->xs;
+	ix = dot_round(f, r->dw);
+	r->cache_ix = ix;
+	r->cache_lo = ix == 0 ? 0 : pow(10.0, r->x0 + (ix - 0.5) / r->xs);
+	r->cache_hi = ix == r->dw - 1 ? INFINITY :
+	    pow(10.0, r->x0 + (ix + 0.5) / r->xs);
+	return (ix);
+}
+
 /* Draw one series into r->mask, skipping points that are not finite. */
 static void
 raster_series(struct raster *r, const struct plot_series *s)
 {
 	double	px = 0, py = 0, fx, fy, x, y;
 	size_t	j;
-	int	have = 0;
+	int	have = 0, ix, iy, pix = 0, piy = 0;
 
+	r->cache_lo = r->cache_hi = 0;
 	for (j = 0; j < s->n; j++) {
 		x = s->x[j];
 		y = s->y[j];
@@ -949,19 +986,29 @@ raster_series(struct raster *r, const struct plot_series *s)
 			have = 0;
 			continue;
 		}
-		if (r->xlog)
-			x = log10(x);
-		fx = (x - r->x0) * r->xs;
+		fx = r->xlog ? log_dot(r, x) : (x - r->x0) * r->xs;
 		fy = (r->y1 - y) * r->ys;
-		if (r->clip) {
-			fy = fmax(-1e9, fmin(1e9, fy));
-			if (y > r->y1 || y < r->y0)
-				r->nclipped++;
+		if (!r->clip) {
+			ix = dot_round(fx, r->dw);
+			iy = dot_round(fy, r->dh);
+			if (!have)
+				dot_set(r, ix, iy);
+			else if (ix != pix || iy != piy)
+				dot_line(r, pix, piy, ix, iy);
+			pix = ix;
+			piy = iy;
+			have = 1;
+			continue;
 		}
+		if (fy < -1e9)
+			fy = -1e9;
+		else if (fy > 1e9)
+			fy = 1e9;
+		if (y > r->y1 || y < r->y0)
+			r->nclipped++;
 		if (!have)
 			segment(r, fx, fy, fx, fy, 1);
-		else if (dot_round(px, r->dw) != dot_round(fx, r->dw) ||
-		    dot_round(py, r->dh) != dot_round(fy, r->dh) || r->clip)
+		else
 			segment(r, px, py, fx, fy, 0);
 		px = fx;
 		py = fy;
@@ -1004,7 +1051,7 @@ draw_frame(struct canvas *cv)
 
 /*
  * Draw the curves: rasterize every series, then give each area cell to
- * the series with most dots there (the later one on a tie) and show the
+ * the series with most dots there (the earlier one on a tie) and show the
  * union of all dots, with the reference levels' dashes beneath.
  */
 static void
@@ -1069,7 +1116,7 @@ draw_curves(struct canvas *cv, struct plot_grid *g)
 					continue;
 				u |= bits;
 				n = popcount8(bits);
-				if (n >= bestn) {
+				if (n > bestn) {
 					best = i;
 					bestn = n;
 				}

@@ -20,6 +20,9 @@
  * a step response from rest always shows its start.  With clip set, y
  * spans [ymin, ymax] instead and what lies beyond is cut off at the edge.
  *
+ * Where series cross, a cell goes to the series with the most dots in it,
+ * the one listed first on a tie: list the curve to be seen on top first.
+ *
  * Text is drawn as one cell per code point: labels should hold narrow
  * characters only.  Control characters and malformed UTF-8 become '?',
  * and so does every non-ASCII character in ASCII mode.  Numbers are
