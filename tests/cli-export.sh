@@ -86,8 +86,8 @@ check "freq gnuplot: the table law in a quoted title" \
 # octave: the model of (7) with the current parameters and law.
 run -c 'law zs; set u 30; step r; export octave zs.m'
 check "export octave: exit 0" [ "$rc" -eq 0 ]
-check "octave: Table 1 mass" grep -q '^M = 1360;' zs.m
-check "octave: the speed" grep -q '^u = 30;' zs.m
+check "octave: Table 1 mass" grep -q '^M = 1360; ' zs.m
+check "octave: the speed" grep -q '^u = 30; ' zs.m
 check "octave: the law ratio at 30 m/s" \
     sh -c 'k=$(sed -n "s/^k = \([^;]*\);.*/\1/p" zs.m)
 	awk -v k="$k" "BEGIN { M = 1360; a = 1.113; b = 1.427; L = a + b; u = 30
@@ -96,12 +96,28 @@ check "octave: the law ratio at 30 m/s" \
 check "octave: builds ss and calls step" \
     sh -c 'grep -q "ss(A, B \* \[1; 1\]" zs.m && grep -q "step(sys, t)" zs.m'
 check "octave: compares with steerlab's r" grep -q 'max(abs(steerlab_r - r))' zs.m
+# Where GNU Octave and its control package are installed, run the scripts:
+# step() on the model it builds must agree with steerlab's own numbers.
 if command -v octave >/dev/null 2>&1 &&
     octave --no-gui -q --eval 'pkg load control' >/dev/null 2>&1; then
-	octave --no-gui -q --eval "graphics_toolkit('gnuplot'); set(0, 'defaultfigurevisible', 'off'); run('zs.m')" >oct.out 2>&1
-	diff=$(sed -n 's/^largest difference in r: \([^ ]*\).*/\1/p' oct.out)
-	check "octave step() agrees with steerlab" \
-	    awk -v d="$diff" 'BEGIN { exit !(d != "" && d < 1e-6) }'
+	octcheck() {
+		run -c "law $1; set u 30; step all; export octave oct.m"
+		octave --no-gui -q --eval "steerlab_noplot = 1; run('oct.m')" \
+		    >oct.out 2>&1
+		res=$(awk '/^largest difference in/ { n++; if (!($5 < 1e-6)) print }
+		    END { if (n != 3) print "found", n + 0, "differences" }' oct.out)
+		if [ -z "$res" ]; then
+			ok 0 "octave step() agrees with steerlab, law $1"
+		else
+			ok 1 "octave step() agrees with steerlab, law $1"
+			diag "$res" "$(cat oct.out)"
+		fi
+	}
+	octcheck zs
+	octcheck honda
+	octcheck 'const 0.3 delay 0.0437 lag 0.1 feedback 0.02'
+else
+	diag "octave with the control package not installed: scripts not run"
 fi
 
 # Refusals: a directory, a missing directory, restricted mode, a bad format.

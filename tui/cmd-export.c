@@ -213,6 +213,17 @@ export_octave_col(struct ebuf *b, const char *var, const double *v,
 	ebuf_printf(b, "]';\n");
 }
 
+/* Append "NAME = VALUE;  % COMMENT" with every bit of the value. */
+static void
+export_octave_var(struct ebuf *b, const char *name, double v,
+    const char *comment)
+{
+	char line[64];
+
+	snprintf(line, sizeof line, "%s = %.17g;", name, v);
+	ebuf_printf(b, "%-30s%% %s\n", line, comment);
+}
+
 /*
  * The Octave/MATLAB script: the parameters, the state-space model of (7)
  * with the law's rear path, its step response, and, for a step dataset,
@@ -235,7 +246,8 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 	ebuf_printf(b, "%% %s: the linear model of SAE 880643, (7), as a "
 	    "state-space system.\n", PACKAGE_STRING);
 	ebuf_printf(b, "%% Run it in GNU Octave (with the control package) "
-	    "or in MATLAB.\n");
+	    "or in MATLAB;\n%% set steerlab_noplot = 1 first to skip the "
+	    "figure.\n");
 	ebuf_printf(b, "%% States x = [beta; r] (rad, rad/s); outputs beta "
 	    "[rad], r [rad/s], Ay [m/s^2].\n\n");
 	ebuf_printf(b, "if exist('OCTAVE_VERSION', 'builtin')\n"
@@ -245,28 +257,22 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 	ebuf_printf(b, ";\nlawtext = ");
 	ebuf_quote(b, ds->lawname);
 	ebuf_printf(b, ";\n\n");
-	ebuf_printf(b, "M = %.17g;     %% mass [kg]\n", v->M);
-	ebuf_printf(b, "a = %.17g;     %% cg to front axle [m]\n", v->a);
-	ebuf_printf(b, "b = %.17g;     %% cg to rear axle [m]\n", v->b);
-	ebuf_printf(b, "I = %.17g;     %% yaw inertia [kg m^2]\n", v->I);
-	ebuf_printf(b, "Caf = %.17g;   %% front cornering stiffness [N/rad]\n",
-	    v->Caf);
-	ebuf_printf(b, "Car = %.17g;   %% rear cornering stiffness [N/rad]\n",
-	    v->Car);
-	ebuf_printf(b, "Cf = %.17g;    %% front steering compliance [rad/N]\n",
-	    v->Cf);
-	ebuf_printf(b, "Cr = %.17g;    %% rear steering compliance [rad/N]\n",
-	    v->Cr);
-	ebuf_printf(b, "u = %.17g;     %% forward speed [m/s]\n", ds->u);
-	ebuf_printf(b, "df = %.17g;    %% front steer step [rad]\n", ds->df);
-	ebuf_printf(b, "k = %.17g;     %% rear/front steer ratio of the law "
-	    "at this u and df\n", k);
-	ebuf_printf(b, "delay = %.17g; %% rear path delay [s]\n",
-	    ds->law.delay);
-	ebuf_printf(b, "lag = %.17g;   %% rear path first-order lag [s]\n",
-	    ds->law.lag);
-	ebuf_printf(b, "kr = %.17g;    %% yaw-rate feedback [rad per rad/s]\n\n",
-	    ds->law.kr);
+	export_octave_var(b, "M", v->M, "mass [kg]");
+	export_octave_var(b, "a", v->a, "cg to front axle [m]");
+	export_octave_var(b, "b", v->b, "cg to rear axle [m]");
+	export_octave_var(b, "I", v->I, "yaw moment of inertia [kg m^2]");
+	export_octave_var(b, "Caf", v->Caf, "front cornering stiffness [N/rad]");
+	export_octave_var(b, "Car", v->Car, "rear cornering stiffness [N/rad]");
+	export_octave_var(b, "Cf", v->Cf, "front steering compliance [rad/N]");
+	export_octave_var(b, "Cr", v->Cr, "rear steering compliance [rad/N]");
+	export_octave_var(b, "u", ds->u, "forward speed [m/s]");
+	export_octave_var(b, "df", ds->df, "front steer step [rad]");
+	export_octave_var(b, "k", k, "ratio dr/df of the law at this u, df");
+	export_octave_var(b, "delay", ds->law.delay, "rear path delay [s]");
+	export_octave_var(b, "lag", ds->law.lag, "rear path lag [s]");
+	export_octave_var(b, "kr", ds->law.kr,
+	    "yaw-rate feedback [rad per rad/s]");
+	ebuf_printf(b, "\n");
 
 	ebuf_printf(b,
 	    "Cafe = Caf / (1 + Caf * Cf);   %% (6a)\n"
@@ -305,9 +311,11 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 	    "  sys = ss(A, B * [1; 1], C, D * [1; 1]);\n"
 	    "  y = df * squeeze(step(sys, t));\n"
 	    "else\n"
-	    "  %% the rear path starts delay seconds later: lsim()\n"
-	    "  sys = ss(A, B, C, D);\n"
-	    "  y = lsim(sys, df * [ones(size(t)), double(t >= delay)], t);\n"
+	    "  %% the rear path starts delay seconds later: the front and\n"
+	    "  %% rear step responses added, the rear one shifted by delay\n"
+	    "  yf = squeeze(step(ss(A, B(:, 1), C, D(:, 1)), t));\n"
+	    "  yr = squeeze(step(ss(A, B(:, 2), C, D(:, 2)), t));\n"
+	    "  y = df * (yf + interp1(t, yr, t - delay, 'spline', 0));\n"
 	    "end\n"
 	    "beta = y(:, 1) * 180 / pi;   %% [deg]\n"
 	    "r = y(:, 2) * 180 / pi;      %% [deg/s]\n"
@@ -332,15 +340,15 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 			    ds->col[j].unit, var, nm);
 		}
 	}
-	ebuf_printf(b, "\nfigure;\n");
+	ebuf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n");
 	c = 0;
 	for (j = 0; j < ds->ncol; j++) {
 		if (ds->kind == DATASET_STEP &&
 		    strcmp(ds->col[j].name, "Ay") == 0)
 			c = 1;
 	}
-	ebuf_printf(b, "plot(t, %s);\nxlabel('t [s]');\nylabel(%s);\n"
-	    "title(titletext);\ngrid on;\n", c ? "Ay" : "r",
+	ebuf_printf(b, "  plot(t, %s);\n  xlabel('t [s]');\n  ylabel(%s);\n"
+	    "  title(titletext);\n  grid on;\nend\n", c ? "Ay" : "r",
 	    c ? "'Ay [g]'" : "'r [deg/s]'");
 	return (0);
 }
