@@ -46,7 +46,8 @@
 #define LESSON_DIRS	32	/* --lesson-dir directories kept */
 #define LESSON_WRAP	76	/* transcript narration width */
 #define EXPR_ARGS	4	/* most arguments a function takes */
-#define EXPR_BOUND	8	/* nested solve() variables */
+#define EXPR_BOUND	2	/* nested solve() variables: each costs 200 runs */
+#define EXPR_DEPTH	64	/* deepest nesting of parentheses and calls */
 #define VTEST_LEVELS	11	/* Ay/g levels of a virtual test */
 #define VTEST_AYMAX	0.5	/* highest Ay/g of a virtual test, as in the paper */
 
@@ -979,6 +980,7 @@ struct xparse {
 	int		 nbound;
 	const char	*bound[EXPR_BOUND];
 	size_t		 blen[EXPR_BOUND];
+	int		 depth;		/* nesting, against EXPR_DEPTH */
 	char		*cause;
 };
 
@@ -1206,9 +1208,14 @@ xp_primary(struct xparse *x)
 	int i;
 
 	xp_skip(x);
+	if (x->depth >= EXPR_DEPTH)
+		return (xp_fail(x, "the expression is nested too deeply%s", ""));
 	if (*x->p == '(') {
 		x->p++;
-		if ((n = xp_expr(x)) == NULL)
+		x->depth++;
+		n = xp_expr(x);
+		x->depth--;
+		if (n == NULL)
 			return (NULL);
 		xp_skip(x);
 		if (*x->p != ')') {
@@ -1228,8 +1235,12 @@ xp_primary(struct xparse *x)
 	}
 	name = x->p;
 	x->p += len;
-	if (*x->p == '(')
-		return (xp_call(x, name, len));
+	if (*x->p == '(') {
+		x->depth++;
+		n = xp_call(x, name, len);
+		x->depth--;
+		return (n);
+	}
 	for (i = x->nbound - 1; i >= 0; i--) {
 		if (x->blen[i] == len && strncmp(x->bound[i], name, len) == 0)
 			break;
@@ -1270,7 +1281,11 @@ xp_power(struct xparse *x)
 	p = node_new(N_BIN);
 	p->op = '^';
 	p->arg[0] = n;
-	if ((p->arg[1] = xp_unary(x)) == NULL) {
+	x->depth++;
+	p->arg[1] = x->depth > EXPR_DEPTH ? xp_fail(x, "the expression is "
+	    "nested too deeply%s", "") : xp_unary(x);
+	x->depth--;
+	if (p->arg[1] == NULL) {
 		node_free(p);
 		return (NULL);
 	}
@@ -1288,7 +1303,13 @@ xp_unary(struct xparse *x)
 		int neg = *x->p == '-';
 
 		x->p++;
-		if ((n = xp_unary(x)) == NULL)
+		if (x->depth >= EXPR_DEPTH)
+			return (xp_fail(x, "the expression is nested too "
+			    "deeply%s", ""));
+		x->depth++;
+		n = xp_unary(x);
+		x->depth--;
+		if (n == NULL)
 			return (NULL);
 		if (neg) {
 			struct node *m = node_new(N_NEG);
