@@ -97,6 +97,7 @@ static const attr_t crt_mono_table[CRT_NROLES] = {
 static attr_t			 crt_attrs[CRT_NROLES];
 static SCREEN			*crt_screen;
 static WINDOW			*crt_input;	/* a pad: reading never refreshes */
+static int			 crt_altscreen;	/* the terminal has smcup/rmcup */
 static sigset_t			 crt_waitmask;	/* the mask while waiting */
 static sigset_t			 crt_oldmask;	/* the mask before crt_init */
 static struct sigaction		 crt_oldact[4];
@@ -240,6 +241,11 @@ crt_init(const struct crt_opts *opts, const char **why)
 	}
 	set_term(crt_screen);
 	fatal_cleanup = crt_done;
+	{
+		char *rmcup = tigetstr("rmcup");
+
+		crt_altscreen = rmcup != NULL && rmcup != (char *)-1;
+	}
 	cbreak();
 	noecho();
 	nonl();
@@ -272,6 +278,16 @@ crt_done(void)
 		return;
 	fatal_cleanup = NULL;
 	if (!isendwin()) {
+		/*
+		 * Without an alternate screen (linux, vt100) the last frame
+		 * would stay under the shell's prompt: blank it first.
+		 */
+		if (!crt_altscreen) {
+			werase(stdscr);
+			wnoutrefresh(stdscr);
+			clearok(curscr, TRUE);
+			doupdate();
+		}
 		curs_set(1);
 		endwin();
 	}

@@ -122,6 +122,7 @@ view_readout_cell(struct scr *scr, WINDOW *w, int i, int y, int x, int cw)
 		crt_addstr(w, view_readouts[i], cw);
 		return;
 	}
+	cw--;		/* a blank between the columns */
 	used = crt_addstr(w, view_readout_label(r->name, lab, sizeof lab), 7);
 	for (; used < 8; used++)
 		waddch(w, ' ');
@@ -151,7 +152,7 @@ view_readout_cell(struct scr *scr, WINDOW *w, int i, int y, int x, int cw)
 		free(text);
 	}
 	if (selected)
-		for (; used < cw - 1; used++)
+		for (; used < cw; used++)
 			waddch(w, ' ');
 }
 

@@ -1,0 +1,272 @@
+# tmux.sh -- drive the real steerlab in a terminal, for the screen tests.
+#
+# Source it after lib.sh.  It skips the whole test when tmux is missing,
+# starts a private tmux server (its own socket, no configuration) whose
+# one pane runs a plain sh with a known prompt at a fixed size, and
+# offers: tui_type (type a line), tui_keys (send keys), tui_screen (the
+# pane's text), tui_wait (poll the pane until a pattern shows, with a
+# deadline) and tui_wait_not.  Nothing here sleeps a fixed time and
+# hopes: every wait polls the screen until it shows what is expected or
+# the deadline passes.
+
+if ! command -v tmux >/dev/null 2>&1; then
+	echo "1..0 # SKIP tmux is not installed"
+	exit 0
+fi
+
+TUI_SOCK="steerlab-test$$"
+TUI_NSERVER=0
+TUI_PROMPT='tui-test$ '
+: "${TUI_DEADLINE:=15}"		# seconds any one wait may take
+trap 'tmux -L "$TUI_SOCK" kill-server 2>/dev/null; rm -rf "$T"' EXIT
+
+# tm ARGS...: tmux on the private server.
+tm() {
+	tmux -L "$TUI_SOCK" -f /dev/null "$@"
+}
+
+# tui_shell [COLS ROWS]: start the server with a shell at that size.  The
+# shell has a clean environment: the scratch HOME and XDG directories of
+# lib.sh, PATH, and the prompt; each test sets TERM and the locale on the
+# line that starts steerlab.
+tui_shell() {
+	# A new server each time: a dying one must not take the new session.
+	tm kill-server 2>/dev/null
+	TUI_NSERVER=$((TUI_NSERVER + 1))
+	TUI_SOCK="steerlab-test$$-$TUI_NSERVER"
+	tm new-session -d -x "${1:-80}" -y "${2:-24}" \
+	    "env -i HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' \
+	    XDG_CONFIG_HOME='$XDG_CONFIG_HOME' PATH='$PATH' TERM=screen \
+	    PS1='$TUI_PROMPT' sh -i" || return 1
+	tm set-option -g status off >/dev/null
+	tui_wait 'tui-test\$'
+}
+
+# tui_screen: the pane as text, one line a row.
+tui_screen() {
+	tm capture-pane -p -t 0
+}
+
+# tui_type TEXT: type TEXT literally, then Enter.
+tui_type() {
+	tm send-keys -t 0 -l -- "$1" && tm send-keys -t 0 Enter
+}
+
+# tui_keys KEY...: send keys by tmux name (Tab, Up, C-l, q...).
+tui_keys() {
+	tm send-keys -t 0 "$@"
+}
+
+# tui_wait ERE [SECONDS]: poll until the pane matches the extended regular
+# expression; the last screen is left in $T/screen.  Fails at the deadline.
+tui_wait() {
+	tui_deadline=$(($(date +%s) + ${2:-$TUI_DEADLINE}))
+	while :; do
+		tui_screen >"$T/screen" 2>/dev/null
+		if grep -Eq -- "$1" "$T/screen"; then
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$tui_deadline" ]; then
+			diag "waited for /$1/; the screen shows:"
+			diag "$(cat "$T/screen")"
+			return 1
+		fi
+		sleep 0.05	# poll interval
+	done
+}
+
+# tui_wait_not ERE [SECONDS]: poll until the pane no longer matches.
+tui_wait_not() {
+	tui_deadline=$(($(date +%s) + ${2:-$TUI_DEADLINE}))
+	while :; do
+		tui_screen >"$T/screen" 2>/dev/null
+		if ! grep -Eq -- "$1" "$T/screen"; then
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$tui_deadline" ]; then
+			diag "waited for /$1/ to go; the screen shows:"
+			diag "$(cat "$T/screen")"
+			return 1
+		fi
+		sleep 0.05	# poll interval
+	done
+}
+
+# tui_wait_change FILE [SECONDS]: poll until the pane differs from FILE.
+tui_wait_change() {
+	tui_deadline=$(($(date +%s) + ${2:-$TUI_DEADLINE}))
+	while :; do
+		tui_screen >"$T/screen" 2>/dev/null
+		if ! cmp -s "$1" "$T/screen"; then
+			return 0
+		fi
+		if [ "$(date +%s)" -ge "$tui_deadline" ]; then
+			diag "waited for the screen to change; it shows:"
+			diag "$(cat "$T/screen")"
+			return 1
+		fi
+		sleep 0.05	# poll interval
+	done
+}
+
+# tui_start TERM LOCALE ARGS...: run steerlab in the pane.
+tui_start() {
+	tui_term=$1
+	tui_loc=$2
+	shift 2
+	tui_type "TERM=$tui_term LC_ALL=$tui_loc '$STEERLAB' $*"
+}
+
+# tui_rows FIRST LAST: rows FIRST..LAST (1-based) of the last screen.
+tui_rows() {
+	sed -n "$1,$2p" "$T/screen"
+}
+
+# tui_sane: after steerlab has gone, is the terminal back in cooked mode
+# with echo and signals?  Asks stty in the pane itself.
+tui_sane() {
+	tui_type 'stty -a | tr " " "\n" | grep -Ex -- "-?(icanon|echo|isig)" | tr "\n" " "; echo STTY-DONE'
+	tui_wait '^(-?[a-z]+ )+STTY-DONE' || return 1
+	tui_stty=$(grep -E '^(-?[a-z]+ )+STTY-DONE' "$T/screen" | tail -n 1)
+	case " $tui_stty" in
+	*" -"*) diag "stty shows: $tui_stty"; return 1 ;;
+	*icanon*) ;;
+	*) diag "stty shows: $tui_stty"; return 1 ;;
+	esac
+	case $tui_stty in
+	*echo*) ;;
+	*) diag "stty shows: $tui_stty"; return 1 ;;
+	esac
+	return 0
+}
+
+# tui_standard_checks LOCALE: the screen tests that every locale must
+# pass, at 80x24 with TERM=xterm-256color: what a first session sees,
+# changing things, the ':' line, pop-ups, resizing, and leaving.
+tui_standard_checks() {
+	loc=$1
+
+	tui_shell 80 24 || { ok 1 "a shell starts in tmux"; return; }
+	tui_start xterm-256color "$loc"
+	tui_wait 'K +2\.64[0-9]* deg/g'
+	ok $? "80x24 shows K = 2.64 deg/g for table1 ($loc)"
+
+	missing=
+	for r in 'K ' 'u_char' 'u_crit' 'Q ' 't\* ' 'k ' 'r_ss' 'Ay_ss' \
+	    '(β|beta)_ss' 'R ' 't90_r' 't90_Ay' '(ωn|wn) ' '(ζ|zeta) ' \
+	    'yaw rate r' 'lateral acceleration Ay' 'Caf|Cαf' 'δf|df'; do
+		grep -Eq -- "(^|[ │|])$r" "$T/screen" || missing="$missing $r"
+	done
+	[ -z "$missing" ]
+	ok $? "every readout, both plots and the parameters are on 80x24 ($loc)${missing:+: missing$missing}"
+
+	if [ "$loc" = C ]; then
+		! LC_ALL=C grep -q '[^ -~]' "$T/screen"
+		ok $? "with LC_ALL=C the screen is plain ASCII"
+	else
+		grep -Eq '⣀|⠉|⠒|⠤|⠁|⢀' "$T/screen"
+		ok $? "in a UTF-8 locale the curves are drawn in braille"
+	fi
+
+	# A coarse step of a changes K and both plots.
+	cp "$T/screen" "$T/before"
+	tui_keys j '>'
+	tui_wait 'a +1\.213 m'
+	ok $? "j selects a and > adds a coarse step ($loc)"
+	grep -E 'K +[-0-9.]+ deg/g' "$T/before" >"$T/k0"
+	grep -E 'K +[-0-9.]+ deg/g' "$T/screen" >"$T/k1"
+	[ -s "$T/k1" ] && ! cmp -s "$T/k0" "$T/k1"
+	ok $? "K changes with a"
+	sed -n '13,23p' "$T/before" >"$T/p0"
+	sed -n '13,23p' "$T/screen" >"$T/p1"
+	! cmp -s "$T/p0" "$T/p1"
+	ok $? "the plots change with a"
+
+	# A refused value says why and changes nothing.
+	tui_keys Enter
+	tui_wait '^a \('
+	tui_type '-5'
+	tui_wait 'a must be'
+	ok $? "a typed value out of range is refused on the status line"
+	grep -Eq 'a +1\.213 m' "$T/screen"
+	ok $? "and a keeps its value"
+
+	# The ':' line: a command, history and completion.
+	tui_keys :
+	tui_type 'preset table1'
+	tui_wait 'K +2\.64[0-9]* deg/g'
+	ok $? ":preset table1 brings the paper's car back"
+	tui_keys : C-u
+	tm send-keys -t 0 -l 'se'
+	tui_keys Tab
+	tui_wait '^:set *$'
+	ok $? "Tab completes a command name on the ':' line"
+	tm send-keys -t 0 -l 'u 30'
+	tui_keys Enter
+	tui_wait 'u 30 m/s'
+	ok $? ":set u 30 sets the speed"
+	tui_keys : Up
+	tui_wait '^:set u 30'
+	ok $? "Up recalls the last command"
+	tui_keys Escape
+	tui_wait_not '^:set u 30'
+	tui_keys : C-u
+	tui_type 'show K'
+	tui_wait '^K = 2\.64[0-9]* deg/g'
+	ok $? "a command's one-line output shows on the status line"
+
+	# Zero sideslip at 25 m/s gives k = 0.386.
+	tui_keys : C-u
+	tui_type 'set u 25'
+	tui_wait 'u 25 m/s'
+	tui_keys l Right Right
+	tui_wait '\[zs\]'
+	ok $? "Right in the law pane chooses zs"
+	grep -Eq '(^|[ │|])k +0\.386' "$T/screen"
+	ok $? "zero sideslip at 25 m/s shows k = 0.386"
+
+	# Pin, the reference, explain, help.
+	tui_keys p
+	tui_wait 'pinned'
+	ok $? "p pins the curves"
+	grep -q 'front only' "$T/screen"
+	ok $? "the front-steer reference is drawn under a 4WS law"
+	tui_keys r
+	tui_wait_not 'front only'
+	ok $? "r hides the reference"
+	tui_keys o e
+	tui_wait 'understeer gradient.*\(11\)'
+	ok $? "e explains the selected readout with its equation"
+	tui_keys q
+	tui_wait_not 'understeer gradient.*\(11\)'
+	tui_keys '?'
+	tui_wait 'steerlab keys'
+	ok $? "? shows the keys"
+	tui_keys Escape
+	tui_wait_not 'steerlab keys'
+
+	# Resizing, down below the smallest size and back.
+	tm resize-window -t 0 -x 120 -y 40
+	tui_wait 'K +2\.64[0-9]* deg/g'
+	sed -n 1p "$T/screen" | awk '{ exit !(length($0) > 100) }' &&
+	    sed -n 40p "$T/screen" | grep -q 'Tab pane' &&
+	    [ "$(sed -n '13,39p' "$T/screen" | grep -c '[^ ]')" -ge 25 ]
+	ok $? "at 120x40 the screen uses the whole window"
+	tm resize-window -t 0 -x 40 -y 12
+	tui_wait 'too small'
+	ok $? "at 40x12 it says the window is too small"
+	tm resize-window -t 0 -x 80 -y 24
+	tui_wait 'K +2\.64[0-9]* deg/g'
+	ok $? "back at 80x24 the screen comes back"
+
+	# Leaving: unsaved work is asked about.
+	tui_keys q
+	tui_wait 'quit anyway'
+	ok $? "q asks first when there are unsaved changes"
+	tui_keys y
+	tui_wait '^tui-test\$ *$'
+	ok $? "y quits and the shell prompt is back"
+	tui_sane
+	ok $? "the terminal is sane after quitting"
+	tm kill-server 2>/dev/null
+}
