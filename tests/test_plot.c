@@ -289,7 +289,8 @@ test_shapes(void)
 					if (cause == NULL || *cause == '\0')
 						fault = "refusal without cause";
 					free(cause);
-					refused++;
+					if (ws[wi] >= 27 && hs[hi] >= 8)
+						refused++;
 					continue;
 				}
 				rendered++;
@@ -303,8 +304,9 @@ test_shapes(void)
 	if (!tap_ok(fault == NULL, "decorated plots 20x6..300x100 have the "
 	    "requested shape in both modes"))
 		printf("#   %s\n", fault);
-	tap_ok(rendered > 120, "most sizes render (%d rendered, %d refused "
-	    "with a reason)", rendered, refused);
+	tap_ok(refused == 0 && rendered > 100, "with every decoration, all "
+	    "sizes from 27x8 up render (%d rendered, %d refused)", rendered,
+	    refused);
 
 	spec_step(&sp, 300, 100, 1);
 	if (render(&sp, &g) == 0) {
@@ -315,6 +317,92 @@ test_shapes(void)
 		plot_free(&g);
 	} else
 		tap_ok(0, "300x100 ASCII renders");
+}
+
+/* A small deterministic generator for the random specs. */
+static unsigned long	rnd_state = 12345;
+
+/* The next pseudo-random number in [0, n). */
+static unsigned long
+rnd(unsigned long n)
+{
+	rnd_state = rnd_state * 6364136223846793005UL + 1442695040888963407UL;
+	return ((rnd_state >> 33) % n);
+}
+
+/* A pseudo-random sample: ordinary, huge, tiny, zero or not finite. */
+static double
+rnd_value(void)
+{
+	switch (rnd(12)) {
+	case 0:
+		return (NAN);
+	case 1:
+		return (rnd(2) ? INFINITY : -INFINITY);
+	case 2:
+		return ((rnd(2) ? 1 : -1) * 1e300);
+	case 3:
+		return (1e-300 * (double)rnd(100));
+	case 4:
+		return (0);
+	default:
+		return ((double)rnd(2001) / 100 - 10);
+	}
+}
+
+/* Random sizes, flags and data never crash and keep the shape. */
+static void
+test_random(void)
+{
+	static double		x[PLOT_MAX_SERIES][40], y[PLOT_MAX_SERIES][40];
+	struct plot_spec	sp;
+	struct plot_grid	g;
+	const char		*fault = NULL;
+	char			*cause;
+	int			iter, i, j, ok = 0, refused = 0;
+
+	for (iter = 0; iter < 400 && fault == NULL; iter++) {
+		memset(&sp, 0, sizeof sp);
+		sp.width = 20 + (int)rnd(120);
+		sp.height = 6 + (int)rnd(40);
+		sp.ascii = (int)rnd(2);
+		sp.xlog = rnd(4) == 0;
+		sp.clip = rnd(3) == 0;
+		sp.ymin = -(double)rnd(5);
+		sp.ymax = 1 + (double)rnd(5);
+		sp.title = rnd(2) ? "a title" : NULL;
+		sp.ylabel = rnd(2) ? "y [m]" : NULL;
+		sp.xlabel = rnd(2) ? "x [s]" : NULL;
+		sp.note = rnd(3) == 0 ? "note" : NULL;
+		sp.nseries = 1 + (int)rnd(PLOT_MAX_SERIES);
+		for (i = 0; i < sp.nseries; i++) {
+			for (j = 0; j < 40; j++) {
+				x[i][j] = sp.xlog ? pow(10.0,
+				    (double)rnd(600) / 100 - 3) : rnd_value();
+				y[i][j] = rnd_value();
+			}
+			sp.series[i] = (struct plot_series){ x[i], y[i],
+			    rnd(41), rnd(2) ? "s" : NULL };
+		}
+		sp.nhlines = (int)rnd(PLOT_MAX_HLINES + 1);
+		for (i = 0; i < sp.nhlines; i++)
+			sp.hline[i] = rnd_value();
+		cause = NULL;
+		if (plot_render(&sp, &g, &cause) != 0) {
+			if (cause == NULL || *cause == '\0')
+				fault = "refusal without a cause";
+			free(cause);
+			refused++;
+			continue;
+		}
+		fault = grid_fault(&g, sp.width, sp.height, sp.ascii);
+		plot_free(&g);
+		ok++;
+	}
+	if (!tap_ok(fault == NULL && ok > 100, "400 random specs with "
+	    "extreme and non-finite data keep the shape or say why (%d "
+	    "rendered, %d refused)", ok, refused))
+		printf("#   iteration %d: %s\n", iter, fault ? fault : "");
 }
 
 /* ASCII mode gives ASCII only; UTF-8 mode gives valid braille. */
@@ -380,16 +468,18 @@ test_ticks(void)
 	} ranges[] = {
 		{ 0, 0.42 }, { -3.7, 12.9 }, { 1000, 1730 }, { -0.003, -0.001 },
 		{ 0.5, 1 }, { 5, 6 }, { 1e7, 3.3e7 }, { 2e-7, 9e-7 },
-		{ -1e-3, 1e-3 }, { 7, 7 }
+		{ -1e-3, 1e-3 }, { 7, 7 }, { -0.2, 0.25 }
 	};
+	static const int	heights[] = { 6, 8, 19, 30 };
 	struct plot_spec	sp;
 	struct plot_grid	g;
 	double			x[2] = { 0, 2.9 }, y[2], v[64], lo, hi;
 	int			at[64], i, n, h, bad = 0, zero_in = 1;
-	size_t			k;
+	size_t			k, hk;
 
 	for (k = 0; k < sizeof ranges / sizeof ranges[0]; k++) {
-		for (h = 8; h <= 30; h += 11) {
+		for (hk = 0; hk < sizeof heights / sizeof heights[0]; hk++) {
+			h = heights[hk];
 			y[0] = ranges[k].lo;
 			y[1] = ranges[k].hi;
 			spec_bare(&sp, 60, h, 1, x, y, 2);
@@ -416,7 +506,7 @@ test_ticks(void)
 				bad++;
 			}
 			for (i = 1; i < n; i++)
-				if (at[i] - at[i - 1] < 2)
+				if (at[i] - at[i - 1] < (h >= 8 ? 2 : 1))
 					bad++;
 			if (k == 4 && v[n - 1] != 0)
 				zero_in = 0;
@@ -435,6 +525,36 @@ test_ticks(void)
 	}
 	tap_ok(bad == 0, "ticks are 1-2-5 steps covering the data, rows "
 	    "apart, on both axes");
+
+	bad = 0;
+	for (k = 0; k < sizeof ranges / sizeof ranges[0]; k++) {
+		x[0] = ranges[k].lo;
+		x[1] = ranges[k].hi;
+		y[0] = 0;
+		y[1] = 1;
+		spec_bare(&sp, 20, 6, 0, x, y, 2);
+		if (render(&sp, &g) != 0) {
+			bad++;
+			continue;
+		}
+		lo = x[0];
+		hi = x[1];
+		if (lo == hi) {
+			lo -= fabs(lo) / 2;
+			hi += fabs(hi) / 2;
+		}
+		n = x_labels(&g, v, at, 64);
+		if (n < 2 || v[0] > lo || v[n - 1] < hi) {
+			printf("# x labels for [%g, %g] at 20x6:", lo, hi);
+			for (i = 0; i < n; i++)
+				printf(" %g", v[i]);
+			printf("\n");
+			bad++;
+		}
+		plot_free(&g);
+	}
+	tap_ok(bad == 0, "at 20x6 the x labels still reach both ends of the "
+	    "data");
 	tap_ok(zero_in, "y takes in 0 for data in [0.5, 1] but not for "
 	    "[5, 6]");
 }
@@ -1009,6 +1129,7 @@ main(void)
 {
 	fill();
 	test_shapes();
+	test_random();
 	test_modes();
 	test_ticks();
 	test_placement();

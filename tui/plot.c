@@ -25,7 +25,7 @@
 #define TICK_MAX	64	/* ticks on one axis */
 #define LABEL_MAX	40	/* bytes of one tick label */
 #define AREA_MIN_COLS	8	/* plot area must be at least this */
-#define AREA_MIN_ROWS	2
+#define AREA_MIN_ROWS	3	/* room for three y ticks */
 #define AREA_SHORT_ROWS	6	/* below this the x label joins the ticks */
 #define LEGEND_GAP	3	/* spaces between legend entries */
 #define TEXT_GAP	2	/* spaces between texts on one row */
@@ -375,13 +375,16 @@ ticks_y(struct canvas *cv)
 	double		bestcov = -1;
 	int		maxn, target, m, e, iter, i, row, prev, found = 0, bestn;
 
-	maxn = cv->R >= 3 ? (cv->R - 1) / 2 + 1 : 2;
+	maxn = (cv->R - 1) / 2 + 1;
+	if (maxn < 3)
+		maxn = 3;	/* a step as wide as the data needs three */
 	if (maxn > TICK_MAX)
 		maxn = TICK_MAX;
 	target = cv->R / 5 + 2;
 	bestn = target;
 	step_first((cv->yhi - cv->ylo) / (maxn - 1), &m, &e);
-	for (iter = 0; iter < 100 && found < STEP_TRIES; iter++,
+	for (iter = 0; iter < 100 && found < STEP_TRIES &&
+	    m * pow10i(e) <= 10 * (cv->yhi - cv->ylo); iter++,
 	    step_next(&m, &e)) {
 		if (ticks_linear(&cv->y, cv->ylo, cv->yhi, m, e) != 0 ||
 		    cv->y.n > maxn)
@@ -433,7 +436,7 @@ xlabel_place(struct canvas *cv, struct tick *t, int gap, int *used, int nused)
 /*
  * Choose linear x ticks: among the finest 1-2-5 steps with at least six
  * columns between ticks and labels two spaces apart, the one covering the
- * data best.  When strict is off a step may leave ticks unlabelled.
+ * data best.  When strict is off, ticks may crowd and go unlabelled.
  */
 static int
 ticks_x_linear(struct canvas *cv, int strict)
@@ -444,12 +447,15 @@ ticks_x_linear(struct canvas *cv, int strict)
 	int		used[2 * TICK_MAX], nused;
 
 	maxn = cv->C / 6 + 1;
+	if (maxn < 3)
+		maxn = 3;	/* a step as wide as the data needs three */
 	if (maxn > TICK_MAX)
 		maxn = TICK_MAX;
 	target = cv->C / 10 + 1;
 	bestn = target;
 	step_first((cv->xhi - cv->xlo) / (maxn - 1), &m, &e);
-	for (iter = 0; iter < 100 && found < STEP_TRIES; iter++,
+	for (iter = 0; iter < 100 && found < STEP_TRIES &&
+	    m * pow10i(e) <= 10 * (cv->xhi - cv->xlo); iter++,
 	    step_next(&m, &e)) {
 		if (ticks_linear(&cv->x, cv->xlo, cv->xhi, m, e) != 0 ||
 		    cv->x.n > maxn)
@@ -459,7 +465,7 @@ ticks_x_linear(struct canvas *cv, int strict)
 			struct tick	*t = &cv->x.t[i];
 
 			t->at = x_col(cv, t->pos);
-			if (i > 0 && t->at - cv->x.t[i - 1].at < 6)
+			if (strict && i > 0 && t->at - cv->x.t[i - 1].at < 6)
 				break;
 			if (!xlabel_place(cv, t, TEXT_GAP, used, nused)) {
 				if (strict)
