@@ -62,7 +62,6 @@ narr_text(WINDOW *win, const char *text, int *y, int ymax, int w)
 	char *para, *line;
 	size_t plen, n;
 	attr_t attr;
-	int first;
 
 	p = text;
 	while (*p != '\0' && *y < ymax) {
@@ -78,12 +77,12 @@ narr_text(WINDOW *win, const char *text, int *y, int ymax, int w)
 			attr = crt_attr(CRT_NORMAL);
 		if (*para == '\0')
 			(*y)++;
-		for (q = para, first = 1; *q != '\0' && *y < ymax; first = 0) {
-			n = narr_fit(q, first ? w : w - 2);
+		for (q = para; *q != '\0' && *y < ymax;) {
+			n = narr_fit(q, w);
 			line = xstrndup(q, n);
 			wattrset(win, attr);
-			wmove(win, *y, first ? 2 : 4);
-			crt_addstr(win, line, first ? w : w - 2);
+			wmove(win, *y, 2);
+			crt_addstr(win, line, w);
 			free(line);
 			(*y)++;
 			for (q += n; *q == ' '; q++)
@@ -130,6 +129,6 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	}
 	wattrset(win, crt_attr(CRT_UNIT));
 	wmove(win, pw->h - 1, 2);
-	crt_addstr(win, "Space/n next  p back  r re-run  q leave",
+	crt_addstr(win, "n next  p back  r re-run  q leave",
 	    pw->w - 3);
 }
