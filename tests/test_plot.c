@@ -156,7 +156,8 @@ grid_fault(const struct plot_grid *g, int w, int h, int ascii)
 		n = 0;
 		while (*s != '\0') {
 			if ((c = utf8_next(&s)) < 0) {
-				snprintf(why, sizeof why, "row %d: bad UTF-8", r);
+				snprintf(why, sizeof why, "row %d: bad UTF-8",
+				    r);
 				return (why);
 			}
 			if (ascii && c >= 0x80) {
@@ -1124,6 +1125,7 @@ test_golden(void)
 		print_commented(got);
 }
 
+/* Run every check and print the plan. */
 int
 main(void)
 {

@@ -72,17 +72,17 @@ struct canvas {
 	int			 axis_row;
 	int			 tick_row;
 	int			 xlabel_row;
-	int			 legend_row;	/* first legend row at the bottom */
+	int			 legend_row;	/* first legend row below */
 	int			 note_row;
 	int			 legend_top;	/* legend in the header row */
-	int			 xlabel_merged;	/* x label at the right of tick_row */
+	int			 xlabel_merged;	/* x label ends tick_row */
 
 	int			 ax, ay;	/* area origin */
 	int			 C, R;		/* area size in cells */
 	int			 sx, sy;	/* dots per cell */
 	struct axis		 x, y;
 	double			 ylo, yhi;	/* y range to be ticked */
-	double			 xlo, xhi;	/* x range, log10 on a log axis */
+	double			 xlo, xhi;	/* x range (log10 if log) */
 };
 
 /* The dot of a braille cell at row r (0-3), column c (0-1). */
@@ -356,8 +356,8 @@ ticks_better(const struct axis *a, double lo, double hi, int target,
 {
 	double	cov = (hi - lo) / (a->hi - a->lo);
 
-	if (*bestcov >= 0 && cov < *bestcov + 1e-9 &&
-	    (cov < *bestcov - 1e-9 || abs(a->n - target) > abs(*bestn - target)))
+	if (*bestcov >= 0 && cov < *bestcov + 1e-9 && (cov < *bestcov - 1e-9 ||
+	    abs(a->n - target) > abs(*bestn - target)))
 		return (0);
 	*bestcov = cov;
 	*bestn = a->n;
@@ -373,7 +373,8 @@ ticks_y(struct canvas *cv)
 {
 	struct axis	best;
 	double		bestcov = -1;
-	int		maxn, target, m, e, iter, i, row, prev, found = 0, bestn;
+	int		maxn, target, m, e, iter, i, row, prev, bestn;
+	int		found = 0;
 
 	maxn = (cv->R - 1) / 2 + 1;
 	if (maxn < 3)
@@ -600,8 +601,8 @@ data_ranges(struct canvas *cv, char **cause)
 				char	v[32];
 
 				fmt_value(v, sizeof v, x);
-				xasprintf(cause, "a log x axis needs x > 0, but "
-				    "series %d has x = %s at point %zu",
+				xasprintf(cause, "a log x axis needs x > 0, "
+				    "but series %d has x = %s at point %zu",
 				    i + 1, v, j + 1);
 				return (-1);
 			}
@@ -616,7 +617,8 @@ data_ranges(struct canvas *cv, char **cause)
 		}
 	}
 	if (xlo > xhi) {
-		xasprintf(cause, "nothing to plot: no series has a finite point");
+		xasprintf(cause, "nothing to plot: no series has a finite "
+		    "point");
 		return (-1);
 	}
 	if (sp->xlog) {
@@ -1128,7 +1130,8 @@ draw_curves(struct canvas *cv, struct plot_grid *g)
 				}
 			}
 			if (best >= 0) {
-				ch = cv->ascii ? (unsigned char)PLOT_PENS[best] :
+				ch = cv->ascii ?
+				    (unsigned char)PLOT_PENS[best] :
 				    GLYPH_BRAILLE | u | ref[k];
 				cell_put(cv, cv->ay + row, cv->ax + c, ch,
 				    best + 1, PRIO_CURVE);
@@ -1215,7 +1218,8 @@ draw_hline_labels(struct canvas *cv)
 			w = cv->C;
 		lcol = cv->ax;
 		rcol = cv->ax + cv->C - w;
-		if (curve_cells(cv, row, lcol, w) < curve_cells(cv, row, rcol, w))
+		if (curve_cells(cv, row, lcol, w) <
+		    curve_cells(cv, row, rcol, w))
 			col = text_free(cv, row, lcol, w) ? lcol : rcol;
 		else
 			col = text_free(cv, row, rcol, w) ? rcol : lcol;
@@ -1398,6 +1402,7 @@ encode(const struct canvas *cv, struct plot_grid *g)
 	}
 }
 
+/* Render a plot: check, lay out, draw by priority, encode. */
 int
 plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 {
@@ -1459,6 +1464,7 @@ plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 	return (0);
 }
 
+/* Free a rendered plot's lines and owners. */
 void
 plot_free(struct plot_grid *g)
 {

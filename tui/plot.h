@@ -11,14 +11,27 @@
  * area with the y tick labels on its left, the x axis, the x tick labels,
  * the x label (centred on its own row, or at the right of the tick row
  * when height is short), the legend rows (when it did not fit in the
- * header) and the note.  Rows with nothing to show are left out.
+ * header) and the note.  Rows with nothing to show are left out.  What
+ * is left for the curves must be at least 3 rows by 8 columns, or the
+ * plot is refused with a message saying so; 10 rows or more read well.
  *
  * Ranges: x spans the finite data, widened to whole ticks (whole decades
  * on a log axis).  y spans the finite data and the reference levels,
  * widened to whole ticks; it also takes in 0 when the data lies within
  * half its magnitude of it (0 < min <= max / 2, or the mirror image), so
  * a step response from rest always shows its start.  With clip set, y
- * spans [ymin, ymax] instead and what lies beyond is cut off at the edge.
+ * spans [ymin, ymax] (widened to whole ticks) instead: what lies beyond
+ * is cut off, a '^' or 'v' marks where a curve leaves or enters at the
+ * edge, and reference levels outside are not drawn.  Points are joined
+ * in the order given; a non-finite sample breaks the line.
+ *
+ * Ticks are 1-2-5 multiples; their labels all carry the decimals the step
+ * needs (0.0 0.5 1.0), or share an exponent (2e7) for very large or small
+ * values.  A log x axis labels each decade, and 2 and 5 where room.
+ * Reference levels are dashed lines labelled on the line, at the end
+ * that hides fewer curve cells.  In UTF-8 mode with several series, each
+ * curve carries its pen character as a marker every few columns, so the
+ * legend reads without colour.
  *
  * Where series cross, a cell goes to the series with the most dots in it,
  * the one listed first on a tie: list the curve to be seen on top first.
@@ -52,35 +65,36 @@ struct plot_series {
 };
 
 struct plot_spec {
-	int			 width, height;	/* whole plot in cells, legend included */
+	int			 width, height;	/* whole plot in cells */
 	int			 ascii;		/* only ASCII bytes */
 	const char		*title;		/* or NULL */
-	const char		*xlabel;	/* with unit: "t [s]", or NULL */
-	const char		*ylabel;	/* with unit: "r [deg/s]", or NULL */
+	const char		*xlabel;	/* with unit: "t [s]" */
+	const char		*ylabel;	/* with unit: "r [deg/s]" */
 	int			 nseries;	/* 0 to PLOT_MAX_SERIES */
 	struct plot_series	 series[PLOT_MAX_SERIES];
 	int			 nhlines;	/* dashed reference levels */
 	double			 hline[PLOT_MAX_HLINES];
-	const char		*hlabel[PLOT_MAX_HLINES]; /* or NULL: the value */
-	const char		*note;		/* one line under the plot, or NULL */
-	int			 xlog;		/* log10 x axis; every x must be > 0 */
-	int			 clip;		/* y range fixed to [ymin, ymax] */
+	const char		*hlabel[PLOT_MAX_HLINES]; /* NULL: value */
+	const char		*note;		/* one line under the plot */
+	int			 xlog;		/* log10 x axis: needs x > 0 */
+	int			 clip;		/* y fixed to [ymin, ymax] */
 	double			 ymin, ymax;	/* used only with clip */
 };
 
 /*
  * The rendered plot: height lines of NUL-terminated UTF-8 text, and for
  * each cell the series that owns it (0: frame, text or empty; 1 + i:
- * series i), for colour.  Lines carry no trailing spaces, so a line may
- * be shorter than width; owner[] covers the full width * height.
+ * series i; a legend pen too), for colour.  Lines carry no trailing
+ * spaces, so a line may be shorter than width; owner[] covers the full
+ * width * height.  Text strings left NULL or empty are not shown.
  */
 struct plot_grid {
 	int		  width, height;
 	char		**line;
 	unsigned char	 *owner;	/* width * height, row-major */
-	int		  area_x, area_y;	/* the curves' cells: first column, row */
+	int		  area_x, area_y;	/* first column, row of curves */
 	int		  area_w, area_h;	/* and their number */
-	size_t		  nclipped;	/* with clip: samples beyond the y axis */
+	size_t		  nclipped;	/* with clip: samples beyond y axis */
 };
 
 /*
