@@ -92,7 +92,7 @@ struct plot_grid {
 	int		  width, height;
 	char		**line;
 	unsigned char	 *owner;	/* width * height, row-major */
-	int		  area_x, area_y;	/* first column, row of curves */
+	int		  area_x, area_y;	/* first curve column, row */
 	int		  area_w, area_h;	/* and their number */
 	size_t		  nclipped;	/* with clip: samples beyond y axis */
 };
