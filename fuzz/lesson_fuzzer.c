@@ -1,14 +1,17 @@
 /*
  * lesson_fuzzer.c -- libFuzzer target for the lesson parser, and for
- * playing the steps of any lesson that parses.  The input is handed to
- * lesson_load() as an in-memory file (memfd), so the target writes no
- * file; the session that plays it is restricted.
+ * playing the steps of any lesson that parses.  The harness writes each
+ * input to one file in a private temporary directory (the parser reads
+ * lessons by path and resolves it, so an in-memory file will not do);
+ * the program itself writes nothing, and the session that plays the
+ * lesson is restricted.
  */
 
 #include "config.h"
 
-#include <sys/mman.h>
+#include <sys/stat.h>
 
+#include <fcntl.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,6 +35,36 @@ fuzz_discard(void *ctx, const char *s, size_t len)
 	(void)len;
 }
 
+static char	 fuzz_dir[] = "/tmp/steerlab-fuzz.XXXXXX";
+static char	 fuzz_path[64];
+
+/* Remove the private directory at exit. */
+static void
+fuzz_cleanup(void)
+{
+	unlink(fuzz_path);
+	rmdir(fuzz_dir);
+}
+
+/* Write data to the lesson file, replacing what was there. */
+static void
+fuzz_write(const uint8_t *data, size_t size)
+{
+	int fd;
+
+	if (fuzz_path[0] == '\0') {
+		if (mkdtemp(fuzz_dir) == NULL)
+			abort();
+		snprintf(fuzz_path, sizeof fuzz_path, "%s/fuzz.lesson",
+		    fuzz_dir);
+		atexit(fuzz_cleanup);
+	}
+	fd = open(fuzz_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+	if (fd == -1 || (size > 0 && write(fd, data, size) != (ssize_t)size))
+		abort();
+	close(fd);
+}
+
 /* Load data as a lesson and play its first steps. */
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -39,20 +72,14 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	struct out o = { fuzz_discard, NULL, 1, 80 };
 	struct lesson *l;
 	struct session s;
-	char path[64], *cause = NULL;
-	int fd, i;
+	char *cause = NULL;
+	int i;
 
 	if (size > FUZZ_INPUT_MAX)
 		return (0);
-	if ((fd = memfd_create("lesson", MFD_CLOEXEC)) == -1)
-		abort();
-	if (size > 0 && write(fd, data, size) != (ssize_t)size)
-		abort();
-	snprintf(path, sizeof path, "/proc/self/fd/%d", fd);
-
-	if ((l = lesson_load(path, &cause)) == NULL) {
+	fuzz_write(data, size);
+	if ((l = lesson_load(fuzz_path, &cause)) == NULL) {
 		free(cause);
-		close(fd);
 		return (0);
 	}
 	session_init(&s);
@@ -68,6 +95,5 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (s.last != NULL)
 		dataset_free(s.last);
 	lesson_free(l);
-	close(fd);
 	return (0);
 }

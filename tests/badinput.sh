@@ -80,8 +80,8 @@ check "a German locale still reads and writes '.'" grep -q 'u = 30.5 m/s' "$T/ou
 # Commands and lines.
 badline "unknown command" 'frobnicate' "unknown command"
 badline "ambiguous prefix" 's' "ambiguous"
-badline "unbalanced quote" 'set u "25' "quote"
-badline "control characters" 'show u\033[2J' "show"
+badline "unbalanced quote" 'set u "25' "missing closing"
+badline "control characters" 'show u\033[2J' "control character"
 check "control characters are not echoed raw" \
     sh -c '! grep -q "$(printf "\033")" "$1"' sh "$T/err"
 badline "invalid UTF-8" 'set u 25\377' ""
@@ -121,7 +121,7 @@ check "-f missing file: message" has_err "nosuch.cmds"
 check "-f missing file: usage error status" [ "$rc" -ne 0 ]
 mkdir adir
 run -f adir
-check "-f directory: message" has_err "directory"
+check "-f directory: message" has_err "adir: not a regular file"
 check "-f directory: fails" [ "$rc" -ne 0 ]
 printf 'show u\nset u 12abc\nset u 30\nshow u\n' >cmds
 run -f cmds

@@ -64,6 +64,10 @@ cmds=$(printf '%s' "$cmds" | tr '\n' ' ')
 "$STEERLAB" -c "$cmds" </dev/null >"$T/c.ref" 2>&1
 check "-c reference run succeeds" [ $? -eq 0 ]
 check "-c reference: K of Table 1 (2.64 deg/g)" grep -q 'K = 2\.6[34]' "$T/c.ref"
+check "-c reference: u_char = sqrt(L g / K) = 23.25 m/s" \
+    grep -q 'u_char = 23\.25 m/s' "$T/c.ref"
+check "-c reference: k of (1) at 25 m/s is 0.3861" \
+    grep -q 'k = 0\.3861' "$T/c.ref"
 check "-c reference: zero sideslip" grep -qE 'beta_ss = -?0(\.0+)? deg' "$T/c.ref"
 i=1
 pids=

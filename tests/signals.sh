@@ -37,6 +37,14 @@ wait_gone() {
 	return 0
 }
 
+# signum NAME: the number of signal NAME.
+signum() {
+	case $1 in
+	HUP) echo 1 ;;
+	TERM) echo 15 ;;
+	esac
+}
+
 # resumed WHAT TEXT...: --resume restores a state showing each TEXT.
 resumed() {
 	what=$1
@@ -60,7 +68,7 @@ batch() {
 	if [ "$how" = stdin ]; then
 		"$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
 	else
-		"$STEERLAB" -f "$T/in" </dev/null >"$T/out" 2>"$T/err" &
+		"$STEERLAB" -f - <"$T/in" >"$T/out" 2>"$T/err" &
 	fi
 	pid=$!
 	exec 3>"$T/in"
@@ -72,7 +80,7 @@ batch() {
 	exec 3>&-
 	err=$(cat "$T/err")
 	check "batch ($how), SIG$sig: dies of the signal" \
-	    [ "$rc" -eq $((128 + $(kill -l "$sig"))) ]
+	    [ "$rc" -eq $((128 + $(signum "$sig"))) ]
 	check "batch ($how), SIG$sig: says the session was saved" \
 	    has_err "session saved to $resume"
 	check "batch ($how), SIG$sig: resume file is mode 0600" \
@@ -84,6 +92,13 @@ batch TERM stdin
 batch HUP stdin
 batch TERM -f
 batch HUP -f
+
+# --resume restores the state before -f and stdin commands too.
+printf 'show u law\n' >cmds
+run --resume -f cmds
+check "--resume -f: restored before the file runs" has "u = 31 m/s"
+runin 'show u law' --resume
+check "--resume, commands on stdin: restored" has "u = 31 m/s"
 
 # Run under nohup, a hang-up is ignored and nothing is saved.
 rm -f "$resume" "$T/in"

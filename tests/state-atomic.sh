@@ -13,18 +13,21 @@ cp good.state before.state
 
 # A write that fails (the file-size limit stands in for a full disk):
 # the old file is whole and nothing else is left in the directory.
-ls -a >"$T/ls.before"
-(trap '' XFSZ; ulimit -f 0; "$STEERLAB" -c "set u 12; save good.state" \
-    </dev/null >"$T/out" 2>"$T/err")
-rc=$?
-err=$(cat "$T/err")
+ls -a | grep -v "^ls\." >"$T/ls.before"
+# (stdout and stderr go to a pipe and /dev/null, which the limit spares)
+err=$( (trap '' XFSZ; ulimit -f 0
+    "$STEERLAB" -c "set u 12; save good.state" </dev/null 2>&1 >/dev/null
+    echo "rc=$?") | cat)
+rc=${err##*rc=}
+err=${err%rc=*}
 check "a failing save reports failure" [ "$rc" -ne 0 ]
 check "it says why and that the file is unchanged" \
     has_err "the file is unchanged"
 check "the old file is intact" cmp -s good.state before.state
-ls -a >"$T/ls.after"
+ls -a | grep -v "^ls\." >"$T/ls.after"
 check "no temporary file is left" cmp -s "$T/ls.before" "$T/ls.after"
-diff "$T/ls.before" "$T/ls.after" | diag
+cmp -s "$T/ls.before" "$T/ls.after" ||
+    diff "$T/ls.before" "$T/ls.after" | diag
 
 # A read-only directory (only meaningful for a user root cannot bypass).
 if [ "$(id -u)" != 0 ]; then

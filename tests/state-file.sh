@@ -34,7 +34,7 @@ check "load succeeds" [ "$rc" -eq 0 ]
 printf '%s\n' "$out" | grep -v '^loaded' >"$T/got"
 printf '%s\n' "$want" >"$T/want"
 check "load restores every parameter and readout" cmp -s "$T/got" "$T/want"
-diff "$T/want" "$T/got" | diag
+cmp -s "$T/got" "$T/want" || diff "$T/want" "$T/got" | diag
 
 # Saving what was loaded gives the same file: nothing is lost.
 run -c "load s1.state; save s2.state"

@@ -122,6 +122,7 @@ signals_flush_stdout(const struct session *s)
 	struct pollfd pfd;
 	int gone;
 
+	signals_check(s);
 	if (fflush(stdout) != EOF && !ferror(stdout))
 		return (0);
 	gone = errno == EPIPE;

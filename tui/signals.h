@@ -28,8 +28,10 @@ int	signals_pending(void);
  */
 void	signals_check(const struct session *);
 /*
- * Flush stdout; if the reader has gone (EPIPE), save s to the resume file
- * as signals_check() does and exit.  Returns 0, or -1 on another error.
+ * Handle a pending signal as signals_check() does, then flush stdout; if
+ * the reader has gone (EPIPE), save s to the resume file and exit.
+ * Returns 0, or -1 on another error.  Calling it after every command and
+ * before leaving covers a read that a signal interrupted.
  */
 int	signals_flush_stdout(const struct session *);
 

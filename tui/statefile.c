@@ -52,6 +52,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "fmt.h"
 #include "param.h"
 #include "policy.h"
 #include "statefile.h"
@@ -150,6 +151,7 @@ static const struct {
 
 /* ------------------------------------------------------------- writing */
 
+#ifndef STEERLAB_FUZZING
 /* A name for the temporary file beside path: DIR/.BASE.XXXXXXXX. */
 static char *
 sf_tmpname(const char *path, unsigned int n)
@@ -193,6 +195,7 @@ sf_sync_dir(const char *path)
 	}
 	free(dir);
 }
+#endif /* !STEERLAB_FUZZING */
 
 int
 statefile_write_atomic(const char *path, const void *data, size_t len,
@@ -513,7 +516,9 @@ statefile_format(const struct session *s)
 			continue;
 		}
 		if (f->kind == SF_LIST) {
-			if (s->law.n <= 0 || s->law.n > LAW_TABLE_MAX)
+			if ((s->law.kind != LAW_SPEED_TABLE &&
+			    s->law.kind != LAW_STEER_TABLE) ||
+			    s->law.n <= 0 || s->law.n > LAW_TABLE_MAX)
 				continue;
 			sf_table_units(s->law.kind, &xu, &yu);
 			sf_printf(&b, "%s =", f->name);
@@ -663,19 +668,20 @@ sf_parse_line(struct sf_state *st, char *line, int version, int lineno,
 	const struct sf_field *f;
 	double vals[LAW_TABLE_MAX], factor, *dst;
 	const char *want;
-	char *p, *name, *eq, *tok, *unit, *q;
+	char *p, *name, *eq, *tok, *unit, *q, *whole;
 	size_t i, idx;
 	int n;
 
+	whole = policy_quote(line);
 	p = line;
 	name = sf_token(&p);
 	eq = sf_token(&p);
 	if (name == NULL || eq == NULL || strcmp(eq, "=") != 0) {
-		q = policy_quote(line);
-		xasprintf(why, "expected NAME = VALUE [UNIT], got %s", q);
-		free(q);
+		xasprintf(why, "expected NAME = VALUE [UNIT], got %s", whole);
+		free(whole);
 		return (-1);
 	}
+	free(whole);
 	if ((f = sf_find(name)) == NULL) {
 		q = policy_quote(name);
 		if (version > STATEFILE_VERSION)
@@ -753,7 +759,14 @@ sf_parse_line(struct sf_state *st, char *line, int version, int lineno,
 		n++;
 	}
 	if (n == 0) {
-		xasprintf(why, "%s: expected a number", f->name);
+		if ((tok = sf_token(&p)) == NULL)
+			xasprintf(why, "%s: expected a number", f->name);
+		else {
+			q = policy_quote(tok);
+			xasprintf(why, "%s: %s is not a finite decimal number",
+			    f->name, q);
+			free(q);
+		}
 		return (-1);
 	}
 	unit = p;
@@ -795,7 +808,8 @@ sf_parse_line(struct sf_state *st, char *line, int version, int lineno,
 static int
 sf_parse_version(const char *line, int *version, char **why)
 {
-	const char *p;
+	const char *p, *start;
+	char *q;
 	long v;
 
 	if (strncmp(line, "steerlab-state", 14) != 0 ||
@@ -807,6 +821,7 @@ sf_parse_version(const char *line, int *version, char **why)
 	p = line + 14;
 	while (*p == ' ' || *p == '\t')
 		p++;
+	start = p;
 	v = 0;
 	if (!isdigit((unsigned char)*p))
 		v = -1;
@@ -818,8 +833,10 @@ sf_parse_version(const char *line, int *version, char **why)
 	while (*p == ' ' || *p == '\t')
 		p++;
 	if (v < 1 || *p != '\0') {
-		xasprintf(why, "bad format version (this steerlab reads "
-		    "versions 1 to %d)", STATEFILE_VERSION);
+		q = policy_quote(start);
+		xasprintf(why, "bad format version %s (a whole number from 1; "
+		    "this steerlab writes %d)", q, STATEFILE_VERSION);
+		free(q);
 		return (-1);
 	}
 	*version = (int)v;
@@ -907,7 +924,7 @@ statefile_parse(struct session *s, const char *name, const char *buf,
 	int lineno, version, lawline;
 	enum law_kind kind;
 
-	nq = policy_quote(name);
+	nq = fmt_escape(name, strlen(name));
 	session_init(&init);
 	memset(&st, 0, sizeof st);
 	st.veh = init.veh;
