@@ -79,8 +79,6 @@ struct scr_buf {
 	size_t	 len, cap;
 };
 
-static struct scr	*scr_the;	/* for the statefile path on signals */
-
 /* struct out's write: append to a scr_buf. */
 static void
 scr_buf_write(void *ctx, const char *s, size_t len)
@@ -986,7 +984,6 @@ screen_run(struct session *s, const struct screen_opts *opts)
 		return (1);
 	}
 	scr.ascii = !crt_utf8;
-	scr_the = &scr;
 	if (s->opts.lesson != NULL && !s->opts.check)
 		scr_lesson_start(&scr, s->opts.lesson);
 	scr_layout(&scr);
@@ -1038,6 +1035,5 @@ out:
 	free(scr.popup_title);
 	free(scr.popup_text);
 	free(scr.step_result);
-	scr_the = NULL;
 	return (rc);
 }
