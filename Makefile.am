@@ -55,7 +55,8 @@ dist_pkgdata_DATA = \
 MODEL_TESTS = tests/test_model
 TUI_TESTS = tests/test_plot \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
-	tests/cli-export.sh tests/cli-freq.sh
+	tests/cli-export.sh tests/cli-freq.sh \
+	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
@@ -120,3 +121,12 @@ fuzz_state_fuzzer_LDFLAGS = $(FUZZ_LINK)
 fuzz_state_fuzzer_LDADD = $(FUZZ_LDADD)
 endif
 EXTRA_DIST += fuzz/cmd.dict fuzz/corpus-cmd fuzz/corpus-lesson fuzz/corpus-state
+
+# The manual page, with the version filled in; cli-man.sh checks it
+# against the command table and the options.
+man_MANS = doc/steerlab.1
+EXTRA_DIST += doc/steerlab.1.in
+CLEANFILES = doc/steerlab.1
+doc/steerlab.1: $(srcdir)/doc/steerlab.1.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) doc && \
+	sed 's/@VERSION@/$(PACKAGE_VERSION)/g' $(srcdir)/doc/steerlab.1.in >$@

@@ -12,12 +12,18 @@
 #include "fmt.h"
 #include "util.h"
 
-/* Format v with at least digits significant digits. */
-const char *
-fmt_num_digits(char *buf, double v, int digits)
+static char	*fmt_join(const char *, const char *);
+
+/*
+ * Format v with at least digits significant digits; keep trailing zeros
+ * (so that a computed 0.27 shows as 0.2700) unless trim is set.
+ */
+static const char *
+fmt_format(char *buf, double v, int digits, int trim)
 {
 	char tmp[FMT_NUMLEN];
 	int exp10, prec;
+	size_t len;
 
 	if (digits < 1)
 		digits = 1;
@@ -40,10 +46,29 @@ fmt_num_digits(char *buf, double v, int digits)
 	prec = digits;
 	if (exp10 >= digits && exp10 < 9)
 		prec = exp10 + 1;
-	snprintf(buf, FMT_NUMLEN, "%.*g", prec, v);
+	snprintf(buf, FMT_NUMLEN, trim ? "%.*g" : "%#.*g", prec, v);
+	len = strlen(buf);
+	if (len > 0 && buf[len - 1] == '.')
+		buf[len - 1] = '\0';
+	if (strchr(buf, 'e') != NULL && !trim)
+		snprintf(buf, FMT_NUMLEN, "%.*g", prec, v);
 	if (strcmp(buf, "-0") == 0)
 		snprintf(buf, FMT_NUMLEN, "0");
 	return (buf);
+}
+
+/* Format v to digits significant digits, trailing zeros dropped. */
+const char *
+fmt_num_digits(char *buf, double v, int digits)
+{
+	return (fmt_format(buf, v, digits, 1));
+}
+
+/* Format v to digits significant digits, trailing zeros kept. */
+const char *
+fmt_num_sig(char *buf, double v, int digits)
+{
+	return (fmt_format(buf, v, digits, 0));
 }
 
 /* Format v with four significant digits at least. */
@@ -58,11 +83,31 @@ char *
 fmt_value(double v, const char *unit)
 {
 	char buf[FMT_NUMLEN];
-	char *s;
 
 	if (!isfinite(v))
 		return (fmt_none("not a finite number"));
 	fmt_num(buf, v);
+	return (fmt_join(buf, unit));
+}
+
+/* "VALUE UNIT" to 4 significant digits with zeros kept, allocated. */
+char *
+fmt_value_sig(double v, const char *unit)
+{
+	char buf[FMT_NUMLEN];
+
+	if (!isfinite(v))
+		return (fmt_none("not a finite number"));
+	fmt_num_sig(buf, v, 4);
+	return (fmt_join(buf, unit));
+}
+
+/* Join a formatted number and a unit. */
+static char *
+fmt_join(const char *buf, const char *unit)
+{
+	char *s;
+
 	if (unit == NULL || *unit == '\0')
 		xasprintf(&s, "%s", buf);
 	else

@@ -17,17 +17,25 @@
 
 /*
  * Format v with at least 4 significant digits into buf (FMT_NUMLEN
- * bytes): 1360, 61170, 0.3861, 2.643, 1.2e-05.  Integers up to 10^9 keep
- * every digit.  A value that is not finite gives "none".  Returns buf.
+ * bytes), trailing zeros dropped: 1360, 61170, 0.3861, 25, 1.2e-05.
+ * Integers up to 10^9 keep every digit; 0 is "0", never "-0".  A value
+ * that is not finite gives "none".  Returns buf.
  */
 const char	*fmt_num(char *buf, double v);
 /* The same with at least digits significant digits (1 to 17). */
 const char	*fmt_num_digits(char *buf, double v, int digits);
 /*
+ * The same with trailing zeros kept, for computed readouts, so that
+ * 0.26998 shows as 0.2700 and 2.6405 as 2.640 (but 0 stays "0").
+ */
+const char	*fmt_num_sig(char *buf, double v, int digits);
+/*
  * An allocated "VALUE UNIT" (unit may be NULL or "" for none) or
  * "none (REASON)".
  */
 char		*fmt_value(double v, const char *unit);
+/* The same to 4 significant digits with zeros kept (fmt_num_sig). */
+char		*fmt_value_sig(double v, const char *unit);
 char		*fmt_none(const char *reason);
 /* An optional value scaled by mul into unit: the two cases above. */
 char		*fmt_opt(const struct mdl_opt *, double mul, const char *unit);

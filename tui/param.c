@@ -106,8 +106,8 @@ param_range(const struct param *p)
 	char lo[FMT_NUMLEN], hi[FMT_NUMLEN];
 	char *r;
 
-	xasprintf(&r, "between %s and %s %s", fmt_num(lo, p->min),
-	    fmt_num(hi, p->max), p->unit);
+	xasprintf(&r, "between %s and %s %s", fmt_num_digits(lo, p->min, 6),
+	    fmt_num_digits(hi, p->max, 6), p->unit);
 	return (r);
 }
 
@@ -123,7 +123,7 @@ param_set(const struct param *p, struct session *s, double v,
 	if (!isfinite(v) || v < p->min || v > p->max) {
 		range = param_range(p);
 		if (given == NULL)
-			given = fmt_num(buf, v);
+			given = fmt_num_digits(buf, v, 6);
 		xasprintf(cause, "%s must be %s (got %s)", p->name, range,
 		    given);
 		free(range);
@@ -134,7 +134,7 @@ param_set(const struct param *p, struct session *s, double v,
 	*param_field(p, &t) = v * p->scale;
 	if (p->vehicle && veh_validate(&t.veh, &why) != 0) {
 		xasprintf(cause, "%s = %s %s refused: %s", p->name,
-		    given != NULL ? given : fmt_num(buf, v), p->unit, why);
+		    given != NULL ? given : fmt_num_digits(buf, v, 6), p->unit, why);
 		return (-1);
 	}
 	if (veh_validate_speed(t.u, &why) != 0 ||

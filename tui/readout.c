@@ -181,11 +181,11 @@ char *
 readout_format(const struct readout *r, const struct session *s)
 {
 	const char *none;
-	double v;
+	double v = 0.0;
 
 	if (readout_value(r, s, &v, &none) != 0)
 		return (fmt_none(none));
 	if (r->type == READOUT_BOOL)
 		return (xstrdup(v != 0.0 ? "yes" : "no"));
-	return (fmt_value(v, r->unit));
+	return (fmt_value_sig(v, r->unit));
 }
