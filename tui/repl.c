@@ -304,6 +304,8 @@ repl_tty(struct session *s, struct out *o)
 	HIST_ENTRY *prev;
 
 	repl_session = s;
+	rl_instream = stdin;
+	rl_outstream = stdout;
 	rl_readline_name = "steerlab";
 	rl_catch_signals = 0;
 	rl_attempted_completion_function = repl_complete;
