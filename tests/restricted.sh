@@ -88,6 +88,15 @@ for v in 0 ''; do
 	check "STEERLAB_RESTRICTED='$v' does not restrict" [ -f free.state ]
 done
 
+# -f reads only from the lesson directories too.
+printf 'show u\n' >outside.cmds
+cp outside.cmds "$lessons/inside.cmds"
+run --restricted --lesson-dir "$lessons" -f outside.cmds
+check "restricted: -f outside the lesson directories refused" \
+    has_err "restricted mode"
+run --restricted --lesson-dir "$lessons" -f "$lessons/inside.cmds"
+check "restricted: -f inside a lesson directory runs" has "u = 25 m/s"
+
 # Command-line writes: --record and --resume.
 snapshot >"$T/snap.before"
 run --restricted --record rec.txt -c 'show u'
@@ -112,7 +121,7 @@ do
 	sleep 0.05
 done
 kill -HUP "$pid"
-wait "$pid"
+wait "$pid" 2>/dev/null
 exec 3>&-
 err=$(cat "$T/err")
 check "restricted: hang-up says nothing is saved" has_err "not saved"

@@ -75,7 +75,7 @@ batch() {
 	printf 'set u 31\nlaw zs\nset df 2\nshow u\n' >&3
 	wait_for "$T/out" "u = 31 m/s"
 	kill -"$sig" "$pid"
-	wait "$pid"
+	wait "$pid" 2>/dev/null
 	rc=$?
 	exec 3>&-
 	err=$(cat "$T/err")
@@ -112,7 +112,7 @@ kill -HUP "$pid"
 printf 'set u 32\nshow u\n' >&3
 check "nohup: still running after SIGHUP" wait_for "$T/out" "u = 32 m/s"
 exec 3>&-
-wait "$pid"
+wait "$pid" 2>/dev/null
 rc=$?
 check "nohup: ends normally at end of input" [ "$rc" -eq 0 ]
 check "nohup: no resume file" [ ! -e "$resume" ]
@@ -172,8 +172,8 @@ tmux -L "$sock" send-keys 'set u 27' Enter 'law zs' Enter 'show u' Enter
 wait_pane "$sock" "u = 27 m/s"
 kill -TERM "$pid"
 wait_gone "$pid"
-check "REPL, SIGTERM: the process ends" sh -c '! kill -0 "$1" 2>/dev/null' \
-    sh "$pid"
+check "REPL, SIGTERM: the process ends" sh -c '[ -n "$1" ] &&
+    ! kill -0 "$1" 2>/dev/null' sh "$pid"
 resumed "REPL, SIGTERM" "u = 27 m/s" "law = zs"
 
 # The REPL, the terminal goes away (tmux hangs up the pane, as sshd does).

@@ -4,7 +4,7 @@
  *
  * A save file is text, one "NAME = VALUE [UNIT]" line per field, after a
  * first line "steerlab-state VERSION".  The format is described in full
- * at the top of statefile.c and in doc/statefile.md.  Loading is strict:
+ * at the top of statefile.c and in the README.  Loading is strict:
  * any malformed line refuses the whole file, naming the line, and the
  * session is left as it was.
  *
