@@ -281,43 +281,137 @@ resp_rate_at(const struct resp *rp, double t, double *dbeta, double *dr)
 		*dr = xd[1];
 }
 
+/*
+ * Coefficients of one stretch of the grid with constant forcing.  Every
+ * output j = 0..3 samples on from a state x, with e the current value of
+ * the lag's exponential (0 without a lag), is a linear form
+ *	y_j = P0_j x0 + P1_j x1 + C_j - G_j e,
+ * so four samples cost a few multiply-adds each and the dependency chain
+ * is one state step (F, c, l at j = 4) per four samples.
+ */
+struct gridseg {
+	double	P0[3][4], P1[3][4], C[3][4], G[3][4];	/* beta, r, Ay */
+	double	F[2][2], c[2], l[2];	/* the state four samples on */
+	double	em4;			/* e^{4 mu dt} */
+};
+
+/* Fill the coefficients for forcing b (and the lagged b1 when lagged). */
+static void
+gridseg_init(const struct resp *rp, double dt, const double b[2],
+    const double pb[2], int lagged, struct gridseg *g)
+{
+	double	ec, es, gm, gd, t, F[2][2], c[2], l[2], em, wa, wb;
+	int	j, k;
+
+	/* Ay = u (a00 beta + a01 r + b_beta - b1_beta e + r) */
+	wa = rp->u * rp->A[0][0];
+	wb = rp->u * (rp->A[0][1] + 1);
+	for (j = 0; j <= 4; j++) {
+		t = j * dt;
+		mx_exp(rp->s, rp->p, t, &ec, &es);
+		mx_int(rp, t, 0, ec, es, &gm, &gd);
+		F[0][0] = ec + es * (rp->A[0][0] - rp->s);
+		F[0][1] = es * rp->A[0][1];
+		F[1][0] = es * rp->A[1][0];
+		F[1][1] = ec + es * (rp->A[1][1] - rp->s);
+		comb(gm, gd, b, pb, c);
+		l[0] = l[1] = 0;
+		em = 0;
+		if (lagged) {
+			mx_int(rp, t, rp->mu, ec, es, &gm, &gd);
+			comb(gm, gd, rp->b1, rp->pb1, l);
+			em = exp(rp->mu * t);
+		}
+		if (j == 4) {
+			for (k = 0; k < 2; k++) {
+				g->F[k][0] = F[k][0];
+				g->F[k][1] = F[k][1];
+				g->c[k] = c[k];
+				g->l[k] = l[k];
+			}
+			g->em4 = em;
+			break;
+		}
+		for (k = 0; k < 2; k++) {
+			g->P0[k][j] = F[k][0];
+			g->P1[k][j] = F[k][1];
+			g->C[k][j] = c[k];
+			g->G[k][j] = l[k];
+		}
+		g->P0[2][j] = wa * F[0][0] + wb * F[1][0];
+		g->P1[2][j] = wa * F[0][1] + wb * F[1][1];
+		g->C[2][j] = wa * c[0] + wb * c[1] + rp->u * b[0];
+		g->G[2][j] = wa * l[0] + wb * l[1] +
+		    (lagged ? rp->u * rp->b1[0] * em : 0);
+	}
+}
+
+/*
+ * Step samples i0 .. i1-1 from state x (at i0) and exponential e into the
+ * non-NULL output arrays.
+ */
+static void
+gridseg_run(const struct gridseg *gp, double *const out[3], size_t i0,
+    size_t i1, double x[2], double *ep)
+{
+	struct gridseg	g;
+	double		*restrict y;
+	double		x0, x1, e, z0;
+	size_t		i;
+	int		j, k, m;
+
+	/* A local copy: the stores below cannot alias it. */
+	g = *gp;
+	x0 = x[0];
+	x1 = x[1];
+	e = *ep;
+	for (i = i0; i < i1; i += 4) {
+		m = i1 - i < 4 ? (int)(i1 - i) : 4;
+		for (k = 0; k < 3; k++) {
+			if ((y = out[k]) == NULL)
+				continue;
+			if (m == 4) {
+				for (j = 0; j < 4; j++)
+					y[i + j] = g.P0[k][j] * x0 +
+					    g.P1[k][j] * x1 + g.C[k][j] -
+					    g.G[k][j] * e;
+			} else {
+				for (j = 0; j < m; j++)
+					y[i + j] = g.P0[k][j] * x0 +
+					    g.P1[k][j] * x1 + g.C[k][j] -
+					    g.G[k][j] * e;
+			}
+		}
+		if (m < 4) {
+			i += m;
+			break;
+		}
+		z0 = g.F[0][0] * x0 + g.F[0][1] * x1 + g.c[0] - g.l[0] * e;
+		x1 = g.F[1][0] * x0 + g.F[1][1] * x1 + g.c[1] - g.l[1] * e;
+		x0 = z0;
+		e *= g.em4;
+	}
+	x[0] = x0;
+	x[1] = x1;
+	*ep = e;
+}
+
 /* The exact response on t = i dt, stepped with the transition matrix. */
 void
 resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
     double *r, double *Ay)
 {
-	double	ec, es, gm, gd, F00, F01, F10, F11, g0, g1, h0, h1, l0, l1;
-	double	x0, x1, y0, em, e, u, a00, a01, bb, x[2], xd[2], xdd[2];
-	double	c[2], cp[2];
-	size_t	i, isw;
+	struct gridseg	g;
+	double		*out[3], x[2], xd[2], xdd[2], b[2], pb[2], e;
+	size_t		isw;
 
 	if (n == 0)
 		return;
-	mx_exp(rp->s, rp->p, dt, &ec, &es);
-	mx_int(rp, dt, 0, ec, es, &gm, &gd);
-	/* e^{A dt} = ec I + es P */
-	F00 = ec + es * (rp->A[0][0] - rp->s);
-	F01 = es * rp->A[0][1];
-	F10 = es * rp->A[1][0];
-	F11 = ec + es * (rp->A[1][1] - rp->s);
-	comb(gm, gd, rp->b0, rp->pb0, c);
-	g0 = c[0];
-	g1 = c[1];
-	comb(gm, gd, rp->b1, rp->pb1, cp);
-	h0 = cp[0];
-	h1 = cp[1];
-	l0 = l1 = 0;
-	em = 1;
-	if (rp->rear == 2) {
-		mx_int(rp, dt, rp->mu, ec, es, &gm, &gd);
-		comb(gm, gd, rp->b1, rp->pb1, c);
-		l0 = c[0];
-		l1 = c[1];
-		em = exp(rp->mu * dt);
-	}
-	u = rp->u;
-	a00 = rp->A[0][0];
-	a01 = rp->A[0][1];
+	out[0] = beta;
+	out[1] = r;
+	out[2] = Ay;
+	x[0] = x[1] = 0;
+	e = 0;
 	/* The first sample at or after the delay, where the rear comes in. */
 	isw = 0;
 	if (rp->rear != 0) {
@@ -326,46 +420,27 @@ resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
 			isw--;
 		while ((double)isw * dt < rp->delay)
 			isw++;
+		if (isw > n)
+			isw = n;
 	}
-	x0 = x1 = 0;
-	i = 0;
-	bb = rp->b0[0];
-	for (; i < n && i < isw; i++) {
-		if (beta != NULL)
-			beta[i] = x0;
-		if (r != NULL)
-			r[i] = x1;
-		if (Ay != NULL)
-			Ay[i] = u * (a00 * x0 + a01 * x1 + bb + x1);
-		y0 = F00 * x0 + F01 * x1 + g0;
-		x1 = F10 * x0 + F11 * x1 + g1;
-		x0 = y0;
+	if (isw > 0) {
+		gridseg_init(rp, dt, rp->b0, rp->pb0, 0, &g);
+		gridseg_run(&g, out, 0, isw, x, &e);
 	}
-	if (i >= n)
+	if (isw >= n)
 		return;
 	if (rp->rear != 0) {
-		/* Re-seed from the closed form just after the delay. */
-		ev(rp, (double)i * dt, 0, x, xd, xdd);
-		x0 = x[0];
-		x1 = x[1];
-		e = rp->rear == 2 ? exp(rp->mu * ((double)i * dt - rp->delay)) : 0;
-		g0 += h0;
-		g1 += h1;
+		/* Re-seed from the closed form at the first sample after the delay. */
+		ev(rp, (double)isw * dt, 0, x, xd, xdd);
+		e = rp->rear == 2 ? exp(rp->mu * ((double)isw * dt - rp->delay)) : 0;
+		b[0] = rp->b0[0] + rp->b1[0];
+		b[1] = rp->b0[1] + rp->b1[1];
+		pb[0] = rp->pb0[0] + rp->pb1[0];
+		pb[1] = rp->pb0[1] + rp->pb1[1];
+		gridseg_init(rp, dt, b, pb, rp->rear == 2, &g);
 	} else
-		e = 0;
-	for (; i < n; i++) {
-		if (beta != NULL)
-			beta[i] = x0;
-		if (r != NULL)
-			r[i] = x1;
-		if (Ay != NULL)
-			Ay[i] = u * (a00 * x0 + a01 * x1 + bb +
-			    rp->b1[0] * (1 - e) + x1);
-		y0 = F00 * x0 + F01 * x1 + g0 - l0 * e;
-		x1 = F10 * x0 + F11 * x1 + g1 - l1 * e;
-		x0 = y0;
-		e *= em;
-	}
+		gridseg_init(rp, dt, rp->b0, rp->pb0, 0, &g);
+	gridseg_run(&g, out, isw, n, x, &e);
 }
 
 /* ------------------------------------------------------------ metrics */

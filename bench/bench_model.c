@@ -1,0 +1,155 @@
+/*
+ * bench_model.c -- the cost of the model where the simulator feels it:
+ * one sample of resp_grid, one full update (every readout plus the r and
+ * Ay step responses at 2501 samples over 2.5 s), and the Figure 8 sweep
+ * (three laws by 400 steer angles at 25 m/s, each with t90 of r and Ay).
+ * Each figure is the median of repeated runs timed with clock_gettime.
+ */
+
+#define _POSIX_C_SOURCE 200112L
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "model/model.h"
+
+#define DEG	(3.14159265358979323846 / 180)
+#define NS	2501
+#define REPS	41
+
+static double	sink;	/* keeps the work observable */
+
+/* Seconds on the monotonic clock. */
+static double
+now(void)
+{
+	struct timespec	ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (ts.tv_sec + ts.tv_nsec * 1e-9);
+}
+
+/* For qsort. */
+static int
+cmp(const void *a, const void *b)
+{
+	double	x = *(const double *)a, y = *(const double *)b;
+
+	return ((x > y) - (x < y));
+}
+
+/* The median of n times. */
+static double
+median(double *t, int n)
+{
+	qsort(t, n, sizeof(*t), cmp);
+	return (t[n / 2]);
+}
+
+/* One full update: the readouts and the two plotted responses. */
+static void
+full_update(const struct veh_params *v, const struct law *l, double u,
+    double df, double *r, double *ay)
+{
+	struct mdl_readouts	ro;
+	struct resp		rp;
+	const char		*why;
+
+	if (mdl_update(v, l, u, df, &ro, &why) == -1 ||
+	    resp_init(&rp, v, l, u, df, &why) == -1) {
+		fprintf(stderr, "bench: %s\n", why);
+		exit(1);
+	}
+	resp_grid(&rp, 2.5 / (NS - 1), NS, NULL, r, ay);
+	sink += ro.t90_r.value + r[NS - 1] + ay[NS - 1];
+}
+
+/* The Figure 8 sweep: 3 laws x 400 df, t90 of r and Ay each. */
+static void
+fig8(const struct veh_params *v)
+{
+	static const enum law_kind	kinds[3] = { LAW_FRONT, LAW_ZS,
+					    LAW_HONDA };
+	struct law			l;
+	struct resp			rp;
+	struct resp_metrics		mr, ma;
+	const char			*why;
+	double				df;
+	int				i, j;
+
+	for (i = 0; i < 3; i++) {
+		law_init(&l, kinds[i]);
+		for (j = 0; j < 400; j++) {
+			df = (0.1 + (4 - 0.1) * j / 399) * DEG;
+			if (resp_init(&rp, v, &l, 25, df, &why) == -1 ||
+			    resp_metrics(&rp, RESP_R, &mr, &why) == -1 ||
+			    resp_metrics(&rp, RESP_AY, &ma, &why) == -1) {
+				fprintf(stderr, "bench: %s\n", why);
+				exit(1);
+			}
+			sink += mr.t90.value + ma.t90.value;
+		}
+	}
+}
+
+int
+main(void)
+{
+	static double		r[NS], ay[NS], beta[NS];
+	static const char	*lawnames[] = { "front", "zs", "honda",
+				    "phase", "const+delay+lag+kr" };
+	const struct veh_preset	*p;
+	struct law		l;
+	struct resp		rp;
+	const char		*why;
+	double			t[REPS], t0;
+	int			i, j, k, inner;
+
+	p = veh_preset_find("table1");
+	law_init(&l, LAW_FRONT);
+	if (resp_init(&rp, &p->p, &l, 25, DEG, &why) == -1) {
+		fprintf(stderr, "bench: %s\n", why);
+		return (1);
+	}
+
+	inner = 200;
+	for (i = 0; i < REPS; i++) {
+		t0 = now();
+		for (j = 0; j < inner; j++)
+			resp_grid(&rp, 0.001, NS, beta, r, ay);
+		t[i] = (now() - t0) / inner / NS;
+		sink += r[NS - 1];
+	}
+	printf("resp_grid (beta, r, Ay):       %8.2f ns per sample\n",
+	    median(t, REPS) * 1e9);
+
+	for (k = 0; k < 5; k++) {
+		law_init(&l, k == 0 ? LAW_FRONT : k == 1 ? LAW_ZS :
+		    k == 2 ? LAW_HONDA : k == 3 ? LAW_PHASE : LAW_CONST);
+		if (k == 4) {
+			l.k = 0.3;
+			l.delay = 0.05;
+			l.lag = 0.1;
+			l.kr = 0.05;
+		}
+		inner = 200;
+		for (i = 0; i < REPS; i++) {
+			t0 = now();
+			for (j = 0; j < inner; j++)
+				full_update(&p->p, &l, 25, DEG, r, ay);
+			t[i] = (now() - t0) / inner;
+		}
+		printf("full update, %-18s %8.2f us (target < 20 us)\n",
+		    lawnames[k], median(t, REPS) * 1e6);
+	}
+
+	for (i = 0; i < 11; i++) {
+		t0 = now();
+		fig8(&p->p);
+		t[i] = now() - t0;
+	}
+	printf("Figure 8 sweep (3 x 400):      %8.2f ms (target < 20 ms)\n",
+	    median(t, 11) * 1e3);
+	return (sink == 12345.678 ? 2 : 0);
+}
