@@ -19,7 +19,9 @@
 # screen must show the readouts by then.  The bytes of a change are the
 # bytes of its burst.  CPU per key is the program's own on-CPU time from
 # /proc/PID/schedstat, read before the key and after its frame.  The
-# times include script's fork and exec of /bin/sh (well under 1 ms).
+# start-up time is shown less the harness's own (script starting /bin/sh,
+# which starts the program: about 1 ms), measured the same way with
+# printf in place of steerlab.
 
 set -u
 
@@ -124,6 +126,28 @@ start() {
 	pid=$(cat "$tmp/pid")
 }
 
+# harness_ms: the time script and /bin/sh take to start a program that
+# prints one byte, in ms.
+harness_ms() {
+	tmux -S "$sock" kill-server 2>/dev/null
+	: >"$tmp/timing"
+	tmux -S "$sock" -f /dev/null new-session -d -x 80 -y 24 \
+	    "SHELL=/bin/sh TERM=screen script -f -q -T '$tmp/timing' \
+	    -O '$tmp/typescript' -c 'echo \$\$ >\"$tmp/pid\"; exec printf .'" ||
+	    return 1
+	deadline=$(($(ms_now) + 10000))
+	while [ "$(out_bytes)" = 0 ]; do
+		if [ "$(ms_now)" -ge "$deadline" ]; then
+			echo "tui.sh: script printed nothing within 10 s" >&2
+			return 1
+		fi
+		sleep 0.01
+	done
+	awk 'NR == 1 { printf "%.2f\n", $1 * 1000 }' "$tmp/timing"
+	tmux -S "$sock" kill-server 2>/dev/null
+	return 0
+}
+
 # first_frame_ms: the end of the first burst of output, in ms since start.
 first_frame_ms() {
 	awk -v q="$quiet_ms" '{ t += $1; if (NR > 1 && $1 * 1000 >= q) exit; end = t }
@@ -169,8 +193,18 @@ if [ "$mode" = startup ]; then
 		quit
 		i=$((i + 1))
 	done
+	: >"$tmp/harness"
+	i=0
+	while [ "$i" -lt "$runs" ]; do
+		harness_ms >>"$tmp/harness" || exit 1
+		i=$((i + 1))
+	done
+	total=$(median <"$tmp/starts")
+	harness=$(median <"$tmp/harness")
 	echo "TUI at 80x24: start to first finished frame, median of $runs:" \
-	    "$(median <"$tmp/starts") ms ($frame0 bytes)"
+	    "$(echo "$total $harness" | awk '{ printf "%.2f", $1 - $2 }') ms" \
+	    "($total ms less $harness ms for script and sh to start it;" \
+	    "$frame0 bytes)"
 	echo "TUI at 80x24: peak memory (VmHWM) $hwm0 after start," \
 	    "$hwm1 after a change"
 	exit 0
