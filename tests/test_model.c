@@ -16,6 +16,12 @@
 #define PI	3.14159265358979323846
 #define DEG	(PI / 180)
 
+/* Check that a call is refused; the message is formatted after the call. */
+#define REFUSED(call, ...) do {						\
+	int	refused_ = (call) == -1;				\
+	tap_ok(refused_, __VA_ARGS__);					\
+} while (0)
+
 static const struct veh_params	T1 = {
 	1360, 1.113, 1.427, 2500, 61170, 76470, 0, 0
 };
@@ -279,11 +285,12 @@ test_steady(void)
 			    names[i], us[j]);
 		}
 	}
-	tap_ok(veh_steady(&T1, &laws[0], 25, 0, &st, &why) == -1,
+	REFUSED(veh_steady(&T1, &laws[0], 25, 0, &st, &why),
 	    "no steady turn with df = 0 (%s)", why);
 	laws[1].k = 1;
-	tap_ok(veh_steady(&T1, &laws[1], 25, DEG, &st, &why) == -1 &&
-	    strstr(why, "k = 1") != NULL, "no steady turn with k = 1 (%s)", why);
+	i = veh_steady(&T1, &laws[1], 25, DEG, &st, &why);
+	tap_ok(i == -1 && strstr(why, "k = 1") != NULL,
+	    "no steady turn with k = 1 (%s)", why);
 }
 
 /* The initial yaw acceleration is (37); t* from the simulation is (41). */
@@ -509,6 +516,8 @@ test_vs_rk4(void)
 {
 	struct veh_params	ov, cp;
 	struct law		l;
+	struct resp		rp;
+	const char		*why = "";
 	double			uc;
 
 	ov = preset("oversteer");
@@ -538,6 +547,13 @@ test_vs_rk4(void)
 	l.delay = 0;
 	l.lag = 0.01;
 	check_rk4("lag 0.01 s", &T1, &l, 25, DEG, 3);
+	/* a lag time constant equal to a real mode's: resonant forcing */
+	l = mklaw(LAW_CONST, 0.3);
+	resp_init(&rp, &T1, &l, 3, DEG, &why);
+	l.lag = -1 / rp.lre[0];
+	check_rk4("lag on the slow real mode", &T1, &l, 3, DEG, 1);
+	l.lag = -1 / rp.lre[1];
+	check_rk4("lag on the fast real mode", &T1, &l, 3, DEG, 1);
 	l.lag = 0;
 	l.kr = 0.15;
 	check_rk4("feedback kr = 0.15", &T1, &l, 25, DEG, 3);
@@ -886,7 +902,22 @@ test_metrics(void)
 	    y >= 0.9 * m.ss.value * (1 - 1e-9),
 	    "delayed k = 0.5: Ay reaches 90%% at or before the delay (t90 = %.4f)",
 	    m.t90.value);
-	tap_ok(resp_metrics(&rp, (enum resp_var)7, &m, &why) == -1,
+	/* t90 of Ay against a dense-grid reading of the definition, k 0..0.6 */
+	ok = 1;
+	for (i = 0; i <= 12; i++) {
+		l = mklaw(LAW_CONST, 0.05 * i);
+		resp_init(&rp, &T1, &l, 25, DEG, &why);
+		resp_metrics(&rp, RESP_AY, &m, &why);
+		for (t = 0; t < 3; t += 1e-5) {
+			resp_at(&rp, t, NULL, NULL, &y);
+			if (y >= 0.9 * m.ss.value)
+				break;
+		}
+		ok &= m.t90.none == NULL && m.t90.value <= t &&
+		    m.t90.value > t - 1e-5 - 1e-12;
+	}
+	tap_ok(ok, "t90 of Ay = first 90%% crossing on a dense grid, k = 0..0.6");
+	REFUSED(resp_metrics(&rp, (enum resp_var)7, &m, &why),
 	    "metrics of an unknown output fail (%s)", why);
 }
 
@@ -974,16 +1005,16 @@ test_vtest(void)
 	vtest_run(&T1, &l, VTEST_RADIUS, 80, 6, 0.4, &res, &why);
 	tap_rel(res.K_fit, K, 1e-9, "constant radius with feedback: K by (18)");
 	l = mklaw(LAW_FRONT, 0);
-	tap_ok(vtest_run(&T1, &l, VTEST_STEER, 1 * DEG, 8, 1.5, &res, &why) ==
-	    -1, "constant steer: unreachable level refused (%s)", why);
-	tap_ok(vtest_run(&T1, &l, VTEST_RADIUS, 0.01, 8, 0.5, &res, &why) == -1,
+	REFUSED(vtest_run(&T1, &l, VTEST_STEER, 1 * DEG, 8, 1.5, &res, &why),
+	    "constant steer: unreachable level refused (%s)", why);
+	REFUSED(vtest_run(&T1, &l, VTEST_RADIUS, 0.01, 8, 0.5, &res, &why),
 	    "constant radius below 1 m/s refused (%s)", why);
-	tap_ok(vtest_run(&T1, &l, VTEST_SPEED, 25, 1, 0.5, &res, &why) == -1,
+	REFUSED(vtest_run(&T1, &l, VTEST_SPEED, 25, 1, 0.5, &res, &why),
 	    "one level refused (%s)", why);
-	tap_ok(vtest_run(&T1, &l, VTEST_SPEED, 25, 8, 3, &res, &why) == -1,
+	REFUSED(vtest_run(&T1, &l, VTEST_SPEED, 25, 8, 3, &res, &why),
 	    "ay_max 3 g refused (%s)", why);
 	v = preset("oversteer");
-	tap_ok(vtest_run(&v, &l, VTEST_SPEED, 40, 8, 0.5, &res, &why) == -1,
+	REFUSED(vtest_run(&v, &l, VTEST_SPEED, 40, 8, 0.5, &res, &why),
 	    "test above u_crit refused (%s)", why);
 }
 
@@ -1030,7 +1061,7 @@ test_validation(void)
 				seen[nseen++] = why;
 		}
 		*f[i] = INFINITY;
-		tap_ok(veh_validate(&v, &why) == -1, "%s = inf refused", names[i]);
+		REFUSED(veh_validate(&v, &why), "%s = inf refused", names[i]);
 	}
 	distinct = 1;
 	for (i = 0; i < nseen; i++)
@@ -1040,79 +1071,81 @@ test_validation(void)
 	v = T1;
 	v.Cf = 0;
 	tap_ok(veh_validate(&v, &why) == 0, "Cf = 0 allowed");
-	tap_ok(veh_validate_speed(0.5, &why) == -1 && strstr(why, "1 m/s"),
-	    "u = 0.5 refused: %s", why);
-	tap_ok(veh_validate_speed(NAN, &why) == -1, "u = NaN refused");
-	tap_ok(veh_validate_speed(INFINITY, &why) == -1, "u = inf refused");
+	i = veh_validate_speed(0.5, &why);
+	tap_ok(i == -1 && strstr(why, "1 m/s") != NULL, "u = 0.5 refused: %s",
+	    why);
+	REFUSED(veh_validate_speed(NAN, &why), "u = NaN refused");
+	REFUSED(veh_validate_speed(INFINITY, &why), "u = inf refused");
 	tap_ok(veh_validate_speed(MDL_U_MIN, &why) == 0, "u = 1 m/s allowed");
-	tap_ok(veh_validate_steer(NAN, &why) == -1, "df = NaN refused");
-	tap_ok(veh_validate_steer(50 * DEG, &why) == -1, "df = 50 deg refused");
+	REFUSED(veh_validate_steer(NAN, &why), "df = NaN refused");
+	REFUSED(veh_validate_steer(50 * DEG, &why), "df = 50 deg refused");
 	tap_ok(veh_validate_steer(-45 * DEG, &why) == 0, "df = -45 deg allowed");
 
 	l = mklaw(LAW_CONST, NAN);
-	tap_ok(law_validate(&l, &why) == -1, "k = NaN refused: %s", why);
+	REFUSED(law_validate(&l, &why), "k = NaN refused: %s", why);
 	l.k = 11;
-	tap_ok(law_validate(&l, &why) == -1, "k = 11 refused: %s", why);
+	REFUSED(law_validate(&l, &why), "k = 11 refused: %s", why);
 	l = mklaw(LAW_HONDA, 0);
 	l.n = 1;
-	tap_ok(law_validate(&l, &why) == -1, "a 1-point table refused: %s", why);
+	REFUSED(law_validate(&l, &why), "a 1-point table refused: %s", why);
 	l.n = 33;
-	tap_ok(law_validate(&l, &why) == -1, "a 33-point table refused");
+	REFUSED(law_validate(&l, &why), "a 33-point table refused");
 	l = mklaw(LAW_STEER_TABLE, 0);
 	l.x[3] = l.x[2];
-	tap_ok(law_validate(&l, &why) == -1, "non-increasing x refused: %s", why);
+	REFUSED(law_validate(&l, &why), "non-increasing x refused: %s", why);
 	l = mklaw(LAW_STEER_TABLE, 0);
 	l.y[0] = 0.01;
-	tap_ok(law_validate(&l, &why) == -1, "steer table off the origin "
+	REFUSED(law_validate(&l, &why), "steer table off the origin "
 	    "refused: %s", why);
 	l = mklaw(LAW_STEER_TABLE, 0);
 	l.y[4] = NAN;
-	tap_ok(law_validate(&l, &why) == -1, "NaN in a table refused: %s", why);
+	REFUSED(law_validate(&l, &why), "NaN in a table refused: %s", why);
 	l = mklaw(LAW_STEER_TABLE, 0);
 	l.x[12] = 2;
-	tap_ok(law_validate(&l, &why) == -1, "steer angle > 90 deg refused: %s",
+	REFUSED(law_validate(&l, &why), "steer angle > 90 deg refused: %s",
 	    why);
 	law_init(&l, LAW_SPEED_TABLE);
 	l.x[0] = -1;
-	tap_ok(law_validate(&l, &why) == -1, "negative table speed refused: %s",
+	REFUSED(law_validate(&l, &why), "negative table speed refused: %s",
 	    why);
 	law_init(&l, LAW_SPEED_TABLE);
 	l.y[1] = 20;
-	tap_ok(law_validate(&l, &why) == -1, "table k = 20 refused");
+	REFUSED(law_validate(&l, &why), "table k = 20 refused");
 	l = mklaw(LAW_PHASE, 0);
 	l.f_eq = 0;
-	tap_ok(law_validate(&l, &why) == -1, "f_eq = 0 refused: %s", why);
+	REFUSED(law_validate(&l, &why), "f_eq = 0 refused: %s", why);
 	l.f_eq = 30;
-	tap_ok(law_validate(&l, &why) == -1, "f_eq = 30 Hz refused");
+	REFUSED(law_validate(&l, &why), "f_eq = 30 Hz refused");
 	l = mklaw(LAW_FRONT, 0);
 	l.delay = -0.1;
-	tap_ok(law_validate(&l, &why) == -1, "delay < 0 refused: %s", why);
+	REFUSED(law_validate(&l, &why), "delay < 0 refused: %s", why);
 	l.delay = 3;
-	tap_ok(law_validate(&l, &why) == -1, "delay 3 s refused");
+	REFUSED(law_validate(&l, &why), "delay 3 s refused");
 	l.delay = 0;
 	l.lag = -1;
-	tap_ok(law_validate(&l, &why) == -1, "lag < 0 refused: %s", why);
+	REFUSED(law_validate(&l, &why), "lag < 0 refused: %s", why);
 	l.lag = NAN;
-	tap_ok(law_validate(&l, &why) == -1, "lag NaN refused");
+	REFUSED(law_validate(&l, &why), "lag NaN refused");
 	l.lag = 0;
 	l.kr = 6;
-	tap_ok(law_validate(&l, &why) == -1, "kr = 6 refused: %s", why);
+	REFUSED(law_validate(&l, &why), "kr = 6 refused: %s", why);
 	l.kr = 0;
 	l.kind = (enum law_kind)42;
-	tap_ok(law_validate(&l, &why) == -1, "unknown law refused: %s", why);
+	REFUSED(law_validate(&l, &why), "unknown law refused: %s", why);
 
 	/* every entry point refuses and says why */
 	l = mklaw(LAW_FRONT, 0);
 	v = T1;
 	v.M = -1;
 	why = NULL;
-	tap_ok(mdl_update(&v, &l, 25, DEG, &ro, &why) == -1 && why != NULL,
-	    "mdl_update refuses a bad vehicle");
-	tap_ok(resp_init(&rp, &T1, &l, 0, DEG, &why) == -1,
+	i = mdl_update(&v, &l, 25, DEG, &ro, &why);
+	tap_ok(i == -1 && why != NULL, "mdl_update refuses a bad vehicle: %s",
+	    why ? why : "(no reason)");
+	REFUSED(resp_init(&rp, &T1, &l, 0, DEG, &why),
 	    "resp_init refuses u = 0");
-	tap_ok(freq_at(&T1, &l, 25, DEG, -1, &fp, &why) == -1,
+	REFUSED(freq_at(&T1, &l, 25, DEG, -1, &fp, &why),
 	    "freq_at refuses f < 0: %s", why);
-	tap_ok(freq_at(&T1, &l, 25, DEG, NAN, &fp, &why) == -1,
+	REFUSED(freq_at(&T1, &l, 25, DEG, NAN, &fp, &why),
 	    "freq_at refuses f = NaN");
 }
 
