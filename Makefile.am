@@ -33,8 +33,12 @@ TUI_LESSON_SRC = \
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
 	tui/statefile.c tui/statefile.h
+TUI_HANDIN_SRC = \
+	tui/record.c tui/record.h tui/cmd-record.c \
+	tui/report.c tui/report.h tui/cmd-report.c \
+	tui/progress.c tui/progress.h
 steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
-	$(TUI_LESSON_SRC) $(TUI_STATE_SRC)
+	$(TUI_LESSON_SRC) $(TUI_STATE_SRC) $(TUI_HANDIN_SRC)
 steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
 steerlab_LDADD = model/libmodel.a $(CURSES_LIBS) $(READLINE_LIBS) -lm
 

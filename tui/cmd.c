@@ -10,6 +10,7 @@
 
 #include "cmd.h"
 #include "fmt.h"
+#include "record.h"
 #include "util.h"
 
 extern const struct cmd_entry cmd_expect_entry;
@@ -27,6 +28,8 @@ extern const struct cmd_entry cmd_sweep_entry;
 extern const struct cmd_entry cmd_test_entry;
 extern const struct cmd_entry cmd_export_entry;
 extern const struct cmd_entry cmd_freq_entry;
+extern const struct cmd_entry cmd_record_entry;
+extern const struct cmd_entry cmd_report_entry;
 
 const struct cmd_entry *cmd_table[] = {
 	&cmd_expect_entry,
@@ -44,6 +47,8 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_test_entry,
 	&cmd_export_entry,
 	&cmd_freq_entry,
+	&cmd_record_entry,
+	&cmd_report_entry,
 	NULL
 };
 
@@ -243,8 +248,8 @@ fail:
 }
 
 /* Run one command given as words. */
-enum cmd_retval
-cmd_run(struct session *s, int argc, char **argv, struct out *o,
+static enum cmd_retval
+cmd_run_one(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
 	const struct cmd_entry *ce;
@@ -267,6 +272,19 @@ cmd_run(struct session *s, int argc, char **argv, struct out *o,
 		    c != NULL ? c : "failed");
 	}
 	free(c);
+	return (rv);
+}
+
+/* Run one command, and write it with its output to the transcript. */
+enum cmd_retval
+cmd_run(struct session *s, int argc, char **argv, struct out *o,
+    char **cause)
+{
+	struct record_cmd rc;
+	enum cmd_retval rv;
+
+	rv = cmd_run_one(s, argc, argv, record_enter(&rc, o), cause);
+	record_leave(&rc, argc, argv, rv == CMD_ERROR ? *cause : NULL);
 	return (rv);
 }
 

@@ -22,6 +22,7 @@
 #include "lesson.h"
 #include "out.h"
 #include "policy.h"
+#include "record.h"
 #include "repl.h"
 #include "screen.h"
 #include "session.h"
@@ -281,6 +282,11 @@ main(int argc, char **argv)
 
 	if (opts.resume && statefile_load_resume(&s, &cause) != 0) {
 		fprintf(stderr, "steerlab: --resume: %s\n", cause);
+		free(cause);
+		st.failed = 1;
+	}
+	if (opts.record != NULL && record_start(&s, opts.record, &cause) != 0) {
+		fprintf(stderr, "steerlab: --record: %s\n", cause);
 		free(cause);
 		st.failed = 1;
 	}

@@ -1,0 +1,536 @@
+/*
+ * progress.c -- lesson progress in the state directory.  The format and
+ * the rules are in progress.h.
+ *
+ * Each mark reads the file afresh, changes the one step and writes the
+ * file back atomically, so that two sessions of the same student lose at
+ * most each other's last step, never the file.  A copy of the last
+ * progress seen is kept in memory: in restricted mode it is the only
+ * one, and it answers when the file cannot be read.
+ */
+
+#include "config.h"
+
+#include <sys/stat.h>
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "policy.h"
+#include "progress.h"
+#include "statefile.h"
+#include "util.h"
+
+static struct progress	prog_mem;	/* the last progress seen */
+static int		prog_restricted;
+static int		prog_warned;	/* a problem has been said */
+
+static const char *const prog_states[] = { "none", "ran", "done", "error" };
+
+void
+progress_set_restricted(int on)
+{
+	if (on)
+		prog_restricted = 1;
+}
+
+void
+progress_free(struct progress *p)
+{
+	int i;
+
+	for (i = 0; i < p->n; i++)
+		free(p->lesson[i].step);
+	free(p->lesson);
+	p->lesson = NULL;
+	p->n = 0;
+}
+
+/* A deep copy of src into dst (which holds nothing). */
+static void
+prog_copy(struct progress *dst, const struct progress *src)
+{
+	int i;
+	size_t sz;
+
+	dst->n = src->n;
+	dst->lesson = NULL;
+	if (src->n == 0)
+		return;
+	dst->lesson = xcalloc((size_t)src->n, sizeof *dst->lesson);
+	for (i = 0; i < src->n; i++) {
+		dst->lesson[i] = src->lesson[i];
+		sz = (size_t)src->lesson[i].nsteps * sizeof *dst->lesson[i].step;
+		dst->lesson[i].step = xmalloc(sz);
+		memcpy(dst->lesson[i].step, src->lesson[i].step, sz);
+	}
+}
+
+/* Is name a lesson name that can be kept? */
+static int
+prog_name_ok(const char *name)
+{
+	const char *p;
+
+	if (name == NULL || *name == '\0' || *name == '.' ||
+	    strlen(name) > PROGRESS_NAME_MAX)
+		return (0);
+	for (p = name; *p != '\0'; p++) {
+		if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') ||
+		    (*p >= '0' && *p <= '9') || *p == '-' || *p == '_' ||
+		    *p == '.'))
+			return (0);
+	}
+	return (1);
+}
+
+/* The lesson called name in p, or NULL. */
+static struct progress_lesson *
+prog_find(const struct progress *p, const char *name)
+{
+	int i;
+
+	for (i = 0; i < p->n; i++)
+		if (strcmp(p->lesson[i].name, name) == 0)
+			return (&p->lesson[i]);
+	return (NULL);
+}
+
+/* Add a lesson of nsteps unplayed steps to p; returns it. */
+static struct progress_lesson *
+prog_add(struct progress *p, const char *name, int nsteps)
+{
+	struct progress_lesson *l;
+
+	p->lesson = xrealloc(p->lesson, (size_t)(p->n + 1) * sizeof *p->lesson);
+	l = &p->lesson[p->n++];
+	memset(l, 0, sizeof *l);
+	snprintf(l->name, sizeof l->name, "%s", name);
+	l->nsteps = nsteps;
+	l->step = xcalloc((size_t)nsteps, sizeof *l->step);
+	return (l);
+}
+
+/* Parse a decimal count from 1 to max; -1 if it is not one. */
+static int
+prog_count(const char *w, int max)
+{
+	long v = 0;
+	const char *p;
+
+	if (*w == '\0' || strlen(w) > 7 || *w == '0')
+		return (-1);
+	for (p = w; *p != '\0'; p++) {
+		if (*p < '0' || *p > '9')
+			return (-1);
+		v = v * 10 + (*p - '0');
+	}
+	return (v <= max ? (int)v : -1);
+}
+
+/* Split line into at most max blank-separated words; the count. */
+static int
+prog_words(char *line, char **w, int max)
+{
+	char *p = line;
+	int n = 0;
+
+	for (;;) {
+		while (*p == ' ' || *p == '\t')
+			p++;
+		if (*p == '\0')
+			return (n);
+		if (n == max)
+			return (max + 1);
+		w[n++] = p;
+		while (*p != '\0' && *p != ' ' && *p != '\t')
+			p++;
+		if (*p != '\0')
+			*p++ = '\0';
+	}
+}
+
+/* Does s hold a control character other than a tab? */
+static int
+prog_has_control(const char *s)
+{
+	for (; *s != '\0'; s++)
+		if (((unsigned char)*s < 0x20 && *s != '\t') || *s == 0x7f)
+			return (1);
+	return (0);
+}
+
+/* Parse one "lesson" or "step" line into p; NULL, or the error. */
+static const char *
+prog_line(struct progress *p, char **w, int n)
+{
+	struct progress_lesson *l;
+	struct progress_step *st;
+	int steps, at, i, k;
+
+	if (strcmp(w[0], "lesson") == 0) {
+		if (n != 4)
+			return ("a lesson line is: lesson NAME STEPS AT");
+		if (!prog_name_ok(w[1]))
+			return ("bad lesson name");
+		if (prog_find(p, w[1]) != NULL)
+			return ("the lesson is listed twice");
+		if ((steps = prog_count(w[2], PROGRESS_MAX_STEPS)) < 0)
+			return ("STEPS must be a count from 1 to 1000");
+		if ((at = prog_count(w[3], steps)) < 0)
+			return ("AT must be a step from 1 to STEPS");
+		l = prog_add(p, w[1], steps);
+		l->at = at - 1;
+		return (NULL);
+	}
+	if (strcmp(w[0], "step") == 0) {
+		if (n != 5)
+			return ("a step line is: step NAME N STATE RESULTS");
+		if ((l = prog_find(p, w[1])) == NULL)
+			return ("a step of a lesson not listed before it");
+		if ((i = prog_count(w[2], l->nsteps)) < 0)
+			return ("N must be a step of the lesson");
+		st = &l->step[i - 1];
+		if (st->state != PROGRESS_NONE)
+			return ("the step is listed twice");
+		for (k = PROGRESS_RAN; k <= PROGRESS_ERROR; k++)
+			if (strcmp(w[3], prog_states[k]) == 0)
+				break;
+		if (k > PROGRESS_ERROR)
+			return ("STATE must be ran, done or error");
+		if (strcmp(w[4], ".") != 0) {
+			if (strlen(w[4]) > PROGRESS_MAX_EXPECT ||
+			    strspn(w[4], "+-") != strlen(w[4]))
+				return ("RESULTS must be '.' or up to 64 of "
+				    "'+' and '-'");
+			snprintf(st->results, sizeof st->results, "%s", w[4]);
+		}
+		st->state = (enum progress_state)k;
+		return (NULL);
+	}
+	return ("unknown line (lesson or step expected)");
+}
+
+int
+progress_parse(struct progress *p, const char *name, const char *buf,
+    size_t len, char **cause)
+{
+	const char *q = buf, *end = buf + len, *nl, *err;
+	char *line, *w[6];
+	long lineno = 0;
+	int n, header = 0, version;
+
+	p->n = 0;
+	p->lesson = NULL;
+	if (memchr(buf, '\0', len) != NULL) {
+		xasprintf(cause, "%s: NUL byte in the file", name);
+		return (-1);
+	}
+	while (q < end) {
+		lineno++;
+		if ((nl = memchr(q, '\n', (size_t)(end - q))) == NULL)
+			nl = end;
+		line = xstrndup(q, (size_t)(nl - q));
+		q = nl + 1;
+		if (prog_has_control(line)) {
+			err = "control character in the line";
+			goto bad;
+		}
+		n = prog_words(line, w, 5);
+		if (n == 0 || w[0][0] == '#') {
+			free(line);
+			continue;
+		}
+		if (!header) {
+			if (n != 2 || strcmp(w[0], "steerlab-progress") != 0) {
+				err = "not a progress file (the first line "
+				    "must be steerlab-progress 1)";
+				goto bad;
+			}
+			if ((version = prog_count(w[1], 1000)) < 0 ||
+			    version != PROGRESS_VERSION) {
+				err = "a progress file of another version";
+				goto bad;
+			}
+			header = 1;
+			free(line);
+			continue;
+		}
+		if (n > 5) {
+			err = "too many words";
+			goto bad;
+		}
+		if ((err = prog_line(p, w, n)) != NULL)
+			goto bad;
+		free(line);
+	}
+	if (!header) {
+		xasprintf(cause, "%s: empty (the first line must be "
+		    "steerlab-progress 1)", name);
+		return (-1);
+	}
+	return (0);
+
+bad:
+	xasprintf(cause, "%s:%ld: %s", name, lineno, err);
+	free(line);
+	progress_free(p);
+	return (-1);
+}
+
+char *
+progress_format(const struct progress *p)
+{
+	const struct progress_lesson *l;
+	const struct progress_step *st;
+	char *s, *add;
+	int i, j;
+
+	xasprintf(&s, "steerlab-progress %d\n", PROGRESS_VERSION);
+	for (i = 0; i < p->n; i++) {
+		l = &p->lesson[i];
+		xasprintf(&add, "%slesson %s %d %d\n", s, l->name, l->nsteps,
+		    l->at + 1);
+		free(s);
+		s = add;
+		for (j = 0; j < l->nsteps; j++) {
+			st = &l->step[j];
+			if (st->state == PROGRESS_NONE)
+				continue;
+			xasprintf(&add, "%sstep %s %d %s %s\n", s, l->name,
+			    j + 1, prog_states[st->state],
+			    st->results[0] != '\0' ? st->results : ".");
+			free(s);
+			s = add;
+		}
+	}
+	return (s);
+}
+
+/* Say a problem once per process, on o. */
+static void
+prog_warn(struct out *o, const char *msg)
+{
+	if (prog_warned)
+		return;
+	prog_warned = 1;
+	out_printf(o, "progress: %s\n", msg);
+}
+
+/*
+ * Read the progress file into p.  0 (p empty if there is no file yet);
+ * 1 if it is damaged (*cause says how, p empty); -1 if it cannot be
+ * read (*cause).
+ */
+static int
+prog_read(struct progress *p, const char *path, char **cause)
+{
+	struct stat sb;
+	char *buf, *q;
+	size_t len;
+	int rv;
+
+	p->n = 0;
+	p->lesson = NULL;
+	if (lstat(path, &sb) != 0) {
+		if (errno == ENOENT)
+			return (0);
+		q = policy_quote(path);
+		xasprintf(cause, "%s: %s", q, strerror(errno));
+		free(q);
+		return (-1);
+	}
+	if (statefile_read(path, PROGRESS_MAX, &buf, &len, cause) != 0)
+		return (-1);
+	rv = progress_parse(p, path, buf, len, cause);
+	free(buf);
+	return (rv == 0 ? 0 : 1);
+}
+
+/* Replace the copy in memory by p. */
+static void
+prog_remember(const struct progress *p)
+{
+	progress_free(&prog_mem);
+	prog_copy(&prog_mem, p);
+}
+
+/* Record one step in p. */
+static void
+prog_update(struct progress *p, const char *name, int nsteps, int step,
+    enum progress_state state, const char *results)
+{
+	struct progress_lesson *l;
+	struct progress_step *st;
+	size_t n;
+
+	if ((l = prog_find(p, name)) != NULL && l->nsteps != nsteps) {
+		free(l->step);
+		l->nsteps = nsteps;
+		l->step = xcalloc((size_t)nsteps, sizeof *l->step);
+	}
+	if (l == NULL)
+		l = prog_add(p, name, nsteps);
+	l->at = step;
+	st = &l->step[step];
+	/* A step once done stays done when it is played again. */
+	if (!(st->state == PROGRESS_DONE && state == PROGRESS_RAN))
+		st->state = state;
+	if (results != NULL) {
+		n = strspn(results, "+-");
+		if (n > PROGRESS_MAX_EXPECT)
+			n = PROGRESS_MAX_EXPECT;
+		memcpy(st->results, results, n);
+		st->results[n] = '\0';
+	}
+}
+
+int
+progress_mark(const char *name, int nsteps, int step,
+    enum progress_state state, const char *results, struct out *o)
+{
+	struct progress p;
+	char *path, *bad, *cause = NULL, *text, *msg;
+	int rv;
+
+	if (!prog_name_ok(name) || nsteps < 1 || nsteps > PROGRESS_MAX_STEPS ||
+	    step < 0 || step >= nsteps || state < PROGRESS_RAN ||
+	    state > PROGRESS_ERROR)
+		return (0);
+	if (prog_restricted) {
+		prog_update(&prog_mem, name, nsteps, step, state, results);
+		return (0);
+	}
+	if (statefile_path(PROGRESS_FILE, &path, &cause) != 0) {
+		prog_update(&prog_mem, name, nsteps, step, state, results);
+		xasprintf(&msg, "not saved: %s", cause);
+		prog_warn(o, msg);
+		free(msg);
+		free(cause);
+		return (-1);
+	}
+	rv = prog_read(&p, path, &cause);
+	if (rv < 0) {
+		/* Never overwrite a file that could not be read. */
+		prog_update(&prog_mem, name, nsteps, step, state, results);
+		xasprintf(&msg, "not saved: %s", cause);
+		prog_warn(o, msg);
+		free(msg);
+		free(cause);
+		free(path);
+		return (-1);
+	}
+	if (rv > 0) {
+		xasprintf(&bad, "%s.bad", path);
+		if (rename(path, bad) == 0)
+			xasprintf(&msg, "%s; kept as %s, starting afresh",
+			    cause, bad);
+		else
+			xasprintf(&msg, "%s; starting afresh", cause);
+		/* Said even if an earlier problem was: this one is new. */
+		prog_warned = 0;
+		prog_warn(o, msg);
+		free(msg);
+		free(bad);
+		free(cause);
+		cause = NULL;
+	}
+	prog_update(&p, name, nsteps, step, state, results);
+	prog_remember(&p);
+	text = progress_format(&p);
+	rv = statefile_write_atomic(path, text, strlen(text), &cause);
+	if (rv != 0) {
+		xasprintf(&msg, "not saved: %s", cause);
+		prog_warn(o, msg);
+		free(msg);
+		free(cause);
+	}
+	free(text);
+	free(path);
+	progress_free(&p);
+	return (rv == 0 ? 0 : -1);
+}
+
+void
+progress_get(struct progress *p, char **problem)
+{
+	char *path, *cause = NULL;
+	int rv;
+
+	*problem = NULL;
+	if (!prog_restricted &&
+	    statefile_path(PROGRESS_FILE, &path, &cause) == 0) {
+		rv = prog_read(p, path, &cause);
+		free(path);
+		if (rv == 0) {
+			prog_remember(p);
+			return;
+		}
+		if (rv > 0) {
+			*problem = cause;
+			return;
+		}
+	}
+	*problem = cause;
+	prog_copy(p, &prog_mem);
+}
+
+int
+progress_summary(const char *name, int nsteps, struct progress_sum *sum)
+{
+	struct progress p;
+	const struct progress_lesson *l;
+	const char *r;
+	char *problem;
+	int i, rv = -1;
+
+	memset(sum, 0, sizeof *sum);
+	progress_get(&p, &problem);
+	free(problem);
+	if ((l = prog_find(&p, name)) != NULL && l->nsteps == nsteps) {
+		for (i = 0; i < l->nsteps; i++) {
+			if (l->step[i].state == PROGRESS_NONE)
+				continue;
+			sum->played++;
+			if (l->step[i].state == PROGRESS_DONE)
+				sum->done++;
+			for (r = l->step[i].results; *r != '\0'; r++) {
+				if (*r == '+')
+					sum->passed++;
+				else
+					sum->failed++;
+			}
+		}
+		sum->at = l->at;
+		rv = 0;
+	}
+	progress_free(&p);
+	return (rv);
+}
+
+int
+progress_resume(const char *name, int nsteps)
+{
+	struct progress_sum sum;
+
+	if (progress_summary(name, nsteps, &sum) != 0 || sum.done == nsteps)
+		return (0);
+	return (sum.at);
+}
+
+char *
+progress_describe(const char *name, int nsteps)
+{
+	struct progress_sum sum;
+	char *s;
+
+	if (progress_summary(name, nsteps, &sum) != 0)
+		return (NULL);
+	xasprintf(&s, "%d/%d steps done, %d check%s passed, %d failed, %s "
+	    "step %d", sum.done, nsteps, sum.passed, sum.passed == 1 ? "" : "s",
+	    sum.failed, sum.done == nsteps ? "finished at" : "left at",
+	    sum.at + 1);
+	return (s);
+}

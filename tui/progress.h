@@ -1,0 +1,131 @@
+/*
+ * progress.h -- how far each student has got in each lesson: which steps
+ * ran and were done, and which of their expectations passed.  Kept in
+ * the user's state directory, STATEDIR/progress (mode 0600, written
+ * atomically), so that it survives a restart, the lesson list can show
+ * it, and a lesson resumes where it was left.
+ *
+ * The file is text:
+ *
+ *	steerlab-progress 1
+ *	lesson NAME STEPS AT
+ *	step NAME N STATE RESULTS
+ *
+ * One "lesson" line per lesson (STEPS: how many steps it had, AT: the
+ * step played last, 1-based), then one "step" line per step played (N,
+ * 1-based; STATE ran, done or error; RESULTS one character per
+ * expectation in order, '+' passed and '-' failed, or "." for none).
+ * Blank lines and lines starting with '#' are ignored.  Loading is
+ * strict: any other line refuses the whole file, naming the line.  A
+ * damaged file is moved aside to "progress.bad" (with a message) the next
+ * time progress is saved, and progress starts afresh.
+ *
+ * In restricted mode nothing is read or written: progress is kept for
+ * the life of the process only.  Every function here is safe to call
+ * with any lesson name: names that are not a plain word of at most
+ * PROGRESS_NAME_MAX bytes of letters, digits, '-', '_' and '.' are not
+ * recorded.
+ */
+
+#ifndef STEERLAB_PROGRESS_H
+#define STEERLAB_PROGRESS_H
+
+#include "out.h"
+
+#define PROGRESS_VERSION	1
+#define PROGRESS_FILE		"progress"	/* in the state directory */
+#define PROGRESS_MAX		(256 * 1024)	/* largest file read [bytes] */
+#define PROGRESS_NAME_MAX	64	/* longest lesson name kept [bytes] */
+#define PROGRESS_MAX_STEPS	1000	/* steps of a lesson kept */
+#define PROGRESS_MAX_EXPECT	64	/* expectations of a step kept */
+
+enum progress_state {
+	PROGRESS_NONE,		/* not played */
+	PROGRESS_RAN,		/* played; its task (if any) not done yet */
+	PROGRESS_DONE,		/* played without error, and its task done */
+	PROGRESS_ERROR		/* stopped on an error */
+};
+
+/* One step of a lesson. */
+struct progress_step {
+	enum progress_state	state;
+	char			results[PROGRESS_MAX_EXPECT + 1]; /* '+' and '-' */
+};
+
+/* One lesson. */
+struct progress_lesson {
+	char			 name[PROGRESS_NAME_MAX + 1];
+	int			 nsteps;
+	int			 at;	/* step played last, 0-based */
+	struct progress_step	*step;	/* nsteps of them */
+};
+
+/* Every lesson with progress, in the order first played. */
+struct progress {
+	int			 n;
+	struct progress_lesson	*lesson;
+};
+
+/* What one lesson's progress adds up to. */
+struct progress_sum {
+	int	played;		/* steps played */
+	int	done;		/* steps done */
+	int	passed, failed;	/* expectations, as last played */
+	int	at;		/* step played last, 0-based */
+};
+
+/*
+ * Keep progress in memory only, never reading or writing the state
+ * directory; once on it stays on (restricted mode cannot be left).
+ */
+void	progress_set_restricted(int on);
+
+/*
+ * Step (0-based) of lesson name, which has nsteps steps, was played or
+ * its task was checked: record its state and, unless results is NULL
+ * (keep those of the last run), its expectations ('+' passed, '-'
+ * failed, in order), then save.  A lesson whose number of steps changed
+ * starts afresh.  Problems (a damaged file, an unwritable state
+ * directory) are said once per process, as a line on o.  0, or -1 if
+ * the progress could not be saved.
+ */
+int	progress_mark(const char *name, int nsteps, int step,
+	    enum progress_state state, const char *results, struct out *o);
+
+/*
+ * The step (0-based) at which lesson name of nsteps steps resumes: the
+ * step played last, or 0 if it was never played, has a different
+ * number of steps now, or was finished (every step done).
+ */
+int	progress_resume(const char *name, int nsteps);
+
+/*
+ * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it
+ * was never played or had a different number of steps.
+ */
+int	progress_summary(const char *name, int nsteps, struct progress_sum *);
+/*
+ * A short allocated description for the lesson list ("3/7 steps done,
+ * 12 checks passed, 1 failed, at step 4"), or NULL if never played.
+ */
+char	*progress_describe(const char *name, int nsteps);
+
+/*
+ * The progress of every lesson (a copy of the saved one, or in restricted
+ * mode of the one in memory), for reports; free with progress_free().
+ * If the file is damaged, returns an empty progress with *problem set
+ * to an allocated message (else NULL).
+ */
+void	progress_get(struct progress *, char **problem);
+
+/*
+ * Parse progress text (name for messages) into p; 0, or -1 with *cause
+ * an allocated "NAME:LINE: message" and p empty.
+ */
+int	progress_parse(struct progress *, const char *name, const char *buf,
+	    size_t len, char **cause);
+/* The file text of p; allocated. */
+char	*progress_format(const struct progress *);
+void	progress_free(struct progress *);
+
+#endif /* STEERLAB_PROGRESS_H */

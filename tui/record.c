@@ -1,0 +1,446 @@
+/*
+ * record.c -- the transcript: a command file of what was run, with the
+ * output as comments.  The format is described in record.h.
+ *
+ * Output is gathered in memory while a command runs (through a tee that
+ * passes every byte on to the command's own out) and written with one
+ * write() when it ends, so that a transcript never holds half an entry
+ * and a hang-up loses at most the command being run.
+ */
+
+#include "config.h"
+
+#include <sys/stat.h>
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "fmt.h"
+#include "lawtext.h"
+#include "param.h"
+#include "policy.h"
+#include "record.h"
+#include "util.h"
+
+/* A growing byte buffer. */
+struct rec_buf {
+	char	*p;
+	size_t	 len, size;
+};
+
+static int		 rec_fd = -1;	/* the transcript, or -1 */
+static char		*rec_file;	/* its path */
+static int		 rec_ncmd;	/* commands written */
+static int		 rec_depth;	/* commands running, nested */
+static int		 rec_skip;	/* the running command is not written */
+static struct rec_buf	 rec_out;	/* output of the top-level command */
+static int		 rec_width;	/* plot width noted last; 0: none yet */
+static int		 rec_ascii;	/* plot mode noted last */
+
+/* Append len bytes to a buffer. */
+static void
+rec_add(struct rec_buf *b, const char *s, size_t len)
+{
+	if (b->len + len + 1 > b->size) {
+		while (b->len + len + 1 > b->size)
+			b->size = b->size == 0 ? 256 : b->size * 2;
+		b->p = xrealloc(b->p, b->size);
+	}
+	memcpy(b->p + b->len, s, len);
+	b->len += len;
+	b->p[b->len] = '\0';
+}
+
+/* Append a string to a buffer. */
+static void
+rec_adds(struct rec_buf *b, const char *s)
+{
+	rec_add(b, s, strlen(s));
+}
+
+/* Append every line of text to b, each after prefix (empty: bare). */
+static void
+rec_add_lines(struct rec_buf *b, const char *text, size_t len,
+    const char *prefix, const char *bare)
+{
+	const char *p = text, *end = text + len, *nl;
+
+	while (p < end) {
+		if ((nl = memchr(p, '\n', (size_t)(end - p))) == NULL)
+			nl = end;
+		if (nl == p)
+			rec_adds(b, bare);
+		else {
+			rec_adds(b, prefix);
+			rec_add(b, p, (size_t)(nl - p));
+		}
+		rec_adds(b, "\n");
+		p = nl + 1;
+	}
+}
+
+/* The local time as "2026-12-14 16:50:02 +0000" into buf. */
+static void
+rec_time(char *buf, size_t size)
+{
+	time_t now = time(NULL);
+	struct tm tm;
+
+	if (localtime_r(&now, &tm) == NULL ||
+	    strftime(buf, size, "%Y-%m-%d %H:%M:%S %z", &tm) == 0)
+		snprintf(buf, size, "%lld", (long long)now);
+}
+
+/* Write all of b to the transcript; 0, or -1 with *cause allocated. */
+static int
+rec_flush(struct rec_buf *b, char **cause)
+{
+	size_t done = 0;
+	ssize_t n;
+	char *q;
+
+	while (done < b->len) {
+		n = write(rec_fd, b->p + done, b->len - done);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n <= 0) {
+			q = policy_quote(rec_file);
+			xasprintf(cause, "writing the transcript %s failed: %s",
+			    q, n < 0 ? strerror(errno) : "nothing written");
+			free(q);
+			return (-1);
+		}
+		done += (size_t)n;
+	}
+	b->len = 0;
+	return (0);
+}
+
+/* Close the transcript and forget it. */
+static void
+rec_close(void)
+{
+	if (rec_fd != -1)
+		close(rec_fd);
+	rec_fd = -1;
+	free(rec_file);
+	rec_file = NULL;
+	rec_ncmd = 0;
+	rec_width = 0;
+}
+
+/* Is c a byte that needs no quoting in a command word? */
+static int
+rec_plain(char c)
+{
+	return (strchr(" \t;#'\"\\", c) == NULL);
+}
+
+/* Append word to b quoted so that cmd_parse() gives it back. */
+static void
+rec_add_word(struct rec_buf *b, const char *w)
+{
+	const char *p;
+
+	for (p = w; *p != '\0' && rec_plain(*p); p++)
+		;
+	if (*p == '\0' && p != w) {
+		rec_adds(b, w);
+		return;
+	}
+	rec_adds(b, "\"");
+	for (p = w; *p != '\0'; p++) {
+		if (*p == '"' || *p == '\\')
+			rec_adds(b, "\\");
+		rec_add(b, p, 1);
+	}
+	rec_adds(b, "\"");
+}
+
+/* A number as the shortest text that reads back as the same double. */
+static void
+rec_num(char *buf, size_t size, double v)
+{
+	int digits;
+
+	for (digits = 6; digits < 17; digits++) {
+		snprintf(buf, size, "%.*g", digits, v);
+		if (strtod(buf, NULL) == v)
+			return;
+	}
+	snprintf(buf, size, "%.17g", v);
+}
+
+char *
+record_state_commands(const struct session *s)
+{
+	const struct veh_preset *vp = NULL;
+	const struct param *p;
+	struct rec_buf b = { NULL, 0, 0 };
+	struct session ps;
+	char num[64], *law;
+
+	ps = *s;
+	if (s->preset[0] != '\0' && (vp = veh_preset_find(s->preset)) != NULL) {
+		rec_adds(&b, "preset ");
+		rec_adds(&b, vp->name);
+		rec_adds(&b, "\n");
+		ps.veh = vp->p;
+	}
+	for (p = param_table; p->name != NULL; p++) {
+		/* After the preset, only what differs from it. */
+		if (p->vehicle && vp != NULL &&
+		    param_get(p, &ps) == param_get(p, s))
+			continue;
+		rec_num(num, sizeof num, param_get(p, s));
+		rec_adds(&b, "set ");
+		rec_adds(&b, p->name);
+		rec_adds(&b, " ");
+		rec_adds(&b, num);
+		if (*p->unit != '\0') {
+			rec_adds(&b, " ");
+			rec_adds(&b, p->unit);
+		}
+		rec_adds(&b, "\n");
+	}
+	law = lawtext_format(&s->law, 17);
+	rec_adds(&b, "law ");
+	rec_adds(&b, law);
+	rec_adds(&b, "\n");
+	free(law);
+	return (b.p);
+}
+
+/* Open path for appending, refusing what a transcript must not be. */
+static int
+rec_open(const char *path, char **cause)
+{
+	struct stat sb;
+	char *q;
+	int fd, flags;
+
+	q = policy_quote(path);
+#ifdef STEERLAB_FUZZING
+	(void)sb;
+	(void)fd;
+	(void)flags;
+	xasprintf(cause, "%s: file writes are compiled out of this build", q);
+	free(q);
+	return (-1);
+#else
+	if (*path == '\0') {
+		xasprintf(cause, "%s: not a file name", q);
+		free(q);
+		return (-1);
+	}
+	/* O_NONBLOCK: a FIFO must not hang the open; it is refused below. */
+	fd = open(path, O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW |
+	    O_NOCTTY | O_NONBLOCK | O_CLOEXEC, 0600);
+	if (fd == -1) {
+		if (errno == ELOOP)
+			xasprintf(cause, "%s is a symbolic link; steerlab does "
+			    "not write through links", q);
+		else if (errno == EISDIR)
+			xasprintf(cause, "%s is a directory", q);
+		else
+			xasprintf(cause, "%s: cannot open: %s", q,
+			    strerror(errno));
+		free(q);
+		return (-1);
+	}
+	if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+		xasprintf(cause, "%s is not a regular file", q);
+		goto fail;
+	}
+	if (sb.st_uid != geteuid()) {
+		xasprintf(cause, "%s belongs to another user", q);
+		goto fail;
+	}
+	if ((sb.st_mode & 077) != 0 && fchmod(fd, 0600) != 0) {
+		xasprintf(cause, "%s: cannot make it private: %s", q,
+		    strerror(errno));
+		goto fail;
+	}
+	if ((flags = fcntl(fd, F_GETFL)) == -1 ||
+	    fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == -1) {
+		xasprintf(cause, "%s: %s", q, strerror(errno));
+		goto fail;
+	}
+	free(q);
+	return (fd);
+
+fail:
+	close(fd);
+	free(q);
+	return (-1);
+#endif
+}
+
+int
+record_start(const struct session *s, const char *path, char **cause)
+{
+	struct rec_buf b = { NULL, 0, 0 };
+	const struct veh_preset *vp;
+	char when[64], *law, *state, *line;
+	int fd;
+
+	if (rec_fd != -1) {
+		line = policy_quote(rec_file);
+		xasprintf(cause, "already recording to %s (record off stops "
+		    "it)", line);
+		free(line);
+		return (-1);
+	}
+	if (policy_check_write(s, path, cause) != 0)
+		return (-1);
+	if ((fd = rec_open(path, cause)) == -1)
+		return (-1);
+
+	rec_time(when, sizeof when);
+	law = lawtext_format(&s->law, 4);
+	vp = s->preset[0] != '\0' ? veh_preset_find(s->preset) : NULL;
+	xasprintf(&line, "## %s transcript, started %s\n", PACKAGE_STRING,
+	    when);
+	rec_adds(&b, line);
+	free(line);
+	if (vp != NULL)
+		xasprintf(&line, "## car: %s (%s)\n", vp->name, vp->desc);
+	else
+		xasprintf(&line, "## car: edited (no preset)\n");
+	rec_adds(&b, line);
+	free(line);
+	xasprintf(&line, "## law: %s\n", law);
+	rec_adds(&b, line);
+	free(line);
+	free(law);
+	rec_adds(&b, "## Replay it with steerlab -f FILE: each command prints "
+	    "its \"# \" lines;\n## \"#! \" lines are errors.  The state "
+	    "recording began in:\n");
+	state = record_state_commands(s);
+	rec_adds(&b, state);
+	free(state);
+
+	rec_fd = fd;
+	rec_file = xstrdup(path);
+	rec_ncmd = 0;
+	rec_width = 0;
+	if (rec_flush(&b, cause) != 0) {
+		rec_close();
+		free(b.p);
+		return (-1);
+	}
+	free(b.p);
+	return (0);
+}
+
+int
+record_stop(char **cause)
+{
+	struct rec_buf b = { NULL, 0, 0 };
+	char when[64], *line;
+	int rv;
+
+	if (rec_fd == -1) {
+		xasprintf(cause, "no transcript is being kept");
+		return (-1);
+	}
+	rec_time(when, sizeof when);
+	xasprintf(&line, "## stopped %s after %d command%s\n", when,
+	    rec_ncmd, rec_ncmd == 1 ? "" : "s");
+	rec_adds(&b, line);
+	free(line);
+	rv = rec_flush(&b, cause);
+	free(b.p);
+	rec_close();
+	return (rv);
+}
+
+const char *
+record_path(void)
+{
+	return (rec_file);
+}
+
+int
+record_count(void)
+{
+	return (rec_ncmd);
+}
+
+void
+record_skip(void)
+{
+	rec_skip = 1;
+}
+
+/* struct out's write for the tee: pass on, and keep a copy. */
+static void
+rec_tee_write(void *ctx, const char *s, size_t len)
+{
+	struct record_cmd *rc = ctx;
+
+	out_write(rc->o, s, len);
+	rec_add(&rec_out, s, len);
+}
+
+struct out *
+record_enter(struct record_cmd *rc, struct out *o)
+{
+	rc->o = o;
+	rc->top = rec_depth++ == 0 && rec_fd != -1;
+	if (!rc->top)
+		return (o);
+	rec_skip = 0;
+	rec_out.len = 0;
+	rc->tee.write = rec_tee_write;
+	rc->tee.ctx = rc;
+	rc->tee.ascii = o != NULL ? o->ascii : 0;
+	rc->tee.width = o != NULL ? o->width : 80;
+	return (&rc->tee);
+}
+
+void
+record_leave(struct record_cmd *rc, int argc, char **argv,
+    const char *error)
+{
+	struct rec_buf b = { NULL, 0, 0 };
+	char *cause = NULL, *line;
+	int i;
+
+	rec_depth--;
+	if (!rc->top || rec_fd == -1 || rec_skip || argc < 1) {
+		rec_skip = 0;
+		return;
+	}
+	if (rc->tee.width != rec_width || rc->tee.ascii != rec_ascii) {
+		xasprintf(&line, "## plots: %d columns, %s\n", rc->tee.width,
+		    rc->tee.ascii ? "ASCII" : "UTF-8");
+		rec_adds(&b, line);
+		free(line);
+		rec_width = rc->tee.width;
+		rec_ascii = rc->tee.ascii;
+	}
+	for (i = 0; i < argc; i++) {
+		if (i > 0)
+			rec_adds(&b, " ");
+		rec_add_word(&b, argv[i]);
+	}
+	rec_adds(&b, "\n");
+	rec_add_lines(&b, rec_out.p, rec_out.len, "# ", "#");
+	if (error != NULL)
+		rec_add_lines(&b, error, strlen(error), "#! ", "#!");
+	rec_out.len = 0;
+	if (rec_flush(&b, &cause) != 0) {
+		out_printf(rc->o, "record: %s; the transcript stops here\n",
+		    cause);
+		free(cause);
+		rec_close();
+	} else
+		rec_ncmd++;
+	free(b.p);
+}

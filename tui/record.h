@@ -1,0 +1,74 @@
+/*
+ * record.h -- transcripts: every command a student runs, with its output
+ * and its plots, in a file that steerlab -f replays.
+ *
+ * A transcript is a command file.  It starts with a header of "## "
+ * comment lines (the car, the law, the time, where plots are drawn) and
+ * the commands that set up the state recording began in, so that a
+ * replay starts from the same state.  Then each command follows as a
+ * line that can be typed again, its output as comment lines ("# " and
+ * the line, or "#" alone for an empty one) and, if it failed, its error
+ * as "#! " lines.  Replayed with steerlab -f, the commands print what the
+ * "# " lines hold.
+ *
+ * The file is opened once (O_APPEND, O_NOFOLLOW, mode 0600: an existing
+ * transcript is added to, never truncated; a symbolic link, a directory
+ * or another user's file is refused) and each command is written with
+ * one write() as soon as it has run, so a hang-up loses nothing.
+ *
+ * cmd_run() calls record_enter() and record_leave() around every command;
+ * only commands run at the top (not those a lesson or another command
+ * runs) are written, the output of the inner ones being part of the
+ * outer one's.  There is one transcript per process.
+ */
+
+#ifndef STEERLAB_RECORD_H
+#define STEERLAB_RECORD_H
+
+#include "out.h"
+#include "session.h"
+
+/*
+ * Start a transcript in path: checks restricted mode, opens the file and
+ * writes the header and the state of s.  Fails if a transcript is
+ * already being kept.  0, or -1 with *cause allocated.
+ */
+int	record_start(const struct session *, const char *path, char **cause);
+/* Stop the transcript, with a closing comment; -1 if none was kept. */
+int	record_stop(char **cause);
+/* The transcript's path, or NULL when none is kept. */
+const char *record_path(void);
+/* The number of commands written to the transcript so far. */
+int	record_count(void);
+
+/* What record_enter() keeps for record_leave() about one command. */
+struct record_cmd {
+	struct out	 tee;	/* writes to the caller's out and the transcript */
+	struct out	*o;	/* the caller's out */
+	int		 top;	/* a top-level command, recorded */
+};
+
+/*
+ * Before a command runs: returns the out the command must write to (o
+ * itself, or a tee that also captures the output for the transcript).
+ */
+struct out	*record_enter(struct record_cmd *, struct out *o);
+/*
+ * After it ran: write the command (argv, quoted so that it parses the
+ * same), its output and, if error is not NULL, the error to the
+ * transcript.  A failure to write ends the transcript with a message on
+ * the command's out.
+ */
+void	record_leave(struct record_cmd *, int argc, char **argv,
+	    const char *error);
+/* The command being run is not to be written (record itself). */
+void	record_skip(void);
+
+/*
+ * The commands that put a fresh session in the state of s (preset or
+ * vehicle, u, df, law), one per line with numbers that read back
+ * exactly; allocated.
+ */
+char	*record_state_commands(const struct session *);
+
+#endif /* STEERLAB_RECORD_H */
