@@ -217,7 +217,10 @@ enum resp_var {
  * det A so that it stays finite at u_crit.  A delayed rear step is the
  * same response shifted; a lagged one adds the exact response to
  * e^{-t/lag}.  Values at t = 0 (and at the delay) are those just after
- * the step.
+ * the step.  An unstable response grows as e^{lre[0] t}; so that it is
+ * never Inf or NaN it is held at its value at tmax = 600 / lre[0] (a
+ * growth of e^600), far beyond any plotted range unless the car diverges
+ * at hundreds per second.
  */
 struct resp {
 	double	u, df, dr;		/* speed [m/s], step amplitudes [rad], dr = k df */
@@ -229,6 +232,7 @@ struct resp {
 	double	xss[2];			/* steady state of beta, r, if has_ss */
 	int	stable;			/* both eigenvalues in the left half plane */
 	int	has_ss;			/* a steady state exists (stable) */
+	double	tmax;			/* responses held beyond: growth e^600 [s] */
 	/* the library's: */
 	double	s, p, det;		/* tr A / 2, s^2 - det A, det A */
 	double	mu;			/* -1 / lag, or 0 */

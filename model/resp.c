@@ -155,6 +155,8 @@ ev(const struct resp *rp, double t, int left, double x[2], double xd[2],
 
 	if (t < 0)
 		t = 0;
+	if (t > rp->tmax)
+		t = rp->tmax;
 	mx_exp(rp->s, rp->p, t, &ec, &es);
 	mx_int(rp, t, 0, ec, es, &gm, &gd);
 	comb(gm, gd, rp->b0, rp->pb0, x);
@@ -229,6 +231,7 @@ resp_init(struct resp *rp, const struct veh_params *v, const struct law *l,
 	sys_eig(&sy, rp->lre, rp->lim);
 	rp->stable = sys_stable(&sy);
 	rp->has_ss = rp->stable;
+	rp->tmax = rp->lre[0] > 0 ? 600 / rp->lre[0] : HUGE_VAL;
 	rp->xss[0] = rp->xss[1] = 0;
 	if (rp->has_ss)
 		sys_steady(&sy, df, rp->dr, rp->xss);
@@ -402,11 +405,25 @@ resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
     double *r, double *Ay)
 {
 	struct gridseg	g;
-	double		*out[3], x[2], xd[2], xdd[2], b[2], pb[2], e;
-	size_t		isw;
+	double		*out[3], x[2], xd[2], xdd[2], b[2], pb[2], e, hb, hr, ha;
+	size_t		isw, i, nall;
 
 	if (n == 0)
 		return;
+	/* Beyond tmax the response is held (see struct resp). */
+	nall = n;
+	if ((double)(n - 1) * dt > rp->tmax) {
+		n = (size_t)floor(rp->tmax / dt) + 1;
+		resp_at(rp, rp->tmax, &hb, &hr, &ha);
+		for (i = n; i < nall; i++) {
+			if (beta != NULL)
+				beta[i] = hb;
+			if (r != NULL)
+				r[i] = hr;
+			if (Ay != NULL)
+				Ay[i] = ha;
+		}
+	}
 	out[0] = beta;
 	out[1] = r;
 	out[2] = Ay;
