@@ -379,8 +379,9 @@ test_ucrit(void)
 	struct resp		rp;
 	struct mdl_opt		o;
 	const char		*why = "";
+	static double		gb[2501], gr[2501], ga[2501];
 	double			uc, t, b, r, a;
-	int			finite;
+	int			finite, i;
 
 	v = preset("oversteer");
 	l = mklaw(LAW_FRONT, 0);
@@ -411,6 +412,17 @@ test_ucrit(void)
 		finite &= isfinite(b) && isfinite(r) && isfinite(a);
 	}
 	tap_ok(finite && !rp.has_ss, "responses stay finite at and above u_crit");
+	/* a car diverging at hundreds per second: held, never Inf or NaN */
+	l.kr = -0.9;
+	resp_init(&rp, &T1, &l, 90, DEG, &why);
+	resp_grid(&rp, 0.001, 2501, gb, gr, ga);
+	finite = rp.lre[0] > 280 && rp.tmax < 2.5;
+	for (i = 0; i < 2501; i++)
+		finite &= isfinite(gb[i]) && isfinite(gr[i]) && isfinite(ga[i]);
+	resp_at(&rp, 10, &b, &r, &a);
+	tap_ok(finite && isfinite(b) && isfinite(r) && isfinite(a) &&
+	    r == gr[2500], "growth at %.0f/s: held beyond tmax = %.2f s, finite",
+	    rp.lre[0], rp.tmax);
 }
 
 /* A feed-forward k does not move the eigenvalues; feedback does. */
