@@ -413,10 +413,10 @@ test_ucrit(void)
 	}
 	tap_ok(finite && !rp.has_ss, "responses stay finite at and above u_crit");
 	/* a car diverging at hundreds per second: held, never Inf or NaN */
-	l.kr = -0.9;
-	resp_init(&rp, &T1, &l, 90, DEG, &why);
-	resp_grid(&rp, 0.001, 2501, gb, gr, ga);
-	finite = rp.lre[0] > 280 && rp.tmax < 2.5;
+	l.kr = -3;
+	resp_init(&rp, &T1, &l, 10, DEG, &why);
+	resp_grid(&rp, 0.004, 2501, gb, gr, ga);
+	finite = rp.lre[0] > 100 && rp.tmax < 10;
 	for (i = 0; i < 2501; i++)
 		finite &= isfinite(gb[i]) && isfinite(gr[i]) && isfinite(ga[i]);
 	resp_at(&rp, 10, &b, &r, &a);
