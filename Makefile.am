@@ -27,7 +27,8 @@ TUI_PLOT_SRC = \
 TUI_SCREEN_SRC = \
 	tui/screen.c tui/screen.h tui/screen-cmdline.c tui/crt.c tui/crt.h \
 	tui/view.h tui/view-panel.c tui/view-readout.c tui/view-plot.c \
-	tui/view-narr.c
+	tui/view-narr.c \
+	tui/view-bode.c
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h tui/cmd-lesson.c
 TUI_STATE_SRC = \
@@ -53,7 +54,10 @@ dist_pkgdata_DATA = \
 	lessons/06-speeds.lesson \
 	lessons/07-response-time.lesson \
 	lessons/08-figures.lesson \
-	lessons/09-feedforward.lesson
+	lessons/09-feedforward.lesson \
+	lessons/10-phase-lag.lesson \
+	lessons/11-delay.lesson \
+	lessons/12-feedback.lesson
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model

@@ -4,7 +4,7 @@
  *
  * The screen is tiled into panes (see view.h): a title bar, the
  * parameter panel and the law chooser with the readouts on top, the two
- * step-response plots below, the narration of a lesson when one is
+ * step-response plots below (or, after b, the Bode plots), the narration of a lesson when one is
  * playing, and the status line, which is also the ':' line.  The loop
  * sleeps in crt_wait() until a key or a signal, handles every key that
  * has arrived, and then draws one frame: only the panes marked dirty are
@@ -59,6 +59,9 @@ static const char scr_help_text[] =
     "  r  R            show or hide the front-steer reference curves\n"
     "  p  P            pin the current curves to compare the next change\n"
     "                  with them; again to unpin\n"
+    "  b  B            switch the plots between the step responses and\n"
+    "                  Bode plots: gain and phase of r/df and Ay/df,\n"
+    "                  0.1 to 10 Hz\n"
     "  Ctrl-L          repaint the whole screen\n"
     "  ?  F1           this help\n"
     "\n"
@@ -544,10 +547,16 @@ scr_frame(struct scr *scr)
 			view_info_draw(scr, pw);
 			break;
 		case PANE_PLOT_R:
-			view_plot_draw(scr, pw, RESP_R);
+			if (scr->bode)
+				view_bode_draw(scr, pw, 0);
+			else
+				view_plot_draw(scr, pw, RESP_R);
 			break;
 		case PANE_PLOT_AY:
-			view_plot_draw(scr, pw, RESP_AY);
+			if (scr->bode)
+				view_bode_draw(scr, pw, 1);
+			else
+				view_plot_draw(scr, pw, RESP_AY);
 			break;
 		case PANE_NARR:
 			view_narr_draw(scr, pw);
@@ -918,6 +927,15 @@ scr_key(struct scr *scr, int c)
 		scr->show_ref = !scr->show_ref;
 		scr_set_status(scr, 0, "front-steer reference %s",
 		    scr->show_ref ? "shown" : "hidden");
+		scr_mark(scr, PANE_PLOT_R);
+		scr_mark(scr, PANE_PLOT_AY);
+		break;
+	case 'b':
+	case 'B':
+		scr->bode = !scr->bode;
+		scr_set_status(scr, 0, "%s", scr->bode ? "Bode plots: gain and "
+		    "phase of r/df and Ay/df, 0.1 to 10 Hz (b: step responses)" :
+		    "step responses (b: Bode plots)");
 		scr_mark(scr, PANE_PLOT_R);
 		scr_mark(scr, PANE_PLOT_AY);
 		break;

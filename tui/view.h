@@ -65,6 +65,7 @@ struct scr {
 	int			 rsel;		/* selected readout */
 
 	int			 show_ref;	/* draw the front-steer reference */
+	int			 bode;		/* the plots show the frequency response */
 	int			 pinned;	/* a pinned curve exists */
 	struct resp		 pin;		/* the pinned response */
 	struct scr_key		 drawn;		/* state the panes show */
@@ -122,6 +123,12 @@ void	view_readout_explain(struct scr *);
 /* view-plot.c: the step responses. */
 void	view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
 int	view_plot_pin(struct scr *);
+
+/* view-bode.c: the frequency response, and drawing a rendered plot. */
+struct plot_grid;
+void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
+void	view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
+	    const attr_t *role, int nseries);
 
 /* view-narr.c: lesson narration. */
 void	view_narr_draw(struct scr *, struct scr_pane_win *);

@@ -1,0 +1,195 @@
+/*
+ * view-bode.c -- the frequency response of yaw rate and lateral
+ * acceleration to front steer, drawn live in place of the step
+ * responses: the gain of r/df and Ay/df in one pane, their phase in the
+ * other, from 0.1 to 10 Hz on a logarithmic axis.
+ *
+ * Every point comes from freq_at(), the closed form of (7) with the
+ * law's rear path (delay, lag, feedback included).  Under the current
+ * law goes the front-steer response of the same car at the same speed,
+ * as in the step plots, while the reference is shown.  Phases are
+ * unwrapped from the lowest frequency up, on a grid fine enough that a
+ * rear delay of LAW_DELAY_MAX turns the phase by well under half a turn
+ * from one sample to the next.  The phase pane's note gives the phase
+ * lags at the readouts' frequency, which show calls lag_r and lag_Ay.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "plot.h"
+#include "util.h"
+#include "view.h"
+
+#define BODE_PTS	1025	/* frequencies per curve */
+#define BODE_FLO	0.1	/* band [Hz] */
+#define BODE_FHI	10.0
+#define BODE_RAD2DEG	(180.0 / 3.14159265358979323846)
+
+enum { BODE_R, BODE_AY, BODE_REF_R, BODE_REF_AY, BODE_N };
+
+/* Samples shared by both panes; each pane fills them in turn. */
+static double	bode_f[BODE_PTS];
+static double	bode_y[BODE_N][BODE_PTS];
+
+/* Make a phase curve in degrees continuous: no jumps of 360 between samples. */
+static void
+bode_unwrap(double *v, size_t n)
+{
+	size_t i;
+
+	for (i = 1; i < n; i++) {
+		if (!isfinite(v[i]) || !isfinite(v[i - 1]))
+			continue;
+		v[i] -= 360.0 * floor((v[i] - v[i - 1] + 180.0) / 360.0);
+	}
+}
+
+/*
+ * Fill yr, yay with the gain in dB of r/df [1/s] and Ay/df [g/deg], or
+ * with their phase [deg], for law l over the band; -1 with *why if the
+ * model refuses the state.
+ */
+static int
+bode_sample(const struct session *s, const struct law *l, int phase,
+    double *yr, double *yay, const char **why)
+{
+	struct freq_point fp;
+	double rg, ag;
+	size_t i;
+
+	for (i = 0; i < BODE_PTS; i++) {
+		if (freq_at(&s->veh, l, s->u, s->df, bode_f[i], &fp, why) != 0)
+			return (-1);
+		if (phase) {
+			yr[i] = fp.r_phase * BODE_RAD2DEG;
+			yay[i] = fp.ay_phase * BODE_RAD2DEG;
+			continue;
+		}
+		rg = fp.r_gain;
+		ag = fp.ay_gain / MDL_G / BODE_RAD2DEG;
+		yr[i] = rg > 0.0 ? 20.0 * log10(rg) : NAN;
+		yay[i] = ag > 0.0 ? 20.0 * log10(ag) : NAN;
+	}
+	if (phase) {
+		bode_unwrap(yr, BODE_PTS);
+		bode_unwrap(yay, BODE_PTS);
+	}
+	return (0);
+}
+
+void
+view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
+    const attr_t *role, int nseries)
+{
+	const char *p, *run;
+	int row, col, owner, len;
+
+	for (row = 0; row < g->height && row < pw->h; row++) {
+		p = g->line[row];
+		wmove(pw->win, row, 0);
+		col = 0;
+		while (*p != '\0' && col < g->width && col < pw->w) {
+			owner = g->owner[row * g->width + col];
+			run = p;
+			do {
+				len = 1;
+				if ((unsigned char)*p >= 0xc0)
+					while (((unsigned char)p[len] & 0xc0) ==
+					    0x80)
+						len++;
+				p += len;
+				col++;
+			} while (*p != '\0' && col < g->width && col < pw->w &&
+			    g->owner[row * g->width + col] == owner);
+			wattrset(pw->win, owner == 0 || owner > nseries ?
+			    crt_attr(CRT_FRAME) : role[owner - 1]);
+			waddnstr(pw->win, run, (int)(p - run));
+		}
+	}
+}
+
+void
+view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
+{
+	struct session *s = scr->s;
+	struct plot_spec spec;
+	struct plot_grid g;
+	struct law front;
+	const char *why;
+	char *cause, note[128];
+	attr_t role[PLOT_MAX_SERIES];
+	size_t i;
+	int have_ref;
+
+	werase(pw->win);
+	for (i = 0; i < BODE_PTS; i++)
+		bode_f[i] = BODE_FLO * pow(BODE_FHI / BODE_FLO,
+		    (double)i / (BODE_PTS - 1));
+	if (bode_sample(s, &s->law, phase, bode_y[BODE_R], bode_y[BODE_AY],
+	    &why) != 0) {
+		wattrset(pw->win, crt_attr(CRT_ERROR));
+		mvwprintw(pw->win, pw->h / 2, 1, "no frequency response: ");
+		crt_addstr(pw->win, why, pw->w - 25);
+		return;
+	}
+	law_init(&front, LAW_FRONT);
+	/* A front law with feedback differs from the reference too. */
+	have_ref = scr->show_ref && (s->law.kind != LAW_FRONT ||
+	    s->law.kr != 0.0) && bode_sample(s, &front, phase, bode_y[BODE_REF_R],
+	    bode_y[BODE_REF_AY], &why) == 0;
+
+	memset(&spec, 0, sizeof spec);
+	spec.width = pw->w;
+	spec.height = pw->h;
+	spec.ascii = scr->ascii;
+	spec.xlog = 1;
+	spec.xlabel = "f [Hz]";
+	if (phase) {
+		spec.title = "phase of r/df, Ay/df";
+		spec.ylabel = "phase [deg]";
+	} else {
+		spec.title = "gain of r/df, Ay/df";
+		spec.ylabel = "dB";
+	}
+	spec.series[0] = (struct plot_series){ bode_f, bode_y[BODE_R],
+	    BODE_PTS, "r" };
+	role[0] = crt_attr(CRT_CURVE);
+	spec.series[1] = (struct plot_series){ bode_f, bode_y[BODE_AY],
+	    BODE_PTS, "Ay" };
+	role[1] = crt_attr(CRT_PIN);
+	spec.nseries = 2;
+	if (have_ref) {
+		spec.series[2] = (struct plot_series){ bode_f,
+		    bode_y[BODE_REF_R], BODE_PTS, "front r" };
+		spec.series[3] = (struct plot_series){ bode_f,
+		    bode_y[BODE_REF_AY], BODE_PTS, "front Ay" };
+		role[2] = role[3] = crt_attr(CRT_REF);
+		spec.nseries = 4;
+	}
+	if (s->ro_ok && !s->ro.stable) {
+		snprintf(note, sizeof note, "UNSTABLE: no steady sinusoidal "
+		    "response");
+		spec.note = note;
+	} else if (s->ro_ok && phase) {
+		snprintf(note, sizeof note, "lag at %g Hz: r %.1f, Ay %.1f deg",
+		    s->ro.f_lag, s->ro.lag_r * BODE_RAD2DEG,
+		    s->ro.lag_Ay * BODE_RAD2DEG);
+		spec.note = note;
+	} else if (!phase)
+		spec.note = "r/df in 1/s, Ay/df in g/deg";
+
+	if (plot_render(&spec, &g, &cause) != 0) {
+		wattrset(pw->win, crt_attr(CRT_ERROR));
+		mvwaddstr(pw->win, 0, 0, "");
+		crt_addstr(pw->win, cause, pw->w);
+		free(cause);
+		return;
+	}
+	view_grid_draw(pw, &g, role, spec.nseries);
+	plot_free(&g);
+}
