@@ -25,6 +25,10 @@
 #include "util.h"
 
 static volatile sig_atomic_t signals_got;
+static const struct session *signals_session;	/* last seen by signals_check */
+
+static void __attribute__((noreturn)) signals_finish(const struct session *,
+		    int, const char *);
 
 /* Record SIGHUP or SIGTERM; a second one ends the program. */
 static void
@@ -38,10 +42,30 @@ signals_handler(int sig)
 	signals_got = sig;
 }
 
+/*
+ * At exit, honour a signal that came too late for the loops to see: a
+ * hang-up often reaches the REPL as end of input first.
+ */
+static void
+signals_atexit(void)
+{
+	int sig;
+
+	if ((sig = signals_got) != 0 && signals_session != NULL)
+		signals_finish(signals_session, sig,
+		    sig == SIGHUP ? "hang-up" : "terminated");
+}
+
 void
 signals_init(void)
 {
+	static int registered;
 	struct sigaction sa, old;
+
+	if (!registered) {
+		atexit(signals_atexit);
+		registered = 1;
+	}
 
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);
@@ -74,13 +98,14 @@ signals_say(const char *what, const char *fmt, const char *arg)
 }
 
 /* Save s to the resume file, say so, and die of sig. */
-static void __attribute__((noreturn))
+static void
 signals_finish(const struct session *s, int sig, const char *what)
 {
 	struct sigaction sa;
 	sigset_t set;
 	char *cause, *path;
 
+	signals_session = NULL;		/* no second save from atexit */
 	if (fatal_cleanup != NULL)
 		fatal_cleanup();
 	if (statefile_save_resume(s, &cause) == 0) {
@@ -111,6 +136,7 @@ signals_check(const struct session *s)
 {
 	int sig;
 
+	signals_session = s;
 	if ((sig = signals_got) == 0)
 		return;
 	signals_finish(s, sig, sig == SIGHUP ? "hang-up" : "terminated");

@@ -9,7 +9,9 @@
  * interrupted (readline: from rl_signal_event_hook, and when readline()
  * returns NULL); it saves the session to the resume file and ends the
  * program with the signal.  A second SIGHUP or SIGTERM before the first
- * is handled ends the program at once.
+ * is handled ends the program at once.  A signal that arrives as the
+ * program leaves (a hang-up often shows up as end of input first) is
+ * handled at exit, for the session last passed to signals_check().
  */
 
 #ifndef STEERLAB_SIGNALS_H
