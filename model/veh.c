@@ -176,18 +176,34 @@ sys_eig(const struct sys *sy, double re[2], double im[2])
 	}
 }
 
+/*
+ * A sum that cancels to within round-off of the size of its terms is
+ * zero: the zero-sideslip law makes beta_ss vanish exactly in theory, and
+ * a residue of 1e-16 would otherwise be shown and divided by.
+ */
+static double
+snap(double sum, double size)
+{
+	return (fabs(sum) <= 1e-12 * size ? 0 : sum);
+}
+
 /* The steady state x = -A^-1 (bf df + br dr); -1 if A is singular. */
 int
 sys_steady(const struct sys *sy, double df, double dr, double x[2])
 {
-	double	b0, b1;
+	double	b0, b1, s0, s1;
 
 	if (sy->det == 0)
 		return (-1);
 	b0 = sy->bf[0] * df + sy->br[0] * dr;
 	b1 = sy->bf[1] * df + sy->br[1] * dr;
-	x[0] = -(sy->A[1][1] * b0 - sy->A[0][1] * b1) / sy->det;
-	x[1] = -(-sy->A[1][0] * b0 + sy->A[0][0] * b1) / sy->det;
+	/* |b| of each row, to tell a true zero (zero sideslip) from round-off */
+	s0 = fabs(sy->bf[0] * df) + fabs(sy->br[0] * dr);
+	s1 = fabs(sy->bf[1] * df) + fabs(sy->br[1] * dr);
+	x[0] = -snap(sy->A[1][1] * b0 - sy->A[0][1] * b1,
+	    fabs(sy->A[1][1]) * s0 + fabs(sy->A[0][1]) * s1) / sy->det;
+	x[1] = -snap(-sy->A[1][0] * b0 + sy->A[0][0] * b1,
+	    fabs(sy->A[1][0]) * s0 + fabs(sy->A[0][0]) * s1) / sy->det;
 	return (0);
 }
 

@@ -341,6 +341,7 @@ test_zs(void)
 	struct law		l;
 	struct resp		rp;
 	struct mdl_readouts	ro;
+	struct resp_metrics	m;
 	const char		*why = "";
 	double			b, u, c1, c2;
 	int			i;
@@ -351,6 +352,10 @@ test_zs(void)
 		resp_init(&rp, &T1, &l, u, DEG, &why);
 		resp_at(&rp, 40, &b, NULL, NULL);
 		tap_abs(b, 0, 1e-14, "zs, %g m/s: simulated beta_ss = 0", u);
+		resp_metrics(&rp, RESP_BETA, &m, &why);
+		tap_ok(m.ss.none == NULL && m.ss.value == 0 &&
+		    m.t90.none != NULL && m.overshoot.none != NULL,
+		    "zs, %g m/s: beta_ss is exactly 0, so no t90 or overshoot", u);
 	}
 	tap_rel(law_zs_k(&T1, 1e-4), -T1.b / T1.a, 1e-8, "zs: k -> -b/a as u -> 0");
 	tap_rel(law_zs_k(&T1, 1e5), 1 / veh_Q(&T1), 1e-6,
