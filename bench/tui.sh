@@ -21,7 +21,9 @@
 # /proc/PID/schedstat, read before the key and after its frame.  The
 # start-up time is shown less the harness's own (script starting /bin/sh,
 # which starts the program: about 1 ms), measured the same way with
-# printf in place of steerlab.
+# printf in place of steerlab, and as CPU time to the first frame (which
+# counts the /bin/sh that execs steerlab, a fraction of a ms), a figure
+# that a loaded machine disturbs far less than the wall clock.
 
 set -u
 
@@ -180,10 +182,12 @@ quit() {
 
 if [ "$mode" = startup ]; then
 	: >"$tmp/starts"
+	: >"$tmp/startcpu"
 	i=0
 	while [ "$i" -lt "$runs" ]; do
 		start || exit 1
 		first_frame_ms >>"$tmp/starts"
+		cpu_ns >>"$tmp/startcpu"
 		if [ "$i" = 0 ]; then
 			frame0=$(out_bytes)
 			hwm0=$(sed -n 's/^VmHWM:[[:space:]]*//p' "/proc/$pid/status")
@@ -205,6 +209,8 @@ if [ "$mode" = startup ]; then
 	    "$(echo "$total $harness" | awk '{ printf "%.2f", $1 - $2 }') ms" \
 	    "($total ms less $harness ms for script and sh to start it;" \
 	    "$frame0 bytes)"
+	echo "TUI at 80x24: CPU from exec to first finished frame, median of" \
+	    "$runs: $(median <"$tmp/startcpu" | awk '{ printf "%.2f", $1 / 1e6 }') ms"
 	echo "TUI at 80x24: peak memory (VmHWM) $hwm0 after start," \
 	    "$hwm1 after a change"
 	exit 0
