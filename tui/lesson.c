@@ -35,6 +35,7 @@
 #include "cmd.h"
 #include "fmt.h"
 #include "lesson.h"
+#include "progress.h"
 #include "util.h"
 
 #ifndef M_PI
@@ -193,6 +194,7 @@ void
 lesson_set_restricted(int on)
 {
 	lesson_restricted = on;
+	progress_set_restricted(on);
 }
 
 /* Append dir to a growing NULL-terminated list, unless it is empty. */
@@ -2645,8 +2647,8 @@ lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
 	struct evalctx c;
 	const struct item *it;
 	struct step *st;
-	char num[FMT_NUMLEN];
-	int j, failed = 0, rv, var;
+	char num[FMT_NUMLEN], res[PROGRESS_MAX_EXPECT + 1];
+	int j, failed = 0, rv, var, nres = 0, before;
 	double v;
 
 	free(l->error);
@@ -2672,7 +2674,11 @@ lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
 			}
 			break;
 		case IT_CMD:
+			before = failed;
 			rv = play_cmd(&c, it, o, "", &failed);
+			if (rv == 0 && play_is_expect(it->text) &&
+			    nres < PROGRESS_MAX_EXPECT)
+				res[nres++] = failed > before ? '-' : '+';
 			break;
 		case IT_LET:
 			if (expr_eval(&c, it->expr, &v) != 0) {
@@ -2691,6 +2697,8 @@ lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
 				failed++;
 				l->nfailed++;
 			}
+			if (rv >= 0 && nres < PROGRESS_MAX_EXPECT)
+				res[nres++] = rv == 0 ? '-' : '+';
 			rv = rv < 0 ? -1 : 0;
 			break;
 		case IT_FIGURE:
@@ -2708,9 +2716,15 @@ lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
 			break;
 		}
 		free(c.cause);
-		if (rv < 0)
+		if (rv < 0) {
+			res[nres] = '\0';
+			progress_mark(l->name, l->nsteps, i, PROGRESS_ERROR, res, o);
 			return (-1);
+		}
 	}
+	res[nres] = '\0';
+	progress_mark(l->name, l->nsteps, i, st->task >= 0 ? PROGRESS_RAN :
+	    PROGRESS_DONE, res, o);
 	return (failed);
 }
 
@@ -2743,6 +2757,8 @@ lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 	}
 	out_printf(o, "%s\n", done ? "Task done." : "Not yet: the task is "
 	    "not done.");
+	if (done)
+		progress_mark(l->name, l->nsteps, i, PROGRESS_DONE, NULL, o);
 	return (done ? 0 : 1);
 }
 
@@ -2773,7 +2789,7 @@ lesson_task_solve(struct lesson *l, int i, struct session *s, struct out *o)
 int
 lesson_list_main(struct out *o)
 {
-	char **names = lesson_names(), *cause;
+	char **names = lesson_names(), *cause, *desc;
 	struct lesson *l;
 	int i, rv = 0;
 
@@ -2791,7 +2807,11 @@ lesson_list_main(struct out *o)
 			rv = 1;
 			continue;
 		}
-		out_printf(o, "%-24s %s\n", names[i], l->title);
+		if ((desc = progress_describe(l->name, l->nsteps)) != NULL)
+			out_printf(o, "%-24s %s [%s]\n", names[i], l->title, desc);
+		else
+			out_printf(o, "%-24s %s\n", names[i], l->title);
+		free(desc);
 		lesson_free(l);
 	}
 	lesson_names_free(names);

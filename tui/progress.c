@@ -24,7 +24,11 @@
 #include "util.h"
 
 static struct progress	prog_mem;	/* the last progress seen */
+#ifdef STEERLAB_FUZZING
+static int		prog_restricted = 1;	/* no files in a fuzzed build */
+#else
 static int		prog_restricted;
+#endif
 static int		prog_warned;	/* a problem has been said */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
@@ -528,9 +532,13 @@ progress_describe(const char *name, int nsteps)
 
 	if (progress_summary(name, nsteps, &sum) != 0)
 		return (NULL);
-	xasprintf(&s, "%d/%d steps done, %d check%s passed, %d failed, %s "
-	    "step %d", sum.done, nsteps, sum.passed, sum.passed == 1 ? "" : "s",
-	    sum.failed, sum.done == nsteps ? "finished at" : "left at",
-	    sum.at + 1);
+	if (sum.done == nsteps)
+		xasprintf(&s, "finished: %d/%d steps done, %d/%d checks "
+		    "passed", sum.done, nsteps, sum.passed,
+		    sum.passed + sum.failed);
+	else
+		xasprintf(&s, "%d/%d steps done, %d/%d checks passed, at step "
+		    "%d", sum.done, nsteps, sum.passed, sum.passed + sum.failed,
+		    sum.at + 1);
 	return (s);
 }

@@ -106,7 +106,8 @@ int	progress_resume(const char *name, int nsteps);
 int	progress_summary(const char *name, int nsteps, struct progress_sum *);
 /*
  * A short allocated description for the lesson list ("3/7 steps done,
- * 12 checks passed, 1 failed, at step 4"), or NULL if never played.
+ * 12/13 checks passed, at step 4", or "finished: ..." when every step
+ * is done), or NULL if never played.
  */
 char	*progress_describe(const char *name, int nsteps);
 

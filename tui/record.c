@@ -176,6 +176,43 @@ rec_num(char *buf, size_t size, double v)
 	snprintf(buf, size, "%.17g", v);
 }
 
+/*
+ * The law as the law command takes it, with the fewest digits that give
+ * back the same law.
+ */
+static char *
+rec_law_text(const struct law *l)
+{
+	struct law back;
+	char *exact, *text, *copy, *w[2 * LAW_TABLE_MAX + 16], *p, *cause;
+	int digits, n, same;
+
+	exact = lawtext_format(l, 17);
+	for (digits = 6; digits < 17; digits++) {
+		text = lawtext_format(l, digits);
+		copy = xstrdup(text);
+		n = 0;
+		for (p = strtok(copy, " "); p != NULL &&
+		    n < (int)(sizeof w / sizeof w[0]); p = strtok(NULL, " "))
+			w[n++] = p;
+		same = 0;
+		cause = NULL;
+		if (p == NULL && lawtext_parse(n, w, &back, &cause) == 0) {
+			free(copy);
+			copy = lawtext_format(&back, 17);
+			same = strcmp(copy, exact) == 0;
+		}
+		free(cause);
+		free(copy);
+		if (same) {
+			free(exact);
+			return (text);
+		}
+		free(text);
+	}
+	return (exact);
+}
+
 char *
 record_state_commands(const struct session *s)
 {
@@ -208,7 +245,7 @@ record_state_commands(const struct session *s)
 		}
 		rec_adds(&b, "\n");
 	}
-	law = lawtext_format(&s->law, 17);
+	law = rec_law_text(&s->law);
 	rec_adds(&b, "law ");
 	rec_adds(&b, law);
 	rec_adds(&b, "\n");
@@ -235,6 +272,13 @@ rec_open(const char *path, char **cause)
 #else
 	if (*path == '\0') {
 		xasprintf(cause, "%s: not a file name", q);
+		free(q);
+		return (-1);
+	}
+	if (lstat(path, &sb) == 0 && !S_ISREG(sb.st_mode) &&
+	    !S_ISLNK(sb.st_mode)) {
+		xasprintf(cause, "%s is %s", q, S_ISDIR(sb.st_mode) ?
+		    "a directory" : "not a regular file");
 		free(q);
 		return (-1);
 	}
