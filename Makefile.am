@@ -64,9 +64,11 @@ MODEL_TESTS = tests/test_model
 TUI_TESTS = tests/test_plot \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
-	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh
+	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
+	tests/cli-beyond.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
-	tests/tui-signals.sh
+	tests/tui-signals.sh \
+	tests/tui-bode.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh

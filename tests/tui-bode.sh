@@ -1,0 +1,113 @@
+#!/bin/sh
+# tui-bode.sh -- the Bode view of the full screen in a real terminal: b
+# switches the plots to the gain and phase of r/df and Ay/df, the phase
+# lags it shows agree with freq in batch mode, they follow the law and
+# the parameters live, and b switches back.
+
+. "${srcdir:-.}/tests/lib.sh"
+. "$srcdir/tests/tmux.sh"
+
+# lags LAW: the phase lags of r and Ay at 1 Hz as freq prints them, to
+# one decimal as the screen shows them: "r 49.6, Ay 64.2".
+lags() {
+	"$STEERLAB" -c "law $1; freq 1 Hz" </dev/null |
+	    awk 'NR == 4 { printf "r %.1f, Ay %.1f\n", -$(NF-3), -$NF }'
+}
+
+tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
+tui_start xterm-256color C.UTF-8
+tui_wait 'K +2\.64[0-9]* deg/g'
+ok $? "the screen starts with the step responses"
+
+tui_keys b
+tui_wait 'gain of r/df' && tui_wait 'phase of r/df'
+ok $? "b shows the gain and phase of r/df and Ay/df"
+tui_rows 13 23 >"$T/bode0"
+! grep -q 'yaw rate r' "$T/bode0" && ! grep -q 'lateral acceleration Ay' "$T/bode0"
+ok $? "the step responses give way to the Bode plots"
+grep -Eq '0\.1 .* 1 .* 10' "$T/bode0" && grep -q 'f \[Hz\]' "$T/bode0"
+ok $? "the frequency axis runs from 0.1 to 10 Hz, labelled by decade"
+grep -Eq '⣀|⠉|⠒|⠤|⠁|⢀' "$T/bode0"
+ok $? "the curves are drawn in braille"
+
+want=$(lags front)
+tui_wait "lag at 1 Hz: $want deg"
+ok $? "front steer: the lags shown are freq's ($want)"
+
+# A law with a delay: the lags follow, and front steer is drawn beneath.
+tui_keys :
+tui_type 'law const 0.3 delay 0.1'
+want=$(lags 'const 0.3 delay 0.1')
+tui_wait "lag at 1 Hz: $want deg"
+ok $? "law const 0.3 delay 0.1: the lags follow ($want)"
+grep -q 'front r' "$T/screen" && grep -q 'front Ay' "$T/screen"
+ok $? "the front-steer reference is drawn under the law"
+
+# The phase law: the two lags are equal.
+tui_keys :
+tui_type 'law phase'
+tui_wait 'lag at 1 Hz: r [0-9.]+, Ay [0-9.]+ deg' && tui_wait '(^|[ │|])k +0\.095'
+ok $? "law phase: k = 0.095 in the readouts"
+lr=$(sed -n 's/.*lag at 1 Hz: r \([0-9.]*\), Ay \([0-9.]*\) deg.*/\1 \2/p' "$T/screen")
+set -- $lr
+[ -n "$1" ] && [ "$1" = "$2" ]
+ok $? "law phase: r and Ay lag equally at 1 Hz ($lr)"
+
+# Feedback moves the poles: the readouts and the plots change together.
+tui_keys :
+tui_type 'law front feedback 0.1'
+want=$(lags 'front feedback 0.1')
+tui_wait "lag at 1 Hz: $want deg" && tui_wait '(ωn|wn) +6\.678 rad/s'
+ok $? "law front feedback 0.1: the lags ($want) and the new natural frequency"
+tui_keys :
+tui_type 'law front feedback -0.3'
+tui_wait 'UNSTABLE: no steady sinusoidal response'
+ok $? "an unstable closed loop is flagged on the Bode plot"
+
+# A parameter changed with the keys redraws the Bode plots.
+tui_keys :
+tui_type 'law zs'
+tui_wait '\[zs\]'
+tui_rows 13 23 >"$T/zs0"
+tui_keys v j '>'
+tui_wait 'a +1\.213 m'
+tui_rows 13 23 >"$T/zs1"
+! cmp -s "$T/zs0" "$T/zs1"
+ok $? "a coarse step of a redraws the Bode plots"
+
+# The keys are in the help, and b goes back.
+tui_keys '?'
+tui_wait 'steerlab keys'
+tui_keys PageDown
+tui_wait 'b +B +switch the plots between the step responses' &&
+    grep -q 'Bode plots: gain and phase of r/df and Ay/df' "$T/screen"
+ok $? "the help lists b and the Bode plots"
+tui_keys Escape
+tui_wait_not 'steerlab keys'
+tui_keys b
+tui_wait 'yaw rate r' && tui_wait 'lateral acceleration Ay'
+ok $? "b again brings the step responses back"
+tui_wait_not 'gain of r/df'
+ok $? "and the Bode plots go"
+tui_keys q
+tui_wait 'quit anyway'
+tui_keys y
+tui_wait '^tui-test\$ *$'
+tui_sane
+ok $? "the terminal is sane after quitting"
+
+# Plain ASCII: the Bode view in the C locale.
+tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
+tui_start xterm C
+tui_wait 'K +2\.64[0-9]* deg/g'
+tui_keys b
+tui_wait 'gain of r/df' && tui_wait 'lag at 1 Hz'
+ok $? "b shows the Bode plots in the C locale"
+! LC_ALL=C grep -q '[^ -~]' "$T/screen"
+ok $? "and the screen is plain ASCII"
+tui_keys q
+tui_wait '^tui-test\$ *$'
+ok $? "q quits from the Bode view"
+tm kill-server 2>/dev/null
+
+tap_done
