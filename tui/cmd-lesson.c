@@ -13,6 +13,7 @@
 
 #include "cmd.h"
 #include "lesson.h"
+#include "progress.h"
 #include "util.h"
 
 static enum cmd_retval	cmd_lesson_exec(struct session *, int, char **,
@@ -168,8 +169,13 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 		return (CMD_ERROR);
 	cl_stop(o);
 	cl_cur = l;
-	cl_step = 0;
+	cl_busy = 1;
+	cl_step = progress_resume_lesson(l, s);
+	cl_busy = 0;
 	out_printf(o, "Lesson %s: %s (%d steps)\n", lesson_name(l),
 	    lesson_title(l), lesson_nsteps(l));
+	if (cl_step > 0)
+		out_printf(o, "Resuming at step %d, where you left it (lesson "
+		    "back goes back).\n", cl_step + 1);
 	return (cl_play(s, o, cause));
 }

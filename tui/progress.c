@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lesson.h"
 #include "policy.h"
 #include "progress.h"
 #include "statefile.h"
@@ -346,6 +347,13 @@ prog_read(struct progress *p, const char *path, char **cause)
 		free(q);
 		return (-1);
 	}
+	if (S_ISLNK(sb.st_mode)) {
+		q = policy_quote(path);
+		xasprintf(cause, "%s is a symbolic link; steerlab does not "
+		    "follow links in its state directory", q);
+		free(q);
+		return (-1);
+	}
 	if (statefile_read(path, PROGRESS_MAX, &buf, &len, cause) != 0)
 		return (-1);
 	rv = progress_parse(p, path, buf, len, cause);
@@ -541,4 +549,22 @@ progress_describe(const char *name, int nsteps)
 		    "%d", sum.done, nsteps, sum.passed, sum.passed + sum.failed,
 		    sum.at + 1);
 	return (s);
+}
+
+int
+progress_resume_lesson(struct lesson *l, struct session *s)
+{
+	struct out quiet;
+	int at, i;
+
+	memset(&quiet, 0, sizeof quiet);
+	at = progress_resume(lesson_name(l), lesson_nsteps(l));
+	for (i = 0; i < at; i++) {
+		if (lesson_step_run(l, i, s, &quiet) < 0)
+			break;
+		if (lesson_step_task(l, i) &&
+		    lesson_task_solve(l, i, s, &quiet) != 0)
+			break;
+	}
+	return (i);
 }

@@ -31,6 +31,9 @@
 #define STEERLAB_PROGRESS_H
 
 #include "out.h"
+#include "session.h"
+
+struct lesson;
 
 #define PROGRESS_VERSION	1
 #define PROGRESS_FILE		"progress"	/* in the state directory */
@@ -98,6 +101,14 @@ int	progress_mark(const char *name, int nsteps, int step,
  * number of steps now, or was finished (every step done).
  */
 int	progress_resume(const char *name, int nsteps);
+
+/*
+ * Take lesson l up to the step it resumes at (progress_resume()): play
+ * the steps before it, and do their tasks the lesson's way, with no
+ * output, so that s is in the state the lesson had built there.
+ * Returns that step (0-based; 0 to start afresh).
+ */
+int	progress_resume_lesson(struct lesson *l, struct session *s);
 
 /*
  * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it

@@ -1,0 +1,141 @@
+#!/bin/sh
+# progress.sh -- lesson progress in the state directory: which steps are
+# done and which expectations passed survive a restart, the lesson list
+# shows them, a lesson resumes where it was left, a damaged file is
+# survived, and restricted mode writes nothing.
+
+. "${srcdir:-.}/tests/lib.sh"
+
+cd "$T" || exit 1
+P=$XDG_STATE_HOME/steerlab/progress
+D=$T/lessons
+mkdir -p "$D"
+
+# A scratch lesson: a step with two checks (the second wrong), a step
+# with a task, and a last step.
+cat >"$D/scratch.lesson" <<'LESSON'
+title: a scratch lesson for progress
+== One
+> preset table1
+expect (11): K == Wf/Caf_eff - Wr/Car_eff within 1e-6%
+expect: u == 99 within 0.1%
+---
+== Two
+> set u 20
+task: set the speed to 30 m/s
+until: u == 30 within 0.01
+solution: set u 30
+---
+== Three
+expect: u == 30 within 0.01
+LESSON
+L="--lesson-dir $D"
+
+# Play the first step only, at the prompt's lesson command.
+run $L -c 'lesson scratch'
+check "setup: the first step plays" has "--- scratch, step 1 of 3"
+check "progress: the file is written, mode 0600" \
+    [ "$(stat -c %a "$P" 2>/dev/null)" = 600 ]
+check "progress: the first line names the format" \
+    [ "$(head -n 1 "$P")" = "steerlab-progress 1" ]
+grep -qx 'lesson scratch 3 1' "$P" && grep -qx 'step scratch 1 done +-' "$P"
+ok $? "progress: step 1 is done, its first check passed and its second failed"
+
+# A restart sees it.
+run $L --list-lessons
+has "scratch                  a scratch lesson for progress [1/3 steps done, 1/2 checks passed, at step 1]"
+ok $? "--list-lessons shows the progress after a restart"
+[ "$(printf '%s\n' "$out" | grep -c '\[')" -eq 1 ]
+ok $? "--list-lessons shows progress only for lessons played"
+
+# Move on to the task step, leave it undone, restart: the lesson resumes
+# there, with the state the earlier steps built.
+run $L -c 'lesson scratch; lesson next; set M 1500'
+grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 ran .' "$P"
+ok $? "progress: the task step is played but not done"
+run $L -c 'lesson scratch; show u M'
+has "Resuming at step 2, where you left it" && has "--- scratch, step 2 of 3"
+ok $? "a lesson resumes where it was left"
+has "u = 20 m/s" && has "M = 1360 kg"
+ok $? "a resumed lesson has the state its earlier steps built"
+
+# Doing the task marks the step done; the last step finishes the lesson.
+run $L -c 'lesson scratch; set u 30; lesson check; lesson next'
+grep -qx 'step scratch 2 done .' "$P" && grep -qx 'step scratch 3 done +' "$P"
+ok $? "a task checked done marks its step done"
+run $L --list-lessons
+has "[finished: 3/3 steps done, 2/3 checks passed]"
+ok $? "the list shows a finished lesson"
+run $L -c 'lesson scratch; lesson next'
+has "--- scratch, step 1 of 3" && ! has "Resuming"
+ok $? "a finished lesson starts again from its first step"
+grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 done .' "$P"
+ok $? "a step once done stays done when played again"
+
+# Headless playback (--check) records every step.
+rm -f "$P"
+run --lesson-dir "$LESSONDIR" --lesson 01-model --check
+n=$(grep -c '^step 01-model [0-9]* done +*$' "$P")
+m=$(grep -c '^--- step' "$T/out")
+[ "$rc" -eq 0 ] && [ "$n" -gt 0 ] && [ "$n" -eq "$m" ]
+ok $? "--check marks each of the lesson's $m steps done, every check passed"
+
+# A lesson whose number of steps changed starts afresh.
+printf 'steerlab-progress 1\nlesson scratch 7 5\nstep scratch 5 done +\n' >"$P"
+run $L -c 'lesson scratch'
+has "--- scratch, step 1 of 3" && grep -qx 'lesson scratch 3 1' "$P"
+ok $? "progress of a lesson that changed its number of steps is started afresh"
+
+# A damaged file: the list still works, the next save says so, keeps the
+# damaged file aside and starts afresh.
+for bad in 'garbage' \
+    'steerlab-progress 2' \
+    'steerlab-progress 1\nlesson scratch 3 9' \
+    'steerlab-progress 1\nstep scratch 1 done +' \
+    'steerlab-progress 1\nlesson scratch 3 1\nstep scratch 1 finished +' \
+    'steerlab-progress 1\nlesson scratch 3 1\nstep scratch 1 done +x' \
+    'steerlab-progress 1\nlesson scratch 3 1\nlesson scratch 3 1' \
+    'steerlab-progress 1\nlesson ../x 3 1' \
+    'steerlab-progress 1\nlesson scratch 3 1 extra'; do
+	rm -f "$P" "$P.bad"
+	printf "$bad\n" >"$P"
+	cp "$P" "$T/damaged"
+	what=$(printf '%s' "$bad" | sed 's/\\n/ | /g')
+	run $L --list-lessons
+	r1=$rc
+	run $L -c 'lesson scratch'
+	if [ "$r1" -eq 0 ] && [ "$rc" -eq 1 ] && has "progress: $P:" &&
+	    has "starting afresh" && cmp -s "$P.bad" "$T/damaged" &&
+	    grep -qx 'step scratch 1 done +-' "$P"; then
+		ok 0 "a damaged progress file is survived: $what"
+	else
+		ok 1 "a damaged progress file is survived: $what"
+		diag "rc=$r1/$rc" "$out" "$(cat "$P")"
+	fi
+done
+
+# A progress file that is a link is not written through.
+rm -f "$P" "$P.bad"
+echo precious >"$T/target"
+ln -s "$T/target" "$P"
+run $L -c 'lesson scratch'
+has "--- scratch, step 1 of 3" && has "progress: not saved" &&
+    [ "$(cat "$T/target")" = precious ] && [ -L "$P" ]
+ok $? "a progress file that is a symbolic link is refused, the lesson goes on"
+rm -f "$P"
+
+# Restricted mode keeps progress in memory only.
+rm -rf "$XDG_STATE_HOME/steerlab"
+run --restricted $L -c 'lesson scratch; lesson next; lesson stop; lesson'
+[ ! -e "$XDG_STATE_HOME/steerlab" ] && has "[1/3 steps done"
+ok $? "restricted mode writes no progress, but the session still shows it"
+"$STEERLAB" $L -c 'lesson scratch' </dev/null >/dev/null 2>&1
+run $L --list-lessons
+r1=$rc
+has "steps done"
+r2=$?
+run --restricted $L --list-lessons
+[ "$r1" -eq 0 ] && [ "$r2" -eq 0 ] && [ "$rc" -eq 0 ] && ! has "steps done"
+ok $? "restricted mode reads no progress"
+
+tap_done
