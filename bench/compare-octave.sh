@@ -2,7 +2,8 @@
 # compare-octave.sh -- the Figure 8 sweep of SAE 880643 in steerlab and in
 # GNU Octave with its control package, each as a whole process: check that
 # both give the same 90% response times of r and Ay to 1 ms on every row,
-# and print the ratio of the median whole-process times.
+# and print the ratio of the median whole-process times, wall clock and
+# CPU (user + system; the steadier figure on a loaded machine).
 #
 # The sweep: Table 1 at 25 m/s, three laws (front, zero sideslip, honda)
 # x 400 front steer amplitudes from 0.1 to 4 deg.  Octave runs
@@ -47,9 +48,17 @@ have_octave() {
 	    $octave --eval 'pkg load control' >/dev/null 2>&1
 }
 
-# now_ns: the wall clock in nanoseconds.
-now_ns() {
-	date +%s%N
+# timed OUT ERR CMD...: run CMD with stdout to OUT and stderr to ERR and
+# print its wall-clock and CPU (user + system) time in ms, through bash's
+# time keyword (getrusage of the child); CMD's exit status is returned.
+timed() {
+	t_out=$1
+	t_err=$2
+	shift 2
+	OUT=$t_out ERR=$t_err bash -c 'TIMEFORMAT="%3R %3U %3S"
+	    { time "$@" >"$OUT" 2>"$ERR"; } 2>"$OUT.time"; rc=$?
+	    awk "{ print \$1 * 1000, (\$2 + \$3) * 1000 }" "$OUT.time"
+	    exit $rc' timed "$@"
 }
 
 # median: the median of the numbers on stdin, one a line.
@@ -115,17 +124,15 @@ steerlab_table() {
 }
 
 # Run steerlab's sweep sl_runs times; keep the first table.
-: >"$tmp/sl.ns"
+: >"$tmp/sl.ms"
 i=0
 while [ "$i" -lt "$sl_runs" ]; do
-	t0=$(now_ns)
-	if ! "$steerlab" -c "$sweep" >"$tmp/sl.out" 2>"$tmp/sl.err"; then
+	if ! timed "$tmp/sl.out" "$tmp/sl.err" "$steerlab" -c "$sweep" \
+	    >>"$tmp/sl.ms"; then
 		cat "$tmp/sl.err" >&2
 		say "steerlab failed on: $sweep"
 		exit 1
 	fi
-	t1=$(now_ns)
-	echo $((t1 - t0)) >>"$tmp/sl.ns"
 	[ "$i" = 0 ] && cp "$tmp/sl.out" "$tmp/sl.first"
 	i=$((i + 1))
 done
@@ -136,31 +143,30 @@ if [ "$nrows" != 1200 ]; then
 	head -n 20 "$tmp/sl.first" >&2
 	exit 1
 fi
-sl_ns=$(median <"$tmp/sl.ns")
+sl_wall=$(cut -d ' ' -f 1 "$tmp/sl.ms" | median)
+sl_cpu=$(cut -d ' ' -f 2 "$tmp/sl.ms" | median)
 
 status=0
 sh "$here/machine.sh"
 echo "octave: $($octave --eval 'disp(version)' 2>/dev/null)," \
     "control $($octave --eval 'pkg load control; v = pkg("list", "control"); disp(v{1}.version)' 2>/dev/null)"
-printf 'steerlab: whole process, median of %d: %.2f ms (%s)\n' "$sl_runs" \
-    "$(echo "$sl_ns" | awk '{ print $1 / 1e6 }')" "$steerlab"
+printf 'steerlab: whole process, median of %d: %.1f ms wall, %.1f ms CPU (%s)\n' \
+    "$sl_runs" "$sl_wall" "$sl_cpu" "$steerlab"
 
 for dt in $oct_dts; do
-	: >"$tmp/oct.ns"
+	: >"$tmp/oct.ms"
 	i=0
 	while [ "$i" -lt "$oct_runs" ]; do
-		t0=$(now_ns)
-		if ! $octave "$here/fig8_sweep.m" "$dt" >"$tmp/oct.out" \
-		    2>"$tmp/oct.err"; then
+		if ! timed "$tmp/oct.out" "$tmp/oct.err" $octave \
+		    "$here/fig8_sweep.m" "$dt" >>"$tmp/oct.ms"; then
 			cat "$tmp/oct.err" >&2
 			say "octave failed on bench/fig8_sweep.m $dt"
 			exit 1
 		fi
-		t1=$(now_ns)
-		echo $((t1 - t0)) >>"$tmp/oct.ns"
 		i=$((i + 1))
 	done
-	oct_ns=$(median <"$tmp/oct.ns")
+	oct_wall=$(cut -d ' ' -f 1 "$tmp/oct.ms" | median)
+	oct_cpu=$(cut -d ' ' -f 2 "$tmp/oct.ms" | median)
 	grep -v '^#' "$tmp/oct.out" >"$tmp/oct.rows"
 
 	# Row by row: same law and amplitude, t90 of r and Ay within 1 ms.
@@ -202,9 +208,12 @@ for dt in $oct_dts; do
 		    md[0] * 1e3, md[1] * 1e3, mk
 		exit bad ? 1 : 0
 	}' || status=1
-	printf 'octave, %g ms grid: whole process, median of %d: %.2f s;' \
+	printf 'octave, %g ms grid: whole process, median of %d: %.2f s wall, %.2f s CPU\n' \
 	    "$(echo "$dt" | awk '{ print $1 * 1e3 }')" "$oct_runs" \
-	    "$(echo "$oct_ns" | awk '{ print $1 / 1e9 }')"
-	echo "$oct_ns $sl_ns" | awk '{ printf " steerlab is %.0f times faster\n", $1 / $2 }'
+	    "$(echo "$oct_wall" | awk '{ print $1 / 1e3 }')" \
+	    "$(echo "$oct_cpu" | awk '{ print $1 / 1e3 }')"
+	echo "$oct_wall $sl_wall $oct_cpu $sl_cpu" | awk -v dt="$dt" '{
+	    printf "ratio, %g ms grid: steerlab is %.0f times faster than Octave" \
+		" (wall), %.0f times (CPU)\n", dt * 1e3, $1 / $2, $3 / $4 }'
 done
 exit "$status"
