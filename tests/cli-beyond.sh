@@ -190,6 +190,26 @@ run -c "law zs; freq 0.1 10 5 --vs front --vs phase --no-plot"
 [ "$rc" -eq 0 ] && has "law zs" && has "law front" && has "law phase"
 ok $? "freq over a band with --vs front --vs phase: a table per law"
 
+# The phase lags as readouts: show knows lag_r, lag_Ay and f_lag, and
+# they are minus the phases freq prints.
+for l in front "const 0.3 delay 0.1" "zs lag 0.05" "front feedback 0.1"; do
+	run -c "law $l; freq 1 Hz; show lag_r lag_Ay f_lag"
+	res=$(printf '%s\n' "$out" | awk 'NR == 4 { r = -$(NF-3); y = -$NF }
+	    $1 == "lag_r" { lr = $3 } $1 == "lag_Ay" { ly = $3 } $1 == "f_lag" { f = $3 " " $4 }
+	    END { if (lr == "" || r - lr > 0.01 || lr - r > 0.01 || y - ly > 0.01 || ly - y > 0.01 || f != "1.000 Hz")
+		print "freq", r, y, "show", lr, ly, f }')
+	[ "$rc" -eq 0 ] && [ -z "$res" ]
+	ok $? "law $l: show lag_r, lag_Ay at f_lag = 1 Hz are freq's phase lags${res:+: $res}"
+done
+run -c "law phase 2 Hz; show f_lag lag_r lag_Ay"
+res=$(printf '%s\n' "$out" | awk '$1 == "lag_r" { lr = $3 } $1 == "lag_Ay" { ly = $3 } $1 == "f_lag" { f = $3 " " $4 }
+    END { if (lr == "" || lr != ly || f != "2.000 Hz") print lr, ly, f }')
+[ "$rc" -eq 0 ] && [ -z "$res" ]
+ok $? "law phase 2 Hz: f_lag = 2 Hz and lag_r = lag_Ay${res:+: $res}"
+run -c "set u 3; law phase; show lag_r"
+[ "$rc" -eq 0 ] && has "lag_r = none (phase law: no k"
+ok $? "lag_r says why it has no value where the phase law has no k"
+
 # The delayed step: the front-steer response plus the undelayed law's
 # rear part shifted by the delay (100 samples of 1 ms).
 run -c "law const 0.3 delay 0.1; step r --no-plot --vs const:0.3 --vs front; export csv step.csv"
