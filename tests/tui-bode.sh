@@ -43,15 +43,31 @@ ok $? "law const 0.3 delay 0.1: the lags follow ($want)"
 grep -q 'front r' "$T/screen" && grep -q 'front Ay' "$T/screen"
 ok $? "the front-steer reference is drawn under the law"
 
-# The phase law: the two lags are equal.
-tui_keys :
-tui_type 'law phase'
-tui_wait 'lag at 1 Hz: r [0-9.]+, Ay [0-9.]+ deg' && tui_wait '(^|[ │|])k +0\.095'
-ok $? "law phase: k = 0.095 in the readouts"
-lr=$(sed -n 's/.*lag at 1 Hz: r \([0-9.]*\), Ay \([0-9.]*\) deg.*/\1 \2/p' "$T/screen")
-set -- $lr
-[ -n "$1" ] && [ "$1" = "$2" ]
-ok $? "law phase: r and Ay lag equally at 1 Hz ($lr)"
+# The phase law, chosen in the law pane: the two lags are equal.
+# equal_lags: do the lags on the last screen agree?
+equal_lags() {
+	lr=$(sed -n 's/.*lag at 1 Hz: r \([0-9.]*\), Ay \([0-9.]*\) deg.*/\1 \2/p' "$T/screen")
+	set -- $lr
+	[ -n "$1" ] && [ "$1" = "$2" ]
+}
+tui_keys l
+tui_wait '\[const\]'
+tui_keys Right Right Right
+tui_wait '\[phase\]' && tui_wait '(^|[ │|])k +0\.095'
+ok $? "Right in the law pane chooses phase: k = 0.095 in the readouts"
+want=$(lags phase)
+tui_wait "lag at 1 Hz: $want deg"
+equal_lags
+ok $? "law phase: r and Ay lag equally at 1 Hz ($lr, freq: $want)"
+# Enter edits the law on the ':' line: add a delay to the phase law.
+tui_keys Enter
+tui_wait '^:law phase 1 Hz'
+ok $? "Enter in the law pane puts the law on the ':' line"
+tui_type ' delay 0.05'
+want=$(lags 'phase delay 0.05')
+tui_wait "lag at 1 Hz: $want deg"
+equal_lags
+ok $? "law phase 1 Hz delay 0.05: the lags are freq's and still equal ($lr)"
 
 # Feedback moves the poles: the readouts and the plots change together.
 tui_keys :
