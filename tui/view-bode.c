@@ -82,6 +82,7 @@ bode_sample(const struct session *s, const struct law *l, int phase,
 	return (0);
 }
 
+/* Draw a rendered plot into a pane, each cell in its owner's colour. */
 void
 view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
     const attr_t *role, int nseries)
@@ -113,6 +114,7 @@ view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
 	}
 }
 
+/* Draw the gain (phase = 0) or the phase (phase = 1) Bode plot. */
 void
 view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 {
