@@ -69,6 +69,14 @@ tui_wait "lag at 1 Hz: $want deg"
 equal_lags
 ok $? "law phase 1 Hz delay 0.05: the lags are freq's and still equal ($lr)"
 
+# freq --vs front on the ':' line: the table in a pop-up.
+tui_keys :
+tui_type 'freq 1 Hz --vs front'
+tui_wait 'phase 1 Hz delay 0.05 s +[0-9.]+' && tui_wait 'front +[0-9.]+ +[0-9.]+ +-[0-9.]+'
+ok $? ":freq 1 Hz --vs front shows both laws in a pop-up"
+tui_keys q
+tui_wait_not 'phase below 0 is a lag'
+
 # Feedback moves the poles: the readouts and the plots change together.
 tui_keys :
 tui_type 'law front feedback 0.1'
