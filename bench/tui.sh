@@ -20,10 +20,11 @@
 # bytes of its burst.  CPU per key is the program's own on-CPU time from
 # /proc/PID/schedstat, read before the key and after its frame.  The
 # start-up time is shown less the harness's own (script starting /bin/sh,
-# which starts the program: about 1 ms), measured the same way with
-# printf in place of steerlab, and as CPU time to the first frame (which
-# counts the /bin/sh that execs steerlab, a fraction of a ms), a figure
-# that a loaded machine disturbs far less than the wall clock.
+# which starts the program: about 1 ms), measured the same way with the
+# shell's own printf in place of steerlab, and as CPU time to the first
+# frame (which counts the /bin/sh that execs steerlab, a fraction of a
+# ms), a figure that a loaded machine disturbs far less than the wall
+# clock.
 
 set -u
 
@@ -128,14 +129,13 @@ start() {
 	pid=$(cat "$tmp/pid")
 }
 
-# harness_ms: the time script and /bin/sh take to start a program that
-# prints one byte, in ms.
+# harness_ms: the time script and /bin/sh take to print one byte, in ms.
 harness_ms() {
 	tmux -S "$sock" kill-server 2>/dev/null
 	: >"$tmp/timing"
 	tmux -S "$sock" -f /dev/null new-session -d -x 80 -y 24 \
 	    "SHELL=/bin/sh TERM=screen script -f -q -T '$tmp/timing' \
-	    -O '$tmp/typescript' -c 'echo \$\$ >\"$tmp/pid\"; exec printf .'" ||
+	    -O '$tmp/typescript' -c 'echo \$\$ >\"$tmp/pid\"; printf .; exec sleep 9'" ||
 	    return 1
 	deadline=$(($(ms_now) + 10000))
 	while [ "$(out_bytes)" = 0 ]; do
