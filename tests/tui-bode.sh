@@ -7,10 +7,10 @@
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
-# lags LAW: the phase lags of r and Ay at 1 Hz as freq prints them, to
-# one decimal as the screen shows them: "r 49.6, Ay 64.2".
+# lags LAW [CMD]: the phase lags of r and Ay at 1 Hz as freq prints them
+# after CMD, to one decimal as the screen shows them: "r 49.6, Ay 64.2".
 lags() {
-	"$STEERLAB" -c "law $1; freq 1 Hz" </dev/null |
+	"$STEERLAB" -c "${2:-set u 25}; law $1; freq 1 Hz" </dev/null |
 	    awk 'NR == 4 { printf "r %.1f, Ay %.1f\n", -$(NF-3), -$NF }'
 }
 
@@ -91,13 +91,16 @@ ok $? "an unstable closed loop is flagged on the Bode plot"
 # A parameter changed with the keys redraws the Bode plots.
 tui_keys :
 tui_type 'law zs'
-tui_wait '\[zs\]'
+want=$(lags zs)
+tui_wait "lag at 1 Hz: $want deg"
 tui_rows 13 23 >"$T/zs0"
 tui_keys v j '>'
-tui_wait 'a +1\.213 m'
+want=$(lags zs 'set a 1.213')
+tui_wait 'a +1\.213 m' && tui_wait "lag at 1 Hz: $want deg"
+ok $? "a coarse step of a: the lags follow ($want)"
 tui_rows 13 23 >"$T/zs1"
 ! cmp -s "$T/zs0" "$T/zs1"
-ok $? "a coarse step of a redraws the Bode plots"
+ok $? "and the Bode plots are redrawn"
 
 # The keys are in the help, and b goes back.
 tui_keys '?'
