@@ -48,26 +48,50 @@ ok $? "--list-lessons shows the progress after a restart"
 [ "$(printf '%s\n' "$out" | grep -c '\[')" -eq 1 ]
 ok $? "--list-lessons shows progress only for lessons played"
 
-# Move on to the task step, leave it undone, restart: the lesson resumes
-# there, with the state the earlier steps built.
+# prompt LINES ARGS...: type LINES at the prompt (--repl, not batch mode).
+prompt() {
+	lines=$1
+	shift
+	printf '%s\n' "$lines" | "$STEERLAB" --repl "$@" >"$T/out" 2>"$T/err"
+	rc=$?
+	out=$(cat "$T/out")
+	err=$(cat "$T/err")
+}
+
+# Move on to the task step, leave it undone, restart: at the prompt the
+# lesson resumes there, with the state the earlier steps built.
 run $L -c 'lesson scratch; lesson next; set M 1500'
 grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 ran .' "$P"
 ok $? "progress: the task step is played but not done"
-run $L -c 'lesson scratch; show u M'
-has "Resuming at step 2, where you left it" && has "--- scratch, step 2 of 3"
-ok $? "a lesson resumes where it was left"
+prompt "$(printf 'lesson scratch\nshow u M')" $L
+has "Starting at step 2, the steps before it played quietly" &&
+    has "--- scratch, step 2 of 3"
+ok $? "at the prompt, a lesson resumes where it was left"
 has "u = 20 m/s" && has "M = 1360 kg"
 ok $? "a resumed lesson has the state its earlier steps built"
+run $L -c 'lesson scratch'
+has "--- scratch, step 1 of 3" && ! has "Starting at step"
+ok $? "batch mode starts a lesson at its first step whatever the progress"
+run $L -c 'lesson scratch 3; show u'
+has "Starting at step 3" && has "--- scratch, step 3 of 3" && has "u = 30 m/s"
+ok $? "lesson NAME STEP starts at STEP, the steps and tasks before it done"
+run $L -c 'lesson scratch 4; show u'
+[ "$rc" -eq 1 ] && has_err "no step \"4\" in scratch (it has 3 steps)" &&
+    has "u = 25 m/s"
+ok $? "lesson NAME STEP refuses a step the lesson does not have"
+run $L -c 'lesson scratch 2; lesson next 2'
+[ "$rc" -eq 1 ] && has_err "usage: lesson next"
+ok $? "only lesson NAME takes a STEP"
 
 # Doing the task marks the step done; the last step finishes the lesson.
-run $L -c 'lesson scratch; set u 30; lesson check; lesson next'
+run $L -c 'lesson scratch 2; set u 30; lesson check; lesson next'
 grep -qx 'step scratch 2 done .' "$P" && grep -qx 'step scratch 3 done +' "$P"
 ok $? "a task checked done marks its step done"
 run $L --list-lessons
 has "[finished: 3/3 steps done, 2/3 checks passed]"
 ok $? "the list shows a finished lesson"
-run $L -c 'lesson scratch; lesson next'
-has "--- scratch, step 1 of 3" && ! has "Resuming"
+prompt "$(printf 'lesson scratch\nlesson next')" $L
+has "--- scratch, step 1 of 3" && ! has "Starting at step"
 ok $? "a finished lesson starts again from its first step"
 grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 done .' "$P"
 ok $? "a step once done stays done when played again"

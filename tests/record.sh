@@ -145,6 +145,31 @@ printf 'set u 20\nshow r_ss\nstep beta --size 40x8\n' |
     "$STEERLAB" --record t7.txt >"$T/live" 2>&1
 replays "a transcript of commands piped in replays" t7.txt
 
+# A lesson resumed from the student's progress is written as the
+# command that starts it at that step, so the replay does the same.
+mkdir -p "$T/lessons"
+cat >"$T/lessons/tiny.lesson" <<'LESSON'
+title: a tiny lesson
+> set u 22
+expect: u == 22 within 0.01
+---
+> set df 2
+expect: r_ss > 0
+---
+expect: df == 2*deg within 1e-9
+LESSON
+"$STEERLAB" --lesson-dir "$T/lessons" -c 'lesson tiny; lesson next' \
+    </dev/null >/dev/null 2>&1
+printf 'lesson tiny\nlesson next\nshow u df\n' |
+    "$STEERLAB" --repl --lesson-dir "$T/lessons" --record t10.txt \
+    >/dev/null 2>&1
+grep -qx 'lesson tiny 2' t10.txt && grep -q '^# Starting at step 2' t10.txt
+ok $? "a resumed lesson is written as lesson NAME STEP"
+"$STEERLAB" --lesson-dir "$T/lessons" -f t10.txt </dev/null \
+    >"$T/replay" 2>&1
+comments t10.txt | cmp -s - "$T/replay"
+ok $? "a transcript of a resumed lesson replays to the same output"
+
 # The REPL and the TUI in a terminal.
 if command -v tmux >/dev/null 2>&1; then
 	. "$srcdir/tests/tmux.sh"

@@ -20,8 +20,8 @@ static enum cmd_retval	cmd_lesson_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_lesson_entry = {
-	"lesson", NULL, 0, 1,
-	"[NAME | next | back | again | check | solve | stop]",
+	"lesson", NULL, 0, 2,
+	"[NAME [STEP] | next | back | again | check | solve | stop]",
 	"list the lessons, or play one step by step",
 	cmd_lesson_exec
 };
@@ -111,13 +111,22 @@ cl_stop(struct out *o)
 	cl_cur = NULL;
 }
 
-/* lesson [NAME | next | back | again | check | solve | stop] */
+/* A word that takes no STEP was given one. */
+static enum cmd_retval
+cl_extra(const char *w, char **cause)
+{
+	xasprintf(cause, "usage: lesson %s (only lesson NAME takes a STEP)", w);
+	return (CMD_ERROR);
+}
+
+/* lesson [NAME [STEP] | next | back | again | check | solve | stop] */
 static enum cmd_retval
 cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
 	struct lesson *l;
 	const char *w;
+	int at;
 
 	if (cl_busy) {
 		*cause = xstrdup("a lesson cannot start or move a lesson");
@@ -127,6 +136,8 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 		return (cl_list(o, cause));
 	w = argv[1];
 	if (strcmp(w, "stop") == 0 || strcmp(w, "q") == 0) {
+		if (argc > 2)
+			return (cl_extra(w, cause));
 		if (cl_cur == NULL)
 			out_printf(o, "No lesson is playing.\n");
 		cl_stop(o);
@@ -136,6 +147,8 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 	    strcmp(w, "back") == 0 || strcmp(w, "p") == 0 ||
 	    strcmp(w, "again") == 0 || strcmp(w, "r") == 0 ||
 	    strcmp(w, "check") == 0 || strcmp(w, "solve") == 0) {
+		if (argc > 2)
+			return (cl_extra(w, cause));
 		if (cl_cur == NULL) {
 			*cause = xstrdup("no lesson is playing: lesson NAME "
 			    "starts one, lesson alone lists them");
@@ -167,15 +180,21 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 		lesson_set_restricted(1);
 	if ((l = lesson_load(w, cause)) == NULL)
 		return (CMD_ERROR);
+	cl_busy = 1;
+	at = progress_start(l, s, w, argc > 2 ? argv[2] : NULL,
+	    !s->opts.batch, cause);
+	cl_busy = 0;
+	if (at < 0) {
+		lesson_free(l);
+		return (CMD_ERROR);
+	}
 	cl_stop(o);
 	cl_cur = l;
-	cl_busy = 1;
-	cl_step = progress_resume_lesson(l, s);
-	cl_busy = 0;
+	cl_step = at;
 	out_printf(o, "Lesson %s: %s (%d steps)\n", lesson_name(l),
 	    lesson_title(l), lesson_nsteps(l));
 	if (cl_step > 0)
-		out_printf(o, "Resuming at step %d, where you left it (lesson "
-		    "back goes back).\n", cl_step + 1);
+		out_printf(o, "Starting at step %d, the steps before it played "
+		    "quietly (lesson back goes back).\n", cl_step + 1);
 	return (cl_play(s, o, cause));
 }

@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +22,7 @@
 #include "lesson.h"
 #include "policy.h"
 #include "progress.h"
+#include "record.h"
 #include "statefile.h"
 #include "util.h"
 
@@ -551,14 +553,14 @@ progress_describe(const char *name, int nsteps)
 	return (s);
 }
 
-int
-progress_resume_lesson(struct lesson *l, struct session *s)
+/* Play the steps of l before at quietly; the step reached. */
+static int
+prog_catch_up(struct lesson *l, struct session *s, int at)
 {
 	struct out quiet;
-	int at, i;
+	int i;
 
 	memset(&quiet, 0, sizeof quiet);
-	at = progress_resume(lesson_name(l), lesson_nsteps(l));
 	for (i = 0; i < at; i++) {
 		if (lesson_step_run(l, i, s, &quiet) < 0)
 			break;
@@ -567,4 +569,38 @@ progress_resume_lesson(struct lesson *l, struct session *s)
 			break;
 	}
 	return (i);
+}
+
+int
+progress_resume_lesson(struct lesson *l, struct session *s)
+{
+	return (prog_catch_up(l, s, progress_resume(lesson_name(l),
+	    lesson_nsteps(l))));
+}
+
+int
+progress_start(struct lesson *l, struct session *s, const char *name,
+    const char *step, int resume, char **cause)
+{
+	char num[16], *words[3], *q;
+	int at = 0, n = lesson_nsteps(l);
+
+	if (step != NULL) {
+		if ((at = prog_count(step, n)) < 0) {
+			q = policy_quote(step);
+			xasprintf(cause, "no step %s in %s (it has %d step%s)",
+			    q, lesson_name(l), n, n == 1 ? "" : "s");
+			free(q);
+			return (-1);
+		}
+		at--;
+	} else if (resume)
+		at = progress_resume(lesson_name(l), n);
+	at = prog_catch_up(l, s, at);
+	snprintf(num, sizeof num, "%d", at + 1);
+	words[0] = (char *)(uintptr_t)"lesson";
+	words[1] = (char *)(uintptr_t)name;
+	words[2] = num;
+	record_as(3, words);
+	return (at);
 }

@@ -111,6 +111,17 @@ int	progress_resume(const char *name, int nsteps);
 int	progress_resume_lesson(struct lesson *l, struct session *s);
 
 /*
+ * Start lesson l, loaded as name, for the lesson command: at step
+ * (1-based, as typed) if it is not NULL, else where it was left if
+ * resume is set, else at its first step; the steps before are played
+ * quietly as above.  A transcript writes the command as "lesson NAME
+ * STEP", which replays the same whatever the progress is then.  Returns the step (0-based), or
+ * -1 with *cause allocated if step is not one of the lesson's.
+ */
+int	progress_start(struct lesson *l, struct session *s, const char *name,
+	    const char *step, int resume, char **cause);
+
+/*
  * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it
  * was never played or had a different number of steps.
  */

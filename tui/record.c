@@ -38,6 +38,7 @@ static char		*rec_file;	/* its path */
 static int		 rec_ncmd;	/* commands written */
 static int		 rec_depth;	/* commands running, nested */
 static int		 rec_skip;	/* the running command is not written */
+static char		*rec_as;	/* what to write for it instead, or NULL */
 static struct rec_buf	 rec_out;	/* output of the top-level command */
 static int		 rec_width;	/* plot width noted last; 0: none yet */
 static int		 rec_ascii;	/* plot mode noted last */
@@ -422,6 +423,23 @@ record_skip(void)
 	rec_skip = 1;
 }
 
+void
+record_as(int argc, char **argv)
+{
+	struct rec_buf b = { NULL, 0, 0 };
+	int i;
+
+	if (rec_depth != 1 || argc < 1)
+		return;
+	for (i = 0; i < argc; i++) {
+		if (i > 0)
+			rec_adds(&b, " ");
+		rec_add_word(&b, argv[i]);
+	}
+	free(rec_as);
+	rec_as = b.p;
+}
+
 /* struct out's write for the tee: pass on, and keep a copy. */
 static void
 rec_tee_write(void *ctx, const char *s, size_t len)
@@ -440,6 +458,8 @@ record_enter(struct record_cmd *rc, struct out *o)
 	if (!rc->top)
 		return (o);
 	rec_skip = 0;
+	free(rec_as);
+	rec_as = NULL;
 	rec_out.len = 0;
 	rc->tee.write = rec_tee_write;
 	rc->tee.ctx = rc;
@@ -469,12 +489,16 @@ record_leave(struct record_cmd *rc, int argc, char **argv,
 		rec_width = rc->tee.width;
 		rec_ascii = rc->tee.ascii;
 	}
-	for (i = 0; i < argc; i++) {
+	if (rec_as != NULL)
+		rec_adds(&b, rec_as);
+	for (i = 0; rec_as == NULL && i < argc; i++) {
 		if (i > 0)
 			rec_adds(&b, " ");
 		rec_add_word(&b, argv[i]);
 	}
 	rec_adds(&b, "\n");
+	free(rec_as);
+	rec_as = NULL;
 	rec_add_lines(&b, rec_out.p, rec_out.len, "# ", "#");
 	if (error != NULL)
 		rec_add_lines(&b, error, strlen(error), "#! ", "#!");

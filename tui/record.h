@@ -63,6 +63,13 @@ void	record_leave(struct record_cmd *, int argc, char **argv,
 	    const char *error);
 /* The command being run is not to be written (record itself). */
 void	record_skip(void);
+/*
+ * Write the top-level command being run as these words instead of as
+ * typed: for a command whose effect depends on more than its words (a
+ * lesson resumed from the student's progress), the command that does
+ * the same from any state.  Ignored for a command run by another one.
+ */
+void	record_as(int argc, char **argv);
 
 /*
  * The commands that put a fresh session in the state of s (preset or
