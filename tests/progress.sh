@@ -96,6 +96,26 @@ ok $? "a finished lesson starts again from its first step"
 grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 done .' "$P"
 ok $? "a step once done stays done when played again"
 
+# The full screen resumes a lesson too.
+if command -v tmux >/dev/null 2>&1; then
+	. "$srcdir/tests/tmux.sh"
+	rm -f "$P"
+	run $L -c 'lesson scratch 2'
+	tui_shell 80 24
+	tui_start xterm-256color C.UTF-8 $L --lesson scratch
+	tui_wait 'back at step 2, where you left the lesson'
+	ok $? "the full screen resumes a lesson where it was left"
+	grep -q 'set the speed to 30 m/s' "$T/screen"
+	ok $? "the full screen shows the step it resumed at"
+	tui_keys q q y
+	tm kill-server 2>/dev/null
+else
+	for t in "screen resume" "screen step"; do
+		TAP_N=$((TAP_N + 1))
+		echo "ok $TAP_N - $t # SKIP no tmux"
+	done
+fi
+
 # Headless playback (--check) records every step.
 rm -f "$P"
 run --lesson-dir "$LESSONDIR" --lesson 01-model --check

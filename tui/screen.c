@@ -26,6 +26,7 @@
 #include "cmd.h"
 #include "fmt.h"
 #include "lawtext.h"
+#include "progress.h"
 #include "screen.h"
 #include "statefile.h"
 #include "util.h"
@@ -674,9 +675,12 @@ scr_lesson_start(struct scr *scr, const char *name)
 		free(cause);
 		return;
 	}
-	scr->step = 0;
+	scr->step = progress_resume_lesson(scr->lesson, scr->s);
 	if (lesson_nsteps(scr->lesson) > 0)
 		scr_step_run(scr);
+	if (scr->step > 0)
+		scr_set_status(scr, 0, "back at step %d, where you left the "
+		    "lesson (p goes back)", scr->step + 1);
 }
 
 /* Leave the lesson: the narration pane goes, the state stays. */
