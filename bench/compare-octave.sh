@@ -123,19 +123,28 @@ steerlab_table() {
 	}' "$1"
 }
 
-# Run steerlab's sweep sl_runs times; keep the first table.
-: >"$tmp/sl.ms"
-i=0
-while [ "$i" -lt "$sl_runs" ]; do
-	if ! timed "$tmp/sl.out" "$tmp/sl.err" "$steerlab" -c "$sweep" \
-	    >>"$tmp/sl.ms"; then
-		cat "$tmp/sl.err" >&2
-		say "steerlab failed on: $sweep"
-		exit 1
-	fi
-	[ "$i" = 0 ] && cp "$tmp/sl.out" "$tmp/sl.first"
-	i=$((i + 1))
-done
+# sl_time: run steerlab's sweep sl_runs times, keeping the first table,
+# and set sl_wall and sl_cpu to the medians [ms].  It runs again after
+# each set of Octave runs, so that each ratio compares times taken close
+# together on a machine whose load may change.
+sl_time() {
+	: >"$tmp/sl.ms"
+	i=0
+	while [ "$i" -lt "$sl_runs" ]; do
+		if ! timed "$tmp/sl.out" "$tmp/sl.err" "$steerlab" -c "$sweep" \
+		    >>"$tmp/sl.ms"; then
+			cat "$tmp/sl.err" >&2
+			say "steerlab failed on: $sweep"
+			exit 1
+		fi
+		[ "$i" = 0 ] && cp "$tmp/sl.out" "$tmp/sl.first"
+		i=$((i + 1))
+	done
+	sl_wall=$(cut -d ' ' -f 1 "$tmp/sl.ms" | median)
+	sl_cpu=$(cut -d ' ' -f 2 "$tmp/sl.ms" | median)
+}
+
+sl_time
 steerlab_table "$tmp/sl.first" >"$tmp/sl.rows"
 nrows=$(wc -l <"$tmp/sl.rows")
 if [ "$nrows" != 1200 ]; then
@@ -143,8 +152,6 @@ if [ "$nrows" != 1200 ]; then
 	head -n 20 "$tmp/sl.first" >&2
 	exit 1
 fi
-sl_wall=$(cut -d ' ' -f 1 "$tmp/sl.ms" | median)
-sl_cpu=$(cut -d ' ' -f 2 "$tmp/sl.ms" | median)
 
 status=0
 sh "$here/machine.sh"
@@ -165,6 +172,9 @@ for dt in $oct_dts; do
 		fi
 		i=$((i + 1))
 	done
+	sl_time
+	printf 'steerlab: again, median of %d: %.1f ms wall, %.1f ms CPU\n' \
+	    "$sl_runs" "$sl_wall" "$sl_cpu"
 	oct_wall=$(cut -d ' ' -f 1 "$tmp/oct.ms" | median)
 	oct_cpu=$(cut -d ' ' -f 2 "$tmp/oct.ms" | median)
 	grep -v '^#' "$tmp/oct.out" >"$tmp/oct.rows"
