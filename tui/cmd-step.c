@@ -242,8 +242,8 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 		}
 		ds->panel[p].clip = step_clip(R, o.nlaw, y, STEP_N);
 		if (nunst > 0)
-			snprintf(note, sizeof note, "unstable above u_crit: "
-			    "grows, clipped");
+			snprintf(note, sizeof note, "unstable: no steady state, "
+			    "clipped");
 		else
 			snprintf(note, sizeof note, "dashed: steady state");
 		if (!o.noplot && calc_plot(ds, p, &o, out, hl, nhl, note,
