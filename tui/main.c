@@ -275,10 +275,12 @@ main(int argc, char **argv)
 	lesson_set_restricted(s.restricted);
 	out_stdout(&o, opts.ascii);
 
-	if (list)
-		return (lesson_list_main(&o));
-	if (opts.lesson != NULL && opts.check)
+	if (list || (opts.lesson != NULL && opts.check)) {
+		free(src);
+		if (list)
+			return (lesson_list_main(&o));
 		return (lesson_check_main(&s, opts.lesson, &o));
+	}
 
 	if (opts.resume && statefile_load_resume(&s, &cause) != 0) {
 		fprintf(stderr, "steerlab: --resume: %s\n", cause);
