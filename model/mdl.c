@@ -1,6 +1,7 @@
 /*
  * mdl.c -- the readouts: everything the simulator shows for one vehicle,
- * law, speed and step in one call (mdl_update), and the characteristic
+ * law, speed and step in one call (mdl_update, or mdl_update_at for the
+ * phase lags at a chosen frequency), and the characteristic
  * and critical speeds (29), (33), (35) with their numeric forms.
  */
 
@@ -191,10 +192,18 @@ opt_set(struct mdl_opt *o, double value, const char *none)
 	o->none = none;
 }
 
-/* Compute every readout: one call per change of state. */
+/* Compute every readout at the phase-lag frequency MDL_F_EQ. */
 int
 mdl_update(const struct veh_params *v, const struct law *l, double u,
     double df, struct mdl_readouts *ro, const char **why)
+{
+	return (mdl_update_at(v, l, u, df, MDL_F_EQ, ro, why));
+}
+
+/* Compute every readout, the phase lags at f_lag: one call per change. */
+int
+mdl_update_at(const struct veh_params *v, const struct law *l, double u,
+    double df, double f_lag, struct mdl_readouts *ro, const char **why)
 {
 	struct resp		rp;
 	struct sys		sy;
@@ -202,6 +211,10 @@ mdl_update(const struct veh_params *v, const struct law *l, double u,
 	const char		*nss;
 	double			w, beta[2], r[2], ay[2], m, k0;
 
+	if (!isfinite(f_lag) || f_lag <= 0 || f_lag > 1000) {
+		*why = "the phase-lag frequency must be > 0 and at most 1000 Hz";
+		return (-1);
+	}
 	if (resp_init(&rp, v, l, u, df, why) == -1)
 		return (-1);
 	sys_build(v, l, u, &sy);
@@ -274,7 +287,7 @@ mdl_update(const struct veh_params *v, const struct law *l, double u,
 		opt_set(&ro->zeta, 0, "unstable: no damping ratio");
 	}
 
-	ro->f_lag = l->f_eq > 0 ? l->f_eq : MDL_F_EQ;
+	ro->f_lag = f_lag;
 	w = 2 * MDL_PI * ro->f_lag;
 	freq_sys(&sy, l, rp.k, w, beta, r);
 	ay[0] = u * (r[0] - w * beta[1]);

@@ -24,7 +24,7 @@
 #define MDL_U_MIN	1.0	/* lowest speed the model accepts [m/s] */
 #define MDL_U_SEARCH	150.0	/* top of the speed searches (u_char, u_crit) [m/s] */
 #define MDL_DF_MAX	(45 * 3.14159265358979323846 / 180)	/* largest front steer, 45 deg [rad] */
-#define MDL_F_EQ	1.0	/* default frequency of the phase readouts [Hz] */
+#define MDL_F_EQ	1.0	/* default phase-lag frequency: the phase law's, the readouts' [Hz] */
 
 /*
  * The low-speed limit.  Equations (3) and (7) divide by u: the slip
@@ -371,8 +371,14 @@ struct mdl_readouts {
 
 /*
  * Compute every readout: one call per change of state.  The phase
- * readouts are at the law's f_eq (MDL_F_EQ when it is not set).
+ * readouts (fr, lag_r, lag_Ay) are taken at f_lag [Hz], which must be
+ * finite, > 0 and at most 1000 Hz; it is independent of the law (the
+ * phase law's f_eq is where it equalises the lags, not where they are
+ * read).
  */
+int	mdl_update_at(const struct veh_params *, const struct law *, double u,
+	    double df, double f_lag, struct mdl_readouts *, const char **why);
+/* mdl_update_at() with the phase readouts at MDL_F_EQ. */
 int	mdl_update(const struct veh_params *, const struct law *, double u,
 	    double df, struct mdl_readouts *, const char **why);
 

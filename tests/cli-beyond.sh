@@ -190,22 +190,40 @@ run -c "law zs; freq 0.1 10 5 --vs front --vs phase --no-plot"
 [ "$rc" -eq 0 ] && has "law zs" && has "law front" && has "law phase"
 ok $? "freq over a band with --vs front --vs phase: a table per law"
 
-# The phase lags as readouts: show knows lag_r, lag_Ay and f_lag, and
-# they are minus the phases freq prints.
-for l in front "const 0.3 delay 0.1" "zs lag 0.05" "front feedback 0.1"; do
-	run -c "law $l; freq 1 Hz; show lag_r lag_Ay f_lag"
-	res=$(printf '%s\n' "$out" | awk 'NR == 4 { r = -$(NF-3); y = -$NF }
-	    $1 == "lag_r" { lr = $3 } $1 == "lag_Ay" { ly = $3 } $1 == "f_lag" { f = $3 " " $4 }
-	    END { if (lr == "" || r - lr > 0.01 || lr - r > 0.01 || y - ly > 0.01 || ly - y > 0.01 || f != "1.000 Hz")
+# The phase lags as readouts: show knows lag_r and lag_Ay, taken at the
+# parameter f_lag, and they are minus the phases freq prints there.
+# lagcheck F LAW: at f_lag = F Hz, show's lags are freq F Hz's.
+lagcheck() {
+	run -c "set f_lag $1 Hz; law $2; freq $1 Hz; show lag_r lag_Ay f_lag"
+	res=$(printf '%s\n' "$out" | awk -v F="$1 Hz" '
+	    NR == 4 { r = -$(NF-3); y = -$NF }
+	    $1 == "lag_r" { lr = $3 } $1 == "lag_Ay" { ly = $3 }
+	    $1 == "f_lag" { f = $3 " " $4 }
+	    END { if (lr == "" || r - lr > 0.01 || lr - r > 0.01 ||
+		y - ly > 0.01 || ly - y > 0.01 || f != F)
 		print "freq", r, y, "show", lr, ly, f }')
 	[ "$rc" -eq 0 ] && [ -z "$res" ]
-	ok $? "law $l: show lag_r, lag_Ay at f_lag = 1 Hz are freq's phase lags${res:+: $res}"
+	ok $? "law $2: show lag_r, lag_Ay at f_lag = $1 Hz are freq's phase lags${res:+: $res}"
+}
+for l in front "const 0.3 delay 0.1" "zs lag 0.05" "front feedback 0.1"; do
+	lagcheck 1 "$l"
 done
-run -c "law phase 2 Hz; show f_lag lag_r lag_Ay"
+lagcheck 0.3 "const 0.3 delay 0.1"
+lagcheck 4 "zs lag 0.05"
+lagcheck 2 "phase 0.5 Hz"
+
+# f_lag is the student's, not the phase law's: law phase 2 Hz equalises
+# the lags at 2 Hz, which show reads there once f_lag is 2 Hz.
+run -c "law phase 2 Hz; set f_lag 2 Hz; show f_lag lag_r lag_Ay"
 res=$(printf '%s\n' "$out" | awk '$1 == "lag_r" { lr = $3 } $1 == "lag_Ay" { ly = $3 } $1 == "f_lag" { f = $3 " " $4 }
-    END { if (lr == "" || lr != ly || f != "2.000 Hz") print lr, ly, f }')
+    END { if (lr == "" || lr != ly || f != "2 Hz") print lr, ly, f }')
 [ "$rc" -eq 0 ] && [ -z "$res" ]
-ok $? "law phase 2 Hz: f_lag = 2 Hz and lag_r = lag_Ay${res:+: $res}"
+ok $? "law phase 2 Hz, f_lag = 2 Hz: lag_r = lag_Ay${res:+: $res}"
+run -c "set f_lag 2 Hz; law phase 2 Hz; law phase 1 Hz; show f_lag lag_r lag_Ay"
+res=$(printf '%s\n' "$out" | awk '$1 == "lag_r" { lr = $3 } $1 == "lag_Ay" { ly = $3 } $1 == "f_lag" { f = $3 " " $4 }
+    END { d = lr - ly; if (d < 0) d = -d; if (lr == "" || d < 0.1 || f != "2 Hz") print lr, ly, f }')
+[ "$rc" -eq 0 ] && [ -z "$res" ]
+ok $? "law phase 1 Hz keeps f_lag = 2 Hz, where its lags differ${res:+: $res}"
 run -c "set u 3; law phase; show lag_r"
 [ "$rc" -eq 0 ] && has "lag_r = none (phase law: no k"
 ok $? "lag_r says why it has no value where the phase law has no k"

@@ -46,6 +46,17 @@ expect_out 'set I 3000 kg m^2; show I' 'I = 3000 kg m^2' 'set I in kg m^2'
 expect_out 'set a 1.2 m; show a' 'a = 1.2 m' 'set a in m'
 expect_out 'set M 1500; show preset' 'preset = none (vehicle edited)' \
     'editing the vehicle clears the preset name'
+expect_out 'show f_lag' 'f_lag = 1 Hz' 'start: the phase lags are read at 1 Hz'
+expect_out 'set f_lag 2.5 Hz; law zs; law phase 3 Hz; show f_lag' \
+    'f_lag = 2.5 Hz' 'set f_lag; a law command leaves it alone'
+expect_out 'set f_lag 2.5 Hz; preset table1; show f_lag' 'f_lag = 2.5 Hz' \
+    'a preset leaves f_lag alone'
+expect_err 'set f_lag 0' 'f_lag must be between 0.01 and 20 Hz (got 0)' \
+    'f_lag = 0 refused with the range'
+expect_err 'set f_lag 30 Hz' 'f_lag must be between 0.01 and 20 Hz (got 30)' \
+    'f_lag above 20 Hz refused'
+expect_err 'set f_lag 1 rad' 'unknown unit for f_lag: rad (use Hz)' \
+    'f_lag in a unit that is not a frequency refused'
 
 expect_err 'set M -5' 'set: M must be between 100 and 100000 kg (got -5)' \
     'negative mass refused with the range'
@@ -117,8 +128,8 @@ runin 'show'
 n=$(printf '%s\n' "$out" | grep -c ' = ')
 [ "$rc" -eq 0 ] && [ "$n" -ge 28 ]
 ok $? "show alone lists every parameter and readout ($n lines)"
-for name in M a b I Caf Car Cf Cr u df law k k_L K Q 't*' u_char u_crit \
-    r_ss Ay_ss beta_ss R t90_r t90_Ay wn zeta stable; do
+for name in M a b I Caf Car Cf Cr u df f_lag law k k_L K Q 't*' u_char \
+    u_crit r_ss Ay_ss beta_ss R t90_r t90_Ay wn zeta stable lag_r lag_Ay; do
 	printf '%s\n' "$out" | sed 's/ = .*//' | grep -qxF -- "$name"
 	ok $? "show lists $name"
 done
@@ -148,6 +159,8 @@ expect_out 'help set' 'usage: set NAME VALUE [UNIT]' 'help COMMAND'
 expect_out 'help K' 'K [deg/g]: understeer gradient, equation (11)' \
     'help on a readout'
 expect_out 'help M' 'between 100 and 100000 kg' 'help on a parameter'
+expect_out 'help f_lag' 'f_lag [Hz]: phase-lag frequency' \
+    'help on the phase-lag frequency'
 expect_out 'help zs' 'law zs:' 'help on a law'
 expect_out 'quit
 show M' '' 'quit'

@@ -730,6 +730,33 @@ test_freq(void)
 	fails = law_ratio(&l, &T1, 1, DEG, &k, &kL, &why) == -1;
 	tap_ok(fails && strstr(why, "no k") != NULL,
 	    "phase law without a root says so (%s)", fails ? why : "found");
+
+	/* the lag readouts are at the frequency asked for, not the law's */
+	l = mklaw(LAW_CONST, 0.2);
+	l.delay = 0.05;
+	fails = mdl_update_at(&T1, &l, 25, DEG, 2.5, &ro, &why) != 0 ||
+	    freq_at(&T1, &l, 25, DEG, 2.5, &fp, &why) != 0;
+	if (tap_ok(!fails, "mdl_update_at at 2.5 Hz runs")) {
+		tap_abs(ro.f_lag, 2.5, 0, "mdl_update_at: f_lag = 2.5 Hz");
+		tap_abs(ro.lag_r, -fp.r_phase, 1e-12,
+		    "mdl_update_at: lag_r is minus freq_at's phase at 2.5 Hz");
+		tap_abs(ro.lag_Ay, -fp.ay_phase, 1e-12,
+		    "mdl_update_at: lag_Ay is minus freq_at's phase at 2.5 Hz");
+	}
+	l = mklaw(LAW_PHASE, 0);
+	l.f_eq = 2;
+	mdl_update_at(&T1, &l, 25, DEG, 2, &ro, &why);
+	tap_abs(ro.lag_r - ro.lag_Ay, 0, 1e-10,
+	    "phase law at 2 Hz: the lags read at 2 Hz agree");
+	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	tap_ok(ro.f_lag == MDL_F_EQ && fabs(ro.lag_r - ro.lag_Ay) > 1e-3,
+	    "phase law at 2 Hz: mdl_update reads the lags at 1 Hz, unequal");
+	fails = mdl_update_at(&T1, &l, 25, DEG, 0, &ro, &why) == -1;
+	tap_ok(fails && strstr(why, "frequency") != NULL,
+	    "mdl_update_at refuses a phase-lag frequency of 0 (%s)", why);
+	fails = mdl_update_at(&T1, &l, 25, DEG, NAN, &ro, &why) == -1;
+	tap_ok(fails && strstr(why, "frequency") != NULL,
+	    "mdl_update_at refuses a NaN phase-lag frequency");
 }
 
 /* The Honda table: knots, monotone pieces, odd symmetry, slopes, ends. */

@@ -61,6 +61,10 @@ const struct param param_table[] = {
 	  -45.0, 45.0, 0.1, 1.0,
 	  "amplitude of the front steer step (road wheel angle)",
 	  OFF(df), 0 },
+	{ "f_lag", "phase-lag frequency", "Hz", UNIT_FREQ, 1.0,
+	  0.01, 20.0, 0.1, 1.0,
+	  "steer frequency at which the readouts lag_r and lag_Ay are taken",
+	  OFF(f_lag), 0 },
 	{ NULL, NULL, NULL, UNIT_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, 0, 0 }
 };
 

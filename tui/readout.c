@@ -109,22 +109,20 @@ const struct readout readout_table[] = {
 	  "Whether both eigenvalues of (7) lie in the left half plane, so "
 	  "that the response settles to a steady state.",
 	  READOUT_BOOL, OFF(stable), 1.0 },
-	{ "f_lag", "frequency of the phase lags", "Hz", "",
-	  "The steer frequency at which lag_r and lag_Ay are taken: the "
-	  "phase law's frequency (law phase F), 1 Hz for every other law.",
-	  READOUT_DOUBLE, OFF(f_lag), 1.0 },
 	{ "lag_r", "yaw-rate phase lag", "deg", "(7)",
-	  "How far the yaw rate lags a sinusoidal front steer at f_lag, once "
-	  "the start has died away: minus the phase of r/df, the transfer "
-	  "function of (7) with the law's rear path at s = j 2 pi f_lag "
-	  "(freq prints it over a band), between -180 and 180 deg. It grows "
-	  "with speed for front steer.",
+	  "How far the yaw rate lags a sinusoidal front steer at the "
+	  "frequency f_lag (a parameter, 1 Hz unless set), once the start "
+	  "has died away: minus the phase of r/df, the transfer function of "
+	  "(7) with the law's rear path at s = j 2 pi f_lag (freq prints it "
+	  "over a band), between -180 and 180 deg. It grows with speed for "
+	  "front steer.",
 	  READOUT_DOUBLE, OFF(lag_r), R2D },
 	{ "lag_Ay", "lateral-acceleration phase lag", "deg", "(7)",
 	  "How far the lateral acceleration lags a sinusoidal front steer at "
 	  "f_lag: minus the phase of Ay/df. With front steer it is below "
 	  "lag_r at low speed and far above it at high speed; the phase law "
-	  "chooses k to make the two equal, zero sideslip makes Ay lead.",
+	  "(law phase F) chooses k to make the two equal at F, so they agree "
+	  "here when f_lag = F; zero sideslip makes Ay lead.",
 	  READOUT_DOUBLE, OFF(lag_Ay), R2D },
 	{ "L", "wheelbase", "m", "",
 	  "The wheelbase L = a + b.",

@@ -26,6 +26,7 @@ session_init(struct session *s)
 	law_init(&s->law, LAW_FRONT);
 	s->u = 25.0;
 	s->df = 1.0 * PI / 180.0;
+	s->f_lag = MDL_F_EQ;
 	session_update(s);
 }
 
@@ -35,7 +36,8 @@ session_update(struct session *s)
 {
 	const char *why = NULL;
 
-	if (mdl_update(&s->veh, &s->law, s->u, s->df, &s->ro, &why) == 0) {
+	if (mdl_update_at(&s->veh, &s->law, s->u, s->df, s->f_lag, &s->ro,
+	    &why) == 0) {
 		s->ro_ok = 1;
 		s->ro_why = NULL;
 	} else {

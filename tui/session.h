@@ -30,6 +30,7 @@ struct session {
 	struct law		law;
 	double			u;		/* forward speed [m/s] */
 	double			df;		/* front steer step amplitude [rad] */
+	double			f_lag;		/* frequency of the phase-lag readouts [Hz] */
 	char			preset[32];	/* last preset loaded, or "" */
 	int			dirty;		/* changed since last save */
 	int			restricted;	/* no file writes, reads only of lessons */
@@ -42,7 +43,7 @@ struct session {
 
 /*
  * The paper's conditions: Table 1, front steer only, 25 m/s, 1 deg, with
- * the readouts computed.  Clears everything else, opts included.
+ * the readouts computed (the phase lags at MDL_F_EQ).  Clears everything else, opts included.
  */
 void	session_init(struct session *);
 /* Recompute the readouts after any change of state. */
