@@ -303,6 +303,36 @@ want=$(awk "$MODEL"'END { K = M * g * (b * c2 - a * c1) / (L * c1 * c2); kr = -0
 awk -v a="$got" -v b="$want" 'BEGIN { exit !(a - b < 1e-3 * b && b - a < 1e-3 * b) }'
 ok $? "feedback -0.3: u_crit = $got m/s, the root of the polynomial is $want"
 
+# freq on an unstable closed loop says that no sinusoidal steady state
+# exists, with eigenvalues that are the roots of the polynomial and the
+# doubling time ln 2 / s of the growing one; a stable law says nothing.
+run -c "law front feedback -0.3; freq 1 Hz --vs front"
+got=$(printf '%s\n' "$out" | awk '/^  eigenvalues/ { print $2, $4 }
+    /doubling every/ { print $(NF - 1) }' | tr '\n' ' ')
+want=$(awk -v u=25 -v kr=-0.3 "$MODEL"'END {
+	p2 = M * u * I
+	p1 = I * (c1 + c2) + M * (a * a * c1 + b * b * c2) + M * u * b * c2 * kr
+	p0 = c1 * c2 * L * (L + kr * u) / u + M * u * (b * c2 - a * c1)
+	d = sqrt(p1 * p1 - 4 * p2 * p0); s1 = (-p1 + d) / (2 * p2); s2 = (-p1 - d) / (2 * p2)
+	print s1, s2, log(2) / s1 }' </dev/null)
+echo "$got | $want" | awk '{ for (i = 1; i <= 3; i++) { x = $i; y = $(i + 4)
+	if (x - y > 1e-3 * (y < 0 ? -y : y) || y - x > 1e-3 * (y < 0 ? -y : y)) exit 1 }
+	exit NF != 7 }'
+r=$?
+[ "$rc" -eq 0 ] && has "note: law front feedback -0.3 is unstable at u = 25 m/s" &&
+    has "no sinusoidal steady state" && [ "$r" -eq 0 ]
+ok $? "freq with an unstable feedback law says so, eigenvalues and doubling ($got| $want)"
+n=$(printf '%s\n' "$out" | grep -c 'note: law')
+[ "$n" -eq 1 ]
+ok $? "freq --vs front: the stable front law gets no note ($n notes)"
+run -c "preset oversteer; set u 40; freq 0.1 10 5 --no-plot"
+[ "$rc" -eq 0 ] && has "note: law front is unstable at u = 40 m/s (u_crit = " &&
+    has "no sinusoidal steady state"
+ok $? "freq over a band above the oversteer car's u_crit says so"
+run -c "preset oversteer; set u 30; freq 1 Hz; law zs; set u 25; freq 0.1 10 5 --no-plot"
+[ "$rc" -eq 0 ] && ! has "note:" && ! has "steady state"
+ok $? "freq below u_crit and on a stable car prints no note"
+
 # The law command's syntax: it prints back what it was given, and refuses
 # bad words with a message naming what is allowed, changing nothing.
 run -c "law const 0.3 delay 50 ms lag 0.1 feedback 0.05; law"

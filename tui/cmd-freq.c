@@ -110,6 +110,46 @@ freq_table(struct out *out, const struct dataset *ds, size_t c0)
 	}
 }
 
+/*
+ * Say when a law leaves the car unstable at the session's speed: the
+ * transfer function still has a value at s = j 2 pi f, but a sinusoidal
+ * steer gives no steady oscillation to measure it on, since the free
+ * response grows.
+ */
+static void
+freq_unstable(struct out *out, const struct session *s,
+    const struct law *law, const char *lawname)
+{
+	struct mdl_readouts ro;
+	const char *why;
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	double re;
+
+	if (mdl_update(&s->veh, law, s->u, s->df, &ro, &why) != 0 ||
+	    ro.stable)
+		return;
+	re = fmax(ro.eig_re[0], ro.eig_re[1]);
+	out_printf(out, "  note: law %s is unstable at u = %s m/s", lawname,
+	    fmt_num(b1, s->u));
+	if (ro.ucrit.none == NULL)
+		out_printf(out, " (u_crit = %s m/s)", fmt_num(b1,
+		    ro.ucrit.value));
+	if (ro.eig_im[0] != 0)
+		out_printf(out, ":\n  eigenvalues %s +- %sj 1/s", fmt_num(b1,
+		    ro.eig_re[0]), fmt_num(b2, fabs(ro.eig_im[0])));
+	else
+		out_printf(out, ":\n  eigenvalues %s and %s 1/s", fmt_num(b1,
+		    ro.eig_re[0]), fmt_num(b2, ro.eig_re[1]));
+	out_printf(out, ", so there is no sinusoidal steady state.\n"
+	    "  The gains and phases are those of the transfer function at "
+	    "s = j 2 pi f,\n  but the response to a sine ");
+	if (re > 0)
+		out_printf(out, "grows, doubling every %s s.\n", fmt_num(b1,
+		    log(2) / re));
+	else
+		out_printf(out, "does not settle.\n");
+}
+
 /* Compute, print and keep a frequency response. */
 static enum cmd_retval
 cmd_freq_exec(struct session *s, int argc, char **argv, struct out *out,
@@ -124,7 +164,7 @@ cmd_freq_exec(struct session *s, int argc, char **argv, struct out *out,
 	    b3[FMT_NUMLEN];
 	double lo = FREQ_LO, hi = FREQ_HI, f, *fv;
 	size_t i, c0[DATASET_MAX_LAWS];
-	int npos, n = FREQ_N, j, l, pg, pp;
+	int npos, n = FREQ_N, j, l, lw, pg, pp;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS, &o,
 	    cause) != 0)
@@ -214,19 +254,25 @@ cmd_freq_exec(struct session *s, int argc, char **argv, struct out *out,
 	}
 
 	out_printf(out, "%s\n", title);
+	for (l = 0; l < o.nlaw; l++)
+		freq_unstable(out, s, &o.law[l], o.lawname[l]);
 	if (n == 1) {
-		out_printf(out, "  %-24s %10s %8s %10s %10s %8s %10s\n", "law",
+		/* 76 columns, more only for a law name over 18 characters */
+		for (l = 0, lw = 18; l < o.nlaw; l++)
+			if ((int)strlen(o.lawname[l]) > lw)
+				lw = (int)strlen(o.lawname[l]);
+		out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "law",
 		    "r/df", "r/df", "r phase", "Ay/df", "Ay/df", "Ay phase");
-		out_printf(out, "  %-24s %10s %8s %10s %10s %8s %10s\n", "",
+		out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "",
 		    "[1/s]", "[dB]", "[deg]", "[g/deg]", "[dB]", "[deg]");
 		for (l = 0; l < o.nlaw; l++) {
 			char c[FREQ_NCOL][FMT_NUMLEN];
 
 			for (j = 0; j < FREQ_NCOL; j++)
 				fmt_num(c[j], ds->col[c0[l] + (size_t)j].v[0]);
-			out_printf(out, "  %-24.24s %10s %8s %10s %10s %8s "
-			    "%10s\n", o.lawname[l], c[0], c[1], c[2], c[3],
-			    c[4], c[5]);
+			out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n",
+			    lw, o.lawname[l], c[0], c[1], c[2], c[3], c[4],
+			    c[5]);
 		}
 		out_printf(out, "  phase below 0 is a lag behind the steer\n");
 	} else {
