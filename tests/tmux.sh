@@ -5,9 +5,17 @@
 # one pane runs a plain sh with a known prompt at a fixed size, and
 # offers: tui_type (type a line), tui_keys (send keys), tui_screen (the
 # pane's text), tui_wait (poll the pane until a pattern shows, with a
-# deadline) and tui_wait_not.  Nothing here sleeps a fixed time and
-# hopes: every wait polls the screen until it shows what is expected or
-# the deadline passes.
+# deadline), tui_wait_not, tui_wait_all (every pattern at once) and
+# tui_until (until a check of the screen passes).  Nothing here sleeps a
+# fixed time and hopes: every wait polls the screen until it shows what
+# is expected or the deadline passes.
+#
+# A frame reaches the terminal in several writes, so a capture may show
+# one half-drawn: a test that has seen one thing on the screen must not
+# assume that the rest of the same frame is there too.  Whatever a test
+# checks, it waits for: tui_wait_all for several things, tui_until for a
+# comparison with an earlier screen, and a wait for something that only
+# the new state shows (never for text that was already there).
 
 if ! command -v tmux >/dev/null 2>&1; then
 	echo "1..0 # SKIP tmux is not installed"
@@ -17,7 +25,7 @@ fi
 TUI_SOCK="steerlab-test$$"
 TUI_NSERVER=0
 TUI_PROMPT='tui-test$ '
-: "${TUI_DEADLINE:=15}"		# seconds any one wait may take
+: "${TUI_DEADLINE:=20}"		# seconds any one wait may take, loaded
 trap 'tmux -L "$TUI_SOCK" kill-server 2>/dev/null; rm -rf "$T"' EXIT
 
 # tm ARGS...: tmux on the private server.
@@ -92,6 +100,43 @@ tui_wait_not() {
 	done
 }
 
+# tui_wait_all ERE...: poll until the pane matches every extended regular
+# expression at once; at the deadline the diagnostics name those missing.
+tui_wait_all() {
+	tui_deadline=$(($(date +%s) + TUI_DEADLINE))
+	while :; do
+		tui_screen >"$T/screen" 2>/dev/null
+		tui_missing=
+		for tui_re in "$@"; do
+			grep -Eq -- "$tui_re" "$T/screen" ||
+			    tui_missing="$tui_missing /$tui_re/"
+		done
+		[ -z "$tui_missing" ] && return 0
+		if [ "$(date +%s)" -ge "$tui_deadline" ]; then
+			diag "waited for$tui_missing; the screen shows:"
+			diag "$(cat "$T/screen")"
+			return 1
+		fi
+		sleep 0.05	# poll interval
+	done
+}
+
+# tui_until CMD...: poll until CMD, which reads the pane in $T/screen,
+# succeeds.
+tui_until() {
+	tui_deadline=$(($(date +%s) + TUI_DEADLINE))
+	while :; do
+		tui_screen >"$T/screen" 2>/dev/null
+		"$@" && return 0
+		if [ "$(date +%s)" -ge "$tui_deadline" ]; then
+			diag "waited for: $*; the screen shows:"
+			diag "$(cat "$T/screen")"
+			return 1
+		fi
+		sleep 0.05	# poll interval
+	done
+}
+
 # tui_wait_change FILE [SECONDS]: poll until the pane differs from FILE.
 tui_wait_change() {
 	tui_deadline=$(($(date +%s) + ${2:-$TUI_DEADLINE}))
@@ -140,6 +185,29 @@ tui_sane() {
 	return 0
 }
 
+# tui_differ FILE FIRST LAST: do rows FIRST..LAST of the screen differ
+# from those of the screen kept in FILE?
+tui_differ() {
+	sed -n "$2,$3p" "$1" >"$T/rows0"
+	sed -n "$2,$3p" "$T/screen" >"$T/rows1"
+	! cmp -s "$T/rows0" "$T/rows1"
+}
+
+# tui_k_differs FILE: is there a K readout, and another than in FILE?
+tui_k_differs() {
+	grep -E 'K +[-0-9.]+ deg/g' "$1" >"$T/k0"
+	grep -E 'K +[-0-9.]+ deg/g' "$T/screen" >"$T/k1"
+	[ -s "$T/k1" ] && ! cmp -s "$T/k0" "$T/k1"
+}
+
+# tui_big: does the screen fill 120x40: a long title, the status line on
+# row 40 and plots down to it?
+tui_big() {
+	sed -n 1p "$T/screen" | awk '{ exit !(length($0) > 100) }' &&
+	    sed -n 40p "$T/screen" | grep -q 'Tab pane' &&
+	    [ "$(sed -n '13,39p' "$T/screen" | grep -c '[^ ]')" -ge 25 ]
+}
+
 # tui_standard_checks LOCALE: the screen tests that every locale must
 # pass, at 80x24 with TERM=xterm-256color: what a first session sees,
 # changing things, the ':' line, pop-ups, resizing, and leaving.
@@ -151,35 +219,40 @@ tui_standard_checks() {
 	tui_wait 'K +2\.64[0-9]* deg/g'
 	ok $? "80x24 shows K = 2.64 deg/g for table1 ($loc)"
 
-	missing=
+	# The whole first frame: every readout, both plots, the parameters
+	# and the status line at the bottom.
+	set --
 	for r in 'K ' 'u_char' 'u_crit' 'Q ' 't\* ' 'k ' 'r_ss' 'Ay_ss' \
 	    '(β|beta)_ss' 'R ' 't90_r' 't90_Ay' '(ωn|wn) ' '(ζ|zeta) ' \
 	    'yaw rate r' 'lateral acceleration Ay' 'Caf|Cαf' 'δf|df'; do
-		grep -Eq -- "(^|[ │|])$r" "$T/screen" || missing="$missing $r"
+		set -- "$@" "(^|[ │|])$r"
 	done
-	[ -z "$missing" ]
-	ok $? "every readout, both plots and the parameters are on 80x24 ($loc)${missing:+: missing$missing}"
+	tui_wait_all "$@" '^Tab pane .* \? help$'
+	ok $? "every readout, both plots and the parameters are on 80x24 ($loc)"
 
 	if [ "$loc" = C ]; then
 		! LC_ALL=C grep -q '[^ -~]' "$T/screen"
 		ok $? "with LC_ALL=C the screen is plain ASCII"
 	else
-		grep -Eq '⣀|⠉|⠒|⠤|⠁|⢀' "$T/screen"
+		tui_wait '⣀|⠉|⠒|⠤|⠁|⢀'
 		ok $? "in a UTF-8 locale the curves are drawn in braille"
 	fi
+
+	# The two plots keep their text apart: a gap between the yaw-rate
+	# legend and the Ay label.
+	grep -Eq '^r \[deg/s\] .*[^ ]  +Ay \[g\]' "$T/screen"
+	ok $? "two blanks at least between the plots ($loc)"
+	! tui_rows 14 23 | grep -q '4\.565'
+	ok $? "no label over the curve at its steady state ($loc)"
 
 	# A coarse step of a changes K and both plots.
 	cp "$T/screen" "$T/before"
 	tui_keys j '>'
 	tui_wait 'a +1\.213 m'
 	ok $? "j selects a and > adds a coarse step ($loc)"
-	grep -E 'K +[-0-9.]+ deg/g' "$T/before" >"$T/k0"
-	grep -E 'K +[-0-9.]+ deg/g' "$T/screen" >"$T/k1"
-	[ -s "$T/k1" ] && ! cmp -s "$T/k0" "$T/k1"
+	tui_until tui_k_differs "$T/before"
 	ok $? "K changes with a"
-	sed -n '13,23p' "$T/before" >"$T/p0"
-	sed -n '13,23p' "$T/screen" >"$T/p1"
-	! cmp -s "$T/p0" "$T/p1"
+	tui_until tui_differ "$T/before" 14 23
 	ok $? "the plots change with a"
 
 	# A refused value says why and changes nothing.
@@ -222,36 +295,56 @@ tui_standard_checks() {
 	tui_keys l Right Right
 	tui_wait '\[zs\]'
 	ok $? "Right in the law pane chooses zs"
-	grep -Eq '(^|[ │|])k +0\.386' "$T/screen"
+	tui_wait '(^|[ │|])k +0\.386'
 	ok $? "zero sideslip at 25 m/s shows k = 0.386"
+
+	# A readout that does not exist says "none", and why under the
+	# readouts when it is selected.
+	tui_keys o j j
+	tui_wait_all '(^|[ │|])u_crit +none( |$)' \
+	    'u_crit none: understeer or neutral'
+	ok $? "u_crit reads none, and the line under the readouts says why"
+	! grep -q 'none (' "$T/screen"
+	ok $? "no readout is cut short with its reason"
 
 	# Pin, the reference, explain, help.
 	tui_keys p
 	tui_wait 'pinned'
 	ok $? "p pins the curves"
-	grep -q 'front only' "$T/screen"
+	tui_wait 'front only'
 	ok $? "the front-steer reference is drawn under a 4WS law"
 	tui_keys r
 	tui_wait_not 'front only'
 	ok $? "r hides the reference"
-	tui_keys o e
-	tui_wait 'understeer gradient.*\(11\)'
+	tui_keys k k e
+	tui_wait_all 'K: understeer gradient, equation \(11\) (─|-)' \
+	    'Paper equation: \(11\)'
 	ok $? "e explains the selected readout with its equation"
 	tui_keys q
-	tui_wait_not 'understeer gradient.*\(11\)'
+	tui_wait_not 'Paper equation: \(11\)'
 	tui_keys '?'
-	tui_wait 'steerlab keys'
-	ok $? "? shows the keys"
+	tui_wait_all 'steerlab keys' 'In a pop-up:'
+	ok $? "? shows every key on one page at 80x24"
+	! grep -q 'Space: more' "$T/screen"
+	ok $? "and says no more is to come"
 	tui_keys Escape
 	tui_wait_not 'steerlab keys'
 
 	# Resizing, down below the smallest size and back.
 	tm resize-window -t 0 -x 120 -y 40
-	tui_wait 'K +2\.64[0-9]* deg/g'
-	sed -n 1p "$T/screen" | awk '{ exit !(length($0) > 100) }' &&
-	    sed -n 40p "$T/screen" | grep -q 'Tab pane' &&
-	    [ "$(sed -n '13,39p' "$T/screen" | grep -c '[^ ]')" -ge 25 ]
+	tui_until tui_big
 	ok $? "at 120x40 the screen uses the whole window"
+	tui_wait 'K +2\.64[0-9]* deg/g +understeer gradient'
+	ok $? "at 120x40 each readout says what it is"
+	tm resize-window -t 0 -x 80 -y 20
+	tui_keys '?'
+	tui_wait 'lines 1-16 of 20, Space: more'
+	ok $? "at 80x20 the help says where it is and that more follows"
+	tui_keys Space
+	tui_wait 'lines 5-20 of 20 '
+	ok $? "Space shows the rest"
+	tui_keys Escape
+	tui_wait_not 'steerlab keys'
 	tm resize-window -t 0 -x 40 -y 12
 	tui_wait 'too small'
 	ok $? "at 40x12 it says the window is too small"

@@ -20,7 +20,7 @@ tui_wait 'K +2\.64[0-9]* deg/g'
 ok $? "the screen starts with the step responses"
 
 tui_keys b
-tui_wait 'gain of r/df' && tui_wait 'phase of r/df'
+tui_wait_all 'gain of r/df' 'phase of r/df' 'f \[Hz\]' 'lag at 1 Hz'
 ok $? "b shows the gain and phase of r/df and Ay/df"
 tui_rows 13 23 >"$T/bode0"
 ! grep -q 'yaw rate r' "$T/bode0" && ! grep -q 'lateral acceleration Ay' "$T/bode0"
@@ -93,21 +93,19 @@ tui_keys :
 tui_type 'law zs'
 want=$(lags zs)
 tui_wait "lag at 1 Hz: $want deg"
-tui_rows 13 23 >"$T/zs0"
+cp "$T/screen" "$T/zs0"
 tui_keys v j '>'
 want=$(lags zs 'set a 1.213')
 tui_wait 'a +1\.213 m' && tui_wait "lag at 1 Hz: $want deg"
 ok $? "a coarse step of a: the lags follow ($want)"
-tui_rows 13 23 >"$T/zs1"
-! cmp -s "$T/zs0" "$T/zs1"
-ok $? "and the Bode plots are redrawn"
+tui_until tui_differ "$T/zs0" 14 19
+ok $? "and the Bode curves are redrawn"
 
 # The keys are in the help, and b goes back.
 tui_keys '?'
 tui_wait 'steerlab keys'
-tui_keys PageDown
-tui_wait 'b +B +switch the plots between the step responses' &&
-    grep -q 'Bode plots: gain and phase of r/df and Ay/df' "$T/screen"
+tui_wait_all 'b B +step responses or Bode plots: gain and phase of' \
+    'r/df and Ay/df, 0\.1 to 10 Hz'
 ok $? "the help lists b and the Bode plots"
 tui_keys Escape
 tui_wait_not 'steerlab keys'
@@ -128,7 +126,7 @@ tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm C
 tui_wait 'K +2\.64[0-9]* deg/g'
 tui_keys b
-tui_wait 'gain of r/df' && tui_wait 'lag at 1 Hz'
+tui_wait_all 'gain of r/df' 'phase of r/df' 'lag at 1 Hz'
 ok $? "b shows the Bode plots in the C locale"
 ! LC_ALL=C grep -q '[^ -~]' "$T/screen"
 ok $? "and the screen is plain ASCII"

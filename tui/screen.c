@@ -36,46 +36,28 @@
 #define PARAM_COLS	25	/* the parameter panel, separator included */
 #define NARR_MIN_COLS	120	/* below this the narration takes a plot's place */
 
-/* Every key, for the help pop-up. */
+/* Every key, for the help pop-up: 20 lines, to fit an 80x24 screen. */
 static const char scr_help_text[] =
-    "Moving around\n"
-    "  Tab, Shift-Tab  next, previous pane: parameters, law, readouts\n"
-    "  v  l  o         go to the vehicle, law, readouts (output) pane\n"
-    "  Up/Down, k/j    select a parameter, a law or a readout\n"
-    "  Left/Right      in the law pane: the previous, next law;\n"
-    "                  in the readouts: the other column\n"
-    "\n"
-    "Changing things\n"
-    "  + -             change the selected value a fine step\n"
-    "  > <  PgUp PgDn  change it a coarse step\n"
-    "                  (in the law pane: k of the const law)\n"
-    "  Enter           type a value, with a unit as in the REPL;\n"
-    "                  in the law pane: edit the law (table points);\n"
-    "                  in the readouts: explain the readout\n"
-    "  :               run any command (Tab completes, Up/Down recall,\n"
-    "                  Esc or Ctrl-G cancels)\n"
-    "\n"
-    "Looking\n"
-    "  e               explain the selected readout: its paper equation\n"
-    "  r  R            show or hide the front-steer reference curves\n"
-    "  p  P            pin the current curves to compare the next change\n"
-    "                  with them; again to unpin\n"
-    "  b  B            switch the plots between the step responses and\n"
-    "                  Bode plots: gain and phase of r/df and Ay/df,\n"
-    "                  0.1 to 10 Hz\n"
-    "  Ctrl-L          repaint the whole screen\n"
-    "  ?  F1           this help\n"
-    "\n"
-    "Lessons (steerlab --lesson NAME)\n"
-    "  Space  n        next step (a task must be done first)\n"
-    "  p               back a step       r   run the step again\n"
-    "  q               leave the lesson  R P reference, pin\n"
-    "\n"
-    "Leaving\n"
-    "  q               quit (asks first if there are unsaved changes)\n"
-    "  Ctrl-Z          suspend; fg brings the screen back\n"
-    "\n"
-    "In a pop-up: Up/Down, PgUp/PgDn scroll; any other key closes it.\n";
+    "Move    Tab Shift-Tab  next, previous pane   v l o  vehicle, law, output\n"
+    "        Up/Down k/j    select a parameter, a law or a readout\n"
+    "        Left/Right     the previous, next law; the other readout column\n"
+    "Change  + -            the selected value a fine step\n"
+    "        > < PgUp PgDn  a coarse step (law pane: k of the const law)\n"
+    "        Enter          type a value with a unit (1.2 m, 90 km/h); law\n"
+    "                       pane: edit the law's points; readouts: explain\n"
+    "        :              any command: Tab completes, Up/Down recall,\n"
+    "                       Esc or Ctrl-G cancels\n"
+    "Look    e              explain the selected readout: its paper equation\n"
+    "        r R            show or hide the front-steer reference curves\n"
+    "        p P            pin the curves to compare the next change; unpin\n"
+    "        b B            step responses or Bode plots: gain and phase of\n"
+    "                       r/df and Ay/df, 0.1 to 10 Hz\n"
+    "        Ctrl-L  repaint    ? F1  this help    Ctrl-Z  suspend (fg: back)\n"
+    "Lesson  Space n        next step (its task first)   p  back a step\n"
+    "        r  run it again   t  the whole step   R P  reference, pin\n"
+    "Leave   q              quit, asking first if there are unsaved changes;\n"
+    "                       in a lesson, leave the lesson (Ctrl-C quits)\n"
+    "In a pop-up: Up/Down, Space/PgDn, PgUp scroll; any other key closes it.";
 
 /* Output of a command, collected for the status line or a pop-up. */
 struct scr_buf {
@@ -121,6 +103,21 @@ scr_set_status(struct scr *scr, int err, const char *fmt, ...)
 	va_end(ap);
 	scr->status_err = err;
 	scr_mark(scr, PANE_STATUS);
+}
+
+int
+scr_addfit(WINDOW *w, const char *s, int maxw)
+{
+	int ew;
+
+	if (crt_width(s) <= maxw)
+		return (crt_addstr(w, s, maxw));
+	ew = crt_width(crt_glyph->ellipsis);
+	if (maxw < ew)
+		return (0);
+	maxw = crt_addstr(w, s, maxw - ew);
+	waddstr(w, crt_glyph->ellipsis);
+	return (maxw + ew);
 }
 
 /* Mark every pane, after a pop-up closes or the layout changes. */
@@ -238,7 +235,7 @@ scr_popup_close(struct scr *scr)
 static void
 scr_popup_draw(struct scr *scr)
 {
-	char **lines;
+	char **lines, where[64];
 	int n, i, w, h, maxw, y, x;
 
 	maxw = scr->cols - 4;
@@ -249,11 +246,14 @@ scr_popup_draw(struct scr *scr)
 	for (i = 0; i < n; i++)
 		if (crt_width(lines[i]) + 4 > w)
 			w = crt_width(lines[i]) + 4;
+	h = n + 2;
+	if (h > scr->rows - 2) {
+		h = scr->rows - 2;
+		if (w < 40)
+			w = 40;		/* room to say where the page is */
+	}
 	if (w > maxw)
 		w = maxw;
-	h = n + 2;
-	if (h > scr->rows - 2)
-		h = scr->rows - 2;
 	scr->popup_lines = n;
 	if (scr->popup_top > n - (h - 2))
 		scr->popup_top = n - (h - 2);
@@ -285,9 +285,14 @@ scr_popup_draw(struct scr *scr)
 		crt_addstr(scr->popup, lines[scr->popup_top + i], w - 4);
 	}
 	if (n > h - 2) {
-		wattrset(scr->popup, crt_attr(CRT_UNIT));
-		mvwprintw(scr->popup, h - 1, w - 14, " %d-%d/%d ",
-		    scr->popup_top + 1, scr->popup_top + h - 2, n);
+		/* Say where the page is and how to see the rest. */
+		snprintf(where, sizeof where, " lines %d-%d of %d%s ",
+		    scr->popup_top + 1, scr->popup_top + h - 2, n,
+		    scr->popup_top + h - 2 < n ? ", Space: more" : "");
+		wattrset(scr->popup, crt_attr(CRT_HEAD));
+		wmove(scr->popup, h - 1, w - 2 - (int)strlen(where) > 1 ?
+		    w - 2 - (int)strlen(where) : 1);
+		crt_addstr(scr->popup, where, w - 2);
 	}
 	scr_wrap_free(lines);
 	touchwin(scr->popup);
@@ -477,8 +482,13 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 		return;
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
-	crt_addstr(pw->win, "Tab pane  j/k move  +/- change  Enter edit  "
-	    "e explain  p pin  : command  ? help", pw->w - 1);
+	if (scr->lesson != NULL)
+		crt_addstr(pw->win, "n next step  p back  t whole step  "
+		    "Tab pane  e explain  P pin  : command  ? help", pw->w - 1);
+	else
+		crt_addstr(pw->win, "Tab pane  j/k move  +/- change  "
+		    "Enter edit  e explain  p pin  : command  ? help",
+		    pw->w - 1);
 }
 
 /* The completions readline offers, on the row above the status line. */
@@ -842,6 +852,9 @@ scr_key(struct scr *scr, int c)
 			return;
 		case 'q':
 			scr_lesson_stop(scr);
+			return;
+		case 't':
+			view_narr_popup(scr);
 			return;
 		}
 	}

@@ -146,7 +146,7 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	    bode_y[BODE_REF_AY], &why) == 0;
 
 	memset(&spec, 0, sizeof spec);
-	spec.width = pw->w;
+	spec.width = view_plot_width(scr, pw);
 	spec.height = pw->h;
 	spec.ascii = scr->ascii;
 	spec.xlog = 1;

@@ -1,7 +1,9 @@
 /*
  * view-narr.c -- the narration pane of a lesson played on the screen:
  * the lesson's title and place, the current step's narration wrapped to
- * the pane, and what running the step's commands and checks gave.
+ * the pane (with a note when it does not all fit, and the whole of it
+ * in a pop-up on t), and what running the step's commands and checks
+ * gave.
  */
 
 #include "config.h"
@@ -53,15 +55,17 @@ narr_fit(const char *s, int w)
 
 /*
  * Draw text from row *y on, each paragraph (one line of text) wrapped
- * to w cells, until row ymax: commands and tasks stand out.
+ * to w cells, until row ymax: commands and tasks stand out.  Returns 1
+ * when some of the text did not fit.
  */
-static void
+static int
 narr_text(WINDOW *win, const char *text, int *y, int ymax, int w)
 {
 	const char *p, *end, *q;
 	char *para, *line;
 	size_t plen, n;
 	attr_t attr;
+	int cut = 0;
 
 	p = text;
 	while (*p != '\0' && *y < ymax) {
@@ -88,8 +92,11 @@ narr_text(WINDOW *win, const char *text, int *y, int ymax, int w)
 			for (q += n; *q == ' '; q++)
 				;
 		}
+		if (*q != '\0')
+			cut = 1;
 		free(para);
 	}
+	return (cut || p[strspn(p, " \n")] != '\0');
 }
 
 void
@@ -97,6 +104,7 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 {
 	WINDOW *win = pw->win;
 	const char *heading;
+	char place[32];
 	int y, n, ymax;
 
 	werase(win);
@@ -106,29 +114,61 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	if (scr->lesson == NULL)
 		return;
 	n = lesson_nsteps(scr->lesson);
+	snprintf(place, sizeof place, "  %d/%d", scr->step + 1, n);
 	wattrset(win, crt_attr(CRT_HEAD));
 	wmove(win, 0, 2);
-	crt_addstr(win, lesson_title(scr->lesson), pw->w - 14);
+	scr_addfit(win, lesson_title(scr->lesson), pw->w - 3 -
+	    (int)strlen(place));
 	wattrset(win, crt_attr(CRT_NORMAL));
-	wprintw(win, "  %d/%d", scr->step + 1, n);
+	waddstr(win, place);
 	heading = lesson_step_heading(scr->lesson, scr->step);
 	y = 1;
 	if (*heading != '\0') {
 		wattrset(win, crt_attr(CRT_LABEL));
 		wmove(win, y++, 2);
-		crt_addstr(win, heading, pw->w - 3);
+		scr_addfit(win, heading, pw->w - 3);
 	}
-	ymax = pw->h - 2;
-	narr_text(win, lesson_step_text(scr->lesson, scr->step), &y, ymax,
-	    pw->w - 3);
+	/* The row above the keys holds what the step's checks gave. */
+	ymax = scr->step_result != NULL ? pw->h - 2 : pw->h - 1;
+	if (narr_text(win, lesson_step_text(scr->lesson, scr->step), &y, ymax,
+	    pw->w - 3)) {
+		/* Say that there is more, on the last row of text. */
+		wmove(win, ymax - 1, 0);
+		wclrtoeol(win);
+		wattrset(win, crt_attr(CRT_FRAME));
+		mvwaddstr(win, ymax - 1, 0, crt_glyph->vline);
+		wattrset(win, crt_attr(CRT_HEAD));
+		wmove(win, ymax - 1, 2);
+		scr_addfit(win, "more: t shows the whole step", pw->w - 3);
+	}
 	if (scr->step_result != NULL) {
-		y = ymax;
 		wattrset(win, crt_attr(CRT_NONE));
-		wmove(win, y, 2);
+		wmove(win, pw->h - 2, 2);
 		crt_addstr(win, scr->step_result, pw->w - 3);
 	}
 	wattrset(win, crt_attr(CRT_UNIT));
 	wmove(win, pw->h - 1, 2);
 	crt_addstr(win, "n next  p back  r re-run  q leave",
 	    pw->w - 3);
+}
+
+void
+view_narr_popup(struct scr *scr)
+{
+	const char *heading, *text;
+	char *title, *body;
+
+	if (scr->lesson == NULL)
+		return;
+	heading = lesson_step_heading(scr->lesson, scr->step);
+	text = lesson_step_text(scr->lesson, scr->step);
+	xasprintf(&title, "%s, step %d of %d", lesson_title(scr->lesson),
+	    scr->step + 1, lesson_nsteps(scr->lesson));
+	if (*heading != '\0')
+		xasprintf(&body, "%s\n\n%s", heading, text);
+	else
+		body = xstrdup(text);
+	scr_popup(scr, title, body);
+	free(title);
+	free(body);
 }

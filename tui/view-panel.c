@@ -68,7 +68,7 @@ view_param_draw(struct scr *scr, struct scr_pane_win *pw)
 	}
 	sel = crt_attr(scr->focus == FOCUS_PARAM ? CRT_SELECT :
 	    CRT_SELECT_IDLE);
-	vw = pw->w - 1 - 1 - 5 - 7;	/* room for the value */
+	vw = pw->w - 1 - 1 - 5 - 8;	/* room for the value */
 	for (i = 0, y = 1; param_table[i].name != NULL && y < pw->h; i++, y++) {
 		p = &param_table[i];
 		wmove(pw->win, y, 0);

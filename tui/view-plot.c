@@ -24,6 +24,7 @@
 
 #define PLOT_PTS	1025	/* samples per curve, at most */
 #define RAD2DEG		(180.0 / 3.14159265358979323846)
+#define VIEW_PLOT_GAP	2	/* blank columns between a plot and the next pane */
 
 enum { CURVE_NOW, CURVE_REF, CURVE_PIN, CURVE_N };
 
@@ -97,6 +98,13 @@ plot_maxabs(const double *y, size_t n)
 	return (m);
 }
 
+/* The plot's width: blank columns keep its text off the pane beside it. */
+int
+view_plot_width(const struct scr *scr, const struct scr_pane_win *pw)
+{
+	return (pw->x + pw->w < scr->cols ? pw->w - VIEW_PLOT_GAP : pw->w);
+}
+
 int
 view_plot_pin(struct scr *scr)
 {
@@ -128,11 +136,11 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	attr_t role[PLOT_MAX_SERIES];
 	double T, dt, lim;
 	size_t n, i;
-	int have_now, have_ref, row, col, unstable;
+	int have_now, have_ref, unstable;
 
 	werase(pw->win);
 	memset(&spec, 0, sizeof spec);
-	spec.width = pw->w;
+	spec.width = view_plot_width(scr, pw);
 	spec.height = pw->h;
 	spec.ascii = scr->ascii;
 	spec.xlabel = "t [s]";
@@ -206,13 +214,19 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		    plot_y[CURVE_REF], n, "front only" };
 		role[spec.nseries++] = crt_attr(CRT_REF);
 	}
-	/* The steady state of the current law, from the readouts. */
+	/*
+	 * The steady state of the current law, from the readouts: a dashed
+	 * line without a label, which would hide the curve where it settles
+	 * (r_ss and Ay_ss give the value beside the plots).
+	 */
 	if (s->ro_ok && var == RESP_R && s->ro.r_ss.none == NULL) {
 		spec.nhlines = 1;
 		spec.hline[0] = s->ro.r_ss.value * RAD2DEG;
+		spec.hlabel[0] = "";
 	} else if (s->ro_ok && var == RESP_AY && s->ro.Ay_ss.none == NULL) {
 		spec.nhlines = 1;
 		spec.hline[0] = s->ro.Ay_ss.value / MDL_G;
+		spec.hlabel[0] = "";
 	}
 	if (unstable) {
 		snprintf(note, sizeof note, "UNSTABLE: grows without bound, "
@@ -228,30 +242,6 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		return;
 	}
 
-	/* Draw the grid in runs of cells that share an owner. */
-	for (row = 0; row < g.height && row < pw->h; row++) {
-		const char *p = g.line[row], *run;
-		int owner, len;
-
-		wmove(pw->win, row, 0);
-		col = 0;
-		while (*p != '\0' && col < g.width && col < pw->w) {
-			owner = g.owner[row * g.width + col];
-			run = p;
-			do {
-				len = 1;
-				if ((unsigned char)*p >= 0xc0)
-					while (((unsigned char)p[len] & 0xc0) ==
-					    0x80)
-						len++;
-				p += len;
-				col++;
-			} while (*p != '\0' && col < g.width && col < pw->w &&
-			    g.owner[row * g.width + col] == owner);
-			wattrset(pw->win, owner == 0 || owner > spec.nseries ?
-			    crt_attr(CRT_FRAME) : role[owner - 1]);
-			waddnstr(pw->win, run, (int)(p - run));
-		}
-	}
+	view_grid_draw(pw, &g, role, spec.nseries);
 	plot_free(&g);
 }

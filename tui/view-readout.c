@@ -4,8 +4,9 @@
  * Every number here is a field of the session's struct mdl_readouts,
  * named, scaled and explained by readout_table[]; this file only lays
  * them out.  A quantity that does not exist in the current state shows
- * "none" and the model's reason, and the explain key shows the paper's
- * equation and the paragraph behind the selected readout.
+ * "none"; the line under the readouts says what the selected one is, or
+ * the model's reason for its "none", and the explain key shows the
+ * paper's equation and the paragraph behind it.
  */
 
 #include "config.h"
@@ -27,6 +28,9 @@ static const char *const view_readouts[] = {
 };
 #define VIEW_NREADOUTS	((int)(sizeof view_readouts / sizeof view_readouts[0]))
 #define VIEW_RO_ROWS	7
+#define VIEW_ABOUT_COL	21	/* where a wide cell says what it shows */
+#define VIEW_ABOUT_MIN	16	/* and the room that needs */
+#define VIEW_COL1_MAX	(VIEW_ABOUT_COL + 22)	/* the first column's longest */
 
 int
 view_readout_count(void)
@@ -61,13 +65,13 @@ view_law_draw(struct scr *scr, struct scr_pane_win *pw)
 	cur = view_law_index(&scr->s->law);
 	wmove(w, 0, 0);
 	for (i = 0; (k = &lawtext_kinds[i])->name != NULL; i++) {
-		if (getcurx(w) + (int)strlen(k->name) + 2 > pw->w)
+		if (getcurx(w) + (int)strlen(k->name) + 3 > pw->w)
 			break;
 		wattrset(w, crt_attr(CRT_NORMAL));
+		if (i > 0 || i != cur)
+			waddch(w, ' ');
 		if (i == cur)
 			waddch(w, '[');
-		else if (i == 0 || i - 1 != cur)
-			waddch(w, ' ');
 		if (scr->focus == FOCUS_LAW && i == scr->lsel)
 			wattrset(w, crt_attr(CRT_SELECT));
 		else if (i == cur)
@@ -95,24 +99,24 @@ view_law_draw(struct scr *scr, struct scr_pane_win *pw)
 	if (room > 4) {
 		text = lawtext_format(&scr->s->law, 4);
 		wattrset(w, crt_attr(CRT_UNIT));
-		if (crt_width(text) > room) {
-			crt_addstr(w, text, room - crt_width(crt_glyph->ellipsis));
-			waddstr(w, crt_glyph->ellipsis);
-		} else
-			crt_addstr(w, text, room);
+		scr_addfit(w, text, room);
 		free(text);
 	}
 }
 
-/* Draw readout i at (y, x), cw cells wide. */
+/*
+ * Draw readout i at (y, x), cw cells wide: its name, its value or
+ * "none" (the reason is on the line under the readouts), and, when the
+ * cell is wide enough, what it is.
+ */
 static void
 view_readout_cell(struct scr *scr, WINDOW *w, int i, int y, int x, int cw)
 {
 	const struct readout *r;
 	const char *none;
-	char num[FMT_NUMLEN], lab[16], *text;
+	char num[FMT_NUMLEN], lab[16];
 	double v;
-	int used, selected;
+	int used, selected, about;
 
 	selected = i == scr->rsel;
 	wmove(w, y, x);
@@ -141,19 +145,44 @@ view_readout_cell(struct scr *scr, WINDOW *w, int i, int y, int x, int cw)
 	} else {
 		if (!selected)
 			wattrset(w, crt_attr(CRT_NONE));
-		xasprintf(&text, "none (%s)", none);
-		if (crt_width(text) > cw - used) {
-			used += crt_addstr(w, text, cw - used -
-			    crt_width(crt_glyph->ellipsis));
-			waddstr(w, crt_glyph->ellipsis);
-			used += crt_width(crt_glyph->ellipsis);
-		} else
-			used += crt_addstr(w, text, cw - used);
-		free(text);
+		used += crt_addstr(w, "none", cw - used);
 	}
+	about = cw - VIEW_ABOUT_COL >= VIEW_ABOUT_MIN;
 	if (selected)
-		for (; used < cw; used++)
+		for (; used < (about ? VIEW_ABOUT_COL - 1 : cw); used++)
 			waddch(w, ' ');
+	if (about && used < VIEW_ABOUT_COL) {
+		wattrset(w, crt_attr(CRT_UNIT));
+		wmove(w, y, x + VIEW_ABOUT_COL);
+		scr_addfit(w, r->label, cw - VIEW_ABOUT_COL);
+	}
+}
+
+/*
+ * The line under the readouts: what the selected readout is and where
+ * the paper has it, or why it does not exist in this state.
+ */
+static void
+view_readout_about(struct scr *scr, WINDOW *w, int y, int width)
+{
+	const struct readout *r;
+	const char *none;
+	char *text;
+	double v;
+
+	if ((r = readout_find(view_readouts[scr->rsel])) == NULL)
+		return;
+	wmove(w, y, 1);
+	if (readout_value(r, scr->s, &v, &none) != 0) {
+		wattrset(w, crt_attr(CRT_NONE));
+		xasprintf(&text, "%s none: %s", r->name, none);
+	} else {
+		wattrset(w, crt_attr(CRT_UNIT));
+		xasprintf(&text, "%s: %s%s%s; e explains", r->name, r->label,
+		    *r->eq != '\0' ? ", equation " : "", r->eq);
+	}
+	scr_addfit(w, text, width);
+	free(text);
 }
 
 void
@@ -166,14 +195,25 @@ view_info_draw(struct scr *scr, struct scr_pane_win *pw)
 
 	werase(w);
 	view_law_draw(scr, pw);
+	/*
+	 * Two columns; when they are wide enough to say what each readout
+	 * is, the first (short names) gives the second the room it spares.
+	 */
 	cw = (pw->w - 1) / 2;
+	if (cw - 1 - VIEW_ABOUT_COL >= VIEW_ABOUT_MIN && cw > VIEW_COL1_MAX)
+		cw = VIEW_COL1_MAX;
 	for (i = 0; i < VIEW_NREADOUTS; i++) {
 		y = 2 + i % VIEW_RO_ROWS;
 		if (y >= pw->h)
 			continue;
-		view_readout_cell(scr, w, i, y, 1 + (i / VIEW_RO_ROWS) * cw,
-		    cw);
+		if (i < VIEW_RO_ROWS)
+			view_readout_cell(scr, w, i, y, 1, cw);
+		else
+			view_readout_cell(scr, w, i, y, 1 + cw, pw->w - 1 - cw);
 	}
+
+	if (2 + VIEW_RO_ROWS + 1 < pw->h)
+		view_readout_about(scr, w, 2 + VIEW_RO_ROWS + 1, pw->w - 2);
 
 	/* The stability flag, where nobody can miss it. */
 	y = 2 + VIEW_RO_ROWS;

@@ -101,6 +101,8 @@ void	scr_set_status(struct scr *, int err, const char *fmt, ...)
 	    __attribute__((format(printf, 3, 4)));
 int	scr_run_command(struct scr *, const char *line, int popup);
 void	scr_popup(struct scr *, const char *title, const char *text);
+/* Draw s in at most maxw cells, cut with an ellipsis; the cells used. */
+int	scr_addfit(WINDOW *, const char *s, int maxw);
 
 /* view-panel.c: parameters and the law chooser. */
 int	view_param_count(void);
@@ -123,6 +125,8 @@ void	view_readout_explain(struct scr *);
 /* view-plot.c: the step responses. */
 void	view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
 int	view_plot_pin(struct scr *);
+/* The columns a plot may fill in pw: fewer when a pane follows. */
+int	view_plot_width(const struct scr *, const struct scr_pane_win *);
 
 /* view-bode.c: the frequency response, and drawing a rendered plot. */
 struct plot_grid;
@@ -132,6 +136,8 @@ void	view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
 
 /* view-narr.c: lesson narration. */
 void	view_narr_draw(struct scr *, struct scr_pane_win *);
+/* The whole text of the current step in a pop-up. */
+void	view_narr_popup(struct scr *);
 
 /* screen-cmdline.c: the ':' line, with readline underneath. */
 typedef void (*cmdline_done_fn)(struct scr *, const char *line,
