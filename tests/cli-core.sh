@@ -251,6 +251,55 @@ run </dev/null
 [ "$rc" -eq 0 ] && [ -z "$out" ] && [ -z "$err" ]
 ok $? 'empty stdin: nothing printed, status 0'
 
+# The constant-steer test at the paper's 2.5 deg with the Honda law: an
+# understeering car at fixed steer reaches Ay/g = (df - dr)/K only at
+# unbounded speed, here just above 0.5, so the test stops at the highest
+# level it reaches, says why with the numbers of (18), and still finds
+# the slope -K.  Checked against (8) for the Table 1 car, with k as show
+# gives it.
+run -c 'law honda; set df 2.5; show k K'
+k=$(printf '%s\n' "$out" | awk '$1 == "k" { print $3 }')
+run -c 'law honda; test constant-steer 2.5 --no-plot'
+res=$(printf '%s\n' "$out" | awk -v k="$k" '
+    BEGIN { M = 1360; a = 1.113; b = 1.427; c1 = 61170; c2 = 76470
+	g = 9.81; L = a + b; d = atan2(0, -1) / 180; df = 2.5 * d
+	K = M * g * (b * c2 - a * c1) / (L * c1 * c2)
+	u = 150; r = u * df * (1 - k) / (L + K * u * u / g) }
+    NR == 1 { top = $NF }
+    /approaches \(df - dr\)\/K =/ { lim = $NF + 0 }
+    /^  = \(/ { at150 = $NF + 0 }
+    /slope -K =/ { slope = $(NF - 3) }
+    $1 + 0 > 0 && NF == 7 { last = $1; n++ }
+    END {
+	if (top != "0.49") print "top", top
+	if (last != "0.49" || n != 11) print "rows", n, "last", last
+	w = df * (1 - k) / K
+	if (lim - w > 1e-3 * w || w - lim > 1e-3 * w || !(w > 0.5)) print "limit", lim, "want", w
+	w = u * r / g
+	if (at150 - w > 1e-3 || w - at150 > 1e-3 || !(w < 0.5)) print "Ay/g at 150 m/s", at150, "want", w
+	w = -K / d
+	if (slope - w > 1e-3 || w - slope > 1e-3) print "slope", slope, "want", w }')
+[ "$rc" -eq 0 ] && [ -n "$k" ] && [ -z "$res" ] &&
+    has "law honda does not reach Ay/g = 0.5 at this steer." &&
+    has "The test runs to Ay/g = 0.49, the highest level it reaches at 2.5 deg."
+ok $? "test constant-steer 2.5 with honda stops at 0.49 and says why${res:+: $res}"
+run -c 'law honda; test constant-steer 2.5 --no-plot --vs front'
+[ "$rc" -eq 0 ] && has "Ay/g from 0 to 0.49" && has "the same test, law front" &&
+    has "the highest level all laws reach" &&
+    [ "$(printf '%s\n' "$out" | grep -c 'does not reach')" -eq 1 ]
+ok $? "with --vs front both laws run to 0.49 and only honda is explained"
+run -c 'test constant-steer 2.5 --no-plot'
+[ "$rc" -eq 0 ] && has "Ay/g from 0 to 0.5" && ! has "does not reach" &&
+    has "net steer fixed: L/R falls with the slope -K = -2.64 deg/g"
+ok $? "front steer at 2.5 deg reaches 0.5 and shows the slope -K"
+run -c 'law zs; test constant-steer 2.5 --no-plot'
+[ "$rc" -eq 0 ] && has "law zs does not reach" && ! has "approaches" &&
+    has "the rear steer changes along the test"
+ok $? "zero sideslip at 2.5 deg: stops short; its L/R slope is not -K"
+run -c 'test constant-steer 0.001 --no-plot'
+[ "$rc" -eq 1 ] && has_err "constant-steer test with law front:"
+ok $? "a steer too small to reach any level is refused with the reason"
+
 # Batch output is plain and the same every time.
 run -c 'law zs; show; help'
 first=$out

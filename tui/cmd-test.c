@@ -25,6 +25,7 @@
 #define TEST_N		11	/* levels of Ay/g: 0, 0.05, ..., 0.5 */
 #define TEST_AYMAX	0.5	/* highest Ay/g */
 #define TEST_NCOL	7
+#define TEST_AYSTEP	0.01	/* a lowered top Ay/g is a multiple of this */
 
 static enum cmd_retval	cmd_test_exec(struct session *, int, char **,
 			    struct out *, char **);
@@ -191,11 +192,95 @@ test_explain(struct out *out, const struct vtest_result *res,
 		out_printf(out, "  front steer held: by %s, K = d(df-dr) - "
 		    "d(L/R) = %s - (%s)\n", front ? "(12)" : "(18)",
 		    fmt_num(b1, snet), fmt_num(b2, slr));
+		if (fabs(snet) < 1e-6)
+			out_printf(out, "  net steer fixed: L/R falls with the "
+			    "slope -K = %s deg/g (Figure 6)\n",
+			    fmt_num(b1, slr));
+		else
+			out_printf(out, "  the rear steer changes along the "
+			    "test: d(L/R) = %s deg/g is not -K\n",
+			    fmt_num(b1, slr));
 		break;
 	}
 	out_printf(out, "  K from this test = %s deg/g;  K from (11), "
 	    "Wf/C'af - Wr/C'ar = %s deg/g\n", fmt_num(b1, res->K_fit /
 	    TEST_DEG), fmt_num(b2, res->K_11 / TEST_DEG));
+}
+
+/*
+ * Run the test of every law to a top level of aymax; -1 when all ran,
+ * else the index of the first law that failed, with *why.
+ */
+static int
+test_run_all(const struct session *s, const struct calc_opts *o,
+    enum vtest_kind kind, double arg, double aymax,
+    struct vtest_result *res, const char **why)
+{
+	int l;
+
+	for (l = 0; l < o->nlaw; l++) {
+		if (vtest_run(&s->veh, &o->law[l], kind, arg, TEST_N, aymax,
+		    &res[l], why) != 0)
+			return (l);
+	}
+	return (-1);
+}
+
+/* Does the law's ratio k stay the same at every speed? */
+static int
+test_k_fixed(const struct law *law)
+{
+	return (law->kind == LAW_FRONT || law->kind == LAW_CONST ||
+	    law->kind == LAW_HONDA || law->kind == LAW_STEER_TABLE);
+}
+
+/*
+ * Say why a constant-steer test with this law stops short of Ay/g =
+ * TEST_AYMAX: what (18) gives at the top speed of the test, and for a
+ * law whose k does not change with speed the limit (df - dr)/K that an
+ * understeering car approaches only as the speed grows without bound.
+ */
+static void
+test_steer_short(struct out *out, const struct session *s,
+    const struct law *law, const char *lawname, double df)
+{
+	struct mdl_readouts ro;
+	struct mdl_opt uc;
+	const char *why;
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN], b4[FMT_NUMLEN];
+	double top, r, net, lr, K;
+
+	out_printf(out, "  law %s does not reach Ay/g = %g at this steer.\n",
+	    lawname, TEST_AYMAX);
+	if (mdl_ucrit(&s->veh, law, df, &uc, &why) != 0)
+		return;
+	top = uc.none == NULL ? fmin(uc.value * (1 - 1e-9), MDL_U_SEARCH) :
+	    MDL_U_SEARCH;
+	if (mdl_update(&s->veh, law, top, df, &ro, &why) != 0 ||
+	    ro.r_ss.none != NULL)
+		return;
+	r = ro.r_ss.value;
+	net = df - ro.k * df - law->kr * r;
+	lr = ro.L * r / top;
+	K = ro.K;
+	if (top < MDL_U_SEARCH)
+		out_printf(out, "  Just below u_crit = %s m/s, ", fmt_num(b1,
+		    uc.value));
+	else
+		out_printf(out, "  At %s m/s, the test's top speed, ", fmt_num(b1,
+		    top));
+	if (K <= 0) {
+		out_printf(out, "Ay/g = %s.\n", fmt_num(b1, ro.Ay_ss.value /
+		    MDL_G));
+		return;
+	}
+	out_printf(out, "(18) gives Ay/g = (df - dr - L/R)/K\n"
+	    "  = (%s - %s deg)/(%s deg/g) = %s.\n", fmt_num(b1, net / TEST_DEG),
+	    fmt_num(b2, lr / TEST_DEG), fmt_num(b3, K / TEST_DEG),
+	    fmt_num(b4, ro.Ay_ss.value / MDL_G));
+	if (test_k_fixed(law))
+		out_printf(out, "  Faster still L/R -> 0, but Ay/g only "
+		    "approaches (df - dr)/K = %s.\n", fmt_num(b1, net / K));
 }
 
 /* Run, print and keep a virtual test. */
@@ -204,12 +289,12 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
 	struct calc_opts o;
-	struct vtest_result *res;
+	struct vtest_result *res, short1;
 	struct dataset *ds;
 	const struct unit *un;
 	const char *why, *firstwhy = NULL;
 	char title[256], name[96], ylabel[64], b1[FMT_NUMLEN], *q;
-	double arg, aymax;
+	double arg, aymax, lo, hi;
 	size_t c0[DATASET_MAX_LAWS];
 	int t, j, l, p, col;
 
@@ -268,22 +353,39 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 	}
 
 	/*
-	 * At constant steer an understeer car has a top Ay/g it reaches only
-	 * at infinite speed; then the test stops lower, in steps of 0.1.
+	 * At constant steer an understeering car has a top Ay/g it reaches
+	 * only at infinite speed; then the test stops at the highest level
+	 * every law reaches (to TEST_AYSTEP), found by bisection.
 	 */
 	res = xcalloc((size_t)o.nlaw, sizeof *res);
-	for (aymax = TEST_AYMAX; aymax > 0.05; aymax -= 0.1) {
-		for (l = 0; l < o.nlaw; l++) {
-			if (vtest_run(&s->veh, &o.law[l], test_kinds[t].kind,
-			    arg, TEST_N, aymax, &res[l], &why) != 0)
-				break;
+	aymax = TEST_AYMAX;
+	l = test_run_all(s, &o, test_kinds[t].kind, arg, aymax, res, &why);
+	if (l >= 0 && test_kinds[t].kind == VTEST_STEER) {
+		firstwhy = why;
+		lo = 0;
+		hi = TEST_AYMAX;
+		while (hi - lo > TEST_AYSTEP / 4) {
+			if (test_run_all(s, &o, VTEST_STEER, arg, (lo + hi) / 2,
+			    res, &why) < 0)
+				lo = (lo + hi) / 2;
+			else
+				hi = (lo + hi) / 2;
 		}
-		if (l == o.nlaw || test_kinds[t].kind != VTEST_STEER)
-			break;
-		if (firstwhy == NULL)
-			firstwhy = why;
+		aymax = floor(lo / TEST_AYSTEP + 1e-9) * TEST_AYSTEP;
+		if (aymax >= TEST_AYSTEP)
+			l = test_run_all(s, &o, VTEST_STEER, arg, aymax, res,
+			    &why);
+		else {
+			xasprintf(cause, "%s test with law %s: at %s deg even "
+			    "Ay/g = %g is not reached at any stable speed up "
+			    "to %g m/s (raise the steer)", test_kinds[t].name,
+			    o.lawname[l], fmt_num(b1, arg / TEST_DEG),
+			    TEST_AYSTEP, MDL_U_SEARCH);
+			free(res);
+			goto fail;
+		}
 	}
-	if (l < o.nlaw) {
+	if (l >= 0) {
 		xasprintf(cause, "%s test with law %s: %s", test_kinds[t].name,
 		    o.lawname[l], firstwhy != NULL ? firstwhy : why);
 		free(res);
@@ -317,9 +419,18 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 		dataset_panel_add(ds, p, c0[l] + (size_t)col);
 
 	out_printf(out, "%s, Ay/g from 0 to %g\n", title, aymax);
-	if (aymax < TEST_AYMAX)
-		out_printf(out, "  (Ay/g = %g is not reached at this steer at "
-		    "any stable speed)\n", TEST_AYMAX);
+	if (aymax < TEST_AYMAX) {
+		for (l = 0; l < o.nlaw; l++) {
+			if (vtest_run(&s->veh, &o.law[l], VTEST_STEER, arg,
+			    TEST_N, TEST_AYMAX, &short1, &why) != 0)
+				test_steer_short(out, s, &o.law[l],
+				    o.lawname[l], arg);
+		}
+		out_printf(out, "  The test runs to Ay/g = %g, the highest "
+		    "level %s at %s deg.\n", aymax, o.nlaw > 1 ?
+		    "all laws reach" : "it reaches", fmt_num(b1, arg /
+		    TEST_DEG));
+	}
 	for (l = 0; l < o.nlaw; l++) {
 		if (l > 0)
 			out_printf(out, "\nthe same test, law %s\n",
