@@ -154,14 +154,23 @@ if ! command -v tmux >/dev/null 2>&1; then
 	tap_done
 	exit
 fi
-sock=steerlab-signals-$$
+nsock=0
+sock=steerlab-signals-$$-0
 trap 'tmux -L "$sock" kill-server 2>/dev/null; rm -rf "$T"' EXIT
 
-# term NAME ARGS...: start steerlab ARGS in a tmux pane; sets $pid.
-term() {
+# newsock: a new tmux server socket name, so that a server still shutting
+# down is never reused.
+newsock() {
 	tmux -L "$sock" kill-server 2>/dev/null
+	nsock=$((nsock + 1))
+	sock=steerlab-signals-$$-$nsock
+}
+
+# term ARGS...: start steerlab ARGS in a tmux pane; sets $pid.
+term() {
+	newsock
 	tmux -L "$sock" -f /dev/null new-session -d -x 80 -y 24 \
-	    "exec env TERM=xterm-256color LC_ALL=C.UTF-8 HOME=$HOME XDG_STATE_HOME=$XDG_STATE_HOME $STEERLAB $* 2>$T/err"
+	    "exec env TERM=xterm-256color LC_ALL=C.UTF-8 HOME=$HOME XDG_STATE_HOME=$XDG_STATE_HOME $STEERLAB $* 2>$T/term.err"
 	pid=$(tmux -L "$sock" display-message -p '#{pane_pid}')
 }
 
@@ -175,6 +184,25 @@ wait_gone "$pid"
 check "REPL, SIGTERM: the process ends" sh -c '[ -n "$1" ] &&
     ! kill -0 "$1" 2>/dev/null' sh "$pid"
 resumed "REPL, SIGTERM" "u = 27 m/s" "law = zs"
+
+# The REPL run from a shell: after SIGTERM the terminal is back in the
+# shell's mode, so what is typed next is echoed.
+rm -f "$resume"
+newsock
+tmux -L "$sock" -f /dev/null new-session -d -x 80 -y 24 \
+    "exec env PS1='$ ' TERM=xterm-256color LC_ALL=C.UTF-8 HOME=$HOME XDG_STATE_HOME=$XDG_STATE_HOME sh"
+shpid=$(tmux -L "$sock" display-message -p '#{pane_pid}')
+tmux -L "$sock" send-keys "$STEERLAB --repl" Enter
+wait_pane "$sock" "steerlab>"
+tmux -L "$sock" send-keys 'set u 23' Enter 'show u' Enter
+wait_pane "$sock" "u = 23 m/s"
+pid=$(pgrep -P "$shpid" | head -n 1)
+[ -n "$pid" ] && kill -TERM "$pid"
+wait_pane "$sock" "resume.state"
+tmux -L "$sock" send-keys "echo typed-after" Enter
+check "REPL, SIGTERM: the terminal echoes again" \
+    wait_pane "$sock" '$ echo typed-after'
+resumed "REPL from a shell, SIGTERM" "u = 23 m/s"
 
 # The REPL, the terminal goes away (tmux hangs up the pane, as sshd does).
 rm -f "$resume"

@@ -5,9 +5,9 @@
  * signals_check() at safe points, which saves the session to the resume
  * file in the state directory (with malloc, stdio and the rest, safely
  * outside the handler) and then ends the program with the same signal,
- * so that the parent sees how it ended.  A second signal before the
- * first is handled kills at once: a hung save cannot hold a session
- * open after its terminal has gone.
+ * so that the parent sees how it ended.  A second signal well after the
+ * first kills at once: a hung save cannot hold a session open after its
+ * terminal has gone.
  */
 
 #include "config.h"
@@ -18,6 +18,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <termios.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "signals.h"
@@ -25,35 +27,73 @@
 #include "util.h"
 
 static volatile sig_atomic_t signals_got;
+static struct timespec	signals_when;		/* of the first signal */
 static const struct session *signals_session;	/* last seen by signals_check */
+static struct termios	signals_tty;		/* the terminal as we found it */
+static int		signals_have_tty;
 
 static void __attribute__((noreturn)) signals_finish(const struct session *,
 		    int, const char *);
 
-/* Record SIGHUP or SIGTERM; a second one ends the program. */
+/*
+ * Record SIGHUP or SIGTERM.  A second one a second or more after the
+ * first ends the program at once; closer together they are one event
+ * (a hang-up often comes both from the kernel and from the terminal's
+ * owner, sshd or tmux).  clock_gettime() is async-signal-safe.
+ */
 static void
 signals_handler(int sig)
 {
+	struct timespec now;
+
+	clock_gettime(CLOCK_MONOTONIC, &now);
 	if (signals_got != 0) {
+		if (now.tv_sec - signals_when.tv_sec < 2)
+			return;
 		signal(sig, SIG_DFL);
 		raise(sig);	/* delivered when the handler returns */
 		return;
 	}
+	signals_when = now;
 	signals_got = sig;
 }
 
 /*
- * At exit, honour a signal that came too late for the loops to see: a
- * hang-up often reaches the REPL as end of input first.
+ * Has the terminal we started on been hung up?  The far side closing
+ * shows at once as POLLHUP; the kernel's hang-up (EIO, SIGHUP) follows
+ * a little later.
+ */
+static int
+signals_tty_gone(void)
+{
+	struct pollfd pfd;
+	struct termios t;
+
+	if (!signals_have_tty)
+		return (0);
+	if (tcgetattr(STDIN_FILENO, &t) == -1 && errno == EIO)
+		return (1);
+	pfd.fd = STDIN_FILENO;
+	pfd.events = POLLIN;
+	pfd.revents = 0;
+	return (poll(&pfd, 1, 0) == 1 && (pfd.revents & POLLHUP) != 0);
+}
+
+/*
+ * At exit, honour a signal that came too late for the loops to see, and
+ * a terminal that has gone: a hang-up often reaches the prompt as end
+ * of input before SIGHUP arrives, or instead of it.  A terminal that
+ * answers EIO has been hung up; one where the user typed Ctrl-D has not.
  */
 static void
 signals_atexit(void)
 {
-	int sig;
-
-	if ((sig = signals_got) != 0 && signals_session != NULL)
-		signals_finish(signals_session, sig,
-		    sig == SIGHUP ? "hang-up" : "terminated");
+	if (signals_session == NULL)
+		return;
+	if (signals_got != 0)
+		signals_check(signals_session);
+	if (signals_tty_gone())
+		signals_finish(signals_session, SIGHUP, "hang-up");
 }
 
 void
@@ -66,6 +106,9 @@ signals_init(void)
 		atexit(signals_atexit);
 		registered = 1;
 	}
+	/* The prompt puts the terminal in raw mode: keep the mode to restore. */
+	if (isatty(STDIN_FILENO) && tcgetattr(STDIN_FILENO, &signals_tty) == 0)
+		signals_have_tty = 1;
 
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);
@@ -108,6 +151,11 @@ signals_finish(const struct session *s, int sig, const char *what)
 	signals_session = NULL;		/* no second save from atexit */
 	if (fatal_cleanup != NULL)
 		fatal_cleanup();
+	if (signals_have_tty) {
+		/* Fails harmlessly when the terminal has gone. */
+		(void)tcsetattr(STDIN_FILENO, TCSANOW, &signals_tty);
+		fputc('\n', stderr);
+	}
 	if (statefile_save_resume(s, &cause) == 0) {
 		if (statefile_path("resume.state", &path, &cause) == 0) {
 			signals_say(what, "session saved to %s; steerlab "

@@ -8,10 +8,11 @@
  * call signals_check() between commands and whenever a read is
  * interrupted (readline: from rl_signal_event_hook, and when readline()
  * returns NULL); it saves the session to the resume file and ends the
- * program with the signal.  A second SIGHUP or SIGTERM before the first
- * is handled ends the program at once.  A signal that arrives as the
- * program leaves (a hang-up often shows up as end of input first) is
- * handled at exit, for the session last passed to signals_check().
+ * program with the signal.  A second SIGHUP or SIGTERM a second or more
+ * after the first ends the program at once, handled or not.  At exit,
+ * a signal that came too late for the loops, or a terminal that has
+ * been hung up (a hang-up often reaches the prompt as end of input, with
+ * no SIGHUP), is handled for the session last passed to signals_check().
  */
 
 #ifndef STEERLAB_SIGNALS_H
@@ -24,9 +25,10 @@ void	signals_init(void);
 /* The signal number waiting to be handled, or 0. */
 int	signals_pending(void);
 /*
- * If a SIGHUP or SIGTERM arrived: restore the terminal (fatal_cleanup),
- * save s to the resume file (unless restricted), say so on stderr, and
- * die of the signal.  Otherwise return.
+ * If a SIGHUP or SIGTERM arrived: restore the terminal (fatal_cleanup,
+ * then the terminal modes signals_init() found), save s to the resume
+ * file (unless restricted), say so on stderr, and die of the signal.
+ * Otherwise return.
  */
 void	signals_check(const struct session *);
 /*
