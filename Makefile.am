@@ -131,7 +131,8 @@ fuzz_state_fuzzer_CFLAGS = $(AM_CFLAGS) $(FUZZ_CFLAGS)
 fuzz_state_fuzzer_LDFLAGS = $(FUZZ_LINK)
 fuzz_state_fuzzer_LDADD = $(FUZZ_LDADD)
 endif
-EXTRA_DIST += fuzz/cmd.dict fuzz/corpus-cmd fuzz/corpus-lesson fuzz/corpus-state
+EXTRA_DIST += fuzz/cmd.dict fuzz/lesson.dict fuzz/state.dict fuzz/corpus-cmd \
+	fuzz/corpus-lesson fuzz/corpus-state
 
 # The manual page, with the version filled in; cli-man.sh checks it
 # against the command table and the options.
