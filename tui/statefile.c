@@ -577,14 +577,14 @@ sf_parse_number(const char *s, double *v)
 	if (*p != '\0')
 		return (-1);
 
-	/* The syntax above has no locale-dependent parts but the point. */
+	/*
+	 * Only LC_CTYPE follows the environment, so strtod's point is '.';
+	 * should it not be, the number is refused rather than misread.
+	 * ERANGE covers overflow, underflow and denormal results.
+	 */
 	errno = 0;
 	*v = strtod(s, &end);
-	if (*end != '\0') {
-		/* A locale with ',' as its point: parse digits by hand. */
-		return (-1);
-	}
-	if (errno == ERANGE || !isfinite(*v))
+	if (*end != '\0' || errno == ERANGE || !isfinite(*v))
 		return (-1);
 	return (0);
 }
@@ -600,7 +600,10 @@ sf_numberish(const char *s)
 	return (isdigit((unsigned char)*s));
 }
 
-/* Check a unit and give the factor to SI; -1 with *cause on error. */
+/*
+ * Check the unit got for a field and give its factor to SI; -1 when it
+ * is not accepted, with *want naming the units that are.
+ */
 static int
 sf_unit_factor(enum sf_unit unit, enum law_kind kind, const char *got,
     double *factor, const char **want)
