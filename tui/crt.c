@@ -252,6 +252,7 @@ crt_init(const struct crt_opts *opts, const char **why)
 	intrflush(stdscr, FALSE);
 	keypad(stdscr, TRUE);
 	set_escdelay(25);
+	typeahead(-1);		/* the loop reads every pending key first */
 	curs_set(0);
 	if ((crt_input = newpad(1, 1)) == NULL) {
 		crt_done();
@@ -266,6 +267,15 @@ crt_init(const struct crt_opts *opts, const char **why)
 	    has_colors());
 	crt_utf8 = !opts->ascii && crt_locale_utf8();
 	crt_glyph = crt_utf8 ? &crt_glyphs_utf8 : &crt_glyphs_ascii;
+	/*
+	 * A screen fresh from newterm() flushes its output at every cursor
+	 * movement (ncurses 6.4 treats it as not yet started), so that one
+	 * frame leaves in dozens of small writes: packets over ssh, and a
+	 * half-drawn screen for whoever looks in between.  Leaving it once
+	 * before the first frame makes doupdate() resume it as a running
+	 * screen, whose frames leave in a few large writes.
+	 */
+	endwin();
 	return (0);
 }
 
