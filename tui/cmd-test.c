@@ -22,7 +22,7 @@
 #define M_PI		3.14159265358979323846
 #endif
 #define TEST_DEG	(M_PI / 180.0)
-#define TEST_N		11	/* levels of Ay/g: 0, 0.05, ..., 0.5 */
+#define TEST_N		11	/* levels of Ay/g, evenly spaced in (0, top] */
 #define TEST_AYMAX	0.5	/* highest Ay/g */
 #define TEST_NCOL	7
 #define TEST_AYSTEP	0.01	/* a lowered top Ay/g is a multiple of this */
