@@ -81,7 +81,7 @@ tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
-EXTRA_DIST = autogen.sh tests/tap.h tests/lib.sh tests/tmux.sh
+EXTRA_DIST = autogen.sh tests/tap.h tests/lib.sh tests/tmux.sh $(SCREEN_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 SH_LOG_DRIVER = $(LOG_DRIVER)
