@@ -483,7 +483,7 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
 	if (scr->lesson != NULL)
-		crt_addstr(pw->win, "n next step  p back  t whole step  "
+		crt_addstr(pw->win, "n next  p back  t whole step  "
 		    "Tab pane  e explain  P pin  : command  ? help", pw->w - 1);
 	else
 		crt_addstr(pw->win, "Tab pane  j/k move  +/- change  "
