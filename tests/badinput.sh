@@ -121,8 +121,14 @@ check "-f missing file: message" has_err "nosuch.cmds"
 check "-f missing file: usage error status" [ "$rc" -ne 0 ]
 mkdir adir
 run -f adir
-check "-f directory: message" has_err "adir: not a regular file"
+check "-f directory: message" has_err '"adir" is a directory, not a file'
 check "-f directory: fails" [ "$rc" -ne 0 ]
+mkfifo afifo
+timeout 10 "$STEERLAB" -f afifo </dev/null >"$T/out" 2>"$T/err"
+rc=$?
+err=$(cat "$T/err")
+check "-f FIFO: refused at once, no wait for a writer" [ "$rc" -eq 1 ]
+check "-f FIFO: message" has_err '"afifo" is not a regular file'
 printf 'show u\nset u 12abc\nset u 30\nshow u\n' >cmds
 run -f cmds
 check "-f: message names the file and line" has_err "cmds:2:"

@@ -224,10 +224,10 @@ run -f "$T/cmds"
 [ "$rc" -eq 1 ] && has 'M = 1360 kg' && has_err "$T/cmds:2: set: u must be"
 ok $? '-f FILE: errors as FILE:LINE'
 run -f "$T/nosuch"
-[ "$rc" -eq 1 ] && has_err 'nosuch: cannot open'
+[ "$rc" -eq 1 ] && has_err "cannot open \"$T/nosuch\": No such file"
 ok $? '-f of a missing file'
 run -f "$T"
-[ "$rc" -eq 1 ] && has_err 'not a regular file'
+[ "$rc" -eq 1 ] && has_err 'is a directory, not a file'
 ok $? '-f of a directory'
 run -c 'show M'
 [ "$rc" -eq 0 ] && [ -z "$err" ]

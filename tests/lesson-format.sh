@@ -95,7 +95,7 @@ play inc
 [ "$rc" -eq 0 ] && has "2 checks, 0 failed"
 ok $? "an included file is read in place"
 printf 'title: t\ninclude: parts/none.inc\n' | lesson incmissing
-err_case incmissing 2 "include: cannot read $D/parts/none.inc"
+err_case incmissing 2 "include: cannot open \"$D/parts/none.inc\": No such file"
 printf 'include: loop.inc\n' >"$D/parts/loop.inc"
 printf 'title: t\ninclude: parts/loop.inc\n' | lesson loop
 play loop

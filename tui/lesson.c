@@ -36,6 +36,7 @@
 #include "fmt.h"
 #include "lesson.h"
 #include "progress.h"
+#include "statefile.h"
 #include "util.h"
 
 #ifndef M_PI
@@ -2076,21 +2077,32 @@ static int
 parse_file(struct parser *p, const char *path, const char *from,
     int fromline)
 {
-	char real[PATH_MAX], *buf = NULL, *line, *kw, *tags, *arg, *why, *tmp;
+	char real[PATH_MAX], *buf = NULL, *line, *kw, *tags, *arg, *tmp;
+	char *why = NULL;
 	size_t cap = 0, len;
 	struct item *it, *last = NULL;
+	struct stat sb;
 	ssize_t n;
-	int i, lineno = 0, rv = 0, top = p->depth == 0;
+	int i, fd, lineno = 0, rv = 0, top = p->depth == 0;
 	FILE *f;
 
-	if ((f = fopen(path, "r")) == NULL || realpath(path, real) == NULL) {
+	f = NULL;
+	if ((fd = statefile_open_read(path, &sb, &why)) == -1 ||
+	    (f = fdopen(fd, "r")) == NULL || realpath(path, real) == NULL) {
+		if (fd != -1 && f == NULL)
+			close(fd);
 		if (f != NULL)
 			fclose(f);
+		if (why == NULL)
+			why = xstrdup(strerror(errno));
 		if (from != NULL)
-			return (parse_fail(p, from, fromline, "include: "
-			    "cannot read %s: %s", path, strerror(errno)));
-		xasprintf(&p->cause, "%s: %s", path, strerror(errno));
-		return (-1);
+			rv = parse_fail(p, from, fromline, "include: %s", why);
+		else {
+			xasprintf(&p->cause, "%s", why);
+			rv = -1;
+		}
+		free(why);
+		return (rv);
 	}
 	for (i = 0; i < p->depth; i++) {
 		if (strcmp(p->stack[i], real) == 0) {

@@ -113,21 +113,21 @@ main_open(const struct session *s, const char *path)
 	struct stat sb;
 	FILE *f;
 	char *cause = NULL;
+	int fd;
 
 	if (policy_check_read(s, path, &cause) != 0) {
 		fprintf(stderr, "steerlab: %s\n", cause);
 		free(cause);
 		return (NULL);
 	}
-	if ((f = fopen(path, "r")) == NULL) {
-		fprintf(stderr, "steerlab: %s: cannot open: %s\n", path,
-		    strerror(errno));
+	if ((fd = statefile_open_read(path, &sb, &cause)) == -1) {
+		fprintf(stderr, "steerlab: %s\n", cause);
+		free(cause);
 		return (NULL);
 	}
-	if (fstat(fileno(f), &sb) != 0 || !S_ISREG(sb.st_mode)) {
-		fprintf(stderr, "steerlab: %s: not a regular file\n", path);
-		fclose(f);
-		return (NULL);
+	if ((f = fdopen(fd, "r")) == NULL) {
+		fprintf(stderr, "steerlab: %s: %s\n", path, strerror(errno));
+		close(fd);
 	}
 	return (f);
 }

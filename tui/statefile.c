@@ -316,6 +316,43 @@ fail:
 /* ------------------------------------------------------------- reading */
 
 int
+statefile_open_read(const char *path, struct stat *sb, char **cause)
+{
+	char *q;
+	int fd, fl;
+
+	q = policy_quote(path);
+	if (*path == '\0') {
+		xasprintf(cause, "empty file name");
+		free(q);
+		return (-1);
+	}
+	/* O_NONBLOCK: opening a FIFO must not wait for a writer. */
+	fd = open(path, O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+	if (fd == -1) {
+		xasprintf(cause, "cannot open %s: %s", q, strerror(errno));
+		free(q);
+		return (-1);
+	}
+	if (fstat(fd, sb) == -1)
+		xasprintf(cause, "cannot read %s: %s", q, strerror(errno));
+	else if (S_ISDIR(sb->st_mode))
+		xasprintf(cause, "%s is a directory, not a file", q);
+	else if (!S_ISREG(sb->st_mode))
+		xasprintf(cause, "%s is not a regular file", q);
+	else if ((fl = fcntl(fd, F_GETFL)) == -1 ||
+	    fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) == -1)
+		xasprintf(cause, "cannot read %s: %s", q, strerror(errno));
+	else {
+		free(q);
+		return (fd);
+	}
+	close(fd);
+	free(q);
+	return (-1);
+}
+
+int
 statefile_read(const char *path, size_t max, char **data, size_t *len,
     char **cause)
 {
@@ -325,30 +362,9 @@ statefile_read(const char *path, size_t max, char **data, size_t *len,
 	char *buf, *q;
 	int fd;
 
+	if ((fd = statefile_open_read(path, &sb, cause)) == -1)
+		return (-1);
 	q = policy_quote(path);
-	if (*path == '\0') {
-		xasprintf(cause, "empty file name");
-		free(q);
-		return (-1);
-	}
-	fd = open(path, O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-	if (fd == -1) {
-		xasprintf(cause, "cannot open %s: %s", q, strerror(errno));
-		free(q);
-		return (-1);
-	}
-	if (fstat(fd, &sb) == -1) {
-		xasprintf(cause, "cannot read %s: %s", q, strerror(errno));
-		goto fail;
-	}
-	if (S_ISDIR(sb.st_mode)) {
-		xasprintf(cause, "%s is a directory, not a file", q);
-		goto fail;
-	}
-	if (!S_ISREG(sb.st_mode)) {
-		xasprintf(cause, "%s is not a regular file", q);
-		goto fail;
-	}
 	if ((uintmax_t)sb.st_size > max) {
 		xasprintf(cause, "%s is too large (%jd bytes; at most %zu)", q,
 		    (intmax_t)sb.st_size, max);

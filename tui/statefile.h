@@ -17,6 +17,8 @@
 #ifndef STEERLAB_STATEFILE_H
 #define STEERLAB_STATEFILE_H
 
+#include <sys/stat.h>
+
 #include <stddef.h>
 
 #include "session.h"
@@ -33,6 +35,14 @@
  */
 int	statefile_write_atomic(const char *path, const void *data, size_t len,
 	    char **cause);
+
+/*
+ * Open a regular file for reading without waiting on a FIFO or device:
+ * the descriptor, with *sb filled, or -1 with *cause allocated naming a
+ * missing file, a directory or anything that is not a regular file.
+ * Does not consult the policy.
+ */
+int	statefile_open_read(const char *path, struct stat *sb, char **cause);
 
 /*
  * Read a whole regular file of at most max bytes into an allocated,
