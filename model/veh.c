@@ -237,8 +237,10 @@ steady_sys(const struct veh_params *v, const struct law *l,
 		/* (8) r/u = (df - dr) / (L + (u^2/g) K), (9) Ay = u r */
 		st->r = u * (df - dr) / (veh_L(v) + u * u / MDL_G * veh_K(v));
 		/* (7a) at rest: (C'af + C'ar) beta + (u M + (a C'af - b C'ar)/u) r = C'af df + C'ar dr */
-		st->beta = (c1 * df + c2 * dr - (u * v->M + (v->a * c1 -
-		    v->b * c2) / u) * st->r) / (c1 + c2);
+		st->beta = snap(c1 * df + c2 * dr - (u * v->M + (v->a * c1 -
+		    v->b * c2) / u) * st->r, fabs(c1 * df) + fabs(c2 * dr) +
+		    fabs((u * v->M + (v->a * c1 - v->b * c2) / u) * st->r)) /
+		    (c1 + c2);
 	} else {
 		sys_steady(sy, df, k * df, x);
 		st->beta = x[0];

@@ -342,9 +342,10 @@ test_zs(void)
 	struct resp		rp;
 	struct mdl_readouts	ro;
 	struct resp_metrics	m;
+	const struct veh_preset	*pr;
 	const char		*why = "";
 	double			b, u, c1, c2;
-	int			i;
+	int			i, nz;
 
 	l = mklaw(LAW_ZS, 0);
 	for (i = 0; i < 4; i++) {
@@ -356,6 +357,16 @@ test_zs(void)
 		tap_ok(m.ss.none == NULL && m.ss.value == 0 &&
 		    m.t90.none != NULL && m.overshoot.none != NULL,
 		    "zs, %g m/s: beta_ss is exactly 0, so no t90 or overshoot", u);
+	}
+	for (pr = veh_presets; pr->name != NULL; pr++) {
+		for (i = 0, nz = 0; i < 12; i++) {
+			u = 3 + 3.5 * i;
+			if (mdl_update(&pr->p, &l, u, DEG, &ro, &why) == 0 &&
+			    ro.beta_ss.none == NULL && ro.beta_ss.value != 0)
+				nz++;
+		}
+		tap_ok(nz == 0, "zs, preset %s: beta_ss is exactly 0 at every "
+		    "stable speed", pr->name);
 	}
 	tap_rel(law_zs_k(&T1, 1e-4), -T1.b / T1.a, 1e-8, "zs: k -> -b/a as u -> 0");
 	tap_rel(law_zs_k(&T1, 1e5), 1 / veh_Q(&T1), 1e-6,
