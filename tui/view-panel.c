@@ -2,9 +2,10 @@
  * view-panel.c -- the parameter panel and the steer-law chooser.
  *
  * The panel walks param_table[]: one row per parameter, its value in the
- * display unit.  Every change, by a step key or typed, becomes a "set"
- * or "law" command run through cmd_execute(), so that the screen checks
- * and refuses values exactly as the REPL does.
+ * display unit, scrolled when the pane is shorter than the table so that
+ * the selected row is always on the screen.  Every change, by a step key
+ * or typed, becomes a "set" or "law" command run through cmd_execute(),
+ * so that the screen checks and refuses values exactly as the REPL does.
  */
 
 #include "config.h"
@@ -56,7 +57,7 @@ view_param_draw(struct scr *scr, struct scr_pane_win *pw)
 	const struct param *p;
 	char num[FMT_NUMLEN], lab[16];
 	attr_t sel;
-	int i, y, vw;
+	int i, y, vw, top;
 
 	werase(pw->win);
 	wattrset(pw->win, crt_attr(CRT_HEAD));
@@ -69,12 +70,18 @@ view_param_draw(struct scr *scr, struct scr_pane_win *pw)
 	sel = crt_attr(scr->focus == FOCUS_PARAM ? CRT_SELECT :
 	    CRT_SELECT_IDLE);
 	vw = pw->w - 1 - 1 - 5 - 8;	/* room for the value */
-	for (i = 0, y = 1; param_table[i].name != NULL && y < pw->h; i++, y++) {
+	/* Scroll when the rows under the title cannot hold every one. */
+	top = scr->psel - (pw->h - 1) + 1;
+	if (top < 0)
+		top = 0;
+	for (i = top, y = 1; param_table[i].name != NULL && y < pw->h;
+	    i++, y++) {
 		p = &param_table[i];
 		wmove(pw->win, y, 0);
 		wattrset(pw->win, i == scr->psel ? sel : crt_attr(CRT_LABEL));
 		waddch(pw->win, ' ');
-		crt_addstr(pw->win, view_param_label(p, lab, sizeof lab), 4);
+		/* Five cells: the widest name, f_lag; no value needs ten. */
+		crt_addstr(pw->win, view_param_label(p, lab, sizeof lab), 5);
 		while (getcurx(pw->win) < 6)
 			waddch(pw->win, ' ');
 		if (i != scr->psel)
