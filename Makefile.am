@@ -61,7 +61,8 @@ dist_pkgdata_DATA = \
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model
-TUI_TESTS = tests/test_plot \
+PLOT_TESTS = tests/test_plot
+TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
 	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
@@ -80,8 +81,10 @@ tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot.h tui/util.c tui/util.h
 tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
-TESTS = $(MODEL_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
-EXTRA_DIST = autogen.sh tests/tap.h tests/lib.sh tests/tmux.sh $(SCREEN_TESTS)
+TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
+EXTRA_DIST = autogen.sh setup .clang-format tests/tap.h tests/lib.sh \
+	tests/tmux.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
+	$(STATE_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 SH_LOG_DRIVER = $(LOG_DRIVER)
