@@ -9,7 +9,7 @@ cd "$T" || exit 1
 # A state unlike the starting one in every field.
 setup='set M 1500; set a 1.2; set b 1.5; set I 2500; set Caf 70000;
  set Car 60000; set Cf 1e-6; set Cr 2e-6; set u 30; set df 2;
- law speed-table 10:0.1 20:-0.05 30:-0.2'
+ set f_lag 2.5; law speed-table 10:0.1 20:-0.05 30:-0.2'
 setup=$(printf '%s' "$setup" | tr '\n' ' ')
 
 run -c "$setup; save s1.state"
@@ -18,13 +18,14 @@ check "save says where" has "s1.state"
 check "the file exists" [ -f s1.state ]
 check "the file is mode 0600" [ "$(stat -c %a s1.state)" = 600 ]
 check "first line is the version" \
-    [ "$(head -n 1 s1.state)" = "steerlab-state 1" ]
-for f in M a b I Caf Car Cf Cr u df law law.x law.y; do
+    [ "$(head -n 1 s1.state)" = "steerlab-state 2" ]
+for f in M a b I Caf Car Cf Cr u df f_lag law law.x law.y; do
 	grep -q "^$f = " s1.state
 	ok $? "the file holds $f"
 done
 check "units are written" grep -qx 'u = 30 m/s' s1.state
 check "the law is written by name" grep -qx 'law = speed-table' s1.state
+check "f_lag is written in Hz" grep -qx 'f_lag = 2.5 Hz' s1.state
 
 # The same state, loaded in a new process, shows the same numbers.
 run -c "$setup; show"
@@ -43,6 +44,16 @@ check "save after load is identical" cmp -s s1.state s2.state
 # load replaces the whole state, whatever was set before.
 run -c "set u 12; law zs; load s1.state; show u law"
 check "load overrides earlier changes" has "u = 30 m/s"
+run -c "load s1.state; show f_lag"
+check "load restores f_lag" has "f_lag = 2.5 Hz"
+
+# --resume restores f_lag with the rest.
+mkdir -p "$XDG_STATE_HOME/steerlab"
+chmod 700 "$XDG_STATE_HOME/steerlab"
+cp s1.state "$XDG_STATE_HOME/steerlab/resume.state"
+run --resume -c "show f_lag u"
+check "--resume restores f_lag" has "f_lag = 2.5 Hz"
+rm -f "$XDG_STATE_HOME/steerlab/resume.state"
 
 # A hand-written file: comments, blank lines, degrees, defaults.
 cat >hand.state <<'EOF'
@@ -60,8 +71,15 @@ check "degrees convert" has "df = 2 deg"
 check "the const law and its k" has "k = 0.25"
 check "unset fields keep the starting car" has "M = 1360 kg"
 
+# A format 1 file, from before f_lag was saved, loads with f_lag at 1 Hz,
+# whatever it was set to before.
+run -c "set f_lag 4; load hand.state; show f_lag"
+check "a file without f_lag loads it as 1 Hz" has "f_lag = 1 Hz"
+
 # A file from a newer version with only known fields still loads.
-sed 's/^steerlab-state 1$/steerlab-state 7/' s1.state >newer-ok.state
+sed 's/^steerlab-state [0-9]*$/steerlab-state 7/' s1.state >newer-ok.state
+check "the newer file is another version" \
+    [ "$(head -n 1 newer-ok.state)" = "steerlab-state 7" ]
 run -c "load newer-ok.state; show u"
 check "newer version with known fields loads" has "u = 30 m/s"
 
@@ -105,6 +123,10 @@ bad "given twice" "${v}u = 20 m/s\nu = 21 m/s\n" \
     "bad.state:3: u given twice (first on line 2)"
 bad "out of range" "${v}M = 5 kg\n" "M must be between"
 bad "negative speed" "${v}u = -3 m/s\n" "u must be"
+bad "f_lag out of range" "${v}f_lag = 50 Hz\n" \
+    "f_lag must be between 0.01 and 20 Hz"
+bad "f_lag without its unit" "${v}f_lag = 2\n" \
+    "bad.state:2: f_lag: unit must be Hz"
 bad "unknown law" "${v}law = warp\n" 'bad.state:2: law: unknown law "warp"'
 bad "table without its law" "${v}law.x = 1 2 m/s\nlaw.y = 1 2\n" \
     "bad.state:2:"

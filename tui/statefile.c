@@ -27,6 +27,10 @@
  *	law.x = 10 20 30 m/s		table abscissae: m/s, or rad or deg
  *	law.y = -0.2 0 0.3 -		table ordinates: -, or rad or deg
  *
+ * Version 2 adds:
+ *
+ *	f_lag = 1 Hz			where lag_r and lag_Ay are read
+ *
  * Units are required where the quantity has one ("-" or nothing for a
  * pure number).  A field may appear once; a field not given keeps the
  * paper's starting value.  Every field keeps its meaning in later
@@ -90,6 +94,7 @@ struct sf_state {
 	struct law		law;
 	double			u;	/* [m/s] */
 	double			df;	/* [rad] */
+	double			f_lag;	/* [Hz] */
 	char			preset[32];
 	int			nx, ny;
 	double			x[LAW_TABLE_MAX], y[LAW_TABLE_MAX];
@@ -123,6 +128,7 @@ static const struct sf_field sf_fields[] = {
 	{ "Cr", SF_NUMBER, SF_RADN, SF_OFF(veh.Cr) },
 	{ "u", SF_NUMBER, SF_MS, SF_OFF(u) },
 	{ "df", SF_NUMBER, SF_ANGLE, SF_OFF(df) },
+	{ "f_lag", SF_NUMBER, SF_HZ, SF_OFF(f_lag) },
 	{ "law", SF_WORD, SF_NONE, 0 },
 	{ "law.k", SF_NUMBER, SF_NONE, SF_OFF(law.k) },
 	{ "law.f_eq", SF_NUMBER, SF_HZ, SF_OFF(law.f_eq) },
@@ -516,6 +522,7 @@ statefile_format(const struct session *s)
 	st.law = s->law;
 	st.u = s->u;
 	st.df = s->df;
+	st.f_lag = s->f_lag;
 
 	sf_printf(&b, "steerlab-state %d\n", STATEFILE_VERSION);
 	sf_printf(&b, "# %s session state; see steerlab(1), save and load\n",
@@ -950,6 +957,7 @@ statefile_parse(struct session *s, const char *name, const char *buf,
 	st.law = init.law;
 	st.u = init.u;
 	st.df = init.df;
+	st.f_lag = init.f_lag;
 	memset(seen, 0, sizeof seen);
 	version = 0;
 	why = NULL;
@@ -1030,6 +1038,7 @@ statefile_parse(struct session *s, const char *name, const char *buf,
 	s->law = st.law;
 	s->u = st.u;
 	s->df = st.df;
+	s->f_lag = st.f_lag;
 	memcpy(s->preset, st.preset, sizeof s->preset);
 	s->dirty = 0;
 	session_update(s);

@@ -23,7 +23,7 @@
 
 #include "session.h"
 
-#define STATEFILE_VERSION	1		/* format this build writes */
+#define STATEFILE_VERSION	2		/* format this build writes */
 #define STATEFILE_MAX		(256 * 1024)	/* largest save file read [bytes] */
 
 /*
@@ -58,7 +58,7 @@ char	*statefile_format(const struct session *);
 
 /*
  * Parse save-file text (name is used in messages) into s: vehicle, law
- * and table, u, df and preset.  Fields the file does not give take the
+ * and table, u, df, f_lag and preset.  Fields the file does not give take the
  * paper's starting values.  On error *cause is an allocated
  * "NAME:LINE: message" and s is unchanged.  On success s->dirty is 0 and
  * the readouts are recomputed.
