@@ -156,6 +156,23 @@ expect_err 'expect M abc 1' 'VALUE must be a number' 'expect bad value'
 # help and quit.
 expect_out 'help' 'set      set a parameter' 'help lists the commands'
 expect_out 'help set' 'usage: set NAME VALUE [UNIT]' 'help COMMAND'
+# help set names every parameter that help lists, f_lag among them.
+run -c help
+params=$(printf '%s\n' "$out" | sed -n '/^Parameters:$/,/^Readouts:$/p' |
+    grep '^  ')
+run -c 'help set'
+case " $params " in
+*" f_lag "*) ;;
+*) params= ;;
+esac
+missing=
+for name in $params; do
+	printf '%s\n' "$out" | tr ' ' '\n' | grep -qxF -- "$name" ||
+	    missing="$missing $name"
+done
+[ -n "$params" ] && [ -z "$missing" ]
+ok $? "help set names every parameter, f_lag too"
+[ -z "$missing" ] || diag "help set lacks:$missing" "$out"
 expect_out 'help K' 'K [deg/g]: understeer gradient, equation (11)' \
     'help on a readout'
 expect_out 'help M' 'between 100 and 100000 kg' 'help on a parameter'

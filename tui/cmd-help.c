@@ -116,7 +116,7 @@ cmd_help_list(struct out *o)
 	cmd_help_names(o, "Laws:", NULL, lawtext_kinds);
 }
 
-/* Print one command's usage and help. */
+/* Print one command's usage and help; for set, the parameters too. */
 static void
 cmd_help_command(struct out *o, const struct cmd_entry *ce)
 {
@@ -124,6 +124,8 @@ cmd_help_command(struct out *o, const struct cmd_entry *ce)
 	    *ce->usage != '\0' ? " " : "", ce->usage, ce->help);
 	if (ce->alias != NULL)
 		out_printf(o, "alias: %s\n", ce->alias);
+	if (strcmp(ce->name, "set") == 0)
+		cmd_help_names(o, "Parameters:", NULL, NULL);
 }
 
 /* Explain a command, a parameter, a readout or a law by name. */

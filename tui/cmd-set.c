@@ -23,7 +23,7 @@ const struct cmd_entry cmd_set_entry = {
 	.lower = 2,
 	.upper = -1,
 	.usage = "NAME VALUE [UNIT]",
-	.help = "set a parameter: M a b I Caf Car Cf Cr u df",
+	.help = "set a parameter, in its own unit or another of its kind",
 	.exec = cmd_set_exec
 };
 
