@@ -173,6 +173,21 @@ done
 [ -n "$params" ] && [ -z "$missing" ]
 ok $? "help set names every parameter, f_lag too"
 [ -z "$missing" ] || diag "help set lacks:$missing" "$out"
+# No command's usage repeats its own name ("usage: save save FILE").
+run -c help
+cmds=$(printf '%s\n' "$out" | sed -n '/^Commands/,/^Parameters:$/p' |
+    awk '/^  / { print $1 }')
+twice=
+for c in $cmds; do
+	run -c "help $c"
+	printf '%s\n' "$out" | head -n 1 |
+	    awk -v c="$c" '$1 == "usage:" && $2 == c && $3 != c { f = 1 }
+	    END { exit !f }' || twice="$twice $c"
+done
+[ -n "$cmds" ] && [ -z "$twice" ]
+ok $? "no command's usage repeats its name"
+[ -z "$twice" ] || diag "usage repeats the name of:$twice"
+expect_err 'save' 'usage: save FILE' 'save without a file says its usage once'
 expect_out 'help K' 'K [deg/g]: understeer gradient, equation (11)' \
     'help on a readout'
 expect_out 'help M' 'between 100 and 100000 kg' 'help on a parameter'

@@ -19,14 +19,14 @@ static enum cmd_retval	cmd_load_exec(struct session *, int, char **,
 
 const struct cmd_entry cmd_save_entry = {
 	"save", NULL, 1, 1,
-	"save FILE",
-	"save the vehicle, law, u and df to FILE (atomically, mode 0600)",
+	"FILE",
+	"save the vehicle, law, u, df and f_lag to FILE (atomically, mode 0600)",
 	cmd_save_exec
 };
 
 const struct cmd_entry cmd_load_entry = {
 	"load", NULL, 1, 1,
-	"load FILE",
+	"FILE",
 	"load a state saved with save; a bad file changes nothing",
 	cmd_load_exec
 };
