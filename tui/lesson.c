@@ -35,7 +35,9 @@
 #include "cmd.h"
 #include "fmt.h"
 #include "lesson.h"
+#include "param.h"
 #include "progress.h"
+#include "readout.h"
 #include "statefile.h"
 #include "util.h"
 
@@ -83,7 +85,15 @@ struct func {
 
 struct builtin {
 	const char	*name;
-	int		(*get)(struct evalctx *, double *);
+	int		(*get)(struct evalctx *, double *);	/* or NULL */
+	const char	*readout;	/* else: the readout this names */
+};
+
+/* What a name in an expression stands for: one of the three. */
+struct nameref {
+	const struct builtin	*bi;	/* a built-in */
+	const struct param	*par;	/* a parameter */
+	const struct readout	*ro;	/* a readout */
 };
 
 struct node {
@@ -91,8 +101,8 @@ struct node {
 	int		 op;		/* N_BIN: the character; N_CMP: cmp_op */
 	int		 rel;		/* N_CMP: tolerance in percent */
 	double		 num;
-	char		*name;		/* N_VAR, N_SOLVE, N_EXISTS */
-	const struct builtin *bi;	/* N_BUILTIN, N_EXISTS */
+	char		*name;		/* N_VAR, N_SOLVE, N_EXISTS, N_BUILTIN */
+	struct nameref	 ref;		/* N_BUILTIN, N_EXISTS */
 	const struct func *fn;		/* N_CALL */
 	int		 nargs;
 	struct node	*arg[EXPR_ARGS];	/* operands, arguments, tolerance */
@@ -443,111 +453,86 @@ path_in_dirs(const char *path)
 
 /* --------------------------------------------------- the expression parser */
 
-static int	b_param(struct evalctx *, const char *, double *);
-
-/* Built-in names: the session's parameters (SI) and readouts (SI). */
-#define PARAM(n, f)							\
-	static int b_##n(struct evalctx *c, double *v)			\
-	{ *v = c->s->f; return (0); }
-PARAM(M, veh.M)
-PARAM(a, veh.a)
-PARAM(b, veh.b)
-PARAM(I, veh.I)
-PARAM(Caf, veh.Caf)
-PARAM(Car, veh.Car)
-PARAM(Cf, veh.Cf)
-PARAM(Cr, veh.Cr)
-PARAM(u, u)
-PARAM(df, df)
-#undef PARAM
-
-/* A readout of the current state: plain numbers. */
-#define READOUT(n, f)							\
-	static int b_##n(struct evalctx *c, double *v)			\
-	{ if (b_param(c, #n, v) != 0) return (-1);			\
-	  *v = c->s->ro.f; return (0); }
-READOUT(k, k)
-READOUT(kL, kL)
-READOUT(Caf_eff, Caf_eff)
-READOUT(Car_eff, Car_eff)
-READOUT(L, L)
-READOUT(Wf, Wf)
-READOUT(Wr, Wr)
-READOUT(K, K)
-READOUT(Q, Q)
-READOUT(stable, stable)
-#undef READOUT
-
-/* A readout that may not exist. */
-#define OPTOUT(n, f)							\
-	static int b_##n(struct evalctx *c, double *v)			\
-	{ if (b_param(c, #n, v) != 0) return (-1);			\
-	  if (c->s->ro.f.none != NULL) {				\
-		xasprintf(&c->cause, "%s does not exist here (%s)",	\
-		    #n, c->s->ro.f.none);				\
-		return (-1);						\
-	  }								\
-	  *v = c->s->ro.f.value; return (0); }
-OPTOUT(tstar, tstar)
-OPTOUT(u_char, uchar)
-OPTOUT(u_crit, ucrit)
-OPTOUT(r_ss, r_ss)
-OPTOUT(Ay_ss, Ay_ss)
-OPTOUT(beta_ss, beta_ss)
-OPTOUT(R, R)
-OPTOUT(t90_r, t90_r)
-OPTOUT(t90_Ay, t90_Ay)
-OPTOUT(wn, wn)
-OPTOUT(zeta, zeta)
-#undef OPTOUT
-
+/*
+ * The names an expression may use besides its own: every parameter of
+ * param_table[] and every readout of readout_table[], both in SI, and the
+ * built-ins below: constants, the vehicle's weight, and spellings of
+ * readouts whose table name is not a name here (t*) or that lessons
+ * have long used (kL).
+ */
 static int b_g(struct evalctx *c, double *v) { (void)c; *v = MDL_G; return (0); }
 static int b_pi(struct evalctx *c, double *v) { (void)c; *v = M_PI; return (0); }
 static int b_deg(struct evalctx *c, double *v) { (void)c; *v = M_PI / 180; return (0); }
 static int b_W(struct evalctx *c, double *v) { *v = c->s->veh.M * MDL_G; return (0); }
 
 static const struct builtin builtins[] = {
-	{ "M", b_M }, { "a", b_a }, { "b", b_b }, { "I", b_I },
-	{ "Caf", b_Caf }, { "Car", b_Car }, { "Cf", b_Cf }, { "Cr", b_Cr },
-	{ "u", b_u }, { "df", b_df }, { "W", b_W },
-	{ "k", b_k }, { "kL", b_kL }, { "k_L", b_kL },
-	{ "Caf_eff", b_Caf_eff }, { "Car_eff", b_Car_eff },
-	{ "L", b_L }, { "Wf", b_Wf }, { "Wr", b_Wr }, { "K", b_K },
-	{ "Q", b_Q }, { "stable", b_stable },
-	{ "tstar", b_tstar }, { "t_star", b_tstar },
-	{ "u_char", b_u_char }, { "u_crit", b_u_crit },
-	{ "r_ss", b_r_ss }, { "Ay_ss", b_Ay_ss }, { "beta_ss", b_beta_ss },
-	{ "R", b_R }, { "t90_r", b_t90_r }, { "t90_Ay", b_t90_Ay },
-	{ "wn", b_wn }, { "zeta", b_zeta },
-	{ "g", b_g }, { "pi", b_pi }, { "deg", b_deg },
-	{ NULL, NULL }
+	{ "g", b_g, NULL }, { "pi", b_pi, NULL }, { "deg", b_deg, NULL },
+	{ "W", b_W, NULL },
+	{ "kL", NULL, "k_L" }, { "tstar", NULL, "t*" }, { "t_star", NULL, "t*" },
+	{ NULL, NULL, NULL }
 };
 
-/* Make sure the readouts are those of the current state. */
+/* What name stands for: 0 with *ref filled, or -1 for no such name. */
 static int
-b_param(struct evalctx *c, const char *name, double *v)
+builtin_find(const char *name, struct nameref *ref)
 {
-	(void)v;
+	const struct builtin *b;
+
+	memset(ref, 0, sizeof *ref);
+	for (b = builtins; b->name != NULL; b++) {
+		if (strcmp(b->name, name) != 0)
+			continue;
+		if (b->readout != NULL)
+			ref->ro = readout_find(b->readout);
+		else
+			ref->bi = b;
+		return (ref->ro != NULL || ref->bi != NULL ? 0 : -1);
+	}
+	if ((ref->par = param_find(name)) != NULL ||
+	    (ref->ro = readout_find(name)) != NULL)
+		return (0);
+	return (-1);
+}
+
+/* Is name a parameter, readout or built-in? */
+static int
+builtin_known(const char *name)
+{
+	struct nameref ref;
+
+	return (builtin_find(name, &ref) == 0);
+}
+
+/*
+ * The SI value of a name (written as name) in the current state: a
+ * parameter as the session holds it, a readout of the state as it is now,
+ * or an error when the readout does not exist here.
+ */
+static int
+builtin_eval(struct evalctx *c, const char *name, const struct nameref *ref,
+    double *v)
+{
+	const char *none;
+	double x;
+
+	if (ref->bi != NULL)
+		return (ref->bi->get(c, v));
+	if (ref->par != NULL) {
+		*v = *(const double *)((const char *)c->s + ref->par->off);
+		return (0);
+	}
 	session_update(c->s);
 	if (!c->s->ro_ok) {
 		xasprintf(&c->cause, "%s: no readouts for this state (%s)",
 		    name, c->s->ro_why != NULL ? c->s->ro_why : "unknown");
 		return (-1);
 	}
-	return (0);
-}
-
-/* Find a built-in name. */
-static const struct builtin *
-builtin_find(const char *name)
-{
-	const struct builtin *b;
-
-	for (b = builtins; b->name != NULL; b++) {
-		if (strcmp(b->name, name) == 0)
-			return (b);
+	if (readout_value(ref->ro, c->s, &x, &none) != 0) {
+		xasprintf(&c->cause, "%s does not exist here (%s)", name, none);
+		return (-1);
 	}
-	return (NULL);
+	*v = x / ref->ro->mul;
+	return (0);
 }
 
 /* ------------------------------------------------ functions of the model */
@@ -1119,10 +1104,10 @@ xp_call(struct xparse *x, const char *name, size_t len)
 		n = node_new(fname[0] == 's' ? N_SOLVE : N_EXISTS);
 		n->name = xstrndup(x->p, vlen);
 		if (n->kind == N_EXISTS) {
-			n->bi = builtin_find(n->name);
 			x->p += vlen;
 			xp_skip(x);
-			if (n->bi == NULL || *x->p != ')') {
+			if (builtin_find(n->name, &n->ref) != 0 ||
+			    *x->p != ')') {
 				node_free(n);
 				return (xp_fail(x, "exists(NAME): NAME is a "
 				    "readout such as u_crit%s", ""));
@@ -1130,7 +1115,7 @@ xp_call(struct xparse *x, const char *name, size_t len)
 			x->p++;
 			return (n);
 		}
-		if (builtin_find(n->name) != NULL ||
+		if (builtin_known(n->name) ||
 		    var_find(x->l, x->p, vlen) >= 0 ||
 		    x->nbound == EXPR_BOUND) {
 			node_free(n);
@@ -1258,12 +1243,13 @@ xp_primary(struct xparse *x)
 		return (xp_fail(x, "%s is a function: write it with "
 		    "arguments in ()", buf));
 	n = node_new(N_BUILTIN);
-	if ((n->bi = builtin_find(buf)) == NULL) {
+	if (builtin_find(buf, &n->ref) != 0) {
 		free(n);
 		x->p = name;
 		return (xp_fail(x, "unknown name %s (not a parameter, readout "
 		    "or earlier let:)", buf));
 	}
+	n->name = xstrdup(buf);
 	return (n);
 }
 
@@ -1658,7 +1644,7 @@ expr_eval(struct evalctx *c, const struct node *n, double *v)
 		*v = n->num;
 		return (0);
 	case N_BUILTIN:
-		return (n->bi->get(c, v));
+		return (builtin_eval(c, n->name, &n->ref, v));
 	case N_VAR:
 		return (eval_var(c, n->name, v));
 	case N_NEG:
@@ -1687,14 +1673,14 @@ expr_eval(struct evalctx *c, const struct node *n, double *v)
 	case N_SOLVE:
 		return (eval_solve(c, n, v));
 	case N_EXISTS:
-		if (n->bi->get(c, &x) == 0) {
+		if (builtin_eval(c, n->name, &n->ref, &x) == 0) {
 			*v = 1;
 			return (0);
 		}
 		free(c->cause);
 		c->cause = NULL;
 		if (!c->s->ro_ok)
-			return (n->bi->get(c, &x));
+			return (builtin_eval(c, n->name, &n->ref, &x));
 		*v = 0;
 		return (0);
 	case N_CMP:
@@ -1920,7 +1906,7 @@ parse_let(struct parser *p, struct item *it, const char *arg)
 		return (parse_fail(p, it->file, it->line, "let: write "
 		    "let: NAME = EXPRESSION"));
 	it->var = xstrndup(arg, len);
-	if (builtin_find(it->var) != NULL || func_find(it->var) != NULL ||
+	if (builtin_known(it->var) || func_find(it->var) != NULL ||
 	    strcmp(it->var, "within") == 0 || strcmp(it->var, "and") == 0 ||
 	    strcmp(it->var, "or") == 0 ||
 	    strcmp(it->var, "solve") == 0 || strcmp(it->var, "exists") == 0)
