@@ -247,9 +247,11 @@ main(int argc, char **argv)
 			break;
 		case 'h':
 			fputs(main_usage_text, stdout);
+			free(src);
 			return (0);
 		case 'V':
 			printf("%s\n", PACKAGE_STRING);
+			free(src);
 			return (0);
 		default:
 			main_usage_error(NULL);
