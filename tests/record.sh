@@ -180,7 +180,8 @@ if command -v tmux >/dev/null 2>&1; then
 	tui_type 'show u r_ss'
 	tui_wait 'r_ss = ' >/dev/null
 	tui_type 'quit'
-	tui_wait '^tui-test\$ $' >/dev/null
+	tui_wait '^tui-test\$ *$'
+	ok $? "quit leaves the REPL for the shell"
 	grep -qx 'show u r_ss' "$T/t8.txt" && grep -qx '# u = 27 m/s' "$T/t8.txt"
 	ok $? "the REPL writes its commands and output to the transcript"
 	replays "a REPL transcript replays" "$T/t8.txt"
@@ -197,7 +198,8 @@ if command -v tmux >/dev/null 2>&1; then
 	tui_wait 'law zs' >/dev/null
 	tui_keys q
 	tui_keys y
-	tui_wait '^tui-test\$ $' >/dev/null
+	tui_wait '^tui-test\$ *$'
+	ok $? "q y leaves the TUI for the shell"
 	grep -q '^set M 13[0-9]* kg$' "$T/t9.txt" &&
 	    grep -qx 'show M' "$T/t9.txt" && grep -qx 'law zs' "$T/t9.txt"
 	ok $? "the TUI writes its keys and ':' commands as commands"
@@ -206,8 +208,8 @@ if command -v tmux >/dev/null 2>&1; then
 	replays "a TUI transcript replays" "$T/t9.txt"
 	tm kill-server 2>/dev/null
 else
-	for t in "REPL transcript" "REPL replay" "TUI commands" "TUI width" \
-	    "TUI replay"; do
+	for t in "REPL quit" "REPL transcript" "REPL replay" "TUI quit" \
+	    "TUI commands" "TUI width" "TUI replay"; do
 		TAP_N=$((TAP_N + 1))
 		echo "ok $TAP_N - $t # SKIP no tmux"
 	done
