@@ -59,7 +59,8 @@ case $steerlab in
 esac
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/steerlab-tui.XXXXXX") || exit 1
-sock=$tmp/tmux
+nserver=0
+sock=$tmp/tmux$nserver
 trap 'tmux -S "$sock" kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
 trap 'exit 1' HUP INT TERM
 export HOME="$tmp/home" XDG_STATE_HOME="$tmp/state" LC_ALL=C.UTF-8
@@ -105,9 +106,18 @@ settle() {
 	done
 }
 
+# new_server: end the tmux server, if any, and take a new socket for the
+# next one: a server told to exit may still hold its socket for a moment,
+# and a session started on it would go down with it.
+new_server() {
+	tmux -S "$sock" kill-server 2>/dev/null
+	nserver=$((nserver + 1))
+	sock=$tmp/tmux$nserver
+}
+
 # start: run steerlab at 80x24 under script in a fresh tmux server.
 start() {
-	tmux -S "$sock" kill-server 2>/dev/null
+	new_server
 	rm -f "$tmp/timing" "$tmp/typescript" "$tmp/pid"
 	: >"$tmp/timing"
 	tmux -S "$sock" -f /dev/null new-session -d -x 80 -y 24 \
@@ -131,7 +141,7 @@ start() {
 
 # harness_ms: the time script and /bin/sh take to print one byte, in ms.
 harness_ms() {
-	tmux -S "$sock" kill-server 2>/dev/null
+	new_server
 	: >"$tmp/timing"
 	tmux -S "$sock" -f /dev/null new-session -d -x 80 -y 24 \
 	    "SHELL=/bin/sh TERM=screen script -f -q -T '$tmp/timing' \

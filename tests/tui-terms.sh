@@ -1,7 +1,8 @@
 #!/bin/sh
 # tui-terms.sh -- the full-screen simulator on each common terminal type,
 # the fall-back to the prompt where curses cannot work, and colour only
-# where it is wanted.
+# where it is wanted; and the start-up benchmark, which starts it under
+# tmux again and again.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -56,4 +57,43 @@ for how in plain NO_COLOR=1 --mono NO_COLOR=; do
 	tui_wait '^tui-test\$ *$'
 done
 tm kill-server 2>/dev/null
+
+# The start-up benchmark starts steerlab in a terminal again and again:
+# each run must have a new tmux server, as a server told to exit may
+# still hold its socket and take the next session down with it.  Here a
+# tmux that refuses a session on any socket it was told to end shows
+# whether the benchmark ever does that.
+if command -v script >/dev/null 2>&1; then
+	mkdir -p "$T/fakebin"
+	cat >"$T/fakebin/tmux" <<EOF
+#!/bin/sh
+sock=
+prev=
+for a in "\$@"; do
+	case \$prev in -S|-L) sock=\$a ;; esac
+	prev=\$a
+done
+case " \$* " in
+*" new-session "*)
+	if grep -qxF -- "\$sock" "$T/killed"; then
+		echo "server exited unexpectedly" >&2
+		exit 1
+	fi ;;
+*" kill-server "*)
+	echo "\$sock" >>"$T/killed" ;;
+esac
+exec "$(command -v tmux)" "\$@"
+EOF
+	chmod +x "$T/fakebin/tmux"
+	: >"$T/killed"
+	TUI_RUNS=2 PATH="$T/fakebin:$PATH" \
+	    sh "$srcdir/bench/tui.sh" startup "$STEERLAB" >"$T/out" 2>"$T/err"
+	rc=$?
+	[ "$rc" -eq 0 ] && grep -q 'start to first finished frame' "$T/out"
+	ok $? "the start-up benchmark starts each run on a new tmux server"
+	[ "$rc" -eq 0 ] || diag "$(cat "$T/err")"
+else
+	TAP_N=$((TAP_N + 1))
+	echo "ok $TAP_N - start-up benchmark # SKIP script is not installed"
+fi
 tap_done
