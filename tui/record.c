@@ -69,8 +69,11 @@ static void
 rec_add_lines(struct rec_buf *b, const char *text, size_t len,
     const char *prefix, const char *bare)
 {
-	const char *p = text, *end = text + len, *nl;
+	const char *p = text, *end, *nl;
 
+	if (len == 0)
+		return;		/* text may be NULL then */
+	end = text + len;
 	while (p < end) {
 		if ((nl = memchr(p, '\n', (size_t)(end - p))) == NULL)
 			nl = end;
