@@ -24,5 +24,32 @@ tui_wait '^ f_lag +2 Hz +│'
 ok $? "Up from M wraps to f_lag, shown"
 tui_keys q y
 tui_wait '^tui-test\$ *$'
+
+# A lesson step with a task: n before the task is done says what to do
+# (the task's hint), not the check behind it; once done, n moves on.
+mkdir -p "$T/les"
+cat >"$T/les/task.lesson" <<'EOF'
+title: A task
+== Go faster
+> set u 25
+task: Set u to 30 m/s.
+hint: type :set u 30
+until: u == 30 within 1e-9
+solution: set u 30
+== Done
+The end.
+EOF
+tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
+tui_start xterm-256color C.UTF-8 --lesson-dir "$T/les" --lesson task
+tui_wait 'Go faster'
+tui_keys n
+tui_wait 'Not yet: the task is not done\. Hint: type :set u 30'
+ok $? "n before a lesson task is done shows its hint"
+tui_keys : && tui_type 'set u 30'
+tui_wait 'u +30 m/s'
+tui_keys n
+tui_wait 'The end\.'
+ok $? "with the task done, n goes to the next step"
+tui_keys q q y
 tm kill-server 2>/dev/null
 tap_done

@@ -2737,12 +2737,15 @@ lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 {
 	struct evalctx c;
 	struct step *st;
+	const char *hint = NULL;
 	int j, rv, done = 1;
 
 	if (i < 0 || i >= l->nsteps || l->step[i].task < 0)
 		return (0);
 	st = &l->step[i];
 	for (j = st->task; j < st->n; j++) {
+		if (st->item[j].kind == IT_HINT && hint == NULL)
+			hint = st->item[j].text;
 		if (st->item[j].kind != IT_UNTIL)
 			continue;
 		play_ctx(&c, l, s);
@@ -2753,8 +2756,12 @@ lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 		if (rv == 0)
 			done = 0;
 	}
-	out_printf(o, "%s\n", done ? "Task done." : "Not yet: the task is "
-	    "not done.");
+	if (done)
+		out_printf(o, "Task done.\n");
+	else if (hint != NULL)
+		out_printf(o, "Not yet: the task is not done. Hint: %s\n", hint);
+	else
+		out_printf(o, "Not yet: the task is not done.\n");
 	if (done)
 		progress_mark(l->name, l->nsteps, i, PROGRESS_DONE, NULL, o);
 	return (done ? 0 : 1);

@@ -641,6 +641,24 @@ scr_step_run(struct scr *scr)
 	scr_mark(scr, PANE_NARR);
 }
 
+/* The last non-empty line of text (cut at its newline), or dflt. */
+static const char *
+scr_last_line(char *text, const char *dflt)
+{
+	char *p, *end;
+
+	if (text == NULL)
+		return (dflt);
+	end = text + strlen(text);
+	while (end > text && end[-1] == '\n')
+		*--end = '\0';
+	if (end == text)
+		return (dflt);
+	for (p = end; p > text && p[-1] != '\n'; p--)
+		;
+	return (p);
+}
+
 /* Move to lesson step i (checking the task of the step being left). */
 static void
 scr_step_go(struct scr *scr, int i, int check)
@@ -662,8 +680,9 @@ scr_step_go(struct scr *scr, int i, int check)
 		o.width = scr->cols - 4;
 		rc = lesson_task_check(scr->lesson, scr->step, scr->s, &o);
 		if (rc != 0) {
-			scr_set_status(scr, 1, "not yet: %s", b.p != NULL ?
-			    b.p : "the task is not done");
+			/* The last line says what to do; the ones above, why. */
+			scr_set_status(scr, 1, "%s", scr_last_line(b.p,
+			    "Not yet: the task is not done."));
 			free(b.p);
 			return;
 		}
