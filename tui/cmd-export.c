@@ -40,188 +40,162 @@ const struct cmd_entry cmd_export_entry = {
 	cmd_export_exec
 };
 
-/* A growing text buffer. */
-struct ebuf {
-	char	*s;
-	size_t	 len, size;
-};
-
-/* Append formatted text to b. */
-static void __attribute__((format(printf, 2, 3)))
-ebuf_printf(struct ebuf *b, const char *fmt, ...)
-{
-	va_list ap;
-	char *t;
-	int n;
-
-	va_start(ap, fmt);
-	n = xvasprintf(&t, fmt, ap);
-	va_end(ap);
-	if (b->len + (size_t)n + 1 > b->size) {
-		b->size = (b->len + (size_t)n + 1) * 2;
-		b->s = xrealloc(b->s, b->size);
-	}
-	memcpy(b->s + b->len, t, (size_t)n + 1);
-	b->len += (size_t)n;
-	free(t);
-}
-
 /* Append text as a single-quoted gnuplot or Octave string. */
 static void
-ebuf_quote(struct ebuf *b, const char *s)
+export_quote(struct buf *b, const char *s)
 {
 	const unsigned char *p;
 
-	ebuf_printf(b, "'");
+	buf_printf(b, "'");
 	for (p = (const unsigned char *)s; *p != '\0'; p++) {
 		if (*p == '\'')
-			ebuf_printf(b, "''");
+			buf_printf(b, "''");
 		else if (*p < 0x20 || *p == 0x7f)
-			ebuf_printf(b, "?");
+			buf_printf(b, "?");
 		else
-			ebuf_printf(b, "%c", *p);
+			buf_printf(b, "%c", *p);
 	}
-	ebuf_printf(b, "'");
+	buf_printf(b, "'");
 }
 
 /* Append a CSV field, quoted when it holds a comma, quote or blank. */
 static void
-ebuf_csv_field(struct ebuf *b, const char *s)
+export_csv_field(struct buf *b, const char *s)
 {
 	const char *p;
 
 	if (strpbrk(s, ",\"\r\n") == NULL) {
-		ebuf_printf(b, "%s", s);
+		buf_printf(b, "%s", s);
 		return;
 	}
-	ebuf_printf(b, "\"");
+	buf_printf(b, "\"");
 	for (p = s; *p != '\0'; p++) {
 		if (*p == '"')
-			ebuf_printf(b, "\"\"");
+			buf_printf(b, "\"\"");
 		else
-			ebuf_printf(b, "%c", *p);
+			buf_printf(b, "%c", *p);
 	}
-	ebuf_printf(b, "\"");
+	buf_printf(b, "\"");
 }
 
 /* Append a number that reads back to nearly every bit, or missing. */
 static void
-ebuf_num(struct ebuf *b, double v, const char *missing)
+export_num(struct buf *b, double v, const char *missing)
 {
 	if (isfinite(v))
-		ebuf_printf(b, "%.10g", v == 0 ? 0.0 : v);
+		buf_printf(b, "%.10g", v == 0 ? 0.0 : v);
 	else
-		ebuf_printf(b, "%s", missing);
+		buf_printf(b, "%s", missing);
 }
 
 /* The CSV text: a header of "name [unit]" and one line per row. */
 static void
-export_csv(struct ebuf *b, const struct dataset *ds)
+export_csv(struct buf *b, const struct dataset *ds)
 {
 	char head[160];
 	size_t i, j;
 
 	for (j = 0; j < ds->ncol; j++) {
 		if (j > 0)
-			ebuf_printf(b, ",");
+			buf_printf(b, ",");
 		snprintf(head, sizeof head, "%s [%s]", ds->col[j].name,
 		    ds->col[j].unit);
-		ebuf_csv_field(b, head);
+		export_csv_field(b, head);
 	}
-	ebuf_printf(b, "\n");
+	buf_printf(b, "\n");
 	for (i = 0; i < ds->n; i++) {
 		for (j = 0; j < ds->ncol; j++) {
 			if (j > 0)
-				ebuf_printf(b, ",");
-			ebuf_num(b, ds->col[j].v[i], "");
+				buf_printf(b, ",");
+			export_num(b, ds->col[j].v[i], "");
 		}
-		ebuf_printf(b, "\n");
+		buf_printf(b, "\n");
 	}
 }
 
 /* The gnuplot script: the data inline, then one plot per panel. */
 static void
-export_gnuplot(struct ebuf *b, const struct dataset *ds)
+export_gnuplot(struct buf *b, const struct dataset *ds)
 {
 	const struct dataset_col *xc = &ds->col[ds->xcol];
 	char text[160];
 	size_t i, j;
 	int p, k;
 
-	ebuf_printf(b, "# %s: a gnuplot script drawing the last computed "
+	buf_printf(b, "# %s: a gnuplot script drawing the last computed "
 	    "result.\n", PACKAGE_STRING);
-	ebuf_printf(b, "# Run it with gnuplot -persist followed by this "
+	buf_printf(b, "# Run it with gnuplot -persist followed by this "
 	    "file's name.\n");
-	ebuf_printf(b, "# The data follow inline, one column per quantity:\n");
+	buf_printf(b, "# The data follow inline, one column per quantity:\n");
 	for (j = 0; j < ds->ncol; j++)
-		ebuf_printf(b, "#   column %zu: %s [%s]\n", j + 1,
+		buf_printf(b, "#   column %zu: %s [%s]\n", j + 1,
 		    ds->col[j].name, ds->col[j].unit);
-	ebuf_printf(b, "$steerlab << EOD\n");
+	buf_printf(b, "$steerlab << EOD\n");
 	for (i = 0; i < ds->n; i++) {
 		for (j = 0; j < ds->ncol; j++) {
 			if (j > 0)
-				ebuf_printf(b, " ");
-			ebuf_num(b, ds->col[j].v[i], "NaN");
+				buf_printf(b, " ");
+			export_num(b, ds->col[j].v[i], "NaN");
 		}
-		ebuf_printf(b, "\n");
+		buf_printf(b, "\n");
 	}
-	ebuf_printf(b, "EOD\n\n");
-	ebuf_printf(b, "set grid\nset key top right\n");
+	buf_printf(b, "EOD\n\n");
+	buf_printf(b, "set grid\nset key top right\n");
 	if (ds->npanel > 1)
-		ebuf_printf(b, "set multiplot layout %d,1 title ", ds->npanel);
+		buf_printf(b, "set multiplot layout %d,1 title ", ds->npanel);
 	else
-		ebuf_printf(b, "set title ");
-	ebuf_quote(b, ds->title);
-	ebuf_printf(b, " noenhanced\n");
+		buf_printf(b, "set title ");
+	export_quote(b, ds->title);
+	buf_printf(b, " noenhanced\n");
 	snprintf(text, sizeof text, "%s [%s]", xc->name, xc->unit);
-	ebuf_printf(b, "set xlabel ");
-	ebuf_quote(b, text);
-	ebuf_printf(b, " noenhanced\n");
+	buf_printf(b, "set xlabel ");
+	export_quote(b, text);
+	buf_printf(b, " noenhanced\n");
 	for (p = 0; p < ds->npanel; p++) {
 		const struct dataset_panel *pp = &ds->panel[p];
 
-		ebuf_printf(b, "%sset logscale x\n", pp->xlog ? "" : "un");
-		ebuf_printf(b, "set ylabel ");
-		ebuf_quote(b, pp->ylabel);
-		ebuf_printf(b, " noenhanced\nplot ");
+		buf_printf(b, "%sset logscale x\n", pp->xlog ? "" : "un");
+		buf_printf(b, "set ylabel ");
+		export_quote(b, pp->ylabel);
+		buf_printf(b, " noenhanced\nplot ");
 		for (k = 0; k < pp->ny; k++) {
-			ebuf_printf(b, "%s$steerlab using %zu:%zu with lines "
+			buf_printf(b, "%s$steerlab using %zu:%zu with lines "
 			    "title ", k > 0 ? ", \\\n     " : "",
 			    ds->xcol + 1, pp->y[k] + 1);
-			ebuf_quote(b, ds->col[pp->y[k]].label);
-			ebuf_printf(b, " noenhanced");
+			export_quote(b, ds->col[pp->y[k]].label);
+			buf_printf(b, " noenhanced");
 		}
-		ebuf_printf(b, "\n");
+		buf_printf(b, "\n");
 	}
 	if (ds->npanel > 1)
-		ebuf_printf(b, "unset multiplot\n");
+		buf_printf(b, "unset multiplot\n");
 }
 
 /* Append a Octave/MATLAB row vector of one column. */
 static void
-export_octave_col(struct ebuf *b, const char *var, const double *v,
+export_octave_col(struct buf *b, const char *var, const double *v,
     size_t n)
 {
 	size_t i;
 
-	ebuf_printf(b, "%s = [", var);
+	buf_printf(b, "%s = [", var);
 	for (i = 0; i < n; i++) {
-		ebuf_printf(b, "%s", i == 0 ? "" : (i % 8 == 0 ? " ...\n  " :
+		buf_printf(b, "%s", i == 0 ? "" : (i % 8 == 0 ? " ...\n  " :
 		    " "));
-		ebuf_num(b, v[i], "NaN");
+		export_num(b, v[i], "NaN");
 	}
-	ebuf_printf(b, "]';\n");
+	buf_printf(b, "]';\n");
 }
 
 /* Append "NAME = VALUE;  % COMMENT" with every bit of the value. */
 static void
-export_octave_var(struct ebuf *b, const char *name, double v,
+export_octave_var(struct buf *b, const char *name, double v,
     const char *comment)
 {
 	char line[64];
 
 	snprintf(line, sizeof line, "%s = %.17g;", name, v);
-	ebuf_printf(b, "%-30s%% %s\n", line, comment);
+	buf_printf(b, "%-30s%% %s\n", line, comment);
 }
 
 /*
@@ -230,7 +204,7 @@ export_octave_var(struct ebuf *b, const char *name, double v,
  * the largest difference from steerlab's numbers.
  */
 static int
-export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
+export_octave(struct buf *b, const struct dataset *ds, char **cause)
 {
 	const struct veh_params *v = &ds->veh;
 	const char *why;
@@ -243,20 +217,20 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 		xasprintf(cause, "law %s: %s", ds->lawname, why);
 		return (-1);
 	}
-	ebuf_printf(b, "%% %s: the linear model of SAE 880643, (7), as a "
+	buf_printf(b, "%% %s: the linear model of SAE 880643, (7), as a "
 	    "state-space system.\n", PACKAGE_STRING);
-	ebuf_printf(b, "%% Run it in GNU Octave (with the control package) "
+	buf_printf(b, "%% Run it in GNU Octave (with the control package) "
 	    "or in MATLAB;\n%% set steerlab_noplot = 1 first to skip the "
 	    "figure.\n");
-	ebuf_printf(b, "%% States x = [beta; r] (rad, rad/s); outputs beta "
+	buf_printf(b, "%% States x = [beta; r] (rad, rad/s); outputs beta "
 	    "[rad], r [rad/s], Ay [m/s^2].\n\n");
-	ebuf_printf(b, "if exist('OCTAVE_VERSION', 'builtin')\n"
+	buf_printf(b, "if exist('OCTAVE_VERSION', 'builtin')\n"
 	    "  pkg load control\nend\n\n");
-	ebuf_printf(b, "titletext = ");
-	ebuf_quote(b, ds->title);
-	ebuf_printf(b, ";\nlawtext = ");
-	ebuf_quote(b, ds->lawname);
-	ebuf_printf(b, ";\n\n");
+	buf_printf(b, "titletext = ");
+	export_quote(b, ds->title);
+	buf_printf(b, ";\nlawtext = ");
+	export_quote(b, ds->lawname);
+	buf_printf(b, ";\n\n");
 	export_octave_var(b, "M", v->M, "mass [kg]");
 	export_octave_var(b, "a", v->a, "cg to front axle [m]");
 	export_octave_var(b, "b", v->b, "cg to rear axle [m]");
@@ -272,9 +246,9 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 	export_octave_var(b, "lag", ds->law.lag, "rear path lag [s]");
 	export_octave_var(b, "kr", ds->law.kr,
 	    "yaw-rate feedback [rad per rad/s]");
-	ebuf_printf(b, "\n");
+	buf_printf(b, "\n");
 
-	ebuf_printf(b,
+	buf_printf(b,
 	    "Cafe = Caf / (1 + Caf * Cf);   %% (6a)\n"
 	    "Care = Car / (1 + Car * Cr);   %% (6b)\n"
 	    "%% (7a) and (7b) solved for dbeta/dt and dr/dt:\n"
@@ -304,8 +278,8 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 	if (ds->kind == DATASET_STEP)
 		export_octave_col(b, "t", ds->col[ds->xcol].v, ds->n);
 	else
-		ebuf_printf(b, "t = linspace(0, %.17g, 2501)';\n", T);
-	ebuf_printf(b,
+		buf_printf(b, "t = linspace(0, %.17g, 2501)';\n", T);
+	buf_printf(b,
 	    "if delay == 0\n"
 	    "  %% inputs df and k df act together: one input, step()\n"
 	    "  sys = ss(A, B * [1; 1], C, D * [1; 1]);\n"
@@ -325,7 +299,7 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 	    "lawtext, r(end), Ay(end));\n");
 
 	if (ds->kind == DATASET_STEP) {
-		ebuf_printf(b, "\n%% steerlab's own numbers for the same law, "
+		buf_printf(b, "\n%% steerlab's own numbers for the same law, "
 		    "and the largest differences:\n");
 		for (j = 0; j < ds->ncol; j++) {
 			const char *nm = ds->col[j].name;
@@ -335,19 +309,19 @@ export_octave(struct ebuf *b, const struct dataset *ds, char **cause)
 				continue;
 			snprintf(var, sizeof var, "steerlab_%s", nm);
 			export_octave_col(b, var, ds->col[j].v, ds->n);
-			ebuf_printf(b, "fprintf('largest difference in %s: "
+			buf_printf(b, "fprintf('largest difference in %s: "
 			    "%%.3g %s\\n', max(abs(%s - %s)));\n", nm,
 			    ds->col[j].unit, var, nm);
 		}
 	}
-	ebuf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n");
+	buf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n");
 	c = 0;
 	for (j = 0; j < ds->ncol; j++) {
 		if (ds->kind == DATASET_STEP &&
 		    strcmp(ds->col[j].name, "Ay") == 0)
 			c = 1;
 	}
-	ebuf_printf(b, "  plot(t, %s);\n  xlabel('t [s]');\n  ylabel(%s);\n"
+	buf_printf(b, "  plot(t, %s);\n  xlabel('t [s]');\n  ylabel(%s);\n"
 	    "  title(titletext);\n  grid on;\nend\n", c ? "Ay" : "r",
 	    c ? "'Ay [g]'" : "'r [deg/s]'");
 	return (0);
@@ -358,7 +332,7 @@ static enum cmd_retval
 cmd_export_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
-	struct ebuf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	const char *fmt = argv[1], *path = argv[2];
 	char *e;
 	int rc;
@@ -389,11 +363,11 @@ cmd_export_exec(struct session *s, int argc, char **argv, struct out *out,
 	else if (strcmp(fmt, "gnuplot") == 0)
 		export_gnuplot(&b, s->last);
 	else if (export_octave(&b, s->last, cause) != 0) {
-		free(b.s);
+		free(b.p);
 		return (CMD_ERROR);
 	}
-	rc = statefile_write_atomic(path, b.s, b.len, cause);
-	free(b.s);
+	rc = statefile_write_atomic(path, b.p, b.len, cause);
+	free(b.p);
 	if (rc != 0)
 		return (CMD_ERROR);
 	e = fmt_escape(path, strlen(path));

@@ -27,46 +27,19 @@
 #include "record.h"
 #include "util.h"
 
-/* A growing byte buffer. */
-struct rec_buf {
-	char	*p;
-	size_t	 len, size;
-};
-
 static int		 rec_fd = -1;	/* the transcript, or -1 */
 static char		*rec_file;	/* its path */
 static int		 rec_ncmd;	/* commands written */
 static int		 rec_depth;	/* commands running, nested */
 static int		 rec_skip;	/* the running command is not written */
 static char		*rec_as;	/* what to write for it instead, or NULL */
-static struct rec_buf	 rec_out;	/* output of the top-level command */
+static struct buf	 rec_out;	/* output of the top-level command */
 static int		 rec_width;	/* plot width noted last; 0: none yet */
 static int		 rec_ascii;	/* plot mode noted last */
 
-/* Append len bytes to a buffer. */
-static void
-rec_add(struct rec_buf *b, const char *s, size_t len)
-{
-	if (b->len + len + 1 > b->size) {
-		while (b->len + len + 1 > b->size)
-			b->size = b->size == 0 ? 256 : b->size * 2;
-		b->p = xrealloc(b->p, b->size);
-	}
-	memcpy(b->p + b->len, s, len);
-	b->len += len;
-	b->p[b->len] = '\0';
-}
-
-/* Append a string to a buffer. */
-static void
-rec_adds(struct rec_buf *b, const char *s)
-{
-	rec_add(b, s, strlen(s));
-}
-
 /* Append every line of text to b, each after prefix (empty: bare). */
 static void
-rec_add_lines(struct rec_buf *b, const char *text, size_t len,
+rec_add_lines(struct buf *b, const char *text, size_t len,
     const char *prefix, const char *bare)
 {
 	const char *p = text, *end, *nl;
@@ -78,12 +51,12 @@ rec_add_lines(struct rec_buf *b, const char *text, size_t len,
 		if ((nl = memchr(p, '\n', (size_t)(end - p))) == NULL)
 			nl = end;
 		if (nl == p)
-			rec_adds(b, bare);
+			buf_adds(b, bare);
 		else {
-			rec_adds(b, prefix);
-			rec_add(b, p, (size_t)(nl - p));
+			buf_adds(b, prefix);
+			buf_add(b, p, (size_t)(nl - p));
 		}
-		rec_adds(b, "\n");
+		buf_adds(b, "\n");
 		p = nl + 1;
 	}
 }
@@ -102,7 +75,7 @@ rec_time(char *buf, size_t size)
 
 /* Write all of b to the transcript; 0, or -1 with *cause allocated. */
 static int
-rec_flush(struct rec_buf *b, char **cause)
+rec_flush(struct buf *b, char **cause)
 {
 	size_t done = 0;
 	ssize_t n;
@@ -147,23 +120,23 @@ rec_plain(char c)
 
 /* Append word to b quoted so that cmd_parse() gives it back. */
 static void
-rec_add_word(struct rec_buf *b, const char *w)
+rec_add_word(struct buf *b, const char *w)
 {
 	const char *p;
 
 	for (p = w; *p != '\0' && rec_plain(*p); p++)
 		;
 	if (*p == '\0' && p != w) {
-		rec_adds(b, w);
+		buf_adds(b, w);
 		return;
 	}
-	rec_adds(b, "\"");
+	buf_adds(b, "\"");
 	for (p = w; *p != '\0'; p++) {
 		if (*p == '"' || *p == '\\')
-			rec_adds(b, "\\");
-		rec_add(b, p, 1);
+			buf_adds(b, "\\");
+		buf_add(b, p, 1);
 	}
-	rec_adds(b, "\"");
+	buf_adds(b, "\"");
 }
 
 /* A number as the shortest text that reads back as the same double. */
@@ -222,15 +195,15 @@ record_state_commands(const struct session *s)
 {
 	const struct veh_preset *vp = NULL;
 	const struct param *p;
-	struct rec_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	struct session ps;
 	char num[64], *law;
 
 	ps = *s;
 	if (s->preset[0] != '\0' && (vp = veh_preset_find(s->preset)) != NULL) {
-		rec_adds(&b, "preset ");
-		rec_adds(&b, vp->name);
-		rec_adds(&b, "\n");
+		buf_adds(&b, "preset ");
+		buf_adds(&b, vp->name);
+		buf_adds(&b, "\n");
 		ps.veh = vp->p;
 	}
 	for (p = param_table; p->name != NULL; p++) {
@@ -239,20 +212,20 @@ record_state_commands(const struct session *s)
 		    param_get(p, &ps) == param_get(p, s))
 			continue;
 		rec_num(num, sizeof num, param_get(p, s));
-		rec_adds(&b, "set ");
-		rec_adds(&b, p->name);
-		rec_adds(&b, " ");
-		rec_adds(&b, num);
+		buf_adds(&b, "set ");
+		buf_adds(&b, p->name);
+		buf_adds(&b, " ");
+		buf_adds(&b, num);
 		if (*p->unit != '\0') {
-			rec_adds(&b, " ");
-			rec_adds(&b, p->unit);
+			buf_adds(&b, " ");
+			buf_adds(&b, p->unit);
 		}
-		rec_adds(&b, "\n");
+		buf_adds(&b, "\n");
 	}
 	law = rec_law_text(&s->law);
-	rec_adds(&b, "law ");
-	rec_adds(&b, law);
-	rec_adds(&b, "\n");
+	buf_adds(&b, "law ");
+	buf_adds(&b, law);
+	buf_adds(&b, "\n");
 	free(law);
 	return (b.p);
 }
@@ -332,7 +305,7 @@ fail:
 int
 record_start(const struct session *s, const char *path, char **cause)
 {
-	struct rec_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	const struct veh_preset *vp;
 	char when[64], *law, *state, *line;
 	int fd;
@@ -354,23 +327,23 @@ record_start(const struct session *s, const char *path, char **cause)
 	vp = s->preset[0] != '\0' ? veh_preset_find(s->preset) : NULL;
 	xasprintf(&line, "## %s transcript, started %s\n", PACKAGE_STRING,
 	    when);
-	rec_adds(&b, line);
+	buf_adds(&b, line);
 	free(line);
 	if (vp != NULL)
 		xasprintf(&line, "## car: %s (%s)\n", vp->name, vp->desc);
 	else
 		xasprintf(&line, "## car: edited (no preset)\n");
-	rec_adds(&b, line);
+	buf_adds(&b, line);
 	free(line);
 	xasprintf(&line, "## law: %s\n", law);
-	rec_adds(&b, line);
+	buf_adds(&b, line);
 	free(line);
 	free(law);
-	rec_adds(&b, "## Replay it with steerlab -f FILE: each command prints "
+	buf_adds(&b, "## Replay it with steerlab -f FILE: each command prints "
 	    "its \"# \" lines;\n## \"#! \" lines are errors.  The state "
 	    "recording began in:\n");
 	state = record_state_commands(s);
-	rec_adds(&b, state);
+	buf_adds(&b, state);
 	free(state);
 
 	rec_fd = fd;
@@ -389,7 +362,7 @@ record_start(const struct session *s, const char *path, char **cause)
 int
 record_stop(char **cause)
 {
-	struct rec_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	char when[64], *line;
 	int rv;
 
@@ -400,7 +373,7 @@ record_stop(char **cause)
 	rec_time(when, sizeof when);
 	xasprintf(&line, "## stopped %s after %d command%s\n", when,
 	    rec_ncmd, rec_ncmd == 1 ? "" : "s");
-	rec_adds(&b, line);
+	buf_adds(&b, line);
 	free(line);
 	rv = rec_flush(&b, cause);
 	free(b.p);
@@ -429,14 +402,14 @@ record_skip(void)
 void
 record_as(int argc, char **argv)
 {
-	struct rec_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	int i;
 
 	if (rec_depth != 1 || argc < 1)
 		return;
 	for (i = 0; i < argc; i++) {
 		if (i > 0)
-			rec_adds(&b, " ");
+			buf_adds(&b, " ");
 		rec_add_word(&b, argv[i]);
 	}
 	free(rec_as);
@@ -450,7 +423,7 @@ rec_tee_write(void *ctx, const char *s, size_t len)
 	struct record_cmd *rc = ctx;
 
 	out_write(rc->o, s, len);
-	rec_add(&rec_out, s, len);
+	buf_add(&rec_out, s, len);
 }
 
 struct out *
@@ -475,7 +448,7 @@ void
 record_leave(struct record_cmd *rc, int argc, char **argv,
     const char *error)
 {
-	struct rec_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	char *cause = NULL, *line;
 	int i;
 
@@ -487,19 +460,19 @@ record_leave(struct record_cmd *rc, int argc, char **argv,
 	if (rc->tee.width != rec_width || rc->tee.ascii != rec_ascii) {
 		xasprintf(&line, "## plots: %d columns, %s\n", rc->tee.width,
 		    rc->tee.ascii ? "ASCII" : "UTF-8");
-		rec_adds(&b, line);
+		buf_adds(&b, line);
 		free(line);
 		rec_width = rc->tee.width;
 		rec_ascii = rc->tee.ascii;
 	}
 	if (rec_as != NULL)
-		rec_adds(&b, rec_as);
+		buf_adds(&b, rec_as);
 	for (i = 0; rec_as == NULL && i < argc; i++) {
 		if (i > 0)
-			rec_adds(&b, " ");
+			buf_adds(&b, " ");
 		rec_add_word(&b, argv[i]);
 	}
-	rec_adds(&b, "\n");
+	buf_adds(&b, "\n");
 	free(rec_as);
 	rec_as = NULL;
 	rec_add_lines(&b, rec_out.p, rec_out.len, "# ", "#");

@@ -38,65 +38,23 @@
 /* Speeds at which a speed-dependent law's ratio is tabulated [m/s]. */
 static const double report_speeds[] = { 5, 10, 15, 20, 25, 30, 35, 40 };
 
-/* The report being built. */
-struct rep_buf {
-	char	*p;
-	size_t	 len, size;
-};
-
-/* Append len bytes. */
-static void
-rep_add(struct rep_buf *b, const char *s, size_t len)
-{
-	if (b->len + len + 1 > b->size) {
-		while (b->len + len + 1 > b->size)
-			b->size = b->size == 0 ? 4096 : b->size * 2;
-		b->p = xrealloc(b->p, b->size);
-	}
-	memcpy(b->p + b->len, s, len);
-	b->len += len;
-	b->p[b->len] = '\0';
-}
-
-/* Append formatted text. */
-static void __attribute__((format(printf, 2, 3)))
-rep_printf(struct rep_buf *b, const char *fmt, ...)
-{
-	va_list ap;
-	char *s;
-	int n;
-
-	va_start(ap, fmt);
-	n = xvasprintf(&s, fmt, ap);
-	va_end(ap);
-	rep_add(b, s, (size_t)n);
-	free(s);
-}
-
 /* Append text for a table cell: '|' escaped, no line breaks. */
 static void
-rep_cell(struct rep_buf *b, const char *s)
+rep_cell(struct buf *b, const char *s)
 {
 	for (; *s != '\0'; s++) {
 		if (*s == '|')
-			rep_add(b, "\\|", 2);
+			buf_add(b, "\\|", 2);
 		else if (*s == '\n')
-			rep_add(b, " ", 1);
+			buf_add(b, " ", 1);
 		else
-			rep_add(b, s, 1);
+			buf_add(b, s, 1);
 	}
-}
-
-/* struct out's write into a rep_buf. */
-static void
-rep_out_write(void *ctx, const char *s, size_t len)
-{
-	rep_add(ctx, s, len);
 }
 
 /* The title and what the report is of. */
 static void
-rep_head(struct rep_buf *b, const struct session *s)
+rep_head(struct buf *b, const struct session *s)
 {
 	const struct veh_preset *vp;
 	time_t now = time(NULL);
@@ -106,43 +64,43 @@ rep_head(struct rep_buf *b, const struct session *s)
 	if (localtime_r(&now, &tm) == NULL ||
 	    strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S %z", &tm) == 0)
 		snprintf(when, sizeof when, "%lld", (long long)now);
-	rep_printf(b, "# Lab report: four-wheel steering\n\n");
-	rep_printf(b, "Written by %s on %s, from the linear two-degree-of-"
+	buf_printf(b, "# Lab report: four-wheel steering\n\n");
+	buf_printf(b, "Written by %s on %s, from the linear two-degree-of-"
 	    "freedom model of SAE paper 880643 (Bernard, Vanderploeg and "
 	    "Shannan, 1988).  Equation numbers are the paper's.\n\n",
 	    PACKAGE_STRING, when);
 	vp = s->preset[0] != '\0' ? veh_preset_find(s->preset) : NULL;
 	if (vp != NULL)
-		rep_printf(b, "Vehicle: %s (%s; %s).\n\n", vp->name, vp->desc,
+		buf_printf(b, "Vehicle: %s (%s; %s).\n\n", vp->name, vp->desc,
 		    vp->source);
 	else
-		rep_printf(b, "Vehicle: edited by hand (no preset).\n\n");
+		buf_printf(b, "Vehicle: edited by hand (no preset).\n\n");
 }
 
 /* The parameters, as set shows them. */
 static void
-rep_params(struct rep_buf *b, const struct session *s)
+rep_params(struct buf *b, const struct session *s)
 {
 	const struct param *p;
 	char *v;
 
-	rep_printf(b, "## Parameters\n\n");
-	rep_printf(b, "| Parameter | Name | Value |\n|---|---|---|\n");
+	buf_printf(b, "## Parameters\n\n");
+	buf_printf(b, "| Parameter | Name | Value |\n|---|---|---|\n");
 	for (p = param_table; p->name != NULL; p++) {
 		v = param_format(p, s);
-		rep_printf(b, "| ");
+		buf_printf(b, "| ");
 		rep_cell(b, p->label);
-		rep_printf(b, " | `%s` | ", p->name);
+		buf_printf(b, " | `%s` | ", p->name);
 		rep_cell(b, v);
-		rep_printf(b, " |\n");
+		buf_printf(b, " |\n");
 		free(v);
 	}
-	rep_printf(b, "\n");
+	buf_printf(b, "\n");
 }
 
 /* The steer law, its table, and its ratio where it depends on speed. */
 static void
-rep_law(struct rep_buf *b, const struct session *s)
+rep_law(struct buf *b, const struct session *s)
 {
 	const struct lawtext_kind *lk;
 	const struct law *l = &s->law;
@@ -153,91 +111,91 @@ rep_law(struct rep_buf *b, const struct session *s)
 	int j;
 
 	text = lawtext_format(l, 4);
-	rep_printf(b, "## Steer law\n\n");
-	rep_printf(b, "`law %s`", text);
+	buf_printf(b, "## Steer law\n\n");
+	buf_printf(b, "`law %s`", text);
 	if ((lk = lawtext_find(lawtext_name(l->kind))) != NULL)
-		rep_printf(b, ": %s", lk->text);
-	rep_printf(b, ".  The rear wheels steer delta_r = k delta_f, "
+		buf_printf(b, ": %s", lk->text);
+	buf_printf(b, ".  The rear wheels steer delta_r = k delta_f, "
 	    "(20).\n\n");
 	free(text);
 
 	if (l->kind == LAW_SPEED_TABLE) {
-		rep_printf(b, "Its table, interpolated by a monotone cubic "
+		buf_printf(b, "Its table, interpolated by a monotone cubic "
 		    "and held beyond its ends:\n\n");
-		rep_printf(b, "| u [m/s] | k |\n|---:|---:|\n");
+		buf_printf(b, "| u [m/s] | k |\n|---:|---:|\n");
 		for (j = 0; j < l->n && j < LAW_TABLE_MAX; j++)
-			rep_printf(b, "| %s | %s |\n", fmt_num(x, l->x[j]),
+			buf_printf(b, "| %s | %s |\n", fmt_num(x, l->x[j]),
 			    fmt_num(y, l->y[j]));
-		rep_printf(b, "\n");
+		buf_printf(b, "\n");
 	}
 	if (l->kind == LAW_STEER_TABLE || l->kind == LAW_HONDA) {
-		rep_printf(b, "Its table of rear against front steer angle, "
+		buf_printf(b, "Its table of rear against front steer angle, "
 		    "odd in the front angle:\n\n");
-		rep_printf(b, "| front [deg] | rear [deg] | ratio |\n"
+		buf_printf(b, "| front [deg] | rear [deg] | ratio |\n"
 		    "|---:|---:|---:|\n");
 		for (j = 0; j < l->n && j < LAW_TABLE_MAX; j++) {
 			if (l->x[j] != 0)
 				fmt_num(r, l->y[j] / l->x[j]);
 			else
 				snprintf(r, sizeof r, "-");
-			rep_printf(b, "| %s | %s | %s |\n",
+			buf_printf(b, "| %s | %s | %s |\n",
 			    fmt_num(x, l->x[j] / DEG),
 			    fmt_num(y, l->y[j] / DEG), r);
 		}
-		rep_printf(b, "\n");
+		buf_printf(b, "\n");
 	}
 	if (law_speed_dependent(l)) {
-		rep_printf(b, "The ratio it gives at df = %s deg:\n\n",
+		buf_printf(b, "The ratio it gives at df = %s deg:\n\n",
 		    fmt_num(x, s->df / DEG));
-		rep_printf(b, "| u [m/s] | k | k_L |\n|---:|---:|---:|\n");
+		buf_printf(b, "| u [m/s] | k | k_L |\n|---:|---:|---:|\n");
 		for (i = 0; i < sizeof report_speeds / sizeof report_speeds[0];
 		    i++) {
 			if (law_ratio(l, &s->veh, report_speeds[i], s->df, &k,
 			    &kL, &why) != 0)
-				rep_printf(b, "| %s | none (%s) | |\n",
+				buf_printf(b, "| %s | none (%s) | |\n",
 				    fmt_num(x, report_speeds[i]), why);
 			else
-				rep_printf(b, "| %s | %s | %s |\n",
+				buf_printf(b, "| %s | %s | %s |\n",
 				    fmt_num(x, report_speeds[i]),
 				    fmt_num(y, k), fmt_num(r, kL));
 		}
-		rep_printf(b, "\n");
+		buf_printf(b, "\n");
 	}
 }
 
 /* Every readout, as show prints it, with its equation. */
 static void
-rep_readouts(struct rep_buf *b, const struct session *s)
+rep_readouts(struct buf *b, const struct session *s)
 {
 	const struct readout *r;
 	char *v;
 
-	rep_printf(b, "## Readouts\n\n");
+	buf_printf(b, "## Readouts\n\n");
 	if (!s->ro_ok)
-		rep_printf(b, "The model gives no readouts in this state: "
+		buf_printf(b, "The model gives no readouts in this state: "
 		    "%s.\n\n", s->ro_why);
-	rep_printf(b, "| Readout | Name | Value | Paper |\n"
+	buf_printf(b, "| Readout | Name | Value | Paper |\n"
 	    "|---|---|---|---|\n");
 	for (r = readout_table; r->name != NULL; r++) {
 		v = readout_format(r, s);
-		rep_printf(b, "| ");
+		buf_printf(b, "| ");
 		rep_cell(b, r->label);
-		rep_printf(b, " | `%s` | ", r->name);
+		buf_printf(b, " | `%s` | ", r->name);
 		rep_cell(b, v);
-		rep_printf(b, " | %s |\n", *r->eq != '\0' ? r->eq : "-");
+		buf_printf(b, " | %s |\n", *r->eq != '\0' ? r->eq : "-");
 		free(v);
 	}
-	rep_printf(b, "\n");
+	buf_printf(b, "\n");
 }
 
 /* The step response, drawn by the step command on a copy of s. */
 static void
-rep_step(struct rep_buf *b, const struct session *s)
+rep_step(struct buf *b, const struct session *s)
 {
 	static const char *const argv0[] = { "step", "all", "--ascii",
 	    "--size", REPORT_PLOT_SIZE, NULL };
 	struct session copy;
-	struct rep_buf plot = { NULL, 0, 0 };
+	struct buf plot = { NULL, 0, 0 };
 	struct out o;
 	char *argv[6], *cause = NULL;
 	int i;
@@ -247,26 +205,26 @@ rep_step(struct rep_buf *b, const struct session *s)
 	copy = *s;
 	copy.last = NULL;
 	memset(&o, 0, sizeof o);
-	o.write = rep_out_write;
+	o.write = buf_write;
 	o.ctx = &plot;
 	o.ascii = 1;
 	o.width = 72;
 
-	rep_printf(b, "## Step response\n\n");
-	rep_printf(b, "The exact response of (7) to a front steer step of "
+	buf_printf(b, "## Step response\n\n");
+	buf_printf(b, "The exact response of (7) to a front steer step of "
 	    "df at the speed u, with the metrics of each curve (as in "
 	    "Figures 7 to 9):\n\n");
 	if (cmd_run(&copy, 5, argv, &o, &cause) != CMD_OK) {
-		rep_printf(b, "No step response: ");
+		buf_printf(b, "No step response: ");
 		rep_cell(b, cause != NULL ? cause : "the step failed");
-		rep_printf(b, ".\n\n");
+		buf_printf(b, ".\n\n");
 	}
 	if (plot.len > 0) {
-		rep_printf(b, "```text\n");
-		rep_add(b, plot.p, plot.len);
+		buf_printf(b, "```text\n");
+		buf_add(b, plot.p, plot.len);
 		if (plot.p[plot.len - 1] != '\n')
-			rep_printf(b, "\n");
-		rep_printf(b, "```\n\n");
+			buf_printf(b, "\n");
+		buf_printf(b, "```\n\n");
 	}
 	free(cause);
 	free(plot.p);
@@ -275,18 +233,18 @@ rep_step(struct rep_buf *b, const struct session *s)
 
 /* One step's state and checks, as "3 done (++-)". */
 static void
-rep_step_state(struct rep_buf *b, int i, const struct progress_step *st)
+rep_step_state(struct buf *b, int i, const struct progress_step *st)
 {
 	static const char *const names[] = { "-", "ran", "done", "error" };
 
-	rep_printf(b, "%d %s", i + 1, names[st->state]);
+	buf_printf(b, "%d %s", i + 1, names[st->state]);
 	if (st->results[0] != '\0')
-		rep_printf(b, " (%s)", st->results);
+		buf_printf(b, " (%s)", st->results);
 }
 
 /* The lesson progress. */
 static void
-rep_progress(struct rep_buf *b, const struct session *s)
+rep_progress(struct buf *b, const struct session *s)
 {
 	struct progress p;
 	struct progress_sum sum;
@@ -297,21 +255,21 @@ rep_progress(struct rep_buf *b, const struct session *s)
 
 	progress_set_restricted(s->restricted);
 	progress_get(&p, &problem);
-	rep_printf(b, "## Lesson progress\n\n");
+	buf_printf(b, "## Lesson progress\n\n");
 	if (problem != NULL) {
-		rep_printf(b, "The progress file cannot be read: ");
+		buf_printf(b, "The progress file cannot be read: ");
 		rep_cell(b, problem);
-		rep_printf(b, ".\n\n");
+		buf_printf(b, ".\n\n");
 		free(problem);
 	}
 	if (p.n == 0) {
-		rep_printf(b, "No lesson has been played yet.\n");
+		buf_printf(b, "No lesson has been played yet.\n");
 		progress_free(&p);
 		return;
 	}
-	rep_printf(b, "Per step: done, ran (a task not yet done) or error, "
+	buf_printf(b, "Per step: done, ran (a task not yet done) or error, "
 	    "and its checks as last played, + passed and - failed.\n\n");
-	rep_printf(b, "| Lesson | Steps done | Checks passed | Checks "
+	buf_printf(b, "| Lesson | Steps done | Checks passed | Checks "
 	    "failed | Steps |\n|---|---:|---:|---:|---|\n");
 	for (i = 0; i < p.n; i++) {
 		l = &p.lesson[i];
@@ -321,18 +279,18 @@ rep_progress(struct rep_buf *b, const struct session *s)
 			for (r = l->step[j].results; *r != '\0'; r++)
 				*r == '+' ? sum.passed++ : sum.failed++;
 		}
-		rep_printf(b, "| %s | %d of %d | %d | %d | ", l->name,
+		buf_printf(b, "| %s | %d of %d | %d | %d | ", l->name,
 		    sum.done, l->nsteps, sum.passed, sum.failed);
 		first = 1;
 		for (j = 0; j < l->nsteps; j++) {
 			if (l->step[j].state == PROGRESS_NONE)
 				continue;
 			if (!first)
-				rep_printf(b, ", ");
+				buf_printf(b, ", ");
 			rep_step_state(b, j, &l->step[j]);
 			first = 0;
 		}
-		rep_printf(b, " |\n");
+		buf_printf(b, " |\n");
 	}
 	progress_free(&p);
 }
@@ -340,7 +298,7 @@ rep_progress(struct rep_buf *b, const struct session *s)
 char *
 report_format(const struct session *s)
 {
-	struct rep_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 
 	rep_head(&b, s);
 	rep_params(&b, s);

@@ -59,27 +59,6 @@ static const char scr_help_text[] =
     "                       in a lesson, leave the lesson (Ctrl-C quits)\n"
     "In a pop-up: Up/Down, Space/PgDn, PgUp scroll; any other key closes it.";
 
-/* Output of a command, collected for the status line or a pop-up. */
-struct scr_buf {
-	char	*p;
-	size_t	 len, cap;
-};
-
-/* struct out's write: append to a scr_buf. */
-static void
-scr_buf_write(void *ctx, const char *s, size_t len)
-{
-	struct scr_buf *b = ctx;
-
-	if (b->len + len + 1 > b->cap) {
-		b->cap = (b->len + len + 1) * 2;
-		b->p = xrealloc(b->p, b->cap);
-	}
-	memcpy(b->p + b->len, s, len);
-	b->len += len;
-	b->p[b->len] = '\0';
-}
-
 void
 scr_mark(struct scr *scr, enum scr_pane p)
 {
@@ -302,14 +281,14 @@ scr_popup_draw(struct scr *scr)
 int
 scr_run_command(struct scr *scr, const char *line, int popup)
 {
-	struct scr_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	struct out o;
 	enum cmd_retval rv;
 	char *cause = NULL;
 	size_t len;
 
 	memset(&o, 0, sizeof o);
-	o.write = scr_buf_write;
+	o.write = buf_write;
 	o.ctx = &b;
 	o.ascii = scr->ascii;
 	o.width = scr->cols > 20 ? scr->cols - 4 : 16;
@@ -613,12 +592,12 @@ scr_quit_request(struct scr *scr)
 static void
 scr_step_run(struct scr *scr)
 {
-	struct scr_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	struct out o;
 	int failed;
 
 	memset(&o, 0, sizeof o);
-	o.write = scr_buf_write;
+	o.write = buf_write;
 	o.ctx = &b;
 	o.ascii = scr->ascii;
 	o.width = scr->cols > 20 ? scr->cols - 4 : 16;
@@ -663,7 +642,7 @@ scr_last_line(char *text, const char *dflt)
 static void
 scr_step_go(struct scr *scr, int i, int check)
 {
-	struct scr_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	struct out o;
 	int rc;
 
@@ -674,7 +653,7 @@ scr_step_go(struct scr *scr, int i, int check)
 	}
 	if (check && lesson_step_task(scr->lesson, scr->step)) {
 		memset(&o, 0, sizeof o);
-		o.write = scr_buf_write;
+		o.write = buf_write;
 		o.ctx = &b;
 		o.ascii = scr->ascii;
 		o.width = scr->cols - 4;

@@ -425,38 +425,12 @@ fail:
 
 /* ---------------------------------------------------------- formatting */
 
-/* A growing text buffer. */
-struct sf_buf {
-	char	*s;
-	size_t	 len, size;
-};
-
-/* Append formatted text to b. */
-static void __attribute__((format(printf, 2, 3)))
-sf_printf(struct sf_buf *b, const char *fmt, ...)
-{
-	va_list ap;
-	char *s;
-	int n;
-
-	va_start(ap, fmt);
-	n = xvasprintf(&s, fmt, ap);
-	va_end(ap);
-	if (b->len + (size_t)n + 1 > b->size) {
-		b->size = (b->len + (size_t)n + 1) * 2;
-		b->s = xrealloc(b->s, b->size);
-	}
-	memcpy(b->s + b->len, s, (size_t)n + 1);
-	b->len += (size_t)n;
-	free(s);
-}
-
 /*
  * Append a number that reads back to the same double, always with '.'
  * as the decimal point whatever LC_NUMERIC says.
  */
 static void
-sf_number(struct sf_buf *b, double v)
+sf_number(struct buf *b, double v)
 {
 	char num[64], *p;
 
@@ -465,7 +439,7 @@ sf_number(struct sf_buf *b, double v)
 		if (*p == ',')
 			*p = '.';
 	}
-	sf_printf(b, "%s", num);
+	buf_printf(b, "%s", num);
 }
 
 /* Is s a word the file may hold (law and preset names)? */
@@ -510,7 +484,7 @@ sf_table_units(enum law_kind kind, const char **xu, const char **yu)
 char *
 statefile_format(const struct session *s)
 {
-	struct sf_buf b = { NULL, 0, 0 };
+	struct buf b = { NULL, 0, 0 };
 	struct sf_state st;
 	const struct sf_field *f;
 	const char *xu, *yu, *name;
@@ -524,18 +498,18 @@ statefile_format(const struct session *s)
 	st.df = s->df;
 	st.f_lag = s->f_lag;
 
-	sf_printf(&b, "steerlab-state %d\n", STATEFILE_VERSION);
-	sf_printf(&b, "# %s session state; see steerlab(1), save and load\n",
+	buf_printf(&b, "steerlab-state %d\n", STATEFILE_VERSION);
+	buf_printf(&b, "# %s session state; see steerlab(1), save and load\n",
 	    PACKAGE_STRING);
 	for (i = 0; i < SF_NFIELDS; i++) {
 		f = &sf_fields[i];
 		if (f->kind == SF_WORD) {
 			if (strcmp(f->name, "preset") == 0) {
 				if (sf_is_word(s->preset))
-					sf_printf(&b, "preset = %s\n",
+					buf_printf(&b, "preset = %s\n",
 					    s->preset);
 			} else if ((name = sf_law_name(s->law.kind)) != NULL)
-				sf_printf(&b, "law = %s\n", name);
+				buf_printf(&b, "law = %s\n", name);
 			continue;
 		}
 		if (f->kind == SF_LIST) {
@@ -544,20 +518,20 @@ statefile_format(const struct session *s)
 			    s->law.n <= 0 || s->law.n > LAW_TABLE_MAX)
 				continue;
 			sf_table_units(s->law.kind, &xu, &yu);
-			sf_printf(&b, "%s =", f->name);
+			buf_printf(&b, "%s =", f->name);
 			for (j = 0; j < s->law.n; j++) {
-				sf_printf(&b, " ");
+				buf_printf(&b, " ");
 				sf_number(&b, f->unit == SF_TABLE_X ?
 				    s->law.x[j] : s->law.y[j]);
 			}
-			sf_printf(&b, " %s\n", f->unit == SF_TABLE_X ? xu : yu);
+			buf_printf(&b, " %s\n", f->unit == SF_TABLE_X ? xu : yu);
 			continue;
 		}
-		sf_printf(&b, "%s = ", f->name);
+		buf_printf(&b, "%s = ", f->name);
 		sf_number(&b, *(const double *)((const char *)&st + f->off));
-		sf_printf(&b, " %s\n", sf_unit_text[f->unit]);
+		buf_printf(&b, " %s\n", sf_unit_text[f->unit]);
 	}
-	return (b.s);
+	return (b.p);
 }
 
 /* ------------------------------------------------------------- parsing */

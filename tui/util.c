@@ -104,3 +104,46 @@ xasprintf(char **ret, const char *fmt, ...)
 	va_end(ap);
 	return (n);
 }
+
+/* Append len bytes of s to b. */
+void
+buf_add(struct buf *b, const char *s, size_t len)
+{
+	if (b->len + len + 1 > b->size) {
+		while (b->len + len + 1 > b->size)
+			b->size = b->size == 0 ? 256 : b->size * 2;
+		b->p = xrealloc(b->p, b->size);
+	}
+	memcpy(b->p + b->len, s, len);
+	b->len += len;
+	b->p[b->len] = '\0';
+}
+
+/* Append a string to b. */
+void
+buf_adds(struct buf *b, const char *s)
+{
+	buf_add(b, s, strlen(s));
+}
+
+/* Append formatted text to b. */
+void
+buf_printf(struct buf *b, const char *fmt, ...)
+{
+	va_list ap;
+	char *s;
+	int n;
+
+	va_start(ap, fmt);
+	n = xvasprintf(&s, fmt, ap);
+	va_end(ap);
+	buf_add(b, s, (size_t)n);
+	free(s);
+}
+
+/* struct out's write: append to the struct buf in ctx. */
+void
+buf_write(void *ctx, const char *s, size_t len)
+{
+	buf_add(ctx, s, len);
+}

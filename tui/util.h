@@ -20,6 +20,19 @@ int	 xasprintf(char **, const char *, ...)
 int	 xvasprintf(char **, const char *, va_list)
 	    __attribute__((format(printf, 2, 0)));
 
+/* A growing byte buffer, NUL-terminated once anything is in it. */
+struct buf {
+	char	*p;
+	size_t	 len, size;
+};
+
+void	 buf_add(struct buf *, const char *, size_t);
+void	 buf_adds(struct buf *, const char *);
+void	 buf_printf(struct buf *, const char *, ...)
+	    __attribute__((format(printf, 2, 3)));
+/* A struct out write function: ctx is a struct buf. */
+void	 buf_write(void *ctx, const char *, size_t);
+
 /*
  * Called by fatal() before it prints, to give the terminal back; the
  * screen code sets it while curses is active.
