@@ -58,6 +58,8 @@ gfun(double l, double mu, double t)
 	double	x;
 
 	x = (l - mu) * t;
+	if (mu == 0)
+		return (x >= 1 ? (exp(x) - 1) / l : x == 0 ? t : expm1(x) / l);
 	if (x >= 1)
 		return ((exp(l * t) - exp(mu * t)) / (l - mu));
 	if (x == 0)
@@ -85,7 +87,12 @@ mx_int(const struct resp *rp, double t, double mu, double ec, double es,
 	det = rp->det;
 	sn = s - mu;
 	dn = det + mu * (mu - 2 * s);
-	h = fmax(fabs(sn), fmax(sqrt(fabs(p)), sqrt(fabs(dn)))) * t;
+	/* the largest of |sn|, sqrt|p|, sqrt|dn|, times t, without libm calls */
+	h = fabs(sn);
+	q = fabs(p) > fabs(dn) ? fabs(p) : fabs(dn);
+	if (q > h * h)
+		h = sqrt(q);
+	h *= t;
 	if (h < 0.5) {
 		/* sum t^{n+1}/(n+1)! N^n, N = A - mu I, N^n = al I + be N */
 		al = 1;
@@ -100,7 +107,7 @@ mx_int(const struct resp *rp, double t, double mu, double ec, double es,
 			al = na;
 			c *= t / (n + 2);
 		}
-		em = exp(mu * t);
+		em = mu == 0 ? 1 : exp(mu * t);
 		*gm = em * (sa + sn * sb);
 		*gd = em * sb;
 		return;
@@ -119,7 +126,7 @@ mx_int(const struct resp *rp, double t, double mu, double ec, double es,
 		*gd = (g1 - g2) / (l1 - l2);
 		return;
 	}
-	em = exp(mu * t);
+	em = mu == 0 ? 1 : exp(mu * t);
 	*gm = (sn * (ec - em) - p * es) / dn;
 	*gd = (sn * es - (ec - em)) / dn;
 }
