@@ -162,8 +162,9 @@ view_narr_popup(struct scr *scr)
 		return;
 	heading = lesson_step_heading(scr->lesson, scr->step);
 	text = lesson_step_text(scr->lesson, scr->step);
-	xasprintf(&title, "%s, step %d of %d", lesson_title(scr->lesson),
-	    scr->step + 1, lesson_nsteps(scr->lesson));
+	/* The place comes first, so that a long title is what is cut. */
+	xasprintf(&title, "step %d of %d: %s", scr->step + 1,
+	    lesson_nsteps(scr->lesson), lesson_title(scr->lesson));
 	if (*heading != '\0')
 		xasprintf(&body, "%s\n\n%s", heading, text);
 	else
