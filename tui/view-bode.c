@@ -82,48 +82,15 @@ bode_sample(const struct session *s, const struct law *l, int phase,
 	return (0);
 }
 
-/* Draw a rendered plot into a pane, each cell in its owner's colour. */
-void
-view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
-    const attr_t *role, int nseries)
-{
-	const char *p, *run;
-	int row, col, owner, len;
-
-	for (row = 0; row < g->height && row < pw->h; row++) {
-		p = g->line[row];
-		wmove(pw->win, row, 0);
-		col = 0;
-		while (*p != '\0' && col < g->width && col < pw->w) {
-			owner = g->owner[row * g->width + col];
-			run = p;
-			do {
-				len = 1;
-				if ((unsigned char)*p >= 0xc0)
-					while (((unsigned char)p[len] & 0xc0) ==
-					    0x80)
-						len++;
-				p += len;
-				col++;
-			} while (*p != '\0' && col < g->width && col < pw->w &&
-			    g->owner[row * g->width + col] == owner);
-			wattrset(pw->win, owner == 0 || owner > nseries ?
-			    crt_attr(CRT_FRAME) : role[owner - 1]);
-			waddnstr(pw->win, run, (int)(p - run));
-		}
-	}
-}
-
 /* Draw the gain (phase = 0) or the phase (phase = 1) Bode plot. */
 void
 view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 {
 	struct session *s = scr->s;
 	struct plot_spec spec;
-	struct plot_grid g;
 	struct law front;
 	const char *why;
-	char *cause, note[128];
+	char note[128];
 	attr_t role[PLOT_MAX_SERIES];
 	size_t i;
 	int have_ref;
@@ -185,13 +152,5 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	} else if (!phase)
 		spec.note = "r/df in 1/s, Ay/df in g/deg";
 
-	if (plot_render(&spec, &g, &cause) != 0) {
-		wattrset(pw->win, crt_attr(CRT_ERROR));
-		mvwaddstr(pw->win, 0, 0, "");
-		crt_addstr(pw->win, cause, pw->w);
-		free(cause);
-		return;
-	}
-	view_grid_draw(pw, &g, role, spec.nseries);
-	plot_free(&g);
+	view_plot_show(pw, &spec, role);
 }

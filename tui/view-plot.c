@@ -98,6 +98,57 @@ plot_maxabs(const double *y, size_t n)
 	return (m);
 }
 
+/* Draw a rendered plot into a pane, each cell in its owner's colour. */
+static void
+view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
+    const attr_t *role, int nseries)
+{
+	const char *p, *run;
+	int row, col, owner, len;
+
+	for (row = 0; row < g->height && row < pw->h; row++) {
+		p = g->line[row];
+		wmove(pw->win, row, 0);
+		col = 0;
+		while (*p != '\0' && col < g->width && col < pw->w) {
+			owner = g->owner[row * g->width + col];
+			run = p;
+			do {
+				len = 1;
+				if ((unsigned char)*p >= 0xc0)
+					while (((unsigned char)p[len] & 0xc0) ==
+					    0x80)
+						len++;
+				p += len;
+				col++;
+			} while (*p != '\0' && col < g->width && col < pw->w &&
+			    g->owner[row * g->width + col] == owner);
+			wattrset(pw->win, owner == 0 || owner > nseries ?
+			    crt_attr(CRT_FRAME) : role[owner - 1]);
+			waddnstr(pw->win, run, (int)(p - run));
+		}
+	}
+}
+
+/* Render spec and draw it into pw, or say in the pane why it cannot be. */
+void
+view_plot_show(struct scr_pane_win *pw, const struct plot_spec *spec,
+    const attr_t *role)
+{
+	struct plot_grid g;
+	char *cause = NULL;
+
+	if (plot_render(spec, &g, &cause) != 0) {
+		wattrset(pw->win, crt_attr(CRT_ERROR));
+		mvwaddstr(pw->win, 0, 0, "");
+		crt_addstr(pw->win, cause, pw->w);
+		free(cause);
+		return;
+	}
+	view_grid_draw(pw, &g, role, spec->nseries);
+	plot_free(&g);
+}
+
 /* The plot's width: blank columns keep its text off the pane beside it. */
 int
 view_plot_width(const struct scr *scr, const struct scr_pane_win *pw)
@@ -128,11 +179,10 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 {
 	struct session *s = scr->s;
 	struct plot_spec spec;
-	struct plot_grid g;
 	struct resp now, ref;
 	struct law front;
 	const char *why;
-	char *cause, note[128];
+	char note[128];
 	attr_t role[PLOT_MAX_SERIES];
 	double T, dt, lim;
 	size_t n, i;
@@ -234,14 +284,5 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		spec.note = note;
 	}
 
-	if (plot_render(&spec, &g, &cause) != 0) {
-		wattrset(pw->win, crt_attr(CRT_ERROR));
-		mvwaddstr(pw->win, 0, 0, "");
-		crt_addstr(pw->win, cause, pw->w);
-		free(cause);
-		return;
-	}
-
-	view_grid_draw(pw, &g, role, spec.nseries);
-	plot_free(&g);
+	view_plot_show(pw, &spec, role);
 }

@@ -127,12 +127,13 @@ void	view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
 int	view_plot_pin(struct scr *);
 /* The columns a plot may fill in pw: fewer when a pane follows. */
 int	view_plot_width(const struct scr *, const struct scr_pane_win *);
+/* Render a plot and draw it in pw, each series in its role's attribute. */
+struct plot_spec;
+void	view_plot_show(struct scr_pane_win *, const struct plot_spec *,
+	    const attr_t *role);
 
-/* view-bode.c: the frequency response, and drawing a rendered plot. */
-struct plot_grid;
+/* view-bode.c: the frequency response. */
 void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
-void	view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
-	    const attr_t *role, int nseries);
 
 /* view-narr.c: lesson narration. */
 void	view_narr_draw(struct scr *, struct scr_pane_win *);
