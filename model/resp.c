@@ -24,6 +24,11 @@ mx_exp(double s, double p, double t, double *ec, double *es)
 	double	q, z, e1, e2, c, sn, tc, ts, est;
 	int	n;
 
+	if (t == 0) {
+		*ec = 1;
+		*es = 0;
+		return;
+	}
 	if (p > 0 && (q = sqrt(p)) * t >= 0.25) {
 		e1 = exp((s + q) * t);
 		e2 = exp((s - q) * t);
@@ -82,6 +87,10 @@ mx_int(const struct resp *rp, double t, double mu, double ec, double es,
 	double	em;
 	int	n;
 
+	if (t == 0) {
+		*gm = *gd = 0;
+		return;
+	}
 	s = rp->s;
 	p = rp->p;
 	det = rp->det;
@@ -151,14 +160,15 @@ amul(const struct resp *rp, const double v[2], double y[2])
 }
 
 /*
- * The state, its rate and its second derivative at t.  At t = delay the
- * rear step counts as applied unless left is set (the value just before).
+ * The state, its rate, its second derivative and, if xddd is not NULL,
+ * its third at t.  At t = delay the rear step counts as applied unless
+ * left is set (the value just before).
  */
 static void
 ev(const struct resp *rp, double t, int left, double x[2], double xd[2],
-    double xdd[2])
+    double xdd[2], double xddd[2])
 {
-	double	ec, es, gm, gd, tr, v[2], e[2], g[2];
+	double	ec, es, gm, gd, tr, em, v[2], e[2], g[2];
 
 	if (t < 0)
 		t = 0;
@@ -183,6 +193,8 @@ ev(const struct resp *rp, double t, int left, double x[2], double xd[2],
 			xd[0] += e[0];
 			xd[1] += e[1];
 			amul(rp, xd, xdd);
+			if (xddd != NULL)
+				amul(rp, xdd, xddd);
 			return;
 		}
 		/*
@@ -199,9 +211,18 @@ ev(const struct resp *rp, double t, int left, double x[2], double xd[2],
 		xd[1] -= rp->mu * g[1];
 		xdd[0] -= rp->mu * (e[0] + rp->mu * g[0]);
 		xdd[1] -= rp->mu * (e[1] + rp->mu * g[1]);
+		if (xddd != NULL) {
+			/* (A - mu I) G = E - e^{mu t} I gives A xdd - mu^2 e^{mu t} b1 */
+			amul(rp, xdd, xddd);
+			em = rp->mu * rp->mu * exp(rp->mu * tr);
+			xddd[0] -= em * rp->b1[0];
+			xddd[1] -= em * rp->b1[1];
+		}
 		return;
 	}
 	amul(rp, xd, xdd);
+	if (xddd != NULL)
+		amul(rp, xdd, xddd);
 }
 
 /* Prepare the step response of (7) to delta_f = df, delta_r = k df. */
@@ -269,7 +290,7 @@ resp_at(const struct resp *rp, double t, double *beta, double *r, double *Ay)
 {
 	double	x[2], xd[2], xdd[2];
 
-	ev(rp, t, 0, x, xd, xdd);
+	ev(rp, t, 0, x, xd, xdd, NULL);
 	if (beta != NULL)
 		*beta = x[0];
 	if (r != NULL)
@@ -284,7 +305,7 @@ resp_rate_at(const struct resp *rp, double t, double *dbeta, double *dr)
 {
 	double	x[2], xd[2], xdd[2];
 
-	ev(rp, t, 0, x, xd, xdd);
+	ev(rp, t, 0, x, xd, xdd, NULL);
 	if (dbeta != NULL)
 		*dbeta = xd[0];
 	if (dr != NULL)
@@ -455,7 +476,7 @@ resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
 		return;
 	if (rp->rear != 0) {
 		/* Re-seed from the closed form at the first sample after the delay. */
-		ev(rp, (double)isw * dt, 0, x, xd, xdd);
+		ev(rp, (double)isw * dt, 0, x, xd, xdd, NULL);
 		e = rp->rear == 2 ? exp(rp->mu * ((double)isw * dt - rp->delay)) : 0;
 		b[0] = rp->b0[0] + rp->b1[0];
 		b[1] = rp->b0[1] + rp->b1[1];
@@ -478,39 +499,93 @@ struct ocall {
 	int			 deriv;	/* 1: d(y/ss)/dt instead */
 };
 
-/* The output y, its rate yd, at t. */
+/* The output y, its rate yd and, if ydd is not NULL, its second derivative at t. */
 static void
 out_at(const struct resp *rp, enum resp_var var, double t, int left,
-    double *y, double *yd)
+    double *y, double *yd, double *ydd)
 {
-	double	x[2], xd[2], xdd[2];
+	double	x[2], xd[2], xdd[2], xddd[2];
 
-	ev(rp, t, left, x, xd, xdd);
+	ev(rp, t, left, x, xd, xdd,
+	    ydd != NULL && var == RESP_AY ? xddd : NULL);
 	switch (var) {
 	case RESP_BETA:
 		*y = x[0];
 		*yd = xd[0];
+		if (ydd != NULL)
+			*ydd = xdd[0];
 		break;
 	case RESP_R:
 		*y = x[1];
 		*yd = xd[1];
+		if (ydd != NULL)
+			*ydd = xdd[1];
 		break;
 	default:
 		*y = rp->u * (xd[0] + x[1]);
 		*yd = rp->u * (xdd[0] + xd[1]);
+		if (ydd != NULL)
+			*ydd = rp->u * (xddd[0] + xdd[1]);
 		break;
 	}
 }
 
-/* y / ss - level, or its rate. */
-static double
-ofn(double t, const void *arg)
+/* The function of oc at t (y / ss - level, or its rate) and its rate. */
+static void
+ofd(const struct ocall *oc, double t, double *f, double *fd)
 {
-	const struct ocall	*oc = arg;
-	double			 y, yd;
+	double	y, yd, ydd;
 
-	out_at(oc->rp, oc->var, t, 0, &y, &yd);
-	return (oc->deriv ? yd / oc->ss : y / oc->ss - oc->level);
+	out_at(oc->rp, oc->var, t, 0, &y, &yd, &ydd);
+	if (oc->deriv) {
+		*f = yd / oc->ss;
+		*fd = ydd / oc->ss;
+	} else {
+		*f = y / oc->ss - oc->level;
+		*fd = yd / oc->ss;
+	}
+}
+
+/*
+ * The root of oc's function in [a, b], a < b, given its values fa and fb
+ * of opposite signs there: Newton's method on the exact rate, from the
+ * secant through the ends, kept inside the bracket (which shrinks with
+ * every evaluation) by bisecting when a step would leave it.
+ */
+static double
+oroot(const struct ocall *oc, double a, double b, double fa, double fb)
+{
+	double	x, xn, f, fd, tol;
+	int	i;
+
+	if (fa == 0)
+		return (a);
+	if (fb == 0)
+		return (b);
+	x = (a * fb - b * fa) / (fb - fa);
+	if (!(x > a && x < b))
+		x = (a + b) / 2;
+	for (i = 0; i < 100; i++) {
+		ofd(oc, x, &f, &fd);
+		if (f == 0)
+			break;
+		if ((f > 0) == (fa > 0)) {
+			a = x;
+			fa = f;
+		} else
+			b = x;
+		tol = 4e-16 * (fabs(a) + fabs(b)) + 1e-300;
+		xn = x - f / fd;
+		/* A step down to rounding: x is the root to within it. */
+		if (fabs(xn - x) <= tol)
+			return (xn > a && xn < b ? xn : x);
+		if (!(xn > a && xn < b))
+			xn = (a + b) / 2;
+		if (b - a <= tol)
+			return (xn);
+		x = xn;
+	}
+	return (x);
 }
 
 /* The steady value of an output; 0 if none. */
@@ -553,27 +628,105 @@ scales(const struct resp *rp, double *fast, double *slow, double *w)
 }
 
 /*
- * Scan forward for the first event of oc (a sign change of ofn from
- * negative to >= 0, or from > 0 to <= 0 for a maximum when peak is set)
- * and solve for it.  Returns 0 and *t, or -1 if none before the horizon.
+ * The first event of oc for a lone step (no delay, no lag) on a stable
+ * oscillatory mode, s +- i w.  Every output's rate is then e^{st} (al cos
+ * wt + be sin wt), so its extrema are the times where wt - ph = pi/2 mod
+ * pi, ph = atan2(be, al), maxima and minima in turn, and between two of
+ * them it is monotone: the first 90% crossing lies between the last
+ * extremum below 90% and the next, with no other, and the peak is the
+ * first maximum (the later ones are alike, scaled by e^{s pi/w}).  al and
+ * be come from the rate and its derivative at 0.  Returns 0 and *t (and
+ * the peak value *y), -1 if there is no event, 1 when the case is not one
+ * of these (use scan()).
  */
 static int
-scan(struct ocall *oc, int peak, double *tev, double *yev)
+scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
+{
+	const struct resp	*rp = oc->rp;
+	double			 w, al, be, z0, t, tp, a, b, fa, fb, y, yd, ydd;
+	int			 j;
+
+	if (rp->rear != 0 || rp->p >= 0 || !(rp->s < 0))
+		return (1);
+	w = sqrt(-rp->p);
+	if (w < 1e-6 * -rp->s)
+		return (1);
+	out_at(rp, oc->var, 0, 0, &y, &yd, &ydd);
+	al = yd / oc->ss;
+	be = (ydd / oc->ss - rp->s * al) / w;
+	if (al == 0 && be == 0)
+		return (1);
+	/* the extrema: w t = z0 + j pi, minima for even j, maxima for odd */
+	z0 = atan2(be, al) - MDL_PI / 2;
+	j = z0 > 0 ? 0 : (int)floor(-z0 / MDL_PI) + 1;
+	if (oc->deriv) {
+		if (j % 2 == 0)
+			j++;
+		t = (z0 + j * MDL_PI) / w;
+		if (t > tend)
+			return (-1);
+		/* the rate is > 0 a quarter period before, < 0 after */
+		a = t - fmin(MDL_PI / (2 * w), t / 2);
+		b = t + MDL_PI / (2 * w);
+		ofd(oc, a, &fa, &ydd);
+		ofd(oc, b, &fb, &ydd);
+		if (!(fa > 0 && fb < 0))
+			return (1);
+		t = oroot(oc, a, b, fa, fb);
+		out_at(rp, oc->var, t, 0, &y, &yd, NULL);
+		/* as scan() does, an overshoot at rounding level is none */
+		if (!(y / oc->ss - 1 >= 1e-10))
+			return (-1);
+		*tev = t;
+		*yev = y;
+		return (0);
+	}
+	fa = y / oc->ss - oc->level;
+	if (fa >= 0)
+		return (1);
+	a = 0;
+	for (;; j++) {
+		tp = (z0 + j * MDL_PI) / w;
+		t = fmin(tp, tend);
+		out_at(rp, oc->var, t, 0, &y, &yd, NULL);
+		fb = y / oc->ss - oc->level;
+		if (fb >= 0)
+			break;
+		if (tp >= tend)
+			return (-1);
+		a = t;
+		fa = fb;
+	}
+	*tev = oroot(oc, a, t, fa, fb);
+	return (0);
+}
+
+/*
+ * Scan forward for the first event of oc (a sign change of its function
+ * from negative to >= 0, or from > 0 to <= 0 for a maximum when deriv is
+ * set) and solve for it.  Returns 0 and *t (and the output *y there for
+ * a maximum), or -1 if none before the horizon.
+ */
+static int
+scan(struct ocall *oc, double *tev, double *yev)
 {
 	const struct resp	*rp = oc->rp;
 	double			 fast, slow, w, dt, dtmax, t, tn, tend, fa, fb;
 	double			 y, yd, r;
-	int			 left, nleft, hit;
+	int			 left, nleft, hit, peak, k;
 
+	peak = oc->deriv;
 	scales(rp, &fast, &slow, &w);
+	tend = rp->delay + 40 / slow;
+	if ((k = scan_osc(oc, tend, tev, yev)) != 1)
+		return (k);
 	dt = 0.05 / fast;
 	dtmax = 0.25 / slow;
 	if (w > 0)
 		dtmax = fmin(dtmax, 2 * MDL_PI / w / 16);
-	tend = rp->delay + 40 / slow;
 	t = 0;
 	left = 0;
-	out_at(rp, oc->var, 0, 0, &y, &yd);
+	out_at(rp, oc->var, 0, 0, &y, &yd, NULL);
 	fa = peak ? yd / oc->ss : y / oc->ss - oc->level;
 	while (t < tend) {
 		tn = t + dt;
@@ -584,14 +737,18 @@ scan(struct ocall *oc, int peak, double *tev, double *yev)
 			tn = rp->delay;
 			nleft = 1;
 		}
-		out_at(rp, oc->var, tn, nleft, &y, &yd);
+		out_at(rp, oc->var, tn, nleft, &y, &yd, NULL);
 		fb = peak ? yd / oc->ss : y / oc->ss - oc->level;
 		hit = peak ? (fa > 0 && fb <= 0) : (fa < 0 && fb >= 0);
 		if (hit) {
 			/* tn == t: a jump at the delay */
-			r = tn == t ? t : mdl_root(ofn, oc, t, tn, fa, fb);
-			out_at(rp, oc->var, r, 0, &y, &yd);
-			if (!peak || y / oc->ss > 1) {
+			r = tn == t ? t : oroot(oc, t, tn, fa, fb);
+			if (!peak) {
+				*tev = r;
+				return (0);
+			}
+			out_at(rp, oc->var, r, 0, &y, &yd, NULL);
+			if (y / oc->ss > 1) {
 				*tev = r;
 				*yev = y;
 				return (0);
@@ -632,10 +789,10 @@ resp_t90(const struct resp *rp, enum resp_var var, struct mdl_opt *o)
 		o->none = "the steady-state value is zero";
 		return (0);
 	}
-	out_at(rp, var, 0, 0, &y, &yd);
+	out_at(rp, var, 0, 0, &y, &yd, NULL);
 	if (y / oc.ss >= 0.9)
 		return (0);	/* starts at or above 90%: Figures 8b, 9 */
-	if (scan(&oc, 0, &t, &yv) == -1) {
+	if (scan(&oc, &t, &yv) == -1) {
 		o->none = "does not reach 90% of its steady state";
 		return (0);
 	}
@@ -671,7 +828,7 @@ resp_metrics(const struct resp *rp, enum resp_var var,
 		oc.ss = m->ss.value;
 		oc.level = 0;
 		oc.deriv = 1;
-		if (scan(&oc, 1, &t, &y) == -1)
+		if (scan(&oc, &t, &y) == -1)
 			none = "no overshoot: the response never passes its "
 			    "steady state";
 		else {
