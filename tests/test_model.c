@@ -976,6 +976,94 @@ test_metrics(void)
 	    "metrics of an unknown output fail (%s)", why);
 }
 
+/* One output of the exact response at t, divided by its steady state. */
+static double
+norm_out(const struct resp *rp, enum resp_var var, double ss, double t)
+{
+	double	b, r, ay;
+
+	resp_at(rp, t, &b, &r, &ay);
+	return ((var == RESP_BETA ? b : var == RESP_R ? r : ay) / ss);
+}
+
+/*
+ * t90 and the peak of every output against a dense-grid reading of their
+ * definitions (the first 90% crossing, the first maximum above the steady
+ * state), over laws, speeds and steer amplitudes, oscillatory or not.
+ */
+static void
+test_metrics_sweep(void)
+{
+	static const enum resp_var	vars[3] = { RESP_BETA, RESP_R, RESP_AY };
+	static const double		us[5] = { 3, 6, 12, 25, 38 };
+	struct law			l;
+	struct resp			rp;
+	struct resp_metrics		m;
+	const char			*why = "";
+	double				h, t, y, yp, ypp, tpk, ypk;
+	int				i, j, k, n, nosc, nreal, ok90, okpk;
+
+	ok90 = okpk = 1;
+	n = nosc = nreal = 0;
+	for (i = 0; i < 7; i++) {
+		l = i < 3 ? mklaw(i == 0 ? LAW_FRONT : i == 1 ? LAW_ZS :
+		    LAW_HONDA, 0) : mklaw(LAW_CONST, -0.3 + 0.3 * (i - 3));
+		for (j = 0; j < 5; j++) {
+			if (resp_init(&rp, &T1, &l, us[j], (1 + 3 * (j % 2)) *
+			    DEG, &why) == -1)
+				continue;
+			nosc += rp.lim[0] != 0;
+			nreal += rp.lim[0] == 0;
+			for (k = 0; k < 3; k++) {
+				resp_metrics(&rp, vars[k], &m, &why);
+				if (m.t90.none != NULL || m.ss.value == 0)
+					continue;
+				n++;
+				/* 90% at t90 and below it on a dense grid before */
+				if (m.t90.value > 0) {
+					y = norm_out(&rp, vars[k], m.ss.value,
+					    m.t90.value);
+					ok90 &= fabs(y - 0.9) < 1e-10;
+					h = m.t90.value / 2000;
+					for (t = 0; t < m.t90.value * (1 - 1e-9);
+					    t += h)
+						ok90 &= norm_out(&rp, vars[k],
+						    m.ss.value, t) < 0.9;
+				}
+				/* the first dense-grid maximum above 1 */
+				h = 2e-4;
+				tpk = -1;
+				ypk = yp = ypp = norm_out(&rp, vars[k],
+				    m.ss.value, 0);
+				for (t = h; t < 6; t += h) {
+					y = norm_out(&rp, vars[k], m.ss.value, t);
+					if (t > h && yp > ypp && yp >= y &&
+					    yp > 1 + 1e-8) {
+						tpk = t - h;
+						ypk = yp;
+						break;
+					}
+					ypp = yp;
+					yp = y;
+				}
+				if (tpk < 0)
+					okpk &= m.tpeak.none != NULL ||
+					    m.overshoot.value < 1e-8;
+				else
+					okpk &= m.tpeak.none == NULL &&
+					    fabs(m.tpeak.value - tpk) <= h &&
+					    m.peak.value / m.ss.value >=
+					    ypk * (1 - 1e-12) &&
+					    m.peak.value / m.ss.value - ypk < 1e-6;
+			}
+		}
+	}
+	tap_ok(n > 40 && nosc > 10 && nreal > 0, "metrics sweep: %d outputs, "
+	    "%d oscillatory and %d real-mode cases", n, nosc, nreal);
+	tap_ok(ok90, "metrics sweep: t90 is the first 90%% crossing");
+	tap_ok(okpk, "metrics sweep: the peak is the first maximum above ss");
+}
+
 /* resp_grid equals resp_at, a delay between samples included. */
 static void
 test_grid(void)
@@ -1245,6 +1333,7 @@ main(void)
 	test_honda();
 	test_speed_table();
 	test_metrics();
+	test_metrics_sweep();
 	test_grid();
 	test_vtest();
 	test_validation();
