@@ -548,12 +548,14 @@ ofd(const struct ocall *oc, double t, double *f, double *fd)
 
 /*
  * The root of oc's function in [a, b], a < b, given its values fa and fb
- * of opposite signs there: Newton's method on the exact rate, from the
- * secant through the ends, kept inside the bracket (which shrinks with
- * every evaluation) by bisecting when a step would leave it.
+ * of opposite signs there (or only their signs, with a first guess x0
+ * inside): Newton's method on the exact rate, from x0 or else the secant
+ * through the ends, kept inside the bracket (which shrinks with every
+ * evaluation) by bisecting when a step would leave it.
  */
 static double
-oroot(const struct ocall *oc, double a, double b, double fa, double fb)
+oroot(const struct ocall *oc, double a, double b, double fa, double fb,
+    double x0)
 {
 	double	x, xn, f, fd, tol;
 	int	i;
@@ -562,7 +564,7 @@ oroot(const struct ocall *oc, double a, double b, double fa, double fb)
 		return (a);
 	if (fb == 0)
 		return (b);
-	x = (a * fb - b * fa) / (fb - fa);
+	x = x0 > a && x0 < b ? x0 : (a * fb - b * fa) / (fb - fa);
 	if (!(x > a && x < b))
 		x = (a + b) / 2;
 	for (i = 0; i < 100; i++) {
@@ -665,14 +667,13 @@ scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
 		t = (z0 + j * MDL_PI) / w;
 		if (t > tend)
 			return (-1);
-		/* the rate is > 0 a quarter period before, < 0 after */
+		/*
+		 * The rate is > 0 up to a quarter period before and < 0 up
+		 * to one after: polish t, as computed, by Newton's method.
+		 */
 		a = t - fmin(MDL_PI / (2 * w), t / 2);
 		b = t + MDL_PI / (2 * w);
-		ofd(oc, a, &fa, &ydd);
-		ofd(oc, b, &fb, &ydd);
-		if (!(fa > 0 && fb < 0))
-			return (1);
-		t = oroot(oc, a, b, fa, fb);
+		t = oroot(oc, a, b, 1, -1, t);
 		out_at(rp, oc->var, t, 0, &y, &yd, NULL);
 		/* as scan() does, an overshoot at rounding level is none */
 		if (!(y / oc->ss - 1 >= 1e-10))
@@ -697,7 +698,7 @@ scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
 		a = t;
 		fa = fb;
 	}
-	*tev = oroot(oc, a, t, fa, fb);
+	*tev = oroot(oc, a, t, fa, fb, NAN);
 	return (0);
 }
 
@@ -742,7 +743,7 @@ scan(struct ocall *oc, double *tev, double *yev)
 		hit = peak ? (fa > 0 && fb <= 0) : (fa < 0 && fb >= 0);
 		if (hit) {
 			/* tn == t: a jump at the delay */
-			r = tn == t ? t : oroot(oc, t, tn, fa, fb);
+			r = tn == t ? t : oroot(oc, t, tn, fa, fb, NAN);
 			if (!peak) {
 				*tev = r;
 				return (0);
