@@ -499,7 +499,7 @@ struct ocall {
 	int			 deriv;	/* 1: d(y/ss)/dt instead */
 };
 
-/* The output y, its rate yd and, if ydd is not NULL, its second derivative at t. */
+/* The output y, its rate yd and, if ydd is not NULL, its 2nd derivative at t. */
 static void
 out_at(const struct resp *rp, enum resp_var var, double t, int left,
     double *y, double *yd, double *ydd)
@@ -645,7 +645,8 @@ static int
 scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
 {
 	const struct resp	*rp = oc->rp;
-	double			 w, al, be, z0, t, tp, a, b, fa, fb, y, yd, ydd;
+	double			 w, al, be, z0, t, tp, a, b, fa, fb;
+	double			 y, yd, ydd;
 	int			 j;
 
 	if (rp->rear != 0 || rp->p >= 0 || !(rp->s < 0))
