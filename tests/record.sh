@@ -203,7 +203,7 @@ if command -v tmux >/dev/null 2>&1; then
 	grep -q '^set M 13[0-9]* kg$' "$T/t9.txt" &&
 	    grep -qx 'show M' "$T/t9.txt" && grep -qx 'law zs' "$T/t9.txt"
 	ok $? "the TUI writes its keys and ':' commands as commands"
-	grep -q '^## plots: 76 columns, UTF-8' "$T/t9.txt"
+	grep -q '^## plots: 72 columns, UTF-8' "$T/t9.txt"
 	ok $? "the transcript says how wide the TUI drew its plots"
 	replays "a TUI transcript replays" "$T/t9.txt"
 	tm kill-server 2>/dev/null

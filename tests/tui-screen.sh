@@ -38,6 +38,8 @@ until: u == 30 within 1e-9
 solution: set u 30
 == Done
 The end.
+figure 8a: a figure of the test
+> show k
 EOF
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm-256color C.UTF-8 --lesson-dir "$T/les" --lesson task
@@ -48,8 +50,14 @@ ok $? "n before a lesson task is done shows its hint"
 tui_keys : && tui_type 'set u 30'
 tui_wait 'u +30 m/s'
 tui_keys n
+tui_wait_all 'Figure 8a: a figure of the test' 'k = 0'
+ok $? "with the task done, n goes on, and a step's figure opens by itself"
+tui_keys Escape
 tui_wait 'The end\.'
-ok $? "with the task done, n goes to the next step"
-tui_keys q q y
+ok $? "a key closes the figure and the narration is there"
+tui_keys f
+tui_wait_all 'what this step computed' 'k = 0'
+ok $? "f shows again what the step computed"
+tui_keys Escape q q y
 tm kill-server 2>/dev/null
 tap_done

@@ -53,8 +53,8 @@ static const char scr_help_text[] =
     "        b B            step responses or Bode plots: gain and phase of\n"
     "                       r/df and Ay/df, 0.1 to 10 Hz\n"
     "        Ctrl-L  repaint    ? F1  this help    Ctrl-Z  suspend (fg: back)\n"
-    "Lesson  Space n        next step (its task first)   p  back a step\n"
-    "        r  run it again   t  the whole step   R P  reference, pin\n"
+    "Lesson  Space n  next step (task first)   p back   r run it again\n"
+    "        t whole step   f what it computed   R P reference, pin\n"
     "Leave   q              quit, asking first if there are unsaved changes;\n"
     "                       in a lesson, leave the lesson (Ctrl-C quits)\n"
     "In a pop-up: Up/Down, Space/PgDn, PgUp scroll; any other key closes it.";
@@ -182,6 +182,22 @@ scr_wrap_free(char **lines)
 	free(lines);
 }
 
+/* The widest pop-up, and so the width of output meant for one. */
+static int
+scr_popup_maxw(const struct scr *scr)
+{
+	return (scr->cols - 4 > 76 ? 76 : scr->cols - 4);
+}
+
+/* The text width inside the widest pop-up: plots drawn for one fit. */
+static int
+scr_popup_width(const struct scr *scr)
+{
+	int w = scr_popup_maxw(scr) - 4;
+
+	return (w < 16 ? 16 : w);
+}
+
 void
 scr_popup(struct scr *scr, const char *title, const char *text)
 {
@@ -217,9 +233,7 @@ scr_popup_draw(struct scr *scr)
 	char **lines, where[64];
 	int n, i, w, h, maxw, y, x;
 
-	maxw = scr->cols - 4;
-	if (maxw > 76)
-		maxw = 76;
+	maxw = scr_popup_maxw(scr);
 	lines = scr_wrap(scr->popup_text, maxw - 4, &n);
 	w = crt_width(scr->popup_title) + 6;
 	for (i = 0; i < n; i++)
@@ -291,7 +305,7 @@ scr_run_command(struct scr *scr, const char *line, int popup)
 	o.write = buf_write;
 	o.ctx = &b;
 	o.ascii = scr->ascii;
-	o.width = scr->cols > 20 ? scr->cols - 4 : 16;
+	o.width = scr_popup_width(scr);
 	rv = cmd_execute(scr->s, line, &o, &cause);
 	scr_mark_state(scr);
 	scr_mark(scr, PANE_TITLE);
@@ -594,14 +608,18 @@ scr_step_run(struct scr *scr)
 {
 	struct buf b = { NULL, 0, 0 };
 	struct out o;
+	const char *tags, *caption;
+	char *title;
 	int failed;
 
 	memset(&o, 0, sizeof o);
 	o.write = buf_write;
 	o.ctx = &b;
 	o.ascii = scr->ascii;
-	o.width = scr->cols > 20 ? scr->cols - 4 : 16;
+	o.width = scr_popup_width(scr);
 	failed = lesson_step_run(scr->lesson, scr->step, scr->s, &o);
+	free(scr->step_output);
+	scr->step_output = b.p;		/* f shows it */
 	free(scr->step_result);
 	if (failed < 0) {
 		const char *e = lesson_error(scr->lesson);
@@ -614,7 +632,13 @@ scr_step_run(struct scr *scr)
 		    failed == 1 ? "" : "s");
 	else
 		scr->step_result = NULL;
-	free(b.p);
+	if (failed >= 0 && b.p != NULL &&
+	    lesson_step_figure(scr->lesson, scr->step, &tags, &caption)) {
+		/* What the step is about is the figure it draws: show it. */
+		xasprintf(&title, "%s: %s", tags, caption);
+		scr_popup(scr, title, b.p);
+		free(title);
+	}
 	scr->step_ran = 1;
 	scr_mark_state(scr);
 	scr_mark(scr, PANE_NARR);
@@ -699,6 +723,8 @@ scr_lesson_stop(struct scr *scr)
 	scr->lesson = NULL;
 	free(scr->step_result);
 	scr->step_result = NULL;
+	free(scr->step_output);
+	scr->step_output = NULL;
 	scr_layout(scr);
 	scr_set_status(scr, 0, "left the lesson; the state it set stays");
 }
@@ -853,6 +879,14 @@ scr_key(struct scr *scr, int c)
 			return;
 		case 't':
 			view_narr_popup(scr);
+			return;
+		case 'f':
+			if (scr->step_output != NULL)
+				scr_popup(scr, "what this step computed",
+				    scr->step_output);
+			else
+				scr_set_status(scr, 0, "this step printed "
+				    "nothing");
 			return;
 		}
 	}
@@ -1017,9 +1051,11 @@ screen_run(struct session *s, const struct screen_opts *opts)
 		return (1);
 	}
 	scr.ascii = !crt_utf8;
-	if (s->opts.lesson != NULL && !s->opts.check)
+	scr_layout(&scr);	/* the size, which the first step's output needs */
+	if (s->opts.lesson != NULL && !s->opts.check) {
 		scr_lesson_start(&scr, s->opts.lesson);
-	scr_layout(&scr);
+		scr_layout(&scr);
+	}
 
 	rc = 0;
 	idle = 0;
@@ -1068,5 +1104,6 @@ out:
 	free(scr.popup_title);
 	free(scr.popup_text);
 	free(scr.step_result);
+	free(scr.step_output);
 	return (rc);
 }

@@ -148,7 +148,7 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	}
 	wattrset(win, crt_attr(CRT_UNIT));
 	wmove(win, pw->h - 1, 2);
-	crt_addstr(win, "n next  p back  r re-run  q leave",
+	crt_addstr(win, "n/p step  r again  f output  q leave",
 	    pw->w - 3);
 }
 

@@ -88,6 +88,7 @@ struct scr {
 	int			 step;		/* current step, 0-based */
 	int			 step_ran;	/* the step's commands have run */
 	char			*step_result;	/* last run's summary */
+	char			*step_output;	/* what its commands printed */
 
 	/* Measurements for STEERLAB_TTY_LOG. */
 	FILE			*log;
