@@ -38,14 +38,18 @@ fmt_format(char *buf, double v, int digits, int trim)
 		return (buf);
 	}
 
-	/* The decimal exponent after rounding to digits places. */
-	snprintf(tmp, sizeof tmp, "%.*e", digits - 1, v);
-	exp10 = atoi(strchr(tmp, 'e') + 1);
-
-	/* Keep every integer digit of a big number, up to 10^9. */
+	/*
+	 * Keep every integer digit of a big number, up to 10^9: that needs
+	 * the decimal exponent after rounding to digits places, which only
+	 * a number near 10^digits or above can push to digits or more.
+	 */
 	prec = digits;
-	if (exp10 >= digits && exp10 < 9)
-		prec = exp10 + 1;
+	if (fabs(v) >= 9 * pow(10, digits - 1)) {
+		snprintf(tmp, sizeof tmp, "%.*e", digits - 1, v);
+		exp10 = atoi(strchr(tmp, 'e') + 1);
+		if (exp10 >= digits && exp10 < 9)
+			prec = exp10 + 1;
+	}
 	snprintf(buf, FMT_NUMLEN, trim ? "%.*g" : "%#.*g", prec, v);
 	len = strlen(buf);
 	if (len > 0 && buf[len - 1] == '.')

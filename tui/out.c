@@ -31,9 +31,19 @@ void
 out_printf(struct out *o, const char *fmt, ...)
 {
 	va_list ap;
-	char *s;
+	char small[512], *s;
 	int n;
 
+	/* Most lines fit on the stack: format once, allocate rarely. */
+	va_start(ap, fmt);
+	n = vsnprintf(small, sizeof small, fmt, ap);
+	va_end(ap);
+	if (n < 0)
+		return;
+	if ((size_t)n < sizeof small) {
+		out_write(o, small, (size_t)n);
+		return;
+	}
 	va_start(ap, fmt);
 	n = xvasprintf(&s, fmt, ap);
 	va_end(ap);
