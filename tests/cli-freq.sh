@@ -92,15 +92,6 @@ check "freq --vs: legend names both laws" sh -c 'printf "%s\n" "$1" | grep -q "r
 check "freq --ascii: only ASCII bytes" \
     sh -c '! LC_ALL=C grep -q "[^ -~]" "$1"' sh "$T/out"
 
-bad() {
-	run -c "$1"
-	if [ "$rc" -ne 0 ] && has_err "$2"; then
-		ok 0 "error: $1"
-	else
-		ok 1 "error: $1"
-		diag "rc=$rc" "$err"
-	fi
-}
 bad 'freq 0' "frequencies must be above 0"
 bad 'freq -1 Hz' "frequencies must be above 0"
 bad 'freq 5000' "at most 1000 Hz"

@@ -182,15 +182,6 @@ check "unstable: labelled" has "unstable: no steady state"
 check "unstable: steady state none, with the reason" has "front: steady state: none (no steady state"
 
 # Errors: each names what was wrong; nothing changes.
-bad() {
-	run -c "$1"
-	if [ "$rc" -ne 0 ] && has_err "$2"; then
-		ok 0 "error: $1"
-	else
-		ok 1 "error: $1"
-		diag "rc=$rc" "$err"
-	fi
-}
 bad 'step q' "unknown output 'q'"
 bad 'step r Ay' "too many arguments"
 bad 'step --vs bogus' "unknown law"

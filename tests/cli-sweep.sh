@@ -105,15 +105,6 @@ run -c 'law const 0.95; sweep u 10 40 4 --no-plot'
 check "sweep: exit 0 with a large k" [ "$rc" -eq 0 ]
 check "sweep: none shown with its reason" has "t* none:"
 
-bad() {
-	run -c "$1"
-	if [ "$rc" -ne 0 ] && has_err "$2"; then
-		ok 0 "error: $1"
-	else
-		ok 1 "error: $1"
-		diag "rc=$rc" "$err"
-	fi
-}
 bad 'sweep x 1 2 3' "cannot sweep 'x'"
 bad 'sweep u 10 40 1' "sweep N must be a whole number from 2 to 500"
 bad 'sweep u 10 40 501' "from 2 to 500"

@@ -93,15 +93,6 @@ check "Figure 6 --ascii: only ASCII bytes" \
 run -c 'test constant-radius 50 --plot net --ascii'
 check "--plot net: df-dr plotted" has "df-dr [deg]"
 
-bad() {
-	run -c "$1"
-	if [ "$rc" -ne 0 ] && has_err "$2"; then
-		ok 0 "error: $1"
-	else
-		ok 1 "error: $1"
-		diag "rc=$rc" "$err"
-	fi
-}
 bad 'test constant-mass 3' "unknown test 'constant-mass'"
 bad 'test constant-radius -5' "R must be > 0 m"
 bad 'test constant-radius 0' "R must be > 0 m"

@@ -60,6 +60,17 @@ has() { printf '%s\n' "$out" | grep -qF -- "$1"; }
 # has_err TEXT: does the last stderr contain TEXT?
 has_err() { printf '%s\n' "$err" | grep -qF -- "$1"; }
 
+# bad CMDS MESSAGE: steerlab -c CMDS fails, and stderr holds MESSAGE.
+bad() {
+	run -c "$1"
+	if [ "$rc" -ne 0 ] && has_err "$2"; then
+		ok 0 "error: $1"
+	else
+		ok 1 "error: $1"
+		diag "rc=$rc" "$err"
+	fi
+}
+
 # diag TEXT...: a TAP comment, shown by the driver on failure.
 diag() { printf '%s\n' "$@" | sed 's/^/# /'; }
 
