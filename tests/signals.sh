@@ -217,13 +217,15 @@ resumed "REPL, hang-up" "u = 26 m/s"
 rm -f "$resume"
 term
 tmux -L "$sock" send-keys ':' 'set u 24.5' Enter
-if wait_pane "$sock" "24.5"; then
+# The title bar says "u 24.5 m/s" once the command has run; the ':' line
+# shows "24.5" as soon as it is typed, before the session holds it.
+if wait_pane "$sock" "u 24.5 m/s"; then
 	tmux -L "$sock" kill-server
 	wait_gone "$pid"
 	resumed "TUI, hang-up" "u = 24.5 m/s"
 else
-	TAP_N=$((TAP_N + 1))
-	echo "ok $TAP_N - TUI, hang-up # SKIP the screen did not show 24.5"
+	ok 1 "TUI, hang-up: the screen shows u 24.5 m/s before the hang-up"
+	diag "$(tmux -L "$sock" capture-pane -p 2>/dev/null)"
 	tmux -L "$sock" kill-server
 fi
 
