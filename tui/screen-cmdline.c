@@ -63,6 +63,28 @@ cl_redisplay(void)
 		scr_mark(cl_scr, PANE_STATUS);
 }
 
+/* Mark for redrawing what the line and its matches may have covered. */
+static void
+cl_mark(struct scr *scr)
+{
+	scr_mark(scr, PANE_STATUS);
+	scr_mark(scr, PANE_PLOT_R);
+	scr_mark(scr, PANE_PLOT_AY);
+	scr_mark(scr, PANE_NARR);
+}
+
+/* Leave readline and give the status line back to the screen. */
+static void
+cl_close(struct scr *scr)
+{
+	rl_callback_handler_remove();
+	cl_on = 0;
+	free(cl_matches);
+	cl_matches = NULL;
+	curs_set(0);
+	cl_mark(scr);
+}
+
 /* Readline has a whole line, or NULL at end of input (Ctrl-D). */
 static void
 cl_accept(char *line)
@@ -71,15 +93,7 @@ cl_accept(char *line)
 	cmdline_done_fn done = cl_done;
 	void *arg = cl_arg;
 
-	rl_callback_handler_remove();
-	cl_on = 0;
-	free(cl_matches);
-	cl_matches = NULL;
-	curs_set(0);
-	scr_mark(scr, PANE_STATUS);
-	scr_mark(scr, PANE_PLOT_R);
-	scr_mark(scr, PANE_PLOT_AY);
-	scr_mark(scr, PANE_NARR);
+	cl_close(scr);
 	if (line == NULL)
 		return;
 	if (*line != '\0')
@@ -107,10 +121,7 @@ cl_show_matches(char **matches, int n, int maxlen)
 		if (i < n)
 			strcat(cl_matches, "  ");
 	}
-	scr_mark(cl_scr, PANE_PLOT_R);
-	scr_mark(cl_scr, PANE_PLOT_AY);
-	scr_mark(cl_scr, PANE_NARR);
-	scr_mark(cl_scr, PANE_STATUS);
+	cl_mark(cl_scr);
 }
 
 static int	cl_word_index;	/* the argument being completed: 0 = command */
@@ -262,15 +273,7 @@ cmdline_cancel(struct scr *scr)
 {
 	if (!cl_on)
 		return;
-	rl_callback_handler_remove();
-	cl_on = 0;
-	free(cl_matches);
-	cl_matches = NULL;
-	curs_set(0);
-	scr_mark(scr, PANE_STATUS);
-	scr_mark(scr, PANE_PLOT_R);
-	scr_mark(scr, PANE_PLOT_AY);
-	scr_mark(scr, PANE_NARR);
+	cl_close(scr);
 }
 
 /* Queue the bytes of s for readline. */
