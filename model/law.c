@@ -9,8 +9,6 @@
 #include "model/model.h"
 #include "model/model_int.h"
 
-#define DEG	(MDL_PI / 180)
-
 /*
  * The Honda amplitude law, front deg -> rear deg: a teaching curve shaped
  * to the paper's description of its Figure 1 (k about 0.55 at small
@@ -50,8 +48,8 @@ law_init(struct law *l, enum law_kind kind)
 	if (kind == LAW_HONDA || kind == LAW_STEER_TABLE) {
 		l->n = sizeof(honda_front) / sizeof(honda_front[0]);
 		for (i = 0; i < l->n; i++) {
-			l->x[i] = honda_front[i] * DEG;
-			l->y[i] = honda_rear[i] * DEG;
+			l->x[i] = honda_front[i] * MDL_DEG;
+			l->y[i] = honda_rear[i] * MDL_DEG;
 		}
 	} else if (kind == LAW_SPEED_TABLE) {
 		l->n = sizeof(speed_u) / sizeof(speed_u[0]);

@@ -20,10 +20,13 @@
 
 #include <stddef.h>
 
+#define MDL_PI		3.14159265358979323846
+#define MDL_DEG		(MDL_PI / 180)	/* one degree [rad] */
+#define MDL_DEG_PER_RAD	(180 / MDL_PI)	/* one radian [deg] */
 #define MDL_G		9.81	/* gravity [m/s^2], as in the paper */
 #define MDL_U_MIN	1.0	/* lowest speed the model accepts [m/s] */
 #define MDL_U_SEARCH	150.0	/* top of the speed searches (u_char, u_crit) [m/s] */
-#define MDL_DF_MAX	(45 * 3.14159265358979323846 / 180)	/* largest front steer, 45 deg [rad] */
+#define MDL_DF_MAX	(45 * MDL_DEG)	/* largest front steer, 45 deg [rad] */
 #define MDL_F_EQ	1.0	/* default phase-lag frequency: the phase law's, the readouts' [Hz] */
 
 /*

@@ -9,8 +9,6 @@
 
 #include "model/model.h"
 
-#define MDL_PI	3.14159265358979323846
-
 /* (7) as x' = A x + bf delta_f + br delta_r, x = (beta, r). */
 struct sys {
 	double	u;		/* speed [m/s] */

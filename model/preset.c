@@ -7,7 +7,7 @@
 
 #include "model/model.h"
 
-#define DEG_PER_KN	(3.14159265358979323846 / 180 / 1000)	/* deg/kN in rad/N */
+#define DEG_PER_KN	(MDL_DEG / 1000)	/* deg/kN in rad/N */
 
 /* The table of presets, ending with a NULL name. */
 const struct veh_preset veh_presets[] = {

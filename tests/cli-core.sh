@@ -227,8 +227,8 @@ rc=$?
 grep -q '<stdin>:1: NUL byte' "$T/err" && grep -q 'u = 25 m/s' "$T/out" && \
     [ "$rc" -eq 1 ]
 ok $? 'NUL byte: an error, and the session goes on'
-awk 'BEGIN { s = "show "; for (i = 0; i < 1048576; i++) s = s "x"; print s;
-    print "show M" }' </dev/null | "$STEERLAB" >"$T/out" 2>"$T/err"
+{ printf 'show '; head -c 1048576 /dev/zero | tr '\0' x; printf '\nshow M\n'; } |
+    "$STEERLAB" >"$T/out" 2>"$T/err"
 rc=$?
 grep -q '<stdin>:1: line too long (1048581 bytes' "$T/err" && \
     grep -q 'M = 1360 kg' "$T/out" && [ "$rc" -eq 1 ]

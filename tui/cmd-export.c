@@ -19,16 +19,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "policy.h"
 #include "statefile.h"
 #include "util.h"
-
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
 
 static enum cmd_retval	cmd_export_exec(struct session *, int, char **,
 			    struct out *, char **);
@@ -293,10 +291,10 @@ export_octave(struct buf *b, const struct dataset *ds, char **cause)
 	    "end\n"
 	    "beta = y(:, 1) * 180 / pi;   %% [deg]\n"
 	    "r = y(:, 2) * 180 / pi;      %% [deg/s]\n"
-	    "Ay = y(:, 3) / 9.81;         %% [g]\n"
+	    "Ay = y(:, 3) / %g;         %% [g]\n"
 	    "fprintf('%%s\\n', titletext);\n"
 	    "fprintf('law %%s: steady state r = %%.6g deg/s, Ay = %%.6g g\\n', "
-	    "lawtext, r(end), Ay(end));\n");
+	    "lawtext, r(end), Ay(end));\n", MDL_G);
 
 	if (ds->kind == DATASET_STEP) {
 		buf_printf(b, "\n%% steerlab's own numbers for the same law, "

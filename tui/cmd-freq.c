@@ -12,16 +12,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "units.h"
 #include "util.h"
 
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
-#define FREQ_DEG	(M_PI / 180.0)
 #define FREQ_LO		0.1	/* default band [Hz] */
 #define FREQ_HI		10.0
 #define FREQ_N		41	/* default points, log spaced */
@@ -59,14 +57,14 @@ freq_store(struct dataset *ds, size_t c0, size_t i,
     const struct freq_point *fp)
 {
 	double rg = fp->r_gain;			/* [1/s] = (deg/s)/deg */
-	double ag = fp->ay_gain / MDL_G * FREQ_DEG;	/* [g/deg] */
+	double ag = fp->ay_gain / MDL_G * MDL_DEG;	/* [g/deg] */
 
 	ds->col[c0 + 0].v[i] = rg;
 	ds->col[c0 + 1].v[i] = rg > 0 ? 20 * log10(rg) : NAN;
-	ds->col[c0 + 2].v[i] = fp->r_phase / FREQ_DEG;
+	ds->col[c0 + 2].v[i] = fp->r_phase / MDL_DEG;
 	ds->col[c0 + 3].v[i] = ag;
 	ds->col[c0 + 4].v[i] = ag > 0 ? 20 * log10(ag) : NAN;
-	ds->col[c0 + 5].v[i] = fp->ay_phase / FREQ_DEG;
+	ds->col[c0 + 5].v[i] = fp->ay_phase / MDL_DEG;
 }
 
 /* Make a phase column continuous: no jumps of 360 deg between rows. */

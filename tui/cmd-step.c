@@ -12,15 +12,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "util.h"
 
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
-#define STEP_DEG	(M_PI / 180.0)
 #define STEP_N		2501	/* samples over the time window */
 #define STEP_T		2.5	/* default window [s], as in the paper */
 
@@ -45,9 +43,9 @@ struct step_var {
 };
 
 static const struct step_var step_vars[] = {
-	{ "r", "yaw rate", "deg/s", 1 / STEP_DEG, RESP_R },
+	{ "r", "yaw rate", "deg/s", 1 / MDL_DEG, RESP_R },
 	{ "Ay", "lateral acceleration", "g", 1 / MDL_G, RESP_AY },
-	{ "beta", "sideslip", "deg", 1 / STEP_DEG, RESP_BETA },
+	{ "beta", "sideslip", "deg", 1 / MDL_DEG, RESP_BETA },
 };
 
 /* Which outputs a selector names: a bit per step_vars entry, 0 if none. */
@@ -197,7 +195,7 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 	dt = T / (STEP_N - 1);
 	snprintf(title, sizeof title, "step response: law %s, u = %s m/s, "
 	    "df = %s deg", o.lawname[0], fmt_num(b1, s->u),
-	    fmt_num(b2, s->df / STEP_DEG));
+	    fmt_num(b2, s->df / MDL_DEG));
 	ds = dataset_new(DATASET_STEP, STEP_N, s, title);
 	ds->xcol = dataset_add(ds, "t", "s", "t");
 	t = dataset_col(ds, ds->xcol);

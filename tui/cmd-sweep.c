@@ -12,16 +12,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "units.h"
 #include "util.h"
 
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
-#define SWEEP_DEG	(M_PI / 180.0)
 #define SWEEP_NMAX	500	/* most points in a sweep */
 #define SWEEP_NCOL	6
 
@@ -46,7 +44,7 @@ static const struct {
 	{ "t*", "s", 1 },
 	{ "t90_r", "s", 1 },
 	{ "t90_Ay", "s", 1 },
-	{ "r_ss", "deg/s", 1 / SWEEP_DEG },
+	{ "r_ss", "deg/s", 1 / MDL_DEG },
 	{ "Ay_ss", "g", 1 / MDL_G },
 };
 
@@ -243,8 +241,8 @@ cmd_sweep_exec(struct session *s, int argc, char **argv, struct out *out,
 		lo = from;
 		hi = to;
 	} else {
-		lo = from / SWEEP_DEG;
-		hi = to / SWEEP_DEG;
+		lo = from / MDL_DEG;
+		hi = to / MDL_DEG;
 	}
 	ncols = 1;
 	cols[0] = byu ? 0 : 2;	/* k against u; t90_r against df */
@@ -260,7 +258,7 @@ cmd_sweep_exec(struct session *s, int argc, char **argv, struct out *out,
 	snprintf(title, sizeof title, "sweep of %s from %s to %s %s: law %s, "
 	    "%s = %s %s", var, fmt_num(b1, lo), fmt_num(b2, hi),
 	    byu ? "m/s" : "deg", o.lawname[0], byu ? "df" : "u",
-	    fmt_num(b3, byu ? s->df / SWEEP_DEG : s->u), byu ? "deg" : "m/s");
+	    fmt_num(b3, byu ? s->df / MDL_DEG : s->u), byu ? "deg" : "m/s");
 	ds = dataset_new(DATASET_SWEEP, (size_t)n, s, title);
 	ds->xcol = dataset_add(ds, var, byu ? "m/s" : "deg", var);
 	xv = dataset_col(ds, ds->xcol);
@@ -279,7 +277,7 @@ cmd_sweep_exec(struct session *s, int argc, char **argv, struct out *out,
 
 	for (i = 0; i < (size_t)n; i++) {
 		x = from + (to - from) * (double)i / (double)(n - 1);
-		xv[i] = byu ? x : x / SWEEP_DEG;
+		xv[i] = byu ? x : x / MDL_DEG;
 		u = byu ? x : s->u;
 		df = byu ? s->df : x;
 		for (l = 0; l < o.nlaw; l++) {

@@ -12,16 +12,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "units.h"
 #include "util.h"
 
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
-#define TEST_DEG	(M_PI / 180.0)
 #define TEST_N		11	/* levels of Ay/g, evenly spaced in (0, top] */
 #define TEST_AYMAX	0.5	/* highest Ay/g */
 #define TEST_NCOL	7
@@ -56,7 +54,7 @@ static const struct {
 	{ "constant-speed", "speed", VTEST_SPEED, "constant speed", "U",
 	    UNIT_SPEED, "m/s", 1, 2 },
 	{ "constant-steer", "steer", VTEST_STEER, "constant front steer",
-	    "DF", UNIT_ANGLE, "deg", 1 / TEST_DEG, 5 },
+	    "DF", UNIT_ANGLE, "deg", 1 / MDL_DEG, 5 },
 };
 
 /* The columns of a test. */
@@ -100,10 +98,10 @@ test_fill(struct dataset *ds, size_t c0, const struct vtest_result *res)
 		w = &res->row[i];
 		ds->col[c0 + 0].v[i] = w->ay_g;
 		ds->col[c0 + 1].v[i] = w->u;
-		ds->col[c0 + 2].v[i] = w->df / TEST_DEG;
-		ds->col[c0 + 3].v[i] = w->dr / TEST_DEG;
-		ds->col[c0 + 4].v[i] = (w->df - w->dr) / TEST_DEG;
-		ds->col[c0 + 5].v[i] = w->L_R / TEST_DEG;
+		ds->col[c0 + 2].v[i] = w->df / MDL_DEG;
+		ds->col[c0 + 3].v[i] = w->dr / MDL_DEG;
+		ds->col[c0 + 4].v[i] = (w->df - w->dr) / MDL_DEG;
+		ds->col[c0 + 5].v[i] = w->L_R / MDL_DEG;
 		ds->col[c0 + 6].v[i] = w->kL;
 	}
 }
@@ -128,10 +126,10 @@ test_table(struct out *out, const struct vtest_result *res)
 		w = &res->row[i];
 		out_printf(out, "%10s%10s%10s%10s%10s%10s%10s\n",
 		    fmt_num(b[0], w->ay_g), fmt_num(b[1], w->u),
-		    fmt_num(b[2], w->df / TEST_DEG),
-		    fmt_num(b[3], w->dr / TEST_DEG),
-		    fmt_num(b[4], (w->df - w->dr) / TEST_DEG),
-		    fmt_num(b[5], w->L_R / TEST_DEG), fmt_num(b[6], w->kL));
+		    fmt_num(b[2], w->df / MDL_DEG),
+		    fmt_num(b[3], w->dr / MDL_DEG),
+		    fmt_num(b[4], (w->df - w->dr) / MDL_DEG),
+		    fmt_num(b[5], w->L_R / MDL_DEG), fmt_num(b[6], w->kL));
 	}
 }
 
@@ -154,8 +152,8 @@ test_explain(struct out *out, const struct vtest_result *res,
     const struct veh_params *veh, const struct law *law)
 {
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN], b4[FMT_NUMLEN];
-	double sdf = res->slope_df / TEST_DEG, snet = res->slope_net / TEST_DEG;
-	double slr = res->slope_LR / TEST_DEG, gl, kL;
+	double sdf = res->slope_df / MDL_DEG, snet = res->slope_net / MDL_DEG;
+	double slr = res->slope_LR / MDL_DEG, gl, kL;
 	int front = law->kind == LAW_FRONT;
 
 	out_printf(out, "slopes fitted against Ay/g [deg/g]: d(df) = %s, "
@@ -169,7 +167,7 @@ test_explain(struct out *out, const struct vtest_result *res,
 		    fmt_num(b2, slr));
 		break;
 	case VTEST_SPEED:
-		gl = MDL_G * veh_L(veh) / (res->arg * res->arg) / TEST_DEG;
+		gl = MDL_G * veh_L(veh) / (res->arg * res->arg) / MDL_DEG;
 		if (front)
 			out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: "
 			    "by (17), K = d(df) - gL/u^2 = %s - %s\n",
@@ -204,7 +202,7 @@ test_explain(struct out *out, const struct vtest_result *res,
 	}
 	out_printf(out, "  K from this test = %s deg/g;  K from (11), "
 	    "Wf/C'af - Wr/C'ar = %s deg/g\n", fmt_num(b1, res->K_fit /
-	    TEST_DEG), fmt_num(b2, res->K_11 / TEST_DEG));
+	    MDL_DEG), fmt_num(b2, res->K_11 / MDL_DEG));
 }
 
 /*
@@ -275,8 +273,8 @@ test_steer_short(struct out *out, const struct session *s,
 		return;
 	}
 	out_printf(out, "(18) gives Ay/g = (df - dr - L/R)/K\n"
-	    "  = (%s - %s deg)/(%s deg/g) = %s.\n", fmt_num(b1, net / TEST_DEG),
-	    fmt_num(b2, lr / TEST_DEG), fmt_num(b3, K / TEST_DEG),
+	    "  = (%s - %s deg)/(%s deg/g) = %s.\n", fmt_num(b1, net / MDL_DEG),
+	    fmt_num(b2, lr / MDL_DEG), fmt_num(b3, K / MDL_DEG),
 	    fmt_num(b4, ro.Ay_ss.value / MDL_G));
 	if (test_k_fixed(law))
 		out_printf(out, "  Faster still L/R -> 0, but Ay/g only "
@@ -379,7 +377,7 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 			xasprintf(cause, "%s test with law %s: at %s deg even "
 			    "Ay/g = %g is not reached at any stable speed up "
 			    "to %g m/s (raise the steer)", test_kinds[t].name,
-			    o.lawname[l], fmt_num(b1, arg / TEST_DEG),
+			    o.lawname[l], fmt_num(b1, arg / MDL_DEG),
 			    TEST_AYSTEP, MDL_U_SEARCH);
 			free(res);
 			goto fail;
@@ -429,7 +427,7 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 		out_printf(out, "  The test runs to Ay/g = %g, the highest "
 		    "level %s at %s deg.\n", aymax, o.nlaw > 1 ?
 		    "all laws reach" : "it reaches", fmt_num(b1, arg /
-		    TEST_DEG));
+		    MDL_DEG));
 	}
 	for (l = 0; l < o.nlaw; l++) {
 		if (l > 0)

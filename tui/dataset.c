@@ -11,22 +11,19 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "dataset.h"
 #include "fmt.h"
 #include "lawtext.h"
 #include "units.h"
 #include "util.h"
 
-#define CALC_DEG	(M_PI / 180.0)
 #define CALC_LAWS_ALLOWED \
 	"front, zs, honda, const K, phase [F], speed-table U:K U:K ..., " \
 	"steer-table DF:DR DF:DR ... (quoted, or as const:0.3, " \
 	"speed-table:10:0.1,30:0.3), with delay T, lag T, feedback KR"
 #define CALC_HEIGHT	20	/* default plot height [rows] */
-
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
 
 /* A new empty dataset of n rows computed at the session's state. */
 struct dataset *
@@ -288,7 +285,7 @@ calc_parse_law(const char *s, const struct veh_params *veh, struct law *l,
 	if (lawtext_parse(argc, argv, l, cause) != 0)
 		goto out;
 	/* A law that cannot give a ratio for this car is refused now. */
-	if (law_ratio(l, veh, 25.0, CALC_DEG, &k, &kL, &why) != 0) {
+	if (law_ratio(l, veh, 25.0, MDL_DEG, &k, &kL, &why) != 0) {
 		e = calc_quote(s);
 		xasprintf(cause, "law '%s': %s", e, why);
 		free(e);

@@ -8,13 +8,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "fmt.h"
 #include "lawtext.h"
 #include "units.h"
 #include "util.h"
-
-#define PI	3.14159265358979323846
-#define DEG	(PI / 180.0)
 
 const struct lawtext_kind lawtext_kinds[] = {
 	{ "front", LAW_FRONT, "",
@@ -103,8 +102,8 @@ lawtext_point(const char *w, int steer, double *x, double *y, char **cause)
 	if (rv != 0 || units_number(colon + 1, y, &why) != 0)
 		goto bad;
 	if (steer) {
-		*x *= DEG;
-		*y *= DEG;
+		*x *= MDL_DEG;
+		*y *= MDL_DEG;
 	}
 	return (0);
 
@@ -301,8 +300,8 @@ lawtext_format(const struct law *l, int digits)
 	case LAW_STEER_TABLE:
 		for (i = 0; i < l->n && i < LAW_TABLE_MAX; i++) {
 			if (l->kind == LAW_STEER_TABLE) {
-				fmt_num_digits(a, l->x[i] / DEG, digits);
-				fmt_num_digits(b, l->y[i] / DEG, digits);
+				fmt_num_digits(a, l->x[i] / MDL_DEG, digits);
+				fmt_num_digits(b, l->y[i] / MDL_DEG, digits);
 			} else {
 				fmt_num_digits(a, l->x[i], digits);
 				fmt_num_digits(b, l->y[i], digits);

@@ -32,6 +32,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "fmt.h"
 #include "lesson.h"
@@ -40,10 +42,6 @@
 #include "readout.h"
 #include "statefile.h"
 #include "util.h"
-
-#ifndef M_PI
-#define M_PI		3.14159265358979323846
-#endif
 
 #define LESSON_SUFFIX	".lesson"
 #define LESSON_DEPTH	8	/* deepest include nesting */
@@ -461,8 +459,8 @@ path_in_dirs(const char *path)
  * have long used (kL).
  */
 static int b_g(struct evalctx *c, double *v) { (void)c; *v = MDL_G; return (0); }
-static int b_pi(struct evalctx *c, double *v) { (void)c; *v = M_PI; return (0); }
-static int b_deg(struct evalctx *c, double *v) { (void)c; *v = M_PI / 180; return (0); }
+static int b_pi(struct evalctx *c, double *v) { (void)c; *v = MDL_PI; return (0); }
+static int b_deg(struct evalctx *c, double *v) { (void)c; *v = MDL_PI / 180; return (0); }
 static int b_W(struct evalctx *c, double *v) { *v = c->s->veh.M * MDL_G; return (0); }
 
 static const struct builtin builtins[] = {

@@ -13,12 +13,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "fmt.h"
 #include "param.h"
 #include "util.h"
-
-#define PI	3.14159265358979323846
-#define DEG	(PI / 180.0)
 
 #define OFF(f)	offsetof(struct session, f)
 
@@ -57,7 +56,7 @@ const struct param param_table[] = {
 	{ "u", "speed", "m/s", UNIT_SPEED, 1.0,
 	  MDL_U_MIN, 100.0, 0.5, 5.0,
 	  "forward speed", OFF(u), 0 },
-	{ "df", "front steer step", "deg", UNIT_ANGLE, DEG,
+	{ "df", "front steer step", "deg", UNIT_ANGLE, MDL_DEG,
 	  -45.0, 45.0, 0.1, 1.0,
 	  "amplitude of the front steer step (road wheel angle)",
 	  OFF(df), 0 },

@@ -10,12 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "fmt.h"
 #include "readout.h"
 #include "util.h"
-
-#define PI	3.14159265358979323846
-#define R2D	(180.0 / PI)
 
 #define OFF(f)	offsetof(struct mdl_readouts, f)
 
@@ -41,7 +40,7 @@ const struct readout readout_table[] = {
 	  "(10). K > 0 is understeer, K < 0 oversteer, K = 0 neutral steer. "
 	  "It is a property of the vehicle alone: rear steer does not change "
 	  "K, it changes what the driver must do to get a given turn.",
-	  READOUT_DOUBLE, OFF(K), R2D },
+	  READOUT_DOUBLE, OFF(K), MDL_DEG_PER_RAD },
 	{ "Q", "response-time factor", "", "(42)",
 	  "Q = b C'ar / (a C'af) decides how rear steer changes the response "
 	  "time (41): with Q > 1 (an understeering car) in-phase rear steer "
@@ -74,7 +73,7 @@ const struct readout readout_table[] = {
 	  "The steady-state yaw rate after the step: r = u (delta_f - "
 	  "delta_r) / (L + K u^2 / g) (8). None when there is no steady "
 	  "state (k = 1, or above the critical speed).",
-	  READOUT_OPT, OFF(r_ss), R2D },
+	  READOUT_OPT, OFF(r_ss), MDL_DEG_PER_RAD },
 	{ "Ay_ss", "steady lateral acceleration", "g", "(9)",
 	  "The steady-state lateral acceleration u r of (9), in units of g.",
 	  READOUT_OPT, OFF(Ay_ss), 1.0 / MDL_G },
@@ -83,7 +82,7 @@ const struct readout readout_table[] = {
 	  "(7a) in steady state. The zero-sideslip law makes it zero at every "
 	  "speed; with front steer it changes sign near the speed "
 	  "sqrt(b C'ar L / (M a)).",
-	  READOUT_OPT, OFF(beta_ss), R2D },
+	  READOUT_OPT, OFF(beta_ss), MDL_DEG_PER_RAD },
 	{ "R", "turn radius", "m", "(28)",
 	  "The steady turn radius R = u / r_ss, (28).",
 	  READOUT_OPT, OFF(R), 1.0 },
@@ -116,14 +115,14 @@ const struct readout readout_table[] = {
 	  "(7) with the law's rear path at s = j 2 pi f_lag (freq prints it "
 	  "over a band), between -180 and 180 deg. It grows with speed for "
 	  "front steer.",
-	  READOUT_DOUBLE, OFF(lag_r), R2D },
+	  READOUT_DOUBLE, OFF(lag_r), MDL_DEG_PER_RAD },
 	{ "lag_Ay", "lateral-acceleration phase lag", "deg", "(7)",
 	  "How far the lateral acceleration lags a sinusoidal front steer at "
 	  "f_lag: minus the phase of Ay/df. With front steer it is below "
 	  "lag_r at low speed and far above it at high speed; the phase law "
 	  "(law phase F) chooses k to make the two equal at F, so they agree "
 	  "here when f_lag = F; zero sideslip makes Ay lead.",
-	  READOUT_DOUBLE, OFF(lag_Ay), R2D },
+	  READOUT_DOUBLE, OFF(lag_Ay), MDL_DEG_PER_RAD },
 	{ "L", "wheelbase", "m", "",
 	  "The wheelbase L = a + b.",
 	  READOUT_DOUBLE, OFF(L), 1.0 },

@@ -19,6 +19,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
@@ -32,8 +34,6 @@
 #include "util.h"
 
 #define REPORT_PLOT_SIZE	"72x14"	/* plot size [cells] */
-#define PI			3.14159265358979323846
-#define DEG			(PI / 180.0)
 
 /* Speeds at which a speed-dependent law's ratio is tabulated [m/s]. */
 static const double report_speeds[] = { 5, 10, 15, 20, 25, 30, 35, 40 };
@@ -139,14 +139,14 @@ rep_law(struct buf *b, const struct session *s)
 			else
 				snprintf(r, sizeof r, "-");
 			buf_printf(b, "| %s | %s | %s |\n",
-			    fmt_num(x, l->x[j] / DEG),
-			    fmt_num(y, l->y[j] / DEG), r);
+			    fmt_num(x, l->x[j] / MDL_DEG),
+			    fmt_num(y, l->y[j] / MDL_DEG), r);
 		}
 		buf_printf(b, "\n");
 	}
 	if (law_speed_dependent(l)) {
 		buf_printf(b, "The ratio it gives at df = %s deg:\n\n",
-		    fmt_num(x, s->df / DEG));
+		    fmt_num(x, s->df / MDL_DEG));
 		buf_printf(b, "| u [m/s] | k | k_L |\n|---:|---:|---:|\n");
 		for (i = 0; i < sizeof report_speeds / sizeof report_speeds[0];
 		    i++) {

@@ -23,6 +23,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "model/model.h"
+
 #include "cmd.h"
 #include "fmt.h"
 #include "lawtext.h"
@@ -449,7 +451,7 @@ scr_draw_title(struct scr *scr, struct scr_pane_win *pw)
 	wprintw(pw->win, " steerlab  %s  law %s  u %s m/s  %sf %s deg%s",
 	    s->preset[0] != '\0' ? s->preset : "(own vehicle)",
 	    lawtext_name(s->law.kind), fmt_num(u, s->u), crt_glyph->delta,
-	    fmt_num(df, s->df * 180.0 / 3.14159265358979323846),
+	    fmt_num(df, s->df * 180.0 / MDL_PI),
 	    s->dirty ? "  [modified]" : "");
 	room = pw->w - getcurx(pw->win);
 	if (room > (int)strlen(help))

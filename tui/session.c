@@ -7,10 +7,10 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "session.h"
 #include "util.h"
-
-#define PI	3.14159265358979323846
 
 /* Start where the paper starts: Table 1, front steer, 25 m/s, 1 deg. */
 void
@@ -25,7 +25,7 @@ session_init(struct session *s)
 	snprintf(s->preset, sizeof s->preset, "%s", p->name);
 	law_init(&s->law, LAW_FRONT);
 	s->u = 25.0;
-	s->df = 1.0 * PI / 180.0;
+	s->df = 1.0 * MDL_PI / 180.0;
 	s->f_lag = MDL_F_EQ;
 	session_update(s);
 }

@@ -56,6 +56,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "model/model.h"
+
 #include "fmt.h"
 #include "param.h"
 #include "policy.h"
@@ -64,8 +66,6 @@
 
 #define STATEFILE_LINE_MAX	4096	/* longest line accepted [bytes] */
 #define STATEFILE_RESUME	"resume.state"
-
-#define DEG	(M_PI / 180.0)
 
 /* How a field's unit is checked and converted. */
 enum sf_unit {
@@ -618,7 +618,7 @@ sf_unit_factor(enum sf_unit unit, enum law_kind kind, const char *got,
 		if (strcmp(got, "rad") == 0)
 			return (0);
 		if (strcmp(got, "deg") == 0) {
-			*factor = DEG;
+			*factor = MDL_DEG;
 			return (0);
 		}
 		return (-1);
@@ -875,7 +875,7 @@ sf_check(struct sf_state *st, int *seen, char **why)
 		xasprintf(why, "u: %s", w);
 		return (-1);
 	}
-	if (!(fabs(st->df) < M_PI / 2)) {
+	if (!(fabs(st->df) < MDL_PI / 2)) {
 		xasprintf(why, "df: must lie between -90 and 90 deg");
 		return (-1);
 	}

@@ -18,10 +18,10 @@
 #include <string.h>
 #include <strings.h>
 
+#include "model/model.h"
+
 #include "units.h"
 #include "util.h"
-
-#define PI	3.14159265358979323846
 
 static const struct unit units_table[] = {
 	{ "kg",		UNIT_MASS,	 1.0 },
@@ -33,19 +33,19 @@ static const struct unit units_table[] = {
 	{ "kg*m^2",	UNIT_INERTIA,	 1.0 },
 	{ "kgm^2",	UNIT_INERTIA,	 1.0 },
 	{ "N/rad",	UNIT_STIFFNESS,	 1.0 },
-	{ "N/deg",	UNIT_STIFFNESS,	 180.0 / PI },
+	{ "N/deg",	UNIT_STIFFNESS,	 180.0 / MDL_PI },
 	{ "kN/rad",	UNIT_STIFFNESS,	 1000.0 },
-	{ "kN/deg",	UNIT_STIFFNESS,	 1000.0 * 180.0 / PI },
+	{ "kN/deg",	UNIT_STIFFNESS,	 1000.0 * 180.0 / MDL_PI },
 	{ "rad/N",	UNIT_COMPLIANCE, 1.0 },
-	{ "deg/N",	UNIT_COMPLIANCE, PI / 180.0 },
+	{ "deg/N",	UNIT_COMPLIANCE, MDL_PI / 180.0 },
 	{ "rad/kN",	UNIT_COMPLIANCE, 0.001 },
-	{ "deg/kN",	UNIT_COMPLIANCE, PI / 180.0 / 1000.0 },
+	{ "deg/kN",	UNIT_COMPLIANCE, MDL_PI / 180.0 / 1000.0 },
 	{ "m/s",	UNIT_SPEED,	 1.0 },
 	{ "km/h",	UNIT_SPEED,	 1.0 / 3.6 },
 	{ "kph",	UNIT_SPEED,	 1.0 / 3.6 },
 	{ "mph",	UNIT_SPEED,	 0.44704 },
 	{ "rad",	UNIT_ANGLE,	 1.0 },
-	{ "deg",	UNIT_ANGLE,	 PI / 180.0 },
+	{ "deg",	UNIT_ANGLE,	 MDL_PI / 180.0 },
 	{ "s",		UNIT_TIME,	 1.0 },
 	{ "ms",		UNIT_TIME,	 0.001 },
 	{ "Hz",		UNIT_FREQ,	 1.0 },

@@ -21,6 +21,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "plot.h"
 #include "util.h"
 #include "view.h"
@@ -28,7 +30,6 @@
 #define BODE_PTS	1025	/* frequencies per curve */
 #define BODE_FLO	0.1	/* band [Hz] */
 #define BODE_FHI	10.0
-#define BODE_RAD2DEG	(180.0 / 3.14159265358979323846)
 
 enum { BODE_R, BODE_AY, BODE_REF_R, BODE_REF_AY, BODE_N };
 
@@ -66,12 +67,12 @@ bode_sample(const struct session *s, const struct law *l, int phase,
 		if (freq_at(&s->veh, l, s->u, s->df, bode_f[i], &fp, why) != 0)
 			return (-1);
 		if (phase) {
-			yr[i] = fp.r_phase * BODE_RAD2DEG;
-			yay[i] = fp.ay_phase * BODE_RAD2DEG;
+			yr[i] = fp.r_phase * MDL_DEG_PER_RAD;
+			yay[i] = fp.ay_phase * MDL_DEG_PER_RAD;
 			continue;
 		}
 		rg = fp.r_gain;
-		ag = fp.ay_gain / MDL_G / BODE_RAD2DEG;
+		ag = fp.ay_gain / MDL_G / MDL_DEG_PER_RAD;
 		yr[i] = rg > 0.0 ? 20.0 * log10(rg) : NAN;
 		yay[i] = ag > 0.0 ? 20.0 * log10(ag) : NAN;
 	}
@@ -146,8 +147,8 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 		spec.note = note;
 	} else if (s->ro_ok && phase) {
 		snprintf(note, sizeof note, "lag at %g Hz: r %.1f, Ay %.1f deg",
-		    s->ro.f_lag, s->ro.lag_r * BODE_RAD2DEG,
-		    s->ro.lag_Ay * BODE_RAD2DEG);
+		    s->ro.f_lag, s->ro.lag_r * MDL_DEG_PER_RAD,
+		    s->ro.lag_Ay * MDL_DEG_PER_RAD);
 		spec.note = note;
 	} else if (!phase)
 		spec.note = "r/df in 1/s, Ay/df in g/deg";

@@ -18,12 +18,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model/model.h"
+
 #include "plot.h"
 #include "util.h"
 #include "view.h"
 
 #define PLOT_PTS	1025	/* samples per curve, at most */
-#define RAD2DEG		(180.0 / 3.14159265358979323846)
 #define VIEW_PLOT_GAP	2	/* blank columns between a plot and the next pane */
 
 enum { CURVE_NOW, CURVE_REF, CURVE_PIN, CURVE_N };
@@ -77,7 +78,7 @@ plot_sample(const struct resp *r, enum resp_var var, double dt, size_t n,
 	if (var == RESP_R) {
 		resp_grid(r, dt, n, NULL, y, NULL);
 		for (i = 0; i < n; i++)
-			y[i] *= RAD2DEG;
+			y[i] *= MDL_DEG_PER_RAD;
 	} else {
 		resp_grid(r, dt, n, NULL, NULL, y);
 		for (i = 0; i < n; i++)
@@ -271,7 +272,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	 */
 	if (s->ro_ok && var == RESP_R && s->ro.r_ss.none == NULL) {
 		spec.nhlines = 1;
-		spec.hline[0] = s->ro.r_ss.value * RAD2DEG;
+		spec.hline[0] = s->ro.r_ss.value * MDL_DEG_PER_RAD;
 		spec.hlabel[0] = "";
 	} else if (s->ro_ok && var == RESP_AY && s->ro.Ay_ss.none == NULL) {
 		spec.nhlines = 1;
