@@ -132,15 +132,6 @@ fmt_none(const char *reason)
 	return (s);
 }
 
-/* An optional model value, scaled by mul into unit. */
-char *
-fmt_opt(const struct mdl_opt *o, double mul, const char *unit)
-{
-	if (o->none != NULL)
-		return (fmt_none(o->none));
-	return (fmt_value(o->value * mul, unit));
-}
-
 /* Length of the valid UTF-8 sequence at s (at most n bytes), or 0. */
 static size_t
 fmt_utf8_len(const unsigned char *s, size_t n)

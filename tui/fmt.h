@@ -37,8 +37,6 @@ char		*fmt_value(double v, const char *unit);
 /* The same to 4 significant digits with zeros kept (fmt_num_sig). */
 char		*fmt_value_sig(double v, const char *unit);
 char		*fmt_none(const char *reason);
-/* An optional value scaled by mul into unit: the two cases above. */
-char		*fmt_opt(const struct mdl_opt *, double mul, const char *unit);
 /*
  * A printable, allocated copy of n bytes of s for messages: control
  * characters, backslashes and bytes that are not valid UTF-8 become \xHH

@@ -124,12 +124,6 @@ signals_init(void)
 	sigaction(SIGPIPE, &sa, NULL);
 }
 
-int
-signals_pending(void)
-{
-	return (signals_got);
-}
-
 /* Write a message to stderr, ignoring errors: the terminal may be gone. */
 static void
 signals_say(const char *what, const char *fmt, const char *arg)

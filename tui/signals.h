@@ -22,8 +22,6 @@
 
 /* Install the line-mode handlers; SIGPIPE is ignored. */
 void	signals_init(void);
-/* The signal number waiting to be handled, or 0. */
-int	signals_pending(void);
 /*
  * If a SIGHUP or SIGTERM arrived: restore the terminal (fatal_cleanup,
  * then the terminal modes signals_init() found), save s to the resume
