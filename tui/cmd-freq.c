@@ -148,152 +148,213 @@ freq_unstable(struct out *out, const struct session *s,
 		out_printf(out, "does not settle.\n");
 }
 
+/* A frequency response: the band, and where its columns and plots are. */
+struct freq_band {
+	double		 lo, hi;	/* the band [Hz]; lo == hi: one point */
+	int		 n;		/* points, log spaced */
+	size_t		 c0[DATASET_MAX_LAWS];	/* first column of each law */
+	int		 pg, pp;	/* the gain and phase panels */
+};
+
+/* Read F, or FROM TO [N], and an optional frequency unit. */
+static int
+freq_parse(const struct calc_opts *o, struct freq_band *fb, char **cause)
+{
+	const struct unit *un = NULL;
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	int npos = o->npos;
+
+	fb->lo = FREQ_LO;
+	fb->hi = FREQ_HI;
+	fb->n = FREQ_N;
+	if (npos > 0 && (un = units_find(UNIT_FREQ, o->pos[npos - 1])) != NULL)
+		npos--;
+	if (npos > 3) {
+		xasprintf(cause, "too many arguments; usage: %s %s",
+		    cmd_freq_entry.name, cmd_freq_entry.usage);
+		return (-1);
+	}
+	if (npos >= 1 && calc_number(o->pos[0], &fb->lo, npos == 1 ? "F" :
+	    "FROM", cause) != 0)
+		return (-1);
+	if (npos >= 2 && calc_number(o->pos[1], &fb->hi, "TO", cause) != 0)
+		return (-1);
+	if (npos == 3 && (fb->n = calc_count(o->pos[2], 2, FREQ_NMAX, "N",
+	    cause)) < 0)
+		return (-1);
+	if (un != NULL && npos >= 1) {
+		fb->lo *= un->si;
+		fb->hi *= un->si;
+	}
+	if (npos == 1) {
+		fb->hi = fb->lo;
+		fb->n = 1;
+	}
+	if (!(fb->lo > 0 && fb->lo <= FREQ_FMAX && fb->hi > 0 &&
+	    fb->hi <= FREQ_FMAX)) {
+		xasprintf(cause, "frequencies must be above 0 and at most %g Hz "
+		    "(got %s)", FREQ_FMAX, fmt_num(b1, fb->lo > 0 &&
+		    fb->lo <= FREQ_FMAX ? fb->hi : fb->lo));
+		return (-1);
+	}
+	if (fb->n > 1 && !(fb->lo < fb->hi)) {
+		xasprintf(cause, "FROM must be below TO (got %s to %s Hz)",
+		    fmt_num(b1, fb->lo), fmt_num(b2, fb->hi));
+		return (-1);
+	}
+	return (0);
+}
+
+/* The response's dataset: f and six columns for every law. */
+static struct dataset *
+freq_new(const struct session *s, const struct calc_opts *o,
+    struct freq_band *fb)
+{
+	struct dataset *ds;
+	char title[256], name[96], label[96], b1[FMT_NUMLEN], b2[FMT_NUMLEN],
+	    b3[FMT_NUMLEN];
+	int j, l;
+
+	if (fb->n == 1)
+		snprintf(title, sizeof title, "frequency response at %s Hz: "
+		    "law %s, u = %s m/s", fmt_num(b1, fb->lo), o->lawname[0],
+		    fmt_num(b2, s->u));
+	else
+		snprintf(title, sizeof title, "frequency response, %s to %s Hz:"
+		    " law %s, u = %s m/s", fmt_num(b1, fb->lo),
+		    fmt_num(b2, fb->hi), o->lawname[0], fmt_num(b3, s->u));
+	ds = dataset_new(DATASET_FREQ, (size_t)fb->n, s, title);
+	ds->xcol = dataset_add(ds, "f", "Hz", "f");
+	for (l = 0; l < o->nlaw; l++) {
+		fb->c0[l] = ds->ncol;
+		for (j = 0; j < FREQ_NCOL; j++) {
+			calc_colname(name, sizeof name, freq_cols[j].name,
+			    l == 0 ? NULL : o->lawname[l]);
+			snprintf(label, sizeof label, "%s/df %s",
+			    j < 3 ? "r" : "Ay", o->lawname[l]);
+			dataset_add(ds, name, freq_cols[j].unit, label);
+		}
+	}
+	return (ds);
+}
+
+/* Compute every point for every law, and add the gain and phase panels. */
+static int
+freq_fill(struct dataset *ds, const struct session *s,
+    const struct calc_opts *o, struct freq_band *fb, char **cause)
+{
+	struct freq_point fp;
+	const char *why;
+	char b1[FMT_NUMLEN];
+	double f, *fv;
+	size_t i;
+	int l;
+
+	fv = dataset_col(ds, ds->xcol);
+	for (i = 0; i < (size_t)fb->n; i++) {
+		f = fb->n == 1 ? fb->lo : fb->lo * pow(fb->hi / fb->lo,
+		    (double)i / (fb->n - 1));
+		fv[i] = f;
+		for (l = 0; l < o->nlaw; l++) {
+			if (freq_at(&s->veh, &o->law[l], s->u, s->df, f, &fp,
+			    &why) != 0) {
+				xasprintf(cause, "law %s at %s Hz: %s",
+				    o->lawname[l], fmt_num(b1, f), why);
+				return (-1);
+			}
+			freq_store(ds, fb->c0[l], i, &fp);
+		}
+	}
+	fb->pg = dataset_add_panel(ds, "gain [dB]", 1);
+	fb->pp = dataset_add_panel(ds, "phase [deg]", 1);
+	for (l = 0; l < o->nlaw; l++) {
+		freq_unwrap(ds->col[fb->c0[l] + 2].v, ds->n);
+		freq_unwrap(ds->col[fb->c0[l] + 5].v, ds->n);
+		dataset_panel_add(ds, fb->pg, fb->c0[l] + 1);
+		dataset_panel_add(ds, fb->pg, fb->c0[l] + 4);
+		dataset_panel_add(ds, fb->pp, fb->c0[l] + 2);
+		dataset_panel_add(ds, fb->pp, fb->c0[l] + 5);
+	}
+	return (0);
+}
+
+/* Print the response at one frequency: a row per law. */
+static void
+freq_point_table(struct out *out, const struct dataset *ds,
+    const struct calc_opts *o, const struct freq_band *fb)
+{
+	char c[FREQ_NCOL][FMT_NUMLEN];
+	int j, l, lw;
+
+	/* 76 columns, more only for a law name over 18 characters */
+	for (l = 0, lw = 18; l < o->nlaw; l++)
+		if ((int)strlen(o->lawname[l]) > lw)
+			lw = (int)strlen(o->lawname[l]);
+	out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "law",
+	    "r/df", "r/df", "r phase", "Ay/df", "Ay/df", "Ay phase");
+	out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "",
+	    "[1/s]", "[dB]", "[deg]", "[g/deg]", "[dB]", "[deg]");
+	for (l = 0; l < o->nlaw; l++) {
+		for (j = 0; j < FREQ_NCOL; j++)
+			fmt_num(c[j], ds->col[fb->c0[l] + (size_t)j].v[0]);
+		out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n",
+		    lw, o->lawname[l], c[0], c[1], c[2], c[3], c[4],
+		    c[5]);
+	}
+	out_printf(out, "  phase below 0 is a lag behind the steer\n");
+}
+
+/* Print the response: the point's row, or each law's table and plots. */
+static int
+freq_print(struct out *out, const struct session *s,
+    const struct calc_opts *o, const struct dataset *ds,
+    const struct freq_band *fb, char **cause)
+{
+	int j, l;
+
+	out_printf(out, "%s\n", ds->title);
+	for (l = 0; l < o->nlaw; l++)
+		freq_unstable(out, s, &o->law[l], o->lawname[l]);
+	if (fb->n == 1) {
+		freq_point_table(out, ds, o, fb);
+		return (0);
+	}
+	for (l = 0; l < o->nlaw; l++) {
+		if (o->nlaw > 1)
+			out_printf(out, "law %s\n", o->lawname[l]);
+		freq_table(out, ds, fb->c0[l]);
+	}
+	for (j = 0; !o->noplot && j < 2; j++) {
+		if (calc_plot(ds, j == 0 ? fb->pg : fb->pp, o, out, NULL, 0,
+		    j == 0 ? "gain: dB of r/df [1/s] and Ay/df [g/deg]" :
+		    "phase below 0 is a lag behind the steer", cause) != 0)
+			return (-1);
+	}
+	return (0);
+}
+
 /* Compute, print and keep a frequency response. */
 static enum cmd_retval
 cmd_freq_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
 	struct calc_opts o;
-	struct freq_point fp;
+	struct freq_band fb;
 	struct dataset *ds;
-	const struct unit *un = NULL;
-	const char *why;
-	char title[256], name[96], label[96], b1[FMT_NUMLEN], b2[FMT_NUMLEN],
-	    b3[FMT_NUMLEN];
-	double lo = FREQ_LO, hi = FREQ_HI, f, *fv;
-	size_t i, c0[DATASET_MAX_LAWS];
-	int npos, n = FREQ_N, j, l, lw, pg, pp;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS, &o,
 	    cause) != 0)
 		return (CMD_ERROR);
-	npos = o.npos;
-	if (npos > 0 && (un = units_find(UNIT_FREQ, o.pos[npos - 1])) != NULL)
-		npos--;
-	if (npos > 3) {
-		xasprintf(cause, "too many arguments; usage: %s %s",
-		    cmd_freq_entry.name, cmd_freq_entry.usage);
-		goto fail;
+	if (freq_parse(&o, &fb, cause) != 0) {
+		calc_opts_free(&o);
+		return (CMD_ERROR);
 	}
-	if (npos >= 1 && calc_number(o.pos[0], &lo, npos == 1 ? "F" :
-	    "FROM", cause) != 0)
-		goto fail;
-	if (npos >= 2 && calc_number(o.pos[1], &hi, "TO", cause) != 0)
-		goto fail;
-	if (npos == 3 && (n = calc_count(o.pos[2], 2, FREQ_NMAX, "N",
-	    cause)) < 0)
-		goto fail;
-	if (un != NULL && npos >= 1) {
-		lo *= un->si;
-		hi *= un->si;
+	ds = freq_new(s, &o, &fb);
+	if (freq_fill(ds, s, &o, &fb, cause) != 0 ||
+	    freq_print(out, s, &o, ds, &fb, cause) != 0) {
+		dataset_free(ds);
+		calc_opts_free(&o);
+		return (CMD_ERROR);
 	}
-	if (npos == 1) {
-		hi = lo;
-		n = 1;
-	}
-	if (!(lo > 0 && lo <= FREQ_FMAX && hi > 0 && hi <= FREQ_FMAX)) {
-		xasprintf(cause, "frequencies must be above 0 and at most %g Hz "
-		    "(got %s)", FREQ_FMAX, fmt_num(b1, lo > 0 && lo <= FREQ_FMAX ?
-		    hi : lo));
-		goto fail;
-	}
-	if (n > 1 && !(lo < hi)) {
-		xasprintf(cause, "FROM must be below TO (got %s to %s Hz)",
-		    fmt_num(b1, lo), fmt_num(b2, hi));
-		goto fail;
-	}
-
-	if (n == 1)
-		snprintf(title, sizeof title, "frequency response at %s Hz: "
-		    "law %s, u = %s m/s", fmt_num(b1, lo), o.lawname[0],
-		    fmt_num(b2, s->u));
-	else
-		snprintf(title, sizeof title, "frequency response, %s to %s Hz:"
-		    " law %s, u = %s m/s", fmt_num(b1, lo), fmt_num(b2, hi),
-		    o.lawname[0], fmt_num(b3, s->u));
-	ds = dataset_new(DATASET_FREQ, (size_t)n, s, title);
-	ds->xcol = dataset_add(ds, "f", "Hz", "f");
-	fv = dataset_col(ds, ds->xcol);
-	for (l = 0; l < o.nlaw; l++) {
-		c0[l] = ds->ncol;
-		for (j = 0; j < FREQ_NCOL; j++) {
-			calc_colname(name, sizeof name, freq_cols[j].name,
-			    l == 0 ? NULL : o.lawname[l]);
-			snprintf(label, sizeof label, "%s/df %s",
-			    j < 3 ? "r" : "Ay", o.lawname[l]);
-			dataset_add(ds, name, freq_cols[j].unit, label);
-		}
-	}
-	for (i = 0; i < (size_t)n; i++) {
-		f = n == 1 ? lo : lo * pow(hi / lo, (double)i / (n - 1));
-		fv[i] = f;
-		for (l = 0; l < o.nlaw; l++) {
-			if (freq_at(&s->veh, &o.law[l], s->u, s->df, f, &fp,
-			    &why) != 0) {
-				xasprintf(cause, "law %s at %s Hz: %s",
-				    o.lawname[l], fmt_num(b1, f), why);
-				dataset_free(ds);
-				goto fail;
-			}
-			freq_store(ds, c0[l], i, &fp);
-		}
-	}
-	for (l = 0; l < o.nlaw; l++) {
-		freq_unwrap(ds->col[c0[l] + 2].v, ds->n);
-		freq_unwrap(ds->col[c0[l] + 5].v, ds->n);
-	}
-	pg = dataset_add_panel(ds, "gain [dB]", 1);
-	pp = dataset_add_panel(ds, "phase [deg]", 1);
-	for (l = 0; l < o.nlaw; l++) {
-		dataset_panel_add(ds, pg, c0[l] + 1);
-		dataset_panel_add(ds, pg, c0[l] + 4);
-		dataset_panel_add(ds, pp, c0[l] + 2);
-		dataset_panel_add(ds, pp, c0[l] + 5);
-	}
-
-	out_printf(out, "%s\n", title);
-	for (l = 0; l < o.nlaw; l++)
-		freq_unstable(out, s, &o.law[l], o.lawname[l]);
-	if (n == 1) {
-		/* 76 columns, more only for a law name over 18 characters */
-		for (l = 0, lw = 18; l < o.nlaw; l++)
-			if ((int)strlen(o.lawname[l]) > lw)
-				lw = (int)strlen(o.lawname[l]);
-		out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "law",
-		    "r/df", "r/df", "r phase", "Ay/df", "Ay/df", "Ay phase");
-		out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "",
-		    "[1/s]", "[dB]", "[deg]", "[g/deg]", "[dB]", "[deg]");
-		for (l = 0; l < o.nlaw; l++) {
-			char c[FREQ_NCOL][FMT_NUMLEN];
-
-			for (j = 0; j < FREQ_NCOL; j++)
-				fmt_num(c[j], ds->col[c0[l] + (size_t)j].v[0]);
-			out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n",
-			    lw, o.lawname[l], c[0], c[1], c[2], c[3], c[4],
-			    c[5]);
-		}
-		out_printf(out, "  phase below 0 is a lag behind the steer\n");
-	} else {
-		for (l = 0; l < o.nlaw; l++) {
-			if (o.nlaw > 1)
-				out_printf(out, "law %s\n", o.lawname[l]);
-			freq_table(out, ds, c0[l]);
-		}
-		for (j = 0; !o.noplot && j < 2; j++) {
-			if (calc_plot(ds, j == 0 ? pg : pp, &o, out, NULL, 0,
-			    j == 0 ? "gain: dB of r/df [1/s] and Ay/df [g/deg]"
-			    : "phase below 0 is a lag behind the steer",
-			    cause) != 0) {
-				dataset_free(ds);
-				goto fail;
-			}
-		}
-	}
-	dataset_retitle(ds, o.title);
-	dataset_keep(s, ds);
-	calc_opts_free(&o);
-	return (CMD_OK);
-fail:
-	calc_opts_free(&o);
-	return (CMD_ERROR);
+	return (calc_finish(s, ds, -1, &o, out, cause));
 }

@@ -251,10 +251,7 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 		}
 		step_metrics(out, v, &o, m);
 	}
-	dataset_retitle(ds, o.title);
-	dataset_keep(s, ds);
-	calc_opts_free(&o);
-	return (CMD_OK);
+	return (calc_finish(s, ds, -1, &o, out, cause));
 fail:
 	calc_opts_free(&o);
 	return (CMD_ERROR);

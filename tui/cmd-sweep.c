@@ -67,7 +67,7 @@ sweep_colfind(const char *s)
 static int
 sweep_parse_series(const char *s, int *cols, char **cause)
 {
-	char *copy, *p, *next, *q;
+	char *copy, *p, *next;
 	int n = 0, c;
 
 	copy = xstrdup(s);
@@ -75,11 +75,8 @@ sweep_parse_series(const char *s, int *cols, char **cause)
 		if ((next = strchr(p, ',')) != NULL)
 			*next++ = '\0';
 		if ((c = sweep_colfind(p)) < 0) {
-			q = fmt_escape(p, strlen(p) > 40 ? 40 : strlen(p));
-			xasprintf(cause, "unknown column '%s'; allowed are k, "
-			    "t*, t90_r, t90_Ay, r_ss, Ay_ss", q);
-			free(q);
-			n = -1;
+			n = calc_bad(cause, "unknown column ", p, "; allowed "
+			    "are k, t*, t90_r, t90_Ay, r_ss, Ay_ss");
 			break;
 		}
 		if (n == SWEEP_NCOL)
@@ -115,7 +112,7 @@ sweep_store(double *v, const struct mdl_opt *m, double scale,
 /* Print the table of the session's law: names, then units, then rows. */
 static void
 sweep_table(struct out *out, const struct dataset *ds, size_t c0,
-    const char **why)
+    const char *const *why)
 {
 	char buf[FMT_NUMLEN], unit[32];
 	const struct dataset_col *xc = &ds->col[ds->xcol];
@@ -171,173 +168,221 @@ sweep_compare(struct out *out, const struct dataset *ds,
 	}
 }
 
+/* A sweep: what it runs over, and the columns it computed. */
+struct sweep {
+	const char	*var;		/* "df" or "u" */
+	int		 byu;		/* over the speed, else the steer */
+	double		 from, to;	/* the range [m/s or rad] */
+	int		 n;		/* points */
+	int		 cols[SWEEP_NCOL];	/* the plotted columns */
+	int		 ncols;
+	size_t		 c0[DATASET_MAX_LAWS];	/* first column of each law */
+	const char	*none[DATASET_MAX_LAWS][SWEEP_NCOL];	/* why not */
+};
+
+/* Read the sweep's variable, range, count, unit and --plot columns. */
+static int
+sweep_parse(const struct calc_opts *o, struct sweep *sw, char **cause)
+{
+	const struct unit *un;
+	const char *why;
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+
+	if (o->npos < 4 || o->npos > 5) {
+		xasprintf(cause, "expected df or u, FROM, TO, N and an "
+		    "optional unit; usage: %s %s", cmd_sweep_entry.name,
+		    cmd_sweep_entry.usage);
+		return (-1);
+	}
+	sw->var = o->pos[0];
+	if (strcmp(sw->var, "u") == 0)
+		sw->byu = 1;
+	else if (strcmp(sw->var, "df") == 0)
+		sw->byu = 0;
+	else
+		return (calc_bad(cause, "cannot sweep ", sw->var,
+		    "; allowed are df and u"));
+	if (calc_number(o->pos[1], &sw->from, "sweep FROM", cause) != 0 ||
+	    calc_number(o->pos[2], &sw->to, "sweep TO", cause) != 0 ||
+	    (sw->n = calc_count(o->pos[3], 2, SWEEP_NMAX, "sweep N",
+	    cause)) < 0)
+		return (-1);
+	if ((un = calc_unit(sw->byu ? UNIT_SPEED : UNIT_ANGLE,
+	    o->npos == 5 ? o->pos[4] : sw->byu ? "m/s" : "deg", sw->var,
+	    cause)) == NULL)
+		return (-1);
+	if (!(sw->from < sw->to)) {
+		xasprintf(cause, "sweep FROM must be below TO (got %s to %s)",
+		    fmt_num(b1, sw->from), fmt_num(b2, sw->to));
+		return (-1);
+	}
+	sw->from *= un->si;
+	sw->to *= un->si;
+	if (sw->byu && veh_validate_speed(sw->from, &why) != 0) {
+		xasprintf(cause, "sweep u from %s m/s: %s",
+		    fmt_num(b1, sw->from), why);
+		return (-1);
+	}
+	sw->ncols = 1;
+	sw->cols[0] = sw->byu ? 0 : 2;	/* k against u; t90_r against df */
+	if (o->series != NULL &&
+	    (sw->ncols = sweep_parse_series(o->series, sw->cols, cause)) < 0)
+		return (-1);
+	if (sw->ncols * o->nlaw > PLOT_MAX_SERIES) {
+		xasprintf(cause, "--plot: %d columns for %d laws make more "
+		    "than %d curves", sw->ncols, o->nlaw, PLOT_MAX_SERIES);
+		return (-1);
+	}
+	return (0);
+}
+
+/* The sweep's dataset: the x column and six columns for every law. */
+static struct dataset *
+sweep_new(const struct session *s, const struct calc_opts *o,
+    struct sweep *sw)
+{
+	struct dataset *ds;
+	char title[256], name[96], label[96], b1[FMT_NUMLEN],
+	    b2[FMT_NUMLEN], b3[FMT_NUMLEN];
+	double show = sw->byu ? 1 : MDL_DEG;	/* SI per shown unit */
+	int j, l;
+
+	snprintf(title, sizeof title, "sweep of %s from %s to %s %s: law %s, "
+	    "%s = %s %s", sw->var, fmt_num(b1, sw->from / show),
+	    fmt_num(b2, sw->to / show), sw->byu ? "m/s" : "deg",
+	    o->lawname[0], sw->byu ? "df" : "u",
+	    fmt_num(b3, sw->byu ? s->df / MDL_DEG : s->u),
+	    sw->byu ? "deg" : "m/s");
+	ds = dataset_new(DATASET_SWEEP, (size_t)sw->n, s, title);
+	ds->xcol = dataset_add(ds, sw->var, sw->byu ? "m/s" : "deg", sw->var);
+	for (l = 0; l < o->nlaw; l++) {
+		sw->c0[l] = ds->ncol;
+		for (j = 0; j < SWEEP_NCOL; j++) {
+			calc_colname(name, sizeof name, sweep_cols[j].name,
+			    l == 0 ? NULL : o->lawname[l]);
+			snprintf(label, sizeof label, "%s%s%s",
+			    sw->ncols > 1 ? sweep_cols[j].name : "",
+			    sw->ncols > 1 ? ", " : "", o->lawname[l]);
+			dataset_add(ds, name, sweep_cols[j].unit, label);
+			sw->none[l][j] = NULL;
+		}
+	}
+	return (ds);
+}
+
+/* Compute every row of the sweep for every law. */
+static int
+sweep_fill(struct dataset *ds, const struct session *s,
+    const struct calc_opts *o, struct sweep *sw, char **cause)
+{
+	struct mdl_readouts ro;
+	const char *why;
+	char b1[FMT_NUMLEN];
+	double x, u, df, *xv, v[SWEEP_NCOL];
+	size_t i;
+	int j, l;
+
+	xv = dataset_col(ds, ds->xcol);
+	for (i = 0; i < (size_t)sw->n; i++) {
+		x = sw->from + (sw->to - sw->from) * (double)i /
+		    (double)(sw->n - 1);
+		xv[i] = sw->byu ? x : x / MDL_DEG;
+		u = sw->byu ? x : s->u;
+		df = sw->byu ? s->df : x;
+		for (l = 0; l < o->nlaw; l++) {
+			if (mdl_update(&s->veh, &o->law[l], u, df, &ro,
+			    &why) != 0) {
+				xasprintf(cause, "law %s at %s = %s %s: %s",
+				    o->lawname[l], sw->var, fmt_num(b1, xv[i]),
+				    sw->byu ? "m/s" : "deg", why);
+				return (-1);
+			}
+			v[0] = ro.k;
+			sweep_store(&v[1], &ro.tstar, 1, &sw->none[l][1]);
+			sweep_store(&v[2], &ro.t90_r, 1, &sw->none[l][2]);
+			sweep_store(&v[3], &ro.t90_Ay, 1, &sw->none[l][3]);
+			sweep_store(&v[4], &ro.r_ss, sweep_cols[4].scale,
+			    &sw->none[l][4]);
+			sweep_store(&v[5], &ro.Ay_ss, sweep_cols[5].scale,
+			    &sw->none[l][5]);
+			for (j = 0; j < SWEEP_NCOL; j++)
+				ds->col[sw->c0[l] + (size_t)j].v[i] = v[j];
+		}
+	}
+	return (0);
+}
+
+/* Add the panel of the plotted columns of every law; its index. */
+static int
+sweep_panel(struct dataset *ds, const struct calc_opts *o,
+    const struct sweep *sw)
+{
+	char ylabel[64];
+	int j, l, p;
+
+	if (sw->ncols == 1)
+		snprintf(ylabel, sizeof ylabel, "%s [%s]",
+		    sweep_cols[sw->cols[0]].name,
+		    sweep_cols[sw->cols[0]].unit);
+	else
+		snprintf(ylabel, sizeof ylabel, "[%s]",
+		    sweep_cols[sw->cols[0]].unit);
+	p = dataset_add_panel(ds, ylabel, 0);
+	for (l = 0; l < o->nlaw; l++) {
+		for (j = 0; j < sw->ncols; j++)
+			dataset_panel_add(ds, p, sw->c0[l] +
+			    (size_t)sw->cols[j]);
+	}
+	return (p);
+}
+
+/* Print the session law's table, then the plotted columns by law. */
+static void
+sweep_print(struct out *out, const struct dataset *ds,
+    const struct calc_opts *o, const struct sweep *sw, int p)
+{
+	int j, l;
+
+	out_printf(out, "%s\n", ds->title);
+	sweep_table(out, ds, sw->c0[0], sw->none[0]);
+	if (o->nlaw == 1)
+		return;
+	out_printf(out, "\nby law:\n");
+	sweep_compare(out, ds, &ds->panel[p]);
+	for (l = 1; l < o->nlaw; l++) {
+		for (j = 0; j < sw->ncols; j++) {
+			if (sw->none[l][sw->cols[j]] != NULL)
+				out_printf(out, "  %s.%s none: %s\n",
+				    sweep_cols[sw->cols[j]].name,
+				    o->lawname[l], sw->none[l][sw->cols[j]]);
+		}
+	}
+}
+
 /* Compute, print and keep a sweep. */
 static enum cmd_retval
 cmd_sweep_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
 	struct calc_opts o;
-	struct mdl_readouts ro;
+	struct sweep sw;
 	struct dataset *ds;
-	const struct unit *un;
-	const char *why, *none[DATASET_MAX_LAWS][SWEEP_NCOL], *var;
-	char title[256], name[96], label[96], ylabel[64], b1[FMT_NUMLEN],
-	    b2[FMT_NUMLEN], b3[FMT_NUMLEN];
-	double from, to, x, u, df, *xv, v[SWEEP_NCOL], lo, hi;
-	size_t i, c0[DATASET_MAX_LAWS];
-	int n, byu, j, l, p, cols[SWEEP_NCOL], ncols;
+	int p;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
 	    CALC_OPT_SERIES, &o, cause) != 0)
 		return (CMD_ERROR);
-	if (o.npos < 4 || o.npos > 5) {
-		xasprintf(cause, "expected df or u, FROM, TO, N and an "
-		    "optional unit; usage: %s %s", cmd_sweep_entry.name,
-		    cmd_sweep_entry.usage);
-		goto fail;
+	if (sweep_parse(&o, &sw, cause) != 0) {
+		calc_opts_free(&o);
+		return (CMD_ERROR);
 	}
-	var = o.pos[0];
-	if (strcmp(var, "u") == 0)
-		byu = 1;
-	else if (strcmp(var, "df") == 0)
-		byu = 0;
-	else {
-		char *q = fmt_escape(var, strlen(var) > 40 ? 40 : strlen(var));
-
-		xasprintf(cause, "cannot sweep '%s'; allowed are df and u", q);
-		free(q);
-		goto fail;
-	}
-	if (calc_number(o.pos[1], &from, "sweep FROM", cause) != 0 ||
-	    calc_number(o.pos[2], &to, "sweep TO", cause) != 0 ||
-	    (n = calc_count(o.pos[3], 2, SWEEP_NMAX, "sweep N", cause)) < 0)
-		goto fail;
-	un = units_find(byu ? UNIT_SPEED : UNIT_ANGLE,
-	    o.npos == 5 ? o.pos[4] : byu ? "m/s" : "deg");
-	if (un == NULL) {
-		char *list = units_list(byu ? UNIT_SPEED : UNIT_ANGLE);
-		char *q = fmt_escape(o.pos[4], strlen(o.pos[4]) > 40 ? 40 :
-		    strlen(o.pos[4]));
-
-		xasprintf(cause, "unknown unit '%s' for %s; allowed are %s",
-		    q, var, list);
-		free(list);
-		free(q);
-		goto fail;
-	}
-	if (!(from < to)) {
-		xasprintf(cause, "sweep FROM must be below TO (got %s to %s)",
-		    fmt_num(b1, from), fmt_num(b2, to));
-		goto fail;
-	}
-	from *= un->si;
-	to *= un->si;
-	if (byu) {
-		if (veh_validate_speed(from, &why) != 0) {
-			xasprintf(cause, "sweep u from %s m/s: %s",
-			    fmt_num(b1, from), why);
-			goto fail;
-		}
-		lo = from;
-		hi = to;
-	} else {
-		lo = from / MDL_DEG;
-		hi = to / MDL_DEG;
-	}
-	ncols = 1;
-	cols[0] = byu ? 0 : 2;	/* k against u; t90_r against df */
-	if (o.series != NULL &&
-	    (ncols = sweep_parse_series(o.series, cols, cause)) < 0)
-		goto fail;
-	if (ncols * o.nlaw > PLOT_MAX_SERIES) {
-		xasprintf(cause, "--plot: %d columns for %d laws make more "
-		    "than %d curves", ncols, o.nlaw, PLOT_MAX_SERIES);
-		goto fail;
-	}
-
-	snprintf(title, sizeof title, "sweep of %s from %s to %s %s: law %s, "
-	    "%s = %s %s", var, fmt_num(b1, lo), fmt_num(b2, hi),
-	    byu ? "m/s" : "deg", o.lawname[0], byu ? "df" : "u",
-	    fmt_num(b3, byu ? s->df / MDL_DEG : s->u), byu ? "deg" : "m/s");
-	ds = dataset_new(DATASET_SWEEP, (size_t)n, s, title);
-	ds->xcol = dataset_add(ds, var, byu ? "m/s" : "deg", var);
-	xv = dataset_col(ds, ds->xcol);
-	for (l = 0; l < o.nlaw; l++) {
-		c0[l] = ds->ncol;
-		for (j = 0; j < SWEEP_NCOL; j++) {
-			calc_colname(name, sizeof name, sweep_cols[j].name,
-			    l == 0 ? NULL : o.lawname[l]);
-			snprintf(label, sizeof label, "%s%s%s",
-			    ncols > 1 ? sweep_cols[j].name : "",
-			    ncols > 1 ? ", " : "", o.lawname[l]);
-			dataset_add(ds, name, sweep_cols[j].unit, label);
-			none[l][j] = NULL;
-		}
-	}
-
-	for (i = 0; i < (size_t)n; i++) {
-		x = from + (to - from) * (double)i / (double)(n - 1);
-		xv[i] = byu ? x : x / MDL_DEG;
-		u = byu ? x : s->u;
-		df = byu ? s->df : x;
-		for (l = 0; l < o.nlaw; l++) {
-			if (mdl_update(&s->veh, &o.law[l], u, df, &ro,
-			    &why) != 0) {
-				xasprintf(cause, "law %s at %s = %s %s: %s",
-				    o.lawname[l], var, fmt_num(b1, xv[i]),
-				    byu ? "m/s" : "deg", why);
-				dataset_free(ds);
-				goto fail;
-			}
-			v[0] = ro.k;
-			sweep_store(&v[1], &ro.tstar, 1, &none[l][1]);
-			sweep_store(&v[2], &ro.t90_r, 1, &none[l][2]);
-			sweep_store(&v[3], &ro.t90_Ay, 1, &none[l][3]);
-			sweep_store(&v[4], &ro.r_ss, sweep_cols[4].scale,
-			    &none[l][4]);
-			sweep_store(&v[5], &ro.Ay_ss, sweep_cols[5].scale,
-			    &none[l][5]);
-			for (j = 0; j < SWEEP_NCOL; j++)
-				ds->col[c0[l] + (size_t)j].v[i] = v[j];
-		}
-	}
-
-	if (ncols == 1)
-		snprintf(ylabel, sizeof ylabel, "%s [%s]",
-		    sweep_cols[cols[0]].name, sweep_cols[cols[0]].unit);
-	else
-		snprintf(ylabel, sizeof ylabel, "[%s]",
-		    sweep_cols[cols[0]].unit);
-	p = dataset_add_panel(ds, ylabel, 0);
-	for (l = 0; l < o.nlaw; l++) {
-		for (j = 0; j < ncols; j++)
-			dataset_panel_add(ds, p, c0[l] + (size_t)cols[j]);
-	}
-
-	out_printf(out, "%s\n", title);
-	sweep_table(out, ds, c0[0], none[0]);
-	if (o.nlaw > 1) {
-		out_printf(out, "\nby law:\n");
-		sweep_compare(out, ds, &ds->panel[p]);
-		for (l = 1; l < o.nlaw; l++) {
-			for (j = 0; j < ncols; j++) {
-				if (none[l][cols[j]] != NULL)
-					out_printf(out, "  %s.%s none: %s\n",
-					    sweep_cols[cols[j]].name,
-					    o.lawname[l], none[l][cols[j]]);
-			}
-		}
-	}
-	if (!o.noplot && calc_plot(ds, p, &o, out, NULL, 0, NULL,
-	    cause) != 0) {
+	ds = sweep_new(s, &o, &sw);
+	if (sweep_fill(ds, s, &o, &sw, cause) != 0) {
 		dataset_free(ds);
-		goto fail;
+		calc_opts_free(&o);
+		return (CMD_ERROR);
 	}
-	dataset_retitle(ds, o.title);
-	dataset_keep(s, ds);
-	calc_opts_free(&o);
-	return (CMD_OK);
-fail:
-	calc_opts_free(&o);
-	return (CMD_ERROR);
+	p = sweep_panel(ds, &o, &sw);
+	sweep_print(out, ds, &o, &sw, p);
+	return (calc_finish(s, ds, p, &o, out, cause));
 }

@@ -281,126 +281,130 @@ test_steer_short(struct out *out, const struct session *s,
 		    "approaches (df - dr)/K = %s.\n", fmt_num(b1, net / K));
 }
 
-/* Run, print and keep a virtual test. */
-static enum cmd_retval
-cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
-    char **cause)
-{
-	struct calc_opts o;
-	struct vtest_result *res, short1;
-	struct dataset *ds;
-	const struct unit *un;
-	const char *why, *firstwhy = NULL;
-	char title[256], name[96], ylabel[64], b1[FMT_NUMLEN], *q;
-	double arg, aymax, lo, hi;
-	size_t c0[DATASET_MAX_LAWS];
-	int t, j, l, p, col;
+/* A test as asked for: the procedure, its value and the plotted column. */
+struct test_spec {
+	int		 t;		/* index in test_kinds */
+	double		 arg;		/* the held value, SI */
+	int		 col;		/* the plotted column */
+	double		 aymax;		/* the highest Ay/g the test runs to */
+};
 
-	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
-	    CALC_OPT_SERIES, &o, cause) != 0)
-		return (CMD_ERROR);
-	if (o.npos < 2 || o.npos > 3) {
+/* Read the procedure, its value and unit, and the --plot column. */
+static int
+test_parse(const struct calc_opts *o, struct test_spec *ts, char **cause)
+{
+	const struct unit *un;
+	char b1[FMT_NUMLEN];
+	int t;
+
+	if (o->npos < 2 || o->npos > 3) {
 		xasprintf(cause, "expected a procedure and its value; "
 		    "usage: %s %s",
 		    cmd_test_entry.name, cmd_test_entry.usage);
-		goto fail;
+		return (-1);
 	}
 	for (t = 0; t < 3; t++) {
-		if (strcmp(o.pos[0], test_kinds[t].name) == 0 ||
-		    strcmp(o.pos[0], test_kinds[t].alias) == 0)
+		if (strcmp(o->pos[0], test_kinds[t].name) == 0 ||
+		    strcmp(o->pos[0], test_kinds[t].alias) == 0)
 			break;
 	}
-	if (t == 3) {
-		q = fmt_escape(o.pos[0], strlen(o.pos[0]) > 40 ? 40 :
-		    strlen(o.pos[0]));
-		xasprintf(cause, "unknown test '%s'; allowed are "
-		    "constant-radius R, constant-speed U, constant-steer DF", q);
-		free(q);
-		goto fail;
-	}
-	if (calc_number(o.pos[1], &arg, test_kinds[t].sym, cause) != 0)
-		goto fail;
-	un = units_find(test_kinds[t].dim,
-	    o.npos == 3 ? o.pos[2] : test_kinds[t].unit);
-	if (un == NULL) {
-		char *list = units_list(test_kinds[t].dim);
-
-		q = fmt_escape(o.pos[2], strlen(o.pos[2]) > 40 ? 40 :
-		    strlen(o.pos[2]));
-		xasprintf(cause, "unknown unit '%s' for %s; allowed are %s", q,
-		    test_kinds[t].sym, list);
-		free(list);
-		free(q);
-		goto fail;
-	}
-	arg *= un->si;
-	if (!(arg > 0)) {
+	if (t == 3)
+		return (calc_bad(cause, "unknown test ", o->pos[0], "; allowed "
+		    "are constant-radius R, constant-speed U, constant-steer "
+		    "DF"));
+	ts->t = t;
+	if (calc_number(o->pos[1], &ts->arg, test_kinds[t].sym, cause) != 0)
+		return (-1);
+	if ((un = calc_unit(test_kinds[t].dim, o->npos == 3 ? o->pos[2] :
+	    test_kinds[t].unit, test_kinds[t].sym, cause)) == NULL)
+		return (-1);
+	ts->arg *= un->si;
+	if (!(ts->arg > 0)) {
 		xasprintf(cause, "%s must be > 0 %s (got %s)",
 		    test_kinds[t].sym, test_kinds[t].unit,
-		    fmt_num(b1, arg * test_kinds[t].show));
-		goto fail;
+		    fmt_num(b1, ts->arg * test_kinds[t].show));
+		return (-1);
 	}
-	col = test_kinds[t].plot;
-	if (o.series != NULL && (col = test_colfind(o.series)) < 0) {
-		q = fmt_escape(o.series, strlen(o.series) > 40 ? 40 :
-		    strlen(o.series));
-		xasprintf(cause, "unknown column '%s'; allowed are df, dr, "
-		    "net (df-dr), LR (L/R)", q);
-		free(q);
-		goto fail;
-	}
+	ts->col = test_kinds[t].plot;
+	if (o->series != NULL && (ts->col = test_colfind(o->series)) < 0)
+		return (calc_bad(cause, "unknown column ", o->series,
+		    "; allowed are df, dr, net (df-dr), LR (L/R)"));
+	return (0);
+}
 
-	/*
-	 * At constant steer an understeering car has a top Ay/g it reaches
-	 * only at infinite speed; then the test stops at the highest level
-	 * every law reaches (to TEST_AYSTEP), found by bisection.
-	 */
-	res = xcalloc((size_t)o.nlaw, sizeof *res);
-	aymax = TEST_AYMAX;
-	l = test_run_all(s, &o, test_kinds[t].kind, arg, aymax, res, &why);
-	if (l >= 0 && test_kinds[t].kind == VTEST_STEER) {
+/*
+ * Run the test of every law into res, setting ts->aymax.  At constant
+ * steer an understeering car has a top Ay/g it reaches only at infinite
+ * speed; then the test stops at the highest level every law reaches (to
+ * TEST_AYSTEP), found by bisection.
+ */
+static int
+test_run(const struct session *s, const struct calc_opts *o,
+    struct test_spec *ts, struct vtest_result *res, char **cause)
+{
+	const char *why, *firstwhy = NULL;
+	char b1[FMT_NUMLEN];
+	double lo, hi;
+	int l;
+
+	ts->aymax = TEST_AYMAX;
+	l = test_run_all(s, o, test_kinds[ts->t].kind, ts->arg, ts->aymax,
+	    res, &why);
+	if (l >= 0 && test_kinds[ts->t].kind == VTEST_STEER) {
 		firstwhy = why;
 		lo = 0;
 		hi = TEST_AYMAX;
 		while (hi - lo > TEST_AYSTEP / 4) {
-			if (test_run_all(s, &o, VTEST_STEER, arg, (lo + hi) / 2,
-			    res, &why) < 0)
+			if (test_run_all(s, o, VTEST_STEER, ts->arg,
+			    (lo + hi) / 2, res, &why) < 0)
 				lo = (lo + hi) / 2;
 			else
 				hi = (lo + hi) / 2;
 		}
-		aymax = floor(lo / TEST_AYSTEP + 1e-9) * TEST_AYSTEP;
-		if (aymax >= TEST_AYSTEP)
-			l = test_run_all(s, &o, VTEST_STEER, arg, aymax, res,
-			    &why);
-		else {
+		ts->aymax = floor(lo / TEST_AYSTEP + 1e-9) * TEST_AYSTEP;
+		if (ts->aymax < TEST_AYSTEP) {
 			xasprintf(cause, "%s test with law %s: at %s deg even "
 			    "Ay/g = %g is not reached at any stable speed up "
-			    "to %g m/s (raise the steer)", test_kinds[t].name,
-			    o.lawname[l], fmt_num(b1, arg / MDL_DEG),
-			    TEST_AYSTEP, MDL_U_SEARCH);
-			free(res);
-			goto fail;
+			    "to %g m/s (raise the steer)",
+			    test_kinds[ts->t].name, o->lawname[l],
+			    fmt_num(b1, ts->arg / MDL_DEG), TEST_AYSTEP,
+			    MDL_U_SEARCH);
+			return (-1);
 		}
+		l = test_run_all(s, o, VTEST_STEER, ts->arg, ts->aymax, res,
+		    &why);
 	}
 	if (l >= 0) {
-		xasprintf(cause, "%s test with law %s: %s", test_kinds[t].name,
-		    o.lawname[l], firstwhy != NULL ? firstwhy : why);
-		free(res);
-		goto fail;
+		xasprintf(cause, "%s test with law %s: %s",
+		    test_kinds[ts->t].name, o->lawname[l],
+		    firstwhy != NULL ? firstwhy : why);
+		return (-1);
 	}
+	return (0);
+}
+
+/* The test's dataset, with the panel of the plotted column as panel 0. */
+static struct dataset *
+test_dataset(const struct session *s, const struct calc_opts *o,
+    const struct test_spec *ts, const struct vtest_result *res)
+{
+	struct dataset *ds;
+	char title[256], name[96], ylabel[64], b1[FMT_NUMLEN];
+	size_t c0[DATASET_MAX_LAWS];
+	int j, l, p;
 
 	snprintf(title, sizeof title, "%s test, %s = %s %s: law %s",
-	    test_kinds[t].held, test_kinds[t].sym,
-	    fmt_num(b1, arg * test_kinds[t].show), test_kinds[t].unit,
-	    o.lawname[0]);
+	    test_kinds[ts->t].held, test_kinds[ts->t].sym,
+	    fmt_num(b1, ts->arg * test_kinds[ts->t].show),
+	    test_kinds[ts->t].unit, o->lawname[0]);
 	ds = dataset_new(DATASET_TEST, (size_t)res[0].n, s, title);
-	for (l = 0; l < o.nlaw; l++) {
+	for (l = 0; l < o->nlaw; l++) {
 		c0[l] = ds->ncol;
 		for (j = 0; j < TEST_NCOL; j++) {
 			calc_colname(name, sizeof name, test_cols[j].name,
-			    l == 0 ? NULL : o.lawname[l]);
-			dataset_add(ds, name, test_cols[j].unit, o.lawname[l]);
+			    l == 0 ? NULL : o->lawname[l]);
+			dataset_add(ds, name, test_cols[j].unit,
+			    o->lawname[l]);
 		}
 		if (res[l].n == res[0].n)
 			test_fill(ds, c0[l], &res[l]);
@@ -410,43 +414,72 @@ cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
 		}
 	}
 	ds->xcol = 0;
-	snprintf(ylabel, sizeof ylabel, "%s [%s]", test_cols[col].name,
-	    test_cols[col].unit);
+	snprintf(ylabel, sizeof ylabel, "%s [%s]", test_cols[ts->col].name,
+	    test_cols[ts->col].unit);
 	p = dataset_add_panel(ds, ylabel, 0);
-	for (l = 0; l < o.nlaw; l++)
-		dataset_panel_add(ds, p, c0[l] + (size_t)col);
+	for (l = 0; l < o->nlaw; l++)
+		dataset_panel_add(ds, p, c0[l] + (size_t)ts->col);
+	return (ds);
+}
 
-	out_printf(out, "%s, Ay/g from 0 to %g\n", title, aymax);
-	if (aymax < TEST_AYMAX) {
-		for (l = 0; l < o.nlaw; l++) {
-			if (vtest_run(&s->veh, &o.law[l], VTEST_STEER, arg,
-			    TEST_N, TEST_AYMAX, &short1, &why) != 0)
-				test_steer_short(out, s, &o.law[l],
-				    o.lawname[l], arg);
+/* Print the title, why a test stops short, and each law's table. */
+static void
+test_print(struct out *out, const struct session *s,
+    const struct calc_opts *o, const struct test_spec *ts,
+    const struct dataset *ds, const struct vtest_result *res)
+{
+	struct vtest_result short1;
+	const char *why;
+	char b1[FMT_NUMLEN];
+	int l;
+
+	out_printf(out, "%s, Ay/g from 0 to %g\n", ds->title, ts->aymax);
+	if (ts->aymax < TEST_AYMAX) {
+		for (l = 0; l < o->nlaw; l++) {
+			if (vtest_run(&s->veh, &o->law[l], VTEST_STEER,
+			    ts->arg, TEST_N, TEST_AYMAX, &short1, &why) != 0)
+				test_steer_short(out, s, &o->law[l],
+				    o->lawname[l], ts->arg);
 		}
 		out_printf(out, "  The test runs to Ay/g = %g, the highest "
-		    "level %s at %s deg.\n", aymax, o.nlaw > 1 ?
-		    "all laws reach" : "it reaches", fmt_num(b1, arg /
+		    "level %s at %s deg.\n", ts->aymax, o->nlaw > 1 ?
+		    "all laws reach" : "it reaches", fmt_num(b1, ts->arg /
 		    MDL_DEG));
 	}
-	for (l = 0; l < o.nlaw; l++) {
+	for (l = 0; l < o->nlaw; l++) {
 		if (l > 0)
 			out_printf(out, "\nthe same test, law %s\n",
-			    o.lawname[l]);
+			    o->lawname[l]);
 		test_table(out, &res[l]);
-		test_explain(out, &res[l], &s->veh, &o.law[l]);
+		test_explain(out, &res[l], &s->veh, &o->law[l]);
 	}
+}
+
+/* Run, print and keep a virtual test. */
+static enum cmd_retval
+cmd_test_exec(struct session *s, int argc, char **argv, struct out *out,
+    char **cause)
+{
+	struct calc_opts o;
+	struct test_spec ts;
+	struct vtest_result *res;
+	struct dataset *ds;
+
+	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
+	    CALC_OPT_SERIES, &o, cause) != 0)
+		return (CMD_ERROR);
+	if (test_parse(&o, &ts, cause) != 0) {
+		calc_opts_free(&o);
+		return (CMD_ERROR);
+	}
+	res = xcalloc((size_t)o.nlaw, sizeof *res);
+	if (test_run(s, &o, &ts, res, cause) != 0) {
+		free(res);
+		calc_opts_free(&o);
+		return (CMD_ERROR);
+	}
+	ds = test_dataset(s, &o, &ts, res);
+	test_print(out, s, &o, &ts, ds, res);
 	free(res);
-	if (!o.noplot && calc_plot(ds, p, &o, out, NULL, 0, NULL,
-	    cause) != 0) {
-		dataset_free(ds);
-		goto fail;
-	}
-	dataset_retitle(ds, o.title);
-	dataset_keep(s, ds);
-	calc_opts_free(&o);
-	return (CMD_OK);
-fail:
-	calc_opts_free(&o);
-	return (CMD_ERROR);
+	return (calc_finish(s, ds, 0, &o, out, cause));
 }

@@ -13,6 +13,7 @@
 
 #include "model/model.h"
 
+#include "cmd.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "lawtext.h"
@@ -75,19 +76,6 @@ double *
 dataset_col(struct dataset *ds, size_t i)
 {
 	return (ds->col[i].v);
-}
-
-/* Find a column by name; -1 if there is none. */
-int
-dataset_find(const struct dataset *ds, const char *name)
-{
-	size_t i;
-
-	for (i = 0; i < ds->ncol; i++) {
-		if (strcmp(ds->col[i].name, name) == 0)
-			return ((int)i);
-	}
-	return (-1);
 }
 
 /* Add a panel and return its index. */
@@ -160,7 +148,7 @@ dataset_keep(struct session *s, struct dataset *ds)
 /* ------------------------------------------------------------- helpers */
 
 /* A copy of user text fit for a message: short and printable. */
-static char *
+char *
 calc_quote(const char *s)
 {
 	char *q, *r;
@@ -176,7 +164,7 @@ calc_quote(const char *s)
 }
 
 /* Set *cause to "BEFORE'TEXT'AFTER", TEXT being the user's, made safe. */
-static int
+int
 calc_bad(char **cause, const char *before, const char *text,
     const char *after)
 {
@@ -202,6 +190,25 @@ calc_number(const char *s, double *v, const char *what, char **cause)
 		return (-1);
 	}
 	return (0);
+}
+
+/* The unit of dimension dim that text names, for what. */
+const struct unit *
+calc_unit(enum unit_dim dim, const char *text, const char *what,
+    char **cause)
+{
+	const struct unit *un;
+	char *list, *q;
+
+	if ((un = units_find(dim, text)) != NULL)
+		return (un);
+	list = units_list(dim);
+	q = calc_quote(text);
+	xasprintf(cause, "unknown unit '%s' for %s; allowed are %s", q, what,
+	    list);
+	free(list);
+	free(q);
+	return (NULL);
 }
 
 /* Parse a count between lo and hi. */
@@ -449,6 +456,23 @@ calc_opts_free(struct calc_opts *o)
 {
 	free(o->pos);
 	o->pos = NULL;
+}
+
+/* Plot panel p, retitle and keep ds, and free the options. */
+enum cmd_retval
+calc_finish(struct session *s, struct dataset *ds, int p,
+    struct calc_opts *o, struct out *out, char **cause)
+{
+	if (p >= 0 && !o->noplot && calc_plot(ds, p, o, out, NULL, 0, NULL,
+	    cause) != 0) {
+		dataset_free(ds);
+		calc_opts_free(o);
+		return (CMD_ERROR);
+	}
+	dataset_retitle(ds, o->title);
+	dataset_keep(s, ds);
+	calc_opts_free(o);
+	return (CMD_OK);
 }
 
 /* --------------------------------------------------------------- plots */

@@ -18,9 +18,11 @@
 #include <stddef.h>
 
 #include "model/model.h"
+#include "cmd.h"
 #include "out.h"
 #include "plot.h"
 #include "session.h"
+#include "units.h"
 
 #define DATASET_MAX_PANELS	4
 #define DATASET_MAX_LAWS	4	/* the session's law and three --vs laws */
@@ -76,8 +78,6 @@ size_t		 dataset_add(struct dataset *, const char *name,
 void		 dataset_fill_nan(struct dataset *, size_t i);
 /* The values of column i. */
 double		*dataset_col(struct dataset *, size_t i);
-/* Find a column by name; -1 if there is none. */
-int		 dataset_find(const struct dataset *, const char *name);
 /* Add a panel showing the given columns; returns its index. */
 int		 dataset_add_panel(struct dataset *, const char *ylabel,
 		    int xlog);
@@ -120,6 +120,14 @@ int	calc_parse(struct session *, int argc, char **argv, int flags,
 	    struct calc_opts *, char **cause);
 void	calc_opts_free(struct calc_opts *);
 /*
+ * End a computing command that has printed its table: plot panel p of ds
+ * (none if p is -1 or --no-plot was given), give ds the --title, keep it
+ * as the session's last dataset and free the options.  On a plot error
+ * ds is freed too and *cause says why.
+ */
+enum cmd_retval calc_finish(struct session *, struct dataset *ds, int p,
+	    struct calc_opts *, struct out *, char **cause);
+/*
  * Parse a law in the --vs syntax: front, zs, honda, const:K, phase[:F],
  * speed-table:U1:K1,U2:K2,... [m/s:-], steer-table:DF1:DR1,... [deg:deg].
  * Fills the canonical name (which holds no text of the user's).
@@ -130,9 +138,17 @@ int	calc_parse_law(const char *, const struct veh_params *, struct law *,
 void	calc_law_name(const struct law *, char *name, size_t namesize);
 /* Parse a finite number strictly (no junk, nan, inf, hex, overflow). */
 int	calc_number(const char *, double *, const char *what, char **cause);
+/* The unit of dimension dim that text names; NULL with *cause if none. */
+const struct unit *calc_unit(enum unit_dim, const char *text,
+	    const char *what, char **cause);
 /* Parse a count between lo and hi. */
 int	calc_count(const char *, int lo, int hi, const char *what,
 	    char **cause);
+/* An allocated copy of user text fit for a message: printable, cut. */
+char	*calc_quote(const char *);
+/* Set *cause to "BEFORE'TEXT'AFTER" with the user's TEXT quoted; -1. */
+int	calc_bad(char **cause, const char *before, const char *text,
+	    const char *after);
 /* A column name: base, or base.LAW with blanks and commas made '_'. */
 void	calc_colname(char *buf, size_t size, const char *base,
 	    const char *law);
