@@ -184,75 +184,74 @@ main_lesson(struct session *s, struct out *o, struct batch_state *st)
 	fflush(stdout);
 }
 
-/* Parse the options, set up the session, and run the chosen face. */
-int
-main(int argc, char **argv)
+/* What the command line asked for beyond struct opts. */
+struct main_args {
+	struct source	*src;		/* the -c and -f, in order */
+	int		 nsrc;
+	int		 repl;		/* --repl */
+	int		 list;		/* --list-lessons */
+	int		 restricted;	/* --restricted */
+};
+
+/* Parse the command line; --help, --version and usage errors exit. */
+static void
+main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 {
-	static struct session s;
-	struct opts opts;
-	struct out o;
-	struct source *src;
-	struct screen_opts so;
-	struct batch_state st = { 0, 0, 0 };
-	const char *why;
-	char *cause = NULL;
-	int c, nsrc = 0, repl = 0, list = 0, restricted = 0, rv;
+	const char *env;
+	int c;
 
-	setlocale(LC_CTYPE, "");
-
-	memset(&opts, 0, sizeof opts);
-	src = xcalloc((size_t)argc, sizeof *src);
+	memset(opts, 0, sizeof *opts);
+	memset(a, 0, sizeof *a);
+	a->src = xcalloc((size_t)argc, sizeof *a->src);
 	while ((c = getopt_long(argc, argv, "c:f:ehV", main_options,
 	    NULL)) != -1) {
 		switch (c) {
 		case 'c':
 		case 'f':
-			src[nsrc].file = c == 'f';
-			src[nsrc].arg = optarg;
-			nsrc++;
+			a->src[a->nsrc].file = c == 'f';
+			a->src[a->nsrc].arg = optarg;
+			a->nsrc++;
 			break;
 		case 'e':
-			opts.exit_on_error = 1;
+			opts->exit_on_error = 1;
 			break;
 		case OPT_REPL:
-			repl = 1;
+			a->repl = 1;
 			break;
 		case OPT_LESSON:
-			opts.lesson = optarg;
+			opts->lesson = optarg;
 			break;
 		case OPT_CHECK:
-			opts.check = 1;
+			opts->check = 1;
 			break;
 		case OPT_LIST_LESSONS:
-			list = 1;
+			a->list = 1;
 			break;
 		case OPT_LESSON_DIR:
 			lesson_add_dir(optarg);
 			policy_add_lesson_dir(optarg);
 			break;
 		case OPT_RESUME:
-			opts.resume = 1;
+			opts->resume = 1;
 			break;
 		case OPT_RESTRICTED:
-			restricted = 1;
+			a->restricted = 1;
 			break;
 		case OPT_RECORD:
-			opts.record = optarg;
+			opts->record = optarg;
 			break;
 		case OPT_ASCII:
-			opts.ascii = 1;
+			opts->ascii = 1;
 			break;
 		case OPT_MONO:
-			opts.mono = 1;
+			opts->mono = 1;
 			break;
 		case 'h':
 			fputs(main_usage_text, stdout);
-			free(src);
-			return (0);
+			exit(0);
 		case 'V':
 			printf("%s\n", PACKAGE_STRING);
-			free(src);
-			return (0);
+			exit(0);
 		default:
 			main_usage_error(NULL);
 		}
@@ -262,64 +261,97 @@ main(int argc, char **argv)
 		    argv[optind]);
 		main_usage_error(NULL);
 	}
-	if (opts.check && opts.lesson == NULL)
+	if (opts->check && opts->lesson == NULL)
 		main_usage_error("--check needs --lesson NAME");
-	if (repl && nsrc > 0)
+	if (a->repl && a->nsrc > 0)
 		main_usage_error("--repl cannot be used with -c or -f");
-	if ((why = getenv("NO_COLOR")) != NULL && *why != '\0')
-		opts.mono = 1;
-	opts.batch = nsrc > 0 || (!repl && !isatty(STDIN_FILENO));
+	if ((env = getenv("NO_COLOR")) != NULL && *env != '\0')
+		opts->mono = 1;
+	opts->batch = a->nsrc > 0 || (!a->repl && !isatty(STDIN_FILENO));
+}
 
-	session_init(&s);
-	s.opts = opts;
-	st.stop = opts.exit_on_error;
-	s.restricted = restricted || policy_env_restricted();
-	lesson_set_restricted(s.restricted);
-	out_stdout(&o, opts.ascii);
+/* Restore the resumed state and start the transcript, as asked. */
+static void
+main_restore(struct session *s, struct batch_state *st)
+{
+	char *cause = NULL;
 
-	if (list || (opts.lesson != NULL && opts.check)) {
-		free(src);
-		if (list)
-			return (lesson_list_main(&o));
-		return (lesson_check_main(&s, opts.lesson, &o));
-	}
-
-	if (opts.resume && statefile_load_resume(&s, &cause) != 0) {
+	if (s->opts.resume && statefile_load_resume(s, &cause) != 0) {
 		fprintf(stderr, "steerlab: --resume: %s\n", cause);
 		free(cause);
-		st.failed = 1;
+		st->failed = 1;
 	}
-	if (opts.record != NULL && record_start(&s, opts.record, &cause) != 0) {
+	if (s->opts.record != NULL && record_start(s, s->opts.record,
+	    &cause) != 0) {
 		fprintf(stderr, "steerlab: --record: %s\n", cause);
 		free(cause);
-		st.failed = 1;
+		st->failed = 1;
 	}
+}
 
-	if (nsrc > 0 || !isatty(STDIN_FILENO) || repl)
+/*
+ * Run the face the command line and the terminal call for: the -c and
+ * -f sources, commands on a pipe, the full screen, or the prompt.
+ */
+static int
+main_face(struct session *s, const struct main_args *a, struct out *o,
+    struct batch_state *st)
+{
+	struct screen_opts so;
+	const char *why;
+
+	if (a->nsrc > 0 || !isatty(STDIN_FILENO) || a->repl)
 		signals_init();
-	if (nsrc > 0) {
-		rv = main_batch(&s, src, nsrc, &o, &st);
-		free(src);
-		return (rv);
+	if (a->nsrc > 0)
+		return (main_batch(s, a->src, a->nsrc, o, st));
+	if (!a->repl && !isatty(STDIN_FILENO)) {
+		main_lesson(s, o, st);
+		batch_file(s, stdin, "<stdin>", o, st);
+		signals_flush_stdout(s);
+		return (st->failed ? 1 : 0);
 	}
-	free(src);
-
-	if (!repl && !isatty(STDIN_FILENO)) {
-		main_lesson(&s, &o, &st);
-		batch_file(&s, stdin, "<stdin>", &o, &st);
-		signals_flush_stdout(&s);
-		return (st.failed ? 1 : 0);
-	}
-
-	if (!repl && isatty(STDOUT_FILENO)) {
+	if (!a->repl && isatty(STDOUT_FILENO)) {
 		if (screen_usable(&why)) {
-			so.ascii = opts.ascii;
-			so.mono = opts.mono;
-			return (screen_run(&s, &so));
+			so.ascii = s->opts.ascii;
+			so.mono = s->opts.mono;
+			return (screen_run(s, &so));
 		}
 		fprintf(stderr, "steerlab: %s; using the line-mode prompt\n",
 		    why);
 	}
-	main_lesson(&s, &o, &st);
-	return (repl_run(&s, &o));
+	main_lesson(s, o, st);
+	return (repl_run(s, o));
+}
+
+/* Parse the options, set up the session, and run the chosen face. */
+int
+main(int argc, char **argv)
+{
+	static struct session s;
+	struct opts opts;
+	struct main_args a;
+	struct out o;
+	struct batch_state st = { 0, 0, 0 };
+	int rv;
+
+	setlocale(LC_CTYPE, "");
+	main_parse(argc, argv, &opts, &a);
+
+	session_init(&s);
+	s.opts = opts;
+	st.stop = opts.exit_on_error;
+	s.restricted = a.restricted || policy_env_restricted();
+	lesson_set_restricted(s.restricted);
+	out_stdout(&o, opts.ascii);
+
+	if (a.list)
+		rv = lesson_list_main(&o);
+	else if (opts.lesson != NULL && opts.check)
+		rv = lesson_check_main(&s, opts.lesson, &o);
+	else {
+		main_restore(&s, &st);
+		rv = main_face(&s, &a, &o, &st);
+	}
+	free(a.src);
+	return (rv);
 }
