@@ -150,8 +150,8 @@ degenerate() {
 	err=$(cat "$T/err")
 	if grep -qiwE 'nan|-?inf|infinity' "$T/out" "$T/err"; then
 		ok 1 "$name: no nan or inf printed"
-		grep -niwE 'nan|-?inf|infinity' "$T/out" "$T/err" | head -n 5 |
-		    diag
+		diag "$(grep -niwE 'nan|-?inf|infinity' "$T/out" "$T/err" |
+		    head -n 5)"
 	else
 		ok 0 "$name: no nan or inf printed"
 	fi

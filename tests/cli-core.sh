@@ -194,8 +194,11 @@ expect_out 'help M' 'between 100 and 100000 kg' 'help on a parameter'
 expect_out 'help f_lag' 'f_lag [Hz]: phase-lag frequency' \
     'help on the phase-lag frequency'
 expect_out 'help zs' 'law zs:' 'help on a law'
-expect_out 'quit
-show M' '' 'quit'
+runin 'show M
+quit
+show u'
+[ "$rc" -eq 0 ] && has 'M = 1360 kg' && ! has 'u = ' && [ -z "$err" ]
+ok $? 'quit ends the session after the commands before it'
 runin 'quit
 show M'
 [ "$rc" -eq 0 ] && [ -z "$out" ]
