@@ -14,7 +14,7 @@
 
 #include "model/model.h"
 
-#define DEG	(3.14159265358979323846 / 180)
+#define DEG	MDL_DEG
 #define NS	2501
 #define REPS	41
 

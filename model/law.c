@@ -60,29 +60,6 @@ law_init(struct law *l, enum law_kind kind)
 	}
 }
 
-/* The law's name as the command line spells it. */
-const char *
-law_name(enum law_kind kind)
-{
-	switch (kind) {
-	case LAW_FRONT:
-		return ("front");
-	case LAW_CONST:
-		return ("const");
-	case LAW_ZS:
-		return ("zs");
-	case LAW_HONDA:
-		return ("honda");
-	case LAW_SPEED_TABLE:
-		return ("speed-table");
-	case LAW_STEER_TABLE:
-		return ("steer-table");
-	case LAW_PHASE:
-		return ("phase");
-	}
-	return ("?");
-}
-
 /* Check a table: size, finite values, x strictly increasing. */
 static int
 table_validate(const struct law *l, const char **why)

@@ -163,8 +163,6 @@ struct law {
  * (counter-phase below about 10 m/s, in phase above).
  */
 void	law_init(struct law *, enum law_kind);
-/* The law's name as the command line spells it ("front", "zs", ...). */
-const char	*law_name(enum law_kind);
 /* Check a law's settings and table. */
 int	law_validate(const struct law *, const char **why);
 /* Does k depend on speed (zs, speed table, phase law)? */

@@ -445,6 +445,8 @@ test_ucrit(void)
 static void
 test_eig(void)
 {
+	static const char	*what[] = { "front", "const 0.5", "zs", "honda",
+	    "const -0.4 with delay and lag" };
 	struct law		l[5];
 	struct mdl_readouts	ro0, ro;
 	const char		*why = "";
@@ -466,7 +468,7 @@ test_eig(void)
 		    fabs(ro.eig_re[1] - ro0.eig_re[1]) +
 		    fabs(ro.eig_im[1] - ro0.eig_im[1]);
 		tap_ok(dev == 0, "feed-forward %s: eigenvalues unchanged",
-		    law_name(l[i].kind));
+		    what[i]);
 	}
 	l[1].kr = 0.1;
 	mdl_update(&T1, &l[1], 25, 2 * DEG, &ro, &why);

@@ -205,7 +205,6 @@ crt_init(const struct crt_opts *opts, const char **why)
 {
 	struct sigaction sa;
 	sigset_t block;
-	const char *nc;
 	size_t i;
 
 	if (crt_screen != NULL)
@@ -262,9 +261,7 @@ crt_init(const struct crt_opts *opts, const char **why)
 	keypad(crt_input, TRUE);
 	nodelay(crt_input, TRUE);
 
-	nc = getenv("NO_COLOR");
-	crt_set_colours(!opts->mono && (nc == NULL || *nc == '\0') &&
-	    has_colors());
+	crt_set_colours(!opts->mono && has_colors());
 	crt_utf8 = !opts->ascii && crt_locale_utf8();
 	crt_glyph = crt_utf8 ? &crt_glyphs_utf8 : &crt_glyphs_ascii;
 	/*

@@ -52,7 +52,7 @@ struct crt_glyphs {
 };
 
 struct crt_opts {
-	int	mono;		/* no colour, whatever the terminal has */
+	int	mono;		/* no colour, whatever the terminal has (--mono, NO_COLOR) */
 	int	ascii;		/* only ASCII glyphs */
 };
 

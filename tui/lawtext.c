@@ -60,6 +60,18 @@ lawtext_name(enum law_kind kind)
 	return ("unknown");
 }
 
+/* Every law's name as an allocated "front, const, ...", for messages. */
+char *
+lawtext_names(void)
+{
+	const struct lawtext_kind *k;
+	struct buf b = { NULL, 0, 0 };
+
+	for (k = lawtext_kinds; k->name != NULL; k++)
+		buf_printf(&b, "%s%s", k == lawtext_kinds ? "" : ", ", k->name);
+	return (b.p);
+}
+
 /* Parse one number for the law, naming what it is on error. */
 static int
 lawtext_number(const char *s, const char *what, double *v, char **cause)
@@ -157,23 +169,13 @@ lawtext_parse(int argc, char **argv, struct law *out, char **cause)
 	const char *why;
 	char *e, *names;
 	int i, have_delay = 0, have_lag = 0, have_fb = 0;
-	size_t len;
 
 	if (argc < 1) {
 		xasprintf(cause, "no law given");
 		return (-1);
 	}
 	if ((k = lawtext_find(argv[0])) == NULL) {
-		len = 1;
-		for (k = lawtext_kinds; k->name != NULL; k++)
-			len += strlen(k->name) + 2;
-		names = xmalloc(len);
-		*names = '\0';
-		for (k = lawtext_kinds; k->name != NULL; k++) {
-			if (*names != '\0')
-				strcat(names, ", ");
-			strcat(names, k->name);
-		}
+		names = lawtext_names();
 		e = fmt_escape(argv[0], strlen(argv[0]));
 		xasprintf(cause, "unknown law: %s (laws: %s)", e, names);
 		free(e);

@@ -24,11 +24,16 @@ struct lawtext_kind {
 	const char	*text;		/* one line of help */
 };
 
-/* Every law kind, ended by a row whose name is NULL. */
+/*
+ * Every law kind, ended by a row whose name is NULL: the one list of law
+ * names, for the law command, help, completion, the screen and save files.
+ */
 extern const struct lawtext_kind lawtext_kinds[];
 
 /* The kind called name, or NULL. */
 const struct lawtext_kind *lawtext_find(const char *name);
+/* Every law's name as an allocated "front, const, zs, ...". */
+char	*lawtext_names(void);
 /* The name of a kind ("zs"). */
 const char *lawtext_name(enum law_kind);
 /*

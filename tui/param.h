@@ -28,6 +28,7 @@ struct param {
 	const char	*text;		/* one line of help */
 	size_t		 off;		/* offset of the SI double in struct session */
 	int		 vehicle;	/* part of the vehicle (clears the preset name) */
+	int		 saved;		/* in save files since format N; 0: never */
 };
 
 /* Every parameter, ended by a row whose name is NULL. */

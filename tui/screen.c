@@ -451,7 +451,7 @@ scr_draw_title(struct scr *scr, struct scr_pane_win *pw)
 	wprintw(pw->win, " steerlab  %s  law %s  u %s m/s  %sf %s deg%s",
 	    s->preset[0] != '\0' ? s->preset : "(own vehicle)",
 	    lawtext_name(s->law.kind), fmt_num(u, s->u), crt_glyph->delta,
-	    fmt_num(df, s->df * 180.0 / MDL_PI),
+	    fmt_num(df, s->df * MDL_DEG_PER_RAD),
 	    s->dirty ? "  [modified]" : "");
 	room = pw->w - getcurx(pw->win);
 	if (room > (int)strlen(help))

@@ -25,7 +25,7 @@ session_init(struct session *s)
 	snprintf(s->preset, sizeof s->preset, "%s", p->name);
 	law_init(&s->law, LAW_FRONT);
 	s->u = 25.0;
-	s->df = 1.0 * MDL_PI / 180.0;
+	s->df = MDL_DEG;
 	s->f_lag = MDL_F_EQ;
 	session_update(s);
 }

@@ -31,6 +31,11 @@
  *
  *	f_lag = 1 Hz			where lag_r and lag_Ay are read
  *
+ * The fields are not listed here but drawn from the tables: every row of
+ * param_table[] whose "saved" column names the format it came in, the
+ * law by its name in lawtext_kinds[], and the law's settings in
+ * sf_law_fields[]; numbers are read by units_number() like typed ones.
+ *
  * Units are required where the quantity has one ("-" or nothing for a
  * pure number).  A field may appear once; a field not given keeps the
  * paper's starting value.  Every field keeps its meaning in later
@@ -59,48 +64,22 @@
 #include "model/model.h"
 
 #include "fmt.h"
+#include "lawtext.h"
 #include "param.h"
 #include "policy.h"
 #include "statefile.h"
+#include "units.h"
 #include "util.h"
 
 #define STATEFILE_LINE_MAX	4096	/* longest line accepted [bytes] */
 #define STATEFILE_RESUME	"resume.state"
 
-/* How a field's unit is checked and converted. */
-enum sf_unit {
-	SF_NONE,	/* a pure number: "-" or no unit */
-	SF_KG,
-	SF_M,
-	SF_KGM2,
-	SF_NRAD,
-	SF_RADN,
-	SF_MS,
-	SF_ANGLE,	/* rad, or deg converted to rad */
-	SF_S,
-	SF_HZ,
-	SF_TABLE_X,	/* m/s or an angle, by law kind */
-	SF_TABLE_Y	/* - or an angle, by law kind */
-};
-
-static const char *sf_unit_text[] = {
-	"-", "kg", "m", "kg m^2", "N/rad", "rad/N", "m/s", "rad", "s", "Hz",
-	NULL, NULL
-};
-
-/* What the loader builds before it touches the session. */
-struct sf_state {
-	struct veh_params	veh;
-	struct law		law;
-	double			u;	/* [m/s] */
-	double			df;	/* [rad] */
-	double			f_lag;	/* [Hz] */
-	char			preset[32];
-	int			nx, ny;
-	double			x[LAW_TABLE_MAX], y[LAW_TABLE_MAX];
-	int			xline, yline;	/* lines of law.x, law.y */
-};
-
+/*
+ * The fields of the file come from the tables: every parameter of
+ * param_table[] with a "saved since" format, the law by its name in
+ * lawtext_kinds[], and the law's own settings below.  A number is
+ * written in the SI unit of its dimension (units_si()).
+ */
 enum sf_kind {
 	SF_NUMBER,	/* one number with a unit */
 	SF_LIST,	/* table values with a unit */
@@ -108,52 +87,114 @@ enum sf_kind {
 };
 
 struct sf_field {
-	const char	*name;
+	const char	*name;	/* as in the file: "M", "law.k" */
 	enum sf_kind	 kind;
-	enum sf_unit	 unit;
-	size_t		 off;	/* of the double in struct sf_state */
+	enum unit_dim	 dim;	/* a number's; a list's depends on the law */
+	size_t		 off;	/* of a number's SI double in struct session */
+	int		 y;	/* a list: law.y rather than law.x */
 };
 
-#define SF_OFF(f)	offsetof(struct sf_state, f)
+#define SF_OFF(f)	offsetof(struct session, f)
 
-static const struct sf_field sf_fields[] = {
-	{ "preset", SF_WORD, SF_NONE, 0 },
-	{ "M", SF_NUMBER, SF_KG, SF_OFF(veh.M) },
-	{ "a", SF_NUMBER, SF_M, SF_OFF(veh.a) },
-	{ "b", SF_NUMBER, SF_M, SF_OFF(veh.b) },
-	{ "I", SF_NUMBER, SF_KGM2, SF_OFF(veh.I) },
-	{ "Caf", SF_NUMBER, SF_NRAD, SF_OFF(veh.Caf) },
-	{ "Car", SF_NUMBER, SF_NRAD, SF_OFF(veh.Car) },
-	{ "Cf", SF_NUMBER, SF_RADN, SF_OFF(veh.Cf) },
-	{ "Cr", SF_NUMBER, SF_RADN, SF_OFF(veh.Cr) },
-	{ "u", SF_NUMBER, SF_MS, SF_OFF(u) },
-	{ "df", SF_NUMBER, SF_ANGLE, SF_OFF(df) },
-	{ "f_lag", SF_NUMBER, SF_HZ, SF_OFF(f_lag) },
-	{ "law", SF_WORD, SF_NONE, 0 },
-	{ "law.k", SF_NUMBER, SF_NONE, SF_OFF(law.k) },
-	{ "law.f_eq", SF_NUMBER, SF_HZ, SF_OFF(law.f_eq) },
-	{ "law.delay", SF_NUMBER, SF_S, SF_OFF(law.delay) },
-	{ "law.lag", SF_NUMBER, SF_S, SF_OFF(law.lag) },
-	{ "law.kr", SF_NUMBER, SF_S, SF_OFF(law.kr) },
-	{ "law.x", SF_LIST, SF_TABLE_X, 0 },
-	{ "law.y", SF_LIST, SF_TABLE_Y, 0 },
+/* The words, and the law's settings after its name (all since format 1). */
+static const struct sf_field sf_preset = { "preset", SF_WORD, UNIT_NONE, 0, 0 };
+static const struct sf_field sf_law = { "law", SF_WORD, UNIT_NONE, 0, 0 };
+static const struct sf_field sf_law_fields[] = {
+	{ "law.k", SF_NUMBER, UNIT_NONE, SF_OFF(law.k), 0 },
+	{ "law.f_eq", SF_NUMBER, UNIT_FREQ, SF_OFF(law.f_eq), 0 },
+	{ "law.delay", SF_NUMBER, UNIT_TIME, SF_OFF(law.delay), 0 },
+	{ "law.lag", SF_NUMBER, UNIT_TIME, SF_OFF(law.lag), 0 },
+	{ "law.kr", SF_NUMBER, UNIT_TIME, SF_OFF(law.kr), 0 },	/* rad per rad/s */
+	{ "law.x", SF_LIST, UNIT_NONE, 0, 0 },
+	{ "law.y", SF_LIST, UNIT_NONE, 0, 1 },
 };
-#define SF_NFIELDS	(sizeof sf_fields / sizeof sf_fields[0])
+#define SF_NLAW	(sizeof sf_law_fields / sizeof sf_law_fields[0])
 
-/* The law kinds by their names in the file. */
-static const struct {
-	const char	*name;
-	enum law_kind	 kind;
-} sf_laws[] = {
-	{ "front", LAW_FRONT },
-	{ "const", LAW_CONST },
-	{ "zs", LAW_ZS },
-	{ "honda", LAW_HONDA },
-	{ "speed-table", LAW_SPEED_TABLE },
-	{ "steer-table", LAW_STEER_TABLE },
-	{ "phase", LAW_PHASE },
+/* What the loader builds before it touches the session. */
+struct sf_state {
+	struct session	 s;	/* the starting values, then the file's */
+	int		 nx, ny;
+	double		 x[LAW_TABLE_MAX], y[LAW_TABLE_MAX];
+	int		 xline, yline;	/* lines of law.x, law.y */
+	int		*seen;	/* the line of each field, by index; 0: not given */
+	int		 lawid;	/* the index of the law field */
+	int		 version;
+	int		 lineno;
 };
-#define SF_NLAWS	(sizeof sf_laws / sizeof sf_laws[0])
+
+/*
+ * The i-th field in the order the file is written: preset, the saved
+ * parameters, law, then the law's settings.  -1 past the end.
+ */
+static int
+sf_field_at(size_t i, struct sf_field *f)
+{
+	const struct param *p;
+
+	if (i-- == 0) {
+		*f = sf_preset;
+		return (0);
+	}
+	for (p = param_table; p->name != NULL; p++) {
+		if (p->saved == 0 || i-- != 0)
+			continue;
+		f->name = p->name;
+		f->kind = SF_NUMBER;
+		f->dim = p->dim;
+		f->off = p->off;
+		f->y = 0;
+		return (0);
+	}
+	if (i-- == 0) {
+		*f = sf_law;
+		return (0);
+	}
+	if (i >= SF_NLAW)
+		return (-1);
+	*f = sf_law_fields[i];
+	return (0);
+}
+
+/* Find a field by name: its index, or -1. */
+static int
+sf_find(const char *name, struct sf_field *f)
+{
+	size_t i;
+
+	for (i = 0; sf_field_at(i, f) == 0; i++) {
+		if (strcmp(f->name, name) == 0)
+			return ((int)i);
+	}
+	return (-1);
+}
+
+/* How many fields the file has. */
+static size_t
+sf_nfields(void)
+{
+	struct sf_field f;
+	size_t n;
+
+	for (n = 0; sf_field_at(n, &f) == 0; n++)
+		;
+	return (n);
+}
+
+/* The double a number field sets in s. */
+static double *
+sf_value(struct session *s, const struct sf_field *f)
+{
+	return ((double *)((char *)s + f->off));
+}
+
+/* The dimension of a table's x or y values: by the law kind. */
+static enum unit_dim
+sf_list_dim(enum law_kind kind, int y)
+{
+	if (kind == LAW_SPEED_TABLE)
+		return (y ? UNIT_NONE : UNIT_SPEED);
+	return (UNIT_ANGLE);
+}
 
 /* ------------------------------------------------------------- writing */
 
@@ -455,29 +496,43 @@ sf_is_word(const char *s)
 	return (1);
 }
 
-/* The name of a law kind in the file. */
-static const char *
-sf_law_name(enum law_kind kind)
+/* Is the law a table law, with law.x and law.y? */
+static int
+sf_is_table(enum law_kind kind)
 {
-	size_t i;
-
-	for (i = 0; i < SF_NLAWS; i++) {
-		if (sf_laws[i].kind == kind)
-			return (sf_laws[i].name);
-	}
-	return (NULL);
+	return (kind == LAW_SPEED_TABLE || kind == LAW_STEER_TABLE);
 }
 
-/* The units of a law's table: x and y. */
+/* Append one field's line, or nothing when the session has no value. */
 static void
-sf_table_units(enum law_kind kind, const char **xu, const char **yu)
+sf_format_field(struct buf *b, const struct session *s,
+    const struct sf_field *f)
 {
-	if (kind == LAW_SPEED_TABLE) {
-		*xu = "m/s";
-		*yu = "-";
-	} else {
-		*xu = "rad";
-		*yu = "rad";
+	const struct law *l = &s->law;
+	int j;
+
+	switch (f->kind) {
+	case SF_WORD:
+		if (strcmp(f->name, sf_law.name) == 0)
+			buf_printf(b, "law = %s\n", lawtext_name(l->kind));
+		else if (sf_is_word(s->preset))
+			buf_printf(b, "preset = %s\n", s->preset);
+		break;
+	case SF_LIST:
+		if (!sf_is_table(l->kind) || l->n <= 0 || l->n > LAW_TABLE_MAX)
+			break;
+		buf_printf(b, "%s =", f->name);
+		for (j = 0; j < l->n; j++) {
+			buf_printf(b, " ");
+			sf_number(b, f->y ? l->y[j] : l->x[j]);
+		}
+		buf_printf(b, " %s\n", units_si(sf_list_dim(l->kind, f->y)));
+		break;
+	case SF_NUMBER:
+		buf_printf(b, "%s = ", f->name);
+		sf_number(b, *sf_value((struct session *)s, f));
+		buf_printf(b, " %s\n", units_si(f->dim));
+		break;
 	}
 }
 
@@ -485,106 +540,18 @@ char *
 statefile_format(const struct session *s)
 {
 	struct buf b = { NULL, 0, 0 };
-	struct sf_state st;
-	const struct sf_field *f;
-	const char *xu, *yu, *name;
+	struct sf_field f;
 	size_t i;
-	int j;
-
-	memset(&st, 0, sizeof st);
-	st.veh = s->veh;
-	st.law = s->law;
-	st.u = s->u;
-	st.df = s->df;
-	st.f_lag = s->f_lag;
 
 	buf_printf(&b, "steerlab-state %d\n", STATEFILE_VERSION);
 	buf_printf(&b, "# %s session state; see steerlab(1), save and load\n",
 	    PACKAGE_STRING);
-	for (i = 0; i < SF_NFIELDS; i++) {
-		f = &sf_fields[i];
-		if (f->kind == SF_WORD) {
-			if (strcmp(f->name, "preset") == 0) {
-				if (sf_is_word(s->preset))
-					buf_printf(&b, "preset = %s\n",
-					    s->preset);
-			} else if ((name = sf_law_name(s->law.kind)) != NULL)
-				buf_printf(&b, "law = %s\n", name);
-			continue;
-		}
-		if (f->kind == SF_LIST) {
-			if ((s->law.kind != LAW_SPEED_TABLE &&
-			    s->law.kind != LAW_STEER_TABLE) ||
-			    s->law.n <= 0 || s->law.n > LAW_TABLE_MAX)
-				continue;
-			sf_table_units(s->law.kind, &xu, &yu);
-			buf_printf(&b, "%s =", f->name);
-			for (j = 0; j < s->law.n; j++) {
-				buf_printf(&b, " ");
-				sf_number(&b, f->unit == SF_TABLE_X ?
-				    s->law.x[j] : s->law.y[j]);
-			}
-			buf_printf(&b, " %s\n", f->unit == SF_TABLE_X ? xu : yu);
-			continue;
-		}
-		buf_printf(&b, "%s = ", f->name);
-		sf_number(&b, *(const double *)((const char *)&st + f->off));
-		buf_printf(&b, " %s\n", sf_unit_text[f->unit]);
-	}
+	for (i = 0; sf_field_at(i, &f) == 0; i++)
+		sf_format_field(&b, s, &f);
 	return (b.p);
 }
 
 /* ------------------------------------------------------------- parsing */
-
-/*
- * Parse a plain decimal number: [+-]digits[.digits][e[+-]digits], at
- * least one digit before the exponent, finite, not out of range.
- */
-static int
-sf_parse_number(const char *s, double *v)
-{
-	const char *p = s;
-	char *end;
-	int digits = 0;
-
-	if (*p == '+' || *p == '-')
-		p++;
-	while (isdigit((unsigned char)*p)) {
-		p++;
-		digits++;
-	}
-	if (*p == '.') {
-		p++;
-		while (isdigit((unsigned char)*p)) {
-			p++;
-			digits++;
-		}
-	}
-	if (digits == 0)
-		return (-1);
-	if (*p == 'e' || *p == 'E') {
-		p++;
-		if (*p == '+' || *p == '-')
-			p++;
-		if (!isdigit((unsigned char)*p))
-			return (-1);
-		while (isdigit((unsigned char)*p))
-			p++;
-	}
-	if (*p != '\0')
-		return (-1);
-
-	/*
-	 * Only LC_CTYPE follows the environment, so strtod's point is '.';
-	 * should it not be, the number is refused rather than misread.
-	 * ERANGE covers overflow, underflow and denormal results.
-	 */
-	errno = 0;
-	*v = strtod(s, &end);
-	if (*end != '\0' || errno == ERANGE || !isfinite(*v))
-		return (-1);
-	return (0);
-}
 
 /* Does the token look like the start of a number? */
 static int
@@ -598,45 +565,27 @@ sf_numberish(const char *s)
 }
 
 /*
- * Check the unit got for a field and give its factor to SI; -1 when it
- * is not accepted, with *want naming the units that are.
+ * Check the unit got for a number of dimension dim and give its factor
+ * to SI: the SI unit, and deg besides rad for an angle.  -1 when it is
+ * not accepted, with *want naming the units that are.
  */
 static int
-sf_unit_factor(enum sf_unit unit, enum law_kind kind, const char *got,
-    double *factor, const char **want)
+sf_unit_factor(enum unit_dim dim, const char *got, double *factor,
+    const char **want)
 {
 	*factor = 1;
-	if (unit == SF_TABLE_X)
-		unit = kind == LAW_SPEED_TABLE ? SF_MS : SF_ANGLE;
-	if (unit == SF_TABLE_Y)
-		unit = kind == LAW_SPEED_TABLE ? SF_NONE : SF_ANGLE;
-	*want = sf_unit_text[unit];
-	if (unit == SF_NONE)
+	*want = units_si(dim);
+	if (dim == UNIT_NONE)
 		return (*got == '\0' || strcmp(got, "-") == 0 ? 0 : -1);
-	if (unit == SF_ANGLE) {
+	if (dim == UNIT_ANGLE) {
 		*want = "rad or deg";
-		if (strcmp(got, "rad") == 0)
-			return (0);
 		if (strcmp(got, "deg") == 0) {
 			*factor = MDL_DEG;
 			return (0);
 		}
-		return (-1);
+		return (strcmp(got, "rad") == 0 ? 0 : -1);
 	}
-	return (strcmp(got, sf_unit_text[unit]) == 0 ? 0 : -1);
-}
-
-/* Find a field by name. */
-static const struct sf_field *
-sf_find(const char *name)
-{
-	size_t i;
-
-	for (i = 0; i < SF_NFIELDS; i++) {
-		if (strcmp(sf_fields[i].name, name) == 0)
-			return (&sf_fields[i]);
-	}
-	return (NULL);
+	return (strcmp(got, *want) == 0 ? 0 : -1);
 }
 
 /* Split off the next space-separated token of *p, or NULL at the end. */
@@ -660,87 +609,72 @@ sf_token(char **p)
 	return (t);
 }
 
-/* Parse one "NAME = VALUE [UNIT]" line into st; -1 and *why on error. */
+/* Say that tok, a value of field name, is not a number. */
 static int
-sf_parse_line(struct sf_state *st, char *line, int version, int lineno,
-    int *seen, char **why)
+sf_not_number(const char *name, const char *tok, char **why)
 {
-	const struct sf_field *f;
-	double vals[LAW_TABLE_MAX], factor, *dst;
-	const char *want;
-	char *p, *name, *eq, *tok, *unit, *q, *whole;
-	size_t i, idx;
-	int n;
+	char *q;
 
-	whole = policy_quote(line);
-	p = line;
-	name = sf_token(&p);
-	eq = sf_token(&p);
-	if (name == NULL || eq == NULL || strcmp(eq, "=") != 0) {
-		xasprintf(why, "expected NAME = VALUE [UNIT], got %s", whole);
-		free(whole);
+	q = policy_quote(tok);
+	xasprintf(why, "%s: %s is not a finite decimal number", name, q);
+	free(q);
+	return (-1);
+}
+
+/* The word of a preset or law line: one word, stored in st. */
+static int
+sf_parse_word(struct sf_state *st, const struct sf_field *f, char *p,
+    char **why)
+{
+	const struct lawtext_kind *k;
+	char *tok, *q, *names;
+
+	tok = sf_token(&p);
+	if (tok == NULL || sf_token(&p) != NULL || !sf_is_word(tok)) {
+		xasprintf(why, "%s: expected one word", f->name);
 		return (-1);
 	}
-	free(whole);
-	if ((f = sf_find(name)) == NULL) {
-		q = policy_quote(name);
-		if (version > STATEFILE_VERSION)
-			xasprintf(why, "unknown field %s: the file is format "
-			    "%d, from a newer steerlab; this one reads "
-			    "format %d and the fields it knows", q, version,
-			    STATEFILE_VERSION);
-		else
-			xasprintf(why, "unknown field %s", q);
+	if (strcmp(f->name, sf_preset.name) == 0) {
+		if (strlen(tok) >= sizeof st->s.preset) {
+			xasprintf(why, "preset: name longer than %zu "
+			    "characters", sizeof st->s.preset - 1);
+			return (-1);
+		}
+		memcpy(st->s.preset, tok, strlen(tok) + 1);
+		return (0);
+	}
+	if ((k = lawtext_find(tok)) == NULL) {
+		q = policy_quote(tok);
+		names = lawtext_names();
+		xasprintf(why, "law: unknown law %s (%s)", q, names);
+		free(names);
 		free(q);
 		return (-1);
 	}
-	idx = (size_t)(f - sf_fields);
-	if (seen[idx] != 0) {
-		xasprintf(why, "%s given twice (first on line %d)", f->name,
-		    seen[idx]);
-		return (-1);
-	}
-	seen[idx] = lineno;
+	/* A law line starts that law from its defaults. */
+	law_init(&st->s.law, k->kind);
+	return (0);
+}
 
-	if (f->kind == SF_WORD) {
-		tok = sf_token(&p);
-		if (tok == NULL || sf_token(&p) != NULL || !sf_is_word(tok)) {
-			xasprintf(why, "%s: expected one word", f->name);
-			return (-1);
-		}
-		if (strcmp(f->name, "preset") == 0) {
-			if (strlen(tok) >= sizeof st->preset) {
-				xasprintf(why, "preset: name longer than %zu "
-				    "characters", sizeof st->preset - 1);
-				return (-1);
-			}
-			memcpy(st->preset, tok, strlen(tok) + 1);
-			return (0);
-		}
-		for (i = 0; i < SF_NLAWS; i++) {
-			if (strcmp(sf_laws[i].name, tok) == 0)
-				break;
-		}
-		if (i == SF_NLAWS) {
-			q = policy_quote(tok);
-			xasprintf(why, "law: unknown law %s (front, const, zs, "
-			    "honda, speed-table, steer-table, phase)", q);
-			free(q);
-			return (-1);
-		}
-		st->law.kind = sf_laws[i].kind;
-		return (0);
-	}
+/*
+ * The numbers of a number or list line, up to the unit: into vals, *n
+ * of them; *p is left at the unit.
+ */
+static int
+sf_parse_values(const struct sf_field *f, char **p, double *vals, int *n,
+    char **why)
+{
+	const char *reason;
+	char *tok;
+	int max = f->kind == SF_LIST ? LAW_TABLE_MAX : 1;
 
-	/* Numbers, then an optional unit: the rest of the line. */
-	n = 0;
-	for (;;) {
-		while (*p == ' ' || *p == '\t')
-			p++;
-		if (*p == '\0' || !sf_numberish(p))
+	for (*n = 0;; (*n)++) {
+		while (**p == ' ' || **p == '\t')
+			(*p)++;
+		if (**p == '\0' || !sf_numberish(*p))
 			break;
-		tok = sf_token(&p);
-		if (n == (f->kind == SF_LIST ? LAW_TABLE_MAX : 1)) {
+		tok = sf_token(p);
+		if (*n == max) {
 			if (f->kind == SF_LIST)
 				xasprintf(why, "%s: more than %d values",
 				    f->name, LAW_TABLE_MAX);
@@ -749,34 +683,40 @@ sf_parse_line(struct sf_state *st, char *line, int version, int lineno,
 				    f->name);
 			return (-1);
 		}
-		if (sf_parse_number(tok, &vals[n]) != 0) {
-			q = policy_quote(tok);
-			xasprintf(why, "%s: %s is not a finite decimal number",
-			    f->name, q);
-			free(q);
-			return (-1);
-		}
-		n++;
+		if (units_number(tok, &vals[*n], &reason) != 0)
+			return (sf_not_number(f->name, tok, why));
 	}
-	if (n == 0) {
-		if ((tok = sf_token(&p)) == NULL)
-			xasprintf(why, "%s: expected a number", f->name);
-		else {
-			q = policy_quote(tok);
-			xasprintf(why, "%s: %s is not a finite decimal number",
-			    f->name, q);
-			free(q);
-		}
+	if (*n > 0)
+		return (0);
+	if ((tok = sf_token(p)) == NULL) {
+		xasprintf(why, "%s: expected a number", f->name);
 		return (-1);
 	}
+	return (sf_not_number(f->name, tok, why));
+}
+
+/* The values and unit of a number or list line, stored in st. */
+static int
+sf_parse_numbers(struct sf_state *st, const struct sf_field *f, char *p,
+    char **why)
+{
+	double vals[LAW_TABLE_MAX], factor, *dst;
+	enum unit_dim dim = f->dim;
+	const char *want;
+	char *unit, *q;
+	int i, n;
+
+	if (sf_parse_values(f, &p, vals, &n, why) != 0)
+		return (-1);
 	unit = p;
 	for (q = unit + strlen(unit); q > unit && (q[-1] == ' ' ||
 	    q[-1] == '\t'); q--)
 		q[-1] = '\0';
-	if (sf_unit_factor(f->unit, st->law.kind, unit, &factor, &want) != 0) {
+	if (f->kind == SF_LIST)
+		dim = sf_list_dim(st->s.law.kind, f->y);
+	if (sf_unit_factor(dim, unit, &factor, &want) != 0) {
 		/* Table units depend on the law, which must come first. */
-		if ((f->unit == SF_TABLE_X || f->unit == SF_TABLE_Y) &&
-		    seen[sf_find("law") - sf_fields] == 0) {
+		if (f->kind == SF_LIST && st->seen[st->lawid] == 0) {
 			xasprintf(why, "%s: the law line must come before the "
 			    "table", f->name);
 			return (-1);
@@ -787,21 +727,62 @@ sf_parse_line(struct sf_state *st, char *line, int version, int lineno,
 		free(q);
 		return (-1);
 	}
-	if (f->kind == SF_LIST) {
-		dst = f->unit == SF_TABLE_X ? st->x : st->y;
-		for (i = 0; i < (size_t)n; i++)
-			dst[i] = vals[i] * factor;
-		if (f->unit == SF_TABLE_X) {
-			st->nx = n;
-			st->xline = lineno;
-		} else {
-			st->ny = n;
-			st->yline = lineno;
-		}
+	if (f->kind == SF_NUMBER) {
+		*sf_value(&st->s, f) = vals[0] * factor;
 		return (0);
 	}
-	*(double *)((char *)st + f->off) = vals[0] * factor;
+	dst = f->y ? st->y : st->x;
+	for (i = 0; i < n; i++)
+		dst[i] = vals[i] * factor;
+	if (f->y) {
+		st->ny = n;
+		st->yline = st->lineno;
+	} else {
+		st->nx = n;
+		st->xline = st->lineno;
+	}
 	return (0);
+}
+
+/* Parse one "NAME = VALUE [UNIT]" line into st; -1 and *why on error. */
+static int
+sf_parse_line(struct sf_state *st, char *line, char **why)
+{
+	struct sf_field f;
+	char *p, *name, *eq, *q;
+	int id;
+
+	q = policy_quote(line);
+	p = line;
+	name = sf_token(&p);
+	eq = sf_token(&p);
+	if (name == NULL || eq == NULL || strcmp(eq, "=") != 0) {
+		xasprintf(why, "expected NAME = VALUE [UNIT], got %s", q);
+		free(q);
+		return (-1);
+	}
+	free(q);
+	if ((id = sf_find(name, &f)) == -1) {
+		q = policy_quote(name);
+		if (st->version > STATEFILE_VERSION)
+			xasprintf(why, "unknown field %s: the file is format "
+			    "%d, from a newer steerlab; this one reads "
+			    "format %d and the fields it knows", q,
+			    st->version, STATEFILE_VERSION);
+		else
+			xasprintf(why, "unknown field %s", q);
+		free(q);
+		return (-1);
+	}
+	if (st->seen[id] != 0) {
+		xasprintf(why, "%s given twice (first on line %d)", f.name,
+		    st->seen[id]);
+		return (-1);
+	}
+	st->seen[id] = st->lineno;
+	if (f.kind == SF_WORD)
+		return (sf_parse_word(st, &f, p, why));
+	return (sf_parse_numbers(st, &f, p, why));
 }
 
 /* Parse the version line; -1 and *why when it is not one. */
@@ -843,125 +824,135 @@ sf_parse_version(const char *line, int *version, char **why)
 	return (0);
 }
 
-/* Check the whole state once every line is read. */
+/* Check the parameters against the ranges set enforces. */
 static int
-sf_check(struct sf_state *st, int *seen, char **why)
+sf_check_ranges(struct sf_state *st, char **why)
 {
 	const struct param *p;
-	const struct sf_field *f;
-	const char *w;
-	double v;
+	struct sf_field f;
 	char *range;
-	int i, lawline;
+	double v;
+	int id;
 
-	/* The ranges set enforces, so that load accepts no more than set. */
 	for (p = param_table; p->name != NULL; p++) {
-		if ((f = sf_find(p->name)) == NULL || f->kind != SF_NUMBER)
+		if ((id = sf_find(p->name, &f)) == -1)
 			continue;
-		v = *(double *)((char *)st + f->off) / p->scale;
+		v = param_get(p, &st->s);
 		if (v >= p->min && v <= p->max)
 			continue;
 		range = param_range(p);
 		xasprintf(why, "%s must be %s (got %.6g %s, line %d)",
-		    p->name, range, v, p->unit, seen[f - sf_fields]);
+		    p->name, range, v, p->unit, st->seen[id]);
 		free(range);
 		return (-1);
 	}
-	if (veh_validate(&st->veh, &w) != 0) {
-		xasprintf(why, "vehicle: %s", w);
-		return (-1);
-	}
-	if (veh_validate_speed(st->u, &w) != 0) {
-		xasprintf(why, "u: %s", w);
-		return (-1);
-	}
-	if (!(fabs(st->df) < MDL_PI / 2)) {
-		xasprintf(why, "df: must lie between -90 and 90 deg");
-		return (-1);
-	}
-	lawline = seen[sf_find("law") - sf_fields];
+	return (0);
+}
+
+/* Give the law the file's table, or refuse a table it cannot have. */
+static int
+sf_check_table(struct sf_state *st, char **why)
+{
+	struct law *l = &st->s.law;
+	int i, lawline = st->seen[st->lawid];
+
 	if (st->nx != st->ny) {
 		xasprintf(why, "law.x has %d values but law.y has %d (line "
 		    "%d)", st->nx, st->ny, st->nx > 0 ? st->xline : st->yline);
 		return (-1);
 	}
 	if (st->nx > 0) {
-		if (st->law.kind != LAW_SPEED_TABLE &&
-		    st->law.kind != LAW_STEER_TABLE) {
+		if (!sf_is_table(l->kind)) {
 			xasprintf(why, "law.x and law.y belong to a table law "
 			    "(speed-table or steer-table), not %s (line %d)",
-			    sf_law_name(st->law.kind), st->xline);
+			    lawtext_name(l->kind), st->xline);
 			return (-1);
 		}
-		st->law.n = st->nx;
+		l->n = st->nx;
 		for (i = 0; i < st->nx; i++) {
-			st->law.x[i] = st->x[i];
-			st->law.y[i] = st->y[i];
+			l->x[i] = st->x[i];
+			l->y[i] = st->y[i];
 		}
-	} else if (lawline != 0 && (st->law.kind == LAW_SPEED_TABLE ||
-	    st->law.kind == LAW_STEER_TABLE)) {
+	} else if (lawline != 0 && sf_is_table(l->kind)) {
 		xasprintf(why, "law %s needs law.x and law.y (line %d)",
-		    sf_law_name(st->law.kind), lawline);
+		    lawtext_name(l->kind), lawline);
 		return (-1);
 	}
-	if (law_validate(&st->law, &w) != 0) {
+	return (0);
+}
+
+/* Check the whole state once every line is read. */
+static int
+sf_check(struct sf_state *st, char **why)
+{
+	const char *w;
+
+	if (sf_check_ranges(st, why) != 0)
+		return (-1);
+	if (veh_validate(&st->s.veh, &w) != 0) {
+		xasprintf(why, "vehicle: %s", w);
+		return (-1);
+	}
+	if (veh_validate_speed(st->s.u, &w) != 0) {
+		xasprintf(why, "u: %s", w);
+		return (-1);
+	}
+	if (!(fabs(st->s.df) < MDL_PI / 2)) {
+		xasprintf(why, "df: must lie between -90 and 90 deg");
+		return (-1);
+	}
+	if (sf_check_table(st, why) != 0)
+		return (-1);
+	if (law_validate(&st->s.law, &w) != 0) {
 		xasprintf(why, "law: %s", w);
 		return (-1);
 	}
 	return (0);
 }
 
-int
-statefile_parse(struct session *s, const char *name, const char *buf,
-    size_t len, char **cause)
+/*
+ * Copy the line of len bytes at buf into line, without its '\r', and
+ * refuse a line too long or holding control characters.
+ */
+static int
+sf_get_line(const char *buf, size_t len, char *line, char **why)
 {
-	struct session init;
-	struct sf_state st;
-	int seen[SF_NFIELDS];
+	const char *p;
+
+	if (len > STATEFILE_LINE_MAX) {
+		xasprintf(why, "line longer than %d bytes", STATEFILE_LINE_MAX);
+		return (-1);
+	}
+	if (memchr(buf, '\0', len) != NULL) {
+		xasprintf(why, "NUL byte in line");
+		return (-1);
+	}
+	memcpy(line, buf, len);
+	line[len] = '\0';
+	if (len > 0 && line[len - 1] == '\r')
+		line[--len] = '\0';
+	for (p = line; *p != '\0'; p++) {
+		if (*p != '\t' && ((unsigned char)*p < 0x20 || *p == 0x7f)) {
+			xasprintf(why, "control character 0x%02x in line",
+			    (unsigned int)(unsigned char)*p);
+			return (-1);
+		}
+	}
+	return (0);
+}
+
+/* Parse every line of the file into st; -1 and *why on the first error. */
+static int
+sf_parse_lines(struct sf_state *st, const char *buf, size_t len, char **why)
+{
 	const char *eol, *end = buf + len;
-	char line[STATEFILE_LINE_MAX + 1], *why, *p, *q, *nq;
-	size_t ll;
-	int lineno, version, lawline;
-	enum law_kind kind;
+	char line[STATEFILE_LINE_MAX + 1], *p, *q;
 
-	nq = fmt_escape(name, strlen(name));
-	session_init(&init);
-	memset(&st, 0, sizeof st);
-	st.veh = init.veh;
-	st.law = init.law;
-	st.u = init.u;
-	st.df = init.df;
-	st.f_lag = init.f_lag;
-	memset(seen, 0, sizeof seen);
-	version = 0;
-	why = NULL;
-
-	for (lineno = 1; buf < end; lineno++, buf = eol + 1) {
+	for (st->lineno = 1; buf < end; st->lineno++, buf = eol + 1) {
 		if ((eol = memchr(buf, '\n', (size_t)(end - buf))) == NULL)
 			eol = end;
-		ll = (size_t)(eol - buf);
-		if (ll > STATEFILE_LINE_MAX) {
-			xasprintf(&why, "line longer than %d bytes",
-			    STATEFILE_LINE_MAX);
-			goto fail;
-		}
-		if (memchr(buf, '\0', ll) != NULL) {
-			xasprintf(&why, "NUL byte in line");
-			goto fail;
-		}
-		memcpy(line, buf, ll);
-		line[ll] = '\0';
-		if (ll > 0 && line[ll - 1] == '\r')
-			line[--ll] = '\0';
-		for (p = line; *p != '\0'; p++) {
-			if (*p == '\t')
-				continue;
-			if ((unsigned char)*p < 0x20 || *p == 0x7f) {
-				xasprintf(&why, "control character 0x%02x in "
-				    "line", (unsigned int)(unsigned char)*p);
-				goto fail;
-			}
-		}
+		if (sf_get_line(buf, (size_t)(eol - buf), line, why) != 0)
+			return (-1);
 		p = line;
 		while (*p == ' ' || *p == '\t')
 			p++;
@@ -970,60 +961,77 @@ statefile_parse(struct session *s, const char *name, const char *buf,
 		for (q = p + strlen(p); q > p && (q[-1] == ' ' ||
 		    q[-1] == '\t'); q--)
 			q[-1] = '\0';
-		if (version == 0) {
-			if (sf_parse_version(p, &version, &why) != 0)
-				goto fail;
-			continue;
-		}
-		if (sf_parse_line(&st, p, version, lineno, seen, &why) != 0)
-			goto fail;
-		/* A law line starts that law from its defaults. */
-		if (seen[sf_find("law") - sf_fields] == lineno) {
-			kind = st.law.kind;
-			law_init(&st.law, kind);
-		}
+		if (st->version == 0) {
+			if (sf_parse_version(p, &st->version, why) != 0)
+				return (-1);
+		} else if (sf_parse_line(st, p, why) != 0)
+			return (-1);
 	}
-	if (version == 0) {
-		xasprintf(cause, "%s: empty file, not a steerlab save file",
-		    nq);
-		free(nq);
-		return (-1);
-	}
-	/* Law settings before the law line would be wiped: refuse them. */
-	lawline = seen[sf_find("law") - sf_fields];
-	for (ll = 0; lawline != 0 && ll < SF_NFIELDS; ll++) {
-		if (strncmp(sf_fields[ll].name, "law.", 4) == 0 &&
-		    seen[ll] != 0 && seen[ll] < lawline) {
+	return (0);
+}
+
+/* Refuse a law setting given before the law line, which would wipe it. */
+static int
+sf_check_order(const struct sf_state *st, const char *nq, char **cause)
+{
+	struct sf_field f;
+	size_t i;
+	int lawline = st->seen[st->lawid];
+
+	for (i = 0; lawline != 0 && sf_field_at(i, &f) == 0; i++) {
+		if (strncmp(f.name, "law.", 4) == 0 && st->seen[i] != 0 &&
+		    st->seen[i] < lawline) {
 			xasprintf(cause, "%s:%d: %s must come after the law "
-			    "line (line %d)", nq, seen[ll], sf_fields[ll].name,
-			    lawline);
-			free(nq);
+			    "line (line %d)", nq, st->seen[i], f.name, lawline);
 			return (-1);
 		}
 	}
-	if (sf_check(&st, seen, &why) != 0) {
-		xasprintf(cause, "%s: %s", nq, why);
-		free(why);
-		free(nq);
-		return (-1);
-	}
-
-	s->veh = st.veh;
-	s->law = st.law;
-	s->u = st.u;
-	s->df = st.df;
-	s->f_lag = st.f_lag;
-	memcpy(s->preset, st.preset, sizeof s->preset);
-	s->dirty = 0;
-	session_update(s);
-	free(nq);
 	return (0);
+}
 
-fail:
-	xasprintf(cause, "%s:%d: %s", nq, lineno, why);
+int
+statefile_parse(struct session *s, const char *name, const char *buf,
+    size_t len, char **cause)
+{
+	const struct param *p;
+	struct sf_state st;
+	struct sf_field f;
+	char *why = NULL, *nq;
+	int rv = -1;
+
+	nq = fmt_escape(name, strlen(name));
+	memset(&st, 0, sizeof st);
+	session_init(&st.s);
+	st.s.preset[0] = '\0';
+	st.seen = xcalloc(sf_nfields(), sizeof *st.seen);
+	st.lawid = sf_find(sf_law.name, &f);
+
+	if (sf_parse_lines(&st, buf, len, &why) != 0)
+		xasprintf(cause, "%s:%d: %s", nq, st.lineno, why);
+	else if (st.version == 0)
+		xasprintf(cause, "%s: empty file, not a steerlab save file",
+		    nq);
+	else if (sf_check_order(&st, nq, cause) != 0)
+		;
+	else if (sf_check(&st, &why) != 0)
+		xasprintf(cause, "%s: %s", nq, why);
+	else {
+		for (p = param_table; p->name != NULL; p++) {
+			if (p->saved != 0)
+				*(double *)((char *)s + p->off) =
+				    *(const double *)((const char *)&st.s +
+				    p->off);
+		}
+		s->law = st.s.law;
+		memcpy(s->preset, st.s.preset, sizeof s->preset);
+		s->dirty = 0;
+		session_update(s);
+		rv = 0;
+	}
+	free(st.seen);
 	free(why);
 	free(nq);
-	return (-1);
+	return (rv);
 }
 
 /* ------------------------------------------------------- save and load */

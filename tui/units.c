@@ -3,8 +3,11 @@
  *
  * Numbers are checked against a small grammar before strtod() sees them,
  * so that "0x1p3", "nan", "inf" and "12abc" are refused whatever the C
- * library would accept, and the point is mapped to the locale's decimal
- * point so that LC_NUMERIC can never change what "1.5" means.
+ * library would accept.  steerlab sets only LC_CTYPE from the
+ * environment, so strtod()'s point is '.'; the point is still mapped to
+ * the locale's, so that a library that sets LC_NUMERIC can never change
+ * what "1.5" means.  Commands, save files and lesson expressions all
+ * read their numbers here.
  */
 
 #include "config.h"
@@ -33,42 +36,47 @@ static const struct unit units_table[] = {
 	{ "kg*m^2",	UNIT_INERTIA,	 1.0 },
 	{ "kgm^2",	UNIT_INERTIA,	 1.0 },
 	{ "N/rad",	UNIT_STIFFNESS,	 1.0 },
-	{ "N/deg",	UNIT_STIFFNESS,	 180.0 / MDL_PI },
+	{ "N/deg",	UNIT_STIFFNESS,	 MDL_DEG_PER_RAD },
 	{ "kN/rad",	UNIT_STIFFNESS,	 1000.0 },
-	{ "kN/deg",	UNIT_STIFFNESS,	 1000.0 * 180.0 / MDL_PI },
+	{ "kN/deg",	UNIT_STIFFNESS,	 1000.0 * MDL_DEG_PER_RAD },
 	{ "rad/N",	UNIT_COMPLIANCE, 1.0 },
-	{ "deg/N",	UNIT_COMPLIANCE, MDL_PI / 180.0 },
+	{ "deg/N",	UNIT_COMPLIANCE, MDL_DEG },
 	{ "rad/kN",	UNIT_COMPLIANCE, 0.001 },
-	{ "deg/kN",	UNIT_COMPLIANCE, MDL_PI / 180.0 / 1000.0 },
+	{ "deg/kN",	UNIT_COMPLIANCE, MDL_DEG / 1000.0 },
 	{ "m/s",	UNIT_SPEED,	 1.0 },
 	{ "km/h",	UNIT_SPEED,	 1.0 / 3.6 },
 	{ "kph",	UNIT_SPEED,	 1.0 / 3.6 },
 	{ "mph",	UNIT_SPEED,	 0.44704 },
 	{ "rad",	UNIT_ANGLE,	 1.0 },
-	{ "deg",	UNIT_ANGLE,	 MDL_PI / 180.0 },
+	{ "deg",	UNIT_ANGLE,	 MDL_DEG },
 	{ "s",		UNIT_TIME,	 1.0 },
 	{ "ms",		UNIT_TIME,	 0.001 },
 	{ "Hz",		UNIT_FREQ,	 1.0 },
 };
 #define NUNITS	(sizeof units_table / sizeof units_table[0])
 
-/* Check s against the decimal grammar; say whether the mantissa is nonzero. */
-static int
-units_grammar(const char *s, int *nonzero, const char **why)
+/*
+ * Scan the decimal grammar at the start of s: the length of the number
+ * (0 when there is none), whether its mantissa is nonzero, and *why when
+ * the text is a number the grammar refuses (nan, inf, hexadecimal).
+ */
+static size_t
+units_scan(const char *s, int *nonzero, const char **why)
 {
-	const char *p = s;
+	const char *p = s, *e;
 	int digits = 0;
 
 	*nonzero = 0;
+	*why = "not a number";
 	if (*p == '+' || *p == '-')
 		p++;
 	if (strncasecmp(p, "nan", 3) == 0 || strncasecmp(p, "inf", 3) == 0) {
 		*why = "not a finite number";
-		return (-1);
+		return (0);
 	}
 	if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
 		*why = "hexadecimal numbers are not accepted";
-		return (-1);
+		return (0);
 	}
 	for (; isdigit((unsigned char)*p); p++, digits++)
 		if (*p != '0')
@@ -78,26 +86,29 @@ units_grammar(const char *s, int *nonzero, const char **why)
 			if (*p != '0')
 				*nonzero = 1;
 	}
-	if (digits == 0) {
-		*why = "not a number";
-		return (-1);
-	}
+	if (digits == 0)
+		return (0);
 	if (*p == 'e' || *p == 'E') {
-		p++;
-		if (*p == '+' || *p == '-')
-			p++;
-		if (!isdigit((unsigned char)*p)) {
-			*why = "junk after the number";
-			return (-1);
+		e = p + 1;
+		if (*e == '+' || *e == '-')
+			e++;
+		if (isdigit((unsigned char)*e)) {
+			while (isdigit((unsigned char)*e))
+				e++;
+			p = e;
 		}
-		while (isdigit((unsigned char)*p))
-			p++;
 	}
-	if (*p != '\0') {
-		*why = "junk after the number";
-		return (-1);
-	}
-	return (0);
+	*why = "junk after the number";
+	return ((size_t)(p - s));
+}
+
+size_t
+units_number_span(const char *s)
+{
+	const char *why;
+	int nonzero;
+
+	return (units_scan(s, &nonzero, &why));
 }
 
 /* Parse a strict decimal number, whatever the locale. */
@@ -114,7 +125,8 @@ units_number(const char *s, double *v, const char **why)
 		*why = "empty";
 		return (-1);
 	}
-	if (units_grammar(s, &nonzero, why) != 0)
+	n = units_scan(s, &nonzero, why);
+	if (n == 0 || s[n] != '\0')
 		return (-1);
 
 	/* Spell the point the way this locale's strtod() wants it. */
@@ -122,7 +134,6 @@ units_number(const char *s, double *v, const char **why)
 	if (dp == NULL || *dp == '\0')
 		dp = ".";
 	dplen = strlen(dp);
-	n = strlen(s);
 	copy = xmalloc(n * dplen + 1);
 	for (q = copy; *s != '\0'; s++) {
 		if (*s == '.') {
@@ -165,6 +176,19 @@ units_find(enum unit_dim dim, const char *name)
 			return (&units_table[i]);
 	}
 	return (NULL);
+}
+
+/* The SI unit of a dimension: its first row of factor 1. */
+const char *
+units_si(enum unit_dim dim)
+{
+	size_t i;
+
+	for (i = 0; i < NUNITS; i++) {
+		if (units_table[i].dim == dim && units_table[i].si == 1.0)
+			return (units_table[i].name);
+	}
+	return ("-");
 }
 
 /* Walk the unit table. */

@@ -10,6 +10,8 @@
 #ifndef STEERLAB_UNITS_H
 #define STEERLAB_UNITS_H
 
+#include <stddef.h>
+
 enum unit_dim {
 	UNIT_NONE,		/* a pure number */
 	UNIT_MASS,		/* kg */
@@ -37,7 +39,17 @@ struct unit {
  * reason ("junk after the number").
  */
 int	units_number(const char *s, double *v, const char **why);
+/*
+ * The length of the number at the start of s by units_number()'s grammar,
+ * 0 if none: for parsers that meet numbers inside longer text (lesson
+ * expressions).  Copy that many bytes and give them to units_number(),
+ * which then refuses what strtod() alone would take ("0x10", "inf") or
+ * misread; what follows is the caller's ("2e" spans "2").
+ */
+size_t	units_number_span(const char *s);
 
+/* The SI unit of dim as written in save files ("kg m^2"; "-" for none). */
+const char *units_si(enum unit_dim dim);
 /* The unit called name (case-insensitive) of dimension dim, or NULL. */
 const struct unit *units_find(enum unit_dim dim, const char *name);
 /* The i-th unit of the table, or NULL past the end (for completion). */
