@@ -6,7 +6,7 @@ AM_LDFLAGS = $(SAN_CFLAGS)
 # The model: pure C99 on <math.h>, no I/O, no curses, no readline.
 noinst_LIBRARIES = model/libmodel.a
 model_libmodel_a_SOURCES = \
-	model/model.h model/model_int.h model/veh.c model/law.c \
+	model/model.h model/model_int.h model/veh.c model/sys.c model/law.c \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
 	model/preset.c model/num.c
 
@@ -60,7 +60,7 @@ dist_pkgdata_DATA = \
 	lessons/12-feedback.lesson
 
 # Tests: TAP throughout.
-MODEL_TESTS = tests/test_model
+MODEL_TESTS = tests/test_model tests/layers.sh
 PLOT_TESTS = tests/test_plot
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
@@ -83,7 +83,7 @@ tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
 EXTRA_DIST = autogen.sh setup .clang-format tests/tap.h tests/lib.sh \
-	tests/tmux.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
+	tests/tmux.sh tests/layers.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
 	$(STATE_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

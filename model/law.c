@@ -1,7 +1,8 @@
 /*
  * law.c -- the rear/front steer laws: the ratio k = delta_r / delta_f
  * and the local ratio k_L = d delta_r / d delta_f (24) of each law, the
- * monotone cubic interpolation of the user tables, and their validation.
+ * monotone cubic interpolation of the user tables, their validation, and
+ * the phase-lag law, solved on the frequency response of sys.c.
  */
 
 #include <math.h>
@@ -272,6 +273,72 @@ pchip_eval(const double *x, const double *y, int n, int odd, double xv,
 	    t * t * (3 - 2 * t) * y[hi] + t * t * (t - 1) * h * m1;
 	*dy = (6 * t * t - 6 * t) * (y[lo] - y[hi]) / h +
 	    (3 * t * t - 4 * t + 1) * m0 + (3 * t * t - 2 * t) * m1;
+}
+
+/*
+ * The phase-lag law at the speed of sy: the k in [LAW_PHASE_KMIN,
+ * LAW_PHASE_KMAX] for which r and Ay = u (jw beta + r) have the same
+ * phase at f_eq.  Ay / r = u (1 + jw beta / r) is then real and
+ * positive: Re(beta conj r) = 0 with Re(Ay conj r) > 0.  beta and r are
+ * linear in k, so g(k) = Re(beta conj r) is a quadratic whose roots are
+ * found exactly; of two admissible roots the smaller |k| is taken.
+ */
+static int
+law_phase_k(const struct law *l, const struct sys *sy, double *k,
+    const char **why)
+{
+	double	w, b0[2], r0[2], b1[2], r1[2], c0, c1, c2, disc, q, root[2];
+	double	best, bt[2], rt[2], re;
+	int	i, nroot, found;
+
+	w = 2 * MDL_PI * (l->f_eq > 0 ? l->f_eq : MDL_F_EQ);
+	freq_sys(sy, l, 0, w, b0, r0);
+	freq_sys(sy, l, 1, w, b1, r1);
+	b1[0] -= b0[0];
+	b1[1] -= b0[1];
+	r1[0] -= r0[0];
+	r1[1] -= r0[1];
+	c0 = b0[0] * r0[0] + b0[1] * r0[1];
+	c1 = b0[0] * r1[0] + b0[1] * r1[1] + b1[0] * r0[0] + b1[1] * r0[1];
+	c2 = b1[0] * r1[0] + b1[1] * r1[1];
+	nroot = 0;
+	if (fabs(c2) <= 1e-14 * (fabs(c1) + fabs(c0))) {
+		if (c1 != 0)
+			root[nroot++] = -c0 / c1;
+	} else {
+		disc = c1 * c1 - 4 * c2 * c0;
+		if (disc >= 0) {
+			q = -(c1 + (c1 >= 0 ? 1 : -1) * sqrt(disc)) / 2;
+			root[nroot++] = q / c2;
+			if (q != 0)
+				root[nroot++] = c0 / q;
+		}
+	}
+	found = 0;
+	best = 0;
+	for (i = 0; i < nroot; i++) {
+		if (!(root[i] >= LAW_PHASE_KMIN && root[i] <= LAW_PHASE_KMAX))
+			continue;
+		bt[0] = b0[0] + root[i] * b1[0];
+		bt[1] = b0[1] + root[i] * b1[1];
+		rt[0] = r0[0] + root[i] * r1[0];
+		rt[1] = r0[1] + root[i] * r1[1];
+		/* Re(Ay conj r) / u = |r|^2 - w Im(beta conj r) */
+		re = rt[0] * rt[0] + rt[1] * rt[1] -
+		    w * (bt[1] * rt[0] - bt[0] * rt[1]);
+		if (!(re > 0))
+			continue;
+		if (!found || fabs(root[i]) < fabs(best))
+			best = root[i];
+		found = 1;
+	}
+	if (!found) {
+		*why = "phase law: no k in [-1, 1] makes the phase lags of r "
+		    "and Ay equal at f_eq at this speed";
+		return (-1);
+	}
+	*k = best;
+	return (0);
 }
 
 /* The ratio k and the local ratio k_L (24) at speed u and front steer df. */

@@ -2,7 +2,8 @@
  * mdl.c -- the readouts: everything the simulator shows for one vehicle,
  * law, speed and step in one call (mdl_update, or mdl_update_at for the
  * phase lags at a chosen frequency), and the characteristic
- * and critical speeds (29), (33), (35) with their numeric forms.
+ * and critical speeds (29), (33), (35) with their numeric forms, and the
+ * steady turn veh_steady() of a vehicle and law.
  */
 
 #include <math.h>
@@ -34,50 +35,6 @@ uc_fn(double u, const void *arg)
 	if (sys_steady(&sy, a->df, k * a->df, x) == -1 || x[1] == 0)
 		return (NAN);
 	return (u / x[1] / a->R0 - 2);
-}
-
-/* The closed-loop stability limit with feedback, or (35). */
-static void
-ucrit_sys(const struct veh_params *v, const struct law *l,
-    struct mdl_opt *o)
-{
-	struct sys	sy;
-	double		K, lo, hi, mid;
-	int		i;
-
-	o->value = 0;
-	o->none = NULL;
-	if (l->kr == 0) {
-		K = veh_K(v);
-		if (K >= 0)
-			o->none = "understeer or neutral (K >= 0): stable at "
-			    "every speed";
-		else
-			o->value = sqrt(-MDL_G * veh_L(v) / K);	/* (35) */
-		return;
-	}
-	sys_build(v, l, MDL_U_MIN, &sy);
-	if (!sys_stable(&sy)) {
-		o->none = "the closed loop is unstable already at 1 m/s";
-		return;
-	}
-	for (lo = MDL_U_MIN; lo < MDL_U_SEARCH; lo = hi) {
-		hi = fmin(lo + 1, MDL_U_SEARCH);
-		sys_build(v, l, hi, &sy);
-		if (!sys_stable(&sy)) {
-			for (i = 0; i < 60; i++) {
-				mid = (lo + hi) / 2;
-				sys_build(v, l, mid, &sy);
-				if (sys_stable(&sy))
-					lo = mid;
-				else
-					hi = mid;
-			}
-			o->value = (lo + hi) / 2;
-			return;
-		}
-	}
-	o->none = "the closed loop is stable at every speed up to 150 m/s";
 }
 
 /* Characteristic speed for a ratio k that is known when k is speed-free. */
@@ -302,4 +259,20 @@ mdl_update_at(const struct veh_params *v, const struct law *l, double u,
 	ro->lag_r = -ro->fr.r_phase;
 	ro->lag_Ay = -ro->fr.ay_phase;
 	return (0);
+}
+
+/* Closed-form steady turn for steer df at speed u, (8), (9), (28). */
+int
+veh_steady(const struct veh_params *v, const struct law *l, double u,
+    double df, struct veh_steady *st, const char **why)
+{
+	struct sys	sy;
+	double		k, kL;
+
+	if (law_check_args(v, l, u, df, why) == -1)
+		return (-1);
+	if (law_ratio(l, v, u, df, &k, &kL, why) == -1)
+		return (-1);
+	sys_build(v, l, u, &sy);
+	return (steady_sys(v, l, &sy, k, df, st, why));
 }

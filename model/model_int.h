@@ -17,25 +17,30 @@ struct sys {
 	double	s, p, det;	/* tr A / 2, s^2 - det A, det A */
 };
 
+/* sys.c: (7) at one speed, and what follows from A alone. */
 void	sys_build(const struct veh_params *, const struct law *, double u,
 	    struct sys *);
 int	sys_stable(const struct sys *);
 void	sys_eig(const struct sys *, double re[2], double im[2]);
 int	sys_steady(const struct sys *, double df, double dr, double x[2]);
-int	law_check_args(const struct veh_params *, const struct law *,
-	    double u, double df, const char **why);
-int	law_phase_k(const struct law *, const struct sys *, double *k,
-	    const char **why);
-void	freq_sys(const struct sys *, const struct law *, double k, double w,
-	    double beta[2], double r[2]);
 int	steady_sys(const struct veh_params *, const struct law *,
 	    const struct sys *, double k, double df, struct veh_steady *,
 	    const char **why);
+void	freq_sys(const struct sys *, const struct law *, double k, double w,
+	    double beta[2], double r[2]);
+void	ucrit_sys(const struct veh_params *, const struct law *,
+	    struct mdl_opt *);
+
+/* law.c */
+int	law_check_args(const struct veh_params *, const struct law *,
+	    double u, double df, const char **why);
+
+/* resp.c, mdl.c */
 int	resp_t90(const struct resp *, enum resp_var, struct mdl_opt *);
 int	uchar_sys(const struct veh_params *, const struct law *, double df,
 	    double k, struct mdl_opt *, const char **why);
 
-/* A function of one variable for the root finder. */
+/* num.c: a function of one variable for the root finder. */
 typedef double	(*mdl_fn)(double, const void *);
 double	mdl_root(mdl_fn, const void *, double a, double b, double fa,
 	    double fb);

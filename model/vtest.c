@@ -173,8 +173,7 @@ vtest_run(const struct veh_params *v, const struct law *l,
 			df = arg;
 			fa.fixed = df;
 			fa.vary_u = 1;
-			if (mdl_ucrit(v, l, df, &uc, why) == -1)
-				return (-1);
+			ucrit_sys(v, l, &uc);
 			top = uc.none == NULL ? fmin(uc.value * (1 - 1e-9),
 			    MDL_U_SEARCH) : MDL_U_SEARCH;
 			if (first_root(&fa, MDL_U_MIN, top, 300, &u) == -1) {
