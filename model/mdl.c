@@ -209,7 +209,7 @@ mdl_update_at(const struct veh_params *v, const struct law *l, double u,
 	 * (36) t* = r_ss / m, m = dr/dt at 0+ (37): a delayed or lagged rear
 	 * steer does not act at 0+, so there k counts as 0 in 1 - Q k.
 	 */
-	k0 = rp.rear == 0 ? rp.k : 0;
+	k0 = rp.rear == RESP_REAR_WITH_FRONT ? rp.k : 0;
 	if (!rp.has_ss)
 		opt_set(&ro->tstar, 0, "no steady state: unstable at this speed");
 	else if (df == 0)

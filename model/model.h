@@ -205,6 +205,13 @@ enum resp_var {
 	RESP_AY		/* lateral acceleration u (dbeta/dt + r) [m/s^2] */
 };
 
+/* How the rear steer of a prepared response enters (struct resp). */
+enum resp_rear {
+	RESP_REAR_WITH_FRONT,	/* no delay or lag: part of the front input b0 */
+	RESP_REAR_DELAYED,	/* b1: a step that starts at t = delay */
+	RESP_REAR_LAGGED	/* b1: from the delay on, a step through the lag */
+};
+
 /*
  * A linear system (7) prepared for one vehicle, law, speed and step
  * amplitude, so that its exact step response can be evaluated at any time.
@@ -239,7 +246,7 @@ struct resp {
 	double	mu;			/* -1 / lag, or 0 */
 	double	b0[2], pb0[2];		/* input acting from t = 0, and P b0 */
 	double	b1[2], pb1[2];		/* delayed or lagged rear input, P b1 */
-	int	rear;			/* 0: folded into b0, 1: delayed, 2: lagged */
+	enum resp_rear	rear;		/* how the rear input enters */
 };
 
 /* Prepare the step response of (7) to delta_f = df, delta_r = k df (+ kr r). */

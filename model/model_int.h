@@ -1,7 +1,8 @@
 /*
  * model_int.h -- what the files of the model library share and nobody
- * else needs: the state-space form of (7) for one vehicle, law and speed,
- * its steady state and eigenvalues, and a few numeric helpers.
+ * else needs but the model's own test: the state-space form of (7) for
+ * one vehicle, law and speed, its steady state and eigenvalues, and a
+ * few numeric helpers.
  */
 
 #ifndef STEERLAB_MODEL_INT_H
@@ -37,6 +38,9 @@ int	law_check_args(const struct veh_params *, const struct law *,
 
 /* resp.c, mdl.c */
 int	resp_t90(const struct resp *, enum resp_var, struct mdl_opt *);
+/* resp_grid() without its 4-way unrolling: the reference for its test. */
+void	resp_grid_plain(const struct resp *, double dt, size_t n,
+	    double *beta, double *r, double *Ay);
 int	uchar_sys(const struct veh_params *, const struct law *, double df,
 	    double k, struct mdl_opt *, const char **why);
 

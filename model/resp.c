@@ -17,6 +17,20 @@
  * E(t) = e^{At} = ec I + es P: e^{st} (cosh(qt) I + sinh(qt)/q P) with
  * q = sqrt(p), as exponentials when qt is not small (no overflow of
  * cosh), as cos and sin when p < 0, and by its series near p t^2 = 0.
+ *
+ * The branches and their errors, with eps = 2^-53 = 1.1e-16:
+ *  - p > 0, qt >= 1/4: sinh(qt) from e^{(s+q)t} - e^{(s-q)t}.  The
+ *    difference of the two exponentials loses a relative
+ *    coth(qt) <= coth(1/4) = 4.1 eps at most.
+ *  - |z| < 1/16, z = p t^2 (so sqrt|p| t < 1/4, the rest of the p > 0
+ *    case and the slow oscillations): cosh(sqrt z) = sum z^n / (2n)! and
+ *    sinh(sqrt z) / sqrt z = sum z^n / (2n+1)!, n = 0..8.  The terms fall
+ *    by at least 1/16 / (2n+1)(2n+2) each, so the tail is within 1% of
+ *    its first term: below z^9 / 18! < 2.3e-27 for cosh and z^9 / 19! <
+ *    1.2e-28 for sinh/sqrt z, against sums near 1 (>= cos 1/4 = 0.97).
+ *    Six terms would reach eps (4.3e-20); eight cost nothing more.
+ *  - otherwise p < 0 and sqrt(-p) t >= 1/4: cos and sin, with no
+ *    cancellation.
  */
 static void
 mx_exp(double s, double p, double t, double *ec, double *es)
@@ -75,9 +89,30 @@ gfun(double l, double mu, double t)
 /*
  * G(t) = int_0^t e^{A r} e^{mu (t - r)} dr = gm I + gd P, the response to
  * an input e^{mu t} (mu = 0: to a step), without dividing by a small
- * det(A - mu I): by series when (A - mu I) t is small, by the real
- * eigenvalues when they are well apart, else (det(A - mu I) t^2 >= 0.19
- * there) as (A - mu I)^-1 (E(t) - e^{mu t} I).
+ * det(A - mu I).  With N = A - mu I = P + sn I, sn = s - mu, and
+ * dn = det N = sn^2 - p, G = e^{mu t} sum_n t^{n+1} / (n+1)! N^n, and
+ * the three branches are:
+ *
+ *  1. h = t max(|sn|, sqrt|p|, sqrt|dn|) < 1/2: that series, 22 terms.
+ *     The eigenvalues of N are sn +- sqrt(p), so |lambda t| <= |sn| t +
+ *     sqrt|p| t <= 2h < 1.  In the eigenbasis the I part of term n is at
+ *     most t / (n+1)!, so the 22 terms leave less than 1.04 / 23! = 4e-23
+ *     of gm ~ t; the P part (a divided difference of lambda^n, at most
+ *     n |lambda|^{n-1}) less than 1.05 * 22 / 23! = 9e-22 t^2 of gd ~
+ *     t^2 / 2.  17 terms would reach eps; the rest is margin for the
+ *     rounding of the recurrence, which stays near eps since no term
+ *     exceeds the first.
+ *  2. p > 0 and sqrt(p) t >= 1/4: the two real eigenvalues apart, each
+ *     mode integrated alone by gfun().
+ *  3. Otherwise (N^-1 (E(t) - e^{mu t} I)), dn t^2 is bounded away from
+ *     zero, so the division is safe.  Here h >= 1/2, and p t^2 < 1/16
+ *     when p > 0 (else branch 2).  If p <= 0, dn = sn^2 + |p| is the
+ *     largest of the three, so dn t^2 = h^2 >= 1/4.  If p > 0, sqrt(p) t
+ *     < 1/4 cannot be the largest: either sn^2 t^2 >= 1/4 and dn t^2 =
+ *     sn^2 t^2 - p t^2 > 0.5^2 - 0.25^2 = 0.1875, or |dn| t^2 >= 1/4,
+ *     where dn < 0 would need |dn| = p - sn^2 <= p.  So dn t^2 > 0.19 in
+ *     every case: dividing by it magnifies the rounding of E(t) by at
+ *     most 1 / 0.19 = 5.3.
  */
 static void
 mx_int(const struct resp *rp, double t, double mu, double ec, double es,
@@ -179,14 +214,15 @@ ev(const struct resp *rp, double t, int left, double x[2], double xd[2],
 	comb(gm, gd, rp->b0, rp->pb0, x);
 	comb(ec, es, rp->b0, rp->pb0, xd);
 	tr = t - rp->delay;
-	if (rp->rear != 0 && (tr > 0 || (tr == 0 && !left))) {
+	if (rp->rear != RESP_REAR_WITH_FRONT &&
+	    (tr > 0 || (tr == 0 && !left))) {
 		if (rp->delay != 0) {
 			mx_exp(rp->s, rp->p, tr, &ec, &es);
 			mx_int(rp, tr, 0, ec, es, &gm, &gd);
 		}
 		comb(gm, gd, rp->b1, rp->pb1, v);
 		comb(ec, es, rp->b1, rp->pb1, e);
-		if (rp->rear == 1) {
+		if (rp->rear == RESP_REAR_DELAYED) {
 			/* a delayed step: the undelayed response shifted */
 			x[0] += v[0];
 			x[1] += v[1];
@@ -264,13 +300,13 @@ resp_init(struct resp *rp, const struct veh_params *v, const struct law *l,
 	if (rp->has_ss)
 		sys_steady(&sy, df, rp->dr, rp->xss);
 	if (l->delay == 0 && l->lag == 0) {
-		rp->rear = 0;
+		rp->rear = RESP_REAR_WITH_FRONT;
 		for (i = 0; i < 2; i++) {
 			rp->b0[i] = sy.bf[i] * df + sy.br[i] * rp->dr;
 			rp->b1[i] = 0;
 		}
 	} else {
-		rp->rear = l->lag > 0 ? 2 : 1;
+		rp->rear = l->lag > 0 ? RESP_REAR_LAGGED : RESP_REAR_DELAYED;
 		for (i = 0; i < 2; i++) {
 			rp->b0[i] = sy.bf[i] * df;
 			rp->b1[i] = sy.br[i] * rp->dr;
@@ -323,8 +359,12 @@ resp_rate_at(const struct resp *rp, double t, double *dbeta, double *dr)
 struct gridseg {
 	double	P0[3][4], P1[3][4], C[3][4], G[3][4];	/* beta, r, Ay */
 	double	F[2][2], c[2], l[2];	/* the state four samples on */
-	double	em4;			/* e^{4 mu dt} */
+	double	em1, em4;		/* e^{mu dt}, e^{4 mu dt} */
 };
+
+/* One stretch of the grid: samples i0 .. i1-1 from state x and e. */
+typedef void	(*gridseg_fn)(const struct gridseg *, double *const out[3],
+		    size_t i0, size_t i1, double x[2], double *ep);
 
 /* Fill the coefficients for forcing b (and the lagged b1 when lagged). */
 static void
@@ -363,6 +403,8 @@ gridseg_init(const struct resp *rp, double dt, const double b[2],
 			g->em4 = em;
 			break;
 		}
+		if (j == 1)
+			g->em1 = em;
 		for (k = 0; k < 2; k++) {
 			g->P0[k][j] = F[k][0];
 			g->P1[k][j] = F[k][1];
@@ -427,10 +469,44 @@ gridseg_run(const struct gridseg *gp, double *const out[3], size_t i0,
 	*ep = e;
 }
 
-/* The exact response on t = i dt, stepped with the transition matrix. */
-void
-resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
-    double *r, double *Ay)
+/*
+ * gridseg_run() without the unrolling: one sample a step, with the
+ * coefficients of one step on (j = 1).  It is the plain form of the same
+ * recurrence, kept as the reference the unrolled loop is tested against.
+ */
+static void
+gridseg_run_plain(const struct gridseg *g, double *const out[3], size_t i0,
+    size_t i1, double x[2], double *ep)
+{
+	double	x0, x1, e, z0;
+	size_t	i;
+	int	k;
+
+	x0 = x[0];
+	x1 = x[1];
+	e = *ep;
+	for (i = i0; i < i1; i++) {
+		for (k = 0; k < 3; k++)
+			if (out[k] != NULL)
+				out[k][i] = g->P0[k][0] * x0 +
+				    g->P1[k][0] * x1 + g->C[k][0] -
+				    g->G[k][0] * e;
+		z0 = g->P0[0][1] * x0 + g->P1[0][1] * x1 + g->C[0][1] -
+		    g->G[0][1] * e;
+		x1 = g->P0[1][1] * x0 + g->P1[1][1] * x1 + g->C[1][1] -
+		    g->G[1][1] * e;
+		x0 = z0;
+		e *= g->em1;
+	}
+	x[0] = x0;
+	x[1] = x1;
+	*ep = e;
+}
+
+/* The response on t = i dt, each stretch of the grid stepped by run. */
+static void
+grid(const struct resp *rp, double dt, size_t n, double *beta, double *r,
+    double *Ay, gridseg_fn run)
 {
 	struct gridseg	g;
 	double		*out[3], x[2], xd[2], xdd[2], b[2], pb[2], e, hb, hr, ha;
@@ -459,7 +535,7 @@ resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
 	e = 0;
 	/* The first sample at or after the delay, where the rear comes in. */
 	isw = 0;
-	if (rp->rear != 0) {
+	if (rp->rear != RESP_REAR_WITH_FRONT) {
 		isw = (size_t)ceil(rp->delay / dt);
 		while (isw > 0 && (double)(isw - 1) * dt >= rp->delay)
 			isw--;
@@ -470,22 +546,39 @@ resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
 	}
 	if (isw > 0) {
 		gridseg_init(rp, dt, rp->b0, rp->pb0, 0, &g);
-		gridseg_run(&g, out, 0, isw, x, &e);
+		run(&g, out, 0, isw, x, &e);
 	}
 	if (isw >= n)
 		return;
-	if (rp->rear != 0) {
+	if (rp->rear != RESP_REAR_WITH_FRONT) {
 		/* Re-seed from the closed form at the first sample after the delay. */
 		ev(rp, (double)isw * dt, 0, x, xd, xdd, NULL);
-		e = rp->rear == 2 ? exp(rp->mu * ((double)isw * dt - rp->delay)) : 0;
+		e = rp->rear == RESP_REAR_LAGGED ?
+		    exp(rp->mu * ((double)isw * dt - rp->delay)) : 0;
 		b[0] = rp->b0[0] + rp->b1[0];
 		b[1] = rp->b0[1] + rp->b1[1];
 		pb[0] = rp->pb0[0] + rp->pb1[0];
 		pb[1] = rp->pb0[1] + rp->pb1[1];
-		gridseg_init(rp, dt, b, pb, rp->rear == 2, &g);
+		gridseg_init(rp, dt, b, pb, rp->rear == RESP_REAR_LAGGED, &g);
 	} else
 		gridseg_init(rp, dt, rp->b0, rp->pb0, 0, &g);
-	gridseg_run(&g, out, isw, n, x, &e);
+	run(&g, out, isw, n, x, &e);
+}
+
+/* The exact response on t = i dt, stepped with the transition matrix. */
+void
+resp_grid(const struct resp *rp, double dt, size_t n, double *beta,
+    double *r, double *Ay)
+{
+	grid(rp, dt, n, beta, r, Ay, gridseg_run);
+}
+
+/* resp_grid() one sample a step, for checking it (model_int.h). */
+void
+resp_grid_plain(const struct resp *rp, double dt, size_t n, double *beta,
+    double *r, double *Ay)
+{
+	grid(rp, dt, n, beta, r, Ay, gridseg_run_plain);
 }
 
 /* ------------------------------------------------------------ metrics */
@@ -621,7 +714,7 @@ scales(const struct resp *rp, double *fast, double *slow, double *w)
 		*slow = fmin(a0, a1);
 		*w = 0;
 	}
-	if (rp->rear == 2) {
+	if (rp->rear == RESP_REAR_LAGGED) {
 		*fast = fmax(*fast, 1 / rp->lag);
 		*slow = fmin(*slow, 1 / rp->lag);
 	}
@@ -649,7 +742,7 @@ scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
 	double			 y, yd, ydd;
 	int			 j;
 
-	if (rp->rear != 0 || rp->p >= 0 || !(rp->s < 0))
+	if (rp->rear != RESP_REAR_WITH_FRONT || rp->p >= 0 || !(rp->s < 0))
 		return (1);
 	w = sqrt(-rp->p);
 	if (w < 1e-6 * -rp->s)
@@ -708,6 +801,27 @@ scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
  * from negative to >= 0, or from > 0 to <= 0 for a maximum when deriv is
  * set) and solve for it.  Returns 0 and *t (and the output *y there for
  * a maximum), or -1 if none before the horizon.
+ *
+ * The constants, with fast and slow the largest and smallest decay rate
+ * (scales()) and w the damped frequency:
+ *  - the horizon, delay + 40 / slow: after the rear input has come in,
+ *    every transient decays at least as e^{-slow t}, and e^{-40} = 4e-18
+ *    is below the rounding of y / ss (1e-16), so nothing can cross a
+ *    level or peak later unless the transient starts over 10^6 times
+ *    the steady state;
+ *  - the first step, 0.05 / fast: a twentieth of the fastest time
+ *    constant, so that an early event on the fast mode is bracketed;
+ *  - the growth, x1.25 a step up to 0.25 / slow (and 1/16 of a period
+ *    2 pi / w): the step follows the decaying transient geometrically,
+ *    so the scan costs about ln(5 fast / slow) / ln 1.25 + 160 steps
+ *    whatever the spread of the time scales, and no step spans two
+ *    extrema (half a period apart) or a quarter of the slowest time
+ *    constant, where a crossing could hide between two samples;
+ *  - the settling test, 1e-10: when y / ss is within 1e-10 of 1 and
+ *    its rate (per slow time constant) under 1e-10, any later peak is
+ *    below 1e-10, far under what is printed and far above the rounding
+ *    of the closed form (1e-15): it is no overshoot.  scan_osc() calls
+ *    an overshoot under the same 1e-10 none.
  */
 static int
 scan(struct ocall *oc, double *tev, double *yev)
@@ -735,7 +849,8 @@ scan(struct ocall *oc, double *tev, double *yev)
 		nleft = 0;
 		if (left)
 			tn = t;		/* from just before the delay to just after */
-		else if (rp->rear != 0 && t < rp->delay && tn >= rp->delay) {
+		else if (rp->rear != RESP_REAR_WITH_FRONT && t < rp->delay &&
+		    tn >= rp->delay) {
 			tn = rp->delay;
 			nleft = 1;
 		}

@@ -11,10 +11,8 @@
 #include <string.h>
 
 #include "model/model.h"
+#include "model/model_int.h"
 #include "tests/tap.h"
-
-#define PI	3.14159265358979323846
-#define DEG	(PI / 180)
 
 /* Check that a call is refused; the message is formatted after the call. */
 #define REFUSED(call, ...) do {						\
@@ -234,7 +232,8 @@ test_table1(void)
 {
 	struct veh_params	v;
 
-	tap_abs(veh_K(&T1) / DEG, 2.64, 0.005, "Table 1: K = 2.64 deg/g (11)");
+	tap_abs(veh_K(&T1) / MDL_DEG, 2.64, 0.005,
+	    "Table 1: K = 2.64 deg/g (11)");
 	tap_abs(veh_Q(&T1), 1.603, 0.001, "Table 1: Q = 1.603 (42)");
 	tap_abs(law_zs_k(&T1, 25), 0.386, 0.0005,
 	    "Table 1: zero-sideslip k(25 m/s) = 0.386 (1)");
@@ -270,15 +269,17 @@ test_steady(void)
 	laws[3] = mklaw(LAW_HONDA, 0);
 	for (i = 0; i < 4; i++) {
 		for (j = 0; j < 3; j++) {
-			resp_init(&rp, &T1, &laws[i], us[j], 2 * DEG, &why);
+			resp_init(&rp, &T1, &laws[i], us[j], 2 * MDL_DEG, &why);
 			resp_at(&rp, 30, &b, &r, &a);
-			law_ratio(&laws[i], &T1, us[j], 2 * DEG, &k, &kL, &why);
-			rr = r8(&T1, us[j], 2 * DEG, k * 2 * DEG);
+			law_ratio(&laws[i], &T1, us[j], 2 * MDL_DEG, &k, &kL,
+			    &why);
+			rr = r8(&T1, us[j], 2 * MDL_DEG, k * 2 * MDL_DEG);
 			tap_rel(r, rr, 1e-9, "%s, %g m/s: simulated r(30 s) = (8)",
 			    names[i], us[j]);
 			tap_rel(a, us[j] * rr, 1e-9,
 			    "%s, %g m/s: simulated Ay(30 s) = (9)", names[i], us[j]);
-			veh_steady(&T1, &laws[i], us[j], 2 * DEG, &st, &why);
+			veh_steady(&T1, &laws[i], us[j], 2 * MDL_DEG, &st,
+			    &why);
 			tap_abs(st.beta, b, 1e-9 * fabs(rr), "%s, %g m/s: beta_ss "
 			    "closed form = simulated", names[i], us[j]);
 			tap_rel(st.R, us[j] / rr, 1e-12, "%s, %g m/s: R = u / r (28)",
@@ -288,7 +289,7 @@ test_steady(void)
 	REFUSED(veh_steady(&T1, &laws[0], 25, 0, &st, &why),
 	    "no steady turn with df = 0 (%s)", why);
 	laws[1].k = 1;
-	i = veh_steady(&T1, &laws[1], 25, DEG, &st, &why);
+	i = veh_steady(&T1, &laws[1], 25, MDL_DEG, &st, &why);
 	tap_ok(i == -1 && strstr(why, "k = 1") != NULL,
 	    "no steady turn with k = 1 (%s)", why);
 }
@@ -307,29 +308,31 @@ test_tstar(void)
 
 	Q = veh_Q(&T1);
 	l = mklaw(LAW_FRONT, 0);
-	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 	resp_rate_at(&rp, 0, NULL, &m);
 	resp_at(&rp, 30, NULL, &r, NULL);
 	tbar = r / m;
 	for (i = 0; i < 4; i++) {
 		l = mklaw(LAW_CONST, ks[i]);
-		resp_init(&rp, &T1, &l, 25, DEG, &why);
+		resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 		resp_rate_at(&rp, 0, &b, &m);
-		m37 = (T1.a * T1.Caf * DEG - T1.b * T1.Car * ks[i] * DEG) / T1.I;
+		m37 = (T1.a * T1.Caf * MDL_DEG - T1.b * T1.Car * ks[i]
+		    * MDL_DEG) / T1.I;
 		tap_rel(m, m37, 1e-12, "k = %g: dr/dt(0+) = (37)", ks[i]);
 		/* (38) m = m_bar (1 - Qk) */
-		tap_rel(m, T1.a * T1.Caf * DEG / T1.I * (1 - Q * ks[i]), 1e-12,
+		tap_rel(m, T1.a * T1.Caf * MDL_DEG / T1.I * (1 - Q * ks[i]),
+		    1e-12,
 		    "k = %g: (38) m = m_bar (1 - Qk)", ks[i]);
 		resp_at(&rp, 30, NULL, &r, &a);
 		t = r / m;
 		tap_rel(t, tbar * (1 - ks[i]) / (1 - Q * ks[i]), 1e-9,
 		    "k = %g: simulated t* = (41)", ks[i]);
-		mdl_update(&T1, &l, 25, DEG, &ro, &why);
+		mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
 		tap_rel(ro.tstar.value, t, 1e-9, "k = %g: readout t* = r_ss / m",
 		    ks[i]);
 	}
 	l = mklaw(LAW_CONST, 0.7);	/* Q k = 1.12 */
-	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
 	tap_ok(ro.tstar.none != NULL, "t* is undefined when 1 - Qk <= 0 (%s)",
 	    ro.tstar.none ? ro.tstar.none : "defined");
 }
@@ -350,7 +353,7 @@ test_zs(void)
 	l = mklaw(LAW_ZS, 0);
 	for (i = 0; i < 4; i++) {
 		u = 5 + 12 * i;
-		resp_init(&rp, &T1, &l, u, DEG, &why);
+		resp_init(&rp, &T1, &l, u, MDL_DEG, &why);
 		resp_at(&rp, 40, &b, NULL, NULL);
 		tap_abs(b, 0, 1e-14, "zs, %g m/s: simulated beta_ss = 0", u);
 		resp_metrics(&rp, RESP_BETA, &m, &why);
@@ -361,7 +364,8 @@ test_zs(void)
 	for (pr = veh_presets; pr->name != NULL; pr++) {
 		for (i = 0, nz = 0; i < 12; i++) {
 			u = 3 + 3.5 * i;
-			if (mdl_update(&pr->p, &l, u, DEG, &ro, &why) == 0 &&
+			if (mdl_update(&pr->p, &l, u, MDL_DEG, &ro,
+			    &why) == 0 &&
 			    ro.beta_ss.none == NULL && ro.beta_ss.value != 0)
 				nz++;
 		}
@@ -372,14 +376,14 @@ test_zs(void)
 	tap_rel(law_zs_k(&T1, 1e5), 1 / veh_Q(&T1), 1e-6,
 	    "zs: k -> a C'af / (b C'ar) = 1/Q as u -> inf");
 	/* (33) equals the definition: R = 2 R(0) = 2 a / df at u_char (31) */
-	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
 	c1 = T1.Caf;
 	u = ro.uchar.value;
 	tap_rel(u, sqrt(T1.a * c1 * 2.54 / (T1.M * T1.b)), 1e-12,
 	    "zs: u_char = (32) = (33)");
-	resp_init(&rp, &T1, &l, u, DEG, &why);
+	resp_init(&rp, &T1, &l, u, MDL_DEG, &why);
 	resp_at(&rp, 60, NULL, &b, NULL);
-	tap_rel(u / b, 2 * T1.a / DEG, 1e-8,
+	tap_rel(u / b, 2 * T1.a / MDL_DEG, 1e-8,
 	    "zs: at u_char the simulated radius is twice a / df");
 	c2 = T1.Car;
 	(void)c2;
@@ -402,27 +406,27 @@ test_ucrit(void)
 	v = preset("oversteer");
 	l = mklaw(LAW_FRONT, 0);
 	tap_ok(veh_K(&v) < 0, "the oversteer preset has K < 0");
-	mdl_ucrit(&v, &l, DEG, &o, &why);
+	mdl_ucrit(&v, &l, MDL_DEG, &o, &why);
 	uc = o.value;
 	tap_ok(o.none == NULL && uc > 30 && uc < 40,
 	    "oversteer preset: u_crit = %.2f m/s in 30..40", uc);
 	tap_rel(uc, sqrt(-MDL_G * veh_L(&v) / veh_K(&v)), 1e-14, "(35)");
-	mdl_update(&v, &l, uc * 1.01, DEG, &ro, &why);
+	mdl_update(&v, &l, uc * 1.01, MDL_DEG, &ro, &why);
 	tap_ok(!ro.stable && ro.eig_re[0] > 0, "1%% above u_crit: unstable");
 	tap_ok(ro.r_ss.none != NULL && ro.t90_r.none != NULL &&
 	    ro.wn.none != NULL, "above u_crit: no steady state, t90, wn");
-	mdl_update(&v, &l, uc * 0.99, DEG, &ro, &why);
+	mdl_update(&v, &l, uc * 0.99, MDL_DEG, &ro, &why);
 	tap_ok(ro.stable && ro.eig_re[0] < 0, "1%% below u_crit: stable");
-	mdl_ucrit(&T1, &l, DEG, &o, &why);
+	mdl_ucrit(&T1, &l, MDL_DEG, &o, &why);
 	tap_ok(o.none != NULL, "understeer: no u_crit (%s)", o.none);
 	/* never NaN or Inf: at u_crit exactly and well above it */
 	finite = 1;
-	resp_init(&rp, &v, &l, uc, DEG, &why);
+	resp_init(&rp, &v, &l, uc, MDL_DEG, &why);
 	for (t = 0; t <= 10; t += 0.01) {
 		resp_at(&rp, t, &b, &r, &a);
 		finite &= isfinite(b) && isfinite(r) && isfinite(a);
 	}
-	resp_init(&rp, &v, &l, 2 * uc, DEG, &why);
+	resp_init(&rp, &v, &l, 2 * uc, MDL_DEG, &why);
 	for (t = 0; t <= 10; t += 0.01) {
 		resp_at(&rp, t, &b, &r, &a);
 		finite &= isfinite(b) && isfinite(r) && isfinite(a);
@@ -430,7 +434,7 @@ test_ucrit(void)
 	tap_ok(finite && !rp.has_ss, "responses stay finite at and above u_crit");
 	/* a car diverging at hundreds per second: held, never Inf or NaN */
 	l.kr = -3;
-	resp_init(&rp, &T1, &l, 10, DEG, &why);
+	resp_init(&rp, &T1, &l, 10, MDL_DEG, &why);
 	resp_grid(&rp, 0.004, 2501, gb, gr, ga);
 	finite = rp.lre[0] > 100 && rp.tmax < 10;
 	for (i = 0; i < 2501; i++)
@@ -460,9 +464,9 @@ test_eig(void)
 	l[4] = mklaw(LAW_CONST, -0.4);
 	l[4].delay = 0.05;
 	l[4].lag = 0.1;
-	mdl_update(&T1, &l[0], 25, 2 * DEG, &ro0, &why);
+	mdl_update(&T1, &l[0], 25, 2 * MDL_DEG, &ro0, &why);
 	for (i = 1; i < 5; i++) {
-		mdl_update(&T1, &l[i], 25, 2 * DEG, &ro, &why);
+		mdl_update(&T1, &l[i], 25, 2 * MDL_DEG, &ro, &why);
 		dev = fabs(ro.eig_re[0] - ro0.eig_re[0]) +
 		    fabs(ro.eig_im[0] - ro0.eig_im[0]) +
 		    fabs(ro.eig_re[1] - ro0.eig_re[1]) +
@@ -471,7 +475,7 @@ test_eig(void)
 		    what[i]);
 	}
 	l[1].kr = 0.1;
-	mdl_update(&T1, &l[1], 25, 2 * DEG, &ro, &why);
+	mdl_update(&T1, &l[1], 25, 2 * MDL_DEG, &ro, &why);
 	tap_ok(fabs(ro.eig_re[0] - ro0.eig_re[0]) > 0.1,
 	    "yaw-rate feedback moves the eigenvalues (%.3f -> %.3f)",
 	    ro0.eig_re[0], ro.eig_re[0]);
@@ -502,7 +506,7 @@ test_feedback_poly(void)
 		kr = krs[i];
 		l = mklaw(LAW_CONST, 0.2);
 		l.kr = kr;
-		mdl_update(&v, &l, u, DEG, &ro, &why);
+		mdl_update(&v, &l, u, MDL_DEG, &ro, &why);
 		/*
 		 * det [[M u s + c1 + c2, M u + (a c1 - b c2)/u - c2 kr],
 		 *      [a c1 - b c2,     I s + (a^2 c1 + b^2 c2)/u + b c2 kr]]
@@ -529,12 +533,12 @@ test_feedback_poly(void)
 	/* closed-loop u_crit: the speed where p0 crosses zero */
 	l = mklaw(LAW_FRONT, 0);
 	l.kr = -0.05;
-	mdl_ucrit(&T1, &l, DEG, &o, &why);
+	mdl_ucrit(&T1, &l, MDL_DEG, &o, &why);
 	tap_ok(o.none == NULL, "negative kr makes Table 1 unstable at speed");
 	if (o.none == NULL) {
-		mdl_update(&T1, &l, o.value * (1 - 1e-6), DEG, &ro, &why);
+		mdl_update(&T1, &l, o.value * (1 - 1e-6), MDL_DEG, &ro, &why);
 		i = ro.stable;
-		mdl_update(&T1, &l, o.value * (1 + 1e-6), DEG, &ro, &why);
+		mdl_update(&T1, &l, o.value * (1 + 1e-6), MDL_DEG, &ro, &why);
 		tap_ok(i && !ro.stable, "closed-loop u_crit = %.4f m/s: "
 		    "stable just below, unstable just above", o.value);
 	}
@@ -554,45 +558,45 @@ test_vs_rk4(void)
 	cp = preset("table1-comp");
 	uc = sqrt(-MDL_G * veh_L(&ov) / veh_K(&ov));
 	l = mklaw(LAW_FRONT, 0);
-	check_rk4("front 25 m/s", &T1, &l, 25, DEG, 3);
-	check_rk4("front 3 m/s (overdamped)", &T1, &l, 3, DEG, 1);
-	check_rk4("front, negative step", &T1, &l, 25, -2 * DEG, 3);
-	check_rk4("oversteer at u_crit", &ov, &l, uc, DEG, 3);
-	check_rk4("oversteer above u_crit", &ov, &l, 1.3 * uc, DEG, 3);
-	check_rk4("compliance", &cp, &l, 30, DEG, 3);
+	check_rk4("front 25 m/s", &T1, &l, 25, MDL_DEG, 3);
+	check_rk4("front 3 m/s (overdamped)", &T1, &l, 3, MDL_DEG, 1);
+	check_rk4("front, negative step", &T1, &l, 25, -2 * MDL_DEG, 3);
+	check_rk4("oversteer at u_crit", &ov, &l, uc, MDL_DEG, 3);
+	check_rk4("oversteer above u_crit", &ov, &l, 1.3 * uc, MDL_DEG, 3);
+	check_rk4("compliance", &cp, &l, 30, MDL_DEG, 3);
 	l = mklaw(LAW_CONST, 0.4);
-	check_rk4("k = 0.4", &T1, &l, 25, DEG, 3);
+	check_rk4("k = 0.4", &T1, &l, 25, MDL_DEG, 3);
 	l = mklaw(LAW_ZS, 0);
-	check_rk4("zs 10 m/s", &T1, &l, 10, DEG, 3);
+	check_rk4("zs 10 m/s", &T1, &l, 10, MDL_DEG, 3);
 	l = mklaw(LAW_HONDA, 0);
-	check_rk4("honda 15 deg", &T1, &l, 20, 15 * DEG, 3);
+	check_rk4("honda 15 deg", &T1, &l, 20, 15 * MDL_DEG, 3);
 	l = mklaw(LAW_CONST, 0.3);
 	l.delay = 0.1;
-	check_rk4("delay 0.1 s", &T1, &l, 25, DEG, 3);
+	check_rk4("delay 0.1 s", &T1, &l, 25, MDL_DEG, 3);
 	l.delay = 0;
 	l.lag = 0.15;
-	check_rk4("lag 0.15 s (3-state)", &T1, &l, 25, DEG, 3);
+	check_rk4("lag 0.15 s (3-state)", &T1, &l, 25, MDL_DEG, 3);
 	l.delay = 0.05;
-	check_rk4("delay 0.05 s + lag 0.15 s", &T1, &l, 25, DEG, 3);
+	check_rk4("delay 0.05 s + lag 0.15 s", &T1, &l, 25, MDL_DEG, 3);
 	l.delay = 0;
 	l.lag = 0.01;
-	check_rk4("lag 0.01 s", &T1, &l, 25, DEG, 3);
+	check_rk4("lag 0.01 s", &T1, &l, 25, MDL_DEG, 3);
 	/* a lag time constant equal to a real mode's: resonant forcing */
 	l = mklaw(LAW_CONST, 0.3);
-	resp_init(&rp, &T1, &l, 3, DEG, &why);
+	resp_init(&rp, &T1, &l, 3, MDL_DEG, &why);
 	l.lag = -1 / rp.lre[0];
-	check_rk4("lag on the slow real mode", &T1, &l, 3, DEG, 1);
+	check_rk4("lag on the slow real mode", &T1, &l, 3, MDL_DEG, 1);
 	l.lag = -1 / rp.lre[1];
-	check_rk4("lag on the fast real mode", &T1, &l, 3, DEG, 1);
+	check_rk4("lag on the fast real mode", &T1, &l, 3, MDL_DEG, 1);
 	l.lag = 0;
 	l.kr = 0.15;
-	check_rk4("feedback kr = 0.15", &T1, &l, 25, DEG, 3);
+	check_rk4("feedback kr = 0.15", &T1, &l, 25, MDL_DEG, 3);
 	l.kr = -0.3;
-	check_rk4("feedback kr = -0.3 (unstable)", &T1, &l, 30, DEG, 3);
+	check_rk4("feedback kr = -0.3 (unstable)", &T1, &l, 30, MDL_DEG, 3);
 	l.kr = 0.1;
 	l.lag = 0.05;
 	l.delay = 0.02;
-	check_rk4("feedback + lag + delay", &cp, &l, 30, DEG, 3);
+	check_rk4("feedback + lag + delay", &cp, &l, 30, MDL_DEG, 3);
 }
 
 /* The delayed step response is the undelayed one shifted. */
@@ -610,9 +614,9 @@ test_delay_shift(void)
 	ld.delay = d;
 	l0 = mklaw(LAW_CONST, 0.4);
 	lf = mklaw(LAW_FRONT, 0);
-	resp_init(&rd, &T1, &ld, 25, DEG, &why);
-	resp_init(&r0, &T1, &l0, 25, DEG, &why);
-	resp_init(&rf, &T1, &lf, 25, DEG, &why);
+	resp_init(&rd, &T1, &ld, 25, MDL_DEG, &why);
+	resp_init(&r0, &T1, &l0, 25, MDL_DEG, &why);
+	resp_init(&rf, &T1, &lf, 25, MDL_DEG, &why);
 	err = scale = 0;
 	for (t = 0; t < 3; t += 0.01) {
 		resp_at(&rd, t, &bd, &rdl, &ad);
@@ -648,10 +652,10 @@ check_freq(const char *name, const struct veh_params *v,
 	double			gr, pr, ga, pa, wt;
 	long			i, n, n0;
 
-	if (!tap_ok(freq_at(v, l, u, DEG, f, &fp, &why) == 0, "%s: freq_at",
+	if (!tap_ok(freq_at(v, l, u, MDL_DEG, f, &fp, &why) == 0, "%s: freq_at",
 	    name))
 		return;
-	law_ratio(l, v, u, DEG, &k, &kL, &why);
+	law_ratio(l, v, u, MDL_DEG, &k, &kL, &why);
 	o.v = *v;
 	o.u = u;
 	o.df = 1;
@@ -661,7 +665,7 @@ check_freq(const char *name, const struct veh_params *v,
 	o.kr = l->kr;
 	o.sine = 1;
 	o.on = 1;
-	o.w = 2 * PI * f;
+	o.w = 2 * MDL_PI * f;
 	T = 1 / f;
 	h = T / 2000;
 	/* settle for 12 s worth of whole periods, then project over 2 periods */
@@ -688,11 +692,11 @@ check_freq(const char *name, const struct veh_params *v,
 	pa = atan2(ca, sa);
 	tap_rel(fp.r_gain, gr, 1e-7, "%s, %g Hz: |r/df| = simulated amplitude",
 	    name, f);
-	tap_abs(remainder(fp.r_phase - pr, 2 * PI), 0, 1e-7,
+	tap_abs(remainder(fp.r_phase - pr, 2 * MDL_PI), 0, 1e-7,
 	    "%s, %g Hz: phase of r/df = simulated", name, f);
 	tap_rel(fp.ay_gain, ga, 1e-7, "%s, %g Hz: |Ay/df| = simulated amplitude",
 	    name, f);
-	tap_abs(remainder(fp.ay_phase - pa, 2 * PI), 0, 1e-7,
+	tap_abs(remainder(fp.ay_phase - pa, 2 * MDL_PI), 0, 1e-7,
 	    "%s, %g Hz: phase of Ay/df = simulated", name, f);
 }
 
@@ -723,32 +727,33 @@ test_freq(void)
 	/* The phase law: equal lags of r and Ay at f_eq. */
 	l = mklaw(LAW_PHASE, 0);
 	k = 0;
-	fails = law_ratio(&l, &T1, 25, DEG, &k, &kL, &why) == -1;
+	fails = law_ratio(&l, &T1, 25, MDL_DEG, &k, &kL, &why) == -1;
 	if (tap_ok(!fails && k > -1 && k < 1, "phase law at 25 m/s: k = %.4f",
 	    k)) {
-		freq_at(&T1, &l, 25, DEG, 1, &fp, &why);
-		tap_abs(remainder(fp.r_phase - fp.ay_phase, 2 * PI), 0, 1e-10,
+		freq_at(&T1, &l, 25, MDL_DEG, 1, &fp, &why);
+		tap_abs(remainder(fp.r_phase - fp.ay_phase, 2 * MDL_PI), 0,
+		    1e-10,
 		    "phase law: r and Ay lag alike at 1 Hz");
-		mdl_update(&T1, &l, 25, DEG, &ro, &why);
+		mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
 		tap_abs(ro.lag_r - ro.lag_Ay, 0, 1e-10,
 		    "phase law: the lag readouts agree");
 	}
 	/* with the const law at that k, front steer is not equal */
 	l = mklaw(LAW_FRONT, 0);
-	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
 	tap_ok(fabs(ro.lag_r - ro.lag_Ay) > 0.05,
 	    "front steer: r and Ay lag differently at 1 Hz");
 	/* where no k in [-1, 1] exists, a clear message */
 	l = mklaw(LAW_PHASE, 0);
-	fails = law_ratio(&l, &T1, 1, DEG, &k, &kL, &why) == -1;
+	fails = law_ratio(&l, &T1, 1, MDL_DEG, &k, &kL, &why) == -1;
 	tap_ok(fails && strstr(why, "no k") != NULL,
 	    "phase law without a root says so (%s)", fails ? why : "found");
 
 	/* the lag readouts are at the frequency asked for, not the law's */
 	l = mklaw(LAW_CONST, 0.2);
 	l.delay = 0.05;
-	fails = mdl_update_at(&T1, &l, 25, DEG, 2.5, &ro, &why) != 0 ||
-	    freq_at(&T1, &l, 25, DEG, 2.5, &fp, &why) != 0;
+	fails = mdl_update_at(&T1, &l, 25, MDL_DEG, 2.5, &ro, &why) != 0 ||
+	    freq_at(&T1, &l, 25, MDL_DEG, 2.5, &fp, &why) != 0;
 	if (tap_ok(!fails, "mdl_update_at at 2.5 Hz runs")) {
 		tap_abs(ro.f_lag, 2.5, 0, "mdl_update_at: f_lag = 2.5 Hz");
 		tap_abs(ro.lag_r, -fp.r_phase, 1e-12,
@@ -758,16 +763,16 @@ test_freq(void)
 	}
 	l = mklaw(LAW_PHASE, 0);
 	l.f_eq = 2;
-	mdl_update_at(&T1, &l, 25, DEG, 2, &ro, &why);
+	mdl_update_at(&T1, &l, 25, MDL_DEG, 2, &ro, &why);
 	tap_abs(ro.lag_r - ro.lag_Ay, 0, 1e-10,
 	    "phase law at 2 Hz: the lags read at 2 Hz agree");
-	mdl_update(&T1, &l, 25, DEG, &ro, &why);
+	mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
 	tap_ok(ro.f_lag == MDL_F_EQ && fabs(ro.lag_r - ro.lag_Ay) > 1e-3,
 	    "phase law at 2 Hz: mdl_update reads the lags at 1 Hz, unequal");
-	fails = mdl_update_at(&T1, &l, 25, DEG, 0, &ro, &why) == -1;
+	fails = mdl_update_at(&T1, &l, 25, MDL_DEG, 0, &ro, &why) == -1;
 	tap_ok(fails && strstr(why, "frequency") != NULL,
 	    "mdl_update_at refuses a phase-lag frequency of 0 (%s)", why);
-	fails = mdl_update_at(&T1, &l, 25, DEG, NAN, &ro, &why) == -1;
+	fails = mdl_update_at(&T1, &l, 25, MDL_DEG, NAN, &ro, &why) == -1;
 	tap_ok(fails && strstr(why, "frequency") != NULL,
 	    "mdl_update_at refuses a NaN phase-lag frequency");
 }
@@ -789,7 +794,7 @@ test_honda(void)
 	tap_ok(l.n == 13 && law_validate(&l, &why) == 0, "honda table preloaded");
 	knots = 1;
 	for (i = 1; i < 13; i++) {
-		law_ratio(&l, &T1, 25, fd[i] * DEG, &k, &kL, &why);
+		law_ratio(&l, &T1, 25, fd[i] * MDL_DEG, &k, &kL, &why);
 		knots &= fabs(k * fd[i] - rd[i]) < 1e-12;
 	}
 	tap_ok(knots, "honda: passes through every knot");
@@ -801,9 +806,9 @@ test_honda(void)
 		lo = fmin(rd[i], rd[i + 1]);
 		hi = fmax(rd[i], rd[i + 1]);
 		for (j = 1; j < 20; j++) {
-			x = (fd[i] + (fd[i + 1] - fd[i]) * j / 20) * DEG;
+			x = (fd[i] + (fd[i + 1] - fd[i]) * j / 20) * MDL_DEG;
 			law_ratio(&l, &T1, 25, x, &k, &kL, &why);
-			y = k * x / DEG;
+			y = k * x / MDL_DEG;
 			mono &= y >= lo - 1e-12 && y <= hi + 1e-12;
 			law_ratio(&l, &T1, 25, -x, &kn, &kLn, &why);
 			odd &= fabs(kn - k) < 1e-14 && fabs(kLn - kL) < 1e-12;
@@ -818,7 +823,7 @@ test_honda(void)
 	tap_ok(mono, "honda: no overshoot between knots (monotone cubic)");
 	tap_ok(odd, "honda: k and k_L are even in df (rear angle odd)");
 	tap_ok(slope, "honda: k_L = d delta_r / d delta_f (24)");
-	law_ratio(&l, &T1, 25, 40 * DEG, &k, &kL, &why);
+	law_ratio(&l, &T1, 25, 40 * MDL_DEG, &k, &kL, &why);
 	tap_ok(fabs(k * 40 + 5.3) < 1e-12 && kL == 0,
 	    "honda: end value held beyond 30 deg");
 }
@@ -837,16 +842,16 @@ test_speed_table(void)
 	law_init(&l, LAW_SPEED_TABLE);
 	tap_ok(law_validate(&l, &why) == 0 && law_speed_dependent(&l),
 	    "speed table: default valid and speed dependent");
-	law_ratio(&l, &T1, 0.5, DEG, &k, &kL, &why);
+	law_ratio(&l, &T1, 0.5, MDL_DEG, &k, &kL, &why);
 	tap_rel(k, l.y[0], 1e-15, "speed table: first value held below");
-	law_ratio(&l, &T1, 90, DEG, &k, &kL, &why);
+	law_ratio(&l, &T1, 90, MDL_DEG, &k, &kL, &why);
 	tap_rel(k, l.y[l.n - 1], 1e-15, "speed table: last value held above");
 	/* constant table: the numeric u_char is (29) */
 	l.n = 2;
 	l.x[0] = 1;
 	l.x[1] = 100;
 	l.y[0] = l.y[1] = 0.3;
-	mdl_uchar(&T1, &l, DEG, &o, &why);
+	mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
 	tap_rel(o.value, sqrt(MDL_G * 2.54 / veh_K(&T1)), 1e-9,
 	    "numeric u_char of a flat table = (29)");
 	/* the zs law sampled finely: the numeric u_char approaches (33) */
@@ -856,17 +861,17 @@ test_speed_table(void)
 		l.y[i] = law_zs_k(&T1, l.x[i]);
 	}
 	lz = mklaw(LAW_ZS, 0);
-	mdl_uchar(&T1, &l, DEG, &o, &why);
-	mdl_uchar(&T1, &lz, DEG, &oz, &why);
+	mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
+	mdl_uchar(&T1, &lz, MDL_DEG, &oz, &why);
 	tap_rel(o.value, oz.value, 1e-3,
 	    "numeric u_char of a sampled zs table = (33) (%.4f vs %.4f)",
 	    o.value, oz.value);
 	l = mklaw(LAW_FRONT, 0);
-	mdl_uchar(&T1, &l, DEG, &o, &why);
+	mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
 	tap_rel(o.value, sqrt(MDL_G * 2.54 / veh_K(&T1)), 1e-14,
 	    "front steer: u_char = (29)");
 	v = preset("oversteer");
-	mdl_uchar(&v, &l, DEG, &o, &why);
+	mdl_uchar(&v, &l, MDL_DEG, &o, &why);
 	tap_ok(o.none != NULL, "oversteer: no u_char (%s)", o.none ? o.none : "");
 }
 
@@ -883,7 +888,7 @@ test_metrics(void)
 	int			below, ok, i, mono;
 
 	l = mklaw(LAW_FRONT, 0);
-	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 	resp_metrics(&rp, RESP_R, &m, &why);
 	resp_at(&rp, m.t90.value, NULL, &y, NULL);
 	tap_rel(y / m.ss.value, 0.9, 1e-10, "t90_r: r(t90) = 0.9 r_ss");
@@ -907,14 +912,14 @@ test_metrics(void)
 	tap_rel(m.overshoot.value, (m.peak.value - m.ss.value) / m.ss.value,
 	    1e-12, "overshoot = (peak - ss) / ss");
 	/* a negative step gives the same times */
-	resp_init(&rn, &T1, &l, 25, -DEG, &why);
+	resp_init(&rn, &T1, &l, 25, -MDL_DEG, &why);
 	resp_metrics(&rn, RESP_R, &mn, &why);
 	tap_rel(mn.t90.value, m.t90.value, 1e-9, "negative df: same t90");
 	tap_rel(mn.tpeak.value, m.tpeak.value, 1e-9, "negative df: same peak time");
 	tap_rel(mn.peak.value, -m.peak.value, 1e-9, "negative df: peak negated");
 	/* Ay with the zs law starts above 90%: t90 = 0 (Figures 8b, 9) */
 	l = mklaw(LAW_ZS, 0);
-	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 	resp_metrics(&rp, RESP_AY, &m, &why);
 	resp_at(&rp, 0, NULL, NULL, &y);
 	tap_ok(m.t90.none == NULL && m.t90.value == 0 && y >= 0.9 * m.ss.value,
@@ -924,7 +929,7 @@ test_metrics(void)
 	l = mklaw(LAW_FRONT, 0);
 	ok = 0;
 	for (i = 0; i < 20 && !ok; i++) {
-		resp_init(&rp, &T1, &l, 2 + i, DEG, &why);
+		resp_init(&rp, &T1, &l, 2 + i, MDL_DEG, &why);
 		if (rp.lim[0] != 0)
 			break;
 		mono = 1;
@@ -945,14 +950,14 @@ test_metrics(void)
 		tap_ok(0, "found a monotone overdamped case");
 	/* unstable: none */
 	v = preset("oversteer");
-	resp_init(&rp, &v, &l, 40, DEG, &why);
+	resp_init(&rp, &v, &l, 40, MDL_DEG, &why);
 	resp_metrics(&rp, RESP_R, &m, &why);
 	tap_ok(m.ss.none != NULL && m.t90.none != NULL && m.peak.none != NULL,
 	    "unstable: no ss, t90 or peak (%s)", m.t90.none ? m.t90.none : "");
 	/* delay: the Ay jump at the delay can be the 90% time */
 	l = mklaw(LAW_CONST, 0.5);
 	l.delay = 0.2;
-	resp_init(&rp, &T1, &l, 25, DEG, &why);
+	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 	resp_metrics(&rp, RESP_AY, &m, &why);
 	resp_at(&rp, m.t90.value, NULL, NULL, &y);
 	tap_ok(m.t90.none == NULL && m.t90.value <= 0.2 + 1e-12 &&
@@ -963,7 +968,7 @@ test_metrics(void)
 	ok = 1;
 	for (i = 0; i <= 12; i++) {
 		l = mklaw(LAW_CONST, 0.05 * i);
-		resp_init(&rp, &T1, &l, 25, DEG, &why);
+		resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 		resp_metrics(&rp, RESP_AY, &m, &why);
 		for (t = 0; t < 3; t += 1e-5) {
 			resp_at(&rp, t, NULL, NULL, &y);
@@ -1012,7 +1017,7 @@ test_metrics_sweep(void)
 		    LAW_HONDA, 0) : mklaw(LAW_CONST, -0.3 + 0.3 * (i - 3));
 		for (j = 0; j < 5; j++) {
 			if (resp_init(&rp, &T1, &l, us[j], (1 + 3 * (j % 2)) *
-			    DEG, &why) == -1)
+			    MDL_DEG, &why) == -1)
 				continue;
 			nosc += rp.lim[0] != 0;
 			nreal += rp.lim[0] == 0;
@@ -1085,7 +1090,7 @@ test_grid(void)
 			l.lag = 0.08;
 			l.kr = 0.05;
 		}
-		resp_init(&rp, &T1, &l, 25, DEG, &why);
+		resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
 		resp_grid(&rp, 0.001, 2501, b, r, a);
 		err = sc = 0;
 		for (i = 0; i < 2501; i++) {
@@ -1096,6 +1101,66 @@ test_grid(void)
 		(void)sc;
 		tap_ok(err < 1e-11, "grid = closed form, case %d (err %.1e)", c, err);
 	}
+}
+
+/*
+ * The 4-way unrolled grid loop equals its plain one-sample-a-step form:
+ * grid lengths that are and are not multiples of four, a delay that
+ * falls inside a block of four, a lag, feedback, and a diverging
+ * response held beyond tmax.
+ */
+static void
+test_grid_plain(void)
+{
+	static const size_t	ns[] = { 1, 2, 3, 4, 5, 7, 8, 9, 2501 };
+	struct law		l;
+	struct resp		rp;
+	const char		*why = "";
+	double			b[2501], r[2501], a[2501], err, sc;
+	double			pb[2501], pr[2501], pa[2501];
+	size_t			i, j;
+	int			c, bad;
+
+	for (c = 0; c < 5; c++) {
+		l = mklaw(LAW_CONST, 0.3);
+		if (c == 1)
+			l.delay = 0.0025;	/* between samples 2 and 3 */
+		if (c == 2)
+			l.lag = 0.08;
+		if (c == 3) {
+			l.delay = 0.0555;
+			l.lag = 0.08;
+			l.kr = 0.05;
+		}
+		if (c == 4)
+			l.kr = -0.3;	/* grows: held beyond tmax */
+		resp_init(&rp, &T1, &l, c == 4 ? 40 : 25, MDL_DEG, &why);
+		bad = 0;
+		for (j = 0; j < sizeof(ns) / sizeof(ns[0]); j++) {
+			resp_grid(&rp, c == 4 ? 0.05 : 0.001, ns[j], b, r, a);
+			resp_grid_plain(&rp, c == 4 ? 0.05 : 0.001, ns[j], pb,
+			    pr,
+			    pa);
+			err = sc = 0;
+			for (i = 0; i < ns[j]; i++)
+				sc = fmax(sc,
+				    fabs(a[i]) + fabs(r[i]) + fabs(b[i]));
+			for (i = 0; i < ns[j]; i++)
+				err = fmax(err, (fabs(a[i] - pa[i]) +
+				    fabs(r[i] - pr[i]) + fabs(b[i] - pb[i])) /
+				    (sc > 0 ? sc : 1));
+			if (!(err < 1e-12)) {
+				bad = 1;
+				printf("# case %d, n = %zu: rel. difference "
+				    "%.3g\n", c, ns[j], err);
+			}
+		}
+		tap_ok(!bad, "unrolled grid = plain grid, case %d, 9 lengths",
+		    c);
+	}
+	tap_ok(rp.tmax < 2500 * 0.05,
+	    "the diverging case is held beyond tmax = %.3g s",
+	    rp.tmax);
 }
 
 /* The virtual tests recover K. */
@@ -1135,12 +1200,12 @@ test_vtest(void)
 	tap_ok(fabs(res.K_front - K) > 0.01,
 	    "constant speed, zs: reading df alone does not give K");
 	l = mklaw(LAW_HONDA, 0);
-	vtest_run(&T1, &l, VTEST_STEER, 2.5 * DEG, 8, 0.3, &res, &why);
+	vtest_run(&T1, &l, VTEST_STEER, 2.5 * MDL_DEG, 8, 0.3, &res, &why);
 	tap_rel(-res.slope_LR, K, 1e-9, "Figure 6: constant steer, honda: "
 	    "(L/R)' = -K");
-	law_ratio(&l, &T1, 25, 2.5 * DEG, &res.kL_mean, &kL, &why);
+	law_ratio(&l, &T1, 25, 2.5 * MDL_DEG, &res.kL_mean, &kL, &why);
 	l = mklaw(LAW_FRONT, 0);
-	vtest_run(&T1, &l, VTEST_STEER, 2.5 * DEG, 8, 0.3, &res, &why);
+	vtest_run(&T1, &l, VTEST_STEER, 2.5 * MDL_DEG, 8, 0.3, &res, &why);
 	tap_rel(res.K_fit, K, 1e-9, "Figure 6: constant steer, front: K");
 	l = mklaw(LAW_HONDA, 0);
 	vtest_run(&T1, &l, VTEST_SPEED, 25, 10, 0.6, &res, &why);
@@ -1150,7 +1215,8 @@ test_vtest(void)
 	vtest_run(&T1, &l, VTEST_RADIUS, 80, 6, 0.4, &res, &why);
 	tap_rel(res.K_fit, K, 1e-9, "constant radius with feedback: K by (18)");
 	l = mklaw(LAW_FRONT, 0);
-	REFUSED(vtest_run(&T1, &l, VTEST_STEER, 1 * DEG, 8, 1.5, &res, &why),
+	REFUSED(vtest_run(&T1, &l, VTEST_STEER, 1 * MDL_DEG, 8, 1.5, &res,
+	    &why),
 	    "constant steer: unreachable level refused (%s)", why);
 	REFUSED(vtest_run(&T1, &l, VTEST_RADIUS, 0.01, 8, 0.5, &res, &why),
 	    "constant radius below 1 m/s refused (%s)", why);
@@ -1223,8 +1289,9 @@ test_validation(void)
 	REFUSED(veh_validate_speed(INFINITY, &why), "u = inf refused");
 	tap_ok(veh_validate_speed(MDL_U_MIN, &why) == 0, "u = 1 m/s allowed");
 	REFUSED(veh_validate_steer(NAN, &why), "df = NaN refused");
-	REFUSED(veh_validate_steer(50 * DEG, &why), "df = 50 deg refused");
-	tap_ok(veh_validate_steer(-45 * DEG, &why) == 0, "df = -45 deg allowed");
+	REFUSED(veh_validate_steer(50 * MDL_DEG, &why), "df = 50 deg refused");
+	tap_ok(veh_validate_steer(-45 * MDL_DEG, &why) == 0,
+	    "df = -45 deg allowed");
 
 	l = mklaw(LAW_CONST, NAN);
 	REFUSED(law_validate(&l, &why), "k = NaN refused: %s", why);
@@ -1283,14 +1350,14 @@ test_validation(void)
 	v = T1;
 	v.M = -1;
 	why = NULL;
-	i = mdl_update(&v, &l, 25, DEG, &ro, &why);
+	i = mdl_update(&v, &l, 25, MDL_DEG, &ro, &why);
 	tap_ok(i == -1 && why != NULL, "mdl_update refuses a bad vehicle: %s",
 	    why ? why : "(no reason)");
-	REFUSED(resp_init(&rp, &T1, &l, 0, DEG, &why),
+	REFUSED(resp_init(&rp, &T1, &l, 0, MDL_DEG, &why),
 	    "resp_init refuses u = 0");
-	REFUSED(freq_at(&T1, &l, 25, DEG, -1, &fp, &why),
+	REFUSED(freq_at(&T1, &l, 25, MDL_DEG, -1, &fp, &why),
 	    "freq_at refuses f < 0: %s", why);
-	REFUSED(freq_at(&T1, &l, 25, DEG, NAN, &fp, &why),
+	REFUSED(freq_at(&T1, &l, 25, MDL_DEG, NAN, &fp, &why),
 	    "freq_at refuses f = NaN");
 }
 
@@ -1337,6 +1404,7 @@ main(void)
 	test_metrics();
 	test_metrics_sweep();
 	test_grid();
+	test_grid_plain();
 	test_vtest();
 	test_validation();
 	test_presets();
