@@ -1,5 +1,6 @@
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir) -DPKGDATADIR='"$(pkgdatadir)"'
+AM_CPPFLAGS = -I$(top_srcdir) -DPKGDATADIR='"$(pkgdatadir)"' \
+	-DSTEERLAB_SRCDIR='"$(abs_top_srcdir)"'
 AM_CFLAGS = -std=c99 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 
@@ -30,7 +31,8 @@ TUI_SCREEN_SRC = \
 	tui/view-narr.c \
 	tui/view-bode.c
 TUI_LESSON_SRC = \
-	tui/lesson.c tui/lesson.h tui/cmd-lesson.c
+	tui/lesson.c tui/lesson.h tui/lesson-int.h tui/lesson-parse.c \
+	tui/lesson-expr.c tui/lesson-play.c tui/cmd-lesson.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
 	tui/statefile.c tui/statefile.h

@@ -20,6 +20,7 @@
 
 #include "tui/dataset.h"
 #include "tui/lesson.h"
+#include "tui/policy.h"
 
 #define FUZZ_INPUT_MAX	65536	/* [bytes] */
 #define FUZZ_STEPS_MAX	16
@@ -57,6 +58,7 @@ fuzz_write(const uint8_t *data, size_t size)
 			abort();
 		snprintf(fuzz_path, sizeof fuzz_path, "%s/fuzz.lesson",
 		    fuzz_dir);
+		policy_add_lesson_dir(fuzz_dir);	/* readable when restricted */
 		atexit(fuzz_cleanup);
 	}
 	fd = open(fuzz_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
@@ -78,16 +80,16 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (size > FUZZ_INPUT_MAX)
 		return (0);
 	fuzz_write(data, size);
-	if ((l = lesson_load(fuzz_path, &cause)) == NULL) {
+	session_init(&s);
+	s.restricted = 1;
+	if ((l = lesson_load(&s, fuzz_path, &cause)) == NULL) {
 		free(cause);
 		return (0);
 	}
-	session_init(&s);
-	s.restricted = 1;
 	for (i = 0; i < lesson_nsteps(l) && i < FUZZ_STEPS_MAX; i++) {
 		(void)lesson_step_heading(l, i);
 		(void)lesson_step_text(l, i);
-		if (lesson_step_run(l, i, &s, &o) < 0)
+		if (lesson_step_play(l, i, &s, &o, 0, NULL) < 0)
 			break;
 		if (lesson_step_task(l, i))
 			(void)lesson_task_solve(l, i, &s, &o);

@@ -3,17 +3,20 @@
  * the prompt.  "lesson NAME" shows the first step; "lesson next", "back",
  * "again" move through it; a step that ends with a task waits for "lesson
  * check" (or "lesson next", which checks first) and "lesson solve" shows
- * it done.  The lesson being played lives here, one per process.
+ * it done.  The lesson being played is the session's lesson player,
+ * which the full screen shares.
  */
 
 #include "config.h"
 
+#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
 #include "lesson.h"
-#include "progress.h"
+#include "record.h"
 #include "util.h"
 
 static enum cmd_retval	cmd_lesson_exec(struct session *, int, char **,
@@ -26,21 +29,20 @@ const struct cmd_entry cmd_lesson_entry = {
 	cmd_lesson_exec
 };
 
-static struct lesson	*cl_cur;	/* the lesson being played, or NULL */
-static int		 cl_step;	/* its current step, 0-based */
-static int		 cl_busy;	/* a step is running: no nesting */
-
 /* Print every lesson with its title, and where the current one is. */
 static enum cmd_retval
-cl_list(struct out *o, char **cause)
+cl_list(struct session *s, struct out *o, char **cause)
 {
-	if (lesson_list_main(o) != 0 && cl_cur == NULL) {
+	const struct lesson_player *p = &s->player;
+
+	if (lesson_list_main(s, o) != 0 && p->lesson == NULL) {
 		*cause = xstrdup("some lessons cannot be played (see above)");
 		return (CMD_ERROR);
 	}
-	if (cl_cur != NULL)
+	if (p->lesson != NULL)
 		out_printf(o, "playing %s, step %d of %d\n",
-		    lesson_name(cl_cur), cl_step + 1, lesson_nsteps(cl_cur));
+		    lesson_name(p->lesson), p->step + 1,
+		    lesson_nsteps(p->lesson));
 	return (CMD_OK);
 }
 
@@ -48,16 +50,15 @@ cl_list(struct out *o, char **cause)
 static enum cmd_retval
 cl_play(struct session *s, struct out *o, char **cause)
 {
+	const struct lesson_player *p = &s->player;
 	const char *h;
-	int rv, n = lesson_nsteps(cl_cur);
+	int rv, n = lesson_nsteps(p->lesson);
 
-	h = lesson_step_heading(cl_cur, cl_step);
-	out_printf(o, "--- %s, step %d of %d%s%s\n", lesson_name(cl_cur),
-	    cl_step + 1, n, *h != '\0' ? ": " : "", h);
-	cl_busy = 1;
-	rv = lesson_step_play(cl_cur, cl_step, s, o, 1);
-	cl_busy = 0;
-	if (lesson_step_task(cl_cur, cl_step))
+	h = lesson_step_heading(p->lesson, p->step);
+	out_printf(o, "--- %s, step %d of %d%s%s\n", lesson_name(p->lesson),
+	    p->step + 1, n, *h != '\0' ? ": " : "", h);
+	rv = lesson_player_play(s, o, 1);
+	if (lesson_step_task(p->lesson, p->step))
 		out_printf(o, "[lesson check: is it done?  lesson solve: show "
 		    "me.  lesson next when done]\n");
 	else
@@ -78,19 +79,17 @@ cl_play(struct session *s, struct out *o, char **cause)
 static enum cmd_retval
 cl_check(struct session *s, struct out *o, int solve, char **cause)
 {
+	const struct lesson_player *p = &s->player;
 	int rv;
 
-	if (!lesson_step_task(cl_cur, cl_step)) {
+	if (!lesson_step_task(p->lesson, p->step)) {
 		out_printf(o, "This step asks nothing of you: lesson next.\n");
 		return (CMD_OK);
 	}
-	cl_busy = 1;
-	rv = solve ? lesson_task_solve(cl_cur, cl_step, s, o) :
-	    lesson_task_check(cl_cur, cl_step, s, o);
-	cl_busy = 0;
+	rv = lesson_player_check(s, o, solve);
 	if (rv < 0) {
-		*cause = xstrdup(lesson_error(cl_cur) != NULL ?
-		    lesson_error(cl_cur) : "the check failed");
+		*cause = xstrdup(lesson_error(p->lesson) != NULL ?
+		    lesson_error(p->lesson) : "the check failed");
 		return (CMD_ERROR);
 	}
 	if (rv > 0) {
@@ -98,17 +97,6 @@ cl_check(struct session *s, struct out *o, int solve, char **cause)
 		return (CMD_ERROR);
 	}
 	return (CMD_OK);
-}
-
-/* Leave the lesson. */
-static void
-cl_stop(struct out *o)
-{
-	if (cl_cur == NULL)
-		return;
-	out_printf(o, "Left lesson %s.\n", lesson_name(cl_cur));
-	lesson_free(cl_cur);
-	cl_cur = NULL;
 }
 
 /* A word that takes no STEP was given one. */
@@ -119,28 +107,51 @@ cl_extra(const char *w, char **cause)
 	return (CMD_ERROR);
 }
 
+/* Start lesson name, at step if given, else where it was left. */
+static enum cmd_retval
+cl_start(struct session *s, const char *name, const char *step,
+    struct out *o, char **cause)
+{
+	struct lesson_player *p = &s->player;
+	char num[16], *words[3];
+
+	if (lesson_player_start(s, name, step, !s->opts.batch, o, cause) < 0)
+		return (CMD_ERROR);
+	/* A transcript replays the same step whatever the progress is then. */
+	snprintf(num, sizeof num, "%d", p->step + 1);
+	words[0] = (char *)(uintptr_t)"lesson";
+	words[1] = (char *)(uintptr_t)name;
+	words[2] = num;
+	record_as(3, words);
+	out_printf(o, "Lesson %s: %s (%d steps)\n", lesson_name(p->lesson),
+	    lesson_title(p->lesson), lesson_nsteps(p->lesson));
+	if (p->step > 0)
+		out_printf(o, "Starting at step %d, the steps before it played "
+		    "quietly (lesson back goes back).\n", p->step + 1);
+	return (cl_play(s, o, cause));
+}
+
 /* lesson [NAME [STEP] | next | back | again | check | solve | stop] */
 static enum cmd_retval
 cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
-	struct lesson *l;
+	struct lesson_player *p = &s->player;
 	const char *w;
-	int at;
 
-	if (cl_busy) {
+	if (p->busy) {
 		*cause = xstrdup("a lesson cannot start or move a lesson");
 		return (CMD_ERROR);
 	}
 	if (argc < 2)
-		return (cl_list(o, cause));
+		return (cl_list(s, o, cause));
 	w = argv[1];
 	if (strcmp(w, "stop") == 0 || strcmp(w, "q") == 0) {
 		if (argc > 2)
 			return (cl_extra(w, cause));
-		if (cl_cur == NULL)
+		if (p->lesson == NULL)
 			out_printf(o, "No lesson is playing.\n");
-		cl_stop(o);
+		lesson_player_stop(s, o);
 		return (CMD_OK);
 	}
 	if (strcmp(w, "next") == 0 || strcmp(w, "n") == 0 ||
@@ -149,7 +160,7 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 	    strcmp(w, "check") == 0 || strcmp(w, "solve") == 0) {
 		if (argc > 2)
 			return (cl_extra(w, cause));
-		if (cl_cur == NULL) {
+		if (p->lesson == NULL) {
 			*cause = xstrdup("no lesson is playing: lesson NAME "
 			    "starts one, lesson alone lists them");
 			return (CMD_ERROR);
@@ -157,44 +168,24 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 		if (strcmp(w, "check") == 0 || strcmp(w, "solve") == 0)
 			return (cl_check(s, o, w[0] == 's', cause));
 		if (w[0] == 'b' || w[0] == 'p') {
-			if (cl_step == 0) {
+			if (p->step == 0) {
 				*cause = xstrdup("this is the first step");
 				return (CMD_ERROR);
 			}
-			cl_step--;
+			p->step--;
 		} else if (w[0] == 'n') {
-			if (lesson_step_task(cl_cur, cl_step) &&
+			if (lesson_step_task(p->lesson, p->step) &&
 			    cl_check(s, o, 0, cause) != CMD_OK)
 				return (CMD_ERROR);
-			if (cl_step + 1 == lesson_nsteps(cl_cur)) {
+			if (p->step + 1 == lesson_nsteps(p->lesson)) {
 				out_printf(o, "That was the last step of %s.\n",
-				    lesson_name(cl_cur));
-				cl_stop(o);
+				    lesson_name(p->lesson));
+				lesson_player_stop(s, o);
 				return (CMD_OK);
 			}
-			cl_step++;
+			p->step++;
 		}
 		return (cl_play(s, o, cause));
 	}
-	if (s->restricted)
-		lesson_set_restricted(1);
-	if ((l = lesson_load(w, cause)) == NULL)
-		return (CMD_ERROR);
-	cl_busy = 1;
-	at = progress_start(l, s, w, argc > 2 ? argv[2] : NULL,
-	    !s->opts.batch, cause);
-	cl_busy = 0;
-	if (at < 0) {
-		lesson_free(l);
-		return (CMD_ERROR);
-	}
-	cl_stop(o);
-	cl_cur = l;
-	cl_step = at;
-	out_printf(o, "Lesson %s: %s (%d steps)\n", lesson_name(l),
-	    lesson_title(l), lesson_nsteps(l));
-	if (cl_step > 0)
-		out_printf(o, "Starting at step %d, the steps before it played "
-		    "quietly (lesson back goes back).\n", cl_step + 1);
-	return (cl_play(s, o, cause));
+	return (cl_start(s, w, argc > 2 ? argv[2] : NULL, o, cause));
 }

@@ -10,10 +10,12 @@
  * own state.  The file format is described in lessons/00-lessons.lesson,
  * the README and steerlab(1).
  *
- * Lessons are found by name in the lesson directories: those given with
- * --lesson-dir (in order), then STEERLAB_LESSONS (colon-separated), then
- * the installed package data directory.  A name may be abbreviated to a
- * unique prefix ("03") or given without its number ("understeer").
+ * Lessons are found by name in the lesson directories (policy.h): those
+ * given with --lesson-dir (in order), then STEERLAB_LESSONS
+ * (colon-separated), then for a program run from its build tree the
+ * source tree's lessons, then the installed package data directory.  A
+ * name may be abbreviated to a unique prefix ("03") or given without its
+ * number ("understeer").
  */
 
 #ifndef STEERLAB_LESSON_H
@@ -22,18 +24,20 @@
 #include "out.h"
 #include "session.h"
 
+#define LESSON_CHECKS_MAX	64	/* expectations of a step noted */
+
 struct lesson;
 
-/* Add a directory to search for lessons (from --lesson-dir). */
-void	lesson_add_dir(const char *dir);
-/*
- * Restricted mode: lessons and their includes may be read only from the
- * lesson directories, never from a path the user names.
- */
-void	lesson_set_restricted(int on);
+/* What playing a step came to. */
+struct lesson_result {
+	int	error;		/* it stopped on an error (lesson_error) */
+	int	failed;		/* expectations that failed */
+	int	pending;	/* the step's task is still to do */
+	char	checks[LESSON_CHECKS_MAX + 1];	/* '+' passed, '-' failed */
+};
 
 /* steerlab --list-lessons: print every lesson with its title; exit status. */
-int	lesson_list_main(struct out *);
+int	lesson_list_main(const struct session *, struct out *);
 /* steerlab --lesson NAME --check: play NAME headless; exit status. */
 int	lesson_check_main(struct session *, const char *name, struct out *);
 
@@ -46,15 +50,17 @@ char	**lesson_names(void);
 void	  lesson_names_free(char **);
 
 /*
- * Load and parse a lesson by name or (outside restricted mode) by path.
- * On failure returns NULL with *cause an allocated "FILE:LINE: message".
+ * Load and parse a lesson by name or (outside restricted mode) by path,
+ * for session s (in restricted mode, files outside the lesson directories
+ * are not read).  On failure returns NULL with *cause an allocated
+ * "FILE:LINE: message".
  */
-struct lesson	*lesson_load(const char *name_or_path, char **cause);
+struct lesson	*lesson_load(const struct session *s, const char *name_or_path,
+		    char **cause);
 void		 lesson_free(struct lesson *);
 
 const char	*lesson_name(const struct lesson *);	/* "03-understeer" */
 const char	*lesson_title(const struct lesson *);	/* from the title: line */
-const char	*lesson_path(const struct lesson *);
 int		 lesson_nsteps(const struct lesson *);
 
 /* The heading in force at step i (0-based), or "" before any heading. */
@@ -77,15 +83,14 @@ int		 lesson_step_task(const struct lesson *, int i);
 /*
  * Run step i on s: its commands, captures and expectations in order,
  * writing a transcript to o (command output, and one "expect ... ok" or
- * "expect ... FAILED" line per expectation).  Returns the number of
- * failed expectations, or -1 when a command or an expression failed (the
- * "FILE:LINE: message" is in the transcript and in lesson_error).
+ * "expect ... FAILED" line per expectation), with the narration when
+ * narrate is set.  Fills *r (unless NULL) with what happened.  Returns
+ * the number of failed expectations, or -1 when a command or an
+ * expression failed (the "FILE:LINE: message" is in the transcript and
+ * in lesson_error).
  */
-int		 lesson_step_run(struct lesson *, int i, struct session *,
-		     struct out *);
-/* The same with the narration in the transcript (headless, the REPL). */
 int		 lesson_step_play(struct lesson *, int i, struct session *,
-		     struct out *, int narrate);
+		     struct out *, int narrate, struct lesson_result *r);
 /*
  * Check the task of step i on the student's state s: 0 when it is done,
  * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
@@ -101,5 +106,26 @@ int		 lesson_task_solve(struct lesson *, int i, struct session *,
 		     struct out *);
 /* The last run-time error, "FILE:LINE: message", or NULL. */
 const char	*lesson_error(const struct lesson *);
+
+/*
+ * The session's lesson player (s->player), which the lesson command, the
+ * ':' line and the full screen share.  Each records what its step came
+ * to in the student's progress.
+ *
+ * lesson_player_start loads lesson name and makes it the one played, at
+ * step (1-based, as typed) if that is not NULL, else where the student
+ * left it if resume is set, else at its first step; the steps before are
+ * played quietly and their tasks done the lesson's way.  A lesson already
+ * playing is left (said on o).  Returns the step (0-based), or -1 with
+ * *cause allocated, the player as it was.
+ */
+int	lesson_player_start(struct session *, const char *name,
+	    const char *step, int resume, struct out *, char **cause);
+/* Leave the lesson (saying so on o unless it is NULL); the state stays. */
+void	lesson_player_stop(struct session *, struct out *);
+/* Play the current step; as lesson_step_play. */
+int	lesson_player_play(struct session *, struct out *, int narrate);
+/* Check (or with solve, do) the current step's task; as lesson_task_check. */
+int	lesson_player_check(struct session *, struct out *, int solve);
 
 #endif /* STEERLAB_LESSON_H */

@@ -228,7 +228,6 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 			a->list = 1;
 			break;
 		case OPT_LESSON_DIR:
-			lesson_add_dir(optarg);
 			policy_add_lesson_dir(optarg);
 			break;
 		case OPT_RESUME:
@@ -341,11 +340,10 @@ main(int argc, char **argv)
 	s.opts = opts;
 	st.stop = opts.exit_on_error;
 	s.restricted = a.restricted || policy_env_restricted();
-	lesson_set_restricted(s.restricted);
 	out_stdout(&o, opts.ascii);
 
 	if (a.list)
-		rv = lesson_list_main(&o);
+		rv = lesson_list_main(&s, &o);
 	else if (opts.lesson != NULL && opts.check)
 		rv = lesson_check_main(&s, opts.lesson, &o);
 	else {

@@ -5,9 +5,10 @@
  * writer and reader in statefile.c still refuse links, directories and
  * devices).  In restricted mode nothing is written and only files whose
  * real path (symbolic links and ".." resolved) lies inside a lesson
- * directory are read.  The lesson directories are those added with
- * policy_add_lesson_dir(), the ones in STEERLAB_LESSONS, and the
- * installed package data directory.
+ * directory are read.  The lesson directories are, in the order lessons
+ * are looked for: those added with policy_add_lesson_dir(), the ones in
+ * STEERLAB_LESSONS, the source tree's lessons for a program run from its
+ * build tree, and the installed package data directory.
  */
 
 #include "config.h"
@@ -15,39 +16,68 @@
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "policy.h"
 #include "util.h"
 
 #define POLICY_QUOTE_MAX	60	/* bytes of user text shown */
 
-static char	**policy_dirs;		/* real paths */
-static int	  policy_ndirs;
-static int	  policy_ready;		/* environment and default added */
+/* A lesson directory: as given, for searching, and its real path. */
+struct policy_dir {
+	char	*path;
+	char	*real;		/* NULL while it does not exist */
+};
 
-/* Remember one lesson directory by its real path, once. */
+static struct policy_dir *policy_given;	/* --lesson-dir, in order */
+static int		  policy_ngiven;
+static struct policy_dir *policy_found;	/* the environment and defaults */
+static int		  policy_nfound;
+static int		  policy_ready;		/* policy_found is filled */
+
+/* Append dir to a list, once. */
 static void
-policy_add(const char *dir)
+policy_push(struct policy_dir **v, int *n, const char *dir)
 {
-	char *real;
 	int i;
 
 	if (dir == NULL || *dir == '\0')
 		return;
-	if ((real = realpath(dir, NULL)) == NULL)
-		return;		/* a missing directory holds nothing to read */
-	for (i = 0; i < policy_ndirs; i++) {
-		if (strcmp(policy_dirs[i], real) == 0) {
-			free(real);
+	for (i = 0; i < *n; i++) {
+		if (strcmp((*v)[i].path, dir) == 0)
 			return;
-		}
 	}
-	policy_dirs = xrealloc(policy_dirs,
-	    (size_t)(policy_ndirs + 1) * sizeof *policy_dirs);
-	policy_dirs[policy_ndirs++] = real;
+	*v = xrealloc(*v, (size_t)(*n + 1) * sizeof **v);
+	(*v)[*n].path = xstrdup(dir);
+	(*v)[*n].real = realpath(dir, NULL);
+	(*n)++;
 }
 
-/* Add the directories of STEERLAB_LESSONS and the installed lessons. */
+/*
+ * The lessons of the build tree this program was run from, or NULL: a
+ * program beside its config.status reads its source tree's lessons.
+ */
+static char *
+policy_build_tree(void)
+{
+	char exe[PATH_MAX], *slash, *dir;
+	ssize_t len;
+
+	len = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	if (len <= 0)
+		return (NULL);
+	exe[len] = '\0';
+	if ((slash = strrchr(exe, '/')) == NULL ||
+	    (size_t)(slash + 1 - exe) + sizeof "config.status" > sizeof exe)
+		return (NULL);
+	strcpy(slash + 1, "config.status");
+	if (access(exe, R_OK) != 0)
+		return (NULL);
+	xasprintf(&dir, "%s/lessons", STEERLAB_SRCDIR);
+	return (dir);
+}
+
+/* Add STEERLAB_LESSONS, the build tree's lessons and the installed ones. */
 static void
 policy_setup(void)
 {
@@ -60,10 +90,27 @@ policy_setup(void)
 	if ((env = getenv("STEERLAB_LESSONS")) != NULL) {
 		copy = xstrdup(env);
 		for (p = copy; (dir = strsep(&p, ":")) != NULL; )
-			policy_add(dir);
+			policy_push(&policy_found, &policy_nfound, dir);
 		free(copy);
 	}
-	policy_add(PKGDATADIR);
+	if ((dir = policy_build_tree()) != NULL) {
+		policy_push(&policy_found, &policy_nfound, dir);
+		free(dir);
+	}
+	policy_push(&policy_found, &policy_nfound, PKGDATADIR);
+}
+
+/* The i-th lesson directory in search order, or NULL. */
+static const struct policy_dir *
+policy_dir(int i)
+{
+	policy_setup();
+	if (i >= 0 && i < policy_ngiven)
+		return (&policy_given[i]);
+	i -= policy_ngiven;
+	if (i >= 0 && i < policy_nfound)
+		return (&policy_found[i]);
+	return (NULL);
 }
 
 int
@@ -78,23 +125,15 @@ policy_env_restricted(void)
 void
 policy_add_lesson_dir(const char *dir)
 {
-	policy_add(dir);
-}
-
-int
-policy_lesson_dir_count(void)
-{
-	policy_setup();
-	return (policy_ndirs);
+	policy_push(&policy_given, &policy_ngiven, dir);
 }
 
 const char *
 policy_lesson_dir(int i)
 {
-	policy_setup();
-	if (i < 0 || i >= policy_ndirs)
-		return (NULL);
-	return (policy_dirs[i]);
+	const struct policy_dir *d = policy_dir(i);
+
+	return (d != NULL ? d->path : NULL);
 }
 
 char *
@@ -144,19 +183,20 @@ policy_check_write(const struct session *s, const char *path, char **cause)
 int
 policy_check_read(const struct session *s, const char *path, char **cause)
 {
+	const struct policy_dir *d;
 	char *real, *q;
 	size_t len;
 	int i;
 
 	if (!s->restricted)
 		return (0);
-	policy_setup();
 	if ((real = realpath(path, NULL)) != NULL) {
-		for (i = 0; i < policy_ndirs; i++) {
-			len = strlen(policy_dirs[i]);
-			if (strncmp(real, policy_dirs[i], len) == 0 &&
-			    (real[len] == '/' || (len == 1 &&
-			    policy_dirs[i][0] == '/'))) {
+		for (i = 0; (d = policy_dir(i)) != NULL; i++) {
+			if (d->real == NULL)
+				continue;
+			len = strlen(d->real);
+			if (strncmp(real, d->real, len) == 0 &&
+			    (real[len] == '/' || (len == 1 && *d->real == '/'))) {
 				free(real);
 				return (0);
 			}

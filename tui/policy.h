@@ -24,12 +24,17 @@
 int	policy_env_restricted(void);
 
 /*
- * Add a directory whose files restricted mode may read (the installed
- * lessons, --lesson-dir, STEERLAB_LESSONS).  Call before any command runs.
+ * Add a lesson directory (from --lesson-dir): lessons are looked for in
+ * it, and restricted mode may read its files.  Call before any command
+ * runs.
  */
 void	policy_add_lesson_dir(const char *dir);
-/* The number of lesson directories, and the i-th (0-based), or NULL. */
-int	policy_lesson_dir_count(void);
+/*
+ * The i-th lesson directory (0-based) in the order lessons are looked
+ * for, as it was given, or NULL past the last: the --lesson-dir ones,
+ * those of STEERLAB_LESSONS, the source tree's lessons/ for a program
+ * run from its build tree, and the installed lessons.
+ */
 const char *policy_lesson_dir(int i);
 
 /* May s write path?  0, or -1 with *cause allocated. */

@@ -14,33 +14,30 @@
 #include <sys/stat.h>
 
 #include <errno.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "lesson.h"
 #include "policy.h"
 #include "progress.h"
-#include "record.h"
 #include "statefile.h"
 #include "util.h"
 
 static struct progress	prog_mem;	/* the last progress seen */
-#ifdef STEERLAB_FUZZING
-static int		prog_restricted = 1;	/* no files in a fuzzed build */
-#else
-static int		prog_restricted;
-#endif
 static int		prog_warned;	/* a problem has been said */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
 
-void
-progress_set_restricted(int on)
+/* Is s kept from the progress file (restricted, or a fuzzed build)? */
+static int
+prog_memory_only(const struct session *s)
 {
-	if (on)
-		prog_restricted = 1;
+#ifdef STEERLAB_FUZZING
+	(void)s;
+	return (1);
+#else
+	return (s->restricted);
+#endif
 }
 
 void
@@ -120,9 +117,8 @@ prog_add(struct progress *p, const char *name, int nsteps)
 	return (l);
 }
 
-/* Parse a decimal count from 1 to max; -1 if it is not one. */
-static int
-prog_count(const char *w, int max)
+int
+progress_count(const char *w, int max)
 {
 	long v = 0;
 	const char *p;
@@ -184,9 +180,9 @@ prog_line(struct progress *p, char **w, int n)
 			return ("bad lesson name");
 		if (prog_find(p, w[1]) != NULL)
 			return ("the lesson is listed twice");
-		if ((steps = prog_count(w[2], PROGRESS_MAX_STEPS)) < 0)
+		if ((steps = progress_count(w[2], PROGRESS_MAX_STEPS)) < 0)
 			return ("STEPS must be a count from 1 to 1000");
-		if ((at = prog_count(w[3], steps)) < 0)
+		if ((at = progress_count(w[3], steps)) < 0)
 			return ("AT must be a step from 1 to STEPS");
 		l = prog_add(p, w[1], steps);
 		l->at = at - 1;
@@ -197,7 +193,7 @@ prog_line(struct progress *p, char **w, int n)
 			return ("a step line is: step NAME N STATE RESULTS");
 		if ((l = prog_find(p, w[1])) == NULL)
 			return ("a step of a lesson not listed before it");
-		if ((i = prog_count(w[2], l->nsteps)) < 0)
+		if ((i = progress_count(w[2], l->nsteps)) < 0)
 			return ("N must be a step of the lesson");
 		st = &l->step[i - 1];
 		if (st->state != PROGRESS_NONE)
@@ -256,7 +252,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 				    "must be steerlab-progress 1)";
 				goto bad;
 			}
-			if ((version = prog_count(w[1], 1000)) < 0 ||
+			if ((version = progress_count(w[1], 1000)) < 0 ||
 			    version != PROGRESS_VERSION) {
 				err = "a progress file of another version";
 				goto bad;
@@ -402,8 +398,8 @@ prog_update(struct progress *p, const char *name, int nsteps, int step,
 }
 
 int
-progress_mark(const char *name, int nsteps, int step,
-    enum progress_state state, const char *results, struct out *o)
+progress_mark(const struct session *s, const char *name, int nsteps,
+    int step, enum progress_state state, const char *results, struct out *o)
 {
 	struct progress p;
 	char *path, *bad, *cause = NULL, *text, *msg;
@@ -413,7 +409,7 @@ progress_mark(const char *name, int nsteps, int step,
 	    step < 0 || step >= nsteps || state < PROGRESS_RAN ||
 	    state > PROGRESS_ERROR)
 		return (0);
-	if (prog_restricted) {
+	if (prog_memory_only(s)) {
 		prog_update(&prog_mem, name, nsteps, step, state, results);
 		return (0);
 	}
@@ -468,13 +464,13 @@ progress_mark(const char *name, int nsteps, int step,
 }
 
 void
-progress_get(struct progress *p, char **problem)
+progress_get(const struct session *s, struct progress *p, char **problem)
 {
 	char *path, *cause = NULL;
 	int rv;
 
 	*problem = NULL;
-	if (!prog_restricted &&
+	if (!prog_memory_only(s) &&
 	    statefile_path(PROGRESS_FILE, &path, &cause) == 0) {
 		rv = prog_read(p, path, &cause);
 		free(path);
@@ -492,7 +488,8 @@ progress_get(struct progress *p, char **problem)
 }
 
 int
-progress_summary(const char *name, int nsteps, struct progress_sum *sum)
+progress_summary(const struct session *s, const char *name, int nsteps,
+    struct progress_sum *sum)
 {
 	struct progress p;
 	const struct progress_lesson *l;
@@ -501,7 +498,7 @@ progress_summary(const char *name, int nsteps, struct progress_sum *sum)
 	int i, rv = -1;
 
 	memset(sum, 0, sizeof *sum);
-	progress_get(&p, &problem);
+	progress_get(s, &p, &problem);
 	free(problem);
 	if ((l = prog_find(&p, name)) != NULL && l->nsteps == nsteps) {
 		for (i = 0; i < l->nsteps; i++) {
@@ -525,22 +522,22 @@ progress_summary(const char *name, int nsteps, struct progress_sum *sum)
 }
 
 int
-progress_resume(const char *name, int nsteps)
+progress_resume(const struct session *s, const char *name, int nsteps)
 {
 	struct progress_sum sum;
 
-	if (progress_summary(name, nsteps, &sum) != 0 || sum.done == nsteps)
+	if (progress_summary(s, name, nsteps, &sum) != 0 || sum.done == nsteps)
 		return (0);
 	return (sum.at);
 }
 
 char *
-progress_describe(const char *name, int nsteps)
+progress_describe(const struct session *ss, const char *name, int nsteps)
 {
 	struct progress_sum sum;
 	char *s;
 
-	if (progress_summary(name, nsteps, &sum) != 0)
+	if (progress_summary(ss, name, nsteps, &sum) != 0)
 		return (NULL);
 	if (sum.done == nsteps)
 		xasprintf(&s, "finished: %d/%d steps done, %d/%d checks "
@@ -551,56 +548,4 @@ progress_describe(const char *name, int nsteps)
 		    "%d", sum.done, nsteps, sum.passed, sum.passed + sum.failed,
 		    sum.at + 1);
 	return (s);
-}
-
-/* Play the steps of l before at quietly; the step reached. */
-static int
-prog_catch_up(struct lesson *l, struct session *s, int at)
-{
-	struct out quiet;
-	int i;
-
-	memset(&quiet, 0, sizeof quiet);
-	for (i = 0; i < at; i++) {
-		if (lesson_step_run(l, i, s, &quiet) < 0)
-			break;
-		if (lesson_step_task(l, i) &&
-		    lesson_task_solve(l, i, s, &quiet) != 0)
-			break;
-	}
-	return (i);
-}
-
-int
-progress_resume_lesson(struct lesson *l, struct session *s)
-{
-	return (prog_catch_up(l, s, progress_resume(lesson_name(l),
-	    lesson_nsteps(l))));
-}
-
-int
-progress_start(struct lesson *l, struct session *s, const char *name,
-    const char *step, int resume, char **cause)
-{
-	char num[16], *words[3], *q;
-	int at = 0, n = lesson_nsteps(l);
-
-	if (step != NULL) {
-		if ((at = prog_count(step, n)) < 0) {
-			q = policy_quote(step);
-			xasprintf(cause, "no step %s in %s (it has %d step%s)",
-			    q, lesson_name(l), n, n == 1 ? "" : "s");
-			free(q);
-			return (-1);
-		}
-		at--;
-	} else if (resume)
-		at = progress_resume(lesson_name(l), n);
-	at = prog_catch_up(l, s, at);
-	snprintf(num, sizeof num, "%d", at + 1);
-	words[0] = (char *)(uintptr_t)"lesson";
-	words[1] = (char *)(uintptr_t)name;
-	words[2] = num;
-	record_as(3, words);
-	return (at);
 }

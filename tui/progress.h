@@ -33,8 +33,6 @@
 #include "out.h"
 #include "session.h"
 
-struct lesson;
-
 #define PROGRESS_VERSION	1
 #define PROGRESS_FILE		"progress"	/* in the state directory */
 #define PROGRESS_MAX		(256 * 1024)	/* largest file read [bytes] */
@@ -78,60 +76,43 @@ struct progress_sum {
 };
 
 /*
- * Keep progress in memory only, never reading or writing the state
- * directory; once on it stays on (restricted mode cannot be left).
- */
-void	progress_set_restricted(int on);
-
-/*
  * Step (0-based) of lesson name, which has nsteps steps, was played or
  * its task was checked: record its state and, unless results is NULL
  * (keep those of the last run), its expectations ('+' passed, '-'
- * failed, in order), then save.  A lesson whose number of steps changed
- * starts afresh.  Problems (a damaged file, an unwritable state
+ * failed, in order), then save (in memory only when s is restricted).
+ * A lesson whose number of steps changed starts afresh.  Problems (a damaged file, an unwritable state
  * directory) are said once per process, as a line on o.  0, or -1 if
  * the progress could not be saved.
  */
-int	progress_mark(const char *name, int nsteps, int step,
-	    enum progress_state state, const char *results, struct out *o);
+int	progress_mark(const struct session *s, const char *name, int nsteps,
+	    int step, enum progress_state state, const char *results,
+	    struct out *o);
 
 /*
  * The step (0-based) at which lesson name of nsteps steps resumes: the
  * step played last, or 0 if it was never played, has a different
  * number of steps now, or was finished (every step done).
  */
-int	progress_resume(const char *name, int nsteps);
-
+int	progress_resume(const struct session *, const char *name, int nsteps);
 /*
- * Take lesson l up to the step it resumes at (progress_resume()): play
- * the steps before it, and do their tasks the lesson's way, with no
- * output, so that s is in the state the lesson had built there.
- * Returns that step (0-based; 0 to start afresh).
+ * A count from 1 to max written as plain digits (a STEPS or AT field, a
+ * step typed after lesson NAME), or -1.
  */
-int	progress_resume_lesson(struct lesson *l, struct session *s);
-
-/*
- * Start lesson l, loaded as name, for the lesson command: at step
- * (1-based, as typed) if it is not NULL, else where it was left if
- * resume is set, else at its first step; the steps before are played
- * quietly as above.  A transcript writes the command as "lesson NAME
- * STEP", which replays the same whatever the progress is then.  Returns the step (0-based), or
- * -1 with *cause allocated if step is not one of the lesson's.
- */
-int	progress_start(struct lesson *l, struct session *s, const char *name,
-	    const char *step, int resume, char **cause);
+int	progress_count(const char *word, int max);
 
 /*
  * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it
  * was never played or had a different number of steps.
  */
-int	progress_summary(const char *name, int nsteps, struct progress_sum *);
+int	progress_summary(const struct session *, const char *name, int nsteps,
+	    struct progress_sum *);
 /*
  * A short allocated description for the lesson list ("3/7 steps done,
  * 12/13 checks passed, at step 4", or "finished: ..." when every step
  * is done), or NULL if never played.
  */
-char	*progress_describe(const char *name, int nsteps);
+char	*progress_describe(const struct session *, const char *name,
+	    int nsteps);
 
 /*
  * The progress of every lesson (a copy of the saved one, or in restricted
@@ -139,7 +120,8 @@ char	*progress_describe(const char *name, int nsteps);
  * If the file is damaged, returns an empty progress with *problem set
  * to an allocated message (else NULL).
  */
-void	progress_get(struct progress *, char **problem);
+void	progress_get(const struct session *, struct progress *,
+	    char **problem);
 
 /*
  * Parse progress text (name for messages) into p; 0, or -1 with *cause

@@ -253,8 +253,7 @@ rep_progress(struct buf *b, const struct session *s)
 	char *problem;
 	int i, j, first;
 
-	progress_set_restricted(s->restricted);
-	progress_get(&p, &problem);
+	progress_get(s, &p, &problem);
 	buf_printf(b, "## Lesson progress\n\n");
 	if (problem != NULL) {
 		buf_printf(b, "The progress file cannot be read: ");

@@ -28,7 +28,6 @@
 #include "cmd.h"
 #include "fmt.h"
 #include "lawtext.h"
-#include "progress.h"
 #include "screen.h"
 #include "statefile.h"
 #include "util.h"
@@ -39,6 +38,8 @@
 #define NARR_MIN_COLS	120	/* below this the narration takes a plot's place */
 
 /* Every key, for the help pop-up: 20 lines, to fit an 80x24 screen. */
+static void	scr_layout(struct scr *);
+
 static const char scr_help_text[] =
     "Move    Tab Shift-Tab  next, previous pane   v l o  vehicle, law, output\n"
     "        Up/Down k/j    select a parameter, a law or a readout\n"
@@ -297,6 +298,7 @@ scr_popup_draw(struct scr *scr)
 int
 scr_run_command(struct scr *scr, const char *line, int popup)
 {
+	const struct lesson *playing = scr->s->player.lesson;
 	struct buf b = { NULL, 0, 0 };
 	struct out o;
 	enum cmd_retval rv;
@@ -309,6 +311,9 @@ scr_run_command(struct scr *scr, const char *line, int popup)
 	o.ascii = scr->ascii;
 	o.width = scr_popup_width(scr);
 	rv = cmd_execute(scr->s, line, &o, &cause);
+	if ((playing == NULL) != (scr->s->player.lesson == NULL))
+		scr_layout(scr);	/* a lesson started or left: the pane */
+	scr_mark(scr, PANE_NARR);
 	scr_mark_state(scr);
 	scr_mark(scr, PANE_TITLE);
 	len = b.len;
@@ -411,7 +416,7 @@ scr_layout(struct scr *scr)
 	ph = scr->rows - 2 - TOP_ROWS;
 	mw = scr->cols;
 	nw = 0;
-	if (scr->lesson != NULL && scr->cols >= NARR_MIN_COLS) {
+	if (scr->s->player.lesson != NULL && scr->cols >= NARR_MIN_COLS) {
 		nw = scr->cols / 3 > 40 ? scr->cols / 3 : 40;
 		mw = scr->cols - nw;
 	}
@@ -420,7 +425,7 @@ scr_layout(struct scr *scr)
 	scr_place(scr, PANE_PARAM, 1, 0, TOP_ROWS, PARAM_COLS);
 	scr_place(scr, PANE_INFO, 1, PARAM_COLS, TOP_ROWS, mw - PARAM_COLS);
 	scr_place(scr, PANE_PLOT_R, 1 + TOP_ROWS, 0, ph, half);
-	if (scr->lesson != NULL && nw == 0) {
+	if (scr->s->player.lesson != NULL && nw == 0) {
 		/* Narrow: the narration takes the place of the Ay plot. */
 		scr_place(scr, PANE_PLOT_AY, 0, 0, 0, 0);
 		scr_place(scr, PANE_NARR, 1 + TOP_ROWS, half, ph, mw - half);
@@ -477,7 +482,7 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 		return;
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
-	if (scr->lesson != NULL)
+	if (scr->s->player.lesson != NULL)
 		crt_addstr(pw->win, "n next  p back  t whole step  "
 		    "Tab pane  e explain  P pin  : command  ? help", pw->w - 1);
 	else
@@ -619,12 +624,12 @@ scr_step_run(struct scr *scr)
 	o.ctx = &b;
 	o.ascii = scr->ascii;
 	o.width = scr_popup_width(scr);
-	failed = lesson_step_run(scr->lesson, scr->step, scr->s, &o);
+	failed = lesson_player_play(scr->s, &o, 0);
 	free(scr->step_output);
 	scr->step_output = b.p;		/* f shows it */
 	free(scr->step_result);
 	if (failed < 0) {
-		const char *e = lesson_error(scr->lesson);
+		const char *e = lesson_error(scr->s->player.lesson);
 
 		xasprintf(&scr->step_result, "error: %s", e != NULL ? e :
 		    "the step failed");
@@ -635,7 +640,8 @@ scr_step_run(struct scr *scr)
 	else
 		scr->step_result = NULL;
 	if (failed >= 0 && b.p != NULL &&
-	    lesson_step_figure(scr->lesson, scr->step, &tags, &caption)) {
+	    lesson_step_figure(scr->s->player.lesson, scr->s->player.step,
+	    &tags, &caption)) {
 		/* What the step is about is the figure it draws: show it. */
 		xasprintf(&title, "%s: %s", tags, caption);
 		scr_popup(scr, title, b.p);
@@ -668,22 +674,23 @@ scr_last_line(char *text, const char *dflt)
 static void
 scr_step_go(struct scr *scr, int i, int check)
 {
+	struct lesson_player *lp = &scr->s->player;
 	struct buf b = { NULL, 0, 0 };
 	struct out o;
 	int rc;
 
-	if (i < 0 || i >= lesson_nsteps(scr->lesson)) {
+	if (i < 0 || i >= lesson_nsteps(lp->lesson)) {
 		scr_set_status(scr, 0, i < 0 ? "this is the first step" :
 		    "the lesson is over: q leaves it");
 		return;
 	}
-	if (check && lesson_step_task(scr->lesson, scr->step)) {
+	if (check && lesson_step_task(lp->lesson, lp->step)) {
 		memset(&o, 0, sizeof o);
 		o.write = buf_write;
 		o.ctx = &b;
 		o.ascii = scr->ascii;
 		o.width = scr->cols - 4;
-		rc = lesson_task_check(scr->lesson, scr->step, scr->s, &o);
+		rc = lesson_player_check(scr->s, &o, 0);
 		if (rc != 0) {
 			/* The last line says what to do; the ones above, why. */
 			scr_set_status(scr, 1, "%s", scr_last_line(b.p,
@@ -693,7 +700,7 @@ scr_step_go(struct scr *scr, int i, int check)
 		}
 		free(b.p);
 	}
-	scr->step = i;
+	lp->step = i;
 	scr_step_run(scr);
 }
 
@@ -702,27 +709,26 @@ static void
 scr_lesson_start(struct scr *scr, const char *name)
 {
 	char *cause = NULL;
+	int at;
 
-	if ((scr->lesson = lesson_load(name, &cause)) == NULL) {
+	if ((at = lesson_player_start(scr->s, name, NULL, 1, NULL,
+	    &cause)) < 0) {
 		scr_set_status(scr, 1, "%s", cause != NULL ? cause :
 		    "the lesson cannot be loaded");
 		free(cause);
 		return;
 	}
-	scr->step = progress_resume_lesson(scr->lesson, scr->s);
-	if (lesson_nsteps(scr->lesson) > 0)
-		scr_step_run(scr);
-	if (scr->step > 0)
+	scr_step_run(scr);
+	if (at > 0)
 		scr_set_status(scr, 0, "back at step %d, where you left the "
-		    "lesson (p goes back)", scr->step + 1);
+		    "lesson (p goes back)", at + 1);
 }
 
 /* Leave the lesson: the narration pane goes, the state stays. */
 static void
 scr_lesson_stop(struct scr *scr)
 {
-	lesson_free(scr->lesson);
-	scr->lesson = NULL;
+	lesson_player_stop(scr->s, NULL);
 	free(scr->step_result);
 	scr->step_result = NULL;
 	free(scr->step_output);
@@ -864,14 +870,14 @@ scr_key(struct scr *scr, int c)
 		scr->status = NULL;
 		scr_mark(scr, PANE_STATUS);
 	}
-	if (scr->lesson != NULL) {
+	if (scr->s->player.lesson != NULL) {
 		switch (c) {
 		case ' ':
 		case 'n':
-			scr_step_go(scr, scr->step + 1, 1);
+			scr_step_go(scr, scr->s->player.step + 1, 1);
 			return;
 		case 'p':
-			scr_step_go(scr, scr->step - 1, 0);
+			scr_step_go(scr, scr->s->player.step - 1, 0);
 			return;
 		case 'r':
 			scr_step_run(scr);
@@ -1100,8 +1106,7 @@ out:
 	for (i = 0; i < PANE_N; i++)
 		scr.pane[i].win = NULL;	/* freed with the screen */
 	scr.popup = NULL;
-	if (scr.lesson != NULL)
-		lesson_free(scr.lesson);
+	lesson_player_stop(s, NULL);
 	free(scr.status);
 	free(scr.popup_title);
 	free(scr.popup_text);

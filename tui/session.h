@@ -25,6 +25,15 @@ struct opts {
 	int		 exit_on_error;	/* -e: stop at the first failed command */
 };
 
+struct lesson;
+
+/* The lesson being played, at the prompt or in the full screen. */
+struct lesson_player {
+	struct lesson	*lesson;	/* or NULL */
+	int		 step;		/* the current step, 0-based */
+	int		 busy;		/* a step is running: lessons do not nest */
+};
+
 struct session {
 	struct veh_params	veh;
 	struct law		law;
@@ -39,6 +48,7 @@ struct session {
 	const char		*ro_why;	/* why not, when !ro_ok */
 	struct dataset		*last;		/* last table computed, for export */
 	struct opts		opts;		/* the command-line options */
+	struct lesson_player	player;		/* lesson_player_*() in lesson.h */
 };
 
 /*

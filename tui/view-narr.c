@@ -103,6 +103,8 @@ void
 view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 {
 	WINDOW *win = pw->win;
+	const struct lesson *l = scr->s->player.lesson;
+	int step = scr->s->player.step;
 	const char *heading;
 	char place[32];
 	int y, n, ymax;
@@ -111,17 +113,17 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	wattrset(win, crt_attr(CRT_FRAME));
 	for (y = 0; y < pw->h; y++)
 		mvwaddstr(win, y, 0, crt_glyph->vline);
-	if (scr->lesson == NULL)
+	if (l == NULL)
 		return;
-	n = lesson_nsteps(scr->lesson);
-	snprintf(place, sizeof place, "  %d/%d", scr->step + 1, n);
+	n = lesson_nsteps(l);
+	snprintf(place, sizeof place, "  %d/%d", step + 1, n);
 	wattrset(win, crt_attr(CRT_HEAD));
 	wmove(win, 0, 2);
-	scr_addfit(win, lesson_title(scr->lesson), pw->w - 3 -
+	scr_addfit(win, lesson_title(l), pw->w - 3 -
 	    (int)strlen(place));
 	wattrset(win, crt_attr(CRT_NORMAL));
 	waddstr(win, place);
-	heading = lesson_step_heading(scr->lesson, scr->step);
+	heading = lesson_step_heading(l, step);
 	y = 1;
 	if (*heading != '\0') {
 		wattrset(win, crt_attr(CRT_LABEL));
@@ -130,7 +132,7 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	}
 	/* The row above the keys holds what the step's checks gave. */
 	ymax = scr->step_result != NULL ? pw->h - 2 : pw->h - 1;
-	if (narr_text(win, lesson_step_text(scr->lesson, scr->step), &y, ymax,
+	if (narr_text(win, lesson_step_text(l, step), &y, ymax,
 	    pw->w - 3)) {
 		/* Say that there is more, on the last row of text. */
 		wmove(win, ymax - 1, 0);
@@ -155,16 +157,18 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 void
 view_narr_popup(struct scr *scr)
 {
+	const struct lesson *l = scr->s->player.lesson;
+	int step = scr->s->player.step;
 	const char *heading, *text;
 	char *title, *body;
 
-	if (scr->lesson == NULL)
+	if (l == NULL)
 		return;
-	heading = lesson_step_heading(scr->lesson, scr->step);
-	text = lesson_step_text(scr->lesson, scr->step);
+	heading = lesson_step_heading(l, step);
+	text = lesson_step_text(l, step);
 	/* The place comes first, so that a long title is what is cut. */
-	xasprintf(&title, "step %d of %d: %s", scr->step + 1,
-	    lesson_nsteps(scr->lesson), lesson_title(scr->lesson));
+	xasprintf(&title, "step %d of %d: %s", step + 1, lesson_nsteps(l),
+	    lesson_title(l));
 	if (*heading != '\0')
 		xasprintf(&body, "%s\n\n%s", heading, text);
 	else

@@ -83,9 +83,7 @@ struct scr {
 	int			 popup_lines;
 	int			 popup_top;
 
-	/* A lesson being played, or NULL. */
-	struct lesson		*lesson;
-	int			 step;		/* current step, 0-based */
+	/* The lesson being played is scr->s->player. */
 	int			 step_ran;	/* the step's commands have run */
 	char			*step_result;	/* last run's summary */
 	char			*step_output;	/* what its commands printed */

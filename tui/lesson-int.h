@@ -1,0 +1,173 @@
+/*
+ * lesson-int.h -- what the lesson files share inside the lesson player:
+ * the parsed form of a lesson (steps of items) and of its expressions
+ * (trees of nodes), and the functions that parse and evaluate those.
+ * Nothing outside lesson*.c includes it; lesson.h is the API.
+ *
+ *	lesson.c	finding lessons by name, --list-lessons, accessors
+ *	lesson-parse.c	reading a lesson file into steps
+ *	lesson-expr.c	the expression language and its functions
+ *	lesson-play.c	playing a step on a session, the lesson player
+ */
+
+#ifndef STEERLAB_LESSON_INT_H
+#define STEERLAB_LESSON_INT_H
+
+#include <stddef.h>
+
+#include "lesson.h"
+#include "param.h"
+#include "readout.h"
+
+#define LESSON_SUFFIX	".lesson"
+#define EXPR_ARGS	4	/* most arguments a function takes */
+#define EXPR_BOUND	2	/* nested solve() variables: each costs 200 runs */
+
+/* ------------------------------------------------------------ expressions */
+
+enum node_kind {
+	N_NUM,		/* a number */
+	N_BUILTIN,	/* a parameter, readout or constant */
+	N_VAR,		/* a let: value or solve() variable */
+	N_NEG,
+	N_BIN,		/* + - * / ^ */
+	N_CALL,		/* a function of evaluated arguments */
+	N_SOLVE,	/* solve(NAME, LO, HI, EXPR) */
+	N_EXISTS,	/* exists(NAME) */
+	N_CMP,		/* a comparison, possibly with a tolerance */
+	N_AND,
+	N_OR
+};
+
+enum cmp_op { OP_LT, OP_LE, OP_GT, OP_GE, OP_EQ, OP_NE };
+
+struct evalctx;
+typedef int (*func_fn)(struct evalctx *, const double *, int, double *);
+
+struct func {
+	const char	*name;
+	int		 lower, upper;	/* argument counts */
+	func_fn		 fn;
+	const char	*usage;
+};
+
+struct builtin {
+	const char	*name;
+	int		(*get)(struct evalctx *, double *);	/* or NULL */
+	const char	*readout;	/* else: the readout this names */
+};
+
+/* What a name in an expression stands for: one of the three. */
+struct nameref {
+	const struct builtin	*bi;	/* a built-in */
+	const struct param	*par;	/* a parameter */
+	const struct readout	*ro;	/* a readout */
+};
+
+struct node {
+	enum node_kind	 kind;
+	int		 op;		/* N_BIN: the character; N_CMP: cmp_op */
+	int		 rel;		/* N_CMP: tolerance in percent */
+	double		 num;
+	char		*name;		/* N_VAR, N_SOLVE, N_EXISTS, N_BUILTIN */
+	struct nameref	 ref;		/* N_BUILTIN, N_EXISTS */
+	const struct func *fn;		/* N_CALL */
+	int		 nargs;
+	struct node	*arg[EXPR_ARGS];	/* operands, arguments, tolerance */
+};
+
+/* A captured value. */
+struct var {
+	char	*name;
+	double	 value;
+	int	 set;
+};
+
+struct evalctx {
+	struct lesson	*l;
+	struct session	*s;
+	int		 nbound;
+	const char	*bname[EXPR_BOUND];
+	double		 bval[EXPR_BOUND];
+	char		*cause;
+};
+
+/* ----------------------------------------------------------------- lessons */
+
+enum item_kind {
+	IT_TEXT,	/* a narration paragraph */
+	IT_CMD,		/* a command */
+	IT_LET,
+	IT_EXPECT,
+	IT_FIGURE,	/* figure N: or table N: */
+	IT_TASK,
+	IT_HINT,
+	IT_UNTIL,
+	IT_SOLUTION
+};
+
+struct item {
+	enum item_kind	 kind;
+	const char	*file;		/* owned by the lesson */
+	int		 line;
+	char		*text;		/* as written, after the keyword */
+	char		*tags;		/* expect: "(8) (9)"; figure: "8a" */
+	char		*var;		/* let: the name */
+	struct node	*expr;
+};
+
+struct step {
+	char		*heading;
+	struct item	*item;
+	int		 n, cap;
+	char		*text;		/* narration, built after parsing */
+	int		 task;		/* index of the task item, or -1 */
+};
+
+struct lesson {
+	char		*name;
+	char		*path;
+	char		*title;
+	struct step	*step;
+	int		 nsteps, cap;
+	char		**file;		/* every file read, for item->file */
+	int		 nfiles;
+	struct var	*var;
+	int		 nvars;
+	char		*error;
+	int		 nchecks;	/* checks played, for the summary */
+	int		 nfailed;
+};
+
+/* lesson-expr.c */
+
+/*
+ * Parse text as an expression (cond = 0) or a condition (cond = 1); the
+ * names of l's let: lines so far may be used.  Returns the tree, or NULL
+ * with *cause allocated.
+ */
+struct node	*expr_parse(struct lesson *l, const char *text, int cond,
+		    char **cause);
+/* Evaluate a tree on c->s; on failure -1 and c->cause says why. */
+int		 expr_eval(struct evalctx *c, const struct node *n,
+		    double *v);
+void		 expr_free(struct node *);
+/* The spelling of a comparison operator ("<=") */
+const char	*expr_cmp_name(int op);
+/* May name not be a let: name (a parameter, readout, function, keyword)? */
+int		 expr_name_taken(const char *name);
+/* The index of l's let: variable name (len bytes), or -1. */
+int		 lesson_var_find(const struct lesson *l, const char *name,
+		    size_t len);
+
+/* lesson-parse.c */
+
+/*
+ * Parse the lesson at path, named name, for s (whose restricted mode
+ * decides which includes may be read).  NULL with *cause allocated
+ * "FILE:LINE: message" on failure.
+ */
+struct lesson	*lesson_parse(const struct session *s, const char *path,
+		    const char *name, char **cause);
+
+#endif /* STEERLAB_LESSON_INT_H */
