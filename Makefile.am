@@ -9,7 +9,7 @@ noinst_LIBRARIES = model/libmodel.a
 model_libmodel_a_SOURCES = \
 	model/model.h model/model_int.h model/veh.c model/sys.c model/law.c \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
-	model/preset.c model/num.c
+	model/preset.c model/num.c model/drive.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -62,7 +62,7 @@ dist_pkgdata_DATA = \
 	lessons/12-feedback.lesson
 
 # Tests: TAP throughout.
-MODEL_TESTS = tests/test_model tests/layers.sh
+MODEL_TESTS = tests/test_model tests/test_drive tests/layers.sh
 PLOT_TESTS = tests/test_plot
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
@@ -76,9 +76,11 @@ LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh
-check_PROGRAMS = tests/test_model tests/test_plot
+check_PROGRAMS = tests/test_model tests/test_drive tests/test_plot
 tests_test_model_SOURCES = tests/test_model.c tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
+tests_test_drive_SOURCES = tests/test_drive.c tests/tap.h
+tests_test_drive_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot.h tui/util.c tui/util.h
 tests_test_plot_LDADD = -lm

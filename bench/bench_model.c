@@ -2,7 +2,8 @@
  * bench_model.c -- the cost of the model where the simulator feels it:
  * one sample of resp_grid, one full update (every readout plus the r and
  * Ay step responses at 2501 samples over 2.5 s), and the Figure 8 sweep
- * (three laws by 400 steer angles at 25 m/s, each with t90 of r and Ay).
+ * (three laws by 400 steer angles at 25 m/s, each with t90 of r and Ay),
+ * and a 4 s lane change driven over 6 s with its path and metrics.
  * Each figure is the median of repeated runs timed with clock_gettime.
  */
 
@@ -17,6 +18,7 @@
 #define DEG	MDL_DEG
 #define NS	2501
 #define REPS	41
+#define DRIVE_N	601	/* samples of the lane change */
 
 static double	sink;	/* keeps the work observable */
 
@@ -93,6 +95,25 @@ fig8(const struct veh_params *v)
 	}
 }
 
+/* A 4 s lane change over 6 s at 0.01 s: every output, the path, the metrics. */
+static void
+lane_change(const struct veh_params *v, const struct law *l)
+{
+	static double		a[9][DRIVE_N];
+	struct drive_man	m = { DRIVE_LANE, 0, 0, 4, 0 };
+	struct drive_out	o = { DRIVE_N, a[0], a[1], a[2], a[3], a[4],
+				    a[5], a[6], a[7], a[8] };
+	struct drive_metrics	met;
+	const char		*why;
+	size_t			n;
+
+	if (drive_run(v, l, 25, DEG, &m, 6, 0.01, &o, &n, &met, &why) == -1) {
+		fprintf(stderr, "bench: %s\n", why);
+		exit(1);
+	}
+	sink += met.y_end + met.beta_peak + a[8][n - 1];
+}
+
 int
 main(void)
 {
@@ -143,6 +164,33 @@ main(void)
 		printf("full update, %-18s %8.2f us (target < 20 us)\n",
 		    lawnames[k], median(t, REPS) * 1e6);
 	}
+
+	for (k = 0; k < 3; k++) {
+		law_init(&l, k == 0 ? LAW_FRONT : k == 1 ? LAW_ZS : LAW_CONST);
+		if (k == 2) {
+			l.k = 0.3;
+			l.delay = 0.05;
+			l.lag = 0.1;
+			l.kr = 0.05;
+		}
+		inner = 200;
+		for (i = 0; i < REPS; i++) {
+			t0 = now();
+			for (j = 0; j < inner; j++)
+				lane_change(&p->p, &l);
+			t[i] = (now() - t0) / inner;
+		}
+		printf("lane change 4 s, %-14s %8.2f us (target < 50 us)\n",
+		    lawnames[k == 2 ? 4 : k], median(t, REPS) * 1e6);
+	}
+	law_init(&l, LAW_HONDA);
+	for (i = 0; i < 11; i++) {
+		t0 = now();
+		lane_change(&p->p, &l);
+		t[i] = now() - t0;
+	}
+	printf("lane change 4 s, honda:        %8.2f us (quadrature)\n",
+	    median(t, 11) * 1e6);
 
 	for (i = 0; i < 11; i++) {
 		t0 = now();

@@ -11,8 +11,8 @@
  * numbers in the comments, (1) to (42), are the paper's.
  *
  * Sections: vehicle (veh_), steer laws (law_), time responses (resp_),
- * frequency responses (freq_), virtual tests (vtest_), and the full set
- * of readouts (mdl_).
+ * frequency responses (freq_), virtual tests (vtest_), manoeuvres
+ * (drive_), and the full set of readouts (mdl_).
  */
 
 #ifndef STEERLAB_MODEL_H
@@ -351,6 +351,95 @@ struct vtest_result {
 int	vtest_run(const struct veh_params *, const struct law *,
 	    enum vtest_kind, double arg, int n, double ay_max,
 	    struct vtest_result *, const char **why);
+
+/* ------------------------------------------------------------ manoeuvres */
+
+#define DRIVE_F_MAX	20.0	/* highest sine frequency [Hz] */
+#define DRIVE_N_MAX	100	/* most sine periods */
+#define DRIVE_T_MIN	0.1	/* shortest lane change [s] */
+#define DRIVE_T_MAX	60.0	/* longest lane change [s] */
+#define DRIVE_RATE_MAX	(2000 * MDL_DEG)	/* fastest steer ramp [rad/s] */
+#define DRIVE_SPAN_MAX	600.0	/* longest time span [s] */
+#define DRIVE_KNOTS	8	/* most times where the inputs change form */
+
+enum drive_shape {
+	DRIVE_STEP,	/* delta_f = df from t = 0 on */
+	DRIVE_SINE,	/* df sin(2 pi f t) for n periods, then 0 */
+	DRIVE_LANE,	/* one sine period of length T, then 0: a lane change */
+	DRIVE_RAMP	/* from 0 at rate up to df, then held */
+};
+
+/* A manoeuvre: the shape of the front steer; its amplitude is df. */
+struct drive_man {
+	enum drive_shape shape;
+	double		 f;	/* DRIVE_SINE: frequency [Hz] */
+	int		 n;	/* DRIVE_SINE: number of full periods */
+	double		 T;	/* DRIVE_LANE: length of the lane change [s] */
+	double		 rate;	/* DRIVE_RAMP: steer rate, > 0 [rad/s] */
+};
+
+/*
+ * What a drive leaves behind, sample by sample: caller-owned arrays of
+ * cap entries each, at least drive_samples().  Any pointer may be NULL.  Angles
+ * are in rad, x and y the path of the cg on the road [m] from the origin,
+ * heading along x at t = 0; psi is the heading of the body, beta the
+ * sideslip, so the cg moves along psi + beta.  dr is the whole rear
+ * angle, feedback included.  At a time where an input jumps the values
+ * are those just after.
+ */
+struct drive_out {
+	size_t	 cap;		/* room in each array */
+	double	*t, *df, *dr, *beta, *r, *Ay, *psi, *x, *y;
+};
+
+struct drive_metrics {
+	double	x_end, y_end;	/* where the cg is at the end [m] */
+	double	psi_end;	/* heading at the end [rad] */
+	double	beta_peak;	/* largest |beta| over the span [rad] */
+	double	r_peak;		/* largest |r| [rad/s] */
+	double	Ay_peak;	/* largest |Ay| [m/s^2] */
+};
+
+/* Check a manoeuvre's settings. */
+int	drive_validate(const struct drive_man *, const char **why);
+/* How long the manoeuvre itself lasts for amplitude df [s]; 0 for a step. */
+double	drive_length(const struct drive_man *, double df);
+/* The front steer of the manoeuvre at time t (0 before t = 0) [rad]. */
+double	drive_df_at(const struct drive_man *, double df, double t);
+/*
+ * The number of samples drive_run() writes over [0, span] with steps of
+ * at most dt: the span is cut at every time where the front or the
+ * delayed rear input changes form, and each piece into equal steps, so
+ * that no step straddles a change.  0 if the arguments are out of range.
+ */
+size_t	drive_samples(const struct drive_man *, const struct law *, double df,
+	    double span, double dt);
+/*
+ * Drive the manoeuvre with amplitude df at speed u from straight running
+ * at rest: (7) with the law's rear path (delta_r = k lag(delta_f(t -
+ * delay)) + kr r), the heading psi' = r and the path x' = u cos(psi +
+ * beta), y' = u sin(psi + beta), over [0, span] in steps of at most dt.
+ *
+ * Where the law's k does not depend on the steer angle (or for a step)
+ * every input is a constant, a line or a sine on each piece, and the
+ * state (beta, r, psi and the lag) is stepped exactly with the matrix
+ * exponential of (7) augmented by the generator of those inputs.  For a
+ * steer-angle law (Honda, steer table) the rear input g(delta_f(t -
+ * delay)) is not: its part of the variation-of-constants integral is
+ * taken by 3-point Gauss-Legendre quadrature on each step, the rest
+ * still exact.  The path is Simpson's rule on u e^{i(psi + beta)}, the
+ * angle at mid-step from its cubic Hermite interpolant (its rate is
+ * Ay / u), with no trigonometric call while the angle turns slowly.
+ *
+ * The peaks are the largest magnitudes of the samples (and of the values
+ * just before a jump), refined by a parabola through the three samples
+ * about the largest.  Fails if the response overflows (far above u_crit).
+ * *n is set to the number of samples written, which is drive_samples().
+ */
+int	drive_run(const struct veh_params *, const struct law *, double u,
+	    double df, const struct drive_man *, double span, double dt,
+	    const struct drive_out *, size_t *n, struct drive_metrics *,
+	    const char **why);
 
 /* ------------------------------------------------------------- readouts */
 

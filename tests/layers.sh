@@ -15,7 +15,7 @@ LAYERS='
 0 model/veh model/num model/preset
 1 model/sys
 2 model/law
-3 model/resp model/freq model/vtest
+3 model/resp model/freq model/vtest model/drive
 4 model/mdl
 '
 

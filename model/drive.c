@@ -1,0 +1,742 @@
+/*
+ * drive.c -- manoeuvres beyond the step: the front steer follows a step,
+ * a sine, a lane change or a ramp, the rear follows the law with its
+ * delay, lag and yaw-rate feedback, and the cg's path on the road is
+ * integrated from the heading and the sideslip.
+ *
+ * On each piece of time where the inputs keep one form, (7) with the
+ * heading psi' = r and the lag state is a linear system driven by a
+ * constant, a line or a sine.  Those inputs are themselves the solution
+ * of a small linear system (the exosystem: 1' = 0, t' = 1, or the
+ * rotation of (sin wt, cos wt)), so the augmented state z obeys z' = M z
+ * with no input at all and one step of h is z <- e^{Mh} z, exactly.
+ * e^{Mh} is found once per piece by scaling and squaring a Taylor series.
+ */
+
+#include <math.h>
+
+#include "model/model.h"
+#include "model/model_int.h"
+
+/*
+ * The augmented state, always of NZ entries so that a step is a fixed
+ * few multiply-adds (a state a drive does not use stays 0).
+ */
+#define NZ	6
+#define IB	0	/* beta [rad] */
+#define IR	1	/* r [rad/s] */
+#define IP	2	/* psi [rad] */
+#define IQ	3	/* the lag's output, the rear feed-forward [rad] */
+#define IE	4	/* the exosystem: 1 (and t), or sin wt and cos wt */
+
+/* The inputs of a manoeuvre, piece by piece, in the exosystem's basis. */
+struct shape {
+	int	sine;		/* the basis is (sin wt, cos wt), else (1, t) */
+	double	w;		/* [rad/s] */
+	int	np;		/* pieces: [t0[i], t0[i+1]) */
+	double	t0[2];
+	double	c[2][2];	/* df on piece i is c[i] . basis */
+};
+
+/* The state of one drive. */
+struct drv {
+	const struct veh_params	*v;
+	const struct law	*l;
+	struct shape		 sh;
+	struct sys		 sy;
+	double			 u, df, k, delay;
+	int			 simple;	/* the rear input is simple too */
+	int			 lag;		/* the rear path has a lag */
+	double			 cf[2], cg[2];	/* front, delayed front on this piece */
+};
+
+/* Check a manoeuvre's settings. */
+int
+drive_validate(const struct drive_man *m, const char **why)
+{
+	switch (m->shape) {
+	case DRIVE_STEP:
+		return (0);
+	case DRIVE_SINE:
+		if (!isfinite(m->f) || m->f <= 0 || m->f > DRIVE_F_MAX) {
+			*why = "the sine's frequency must be > 0 and at most "
+			    "20 Hz";
+			return (-1);
+		}
+		if (m->n < 1 || m->n > DRIVE_N_MAX) {
+			*why = "the number of sine periods must be 1 to 100";
+			return (-1);
+		}
+		return (0);
+	case DRIVE_LANE:
+		if (!isfinite(m->T) || m->T < DRIVE_T_MIN ||
+		    m->T > DRIVE_T_MAX) {
+			*why = "the lane change must last 0.1 to 60 s";
+			return (-1);
+		}
+		return (0);
+	case DRIVE_RAMP:
+		if (!isfinite(m->rate) || m->rate <= 0 ||
+		    m->rate > DRIVE_RATE_MAX) {
+			*why = "the steer rate must be > 0 and at most "
+			    "2000 deg/s";
+			return (-1);
+		}
+		return (0);
+	}
+	*why = "unknown manoeuvre";
+	return (-1);
+}
+
+/* How long the manoeuvre itself lasts. */
+double
+drive_length(const struct drive_man *m, double df)
+{
+	switch (m->shape) {
+	case DRIVE_SINE:
+		return (m->n / m->f);
+	case DRIVE_LANE:
+		return (m->T);
+	case DRIVE_RAMP:
+		return (fabs(df) / m->rate);
+	default:
+		return (0);
+	}
+}
+
+/* The pieces of the manoeuvre with amplitude df. */
+static void
+shape_init(const struct drive_man *m, double df, struct shape *sh)
+{
+	double	t1;
+
+	sh->np = 1;
+	sh->t0[0] = sh->t0[1] = 0;
+	sh->c[0][0] = sh->c[0][1] = sh->c[1][0] = sh->c[1][1] = 0;
+	sh->sine = 0;
+	sh->w = 0;
+	switch (m->shape) {
+	case DRIVE_STEP:
+		sh->c[0][0] = df;
+		return;
+	case DRIVE_RAMP:
+		t1 = drive_length(m, df);
+		sh->c[0][1] = df >= 0 ? m->rate : -m->rate;
+		if (t1 > 0) {
+			sh->np = 2;
+			sh->t0[1] = t1;
+			sh->c[1][0] = df;
+		}
+		return;
+	default:
+		sh->sine = 1;
+		sh->w = 2 * MDL_PI / (m->shape == DRIVE_LANE ? m->T : 1 / m->f);
+		sh->np = 2;
+		sh->t0[1] = drive_length(m, df);
+		sh->c[0][0] = df;	/* df sin(wt), then 0 */
+		return;
+	}
+}
+
+/* The basis of the exosystem at time t. */
+static void
+shape_basis(const struct shape *sh, double t, double e[2])
+{
+	if (sh->sine) {
+		e[0] = sin(sh->w * t);
+		e[1] = cos(sh->w * t);
+	} else {
+		e[0] = 1;
+		e[1] = t;
+	}
+}
+
+/*
+ * The coefficients of delta_f(t - d) in the basis at time t, on the
+ * piece that holds t - d (zero before the manoeuvre starts).
+ */
+static void
+shape_coef(const struct shape *sh, double t, double d, double c[2])
+{
+	const double	*p;
+	double		 cw, sw;
+	int		 i;
+
+	c[0] = c[1] = 0;
+	if (t - d < 0)
+		return;
+	for (i = sh->np - 1; i > 0 && t - d < sh->t0[i]; i--)
+		;
+	p = sh->c[i];
+	if (d == 0) {
+		c[0] = p[0];
+		c[1] = p[1];
+	} else if (sh->sine) {
+		/* sin w(t-d) = cos wd sin wt - sin wd cos wt, and so on */
+		cw = cos(sh->w * d);
+		sw = sin(sh->w * d);
+		c[0] = p[0] * cw + p[1] * sw;
+		c[1] = -p[0] * sw + p[1] * cw;
+	} else {
+		c[0] = p[0] - p[1] * d;
+		c[1] = p[1];
+	}
+}
+
+/* The front steer at time t (0 before the start). */
+static double
+shape_val(const struct shape *sh, double t)
+{
+	double	c[2], e[2];
+
+	shape_coef(sh, t, 0, c);
+	shape_basis(sh, t, e);
+	return (c[0] * e[0] + c[1] * e[1]);
+}
+
+/* The front steer of the manoeuvre at time t. */
+double
+drive_df_at(const struct drive_man *m, double df, double t)
+{
+	struct shape	sh;
+
+	shape_init(m, df, &sh);
+	return (shape_val(&sh, t));
+}
+
+/*
+ * The times where an input changes form, 0 and span included, sorted:
+ * the starts of the pieces, and the same delayed for the rear.
+ */
+static int
+knots(const struct shape *sh, double delay, double span,
+    double kt[DRIVE_KNOTS])
+{
+	double	c[2 * 2 + 2], x;
+	int	nc, i, j, nk;
+
+	nc = 0;
+	c[nc++] = span;
+	for (i = 1; i < sh->np; i++)
+		c[nc++] = sh->t0[i];
+	if (delay > 0) {
+		for (i = 0; i < sh->np; i++)
+			c[nc++] = sh->t0[i] + delay;
+	}
+	kt[0] = 0;
+	nk = 1;
+	for (i = 0; i < nc; i++) {
+		x = c[i];
+		/* too close to 0 or past the end: not a piece of its own */
+		if (!(x > 1e-12 * span) || x > span * (1 + 1e-12))
+			continue;
+		if (x > span)
+			x = span;
+		for (j = nk; j > 0 && kt[j - 1] > x; j--)
+			kt[j] = kt[j - 1];
+		kt[j] = x;
+		nk++;
+	}
+	/* drop near-duplicates, keeping span last */
+	for (i = j = 1; i < nk; i++) {
+		if (kt[i] - kt[j - 1] <= 1e-12 * span) {
+			if (kt[i] == span)
+				kt[j - 1] = span;
+			continue;
+		}
+		kt[j++] = kt[i];
+	}
+	return (j);
+}
+
+/* The number of steps of a piece of length len. */
+static size_t
+steps(double len, double dt)
+{
+	double	m;
+
+	m = ceil(len / dt * (1 - 1e-12));
+	return (m < 1 ? 1 : (size_t)m);
+}
+
+/* Are span and dt usable? */
+static int
+span_ok(double span, double dt)
+{
+	return (isfinite(span) && span > 0 && span <= DRIVE_SPAN_MAX &&
+	    isfinite(dt) && dt > 0 && span / dt <= 1e7);
+}
+
+/* The number of samples drive_run() writes. */
+size_t
+drive_samples(const struct drive_man *m, const struct law *l, double df,
+    double span, double dt)
+{
+	struct shape	sh;
+	double		kt[DRIVE_KNOTS];
+	const char	*why;
+	size_t		n;
+	int		nk, i;
+
+	if (drive_validate(m, &why) == -1 || !span_ok(span, dt) ||
+	    !isfinite(l->delay) || l->delay < 0)
+		return (0);
+	shape_init(m, df, &sh);
+	nk = knots(&sh, l->delay, span, kt);
+	for (n = 1, i = 1; i < nk; i++)
+		n += steps(kt[i] - kt[i - 1], dt);
+	return (n);
+}
+
+/* ------------------------------------------------ the matrix exponential */
+
+/* C = A B; C may not be A or B. */
+static void
+mat_mul(double A[NZ][NZ], double B[NZ][NZ], double C[NZ][NZ])
+{
+	double	s;
+	int	i, j, k;
+
+	for (i = 0; i < NZ; i++)
+		for (j = 0; j < NZ; j++) {
+			for (s = 0, k = 0; k < NZ; k++)
+				s += A[i][k] * B[k][j];
+			C[i][j] = s;
+		}
+}
+
+/* The infinity norm. */
+static double
+mat_norm(double A[NZ][NZ])
+{
+	double	s, m;
+	int	i, j;
+
+	for (m = 0, i = 0; i < NZ; i++) {
+		for (s = 0, j = 0; j < NZ; j++)
+			s += fabs(A[i][j]);
+		if (s > m)
+			m = s;
+	}
+	return (m);
+}
+
+/*
+ * E = e^{M h}: the Taylor series of e^{X}, X = M h / 2^s with |X| <=
+ * 1/2, summed until its terms vanish against the sum, then squared s
+ * times.
+ */
+static void
+mat_exp(double M[NZ][NZ], double h, double E[NZ][NZ])
+{
+	double	X[NZ][NZ], T[NZ][NZ], W[NZ][NZ], nx, sc;
+	int	s, i, j, k;
+
+	nx = mat_norm(M) * h;
+	for (s = 0, sc = h; nx > 0.5 && s < 1000; s++) {
+		nx /= 2;
+		sc /= 2;
+	}
+	for (i = 0; i < NZ; i++)
+		for (j = 0; j < NZ; j++) {
+			X[i][j] = M[i][j] * sc;
+			T[i][j] = E[i][j] = i == j;
+		}
+	for (k = 1; k < 40; k++) {
+		mat_mul(T, X, W);
+		for (i = 0; i < NZ; i++)
+			for (j = 0; j < NZ; j++) {
+				T[i][j] = W[i][j] / k;
+				E[i][j] += T[i][j];
+			}
+		if (mat_norm(T) <= 1e-18 * mat_norm(E))
+			break;
+	}
+	for (; s > 0; s--) {
+		mat_mul(E, E, W);
+		for (i = 0; i < NZ; i++)
+			for (j = 0; j < NZ; j++)
+				E[i][j] = W[i][j];
+	}
+}
+
+/* ------------------------------------------------------------- the drive */
+
+/* The rear angle the steer-angle law asks for at front angle df. */
+static double
+rear_of(const struct drv *d, double df)
+{
+	double		k, kL;
+	const char	*why;
+
+	if (df == 0 || law_ratio(d->l, d->v, d->u, df, &k, &kL, &why) == -1)
+		return (0);
+	return (k * df);
+}
+
+/* The generator M of the piece [a, b], and the front inputs on it. */
+static void
+piece_build(struct drv *d, double a, double b, double M[NZ][NZ])
+{
+	const struct sys	*sy = &d->sy;
+	double			 tm, g;
+	int			 i, j, e;
+
+	tm = (a + b) / 2;
+	shape_coef(&d->sh, tm, 0, d->cf);
+	shape_coef(&d->sh, tm, d->delay, d->cg);
+	for (i = 0; i < NZ; i++)
+		for (j = 0; j < NZ; j++)
+			M[i][j] = 0;
+	for (i = 0; i < 2; i++) {
+		M[i][IB] = sy->A[i][0];
+		M[i][IR] = sy->A[i][1];
+	}
+	M[IP][IR] = 1;
+	if (d->lag) {
+		M[IB][IQ] = sy->br[0];
+		M[IR][IQ] = sy->br[1];
+		M[IQ][IQ] = -1 / d->l->lag;
+	}
+	e = IE;
+	for (j = 0; j < 2; j++) {
+		M[IB][e + j] = sy->bf[0] * d->cf[j];
+		M[IR][e + j] = sy->bf[1] * d->cf[j];
+		if (!d->simple)
+			continue;
+		g = d->k * d->cg[j];
+		if (d->lag)
+			M[IQ][e + j] = g / d->l->lag;
+		else {
+			M[IB][e + j] += sy->br[0] * g;
+			M[IR][e + j] += sy->br[1] * g;
+		}
+	}
+	if (d->sh.sine) {
+		M[e][e + 1] = d->sh.w;
+		M[e + 1][e] = -d->sh.w;
+	} else
+		M[e + 1][e] = 1;
+}
+
+/* The outputs of state z at time t with the current piece's inputs. */
+struct smp {
+	double	df, drff, dr, beta, r, Ay;
+};
+
+static void
+sample(const struct drv *d, const double z[NZ], double t, struct smp *o)
+{
+	const struct sys	*sy = &d->sy;
+	const double		*e = z + IE;
+	double			 bd;
+
+	o->df = d->cf[0] * e[0] + d->cf[1] * e[1];
+	if (d->lag)
+		o->drff = z[IQ];
+	else if (d->simple)
+		o->drff = d->k * (d->cg[0] * e[0] + d->cg[1] * e[1]);
+	else
+		o->drff = rear_of(d, t - d->delay < 0 ? 0 :
+		    shape_val(&d->sh, t - d->delay));
+	o->beta = z[IB];
+	o->r = z[IR];
+	o->dr = o->drff + d->l->kr * z[IR];
+	bd = sy->A[0][0] * z[IB] + sy->A[0][1] * z[IR] + sy->bf[0] * o->df +
+	    sy->br[0] * o->drff;
+	o->Ay = d->u * (bd + z[IR]);
+}
+
+/*
+ * The largest magnitude of one output: each sample is pushed in turn, a
+ * sample where an input jumps (a knot) marked, and the value just before
+ * a jump offered too.  The largest sample is kept with its neighbours;
+ * at the end, if they lie on one smooth stretch, the peak is refined by
+ * the parabola through the three.
+ */
+struct peak {
+	double	prev;		/* the sample before */
+	int	kprev;		/* it is at a knot */
+	double	best;		/* the largest |sample| */
+	double	ya, yb, yc;	/* the best sample yb and its neighbours */
+	int	ok;		/* 0: no left neighbour on its stretch, 1: no
+				   right one yet, 2: all three */
+	int	want;		/* the next sample is yc */
+};
+
+/* Push the sample y; knot: the inputs change form at it (or left: the
+ * value just before a knot, ending the stretch). */
+static void
+peak_push(struct peak *pk, double y, int knot, int left)
+{
+	if (pk->want) {
+		pk->want = 0;
+		if (!knot || left) {
+			pk->yc = y;
+			pk->ok = 2;
+		}
+	}
+	if (fabs(y) > pk->best) {
+		pk->best = fabs(y);
+		pk->ya = pk->prev;
+		pk->yb = y;
+		pk->ok = !knot && !left && !pk->kprev;
+		pk->want = pk->ok;
+	}
+	if (!left) {
+		pk->prev = y;
+		pk->kprev = knot;
+	}
+}
+
+/* The peak, refined by the parabola through the best sample and its neighbours. */
+static double
+peak_value(const struct peak *pk)
+{
+	double	den, v;
+
+	if (pk->ok != 2 || fabs(pk->ya) > pk->best || fabs(pk->yc) > pk->best)
+		return (pk->best);
+	den = pk->ya - 2 * pk->yb + pk->yc;
+	if (den == 0 || (pk->yb > 0) != (den < 0))
+		return (pk->best);
+	v = fabs(pk->yb - (pk->yc - pk->ya) * (pk->yc - pk->ya) / (8 * den));
+	return (v > pk->best ? v : pk->best);
+}
+
+/* e^{i delta} as (c, s): by series while delta is small (no libm call). */
+static inline void
+rot(double dl, double *c, double *s)
+{
+	double	d2;
+
+	if (fabs(dl) >= 0.02) {
+		*c = cos(dl);
+		*s = sin(dl);
+		return;
+	}
+	/* the first terms left out are below 1e-18 */
+	d2 = dl * dl;
+	*c = 1 - d2 * (1.0 / 2 - d2 * (1.0 / 24 - d2 * (1.0 / 720)));
+	*s = dl * (1 - d2 * (1.0 / 6 - d2 * (1.0 / 120 - d2 * (1.0 / 5040))));
+}
+
+/* The path of the cg: where it is, and its direction e^{i theta}. */
+struct path {
+	double	x, y;		/* [m] */
+	double	th, thd;	/* theta = psi + beta and its rate Ay / u */
+	double	ec, es;		/* cos theta, sin theta */
+};
+
+/*
+ * One step of h to angle th1 with rate thd1 (its value just before the
+ * end of the step), uh6 = u h / 6: Simpson's rule on u e^{i theta}, theta at mid-step
+ * from the cubic Hermite interpolant.
+ */
+static void
+path_step(struct path *pa, double uh6, double h, double th1, double thd1)
+{
+	double	thm, cm, sm, c1, s1, xm, ym, x1, y1;
+
+	thm = (pa->th + th1) * 0.5 + h * (pa->thd - thd1) * 0.125;
+	rot(thm - pa->th, &cm, &sm);
+	rot(th1 - pa->th, &c1, &s1);
+	xm = pa->ec * cm - pa->es * sm;
+	ym = pa->es * cm + pa->ec * sm;
+	x1 = pa->ec * c1 - pa->es * s1;
+	y1 = pa->es * c1 + pa->ec * s1;
+	pa->x += uh6 * (pa->ec + 4 * xm + x1);
+	pa->y += uh6 * (pa->es + 4 * ym + y1);
+	pa->ec = x1;
+	pa->es = y1;
+	pa->th = th1;
+	pa->thd = thd1;
+}
+
+/* Write sample i. */
+static void
+store(const struct drive_out *o, size_t i, double t, const struct smp *s,
+    const double z[NZ], const struct path *pa)
+{
+	if (o->t != NULL)
+		o->t[i] = t;
+	if (o->df != NULL)
+		o->df[i] = s->df;
+	if (o->dr != NULL)
+		o->dr[i] = s->dr;
+	if (o->beta != NULL)
+		o->beta[i] = s->beta;
+	if (o->r != NULL)
+		o->r[i] = s->r;
+	if (o->Ay != NULL)
+		o->Ay[i] = s->Ay;
+	if (o->psi != NULL)
+		o->psi[i] = z[IP];
+	if (o->x != NULL)
+		o->x[i] = pa->x;
+	if (o->y != NULL)
+		o->y[i] = pa->y;
+}
+
+/* Push a sample's three outputs to their peaks. */
+static void
+peaks_push(struct peak pk[3], const struct smp *s, int knot, int left)
+{
+	const double	y[3] = { s->beta, s->r, s->Ay };
+	int		i;
+
+	for (i = 0; i < 3; i++)
+		peak_push(&pk[i], y[i], knot, left);
+}
+
+/*
+ * The Gauss-Legendre terms of a piece for the steer-angle rear input g:
+ * 3 points on each of NSUB equal parts of the step (the law's table is
+ * a cubic only between its knots, so its second derivative jumps there
+ * and a single rule would lose its order), V[q] = w_q e^{M (h - tau_q)}
+ * Bg at the nodes tau[q].
+ */
+#define NSUB	8
+#define NG	(3 * NSUB)
+
+static void
+gauss_init(const struct drv *d, double M[NZ][NZ], double h,
+    double tau[NG], double V[NG][NZ])
+{
+	static const double	x[3] = { -0.7745966692414834, 0,
+				    0.7745966692414834 };
+	static const double	w[3] = { 5.0 / 18, 8.0 / 18, 5.0 / 18 };
+	double			E[NZ][NZ], bg[NZ], hs;
+	int			q, i, j;
+
+	for (i = 0; i < NZ; i++)
+		bg[i] = 0;
+	if (d->lag)
+		bg[IQ] = 1 / d->l->lag;
+	else {
+		bg[IB] = d->sy.br[0];
+		bg[IR] = d->sy.br[1];
+	}
+	hs = h / NSUB;
+	for (q = 0; q < NG; q++) {
+		tau[q] = hs * (q / 3 + (1 + x[q % 3]) / 2);
+		mat_exp(M, h - tau[q], E);
+		for (i = 0; i < NZ; i++) {
+			V[q][i] = 0;
+			for (j = 0; j < IE; j++)
+				V[q][i] += w[q % 3] * hs * E[i][j] * bg[j];
+		}
+	}
+}
+
+/* Drive the manoeuvre: see model.h. */
+int
+drive_run(const struct veh_params *v, const struct law *l, double u,
+    double df, const struct drive_man *m, double span, double dt,
+    const struct drive_out *o, size_t *np, struct drive_metrics *met,
+    const char **why)
+{
+	struct drv	d;
+	struct path	pa;
+	struct peak	pk[3];
+	struct smp	s;
+	double		kt[DRIVE_KNOTS], M[NZ][NZ], E[NZ][NZ], V[NG][NZ];
+	double		tau[NG], z[NZ], zn[NZ], a, b, h, t, g, kL, iu, uh6;
+	size_t		i, j, ns, n;
+	int		nk, p, r, q;
+
+	if (law_check_args(v, l, u, df, why) == -1 ||
+	    drive_validate(m, why) == -1)
+		return (-1);
+	if (!span_ok(span, dt)) {
+		*why = "the time span must be > 0 and at most 600 s, "
+		    "in at most 10^7 steps";
+		return (-1);
+	}
+	n = drive_samples(m, l, df, span, dt);
+	if (n > o->cap) {
+		*why = "more samples than the arrays hold";
+		return (-1);
+	}
+	if (law_ratio(l, v, u, df, &d.k, &kL, why) == -1)
+		return (-1);
+	d.v = v;
+	d.l = l;
+	d.u = u;
+	d.df = df;
+	d.delay = l->delay;
+	shape_init(m, df, &d.sh);
+	d.simple = m->shape == DRIVE_STEP || (l->kind != LAW_HONDA &&
+	    l->kind != LAW_STEER_TABLE);
+	d.lag = l->lag > 0;
+	iu = 1 / u;
+	sys_build(v, l, u, &d.sy);
+	for (i = 0; i < NZ; i++)
+		z[i] = 0;
+	pa.x = pa.y = pa.th = 0;
+	pa.ec = 1;
+	pa.es = 0;
+	for (i = 0; i < 3; i++) {
+		pk[i].prev = pk[i].best = pk[i].ya = pk[i].yb = pk[i].yc = 0;
+		pk[i].kprev = 1;
+		pk[i].ok = pk[i].want = 0;
+	}
+	nk = knots(&d.sh, d.delay, span, kt);
+	i = 0;
+	for (p = 1; p < nk; p++) {
+		a = kt[p - 1];
+		b = kt[p];
+		ns = steps(b - a, dt);
+		h = (b - a) / ns;
+		uh6 = u * h / 6;
+		piece_build(&d, a, b, M);
+		mat_exp(M, h, E);
+		if (!d.simple)
+			gauss_init(&d, M, h, tau, V);
+		shape_basis(&d.sh, a, z + IE);
+		/* the values just after the knot */
+		sample(&d, z, a, &s);
+		pa.thd = s.Ay * iu;
+		store(o, i, a, &s, z, &pa);
+		peaks_push(pk, &s, 1, 0);
+		for (j = 1; j <= ns; j++) {
+			/* the exosystem moves on its own: its rows see only itself */
+			for (r = 0; r < IE; r++)
+				zn[r] = E[r][0] * z[0] + E[r][1] * z[1] +
+				    E[r][2] * z[2] + E[r][3] * z[3] +
+				    E[r][4] * z[4] + E[r][5] * z[5];
+			for (; r < NZ; r++)
+				zn[r] = E[r][4] * z[4] + E[r][5] * z[5];
+			if (!d.simple) {
+				t = a + (j - 1) * h;
+				for (q = 0; q < NG; q++) {
+					g = rear_of(&d, shape_val(&d.sh,
+					    t + tau[q] - d.delay));
+					for (r = 0; r < IE; r++)
+						zn[r] += V[q][r] * g;
+				}
+			}
+			for (r = 0; r < NZ; r++)
+				z[r] = zn[r];
+			t = j == ns ? b : a + j * h;
+			sample(&d, z, t, &s);
+			path_step(&pa, uh6, h, z[IP] + z[IB], s.Ay * iu);
+			store(o, ++i, t, &s, z, &pa);
+			peaks_push(pk, &s, 0, j == ns);
+		}
+	}
+	*np = n;
+	met->x_end = pa.x;
+	met->y_end = pa.y;
+	met->psi_end = z[IP];
+	met->beta_peak = peak_value(&pk[0]);
+	met->r_peak = peak_value(&pk[1]);
+	met->Ay_peak = peak_value(&pk[2]);
+	if (!isfinite(pa.x) || !isfinite(pa.y) || !isfinite(z[IP]) ||
+	    !isfinite(met->Ay_peak)) {
+		*why = "the response grows without bound: the car is "
+		    "unstable at this speed";
+		return (-1);
+	}
+	return (0);
+}
