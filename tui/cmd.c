@@ -10,7 +10,6 @@
 
 #include "cmd.h"
 #include "fmt.h"
-#include "record.h"
 #include "util.h"
 
 extern const struct cmd_entry cmd_expect_entry;
@@ -51,6 +50,9 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_report_entry,
 	NULL
 };
+
+static const struct cmd_hook	*cmd_hook;	/* around every command */
+static int			 cmd_nest;	/* commands running */
 
 /* Order two names for the list of candidates. */
 static int
@@ -275,16 +277,36 @@ cmd_run_one(struct session *s, int argc, char **argv, struct out *o,
 	return (rv);
 }
 
-/* Run one command, and write it with its output to the transcript. */
+void
+cmd_set_hook(const struct cmd_hook *h)
+{
+	cmd_hook = h;
+}
+
+int
+cmd_depth(void)
+{
+	return (cmd_nest);
+}
+
+/* Run one command, with the hook (the transcript) around it. */
 enum cmd_retval
 cmd_run(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
-	struct record_cmd rc;
+	const struct cmd_hook *h = cmd_hook;
+	struct cmd_frame f;
 	enum cmd_retval rv;
 
-	rv = cmd_run_one(s, argc, argv, record_enter(&rc, o), cause);
-	record_leave(&rc, argc, argv, rv == CMD_ERROR ? *cause : NULL);
+	memset(&f, 0, sizeof f);
+	f.depth = cmd_nest;
+	if (h != NULL)
+		o = h->enter(&f, o);
+	cmd_nest++;
+	rv = cmd_run_one(s, argc, argv, o, cause);
+	cmd_nest--;
+	if (h != NULL)
+		h->leave(&f, argc, argv, rv == CMD_ERROR ? *cause : NULL);
 	return (rv);
 }
 

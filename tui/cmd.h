@@ -29,6 +29,25 @@ enum cmd_retval {
 	CMD_QUIT = 1
 };
 
+/*
+ * What an argument completes to on Tab (complete.c): one or more of
+ * these, or'ed.
+ */
+enum cmd_complete {
+	CMD_C_COMMAND = 1 << 0,		/* a command name or alias */
+	CMD_C_PARAM = 1 << 1,		/* a parameter (param_table) */
+	CMD_C_READOUT = 1 << 2,		/* a readout (readout_table) */
+	CMD_C_LAW = 1 << 3,		/* a steer law's name */
+	CMD_C_LAW_OPTION = 1 << 4,	/* delay, lag, feedback */
+	CMD_C_PRESET = 1 << 5,		/* a preset vehicle */
+	CMD_C_UNIT = 1 << 6,		/* a unit of the first argument */
+	CMD_C_LESSON = 1 << 7,		/* a lesson's name */
+	CMD_C_FILE = 1 << 8,		/* a file name */
+	CMD_C_WORDS = 1 << 9,		/* one of the entry's .words */
+	CMD_C_MORE = 1 << 15		/* and so does every argument after */
+};
+#define CMD_COMPLETE_MAX	3	/* arguments .complete describes */
+
 struct cmd_entry {
 	const char	*name;
 	const char	*alias;
@@ -37,6 +56,9 @@ struct cmd_entry {
 	const char	*help;		/* one line, for help and the man page */
 	enum cmd_retval	(*exec)(struct session *, int, char **, struct out *,
 			    char **cause);
+	/* What argument i completes to is complete[i - 1]; 0: nothing. */
+	unsigned	 complete[CMD_COMPLETE_MAX];
+	const char	*words;		/* CMD_C_WORDS: blank-separated */
 };
 
 /* Every command, ended by NULL. */
@@ -53,6 +75,29 @@ struct cmd_list {
 	int			 n;
 	struct cmd_words	*cmd;
 };
+
+/*
+ * A hook around every command that cmd_run() runs: the transcript
+ * (record.c) sets one while it is kept.  enter gets the frame of the
+ * command and the out it was given, and returns the out it is to write
+ * to (o, or the frame's tee); leave gets the words, and the error if
+ * the command failed.
+ */
+struct cmd_frame {
+	int		 depth;	/* 0: run at the top, not by another command */
+	struct out	*o;	/* the out the command was given */
+	struct out	 tee;	/* an out the hook may give it instead */
+	int		 on;	/* the hook acts on this command */
+};
+struct cmd_hook {
+	struct out	*(*enter)(struct cmd_frame *, struct out *o);
+	void		 (*leave)(struct cmd_frame *, int argc, char **argv,
+			    const char *error);
+};
+/* Set the hook, or none with NULL. */
+void	cmd_set_hook(const struct cmd_hook *);
+/* How many commands are running now, one inside another. */
+int	cmd_depth(void);
 
 /* Look up a command by alias, exact name or unique prefix. */
 const struct cmd_entry *cmd_find(const char *name, char **cause);

@@ -20,6 +20,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cmd.h"
 #include "fmt.h"
 #include "lawtext.h"
 #include "param.h"
@@ -30,12 +31,18 @@
 static int		 rec_fd = -1;	/* the transcript, or -1 */
 static char		*rec_file;	/* its path */
 static int		 rec_ncmd;	/* commands written */
-static int		 rec_depth;	/* commands running, nested */
 static int		 rec_skip;	/* the running command is not written */
 static char		*rec_as;	/* what to write for it instead, or NULL */
 static struct buf	 rec_out;	/* output of the top-level command */
 static int		 rec_width;	/* plot width noted last; 0: none yet */
 static int		 rec_ascii;	/* plot mode noted last */
+
+static struct out	*rec_enter(struct cmd_frame *, struct out *);
+static void		 rec_leave(struct cmd_frame *, int, char **,
+			    const char *);
+
+/* The hook around every command while a transcript is kept. */
+static const struct cmd_hook rec_hook = { rec_enter, rec_leave };
 
 /* Append every line of text to b, each after prefix (empty: bare). */
 static void
@@ -109,6 +116,7 @@ rec_close(void)
 	rec_file = NULL;
 	rec_ncmd = 0;
 	rec_width = 0;
+	cmd_set_hook(NULL);
 }
 
 /* Is c a byte that needs no quoting in a command word? */
@@ -347,6 +355,7 @@ record_start(const struct session *s, const char *path, char **cause)
 	free(state);
 
 	rec_fd = fd;
+	cmd_set_hook(&rec_hook);
 	rec_file = xstrdup(path);
 	rec_ncmd = 0;
 	rec_width = 0;
@@ -405,7 +414,7 @@ record_as(int argc, char **argv)
 	struct buf b = { NULL, 0, 0 };
 	int i;
 
-	if (rec_depth != 1 || argc < 1)
+	if (cmd_depth() != 1 || argc < 1)
 		return;
 	for (i = 0; i < argc; i++) {
 		if (i > 0)
@@ -420,50 +429,57 @@ record_as(int argc, char **argv)
 static void
 rec_tee_write(void *ctx, const char *s, size_t len)
 {
-	struct record_cmd *rc = ctx;
+	struct cmd_frame *f = ctx;
 
-	out_write(rc->o, s, len);
+	out_write(f->o, s, len);
 	buf_add(&rec_out, s, len);
 }
 
-struct out *
-record_enter(struct record_cmd *rc, struct out *o)
+/*
+ * Before a command: a top-level one writes to a tee that keeps a copy of
+ * its output for the transcript.
+ */
+static struct out *
+rec_enter(struct cmd_frame *f, struct out *o)
 {
-	rc->o = o;
-	rc->top = rec_depth++ == 0 && rec_fd != -1;
-	if (!rc->top)
+	f->o = o;
+	f->on = f->depth == 0 && rec_fd != -1;
+	if (!f->on)
 		return (o);
 	rec_skip = 0;
 	free(rec_as);
 	rec_as = NULL;
 	rec_out.len = 0;
-	rc->tee.write = rec_tee_write;
-	rc->tee.ctx = rc;
-	rc->tee.ascii = o != NULL ? o->ascii : 0;
-	rc->tee.width = o != NULL ? o->width : 80;
-	return (&rc->tee);
+	f->tee.write = rec_tee_write;
+	f->tee.ctx = f;
+	f->tee.ascii = o != NULL ? o->ascii : 0;
+	f->tee.width = o != NULL ? o->width : 80;
+	return (&f->tee);
 }
 
-void
-record_leave(struct record_cmd *rc, int argc, char **argv,
-    const char *error)
+/*
+ * After it ran: write the command (its words, quoted so that it parses
+ * the same), its output and its error, if any.  A failure to write ends
+ * the transcript with a message on the command's out.
+ */
+static void
+rec_leave(struct cmd_frame *f, int argc, char **argv, const char *error)
 {
 	struct buf b = { NULL, 0, 0 };
 	char *cause = NULL, *line;
 	int i;
 
-	rec_depth--;
-	if (!rc->top || rec_fd == -1 || rec_skip || argc < 1) {
+	if (!f->on || rec_fd == -1 || rec_skip || argc < 1) {
 		rec_skip = 0;
 		return;
 	}
-	if (rc->tee.width != rec_width || rc->tee.ascii != rec_ascii) {
-		xasprintf(&line, "## plots: %d columns, %s\n", rc->tee.width,
-		    rc->tee.ascii ? "ASCII" : "UTF-8");
+	if (f->tee.width != rec_width || f->tee.ascii != rec_ascii) {
+		xasprintf(&line, "## plots: %d columns, %s\n", f->tee.width,
+		    f->tee.ascii ? "ASCII" : "UTF-8");
 		buf_adds(&b, line);
 		free(line);
-		rec_width = rc->tee.width;
-		rec_ascii = rc->tee.ascii;
+		rec_width = f->tee.width;
+		rec_ascii = f->tee.ascii;
 	}
 	if (rec_as != NULL)
 		buf_adds(&b, rec_as);
@@ -480,7 +496,7 @@ record_leave(struct record_cmd *rc, int argc, char **argv,
 		rec_add_lines(&b, error, strlen(error), "#! ", "#!");
 	rec_out.len = 0;
 	if (rec_flush(&b, &cause) != 0) {
-		out_printf(rc->o, "record: %s; the transcript stops here\n",
+		out_printf(f->o, "record: %s; the transcript stops here\n",
 		    cause);
 		free(cause);
 		rec_close();

@@ -16,10 +16,10 @@
  * or another user's file is refused) and each command is written with
  * one write() as soon as it has run, so a hang-up loses nothing.
  *
- * cmd_run() calls record_enter() and record_leave() around every command;
- * only commands run at the top (not those a lesson or another command
- * runs) are written, the output of the inner ones being part of the
- * outer one's.  There is one transcript per process.
+ * While a transcript is kept, a hook (cmd_set_hook) sees every command
+ * that cmd_run() runs; only commands run at the top (not those a lesson
+ * or another command runs) are written, the output of the inner ones
+ * being part of the outer one's.  There is one transcript per process.
  */
 
 #ifndef STEERLAB_RECORD_H
@@ -41,26 +41,6 @@ const char *record_path(void);
 /* The number of commands written to the transcript so far. */
 int	record_count(void);
 
-/* What record_enter() keeps for record_leave() about one command. */
-struct record_cmd {
-	struct out	 tee;	/* writes to the caller's out and the transcript */
-	struct out	*o;	/* the caller's out */
-	int		 top;	/* a top-level command, recorded */
-};
-
-/*
- * Before a command runs: returns the out the command must write to (o
- * itself, or a tee that also captures the output for the transcript).
- */
-struct out	*record_enter(struct record_cmd *, struct out *o);
-/*
- * After it ran: write the command (argv, quoted so that it parses the
- * same), its output and, if error is not NULL, the error to the
- * transcript.  A failure to write ends the transcript with a message on
- * the command's out.
- */
-void	record_leave(struct record_cmd *, int argc, char **argv,
-	    const char *error);
 /* The command being run is not to be written (record itself). */
 void	record_skip(void);
 /*
