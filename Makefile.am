@@ -19,17 +19,21 @@ TUI_CORE_SRC = \
 	tui/cmd-quit.c tui/cmd-set.c tui/cmd-show.c \
 	tui/param.c tui/param.h tui/units.c tui/units.h tui/fmt.c tui/fmt.h \
 	tui/readout.c tui/readout.h tui/lawtext.c tui/lawtext.h \
-	tui/repl.c tui/repl.h tui/batch.c tui/batch.h \
+	tui/repl.c tui/repl.h tui/complete.c tui/complete.h \
+	tui/batch.c tui/batch.h \
 	tui/out.c tui/out.h tui/util.c tui/util.h \
 	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
 	tui/cmd-freq.c tui/cmd-export.c
 TUI_PLOT_SRC = \
 	tui/plot.c tui/plot.h
 TUI_SCREEN_SRC = \
-	tui/screen.c tui/screen.h tui/screen-cmdline.c tui/crt.c tui/crt.h \
-	tui/view.h tui/view-panel.c tui/view-readout.c tui/view-plot.c \
-	tui/view-narr.c \
-	tui/view-bode.c
+	tui/screen.h tui/crt.c tui/crt.h \
+	tui/screen/screen.c tui/screen/keys.c tui/screen/keys.h \
+	tui/screen/play.c tui/screen/play.h \
+	tui/screen/core.c tui/screen/core.h \
+	tui/screen/cmdline.c tui/screen/cmdline.h \
+	tui/screen/view.h tui/screen/view-panel.c tui/screen/view-readout.c \
+	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h tui/lesson-int.h tui/lesson-parse.c \
 	tui/lesson-expr.c tui/lesson-play.c tui/cmd-lesson.c

@@ -33,7 +33,8 @@ const struct cmd_entry cmd_expect_entry = {
 	.upper = 3,
 	.usage = "NAME VALUE TOL",
 	.help = "check that a parameter or readout is VALUE within TOL (or N%)",
-	.exec = cmd_expect_exec
+	.exec = cmd_expect_exec,
+	.complete = { CMD_C_PARAM | CMD_C_READOUT }
 };
 
 /* Parse the tolerance: a number >= 0, or a percentage. */

@@ -32,10 +32,15 @@ static enum cmd_retval	cmd_export_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_export_entry = {
-	"export", NULL, 2, 2,
-	"csv|gnuplot|octave FILE",
-	"write the last step, sweep, test or freq result to a file",
-	cmd_export_exec
+	.name = "export",
+	.alias = NULL,
+	.lower = 2,
+	.upper = 2,
+	.usage = "csv|gnuplot|octave FILE",
+	.help = "write the last step, sweep, test or freq result to a file",
+	.exec = cmd_export_exec,
+	.complete = { CMD_C_WORDS, CMD_C_FILE },
+	.words = "csv gnuplot octave"
 };
 
 /* Append text as a single-quoted gnuplot or Octave string. */

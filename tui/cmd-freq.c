@@ -31,11 +31,14 @@ static enum cmd_retval	cmd_freq_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_freq_entry = {
-	"freq", NULL, 0, -1,
-	"[F | FROM TO [N]] [Hz] [--vs LAW]... [--size WxH] [--ascii] "
-	"[--no-plot] [--title TEXT]",
-	"gain and phase of r/df and Ay/df at one frequency or over a band",
-	cmd_freq_exec
+	.name = "freq",
+	.alias = NULL,
+	.lower = 0,
+	.upper = -1,
+	.usage = "[F | FROM TO [N]] [Hz] [--vs LAW]... [--size WxH] [--ascii] "
+	    "[--no-plot] [--title TEXT]",
+	.help = "gain and phase of r/df and Ay/df at one frequency or over a band",
+	.exec = cmd_freq_exec
 };
 
 /* The columns kept for each law. */

@@ -25,7 +25,10 @@ const struct cmd_entry cmd_help_entry = {
 	.upper = 1,
 	.usage = "[COMMAND | NAME]",
 	.help = "list the commands, or explain a command, parameter or readout",
-	.exec = cmd_help_exec
+	.exec = cmd_help_exec,
+	.complete = { CMD_C_COMMAND | CMD_C_PARAM | CMD_C_READOUT | CMD_C_LAW |
+	    CMD_C_WORDS },
+	.words = "law preset"
 };
 
 /* Order commands by name. */

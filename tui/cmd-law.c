@@ -21,7 +21,8 @@ const struct cmd_entry cmd_law_entry = {
 	.upper = -1,
 	.usage = "[NAME [ARGS]] [delay T] [lag T] [feedback KR]",
 	.help = "choose the steer law (front, const, zs, honda, phase, tables)",
-	.exec = cmd_law_exec
+	.exec = cmd_law_exec,
+	.complete = { CMD_C_LAW, CMD_C_LAW_OPTION | CMD_C_MORE }
 };
 
 /* Show or replace the steer law. */

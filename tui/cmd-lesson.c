@@ -23,10 +23,15 @@ static enum cmd_retval	cmd_lesson_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_lesson_entry = {
-	"lesson", NULL, 0, 2,
-	"[NAME [STEP] | next | back | again | check | solve | stop]",
-	"list the lessons, or play one step by step",
-	cmd_lesson_exec
+	.name = "lesson",
+	.alias = NULL,
+	.lower = 0,
+	.upper = 2,
+	.usage = "[NAME [STEP] | next | back | again | check | solve | stop]",
+	.help = "list the lessons, or play one step by step",
+	.exec = cmd_lesson_exec,
+	.complete = { CMD_C_LESSON | CMD_C_WORDS },
+	.words = "next back again check solve stop"
 };
 
 /* Print every lesson with its title, and where the current one is. */

@@ -23,7 +23,8 @@ const struct cmd_entry cmd_preset_entry = {
 	.upper = 1,
 	.usage = "[NAME]",
 	.help = "load a preset vehicle (table1 is the paper's), or list them",
-	.exec = cmd_preset_exec
+	.exec = cmd_preset_exec,
+	.complete = { CMD_C_PRESET }
 };
 
 /* Load a preset vehicle, or list the presets. */

@@ -18,10 +18,15 @@ static enum cmd_retval	cmd_record_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_record_entry = {
-	"record", NULL, 0, 1,
-	"[FILE | off]",
-	"keep a transcript of commands and output in FILE; record off stops",
-	cmd_record_exec
+	.name = "record",
+	.alias = NULL,
+	.lower = 0,
+	.upper = 1,
+	.usage = "[FILE | off]",
+	.help = "keep a transcript of commands and output in FILE; record off stops",
+	.exec = cmd_record_exec,
+	.complete = { CMD_C_FILE | CMD_C_WORDS },
+	.words = "off"
 };
 
 /* Start, stop or report the transcript. */

@@ -16,10 +16,14 @@ static enum cmd_retval	cmd_report_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_report_entry = {
-	"report", NULL, 1, 1,
-	"FILE",
-	"write a Markdown lab report of the state, plots and lesson progress",
-	cmd_report_exec
+	.name = "report",
+	.alias = NULL,
+	.lower = 1,
+	.upper = 1,
+	.usage = "FILE",
+	.help = "write a Markdown lab report of the state, plots and lesson progress",
+	.exec = cmd_report_exec,
+	.complete = { CMD_C_FILE }
 };
 
 /* Write the report to the file named by argv[1]. */

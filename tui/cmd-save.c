@@ -18,17 +18,25 @@ static enum cmd_retval	cmd_load_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_save_entry = {
-	"save", NULL, 1, 1,
-	"FILE",
-	"save the vehicle, law, u, df and f_lag to FILE (atomically, mode 0600)",
-	cmd_save_exec
+	.name = "save",
+	.alias = NULL,
+	.lower = 1,
+	.upper = 1,
+	.usage = "FILE",
+	.help = "save the vehicle, law, u, df and f_lag to FILE (atomically, mode 0600)",
+	.exec = cmd_save_exec,
+	.complete = { CMD_C_FILE }
 };
 
 const struct cmd_entry cmd_load_entry = {
-	"load", NULL, 1, 1,
-	"FILE",
-	"load a state saved with save; a bad file changes nothing",
-	cmd_load_exec
+	.name = "load",
+	.alias = NULL,
+	.lower = 1,
+	.upper = 1,
+	.usage = "FILE",
+	.help = "load a state saved with save; a bad file changes nothing",
+	.exec = cmd_load_exec,
+	.complete = { CMD_C_FILE }
 };
 
 /* Write the session's state to the file named by argv[1]. */

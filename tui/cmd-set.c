@@ -24,7 +24,8 @@ const struct cmd_entry cmd_set_entry = {
 	.upper = -1,
 	.usage = "NAME VALUE [UNIT]",
 	.help = "set a parameter, in its own unit or another of its kind",
-	.exec = cmd_set_exec
+	.exec = cmd_set_exec,
+	.complete = { CMD_C_PARAM, 0, CMD_C_UNIT }
 };
 
 /* Join words i.. with single spaces ("kg", "m^2" -> "kg m^2"). */

@@ -27,7 +27,9 @@ const struct cmd_entry cmd_show_entry = {
 	.upper = -1,
 	.usage = "[NAME ...]",
 	.help = "show parameters, the law and readouts (all of them by default)",
-	.exec = cmd_show_exec
+	.exec = cmd_show_exec,
+	.complete = { CMD_C_PARAM | CMD_C_READOUT | CMD_C_WORDS | CMD_C_MORE },
+	.words = "law preset"
 };
 
 /* The value of name as show prints it, allocated; NULL if unknown. */

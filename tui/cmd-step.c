@@ -26,11 +26,16 @@ static enum cmd_retval	cmd_step_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_step_entry = {
-	"step", NULL, 0, -1,
-	"[r|Ay|beta|all] [--vs LAW]... [--time T] [--size WxH] "
-	"[--ascii] [--no-plot] [--title TEXT]",
-	"plot the step response at the current speed and df, with metrics",
-	cmd_step_exec
+	.name = "step",
+	.alias = NULL,
+	.lower = 0,
+	.upper = -1,
+	.usage = "[r|Ay|beta|all] [--vs LAW]... [--time T] [--size WxH] "
+	    "[--ascii] [--no-plot] [--title TEXT]",
+	.help = "plot the step response at the current speed and df, with metrics",
+	.exec = cmd_step_exec,
+	.complete = { CMD_C_WORDS },
+	.words = "r Ay beta all"
 };
 
 /* One output of the response: its name, unit and scale from SI. */

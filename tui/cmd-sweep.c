@@ -27,11 +27,16 @@ static enum cmd_retval	cmd_sweep_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_sweep_entry = {
-	"sweep", NULL, 4, -1,
-	"df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
-	"[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
-	"tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss over a range of df or u",
-	cmd_sweep_exec
+	.name = "sweep",
+	.alias = NULL,
+	.lower = 4,
+	.upper = -1,
+	.usage = "df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
+	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss over a range of df or u",
+	.exec = cmd_sweep_exec,
+	.complete = { CMD_C_WORDS },
+	.words = "df u"
 };
 
 /* The columns of a sweep: name, unit, display scale from SI. */

@@ -29,12 +29,17 @@ static enum cmd_retval	cmd_test_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_test_entry = {
-	"test", NULL, 2, -1,
-	"constant-radius R [m] | constant-speed U [m/s] | "
-	"constant-steer DF [deg] [--plot df|dr|net|LR] [--vs LAW]... "
-	"[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
-	"run a virtual test procedure and recover K from it",
-	cmd_test_exec
+	.name = "test",
+	.alias = NULL,
+	.lower = 2,
+	.upper = -1,
+	.usage = "constant-radius R [m] | constant-speed U [m/s] | "
+	    "constant-steer DF [deg] [--plot df|dr|net|LR] [--vs LAW]... "
+	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	.help = "run a virtual test procedure and recover K from it",
+	.exec = cmd_test_exec,
+	.complete = { CMD_C_WORDS },
+	.words = "constant-radius constant-speed constant-steer"
 };
 
 /* The procedures: names, the held quantity and its unit. */

@@ -27,15 +27,11 @@
 
 #include "batch.h"
 #include "cmd.h"
-#include "lawtext.h"
-#include "lesson.h"
-#include "param.h"
+#include "complete.h"
 #include "policy.h"
-#include "readout.h"
 #include "repl.h"
 #include "signals.h"
 #include "statefile.h"
-#include "units.h"
 #include "util.h"
 
 static volatile sig_atomic_t	repl_sigint;
@@ -43,10 +39,6 @@ static struct session		*repl_session;	/* for completion */
 static char			*repl_line;	/* the line readline handed over */
 static int			 repl_done;	/* a line (or EOF) arrived */
 
-/* The candidates of the completion in progress. */
-static const char	**repl_cand;
-static size_t		  repl_ncand, repl_candsize;
-static char		**repl_lessons;	/* lesson names, read once */
 
 /* Note a Ctrl-C; the loop acts on it. */
 static void
@@ -56,157 +48,12 @@ repl_on_sigint(int sig)
 	repl_sigint = 1;
 }
 
-/* Add a completion candidate. */
-static void
-repl_cand_add(const char *s)
-{
-	if (repl_ncand == repl_candsize) {
-		repl_candsize = repl_candsize == 0 ? 64 : repl_candsize * 2;
-		repl_cand = xrealloc(repl_cand,
-		    repl_candsize * sizeof *repl_cand);
-	}
-	repl_cand[repl_ncand++] = s;
-}
-
-/* Hand readline the candidates that start with text, one per call. */
-static char *
-repl_generator(const char *text, int state)
-{
-	static size_t i, len;
-
-	if (state == 0) {
-		i = 0;
-		len = strlen(text);
-	}
-	while (i < repl_ncand) {
-		if (strncmp(repl_cand[i++], text, len) == 0)
-			return (xstrdup(repl_cand[i - 1]));
-	}
-	return (NULL);
-}
-
-/* Candidates: every command name and alias. */
-static void
-repl_cand_commands(void)
-{
-	const struct cmd_entry **ce;
-
-	for (ce = cmd_table; *ce != NULL; ce++) {
-		repl_cand_add((*ce)->name);
-		if ((*ce)->alias != NULL)
-			repl_cand_add((*ce)->alias);
-	}
-}
-
-/* Candidates: parameters, and readouts too if asked. */
-static void
-repl_cand_names(int readouts)
-{
-	const struct param *p;
-	const struct readout *r;
-
-	for (p = param_table; p->name != NULL; p++)
-		repl_cand_add(p->name);
-	if (!readouts)
-		return;
-	repl_cand_add("law");
-	repl_cand_add("preset");
-	for (r = readout_table; r->name != NULL; r++)
-		repl_cand_add(r->name);
-}
-
-/* Fill the candidates for word number nword of a command. */
-static int
-repl_fill(char **words, int nword)
-{
-	const struct cmd_entry *ce;
-	const struct lawtext_kind *k;
-	const struct veh_preset *vp;
-	const struct param *p;
-	const struct unit *un;
-	char *cause = NULL;
-	int i;
-
-	if (nword == 0) {
-		repl_cand_commands();
-		return (0);
-	}
-	if ((ce = cmd_find(words[0], &cause)) == NULL) {
-		free(cause);
-		return (0);
-	}
-	if (strcmp(ce->name, "set") == 0) {
-		if (nword == 1)
-			repl_cand_names(0);
-		else if (nword >= 3 && (p = param_find(words[1])) != NULL) {
-			for (i = 0; (un = units_at(i)) != NULL; i++)
-				if (un->dim == p->dim &&
-				    strchr(un->name, ' ') == NULL)
-					repl_cand_add(un->name);
-		}
-	} else if (strcmp(ce->name, "show") == 0)
-		repl_cand_names(1);
-	else if (strcmp(ce->name, "expect") == 0 && nword == 1)
-		repl_cand_names(1);
-	else if (strcmp(ce->name, "help") == 0 && nword == 1) {
-		repl_cand_commands();
-		repl_cand_names(1);
-		for (k = lawtext_kinds; k->name != NULL; k++)
-			repl_cand_add(k->name);
-	} else if (strcmp(ce->name, "law") == 0) {
-		if (nword == 1)
-			for (k = lawtext_kinds; k->name != NULL; k++)
-				repl_cand_add(k->name);
-		else {
-			repl_cand_add("delay");
-			repl_cand_add("lag");
-			repl_cand_add("feedback");
-		}
-	} else if (strcmp(ce->name, "preset") == 0 && nword == 1) {
-		for (vp = veh_presets; vp->name != NULL; vp++)
-			repl_cand_add(vp->name);
-	} else if (strcmp(ce->name, "lesson") == 0 && nword == 1) {
-		if (repl_lessons == NULL)
-			repl_lessons = lesson_names();
-		for (i = 0; repl_lessons[i] != NULL; i++)
-			repl_cand_add(repl_lessons[i]);
-	} else
-		return (-1);
-	return (0);
-}
-
-/* Complete the word that ends at end, from what came before it. */
+/* Complete the word that starts at start, from what came before it. */
 static char **
 repl_complete(const char *text, int start, int end)
 {
-	char *before, *semi, *w, *save = NULL;
-	char *words[4];
-	int nword = 0, fill;
-	char **m;
-
 	(void)end;
-	rl_attempted_completion_over = 1;
-	repl_ncand = 0;
-
-	/* The words of this command before the one being completed. */
-	before = xstrndup(rl_line_buffer, (size_t)start);
-	semi = strrchr(before, ';');
-	for (w = strtok_r(semi != NULL ? semi + 1 : before, " \t", &save);
-	    w != NULL; w = strtok_r(NULL, " \t", &save)) {
-		if (nword < 4)
-			words[nword] = w;
-		nword++;
-	}
-	fill = repl_fill(words, nword);
-	if (fill != 0 && !repl_session->restricted) {
-		/* Other commands take file names. */
-		free(before);
-		rl_attempted_completion_over = 0;
-		return (NULL);
-	}
-	m = rl_completion_matches(text, repl_generator);
-	free(before);
-	return (m);
+	return (complete_readline(repl_session, text, start));
 }
 
 /* The history file's path in the private state directory, or NULL. */
@@ -349,12 +196,7 @@ repl_tty(struct session *s, struct out *o)
 		fputs("\n", stdout);
 	sigaction(SIGINT, &old, NULL);
 	free(hist);
-	free(repl_cand);
-	repl_cand = NULL;
-	if (repl_lessons != NULL)
-		lesson_names_free(repl_lessons);
-	repl_lessons = NULL;
-	repl_ncand = repl_candsize = 0;
+	complete_readline_done();
 	return (0);
 }
 

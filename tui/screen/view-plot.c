@@ -20,8 +20,8 @@
 
 #include "model/model.h"
 
-#include "plot.h"
-#include "util.h"
+#include "tui/plot.h"
+#include "tui/util.h"
 #include "view.h"
 
 #define PLOT_PTS	1025	/* samples per curve, at most */

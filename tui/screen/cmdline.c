@@ -1,12 +1,13 @@
 /*
- * screen-cmdline.c -- the ':' line of the full-screen simulator.
+ * cmdline.c -- the ':' line of the full-screen simulator.
  *
  * GNU readline does the editing, the history and the completion through
  * its callback interface, while curses keeps the terminal: readline gets
  * no terminal set-up, no signal handlers and no output stream of its
  * own.  Keys come from curses; the few that curses decodes (arrows, Home,
  * End, Delete, Backspace) are turned back into the sequences readline
- * binds by default and fed to it one byte at a time.  Readline's
+ * binds by default and fed to it one byte at a time.  Tab completes
+ * through complete.c, as in the REPL.  Readline's
  * redisplay only marks the status pane for the next frame, which draws
  * the prompt and the line, scrolled so that the cursor stays in view.
  */
@@ -20,10 +21,9 @@
 #include <readline/readline.h>
 #include <readline/history.h>
 
-#include "cmd.h"
-#include "lesson.h"
-#include "util.h"
-#include "view.h"
+#include "tui/complete.h"
+#include "tui/util.h"
+#include "cmdline.h"
 
 #define CL_QUEUE	64
 
@@ -124,94 +124,12 @@ cl_show_matches(char **matches, int n, int maxlen)
 	cl_mark(cl_scr);
 }
 
-static int	cl_word_index;	/* the argument being completed: 0 = command */
-static char	**cl_lessons;	/* lesson names, read once per completion */
-
-/* The i-th candidate for the word being completed, or NULL. */
-static const char *
-cl_candidate(int i)
-{
-	const char *first;
-	int n;
-
-	if (cl_word_index == 0) {
-		n = 0;
-		while (cmd_table[n] != NULL)
-			n++;
-		if (i < n)
-			return (cmd_table[i]->name);
-		i -= n;
-		for (n = 0; cmd_table[n] != NULL; n++) {
-			if (cmd_table[n]->alias == NULL)
-				continue;
-			if (i-- == 0)
-				return (cmd_table[n]->alias);
-		}
-		return (NULL);
-	}
-	if (cl_word_index != 1)
-		return (NULL);
-	first = rl_line_buffer;
-	while (*first == ' ')
-		first++;
-	if (strncmp(first, "set ", 4) == 0 || strncmp(first, "show ", 5) == 0)
-		return (i < view_param_count() ? view_param_name(i) : NULL);
-	if (strncmp(first, "law ", 4) == 0)
-		return (i < view_law_count() ? view_law_word(i) : NULL);
-	if (strncmp(first, "lesson ", 7) == 0 && cl_lessons != NULL) {
-		for (n = 0; cl_lessons[n] != NULL; n++)
-			if (n == i)
-				return (cl_lessons[n]);
-	}
-	return (NULL);
-}
-
-/* Readline's generator: the candidates that start with text. */
-static char *
-cl_generate(const char *text, int state)
-{
-	static int i;
-	const char *c;
-	size_t len;
-
-	if (state == 0)
-		i = 0;
-	len = strlen(text);
-	while ((c = cl_candidate(i++)) != NULL) {
-		if (strncmp(c, text, len) == 0)
-			return (xstrdup(c));
-	}
-	return (NULL);
-}
-
-/* Complete command names, then parameter, law and lesson names. */
+/* Complete the word that starts at start, as the REPL does. */
 static char **
 cl_complete(const char *text, int start, int end)
 {
-	char **m;
-	int i, inword;
-
 	(void)end;
-	rl_attempted_completion_over = 1;
-	cl_word_index = 0;
-	inword = 0;
-	for (i = 0; i < start; i++) {
-		if (rl_line_buffer[i] == ';') {
-			cl_word_index = 0;
-			inword = 0;
-		} else if (rl_line_buffer[i] == ' ') {
-			if (inword)
-				cl_word_index++;
-			inword = 0;
-		} else
-			inword = 1;
-	}
-	cl_lessons = cl_word_index == 1 ? lesson_names() : NULL;
-	m = rl_completion_matches(text, cl_generate);
-	if (cl_lessons != NULL)
-		lesson_names_free(cl_lessons);
-	cl_lessons = NULL;
-	return (m);
+	return (complete_readline(cl_scr->s, text, start));
 }
 
 /* Set readline up once to live inside curses. */
@@ -410,6 +328,7 @@ cmdline_free(void)
 	cl_prompt = NULL;
 	free(cl_matches);
 	cl_matches = NULL;
+	complete_readline_done();
 	if (cl_null != NULL) {
 		rl_outstream = NULL;
 		fclose(cl_null);

@@ -14,10 +14,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmt.h"
-#include "lawtext.h"
-#include "param.h"
-#include "util.h"
+#include "tui/fmt.h"
+#include "tui/lawtext.h"
+#include "tui/param.h"
+#include "tui/util.h"
+#include "cmdline.h"
 #include "view.h"
 
 int

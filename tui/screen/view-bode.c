@@ -23,8 +23,8 @@
 
 #include "model/model.h"
 
-#include "plot.h"
-#include "util.h"
+#include "tui/plot.h"
+#include "tui/util.h"
 #include "view.h"
 
 #define BODE_PTS	1025	/* frequencies per curve */

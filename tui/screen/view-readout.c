@@ -15,10 +15,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmt.h"
-#include "lawtext.h"
-#include "readout.h"
-#include "util.h"
+#include "tui/fmt.h"
+#include "tui/lawtext.h"
+#include "tui/readout.h"
+#include "tui/util.h"
 #include "view.h"
 
 /* The readouts on the screen, in order, in two columns. */

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "util.h"
+#include "tui/util.h"
 #include "view.h"
 
 /* The length in bytes of the UTF-8 character at s. */

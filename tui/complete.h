@@ -1,0 +1,44 @@
+/*
+ * complete.h -- what a word of a command line completes to, for the
+ * REPL's readline and the full screen's ':' line alike.
+ *
+ * Each command's table entry says in .complete what its arguments are
+ * (a parameter, a law, a file...); this module turns the words typed so
+ * far into the candidates for the word under the cursor.  The command
+ * word itself completes to every command name and alias; an argument is
+ * looked up through cmd_find(), so that an alias or a unique prefix of
+ * the command ("pre ov") completes as the whole name does.
+ */
+
+#ifndef STEERLAB_COMPLETE_H
+#define STEERLAB_COMPLETE_H
+
+#include "session.h"
+
+/* The candidates for one word. */
+struct complete {
+	char	**cand;		/* sorted, without repeats, NULL-terminated */
+	int	  n;
+	int	  files;	/* the word may be a file name: the caller adds those */
+};
+
+/*
+ * The candidates for the word that starts at byte start of line and
+ * begins with text: only those starting with text.  Where the word may
+ * be a file name, c->files is set (never in restricted mode) and the
+ * caller adds the files, which readline knows how to list.
+ */
+void	complete_word(const struct session *, const char *line, int start,
+	    const char *text, struct complete *c);
+void	complete_free(struct complete *);
+
+/*
+ * For readline's rl_attempted_completion_function: the matches for text,
+ * the word that starts at byte start of rl_line_buffer.
+ */
+char	**complete_readline(const struct session *, const char *text,
+	    int start);
+/* Free what the last completion kept. */
+void	complete_readline_done(void);
+
+#endif /* STEERLAB_COMPLETE_H */

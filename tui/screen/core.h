@@ -1,0 +1,132 @@
+/*
+ * core.h -- the state of the full-screen simulator and the small core
+ * that every part of it uses: marking panes for the next frame, the
+ * status line, pop-ups, and running commands.  screen.c owns the loop,
+ * the layout and the frame; keys.c the key table; play.c lesson
+ * playback; each view-*.c draws one kind of pane; cmdline.c runs the
+ * ':' line.  They all call down into this core, never up: a view marks
+ * a pane and the next frame draws it.
+ */
+
+#ifndef STEERLAB_SCREEN_CORE_H
+#define STEERLAB_SCREEN_CORE_H
+
+#include <stdio.h>
+
+#include "tui/crt.h"
+#include "tui/lesson.h"
+#include "tui/out.h"
+#include "tui/session.h"
+#include "tui/util.h"
+#include "model/model.h"
+
+/* Smallest usable window, in cells. */
+#define SCR_MIN_W	80
+#define SCR_MIN_H	20
+
+enum scr_pane {
+	PANE_TITLE,	/* title bar */
+	PANE_PARAM,	/* vehicle, speed and steer parameters */
+	PANE_INFO,	/* law chooser and readouts */
+	PANE_PLOT_R,	/* yaw-rate step response */
+	PANE_PLOT_AY,	/* lateral-acceleration step response */
+	PANE_NARR,	/* lesson narration */
+	PANE_STATUS,	/* status line and ':' line */
+	PANE_N
+};
+
+enum scr_focus {
+	FOCUS_PARAM,
+	FOCUS_LAW,
+	FOCUS_READOUT,
+	FOCUS_N
+};
+
+struct scr_pane_win {
+	WINDOW	*win;		/* NULL when not shown in this layout */
+	int	 y, x, h, w;
+	int	 dirty;
+};
+
+/* What the plots were drawn from, to know when to draw them again. */
+struct scr_key {
+	struct veh_params	veh;
+	struct law		law;
+	double			u, df;
+};
+
+struct scr {
+	struct session		*s;
+	int			 ascii;		/* no UTF-8 glyphs */
+	int			 rows, cols;	/* terminal size */
+	int			 small;		/* below SCR_MIN_W x SCR_MIN_H */
+	struct scr_pane_win	 pane[PANE_N];
+
+	enum scr_focus		 focus;
+	int			 psel;		/* selected parameter */
+	int			 lsel;		/* highlighted law */
+	int			 rsel;		/* selected readout */
+
+	int			 show_ref;	/* draw the front-steer reference */
+	int			 bode;		/* the plots show the frequency response */
+	int			 pinned;	/* a pinned curve exists */
+	struct resp		 pin;		/* the pinned response */
+	struct scr_key		 drawn;		/* state the panes show */
+	int			 drawn_ok;
+
+	char			*status;	/* status text, allocated */
+	int			 status_err;	/* status is an error */
+	int			 asking_quit;	/* "quit without saving?" shown */
+	int			 quit;		/* leave the loop */
+	int			 relayout;	/* tile the screen afresh first */
+
+	/* A pop-up pager over the screen (help, explanations, output). */
+	WINDOW			*popup;
+	char			*popup_title;
+	char			*popup_text;
+	int			 popup_lines;
+	int			 popup_top;
+
+	/* The lesson being played is scr->s->player. */
+	int			 step_ran;	/* the step's commands have run */
+	char			*step_result;	/* last run's summary */
+	char			*step_output;	/* what its commands printed */
+
+	/* Measurements for STEERLAB_TTY_LOG. */
+	FILE			*log;
+	unsigned long		 frames;
+};
+
+/* Redraw pane p in the next frame. */
+void	scr_mark(struct scr *, enum scr_pane p);
+/* Redraw every pane in the next frame. */
+void	scr_mark_all(struct scr *);
+/* The session has changed: redraw what shows it. */
+void	scr_mark_state(struct scr *);
+/* Say something on the status line (err: in the error colour). */
+void	scr_set_status(struct scr *, int err, const char *fmt, ...)
+	    __attribute__((format(printf, 3, 4)));
+/* Clear the status line, for the key hints. */
+void	scr_clear_status(struct scr *);
+/*
+ * Run a line of commands on the session and say on the status line what
+ * came of it; output of more than one line goes in a pop-up if popup is
+ * set.  0, or -1 when a command failed.
+ */
+int	scr_run_command(struct scr *, const char *line, int popup);
+/* An out that collects what commands print, at the pop-up's width. */
+void	scr_out(struct scr *, struct out *, struct buf *);
+
+/* Show text in a pop-up pager over the screen. */
+void	scr_popup(struct scr *, const char *title, const char *text);
+/* Close the pop-up and repaint what it covered. */
+void	scr_popup_close(struct scr *);
+/* Scroll the pop-up by n lines (negative: up). */
+void	scr_popup_scroll(struct scr *, int n);
+/* Draw the pop-up, sized to its text and the screen. */
+void	scr_popup_draw(struct scr *);
+
+/* Draw s in at most maxw cells, cut with an ellipsis; the cells used. */
+int	scr_addfit(WINDOW *, const char *s, int maxw);
+
+#endif /* STEERLAB_SCREEN_CORE_H */

@@ -1,0 +1,132 @@
+/*
+ * play.c -- a lesson played on the full screen: running a step and
+ * keeping what it printed and what its checks gave for the narration
+ * pane, moving between steps (a step's task must be done before the
+ * next), and starting and leaving a lesson.
+ */
+
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "play.h"
+
+void
+scr_step_run(struct scr *scr)
+{
+	struct buf b = { NULL, 0, 0 };
+	struct out o;
+	const char *tags, *caption;
+	char *title;
+	int failed;
+
+	scr_out(scr, &o, &b);
+	failed = lesson_player_play(scr->s, &o, 0);
+	free(scr->step_output);
+	scr->step_output = b.p;		/* f shows it */
+	free(scr->step_result);
+	if (failed < 0) {
+		const char *e = lesson_error(scr->s->player.lesson);
+
+		xasprintf(&scr->step_result, "error: %s", e != NULL ? e :
+		    "the step failed");
+		scr_set_status(scr, 1, "%s", scr->step_result);
+	} else if (failed > 0)
+		xasprintf(&scr->step_result, "%d check%s FAILED", failed,
+		    failed == 1 ? "" : "s");
+	else
+		scr->step_result = NULL;
+	if (failed >= 0 && b.p != NULL &&
+	    lesson_step_figure(scr->s->player.lesson, scr->s->player.step,
+	    &tags, &caption)) {
+		/* What the step is about is the figure it draws: show it. */
+		xasprintf(&title, "%s: %s", tags, caption);
+		scr_popup(scr, title, b.p);
+		free(title);
+	}
+	scr->step_ran = 1;
+	scr_mark_state(scr);
+	scr_mark(scr, PANE_NARR);
+}
+
+/* The last non-empty line of text (cut at its newline), or dflt. */
+static const char *
+scr_last_line(char *text, const char *dflt)
+{
+	char *p, *end;
+
+	if (text == NULL)
+		return (dflt);
+	end = text + strlen(text);
+	while (end > text && end[-1] == '\n')
+		*--end = '\0';
+	if (end == text)
+		return (dflt);
+	for (p = end; p > text && p[-1] != '\n'; p--)
+		;
+	return (p);
+}
+
+void
+scr_step_go(struct scr *scr, int i, int check)
+{
+	struct lesson_player *lp = &scr->s->player;
+	struct buf b = { NULL, 0, 0 };
+	struct out o;
+	int rc;
+
+	if (i < 0 || i >= lesson_nsteps(lp->lesson)) {
+		scr_set_status(scr, 0, i < 0 ? "this is the first step" :
+		    "the lesson is over: q leaves it");
+		return;
+	}
+	if (check && lesson_step_task(lp->lesson, lp->step)) {
+		scr_out(scr, &o, &b);
+		o.width = scr->cols - 4;
+		rc = lesson_player_check(scr->s, &o, 0);
+		if (rc != 0) {
+			/* The last line says what to do; the ones above, why. */
+			scr_set_status(scr, 1, "%s", scr_last_line(b.p,
+			    "Not yet: the task is not done."));
+			free(b.p);
+			return;
+		}
+		free(b.p);
+	}
+	lp->step = i;
+	scr_step_run(scr);
+}
+
+void
+scr_lesson_start(struct scr *scr, const char *name)
+{
+	char *cause = NULL;
+	int at;
+
+	if ((at = lesson_player_start(scr->s, name, NULL, 1, NULL,
+	    &cause)) < 0) {
+		scr_set_status(scr, 1, "%s", cause != NULL ? cause :
+		    "the lesson cannot be loaded");
+		free(cause);
+		return;
+	}
+	scr_step_run(scr);
+	if (at > 0)
+		scr_set_status(scr, 0, "back at step %d, where you left the "
+		    "lesson (p goes back)", at + 1);
+}
+
+void
+scr_lesson_stop(struct scr *scr)
+{
+	lesson_player_stop(scr->s, NULL);
+	free(scr->step_result);
+	scr->step_result = NULL;
+	free(scr->step_output);
+	scr->step_output = NULL;
+	scr->relayout = 1;	/* the narration pane goes */
+	scr_set_status(scr, 0, "left the lesson; the state it set stays");
+}
+

@@ -1,0 +1,22 @@
+/*
+ * play.h -- a lesson played on the full screen (scr->lesson).
+ */
+
+#ifndef STEERLAB_SCREEN_PLAY_H
+#define STEERLAB_SCREEN_PLAY_H
+
+#include "core.h"
+
+/*
+ * Start the lesson called name (or in the file name) at the step the
+ * student's progress says; the status line says if it cannot.
+ */
+void	scr_lesson_start(struct scr *, const char *name);
+/* Leave the lesson: the narration pane goes, the state stays. */
+void	scr_lesson_stop(struct scr *);
+/* Run the current step's commands and keep what they gave. */
+void	scr_step_run(struct scr *);
+/* Go to step i; with check, only once the current step's task is done. */
+void	scr_step_go(struct scr *, int i, int check);
+
+#endif /* STEERLAB_SCREEN_PLAY_H */

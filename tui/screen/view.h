@@ -1,0 +1,51 @@
+/*
+ * view.h -- the panes of the full screen.  Each view-*.c draws one kind
+ * of pane from the session and, for the panes a student works in, turns
+ * keys into commands; they call the core (core.h) and the ':' line,
+ * never the loop.  A view is redrawn only when it is marked dirty, and
+ * only its window is refreshed, so that a keystroke sends the terminal
+ * no more than the cells that changed.
+ */
+
+#ifndef STEERLAB_SCREEN_VIEW_H
+#define STEERLAB_SCREEN_VIEW_H
+
+#include "core.h"
+
+/* view-panel.c: parameters and the law chooser. */
+int	view_param_count(void);
+const char *view_param_name(int i);
+void	view_param_draw(struct scr *, struct scr_pane_win *);
+void	view_param_step(struct scr *, int dir, int coarse);
+void	view_param_edit(struct scr *);
+int	view_law_count(void);
+const char *view_law_word(int i);
+void	view_law_step(struct scr *, int dir, int coarse);
+void	view_law_choose(struct scr *, int i);
+void	view_law_edit(struct scr *);
+int	view_law_index(const struct law *);
+
+/* view-readout.c: the law line and the readouts. */
+int	view_readout_count(void);
+void	view_info_draw(struct scr *, struct scr_pane_win *);
+void	view_readout_explain(struct scr *);
+
+/* view-plot.c: the step responses. */
+void	view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
+int	view_plot_pin(struct scr *);
+/* The columns a plot may fill in pw: fewer when a pane follows. */
+int	view_plot_width(const struct scr *, const struct scr_pane_win *);
+/* Render a plot and draw it in pw, each series in its role's attribute. */
+struct plot_spec;
+void	view_plot_show(struct scr_pane_win *, const struct plot_spec *,
+	    const attr_t *role);
+
+/* view-bode.c: the frequency response. */
+void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
+
+/* view-narr.c: lesson narration. */
+void	view_narr_draw(struct scr *, struct scr_pane_win *);
+/* The whole text of the current step in a pop-up. */
+void	view_narr_popup(struct scr *);
+
+#endif /* STEERLAB_SCREEN_VIEW_H */
