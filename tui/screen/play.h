@@ -1,5 +1,5 @@
 /*
- * play.h -- a lesson played on the full screen (scr->lesson).
+ * play.h -- a lesson played on the full screen (scr->s->player).
  */
 
 #ifndef STEERLAB_SCREEN_PLAY_H
