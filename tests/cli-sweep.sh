@@ -1,7 +1,8 @@
 #!/bin/sh
 # cli-sweep.sh -- the sweep command: rows against equations (1), (8), (9)
-# and (41) computed here in awk, units on input, the plotted column,
-# overlays, plots in ASCII and UTF-8, and bad arguments.
+# and (41) computed here in awk, the rear angle dr = k df of Figure 1,
+# units on input, the plotted column, overlays, plots in ASCII and UTF-8,
+# and bad arguments.
 
 . "${srcdir:-.}/tests/lib.sh"
 
@@ -33,7 +34,7 @@ EOF
 
 # rows: the numeric rows of the last table (first field a number).
 rows() {
-	printf '%s\n' "$out" | awk '$1 ~ /^-?[0-9]/ && NF == 7'
+	printf '%s\n' "$out" | awk '$1 ~ /^-?[0-9]/ && NF == 8'
 }
 
 # zero sideslip against speed: k, t*, r_ss, Ay_ss on every row.
@@ -84,6 +85,28 @@ run -c 'law honda; sweep df 1 20 5 --no-plot'
 check "sweep df, honda: k changes with df" \
     sh -c '[ "$(printf "%s\n" "$1" | awk "{ print \$2 }" | sort -u | wc -l)" -gt 1 ]' \
     sh "$(rows)"
+
+# dr is the rear steer angle k df in deg on every row, here along the
+# Honda curve of Figure 1: in phase at small steer, counter phase at full
+# lock, from about +1.5 to -5.3 deg.
+run -c 'law honda; sweep df 0.5 30 60 --plot dr'
+res=$(rows | awk "$REF"'
+    { if (bad($8, $1 * $2, 2e-3)) print "dr at", $1, $8, "want", $1 * $2
+	if ($8 > hi) hi = $8
+	if ($8 < lo) lo = $8 }
+    END { if (hi < 1 || hi > 2 || lo > -5 || lo < -6) print "range", lo, hi }')
+if [ "$rc" -eq 0 ] && [ -z "$res" ] && [ "$(rows | wc -l)" -eq 60 ] &&
+    has "dr [deg]"; then
+	ok 0 "sweep df, honda: dr = k df, +1.5 to -5.3 deg (Figure 1)"
+else
+	ok 1 "sweep df, honda: dr = k df, +1.5 to -5.3 deg (Figure 1)"
+	diag "$res" "$err"
+fi
+run -c 'set df 2; law zs; sweep u 10 40 4 --no-plot'
+res=$(rows | awk "$REF"'{ if (bad($8, 2 * zsk($1), 2e-3)) print "dr at", $1, $8 }')
+[ "$rc" -eq 0 ] && [ -z "$res" ] && [ "$(rows | wc -l)" -eq 4 ]
+ok $? "sweep u, law zs at 2 deg: dr = 2 k(u) deg, (1)"
+[ -z "$res" ] || diag "$res"
 
 # Plots: default column, chosen columns, overlays, ASCII and UTF-8.
 run -c 'law zs; sweep u 5 40 36'

@@ -1,8 +1,9 @@
 /*
  * cmd-sweep.c -- sweep: the readouts k, t*, t90_r, t90_Ay, r_ss and
- * Ay_ss over a range of front steer steps df or of speeds u, as a table
- * and a plot of one or more columns (the paper's Figures 8a and 8b, and
- * k against speed for the zero-sideslip law).
+ * Ay_ss, and the rear steer angle dr = k df, over a range of front steer
+ * steps df or of speeds u, as a table and a plot of one or more columns
+ * (the paper's Figures 1, 8a and 8b, and k against speed for the
+ * zero-sideslip law).
  */
 
 #include "config.h"
@@ -21,7 +22,7 @@
 #include "util.h"
 
 #define SWEEP_NMAX	500	/* most points in a sweep */
-#define SWEEP_NCOL	6
+#define SWEEP_NCOL	7
 
 static enum cmd_retval	cmd_sweep_exec(struct session *, int, char **,
 			    struct out *, char **);
@@ -33,11 +34,15 @@ const struct cmd_entry cmd_sweep_entry = {
 	.upper = -1,
 	.usage = "df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
 	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
-	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss over a range of df or u",
+	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr over a range of "
+	    "df or u",
 	.exec = cmd_sweep_exec,
 	.complete = { CMD_C_WORDS },
 	.words = "df u"
 };
+
+/* The columns of a sweep, in the order of sweep_cols. */
+enum { COL_K, COL_TSTAR, COL_T90R, COL_T90AY, COL_RSS, COL_AYSS, COL_DR };
 
 /* The columns of a sweep: name, unit, display scale from SI. */
 static const struct {
@@ -51,6 +56,7 @@ static const struct {
 	{ "t90_Ay", "s", 1 },
 	{ "r_ss", "deg/s", 1 / MDL_DEG },
 	{ "Ay_ss", "g", 1 / MDL_G },
+	{ "dr", "deg", 1 / MDL_DEG },
 };
 
 /* The column a name (or alias) names, or -1. */
@@ -60,7 +66,7 @@ sweep_colfind(const char *s)
 	int i;
 
 	if (strcmp(s, "tstar") == 0)
-		return (1);
+		return (COL_TSTAR);
 	for (i = 0; i < SWEEP_NCOL; i++) {
 		if (strcmp(s, sweep_cols[i].name) == 0)
 			return (i);
@@ -81,7 +87,7 @@ sweep_parse_series(const char *s, int *cols, char **cause)
 			*next++ = '\0';
 		if ((c = sweep_colfind(p)) < 0) {
 			n = calc_bad(cause, "unknown column ", p, "; allowed "
-			    "are k, t*, t90_r, t90_Ay, r_ss, Ay_ss");
+			    "are k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr");
 			break;
 		}
 		if (n == SWEEP_NCOL)
@@ -124,21 +130,21 @@ sweep_table(struct out *out, const struct dataset *ds, size_t c0,
 	size_t i;
 	int j;
 
-	out_printf(out, "%10s", xc->name);
+	out_printf(out, "%9s", xc->name);
 	for (j = 0; j < SWEEP_NCOL; j++)
-		out_printf(out, "%11s", sweep_cols[j].name);
+		out_printf(out, "%10s", sweep_cols[j].name);
 	out_printf(out, "\n");
 	snprintf(unit, sizeof unit, "[%s]", xc->unit);
-	out_printf(out, "%10s", unit);
+	out_printf(out, "%9s", unit);
 	for (j = 0; j < SWEEP_NCOL; j++) {
 		snprintf(unit, sizeof unit, "[%s]", sweep_cols[j].unit);
-		out_printf(out, "%11s", unit);
+		out_printf(out, "%10s", unit);
 	}
 	out_printf(out, "\n");
 	for (i = 0; i < ds->n; i++) {
-		out_printf(out, "%10s", fmt_num(buf, xc->v[i]));
+		out_printf(out, "%9s", fmt_num(buf, xc->v[i]));
 		for (j = 0; j < SWEEP_NCOL; j++)
-			out_printf(out, "%11s",
+			out_printf(out, "%10s",
 			    fmt_num(buf, ds->col[c0 + (size_t)j].v[i]));
 		out_printf(out, "\n");
 	}
@@ -229,7 +235,7 @@ sweep_parse(const struct calc_opts *o, struct sweep *sw, char **cause)
 		return (-1);
 	}
 	sw->ncols = 1;
-	sw->cols[0] = sw->byu ? 0 : 2;	/* k against u; t90_r against df */
+	sw->cols[0] = sw->byu ? COL_K : COL_T90R;
 	if (o->series != NULL &&
 	    (sw->ncols = sweep_parse_series(o->series, sw->cols, cause)) < 0)
 		return (-1);
@@ -241,7 +247,7 @@ sweep_parse(const struct calc_opts *o, struct sweep *sw, char **cause)
 	return (0);
 }
 
-/* The sweep's dataset: the x column and six columns for every law. */
+/* The sweep's dataset: the x column and seven columns for every law. */
 static struct dataset *
 sweep_new(const struct session *s, const struct calc_opts *o,
     struct sweep *sw)
@@ -302,14 +308,18 @@ sweep_fill(struct dataset *ds, const struct session *s,
 				    sw->byu ? "m/s" : "deg", why);
 				return (-1);
 			}
-			v[0] = ro.k;
-			sweep_store(&v[1], &ro.tstar, 1, &sw->none[l][1]);
-			sweep_store(&v[2], &ro.t90_r, 1, &sw->none[l][2]);
-			sweep_store(&v[3], &ro.t90_Ay, 1, &sw->none[l][3]);
-			sweep_store(&v[4], &ro.r_ss, sweep_cols[4].scale,
-			    &sw->none[l][4]);
-			sweep_store(&v[5], &ro.Ay_ss, sweep_cols[5].scale,
-			    &sw->none[l][5]);
+			v[COL_K] = ro.k;
+			v[COL_DR] = ro.k * df * sweep_cols[COL_DR].scale;
+			sweep_store(&v[COL_TSTAR], &ro.tstar, 1,
+			    &sw->none[l][COL_TSTAR]);
+			sweep_store(&v[COL_T90R], &ro.t90_r, 1,
+			    &sw->none[l][COL_T90R]);
+			sweep_store(&v[COL_T90AY], &ro.t90_Ay, 1,
+			    &sw->none[l][COL_T90AY]);
+			sweep_store(&v[COL_RSS], &ro.r_ss,
+			    sweep_cols[COL_RSS].scale, &sw->none[l][COL_RSS]);
+			sweep_store(&v[COL_AYSS], &ro.Ay_ss,
+			    sweep_cols[COL_AYSS].scale, &sw->none[l][COL_AYSS]);
 			for (j = 0; j < SWEEP_NCOL; j++)
 				ds->col[sw->c0[l] + (size_t)j].v[i] = v[j];
 		}
