@@ -116,10 +116,11 @@ else
 	done
 fi
 
-# Headless playback (--check) records every step.
+# Headless playback (--check) records every step: + for each check passed,
+# . for a step without checks (a task).
 rm -f "$P"
 run --lesson-dir "$LESSONDIR" --lesson 01-model --check
-n=$(grep -c '^step 01-model [0-9]* done +*$' "$P")
+n=$(grep -c '^step 01-model [0-9]* done \(+*\|\.\)$' "$P")
 m=$(grep -c '^--- step' "$T/out")
 [ "$rc" -eq 0 ] && [ "$n" -gt 0 ] && [ "$n" -eq "$m" ]
 ok $? "--check marks each of the lesson's $m steps done, every check passed"
