@@ -72,7 +72,7 @@ TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
 	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
-	tests/cli-beyond.sh
+	tests/cli-beyond.sh tests/cli-edges.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
 	tests/tui-bode.sh tests/repl-tty.sh

@@ -445,7 +445,8 @@ int	drive_run(const struct veh_params *, const struct law *, double u,
 
 /* Every readout the simulator shows, for one vehicle, law, u and df. */
 struct mdl_readouts {
-	double		k, kL;		/* ratio and local ratio (24) [-] */
+	const char	*k_none;	/* NULL, or why the law has no k here */
+	double		k, kL;		/* ratio and local ratio (24) [-], NAN without k */
 	double		Caf_eff, Car_eff;	/* (6a), (6b) [N/rad] */
 	double		L, Wf, Wr;	/* [m], [N], [N] */
 	double		K;		/* (11) [rad per g] */
@@ -462,7 +463,7 @@ struct mdl_readouts {
 	double		eig_re[2], eig_im[2];	/* eigenvalues of (7) [1/s] */
 	int		stable;
 	double		f_lag;		/* frequency of the phase readouts [Hz] */
-	struct freq_point fr;		/* frequency response at f_lag */
+	struct freq_point fr;		/* frequency response at f_lag, NAN without k */
 	double		lag_r, lag_Ay;	/* phase lags of r and Ay at f_lag [rad], > 0: lags */
 };
 
@@ -471,7 +472,12 @@ struct mdl_readouts {
  * readouts (fr, lag_r, lag_Ay) are taken at f_lag [Hz], which must be
  * finite, > 0 and at most 1000 Hz; it is independent of the law (the
  * phase law's f_eq is where it equalises the lags, not where they are
- * read).
+ * read).  Where the law has no k at u (the phase law where no k in
+ * [-1, 1] equalises the lags) the call succeeds: k_none says why, and
+ * every readout that needs k (k, k_L, fr, the lags, the steady state,
+ * R, t*, t90) is none or NAN, while those of the vehicle and of A
+ * (K, Q, L, loads, eigenvalues, stability, wn, zeta, u_char, u_crit)
+ * are given.
  */
 int	mdl_update_at(const struct veh_params *, const struct law *, double u,
 	    double df, double f_lag, struct mdl_readouts *, const char **why);

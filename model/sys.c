@@ -127,7 +127,10 @@ steady_sys(const struct veh_params *v, const struct law *l,
 		return (-1);
 	}
 	if (!sys_stable(sy)) {
-		*why = "unstable at this speed (at or above u_crit): no steady turn";
+		/* with feedback u_crit is where stability is first lost */
+		*why = l->kr == 0 ? "unstable at this speed (at or above "
+		    "u_crit): no steady turn" : "the closed loop is unstable "
+		    "at this speed: no steady turn";
 		return (-1);
 	}
 	st->k = k;
@@ -240,9 +243,10 @@ ucrit_sys(const struct veh_params *v, const struct law *l,
 	o->none = NULL;
 	if (l->kr == 0) {
 		K = veh_K(v);
-		if (K >= 0)
-			o->none = "understeer or neutral (K >= 0): stable at "
-			    "every speed";
+		if (K > 0)
+			o->none = "understeer (K > 0): stable at every speed";
+		else if (K == 0)
+			o->none = "neutral steer: stable at every speed";
 		else
 			o->value = sqrt(-MDL_G * veh_L(v) / K);	/* (35) */
 		return;

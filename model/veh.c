@@ -98,11 +98,22 @@ veh_Car_eff(const struct veh_params *v)
 	return (v->Car / (1 + v->Car * v->Cr));
 }
 
-/* (11) The understeer gradient K = Wf/C'af - Wr/C'ar [rad per g]. */
+/*
+ * (11) The understeer gradient K = Wf/C'af - Wr/C'ar [rad per g].  A
+ * car whose two terms agree to within rounding (a C'af = b C'ar: the
+ * M = 1400, a = 1, b = 1.5, Caf = 60000, Car = 40000 car) is exactly
+ * neutral: the difference left by rounding, some 1e-17 rad per g, would
+ * otherwise read as a faint oversteer with u_crit near 1e9 m/s.  The
+ * tolerance, 1e-14 of the terms, is some 50 units in the last place.
+ */
 double
 veh_K(const struct veh_params *v)
 {
-	return (veh_Wf(v) / veh_Caf_eff(v) - veh_Wr(v) / veh_Car_eff(v));
+	double	f, r;
+
+	f = veh_Wf(v) / veh_Caf_eff(v);
+	r = veh_Wr(v) / veh_Car_eff(v);
+	return (fabs(f - r) <= 1e-14 * (f + r) ? 0 : f - r);
 }
 
 /* (42) Q = b C'ar / (a C'af) [-]. */

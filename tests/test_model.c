@@ -1103,6 +1103,164 @@ test_grid(void)
 	}
 }
 
+/* ------------------------------------------------------ edges of the model */
+
+/*
+ * t* needs the first yaw motion to head for the steady state: r_ss and
+ * dr/dt(0+) of one sign, (1 - k)(1 - Qk) > 0 without feedback.
+ */
+static void
+test_tstar_sign(void)
+{
+	struct veh_params	v;
+	struct mdl_readouts	ro;
+	struct law		l;
+	const char		*why = "";
+	double			m;
+
+	/* oversteer preset, k = 1.1: 1 - Qk > 0 but 1 - k < 0, reversed */
+	v = preset("oversteer");
+	l = mklaw(LAW_CONST, 1.1);
+	mdl_update(&v, &l, 25, MDL_DEG, &ro, &why);
+	tap_ok(1 - ro.Q * 1.1 > 0 && ro.tstar.none != NULL,
+	    "oversteer, k = 1.1: 1 - Qk = %.3f > 0, yet no t* (%s)",
+	    1 - ro.Q * 1.1, ro.tstar.none ? ro.tstar.none : "-");
+	/* Table 1, k = 1.2: both factors negative, t* = r_ss / m = 0.03631 s */
+	l = mklaw(LAW_CONST, 1.2);
+	mdl_update(&T1, &l, 25, MDL_DEG, &ro, &why);
+	m = (T1.a * T1.Caf - T1.b * T1.Car * 1.2) * MDL_DEG / T1.I;
+	tap_ok(ro.tstar.none == NULL && ro.r_ss.none == NULL &&
+	    ro.r_ss.value < 0 && m < 0, "Table 1, k = 1.2: r_ss and dr/dt(0+) "
+	    "both < 0, t* exists");
+	tap_abs(ro.tstar.value, 0.03631, 0.000005,
+	    "Table 1, k = 1.2: t* = r_ss / dr/dt(0+) = 0.03631 s");
+	tap_rel(ro.tstar.value, ro.r_ss.value / m, 1e-12,
+	    "Table 1, k = 1.2: t* = r_ss / m (37)");
+	tap_abs(ro.t90_r.value, 0.0371, 0.00005,
+	    "Table 1, k = 1.2: t90_r = 0.0371 s, near t*");
+}
+
+/* The phase law without a k blanks only what needs k. */
+static void
+test_phase_nok(void)
+{
+	struct mdl_readouts	ro;
+	struct law		l;
+	const char		*why = "";
+	int			rc;
+
+	law_init(&l, LAW_PHASE);
+	rc = mdl_update(&T1, &l, 2, MDL_DEG, &ro, &why);
+	tap_ok(rc == 0 && ro.k_none != NULL, "phase law at 2 m/s: readouts, "
+	    "no k (%s)", ro.k_none ? ro.k_none : "-");
+	tap_abs(ro.K / MDL_DEG, 2.640, 0.0005, "phase law at 2 m/s: K = 2.640 deg/g");
+	tap_abs(ro.Q, 1.603, 0.0005, "phase law at 2 m/s: Q = 1.603");
+	tap_abs(ro.L, 2.54, 0.0005, "phase law at 2 m/s: L = 2.54 m");
+	tap_abs(ro.Wf, 7495, 0.5, "phase law at 2 m/s: Wf = 7495 N");
+	tap_ok(ro.stable, "phase law at 2 m/s: stable");
+	tap_abs(ro.wn.value, 47.28, 0.005, "phase law at 2 m/s: wn = 47.28 rad/s");
+	tap_ok(isnan(ro.k) && isnan(ro.lag_r) && ro.r_ss.none != NULL &&
+	    ro.R.none != NULL && ro.tstar.none != NULL &&
+	    ro.t90_r.none != NULL, "phase law at 2 m/s: k, lags, r_ss, R, "
+	    "t*, t90 are none");
+}
+
+/* R(u) / R0 at fixed df, from the simulated steady state. */
+static double
+radius_ratio(const struct veh_params *v, const struct law *l, double u,
+    double R0)
+{
+	struct veh_steady	st;
+	const char		*why = "";
+
+	if (veh_steady(v, l, u, MDL_DEG, &st, &why) == -1)
+		return (NAN);
+	return (st.R / R0);
+}
+
+/* u_char: the first doubling of the radius, at a stable speed with a k. */
+static void
+test_uchar_edges(void)
+{
+	struct veh_params	v;
+	struct mdl_opt		o, uc;
+	struct law		l;
+	const char		*why = "";
+	double			R0, u, k, kL;
+	int			gap;
+
+	/* a table whose k is 0.6 only between 3 and 5 m/s */
+	law_init(&l, LAW_SPEED_TABLE);
+	l.n = 3;
+	l.x[0] = 3, l.x[1] = 4, l.x[2] = 5;
+	l.y[0] = 0, l.y[1] = 0.6, l.y[2] = 0;
+	mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
+	tap_abs(o.none == NULL ? o.value : 0, 3.568, 0.0005,
+	    "speed table 3:0 4:0.6 5:0: u_char = 3.568 m/s");
+	R0 = (T1.a + T1.b) / MDL_DEG;
+	tap_rel(radius_ratio(&T1, &l, o.value, R0), 2, 1e-9,
+	    "speed table: R(u_char) = 2 R0");
+	tap_ok(radius_ratio(&T1, &l, o.value * 0.999, R0) < 2,
+	    "speed table: R < 2 R0 just below u_char (the first doubling)");
+
+	/* a phase law with delay and feedback: no k over part of the range */
+	law_init(&l, LAW_PHASE);
+	l.f_eq = 2.6;
+	l.delay = 0.2;
+	l.kr = -0.05;
+	mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
+	gap = 0;
+	for (u = 1; o.none == NULL && u < o.value; u += 0.01)
+		gap |= law_ratio(&l, &T1, u, MDL_DEG, &k, &kL, &why) == -1;
+	law_ratio(&l, &T1, MDL_U_MIN, MDL_DEG, &k, &kL, &why);
+	R0 = (T1.a + T1.b) / (MDL_DEG * (1 - k));
+	tap_ok(o.none == NULL && gap, "phase law 2.6 Hz, delay 0.2 s, kr = "
+	    "-0.05: u_char found past speeds with no k");
+	tap_rel(radius_ratio(&T1, &l, o.value, R0), 2, 1e-9,
+	    "phase law with gaps: R(u_char = %.4g m/s) = 2 R0", o.value);
+
+	/* zs with feedback -5: 1 - k_zs = 0 is a pole of R, not a root */
+	v = preset("oversteer");
+	law_init(&l, LAW_ZS);
+	l.kr = -5;
+	mdl_uchar(&v, &l, MDL_DEG, &o, &why);
+	tap_ok(o.none != NULL, "oversteer, zs, feedback -5: no u_char (%s)",
+	    o.none ? o.none : "-");
+
+	/* (33) above u_crit: no steady turn there */
+	v.M = 1000, v.a = 1.5, v.b = 1, v.I = 1500;
+	v.Caf = 150000, v.Car = 30000, v.Cf = v.Cr = 0;
+	law_init(&l, LAW_ZS);
+	mdl_ucrit(&v, &l, MDL_DEG, &uc, &why);
+	mdl_uchar(&v, &l, MDL_DEG, &o, &why);
+	tap_abs(uc.value, 12.01, 0.005, "zs on an oversteering car: u_crit = "
+	    "12.01 m/s");
+	tap_abs(sqrt(MDL_G * v.a / (veh_Wf(&v) / veh_Caf_eff(&v))), 23.72,
+	    0.005, "zs on an oversteering car: (33) gives 23.72 m/s");
+	tap_ok(o.none != NULL, "zs on an oversteering car: (33) = 23.72 m/s "
+	    "lies above u_crit, no u_char (%s)", o.none ? o.none : "-");
+}
+
+/* An exactly neutral car: K = 0, no u_crit, no u_char. */
+static void
+test_neutral(void)
+{
+	struct veh_params	v = { 1400, 1, 1.5, 2200, 60000, 40000, 0, 0 };
+	struct mdl_readouts	ro;
+	struct law		l;
+	const char		*why = "";
+
+	law_init(&l, LAW_FRONT);
+	mdl_update(&v, &l, 25, MDL_DEG, &ro, &why);
+	tap_ok(ro.K == 0, "a C'af = b C'ar: K is exactly 0 (got %g)", ro.K);
+	tap_ok(ro.ucrit.none != NULL && strstr(ro.ucrit.none, "neutral"),
+	    "neutral car: no u_crit (%s)", ro.ucrit.none ? ro.ucrit.none : "-");
+	tap_ok(ro.uchar.none != NULL, "neutral car: no u_char");
+	/* neutral steer: the radius is the kinematic L / df at every speed */
+	tap_rel(ro.R.value, (v.a + v.b) / MDL_DEG, 1e-12,
+	    "neutral car: R = L / df at 25 m/s");
+}
+
 /*
  * The 4-way unrolled grid loop equals its plain one-sample-a-step form:
  * grid lengths that are and are not multiples of four, a delay that
@@ -1405,6 +1563,10 @@ main(void)
 	test_metrics_sweep();
 	test_grid();
 	test_grid_plain();
+	test_tstar_sign();
+	test_phase_nok();
+	test_uchar_edges();
+	test_neutral();
 	test_vtest();
 	test_validation();
 	test_presets();

@@ -302,7 +302,7 @@ tui_standard_checks() {
 	# readouts when it is selected.
 	tui_keys o j j
 	tui_wait_all '(^|[ │|])u_crit +none( |$)' \
-	    'u_crit none: understeer or neutral'
+	    'u_crit none: understeer'
 	ok $? "u_crit reads none, and the line under the readouts says why"
 	! grep -q 'none (' "$T/screen"
 	ok $? "no readout is cut short with its reason"

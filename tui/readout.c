@@ -25,7 +25,7 @@ const struct readout readout_table[] = {
 	  "k steers the rear wheels the same way as the front (in phase), "
 	  "negative k the opposite way (counter phase); front steer only has "
 	  "k = 0.",
-	  READOUT_DOUBLE, OFF(k), 1.0 },
+	  READOUT_KDOUBLE, OFF(k), 1.0 },
 	{ "k_L", "local steer ratio", "", "(24)",
 	  "The local, incremental ratio k_L = d delta_r / d delta_f: how much "
 	  "more rear steer a little more front steer brings. It equals k for "
@@ -33,7 +33,7 @@ const struct readout readout_table[] = {
 	  "sideslip) and differs from k for the Honda law, whose rear angle "
 	  "bends over at large front angles. The slope of a constant-speed "
 	  "test is divided by 1 - k_L, not 1 - k, (27).",
-	  READOUT_DOUBLE, OFF(kL), 1.0 },
+	  READOUT_KDOUBLE, OFF(kL), 1.0 },
 	{ "K", "understeer gradient", "deg/g", "(11)",
 	  "The understeer gradient K = Wf/C'af - Wr/C'ar: the extra steer, "
 	  "beyond the geometric L/R, needed per g of lateral acceleration "
@@ -51,16 +51,25 @@ const struct readout readout_table[] = {
 	  "The yaw response time t* = r_ss / m, where m is the slope of the "
 	  "yaw rate just after the step (37): the time the yaw rate would "
 	  "take to reach steady state if it kept its first rate of rise. "
-	  "With rear steer t* = t*_front (1 - k) / (1 - Q k); it has no "
-	  "meaning when 1 - Q k <= 0, since the first yaw motion is then zero "
-	  "or the wrong way.",
+	  "With rear steer t* = t*_front (1 - k) / (1 - Q k). It has a "
+	  "meaning only when the first yaw motion heads for the steady "
+	  "state, r_ss and m of one sign: (1 - k)(1 - Q k) > 0 (both factors "
+	  "may be negative, as past k = 1). Otherwise the yaw rate starts "
+	  "with zero slope or the wrong way and t* is none. A delayed or "
+	  "lagged rear steer does not act at the start, so there m is the "
+	  "front-steer slope.",
 	  READOUT_OPT, OFF(tstar), 1.0 },
 	{ "u_char", "characteristic speed", "m/s", "(29), (33)",
 	  "The characteristic speed: the speed at which, for a fixed front "
 	  "steer, the turn radius is twice its very-low-speed radius. For a "
 	  "law whose k does not depend on speed it is sqrt(g L / K) (29); for "
-	  "zero sideslip it is sqrt(g a / (Wf/C'af)) (33), much lower. Only an "
-	  "understeering vehicle has one.",
+	  "zero sideslip it is sqrt(g a / (Wf/C'af)) (33), much lower, and "
+	  "holds only below u_crit, where there is a steady turn. With a "
+	  "speed-free k only an understeering vehicle has one. For speed "
+	  "tables, the phase law and yaw-rate feedback it is the first speed "
+	  "at which the radius doubles, searched over the stable speeds where "
+	  "the law has a k; a radius that jumps through infinity (where the "
+	  "steady yaw rate changes sign) is not a doubling.",
 	  READOUT_OPT, OFF(uchar), 1.0 },
 	{ "u_crit", "critical speed", "m/s", "(35)",
 	  "The critical speed sqrt(-g L / K) of an oversteering vehicle (35): "
@@ -71,8 +80,9 @@ const struct readout readout_table[] = {
 	  READOUT_OPT, OFF(ucrit), 1.0 },
 	{ "r_ss", "steady yaw rate", "deg/s", "(8)",
 	  "The steady-state yaw rate after the step: r = u (delta_f - "
-	  "delta_r) / (L + K u^2 / g) (8). None when there is no steady "
-	  "state (k = 1, or above the critical speed).",
+	  "delta_r) / (L + K u^2 / g) (8). Zero when k = 1 (the car crabs "
+	  "without yawing); none where there is no steady state (above the "
+	  "critical speed).",
 	  READOUT_OPT, OFF(r_ss), MDL_DEG_PER_RAD },
 	{ "Ay_ss", "steady lateral acceleration", "g", "(9)",
 	  "The steady-state lateral acceleration u r of (9), in units of g.",
@@ -101,8 +111,12 @@ const struct readout readout_table[] = {
 	  "system (7): the square root of the product of its eigenvalues.",
 	  READOUT_OPT, OFF(wn), 1.0 },
 	{ "zeta", "damping ratio", "", "(7)",
-	  "The damping ratio of (7). Below 1 the step response overshoots; "
-	  "at or above 1 it does not.",
+	  "The damping ratio of (7). Below 1 the free motion oscillates; at "
+	  "or above 1 its two modes are real. That alone does not rule out "
+	  "overshoot: the yaw rate and Ay have a numerator zero, which can "
+	  "make a well-damped step response overshoot (the oversteer preset "
+	  "at 4 m/s with law const 0.9: zeta = 1.013, yet r overshoots by "
+	  "19.9%). step prints the overshoot itself.",
 	  READOUT_OPT, OFF(zeta), 1.0 },
 	{ "stable", "stable", "", "(7)",
 	  "Whether both eigenvalues of (7) lie in the left half plane, so "
@@ -115,14 +129,18 @@ const struct readout readout_table[] = {
 	  "(7) with the law's rear path at s = j 2 pi f_lag (freq prints it "
 	  "over a band), between -180 and 180 deg. It grows with speed for "
 	  "front steer.",
-	  READOUT_DOUBLE, OFF(lag_r), MDL_DEG_PER_RAD },
+	  READOUT_KDOUBLE, OFF(lag_r), MDL_DEG_PER_RAD },
 	{ "lag_Ay", "lateral-acceleration phase lag", "deg", "(7)",
 	  "How far the lateral acceleration lags a sinusoidal front steer at "
 	  "f_lag: minus the phase of Ay/df. With front steer it is below "
 	  "lag_r at low speed and far above it at high speed; the phase law "
 	  "(law phase F) chooses k to make the two equal at F, so they agree "
-	  "here when f_lag = F; zero sideslip makes Ay lead.",
-	  READOUT_DOUBLE, OFF(lag_Ay), MDL_DEG_PER_RAD },
+	  "here when f_lag = F. Zero sideslip does not simply make Ay lead: "
+	  "at low speed its rear steer is counter-phase and Ay lags (on "
+	  "Table 1 at 1 Hz by 12.8, 19.2 and 24.8 deg at 3, 5 and 10 m/s, "
+	  "more than with front steer); it leads (a negative lag) only from "
+	  "about 22 m/s on.",
+	  READOUT_KDOUBLE, OFF(lag_Ay), MDL_DEG_PER_RAD },
 	{ "L", "wheelbase", "m", "",
 	  "The wheelbase L = a + b.",
 	  READOUT_DOUBLE, OFF(L), 1.0 },
@@ -168,6 +186,12 @@ readout_value(const struct readout *r, const struct session *s, double *v,
 		return (-1);
 	}
 	switch (r->type) {
+	case READOUT_KDOUBLE:
+		if (s->ro.k_none != NULL) {
+			*none = s->ro.k_none;
+			return (-1);
+		}
+		/* FALLTHROUGH */
 	case READOUT_DOUBLE:
 		*v = *(const double *)base * r->mul;
 		break;

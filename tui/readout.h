@@ -14,6 +14,7 @@
 
 enum readout_type {
 	READOUT_DOUBLE,		/* a double that always exists */
+	READOUT_KDOUBLE,	/* a double that exists where the law has a k */
 	READOUT_OPT,		/* a struct mdl_opt */
 	READOUT_BOOL		/* an int shown as yes/no */
 };

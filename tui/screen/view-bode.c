@@ -145,6 +145,8 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 		snprintf(note, sizeof note, "UNSTABLE: no steady sinusoidal "
 		    "response");
 		spec.note = note;
+	} else if (s->ro_ok && phase && s->ro.k_none != NULL) {
+		spec.note = "the law has no k at this speed: no lags";
 	} else if (s->ro_ok && phase) {
 		snprintf(note, sizeof note, "lag at %g Hz: r %.1f, Ay %.1f deg",
 		    s->ro.f_lag, s->ro.lag_r * MDL_DEG_PER_RAD,

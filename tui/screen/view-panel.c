@@ -206,7 +206,7 @@ view_law_line(struct scr *scr, int i)
 	else {
 		law_init(&l, lawtext_kinds[i].kind);
 		if (l.kind == LAW_CONST && scr->s->law.kind != LAW_FRONT &&
-		    scr->s->ro_ok)
+		    scr->s->ro_ok && scr->s->ro.k_none == NULL)
 			l.k = scr->s->ro.k;	/* start from the ratio in force */
 	}
 	text = lawtext_format(&l, 6);

@@ -89,11 +89,13 @@ view_law_draw(struct scr *scr, struct scr_pane_win *pw)
 	wattrset(w, crt_attr(CRT_LABEL));
 	waddstr(w, "k ");
 	wattrset(w, crt_attr(CRT_NORMAL));
-	waddstr(w, scr->s->ro_ok ? fmt_num(num, scr->s->ro.k) : "none");
+	waddstr(w, scr->s->ro_ok && scr->s->ro.k_none == NULL ?
+	    fmt_num(num, scr->s->ro.k) : "none");
 	wattrset(w, crt_attr(CRT_LABEL));
 	waddstr(w, "  k_L ");
 	wattrset(w, crt_attr(CRT_NORMAL));
-	waddstr(w, scr->s->ro_ok ? fmt_num(num, scr->s->ro.kL) : "none");
+	waddstr(w, scr->s->ro_ok && scr->s->ro.k_none == NULL ?
+	    fmt_num(num, scr->s->ro.kL) : "none");
 	waddstr(w, "  ");
 	room = pw->w - getcurx(w) - 1;
 	if (room > 4) {
