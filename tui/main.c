@@ -18,7 +18,9 @@
 #include <unistd.h>
 
 #include "batch.h"
+#include "class.h"
 #include "cmd.h"
+#include "handin.h"
 #include "lesson.h"
 #include "out.h"
 #include "policy.h"
@@ -48,12 +50,17 @@ static const char *main_usage_text =
 "  -f, --file=FILE        run the commands in FILE ('-': stdin) and exit\n"
 "  -e, --exit-on-error    stop at the first command that fails\n"
 "      --repl             use the line-mode prompt, not the full screen\n"
-"      --lesson=NAME      start lesson NAME\n"
+"      --lesson=NAME      start lesson NAME (with --class: show it in detail)\n"
 "      --check            with --lesson: play it headless and check it\n"
 "      --list-lessons     list the lessons and exit\n"
 "      --lesson-dir=DIR   look for lessons in DIR as well (repeatable)\n"
 "      --resume           restore the state saved when a session was cut off\n"
 "      --restricted       write no files, read only lessons\n"
+"      --handin-dir=DIR   the hand-in box for the handin command\n"
+"      --class=DIR        show the class's hand-ins in DIR and exit\n"
+"      --csv              with --class: as comma-separated values\n"
+"      --watch            with --class: in the full screen, read again as\n"
+"                         hand-ins arrive\n"
 "      --record=FILE      keep a transcript of the session in FILE\n"
 "      --ascii            only ASCII characters in plots and on the screen\n"
 "      --mono             no colour\n"
@@ -74,7 +81,11 @@ enum {
 	OPT_RESTRICTED,
 	OPT_RECORD,
 	OPT_ASCII,
-	OPT_MONO
+	OPT_MONO,
+	OPT_HANDIN_DIR,
+	OPT_CLASS,
+	OPT_CSV,
+	OPT_WATCH
 };
 
 static const struct option main_options[] = {
@@ -91,6 +102,10 @@ static const struct option main_options[] = {
 	{ "record",		required_argument,	NULL, OPT_RECORD },
 	{ "ascii",		no_argument,		NULL, OPT_ASCII },
 	{ "mono",		no_argument,		NULL, OPT_MONO },
+	{ "handin-dir",		required_argument,	NULL, OPT_HANDIN_DIR },
+	{ "class",		required_argument,	NULL, OPT_CLASS },
+	{ "csv",		no_argument,		NULL, OPT_CSV },
+	{ "watch",		no_argument,		NULL, OPT_WATCH },
 	{ "help",		no_argument,		NULL, 'h' },
 	{ "version",		no_argument,		NULL, 'V' },
 	{ NULL,			0,			NULL, 0 }
@@ -191,7 +206,25 @@ struct main_args {
 	int		 repl;		/* --repl */
 	int		 list;		/* --list-lessons */
 	int		 restricted;	/* --restricted */
+	struct class_opts class;	/* --class DIR and its options */
 };
+
+/* Refuse options that --class does not go with, or that need it. */
+static void
+main_check_class(const struct opts *opts, const struct main_args *a)
+{
+	if (a->class.dir == NULL) {
+		if (a->class.csv || a->class.watch)
+			main_usage_error("--csv and --watch need --class DIR");
+		return;
+	}
+	if (a->nsrc > 0 || a->repl || a->list || opts->check ||
+	    opts->resume || opts->record != NULL)
+		main_usage_error("--class goes only with --lesson, --csv, "
+		    "--watch, --ascii and --mono");
+	if (a->class.csv && a->class.watch)
+		main_usage_error("--csv and --watch cannot be used together");
+}
 
 /* Parse the command line; --help, --version and usage errors exit. */
 static void
@@ -245,6 +278,18 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 		case OPT_MONO:
 			opts->mono = 1;
 			break;
+		case OPT_HANDIN_DIR:
+			opts->handin = optarg;
+			break;
+		case OPT_CLASS:
+			a->class.dir = optarg;
+			break;
+		case OPT_CSV:
+			a->class.csv = 1;
+			break;
+		case OPT_WATCH:
+			a->class.watch = 1;
+			break;
 		case 'h':
 			fputs(main_usage_text, stdout);
 			exit(0);
@@ -264,8 +309,15 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 		main_usage_error("--check needs --lesson NAME");
 	if (a->repl && a->nsrc > 0)
 		main_usage_error("--repl cannot be used with -c or -f");
+	main_check_class(opts, a);
 	if ((env = getenv("NO_COLOR")) != NULL && *env != '\0')
 		opts->mono = 1;
+	if (opts->handin == NULL && (env = getenv("STEERLAB_HANDIN")) != NULL &&
+	    *env != '\0')
+		opts->handin = env;
+	a->class.lesson = opts->lesson;
+	a->class.ascii = opts->ascii;
+	a->class.mono = opts->mono;
 	opts->batch = a->nsrc > 0 || (!a->repl && !isatty(STDIN_FILENO));
 }
 
@@ -334,6 +386,7 @@ main(int argc, char **argv)
 	int rv;
 
 	setlocale(LC_CTYPE, "");
+	handin_set_start();
 	main_parse(argc, argv, &opts, &a);
 
 	session_init(&s);
@@ -342,7 +395,9 @@ main(int argc, char **argv)
 	s.restricted = a.restricted || policy_env_restricted();
 	out_stdout(&o, opts.ascii);
 
-	if (a.list)
+	if (a.class.dir != NULL)
+		rv = class_main(&a.class, &o);
+	else if (a.list)
 		rv = lesson_list_main(&s, &o);
 	else if (opts.lesson != NULL && opts.check)
 		rv = lesson_check_main(&s, opts.lesson, &o);

@@ -212,6 +212,14 @@ policy_check_read(const struct session *s, const char *path, char **cause)
 }
 
 int
+policy_check_handin(const struct session *s, char **cause)
+{
+	(void)s;
+	(void)cause;
+	return (0);
+}
+
+int
 policy_check_history(const struct session *s, char **cause)
 {
 	if (!s->restricted)

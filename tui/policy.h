@@ -53,6 +53,15 @@ int	policy_check_read(const struct session *, const char *path,
  */
 char	*policy_quote(const char *);
 
+/*
+ * May s write a hand-in into the box the administrator named
+ * (handin.h)?  The box is the one directory outside the state directory
+ * that restricted mode writes to, and only through the handin command,
+ * which creates a new file there and never follows a link.  0, or -1
+ * with *cause allocated.
+ */
+int	policy_check_handin(const struct session *, char **cause);
+
 /* May s keep a readline history file?  0, or -1 with *cause allocated. */
 int	policy_check_history(const struct session *, char **cause);
 

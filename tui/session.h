@@ -23,6 +23,8 @@ struct opts {
 	int		 check;		/* --check: play the lesson headless */
 	int		 batch;		/* commands from -c, -f or a pipe */
 	int		 exit_on_error;	/* -e: stop at the first failed command */
+	const char	*handin;	/* the hand-in box (--handin-dir or
+					   STEERLAB_HANDIN), or NULL */
 };
 
 struct lesson;
