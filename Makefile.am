@@ -76,7 +76,7 @@ TUI_TESTS = \
 	tests/cli-beyond.sh tests/cli-edges.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
-	tests/tui-bode.sh tests/repl-tty.sh
+	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \

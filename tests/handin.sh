@@ -19,14 +19,6 @@ lesson solve
 lesson next
 handin 00'
 
-# tick: wait until the clock shows a new second (hand-in names differ).
-tick() {
-	t0=$(date -u +%s)
-	while [ "$(date -u +%s)" = "$t0" ]; do
-		sleep 0.1
-	done
-}
-
 # stamps N: the UTC stamps of this second and the N after it.
 stamps() {
 	now=$(date -u +%s)
