@@ -43,7 +43,8 @@ TUI_STATE_SRC = \
 TUI_HANDIN_SRC = \
 	tui/record.c tui/record.h tui/cmd-record.c \
 	tui/report.c tui/report.h tui/cmd-report.c \
-	tui/progress.c tui/progress.h
+	tui/progress.c tui/progress.h \
+	tui/handin.c tui/handin.h tui/cmd-handin.c tui/class.c tui/class.h
 steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
 	$(TUI_LESSON_SRC) $(TUI_STATE_SRC) $(TUI_HANDIN_SRC)
 steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
@@ -75,11 +76,11 @@ TUI_TESTS = \
 	tests/cli-beyond.sh tests/cli-edges.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
-	tests/tui-bode.sh tests/repl-tty.sh
+	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
-	tests/record.sh tests/report.sh tests/progress.sh tests/server.sh
+	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh
 check_PROGRAMS = tests/test_model tests/test_drive tests/test_plot
 tests_test_model_SOURCES = tests/test_model.c tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm

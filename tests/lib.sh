@@ -74,6 +74,15 @@ bad() {
 # diag TEXT...: a TAP comment, shown by the driver on failure.
 diag() { printf '%s\n' "$@" | sed 's/^/# /'; }
 
+# tick: wait until the clock shows the next second (a hand-in's name has
+# the time to the second).
+tick() {
+	tick0=$(date +%s)
+	while [ "$(date +%s)" = "$tick0" ]; do
+		sleep 0.1
+	done
+}
+
 tap_done() {
 	echo "1..$TAP_N"
 	[ "$TAP_FAILED" -eq 0 ]

@@ -13,6 +13,7 @@
 #include "util.h"
 
 extern const struct cmd_entry cmd_expect_entry;
+extern const struct cmd_entry cmd_handin_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_law_entry;
 extern const struct cmd_entry cmd_lesson_entry;
@@ -32,6 +33,7 @@ extern const struct cmd_entry cmd_report_entry;
 
 const struct cmd_entry *cmd_table[] = {
 	&cmd_expect_entry,
+	&cmd_handin_entry,
 	&cmd_help_entry,
 	&cmd_law_entry,
 	&cmd_lesson_entry,

@@ -20,6 +20,7 @@
 #include <poll.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 #include <wchar.h>
 #ifdef HAVE_LANGINFO_H
@@ -315,7 +316,14 @@ crt_attr(enum crt_role role)
 int
 crt_wait(void)
 {
+	return (crt_wait_ms(-1));
+}
+
+int
+crt_wait_ms(int ms)
+{
 	struct pollfd pfd;
+	struct timespec ts;
 	fd_set rfds;
 	int n;
 
@@ -323,10 +331,14 @@ crt_wait(void)
 		return (0);
 	FD_ZERO(&rfds);
 	FD_SET(STDIN_FILENO, &rfds);
-	n = pselect(STDIN_FILENO + 1, &rfds, NULL, NULL, NULL,
+	ts.tv_sec = ms / 1000;
+	ts.tv_nsec = (long)(ms % 1000) * 1000000L;
+	n = pselect(STDIN_FILENO + 1, &rfds, NULL, NULL, ms >= 0 ? &ts : NULL,
 	    &crt_waitmask);
 	if (n < 0)
 		return (errno == EINTR ? 0 : -1);
+	if (n == 0)
+		return (0);
 	pfd.fd = STDIN_FILENO;
 	pfd.events = POLLIN;
 	pfd.revents = 0;

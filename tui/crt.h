@@ -80,6 +80,8 @@ attr_t	crt_attr(enum crt_role);
  * input, 0 for a signal (see crt_signal), -1 when the terminal has gone.
  */
 int	crt_wait(void);
+/* The same, returning 0 also when ms milliseconds pass first (-1: never). */
+int	crt_wait_ms(int ms);
 /* The next key if one has arrived, or ERR; never waits nor refreshes. */
 int	crt_getkey(void);
 /*

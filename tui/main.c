@@ -10,7 +10,6 @@
 #include <sys/stat.h>
 
 #include <errno.h>
-#include <fcntl.h>
 #include <getopt.h>
 #include <locale.h>
 #include <stdio.h>
@@ -19,7 +18,9 @@
 #include <unistd.h>
 
 #include "batch.h"
+#include "class.h"
 #include "cmd.h"
+#include "handin.h"
 #include "lesson.h"
 #include "out.h"
 #include "policy.h"
@@ -49,15 +50,17 @@ static const char *main_usage_text =
 "  -f, --file=FILE        run the commands in FILE ('-': stdin) and exit\n"
 "  -e, --exit-on-error    stop at the first command that fails\n"
 "      --repl             use the line-mode prompt, not the full screen\n"
-"      --lesson=NAME      start lesson NAME\n"
+"      --lesson=NAME      start lesson NAME (with --class: show it in detail)\n"
 "      --check            with --lesson: play it headless and check it\n"
 "      --list-lessons     list the lessons and exit\n"
 "      --lesson-dir=DIR   look for lessons in DIR as well (repeatable)\n"
 "      --resume           restore the state saved when a session was cut off\n"
-"      --restricted[=strict]  write and read no files but lessons and the\n"
-"                         user's own state (strict: not even that)\n"
-"      --replay=FILE      play a transcript or command file as --restricted\n"
-"                         =strict does, writing no files\n"
+"      --restricted       write no files, read only lessons\n"
+"      --handin-dir=DIR   the hand-in box for the handin command\n"
+"      --class=DIR        show the class's hand-ins in DIR and exit\n"
+"      --csv              with --class: as comma-separated values\n"
+"      --watch            with --class: in the full screen, read again as\n"
+"                         hand-ins arrive\n"
 "      --record=FILE      keep a transcript of the session in FILE\n"
 "      --ascii            only ASCII characters in plots and on the screen\n"
 "      --mono             no colour\n"
@@ -76,10 +79,13 @@ enum {
 	OPT_LESSON_DIR,
 	OPT_RESUME,
 	OPT_RESTRICTED,
-	OPT_REPLAY,
 	OPT_RECORD,
 	OPT_ASCII,
-	OPT_MONO
+	OPT_MONO,
+	OPT_HANDIN_DIR,
+	OPT_CLASS,
+	OPT_CSV,
+	OPT_WATCH
 };
 
 static const struct option main_options[] = {
@@ -92,11 +98,14 @@ static const struct option main_options[] = {
 	{ "list-lessons",	no_argument,		NULL, OPT_LIST_LESSONS },
 	{ "lesson-dir",		required_argument,	NULL, OPT_LESSON_DIR },
 	{ "resume",		no_argument,		NULL, OPT_RESUME },
-	{ "restricted",		optional_argument,	NULL, OPT_RESTRICTED },
-	{ "replay",		required_argument,	NULL, OPT_REPLAY },
+	{ "restricted",		no_argument,		NULL, OPT_RESTRICTED },
 	{ "record",		required_argument,	NULL, OPT_RECORD },
 	{ "ascii",		no_argument,		NULL, OPT_ASCII },
 	{ "mono",		no_argument,		NULL, OPT_MONO },
+	{ "handin-dir",		required_argument,	NULL, OPT_HANDIN_DIR },
+	{ "class",		required_argument,	NULL, OPT_CLASS },
+	{ "csv",		no_argument,		NULL, OPT_CSV },
+	{ "watch",		no_argument,		NULL, OPT_WATCH },
 	{ "help",		no_argument,		NULL, 'h' },
 	{ "version",		no_argument,		NULL, 'V' },
 	{ NULL,			0,			NULL, 0 }
@@ -112,18 +121,20 @@ main_usage_error(const char *msg)
 	exit(EXIT_USAGE);
 }
 
-/*
- * Open a -f or --replay file, refusing what is not a readable regular
- * file.  Restricted mode reads it: the command line is not the session's.
- */
+/* Open a -f file, refusing what is not a readable regular file. */
 static FILE *
-main_open(const char *path)
+main_open(const struct session *s, const char *path)
 {
 	struct stat sb;
 	FILE *f;
 	char *cause = NULL;
 	int fd;
 
+	if (policy_check_read(s, path, &cause) != 0) {
+		fprintf(stderr, "steerlab: %s\n", cause);
+		free(cause);
+		return (NULL);
+	}
 	if ((fd = statefile_open_read(path, &sb, &cause)) == -1) {
 		fprintf(stderr, "steerlab: %s\n", cause);
 		free(cause);
@@ -156,7 +167,7 @@ main_batch(struct session *s, struct source *src, int nsrc, struct out *o,
 			batch_file(s, stdin, "<stdin>", o, st);
 			continue;
 		}
-		if ((f = main_open(src[i].arg)) == NULL) {
+		if ((f = main_open(s, src[i].arg)) == NULL) {
 			st->failed = 1;
 			if (st->stop)
 				break;
@@ -194,8 +205,26 @@ struct main_args {
 	int		 nsrc;
 	int		 repl;		/* --repl */
 	int		 list;		/* --list-lessons */
-	int		 restricted;	/* RESTRICT_*: --restricted[=strict], --replay */
+	int		 restricted;	/* --restricted */
+	struct class_opts class;	/* --class DIR and its options */
 };
+
+/* Refuse options that --class does not go with, or that need it. */
+static void
+main_check_class(const struct opts *opts, const struct main_args *a)
+{
+	if (a->class.dir == NULL) {
+		if (a->class.csv || a->class.watch)
+			main_usage_error("--csv and --watch need --class DIR");
+		return;
+	}
+	if (a->nsrc > 0 || a->repl || a->list || opts->check ||
+	    opts->resume || opts->record != NULL)
+		main_usage_error("--class goes only with --lesson, --csv, "
+		    "--watch, --ascii and --mono");
+	if (a->class.csv && a->class.watch)
+		main_usage_error("--csv and --watch cannot be used together");
+}
 
 /* Parse the command line; --help, --version and usage errors exit. */
 static void
@@ -238,18 +267,7 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 			opts->resume = 1;
 			break;
 		case OPT_RESTRICTED:
-			if (optarg != NULL && strcmp(optarg, "strict") != 0)
-				main_usage_error("--restricted takes no value "
-				    "but strict");
-			c = optarg != NULL ? RESTRICT_STRICT : RESTRICT_LAB;
-			if (c > a->restricted)
-				a->restricted = c;
-			break;
-		case OPT_REPLAY:
-			a->src[a->nsrc].file = 1;
-			a->src[a->nsrc].arg = optarg;
-			a->nsrc++;
-			a->restricted = RESTRICT_REPLAY;
+			a->restricted = 1;
 			break;
 		case OPT_RECORD:
 			opts->record = optarg;
@@ -259,6 +277,18 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 			break;
 		case OPT_MONO:
 			opts->mono = 1;
+			break;
+		case OPT_HANDIN_DIR:
+			opts->handin = optarg;
+			break;
+		case OPT_CLASS:
+			a->class.dir = optarg;
+			break;
+		case OPT_CSV:
+			a->class.csv = 1;
+			break;
+		case OPT_WATCH:
+			a->class.watch = 1;
 			break;
 		case 'h':
 			fputs(main_usage_text, stdout);
@@ -279,8 +309,15 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 		main_usage_error("--check needs --lesson NAME");
 	if (a->repl && a->nsrc > 0)
 		main_usage_error("--repl cannot be used with -c or -f");
+	main_check_class(opts, a);
 	if ((env = getenv("NO_COLOR")) != NULL && *env != '\0')
 		opts->mono = 1;
+	if (opts->handin == NULL && (env = getenv("STEERLAB_HANDIN")) != NULL &&
+	    *env != '\0')
+		opts->handin = env;
+	a->class.lesson = opts->lesson;
+	a->class.ascii = opts->ascii;
+	a->class.mono = opts->mono;
 	opts->batch = a->nsrc > 0 || (!a->repl && !isatty(STDIN_FILENO));
 }
 
@@ -337,26 +374,6 @@ main_face(struct session *s, const struct main_args *a, struct out *o,
 	return (repl_run(s, o));
 }
 
-/*
- * Open /dev/null on a standard descriptor that is missing, so that no
- * file opened later (a transcript) takes its number and its output.  It
- * is opened against its use, as gnulib's stdopen does, so that output
- * to a closed stdout still fails (EBADF) and is reported.
- */
-static void
-main_std_fds(void)
-{
-	int fd;
-
-	for (fd = STDIN_FILENO; fd <= STDERR_FILENO; fd++) {
-		if (fcntl(fd, F_GETFD) != -1 || errno != EBADF)
-			continue;
-		if (open("/dev/null", fd == STDIN_FILENO ? O_WRONLY :
-		    O_RDONLY) != fd)
-			_exit(EXIT_USAGE);
-	}
-}
-
 /* Parse the options, set up the session, and run the chosen face. */
 int
 main(int argc, char **argv)
@@ -368,19 +385,19 @@ main(int argc, char **argv)
 	struct batch_state st = { 0, 0, 0 };
 	int rv;
 
-	main_std_fds();
-	atexit(out_stdout_close);
 	setlocale(LC_CTYPE, "");
+	handin_set_start();
 	main_parse(argc, argv, &opts, &a);
 
 	session_init(&s);
 	s.opts = opts;
 	st.stop = opts.exit_on_error;
-	s.restricted = a.restricted > policy_env_restricted() ? a.restricted :
-	    policy_env_restricted();
+	s.restricted = a.restricted || policy_env_restricted();
 	out_stdout(&o, opts.ascii);
 
-	if (a.list)
+	if (a.class.dir != NULL)
+		rv = class_main(&a.class, &o);
+	else if (a.list)
 		rv = lesson_list_main(&s, &o);
 	else if (opts.lesson != NULL && opts.check)
 		rv = lesson_check_main(&s, opts.lesson, &o);
@@ -389,5 +406,5 @@ main(int argc, char **argv)
 		rv = main_face(&s, &a, &o, &st);
 	}
 	free(a.src);
-	return (rv == 0 && record_failed() ? 1 : rv);
+	return (rv);
 }

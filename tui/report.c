@@ -242,36 +242,31 @@ rep_step_state(struct buf *b, int i, const struct progress_step *st)
 		buf_printf(b, " (%s)", st->results);
 }
 
-/* The lesson progress. */
+/* The lesson progress p, or why it could not be read. */
 static void
-rep_progress(struct buf *b, const struct session *s)
+rep_progress(struct buf *b, const struct progress *p, const char *problem)
 {
-	struct progress p;
 	struct progress_sum sum;
 	const struct progress_lesson *l;
 	const char *r;
-	char *problem;
 	int i, j, first;
 
-	progress_get(s, &p, &problem);
 	buf_printf(b, "## Lesson progress\n\n");
 	if (problem != NULL) {
 		buf_printf(b, "The progress file cannot be read: ");
 		rep_cell(b, problem);
 		buf_printf(b, ".\n\n");
-		free(problem);
 	}
-	if (p.n == 0) {
+	if (p->n == 0) {
 		buf_printf(b, "No lesson has been played yet.\n");
-		progress_free(&p);
 		return;
 	}
 	buf_printf(b, "Per step: done, ran (a task not yet done) or error, "
 	    "and its checks as last played, + passed and - failed.\n\n");
 	buf_printf(b, "| Lesson | Steps done | Checks passed | Checks "
 	    "failed | Steps |\n|---|---:|---:|---:|---|\n");
-	for (i = 0; i < p.n; i++) {
-		l = &p.lesson[i];
+	for (i = 0; i < p->n; i++) {
+		l = &p->lesson[i];
 		memset(&sum, 0, sizeof sum);
 		for (j = 0; j < l->nsteps; j++) {
 			sum.done += l->step[j].state == PROGRESS_DONE;
@@ -291,11 +286,12 @@ rep_progress(struct buf *b, const struct session *s)
 		}
 		buf_printf(b, " |\n");
 	}
-	progress_free(&p);
 }
 
-char *
-report_format(const struct session *s)
+/* The report of s with the lesson progress p (problem: why none). */
+static char *
+rep_format(const struct session *s, const struct progress *p,
+    const char *problem)
 {
 	struct buf b = { NULL, 0, 0 };
 
@@ -304,8 +300,27 @@ report_format(const struct session *s)
 	rep_law(&b, s);
 	rep_readouts(&b, s);
 	rep_step(&b, s);
-	rep_progress(&b, s);
+	rep_progress(&b, p, problem);
 	return (b.p);
+}
+
+char *
+report_format(const struct session *s)
+{
+	struct progress p;
+	char *problem, *text;
+
+	progress_get(s, &p, &problem);
+	text = rep_format(s, &p, problem);
+	free(problem);
+	progress_free(&p);
+	return (text);
+}
+
+char *
+report_format_progress(const struct session *s, const struct progress *p)
+{
+	return (rep_format(s, p, NULL));
 }
 
 int

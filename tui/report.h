@@ -8,10 +8,13 @@
 #ifndef STEERLAB_REPORT_H
 #define STEERLAB_REPORT_H
 
+#include "progress.h"
 #include "session.h"
 
 /* The report of s as Markdown; allocated.  s is not changed. */
 char	*report_format(const struct session *);
+/* The same with the lesson progress p instead of the saved one. */
+char	*report_format_progress(const struct session *, const struct progress *);
 /*
  * Write the report of s to path atomically (mode 0600), refused in
  * restricted mode.  0, or -1 with *cause allocated.

@@ -22,7 +22,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "out.h"
 #include "signals.h"
 #include "statefile.h"
 #include "util.h"
@@ -189,13 +188,12 @@ int
 signals_flush_stdout(const struct session *s)
 {
 	struct pollfd pfd;
-	int gone, err;
+	int gone;
 
 	signals_check(s);
-	err = fflush(stdout) == EOF ? errno : 0;
-	if (err == 0 && !ferror(stdout))
+	if (fflush(stdout) != EOF && !ferror(stdout))
 		return (0);
-	gone = err == EPIPE;
+	gone = errno == EPIPE;
 	if (!gone) {
 		/* An earlier error may have lost errno: ask the pipe. */
 		pfd.fd = STDOUT_FILENO;
@@ -203,9 +201,7 @@ signals_flush_stdout(const struct session *s)
 		pfd.revents = 0;
 		gone = poll(&pfd, 1, 0) == 1 && (pfd.revents & POLLERR) != 0;
 	}
-	if (!gone) {
-		out_stdout_failed(err);
+	if (!gone)
 		return (-1);
-	}
 	signals_finish(s, SIGPIPE, "output closed");
 }

@@ -22,7 +22,6 @@
 #include <readline/history.h>
 
 #include "tui/complete.h"
-#include "tui/repl.h"
 #include "tui/util.h"
 #include "cmdline.h"
 
@@ -135,7 +134,7 @@ cl_complete(const char *text, int start, int end)
 
 /* Set readline up once to live inside curses. */
 static void
-cl_init(const struct scr *scr)
+cl_init(void)
 {
 	if (cl_inited)
 		return;
@@ -156,14 +155,13 @@ cl_init(const struct scr *scr)
 	rl_variable_bind("bell-style", "none");
 	rl_variable_bind("enable-bracketed-paste", "off");
 	rl_variable_bind("horizontal-scroll-mode", "on");
-	repl_readline_restrict(scr->s);
 }
 
 void
 cmdline_open(struct scr *scr, const char *prompt, const char *prefill,
     cmdline_done_fn done, void *arg)
 {
-	cl_init(scr);
+	cl_init();
 	if (cl_on)
 		rl_callback_handler_remove();
 	cl_scr = scr;

@@ -295,7 +295,9 @@ scr_terminated(struct scr *scr, int sig)
 	char *cause = NULL;
 	int saved;
 
-	saved = statefile_save_resume(scr->s, &cause) == 0;
+	saved = 0;
+	if (!scr->s->restricted)
+		saved = statefile_save_resume(scr->s, &cause) == 0;
 	crt_done();
 	if (sig != SIGHUP) {
 		if (saved)

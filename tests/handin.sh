@@ -1,0 +1,242 @@
+#!/bin/sh
+# handin.sh -- the hand-in box and the instructor's view: handin writes a
+# new file only into a safe box and refuses everything else with the
+# reason; steerlab --class reads only regular files whose record names
+# their owner.  As root, two unprivileged users each finish lesson 00 and
+# hand it in under --restricted, cannot read each other's file, and a
+# link one plants under the other's next name is refused.
+
+. "${srcdir:-.}/tests/lib.sh"
+
+cd "$T" || exit 1
+me=$(id -un)
+
+# play: the input that finishes lesson 00 and hands it in.
+play='lesson 00
+lesson next
+lesson next
+lesson solve
+lesson next
+handin 00'
+
+# stamps N: the UTC stamps of this second and the N after it.
+stamps() {
+	now=$(date -u +%s)
+	i=0
+	while [ "$i" -le "$1" ]; do
+		date -u -d "@$((now + i))" +%Y%m%d-%H%M%S
+		i=$((i + 1))
+	done
+}
+
+# refused NAME DIR TEXT: handin into DIR fails with TEXT, writes nothing.
+refused() {
+	before=$(ls -A "$2" 2>/dev/null | sort)
+	runin "$play" --lesson-dir "$LESSONDIR" --handin-dir "$2"
+	after=$(ls -A "$2" 2>/dev/null | sort)
+	if [ "$rc" -eq 1 ] && has_err "$3" && [ "$before" = "$after" ]; then
+		ok 0 "$1"
+	else
+		ok 1 "$1"
+		diag "rc=$rc" "stderr: $err" "before: $before" "after: $after"
+	fi
+}
+
+# ------------------------------------------------------ refusals, any user
+run -c 'handin'
+[ "$rc" -eq 1 ] && has_err 'no hand-in box: the administrator names one' &&
+    has_err 'STEERLAB_HANDIN=DIR or --handin-dir DIR'
+ok $? 'no box: refused, saying how one is named'
+refused 'a missing box is refused' "$T/nobox" 'does not exist'
+: >"$T/plain"
+refused 'a box that is a file is refused' "$T/plain" 'is not a directory'
+mkdir -m 1733 "$T/real"
+ln -s "$T/real" "$T/link"
+refused 'a box that is a symbolic link is refused' "$T/link" \
+    'is a symbolic link'
+mkdir "$T/open"
+chmod 0777 "$T/open"
+refused 'a box writable by others without the sticky bit is refused' \
+    "$T/open" 'writable by others without the sticky bit'
+chmod 0770 "$T/open"
+refused 'a box writable by its group without the sticky bit is refused' \
+    "$T/open" 'writable by its group without the sticky bit'
+
+box=$T/box
+mkdir "$box"
+chmod 1733 "$box"
+runin "$play" --lesson-dir "$LESSONDIR" --handin-dir "$box"
+f=$(ls "$box")
+[ "$rc" -eq 0 ] && has "handed in as $f" &&
+    printf '%s\n' "$f" | grep -qE "^$me-00-lessons-[0-9]{8}-[0-9]{6}\.md\$"
+ok $? 'handin 00 writes USER-LESSON-YYYYMMDD-HHMMSS.md'
+[ "$(stat -c %a "$box/$f")" = 600 ]
+ok $? 'in a box without set-group-ID the file is mode 0600'
+grep -q '^# Lab report' "$box/$f" && grep -q '^```steerlab-handin$' "$box/$f" &&
+    grep -q "^user $me\$" "$box/$f" && grep -q '^step 00-lessons 4 done' "$box/$f"
+ok $? 'the file holds the report and the record, with the user and steps'
+tick
+STEERLAB_HANDIN=$box runin "$play" --restricted --lesson-dir "$LESSONDIR"
+[ "$rc" -eq 0 ] && [ "$(ls "$box" | wc -l)" -eq 2 ] && has 'handed in as'
+ok $? 'STEERLAB_HANDIN names the box; restricted mode hands in'
+runin "save $T/saved.state" --restricted --handin-dir "$box"
+[ "$rc" -eq 1 ] && has_err 'restricted mode' && [ ! -e "$T/saved.state" ]
+ok $? 'restricted mode still refuses other writes'
+
+# A file planted under each of the next names: refused, nothing written.
+for s in $(stamps 8); do
+	echo planted >"$box/$me-00-lessons-$s.md"
+done
+refused 'a name that exists is refused' "$box" \
+    'already exists in the hand-in box'
+run --handin-dir "$box" -c 'handin 99'
+[ "$rc" -eq 1 ] && has_err 'lesson "99" has not been played'
+ok $? 'handin of a lesson not played is refused'
+
+# --------------------------------------------------- the view, any user
+for s in $(stamps 8); do
+	rm -f "$box/$me-00-lessons-$s.md"
+done
+cls=$T/class
+mkdir "$cls"
+cp "$box/$f" "$cls/"
+ln -s "$box/$f" "$cls/link.md"
+head -c 1100000 /dev/zero | tr '\0' x >"$cls/big.md"
+echo 'just some notes' >"$cls/notes.md"
+sed "s/^user $me\$/user someone-else/" "$box/$f" >"$cls/forged.md"
+mkfifo "$cls/fifo"
+run --class "$cls"
+[ "$rc" -eq 0 ] && has '1 student, 1 file read, 5 skipped' &&
+    printf '%s\n' "$out" | grep -qE "^$me +4/4 1/1 +[0-9-]+ [0-9:]+ \\(1 file\\)\$"
+ok $? '--class: one row with steps done and checks passed'
+has 'link.md: a symbolic link, not followed' &&
+    has 'big.md: too large' && has 'notes.md: no hand-in record' &&
+    has "forged.md: the record names user someone-else, but the file belongs to $me" &&
+    has 'fifo: not a regular file'
+ok $? '--class: links, large, malformed, forged and special files skipped'
+run --class "$cls" --csv
+[ "$rc" -eq 0 ] && printf '%s\n' "$out" | sed -n 1p |
+    grep -qx 'student,last_handin,files,00-lessons steps done,00-lessons steps,00-lessons checks passed,00-lessons checks' &&
+    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,4,4,1,1\$" &&
+    has_err 'skipped link.md'
+ok $? '--csv: a header and a row per student; skips on stderr'
+run --class "$cls" --lesson 00-lessons
+[ "$rc" -eq 0 ] && has 'lesson 00-lessons: handed in by 1 student' &&
+    printf '%s\n' "$out" | grep -qE "^$me +4 of 4 +1 of 1 +4 .* dddd\$" &&
+    printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0  1 of 1$'
+ok $? '--lesson: each student and each step'
+run --class "$cls" --lesson 07
+[ "$rc" -eq 1 ] && has_err 'no hand-in holds lesson 07'
+ok $? '--lesson of a lesson no one handed in'
+run --class "$T/nobox"
+[ "$rc" -eq 1 ] && has_err "$T/nobox"
+ok $? '--class of a missing directory'
+run --csv
+[ "$rc" -eq 2 ] && has_err '--csv and --watch need --class DIR'
+ok $? '--csv without --class is a usage error'
+run --class "$cls" -c 'show u'
+[ "$rc" -eq 2 ]
+ok $? '--class with -c is a usage error'
+run -c 'help handin'
+[ "$rc" -eq 0 ] && has 'handin [LESSON]'
+ok $? 'help handin'
+
+# ------------------------------------------- two students on one server
+if [ "$(id -u)" -ne 0 ] || ! command -v useradd >/dev/null 2>&1 ||
+    ! command -v setpriv >/dev/null 2>&1; then
+	echo "ok $((TAP_N + 1)) - two students # SKIP needs root, useradd, setpriv"
+	TAP_N=$((TAP_N + 1))
+	tap_done
+	exit
+fi
+
+ua=slh$$a
+ub=slh$$b
+staff=slh$$g
+U=$(mktemp -d /tmp/steerlab-handin.XXXXXX)
+chmod 755 "$U"
+cleanup() {
+	userdel "$ua" 2>/dev/null
+	userdel "$ub" 2>/dev/null
+	groupdel "$staff" 2>/dev/null
+	rm -rf "$U" "$T"
+}
+trap cleanup EXIT
+groupadd "$staff" &&
+    useradd -N -M -d "$U/$ua" -s /bin/sh "$ua" &&
+    useradd -N -M -d "$U/$ub" -s /bin/sh "$ub"
+check 'setup: two users and a staff group' [ $? -eq 0 ]
+for u in "$ua" "$ub"; do
+	mkdir -p "$U/$u"
+	chown "$u" "$U/$u"
+	chmod 700 "$U/$u"
+done
+lab=$U/box
+mkdir "$lab"
+chgrp "$staff" "$lab"
+chmod 3733 "$lab"
+
+# as USER CMD...: run CMD as USER, with a clean environment of their own.
+as() {
+	u=$1
+	shift
+	setpriv --reuid="$u" --regid="$(id -g "$u")" --init-groups \
+	    env -i PATH=/usr/bin:/bin HOME="$U/$u" LC_ALL=C.UTF-8 USER=root \
+	    LOGNAME=root "$@"
+}
+
+for u in "$ua" "$ub"; do
+	printf '%s\n' "$play" | as "$u" "$STEERLAB" --restricted \
+	    --lesson-dir "$LESSONDIR" --handin-dir "$lab" >"$T/$u.out" 2>&1
+	check "$u finishes lesson 00 and hands it in under --restricted" \
+	    grep -q "handed in as $u-00-lessons-" "$T/$u.out"
+done
+fa=$(ls "$lab" | grep "^$ua-")
+fb=$(ls "$lab" | grep "^$ub-")
+[ "$(stat -c '%a %U %G' "$lab/$fa")" = "640 $ua $staff" ] &&
+    [ "$(stat -c '%a %U %G' "$lab/$fb")" = "640 $ub $staff" ]
+ok $? 'in a set-group-ID box the files are 0640, of the box group'
+grep -q "^user $ua\$" "$lab/$fa"
+ok $? 'the user comes from the password database, not USER or LOGNAME'
+! as "$ub" cat "$lab/$fa" >/dev/null 2>&1 &&
+    ! as "$ua" cat "$lab/$fb" >/dev/null 2>&1
+ok $? 'neither student can read the other one'"'"'s hand-in'
+! as "$ua" ls "$lab" >/dev/null 2>&1
+ok $? 'a student cannot list the box'
+
+# The other student plants links under a's next names.
+echo 'my own file' >"$U/$ua/notes"
+chown "$ua" "$U/$ua/notes"
+tick
+as "$ub" sh -c 'for s in $3; do ln -s "$1" "$2-$s.md"; done' sh \
+    "$U/$ua/notes" "$lab/$ua-00-lessons" "$(stamps 30)"
+nlinks=$(find "$lab" -type l | wc -l)
+check 'setup: the other student planted links' [ "$nlinks" -ge 30 ]
+printf '%s\n' "$play" | as "$ua" "$STEERLAB" --restricted \
+    --lesson-dir "$LESSONDIR" --handin-dir "$lab" >"$T/a2.out" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] && grep -q 'already exists in the hand-in box' "$T/a2.out" &&
+    [ "$(cat "$U/$ua/notes")" = 'my own file' ] &&
+    [ "$(ls "$lab" | grep -c "^$ua-")" -eq $((nlinks + 1)) ]
+ok $? 'a link planted under the next name is refused and not followed'
+
+run --class "$lab"
+[ "$rc" -eq 0 ] && has "2 students, 2 files read, $nlinks skipped" &&
+    printf '%s\n' "$out" | grep -qE "^$ua +4/4 1/1 " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +4/4 1/1 " &&
+    [ "$(printf '%s\n' "$out" | grep -c 'a symbolic link, not followed')" -eq "$nlinks" ]
+ok $? '--class: both students with their counts, the links skipped'
+run --class "$lab" --csv
+[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,4,4,1,1\$")" -eq 2 ]
+ok $? '--csv: both rows'
+
+# A box of mode 1733 (no group): the file is 0600.
+lab2=$U/box2
+mkdir "$lab2"
+chmod 1733 "$lab2"
+printf '%s\n' "$play" | as "$ua" "$STEERLAB" --restricted \
+    --lesson-dir "$LESSONDIR" --handin-dir "$lab2" >/dev/null 2>&1
+[ "$(stat -c %a "$lab2"/* 2>/dev/null)" = 600 ]
+ok $? 'in a 1733 box the file is 0600'
+
+tap_done

@@ -1,0 +1,646 @@
+/*
+ * class.c -- the instructor's view of a hand-in box.
+ *
+ * The box is read in one pass: each entry is looked at with lstat-like
+ * fstatat() (no link followed), opened with O_NOFOLLOW|O_NONBLOCK and
+ * checked again through the descriptor, read up to HANDIN_MAX bytes and
+ * parsed by handin_parse().  A student's row takes, for each lesson, the
+ * latest hand-in that holds it.
+ */
+
+#include "config.h"
+
+#include <sys/stat.h>
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <pwd.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "class.h"
+#include "crt.h"
+#include "handin.h"
+#include "util.h"
+
+#define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */
+
+/* A file that was not read, and why. */
+struct class_skip {
+	char	*file;
+	char	*why;
+};
+
+/* What one student's latest hand-in of one lesson says. */
+struct class_cell {
+	const struct progress_lesson	*pl;	/* NULL: not handed in */
+	long long			 written;
+	int				 done;		/* steps done */
+	int				 passed, checks;	/* checks */
+};
+
+struct class_student {
+	const char		*user;
+	long long		 last;		/* latest hand-in */
+	int			 nfiles;
+	struct class_cell	*cell;		/* one per lesson */
+};
+
+struct class {
+	int			 nfile;
+	struct handin		*file;
+	int			 nskip;
+	struct class_skip	*skip;
+	int			 nlesson;
+	const char		**lesson;	/* sorted */
+	int			 nstudent;
+	struct class_student	*student;	/* sorted by user */
+};
+
+/* Note a skipped file. */
+static void
+class_skipped(struct class *c, const char *file, char *why)
+{
+	c->skip = xrealloc(c->skip, (size_t)(c->nskip + 1) * sizeof *c->skip);
+	c->skip[c->nskip].file = xstrdup(file);
+	c->skip[c->nskip].why = why;
+	c->nskip++;
+}
+
+/* Read the file at fd (at most HANDIN_MAX bytes); NULL if it is larger. */
+static char *
+class_slurp(int fd, size_t *len, char **why)
+{
+	char *buf = xmalloc(HANDIN_MAX + 1);
+	ssize_t n;
+
+	*len = 0;
+	while (*len <= HANDIN_MAX) {
+		n = read(fd, buf + *len, HANDIN_MAX + 1 - *len);
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0) {
+			xasprintf(why, "cannot be read: %s", strerror(errno));
+			free(buf);
+			return (NULL);
+		}
+		if (n == 0)
+			return (buf);
+		*len += (size_t)n;
+	}
+	xasprintf(why, "too large: over %d bytes", HANDIN_MAX);
+	free(buf);
+	return (NULL);
+}
+
+/* Read one entry of the box into c, or note why it was skipped. */
+static void
+class_take(struct class *c, int dfd, const char *file)
+{
+	struct stat sb, fsb;
+	struct passwd *pw;
+	struct handin h;
+	size_t len;
+	char *buf, *why = NULL;
+	int fd;
+
+	if (fstatat(dfd, file, &sb, AT_SYMLINK_NOFOLLOW) != 0) {
+		xasprintf(&why, "%s", strerror(errno));
+		class_skipped(c, file, why);
+		return;
+	}
+	if (S_ISLNK(sb.st_mode) || !S_ISREG(sb.st_mode)) {
+		class_skipped(c, file, xstrdup(S_ISLNK(sb.st_mode) ?
+		    "a symbolic link, not followed" : "not a regular file"));
+		return;
+	}
+	if (sb.st_size > HANDIN_MAX) {
+		xasprintf(&why, "too large: %lld bytes, over %d",
+		    (long long)sb.st_size, HANDIN_MAX);
+		class_skipped(c, file, why);
+		return;
+	}
+	fd = openat(dfd, file, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+	if (fd == -1) {
+		xasprintf(&why, "cannot be opened: %s", strerror(errno));
+		class_skipped(c, file, why);
+		return;
+	}
+	if (fstat(fd, &fsb) != 0 || !S_ISREG(fsb.st_mode) ||
+	    fsb.st_ino != sb.st_ino || fsb.st_dev != sb.st_dev) {
+		close(fd);
+		class_skipped(c, file, xstrdup("changed while it was read"));
+		return;
+	}
+	buf = class_slurp(fd, &len, &why);
+	close(fd);
+	if (buf == NULL) {
+		class_skipped(c, file, why);
+		return;
+	}
+	if (handin_parse(&h, buf, len, &why) != 0) {
+		free(buf);
+		class_skipped(c, file, why);
+		return;
+	}
+	free(buf);
+	pw = getpwuid(fsb.st_uid);
+	if (pw == NULL || strcmp(pw->pw_name, h.user) != 0) {
+		xasprintf(&why, "the record names user %s, but the file belongs "
+		    "to %s", h.user, pw != NULL ? pw->pw_name : "an unknown "
+		    "user");
+		handin_free(&h);
+		class_skipped(c, file, why);
+		return;
+	}
+	c->file = xrealloc(c->file, (size_t)(c->nfile + 1) * sizeof *c->file);
+	c->file[c->nfile++] = h;
+}
+
+/* Order names, and skipped files by name. */
+static int
+class_cmp_names(const void *a, const void *b)
+{
+	return (strcmp(*(const char *const *)a, *(const char *const *)b));
+}
+
+static int
+class_cmp_skips(const void *a, const void *b)
+{
+	return (strcmp(((const struct class_skip *)a)->file,
+	    ((const struct class_skip *)b)->file));
+}
+
+/* The index of name in the sorted list, or -1. */
+static int
+class_index(const char **list, int n, const char *name)
+{
+	const char **p;
+
+	p = bsearch(&name, list, (size_t)n, sizeof *list, class_cmp_names);
+	return (p != NULL ? (int)(p - list) : -1);
+}
+
+/* Add name to list (of *n) unless it is there; keeps it unsorted. */
+static void
+class_add_name(const char ***list, int *n, const char *name)
+{
+	int i;
+
+	for (i = 0; i < *n; i++) {
+		if (strcmp((*list)[i], name) == 0)
+			return;
+	}
+	*list = xrealloc(*list, (size_t)(*n + 1) * sizeof **list);
+	(*list)[(*n)++] = name;
+}
+
+/* The sums of one lesson's progress in a cell. */
+static void
+class_fill(struct class_cell *cell, const struct progress_lesson *pl,
+    long long written)
+{
+	const char *r;
+	int j;
+
+	memset(cell, 0, sizeof *cell);
+	cell->pl = pl;
+	cell->written = written;
+	for (j = 0; j < pl->nsteps; j++) {
+		cell->done += pl->step[j].state == PROGRESS_DONE;
+		for (r = pl->step[j].results; *r != '\0'; r++) {
+			cell->checks++;
+			cell->passed += *r == '+';
+		}
+	}
+}
+
+/* Build the students' rows and the lesson columns from the files read. */
+static void
+class_sum(struct class *c)
+{
+	const char **users = NULL;
+	struct class_student *st;
+	struct class_cell *cell;
+	const struct handin *h;
+	int i, j, k, l;
+
+	for (i = 0; i < c->nfile; i++) {
+		class_add_name(&users, &c->nstudent, c->file[i].user);
+		for (j = 0; j < c->file[i].progress.n; j++)
+			class_add_name(&c->lesson, &c->nlesson,
+			    c->file[i].progress.lesson[j].name);
+	}
+	if (c->nstudent > 0)
+		qsort(users, (size_t)c->nstudent, sizeof *users,
+		    class_cmp_names);
+	if (c->nlesson > 0)
+		qsort(c->lesson, (size_t)c->nlesson, sizeof *c->lesson,
+		    class_cmp_names);
+	if (c->nskip > 0)
+		qsort(c->skip, (size_t)c->nskip, sizeof *c->skip,
+		    class_cmp_skips);
+	c->student = xcalloc((size_t)c->nstudent + 1, sizeof *c->student);
+	for (k = 0; k < c->nstudent; k++) {
+		c->student[k].user = users[k];
+		c->student[k].cell = xcalloc((size_t)c->nlesson + 1,
+		    sizeof *c->student[k].cell);
+	}
+	for (i = 0; i < c->nfile; i++) {
+		h = &c->file[i];
+		st = &c->student[class_index(users, c->nstudent, h->user)];
+		st->nfiles++;
+		if (h->written > st->last)
+			st->last = h->written;
+		for (j = 0; j < h->progress.n; j++) {
+			l = class_index(c->lesson, c->nlesson,
+			    h->progress.lesson[j].name);
+			cell = &st->cell[l];
+			if (cell->pl == NULL || h->written >= cell->written)
+				class_fill(cell, &h->progress.lesson[j],
+				    h->written);
+		}
+	}
+	free(users);
+}
+
+/* Read the box dir into c; 0, or -1 with *cause if it cannot be read. */
+static int
+class_read(const char *dir, struct class *c, char **cause)
+{
+	struct dirent *de;
+	DIR *d;
+	int dfd;
+
+	memset(c, 0, sizeof *c);
+	if ((dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC)) == -1 ||
+	    (d = fdopendir(dfd)) == NULL) {
+		xasprintf(cause, "%s: %s", dir, strerror(errno));
+		if (dfd != -1)
+			close(dfd);
+		return (-1);
+	}
+	while ((de = readdir(d)) != NULL) {
+		if (de->d_name[0] != '.')
+			class_take(c, dfd, de->d_name);
+	}
+	closedir(d);
+	class_sum(c);
+	return (0);
+}
+
+static void
+class_free(struct class *c)
+{
+	int i;
+
+	for (i = 0; i < c->nfile; i++)
+		handin_free(&c->file[i]);
+	for (i = 0; i < c->nskip; i++) {
+		free(c->skip[i].file);
+		free(c->skip[i].why);
+	}
+	for (i = 0; i < c->nstudent; i++)
+		free(c->student[i].cell);
+	free(c->file);
+	free(c->skip);
+	free(c->lesson);
+	free(c->student);
+	memset(c, 0, sizeof *c);
+}
+
+/* A time as local "YYYY-MM-DD HH:MM:SS" into buf. */
+static const char *
+class_when(char *buf, size_t size, long long t)
+{
+	time_t tt = (time_t)t;
+	struct tm tm;
+
+	if (localtime_r(&tt, &tm) == NULL ||
+	    strftime(buf, size, "%Y-%m-%d %H:%M:%S", &tm) == 0)
+		snprintf(buf, size, "%lld", t);
+	return (buf);
+}
+
+/* A cell of the table: "done/steps passed/checks", or "-". */
+static const char *
+class_cell_text(char *buf, size_t size, const struct class_cell *cell)
+{
+	if (cell->pl == NULL)
+		snprintf(buf, size, "-");
+	else
+		snprintf(buf, size, "%d/%d %d/%d", cell->done,
+		    cell->pl->nsteps, cell->passed, cell->checks);
+	return (buf);
+}
+
+/* Print the skipped files with their reasons. */
+static void
+class_skips(const struct class *c, struct out *out)
+{
+	int i;
+
+	if (c->nskip == 0)
+		return;
+	out_printf(out, "\nskipped:\n");
+	for (i = 0; i < c->nskip; i++)
+		out_printf(out, "  %s: %s\n", c->skip[i].file, c->skip[i].why);
+}
+
+/* The table: a row per student, a column per lesson. */
+static void
+class_table(const struct class *c, const char *dir, struct out *out)
+{
+	char cellbuf[64], when[32];
+	int i, k, w, uw = 7, *cw;
+
+	out_printf(out, "hand-ins in %s: %d student%s, %d file%s read, %d "
+	    "skipped\n", dir, c->nstudent, c->nstudent == 1 ? "" : "s",
+	    c->nfile, c->nfile == 1 ? "" : "s", c->nskip);
+	if (c->nstudent == 0) {
+		class_skips(c, out);
+		return;
+	}
+	out_printf(out, "each lesson: steps done/steps, checks passed/checks, "
+	    "from the latest hand-in\n\n");
+	cw = xcalloc((size_t)c->nlesson + 1, sizeof *cw);
+	for (k = 0; k < c->nstudent; k++) {
+		if ((w = (int)strlen(c->student[k].user)) > uw)
+			uw = w;
+	}
+	for (i = 0; i < c->nlesson; i++) {
+		cw[i] = (int)strlen(c->lesson[i]);
+		for (k = 0; k < c->nstudent; k++) {
+			w = (int)strlen(class_cell_text(cellbuf, sizeof cellbuf,
+			    &c->student[k].cell[i]));
+			if (w > cw[i])
+				cw[i] = w;
+		}
+	}
+	out_printf(out, "%-*s", uw, "student");
+	for (i = 0; i < c->nlesson; i++)
+		out_printf(out, "  %-*s", cw[i], c->lesson[i]);
+	out_printf(out, "  last hand-in\n");
+	for (k = 0; k < c->nstudent; k++) {
+		out_printf(out, "%-*s", uw, c->student[k].user);
+		for (i = 0; i < c->nlesson; i++)
+			out_printf(out, "  %-*s", cw[i], class_cell_text(cellbuf,
+			    sizeof cellbuf, &c->student[k].cell[i]));
+		out_printf(out, "  %s (%d file%s)\n", class_when(when,
+		    sizeof when, c->student[k].last), c->student[k].nfiles,
+		    c->student[k].nfiles == 1 ? "" : "s");
+	}
+	free(cw);
+	class_skips(c, out);
+}
+
+/* The table as CSV: a header line, then a line per student. */
+static void
+class_csv(const struct class *c, struct out *out)
+{
+	const struct class_cell *cell;
+	char when[32];
+	int i, k;
+
+	out_printf(out, "student,last_handin,files");
+	for (i = 0; i < c->nlesson; i++)
+		out_printf(out, ",%s steps done,%s steps,%s checks passed,"
+		    "%s checks", c->lesson[i], c->lesson[i], c->lesson[i],
+		    c->lesson[i]);
+	out_printf(out, "\n");
+	for (k = 0; k < c->nstudent; k++) {
+		out_printf(out, "%s,%s,%d", c->student[k].user,
+		    class_when(when, sizeof when, c->student[k].last),
+		    c->student[k].nfiles);
+		for (i = 0; i < c->nlesson; i++) {
+			cell = &c->student[k].cell[i];
+			if (cell->pl == NULL)
+				out_printf(out, ",,,,");
+			else
+				out_printf(out, ",%d,%d,%d,%d", cell->done,
+				    cell->pl->nsteps, cell->passed,
+				    cell->checks);
+		}
+		out_printf(out, "\n");
+	}
+}
+
+/* One character per step of a lesson's progress: d r e or '.'. */
+static void
+class_steps(const struct progress_lesson *pl, struct out *out)
+{
+	static const char marks[] = ".rde";
+	int j;
+
+	for (j = 0; j < pl->nsteps; j++)
+		out_printf(out, "%c", marks[pl->step[j].state]);
+}
+
+/* One lesson in detail: each student's steps, then each step's class. */
+static int
+class_detail(const struct class *c, const char *lesson, struct out *out,
+    char **cause)
+{
+	const struct class_cell *cell;
+	const struct progress_lesson *pl = NULL;
+	char when[32];
+	int i, j, k, n = 0, nsteps = 0, count[4], passed, checks;
+	const char *r;
+
+	if ((i = class_index(c->lesson, c->nlesson, lesson)) < 0) {
+		xasprintf(cause, "no hand-in holds lesson %s", lesson);
+		return (-1);
+	}
+	for (k = 0; k < c->nstudent; k++) {
+		if ((cell = &c->student[k].cell[i])->pl != NULL) {
+			n++;
+			if (cell->pl->nsteps > nsteps)
+				nsteps = cell->pl->nsteps;
+		}
+	}
+	out_printf(out, "lesson %s: handed in by %d student%s\n\n", lesson, n,
+	    n == 1 ? "" : "s");
+	out_printf(out, "%-12s %-10s %-10s %-8s %-19s  steps (d done, r ran, "
+	    "e error)\n", "student", "steps done", "checks", "at step",
+	    "handed in");
+	for (k = 0; k < c->nstudent; k++) {
+		if ((pl = (cell = &c->student[k].cell[i])->pl) == NULL)
+			continue;
+		out_printf(out, "%-12s %4d of %-3d %4d of %-3d %-8d %-19s  ",
+		    c->student[k].user, cell->done, pl->nsteps, cell->passed,
+		    cell->checks, pl->at + 1, class_when(when, sizeof when,
+		    cell->written));
+		class_steps(pl, out);
+		out_printf(out, "\n");
+	}
+	out_printf(out, "\n%-5s %5s %5s %5s %10s  %s\n", "step", "done", "ran",
+	    "error", "not played", "checks passed");
+	for (j = 0; j < nsteps; j++) {
+		memset(count, 0, sizeof count);
+		passed = checks = 0;
+		for (k = 0; k < c->nstudent; k++) {
+			pl = c->student[k].cell[i].pl;
+			if (pl == NULL || j >= pl->nsteps)
+				continue;
+			count[pl->step[j].state]++;
+			for (r = pl->step[j].results; *r != '\0'; r++) {
+				checks++;
+				passed += *r == '+';
+			}
+		}
+		out_printf(out, "%-5d %5d %5d %5d %10d  %d of %d\n", j + 1,
+		    count[PROGRESS_DONE], count[PROGRESS_RAN],
+		    count[PROGRESS_ERROR], count[PROGRESS_NONE], passed, checks);
+	}
+	class_skips(c, out);
+	return (0);
+}
+
+/* --------------------------------------------------------- full screen */
+
+/* Draw the lines of text from row 1 on, from line top; the last line. */
+static int
+class_draw(const char *title, const char *text, int top)
+{
+	const char *p, *nl;
+	char *line;
+	int row = 1, n = 0;
+
+	erase();
+	attrset(crt_attr(CRT_TITLE));
+	move(0, 0);
+	hline(' ', COLS);
+	crt_addstr(stdscr, title, COLS);
+	attrset(crt_attr(CRT_NORMAL));
+	for (p = text; *p != '\0'; p = *nl != '\0' ? nl + 1 : nl, n++) {
+		if ((nl = strchr(p, '\n')) == NULL)
+			nl = p + strlen(p);
+		if (n < top || row >= LINES - 1)
+			continue;
+		line = xstrndup(p, (size_t)(nl - p));
+		move(row++, 0);
+		crt_addstr(stdscr, line, COLS);
+		free(line);
+	}
+	attrset(crt_attr(CRT_STATUS));
+	move(LINES - 1, 0);
+	hline(' ', COLS);
+	crt_addstr(stdscr, "q quit  up/down/PgUp/PgDn scroll  r read again",
+	    COLS);
+	attrset(crt_attr(CRT_NORMAL));
+	wnoutrefresh(stdscr);
+	doupdate();
+	return (n);
+}
+
+/* The table as text, read afresh from the box. */
+static char *
+class_text(const struct class_opts *co)
+{
+	struct class c;
+	struct buf b = { NULL, 0, 0 };
+	struct out o;
+	char *cause = NULL;
+
+	memset(&o, 0, sizeof o);
+	o.write = buf_write;
+	o.ctx = &b;
+	if (class_read(co->dir, &c, &cause) != 0) {
+		buf_printf(&b, "cannot read the box: %s\n", cause);
+		free(cause);
+	} else {
+		if (co->lesson == NULL || class_detail(&c, co->lesson, &o,
+		    &cause) != 0) {
+			if (cause != NULL)
+				buf_printf(&b, "%s\n\n", cause);
+			free(cause);
+			class_table(&c, co->dir, &o);
+		}
+		class_free(&c);
+	}
+	if (b.p == NULL)
+		buf_adds(&b, "");
+	return (b.p);
+}
+
+/* --watch: the table in the full screen, read again every few seconds. */
+static int
+class_watch(const struct class_opts *co)
+{
+	struct crt_opts o = { co->mono, co->ascii };
+	const char *why;
+	char title[256], when[32], *text;
+	int key, top = 0, n, rv;
+
+	if (crt_init(&o, &why) != 0) {
+		fprintf(stderr, "steerlab: --watch: %s\n", why);
+		return (1);
+	}
+	text = class_text(co);
+	for (;;) {
+		snprintf(title, sizeof title, " steerlab class: %s, read at %s",
+		    co->dir, class_when(when, sizeof when,
+		    (long long)time(NULL)) + 11);
+		n = class_draw(title, text, top);
+		rv = crt_wait_ms(CLASS_REFRESH_MS);
+		if (rv < 0 || crt_signal() != 0)
+			break;
+		key = rv > 0 ? crt_getkey() : 'r';
+		if (key == 'q' || key == 'Q' || key == 3)
+			break;
+		if (key == KEY_DOWN || key == 'j')
+			top++;
+		else if (key == KEY_UP || key == 'k')
+			top--;
+		else if (key == KEY_NPAGE || key == ' ')
+			top += LINES - 3;
+		else if (key == KEY_PPAGE)
+			top -= LINES - 3;
+		else if (key == 'r' || key == KEY_RESIZE) {
+			free(text);
+			text = class_text(co);
+		}
+		if (top > n - (LINES - 2))
+			top = n - (LINES - 2);
+		if (top < 0)
+			top = 0;
+	}
+	free(text);
+	crt_done();
+	return (0);
+}
+
+int
+class_main(const struct class_opts *co, struct out *out)
+{
+	struct class c;
+	char *cause = NULL;
+	int i, rv = 0;
+
+	if (co->watch)
+		return (class_watch(co));
+	if (class_read(co->dir, &c, &cause) != 0) {
+		fprintf(stderr, "steerlab: --class: %s\n", cause);
+		free(cause);
+		return (1);
+	}
+	if (co->lesson != NULL) {
+		if (class_detail(&c, co->lesson, out, &cause) != 0) {
+			fprintf(stderr, "steerlab: --class: %s\n", cause);
+			free(cause);
+			rv = 1;
+		}
+	} else if (co->csv) {
+		class_csv(&c, out);
+		for (i = 0; i < c.nskip; i++)
+			fprintf(stderr, "steerlab: --class: skipped %s: %s\n",
+			    c.skip[i].file, c.skip[i].why);
+	} else
+		class_table(&c, co->dir, out);
+	class_free(&c);
+	return (rv);
+}
