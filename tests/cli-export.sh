@@ -56,15 +56,17 @@ rc=$?
 check "export gnuplot with a hostile title and name: exit 0" [ "$rc" -eq 0 ]
 check "export gnuplot: the file has the name given" [ -f "$gpname" ]
 cp "$gpname" evil.gp 2>/dev/null
-# Outside single-quoted strings no quote, backquote, @ or control byte.
-check "gnuplot script: user text only inside single quotes" awk '
+# Outside double-quoted strings no quote, backquote, @ or control byte,
+# and no backquote at all: gnuplot would run it even inside the quotes.
+check "gnuplot script: user text only inside double quotes" awk '
     /^#/ { next }
     /^\$steerlab << EOD$/ { data = 1; next }
     data { if ($0 == "EOD") data = 0; else if ($0 !~ /^[-0-9.eNa ]+$/) exit 1; next }
-    { s = $0; gsub(/'"'"'([^'"'"']|'"'"''"'"')*'"'"'/, "", s)
+    /`/ { exit 1 }
+    { s = $0; gsub(/"([^"\\]|\\.)*"/, "", s)
       if (s ~ /[`"'"'"'@]/) exit 1 }' evil.gp
-check "gnuplot script: the title is kept, quote doubled" \
-    grep -qF "'x\`touch pwned1\`y''z\"q" evil.gp
+check "gnuplot script: the title is kept, backquotes as \\140" \
+    grep -qF '"x\140touch pwned1\140y'"'"'z\"q' evil.gp
 check "gnuplot script: the file name is not in it" sh -c '! grep -q pwned3 evil.gp'
 check "gnuplot script: three plots" [ "$(grep -c '^plot ' evil.gp)" -eq 3 ]
 if command -v gnuplot >/dev/null 2>&1; then
@@ -81,7 +83,18 @@ fi
 run -c "law speed-table 10:0.1 40:0.5; freq; export gnuplot bode.gp"
 check "freq gnuplot: log x axis" grep -q '^set logscale x' bode.gp
 check "freq gnuplot: the table law in a quoted title" \
-    grep -qF "title 'r/df speed-table 10:0.1 40:0.5'" bode.gp
+    grep -qF 'title "r/df speed-table 10:0.1 40:0.5"' bode.gp
+
+# A title that begins with a quote or holds two: gnuplot 5.4 misreads
+# them doubled inside single quotes, so they go in double quotes as typed.
+run -c "step --title \"'it''s' said\"; export gnuplot quote.gp"
+check "gnuplot script: a title of quotes is written as typed" \
+    grep -qF "set title \"'it''s' said\" noenhanced" quote.gp
+if command -v gnuplot >/dev/null 2>&1; then
+	gnuplot -e 'set terminal dumb' quote.gp >gp.out 2>gp.err
+	check "gnuplot loads a title of quotes" [ $? -eq 0 ]
+	check "gnuplot draws the quotes as typed" grep -qF "'it''s' said" gp.out
+fi
 
 # octave: the model of (7) with the current parameters and law.
 run -c 'law zs; set u 30; step r; export octave zs.m'

@@ -169,18 +169,28 @@ has "--- scratch, step 1 of 3" && has "progress: not saved" &&
 ok $? "a progress file that is a symbolic link is refused, the lesson goes on"
 rm -f "$P"
 
-# Restricted mode keeps progress in memory only.
+# Restricted mode keeps the student's progress in the state directory;
+# strict restricted mode keeps it in memory only.
 rm -rf "$XDG_STATE_HOME/steerlab"
 run --restricted $L -c 'lesson scratch; lesson next; lesson stop; lesson'
+[ -f "$XDG_STATE_HOME/steerlab/progress" ] && has "[1/3 steps done"
+ok $? "restricted mode writes the progress"
+run --restricted $L --list-lessons
+[ "$rc" -eq 0 ] && has "[1/3 steps done"
+ok $? "restricted mode reads the progress"
+rm -rf "$XDG_STATE_HOME/steerlab"
+run --restricted=strict $L -c 'lesson scratch; lesson next; lesson stop; lesson'
 [ ! -e "$XDG_STATE_HOME/steerlab" ] && has "[1/3 steps done"
-ok $? "restricted mode writes no progress, but the session still shows it"
+ok $? "strict restricted mode writes no progress, but the session shows it"
 "$STEERLAB" $L -c 'lesson scratch' </dev/null >/dev/null 2>&1
 run $L --list-lessons
 r1=$rc
 has "steps done"
 r2=$?
-run --restricted $L --list-lessons
+STEERLAB_RESTRICTED=strict; export STEERLAB_RESTRICTED
+run $L --list-lessons
+unset STEERLAB_RESTRICTED
 [ "$r1" -eq 0 ] && [ "$r2" -eq 0 ] && [ "$rc" -eq 0 ] && ! has "steps done"
-ok $? "restricted mode reads no progress"
+ok $? "strict restricted mode reads no progress"
 
 tap_done

@@ -1,8 +1,11 @@
 #!/bin/sh
 # restricted.sh -- restricted mode (--restricted, STEERLAB_RESTRICTED):
 # every file write is refused, every read outside the lesson directories
-# is refused, each with a message saying restricted mode refused it; and
-# no mode of steerlab runs a shell or another program.
+# is refused, each with a message saying restricted mode refused it, but
+# the user's own state files (resume, history, progress) are kept, which
+# strict mode (--restricted=strict, STEERLAB_RESTRICTED=strict) refuses
+# too; the files named on the command line are read; and no mode of
+# steerlab runs a shell or another program.
 
 . "${srcdir:-.}/tests/lib.sh"
 
@@ -88,14 +91,26 @@ for v in 0 ''; do
 	check "STEERLAB_RESTRICTED='$v' does not restrict" [ -f free.state ]
 done
 
-# -f reads only from the lesson directories too.
-printf 'show u\n' >outside.cmds
+# The file -f names is the command line's, read wherever it is; the
+# commands in it are restricted.
+printf 'show u\nsave inside.state\nload outside.state\nshow u\n' >outside.cmds
 cp outside.cmds "$lessons/inside.cmds"
-run --restricted --lesson-dir "$lessons" -f outside.cmds
-check "restricted: -f outside the lesson directories refused" \
-    has_err "restricted mode"
+for lvl in "" "=strict"; do
+	run --restricted$lvl --lesson-dir "$lessons" -f outside.cmds
+	check "restricted$lvl: -f outside the lesson directories runs" \
+	    has "u = 25 m/s"
+	check "restricted$lvl: its save and load are refused" sh -c \
+	    '[ "$1" -eq 1 ] && [ ! -e inside.state ] &&
+	    [ "$(grep -c "restricted mode" "$2")" -eq 2 ]' sh "$rc" "$T/err"
+done
 run --restricted --lesson-dir "$lessons" -f "$lessons/inside.cmds"
 check "restricted: -f inside a lesson directory runs" has "u = 25 m/s"
+run --restricted -c 'show u; save inside.state; show u'
+check "restricted: -c runs, its save refused" sh -c \
+    '[ "$1" -eq 1 ] && [ ! -e inside.state ] &&
+    [ "$(grep -c "u = 25" "$2")" -eq 2 ]' sh "$rc" "$T/out"
+run --restricted=kiosk -c 'show u'
+check "--restricted takes only strict" sh -c '[ "$1" -eq 2 ]' sh "$rc"
 
 # Command-line writes: --record and --resume.
 snapshot >"$T/snap.before"
@@ -104,32 +119,50 @@ snapshot >"$T/snap.after"
 check "restricted: --record refused" has_err "restricted mode"
 check "restricted: --record wrote nothing" \
     cmp -s "$T/snap.before" "$T/snap.after"
-"$STEERLAB" -c 'set u 29; save x.state' </dev/null >/dev/null 2>&1
+mkdir -p "$XDG_STATE_HOME/steerlab"
+"$STEERLAB" -c "set u 29; save $XDG_STATE_HOME/steerlab/resume.state" \
+    </dev/null >/dev/null 2>&1
 run --restricted --resume -c 'show u'
-check "restricted: --resume refused" has_err "restricted mode"
+check "restricted: --resume restores the user's own save" has "u = 29 m/s"
+run --restricted=strict --resume -c 'show u'
+check "restricted=strict: --resume refused" has_err "restricted mode (strict)"
+STEERLAB_RESTRICTED=strict; export STEERLAB_RESTRICTED
+run --resume -c 'show u'
+unset STEERLAB_RESTRICTED
+check "STEERLAB_RESTRICTED=strict: --resume refused" \
+    has_err "restricted mode (strict)"
 
-# A hang-up in restricted mode saves nothing.
-rm -rf "$XDG_STATE_HOME/steerlab"
-mkfifo "$T/in"
-STEERLAB_RESTRICTED=1 "$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
-pid=$!
-exec 3>"$T/in"
-echo 'show u' >&3
-deadline=$(($(date +%s) + 20))
-until grep -q 'u = ' "$T/out" 2>/dev/null || [ "$(date +%s)" -ge "$deadline" ]
-do
-	sleep 0.05
-done
-kill -HUP "$pid"
-wait "$pid" 2>/dev/null
-exec 3>&-
-err=$(cat "$T/err")
-check "restricted: hang-up says nothing is saved" has_err "not saved"
-check "restricted: hang-up wrote no resume file" \
+# hangup ENV: a hang-up of a session started with ENV after set u 31.
+hangup() {
+	rm -rf "$XDG_STATE_HOME/steerlab" "$T/in"
+	mkfifo "$T/in"
+	env "$@" "$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
+	pid=$!
+	exec 3>"$T/in"
+	printf 'set u 31\nshow u\n' >&3
+	deadline=$(($(date +%s) + 20))
+	until grep -q 'u = ' "$T/out" 2>/dev/null ||
+	    [ "$(date +%s)" -ge "$deadline" ]; do
+		sleep 0.05
+	done
+	kill -HUP "$pid"
+	wait "$pid" 2>/dev/null
+	exec 3>&-
+	err=$(cat "$T/err")
+}
+# A hang-up in restricted mode saves the session in the state directory,
+# and strict mode saves nothing.
+hangup STEERLAB_RESTRICTED=1
+check "restricted: hang-up saves the session" has_err "session saved"
+run --restricted --resume -c 'show u'
+check "restricted: --resume brings it back" has "u = 31 m/s"
+hangup STEERLAB_RESTRICTED=strict
+check "restricted=strict: hang-up says nothing is saved" has_err "not saved"
+check "restricted=strict: hang-up wrote no resume file" \
     [ ! -e "$XDG_STATE_HOME/steerlab/resume.state" ]
 
-# The REPL keeps a history file, mode 0600, except in restricted mode
-# (checked when tmux is here to give the REPL a terminal).
+# The REPL keeps a history file, mode 0600, except in strict restricted
+# mode (checked when tmux is here to give the REPL a terminal).
 # repl ENV...: type two commands into a REPL run with ENV, then quit.
 repl() {
 	sock=steerlab-restricted-$$
@@ -157,9 +190,14 @@ if command -v tmux >/dev/null 2>&1; then
 	check "REPL: the history file is mode 0600" \
 	    [ "$(stat -c %a "$hist" 2>/dev/null)" = 600 ]
 	repl STEERLAB_RESTRICTED=1
-	check "restricted REPL: no history file" [ -z "$hist" ]
+	check "restricted REPL: keeps a history file" [ -n "$hist" ]
+	check "restricted REPL: the history file is mode 0600" \
+	    [ "$(stat -c %a "$hist" 2>/dev/null)" = 600 ]
+	repl STEERLAB_RESTRICTED=strict
+	check "restricted=strict REPL: no history file" [ -z "$hist" ]
 else
-	for t in "REPL: history" "restricted REPL: no history"; do
+	for t in "REPL: history" "REPL: history mode" "restricted REPL: history" \
+	    "restricted REPL: history mode" "restricted=strict REPL: no history"; do
 		TAP_N=$((TAP_N + 1))
 		echo "ok $TAP_N - $t # SKIP no tmux"
 	done

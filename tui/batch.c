@@ -62,9 +62,26 @@ batch_line(struct session *s, const char *line, const char *name,
 	signals_flush_stdout(s);
 }
 
+/*
+ * The next byte of f; a read that a signal interrupted is handled
+ * (signals_check() ends the program on a hang-up) and tried again.
+ */
+static int
+batch_getc(FILE *f, const struct session *s)
+{
+	int c;
+
+	while ((c = getc(f)) == EOF && ferror(f) && errno == EINTR) {
+		signals_check(s);
+		clearerr(f);
+	}
+	return (c);
+}
+
 /* Read one line, however long, keeping at most CMD_LINE_MAX + 1 bytes. */
 int
-batch_read_line(FILE *f, char **line, size_t *len, int *nul)
+batch_read_line(const struct session *s, FILE *f, char **line, size_t *len,
+    int *nul)
 {
 	size_t n = 0, size = 128;
 	char *buf;
@@ -72,7 +89,7 @@ batch_read_line(FILE *f, char **line, size_t *len, int *nul)
 
 	*nul = 0;
 	buf = xmalloc(size);
-	while ((c = getc(f)) != EOF && c != '\n') {
+	while ((c = batch_getc(f, s)) != EOF && c != '\n') {
 		if (c == '\0')
 			*nul = 1;
 		if (n < CMD_LINE_MAX + 1) {
@@ -106,9 +123,14 @@ batch_file(struct session *s, FILE *f, const char *name, struct out *o,
 	long lineno = 0;
 	int nul;
 
-	while (!st->quit && batch_read_line(f, &line, &len, &nul) == 0) {
+	while (!st->quit && batch_read_line(s, f, &line, &len, &nul) == 0) {
 		signals_check(s);
 		lineno++;
+		/* A UTF-8 byte order mark, as some editors write, is no text. */
+		if (lineno == 1 && strncmp(line, "\xef\xbb\xbf", 3) == 0) {
+			memmove(line, line + 3, strlen(line + 3) + 1);
+			len -= 3;
+		}
 		if (len > CMD_LINE_MAX || nul) {
 			if (nul)
 				xasprintf(&msg, "NUL byte in the line");

@@ -38,9 +38,12 @@ int	batch_file(struct session *, FILE *f, const char *name, struct out *,
  * Read one line of f into an allocated *line (without the newline or a
  * trailing CR); *len is the full length read.  A line longer than
  * CMD_LINE_MAX is read to its end but *line holds only the start, and a
- * NUL byte sets *nul.  Returns 0, or -1 at the end of f.
+ * NUL byte sets *nul.  Returns 0, or -1 at the end of f (ferror(f) tells
+ * a read error).  A read interrupted by a signal goes on after
+ * signals_check(s).
  */
-int	batch_read_line(FILE *f, char **line, size_t *len, int *nul);
+int	batch_read_line(const struct session *s, FILE *f, char **line,
+	    size_t *len, int *nul);
 /* Print a located error on stderr, after flushing stdout. */
 void	batch_error(const char *name, long lineno, const char *msg);
 

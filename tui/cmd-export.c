@@ -6,9 +6,11 @@
  *
  * Every file goes through statefile_write_atomic() after the restricted
  * mode check.  Text that a person could have typed (a --title) reaches
- * the scripts only inside single-quoted strings, with quotes doubled and
- * control characters replaced: gnuplot expands neither backquotes nor
- * macros there, and Octave has no escapes in them.
+ * the scripts only inside quoted strings, control characters replaced.
+ * Octave's are single-quoted, quotes doubled: it has no escapes there.
+ * gnuplot's are double-quoted, since gnuplot 5.4 misreads a doubled
+ * quote at the start of a single-quoted string; there a backquote, which
+ * would run a shell command, is written as \140, and " and \ escaped.
  */
 
 #include "config.h"
@@ -43,7 +45,27 @@ const struct cmd_entry cmd_export_entry = {
 	.words = "csv gnuplot octave"
 };
 
-/* Append text as a single-quoted gnuplot or Octave string. */
+/* Append text as a double-quoted gnuplot string, read back as it was. */
+static void
+export_gnuplot_quote(struct buf *b, const char *s)
+{
+	const unsigned char *p;
+
+	buf_printf(b, "\"");
+	for (p = (const unsigned char *)s; *p != '\0'; p++) {
+		if (*p == '"' || *p == '\\')
+			buf_printf(b, "\\%c", *p);
+		else if (*p == '`')
+			buf_printf(b, "\\140");
+		else if (*p < 0x20 || *p == 0x7f)
+			buf_printf(b, "?");
+		else
+			buf_printf(b, "%c", *p);
+	}
+	buf_printf(b, "\"");
+}
+
+/* Append text as a single-quoted Octave string. */
 static void
 export_quote(struct buf *b, const char *s)
 {
@@ -148,24 +170,24 @@ export_gnuplot(struct buf *b, const struct dataset *ds)
 		buf_printf(b, "set multiplot layout %d,1 title ", ds->npanel);
 	else
 		buf_printf(b, "set title ");
-	export_quote(b, ds->title);
+	export_gnuplot_quote(b, ds->title);
 	buf_printf(b, " noenhanced\n");
 	snprintf(text, sizeof text, "%s [%s]", xc->name, xc->unit);
 	buf_printf(b, "set xlabel ");
-	export_quote(b, text);
+	export_gnuplot_quote(b, text);
 	buf_printf(b, " noenhanced\n");
 	for (p = 0; p < ds->npanel; p++) {
 		const struct dataset_panel *pp = &ds->panel[p];
 
 		buf_printf(b, "%sset logscale x\n", pp->xlog ? "" : "un");
 		buf_printf(b, "set ylabel ");
-		export_quote(b, pp->ylabel);
+		export_gnuplot_quote(b, pp->ylabel);
 		buf_printf(b, " noenhanced\nplot ");
 		for (k = 0; k < pp->ny; k++) {
 			buf_printf(b, "%s$steerlab using %zu:%zu with lines "
 			    "title ", k > 0 ? ", \\\n     " : "",
 			    ds->xcol + 1, pp->y[k] + 1);
-			export_quote(b, ds->col[pp->y[k]].label);
+			export_gnuplot_quote(b, ds->col[pp->y[k]].label);
 			buf_printf(b, " noenhanced");
 		}
 		buf_printf(b, "\n");

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <locale.h>
 #include <stdio.h>
@@ -55,7 +56,10 @@ static const char *main_usage_text =
 "      --list-lessons     list the lessons and exit\n"
 "      --lesson-dir=DIR   look for lessons in DIR as well (repeatable)\n"
 "      --resume           restore the state saved when a session was cut off\n"
-"      --restricted       write no files, read only lessons\n"
+"      --restricted[=strict]  write and read no files but lessons and the\n"
+"                         user's own state (strict: not even that)\n"
+"      --replay=FILE      play a transcript or command file as --restricted\n"
+"                         =strict does, writing no files\n"
 "      --handin-dir=DIR   the hand-in box for the handin command\n"
 "      --class=DIR        show the class's hand-ins in DIR and exit\n"
 "      --csv              with --class: as comma-separated values\n"
@@ -79,6 +83,7 @@ enum {
 	OPT_LESSON_DIR,
 	OPT_RESUME,
 	OPT_RESTRICTED,
+	OPT_REPLAY,
 	OPT_RECORD,
 	OPT_ASCII,
 	OPT_MONO,
@@ -98,7 +103,8 @@ static const struct option main_options[] = {
 	{ "list-lessons",	no_argument,		NULL, OPT_LIST_LESSONS },
 	{ "lesson-dir",		required_argument,	NULL, OPT_LESSON_DIR },
 	{ "resume",		no_argument,		NULL, OPT_RESUME },
-	{ "restricted",		no_argument,		NULL, OPT_RESTRICTED },
+	{ "restricted",		optional_argument,	NULL, OPT_RESTRICTED },
+	{ "replay",		required_argument,	NULL, OPT_REPLAY },
 	{ "record",		required_argument,	NULL, OPT_RECORD },
 	{ "ascii",		no_argument,		NULL, OPT_ASCII },
 	{ "mono",		no_argument,		NULL, OPT_MONO },
@@ -121,20 +127,18 @@ main_usage_error(const char *msg)
 	exit(EXIT_USAGE);
 }
 
-/* Open a -f file, refusing what is not a readable regular file. */
+/*
+ * Open a -f or --replay file, refusing what is not a readable regular
+ * file.  Restricted mode reads it: the command line is not the session's.
+ */
 static FILE *
-main_open(const struct session *s, const char *path)
+main_open(const char *path)
 {
 	struct stat sb;
 	FILE *f;
 	char *cause = NULL;
 	int fd;
 
-	if (policy_check_read(s, path, &cause) != 0) {
-		fprintf(stderr, "steerlab: %s\n", cause);
-		free(cause);
-		return (NULL);
-	}
 	if ((fd = statefile_open_read(path, &sb, &cause)) == -1) {
 		fprintf(stderr, "steerlab: %s\n", cause);
 		free(cause);
@@ -167,7 +171,7 @@ main_batch(struct session *s, struct source *src, int nsrc, struct out *o,
 			batch_file(s, stdin, "<stdin>", o, st);
 			continue;
 		}
-		if ((f = main_open(s, src[i].arg)) == NULL) {
+		if ((f = main_open(src[i].arg)) == NULL) {
 			st->failed = 1;
 			if (st->stop)
 				break;
@@ -205,7 +209,7 @@ struct main_args {
 	int		 nsrc;
 	int		 repl;		/* --repl */
 	int		 list;		/* --list-lessons */
-	int		 restricted;	/* --restricted */
+	int		 restricted;	/* RESTRICT_*: --restricted[=strict], --replay */
 	struct class_opts class;	/* --class DIR and its options */
 };
 
@@ -267,7 +271,18 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 			opts->resume = 1;
 			break;
 		case OPT_RESTRICTED:
-			a->restricted = 1;
+			if (optarg != NULL && strcmp(optarg, "strict") != 0)
+				main_usage_error("--restricted takes no value "
+				    "but strict");
+			c = optarg != NULL ? RESTRICT_STRICT : RESTRICT_LAB;
+			if (c > a->restricted)
+				a->restricted = c;
+			break;
+		case OPT_REPLAY:
+			a->src[a->nsrc].file = 1;
+			a->src[a->nsrc].arg = optarg;
+			a->nsrc++;
+			a->restricted = RESTRICT_REPLAY;
 			break;
 		case OPT_RECORD:
 			opts->record = optarg;
@@ -374,6 +389,26 @@ main_face(struct session *s, const struct main_args *a, struct out *o,
 	return (repl_run(s, o));
 }
 
+/*
+ * Open /dev/null on a standard descriptor that is missing, so that no
+ * file opened later (a transcript) takes its number and its output.  It
+ * is opened against its use, as gnulib's stdopen does, so that output
+ * to a closed stdout still fails (EBADF) and is reported.
+ */
+static void
+main_std_fds(void)
+{
+	int fd;
+
+	for (fd = STDIN_FILENO; fd <= STDERR_FILENO; fd++) {
+		if (fcntl(fd, F_GETFD) != -1 || errno != EBADF)
+			continue;
+		if (open("/dev/null", fd == STDIN_FILENO ? O_WRONLY :
+		    O_RDONLY) != fd)
+			_exit(EXIT_USAGE);
+	}
+}
+
 /* Parse the options, set up the session, and run the chosen face. */
 int
 main(int argc, char **argv)
@@ -385,6 +420,8 @@ main(int argc, char **argv)
 	struct batch_state st = { 0, 0, 0 };
 	int rv;
 
+	main_std_fds();
+	atexit(out_stdout_close);
 	setlocale(LC_CTYPE, "");
 	handin_set_start();
 	main_parse(argc, argv, &opts, &a);
@@ -392,7 +429,8 @@ main(int argc, char **argv)
 	session_init(&s);
 	s.opts = opts;
 	st.stop = opts.exit_on_error;
-	s.restricted = a.restricted || policy_env_restricted();
+	s.restricted = a.restricted > policy_env_restricted() ? a.restricted :
+	    policy_env_restricted();
 	out_stdout(&o, opts.ascii);
 
 	if (a.class.dir != NULL)
@@ -406,5 +444,5 @@ main(int argc, char **argv)
 		rv = main_face(&s, &a, &o, &st);
 	}
 	free(a.src);
-	return (rv);
+	return (rv == 0 && record_failed() ? 1 : rv);
 }

@@ -6,6 +6,7 @@
 
 #include <sys/ioctl.h>
 
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,12 +52,35 @@ out_printf(struct out *o, const char *fmt, ...)
 	free(s);
 }
 
+static int	out_errno;	/* the first error writing stdout; 0: none */
+
 /* Write to stdout. */
 static void
 out_stdout_write(void *ctx, const char *s, size_t len)
 {
 	(void)ctx;
-	fwrite(s, 1, len, stdout);
+	if (fwrite(s, 1, len, stdout) != len)
+		out_stdout_failed(errno);
+}
+
+void
+out_stdout_failed(int err)
+{
+	if (out_errno == 0)
+		out_errno = err != 0 ? err : EIO;
+}
+
+void
+out_stdout_close(void)
+{
+	if (fflush(stdout) == EOF)
+		out_stdout_failed(errno);
+	else if (ferror(stdout))
+		out_stdout_failed(0);
+	if (out_errno == 0)
+		return;
+	fprintf(stderr, "steerlab: write error: %s\n", strerror(out_errno));
+	_exit(1);
 }
 
 /* Is the locale's character set UTF-8? */

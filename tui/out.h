@@ -27,5 +27,12 @@ void	out_write(struct out *o, const char *s, size_t len);
  * else COLUMNS, else 80.
  */
 void	out_stdout(struct out *o, int ascii);
+/* Note an error writing stdout (errno, or 0 when it is unknown). */
+void	out_stdout_failed(int err);
+/*
+ * At exit, in every mode: flush stdout, and after any error writing it
+ * say "steerlab: write error: REASON" on stderr and exit 1.
+ */
+void	out_stdout_close(void);
 
 #endif /* STEERLAB_OUT_H */

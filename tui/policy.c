@@ -119,7 +119,9 @@ policy_env_restricted(void)
 	const char *v;
 
 	v = getenv("STEERLAB_RESTRICTED");
-	return (v != NULL && *v != '\0' && strcmp(v, "0") != 0);
+	if (v == NULL || *v == '\0' || strcmp(v, "0") == 0)
+		return (RESTRICT_OFF);
+	return (strcmp(v, "strict") == 0 ? RESTRICT_STRICT : RESTRICT_LAB);
 }
 
 void
@@ -174,8 +176,15 @@ policy_check_write(const struct session *s, const char *path, char **cause)
 	if (!s->restricted)
 		return (0);
 	q = policy_quote(path);
-	xasprintf(cause, "restricted mode: writing %s is refused (no files "
-	    "are written)", q);
+	if (s->restricted == RESTRICT_REPLAY)
+		xasprintf(cause, "writing %s refused: replay writes no files",
+		    q);
+	else if (s->restricted == RESTRICT_LAB)
+		xasprintf(cause, "restricted mode: writing %s is refused (no "
+		    "files are written but steerlab's own state files)", q);
+	else
+		xasprintf(cause, "restricted mode: writing %s is refused (no "
+		    "files are written)", q);
 	free(q);
 	return (-1);
 }
@@ -205,8 +214,12 @@ policy_check_read(const struct session *s, const char *path, char **cause)
 	}
 	/* The same words whether or not the file exists: no probing. */
 	q = policy_quote(path);
-	xasprintf(cause, "restricted mode: reading %s is refused (only files "
-	    "in the lesson directories are read)", q);
+	if (s->restricted == RESTRICT_REPLAY)
+		xasprintf(cause, "reading %s refused: replay reads only "
+		    "lessons", q);
+	else
+		xasprintf(cause, "restricted mode: reading %s is refused (only "
+		    "files in the lesson directories are read)", q);
 	free(q);
 	return (-1);
 }
@@ -214,16 +227,23 @@ policy_check_read(const struct session *s, const char *path, char **cause)
 int
 policy_check_handin(const struct session *s, char **cause)
 {
-	(void)s;
-	(void)cause;
+	if (s->restricted == RESTRICT_REPLAY || s->restricted ==
+	    RESTRICT_STRICT)
+		return (policy_check_state(s, cause));
 	return (0);
 }
 
 int
-policy_check_history(const struct session *s, char **cause)
+policy_check_state(const struct session *s, char **cause)
 {
-	if (!s->restricted)
+	if (s->restricted == RESTRICT_OFF || s->restricted == RESTRICT_LAB)
 		return (0);
-	xasprintf(cause, "restricted mode: no history file is kept");
+	if (cause == NULL)
+		return (-1);
+	if (s->restricted == RESTRICT_REPLAY)
+		xasprintf(cause, "refused: replay writes no files");
+	else
+		xasprintf(cause, "restricted mode (strict): no files are "
+		    "written, not even steerlab's own state");
 	return (-1);
 }

@@ -1,18 +1,25 @@
 /*
  * policy.h -- restricted mode, for lab accounts on a shared server.
  *
- * In restricted mode (--restricted, or STEERLAB_RESTRICTED set to anything
- * but "" or "0" in the environment, in the spirit of less's LESSSECURE)
- * steerlab writes no file at all (save, export, record, report, history,
- * the resume file) and reads files only inside the lesson directories.
+ * A session is restricted (s->restricted, one of session.h's RESTRICT_*)
+ * by --restricted or STEERLAB_RESTRICTED set to anything but "" or "0"
+ * in the environment (in the spirit of less's LESSSECURE): then it writes
+ * no file (save, export, record, report) and reads files only inside the
+ * lesson directories, but keeps its own state files in the user's
+ * private state directory: the progress, the resume file and the history,
+ * which steerlab names itself.  --restricted=strict or
+ * STEERLAB_RESTRICTED=strict, for kiosks, keeps not even those, and so
+ * does --replay, which plays someone else's transcript.
+ *
  * The command line and the environment belong to whoever starts steerlab
  * (the administrator's wrapper for a lab account): restricted mode governs
- * what can be done from inside a session, so directories given with
- * --lesson-dir or STEERLAB_LESSONS at start are lesson directories.
+ * what can be done from inside a session, so the files named by -f and
+ * --replay are read, and directories given with --lesson-dir or
+ * STEERLAB_LESSONS at start are lesson directories.
  *
  * Every command that opens a file calls policy_check_write() or
- * policy_check_read() first; a refusal's *cause says that restricted mode
- * refused it.
+ * policy_check_read() first, and the state files policy_check_state(); a
+ * refusal's *cause says what refused it.
  */
 
 #ifndef STEERLAB_POLICY_H
@@ -20,7 +27,7 @@
 
 #include "session.h"
 
-/* Does the environment ask for restricted mode (STEERLAB_RESTRICTED)? */
+/* The restriction STEERLAB_RESTRICTED asks for: RESTRICT_OFF, _LAB or _STRICT. */
 int	policy_env_restricted(void);
 
 /*
@@ -57,12 +64,15 @@ char	*policy_quote(const char *);
  * May s write a hand-in into the box the administrator named
  * (handin.h)?  The box is the one directory outside the state directory
  * that restricted mode writes to, and only through the handin command,
- * which creates a new file there and never follows a link.  0, or -1
- * with *cause allocated.
+ * which creates a new file there and never follows a link; strict mode
+ * and replays write no hand-in either.  0, or -1 with *cause allocated.
  */
 int	policy_check_handin(const struct session *, char **cause);
 
-/* May s keep a readline history file?  0, or -1 with *cause allocated. */
-int	policy_check_history(const struct session *, char **cause);
+/*
+ * May s keep its own state files (progress, resume.state, history)?  0,
+ * or -1 with *cause allocated (when cause is not NULL).
+ */
+int	policy_check_state(const struct session *, char **cause);
 
 #endif /* STEERLAB_POLICY_H */

@@ -5,8 +5,8 @@
  * Each mark reads the file afresh, changes the one step and writes the
  * file back atomically, so that two sessions of the same student lose at
  * most each other's last step, never the file.  A copy of the last
- * progress seen is kept in memory: in restricted mode it is the only
- * one, and it answers when the file cannot be read.
+ * progress seen is kept in memory: in strict restricted mode and in a
+ * replay it is the only one, and it answers when the file cannot be read.
  */
 
 #include "config.h"
@@ -28,7 +28,7 @@ static int		prog_warned;	/* a problem has been said */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
 
-/* Is s kept from the progress file (restricted, or a fuzzed build)? */
+/* Is s kept from the progress file (strict, a replay, a fuzzed build)? */
 static int
 prog_memory_only(const struct session *s)
 {
@@ -36,7 +36,7 @@ prog_memory_only(const struct session *s)
 	(void)s;
 	return (1);
 #else
-	return (s->restricted);
+	return (policy_check_state(s, NULL) != 0);
 #endif
 }
 

@@ -36,6 +36,7 @@ static char		*rec_as;	/* what to write for it instead, or NULL */
 static struct buf	 rec_out;	/* output of the top-level command */
 static int		 rec_width;	/* plot width noted last; 0: none yet */
 static int		 rec_ascii;	/* plot mode noted last */
+static int		 rec_failed;	/* a write failed: the exit status is 1 */
 
 static struct out	*rec_enter(struct cmd_frame *, struct out *);
 static void		 rec_leave(struct cmd_frame *, int, char **,
@@ -80,29 +81,46 @@ rec_time(char *buf, size_t size)
 		snprintf(buf, size, "%lld", (long long)now);
 }
 
-/* Write all of b to the transcript; 0, or -1 with *cause allocated. */
+/*
+ * Write all of b to the transcript; 0, or -1 with *cause allocated.  A
+ * failed write (a full disk) is cut back to where the entry began, so
+ * that the transcript ends at its last whole entry.
+ */
 static int
 rec_flush(struct buf *b, char **cause)
 {
 	size_t done = 0;
 	ssize_t n;
+	off_t start;
 	char *q;
+	int err;
 
+	start = lseek(rec_fd, 0, SEEK_END);
 	while (done < b->len) {
 		n = write(rec_fd, b->p + done, b->len - done);
 		if (n < 0 && errno == EINTR)
 			continue;
 		if (n <= 0) {
+			err = n < 0 ? errno : ENOSPC;
+			if (done > 0 && start != (off_t)-1)
+				(void)ftruncate(rec_fd, start);
 			q = policy_quote(rec_file);
 			xasprintf(cause, "writing the transcript %s failed: %s",
-			    q, n < 0 ? strerror(errno) : "nothing written");
+			    q, strerror(err));
 			free(q);
+			rec_failed = 1;
 			return (-1);
 		}
 		done += (size_t)n;
 	}
 	b->len = 0;
 	return (0);
+}
+
+int
+record_failed(void)
+{
+	return (rec_failed);
 }
 
 /* Close the transcript and forget it. */
@@ -347,9 +365,9 @@ record_start(const struct session *s, const char *path, char **cause)
 	buf_adds(&b, line);
 	free(line);
 	free(law);
-	buf_adds(&b, "## Replay it with steerlab -f FILE: each command prints "
-	    "its \"# \" lines;\n## \"#! \" lines are errors.  The state "
-	    "recording began in:\n");
+	buf_adds(&b, "## Replay it with steerlab --replay FILE: each command "
+	    "prints its \"# \"\n## lines; \"#! \" lines are errors.  The "
+	    "state recording began in:\n");
 	state = record_state_commands(s);
 	buf_adds(&b, state);
 	free(state);
@@ -496,8 +514,15 @@ rec_leave(struct cmd_frame *f, int argc, char **argv, const char *error)
 		rec_add_lines(&b, error, strlen(error), "#! ", "#!");
 	rec_out.len = 0;
 	if (rec_flush(&b, &cause) != 0) {
+		/* On stderr as well when the output is not in front of anyone. */
 		out_printf(f->o, "record: %s; the transcript stops here\n",
 		    cause);
+		if (!isatty(STDOUT_FILENO)) {
+			fflush(stdout);
+			fprintf(stderr, "steerlab: record: %s; the transcript "
+			    "stops here\n", cause);
+			fflush(stderr);
+		}
 		free(cause);
 		rec_close();
 	} else

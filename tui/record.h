@@ -38,6 +38,11 @@ int	record_start(const struct session *, const char *path, char **cause);
 int	record_stop(char **cause);
 /* The transcript's path, or NULL when none is kept. */
 const char *record_path(void);
+/*
+ * Has a transcript write failed (a full disk)?  It was said on stderr
+ * then; the program's exit status is to be 1.
+ */
+int	record_failed(void);
 /* The number of commands written to the transcript so far. */
 int	record_count(void);
 

@@ -56,26 +56,115 @@ repl_complete(const char *text, int start, int end)
 	return (complete_readline(repl_session, text, start));
 }
 
-/* The history file's path in the private state directory, or NULL. */
-static char *
-repl_history_path(const struct session *s)
+/*
+ * In restricted mode readline reads no init file (an inputrc's $include
+ * would show any readable file) and cannot be told to read one again
+ * (re-read-init-file, C-x C-r).  Call before readline starts.
+ */
+void
+repl_readline_restrict(const struct session *s)
 {
+	Keymap maps[5];
+	int i;
+
+	if (!s->restricted)
+		return;
+	setenv("INPUTRC", "/dev/null", 1);
+	rl_initialize();
+	maps[0] = emacs_standard_keymap;
+	maps[1] = emacs_meta_keymap;
+	maps[2] = emacs_ctlx_keymap;
+	maps[3] = vi_movement_keymap;
+	maps[4] = vi_insertion_keymap;
+	for (i = 0; i < 5; i++)
+		rl_unbind_function_in_map(rl_re_read_init_file, maps[i]);
+}
+
+/*
+ * Open the history file in the state directory (statefile_path() checks
+ * the directories down to it): never through a symbolic link, and only a
+ * regular file of the user's own.  The descriptor, or -1 when s keeps
+ * no history or the file is not fit to keep it.
+ */
+static int
+repl_history_open(const struct session *s, int flags)
+{
+	struct stat sb;
 	char *path, *cause = NULL;
 	int fd;
 
-	if (policy_check_history(s, &cause) != 0 ||
+	if (policy_check_state(s, NULL) != 0 ||
 	    statefile_path("history", &path, &cause) != 0) {
 		free(cause);
-		return (NULL);
+		return (-1);
 	}
-	fd = open(path, O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW, 0600);
-	if (fd == -1) {
-		free(path);
-		return (NULL);
+	fd = open(path, flags | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY |
+	    O_CLOEXEC, 0600);
+	if (fd != -1 && (fstat(fd, &sb) == -1 || !S_ISREG(sb.st_mode) ||
+	    sb.st_uid != geteuid() || fchmod(fd, 0600) == -1)) {
+		close(fd);
+		fd = -1;
 	}
-	(void)fchmod(fd, 0600);
+	free(path);
+	return (fd);
+}
+
+/*
+ * Read the history file into readline's history, at most the last
+ * REPL_HISTORY_MAX lines (stifle_history() keeps those), and rewrite it
+ * with only those when it has grown longer.
+ */
+static void
+repl_history_load(const struct session *s)
+{
+	struct buf b = { NULL, 0, 0 };
+	char chunk[4096], *p, *nl, *path, *cause = NULL;
+	ssize_t n;
+	int fd, lines = 0, i;
+
+	if ((fd = repl_history_open(s, O_RDONLY)) == -1)
+		return;
+	while ((n = read(fd, chunk, sizeof chunk)) > 0 &&
+	    b.len < REPL_HISTORY_BYTES)
+		buf_add(&b, chunk, (size_t)n);
 	close(fd);
-	return (path);
+	buf_add(&b, "", 1);
+	for (p = b.p; (nl = strchr(p, '\n')) != NULL; p = nl + 1) {
+		*nl = '\0';
+		if (*p != '\0') {
+			add_history(p);
+			lines++;
+		}
+	}
+	free(b.p);
+	if (lines <= REPL_HISTORY_MAX ||
+	    statefile_path("history", &path, &cause) != 0) {
+		free(cause);
+		return;
+	}
+	b.p = NULL;
+	b.len = b.size = 0;
+	for (i = 0; i < history_length; i++)
+		buf_printf(&b, "%s\n", history_get(history_base + i)->line);
+	if (statefile_write_atomic(path, b.p, b.len, &cause) != 0)
+		free(cause);
+	free(b.p);
+	free(path);
+}
+
+/* Add a line to the history file, checking the file afresh each time. */
+static void
+repl_history_append(const struct session *s, const char *line)
+{
+	struct buf b = { NULL, 0, 0 };
+	int fd;
+
+	if ((fd = repl_history_open(s, O_WRONLY | O_APPEND)) == -1)
+		return;
+	buf_printf(&b, "%s\n", line);
+	(void)write(fd, b.p, b.len);
+	close(fd);
+	free(b.p);
 }
 
 /* readline has a whole line (or EOF): keep it for the loop. */
@@ -147,7 +236,7 @@ static int
 repl_tty(struct session *s, struct out *o)
 {
 	struct sigaction sa, old;
-	char *line, *hist;
+	char *line;
 	HIST_ENTRY *prev;
 
 	repl_session = s;
@@ -157,12 +246,11 @@ repl_tty(struct session *s, struct out *o)
 	rl_catch_signals = 0;
 	rl_attempted_completion_function = repl_complete;
 	rl_basic_word_break_characters = " \t;";
+	repl_readline_restrict(s);
 
-	hist = repl_history_path(s);
 	using_history();
 	stifle_history(REPL_HISTORY_MAX);
-	if (hist != NULL)
-		read_history(hist);
+	repl_history_load(s);
 
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = repl_on_sigint;
@@ -180,9 +268,7 @@ repl_tty(struct session *s, struct out *o)
 			    NULL;
 			if (prev == NULL || strcmp(prev->line, line) != 0) {
 				add_history(line);
-				if (hist != NULL && append_history(1, hist) == 0)
-					history_truncate_file(hist,
-					    REPL_HISTORY_MAX);
+				repl_history_append(s, line);
 			}
 		}
 		signals_check(s);
@@ -195,7 +281,6 @@ repl_tty(struct session *s, struct out *o)
 	if (line == NULL)
 		fputs("\n", stdout);
 	sigaction(SIGINT, &old, NULL);
-	free(hist);
 	complete_readline_done();
 	return (0);
 }
@@ -211,7 +296,7 @@ repl_plain(struct session *s, struct out *o)
 	while (!quit) {
 		fputs(REPL_PROMPT, stdout);
 		fflush(stdout);
-		if (batch_read_line(stdin, &line, &len, &nul) != 0)
+		if (batch_read_line(s, stdin, &line, &len, &nul) != 0)
 			break;
 		signals_check(s);
 		if (len > CMD_LINE_MAX || nul) {
@@ -225,6 +310,11 @@ repl_plain(struct session *s, struct out *o)
 		} else
 			quit = repl_execute(s, line, o);
 		free(line);
+	}
+	if (ferror(stdin)) {
+		fprintf(stderr, "\nsteerlab: <stdin>: read error: %s\n",
+		    strerror(errno));
+		return (1);
 	}
 	if (!quit)
 		fputs("\n", stdout);

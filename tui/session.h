@@ -36,6 +36,18 @@ struct lesson_player {
 	int		 busy;		/* a step is running: lessons do not nest */
 };
 
+/*
+ * How far a session is restricted (policy.h): not at all; a lab account,
+ * which writes only its own state files; a kiosk, which writes nothing;
+ * the replay of someone's transcript, which writes nothing either.
+ */
+enum {
+	RESTRICT_OFF,
+	RESTRICT_LAB,
+	RESTRICT_STRICT,
+	RESTRICT_REPLAY
+};
+
 struct session {
 	struct veh_params	veh;
 	struct law		law;
@@ -44,7 +56,7 @@ struct session {
 	double			f_lag;		/* frequency of the phase-lag readouts [Hz] */
 	char			preset[32];	/* last preset loaded, or "" */
 	int			dirty;		/* changed since last save */
-	int			restricted;	/* no file writes, reads only of lessons */
+	int			restricted;	/* RESTRICT_*: which files it may touch */
 	struct mdl_readouts	ro;		/* readouts of the current state */
 	int			ro_ok;		/* ro is valid */
 	const char		*ro_why;	/* why not, when !ro_ok */

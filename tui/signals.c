@@ -22,6 +22,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "out.h"
 #include "signals.h"
 #include "statefile.h"
 #include "util.h"
@@ -188,12 +189,13 @@ int
 signals_flush_stdout(const struct session *s)
 {
 	struct pollfd pfd;
-	int gone;
+	int gone, err;
 
 	signals_check(s);
-	if (fflush(stdout) != EOF && !ferror(stdout))
+	err = fflush(stdout) == EOF ? errno : 0;
+	if (err == 0 && !ferror(stdout))
 		return (0);
-	gone = errno == EPIPE;
+	gone = err == EPIPE;
 	if (!gone) {
 		/* An earlier error may have lost errno: ask the pipe. */
 		pfd.fd = STDOUT_FILENO;
@@ -201,7 +203,9 @@ signals_flush_stdout(const struct session *s)
 		pfd.revents = 0;
 		gone = poll(&pfd, 1, 0) == 1 && (pfd.revents & POLLERR) != 0;
 	}
-	if (!gone)
+	if (!gone) {
+		out_stdout_failed(err);
 		return (-1);
+	}
 	signals_finish(s, SIGPIPE, "output closed");
 }

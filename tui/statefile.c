@@ -49,11 +49,13 @@
 #include <sys/stat.h>
 
 #include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <pwd.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -199,7 +201,10 @@ sf_list_dim(enum law_kind kind, int y)
 /* ------------------------------------------------------------- writing */
 
 #ifndef STEERLAB_FUZZING
-/* A name for the temporary file beside path: DIR/.BASE.XXXXXXXX. */
+/*
+ * A name for the temporary file beside path: DIR/.BASE.PID.XXXXXXXX, the
+ * process id telling a later save whether its writer is still alive.
+ */
 static char *
 sf_tmpname(const char *path, unsigned int n)
 {
@@ -213,13 +218,72 @@ sf_tmpname(const char *path, unsigned int n)
 	h = (uint32_t)ts.tv_nsec ^ ((uint32_t)getpid() << 16) ^
 	    (n * 2654435761u);
 	if ((slash = strrchr(path, '/')) == NULL) {
-		xasprintf(&tmp, ".%s.%08x", path, (unsigned int)h);
+		xasprintf(&tmp, ".%s.%ld.%08x", path, (long)getpid(),
+		    (unsigned int)h);
 		return (tmp);
 	}
 	dirlen = (int)(slash - path);
-	xasprintf(&tmp, "%.*s/.%s.%08x", dirlen, path, slash + 1,
-	    (unsigned int)h);
+	xasprintf(&tmp, "%.*s/.%s.%ld.%08x", dirlen, path, slash + 1,
+	    (long)getpid(), (unsigned int)h);
 	return (tmp);
+}
+
+/*
+ * Is name the temporary file of an earlier save of base that died (its
+ * process is gone, or it is an hour old), and ours to remove?
+ */
+static int
+sf_is_stale(int dfd, const char *name, const char *base, time_t now)
+{
+	struct stat sb;
+	size_t blen = strlen(base);
+	const char *p;
+	char *end;
+	long pid;
+
+	if (name[0] != '.' || strncmp(name + 1, base, blen) != 0 ||
+	    name[blen + 1] != '.')
+		return (0);
+	p = name + blen + 2;
+	errno = 0;
+	pid = strtol(p, &end, 10);
+	if (end == p || *end != '.' || errno != 0 || pid <= 0 ||
+	    strlen(end + 1) != 8 || strspn(end + 1, "0123456789abcdef") != 8)
+		return (0);
+	if (fstatat(dfd, name, &sb, AT_SYMLINK_NOFOLLOW) == -1 ||
+	    !S_ISREG(sb.st_mode) || sb.st_uid != geteuid() ||
+	    pid == (long)getpid())
+		return (0);
+	return ((kill((pid_t)pid, 0) == -1 && errno == ESRCH) ||
+	    sb.st_mtime < now - 3600);
+}
+
+/* Remove the temporary files that earlier saves of path left behind. */
+static void
+sf_remove_stale(const char *path)
+{
+	const char *slash, *base;
+	struct dirent *de;
+	char *dir;
+	DIR *d;
+	time_t now = time(NULL);
+
+	if ((slash = strrchr(path, '/')) == NULL) {
+		dir = xstrdup(".");
+		base = path;
+	} else {
+		dir = slash == path ? xstrdup("/") :
+		    xstrndup(path, (size_t)(slash - path));
+		base = slash + 1;
+	}
+	if ((d = opendir(dir)) != NULL) {
+		while ((de = readdir(d)) != NULL) {
+			if (sf_is_stale(dirfd(d), de->d_name, base, now))
+				(void)unlinkat(dirfd(d), de->d_name, 0);
+		}
+		closedir(d);
+	}
+	free(dir);
 }
 
 /* Sync the directory holding path, so that a rename survives a crash. */
@@ -299,6 +363,7 @@ statefile_write_atomic(const char *path, const void *data, size_t len,
 		return (-1);
 	}
 
+	sf_remove_stale(path);
 	fd = -1;
 	tmp = NULL;
 	for (try = 0; try < 100; try++) {
@@ -1096,6 +1161,62 @@ fail:
 	return (-1);
 }
 
+/* Why the directory sb may not hold a state directory, or NULL. */
+static const char *
+sf_unsafe_dir(const struct stat *sb)
+{
+	if (!S_ISDIR(sb->st_mode))
+		return ("it is not a directory");
+	if (sb->st_uid != geteuid() && sb->st_uid != 0)
+		return ("it belongs to another user");
+	if ((sb->st_mode & S_ISVTX) == 0 && ((sb->st_mode & S_IWOTH) != 0 ||
+	    ((sb->st_mode & S_IWGRP) != 0 && sb->st_gid != getegid())))
+		return ("others may write to it");
+	return (NULL);
+}
+
+/*
+ * Check the directories from the root down to the state directory dir:
+ * each must belong to the user or to root and be writable by no one else
+ * (a sticky directory such as /tmp excepted), or its owner could swap
+ * what lies below it.  The real path is checked, links resolved.
+ */
+static int
+sf_check_chain(const char *dir, char **cause)
+{
+	struct stat sb;
+	const char *why = NULL;
+	char *real, *q, c;
+	size_t i, len;
+
+	if ((real = realpath(dir, NULL)) == NULL) {
+		q = policy_quote(dir);
+		xasprintf(cause, "%s: %s", q, strerror(errno));
+		free(q);
+		return (-1);
+	}
+	len = strlen(real);
+	for (i = 1; i <= len && why == NULL; i++) {
+		if (real[i] != '/' && real[i] != '\0')
+			continue;
+		c = real[i];
+		real[i] = '\0';
+		if (lstat(i == 1 ? "/" : real, &sb) == -1)
+			why = strerror(errno);
+		else
+			why = sf_unsafe_dir(&sb);
+		if (why == NULL)
+			real[i] = c;
+	}
+	if (why != NULL) {
+		q = policy_quote(*real == '\0' ? "/" : real);
+		xasprintf(cause, "state directory refused: %s: %s", q, why);
+		free(q);
+	}
+	free(real);
+	return (why != NULL ? -1 : 0);
+}
+
 int
 statefile_dir(char **dir, char **cause)
 {
@@ -1144,6 +1265,8 @@ statefile_dir(char **dir, char **cause)
 		    strerror(errno));
 		goto fail;
 	}
+	if (sf_check_chain(d, cause) != 0)
+		goto fail;
 	free(q);
 	*dir = d;
 	return (0);
@@ -1169,16 +1292,21 @@ statefile_path(const char *file, char **path, char **cause)
 int
 statefile_save_resume(const struct session *s, char **cause)
 {
+	struct stat sb;
 	char *path;
 	int rv;
 
-	if (s->restricted) {
-		xasprintf(cause, "restricted mode: the session is not saved "
-		    "(no files are written)");
+	if (policy_check_state(s, cause) != 0)
 		return (-1);
-	}
 	if (statefile_path(STATEFILE_RESUME, &path, cause) != 0)
 		return (-1);
+	/* A batch run cut off must not replace what a person had saved. */
+	if (s->opts.batch && !s->opts.resume && lstat(path, &sb) == 0) {
+		xasprintf(cause, "an earlier session's save is kept (a batch "
+		    "run does not replace it; steerlab --resume restores it)");
+		free(path);
+		return (-1);
+	}
 	rv = statefile_save(s, path, cause);
 	free(path);
 	return (rv);
@@ -1191,11 +1319,8 @@ statefile_load_resume(struct session *s, char **cause)
 	char *path, *q;
 	int rv;
 
-	if (s->restricted) {
-		xasprintf(cause, "restricted mode: --resume is refused (no "
-		    "files are read outside the lesson directories)");
+	if (policy_check_state(s, cause) != 0)
 		return (-1);
-	}
 	if (statefile_path(STATEFILE_RESUME, &path, cause) != 0)
 		return (-1);
 	if (lstat(path, &sb) == -1 && errno == ENOENT) {

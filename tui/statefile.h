@@ -75,7 +75,8 @@ int	statefile_load(struct session *, const char *path, char **cause);
  * ~/.local/state/steerlab, created mode 0700 (with its parents) if
  * missing; an allocated path.  Refuses a relative XDG_STATE_HOME, as the
  * XDG specification asks, and a state directory that is a symbolic link
- * or not owned by the user.
+ * or not owned by the user, or below a directory that someone else owns
+ * or may write to (sticky ones, such as /tmp, excepted).
  */
 int	statefile_dir(char **dir, char **cause);
 /* An allocated path "STATEDIR/file" in the state directory. */
@@ -83,8 +84,10 @@ int	statefile_path(const char *file, char **path, char **cause);
 
 /*
  * The resume file, STATEDIR/resume.state: saved on a hang-up, SIGTERM or
- * a closed stdout, and restored by --resume.  Both refuse in restricted
- * mode (no file writes, no reads outside the lesson directories).
+ * a closed stdout, and restored by --resume.  A lab account's restricted
+ * session keeps it; strict restricted mode and replays refuse both
+ * (policy_check_state()).  A batch session not started with --resume
+ * does not replace an existing save, which a person may be counting on.
  */
 int	statefile_save_resume(const struct session *, char **cause);
 int	statefile_load_resume(struct session *, char **cause);

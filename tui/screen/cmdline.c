@@ -22,6 +22,7 @@
 #include <readline/history.h>
 
 #include "tui/complete.h"
+#include "tui/repl.h"
 #include "tui/util.h"
 #include "cmdline.h"
 
@@ -134,7 +135,7 @@ cl_complete(const char *text, int start, int end)
 
 /* Set readline up once to live inside curses. */
 static void
-cl_init(void)
+cl_init(const struct scr *scr)
 {
 	if (cl_inited)
 		return;
@@ -155,13 +156,14 @@ cl_init(void)
 	rl_variable_bind("bell-style", "none");
 	rl_variable_bind("enable-bracketed-paste", "off");
 	rl_variable_bind("horizontal-scroll-mode", "on");
+	repl_readline_restrict(scr->s);
 }
 
 void
 cmdline_open(struct scr *scr, const char *prompt, const char *prefill,
     cmdline_done_fn done, void *arg)
 {
-	cl_init();
+	cl_init(scr);
 	if (cl_on)
 		rl_callback_handler_remove();
 	cl_scr = scr;

@@ -295,9 +295,7 @@ scr_terminated(struct scr *scr, int sig)
 	char *cause = NULL;
 	int saved;
 
-	saved = 0;
-	if (!scr->s->restricted)
-		saved = statefile_save_resume(scr->s, &cause) == 0;
+	saved = statefile_save_resume(scr->s, &cause) == 0;
 	crt_done();
 	if (sig != SIGHUP) {
 		if (saved)
