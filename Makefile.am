@@ -36,7 +36,7 @@ TUI_SCREEN_SRC = \
 	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h tui/lesson-int.h tui/lesson-parse.c \
-	tui/lesson-expr.c tui/lesson-play.c tui/cmd-lesson.c
+	tui/lesson-expr.c tui/lesson-play.c tui/cmd-lesson.c tui/cmd-answer.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
 	tui/statefile.c tui/statefile.h

@@ -70,7 +70,7 @@ err_case twotitles 2 "title: given twice"
 printf 'title: t\ntask: do it\nuntil: u > 1\n' | lesson nosolution
 err_case nosolution 2 "task: needs an until: line"
 printf 'title: t\ntask: do it\n> show K\n' | lesson aftertask
-err_case aftertask 3 "after task: only hint:, until: and solution: lines"
+err_case aftertask 3 "after task: only hint:, until:, only:, ran: and solution: lines"
 printf 'title: t\nuntil: u > 1\n' | lesson untilalone
 err_case untilalone 2 "until: only after a task: line"
 printf 'title: t\n>\n' | lesson emptycmd

@@ -63,11 +63,7 @@ cl_play(struct session *s, struct out *o, char **cause)
 	out_printf(o, "--- %s, step %d of %d%s%s\n", lesson_name(p->lesson),
 	    p->step + 1, n, *h != '\0' ? ": " : "", h);
 	rv = lesson_player_play(s, o, 1);
-	if (lesson_step_task(p->lesson, p->step))
-		out_printf(o, "[lesson check: is it done?  lesson solve: show "
-		    "me.  lesson next when done]\n");
-	else
-		out_printf(o, "[lesson next, back, again, stop]\n");
+	lesson_player_keys(s, o);
 	if (rv < 0) {
 		*cause = xstrdup("the step stopped on an error (see above)");
 		return (CMD_ERROR);
@@ -85,20 +81,23 @@ static enum cmd_retval
 cl_check(struct session *s, struct out *o, int solve, char **cause)
 {
 	const struct lesson_player *p = &s->player;
-	int rv;
+	int rv, waiting = lesson_player_waiting(s);
 
-	if (!lesson_step_task(p->lesson, p->step)) {
+	if (!waiting && !lesson_step_task(p->lesson, p->step)) {
 		out_printf(o, "This step asks nothing of you: lesson next.\n");
 		return (CMD_OK);
 	}
 	rv = lesson_player_check(s, o, solve);
+	if (waiting && rv >= 0)
+		lesson_player_keys(s, o);
 	if (rv < 0) {
 		*cause = xstrdup(lesson_error(p->lesson) != NULL ?
 		    lesson_error(p->lesson) : "the check failed");
 		return (CMD_ERROR);
 	}
 	if (rv > 0) {
-		*cause = xstrdup("not done yet");
+		*cause = xstrdup(waiting ? "the question waits for an answer" :
+		    "not done yet");
 		return (CMD_ERROR);
 	}
 	return (CMD_OK);
@@ -179,7 +178,8 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 			}
 			p->step--;
 		} else if (w[0] == 'n') {
-			if (lesson_step_task(p->lesson, p->step) &&
+			if ((lesson_player_waiting(s) ||
+			    lesson_step_task(p->lesson, p->step)) &&
 			    cl_check(s, o, 0, cause) != CMD_OK)
 				return (CMD_ERROR);
 			if (p->step + 1 == lesson_nsteps(p->lesson)) {

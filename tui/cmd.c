@@ -12,6 +12,7 @@
 #include "fmt.h"
 #include "util.h"
 
+extern const struct cmd_entry cmd_answer_entry;
 extern const struct cmd_entry cmd_expect_entry;
 extern const struct cmd_entry cmd_handin_entry;
 extern const struct cmd_entry cmd_help_entry;
@@ -32,6 +33,7 @@ extern const struct cmd_entry cmd_record_entry;
 extern const struct cmd_entry cmd_report_entry;
 
 const struct cmd_entry *cmd_table[] = {
+	&cmd_answer_entry,
 	&cmd_expect_entry,
 	&cmd_handin_entry,
 	&cmd_help_entry,
@@ -251,6 +253,19 @@ fail:
 	return (-1);
 }
 
+/* Note that ce ran without error, for a lesson task's ran: line. */
+static void
+cmd_ran(struct session *s, const struct cmd_entry *ce)
+{
+	int i;
+
+	s->ncmds++;
+	for (i = 0; cmd_table[i] != NULL && i < SESSION_CMDS; i++) {
+		if (cmd_table[i] == ce)
+			s->cmd_ran[i] = s->ncmds;
+	}
+}
+
 /* Run one command given as words. */
 static enum cmd_retval
 cmd_run_one(struct session *s, int argc, char **argv, struct out *o,
@@ -271,6 +286,8 @@ cmd_run_one(struct session *s, int argc, char **argv, struct out *o,
 		return (CMD_ERROR);
 	}
 	rv = ce->exec(s, argc, argv, o, &c);
+	if (rv == CMD_OK)
+		cmd_ran(s, ce);
 	if (rv == CMD_ERROR) {
 		xasprintf(cause, "%s: %s", ce->name,
 		    c != NULL ? c : "failed");

@@ -482,45 +482,45 @@ fn_max(struct evalctx *c, const double *v, int argc, double *res)
 }
 
 static const struct func funcs[] = {
-	{ "abs", 1, 1, fn_abs, "abs(x)" },
-	{ "sqrt", 1, 1, fn_sqrt, "sqrt(x)" },
-	{ "exp", 1, 1, fn_exp, "exp(x)" },
-	{ "log", 1, 1, fn_log, "log(x)" },
-	{ "sin", 1, 1, fn_sin, "sin(x)" },
-	{ "cos", 1, 1, fn_cos, "cos(x)" },
-	{ "tan", 1, 1, fn_tan, "tan(x)" },
-	{ "atan", 1, 1, fn_atan, "atan(x)" },
-	{ "atan2", 2, 2, fn_atan2, "atan2(y, x)" },
-	{ "min", 1, EXPR_ARGS, fn_min, "min(x, y, ...)" },
-	{ "max", 1, EXPR_ARGS, fn_max, "max(x, y, ...)" },
-	{ "r_at", 1, 3, fn_r_at, "r_at(t [, u [, df]])" },
-	{ "Ay_at", 1, 3, fn_Ay_at, "Ay_at(t [, u [, df]])" },
-	{ "beta_at", 1, 3, fn_beta_at, "beta_at(t [, u [, df]])" },
-	{ "rdot_at", 1, 3, fn_rdot_at, "rdot_at(t [, u [, df]])" },
-	{ "betadot_at", 1, 3, fn_betadot_at, "betadot_at(t [, u [, df]])" },
-	{ "eig_re", 1, 3, fn_eig_re, "eig_re(1|2 [, u [, df]])" },
-	{ "eig_im", 1, 3, fn_eig_im, "eig_im(1|2 [, u [, df]])" },
-	{ "k_at", 0, 2, fn_k_at, "k_at([u [, df]])" },
-	{ "kL_at", 0, 2, fn_kL_at, "kL_at([u [, df]])" },
-	{ "t90r_at", 0, 2, fn_t90r_at, "t90r_at([u [, df]])" },
-	{ "t90ay_at", 0, 2, fn_t90ay_at, "t90ay_at([u [, df]])" },
-	{ "tstar_at", 0, 2, fn_tstar_at, "tstar_at([u [, df]])" },
-	{ "speedtest", 1, 1, fn_speedtest, "speedtest(U)" },
-	{ "speedtest_net", 1, 1, fn_speedtest_net, "speedtest_net(U)" },
-	{ "speedtest_K", 1, 1, fn_speedtest_K, "speedtest_K(U)" },
-	{ "radiustest", 1, 1, fn_radiustest, "radiustest(R)" },
-	{ "radiustest_net", 1, 1, fn_radiustest_net, "radiustest_net(R)" },
-	{ "radiustest_LR", 1, 1, fn_radiustest_LR, "radiustest_LR(R)" },
-	{ "radiustest_K", 1, 1, fn_radiustest_K, "radiustest_K(R)" },
-	{ "steertest", 1, 1, fn_steertest, "steertest(DF)" },
-	{ "steertest_K", 1, 1, fn_steertest_K, "steertest_K(DF)" },
-	{ "rgain", 1, 3, fn_rgain, "rgain(f [, u [, df]])" },
-	{ "rphase", 1, 3, fn_rphase, "rphase(f [, u [, df]])" },
-	{ "aygain", 1, 3, fn_aygain, "aygain(f [, u [, df]])" },
-	{ "ayphase", 1, 3, fn_ayphase, "ayphase(f [, u [, df]])" },
-	{ "betagain", 1, 3, fn_betagain, "betagain(f [, u [, df]])" },
-	{ "betaphase", 1, 3, fn_betaphase, "betaphase(f [, u [, df]])" },
-	{ NULL, 0, 0, NULL, NULL }
+	{ "abs", 1, 1, fn_abs, "abs(x)", 0, "" },
+	{ "sqrt", 1, 1, fn_sqrt, "sqrt(x)", 0, "" },
+	{ "exp", 1, 1, fn_exp, "exp(x)", 0, "" },
+	{ "log", 1, 1, fn_log, "log(x)", 0, "" },
+	{ "sin", 1, 1, fn_sin, "sin(x)", 0, "" },
+	{ "cos", 1, 1, fn_cos, "cos(x)", 0, "" },
+	{ "tan", 1, 1, fn_tan, "tan(x)", 0, "" },
+	{ "atan", 1, 1, fn_atan, "atan(x)", 0, "" },
+	{ "atan2", 2, 2, fn_atan2, "atan2(y, x)", 0, "" },
+	{ "min", 1, EXPR_ARGS, fn_min, "min(x, y, ...)", 0, "" },
+	{ "max", 1, EXPR_ARGS, fn_max, "max(x, y, ...)", 0, "" },
+	{ "r_at", 1, 3, fn_r_at, "r_at(t [, u [, df]])", 1, "deg/s" },
+	{ "Ay_at", 1, 3, fn_Ay_at, "Ay_at(t [, u [, df]])", 1, "g" },
+	{ "beta_at", 1, 3, fn_beta_at, "beta_at(t [, u [, df]])", 1, "deg" },
+	{ "rdot_at", 1, 3, fn_rdot_at, "rdot_at(t [, u [, df]])", 1, "" },
+	{ "betadot_at", 1, 3, fn_betadot_at, "betadot_at(t [, u [, df]])", 1, "deg/s" },
+	{ "eig_re", 1, 3, fn_eig_re, "eig_re(1|2 [, u [, df]])", 1, "1/s" },
+	{ "eig_im", 1, 3, fn_eig_im, "eig_im(1|2 [, u [, df]])", 1, "1/s" },
+	{ "k_at", 0, 2, fn_k_at, "k_at([u [, df]])", 0, "" },
+	{ "kL_at", 0, 2, fn_kL_at, "kL_at([u [, df]])", 0, "" },
+	{ "t90r_at", 0, 2, fn_t90r_at, "t90r_at([u [, df]])", 1, "s" },
+	{ "t90ay_at", 0, 2, fn_t90ay_at, "t90ay_at([u [, df]])", 1, "s" },
+	{ "tstar_at", 0, 2, fn_tstar_at, "tstar_at([u [, df]])", 0, "s" },
+	{ "speedtest", 1, 1, fn_speedtest, "speedtest(U)", 1, "deg/g" },
+	{ "speedtest_net", 1, 1, fn_speedtest_net, "speedtest_net(U)", 1, "deg/g" },
+	{ "speedtest_K", 1, 1, fn_speedtest_K, "speedtest_K(U)", 1, "deg/g" },
+	{ "radiustest", 1, 1, fn_radiustest, "radiustest(R)", 1, "deg/g" },
+	{ "radiustest_net", 1, 1, fn_radiustest_net, "radiustest_net(R)", 1, "deg/g" },
+	{ "radiustest_LR", 1, 1, fn_radiustest_LR, "radiustest_LR(R)", 1, "deg/g" },
+	{ "radiustest_K", 1, 1, fn_radiustest_K, "radiustest_K(R)", 1, "deg/g" },
+	{ "steertest", 1, 1, fn_steertest, "steertest(DF)", 1, "deg/g" },
+	{ "steertest_K", 1, 1, fn_steertest_K, "steertest_K(DF)", 1, "deg/g" },
+	{ "rgain", 1, 3, fn_rgain, "rgain(f [, u [, df]])", 1, "1/s" },
+	{ "rphase", 1, 3, fn_rphase, "rphase(f [, u [, df]])", 1, "deg" },
+	{ "aygain", 1, 3, fn_aygain, "aygain(f [, u [, df]])", 1, "" },
+	{ "ayphase", 1, 3, fn_ayphase, "ayphase(f [, u [, df]])", 1, "deg" },
+	{ "betagain", 1, 3, fn_betagain, "betagain(f [, u [, df]])", 1, "" },
+	{ "betaphase", 1, 3, fn_betaphase, "betaphase(f [, u [, df]])", 1, "deg" },
+	{ NULL, 0, 0, NULL, NULL, 0, NULL }
 };
 
 /* Find a function by name. */
@@ -1079,6 +1079,81 @@ expr_name_taken(const char *name)
 			return (1);
 	}
 	return (builtin_known(name) || func_find(name) != NULL);
+}
+
+int
+expr_sources(const struct lesson *l, const struct node *n)
+{
+	int i, src = 0, v;
+
+	if (n == NULL)
+		return (0);
+	switch (n->kind) {
+	case N_BUILTIN:
+		if (n->ref.ro != NULL)
+			src = SRC_READOUT;
+		else if (n->ref.par != NULL || strcmp(n->name, "W") == 0)
+			src = SRC_PARAM;
+		break;
+	case N_VAR:
+		v = lesson_var_find(l, n->name, strlen(n->name));
+		src = v >= 0 ? l->var[v].src : 0;	/* a solve() unknown: 0 */
+		break;
+	case N_CALL:
+		src = n->fn->sim ? SRC_SIM : 0;
+		break;
+	default:
+		break;
+	}
+	for (i = 0; i < EXPR_ARGS; i++)
+		src |= expr_sources(l, n->arg[i]);
+	return (src);
+}
+
+const char *
+expr_unit(const struct lesson *l, const struct node *n)
+{
+	const char *a, *b;
+	int v;
+
+	switch (n->kind) {
+	case N_BUILTIN:
+		if (n->ref.ro != NULL)
+			return (n->ref.ro->unit);
+		return (n->ref.par != NULL ? n->ref.par->unit : "");
+	case N_VAR:
+		v = lesson_var_find(l, n->name, strlen(n->name));
+		return (v >= 0 && l->var[v].unit != NULL ? l->var[v].unit : "");
+	case N_CALL:
+		return (n->fn->unit);
+	case N_NEG:
+		return (expr_unit(l, n->arg[0]));
+	case N_BIN:
+		a = expr_unit(l, n->arg[0]);
+		b = expr_unit(l, n->arg[1]);
+		if ((n->op == '+' || n->op == '-') && strcmp(a, b) == 0)
+			return (a);
+		if ((n->op == '*' || n->op == '/') && n->arg[1]->kind == N_NUM)
+			return (a);
+		if (n->op == '*' && n->arg[0]->kind == N_NUM)
+			return (b);
+		return ("");
+	default:
+		return ("");
+	}
+}
+
+const struct unit *
+lesson_unit(const char *name)
+{
+	const struct unit *u;
+	int i;
+
+	for (i = 0; (u = units_at(i)) != NULL; i++) {
+		if (strcmp(u->name, name) == 0)
+			return (u);
+	}
+	return (NULL);
 }
 
 const char *

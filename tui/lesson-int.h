@@ -18,6 +18,7 @@
 #include "lesson.h"
 #include "param.h"
 #include "readout.h"
+#include "units.h"
 
 #define LESSON_SUFFIX	".lesson"
 #define EXPR_ARGS	4	/* most arguments a function takes */
@@ -49,7 +50,15 @@ struct func {
 	int		 lower, upper;	/* argument counts */
 	func_fn		 fn;
 	const char	*usage;
+	int		 sim;		/* runs the model: a measured number */
+	const char	*unit;		/* the unit a value is shown in, or "" */
 };
+
+/* Where an expression's numbers come from (expr_sources). */
+#define SRC_SIM		0x1	/* a simulation: a response, a test, a fit */
+#define SRC_READOUT	0x2	/* a readout of the model */
+#define SRC_PARAM	0x4	/* a parameter of the car or the experiment */
+#define SRC_STUDENT	0x8	/* a prediction or an answer */
 
 struct builtin {
 	const char	*name;
@@ -78,9 +87,11 @@ struct node {
 
 /* A captured value. */
 struct var {
-	char	*name;
-	double	 value;
-	int	 set;
+	char		*name;
+	double		 value;
+	int		 set;
+	int		 src;		/* SRC_* of its expression */
+	const char	*unit;		/* the unit it is shown in, or "" */
 };
 
 struct evalctx {
@@ -103,7 +114,10 @@ enum item_kind {
 	IT_TASK,
 	IT_HINT,
 	IT_UNTIL,
-	IT_SOLUTION
+	IT_SOLUTION,
+	IT_PREDICT,	/* predict: NAME [UNIT]: QUESTION */
+	IT_ASK,		/* ask: NAME [UNIT]: QUESTION, with answer: */
+	IT_COMPARE	/* compare: NAME with EXPR */
 };
 
 struct item {
@@ -112,8 +126,23 @@ struct item {
 	int		 line;
 	char		*text;		/* as written, after the keyword */
 	char		*tags;		/* expect: "(8) (9)"; figure: "8a" */
-	char		*var;		/* let: the name */
-	struct node	*expr;
+	char		*var;		/* let:, predict:, ask:, compare: the name */
+	struct node	*expr;		/* ask: the answer: expression */
+	size_t		 textend;	/* the step's text up to this item [bytes] */
+	int		 covers;	/* expect: compares a measurement */
+
+	/* predict: and ask: */
+	const struct unit *unit;	/* the answer's unit, or NULL for SI */
+	struct node	*tol;		/* ask: the answer's tolerance */
+	int		 rel;		/* ask: tol is in percent */
+	char		*hint;		/* ask: */
+	char		*solution;	/* ask: how it is worked out */
+	double		 example;	/* predict: the example: answer [SI] */
+	int		 has_example;
+
+	/* task: */
+	char		*only;		/* what the student may change, or NULL */
+	char		*ran;		/* commands that must have run, or NULL */
 };
 
 struct step {
@@ -137,6 +166,8 @@ struct lesson {
 	char		*error;
 	int		 nchecks;	/* checks played, for the summary */
 	int		 nfailed;
+	int		 minutes;	/* time: the expected time, or 0 */
+	char		 covered[43];	/* (N) compared with the simulation */
 };
 
 /* lesson-expr.c */
@@ -156,6 +187,12 @@ void		 expr_free(struct node *);
 const char	*expr_cmp_name(int op);
 /* May name not be a let: name (a parameter, readout, function, keyword)? */
 int		 expr_name_taken(const char *name);
+/* Where the numbers of n come from: SRC_* bits. */
+int		 expr_sources(const struct lesson *l, const struct node *n);
+/* The unit called name exactly ("deg/s"), of any dimension, or NULL. */
+const struct unit *lesson_unit(const char *name);
+/* The unit n's value is naturally shown in ("deg/s"), or "" for SI. */
+const char	*expr_unit(const struct lesson *l, const struct node *n);
 /* The index of l's let: variable name (len bytes), or -1. */
 int		 lesson_var_find(const struct lesson *l, const char *name,
 		    size_t len);

@@ -23,6 +23,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cmd.h"
 #include "fmt.h"
 #include "lesson-int.h"
 #include "policy.h"
@@ -30,6 +31,14 @@
 #include "util.h"
 
 #define LESSON_DEPTH	8	/* deepest include nesting */
+
+/* What a line after task:, ask: or predict: may be. */
+enum block {
+	BLOCK_NONE,
+	BLOCK_TASK,	/* hint, until, only, ran, solution, to the step's end */
+	BLOCK_ASK,	/* answer, hint, solution */
+	BLOCK_PREDICT	/* example */
+};
 
 /* The parser's state while reading one lesson and its includes. */
 struct parser {
@@ -40,17 +49,14 @@ struct parser {
 	char		*para;		/* paragraph being collected */
 	const char	*para_file;
 	int		 para_line;
-	int		 intask;	/* after task: in this step */
+	enum block	 block;		/* after task:, ask: or predict: */
+	int		 question;	/* the ask: or predict: item, in the step */
 	char		*stack[LESSON_DEPTH + 1];	/* real paths being read */
 	int		 depth;
 	char		*cause;
 };
 
 
-static const char *const directives[] = {
-	"title", "include", "let", "expect", "figure", "table", "task",
-	"hint", "until", "solution", NULL
-};
 
 /* Record the file name for items; the lesson owns the copy. */
 static const char *
@@ -140,7 +146,7 @@ parse_break(struct parser *p)
 {
 	parse_flush(p);
 	p->newstep = 1;
-	p->intask = 0;
+	p->block = BLOCK_NONE;
 }
 
 /* Check the {EXPR} parts of a command line. */
@@ -271,119 +277,726 @@ parse_let(struct parser *p, struct item *it, const char *arg)
 	return (0);
 }
 
-/* One "keyword [tags]: rest" line. */
+/* One directive line, split. */
+struct dline {
+	const char	*file;
+	int		 line;
+	int		 top;		/* in the lesson file, not an include */
+	const char	*kw;
+	const char	*tags;		/* between the keyword and ':' */
+	const char	*arg;		/* after ':' */
+};
+
+static int	dir_title(struct parser *, const struct dline *);
+static int	dir_time(struct parser *, const struct dline *);
+static int	dir_include(struct parser *, const struct dline *);
+static int	dir_let(struct parser *, const struct dline *);
+static int	dir_check(struct parser *, const struct dline *);
+static int	dir_figure(struct parser *, const struct dline *);
+static int	dir_task(struct parser *, const struct dline *);
+static int	dir_hint(struct parser *, const struct dline *);
+static int	dir_only(struct parser *, const struct dline *);
+static int	dir_ran(struct parser *, const struct dline *);
+static int	dir_solution(struct parser *, const struct dline *);
+static int	dir_question(struct parser *, const struct dline *);
+static int	dir_answer(struct parser *, const struct dline *);
+static int	dir_example(struct parser *, const struct dline *);
+static int	dir_compare(struct parser *, const struct dline *);
+
+/* The directives, and the block each belongs to. */
+static const struct directive {
+	const char	*name;
+	int		(*parse)(struct parser *, const struct dline *);
+	unsigned	 in;		/* 1 << block where it may stand */
+	int		 tags;		/* takes something before ':' */
+} directives[] = {
+	{ "title",	dir_title,	1 << BLOCK_NONE, 0 },
+	{ "time",	dir_time,	1 << BLOCK_NONE, 0 },
+	{ "include",	dir_include,	1 << BLOCK_NONE, 0 },
+	{ "let",	dir_let,	1 << BLOCK_NONE, 0 },
+	{ "expect",	dir_check,	1 << BLOCK_NONE, 1 },
+	{ "figure",	dir_figure,	1 << BLOCK_NONE, 1 },
+	{ "table",	dir_figure,	1 << BLOCK_NONE, 1 },
+	{ "task",	dir_task,	1 << BLOCK_NONE, 0 },
+	{ "predict",	dir_question,	1 << BLOCK_NONE, 0 },
+	{ "ask",	dir_question,	1 << BLOCK_NONE, 0 },
+	{ "compare",	dir_compare,	1 << BLOCK_NONE, 0 },
+	{ "answer",	dir_answer,	1 << BLOCK_ASK, 0 },
+	{ "example",	dir_example,	1 << BLOCK_PREDICT, 0 },
+	{ "hint",	dir_hint,	1 << BLOCK_TASK | 1 << BLOCK_ASK, 0 },
+	{ "solution",	dir_solution,	1 << BLOCK_TASK | 1 << BLOCK_ASK, 0 },
+	{ "until",	dir_check,	1 << BLOCK_TASK, 0 },
+	{ "only",	dir_only,	1 << BLOCK_TASK, 0 },
+	{ "ran",	dir_ran,	1 << BLOCK_TASK, 0 },
+	{ NULL,		NULL,		0, 0 }
+};
+
+/* The directive called name (len bytes), or NULL. */
+static const struct directive *
+dir_find(const char *name, size_t len)
+{
+	const struct directive *d;
+
+	for (d = directives; d->name != NULL; d++) {
+		if (strlen(d->name) == len && strncmp(d->name, name, len) == 0)
+			return (d);
+	}
+	return (NULL);
+}
+
+/* The current step and its last item (a directive has just made it). */
+static struct step *
+dir_step(struct parser *p)
+{
+	return (&p->l->step[p->l->nsteps - 1]);
+}
+
+/* The task: of the current step, which a block line belongs to. */
+static struct item *
+dir_task_item(struct parser *p)
+{
+	struct step *st = dir_step(p);
+
+	return (&st->item[st->task]);
+}
+
+/* The ask: or predict: item a block line belongs to. */
+static struct item *
+dir_question_item(struct parser *p)
+{
+	return (&dir_step(p)->item[p->question]);
+}
+
+/* Parse an expression for a directive, failing with its location. */
+static struct node *
+dir_expr(struct parser *p, const struct dline *d, const char *text, int cond)
+{
+	struct node *n;
+	char *why;
+
+	if ((n = expr_parse(p->l, text, cond, &why)) == NULL) {
+		parse_fail(p, d->file, d->line, "%s: %s", d->kw, why);
+		free(why);
+	}
+	return (n);
+}
+
+/* title: TEXT */
 static int
-parse_directive(struct parser *p, const char *file, int line, int top,
-    const char *kw, const char *tags, const char *arg)
+dir_title(struct parser *p, const struct dline *d)
 {
 	struct lesson *l = p->l;
-	struct step *st;
-	struct item *it;
-	char *why;
-	int cond;
 
-	if (strcmp(kw, "expect") != 0 && strcmp(kw, "figure") != 0 &&
-	    strcmp(kw, "table") != 0 && *tags != '\0')
-		return (parse_fail(p, file, line, "%s: nothing goes between "
-		    "%s and ':'", kw, kw));
-	if (strcmp(kw, "title") == 0) {
-		parse_flush(p);
-		if (!top)
-			return (parse_fail(p, file, line, "title: belongs in "
-			    "the lesson itself, not in an included file"));
-		if (l->title != NULL)
-			return (parse_fail(p, file, line, "title: given twice"));
-		if (*arg == '\0')
-			return (parse_fail(p, file, line, "title: is empty"));
-		l->title = xstrdup(arg);
-		return (0);
-	}
-	if (strcmp(kw, "include") == 0) {
-		parse_flush(p);
-		return (parse_include(p, file, line, arg));
-	}
-	if (strcmp(kw, "hint") == 0 || strcmp(kw, "until") == 0 ||
-	    strcmp(kw, "solution") == 0) {
-		parse_flush(p);
-		if (!p->intask)
-			return (parse_fail(p, file, line, "%s: only after a "
-			    "task: line, in the same step", kw));
-	} else if (p->intask)
-		return (parse_fail(p, file, line, "after task: only hint:, "
-		    "until: and solution: lines, up to the next --- or =="));
-	parse_flush(p);
-	if (*arg == '\0')
-		return (parse_fail(p, file, line, "%s: is empty", kw));
-	if (strcmp(kw, "let") == 0) {
-		it = parse_item(p, IT_LET, file, line);
-		return (parse_let(p, it, arg));
-	}
-	if (strcmp(kw, "figure") == 0 || strcmp(kw, "table") == 0) {
-		if (*tags == '\0' || strchr(tags, ' ') != NULL)
-			return (parse_fail(p, file, line, "%s: write %s ID: "
-			    "CAPTION, as in %s", kw, kw, kw[0] == 'f' ?
-			    "figure 8a: Yaw-rate response times" :
-			    "table 1: Parameters"));
-		it = parse_item(p, IT_FIGURE, file, line);
-		xasprintf(&it->tags, "%s %s", kw[0] == 'f' ? "Figure" :
-		    "Table", tags);
-		it->text = xstrdup(arg);
-		return (0);
-	}
-	if (strcmp(kw, "task") == 0) {
-		it = parse_item(p, IT_TASK, file, line);
-		it->text = xstrdup(arg);
-		st = &l->step[l->nsteps - 1];
-		st->task = st->n - 1;
-		p->intask = 1;
-		return (0);
-	}
-	if (strcmp(kw, "hint") == 0) {
-		it = parse_item(p, IT_HINT, file, line);
-		it->text = xstrdup(arg);
-		return (0);
-	}
-	if (strcmp(kw, "solution") == 0) {
-		if (parse_interp(p, file, line, arg) != 0)
-			return (-1);
-		it = parse_item(p, IT_SOLUTION, file, line);
-		it->text = xstrdup(arg);
-		return (0);
-	}
-	/* expect and until: conditions. */
-	cond = 1;
-	if (strcmp(kw, "expect") == 0 && parse_tags(p, file, line, tags) != 0)
+	if (!d->top)
+		return (parse_fail(p, d->file, d->line, "title: belongs in "
+		    "the lesson itself, not in an included file"));
+	if (l->title != NULL)
+		return (parse_fail(p, d->file, d->line, "title: given twice"));
+	l->title = xstrdup(d->arg);
+	return (0);
+}
+
+/* time: N min -- how long the lesson takes a student. */
+static int
+dir_time(struct parser *p, const struct dline *d)
+{
+	char *end;
+	long n;
+
+	if (!d->top || p->l->minutes != 0)
+		return (parse_fail(p, d->file, d->line, "time: once, in the "
+		    "lesson itself"));
+	n = strtol(d->arg, &end, 10);
+	while (*end == ' ')
+		end++;
+	if (end == d->arg || n < 1 || n > 600 || strcmp(end, "min") != 0)
+		return (parse_fail(p, d->file, d->line, "time: write time: N "
+		    "min, the minutes a student needs (1 to 600)"));
+	p->l->minutes = (int)n;
+	return (0);
+}
+
+/* include: FILE */
+static int
+dir_include(struct parser *p, const struct dline *d)
+{
+	return (parse_include(p, d->file, d->line, d->arg));
+}
+
+/* let: NAME = EXPR */
+static int
+dir_let(struct parser *p, const struct dline *d)
+{
+	struct item *it = parse_item(p, IT_LET, d->file, d->line);
+	int v;
+
+	if (parse_let(p, it, d->arg) != 0)
 		return (-1);
-	it = parse_item(p, kw[0] == 'e' ? IT_EXPECT : IT_UNTIL, file, line);
-	it->tags = xstrdup(tags);
-	it->text = xstrdup(arg);
-	if ((it->expr = expr_parse(l, arg, cond, &why)) == NULL) {
-		parse_fail(p, file, line, "%s: %s", kw, why);
-		free(why);
-		return (-1);
+	v = lesson_var_find(p->l, it->var, strlen(it->var));
+	p->l->var[v].src = expr_sources(p->l, it->expr);
+	p->l->var[v].unit = expr_unit(p->l, it->expr);
+	return (0);
+}
+
+/*
+ * Is a tolerance one that can be checked: not negative, and a
+ * percentage below 100?  Constant tolerances are judged here; the rest
+ * when they are evaluated.
+ */
+static int
+dir_tolerance(struct parser *p, const struct dline *d, const struct node *n)
+{
+	double v;
+
+	for (; n != NULL; n = n->arg[2]) {
+		if (n->kind == N_AND || n->kind == N_OR) {
+			if (dir_tolerance(p, d, n->arg[0]) != 0)
+				return (-1);
+			n = n->arg[1];
+		}
+		if (n->kind != N_CMP || n->arg[2] == NULL)
+			return (0);
+		v = n->arg[2]->kind == N_NUM ? n->arg[2]->num :
+		    n->arg[2]->kind == N_NEG && n->arg[2]->arg[0]->kind ==
+		    N_NUM ? -n->arg[2]->arg[0]->num : 0;
+		if (v < 0)
+			return (parse_fail(p, d->file, d->line, "%s: a "
+			    "tolerance is not negative (within %g%s)", d->kw,
+			    v, n->rel ? "%" : ""));
+		if (n->rel && v >= 100)
+			return (parse_fail(p, d->file, d->line, "%s: within "
+			    "%g%% lets any value pass: a relative tolerance is "
+			    "below 100%%", d->kw, v));
+		if (n->rel && n->arg[1]->kind == N_NUM && n->arg[1]->num == 0)
+			return (parse_fail(p, d->file, d->line, "%s: a "
+			    "percentage of 0 is 0: compare with 0 within an "
+			    "absolute tolerance", d->kw));
+		return (0);
 	}
 	return (0);
 }
 
-/* Is line "keyword [tags]: rest"?  Fill the three parts if so. */
+/* Does expect: item it compare a measured number with a formula? */
 static int
-parse_is_directive(char *line, char **kw, char **tags, char **arg)
+dir_covers(const struct lesson *l, const struct node *n, int after_task)
 {
+	int a, b, meas;
+
+	if (n->kind == N_AND || n->kind == N_OR)
+		return (dir_covers(l, n->arg[0], after_task) ||
+		    dir_covers(l, n->arg[1], after_task));
+	if (n->kind != N_CMP)
+		return (0);
+	a = expr_sources(l, n->arg[0]);
+	b = expr_sources(l, n->arg[1]);
+	meas = SRC_SIM | (after_task ? SRC_READOUT : 0);
+	/* One side measured, the other a formula of the car alone. */
+	if ((a & meas) && !(b & SRC_SIM) && (b & (SRC_PARAM | SRC_READOUT)) &&
+	    ((a & SRC_SIM) || !(b & SRC_READOUT)))
+		return (1);
+	if ((b & meas) && !(a & SRC_SIM) && (a & (SRC_PARAM | SRC_READOUT)) &&
+	    ((b & SRC_SIM) || !(a & SRC_READOUT)))
+		return (1);
+	return (0);
+}
+
+/* Cut text at its first "only:" or "ran:" clause; the clause, or NULL. */
+static char *
+dir_clause(char *text, const char *word)
+{
+	char *c = strstr(text, word);
+
+	if (c != NULL)
+		*c = '\0';
+	return (c != NULL ? c + strlen(word) : NULL);
+}
+
+/* until: COND [only: NAMES] [ran: COMMANDS], and expect [(N)]: COND */
+static int
+dir_check(struct parser *p, const struct dline *d)
+{
+	struct lesson *l = p->l;
+	struct item *it;
+	struct dline sub = *d;
+	char *cond, *only = NULL, *ran = NULL, *e;
+	int expect = d->kw[0] == 'e', rv = 0;
+
+	if (expect && parse_tags(p, d->file, d->line, d->tags) != 0)
+		return (-1);
+	cond = xstrdup(d->arg);
+	if (!expect) {
+		/* Either clause may come first; each ends at the other. */
+		ran = dir_clause(cond, "ran:");
+		only = dir_clause(cond, "only:");
+		if (ran != NULL && only == NULL)
+			only = dir_clause(ran, "only:");
+		else if (only != NULL && ran == NULL)
+			ran = dir_clause(only, "ran:");
+	}
+	for (e = cond + strlen(cond); e > cond && e[-1] == ' '; )
+		*--e = '\0';
+	it = parse_item(p, expect ? IT_EXPECT : IT_UNTIL, d->file, d->line);
+	it->tags = xstrdup(d->tags);
+	it->text = cond;
+	if ((it->expr = dir_expr(p, d, it->text, 1)) == NULL ||
+	    dir_tolerance(p, d, it->expr) != 0)
+		return (-1);
+	if (expect)
+		it->covers = *d->tags != '\0' && dir_covers(l, it->expr,
+		    l->nsteps > 1 && l->step[l->nsteps - 2].task >= 0);
+	if (only != NULL) {
+		sub.kw = "only";
+		sub.arg = only + strspn(only, " ");
+		rv = dir_only(p, &sub);
+	}
+	if (rv == 0 && ran != NULL) {
+		sub.kw = "ran";
+		sub.arg = ran + strspn(ran, " ");
+		rv = dir_ran(p, &sub);
+	}
+	return (rv);
+}
+
+/* figure ID: CAPTION, table ID: CAPTION */
+static int
+dir_figure(struct parser *p, const struct dline *d)
+{
+	static const char *const figures[] = {
+		"1", "2", "3", "4", "5", "6", "7", "8a", "8b", "9", NULL
+	};
+	struct item *it;
+	int fig = d->kw[0] == 'f', i;
+
+	if (*d->tags == '\0' || strchr(d->tags, ' ') != NULL)
+		return (parse_fail(p, d->file, d->line, "%s: write %s ID: "
+		    "CAPTION, as in %s", d->kw, d->kw, fig ?
+		    "figure 8a: Yaw-rate response times" :
+		    "table 1: Parameters"));
+	for (i = 0; fig && figures[i] != NULL; i++) {
+		if (strcmp(figures[i], d->tags) == 0)
+			break;
+	}
+	if ((fig && figures[i] == NULL) || (!fig && strcmp(d->tags, "1") != 0))
+		return (parse_fail(p, d->file, d->line, "%s %s: the paper's "
+		    "%s", d->kw, d->tags, fig ? "figures are 1 to 7, 8a, 8b "
+		    "and 9" : "only table is table 1"));
+	it = parse_item(p, IT_FIGURE, d->file, d->line);
+	xasprintf(&it->tags, "%s %s", fig ? "Figure" : "Table", d->tags);
+	it->text = xstrdup(d->arg);
+	return (0);
+}
+
+/* task: TEXT */
+static int
+dir_task(struct parser *p, const struct dline *d)
+{
+	struct item *it = parse_item(p, IT_TASK, d->file, d->line);
+	struct step *st = dir_step(p);
+
+	it->text = xstrdup(d->arg);
+	st->task = st->n - 1;
+	p->block = BLOCK_TASK;
+	return (0);
+}
+
+/* hint: TEXT, for a task or a question */
+static int
+dir_hint(struct parser *p, const struct dline *d)
+{
+	struct item *it;
+
+	if (p->block == BLOCK_ASK) {
+		it = dir_question_item(p);
+		if (it->hint != NULL)
+			return (parse_fail(p, d->file, d->line, "hint: one "
+			    "for each question"));
+		it->hint = xstrdup(d->arg);
+		return (0);
+	}
+	it = parse_item(p, IT_HINT, d->file, d->line);
+	it->text = xstrdup(d->arg);
+	return (0);
+}
+
+/* Append the words of d->arg, each checked by ok(), to *list. */
+static int
+dir_words(struct parser *p, const struct dline *d, char **list,
+    int (*ok)(const char *), const char *what)
+{
+	char *copy = xstrdup(d->arg), *w, *q = copy, *tmp;
+	int rv = 0;
+
+	while (rv == 0 && (w = strsep(&q, " ,")) != NULL) {
+		if (*w == '\0')
+			continue;
+		if (!ok(w)) {
+			rv = parse_fail(p, d->file, d->line, "%s: %s is not %s",
+			    d->kw, w, what);
+			break;
+		}
+		xasprintf(&tmp, "%s%s%s", *list != NULL ? *list : "",
+		    *list != NULL ? " " : "", w);
+		free(*list);
+		*list = tmp;
+	}
+	free(copy);
+	if (rv == 0 && *list == NULL)
+		rv = parse_fail(p, d->file, d->line, "%s: is empty", d->kw);
+	return (rv);
+}
+
+/* Is w a parameter or "law"? */
+static int
+dir_is_param(const char *w)
+{
+	return (strcmp(w, "law") == 0 || param_find(w) != NULL);
+}
+
+/* Is w a command's full name? */
+static int
+dir_is_command(const char *w)
+{
+	const struct cmd_entry *const *e;
+
+	for (e = cmd_table; *e != NULL; e++) {
+		if (strcmp((*e)->name, w) == 0)
+			return (1);
+	}
+	return (0);
+}
+
+/* only: NAMES -- the parameters (or law) the student may change. */
+static int
+dir_only(struct parser *p, const struct dline *d)
+{
+	return (dir_words(p, d, &dir_task_item(p)->only, dir_is_param,
+	    "a parameter or law"));
+}
+
+/* ran: COMMANDS -- commands the student must have run for the task. */
+static int
+dir_ran(struct parser *p, const struct dline *d)
+{
+	return (dir_words(p, d, &dir_task_item(p)->ran, dir_is_command,
+	    "a command"));
+}
+
+/* solution: COMMAND for a task, or TEXT for a question */
+static int
+dir_solution(struct parser *p, const struct dline *d)
+{
+	struct item *it;
+
+	if (parse_interp(p, d->file, d->line, d->arg) != 0)
+		return (-1);
+	if (p->block == BLOCK_ASK) {
+		it = dir_question_item(p);
+		if (it->solution != NULL)
+			return (parse_fail(p, d->file, d->line, "solution: "
+			    "one for each question"));
+		it->solution = xstrdup(d->arg);
+		return (0);
+	}
+	it = parse_item(p, IT_SOLUTION, d->file, d->line);
+	it->text = xstrdup(d->arg);
+	return (0);
+}
+
+/* Add NAME as a lesson variable, for a predict: or ask: */
+static int
+dir_new_var(struct parser *p, const struct dline *d, const char *name,
+    const struct unit *u)
+{
+	struct lesson *l = p->l;
+	const char *q;
+
+	for (q = name; isalnum((unsigned char)*q) || *q == '_'; q++)
+		;
+	if (q == name || *q != '\0' || isdigit((unsigned char)*name))
+		return (parse_fail(p, d->file, d->line, "%s: write %s: NAME "
+		    "[UNIT]: QUESTION", d->kw, d->kw));
+	if (expr_name_taken(name))
+		return (parse_fail(p, d->file, d->line, "%s: %s is a built-in "
+		    "name; pick another", d->kw, name));
+	if (lesson_var_find(l, name, strlen(name)) >= 0)
+		return (parse_fail(p, d->file, d->line, "%s: %s is already "
+		    "used by an earlier line; pick another", d->kw, name));
+	l->var = xrealloc(l->var, (size_t)(l->nvars + 1) * sizeof *l->var);
+	memset(&l->var[l->nvars], 0, sizeof l->var[l->nvars]);
+	l->var[l->nvars].name = xstrdup(name);
+	l->var[l->nvars].src = SRC_STUDENT;
+	l->var[l->nvars].unit = u != NULL ? u->name : "";
+	l->nvars++;
+	return (0);
+}
+
+/* predict: NAME [UNIT]: QUESTION and ask: NAME [UNIT]: QUESTION */
+static int
+dir_question(struct parser *p, const struct dline *d)
+{
+	char *head, *colon, *name, *unit;
+	const struct unit *u = NULL;
+	struct item *it;
+	int rv;
+
+	if ((colon = strchr(d->arg, ':')) == NULL || colon[1 +
+	    strspn(colon + 1, " ")] == '\0')
+		return (parse_fail(p, d->file, d->line, "%s: write %s: NAME "
+		    "[UNIT]: QUESTION", d->kw, d->kw));
+	head = xstrndup(d->arg, (size_t)(colon - d->arg));
+	name = head + strspn(head, " ");
+	unit = name + strcspn(name, " ");
+	if (*unit != '\0') {
+		*unit++ = '\0';
+		unit += strspn(unit, " ");
+		for (colon = unit + strlen(unit); colon > unit &&
+		    colon[-1] == ' '; )
+			*--colon = '\0';
+		if ((u = lesson_unit(unit)) == NULL) {
+			rv = parse_fail(p, d->file, d->line, "%s: %s is not a "
+			    "unit (one of those set takes, or deg/s, g, deg/g)",
+			    d->kw, unit);
+			free(head);
+			return (rv);
+		}
+	}
+	if (dir_new_var(p, d, name, u) != 0) {
+		free(head);
+		return (-1);
+	}
+	it = parse_item(p, d->kw[0] == 'p' ? IT_PREDICT : IT_ASK, d->file,
+	    d->line);
+	it->var = xstrdup(name);
+	it->unit = u;
+	colon = strchr(d->arg, ':') + 1;
+	it->text = xstrdup(colon + strspn(colon, " "));
+	free(head);
+	p->question = dir_step(p)->n - 1;
+	p->block = it->kind == IT_ASK ? BLOCK_ASK : BLOCK_PREDICT;
+	return (0);
+}
+
+/* answer: EXPR within TOL [%] -- the right answer of an ask: */
+static int
+dir_answer(struct parser *p, const struct dline *d)
+{
+	struct item *it = dir_question_item(p);
+	struct node *n;
+	char *text;
+
+	if (it->expr != NULL)
+		return (parse_fail(p, d->file, d->line, "answer: one for each "
+		    "question"));
+	/* Read it as the condition "EXPR == EXPR within TOL" would be. */
+	xasprintf(&text, "%s", d->arg);
+	if (strstr(text, "within") == NULL) {
+		free(text);
+		return (parse_fail(p, d->file, d->line, "answer: write "
+		    "answer: EXPR within TOL (or within P%%)"));
+	}
+	n = NULL;
+	{
+		char *w = strstr(text, "within"), *cond;
+
+		*w = '\0';
+		xasprintf(&cond, "0 == %s within %s", text, w + 6);
+		n = dir_expr(p, d, cond, 1);
+		free(cond);
+	}
+	free(text);
+	if (n == NULL)
+		return (-1);
+	if (n->kind != N_CMP || dir_tolerance(p, d, n) != 0) {
+		expr_free(n);
+		return (n->kind != N_CMP ? parse_fail(p, d->file, d->line,
+		    "answer: write answer: EXPR within TOL") : -1);
+	}
+	it->expr = n->arg[1];
+	it->tol = n->arg[2];
+	it->rel = n->rel;
+	n->arg[1] = n->arg[2] = NULL;
+	expr_free(n);
+	return (0);
+}
+
+/* example: VALUE [UNIT] -- what --check predicts */
+static int
+dir_example(struct parser *p, const struct dline *d)
+{
+	struct item *it = dir_question_item(p);
+	const struct unit *u = it->unit;
+	const char *why;
+	char *num, *unit;
+	double v;
+	int rv = 0;
+
+	num = xstrdup(d->arg);
+	unit = num + strcspn(num, " ");
+	if (*unit != '\0') {
+		*unit++ = '\0';
+		unit += strspn(unit, " ");
+		u = lesson_unit(unit);
+		if (u == NULL || it->unit == NULL || u->dim != it->unit->dim)
+			rv = parse_fail(p, d->file, d->line, "example: %s is "
+			    "not a unit of the prediction", unit);
+	}
+	if (rv == 0 && units_number(num, &v, &why) != 0)
+		rv = parse_fail(p, d->file, d->line, "example: %s", why);
+	if (rv == 0) {
+		it->example = u != NULL ? v * u->si : v;
+		it->has_example = 1;
+	}
+	free(num);
+	return (rv);
+}
+
+/* compare: NAME with EXPR -- a prediction against the simulation */
+static int
+dir_compare(struct parser *p, const struct dline *d)
+{
+	const struct lesson *l = p->l;
+	struct item *it;
+	const char *w;
+	size_t len;
+	int v;
+
+	len = strcspn(d->arg, " ");
+	w = d->arg + len + strspn(d->arg + len, " ");
+	v = lesson_var_find(l, d->arg, len);
+	if (strncmp(w, "with ", 5) != 0)
+		return (parse_fail(p, d->file, d->line, "compare: write "
+		    "compare: NAME with EXPR"));
+	if (v < 0 || l->var[v].src != SRC_STUDENT)
+		return (parse_fail(p, d->file, d->line, "compare: %.*s is not "
+		    "the name of an earlier predict: or ask:", (int)len,
+		    d->arg));
+	it = parse_item(p, IT_COMPARE, d->file, d->line);
+	it->var = xstrndup(d->arg, len);
+	it->text = xstrdup(w + 5);
+	if ((it->expr = dir_expr(p, d, it->text, 0)) == NULL)
+		return (-1);
+	return (0);
+}
+
+/* One "keyword [tags]: rest" line. */
+static int
+parse_directive(struct parser *p, const struct dline *d)
+{
+	const struct directive *dir = dir_find(d->kw, strlen(d->kw));
+
+	if (!dir->tags && *d->tags != '\0')
+		return (parse_fail(p, d->file, d->line, "%s: nothing goes "
+		    "between %s and ':'", d->kw, d->kw));
+	if (!(dir->in & 1u << p->block)) {
+		if (p->block == BLOCK_TASK)
+			return (parse_fail(p, d->file, d->line, "after task: "
+			    "only hint:, until:, only:, ran: and solution: "
+			    "lines, up to the next --- or =="));
+		if (dir->in & 1u << BLOCK_TASK)
+			return (parse_fail(p, d->file, d->line, "%s: only "
+			    "after a task: line%s, in the same step", d->kw,
+			    dir->in & 1u << BLOCK_ASK ? " or an ask: line" :
+			    ""));
+		if (dir->in & 1u << BLOCK_ASK)
+			return (parse_fail(p, d->file, d->line, "%s: only "
+			    "right after an ask: line", d->kw));
+		if (dir->in & 1u << BLOCK_PREDICT)
+			return (parse_fail(p, d->file, d->line, "%s: only "
+			    "right after a predict: line", d->kw));
+		p->block = BLOCK_NONE;	/* a question's lines have ended */
+	}
+	parse_flush(p);
+	if (*d->arg == '\0')
+		return (parse_fail(p, d->file, d->line, "%s: is empty", d->kw));
+	return (dir->parse(p, d));
+}
+
+/* The edit distance of a and b (at most 3: more is "far"). */
+static int
+near_distance(const char *a, size_t na, const char *b, size_t nb)
+{
+	int d[16][16];
+	size_t i, j;
+	int v;
+
+	if (na >= 16 || nb >= 16)
+		return (3);
+	for (i = 0; i <= na; i++)
+		d[i][0] = (int)i;
+	for (j = 0; j <= nb; j++)
+		d[0][j] = (int)j;
+	for (i = 1; i <= na; i++) {
+		for (j = 1; j <= nb; j++) {
+			v = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+			if (d[i - 1][j] + 1 < v)
+				v = d[i - 1][j] + 1;
+			if (d[i][j - 1] + 1 < v)
+				v = d[i][j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] &&
+			    a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < v)
+				v = d[i - 2][j - 2] + 1;
+			d[i][j] = v;
+		}
+	}
+	return (d[na][nb] < 3 ? d[na][nb] : 3);
+}
+
+/*
+ * Does line look like a directive that is not one ("expct:", "Expect:",
+ * " expect:", "expect(8):")?  Then the nearest directive, else NULL.
+ */
+static const char *
+parse_near_miss(const char *line)
+{
+	const struct directive *dir, *best = NULL;
+	const char *w = line + strspn(line, " \t"), *q = w;
+	char lower[16];
+	size_t len, i;
+	int dist, bestd = 3, indent = w != line;
+
+	while (isalpha((unsigned char)*q))
+		q++;
+	len = (size_t)(q - w);
+	if (len == 0 || len >= sizeof lower)
+		return (NULL);
+	if (*q == '(') {
+		q = strchr(q, ')');
+		if (q == NULL)
+			return (NULL);
+		q++;
+	} else if (*q == ' ' && isalnum((unsigned char)q[1])) {
+		q += 1 + strcspn(q + 1, " :");
+	}
+	if (*q != ':')
+		return (NULL);
+	for (i = 0; i < len; i++)
+		lower[i] = (char)tolower((unsigned char)w[i]);
+	for (dir = directives; dir->name != NULL; dir++) {
+		dist = near_distance(lower, len, dir->name, strlen(dir->name));
+		if (dist == 0 && (indent || strncmp(w, dir->name, len) != 0 ||
+		    w[len] == '('))
+			return (dir->name);	/* case, indent, no space */
+		if (dist < bestd && (dist == 1 && len >= 4))
+			bestd = dist, best = dir;
+	}
+	return (best != NULL ? best->name : NULL);
+}
+
+/* Is line "keyword [tags]: rest"?  Fill d's three parts if so. */
+static int
+parse_is_directive(char *line, struct dline *d)
+{
+	const struct directive *dir;
 	char *colon, *q, *e;
-	int i;
 
 	for (q = line; islower((unsigned char)*q); q++)
 		;
 	if (q == line || (*q != ':' && *q != ' '))
 		return (0);
-	for (i = 0; directives[i] != NULL; i++) {
-		if (strlen(directives[i]) == (size_t)(q - line) &&
-		    strncmp(directives[i], line, (size_t)(q - line)) == 0)
-			break;
-	}
-	if (directives[i] == NULL || (colon = strchr(q, ':')) == NULL)
+	if ((dir = dir_find(line, (size_t)(q - line))) == NULL ||
+	    (*q == ' ' && !dir->tags) || (colon = strchr(q, ':')) == NULL)
 		return (0);
-	*kw = line;
+	d->kw = line;
 	*colon = '\0';
 	if (*q == ' ')
 		*q++ = '\0';
@@ -393,10 +1006,10 @@ parse_is_directive(char *line, char **kw, char **tags, char **arg)
 		q++;
 	for (e = q + strlen(q); e > q && e[-1] == ' '; e--)
 		*--e = '\0';
-	*tags = q;
+	d->tags = q;
 	for (q = colon + 1; *q == ' ' || *q == '\t'; q++)
 		;
-	*arg = q;
+	d->arg = q;
 	return (1);
 }
 
@@ -475,9 +1088,11 @@ parse_command(struct parser *p, const char *path, int lineno, char *line)
 	struct item *it;
 
 	line += 1 + strspn(line + 1, " \t");
-	if (p->intask)
+	if (p->block == BLOCK_TASK)
 		return (parse_fail(p, path, lineno, "after task: only hint:, "
-		    "until: and solution: lines, up to the next --- or =="));
+		    "until:, only:, ran: and solution: lines, up to the next "
+		    "--- or =="));
+	p->block = BLOCK_NONE;
 	if (*line == '\0')
 		return (parse_fail(p, path, lineno, "'>' without a command"));
 	parse_flush(p);
@@ -498,7 +1113,8 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 {
 	struct lesson *l = p->l;
 	struct item *last = *task;
-	char *kw, *tags, *arg;
+	const char *near;
+	struct dline d;
 	int rv;
 
 	*task = NULL;
@@ -516,13 +1132,22 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 		return (parse_heading(p, path, lineno, line));
 	if (*line == '>')
 		return (parse_command(p, path, lineno, line));
-	if (parse_is_directive(line, &kw, &tags, &arg)) {
-		rv = parse_directive(p, path, lineno, top, kw, tags, arg);
-		if (rv == 0 && strcmp(kw, "task") == 0)
+	d.file = path;
+	d.line = lineno;
+	d.top = top;
+	if (parse_is_directive(line, &d)) {
+		rv = parse_directive(p, &d);
+		if (rv == 0 && strcmp(d.kw, "task") == 0)
 			*task = &l->step[l->nsteps - 1].item[
 			    l->step[l->nsteps - 1].n - 1];
 		return (rv);
 	}
+	if ((near = parse_near_miss(line)) != NULL)
+		return (parse_fail(p, path, lineno, "%.*s: is not a directive "
+		    "(the nearest is %s:, written in lower case at the start "
+		    "of the line, with a space before its (N))",
+		    (int)strcspn(line + strspn(line, " \t"), ":"),
+		    line + strspn(line, " \t"), near));
 	line += strspn(line, " \t");
 	if (last != NULL) {
 		/* A line right under task: continues it. */
@@ -530,9 +1155,11 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 		*task = last;
 		return (0);
 	}
-	if (p->intask)
+	if (p->block == BLOCK_TASK)
 		return (parse_fail(p, path, lineno, "after task: only hint:, "
-		    "until: and solution: lines, up to the next --- or =="));
+		    "until:, only:, ran: and solution: lines, up to the next "
+		    "--- or =="));
+	p->block = BLOCK_NONE;
 	if (p->para == NULL) {
 		p->para = xstrdup(line);
 		p->para_file = path;
@@ -620,6 +1247,18 @@ parse_finish(struct parser *p, const char *path)
 			case IT_HINT:
 				xasprintf(&piece, "Hint: %s", it->text);
 				break;
+			case IT_PREDICT:
+			case IT_ASK:
+				if (it->kind == IT_ASK && it->expr == NULL)
+					return (parse_fail(p, it->file,
+					    it->line, "ask: needs an answer: "
+					    "line (answer: EXPR within TOL)"));
+				xasprintf(&piece, "%s%s%s%s: %s",
+				    it->kind == IT_ASK ? "Question" :
+				    "Predict", it->unit != NULL ? " (in " : "",
+				    it->unit != NULL ? it->unit->name : "",
+				    it->unit != NULL ? ")" : "", it->text);
+				break;
 			case IT_UNTIL:
 				nuntil++;
 				break;
@@ -629,15 +1268,16 @@ parse_finish(struct parser *p, const char *path)
 			default:
 				break;
 			}
-			if (piece == NULL)
-				continue;
-			xasprintf(&tmp, "%s%s%s", t, *t == '\0' ? "" :
-			    (prev == IT_CMD && it->kind == IT_CMD) ? "\n" :
-			    "\n\n", piece);
-			free(t);
-			free(piece);
-			t = tmp;
-			prev = (int)it->kind;
+			if (piece != NULL) {
+				xasprintf(&tmp, "%s%s%s", t, *t == '\0' ? "" :
+				    (prev == IT_CMD && it->kind == IT_CMD) ?
+				    "\n" : "\n\n", piece);
+				free(t);
+				free(piece);
+				t = tmp;
+				prev = (int)it->kind;
+			}
+			it->textend = strlen(t);
 		}
 		st->text = t;
 		if (st->task >= 0 && (nuntil == 0 || nsol == 0)) {
@@ -666,6 +1306,11 @@ lesson_free(struct lesson *l)
 			free(st->item[j].tags);
 			free(st->item[j].var);
 			expr_free(st->item[j].expr);
+			expr_free(st->item[j].tol);
+			free(st->item[j].hint);
+			free(st->item[j].solution);
+			free(st->item[j].only);
+			free(st->item[j].ran);
 		}
 		free(st->item);
 		free(st->heading);

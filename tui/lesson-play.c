@@ -11,6 +11,7 @@
 
 #include "config.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -156,21 +157,77 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 	return (0);
 }
 
+/* Note the equations "(8) (9)" of a passed expect: as compared. */
+static void
+play_covered(struct lesson *l, const char *tags)
+{
+	const char *q;
+	long n;
+
+	for (q = tags; (q = strchr(q, '(')) != NULL; q++) {
+		n = strtol(q + 1, NULL, 10);
+		if (n >= 1 && n <= 42)
+			l->covered[n] = 1;
+	}
+}
+
+/* v (SI) written in unit ("4.565 deg/s"), or plainly when unit is "". */
+static void
+play_value(char *buf, size_t len, double v, const char *unit)
+{
+	const struct unit *u = *unit != '\0' ? lesson_unit(unit) : NULL;
+	char num[FMT_NUMLEN];
+
+	if (u == NULL && *unit != '\0') {
+		/* A readout's own unit, such as "deg/g": shown as the model. */
+		snprintf(num, sizeof num, "%.4g", v);
+		snprintf(buf, len, "%s (SI)", num);
+		return;
+	}
+	snprintf(num, sizeof num, "%.4g", u != NULL ? v / u->si : v);
+	snprintf(buf, len, "%s%s%s", num, u != NULL ? " " : "",
+	    u != NULL ? u->name : "");
+}
+
+/* What one side of a comparison is, for the student: "simulated 4.5 deg/s". */
+static void
+play_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
+    double v, const char *unit, const char *tags, int right)
+{
+	char val[FMT_NUMLEN + 32];
+	int src = expr_sources(c->l, n);
+
+	play_value(val, sizeof val, v, unit);
+	if (src & SRC_SIM)
+		snprintf(buf, len, "simulated %s", val);
+	else if (src & SRC_STUDENT)
+		snprintf(buf, len, "your %s", val);
+	else if (right && *tags != '\0')
+		snprintf(buf, len, "%s gives %s", tags, val);
+	else if (n->kind == N_BUILTIN && n->ref.ro != NULL)
+		snprintf(buf, len, "%s = %s", n->name, val);
+	else
+		snprintf(buf, len, "%s", val);
+}
+
 /*
- * Evaluate a condition and report each comparison on its own line:
- * 1 true, 0 false, -1 error.
+ * Evaluate a condition and say on its own line what each comparison
+ * found, as "ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s": 1 true,
+ * 0 false, -1 error.
  */
 static int
 play_cond(struct evalctx *c, const struct node *n, struct out *o,
-    const char *where)
+    const char *where, const char *tags)
 {
-	char bx[FMT_NUMLEN], by[FMT_NUMLEN], bd[FMT_NUMLEN], bt[FMT_NUMLEN];
+	char bx[FMT_NUMLEN + 64], by[FMT_NUMLEN + 64], bd[FMT_NUMLEN];
+	char bt[FMT_NUMLEN];
+	const char *ux, *uy;
 	double x, y, tol = 0, v;
 	int r0, r1;
 
 	if (n->kind == N_AND || n->kind == N_OR) {
-		if ((r0 = play_cond(c, n->arg[0], o, where)) < 0 ||
-		    (r1 = play_cond(c, n->arg[1], o, where)) < 0)
+		if ((r0 = play_cond(c, n->arg[0], o, where, tags)) < 0 ||
+		    (r1 = play_cond(c, n->arg[1], o, where, tags)) < 0)
 			return (-1);
 		return (n->kind == N_AND ? r0 && r1 : r0 || r1);
 	}
@@ -178,20 +235,39 @@ play_cond(struct evalctx *c, const struct node *n, struct out *o,
 	    expr_eval(c, n->arg[1], &y) != 0 ||
 	    (n->arg[2] != NULL && expr_eval(c, n->arg[2], &tol) != 0))
 		return (-1);
+	if (n->arg[2] != NULL && tol < 0) {
+		xasprintf(&c->cause, "the tolerance is negative (%g)", tol);
+		return (-1);
+	}
+	if (n->rel && y == 0) {
+		xasprintf(&c->cause, "a relative tolerance of 0 allows nothing: "
+		    "compare with 0 within an absolute tolerance");
+		return (-1);
+	}
 	if (n->rel)
 		tol = fabs(y) * tol / 100;
-	snprintf(bx, sizeof bx, "%.7g", x);
-	snprintf(by, sizeof by, "%.7g", y);
-	if (n->arg[2] != NULL) {
+	else if (n->arg[2] != NULL && y != 0 && tol >= fabs(y)) {
+		xasprintf(&c->cause, "the tolerance %g is as large as the "
+		    "value %g: the check cannot fail", tol, y);
+		return (-1);
+	}
+	ux = expr_unit(c->l, n->arg[0]);
+	uy = expr_unit(c->l, n->arg[1]);
+	if (*ux == '\0')
+		ux = uy;
+	if (*uy == '\0')
+		uy = ux;
+	play_side(bx, sizeof bx, c, n->arg[0], x, ux, tags, 0);
+	play_side(by, sizeof by, c, n->arg[1], y, uy, tags, 1);
+	out_printf(o, "  %s%s%s ", v != 0 ? "ok" : "FAILED", v != 0 ? "" :
+	    " at ", v != 0 ? ":" : where);
+	if (n->op == OP_EQ || n->op == OP_NE) {
 		snprintf(bd, sizeof bd, "%.2g", fabs(x - y));
 		snprintf(bt, sizeof bt, "%.2g", tol);
-		out_printf(o, "  %s%s%s %s %s %s (difference %s, allowed %s)\n",
-		    v != 0 ? "ok" : "FAILED", v != 0 ? "" : " at ",
-		    v != 0 ? ":" : where, bx, expr_cmp_name(n->op), by, bd, bt);
+		out_printf(o, "%s%s %s (difference %s, allowed %s)\n", bx,
+		    n->op == OP_EQ ? ";" : ", not", by, bd, bt);
 	} else
-		out_printf(o, "  %s%s%s %s %s %s\n", v != 0 ? "ok" : "FAILED",
-		    v != 0 ? "" : " at ", v != 0 ? ":" : where, bx,
-		    expr_cmp_name(n->op), by);
+		out_printf(o, "%s %s %s\n", bx, expr_cmp_name(n->op), by);
 	return (v != 0);
 }
 
@@ -206,10 +282,12 @@ play_check(struct evalctx *c, const struct item *it, struct out *o,
 	xasprintf(&where, "%s:%d:", it->file, it->line);
 	out_printf(o, "%s%s%s: %s\n", word, *it->tags != '\0' ? " " : "",
 	    it->tags, it->text);
-	rv = play_cond(c, it->expr, o, where);
+	rv = play_cond(c, it->expr, o, where, it->tags);
 	free(where);
 	if (rv < 0)
 		return (play_fail(c->l, it, o, c->cause));
+	if (rv > 0 && it->covers)
+		play_covered(c->l, it->tags);
 	return (rv);
 }
 
@@ -236,20 +314,232 @@ play_note(struct lesson_result *r, int passed)
 	}
 }
 
-/* Play one item of a step; 0, or -1 on an error. */
+/* Give lesson variable name the value v. */
+static void
+play_set_var(struct lesson *l, const char *name, double v)
+{
+	int i = lesson_var_find(l, name, strlen(name));
+
+	l->var[i].value = v;
+	l->var[i].set = 1;
+}
+
+/* ------------------------------------------------------- questions */
+
+/* A student's answers (--check --answers FILE): NAME VALUE [UNIT] lines. */
+struct lesson_answers {
+	char	*file;
+	int	 n;
+	struct answer {
+		char		*name;
+		double		 value;	/* as written */
+		const struct unit *unit;	/* as written, or NULL */
+		int		 line;
+	} *a;
+};
+
+/* The perfect student: the lesson's answers and examples. */
+static const struct lesson_answers play_perfect;
+
+/* The unit of question it a student's answer is in, or NULL when wrong. */
+static int
+play_answer_si(const struct item *it, double v, const struct unit *u,
+    double *si, char **cause)
+{
+	char *list;
+
+	if (u == NULL) {
+		*si = it->unit != NULL ? v * it->unit->si : v;
+		return (0);
+	}
+	if (it->unit == NULL || u->dim != it->unit->dim) {
+		if (it->unit == NULL)
+			xasprintf(cause, "%s is a pure number: give it without "
+			    "a unit", it->var);
+		else {
+			list = units_list(it->unit->dim);
+			xasprintf(cause, "%s is in %s, not %s (one of: %s)",
+			    it->var, it->unit->name, u->name, list);
+			free(list);
+		}
+		return (-1);
+	}
+	*si = v * u->si;
+	return (0);
+}
+
+/* The right answer of ask: item it and its tolerance, both SI. */
+static int
+play_right(struct evalctx *c, const struct item *it, double *right,
+    double *tol)
+{
+	if (expr_eval(c, it->expr, right) != 0 ||
+	    expr_eval(c, it->tol, tol) != 0)
+		return (-1);
+	if (it->rel)
+		*tol = fabs(*right) * *tol / 100;
+	return (0);
+}
+
+/* Is answer v to ask: item it right?  1 yes, 0 no, -1 error. */
+static int
+play_grade(struct evalctx *c, const struct item *it, double v)
+{
+	double right, tol;
+
+	if (play_right(c, it, &right, &tol) != 0)
+		return (-1);
+	return (fabs(v - right) <= tol);
+}
+
+/* How a question is asked: "Predict (in deg/s): QUESTION". */
+static void
+play_ask(struct out *o, const struct item *it)
+{
+	char *prefix;
+
+	xasprintf(&prefix, "%s%s%s%s: ", it->kind == IT_PREDICT ? "Predict" :
+	    "Question", it->unit != NULL ? " (in " : "", it->unit != NULL ?
+	    it->unit->name : "", it->unit != NULL ? ")" : "");
+	play_wrap(o, prefix, it->text);
+	free(prefix);
+}
+
+/* Find NAME in a student's answers, or NULL. */
+static const struct answer *
+play_find_answer(const struct lesson_answers *ans, const char *name)
+{
+	int i;
+
+	for (i = 0; i < ans->n; i++) {
+		if (strcmp(ans->a[i].name, name) == 0)
+			return (&ans->a[i]);
+	}
+	return (NULL);
+}
+
+/*
+ * Answer question it without a person: as the perfect student, or from
+ * a student's answers.  0, or -1 on an error; r->wrong counts a wrong
+ * answer.
+ */
+static int
+play_headless(struct evalctx *c, const struct item *it, struct out *o,
+    const struct lesson_answers *ans, struct lesson_result *r)
+{
+	const struct answer *a = NULL;
+	char val[FMT_NUMLEN + 32], *why = NULL;
+	double v, right, tol;
+	int ok;
+
+	if (ans != &play_perfect)
+		a = play_find_answer(ans, it->var);
+	if (it->kind == IT_PREDICT) {
+		if (a != NULL) {
+			if (play_answer_si(it, a->value, a->unit, &v,
+			    &why) != 0) {
+				play_fail(c->l, it, o, why);
+				free(why);
+				return (-1);
+			}
+		} else if (ans == &play_perfect && it->has_example)
+			v = it->example;
+		else {
+			out_printf(o, "  (no prediction)\n");
+			return (0);
+		}
+		play_set_var(c->l, it->var, v);
+		play_value(val, sizeof val, v, it->unit != NULL ?
+		    it->unit->name : "");
+		out_printf(o, "  predicted %s\n", val);
+		return (0);
+	}
+	if (play_right(c, it, &right, &tol) != 0)
+		return (play_fail(c->l, it, o, c->cause));
+	v = right;
+	ok = 1;
+	if (ans != &play_perfect) {
+		if (a == NULL)
+			ok = 0;
+		else if (play_answer_si(it, a->value, a->unit, &v, &why) != 0) {
+			out_printf(o, "  %s\n", why);
+			free(why);
+			ok = 0;
+		} else
+			ok = fabs(v - right) <= tol;
+	}
+	play_value(val, sizeof val, v, it->unit != NULL ? it->unit->name : "");
+	c->l->nchecks++;
+	if (ok) {
+		out_printf(o, "  answered %s: right\n", val);
+		play_set_var(c->l, it->var, v);
+		return (0);
+	}
+	c->l->nfailed++;
+	r->wrong++;
+	if (a == NULL)
+		xasprintf(&why, "%s:%d: ask %s: \"%s\" was not answered in %s",
+		    it->file, it->line, it->var, it->text, ans->file);
+	else
+		xasprintf(&why, "%s:%d: ask %s: \"%s\" answered %s (%s:%d), "
+		    "which is not right", it->file, it->line, it->var, it->text,
+		    val, ans->file, a->line);
+	out_printf(o, "  WRONG at %s\n", why);
+	fprintf(stderr, "%s\n", why);
+	free(why);
+	play_set_var(c->l, it->var, right);	/* the lesson goes on right */
+	return (0);
+}
+
+/* compare: NAME with EXPR -- what the student predicted, and the model. */
+static int
+play_compare(struct evalctx *c, const struct item *it, struct out *o)
+{
+	const char *unit;
+	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32];
+	double y;
+	int i;
+
+	if (expr_eval(c, it->expr, &y) != 0)
+		return (play_fail(c->l, it, o, c->cause));
+	i = lesson_var_find(c->l, it->var, strlen(it->var));
+	unit = c->l->var[i].unit;
+	if (*unit == '\0')
+		unit = expr_unit(c->l, it->expr);
+	play_value(by, sizeof by, y, unit);
+	if (!c->l->var[i].set) {
+		out_printf(o, "The simulation gives %s.\n", by);
+		return (0);
+	}
+	play_value(bx, sizeof bx, c->l->var[i].value, unit);
+	if (y != 0)
+		out_printf(o, "You predicted %s; the simulation gives %s "
+		    "(%.0f%% off).\n", bx, by,
+		    100 * fabs(c->l->var[i].value - y) / fabs(y));
+	else
+		out_printf(o, "You predicted %s; the simulation gives %s.\n",
+		    bx, by);
+	return (0);
+}
+
+/* ------------------------------------------------------- playing steps */
+
+/*
+ * Play one item of a step: 0, 1 when it is a question to wait for (ans
+ * is NULL: a person answers), or -1 on an error.
+ */
 static int
 play_item(struct lesson *l, const struct step *st, int j, struct session *s,
-    struct out *o, int narrate, struct lesson_result *r)
+    struct out *o, int narrate, const struct lesson_answers *ans,
+    struct lesson_result *r)
 {
 	const struct item *it = &st->item[j];
 	struct evalctx c;
 	char num[FMT_NUMLEN];
-	int rv = 0, var, failed = 0;
+	int rv = 0, failed = 0;
 	double v;
 
-	memset(&c, 0, sizeof c);
-	c.l = l;
-	c.s = s;
+	play_ctx(&c, l, s);
 	switch (it->kind) {
 	case IT_TEXT:
 		if (narrate) {
@@ -269,9 +559,7 @@ play_item(struct lesson *l, const struct step *st, int j, struct session *s,
 			rv = play_fail(l, it, o, c.cause);
 			break;
 		}
-		var = lesson_var_find(l, it->var, strlen(it->var));
-		l->var[var].value = v;
-		l->var[var].set = 1;
+		play_set_var(l, it->var, v);
 		snprintf(num, sizeof num, "%.7g", v);
 		out_printf(o, "let %s = %s\n", it->var, num);
 		break;
@@ -293,6 +581,17 @@ play_item(struct lesson *l, const struct step *st, int j, struct session *s,
 		if (narrate)
 			play_wrap(o, "Hint: ", it->text);
 		break;
+	case IT_PREDICT:
+	case IT_ASK:
+		play_ask(o, it);
+		if (ans == NULL)
+			rv = 1;
+		else
+			rv = play_headless(&c, it, o, ans, r);
+		break;
+	case IT_COMPARE:
+		rv = play_compare(&c, it, o);
+		break;
 	case IT_UNTIL:
 	case IT_SOLUTION:
 		break;
@@ -301,15 +600,34 @@ play_item(struct lesson *l, const struct step *st, int j, struct session *s,
 	return (rv);
 }
 
-int
-lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
-    int narrate, struct lesson_result *res)
+/*
+ * Play step i from item from on: the index of the question it stopped
+ * at (ans NULL), the number of items when the step is over, or -1.
+ */
+static int
+play_items(struct lesson *l, int i, int from, struct session *s,
+    struct out *o, int narrate, const struct lesson_answers *ans,
+    struct lesson_result *r)
 {
-	struct lesson_result mine;
-	struct lesson_result *r = res != NULL ? res : &mine;
-	struct step *st;
-	int j;
+	const struct step *st = &l->step[i];
+	int j, rv;
 
+	for (j = from; j < st->n; j++) {
+		if ((rv = play_item(l, st, j, s, o, narrate, ans, r)) < 0) {
+			r->error = 1;
+			return (-1);
+		}
+		if (rv > 0)
+			return (j);
+	}
+	r->pending = st->task >= 0;
+	return (j);
+}
+
+/* Start step i: clear the error; 0, or -1 when there is no such step. */
+static int
+play_begin(struct lesson *l, int i, struct out *o, struct lesson_result *r)
+{
 	memset(r, 0, sizeof *r);
 	free(l->error);
 	l->error = NULL;
@@ -320,31 +638,124 @@ lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
 		r->error = 1;
 		return (-1);
 	}
-	st = &l->step[i];
-	for (j = 0; j < st->n; j++) {
-		if (play_item(l, st, j, s, o, narrate, r) != 0) {
-			r->error = 1;
-			return (-1);
-		}
-	}
-	r->pending = st->task >= 0;
+	return (0);
+}
+
+/* Play step i whole, the questions answered by ans. */
+static int
+play_step(struct lesson *l, int i, struct session *s, struct out *o,
+    int narrate, const struct lesson_answers *ans, struct lesson_result *r)
+{
+	if (play_begin(l, i, o, r) != 0 ||
+	    play_items(l, i, 0, s, o, narrate, ans, r) < 0)
+		return (-1);
 	return (r->failed);
 }
 
 int
-lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
+lesson_step_play(struct lesson *l, int i, struct session *s, struct out *o,
+    int narrate, struct lesson_result *res)
+{
+	struct lesson_result mine;
+
+	return (play_step(l, i, s, o, narrate, &play_perfect,
+	    res != NULL ? res : &mine));
+}
+
+/* Are the laws the same? */
+static int
+play_same_law(const struct law *a, const struct law *b)
+{
+	int i;
+
+	if (a->kind != b->kind || a->k != b->k || a->f_eq != b->f_eq ||
+	    a->n != b->n || a->delay != b->delay || a->lag != b->lag ||
+	    a->kr != b->kr)
+		return (0);
+	for (i = 0; i < a->n; i++) {
+		if (a->x[i] != b->x[i] || a->y[i] != b->y[i])
+			return (0);
+	}
+	return (1);
+}
+
+/* Is word w in the blank-separated list? */
+static int
+play_listed(const char *list, const char *w)
+{
+	size_t len = strlen(w);
+	const char *q;
+
+	for (q = list; (q = strstr(q, w)) != NULL; q += len) {
+		if ((q == list || q[-1] == ' ') &&
+		    (q[len] == '\0' || q[len] == ' '))
+			return (1);
+	}
+	return (0);
+}
+
+/*
+ * Check a task's only: and ran: lines against the state it started from
+ * (s->player's task_* fields): 1 when they hold, 0 (o says why) if not.
+ */
+static int
+play_task_rules(const struct item *task, struct session *s, struct out *o)
+{
+	const struct lesson_player *p = &s->player;
+	const struct param *par;
+	struct session then;
+	char *w, *copy, *q;
+	int ok = 1, i;
+
+	if (task->only != NULL) {
+		then = *s;
+		then.veh = p->task_veh;
+		then.u = p->task_u;
+		then.df = p->task_df;
+		then.f_lag = p->task_f_lag;
+		for (par = param_table; par->name != NULL; par++) {
+			if (param_get(par, s) != param_get(par, &then) &&
+			    !play_listed(task->only, par->name)) {
+				out_printf(o, "  not this way: the task lets "
+				    "you change only %s, and %s changed\n",
+				    task->only, par->name);
+				ok = 0;
+			}
+		}
+		if (!play_same_law(&s->law, &p->task_law) &&
+		    !play_listed(task->only, "law")) {
+			out_printf(o, "  not this way: the task lets you change "
+			    "only %s, and the law changed\n", task->only);
+			ok = 0;
+		}
+	}
+	if (task->ran != NULL) {
+		copy = xstrdup(task->ran);
+		for (q = copy; (w = strsep(&q, " ")) != NULL; ) {
+			for (i = 0; cmd_table[i] != NULL; i++) {
+				if (strcmp(cmd_table[i]->name, w) == 0)
+					break;
+			}
+			if (i < SESSION_CMDS && cmd_table[i] != NULL &&
+			    s->cmd_ran[i] > p->task_cmds)
+				continue;
+			out_printf(o, "  not yet: run %s first\n", w);
+			ok = 0;
+		}
+		free(copy);
+	}
+	return (ok);
+}
+
+/* Evaluate the until: lines of step i's task: 1 all hold, 0 not, -1. */
+static int
+play_until(struct lesson *l, int i, struct session *s, struct out *o)
 {
 	struct evalctx c;
-	struct step *st;
-	const char *hint = NULL;
+	struct step *st = &l->step[i];
 	int j, rv, done = 1;
 
-	if (i < 0 || i >= l->nsteps || l->step[i].task < 0)
-		return (0);
-	st = &l->step[i];
 	for (j = st->task; j < st->n; j++) {
-		if (st->item[j].kind == IT_HINT && hint == NULL)
-			hint = st->item[j].text;
 		if (st->item[j].kind != IT_UNTIL)
 			continue;
 		play_ctx(&c, l, s);
@@ -355,6 +766,27 @@ lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 		if (rv == 0)
 			done = 0;
 	}
+	return (done);
+}
+
+int
+lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
+{
+	struct step *st;
+	const char *hint = NULL;
+	int j, done;
+
+	if (i < 0 || i >= l->nsteps || l->step[i].task < 0)
+		return (0);
+	st = &l->step[i];
+	for (j = st->task; j < st->n && hint == NULL; j++) {
+		if (st->item[j].kind == IT_HINT)
+			hint = st->item[j].text;
+	}
+	if ((done = play_until(l, i, s, o)) < 0)
+		return (-1);
+	if (!play_task_rules(&st->item[st->task], s, o))
+		done = 0;
 	if (done)
 		out_printf(o, "Task done.\n");
 	else if (hint != NULL)
@@ -386,18 +818,141 @@ lesson_task_solve(struct lesson *l, int i, struct session *s, struct out *o)
 	return (lesson_task_check(l, i, s, o));
 }
 
+/* ------------------------------------------------- a student's answers */
+
+struct lesson_answers *
+lesson_answers_load(const char *path, char **cause)
+{
+	struct lesson_answers *ans;
+	struct answer *a;
+	const char *why;
+	char *buf = NULL, *w[4], *q;
+	size_t cap = 0;
+	int lineno = 0, n, rv = 0;
+	FILE *f;
+
+	if ((f = fopen(path, "r")) == NULL) {
+		xasprintf(cause, "%s: %s", path, strerror(errno));
+		return (NULL);
+	}
+	ans = xcalloc(1, sizeof *ans);
+	ans->file = xstrdup(path);
+	while (rv == 0 && getline(&buf, &cap, f) != -1) {
+		lineno++;
+		buf[strcspn(buf, "\r\n")] = '\0';
+		for (n = 0, q = buf; n < 4 && (w[n] = strsep(&q, " \t")) !=
+		    NULL; )
+			n += *w[n] != '\0';
+		if (n == 0 || w[0][0] == '#')
+			continue;
+		if (n < 2 || n > 3) {
+			xasprintf(cause, "%s:%d: a line is NAME VALUE [UNIT]",
+			    path, lineno);
+			rv = -1;
+			break;
+		}
+		ans->a = xrealloc(ans->a, (size_t)(ans->n + 1) * sizeof *ans->a);
+		a = &ans->a[ans->n++];
+		a->name = xstrdup(w[0]);
+		a->line = lineno;
+		a->unit = NULL;
+		if (units_number(w[1], &a->value, &why) != 0) {
+			xasprintf(cause, "%s:%d: %s: %s", path, lineno, w[1],
+			    why);
+			rv = -1;
+		} else if (n == 3 && (a->unit = lesson_unit(w[2])) == NULL) {
+			xasprintf(cause, "%s:%d: %s is not a unit", path,
+			    lineno, w[2]);
+			rv = -1;
+		}
+	}
+	free(buf);
+	fclose(f);
+	if (rv != 0) {
+		lesson_answers_free(ans);
+		return (NULL);
+	}
+	return (ans);
+}
+
+void
+lesson_answers_free(struct lesson_answers *ans)
+{
+	int i;
+
+	if (ans == NULL)
+		return;
+	for (i = 0; i < ans->n; i++)
+		free(ans->a[i].name);
+	free(ans->a);
+	free(ans->file);
+	free(ans);
+}
+
 /* ------------------------------------------------------------ --check */
 
-int
-lesson_check_main(struct session *s, const char *name, struct out *o)
+static void	player_mark(struct session *, const struct lesson_result *,
+		    struct out *);
+static void	player_task_start(struct session *);
+
+/* Refuse a task that is done before the student does anything. */
+static int
+check_task_start(struct session *s, struct lesson *l, int i)
 {
+	struct out quiet;
+	const struct item *task = &l->step[i].item[l->step[i].task];
+
+	memset(&quiet, 0, sizeof quiet);
+	if (play_until(l, i, s, &quiet) != 1)
+		return (0);
+	free(l->error);
+	xasprintf(&l->error, "%s:%d: task: its until: lines already hold "
+	    "when it starts, so it asks nothing of the student", task->file,
+	    task->line);
+	return (-1);
+}
+
+/* The lesson's equations compared with the simulation: "(8) (9)". */
+static void
+check_covered(struct out *o, const struct lesson *l)
+{
+	int i, any = 0;
+
+	for (i = 1; i <= 42; i++) {
+		if (!l->covered[i])
+			continue;
+		out_printf(o, "%s(%d)", any ? " " : "Compared with the "
+		    "simulation: ", i);
+		any = 1;
+	}
+	if (any)
+		out_printf(o, "\n");
+}
+
+int
+lesson_check_main(struct session *s, const char *name, const char *answers,
+    struct out *o)
+{
+	const struct lesson_answers *ans = &play_perfect;
+	struct lesson_answers *given = NULL;
+	struct lesson_result r;
 	struct lesson *l;
 	char *cause;
-	int i, rv, errors = 0;
+	int i, rv, errors = 0, wrong = 0;
 
+	if (answers != NULL) {
+		if (policy_check_read(s, answers, &cause) != 0 ||
+		    (given = lesson_answers_load(answers, &cause)) == NULL) {
+			fprintf(stderr, "steerlab: --answers: %s\n", cause);
+			free(cause);
+			return (1);
+		}
+		ans = given;
+	}
 	if (lesson_player_start(s, name, NULL, 0, o, &cause) < 0) {
 		fprintf(stderr, "%s\n", cause);
 		free(cause);
+		lesson_answers_free(given);
 		return (1);
 	}
 	l = s->player.lesson;
@@ -407,7 +962,10 @@ lesson_check_main(struct session *s, const char *name, struct out *o)
 		    *l->step[i].heading != '\0' ? ": " : "",
 		    l->step[i].heading);
 		s->player.step = i;
-		if (lesson_player_play(s, o, 1) < 0) {
+		rv = play_step(l, i, s, o, 1, ans, &r);
+		player_mark(s, &r, o);
+		wrong += r.wrong;
+		if (rv < 0) {
 			fprintf(stderr, "%s\n", l->error);
 			errors++;
 			continue;
@@ -415,6 +973,12 @@ lesson_check_main(struct session *s, const char *name, struct out *o)
 		if (l->step[i].task < 0)
 			continue;
 		l->nchecks++;
+		player_task_start(s);
+		if (check_task_start(s, l, i) != 0) {
+			fprintf(stderr, "%s\n", l->error);
+			errors++;
+			continue;
+		}
 		rv = lesson_player_check(s, o, 1);
 		if (rv < 0) {
 			fprintf(stderr, "%s\n", l->error);
@@ -425,6 +989,7 @@ lesson_check_main(struct session *s, const char *name, struct out *o)
 			l->nfailed++;
 		}
 	}
+	check_covered(o, l);
 	out_printf(o, "\n%s: %d step%s, %d check%s, %d failed, %d error%s\n",
 	    l->name, l->nsteps, l->nsteps == 1 ? "" : "s", l->nchecks,
 	    l->nchecks == 1 ? "" : "s", l->nfailed, errors,
@@ -433,20 +998,47 @@ lesson_check_main(struct session *s, const char *name, struct out *o)
 	if (l->nfailed > 0)
 		fprintf(stderr, "%s: %d of %d checks failed\n", l->name,
 		    l->nfailed, l->nchecks);
+	if (wrong > 0)
+		fprintf(stderr, "%s: %d question%s answered wrongly\n",
+		    l->name, wrong, wrong == 1 ? "" : "s");
 	lesson_player_stop(s, NULL);
+	lesson_answers_free(given);
 	return (rv);
 }
 
 /* ---------------------------------------------------------- the player */
 
-/* Record what playing step i of the player's lesson came to. */
+/* The progress state of a step as r leaves it. */
+static enum progress_state
+player_state(const struct lesson_result *r)
+{
+	if (r->error)
+		return (PROGRESS_ERROR);
+	return (r->pending ? PROGRESS_RAN : PROGRESS_DONE);
+}
+
+/* Record what the current step came to in the student's progress. */
 static void
-player_mark(struct session *s, int i, enum progress_state state,
-    const char *checks, struct out *o)
+player_mark(struct session *s, const struct lesson_result *r, struct out *o)
 {
 	const struct lesson *l = s->player.lesson;
 
-	progress_mark(s, l->name, l->nsteps, i, state, checks, o);
+	progress_mark(s, l->name, l->nsteps, s->player.step, player_state(r),
+	    r->checks, o);
+}
+
+/* The step's task starts: keep the state for its only: and ran: lines. */
+static void
+player_task_start(struct session *s)
+{
+	struct lesson_player *p = &s->player;
+
+	p->task_cmds = s->ncmds;
+	p->task_veh = s->veh;
+	p->task_law = s->law;
+	p->task_u = s->u;
+	p->task_df = s->df;
+	p->task_f_lag = s->f_lag;
 }
 
 /* Play step i quietly and do its task the lesson's way; 0 or -1. */
@@ -459,17 +1051,31 @@ player_catch_up(struct session *s, int i)
 	int rv;
 
 	memset(&quiet, 0, sizeof quiet);
-	rv = lesson_step_play(l, i, s, &quiet, 0, &r);
-	player_mark(s, i, rv < 0 ? PROGRESS_ERROR : r.pending ?
-	    PROGRESS_RAN : PROGRESS_DONE, r.checks, &quiet);
+	s->player.step = i;
+	rv = play_step(l, i, s, &quiet, 0, &play_perfect, &r);
+	player_mark(s, &r, &quiet);
 	if (rv < 0)
 		return (-1);
 	if (!r.pending)
 		return (0);
+	player_task_start(s);
 	if (lesson_task_solve(l, i, s, &quiet) != 0)
 		return (-1);
-	player_mark(s, i, PROGRESS_DONE, NULL, &quiet);
+	progress_mark(s, l->name, l->nsteps, i, PROGRESS_DONE, NULL, &quiet);
 	return (0);
+}
+
+/* Forget where the current step was. */
+static void
+player_reset(struct lesson_player *p)
+{
+	p->pos = 0;
+	p->waiting = 0;
+	p->tries = 0;
+	p->failed = 0;
+	p->checks[0] = '\0';
+	free(p->text);
+	p->text = NULL;
 }
 
 int
@@ -519,21 +1125,193 @@ lesson_player_stop(struct session *s, struct out *o)
 	lesson_free(s->player.lesson);
 	s->player.lesson = NULL;
 	s->player.step = 0;
+	player_reset(&s->player);
+}
+
+/*
+ * Play the current step on from p->pos: up to a question, which then
+ * waits, or to its end, which is recorded.  As lesson_step_play.
+ */
+static int
+player_go(struct session *s, struct out *o, int narrate)
+{
+	struct lesson_player *p = &s->player;
+	struct lesson *l = p->lesson;
+	struct lesson_result r;
+	const struct step *st = &l->step[p->step];
+	int at;
+
+	memset(&r, 0, sizeof r);
+	memcpy(r.checks, p->checks, sizeof r.checks);
+	r.failed = p->failed;
+	p->busy = 1;
+	at = play_items(l, p->step, p->pos, s, o, narrate, NULL, &r);
+	p->busy = 0;
+	memcpy(p->checks, r.checks, sizeof p->checks);
+	p->failed = r.failed;
+	free(p->text);
+	p->text = NULL;
+	if (at >= 0 && at < st->n) {
+		p->pos = at;
+		p->waiting = 1;
+		p->tries = 0;
+		p->text = xstrndup(st->text, st->item[at].textend);
+		return (r.failed);
+	}
+	p->waiting = 0;
+	p->pos = 0;
+	if (r.pending)
+		player_task_start(s);
+	player_mark(s, &r, o);
+	return (at < 0 ? -1 : r.failed);
 }
 
 int
 lesson_player_play(struct session *s, struct out *o, int narrate)
 {
-	struct lesson_result r;
+	player_reset(&s->player);
+	free(s->player.lesson->error);
+	s->player.lesson->error = NULL;
+	if (s->player.step < 0 || s->player.step >= s->player.lesson->nsteps)
+		return (-1);
+	return (player_go(s, o, narrate));
+}
+
+int
+lesson_player_waiting(const struct session *s)
+{
+	const struct lesson_player *p = &s->player;
+
+	if (p->lesson == NULL || !p->waiting)
+		return (0);
+	return (p->lesson->step[p->step].item[p->pos].kind == IT_ASK ? 'a' :
+	    'p');
+}
+
+const char *
+lesson_player_text(const struct session *s)
+{
+	const struct lesson_player *p = &s->player;
+
+	if (p->text != NULL)
+		return (p->text);
+	return (lesson_step_text(p->lesson, p->step));
+}
+
+/* Record the answer to the waiting question in the progress. */
+static void
+player_note_answer(struct session *s, const struct item *it, int result,
+    double v, struct out *o)
+{
+	const struct lesson_player *p = &s->player;
+
+	progress_answer(s, p->lesson->name, p->lesson->nsteps, p->step,
+	    it->var, it->kind == IT_ASK, p->tries, result, v, o);
+}
+
+/* The question answered (or solved) with v: go on with the step. */
+static int
+player_answered(struct session *s, const struct item *it, double v,
+    struct out *o)
+{
+	play_set_var(s->player.lesson, it->var, v);
+	s->player.pos++;
+	s->player.waiting = 0;
+	return (player_go(s, o, 1) < 0 ? -1 : 0);
+}
+
+int
+lesson_player_answer(struct session *s, double value, const char *unit,
+    struct out *o, char **cause)
+{
 	struct lesson_player *p = &s->player;
+	const struct unit *u = NULL;
+	const struct item *it;
+	struct evalctx c;
+	char val[FMT_NUMLEN + 32];
+	double v;
 	int rv;
 
-	p->busy = 1;
-	rv = lesson_step_play(p->lesson, p->step, s, o, narrate, &r);
-	p->busy = 0;
-	player_mark(s, p->step, rv < 0 ? PROGRESS_ERROR : r.pending ?
-	    PROGRESS_RAN : PROGRESS_DONE, r.checks, o);
-	return (rv);
+	if (!lesson_player_waiting(s)) {
+		*cause = xstrdup(p->lesson == NULL ? "no lesson is playing "
+		    "(lesson NAME starts one)" : "no question is waiting for "
+		    "an answer in this step");
+		return (-1);
+	}
+	it = &p->lesson->step[p->step].item[p->pos];
+	if (unit != NULL && (u = lesson_unit(unit)) == NULL &&
+	    (it->unit == NULL || (u = units_find(it->unit->dim, unit)) ==
+	    NULL)) {
+		xasprintf(cause, "%s is not a unit", unit);
+		return (-1);
+	}
+	if (play_answer_si(it, value, u, &v, cause) != 0)
+		return (-1);
+	play_value(val, sizeof val, v, it->unit != NULL ? it->unit->name : "");
+	p->tries++;
+	if (it->kind == IT_PREDICT) {
+		out_printf(o, "Your prediction: %s.\n", val);
+		player_note_answer(s, it, PROGRESS_GIVEN, v, o);
+		return (player_answered(s, it, v, o));
+	}
+	play_ctx(&c, p->lesson, s);
+	rv = play_grade(&c, it, v);
+	if (rv < 0) {
+		play_fail(p->lesson, it, o, c.cause);
+		free(c.cause);
+		*cause = xstrdup(p->lesson->error);
+		return (-1);
+	}
+	free(c.cause);
+	if (rv) {
+		out_printf(o, "Right: %s%s.\n", val, p->tries == 1 ?
+		    ", at the first try" : "");
+		player_note_answer(s, it, PROGRESS_RIGHT, v, o);
+		return (player_answered(s, it, v, o));
+	}
+	player_note_answer(s, it, PROGRESS_WRONG, v, o);
+	if (p->tries >= 2 && it->hint != NULL)
+		out_printf(o, "Not yet: %s is not the answer. Hint: %s\n", val,
+		    it->hint);
+	else
+		out_printf(o, "Not yet: %s is not the answer.%s\n", val,
+		    p->tries >= 2 ? "" : " Try again; lesson solve shows how.");
+	return (1);
+}
+
+/* lesson solve at a question: show the answer and how, and go on. */
+static int
+player_solve_question(struct session *s, struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	const struct item *it = &p->lesson->step[p->step].item[p->pos];
+	struct evalctx c;
+	char val[FMT_NUMLEN + 32], *text;
+	double right, tol;
+
+	if (it->kind == IT_PREDICT) {
+		out_printf(o, "A prediction has no right answer: give your "
+		    "best guess with answer VALUE%s%s.\n", it->unit != NULL ?
+		    " " : "", it->unit != NULL ? it->unit->name : "");
+		return (1);
+	}
+	play_ctx(&c, p->lesson, s);
+	if (play_right(&c, it, &right, &tol) != 0 || (it->solution != NULL &&
+	    play_interp(&c, it->solution, &text) != 0)) {
+		play_fail(p->lesson, it, o, c.cause);
+		free(c.cause);
+		return (-1);
+	}
+	free(c.cause);
+	if (it->solution != NULL) {
+		play_wrap(o, "Solution: ", text);
+		free(text);
+	}
+	play_value(val, sizeof val, right, it->unit != NULL ? it->unit->name :
+	    "");
+	out_printf(o, "The answer: %s.\n", val);
+	player_note_answer(s, it, PROGRESS_SOLVED, right, o);
+	return (player_answered(s, it, right, o));
 }
 
 int
@@ -542,11 +1320,40 @@ lesson_player_check(struct session *s, struct out *o, int solve)
 	struct lesson_player *p = &s->player;
 	int rv;
 
+	if (lesson_player_waiting(s)) {
+		if (solve)
+			return (player_solve_question(s, o));
+		out_printf(o, "Answer the question first: answer VALUE "
+		    "(lesson solve shows the answer).\n");
+		return (1);
+	}
 	p->busy = 1;
 	rv = solve ? lesson_task_solve(p->lesson, p->step, s, o) :
 	    lesson_task_check(p->lesson, p->step, s, o);
 	p->busy = 0;
 	if (rv == 0 && lesson_step_task(p->lesson, p->step))
-		player_mark(s, p->step, PROGRESS_DONE, NULL, o);
+		progress_mark(s, p->lesson->name, p->lesson->nsteps, p->step,
+		    PROGRESS_DONE, NULL, o);
 	return (rv);
+}
+
+void
+lesson_player_keys(const struct session *s, struct out *o)
+{
+	const struct lesson_player *p = &s->player;
+	const struct item *it;
+
+	if (p->lesson == NULL)
+		return;
+	if (lesson_player_waiting(s)) {
+		it = &p->lesson->step[p->step].item[p->pos];
+		out_printf(o, "[answer VALUE%s%s: %s%s]\n", it->unit != NULL ?
+		    " " : "", it->unit != NULL ? it->unit->name : "",
+		    it->kind == IT_ASK ? "your answer" : "your prediction",
+		    it->kind == IT_ASK ? ".  lesson solve: show me" : "");
+	} else if (lesson_step_task(p->lesson, p->step))
+		out_printf(o, "[lesson check: is it done?  lesson solve: show "
+		    "me.  lesson next when done]\n");
+	else
+		out_printf(o, "[lesson next, back, again, stop]\n");
 }

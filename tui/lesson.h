@@ -24,8 +24,6 @@
 #include "out.h"
 #include "session.h"
 
-#define LESSON_CHECKS_MAX	64	/* expectations of a step noted */
-
 struct lesson;
 
 /* What playing a step came to. */
@@ -33,13 +31,27 @@ struct lesson_result {
 	int	error;		/* it stopped on an error (lesson_error) */
 	int	failed;		/* expectations that failed */
 	int	pending;	/* the step's task is still to do */
+	int	wrong;		/* questions answered wrongly (--answers) */
 	char	checks[LESSON_CHECKS_MAX + 1];	/* '+' passed, '-' failed */
 };
 
 /* steerlab --list-lessons: print every lesson with its title; exit status. */
 int	lesson_list_main(const struct session *, struct out *);
-/* steerlab --lesson NAME --check: play NAME headless; exit status. */
-int	lesson_check_main(struct session *, const char *name, struct out *);
+/*
+ * steerlab --lesson NAME --check [--answers FILE]: play NAME headless,
+ * its questions answered from FILE (lines NAME VALUE [UNIT]) or, when
+ * answers is NULL, the lesson's own way (asks from their answer:,
+ * predictions from their example: or left out); exit status, 1 when a
+ * check fails or a question is answered wrongly.
+ */
+int	lesson_check_main(struct session *, const char *name,
+	    const char *answers, struct out *);
+
+/* A student's answers read from a file. */
+struct lesson_answers;
+/* Read answers from path: NULL with *cause allocated on failure. */
+struct lesson_answers *lesson_answers_load(const char *path, char **cause);
+void	lesson_answers_free(struct lesson_answers *);
 
 /*
  * Every lesson name in the search path, sorted, each once: a
@@ -125,7 +137,29 @@ int	lesson_player_start(struct session *, const char *name,
 void	lesson_player_stop(struct session *, struct out *);
 /* Play the current step; as lesson_step_play. */
 int	lesson_player_play(struct session *, struct out *, int narrate);
-/* Check (or with solve, do) the current step's task; as lesson_task_check. */
+/*
+ * Check (or with solve, do) the current step's task; as
+ * lesson_task_check.  At a question waiting for an answer, solve shows
+ * the right answer and how it is found, then goes on with the step.
+ */
 int	lesson_player_check(struct session *, struct out *, int solve);
+/*
+ * Is the current step waiting for the answer to a question: 'p' a
+ * prediction, 'a' a graded question, 0 not?
+ */
+int	lesson_player_waiting(const struct session *);
+/*
+ * Answer the waiting question with value in unit (NULL: the question's
+ * unit): a prediction is taken as given, a graded question is right or
+ * "not yet" (with its hint from the second try on).  The step then goes
+ * on.  0 taken, 1 not yet, -1 with *cause allocated (nothing waits, a
+ * wrong unit).
+ */
+int	lesson_player_answer(struct session *, double value, const char *unit,
+	    struct out *, char **cause);
+/* Say what the student can do next in the lesson: "[lesson next, ...]". */
+void	lesson_player_keys(const struct session *, struct out *);
+/* The current step's text as far as the student has got in it. */
+const char *lesson_player_text(const struct session *);
 
 #endif /* STEERLAB_LESSON_H */

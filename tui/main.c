@@ -53,6 +53,7 @@ static const char *main_usage_text =
 "      --repl             use the line-mode prompt, not the full screen\n"
 "      --lesson=NAME      start lesson NAME (with --class: show it in detail)\n"
 "      --check            with --lesson: play it headless and check it\n"
+"      --answers=FILE     with --check: answer its questions from FILE\n"
 "      --list-lessons     list the lessons and exit\n"
 "      --lesson-dir=DIR   look for lessons in DIR as well (repeatable)\n"
 "      --resume           restore the state saved when a session was cut off\n"
@@ -79,6 +80,7 @@ enum {
 	OPT_REPL = 256,
 	OPT_LESSON,
 	OPT_CHECK,
+	OPT_ANSWERS,
 	OPT_LIST_LESSONS,
 	OPT_LESSON_DIR,
 	OPT_RESUME,
@@ -100,6 +102,7 @@ static const struct option main_options[] = {
 	{ "repl",		no_argument,		NULL, OPT_REPL },
 	{ "lesson",		required_argument,	NULL, OPT_LESSON },
 	{ "check",		no_argument,		NULL, OPT_CHECK },
+	{ "answers",		required_argument,	NULL, OPT_ANSWERS },
 	{ "list-lessons",	no_argument,		NULL, OPT_LIST_LESSONS },
 	{ "lesson-dir",		required_argument,	NULL, OPT_LESSON_DIR },
 	{ "resume",		no_argument,		NULL, OPT_RESUME },
@@ -211,6 +214,7 @@ struct main_args {
 	int		 list;		/* --list-lessons */
 	int		 restricted;	/* RESTRICT_*: --restricted[=strict], --replay */
 	struct class_opts class;	/* --class DIR and its options */
+	const char	*answers;	/* --answers FILE */
 };
 
 /* Refuse options that --class does not go with, or that need it. */
@@ -260,6 +264,9 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 			break;
 		case OPT_CHECK:
 			opts->check = 1;
+			break;
+		case OPT_ANSWERS:
+			a->answers = optarg;
 			break;
 		case OPT_LIST_LESSONS:
 			a->list = 1;
@@ -322,6 +329,8 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 	}
 	if (opts->check && opts->lesson == NULL)
 		main_usage_error("--check needs --lesson NAME");
+	if (a->answers != NULL && !opts->check)
+		main_usage_error("--answers needs --lesson NAME --check");
 	if (a->repl && a->nsrc > 0)
 		main_usage_error("--repl cannot be used with -c or -f");
 	main_check_class(opts, a);
@@ -438,7 +447,7 @@ main(int argc, char **argv)
 	else if (a.list)
 		rv = lesson_list_main(&s, &o);
 	else if (opts.lesson != NULL && opts.check)
-		rv = lesson_check_main(&s, opts.lesson, &o);
+		rv = lesson_check_main(&s, opts.lesson, a.answers, &o);
 	else {
 		main_restore(&s, &st);
 		rv = main_face(&s, &a, &o, &st);

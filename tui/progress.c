@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,12 +22,24 @@
 #include "policy.h"
 #include "progress.h"
 #include "statefile.h"
+#include "units.h"
 #include "util.h"
 
 static struct progress	prog_mem;	/* the last progress seen */
 static int		prog_warned;	/* a problem has been said */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
+static const char *const prog_results[] = {
+	"given", "right", "wrong", "solved"
+};
+
+/* One change to the progress: a step's state or an answer. */
+struct prog_change {
+	int			 step;
+	enum progress_state	 state;		/* PROGRESS_NONE: an answer */
+	const char		*results;
+	const struct progress_answer *answer;
+};
 
 /* Is s kept from the progress file (strict, a replay, a fuzzed build)? */
 static int
@@ -45,8 +58,10 @@ progress_free(struct progress *p)
 {
 	int i;
 
-	for (i = 0; i < p->n; i++)
+	for (i = 0; i < p->n; i++) {
 		free(p->lesson[i].step);
+		free(p->lesson[i].answer);
+	}
 	free(p->lesson);
 	p->lesson = NULL;
 	p->n = 0;
@@ -69,6 +84,11 @@ prog_copy(struct progress *dst, const struct progress *src)
 		sz = (size_t)src->lesson[i].nsteps * sizeof *dst->lesson[i].step;
 		dst->lesson[i].step = xmalloc(sz);
 		memcpy(dst->lesson[i].step, src->lesson[i].step, sz);
+		sz = (size_t)src->lesson[i].nanswers *
+		    sizeof *dst->lesson[i].answer;
+		dst->lesson[i].answer = sz > 0 ? xmalloc(sz) : NULL;
+		if (sz > 0)
+			memcpy(dst->lesson[i].answer, src->lesson[i].answer, sz);
 	}
 }
 
@@ -165,6 +185,74 @@ prog_has_control(const char *s)
 	return (0);
 }
 
+/* The answer to question name of step (0-based) in l, or NULL. */
+static struct progress_answer *
+prog_find_answer(const struct progress_lesson *l, int step, const char *name)
+{
+	int i;
+
+	for (i = 0; i < l->nanswers; i++) {
+		if (l->answer[i].step == step &&
+		    strcmp(l->answer[i].name, name) == 0)
+			return (&l->answer[i]);
+	}
+	return (NULL);
+}
+
+/* Add a to l, or replace the answer to the same question. */
+static void
+prog_put_answer(struct progress_lesson *l, const struct progress_answer *a)
+{
+	struct progress_answer *old = prog_find_answer(l, a->step, a->name);
+
+	if (old == NULL) {
+		l->answer = xrealloc(l->answer, (size_t)(l->nanswers + 1) *
+		    sizeof *l->answer);
+		old = &l->answer[l->nanswers++];
+	}
+	*old = *a;
+}
+
+/* Parse an "answer" line into p; NULL, or the error. */
+static const char *
+prog_answer_line(struct progress *p, char **w, int n)
+{
+	struct progress_lesson *l;
+	struct progress_answer a;
+	const char *why;
+	int i, k;
+
+	if (n != 8)
+		return ("an answer line is: answer NAME N QUESTION KIND TRIES "
+		    "RESULT VALUE");
+	if ((l = prog_find(p, w[1])) == NULL)
+		return ("an answer in a lesson not listed before it");
+	if ((i = progress_count(w[2], l->nsteps)) < 0)
+		return ("N must be a step of the lesson");
+	memset(&a, 0, sizeof a);
+	a.step = i - 1;
+	if (!prog_name_ok(w[3]))
+		return ("bad question name");
+	snprintf(a.name, sizeof a.name, "%s", w[3]);
+	if (strcmp(w[4], "ask") != 0 && strcmp(w[4], "predict") != 0)
+		return ("KIND must be predict or ask");
+	a.ask = w[4][0] == 'a';
+	if ((a.tries = progress_count(w[5], 100000)) < 0)
+		return ("TRIES must be a count");
+	for (k = PROGRESS_GIVEN; k <= PROGRESS_SOLVED; k++)
+		if (strcmp(w[6], prog_results[k]) == 0)
+			break;
+	if (k > PROGRESS_SOLVED)
+		return ("RESULT must be given, right, wrong or solved");
+	a.result = (enum progress_result)k;
+	if (units_number(w[7], &a.value, &why) != 0)
+		return ("VALUE must be a number");
+	if (prog_find_answer(l, a.step, a.name) != NULL)
+		return ("the question is listed twice");
+	prog_put_answer(l, &a);
+	return (NULL);
+}
+
 /* Parse one "lesson" or "step" line into p; NULL, or the error. */
 static const char *
 prog_line(struct progress *p, char **w, int n)
@@ -213,7 +301,9 @@ prog_line(struct progress *p, char **w, int n)
 		st->state = (enum progress_state)k;
 		return (NULL);
 	}
-	return ("unknown line (lesson or step expected)");
+	if (strcmp(w[0], "answer") == 0)
+		return (prog_answer_line(p, w, n));
+	return ("unknown line (lesson, step or answer expected)");
 }
 
 int
@@ -221,7 +311,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
     size_t len, char **cause)
 {
 	const char *q = buf, *end = buf + len, *nl, *err;
-	char *line, *w[6];
+	char *line, *w[9];
 	long lineno = 0;
 	int n, header = 0, version;
 
@@ -241,7 +331,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 			err = "control character in the line";
 			goto bad;
 		}
-		n = prog_words(line, w, 5);
+		n = prog_words(line, w, 9);
 		if (n == 0 || w[0][0] == '#') {
 			free(line);
 			continue;
@@ -261,7 +351,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 			free(line);
 			continue;
 		}
-		if (n > 5) {
+		if (n > 8) {
 			err = "too many words";
 			goto bad;
 		}
@@ -288,6 +378,7 @@ progress_format(const struct progress *p)
 {
 	const struct progress_lesson *l;
 	const struct progress_step *st;
+	const struct progress_answer *a;
 	char *s, *add;
 	int i, j;
 
@@ -305,6 +396,15 @@ progress_format(const struct progress *p)
 			xasprintf(&add, "%sstep %s %d %s %s\n", s, l->name,
 			    j + 1, prog_states[st->state],
 			    st->results[0] != '\0' ? st->results : ".");
+			free(s);
+			s = add;
+		}
+		for (j = 0; j < l->nanswers; j++) {
+			a = &l->answer[j];
+			xasprintf(&add, "%sanswer %s %d %s %s %d %s %.17g\n", s,
+			    l->name, a->step + 1, a->name, a->ask ? "ask" :
+			    "predict", a->tries, prog_results[a->result],
+			    a->value);
 			free(s);
 			s = add;
 		}
@@ -367,24 +467,33 @@ prog_remember(const struct progress *p)
 	prog_copy(&prog_mem, p);
 }
 
-/* Record one step in p. */
+/* Record one change in p. */
 static void
-prog_update(struct progress *p, const char *name, int nsteps, int step,
-    enum progress_state state, const char *results)
+prog_update(struct progress *p, const char *name, int nsteps,
+    const struct prog_change *ch)
 {
 	struct progress_lesson *l;
 	struct progress_step *st;
+	enum progress_state state = ch->state;
+	const char *results = ch->results;
 	size_t n;
 
 	if ((l = prog_find(p, name)) != NULL && l->nsteps != nsteps) {
 		free(l->step);
+		free(l->answer);
+		l->answer = NULL;
+		l->nanswers = 0;
 		l->nsteps = nsteps;
 		l->step = xcalloc((size_t)nsteps, sizeof *l->step);
 	}
 	if (l == NULL)
 		l = prog_add(p, name, nsteps);
-	l->at = step;
-	st = &l->step[step];
+	l->at = ch->step;
+	if (ch->answer != NULL) {
+		prog_put_answer(l, ch->answer);
+		return;
+	}
+	st = &l->step[ch->step];
 	/* A step once done stays done when it is played again. */
 	if (!(st->state == PROGRESS_DONE && state == PROGRESS_RAN))
 		st->state = state;
@@ -397,24 +506,58 @@ prog_update(struct progress *p, const char *name, int nsteps, int step,
 	}
 }
 
+static int	prog_commit(const struct session *, const char *, int,
+		    const struct prog_change *, struct out *);
+
 int
 progress_mark(const struct session *s, const char *name, int nsteps,
     int step, enum progress_state state, const char *results, struct out *o)
 {
+	struct prog_change ch = { step, state, results, NULL };
+
+	if (state < PROGRESS_RAN || state > PROGRESS_ERROR)
+		return (0);
+	return (prog_commit(s, name, nsteps, &ch, o));
+}
+
+int
+progress_answer(const struct session *s, const char *name, int nsteps,
+    int step, const char *qname, int ask, int tries,
+    enum progress_result result, double value, struct out *o)
+{
+	struct progress_answer a;
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a };
+
+	if (!prog_name_ok(qname) || !isfinite(value))
+		return (0);
+	memset(&a, 0, sizeof a);
+	a.step = step;
+	snprintf(a.name, sizeof a.name, "%s", qname);
+	a.ask = ask;
+	a.tries = tries;
+	a.result = result;
+	a.value = value;
+	return (prog_commit(s, name, nsteps, &ch, o));
+}
+
+/* Make change ch to the progress of lesson name, and save it. */
+static int
+prog_commit(const struct session *s, const char *name, int nsteps,
+    const struct prog_change *ch, struct out *o)
+{
 	struct progress p;
 	char *path, *bad, *cause = NULL, *text, *msg;
-	int rv;
+	int rv, step = ch->step;
 
 	if (!prog_name_ok(name) || nsteps < 1 || nsteps > PROGRESS_MAX_STEPS ||
-	    step < 0 || step >= nsteps || state < PROGRESS_RAN ||
-	    state > PROGRESS_ERROR)
+	    step < 0 || step >= nsteps)
 		return (0);
 	if (prog_memory_only(s)) {
-		prog_update(&prog_mem, name, nsteps, step, state, results);
+		prog_update(&prog_mem, name, nsteps, ch);
 		return (0);
 	}
 	if (statefile_path(PROGRESS_FILE, &path, &cause) != 0) {
-		prog_update(&prog_mem, name, nsteps, step, state, results);
+		prog_update(&prog_mem, name, nsteps, ch);
 		xasprintf(&msg, "not saved: %s", cause);
 		prog_warn(o, msg);
 		free(msg);
@@ -424,7 +567,7 @@ progress_mark(const struct session *s, const char *name, int nsteps,
 	rv = prog_read(&p, path, &cause);
 	if (rv < 0) {
 		/* Never overwrite a file that could not be read. */
-		prog_update(&prog_mem, name, nsteps, step, state, results);
+		prog_update(&prog_mem, name, nsteps, ch);
 		xasprintf(&msg, "not saved: %s", cause);
 		prog_warn(o, msg);
 		free(msg);
@@ -447,7 +590,7 @@ progress_mark(const struct session *s, const char *name, int nsteps,
 		free(cause);
 		cause = NULL;
 	}
-	prog_update(&p, name, nsteps, step, state, results);
+	prog_update(&p, name, nsteps, ch);
 	prog_remember(&p);
 	text = progress_format(&p);
 	rv = statefile_write_atomic(path, text, strlen(text), &cause);
@@ -514,6 +657,14 @@ progress_summary(const struct session *s, const char *name, int nsteps,
 					sum->failed++;
 			}
 		}
+		for (i = 0; i < l->nanswers; i++) {
+			if (!l->answer[i].ask) {
+				sum->predicted++;
+				continue;
+			}
+			sum->asked++;
+			sum->right += l->answer[i].result == PROGRESS_RIGHT;
+		}
 		sum->at = l->at;
 		rv = 0;
 	}
@@ -535,17 +686,22 @@ char *
 progress_describe(const struct session *ss, const char *name, int nsteps)
 {
 	struct progress_sum sum;
-	char *s;
+	char *s, *q;
 
 	if (progress_summary(ss, name, nsteps, &sum) != 0)
 		return (NULL);
+	if (sum.asked > 0)
+		xasprintf(&q, ", %d/%d questions right", sum.right, sum.asked);
+	else
+		q = xstrdup("");
 	if (sum.done == nsteps)
 		xasprintf(&s, "finished: %d/%d steps done, %d/%d checks "
-		    "passed", sum.done, nsteps, sum.passed,
-		    sum.passed + sum.failed);
+		    "passed%s", sum.done, nsteps, sum.passed,
+		    sum.passed + sum.failed, q);
 	else
-		xasprintf(&s, "%d/%d steps done, %d/%d checks passed, at step "
-		    "%d", sum.done, nsteps, sum.passed, sum.passed + sum.failed,
-		    sum.at + 1);
+		xasprintf(&s, "%d/%d steps done, %d/%d checks passed%s, at "
+		    "step %d", sum.done, nsteps, sum.passed,
+		    sum.passed + sum.failed, q, sum.at + 1);
+	free(q);
 	return (s);
 }

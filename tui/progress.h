@@ -14,7 +14,14 @@
  * One "lesson" line per lesson (STEPS: how many steps it had, AT: the
  * step played last, 1-based), then one "step" line per step played (N,
  * 1-based; STATE ran, done or error; RESULTS one character per
- * expectation in order, '+' passed and '-' failed, or "." for none).
+ * expectation in order, '+' passed and '-' failed, or "." for none),
+ * and one "answer" line per question the student answered:
+ *
+ *	answer NAME N QUESTION KIND TRIES RESULT VALUE
+ *
+ * (KIND predict or ask; TRIES the answers given; RESULT given for a
+ * prediction, right, wrong or solved for a question; VALUE the last
+ * answer in SI).
  * Blank lines and lines starting with '#' are ignored.  Loading is
  * strict: any other line refuses the whole file, naming the line.  A
  * damaged file is moved aside to "progress.bad" (with a message) the next
@@ -47,6 +54,24 @@ enum progress_state {
 	PROGRESS_ERROR		/* stopped on an error */
 };
 
+/* What became of a question. */
+enum progress_result {
+	PROGRESS_GIVEN,		/* a prediction was made */
+	PROGRESS_RIGHT,		/* answered right */
+	PROGRESS_WRONG,		/* answered, not right yet */
+	PROGRESS_SOLVED		/* the student asked for the solution */
+};
+
+/* The student's answer to one predict: or ask: */
+struct progress_answer {
+	int			step;		/* 0-based */
+	char			name[PROGRESS_NAME_MAX + 1];
+	int			ask;		/* graded, not a prediction */
+	int			tries;
+	enum progress_result	result;
+	double			value;		/* the last answer [SI] */
+};
+
 /* One step of a lesson. */
 struct progress_step {
 	enum progress_state	state;
@@ -59,6 +84,8 @@ struct progress_lesson {
 	int			 nsteps;
 	int			 at;	/* step played last, 0-based */
 	struct progress_step	*step;	/* nsteps of them */
+	struct progress_answer	*answer;	/* in the order first given */
+	int			 nanswers;
 };
 
 /* Every lesson with progress, in the order first played. */
@@ -73,6 +100,8 @@ struct progress_sum {
 	int	done;		/* steps done */
 	int	passed, failed;	/* expectations, as last played */
 	int	at;		/* step played last, 0-based */
+	int	asked, right;	/* questions answered, and right first or later */
+	int	predicted;	/* predictions made */
 };
 
 /*
@@ -87,6 +116,15 @@ struct progress_sum {
 int	progress_mark(const struct session *s, const char *name, int nsteps,
 	    int step, enum progress_state state, const char *results,
 	    struct out *o);
+
+/*
+ * The student answered question qname (ask: graded, else a prediction)
+ * of step (0-based) of lesson name: record the tries so far, the result
+ * and the value [SI], and save as progress_mark does.
+ */
+int	progress_answer(const struct session *s, const char *name, int nsteps,
+	    int step, const char *qname, int ask, int tries,
+	    enum progress_result result, double value, struct out *o);
 
 /*
  * The step (0-based) at which lesson name of nsteps steps resumes: the

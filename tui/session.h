@@ -30,10 +30,25 @@ struct opts {
 struct lesson;
 
 /* The lesson being played, at the prompt or in the full screen. */
+#define LESSON_CHECKS_MAX	64	/* expectations of a step noted */
+#define SESSION_CMDS		64	/* commands whose last run is kept */
+
 struct lesson_player {
 	struct lesson	*lesson;	/* or NULL */
 	int		 step;		/* the current step, 0-based */
 	int		 busy;		/* a step is running: lessons do not nest */
+	int		 pos;		/* the step's next item to play */
+	int		 waiting;	/* pos is a question waiting for answer */
+	int		 tries;		/* wrong answers to it so far */
+	int		 failed;	/* expectations of the step that failed */
+	char		 checks[LESSON_CHECKS_MAX + 1];	/* '+' and '-' */
+	char		*text;		/* the step's text up to the question */
+
+	/* The state a task started from, for its only: and ran: lines. */
+	unsigned long	 task_cmds;	/* session ncmds then */
+	struct veh_params task_veh;
+	struct law	 task_law;
+	double		 task_u, task_df, task_f_lag;
 };
 
 /*
@@ -63,6 +78,8 @@ struct session {
 	struct dataset		*last;		/* last table computed, for export */
 	struct opts		opts;		/* the command-line options */
 	struct lesson_player	player;		/* lesson_player_*() in lesson.h */
+	unsigned long		ncmds;		/* commands run without error */
+	unsigned long		cmd_ran[SESSION_CMDS];	/* ncmds after each */
 };
 
 /*

@@ -52,6 +52,13 @@ static const struct unit units_table[] = {
 	{ "s",		UNIT_TIME,	 1.0 },
 	{ "ms",		UNIT_TIME,	 0.001 },
 	{ "Hz",		UNIT_FREQ,	 1.0 },
+	{ "rad/s",	UNIT_RATE,	 1.0 },
+	{ "1/s",	UNIT_RATE,	 1.0 },
+	{ "deg/s",	UNIT_RATE,	 MDL_DEG },
+	{ "m/s^2",	UNIT_ACCEL,	 1.0 },
+	{ "g",		UNIT_ACCEL,	 MDL_G },
+	{ "rad/g",	UNIT_GRADIENT,	 1.0 },
+	{ "deg/g",	UNIT_GRADIENT,	 MDL_DEG },
 };
 #define NUNITS	(sizeof units_table / sizeof units_table[0])
 

@@ -22,7 +22,10 @@ enum unit_dim {
 	UNIT_SPEED,		/* m/s */
 	UNIT_ANGLE,		/* rad */
 	UNIT_TIME,		/* s */
-	UNIT_FREQ		/* Hz */
+	UNIT_FREQ,		/* Hz */
+	UNIT_RATE,		/* rad/s: yaw rate, an eigenvalue */
+	UNIT_ACCEL,		/* m/s^2 */
+	UNIT_GRADIENT		/* rad/g: an understeer gradient, a test slope */
 };
 
 struct unit {
