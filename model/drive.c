@@ -740,3 +740,26 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 	}
 	return (0);
 }
+
+/* The tyres at one instant, (2)-(6). */
+int
+veh_tyres(const struct veh_params *v, double u, double beta, double r,
+    double df, double dr, struct veh_tyres *ty, const char **why)
+{
+	if (veh_validate(v, why) == -1 || veh_validate_speed(u, why) == -1)
+		return (-1);
+	if (!isfinite(beta) || !isfinite(r) || !isfinite(df) ||
+	    !isfinite(dr)) {
+		*why = "the state must be finite";
+		return (-1);
+	}
+	ty->vf = beta + v->a * r / u;
+	ty->vr = beta - v->b * r / u;
+	ty->Fyf = veh_Caf_eff(v) * (df - ty->vf);
+	ty->Fyr = veh_Car_eff(v) * (dr - ty->vr);
+	ty->wf = df - v->Cf * ty->Fyf;
+	ty->wr = dr - v->Cr * ty->Fyr;
+	ty->af = ty->Fyf / v->Caf;
+	ty->ar = ty->Fyr / v->Car;
+	return (0);
+}

@@ -441,6 +441,24 @@ int	drive_run(const struct veh_params *, const struct law *, double u,
 	    const struct drive_out *, size_t *n, struct drive_metrics *,
 	    const char **why);
 
+/* The tyres at one instant: what the car view draws. */
+struct veh_tyres {
+	double	vf, vr;		/* directions of the axles' velocities to the body axis [rad] */
+	double	wf, wr;		/* wheel angles to the body axis, compliance steer included [rad] */
+	double	af, ar;		/* tyre slip angles w - v [rad] */
+	double	Fyf, Fyr;	/* axle side forces [N] */
+};
+
+/*
+ * The slip angles and side forces of (2)-(6) for sideslip beta, yaw
+ * rate r and steer angles df, dr at speed u: vf = beta + a r / u,
+ * vr = beta - b r / u, Fyf = C'af (df - vf), Fyr = C'ar (dr - vr); the
+ * compliance turns the wheels back, wf = df - C_f Fyf, so that the tyre
+ * slip angle af = wf - vf = Fyf / Caf (and the same at the rear).
+ */
+int	veh_tyres(const struct veh_params *, double u, double beta, double r,
+	    double df, double dr, struct veh_tyres *, const char **why);
+
 /* ------------------------------------------------------------- readouts */
 
 /* Every readout the simulator shows, for one vehicle, law, u and df. */

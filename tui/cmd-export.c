@@ -142,7 +142,7 @@ export_csv(struct buf *b, const struct dataset *ds)
 static void
 export_gnuplot(struct buf *b, const struct dataset *ds)
 {
-	const struct dataset_col *xc = &ds->col[ds->xcol];
+	const struct dataset_col *xc;
 	char text[160];
 	size_t i, j;
 	int p, k;
@@ -172,21 +172,25 @@ export_gnuplot(struct buf *b, const struct dataset *ds)
 		buf_printf(b, "set title ");
 	export_gnuplot_quote(b, ds->title);
 	buf_printf(b, " noenhanced\n");
-	snprintf(text, sizeof text, "%s [%s]", xc->name, xc->unit);
-	buf_printf(b, "set xlabel ");
-	export_gnuplot_quote(b, text);
-	buf_printf(b, " noenhanced\n");
 	for (p = 0; p < ds->npanel; p++) {
 		const struct dataset_panel *pp = &ds->panel[p];
+		size_t xcol = pp->xcol >= 0 ? (size_t)pp->xcol : ds->xcol;
 
+		xc = &ds->col[xcol];
+		snprintf(text, sizeof text, "%s [%s]", xc->name, xc->unit);
+		buf_printf(b, "set xlabel ");
+		export_gnuplot_quote(b, text);
+		buf_printf(b, " noenhanced\n");
 		buf_printf(b, "%sset logscale x\n", pp->xlog ? "" : "un");
+		/* a path: a metre as long across as up */
+		buf_printf(b, "set size ratio %s\n", pp->equal ? "-1" : "0");
 		buf_printf(b, "set ylabel ");
 		export_gnuplot_quote(b, pp->ylabel);
 		buf_printf(b, " noenhanced\nplot ");
 		for (k = 0; k < pp->ny; k++) {
 			buf_printf(b, "%s$steerlab using %zu:%zu with lines "
 			    "title ", k > 0 ? ", \\\n     " : "",
-			    ds->xcol + 1, pp->y[k] + 1);
+			    xcol + 1, pp->y[k] + 1);
 			export_gnuplot_quote(b, ds->col[pp->y[k]].label);
 			buf_printf(b, " noenhanced");
 		}
@@ -224,6 +228,53 @@ export_octave_var(struct buf *b, const char *name, double v,
 }
 
 /*
+ * The Octave/MATLAB script of a drive: every column as a vector (a name
+ * like y.zs becomes y_zs) and the paths drawn with equal axes.
+ */
+static void
+export_octave_drive(struct buf *b, const struct dataset *ds)
+{
+	const struct dataset_panel *pp;
+	char var[96], *q;
+	size_t j;
+	int k, p;
+
+	buf_printf(b, "%% %s: a drive, the samples as vectors, the paths "
+	    "drawn.\n%% Run it in GNU Octave or MATLAB; set steerlab_noplot "
+	    "= 1 first to skip the figure.\n", PACKAGE_STRING);
+	buf_printf(b, "titletext = ");
+	export_quote(b, ds->title);
+	buf_printf(b, ";\n");
+	for (j = 0; j < ds->ncol; j++) {
+		snprintf(var, sizeof var, "%s", ds->col[j].name);
+		for (q = var; *q != '\0'; q++)
+			if (!(*q >= 'a' && *q <= 'z') && !(*q >= 'A' &&
+			    *q <= 'Z') && !(*q >= '0' && *q <= '9'))
+				*q = '_';
+		buf_printf(b, "%% %s [%s]\n", ds->col[j].name, ds->col[j].unit);
+		export_octave_col(b, var, ds->col[j].v, ds->n);
+	}
+	buf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
+	    "  hold on;\n");
+	for (p = 0; p < ds->npanel; p++) {
+		pp = &ds->panel[p];
+		if (!pp->equal)
+			continue;
+		for (k = 0; k < pp->ny; k++) {
+			/* y.LAW goes with x.LAW */
+			snprintf(var, sizeof var, "%s", ds->col[pp->y[k]].name);
+			for (q = var; *q != '\0'; q++)
+				if (!(*q >= 'a' && *q <= 'z') && !(*q >= 'A' &&
+				    *q <= 'Z') && !(*q >= '0' && *q <= '9'))
+					*q = '_';
+			buf_printf(b, "  plot(x%s, %s);\n", var + 1, var);
+		}
+	}
+	buf_printf(b, "  axis equal;\n  xlabel('x [m]');\n  ylabel('y [m]');\n"
+	    "  title(titletext);\n  grid on;\nend\n");
+}
+
+/*
  * The Octave/MATLAB script: the parameters, the state-space model of (7)
  * with the law's rear path, its step response, and, for a step dataset,
  * the largest difference from steerlab's numbers.
@@ -238,6 +289,10 @@ export_octave(struct buf *b, const struct dataset *ds, char **cause)
 	char var[32];
 	int c;
 
+	if (ds->kind == DATASET_DRIVE) {
+		export_octave_drive(b, ds);
+		return (0);
+	}
 	if (law_ratio(&ds->law, v, ds->u, ds->df, &k, &kL, &why) != 0) {
 		xasprintf(cause, "law %s: %s", ds->lawname, why);
 		return (-1);
@@ -372,8 +427,8 @@ cmd_export_exec(struct session *s, int argc, char **argv, struct out *out,
 		return (CMD_ERROR);
 	}
 	if (s->last == NULL) {
-		xasprintf(cause, "nothing to export yet: run step, sweep, test "
-		    "or freq first");
+		xasprintf(cause, "nothing to export yet: run step, sweep, test, "
+		    "freq or drive first");
 		return (CMD_ERROR);
 	}
 	if (*path == '\0') {

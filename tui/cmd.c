@@ -13,6 +13,8 @@
 #include "util.h"
 
 extern const struct cmd_entry cmd_answer_entry;
+extern const struct cmd_entry cmd_car_entry;
+extern const struct cmd_entry cmd_drive_entry;
 extern const struct cmd_entry cmd_expect_entry;
 extern const struct cmd_entry cmd_handin_entry;
 extern const struct cmd_entry cmd_help_entry;
@@ -34,6 +36,8 @@ extern const struct cmd_entry cmd_report_entry;
 
 const struct cmd_entry *cmd_table[] = {
 	&cmd_answer_entry,
+	&cmd_car_entry,
+	&cmd_drive_entry,
 	&cmd_expect_entry,
 	&cmd_handin_entry,
 	&cmd_help_entry,

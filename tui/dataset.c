@@ -91,6 +91,8 @@ dataset_add_panel(struct dataset *ds, const char *ylabel, int xlog)
 	p->xlog = xlog;
 	p->ny = 0;
 	p->clip = 0;
+	p->xcol = -1;
+	p->equal = 0;
 	return (ds->npanel++);
 }
 
@@ -484,7 +486,8 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
     char **cause)
 {
 	const struct dataset_panel *pp = &ds->panel[p];
-	const struct dataset_col *xc = &ds->col[ds->xcol];
+	const struct dataset_col *xc = &ds->col[pp->xcol >= 0 ?
+	    (size_t)pp->xcol : ds->xcol];
 	struct plot_spec spec;
 	struct plot_grid grid;
 	char xlabel[128];
@@ -502,6 +505,7 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 	spec.xlabel = xlabel;
 	spec.ylabel = pp->ylabel;
 	spec.xlog = pp->xlog;
+	spec.equal = pp->equal;
 	spec.note = note;
 	for (j = 0; j < nhline && j < PLOT_MAX_HLINES; j++)
 		spec.hline[spec.nhlines++] = hline[j];

@@ -31,7 +31,8 @@ enum dataset_kind {
 	DATASET_STEP,		/* step response against time */
 	DATASET_SWEEP,		/* readouts against df or u */
 	DATASET_TEST,		/* virtual test against Ay/g */
-	DATASET_FREQ		/* frequency response against f */
+	DATASET_FREQ,		/* frequency response against f */
+	DATASET_DRIVE		/* a manoeuvre against time, and its path */
 };
 
 struct dataset_col {
@@ -48,6 +49,8 @@ struct dataset_panel {
 	int	 ny;
 	size_t	 y[PLOT_MAX_SERIES];	/* column indices */
 	double	 clip;		/* text plot: y range of the data within +-clip; 0: all */
+	int	 xcol;		/* this panel's x column; -1: the dataset's */
+	int	 equal;		/* equal scales on x and y (a path) */
 };
 
 struct dataset {

@@ -841,6 +841,86 @@ layout(struct canvas *cv, char **cause)
 	return (0);
 }
 
+/*
+ * Re-place the ticks of both axes after their ranges were set anew:
+ * ticks outside dropped, rows and columns found again, a tick that would
+ * share a row with the one before dropped, x labels placed where they
+ * fit.
+ */
+static void
+ticks_replace(struct canvas *cv)
+{
+	int	i, n, prev, used[2 * TICK_MAX], nused;
+
+	for (i = n = 0, prev = -1; i < cv->y.n; i++) {
+		if (cv->y.t[i].pos < cv->y.lo || cv->y.t[i].pos > cv->y.hi)
+			continue;
+		cv->y.t[i].at = y_row(cv, cv->y.t[i].pos);
+		if (cv->y.t[i].at == prev)
+			continue;
+		prev = cv->y.t[i].at;
+		cv->y.t[n++] = cv->y.t[i];
+	}
+	cv->y.n = n;
+	for (i = n = nused = 0; i < cv->x.n; i++) {
+		struct tick	t = cv->x.t[i];
+
+		if (t.pos < cv->x.lo || t.pos > cv->x.hi)
+			continue;
+		t.at = x_col(cv, t.pos);
+		t.lstart = -1;
+		if (xlabel_place(cv, &t, TEXT_GAP, used, nused)) {
+			used[nused++] = t.lstart;
+			used[nused++] = t.lstart + (int)strlen(t.label);
+		}
+		cv->x.t[n++] = t;
+	}
+	cv->x.n = n;
+}
+
+/*
+ * Equal scales: a metre as long across as up, a terminal cell taken as
+ * twice as high as wide.  The data's shorter range is widened about its
+ * middle to match the longer and the plot laid out again for the new
+ * ranges (the margin and so the widths change with the ticks), twice;
+ * then the axes are set to exactly those ranges, without the widening
+ * to whole ticks, and the ticks inside kept.
+ */
+static int
+equalize(struct canvas *cv, char **cause)
+{
+	double	wx, wy, mx, my, c, h;
+	int	it;
+
+	for (it = 0;; it++) {
+		wx = (double)(cv->C * cv->sx - 1) / cv->sx;
+		wy = (double)(cv->R * cv->sy - 1) * 2 / cv->sy;
+		mx = (cv->xhi - cv->xlo) / wx;
+		my = (cv->yhi - cv->ylo) / wy;
+		if (mx > my) {
+			c = (cv->ylo + cv->yhi) / 2;
+			h = mx * wy / 2;
+			cv->ylo = c - h;
+			cv->yhi = c + h;
+		} else {
+			c = (cv->xlo + cv->xhi) / 2;
+			h = my * wx / 2;
+			cv->xlo = c - h;
+			cv->xhi = c + h;
+		}
+		if (it == 2)
+			break;
+		if (layout(cv, cause) != 0)
+			return (-1);
+	}
+	cv->x.lo = cv->xlo;
+	cv->x.hi = cv->xhi;
+	cv->y.lo = cv->ylo;
+	cv->y.hi = cv->yhi;
+	ticks_replace(cv);
+	return (0);
+}
+
 /* The dot raster that series are drawn into, one series at a time. */
 struct raster {
 	int		 C, dw, dh, sx, sy, clip, xlog;
@@ -1441,6 +1521,8 @@ plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 	cv.sx = cv.ascii ? 1 : 2;
 	cv.sy = cv.ascii ? 1 : 4;
 	if (data_ranges(&cv, cause) != 0 || layout(&cv, cause) != 0)
+		return (-1);
+	if (sp->equal && !sp->xlog && !sp->clip && equalize(&cv, cause) != 0)
 		return (-1);
 
 	cv.cell = xmalloc((size_t)cv.W * cv.H * sizeof *cv.cell);

@@ -79,6 +79,9 @@ struct plot_spec {
 	int			 xlog;		/* log10 x axis: needs x > 0 */
 	int			 clip;		/* y fixed to [ymin, ymax] */
 	double			 ymin, ymax;	/* used only with clip */
+	int			 equal;		/* equal scales on x and y (a
+						   cell twice as high as wide);
+						   not with xlog or clip */
 };
 
 /*

@@ -63,6 +63,8 @@ enum {
 	RESTRICT_REPLAY
 };
 
+struct drv_set;		/* drive.h */
+
 struct session {
 	struct veh_params	veh;
 	struct law		law;
@@ -76,6 +78,7 @@ struct session {
 	int			ro_ok;		/* ro is valid */
 	const char		*ro_why;	/* why not, when !ro_ok */
 	struct dataset		*last;		/* last table computed, for export */
+	struct drv_set		*drive;		/* last drive: for car and the car view */
 	struct opts		opts;		/* the command-line options */
 	struct lesson_player	player;		/* lesson_player_*() in lesson.h */
 	unsigned long		ncmds;		/* commands run without error */

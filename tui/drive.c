@@ -1,0 +1,607 @@
+/*
+ * drive.c -- manoeuvres for the faces: their words, a drive of several
+ * laws, the path plot with the car's outline, and the car from above.
+ * The numbers all come from the model (drive_run, veh_tyres); what is
+ * here is words, units and drawing.
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/model.h"
+
+#include "dataset.h"
+#include "drive.h"
+#include "fmt.h"
+#include "util.h"
+
+#define DRV_DT		0.01	/* step of the samples [s] */
+#define DRV_NMAX	10000	/* at most this many samples: longer spans step wider */
+#define DRV_STEP_SPAN	4.0	/* default span of a step, which has no end [s] */
+#define DRV_LANE_T	4.0	/* default length of a lane change [s] */
+
+/* The body outline drawn around the axles: a drawing, not a parameter. */
+#define BODY_FRONT	0.9	/* overhang ahead of the front axle [m] */
+#define BODY_REAR	0.9	/* behind the rear axle [m] */
+#define BODY_HALFW	0.85	/* half the width [m] */
+
+const struct drv_varinfo drv_vars[DRV_NVAR] = {
+	{ "t", "s", 1, "time" },
+	{ "df", "deg", MDL_DEG_PER_RAD, "front steer" },
+	{ "dr", "deg", MDL_DEG_PER_RAD, "rear steer" },
+	{ "r", "deg/s", MDL_DEG_PER_RAD, "yaw rate" },
+	{ "Ay", "g", 1 / MDL_G, "lateral acceleration" },
+	{ "beta", "deg", MDL_DEG_PER_RAD, "sideslip" },
+	{ "psi", "deg", MDL_DEG_PER_RAD, "heading" },
+	{ "x", "m", 1, "distance along the road" },
+	{ "y", "m", 1, "distance to the left" },
+};
+
+/* ------------------------------------------------------------- words */
+
+/* Parse a number and an optional unit word after it; returns words used. */
+static int
+drv_num(int argc, char **argv, int i, const char *what, const char *unit,
+    const char *alt, double altscale, double *v, char **cause)
+{
+	if (i >= argc) {
+		xasprintf(cause, "%s is missing", what);
+		return (-1);
+	}
+	if (calc_number(argv[i], v, what, cause) != 0)
+		return (-1);
+	if (i + 1 < argc && strcmp(argv[i + 1], unit) == 0)
+		return (2);
+	if (alt != NULL && i + 1 < argc && strcmp(argv[i + 1], alt) == 0) {
+		*v *= altscale;
+		return (2);
+	}
+	return (1);
+}
+
+/* Parse the words of a manoeuvre. */
+int
+drv_parse(int argc, char **argv, struct drive_man *m, char **cause)
+{
+	const char	*why;
+	double		 x;
+	int		 i, k;
+
+	memset(m, 0, sizeof *m);
+	if (argc == 0) {
+		xasprintf(cause, "which manoeuvre? step, sine F [N], "
+		    "lane-change [T], ramp RATE");
+		return (-1);
+	}
+	i = 1;
+	if (strcmp(argv[0], "step") == 0)
+		m->shape = DRIVE_STEP;
+	else if (strcmp(argv[0], "sine") == 0) {
+		m->shape = DRIVE_SINE;
+		if ((k = drv_num(argc, argv, i, "the frequency F", "Hz", NULL,
+		    1, &m->f, cause)) < 0)
+			return (-1);
+		i += k;
+		m->n = 1;
+		if (i < argc) {
+			if ((m->n = calc_count(argv[i], 1, DRIVE_N_MAX,
+			    "the number of periods N", cause)) < 0)
+				return (-1);
+			i++;
+		}
+	} else if (strcmp(argv[0], "lane-change") == 0 ||
+	    strcmp(argv[0], "lane") == 0) {
+		m->shape = DRIVE_LANE;
+		m->T = DRV_LANE_T;
+		if (i < argc) {
+			if ((k = drv_num(argc, argv, i, "the length T", "s",
+			    NULL, 1, &m->T, cause)) < 0)
+				return (-1);
+			i += k;
+		}
+	} else if (strcmp(argv[0], "ramp") == 0) {
+		m->shape = DRIVE_RAMP;
+		if ((k = drv_num(argc, argv, i, "the steer rate RATE", "deg/s",
+		    "rad/s", MDL_DEG_PER_RAD, &x, cause)) < 0)
+			return (-1);
+		m->rate = x * MDL_DEG;
+		i += k;
+	} else {
+		calc_bad(cause, "unknown manoeuvre ", argv[0], "; allowed "
+		    "are step, sine F [Hz] [N], lane-change [T [s]], ramp "
+		    "RATE [deg/s]");
+		return (-1);
+	}
+	if (i < argc) {
+		calc_bad(cause, "unexpected ", argv[i], " after the "
+		    "manoeuvre");
+		return (-1);
+	}
+	if (drive_validate(m, &why) != 0) {
+		xasprintf(cause, "%s", why);
+		return (-1);
+	}
+	return (i);
+}
+
+/* The manoeuvre in words. */
+void
+drv_describe(const struct drive_man *m, char *buf, size_t size)
+{
+	char	b1[FMT_NUMLEN];
+
+	switch (m->shape) {
+	case DRIVE_STEP:
+		snprintf(buf, size, "step");
+		break;
+	case DRIVE_SINE:
+		snprintf(buf, size, "sine of %s Hz, %d period%s",
+		    fmt_num(b1, m->f), m->n, m->n == 1 ? "" : "s");
+		break;
+	case DRIVE_LANE:
+		snprintf(buf, size, "lane change of %s s", fmt_num(b1, m->T));
+		break;
+	case DRIVE_RAMP:
+		snprintf(buf, size, "ramp at %s deg/s",
+		    fmt_num(b1, m->rate * MDL_DEG_PER_RAD));
+		break;
+	}
+}
+
+/* The manoeuvre as the drive command takes it. */
+void
+drv_command(const struct drive_man *m, char *buf, size_t size)
+{
+	char	b1[FMT_NUMLEN];
+
+	switch (m->shape) {
+	case DRIVE_STEP:
+		snprintf(buf, size, "step");
+		break;
+	case DRIVE_SINE:
+		snprintf(buf, size, "sine %s %d", fmt_num(b1, m->f), m->n);
+		break;
+	case DRIVE_LANE:
+		snprintf(buf, size, "lane-change %s", fmt_num(b1, m->T));
+		break;
+	case DRIVE_RAMP:
+		snprintf(buf, size, "ramp %s",
+		    fmt_num(b1, m->rate * MDL_DEG_PER_RAD));
+		break;
+	}
+}
+
+/* The time span of a drive. */
+double
+drv_span(const struct drive_man *m, double df, double time)
+{
+	if (time > 0)
+		return (time);
+	if (m->shape == DRIVE_STEP)
+		return (DRV_STEP_SPAN);
+	return (drive_length(m, df) + 2);
+}
+
+/* ------------------------------------------------------------- drives */
+
+/* Free what a run holds. */
+static void
+drv_run_free(struct drv_run *r)
+{
+	int	k;
+
+	for (k = 0; k < DRV_NVAR; k++) {
+		free(r->v[k]);
+		r->v[k] = NULL;
+	}
+	r->n = 0;
+}
+
+/* Drive the manoeuvre for each law. */
+int
+drv_compute(struct drv_set *ds, const struct veh_params *v, double u,
+    double df, const struct drive_man *m, double span, int nlaw,
+    const struct law *laws, char names[][DRV_LAWNAME], char **cause)
+{
+	struct drive_out	o;
+	const char		*why;
+	double			 dt;
+	size_t			 cap;
+	int			 j, k;
+
+	memset(ds, 0, sizeof *ds);
+	ds->man = *m;
+	ds->span = span;
+	ds->veh = *v;
+	ds->u = u;
+	ds->df = df;
+	dt = fmax(DRV_DT, span / DRV_NMAX);
+	for (j = 0; j < nlaw; j++) {
+		struct drv_run	*r = &ds->run[j];
+
+		r->law = laws[j];
+		snprintf(r->lawname, sizeof r->lawname, "%s", names[j]);
+		if ((cap = drive_samples(m, &laws[j], df, span, dt)) == 0) {
+			xasprintf(cause, "the time span must be > 0 and at "
+			    "most %g s", DRIVE_SPAN_MAX);
+			goto fail;
+		}
+		for (k = 0; k < DRV_NVAR; k++)
+			r->v[k] = xcalloc(cap, sizeof(double));
+		o.cap = cap;
+		o.t = r->v[DRV_T];
+		o.df = r->v[DRV_DF];
+		o.dr = r->v[DRV_DR];
+		o.r = r->v[DRV_R];
+		o.Ay = r->v[DRV_AY];
+		o.beta = r->v[DRV_BETA];
+		o.psi = r->v[DRV_PSI];
+		o.x = r->v[DRV_X];
+		o.y = r->v[DRV_Y];
+		ds->nlaw = j + 1;
+		if (drive_run(v, &laws[j], u, df, m, span, dt, &o, &r->n,
+		    &r->met, &why) != 0) {
+			xasprintf(cause, "law %s: %s", names[j], why);
+			goto fail;
+		}
+	}
+	return (0);
+fail:
+	drv_free(ds);
+	return (-1);
+}
+
+void
+drv_free(struct drv_set *ds)
+{
+	int	j;
+
+	for (j = 0; j < ds->nlaw; j++)
+		drv_run_free(&ds->run[j]);
+	ds->nlaw = 0;
+}
+
+/* The value of var at time t, interpolated linearly between samples. */
+double
+drv_value(const struct drv_run *r, enum drv_var var, double t)
+{
+	const double	*tt = r->v[DRV_T], *y = r->v[var];
+	size_t		 lo, hi, mid;
+	double		 f;
+
+	if (r->n == 0)
+		return (NAN);
+	if (t <= tt[0])
+		return (y[0]);
+	if (t >= tt[r->n - 1])
+		return (y[r->n - 1]);
+	lo = 0;
+	hi = r->n - 1;
+	while (hi - lo > 1) {
+		mid = (lo + hi) / 2;
+		if (tt[mid] <= t)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	f = (t - tt[lo]) / (tt[hi] - tt[lo]);
+	return (y[lo] + f * (y[hi] - y[lo]));
+}
+
+/* ------------------------------------------------------------- drawing */
+
+/* Points of polylines, NaN between pieces, for one plot series. */
+struct poly {
+	double	*x, *y;
+	size_t	 n, cap;
+};
+
+static void
+poly_add(struct poly *p, double x, double y)
+{
+	if (p->n == p->cap) {
+		p->cap = p->cap ? 2 * p->cap : 64;
+		p->x = xrealloc(p->x, p->cap * sizeof *p->x);
+		p->y = xrealloc(p->y, p->cap * sizeof *p->y);
+	}
+	p->x[p->n] = x;
+	p->y[p->n] = y;
+	p->n++;
+}
+
+/* End the current piece. */
+static void
+poly_break(struct poly *p)
+{
+	poly_add(p, NAN, NAN);
+}
+
+static void
+poly_free(struct poly *p)
+{
+	free(p->x);
+	free(p->y);
+	memset(p, 0, sizeof *p);
+}
+
+/* A point (px, py) of the car's frame put at (x, y) turned by th. */
+static void
+poly_addrot(struct poly *p, double x, double y, double th, double px,
+    double py)
+{
+	poly_add(p, x + px * cos(th) - py * sin(th),
+	    y + px * sin(th) + py * cos(th));
+}
+
+/* The body outline with a pointed nose, at (x, y), heading th. */
+static void
+outline(struct poly *p, const struct veh_params *v, double x, double y,
+    double th)
+{
+	double	f = v->a + BODY_FRONT, r = -(v->b + BODY_REAR), w = BODY_HALFW;
+
+	poly_addrot(p, x, y, th, r, -w);
+	poly_addrot(p, x, y, th, f - w, -w);
+	poly_addrot(p, x, y, th, f, 0);
+	poly_addrot(p, x, y, th, f - w, w);
+	poly_addrot(p, x, y, th, r, w);
+	poly_addrot(p, x, y, th, r, -w);
+	poly_break(p);
+}
+
+/* The smallest 1-2-5 multiple of a power of ten at least d. */
+static double
+nice_step(double d)
+{
+	double	e = pow(10, floor(log10(d))), f = d / e;
+
+	return ((f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * e);
+}
+
+/* The path plot. */
+int
+drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
+    const char *title, double tcar, struct plot_grid *g, char **cause)
+{
+	struct plot_spec	 spec;
+	struct poly		 cars[DRV_MAX_LAWS];
+	char			 note[96], b1[FMT_NUMLEN];
+	double			 len, every, t, x, y, psi;
+	int			 j, rc;
+
+	memset(&spec, 0, sizeof spec);
+	memset(cars, 0, sizeof cars);
+	spec.width = width;
+	spec.height = height;
+	spec.ascii = ascii;
+	spec.title = title;
+	spec.xlabel = "x [m]";
+	spec.ylabel = "y [m]";
+	spec.equal = 1;
+	/* an outline every so many metres: a few cars along the path */
+	len = ds->u * ds->span;
+	every = nice_step(len / 8);
+	for (j = 0; j < ds->nlaw; j++) {
+		const struct drv_run	*r = &ds->run[j];
+
+		spec.series[j].x = r->v[DRV_X];
+		spec.series[j].y = r->v[DRV_Y];
+		spec.series[j].n = r->n;
+		spec.series[j].label = r->lawname;
+		if (!isnan(tcar)) {
+			x = drv_value(r, DRV_X, tcar);
+			y = drv_value(r, DRV_Y, tcar);
+			psi = drv_value(r, DRV_PSI, tcar);
+			outline(&cars[j], &ds->veh, x, y, psi);
+			continue;
+		}
+		for (t = 0; t <= ds->span + 1e-9; t += every / ds->u) {
+			x = drv_value(r, DRV_X, t);
+			y = drv_value(r, DRV_Y, t);
+			psi = drv_value(r, DRV_PSI, t);
+			outline(&cars[j], &ds->veh, x, y, psi);
+		}
+	}
+	for (j = 0; j < ds->nlaw; j++) {
+		spec.series[ds->nlaw + j].x = cars[j].x;
+		spec.series[ds->nlaw + j].y = cars[j].y;
+		spec.series[ds->nlaw + j].n = cars[j].n;
+		spec.series[ds->nlaw + j].label = NULL;
+	}
+	spec.nseries = 2 * ds->nlaw;
+	if (isnan(tcar))
+		snprintf(note, sizeof note, "equal scales; the car every %s m",
+		    fmt_num(b1, every));
+	else
+		snprintf(note, sizeof note, "equal scales; the car at t = %s s",
+		    fmt_num(b1, tcar));
+	spec.note = note;
+	rc = plot_render(&spec, g, cause);
+	for (j = 0; j < ds->nlaw; j++)
+		poly_free(&cars[j]);
+	return (rc);
+}
+
+/* ------------------------------------------------------------- the car */
+
+/* Fill the tyres of a car from its state; -1 with *cause. */
+static int
+car_fill(const struct veh_params *v, double u, struct drv_car *c,
+    char **cause)
+{
+	const char	*why;
+
+	if (veh_tyres(v, u, c->beta, c->r, c->df, c->dr, &c->ty, &why) != 0) {
+		xasprintf(cause, "%s", why);
+		return (-1);
+	}
+	return (0);
+}
+
+/*
+ * A steer angle that is zero but for round-off (a sine at the end of its
+ * period) shown as zero: below 1e-12 of the amplitude.
+ */
+static double
+snap(double v, double amp)
+{
+	return (fabs(v) <= 1e-12 * fabs(amp) ? 0 : v);
+}
+
+/* The car at time t of run 0. */
+int
+drv_car_at(const struct drv_set *ds, double t, struct drv_car *c,
+    char **cause)
+{
+	const struct drv_run	*r = &ds->run[0];
+	char			 b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+
+	if (!(t >= 0 && t <= ds->span)) {
+		xasprintf(cause, "time %s s is outside the last drive (0 to "
+		    "%s s)", fmt_num(b1, t), fmt_num(b2, ds->span));
+		return (-1);
+	}
+	c->t = t;
+	c->df = snap(drv_value(r, DRV_DF, t), ds->df);
+	c->dr = snap(drv_value(r, DRV_DR, t), ds->df);
+	c->beta = drv_value(r, DRV_BETA, t);
+	c->r = drv_value(r, DRV_R, t);
+	return (car_fill(&ds->veh, ds->u, c, cause));
+}
+
+/* The car in the steady turn of a state. */
+int
+drv_car_steady(const struct veh_params *v, const struct law *l, double u,
+    double df, struct drv_car *c, char **cause)
+{
+	struct veh_steady	st;
+	const char		*why;
+
+	if (veh_steady(v, l, u, df, &st, &why) != 0) {
+		xasprintf(cause, "no steady turn to draw: %s", why);
+		return (-1);
+	}
+	c->t = NAN;
+	c->df = df;
+	c->dr = st.dr;
+	c->beta = st.beta;
+	c->r = st.r;
+	return (car_fill(v, u, c, cause));
+}
+
+/* An arrow from (x0, y0) by (dx, dy), its head a quarter of its length. */
+static void
+arrow(struct poly *p, double x0, double y0, double dx, double dy)
+{
+	double	l = hypot(dx, dy), h, th;
+
+	if (!(l > 0))
+		return;
+	h = fmin(0.25 * l, 0.5);
+	th = atan2(dy, dx);
+	poly_add(p, x0, y0);
+	poly_add(p, x0 + dx, y0 + dy);
+	poly_break(p);
+	poly_add(p, x0 + dx - h * cos(th - 0.5), y0 + dy - h * sin(th - 0.5));
+	poly_add(p, x0 + dx, y0 + dy);
+	poly_add(p, x0 + dx - h * cos(th + 0.5), y0 + dy - h * sin(th + 0.5));
+	poly_break(p);
+}
+
+/* A wheel of radius 0.33 m centred at (x, 0), turned by th. */
+static void
+wheel(struct poly *p, double x, double y, double th)
+{
+	poly_add(p, x - 0.33 * cos(th), y - 0.33 * sin(th));
+	poly_add(p, x + 0.33 * cos(th), y + 0.33 * sin(th));
+	poly_break(p);
+}
+
+/* The car from above. */
+int
+drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
+    int width, int height, int ascii, const char *title,
+    struct plot_grid *g, char **cause)
+{
+	struct plot_spec	 spec;
+	struct poly		 p[6];
+	char			 lab[6][64], note[96];
+	char			 b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	double			 amax, f, F, Fmax, vl, a, b, hw;
+	int			 i, rc;
+
+	memset(&spec, 0, sizeof spec);
+	memset(p, 0, sizeof p);
+	a = v->a;
+	b = v->b;
+	hw = BODY_HALFW;
+	/* angles enlarged so that the largest reads as about 20 deg */
+	amax = fmax(fmax(fabs(c->ty.wf), fabs(c->ty.wr)),
+	    fmax(fmax(fabs(c->beta), fabs(c->ty.vf)), fabs(c->ty.vr)));
+	f = amax > 0 ? fmax(1, floor(20 * MDL_DEG / amax)) : 1;
+	if (f > 1000)
+		f = 1000;
+	/* 0: body and axis */
+	outline(&p[0], v, 0, 0, 0);
+	poly_add(&p[0], -(b + BODY_REAR), 0);
+	poly_add(&p[0], a + BODY_FRONT, 0);
+	poly_break(&p[0]);
+	/* 1: wheels, both sides of each axle */
+	for (i = -1; i <= 1; i += 2) {
+		wheel(&p[1], a, i * (hw - 0.2), f * c->ty.wf);
+		wheel(&p[1], -b, i * (hw - 0.2), f * c->ty.wr);
+	}
+	/* 2: the velocity of the cg at beta; 3, 4: the axles' velocities */
+	vl = a + b;
+	arrow(&p[2], 0, 0, vl * cos(f * c->beta), vl * sin(f * c->beta));
+	arrow(&p[3], a, 0, 0.5 * vl * cos(f * c->ty.vf),
+	    0.5 * vl * sin(f * c->ty.vf));
+	arrow(&p[4], -b, 0, 0.5 * vl * cos(f * c->ty.vr),
+	    0.5 * vl * sin(f * c->ty.vr));
+	/* 5: side forces, square to the wheels, the larger 1.5 a long */
+	Fmax = fmax(fabs(c->ty.Fyf), fabs(c->ty.Fyr));
+	for (i = 0; i < 2 && Fmax > 0; i++) {
+		double	x = i == 0 ? a : -b;
+		double	w = f * (i == 0 ? c->ty.wf : c->ty.wr);
+
+		F = (i == 0 ? c->ty.Fyf : c->ty.Fyr) / Fmax * 1.5 * a;
+		arrow(&p[5], x, 0, -F * sin(w), F * cos(w));
+	}
+	snprintf(lab[0], sizeof lab[0], "body, beta %s deg",
+	    fmt_num(b1, c->beta * MDL_DEG_PER_RAD));
+	snprintf(lab[1], sizeof lab[1], "wheels df %s dr %s deg",
+	    fmt_num(b1, c->ty.wf * MDL_DEG_PER_RAD),
+	    fmt_num(b2, c->ty.wr * MDL_DEG_PER_RAD));
+	snprintf(lab[2], sizeof lab[2], "v %s m/s", fmt_num(b1, u));
+	snprintf(lab[3], sizeof lab[3], "front: af %s deg",
+	    fmt_num(b1, c->ty.af * MDL_DEG_PER_RAD));
+	snprintf(lab[4], sizeof lab[4], "rear: ar %s deg",
+	    fmt_num(b1, c->ty.ar * MDL_DEG_PER_RAD));
+	snprintf(lab[5], sizeof lab[5], "forces Fyf %s N, Fyr %s N",
+	    fmt_num(b1, c->ty.Fyf), fmt_num(b2, c->ty.Fyr));
+	for (i = 0; i < 6; i++) {
+		spec.series[i].x = p[i].x;
+		spec.series[i].y = p[i].y;
+		spec.series[i].n = p[i].n;
+		spec.series[i].label = lab[i];
+	}
+	spec.nseries = 6;
+	spec.width = width;
+	spec.height = height;
+	spec.ascii = ascii;
+	spec.title = title;
+	spec.xlabel = "forward [m]";
+	spec.ylabel = "left [m]";
+	spec.equal = 1;
+	snprintf(note, sizeof note, "angles drawn x%s; forces square to the "
+	    "wheels, to scale", fmt_num(b1, f));
+	spec.note = note;
+	rc = plot_render(&spec, g, cause);
+	for (i = 0; i < 6; i++)
+		poly_free(&p[i]);
+	return (rc);
+}
