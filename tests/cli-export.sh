@@ -21,7 +21,7 @@ csv_ok() {
 
 run -c 'export csv x.csv'
 check "nothing computed yet: refused" sh -c '[ "$1" -ne 0 ]' sh "$rc"
-check "nothing computed yet: says what to run" has_err "run step, sweep, test or freq first"
+check "nothing computed yet: says what to run" has_err "run step, sweep, test, freq or drive first"
 check "nothing computed yet: no file" [ ! -e x.csv ]
 
 run -c 'step r --vs zs; export csv step.csv'
