@@ -25,11 +25,14 @@ static enum cmd_retval	cmd_car_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_car_entry = {
-	"car", NULL, 0, -1,
-	"[T [s]] [--size WxH] [--ascii] [--no-plot] [--title TEXT]",
-	"draw the car from above at time T of the last drive, or in the "
-	"steady turn",
-	cmd_car_exec
+	.name = "car",
+	.alias = NULL,
+	.lower = 0,
+	.upper = -1,
+	.usage = "[T [s]] [--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	.help = "draw the car from above at time T of the last drive, or in "
+	    "the steady turn",
+	.exec = cmd_car_exec
 };
 
 /* Print the numbers drawn, as NAME = VALUE UNIT. */

@@ -26,13 +26,19 @@ static enum cmd_retval	cmd_drive_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_drive_entry = {
-	"drive", NULL, 0, -1,
-	"step | sine F [Hz] [N] | lane-change [T [s]] | ramp RATE [deg/s] "
-	"[--time T] [--vs LAW]... [--plot path|r|Ay|beta|psi|df|dr] "
-	"[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
-	"drive a manoeuvre: the path on the road, where the car ends up and "
-	"its peaks",
-	cmd_drive_exec
+	.name = "drive",
+	.alias = NULL,
+	.lower = 0,
+	.upper = -1,
+	.usage = "step | sine F [Hz] [N] | lane-change [T [s]] | "
+	    "ramp RATE [deg/s] [--time T] [--vs LAW]... "
+	    "[--plot path|r|Ay|beta|psi|df|dr] [--size WxH] [--ascii] "
+	    "[--no-plot] [--title TEXT]",
+	.help = "drive a manoeuvre: the path on the road, where the car "
+	    "ends up and its peaks",
+	.exec = cmd_drive_exec,
+	.complete = { CMD_C_WORDS },
+	.words = "step sine lane-change ramp"
 };
 
 /* The plots --plot names, as a bit per drv_var (DRV_T: the path). */
