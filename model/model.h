@@ -317,6 +317,7 @@ enum vtest_kind {
 };
 
 struct vtest_row {
+	const char	*none;	/* NULL, or why the law has no k at this row's speed */
 	double	ay_g;	/* Ay/g [-] */
 	double	u;	/* speed [m/s] */
 	double	df;	/* front steer [rad] */
@@ -346,7 +347,10 @@ struct vtest_result {
  * state -A^-1 B of (7) (not the closed form (8)), the unknown (speed or
  * steer) found by root search.  The slopes are least-squares fits over
  * the rows.  Every K estimate is K = (delta_f - delta_r)' - (L/R)', the
- * derivative form of (18), read the way each test reads it.
+ * derivative form of (18), read the way each test reads it.  A row whose
+ * speed has no k (the phase law) has none set, its level and speed
+ * kept and the rest NAN; the fits are over the other rows, and the test
+ * fails only when fewer than two remain.
  */
 int	vtest_run(const struct veh_params *, const struct law *,
 	    enum vtest_kind, double arg, int n, double ay_max,

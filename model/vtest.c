@@ -15,7 +15,7 @@ struct pt {
 	double	u, df, k, kL, dr, r;
 };
 
-/* The steady state at (u, df); -1 if the law fails or it is unstable. */
+/* The steady state at (u, df); -1 if it is unstable, -2 if the law has no k. */
 static int
 point(const struct veh_params *v, const struct law *l, double u, double df,
     struct pt *pt, const char **why)
@@ -24,7 +24,7 @@ point(const struct veh_params *v, const struct law *l, double u, double df,
 	double		x[2];
 
 	if (law_ratio(l, v, u, df, &pt->k, &pt->kL, why) == -1)
-		return (-1);
+		return (-2);
 	sys_build(v, l, u, &sy);
 	if (!sys_stable(&sy)) {
 		*why = "a test point lies at an unstable speed (at or above "
@@ -37,6 +37,16 @@ point(const struct veh_params *v, const struct law *l, double u, double df,
 	pt->r = x[1];
 	pt->dr = pt->k * df + l->kr * x[1];
 	return (0);
+}
+
+/* Is the car with this law unstable at speed u? */
+static int
+unstable(const struct veh_params *v, const struct law *l, double u)
+{
+	struct sys	sy;
+
+	sys_build(v, l, u, &sy);
+	return (!sys_stable(&sy));
 }
 
 struct fn_arg {
@@ -65,7 +75,11 @@ ay_fn(double x, const void *arg)
 	return (a->fixed * pt.r - a->target);
 }
 
-/* Scan [lo, hi] in n steps for the first rise through 0 and solve. */
+/*
+ * Scan [lo, hi] in n steps for the first rise through 0 and solve.  A
+ * speed where the law has no k (the phase law) is skipped; the scan
+ * stops where the car becomes unstable.
+ */
 static int
 first_root(const struct fn_arg *a, double lo, double hi, int n, double *x)
 {
@@ -74,14 +88,12 @@ first_root(const struct fn_arg *a, double lo, double hi, int n, double *x)
 
 	x0 = lo;
 	f0 = ay_fn(x0, a);
-	if (!isfinite(f0))
-		return (-1);
 	for (i = 1; i <= n; i++) {
 		x1 = lo + (hi - lo) * i / n;
 		f1 = ay_fn(x1, a);
-		if (!isfinite(f1))
+		if (!isfinite(f1) && (!a->vary_u || unstable(a->v, a->l, x1)))
 			return (-1);
-		if (f0 < 0 && f1 >= 0) {
+		if (isfinite(f0) && f0 < 0 && f1 >= 0) {
 			*x = mdl_root(ay_fn, a, x0, x1, f0, f1);
 			return (0);
 		}
@@ -89,6 +101,16 @@ first_root(const struct fn_arg *a, double lo, double hi, int n, double *x)
 		f0 = f1;
 	}
 	return (-1);
+}
+
+/* A row at Ay/g = ay and speed u where the law has no k. */
+static void
+row_none(struct vtest_row *w, double ay, double u, const char *why)
+{
+	w->none = why;
+	w->ay_g = ay;
+	w->u = u;
+	w->df = w->dr = w->kL = w->L_R = NAN;
 }
 
 /* The least-squares slope of y against x. */
@@ -124,7 +146,8 @@ vtest_run(const struct veh_params *v, const struct law *l,
 	struct mdl_opt	uc;
 	double		ay, target, u, df, top, L, x[VTEST_MAX], yd[VTEST_MAX];
 	double		yn[VTEST_MAX], yl[VTEST_MAX], sum;
-	int		i;
+	const char	*nok = NULL;
+	int		i, m, rc;
 
 	if (veh_validate(v, why) == -1 || law_validate(l, why) == -1)
 		return (-1);
@@ -165,6 +188,8 @@ vtest_run(const struct veh_params *v, const struct law *l,
 	res->n = n;
 	fa.v = v;
 	fa.l = l;
+	m = 0;
+	sum = 0;
 	for (i = 0; i < n; i++) {
 		ay = ay_max * (i + 1) / n;
 		target = ay * MDL_G;
@@ -191,7 +216,14 @@ vtest_run(const struct veh_params *v, const struct law *l,
 			}
 			fa.fixed = u;
 			fa.vary_u = 0;
-			if (point(v, l, u, 0, &pt, why) == -1)
+			rc = point(v, l, u, 0, &pt, why);
+			if (rc == -2) {
+				/* no k at this speed: the row is none */
+				row_none(&res->row[i], ay, u, *why);
+				nok = *why;
+				continue;
+			}
+			if (rc == -1)
 				return (-1);
 			if (first_root(&fa, 0, MDL_DF_MAX, 180, &df) == -1) {
 				*why = "an Ay level needs more than 45 deg of "
@@ -199,26 +231,31 @@ vtest_run(const struct veh_params *v, const struct law *l,
 				return (-1);
 			}
 		}
-		if (point(v, l, u, df, &pt, why) == -1)
+		if (point(v, l, u, df, &pt, why) != 0)
 			return (-1);
+		res->row[i].none = NULL;
 		res->row[i].ay_g = u * pt.r / MDL_G;
 		res->row[i].u = u;
 		res->row[i].df = df;
 		res->row[i].dr = pt.dr;
 		res->row[i].kL = pt.kL;
 		res->row[i].L_R = L * pt.r / u;
-		x[i] = res->row[i].ay_g;
-		yd[i] = df;
-		yn[i] = df - pt.dr;
-		yl[i] = res->row[i].L_R;
+		x[m] = res->row[i].ay_g;
+		yd[m] = df;
+		yn[m] = df - pt.dr;
+		yl[m] = res->row[i].L_R;
+		sum += pt.kL;
+		m++;
 	}
-	res->slope_df = slope(x, yd, n);
-	res->slope_net = slope(x, yn, n);
-	res->slope_LR = slope(x, yl, n);
-	sum = 0;
-	for (i = 0; i < n; i++)
-		sum += res->row[i].kL;
-	res->kL_mean = sum / n;
+	/* the fits are over the rows that exist */
+	if (m < 2) {
+		*why = m < n ? nok : "fewer than two test points";
+		return (-1);
+	}
+	res->slope_df = slope(x, yd, m);
+	res->slope_net = slope(x, yn, m);
+	res->slope_LR = slope(x, yl, m);
+	res->kL_mean = sum / m;
 	/* (18): K = (df - dr)' - (L/R)'; (15), (17) read df alone; (27) */
 	res->K_fit = res->slope_net - res->slope_LR;
 	res->K_front = res->slope_df - res->slope_LR;

@@ -63,6 +63,50 @@ shows 'set M 1000; set a 1.5; set b 1; set I 1500; set Caf 150000; set Car 30000
 shows 'set M 1400; set a 1; set b 1.5; set I 2200; set Caf 60000; set Car 40000; show K u_crit' \
     'K = 0 deg/g' 'u_crit = none (neutral steer: stable at every speed)'
 
+# The virtual tests with yaw-rate feedback: the rear steers (kr r) even
+# with law front, so K comes from the net steer, (18) and (19), and (27),
+# which takes dr = k_L df, does not hold.  Every stated K adds up.
+run -c 'law front feedback 0.1; test constant-radius 50 --no-plot'
+has 'by (18), K = d(df-dr) - d(L/R) = 2.64 - 0 = 2.64' && ! has '- -' &&
+    ! has 'by (15)'
+ok $? "constant radius with feedback: K by (18) from the net steer"
+run -c 'law front feedback 0.1; test constant-speed 25 --no-plot'
+has 'by (19), K = d(df-dr) - gL/u^2 = 4.925 - 2.284 = 2.64' &&
+    ! has 'by (17)'
+ok $? "constant speed with feedback: K by (19), not (17) 7.173 - 2.284"
+run -c 'law const 0.3 feedback 0.1; test constant-speed 25 --no-plot'
+has '(27) does not apply' && ! has '4.889'
+ok $? "constant speed, k = 0.3 and feedback: no K = 4.889 by (27)"
+run -c 'law const 0.3; test constant-speed 25 --no-plot'
+has 'by (27), with k_L = 0.3: K = d(df) (1 - k_L) - gL/u^2 = 7.035 x 0.7 - 2.284 = 2.64'
+ok $? "constant speed, k = 0.3 alone: (27) gives K = 2.64"
+run -c 'preset oversteer; law front; test constant-steer 1 --no-plot'
+has 'K = d(df-dr) - d(L/R) = 0 - 1.149 = -1.149' &&
+    has 'L/R rises with the slope -K = 1.149 deg/g'
+ok $? "constant steer, oversteer: L/R rises with slope -K when K < 0"
+
+# Sweeps go on past a row where the law has no k: the phase law has none
+# at 1 m/s; that row is none, the others are computed, and why is said.
+run -c 'law phase; sweep u 1 10 4 --no-plot'
+[ "$rc" -eq 0 ] && printf '%s\n' "$out" | grep -q '^ *1 *none *none' &&
+    printf '%s\n' "$out" | grep -q '^ *4 *-0\.978 ' &&
+    has 'k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr none: phase law: no k'
+ok $? "law phase; sweep u 1 10 4: the 1 m/s row is none, the sweep goes on"
+# The constant-radius test runs at 2.1 to 7 m/s: its slowest rows have no
+# k; they are none and left out of the fit, which still gives K.
+run -c 'law phase; test constant-radius 10 --no-plot'
+[ "$rc" -eq 0 ] && printf '%s\n' "$out" | grep -q '^ *0\.04545 *2\.112 *none' &&
+    has 'rows with none are left out of the fits' &&
+    has 'K from this test = 2.64 deg/g'
+ok $? "law phase; test constant-radius 10: rows without k are none"
+# freq with a second law that has no k at this speed: its columns are
+# none, the first law's are computed.
+run -c 'set u 2; freq 1 --vs phase'
+[ "$rc" -eq 0 ] && printf '%s\n' "$out" | grep -q '^  front  *0\.7704' &&
+    printf '%s\n' "$out" | grep -q '^  phase 1 Hz  *none' &&
+    has 'law phase 1 Hz: none: phase law: no k'
+ok $? "set u 2; freq 1 --vs phase: the phase law is none, front is computed"
+
 # Help that states these rules says the corrected one.  A damping ratio
 # above 1 does not rule out overshoot: the numerator zero of r makes this
 # well-damped car overshoot by 19.9%.

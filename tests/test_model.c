@@ -1241,6 +1241,26 @@ test_uchar_edges(void)
 	    "lies above u_crit, no u_char (%s)", o.none ? o.none : "-");
 }
 
+/* A virtual test whose slow rows have no k: those rows none, K still found. */
+static void
+test_vtest_nok(void)
+{
+	struct vtest_result	res;
+	struct law		l;
+	const char		*why = "";
+	int			i, nnone, rc;
+
+	law_init(&l, LAW_PHASE);
+	rc = vtest_run(&T1, &l, VTEST_RADIUS, 10, 11, 0.5, &res, &why);
+	for (i = nnone = 0; rc == 0 && i < res.n; i++)
+		nnone += res.row[i].none != NULL;
+	tap_ok(rc == 0 && nnone == 3 && res.row[0].none != NULL &&
+	    isnan(res.row[0].df) && res.row[3].none == NULL,
+	    "phase law, constant radius 10 m: the 3 rows below 4 m/s are none");
+	tap_rel(res.K_fit, res.K_11, 1e-6, "phase law, constant radius: K "
+	    "from the other rows by (18)");
+}
+
 /* An exactly neutral car: K = 0, no u_crit, no u_char. */
 static void
 test_neutral(void)
@@ -1567,6 +1587,7 @@ main(void)
 	test_phase_nok();
 	test_uchar_edges();
 	test_neutral();
+	test_vtest_nok();
 	test_vtest();
 	test_validation();
 	test_presets();

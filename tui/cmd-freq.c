@@ -157,6 +157,7 @@ struct freq_band {
 	int		 n;		/* points, log spaced */
 	size_t		 c0[DATASET_MAX_LAWS];	/* first column of each law */
 	int		 pg, pp;	/* the gain and phase panels */
+	const char	*none[DATASET_MAX_LAWS];	/* why a law has no k */
 };
 
 /* Read F, or FROM TO [N], and an optional frequency unit. */
@@ -254,6 +255,8 @@ freq_fill(struct dataset *ds, const struct session *s,
 	int l;
 
 	fv = dataset_col(ds, ds->xcol);
+	for (l = 0; l < o->nlaw; l++)
+		fb->none[l] = NULL;
 	for (i = 0; i < (size_t)fb->n; i++) {
 		f = fb->n == 1 ? fb->lo : fb->lo * pow(fb->hi / fb->lo,
 		    (double)i / (fb->n - 1));
@@ -261,9 +264,15 @@ freq_fill(struct dataset *ds, const struct session *s,
 		for (l = 0; l < o->nlaw; l++) {
 			if (freq_at(&s->veh, &o->law[l], s->u, s->df, f, &fp,
 			    &why) != 0) {
-				xasprintf(cause, "law %s at %s Hz: %s",
-				    o->lawname[l], fmt_num(b1, f), why);
-				return (-1);
+				/* a law with no k at this speed: none, go on */
+				if (o->nlaw == 1) {
+					xasprintf(cause, "law %s at %s Hz: %s",
+					    o->lawname[l], fmt_num(b1, f), why);
+					return (-1);
+				}
+				fb->none[l] = why;
+				fp.r_gain = fp.r_phase = NAN;
+				fp.ay_gain = fp.ay_phase = NAN;
 			}
 			freq_store(ds, fb->c0[l], i, &fp);
 		}
@@ -316,8 +325,12 @@ freq_print(struct out *out, const struct session *s,
 	int j, l;
 
 	out_printf(out, "%s\n", ds->title);
-	for (l = 0; l < o->nlaw; l++)
+	for (l = 0; l < o->nlaw; l++) {
+		if (fb->none[l] != NULL)
+			out_printf(out, "  law %s: none: %s\n", o->lawname[l],
+			    fb->none[l]);
 		freq_unstable(out, s, &o->law[l], o->lawname[l]);
+	}
 	if (fb->n == 1) {
 		freq_point_table(out, ds, o, fb);
 		return (0);

@@ -120,6 +120,18 @@ sweep_store(double *v, const struct mdl_opt *m, double scale,
 		*v = m->value * scale;
 }
 
+/* Has a column before j the same reason as column j? */
+static int
+sweep_seen(const char *const *why, int j)
+{
+	int i;
+
+	for (i = 0; i < j; i++)
+		if (why[i] != NULL && strcmp(why[i], why[j]) == 0)
+			return (1);
+	return (0);
+}
+
 /* Print the table of the session's law: names, then units, then rows. */
 static void
 sweep_table(struct out *out, const struct dataset *ds, size_t c0,
@@ -148,10 +160,15 @@ sweep_table(struct out *out, const struct dataset *ds, size_t c0,
 			    fmt_num(buf, ds->col[c0 + (size_t)j].v[i]));
 		out_printf(out, "\n");
 	}
+	/* one line per reason, naming every column it blanks */
 	for (j = 0; j < SWEEP_NCOL; j++) {
-		if (why[j] != NULL)
-			out_printf(out, "  %s none: %s\n", sweep_cols[j].name,
-			    why[j]);
+		if (why[j] == NULL || sweep_seen(why, j))
+			continue;
+		out_printf(out, "  %s", sweep_cols[j].name);
+		for (i = (size_t)j + 1; i < SWEEP_NCOL; i++)
+			if (why[i] != NULL && strcmp(why[i], why[j]) == 0)
+				out_printf(out, ", %s", sweep_cols[i].name);
+		out_printf(out, " none: %s\n", why[j]);
 	}
 }
 
@@ -308,8 +325,19 @@ sweep_fill(struct dataset *ds, const struct session *s,
 				    sw->byu ? "m/s" : "deg", why);
 				return (-1);
 			}
+			/* a row where the law has no k is none; the sweep goes on */
 			v[COL_K] = ro.k;
-			v[COL_DR] = ro.k * df * sweep_cols[COL_DR].scale;
+			if (ro.k_none != NULL && sw->none[l][COL_K] == NULL)
+				sw->none[l][COL_K] = ro.k_none;
+			/* the rear steer of the steady turn: k df + kr r_ss */
+			v[COL_DR] = ro.k * df;
+			if (o->law[l].kr != 0)
+				v[COL_DR] += ro.r_ss.none == NULL ?
+				    o->law[l].kr * ro.r_ss.value : NAN;
+			v[COL_DR] *= sweep_cols[COL_DR].scale;
+			if (!isfinite(v[COL_DR]) && sw->none[l][COL_DR] == NULL)
+				sw->none[l][COL_DR] = ro.k_none != NULL ?
+				    ro.k_none : ro.r_ss.none;
 			sweep_store(&v[COL_TSTAR], &ro.tstar, 1,
 			    &sw->none[l][COL_TSTAR]);
 			sweep_store(&v[COL_T90R], &ro.t90_r, 1,

@@ -138,73 +138,117 @@ test_table(struct out *out, const struct vtest_result *res)
 	}
 }
 
-/* Does k_L stay the same over the test (so (27) applies as one line)? */
+/*
+ * Does k_L stay the same over the rows that exist (so (27) applies as
+ * one line)?  Its value in *kL.
+ */
 static int
-test_kL_const(const struct vtest_result *res)
+test_kL_const(const struct vtest_result *res, double *kL)
 {
-	int i;
+	int i, n;
 
-	for (i = 1; i < res->n; i++) {
-		if (fabs(res->row[i].kL - res->row[0].kL) > 1e-9)
+	for (i = n = 0; i < res->n; i++) {
+		if (res->row[i].none != NULL)
+			continue;
+		if (n++ == 0)
+			*kL = res->row[i].kL;
+		else if (fabs(res->row[i].kL - *kL) > 1e-9)
 			return (0);
 	}
-	return (res->n > 0);
+	return (n > 0);
 }
 
-/* Explain how the test gave K: the slopes and the equation used. */
+/*
+ * Write "A - B = D" for a difference of two slopes as the derivations
+ * state it: a term within rounding of zero (a fitted slope of a
+ * quantity held fixed, some 1e-15) is written 0, and a negative B as
+ * "+ |B|", so that the terms shown add up to the difference shown.
+ */
+static char *
+test_diff(char *buf, size_t len, double a, double b)
+{
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN];
+	double tiny = 1e-9 * (fabs(a) + fabs(b));
+
+	if (fabs(a) <= tiny)
+		a = 0;
+	if (fabs(b) <= tiny)
+		b = 0;
+	snprintf(buf, len, "%s %s %s = %s", fmt_num(b1, a), b < 0 ? "+" : "-",
+	    fmt_num(b2, fabs(b)), fmt_num(b3, a - b));
+	return (buf);
+}
+
+/*
+ * Explain how the test gave K: the slopes and the equation used.  The
+ * rear wheels steer unless the law is front steer without feedback:
+ * yaw-rate feedback adds kr r to the rear steer even when k = 0, so
+ * then only the net steer df - dr of (18) and (19) gives K, and (27),
+ * which takes dr = k_L df, does not hold.
+ */
 static void
 test_explain(struct out *out, const struct vtest_result *res,
     const struct veh_params *veh, const struct law *law)
 {
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN], b4[FMT_NUMLEN];
+	char d[4 * FMT_NUMLEN + 16];
 	double sdf = res->slope_df / MDL_DEG, snet = res->slope_net / MDL_DEG;
-	double slr = res->slope_LR / MDL_DEG, gl, kL;
-	int front = law->kind == LAW_FRONT;
+	double slr = res->slope_LR / MDL_DEG, gl, kL = 0;
+	int front = law->kind == LAW_FRONT && law->kr == 0, i;
 
+	/* the slope of a quantity the test holds is zero but for rounding */
+	if (fabs(slr) <= 1e-9 * (fabs(sdf) + fabs(snet)))
+		slr = 0;
+	if (fabs(snet) <= 1e-9 * (fabs(sdf) + fabs(slr)))
+		snet = 0;
+	if (fabs(sdf) <= 1e-9 * (fabs(snet) + fabs(slr)))
+		sdf = 0;
 	out_printf(out, "slopes fitted against Ay/g [deg/g]: d(df) = %s, "
 	    "d(df-dr) = %s, d(L/R) = %s\n", fmt_num(b1, sdf),
 	    fmt_num(b2, snet), fmt_num(b3, slr));
 	switch (res->kind) {
 	case VTEST_RADIUS:
 		out_printf(out, "  radius held, so L/R is fixed: by %s, "
-		    "K = d(%s) - d(L/R) = %s - %s\n", front ? "(15)" : "(18)",
-		    front ? "df" : "df-dr", fmt_num(b1, front ? sdf : snet),
-		    fmt_num(b2, slr));
+		    "K = d(%s) - d(L/R) = %s\n", front ? "(15)" : "(18)",
+		    front ? "df" : "df-dr", test_diff(d, sizeof d,
+		    front ? sdf : snet, slr));
 		break;
 	case VTEST_SPEED:
 		gl = MDL_G * veh_L(veh) / (res->arg * res->arg) / MDL_DEG;
-		if (front)
-			out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: "
-			    "by (17), K = d(df) - gL/u^2 = %s - %s\n",
-			    fmt_num(b1, gl), fmt_num(b2, sdf), fmt_num(b3, gl));
-		else {
-			out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: "
-			    "by (19), K = d(df-dr) - gL/u^2 = %s - %s\n",
-			    fmt_num(b1, gl), fmt_num(b2, snet),
-			    fmt_num(b3, gl));
-			if (test_kL_const(res)) {
-				kL = res->row[0].kL;
-				out_printf(out, "  and by (27), with k_L = %s: "
-				    "K = d(df) (1 - k_L) - gL/u^2 = %s\n",
-				    fmt_num(b1, kL),
-				    fmt_num(b4, sdf * (1 - kL) - gl));
-			}
-		}
+		out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: by %s, "
+		    "K = d(%s) - gL/u^2 = %s\n", fmt_num(b1, gl),
+		    front ? "(17)" : "(19)", front ? "df" : "df-dr",
+		    test_diff(d, sizeof d, front ? sdf : snet, gl));
+		if (!front && law->kr == 0 && test_kL_const(res, &kL)) {
+			out_printf(out, "  and by (27), with k_L = %s: K = d(df) "
+			    "(1 - k_L) - gL/u^2 = %s x %s - %s = %s\n",
+			    fmt_num(b1, kL), fmt_num(b2, sdf),
+			    fmt_num(b3, 1 - kL), fmt_num(b4, gl),
+			    fmt_num(d, sdf * (1 - kL) - gl));
+		} else if (!front && law->kr != 0)
+			out_printf(out, "  (27) does not apply: with feedback "
+			    "the rear steer is k df + kr r, not k_L df\n");
 		break;
 	case VTEST_STEER:
 		out_printf(out, "  front steer held: by %s, K = d(df-dr) - "
-		    "d(L/R) = %s - (%s)\n", front ? "(12)" : "(18)",
-		    fmt_num(b1, snet), fmt_num(b2, slr));
+		    "d(L/R) = %s\n", front ? "(12)" : "(18)",
+		    test_diff(d, sizeof d, snet, slr));
 		if (fabs(snet) < 1e-6)
-			out_printf(out, "  net steer fixed: L/R falls with the "
-			    "slope -K = %s deg/g (Figure 6)\n",
-			    fmt_num(b1, slr));
+			out_printf(out, "  net steer fixed: L/R %s with the "
+			    "slope -K = %s deg/g (Figure 6)\n", slr > 0 ?
+			    "rises" : "falls", fmt_num(b1, slr));
 		else
 			out_printf(out, "  the rear steer changes along the "
 			    "test: d(L/R) = %s deg/g is not -K\n",
 			    fmt_num(b1, slr));
 		break;
 	}
+	for (i = 0; i < res->n; i++)
+		if (res->row[i].none != NULL) {
+			out_printf(out, "  rows with none are left out of the "
+			    "fits: %s\n", res->row[i].none);
+			break;
+		}
 	out_printf(out, "  K from this test = %s deg/g;  K from (11), "
 	    "Wf/C'af - Wr/C'ar = %s deg/g\n", fmt_num(b1, res->K_fit /
 	    MDL_DEG), fmt_num(b2, res->K_11 / MDL_DEG));
