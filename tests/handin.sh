@@ -105,14 +105,17 @@ head -c 1100000 /dev/zero | tr '\0' x >"$cls/big.md"
 echo 'just some notes' >"$cls/notes.md"
 sed "s/^user $me\$/user someone-else/" "$box/$f" >"$cls/forged.md"
 mkfifo "$cls/fifo"
+cp "$box/$f" "$cls/other.md"
+ln "$cls/other.md" "$cls/hard.md"
 run --class "$cls"
-[ "$rc" -eq 0 ] && has '1 student, 1 file read, 5 skipped' &&
+[ "$rc" -eq 0 ] && has '1 student, 1 file read, 7 skipped' &&
     printf '%s\n' "$out" | grep -qE "^$me +4/4 1/1 +[0-9-]+ [0-9:]+ \\(1 file\\)\$"
 ok $? '--class: one row with steps done and checks passed'
 has 'link.md: a symbolic link, not followed' &&
     has 'big.md: too large' && has 'notes.md: no hand-in record' &&
     has "forged.md: the record names user someone-else, but the file belongs to $me" &&
-    has 'fifo: not a regular file'
+    has 'fifo: not a regular file' &&
+    has 'hard.md: has 2 names (hard links)' && has 'other.md: has 2 names'
 ok $? '--class: links, large, malformed, forged and special files skipped'
 run --class "$cls" --csv
 [ "$rc" -eq 0 ] && printf '%s\n' "$out" | sed -n 1p |

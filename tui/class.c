@@ -118,6 +118,12 @@ class_take(struct class *c, int dfd, const char *file)
 		    "a symbolic link, not followed" : "not a regular file"));
 		return;
 	}
+	if (sb.st_nlink != 1) {
+		xasprintf(&why, "has %lu names (hard links): whose it is is not "
+		    "clear", (unsigned long)sb.st_nlink);
+		class_skipped(c, file, why);
+		return;
+	}
 	if (sb.st_size > HANDIN_MAX) {
 		xasprintf(&why, "too large: %lld bytes, over %d",
 		    (long long)sb.st_size, HANDIN_MAX);

@@ -6,8 +6,9 @@
  *
  * Only regular files are read, each at most HANDIN_MAX bytes, and only
  * when its record names the user that owns the file; symbolic links,
- * other files, oversized or malformed ones and records that name another
- * user are listed as skipped with the reason, never followed or trusted.
+ * other files, files with more than one name (hard links), oversized or
+ * malformed ones and records that name another user are listed as
+ * skipped with the reason, never followed or trusted.
  */
 
 #ifndef STEERLAB_CLASS_H
