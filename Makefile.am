@@ -78,7 +78,8 @@ TUI_TESTS = \
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
 	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh
-LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh
+LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
+	tests/lesson-questions.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
@@ -94,6 +95,7 @@ tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
 EXTRA_DIST = autogen.sh setup .clang-format tests/tap.h tests/lib.sh \
+	tests/questions.lesson \
 	tests/tmux.sh tests/layers.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
 	$(STATE_TESTS)
 TEST_EXTENSIONS = .sh

@@ -1,18 +1,22 @@
 #!/bin/sh
 # lesson-coverage.sh -- every numbered equation of the paper, (1) to (42),
-# is checked by some expect: line of a lesson, and Table 1 and Figures 1
-# and 5 to 9 are each drawn by some lesson (a figure: or table: line
-# followed, in the same step, by a command that prints or plots).
-# lessons.sh proves that those expectations hold.
+# is covered by an expect: of a lesson that --check evaluates, that holds,
+# and that compares a number measured on the simulation (a response, a
+# test's slope, a readout of the car the student changed) with an
+# independent expression; and Table 1 and Figures 1 and 5 to 9 are each
+# drawn by some lesson (a figure: or table: line followed, in the same
+# step, by a command that prints or plots).
 
 . "$srcdir/tests/lib.sh"
 
-# equations DIR: the equation numbers tagged on expect: lines, one a line.
+# equations DIR: the equations the lessons in DIR compare with the
+# simulation, as --check says, one a line.
 equations() {
-	cat "$1"/*.lesson |
-	    sed -n 's/^expect[[:space:]]*\(([^:]*\)[[:space:]]*:.*/\1/p' |
-	    tr -s ' ()' '\n\n\n' | sed -n 's/^\([0-9][0-9]*\)[ab]\{0,1\}$/\1/p' |
-	    sort -un
+	for f in "$1"/*.lesson; do
+		"$STEERLAB" --lesson-dir "$1" --lesson "$(basename "$f" .lesson)" \
+		    --check 2>/dev/null </dev/null |
+		    sed -n 's/^Compared with the simulation: //p'
+	done | tr -s ' ()' '\n\n\n' | sed -n '/^[0-9][0-9]*$/p' | sort -un
 }
 
 # drawn DIR: the figures and tables drawn, as "Figure 8a", "Table 1".
@@ -65,6 +69,22 @@ printf '%s\n' "$m" | grep -qx "equation (35)" &&
     printf '%s\n' "$m" | grep -qx "Figure 9" &&
     [ "$(printf '%s\n' "$m" | wc -l)" -eq 2 ]
 ok $? "a lesson set without (35) and Figure 9 is reported as such"
+
+# Only a comparison of a measurement with an independent expression
+# counts: not constants, not a readout against itself, not one that fails.
+mkdir -p "$T/weak"
+cat >"$T/weak/w.lesson" <<'LESSON'
+title: checks that cover nothing, and one that covers (8)
+> preset table1
+expect (1): 1 < 2
+expect (2): K == K within 1%
+expect (3): r_ss == u/R within 1e-6%
+expect (4): r_at(60) == 2*r_ss within 1%
+let: r60 = r_at(60)
+expect (8): r60 == r_ss within 1e-6%
+LESSON
+[ "$(equations "$T/weak" | tr '\n' ' ')" = "8 " ]
+ok $? "constants, a readout against itself and a failed check cover nothing"
 
 # A figure: line with no command that draws it does not count.
 mkdir -p "$T/nodraw"

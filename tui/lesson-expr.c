@@ -1110,6 +1110,25 @@ expr_sources(const struct lesson *l, const struct node *n)
 	return (src);
 }
 
+int
+expr_same(const struct node *a, const struct node *b)
+{
+	int i;
+
+	if (a == NULL || b == NULL)
+		return (a == b);
+	if (a->kind != b->kind || a->op != b->op || a->num != b->num ||
+	    a->fn != b->fn || a->nargs != b->nargs ||
+	    (a->name == NULL) != (b->name == NULL) ||
+	    (a->name != NULL && strcmp(a->name, b->name) != 0))
+		return (0);
+	for (i = 0; i < EXPR_ARGS; i++) {
+		if (!expr_same(a->arg[i], b->arg[i]))
+			return (0);
+	}
+	return (1);
+}
+
 const char *
 expr_unit(const struct lesson *l, const struct node *n)
 {

@@ -189,6 +189,8 @@ const char	*expr_cmp_name(int op);
 int		 expr_name_taken(const char *name);
 /* Where the numbers of n come from: SRC_* bits. */
 int		 expr_sources(const struct lesson *l, const struct node *n);
+/* Are the two trees the same expression? */
+int		 expr_same(const struct node *, const struct node *);
 /* The unit called name exactly ("deg/s"), of any dimension, or NULL. */
 const struct unit *lesson_unit(const char *name);
 /* The unit n's value is naturally shown in ("deg/s"), or "" for SI. */

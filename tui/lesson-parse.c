@@ -476,28 +476,37 @@ dir_tolerance(struct parser *p, const struct dline *d, const struct node *n)
 	return (0);
 }
 
-/* Does expect: item it compare a measured number with a formula? */
+/*
+ * Is one side of comparison a measured (a simulation, or after a task a
+ * readout of the student's car) and the other an independent expression
+ * of the car: not constants alone, not the same readouts again?
+ */
+static int
+dir_measures(int a, int b, int after_task)
+{
+	if (a & SRC_SIM)
+		return ((b & (SRC_SIM | SRC_PARAM | SRC_READOUT)) != 0);
+	if (after_task && (a & SRC_READOUT))
+		return ((b & SRC_SIM) || ((b & SRC_PARAM) &&
+		    !(b & SRC_READOUT)));
+	return (0);
+}
+
+/* Does expect: condition n compare a measured number with a formula? */
 static int
 dir_covers(const struct lesson *l, const struct node *n, int after_task)
 {
-	int a, b, meas;
+	int a, b;
 
 	if (n->kind == N_AND || n->kind == N_OR)
 		return (dir_covers(l, n->arg[0], after_task) ||
 		    dir_covers(l, n->arg[1], after_task));
-	if (n->kind != N_CMP)
+	if (n->kind != N_CMP || expr_same(n->arg[0], n->arg[1]))
 		return (0);
 	a = expr_sources(l, n->arg[0]);
 	b = expr_sources(l, n->arg[1]);
-	meas = SRC_SIM | (after_task ? SRC_READOUT : 0);
-	/* One side measured, the other a formula of the car alone. */
-	if ((a & meas) && !(b & SRC_SIM) && (b & (SRC_PARAM | SRC_READOUT)) &&
-	    ((a & SRC_SIM) || !(b & SRC_READOUT)))
-		return (1);
-	if ((b & meas) && !(a & SRC_SIM) && (a & (SRC_PARAM | SRC_READOUT)) &&
-	    ((b & SRC_SIM) || !(a & SRC_READOUT)))
-		return (1);
-	return (0);
+	return (dir_measures(a, b, after_task) ||
+	    dir_measures(b, a, after_task));
 }
 
 /* Cut text at its first "only:" or "ran:" clause; the clause, or NULL. */

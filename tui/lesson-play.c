@@ -189,6 +189,16 @@ play_value(char *buf, size_t len, double v, const char *unit)
 	    u != NULL ? u->name : "");
 }
 
+/* A difference or a tolerance (SI) in unit, to two digits. */
+static void
+play_small(char *buf, size_t len, double v, const char *unit)
+{
+	const struct unit *u = *unit != '\0' ? lesson_unit(unit) : NULL;
+
+	snprintf(buf, len, "%.2g%s%s", u != NULL ? v / u->si : v,
+	    u != NULL ? " " : "", u != NULL ? u->name : "");
+}
+
 /* What one side of a comparison is, for the student: "simulated 4.5 deg/s". */
 static void
 play_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
@@ -219,8 +229,8 @@ static int
 play_cond(struct evalctx *c, const struct node *n, struct out *o,
     const char *where, const char *tags)
 {
-	char bx[FMT_NUMLEN + 64], by[FMT_NUMLEN + 64], bd[FMT_NUMLEN];
-	char bt[FMT_NUMLEN];
+	char bx[FMT_NUMLEN + 64], by[FMT_NUMLEN + 64], bd[FMT_NUMLEN + 32];
+	char bt[FMT_NUMLEN + 32];
 	const char *ux, *uy;
 	double x, y, tol = 0, v;
 	int r0, r1;
@@ -262,8 +272,8 @@ play_cond(struct evalctx *c, const struct node *n, struct out *o,
 	out_printf(o, "  %s%s%s ", v != 0 ? "ok" : "FAILED", v != 0 ? "" :
 	    " at ", v != 0 ? ":" : where);
 	if (n->op == OP_EQ || n->op == OP_NE) {
-		snprintf(bd, sizeof bd, "%.2g", fabs(x - y));
-		snprintf(bt, sizeof bt, "%.2g", tol);
+		play_small(bd, sizeof bd, fabs(x - y), uy);
+		play_small(bt, sizeof bt, tol, uy);
 		out_printf(o, "%s%s %s (difference %s, allowed %s)\n", bx,
 		    n->op == OP_EQ ? ";" : ", not", by, bd, bt);
 	} else

@@ -312,7 +312,7 @@ lesson_error(const struct lesson *l)
 int
 lesson_list_main(const struct session *s, struct out *o)
 {
-	char **names = lesson_names(), *cause, *desc;
+	char **names = lesson_names(), *cause, *desc, time[32];
 	struct lesson *l;
 	int i, rv = 0;
 
@@ -330,10 +330,15 @@ lesson_list_main(const struct session *s, struct out *o)
 			rv = 1;
 			continue;
 		}
-		if ((desc = progress_describe(s, l->name, l->nsteps)) != NULL)
-			out_printf(o, "%-24s %s [%s]\n", names[i], l->title, desc);
+		if (l->minutes > 0)
+			snprintf(time, sizeof time, " (%d min)", l->minutes);
 		else
-			out_printf(o, "%-24s %s\n", names[i], l->title);
+			time[0] = '\0';
+		if ((desc = progress_describe(s, l->name, l->nsteps)) != NULL)
+			out_printf(o, "%-24s %s%s [%s]\n", names[i], l->title,
+			    time, desc);
+		else
+			out_printf(o, "%-24s %s%s\n", names[i], l->title, time);
 		free(desc);
 		lesson_free(l);
 	}

@@ -242,6 +242,34 @@ rep_step_state(struct buf *b, int i, const struct progress_step *st)
 		buf_printf(b, " (%s)", st->results);
 }
 
+/* The student's predictions and answers to the lessons' questions. */
+static void
+rep_answers(struct buf *b, const struct progress *p)
+{
+	static const char *const results[] = {
+		"predicted", "right", "not yet right", "solution shown"
+	};
+	const struct progress_answer *a;
+	int i, j, any = 0;
+
+	for (i = 0; i < p->n; i++) {
+		for (j = 0; j < p->lesson[i].nanswers; j++) {
+			a = &p->lesson[i].answer[j];
+			if (!any)
+				buf_printf(b, "\nPredictions and answers (the "
+				    "last answer given, in SI units):\n\n"
+				    "| Lesson | Step | Question | Kind | Tries "
+				    "| Result | Last answer |\n"
+				    "|---|---:|---|---|---:|---|---:|\n");
+			any = 1;
+			buf_printf(b, "| %s | %d | %s | %s | %d | %s | %.6g |\n",
+			    p->lesson[i].name, a->step + 1, a->name, a->ask ?
+			    "question" : "prediction", a->tries,
+			    results[a->result], a->value);
+		}
+	}
+}
+
 /* The lesson progress p, or why it could not be read. */
 static void
 rep_progress(struct buf *b, const struct progress *p, const char *problem)
@@ -286,6 +314,7 @@ rep_progress(struct buf *b, const struct progress *p, const char *problem)
 		}
 		buf_printf(b, " |\n");
 	}
+	rep_answers(b, p);
 }
 
 /* The report of s with the lesson progress p (problem: why none). */

@@ -97,6 +97,7 @@ key_typed(struct scr *scr, const char *line, void *arg)
 {
 	(void)arg;
 	scr_run_command(scr, line, 1);
+	scr_step_ask(scr);	/* a lesson step that waits asks again */
 }
 
 /* ':': the command line. */

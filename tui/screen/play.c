@@ -11,7 +11,32 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cmdline.h"
 #include "play.h"
+
+/* An answer typed at the prompt a question opened: run it as a command. */
+static void
+scr_answer_typed(struct scr *scr, const char *line, void *arg)
+{
+	char *cmd;
+
+	(void)arg;
+	xasprintf(&cmd, "answer %s", line);
+	scr_run_command(scr, cmd, 1);
+	free(cmd);
+	scr_step_ask(scr);	/* not yet, or the step's next question */
+}
+
+void
+scr_step_ask(struct scr *scr)
+{
+	int q = lesson_player_waiting(scr->s);
+
+	if (q == 0 || cmdline_active())
+		return;
+	cmdline_open(scr, q == 'a' ? "answer: " : "prediction: ", NULL,
+	    scr_answer_typed, NULL);
+}
 
 void
 scr_step_run(struct scr *scr)
@@ -49,6 +74,7 @@ scr_step_run(struct scr *scr)
 	scr->step_ran = 1;
 	scr_mark_state(scr);
 	scr_mark(scr, PANE_NARR);
+	scr_step_ask(scr);
 }
 
 /* The last non-empty line of text (cut at its newline), or dflt. */
@@ -80,6 +106,12 @@ scr_step_go(struct scr *scr, int i, int check)
 	if (i < 0 || i >= lesson_nsteps(lp->lesson)) {
 		scr_set_status(scr, 0, i < 0 ? "this is the first step" :
 		    "the lesson is over: q leaves it");
+		return;
+	}
+	if (check && lesson_player_waiting(scr->s)) {
+		scr_set_status(scr, 1, "answer the question first (Esc, then "
+		    ":lesson solve shows the answer)");
+		scr_step_ask(scr);
 		return;
 	}
 	if (check && lesson_step_task(lp->lesson, lp->step)) {

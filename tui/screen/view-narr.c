@@ -132,7 +132,7 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	}
 	/* The row above the keys holds what the step's checks gave. */
 	ymax = scr->step_result != NULL ? pw->h - 2 : pw->h - 1;
-	if (narr_text(win, lesson_step_text(l, step), &y, ymax,
+	if (narr_text(win, lesson_player_text(scr->s), &y, ymax,
 	    pw->w - 3)) {
 		/* Say that there is more, on the last row of text. */
 		wmove(win, ymax - 1, 0);
@@ -165,7 +165,7 @@ view_narr_popup(struct scr *scr)
 	if (l == NULL)
 		return;
 	heading = lesson_step_heading(l, step);
-	text = lesson_step_text(l, step);
+	text = lesson_player_text(scr->s);
 	/* The place comes first, so that a long title is what is cut. */
 	xasprintf(&title, "step %d of %d: %s", step + 1, lesson_nsteps(l),
 	    lesson_title(l));
