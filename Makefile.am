@@ -83,7 +83,7 @@ LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh 
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
-	tests/server.sh
+	tests/server.sh tests/ssh-lab.sh
 check_PROGRAMS = tests/test_model tests/test_drive tests/test_plot
 tests_test_model_SOURCES = tests/test_model.c tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
