@@ -119,8 +119,8 @@ has 'link.md: a symbolic link, not followed' &&
 ok $? '--class: links, large, malformed, forged and special files skipped'
 run --class "$cls" --csv
 [ "$rc" -eq 0 ] && printf '%s\n' "$out" | sed -n 1p |
-    grep -qx 'student,last_handin,files,00-lessons steps done,00-lessons steps,00-lessons checks passed,00-lessons checks' &&
-    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,4,4,1,1\$" &&
+    grep -qx 'student,last_handin,files,00-lessons steps done,00-lessons steps,00-lessons checks passed,00-lessons checks,00-lessons right at first try,00-lessons questions,00-lessons predictions' &&
+    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,4,4,1,1,0,0,0\$" &&
     has_err 'skipped link.md'
 ok $? '--csv: a header and a row per student; skips on stderr'
 run --class "$cls" --lesson 00-lessons
@@ -230,8 +230,44 @@ run --class "$lab"
     [ "$(printf '%s\n' "$out" | grep -c 'a symbolic link, not followed')" -eq "$nlinks" ]
 ok $? '--class: both students with their counts, the links skipped'
 run --class "$lab" --csv
-[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,4,4,1,1\$")" -eq 2 ]
+[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,4,4,1,1,0,0,0\$")" -eq 2 ]
 ok $? '--csv: both rows'
+
+# Questions and predictions: what each answered, and the class's spread.
+mkdir "$U/lessons"
+cat >"$U/lessons/qa.lesson" <<'EOF'
+title: a prediction and a question
+== Predict
+predict: guess_k: What k will the zero-sideslip law give at 25 m/s?
+example: 0.3
+> law zs
+compare: guess_k with k
+---
+== Ask
+ask: kk: What is k now?
+answer: k within 1%
+EOF
+chmod -R a+rX "$U/lessons"
+tick
+printf 'lesson qa\nanswer 0.5\nlesson next\nanswer 0.1\nanswer 0.2\nanswer 0.3861\nhandin qa\n' |
+    as "$ua" "$STEERLAB" --restricted --lesson-dir "$U/lessons" \
+    --handin-dir "$lab" >"$T/qa.out" 2>&1
+printf 'lesson qa\nanswer 0.25\nlesson next\nanswer 0.3861\nhandin qa\n' |
+    as "$ub" "$STEERLAB" --restricted --lesson-dir "$U/lessons" \
+    --handin-dir "$lab" >>"$T/qa.out" 2>&1
+check 'both students answer the questions of a lesson and hand it in' \
+    [ "$(grep -c 'handed in as' "$T/qa.out")" -eq 2 ]
+run --class "$lab"
+printf '%s\n' "$out" | grep -qE "^$ua +4/4 1/1 +2/2 0/0 0/1 " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +4/4 1/1 +2/2 0/0 1/1 "
+ok $? '--class: questions right at the first try, of those answered'
+run --class "$lab" --lesson qa
+printf '%s\n' "$out" | grep -qE '^kk +2 +2 +1 +0 +1 +0 +0$' &&
+    printf '%s\n' "$out" | grep -qE '^guess_k +1 +2 +0\.25 +0\.375 +0\.5$'
+ok $? '--lesson: each question by try, each prediction with its spread'
+run --class "$lab" --csv
+printf '%s\n' "$out" | grep -qE "^$ub,.*,2,2,0,0,1,1,1\$"
+ok $? '--csv: the questions and predictions of each lesson'
 
 # A box of mode 1733 (no group): the file is 0600.
 lab2=$U/box2

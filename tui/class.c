@@ -24,6 +24,7 @@
 
 #include "class.h"
 #include "crt.h"
+#include "fmt.h"
 #include "handin.h"
 #include "util.h"
 
@@ -41,6 +42,9 @@ struct class_cell {
 	long long			 written;
 	int				 done;		/* steps done */
 	int				 passed, checks;	/* checks */
+	int				 first, asked;	/* questions right
+							   at first try */
+	int				 predicted;	/* predictions */
 };
 
 struct class_student {
@@ -57,6 +61,7 @@ struct class {
 	struct class_skip	*skip;
 	int			 nlesson;
 	const char		**lesson;	/* sorted */
+	int			*asks;		/* per lesson: questions answered */
 	int			 nstudent;
 	struct class_student	*student;	/* sorted by user */
 };
@@ -223,6 +228,15 @@ class_fill(struct class_cell *cell, const struct progress_lesson *pl,
 			cell->passed += *r == '+';
 		}
 	}
+	for (j = 0; j < pl->nanswers; j++) {
+		if (!pl->answer[j].ask) {
+			cell->predicted++;
+			continue;
+		}
+		cell->asked++;
+		cell->first += pl->answer[j].result == PROGRESS_RIGHT &&
+		    pl->answer[j].tries == 1;
+	}
 }
 
 /* Build the students' rows and the lesson columns from the files read. */
@@ -250,6 +264,7 @@ class_sum(struct class *c)
 	if (c->nskip > 0)
 		qsort(c->skip, (size_t)c->nskip, sizeof *c->skip,
 		    class_cmp_skips);
+	c->asks = xcalloc((size_t)c->nlesson + 1, sizeof *c->asks);
 	c->student = xcalloc((size_t)c->nstudent + 1, sizeof *c->student);
 	for (k = 0; k < c->nstudent; k++) {
 		c->student[k].user = users[k];
@@ -270,6 +285,10 @@ class_sum(struct class *c)
 				class_fill(cell, &h->progress.lesson[j],
 				    h->written);
 		}
+	}
+	for (k = 0; k < c->nstudent; k++) {
+		for (l = 0; l < c->nlesson; l++)
+			c->asks[l] += c->student[k].cell[l].asked;
 	}
 	free(users);
 }
@@ -315,6 +334,7 @@ class_free(struct class *c)
 	free(c->file);
 	free(c->skip);
 	free(c->lesson);
+	free(c->asks);
 	free(c->student);
 	memset(c, 0, sizeof *c);
 }
@@ -332,15 +352,23 @@ class_when(char *buf, size_t size, long long t)
 	return (buf);
 }
 
-/* A cell of the table: "done/steps passed/checks", or "-". */
+/*
+ * A cell of the table: "done/steps passed/checks", then "first/asked"
+ * in a lesson whose questions someone answered (asks), or "-".
+ */
 static const char *
-class_cell_text(char *buf, size_t size, const struct class_cell *cell)
+class_cell_text(char *buf, size_t size, const struct class_cell *cell,
+    int asks)
 {
 	if (cell->pl == NULL)
 		snprintf(buf, size, "-");
-	else
+	else if (asks == 0)
 		snprintf(buf, size, "%d/%d %d/%d", cell->done,
 		    cell->pl->nsteps, cell->passed, cell->checks);
+	else
+		snprintf(buf, size, "%d/%d %d/%d %d/%d", cell->done,
+		    cell->pl->nsteps, cell->passed, cell->checks, cell->first,
+		    cell->asked);
 	return (buf);
 }
 
@@ -371,8 +399,9 @@ class_table(const struct class *c, const char *dir, struct out *out)
 		class_skips(c, out);
 		return;
 	}
-	out_printf(out, "each lesson: steps done/steps, checks passed/checks, "
-	    "from the latest hand-in\n\n");
+	out_printf(out, "each lesson, from the latest hand-in: steps done/steps, "
+	    "checks passed/checks,\nand where it asks questions, right at "
+	    "the first try/answered\n\n");
 	cw = xcalloc((size_t)c->nlesson + 1, sizeof *cw);
 	for (k = 0; k < c->nstudent; k++) {
 		if ((w = (int)strlen(c->student[k].user)) > uw)
@@ -382,7 +411,7 @@ class_table(const struct class *c, const char *dir, struct out *out)
 		cw[i] = (int)strlen(c->lesson[i]);
 		for (k = 0; k < c->nstudent; k++) {
 			w = (int)strlen(class_cell_text(cellbuf, sizeof cellbuf,
-			    &c->student[k].cell[i]));
+			    &c->student[k].cell[i], c->asks[i]));
 			if (w > cw[i])
 				cw[i] = w;
 		}
@@ -395,7 +424,7 @@ class_table(const struct class *c, const char *dir, struct out *out)
 		out_printf(out, "%-*s", uw, c->student[k].user);
 		for (i = 0; i < c->nlesson; i++)
 			out_printf(out, "  %-*s", cw[i], class_cell_text(cellbuf,
-			    sizeof cellbuf, &c->student[k].cell[i]));
+			    sizeof cellbuf, &c->student[k].cell[i], c->asks[i]));
 		out_printf(out, "  %s (%d file%s)\n", class_when(when,
 		    sizeof when, c->student[k].last), c->student[k].nfiles,
 		    c->student[k].nfiles == 1 ? "" : "s");
@@ -415,8 +444,9 @@ class_csv(const struct class *c, struct out *out)
 	out_printf(out, "student,last_handin,files");
 	for (i = 0; i < c->nlesson; i++)
 		out_printf(out, ",%s steps done,%s steps,%s checks passed,"
-		    "%s checks", c->lesson[i], c->lesson[i], c->lesson[i],
-		    c->lesson[i]);
+		    "%s checks,%s right at first try,%s questions,"
+		    "%s predictions", c->lesson[i], c->lesson[i], c->lesson[i],
+		    c->lesson[i], c->lesson[i], c->lesson[i], c->lesson[i]);
 	out_printf(out, "\n");
 	for (k = 0; k < c->nstudent; k++) {
 		out_printf(out, "%s,%s,%d", c->student[k].user,
@@ -425,11 +455,12 @@ class_csv(const struct class *c, struct out *out)
 		for (i = 0; i < c->nlesson; i++) {
 			cell = &c->student[k].cell[i];
 			if (cell->pl == NULL)
-				out_printf(out, ",,,,");
+				out_printf(out, ",,,,,,,");
 			else
-				out_printf(out, ",%d,%d,%d,%d", cell->done,
-				    cell->pl->nsteps, cell->passed,
-				    cell->checks);
+				out_printf(out, ",%d,%d,%d,%d,%d,%d,%d",
+				    cell->done, cell->pl->nsteps, cell->passed,
+				    cell->checks, cell->first, cell->asked,
+				    cell->predicted);
 		}
 		out_printf(out, "\n");
 	}
@@ -444,6 +475,111 @@ class_steps(const struct progress_lesson *pl, struct out *out)
 
 	for (j = 0; j < pl->nsteps; j++)
 		out_printf(out, "%c", marks[pl->step[j].state]);
+}
+
+/* One question of a lesson, as the class answered it. */
+struct class_question {
+	int		 step;		/* 0-based */
+	const char	*name;
+	int		 ask;		/* graded, else a prediction */
+	int		 n;		/* students who answered */
+	int		 at[3];		/* right at try 1, 2, 3 or later */
+	int		 wrong, solved;
+	double		*v;		/* predictions: the values given [SI] */
+};
+
+/* Order numbers, for the median. */
+static int
+class_cmp_doubles(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x < y ? -1 : x > y);
+}
+
+/* Gather the answers to lesson i's questions; returns how many. */
+static int
+class_questions(const struct class *c, int i, struct class_question **qp)
+{
+	struct class_question *q = NULL, *x;
+	const struct progress_answer *a;
+	const struct progress_lesson *pl;
+	int j, k, m, n = 0;
+
+	for (k = 0; k < c->nstudent; k++) {
+		if ((pl = c->student[k].cell[i].pl) == NULL)
+			continue;
+		for (j = 0; j < pl->nanswers; j++) {
+			a = &pl->answer[j];
+			for (m = 0; m < n; m++) {
+				if (q[m].step == a->step && q[m].ask == a->ask &&
+				    strcmp(q[m].name, a->name) == 0)
+					break;
+			}
+			if (m == n) {
+				q = xrealloc(q, (size_t)(n + 1) * sizeof *q);
+				memset(&q[n], 0, sizeof q[n]);
+				q[n].step = a->step;
+				q[n].name = a->name;
+				q[n].ask = a->ask;
+				q[n].v = xcalloc((size_t)c->nstudent,
+				    sizeof *q[n].v);
+				n++;
+			}
+			x = &q[m];
+			x->v[x->n++] = a->value;
+			if (a->result == PROGRESS_RIGHT)
+				x->at[a->tries <= 1 ? 0 : a->tries == 2 ? 1 : 2]++;
+			x->wrong += a->result == PROGRESS_WRONG;
+			x->solved += a->result == PROGRESS_SOLVED;
+		}
+	}
+	*qp = q;
+	return (n);
+}
+
+/* The class's answers to lesson i's questions and predictions. */
+static void
+class_detail_questions(const struct class *c, int i, struct out *out)
+{
+	struct class_question *q;
+	char b[3][FMT_NUMLEN];
+	int m, n, any;
+
+	n = class_questions(c, i, &q);
+	for (m = any = 0; m < n; m++) {
+		if (!q[m].ask)
+			continue;
+		if (!any++)
+			out_printf(out, "\nquestions: how many answered, were "
+			    "right at the first try, the second or later,\n"
+			    "are not right yet, or were shown the answer\n"
+			    "%-16s %4s %8s %7s %6s %6s %8s %6s\n", "question",
+			    "step", "answered", "1st try", "2nd", "later",
+			    "not yet", "shown");
+		out_printf(out, "%-16s %4d %8d %7d %6d %6d %8d %6d\n",
+		    q[m].name, q[m].step + 1, q[m].n, q[m].at[0], q[m].at[1],
+		    q[m].at[2], q[m].wrong, q[m].solved);
+	}
+	for (m = any = 0; m < n; m++) {
+		if (q[m].ask)
+			continue;
+		if (!any++)
+			out_printf(out, "\npredictions: what the class "
+			    "expected before the experiment, in SI units\n"
+			    "%-16s %4s %6s %10s %10s %10s\n", "prediction",
+			    "step", "given", "lowest", "median", "highest");
+		qsort(q[m].v, (size_t)q[m].n, sizeof *q[m].v,
+		    class_cmp_doubles);
+		out_printf(out, "%-16s %4d %6d %10s %10s %10s\n", q[m].name,
+		    q[m].step + 1, q[m].n, fmt_num(b[0], q[m].v[0]),
+		    fmt_num(b[1], q[m].n % 2 == 1 ? q[m].v[q[m].n / 2] :
+		    (q[m].v[q[m].n / 2 - 1] + q[m].v[q[m].n / 2]) / 2),
+		    fmt_num(b[2], q[m].v[q[m].n - 1]));
+	}
+	for (m = 0; m < n; m++)
+		free(q[m].v);
+	free(q);
 }
 
 /* One lesson in detail: each student's steps, then each step's class. */
@@ -502,6 +638,7 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 		    count[PROGRESS_DONE], count[PROGRESS_RAN],
 		    count[PROGRESS_ERROR], count[PROGRESS_NONE], passed, checks);
 	}
+	class_detail_questions(c, i, out);
 	class_skips(c, out);
 	return (0);
 }

@@ -142,8 +142,10 @@ handin_select(struct progress *p, const char *name, char *what,
 	}
 	snprintf(what, PROGRESS_NAME_MAX + 1, "%s", p->lesson[found].name);
 	for (i = 0; i < p->n; i++) {
-		if (i != found)
+		if (i != found) {
 			free(p->lesson[i].step);
+			free(p->lesson[i].answer);
+		}
 	}
 	p->lesson[0] = p->lesson[found];
 	p->n = 1;

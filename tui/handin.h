@@ -20,13 +20,15 @@
  *	steerlab-progress 1
  *	lesson NAME STEPS AT
  *	step NAME N STATE RESULTS
+ *	answer NAME N QUESTION KIND TRIES RESULT VALUE
  *	```
  *
  * USER comes from the password database (never from the environment);
  * written is when the file was made and started when the session began,
  * in seconds since 1970 (UTC); the lines from steerlab-progress on are
- * those of the progress file (progress.h) for the lessons handed in,
- * with whatever it keeps of each step.
+ * those of the progress file (progress.h) for the lessons handed in:
+ * each step's state and checks, and each prediction and answer to a
+ * question with its tries.
  */
 
 #ifndef STEERLAB_HANDIN_H
