@@ -140,6 +140,17 @@ ok $? '--csv without --class is a usage error'
 run --class "$cls" -c 'show u'
 [ "$rc" -eq 2 ]
 ok $? '--class with -c is a usage error'
+printf 'lesson 00\nlesson next\nhandin 00\n' >"$T/someone.rec"
+before=$(ls -A "$box" | sort)
+run --replay "$T/someone.rec" --lesson-dir "$LESSONDIR" --handin-dir "$box"
+[ "$rc" -eq 1 ] && has_err 'handin: refused: replay writes no files' &&
+    [ "$(ls -A "$box" | sort)" = "$before" ]
+ok $? 'a replayed transcript hands nothing in'
+STEERLAB_RESTRICTED=strict runin "$play" --lesson-dir "$LESSONDIR" \
+    --handin-dir "$box"
+[ "$rc" -eq 1 ] && has_err 'restricted mode (strict)' &&
+    [ "$(ls -A "$box" | sort)" = "$before" ]
+ok $? 'strict restricted mode hands nothing in'
 run -c 'help handin'
 [ "$rc" -eq 0 ] && has 'handin [LESSON]'
 ok $? 'help handin'
