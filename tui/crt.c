@@ -48,6 +48,35 @@ static const struct crt_glyphs crt_glyphs_ascii = {
 const struct crt_glyphs	*crt_glyph = &crt_glyphs_ascii;
 int			 crt_utf8;
 
+/*
+ * Put the terminal in keypad mode now, not at the first key: curses
+ * sends smkx only when it first reads, so the keys of a first burst
+ * (Tab and two arrows in one write) would come in the terminal's other
+ * mode, ESC [ C for ESC O C, as three unknown bytes each.  The arrows,
+ * Home and End of that mode are known too, for terminals that do not
+ * switch.
+ */
+static void
+crt_keys_now(WINDOW *in)
+{
+	static const struct {
+		const char	*seq;
+		int		 key;
+	} normal[] = {
+		{ "\033[A", KEY_UP }, { "\033[B", KEY_DOWN },
+		{ "\033[C", KEY_RIGHT }, { "\033[D", KEY_LEFT },
+		{ "\033[H", KEY_HOME }, { "\033[F", KEY_END }
+	};
+	size_t i;
+	int c;
+
+	for (i = 0; i < sizeof normal / sizeof normal[0]; i++)
+		if (key_defined(normal[i].seq) == 0)
+			define_key(normal[i].seq, normal[i].key);
+	if ((c = wgetch(in)) != ERR)
+		ungetch(c);	/* a key typed already is kept for the loop */
+}
+
 /* Colour for a role: foreground, background (-1: default), attributes. */
 struct crt_colour {
 	short	fg, bg;
@@ -261,6 +290,7 @@ crt_init(const struct crt_opts *opts, const char **why)
 	}
 	keypad(crt_input, TRUE);
 	nodelay(crt_input, TRUE);
+	crt_keys_now(crt_input);
 
 	crt_set_colours(!opts->mono && has_colors());
 	crt_utf8 = !opts->ascii && crt_locale_utf8();
