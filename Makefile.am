@@ -77,7 +77,8 @@ TUI_TESTS = \
 	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-drive.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
-	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh
+	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh \
+	tests/tui-lesson.sh tests/tui-keys.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-questions.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \

@@ -255,9 +255,12 @@ tui_standard_checks() {
 	tui_until tui_differ "$T/before" 14 23
 	ok $? "the plots change with a"
 
-	# A refused value says why and changes nothing.
+	# A refused value says why and changes nothing.  The prompt starts
+	# from the value in force.
 	tui_keys Enter
-	tui_wait '^a \('
+	tui_wait '^a \(.*= 1\.213'
+	ok $? "Enter starts the prompt from the value in force ($loc)"
+	tui_keys C-u
 	tui_type '-5'
 	tui_wait 'a must be'
 	ok $? "a typed value out of range is refused on the status line"
@@ -323,7 +326,7 @@ tui_standard_checks() {
 	tui_keys q
 	tui_wait_not 'Paper equation: \(11\)'
 	tui_keys '?'
-	tui_wait_all 'steerlab keys' 'In a pop-up:'
+	tui_wait_all 'steerlab keys' 'Pop-up +Up/Down'
 	ok $? "? shows every key on one page at 80x24"
 	! grep -q 'Space: more' "$T/screen"
 	ok $? "and says no more is to come"

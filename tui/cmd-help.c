@@ -159,7 +159,9 @@ cmd_help_exec(struct session *s, int argc, char **argv, struct out *o,
 	}
 	if ((p = param_find(argv[1])) != NULL) {
 		range = param_range(p);
-		out_printf(o, "%s [%s]: %s\n", p->name, p->unit, p->label);
+		out_printf(o, "%s [%s]: %s%s%s\n", p->name, p->unit, p->label,
+		    *p->eq == '\0' ? "" : strchr(p->eq, ' ') != NULL ?
+		    ", equations " : ", equation ", p->eq);
 		xasprintf(&c, "%s; %s.", p->text, range);
 		cmd_help_wrap(o, c, 2, o->width > 0 ? o->width : 80);
 		free(c);

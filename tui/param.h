@@ -29,6 +29,7 @@ struct param {
 	size_t		 off;		/* offset of the SI double in struct session */
 	int		 vehicle;	/* part of the vehicle (clears the preset name) */
 	int		 saved;		/* in save files since format N; 0: never */
+	const char	*eq;		/* the paper's equations it enters, or "" */
 };
 
 /* Every parameter, ended by a row whose name is NULL. */

@@ -297,7 +297,8 @@ cmdline_draw(struct scr *scr, struct scr_pane_win *p)
 	werase(p->win);
 	wattrset(p->win, crt_attr(CRT_STATUS));
 	wmove(p->win, 0, 0);
-	pw = crt_addstr(p->win, cl_prompt, p->w / 2);
+	/* The prompt may take the line but for room to type a value. */
+	pw = scr_addfit(p->win, cl_prompt, p->w - 16);
 	buf = rl_line_buffer != NULL ? rl_line_buffer : "";
 	len = strlen(buf);
 	point = (size_t)rl_point <= len ? (size_t)rl_point : len;

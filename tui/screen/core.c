@@ -245,7 +245,7 @@ scr_popup_draw(struct scr *scr)
 	wattrset(scr->popup, crt_attr(CRT_HEAD));
 	wmove(scr->popup, 0, 2);
 	waddch(scr->popup, ' ');
-	crt_addstr(scr->popup, scr->popup_title, w - 6);
+	scr_addfit(scr->popup, scr->popup_title, w - 6);
 	waddch(scr->popup, ' ');
 	wattrset(scr->popup, crt_attr(CRT_POPUP));
 	for (i = 0; i < h - 2 && scr->popup_top + i < n; i++) {

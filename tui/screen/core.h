@@ -48,6 +48,15 @@ struct scr_pane_win {
 	int	 dirty;
 };
 
+/* The adaptive fine step of + and - (view-panel.c). */
+struct scr_adapt {
+	int		 param;		/* the parameter it is for */
+	int		 dir;		/* the last press: 1, -1, or 0: none */
+	int		 run;		/* presses the same way since a turn */
+	double		 step;		/* the step [display unit] */
+	double		 value;		/* the value the last press gave */
+};
+
 /* What the plots were drawn from, to know when to draw them again. */
 struct scr_key {
 	struct veh_params	veh;
@@ -66,6 +75,7 @@ struct scr {
 	int			 psel;		/* selected parameter */
 	int			 lsel;		/* highlighted law */
 	int			 rsel;		/* selected readout */
+	struct scr_adapt	 adapt;		/* the step of + and - */
 
 	int			 show_ref;	/* draw the front-steer reference */
 	int			 bode;		/* the plots show the frequency response */
@@ -89,6 +99,8 @@ struct scr {
 
 	/* The lesson being played is scr->s->player. */
 	int			 step_ran;	/* the step's commands have run */
+	int			 task_done;	/* its task has been seen done */
+	int			 narr_hidden;	/* g: the plots in its place */
 	char			*step_result;	/* last run's summary */
 	char			*step_output;	/* what its commands printed */
 

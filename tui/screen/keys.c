@@ -3,8 +3,10 @@
  * bindings: each row binds keys in one table to an action, and says
  * how the help pop-up lists them.  A key is looked up in the tables
  * that apply, in order: always (Ctrl-L), then the pop-up's when one is
- * shown, the lesson's while one is played, and the screen's.  The
- * ':' line and the quit question take their keys before any table.
+ * shown, the lesson's while one is played, and the screen's.  A pop-up
+ * takes only its own keys: any other closes it and then does what it
+ * does on the screen beneath, so that nothing typed over one is lost.
+ * The ':' line and the quit question take their keys before any table.
  */
 
 #include "config.h"
@@ -204,12 +206,15 @@ key_enter(struct scr *scr, int arg)
 		view_readout_explain(scr);
 }
 
-/* e: explain the selected readout. */
+/* e: explain the selected parameter or readout. */
 static void
 key_explain(struct scr *scr, int arg)
 {
 	(void)arg;
-	view_readout_explain(scr);
+	if (scr->focus == FOCUS_PARAM)
+		view_param_explain(scr);
+	else
+		view_readout_explain(scr);
 }
 
 /* Redraw both plots. */
@@ -254,6 +259,22 @@ key_pin(struct scr *scr, int arg)
 	key_mark_plots(scr);
 }
 
+/* Esc q in a pop-up: close it. */
+static void
+key_popup_close(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr_popup_close(scr);
+}
+
+/* A key that does nothing where it is bound (Left/Right in a pop-up). */
+static void
+key_none(struct scr *scr, int arg)
+{
+	(void)scr;
+	(void)arg;
+}
+
 /* Scroll the pop-up by n lines, or n pages when n is 100 or more. */
 static void
 key_popup_scroll(struct scr *scr, int n)
@@ -265,7 +286,7 @@ key_popup_scroll(struct scr *scr, int n)
 	scr_popup_scroll(scr, n);
 }
 
-/* In a lesson, n: the next step, once this one's task is done. */
+/* In a lesson, n Space: the next step, once this one's task is done. */
 static void
 key_step_next(struct scr *scr, int arg)
 {
@@ -273,20 +294,12 @@ key_step_next(struct scr *scr, int arg)
 	scr_step_go(scr, scr->s->player.step + 1, 1);
 }
 
-/* In a lesson, p: the step before. */
+/* In a lesson, N Backspace: the step before. */
 static void
 key_step_back(struct scr *scr, int arg)
 {
 	(void)arg;
 	scr_step_go(scr, scr->s->player.step - 1, 0);
-}
-
-/* In a lesson, r: run the step again. */
-static void
-key_step_again(struct scr *scr, int arg)
-{
-	(void)arg;
-	scr_step_run(scr);
 }
 
 /* In a lesson, q: leave it. */
@@ -303,6 +316,17 @@ key_step_text(struct scr *scr, int arg)
 {
 	(void)arg;
 	view_narr_popup(scr);
+}
+
+/* In a lesson, g: the plots or the narration, where they share room. */
+static void
+key_narr_swap(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr->narr_hidden = !scr->narr_hidden;
+	scr->relayout = 1;
+	scr_set_status(scr, 0, "%s", scr->narr_hidden ? "the plots: g shows "
+	    "the lesson again" : "the lesson: g shows the plots");
 }
 
 /* In a lesson, f: what the step's commands printed. */
@@ -353,7 +377,7 @@ static const struct scr_binding scr_bindings[] = {
 	  "Esc or Ctrl-G cancels" },
 
 	{ KT_SCREEN, { 'e' }, key_explain, 0, KH_ROW, "Look", "e",
-	  "explain the selected readout: its paper equation" },
+	  "explain the selected parameter or readout" },
 	{ KT_SCREEN, { 'r', 'R' }, key_reference, 0, KH_ROW, NULL, "r R",
 	  "show or hide the front-steer reference curves" },
 	{ KT_SCREEN, { 'p', 'P' }, key_pin, 0, KH_ROW, NULL, "p P",
@@ -368,26 +392,31 @@ static const struct scr_binding scr_bindings[] = {
 	{ KT_SCREEN, { 0 }, NULL, 0, KH_JOIN, NULL, "Ctrl-Z",
 	  "suspend (fg: back)" },
 
-	{ KT_LESSON, { ' ', 'n' }, key_step_next, 0, KH_SHORT, "Lesson",
-	  "Space n", "next step (task first)" },
-	{ KT_LESSON, { 'p' }, key_step_back, 0, KH_JOIN, NULL, "p", "back" },
-	{ KT_LESSON, { 'r' }, key_step_again, 0, KH_JOIN, NULL, "r",
-	  "run it again" },
+	{ KT_LESSON, { 'n', ' ' }, key_step_next, 0, KH_SHORT, "Lesson",
+	  "n Space", "next step (task first)" },
+	{ KT_LESSON, { 'N', KEY_BACKSPACE, 127, 8 }, key_step_back, 0,
+	  KH_JOIN, NULL, "N Backspace", "back" },
 	{ KT_LESSON, { 't' }, key_step_text, 0, KH_SHORT, NULL, "t",
 	  "whole step" },
 	{ KT_LESSON, { 'f' }, key_step_output, 0, KH_JOIN, NULL, "f",
 	  "what it computed" },
-	{ KT_LESSON, { 0 }, NULL, 0, KH_JOIN, NULL, "R P", "reference, pin" },
+	{ KT_LESSON, { 0 }, NULL, 0, KH_JOIN, NULL, ":lesson again",
+	  "run again" },
+	{ KT_LESSON, { 'g' }, key_narr_swap, 0, KH_NONE, NULL, NULL, NULL },
 	{ KT_LESSON, { 'q' }, key_lesson_leave, 0, KH_NONE, NULL, NULL, NULL },
 
 	{ KT_SCREEN, { 'q' }, key_quit, 0, KH_ROW, "Leave", "q",
 	  "quit, asking first if there are unsaved changes;\n"
 	  "in a lesson, leave the lesson (Ctrl-C quits)" },
 
-	{ KT_POPUP, { KEY_DOWN, 'j' }, key_popup_scroll, 1, KH_NONE, NULL,
-	  NULL, NULL },
-	{ KT_POPUP, { KEY_UP, 'k' }, key_popup_scroll, -1, KH_NONE, NULL,
-	  NULL, NULL },
+	{ KT_POPUP, { KEY_DOWN }, key_popup_scroll, 1, KH_NONE, NULL, NULL,
+	  NULL },
+	{ KT_POPUP, { KEY_UP }, key_popup_scroll, -1, KH_NONE, NULL, NULL,
+	  NULL },
+	{ KT_POPUP, { KEY_LEFT, KEY_RIGHT }, key_none, 0, KH_NONE, NULL, NULL,
+	  NULL },
+	{ KT_POPUP, { 27, 'q' }, key_popup_close, 0, KH_NONE, NULL, NULL,
+	  NULL },
 	{ KT_POPUP, { KEY_NPAGE, ' ' }, key_popup_scroll, 100, KH_NONE, NULL,
 	  NULL, NULL },
 	{ KT_POPUP, { KEY_PPAGE }, key_popup_scroll, -100, KH_NONE, NULL,
@@ -398,7 +427,7 @@ static const struct scr_binding scr_bindings[] = {
 
 /* The last line of the help: the pop-up's own keys. */
 static const char scr_keys_popup_help[] =
-    "In a pop-up: Up/Down, Space/PgDn, PgUp scroll; any other key closes it.";
+    "Pop-up  Up/Down Space PgUp scroll, Esc q close; other keys close, act";
 
 /* The row of table t that binds key c, or NULL. */
 static const struct scr_binding *
@@ -441,9 +470,9 @@ scr_key(struct scr *scr, int c)
 		return;
 	}
 	if (scr->popup_text != NULL) {
-		if (!scr_key_run(scr, KT_POPUP, c))
-			scr_popup_close(scr);
-		return;
+		if (scr_key_run(scr, KT_POPUP, c))
+			return;
+		scr_popup_close(scr);	/* and the key acts beneath */
 	}
 	if (cmdline_active()) {
 		cmdline_key(scr, c);

@@ -45,10 +45,13 @@ scr_step_run(struct scr *scr)
 	struct out o;
 	const char *tags, *caption;
 	char *title;
-	int failed;
+	int failed, dirty;
 
 	scr_out(scr, &o, &b);
+	dirty = scr->s->dirty;
 	failed = lesson_player_play(scr->s, &o, 0);
+	scr->s->dirty = dirty;	/* what the lesson set is not the student's */
+	scr->task_done = 0;
 	free(scr->step_output);
 	scr->step_output = b.p;		/* f shows it */
 	free(scr->step_result);
@@ -135,10 +138,11 @@ void
 scr_lesson_start(struct scr *scr, const char *name)
 {
 	char *cause = NULL;
-	int at;
+	int at, dirty = scr->s->dirty;
 
-	if ((at = lesson_player_start(scr->s, name, NULL, 1, NULL,
-	    &cause)) < 0) {
+	at = lesson_player_start(scr->s, name, NULL, 1, NULL, &cause);
+	scr->s->dirty = dirty;
+	if (at < 0) {
 		scr_set_status(scr, 1, "%s", cause != NULL ? cause :
 		    "the lesson cannot be loaded");
 		free(cause);
@@ -147,7 +151,7 @@ scr_lesson_start(struct scr *scr, const char *name)
 	scr_step_run(scr);
 	if (at > 0)
 		scr_set_status(scr, 0, "back at step %d, where you left the "
-		    "lesson (p goes back)", at + 1);
+		    "lesson (N goes back)", at + 1);
 }
 
 void
@@ -162,3 +166,26 @@ scr_lesson_stop(struct scr *scr)
 	scr_set_status(scr, 0, "left the lesson; the state it set stays");
 }
 
+
+void
+scr_task_watch(struct scr *scr)
+{
+	struct lesson_player *lp = &scr->s->player;
+	struct buf b = { NULL, 0, 0 };
+	struct out o;
+	int rc;
+
+	if (lp->lesson == NULL || scr->task_done || lp->busy ||
+	    !lesson_step_task(lp->lesson, lp->step))
+		return;
+	scr_out(scr, &o, &b);
+	rc = lesson_player_check(scr->s, &o, 0);	/* marks it done */
+	free(b.p);
+	if (rc != 0)
+		return;
+	scr->task_done = 1;
+	scr_set_status(scr, 0, "Task done%s", lp->step + 1 <
+	    lesson_nsteps(lp->lesson) ? ": n goes on to the next step" :
+	    ", and with it the lesson: q leaves it");
+	scr_mark(scr, PANE_NARR);
+}

@@ -21,4 +21,10 @@ void	scr_step_ask(struct scr *);
 /* Go to step i; with check, only once the current step's task is done. */
 void	scr_step_go(struct scr *, int i, int check);
 
+/*
+ * After a change of state: if the current step's task has just been
+ * done, say so at once and record it in the student's progress.
+ */
+void	scr_task_watch(struct scr *);
+
 #endif /* STEERLAB_SCREEN_PLAY_H */

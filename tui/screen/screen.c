@@ -115,12 +115,13 @@ scr_layout(struct scr *scr)
 	scr_place(scr, PANE_TITLE, 0, 0, 1, scr->cols);
 	scr_place(scr, PANE_PARAM, 1, 0, TOP_ROWS, PARAM_COLS);
 	scr_place(scr, PANE_INFO, 1, PARAM_COLS, TOP_ROWS, mw - PARAM_COLS);
-	scr_place(scr, PANE_PLOT_R, 1 + TOP_ROWS, 0, ph, half);
-	if (scr->s->player.lesson != NULL && nw == 0) {
-		/* Narrow: the narration takes the place of the Ay plot. */
+	if (scr->s->player.lesson != NULL && nw == 0 && !scr->narr_hidden) {
+		/* Narrow: the narration takes the plots' place, whole width. */
+		scr_place(scr, PANE_PLOT_R, 0, 0, 0, 0);
 		scr_place(scr, PANE_PLOT_AY, 0, 0, 0, 0);
-		scr_place(scr, PANE_NARR, 1 + TOP_ROWS, half, ph, mw - half);
+		scr_place(scr, PANE_NARR, 1 + TOP_ROWS, 0, ph, scr->cols);
 	} else {
+		scr_place(scr, PANE_PLOT_R, 1 + TOP_ROWS, 0, ph, half);
 		scr_place(scr, PANE_PLOT_AY, 1 + TOP_ROWS, half, ph,
 		    mw - half);
 		if (nw > 0)
@@ -135,23 +136,39 @@ scr_layout(struct scr *scr)
 static void
 scr_draw_title(struct scr *scr, struct scr_pane_win *pw)
 {
+	/* The key hints, longest first: the first that fits is shown. */
+	static const char *const hints[] = {
+		"? help  : command  q quit ", "? help  q quit ", "? help "
+	};
 	struct session *s = scr->s;
-	char u[FMT_NUMLEN], df[FMT_NUMLEN];
-	const char *help = "? help  : command  q quit ";
-	int room;
+	char u[FMT_NUMLEN], df[FMT_NUMLEN], *text, *place;
+	int i, tw, hw;
 
 	wbkgdset(pw->win, ' ' | crt_attr(CRT_TITLE));
 	werase(pw->win);
 	wattrset(pw->win, crt_attr(CRT_TITLE));
+	if (s->player.lesson != NULL && scr->pane[PANE_NARR].win != NULL &&
+	    scr->pane[PANE_NARR].x == 0) {
+		/* The narration has the whole width: where it is, up here. */
+		place = view_narr_place(scr);
+		xasprintf(&text, " %s%s", place, s->dirty ? "  [modified]" :
+		    "");
+		free(place);
+	} else
+		xasprintf(&text, " steerlab  %s  law %s  u %s m/s  %sf %s "
+		    "deg%s", s->preset[0] != '\0' ? s->preset :
+		    "(own vehicle)", lawtext_name(s->law.kind),
+		    fmt_num(u, s->u), crt_glyph->delta,
+		    fmt_num(df, s->df * 180.0 / MDL_PI),
+		    s->dirty ? "  [modified]" : "");
+	tw = crt_width(text);
+	for (i = 0; i < 2 && tw + 1 + (int)strlen(hints[i]) > pw->w; i++)
+		;
+	hw = (int)strlen(hints[i]);
 	wmove(pw->win, 0, 0);
-	wprintw(pw->win, " steerlab  %s  law %s  u %s m/s  %sf %s deg%s",
-	    s->preset[0] != '\0' ? s->preset : "(own vehicle)",
-	    lawtext_name(s->law.kind), fmt_num(u, s->u), crt_glyph->delta,
-	    fmt_num(df, s->df * 180.0 / MDL_PI),
-	    s->dirty ? "  [modified]" : "");
-	room = pw->w - getcurx(pw->win);
-	if (room > (int)strlen(help))
-		mvwaddstr(pw->win, 0, pw->w - (int)strlen(help), help);
+	scr_addfit(pw->win, text, pw->w - hw - 1);
+	mvwaddstr(pw->win, 0, pw->w - hw, hints[i]);
+	free(text);
 }
 
 /* The status line: the last message, a question, or the key hints. */
@@ -162,8 +179,8 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 	wmove(pw->win, 0, 0);
 	if (scr->asking_quit) {
 		wattrset(pw->win, crt_attr(CRT_ERROR));
-		crt_addstr(pw->win, "Unsaved changes: quit anyway? y quits, "
-		    "any other key stays (:save FILE keeps them)", pw->w - 1);
+		scr_addfit(pw->win, "Unsaved changes: quit anyway? y quits, "
+		    "other keys stay (:save FILE keeps them)", pw->w - 1);
 		return;
 	}
 	if (scr->status != NULL && *scr->status != '\0') {
@@ -174,8 +191,8 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
 	if (scr->s->player.lesson != NULL)
-		crt_addstr(pw->win, "n next  p back  t whole step  "
-		    "Tab pane  e explain  P pin  : command  ? help", pw->w - 1);
+		crt_addstr(pw->win, "n next  N back  t whole step  "
+		    "Tab pane  e explain  p pin  : command  ? help", pw->w - 1);
 	else
 		crt_addstr(pw->win, "Tab pane  j/k move  +/- change  "
 		    "Enter edit  e explain  p pin  : command  ? help",
@@ -359,6 +376,8 @@ screen_run(struct session *s, const struct screen_opts *opts)
 				scr_quit_request(&scr);
 			continue;
 		}
+		if (!scr.drawn_ok)
+			scr_task_watch(&scr);	/* the state changed */
 		if (scr.relayout)
 			scr_layout(&scr);
 		scr_frame(&scr);

@@ -114,19 +114,78 @@ view_param_set(struct scr *scr, const struct param *p, const char *value)
 	free(line);
 }
 
+/*
+ * The fine step of + and - for p, adapted to home in on a value: it
+ * halves each time the direction turns back, and after two presses the
+ * same way it doubles again, up to the coarse step.  A new parameter,
+ * or a value changed some other way, starts again from the fine step.
+ */
+static double
+view_param_fine(struct scr *scr, const struct param *p, int dir)
+{
+	struct scr_adapt *a = &scr->adapt;
+	double v = param_get(p, scr->s);
+
+	if (a->param != scr->psel || a->dir == 0 || v != a->value) {
+		a->param = scr->psel;
+		a->step = p->fine;
+		a->run = 0;
+	} else if (dir != a->dir) {
+		a->step /= 2.0;
+		a->run = 0;
+	} else if (++a->run >= 2 && a->step < p->coarse) {
+		a->step = a->step * 2.0 < p->coarse ? a->step * 2.0 : p->coarse;
+	}
+	a->dir = dir;
+	return (a->step);
+}
+
 void
 view_param_step(struct scr *scr, int dir, int coarse)
 {
 	const struct param *p = &param_table[scr->psel];
-	char num[64];
-	double v;
+	char num[64], step[FMT_NUMLEN];
+	double v, d;
 
-	v = param_get(p, scr->s) + dir * (coarse ? p->coarse : p->fine);
+	d = coarse ? p->coarse : view_param_fine(scr, p, dir);
+	if (coarse)
+		scr->adapt.dir = 0;
+	v = param_get(p, scr->s) + dir * d;
 	/* Twelve digits drop the binary noise of the sum (1.1400000001). */
 	snprintf(num, sizeof num, "%.12g", v);
 	if (strcmp(num, "-0") == 0)
 		strcpy(num, "0");
 	view_param_set(scr, p, num);
+	if (!coarse && scr->status != NULL && !scr->status_err) {
+		scr->adapt.value = param_get(p, scr->s);
+		scr_set_status(scr, 0, "%s = %s %s   (step %s %s: it halves "
+		    "when you turn back)", p->name, num, p->unit,
+		    fmt_num(step, d), p->unit);
+	}
+}
+
+void
+view_param_explain(struct scr *scr)
+{
+	const struct param *p = &param_table[scr->psel];
+	char *value, *range, *title, *body;
+
+	value = param_format(p, scr->s);
+	range = param_range(p);
+	if (*p->eq != '\0')
+		xasprintf(&title, "%s: %s, equation%s %s", p->name, p->label,
+		    strchr(p->eq, ' ') != NULL ? "s" : "", p->eq);
+	else
+		xasprintf(&title, "%s: %s", p->name, p->label);
+	xasprintf(&body, "%s = %s\n\n%s [%s]; %s.%s%s%s\n\nEnter types a new "
+	    "value; + and - step it.", p->name, value, p->text, p->unit,
+	    range, *p->eq != '\0' ? "\n\nPaper equations: " : "", p->eq,
+	    *p->eq != '\0' ? " (SAE 880643)." : "");
+	scr_popup(scr, title, body);
+	free(value);
+	free(range);
+	free(title);
+	free(body);
 }
 
 /* The typed value of a parameter has arrived. */
@@ -149,12 +208,14 @@ void
 view_param_edit(struct scr *scr)
 {
 	const struct param *p = &param_table[scr->psel];
-	char *prompt, *range;
+	char *prompt, *range, num[FMT_NUMLEN];
 
 	range = param_range(p);
 	xasprintf(&prompt, "%s (%s; default unit %s) = ", p->name, range,
 	    p->unit);
-	cmdline_open(scr, prompt, NULL, view_param_typed, (void *)p);
+	/* Start from the value in force, to edit or replace (Ctrl-U). */
+	fmt_num(num, param_get(p, scr->s));
+	cmdline_open(scr, prompt, num, view_param_typed, (void *)p);
 	free(prompt);
 	free(range);
 }

@@ -18,6 +18,8 @@ const char *view_param_name(int i);
 void	view_param_draw(struct scr *, struct scr_pane_win *);
 void	view_param_step(struct scr *, int dir, int coarse);
 void	view_param_edit(struct scr *);
+/* Explain the selected parameter in a pop-up: what it is, its equations. */
+void	view_param_explain(struct scr *);
 int	view_law_count(void);
 const char *view_law_word(int i);
 void	view_law_step(struct scr *, int dir, int coarse);
@@ -45,6 +47,8 @@ void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
 
 /* view-narr.c: lesson narration. */
 void	view_narr_draw(struct scr *, struct scr_pane_win *);
+/* Where the lesson is: "2/5 heading  (title)"; allocated. */
+char	*view_narr_place(const struct scr *);
 /* The whole text of the current step in a pop-up. */
 void	view_narr_popup(struct scr *);
 
