@@ -5,6 +5,8 @@
 # edited in the full screen, then the ssh client killed (a dropped link).
 # steerlab --resume as that user must bring the value back, and the
 # session must have written nothing outside the user's state directory.
+# Then, over ssh without a terminal, the user hands lesson 00 in to the
+# hand-in box that sshd's SetEnv names.
 #
 # It needs root (to start sshd and add the user); without root it skips.
 # When sshd or ssh is missing it installs openssh-server and
@@ -58,6 +60,7 @@ uhome=/tmp/steerlab-ssh-home.$$
 bindir=/tmp/steerlab-ssh-bin.$$
 sshdir=$T/sshd
 sock=steerlab-ssh-$$
+box=/tmp/steerlab-ssh-box.$$
 sshd_pid=
 spid=
 cleanup() {
@@ -65,12 +68,13 @@ cleanup() {
 	[ -n "$sshd_pid" ] && kill "$sshd_pid" 2>/dev/null
 	[ -n "$spid" ] && kill -KILL "$spid" 2>/dev/null
 	userdel "$user" 2>/dev/null
-	rm -rf "$uhome" "$bindir" "$T"
+	rm -rf "$uhome" "$bindir" "$box" "$T"
 }
 trap cleanup EXIT
 
 # The user, with a home of its own and a copy of steerlab it can run.
-mkdir -p "$uhome/.ssh" "$bindir" "$sshdir"
+mkdir -p "$uhome/.ssh" "$bindir" "$sshdir" "$box"
+chmod 1733 "$box"
 useradd -M -d "$uhome" -s /bin/sh "$user" 2>"$T/useradd.err"
 check "a test user is added" sh -c 'id -u "$1" >/dev/null' sh "$user"
 usermod -p '*' "$user"		# not locked, and no password to log in with
@@ -103,6 +107,7 @@ PermitRootLogin no
 X11Forwarding no
 AllowTcpForwarding no
 PermitUserEnvironment no
+SetEnv STEERLAB_HANDIN=$box STEERLAB_LESSONS=$LESSONDIR
 ForceCommand env LC_ALL=C.UTF-8 $bindir/steerlab --restricted
 EOF
 	/usr/sbin/sshd -D -e -f "$sshdir/config" 2>"$sshdir/log" &
@@ -178,5 +183,20 @@ out=$(runuser -u "$user" -- env -i HOME="$uhome" LC_ALL=C.UTF-8 \
 check "--resume as the user, restricted, brings u back" has "u = 27.5 m/s"
 err=$(cat "$T/err")
 [ -n "$err" ] && diag "$err"
+
+# Over ssh without a terminal, the student plays lesson 00 and hands it
+# in to the box that sshd's SetEnv names.
+printf 'lesson 00\nlesson next\nlesson next\nlesson solve\nlesson next\nhandin 00\n' |
+    ssh -p "$port" -i "$sshdir/client" -o StrictHostKeyChecking=no \
+    -o UserKnownHostsFile=/dev/null -o LogLevel=ERROR -o BatchMode=yes \
+    "$user@127.0.0.1" >"$T/handin.out" 2>&1
+check "over ssh the student hands lesson 00 in" \
+    grep -q "handed in as $user-00-lessons-" "$T/handin.out"
+f=$(ls "$box" 2>/dev/null | head -n 1)
+check "the hand-in is the student's, mode 0600, in the box" sh -c \
+    '[ "$(stat -c %U:%a "$1" 2>/dev/null)" = "$2:600" ]' sh "$box/$f" "$user"
+run --class "$box"
+check "--class shows the student with steps and checks" sh -c \
+    'printf "%s\n" "$1" | grep -qE "^$2 +[0-9]+/[0-9]+ [0-9]+/[0-9]+"' sh "$out" "$user"
 
 tap_done
