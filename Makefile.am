@@ -80,7 +80,7 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh \
 	tests/tui-lesson.sh tests/tui-keys.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
-	tests/lesson-questions.sh
+	tests/lesson-questions.sh tests/lesson-labs.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
