@@ -2,7 +2,8 @@
 # progress.sh -- lesson progress in the state directory: which steps are
 # done and which expectations passed survive a restart, the lesson list
 # shows them, a lesson resumes where it was left, a damaged file is
-# survived, and restricted mode writes nothing.
+# survived, sessions at once lose no step, crafted files are capped,
+# and strict restricted mode writes nothing.
 
 . "${srcdir:-.}/tests/lib.sh"
 
@@ -192,5 +193,57 @@ run $L --list-lessons
 unset STEERLAB_RESTRICTED
 [ "$r1" -eq 0 ] && [ "$r2" -eq 0 ] && [ "$rc" -eq 0 ] && ! has "steps done"
 ok $? "strict restricted mode reads no progress"
+
+# Sessions of one student at once lose no step: 13 lessons of 6 steps
+# each, checked by 13 runs at the same time, are all recorded in full.
+rm -rf "$XDG_STATE_HOME/steerlab"
+mkdir -p "$T/many"
+i=1
+while [ $i -le 13 ]; do
+	{
+		echo "title: concurrent $i"
+		for j in 1 2 3 4 5; do
+			printf '== S%s\n> set u %s\nexpect: u == %s within 0.01\n---\n' \
+			    "$j" "$((10 + j))" "$((10 + j))"
+		done
+		printf '== S6\nexpect: u == 15 within 0.01\n'
+	} >"$T/many/c$i.lesson"
+	i=$((i + 1))
+done
+pids=
+i=1
+while [ $i -le 13 ]; do
+	"$STEERLAB" --lesson-dir "$T/many" --lesson "c$i" --check \
+	    </dev/null >/dev/null 2>&1 &
+	pids="$pids $!"
+	i=$((i + 1))
+done
+for p in $pids; do wait "$p"; done
+run --lesson-dir "$T/many" --list-lessons
+n=$(printf '%s\n' "$out" | grep -c '^c[0-9]* .* 6/6 steps done')
+check "13 concurrent --check runs: every lesson recorded in full ($n/13)" \
+    [ "$n" -eq 13 ]
+check "the lock file is private" \
+    [ "$(stat -c %a "$XDG_STATE_HOME/steerlab/progress.lock" 2>/dev/null)" = 600 ]
+
+# A crafted progress file of many lessons is refused quickly, in bounded
+# memory, with a message, and set aside.
+rm -rf "$XDG_STATE_HOME/steerlab"
+mkdir -p "$XDG_STATE_HOME/steerlab"
+awk 'BEGIN { print "steerlab-progress 1"
+    for (i = 0; i < 13000; i++) printf "lesson l%d 1 1\n", i }' >"$P"
+start=$(date +%s)
+run $L -c 'lesson scratch'
+took=$(($(date +%s) - start))
+check "a progress file of 13000 lessons: refused with a message" \
+    has "more lessons than the 200 kept"
+check "... and set aside as progress.bad, the lesson going on" sh -c \
+    '[ -f "$1.bad" ] && grep -q "step 1 of 3" "$2"' sh "$P" "$T/out"
+check "... within a few seconds ($took s)" [ "$took" -le 5 ]
+awk 'BEGIN { print "steerlab-progress 1"
+    for (i = 0; i < 100; i++) printf "lesson l%d 1000 1\n", i }' >"$P"
+run $L -c 'lesson scratch'
+check "a progress file of 100 000 steps in all is refused" \
+    has "more steps in all than the 20000 kept"
 
 tap_done

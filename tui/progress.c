@@ -2,22 +2,25 @@
  * progress.c -- lesson progress in the state directory.  The format and
  * the rules are in progress.h.
  *
- * Each mark reads the file afresh, changes the one step and writes the
- * file back atomically, so that two sessions of the same student lose at
- * most each other's last step, never the file.  A copy of the last
+ * Each mark takes a lock (progress.lock, flock()), reads the file
+ * afresh, changes the one step and writes the file back atomically, so
+ * that sessions of the same student running at once lose no step.  A copy of the last
  * progress seen is kept in memory: in strict restricted mode and in a
  * replay it is the only one, and it answers when the file cannot be read.
  */
 
 #include "config.h"
 
+#include <sys/file.h>
 #include <sys/stat.h>
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "policy.h"
 #include "progress.h"
@@ -40,6 +43,34 @@ struct prog_change {
 	const char		*results;
 	const struct progress_answer *answer;
 };
+
+/*
+ * Lock the progress file at path against the other sessions of the same
+ * user for one read-modify-write: path.lock beside it, held with flock()
+ * until the descriptor is closed (the file itself is replaced by each
+ * write, so it cannot hold the lock).  -1 when the lock cannot be had:
+ * the change then goes ahead as it would without one.
+ */
+static int
+prog_lock(const char *path)
+{
+	char *lock;
+	int fd;
+
+	xasprintf(&lock, "%s.lock", path);
+	fd = open(lock, O_RDWR | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC,
+	    0600);
+	free(lock);
+	if (fd == -1)
+		return (-1);
+	while (flock(fd, LOCK_EX) == -1) {
+		if (errno != EINTR) {
+			close(fd);
+			return (-1);
+		}
+	}
+	return (fd);
+}
 
 /* Is s kept from the progress file (strict, a replay, a fuzzed build)? */
 static int
@@ -268,8 +299,14 @@ prog_line(struct progress *p, char **w, int n)
 			return ("bad lesson name");
 		if (prog_find(p, w[1]) != NULL)
 			return ("the lesson is listed twice");
+		if (p->n >= PROGRESS_MAX_LESSONS)
+			return ("more lessons than the 200 kept");
 		if ((steps = progress_count(w[2], PROGRESS_MAX_STEPS)) < 0)
 			return ("STEPS must be a count from 1 to 1000");
+		for (i = 0, k = steps; i < p->n; i++)
+			k += p->lesson[i].nsteps;
+		if (k > PROGRESS_MAX_ALLSTEPS)
+			return ("more steps in all than the 20000 kept");
 		if ((at = progress_count(w[3], steps)) < 0)
 			return ("AT must be a step from 1 to STEPS");
 		l = prog_add(p, w[1], steps);
@@ -547,7 +584,7 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 {
 	struct progress p;
 	char *path, *bad, *cause = NULL, *text, *msg;
-	int rv, step = ch->step;
+	int rv, lock, step = ch->step;
 
 	if (!prog_name_ok(name) || nsteps < 1 || nsteps > PROGRESS_MAX_STEPS ||
 	    step < 0 || step >= nsteps)
@@ -564,9 +601,12 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 		free(cause);
 		return (-1);
 	}
+	lock = prog_lock(path);
 	rv = prog_read(&p, path, &cause);
 	if (rv < 0) {
 		/* Never overwrite a file that could not be read. */
+		if (lock != -1)
+			close(lock);
 		prog_update(&prog_mem, name, nsteps, ch);
 		xasprintf(&msg, "not saved: %s", cause);
 		prog_warn(o, msg);
@@ -594,6 +634,8 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 	prog_remember(&p);
 	text = progress_format(&p);
 	rv = statefile_write_atomic(path, text, strlen(text), &cause);
+	if (lock != -1)
+		close(lock);
 	if (rv != 0) {
 		xasprintf(&msg, "not saved: %s", cause);
 		prog_warn(o, msg);

@@ -45,6 +45,8 @@
 #define PROGRESS_MAX		(256 * 1024)	/* largest file read [bytes] */
 #define PROGRESS_NAME_MAX	64	/* longest lesson name kept [bytes] */
 #define PROGRESS_MAX_STEPS	1000	/* steps of a lesson kept */
+#define PROGRESS_MAX_LESSONS	200	/* lessons kept */
+#define PROGRESS_MAX_ALLSTEPS	20000	/* steps of all lessons kept */
 #define PROGRESS_MAX_EXPECT	64	/* expectations of a step kept */
 
 enum progress_state {
