@@ -29,6 +29,13 @@ printf 'lesson 00\nlesson next\nlesson next\nlesson solve\nlesson next\nhandin 0
 tui_wait "^$me +4/4 1/1 +[0-9-]+ [0-9:]+ \\(2 files\\)"
 ok $? 'a new hand-in shows without a key'
 
+tui_keys Right
+tui_wait '^ 00-lessons  last hand-in'
+ok $? 'Right scrolls the table sideways'
+tui_keys Left
+tui_wait '^student  00-lessons  last hand-in'
+ok $? 'Left scrolls it back'
+
 tui_keys q
 tui_wait '^tui-test\$ *$'
 ok $? 'q leaves'
@@ -39,8 +46,8 @@ tui_start xterm C.UTF-8 "--class '$box' --watch --lesson 00-lessons"
 tui_wait_all 'lesson 00-lessons: handed in by 1 student' \
     "^$me +4 of 4 +1 of 1 .* dddd"
 ok $? '--watch --lesson shows the lesson in detail'
-tui_keys q
+tui_keys C-c
 tui_wait '^tui-test\$ *$'
-ok $? 'q leaves the detail'
+ok $? 'Ctrl-C leaves too'
 
 tap_done

@@ -645,9 +645,12 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 
 /* --------------------------------------------------------- full screen */
 
-/* Draw the lines of text from row 1 on, from line top; the last line. */
+/*
+ * Draw the lines of text from row 1 on, from line top and column left
+ * (the text is ASCII but for the box's name); the number of lines.
+ */
 static int
-class_draw(const char *title, const char *text, int top)
+class_draw(const char *title, const char *text, int top, int left)
 {
 	const char *p, *nl;
 	char *line;
@@ -666,13 +669,14 @@ class_draw(const char *title, const char *text, int top)
 			continue;
 		line = xstrndup(p, (size_t)(nl - p));
 		move(row++, 0);
-		crt_addstr(stdscr, line, COLS);
+		if ((size_t)left < strlen(line))
+			crt_addstr(stdscr, line + left, COLS);
 		free(line);
 	}
 	attrset(crt_attr(CRT_STATUS));
 	move(LINES - 1, 0);
 	hline(' ', COLS);
-	crt_addstr(stdscr, "q quit  up/down/PgUp/PgDn scroll  r read again",
+	crt_addstr(stdscr, "q quit  arrows, PgUp, PgDn scroll  r read again",
 	    COLS);
 	attrset(crt_attr(CRT_NORMAL));
 	wnoutrefresh(stdscr);
@@ -717,7 +721,7 @@ class_watch(const struct class_opts *co)
 	struct crt_opts o = { co->mono, co->ascii };
 	const char *why;
 	char title[256], when[32], *text;
-	int key, top = 0, n, rv;
+	int key, top = 0, left = 0, n, rv;
 
 	if (crt_init(&o, &why) != 0) {
 		fprintf(stderr, "steerlab: --watch: %s\n", why);
@@ -728,9 +732,9 @@ class_watch(const struct class_opts *co)
 		snprintf(title, sizeof title, " steerlab class: %s, read at %s",
 		    co->dir, class_when(when, sizeof when,
 		    (long long)time(NULL)) + 11);
-		n = class_draw(title, text, top);
+		n = class_draw(title, text, top, left);
 		rv = crt_wait_ms(CLASS_REFRESH_MS);
-		if (rv < 0 || crt_signal() != 0)
+		if (rv < 0 || crt_signal() != 0 || crt_interrupted())
 			break;
 		key = rv > 0 ? crt_getkey() : 'r';
 		if (key == 'q' || key == 'Q' || key == 3)
@@ -743,6 +747,10 @@ class_watch(const struct class_opts *co)
 			top += LINES - 3;
 		else if (key == KEY_PPAGE)
 			top -= LINES - 3;
+		else if (key == KEY_RIGHT || key == 'l')
+			left += 8;
+		else if ((key == KEY_LEFT || key == 'h') && left > 0)
+			left -= 8;
 		else if (key == 'r' || key == KEY_RESIZE) {
 			free(text);
 			text = class_text(co);
