@@ -34,7 +34,8 @@ TUI_SCREEN_SRC = \
 	tui/screen/core.c tui/screen/core.h \
 	tui/screen/cmdline.c tui/screen/cmdline.h \
 	tui/screen/view.h tui/screen/view-panel.c tui/screen/view-readout.c \
-	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c
+	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c \
+	tui/screen/view-car.c
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h tui/lesson-int.h tui/lesson-parse.c \
 	tui/lesson-expr.c tui/lesson-play.c tui/cmd-lesson.c tui/cmd-answer.c
@@ -77,7 +78,7 @@ TUI_TESTS = \
 	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-drive.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
-	tests/tui-bode.sh tests/repl-tty.sh tests/tui-class.sh \
+	tests/tui-bode.sh tests/tui-car.sh tests/repl-tty.sh tests/tui-class.sh \
 	tests/tui-lesson.sh tests/tui-keys.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh

@@ -57,6 +57,9 @@ else
 	run "tui.sh bytes" sh "$here/tui.sh" bytes "$steerlab"
 fi
 
+section "TUI: the car view animating a lane change"
+run "tui.sh car" sh "$here/tui.sh" car "$steerlab"
+
 section "GNU Octave comparison: Figure 8 sweep, whole process"
 run compare-octave.sh sh "$here/compare-octave.sh" "$steerlab"
 

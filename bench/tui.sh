@@ -4,12 +4,17 @@
 # memory, and the bytes written to the terminal (and CPU spent) for one
 # parameter change against a full repaint.
 #
-# Usage: bench/tui.sh startup|bytes [STEERLAB]
+# Usage: bench/tui.sh startup|bytes|car [STEERLAB]
 #	startup	the start-up time (median of TUI_RUNS, default 5) and the
 #		peak resident memory (VmHWM) after start and one change
 #	bytes	bytes and CPU for one parameter change ('+' on the selected
 #		field), and for a full repaint (Ctrl-L), medians of
 #		TUI_KEYS (default 9) changes
+#	car	the car view (c) animating a lane change of the law
+#		TUI_CAR_LAW (default zs, so that the front-steer reference
+#		runs beside it): frames a second, bytes per frame (the mean
+#		and the largest) and the CPU it takes, over TUI_CAR_S
+#		seconds (default 5)
 #
 # steerlab runs under script(1) inside a private tmux server at 80x24,
 # TERM=screen, LC_ALL=C.UTF-8.  script's timing log gives every chunk of
@@ -36,9 +41,9 @@ mark=${TUI_MARK:-deg/g}	# text that shows the readouts are drawn
 quiet_ms=50		# a gap this long ends a burst of output [ms]
 
 case $mode in
-startup|bytes) ;;
+startup|bytes|car) ;;
 *)
-	echo "usage: bench/tui.sh startup|bytes [STEERLAB]" >&2
+	echo "usage: bench/tui.sh startup|bytes|car [STEERLAB]" >&2
 	exit 2
 	;;
 esac
@@ -224,6 +229,34 @@ if [ "$mode" = startup ]; then
 	echo "TUI at 80x24: peak memory (VmHWM) $hwm0 after start," \
 	    "$hwm1 after a change"
 	exit 0
+fi
+
+if [ "$mode" = car ]; then
+	secs=${TUI_CAR_S:-5}
+	start || exit 1
+	tmux -S "$sock" send-keys ":law ${TUI_CAR_LAW:-zs}" Enter
+	settle || exit 1
+	tmux -S "$sock" send-keys c
+	sleep 1
+	n0=$(wc -l <"$tmp/timing")
+	c0=$(cpu_ns)
+	t0=$(ms_now)
+	sleep "$secs"
+	c1=$(cpu_ns)
+	t1=$(ms_now)
+	n1=$(wc -l <"$tmp/timing")
+	quit
+	# the chunks written in between, cut into frames at gaps of 50 ms
+	sed -n "$((n0 + 1)),${n1}p" "$tmp/timing" | awk -v q="$quiet_ms" \
+	    -v ms=$((t1 - t0)) -v cpu=$((c1 - c0)) -v law="${TUI_CAR_LAW:-zs}" '
+	    { if (NR == 1 || $1 * 1000 >= q) { if (b > 0) { f++; tot += b
+		if (b > mx) mx = b }; b = 0 } b += $2 }
+	    END { if (b > 0) { f++; tot += b; if (b > mx) mx = b }
+		if (f == 0) { print "tui.sh: the car did not move" > "/dev/stderr"; exit 1 }
+		printf "TUI at 80x24, car view, law " law ": %.1f frames a second, %.0f bytes " \
+		    "a frame (largest %d), CPU %.2f%% of one core\n", \
+		    f * 1000 / ms, tot / f, mx, 100 * cpu / (ms * 1e6) }'
+	exit
 fi
 
 start || exit 1

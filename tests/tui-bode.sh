@@ -104,8 +104,7 @@ ok $? "and the Bode curves are redrawn"
 # The keys are in the help, and b goes back.
 tui_keys '?'
 tui_wait 'steerlab keys'
-tui_wait_all 'b B +step responses or Bode plots: gain and phase of' \
-    'r/df and Ay/df, 0\.1 to 10 Hz'
+tui_wait 'b B +Bode plots of r/df, Ay/df'
 ok $? "the help lists b and the Bode plots"
 tui_keys Escape
 tui_wait_not 'steerlab keys'

@@ -69,6 +69,7 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct calc_opts	 o;
 	struct drv_car		 c;
 	struct plot_grid	 g;
+	struct drv_carscale	 sc, *scp = NULL;
 	const struct veh_params	*v;
 	char			 title[256], what[64], b1[FMT_NUMLEN];
 	char			 b2[FMT_NUMLEN];
@@ -93,6 +94,9 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 			goto fail;
 		v = &s->drive->veh;
 		u = s->drive->u;
+		/* the drive's scale, so that two instants compare */
+		drv_set_scale(s->drive, &sc);
+		scp = &sc;
 		drv_describe(&s->drive->man, what, sizeof what);
 		snprintf(title, sizeof title, "car at t = %s s of the %s, law "
 		    "%s, u = %s m/s", fmt_num(b1, t), what,
@@ -112,8 +116,8 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 		w = o.width > 0 ? o.width :
 		    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
 		h = o.height > 0 ? o.height : CAR_HEIGHT;
-		if (drv_car_plot(&c, v, u, w, h, o.ascii || out->ascii,
-		    o.title, &g, cause) != 0)
+		if (drv_car_plot(&c, v, u, scp, w, h, o.ascii || out->ascii,
+		    o.title, 0, &g, cause) != 0)
 			goto fail;
 		for (i = 0; i < g.height; i++)
 			out_printf(out, "%s\n", g.line[i]);

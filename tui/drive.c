@@ -413,12 +413,32 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 		spec.series[ds->nlaw + j].label = NULL;
 	}
 	spec.nseries = 2 * ds->nlaw;
+	/* the paths and a car's length round them, at every instant */
+	spec.box = 1;
+	spec.bx0 = spec.by0 = HUGE_VAL;
+	spec.bx1 = spec.by1 = -HUGE_VAL;
+	for (j = 0; j < ds->nlaw; j++) {
+		const struct drv_run	*r = &ds->run[j];
+		size_t			 i;
+
+		for (i = 0; i < r->n; i++) {
+			spec.bx0 = fmin(spec.bx0, r->v[DRV_X][i]);
+			spec.bx1 = fmax(spec.bx1, r->v[DRV_X][i]);
+			spec.by0 = fmin(spec.by0, r->v[DRV_Y][i]);
+			spec.by1 = fmax(spec.by1, r->v[DRV_Y][i]);
+		}
+	}
+	len = ds->veh.a + ds->veh.b + BODY_FRONT + BODY_REAR;
+	spec.bx0 -= len;
+	spec.bx1 += len;
+	spec.by0 -= len;
+	spec.by1 += len;
 	if (isnan(tcar))
 		snprintf(note, sizeof note, "equal scales; the car every %s m",
 		    fmt_num(b1, every));
 	else
-		snprintf(note, sizeof note, "equal scales; the car at t = %s s",
-		    fmt_num(b1, tcar));
+		snprintf(note, sizeof note, "equal scales; the car at t = %4.1f "
+		    "s", tcar);
 	spec.note = note;
 	rc = plot_render(&spec, g, cause);
 	for (j = 0; j < ds->nlaw; j++)
@@ -521,17 +541,69 @@ wheel(struct poly *p, double x, double y, double th)
 	poly_break(p);
 }
 
+/* The enlargement that shows the largest angle amax as about 20 deg. */
+static double
+car_enlarge(double amax)
+{
+	double	f;
+
+	f = amax > 0 ? fmax(1, floor(20 * MDL_DEG / amax)) : 1;
+	return (fmin(f, 1000));
+}
+
+/* The largest angle drawn of a car. */
+static double
+car_amax(const struct drv_car *c)
+{
+	return (fmax(fmax(fabs(c->ty.wf), fabs(c->ty.wr)),
+	    fmax(fmax(fabs(c->beta), fabs(c->ty.vf)), fabs(c->ty.vr))));
+}
+
+/* The scale for one car. */
+void
+drv_car_scale(const struct drv_car *c, struct drv_carscale *sc)
+{
+	sc->enlarge = car_enlarge(car_amax(c));
+	sc->fmax = fmax(fabs(c->ty.Fyf), fabs(c->ty.Fyr));
+}
+
+/* The scale for every instant of run 0. */
+void
+drv_set_scale(const struct drv_set *ds, struct drv_carscale *sc)
+{
+	const struct drv_run	*r = &ds->run[0];
+	struct drv_car		 c;
+	const char		*why;
+	double			 amax = 0, fm = 0;
+	size_t			 i;
+
+	for (i = 0; i < r->n; i++) {
+		c.df = r->v[DRV_DF][i];
+		c.dr = r->v[DRV_DR][i];
+		c.beta = r->v[DRV_BETA][i];
+		c.r = r->v[DRV_R][i];
+		if (veh_tyres(&ds->veh, ds->u, c.beta, c.r, c.df, c.dr, &c.ty,
+		    &why) != 0)
+			continue;
+		amax = fmax(amax, car_amax(&c));
+		fm = fmax(fm, fmax(fabs(c.ty.Fyf), fabs(c.ty.Fyr)));
+	}
+	sc->enlarge = car_enlarge(amax);
+	sc->fmax = fm;
+}
+
 /* The car from above. */
 int
 drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
-    int width, int height, int ascii, const char *title,
-    struct plot_grid *g, char **cause)
+    const struct drv_carscale *scale, int width, int height, int ascii,
+    const char *title, int compact, struct plot_grid *g, char **cause)
 {
 	struct plot_spec	 spec;
 	struct poly		 p[6];
-	char			 lab[6][64], note[96];
+	char			 lab[6][64], note[96], ctitle[96];
 	char			 b1[FMT_NUMLEN], b2[FMT_NUMLEN];
-	double			 amax, f, F, Fmax, vl, a, b, hw;
+	struct drv_carscale	 sc;
+	double			 f, F, Fmax, vl, a, b, hw;
 	int			 i, rc;
 
 	memset(&spec, 0, sizeof spec);
@@ -540,11 +612,11 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	b = v->b;
 	hw = BODY_HALFW;
 	/* angles enlarged so that the largest reads as about 20 deg */
-	amax = fmax(fmax(fabs(c->ty.wf), fabs(c->ty.wr)),
-	    fmax(fmax(fabs(c->beta), fabs(c->ty.vf)), fabs(c->ty.vr)));
-	f = amax > 0 ? fmax(1, floor(20 * MDL_DEG / amax)) : 1;
-	if (f > 1000)
-		f = 1000;
+	if (scale == NULL) {
+		drv_car_scale(c, &sc);
+		scale = &sc;
+	}
+	f = scale->enlarge;
 	/* 0: body and axis */
 	outline(&p[0], v, 0, 0, 0);
 	poly_add(&p[0], -(b + BODY_REAR), 0);
@@ -563,7 +635,7 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	arrow(&p[4], -b, 0, 0.5 * vl * cos(f * c->ty.vr),
 	    0.5 * vl * sin(f * c->ty.vr));
 	/* 5: side forces, square to the wheels, the larger 1.5 a long */
-	Fmax = fmax(fabs(c->ty.Fyf), fabs(c->ty.Fyr));
+	Fmax = scale->fmax;
 	for (i = 0; i < 2 && Fmax > 0; i++) {
 		double	x = i == 0 ? a : -b;
 		double	w = f * (i == 0 ? c->ty.wf : c->ty.wr);
@@ -587,7 +659,7 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 		spec.series[i].x = p[i].x;
 		spec.series[i].y = p[i].y;
 		spec.series[i].n = p[i].n;
-		spec.series[i].label = lab[i];
+		spec.series[i].label = compact ? NULL : lab[i];
 	}
 	spec.nseries = 6;
 	spec.width = width;
@@ -597,8 +669,24 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	spec.xlabel = "forward [m]";
 	spec.ylabel = "left [m]";
 	spec.equal = 1;
+	/* one frame for every instant: what is drawn stays inside it */
+	spec.box = 1;
+	spec.bx0 = -(b + BODY_REAR) - 0.2;
+	spec.bx1 = fmax(a + BODY_FRONT, vl) + 0.2;
+	spec.by0 = -1.5 * a - 0.2;
+	spec.by1 = 1.5 * a + 0.2;
 	snprintf(note, sizeof note, "angles drawn x%s; forces square to the "
 	    "wheels, to scale", fmt_num(b1, f));
+	if (compact) {
+		snprintf(ctitle, sizeof ctitle, "%s%sangles x%s",
+		    title != NULL ? title : "", title != NULL ? ", " : "",
+		    fmt_num(b1, f));
+		spec.title = ctitle;
+		/* fixed widths, so that an animation redraws the digits only */
+		snprintf(note, sizeof note, "af %5.2f ar %5.2f deg  F %5.0f "
+		    "%5.0f N", c->ty.af * MDL_DEG_PER_RAD,
+		    c->ty.ar * MDL_DEG_PER_RAD, c->ty.Fyf, c->ty.Fyr);
+	}
 	spec.note = note;
 	rc = plot_render(&spec, g, cause);
 	for (i = 0; i < 6; i++)

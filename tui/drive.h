@@ -109,9 +109,23 @@ int	drv_car_steady(const struct veh_params *, const struct law *,
  * beta, the velocities of the axles at their slip angles to the wheels,
  * the side forces as arrows, all angles drawn enlarged (the factor is in
  * the note) so that a degree can be seen; the legend gives the values.
+ * compact, for a small pane: no legend, the slip angles and forces in
+ * the note and the enlargement in the title.
  */
+/* How the car is drawn: the enlargement of its angles, the force drawn
+ * longest; fixed over a drive so that an animation keeps its scale. */
+struct drv_carscale {
+	double	enlarge;	/* angles drawn this many times [-] */
+	double	fmax;		/* the side force of the longest arrow [N] */
+};
+
+/* The scale for one car: its largest angle about 20 deg, its larger force. */
+void	drv_car_scale(const struct drv_car *, struct drv_carscale *);
+/* The scale for every instant of run 0 of a drive. */
+void	drv_set_scale(const struct drv_set *, struct drv_carscale *);
 int	drv_car_plot(const struct drv_car *, const struct veh_params *,
-	    double u, int width, int height, int ascii, const char *title,
-	    struct plot_grid *, char **cause);
+	    double u, const struct drv_carscale *, int width, int height,
+	    int ascii, const char *title, int compact, struct plot_grid *,
+	    char **cause);
 
 #endif /* STEERLAB_DRIVE_H */

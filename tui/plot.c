@@ -616,6 +616,13 @@ data_ranges(struct canvas *cv, char **cause)
 				yhi = y;
 		}
 	}
+	if (sp->box && !sp->xlog) {
+		/* a fixed frame: an animation keeps its axes */
+		xlo = fmin(xlo, sp->bx0);
+		xhi = fmax(xhi, sp->bx1);
+		ylo = fmin(ylo, sp->by0);
+		yhi = fmax(yhi, sp->by1);
+	}
 	if (xlo > xhi) {
 		xasprintf(cause, "nothing to plot: no series has a finite "
 		    "point");
@@ -1223,11 +1230,17 @@ draw_curves(struct canvas *cv, struct plot_grid *g)
 		}
 	}
 
-	/* Markers name the series in UTF-8 mode, staggered between them. */
+	/*
+	 * Markers name the series in UTF-8 mode, staggered between them;
+	 * a series without a label is named nowhere, so it has none.
+	 */
 	if (!cv->ascii && sp->nseries > 1) {
 		int	S = cv->C / 5 < 8 ? 8 : cv->C / 5, lo, hi;
 
 		for (i = 0; i < sp->nseries; i++) {
+			if (sp->series[i].label == NULL ||
+			    sp->series[i].label[0] == '\0')
+				continue;
 			for (c = S / 2 + i * S / sp->nseries; c < cv->C;
 			    c += S) {
 				lo = hi = -1;

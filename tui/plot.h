@@ -82,6 +82,8 @@ struct plot_spec {
 	int			 equal;		/* equal scales on x and y (a
 						   cell twice as high as wide);
 						   not with xlog or clip */
+	int			 box;		/* the ranges take in at least: */
+	double			 bx0, bx1, by0, by1;	/* x and y from, to */
 };
 
 /*

@@ -79,6 +79,10 @@ struct scr {
 
 	int			 show_ref;	/* draw the front-steer reference */
 	int			 bode;		/* the plots show the frequency response */
+	int			 car;		/* the plots show the path and the car */
+	int			 car_paused;	/* the car stands still */
+	double			 car_t;		/* the car's time on the path [s] */
+	const void		*car_drive;	/* the last drive seen (s->drive) */
 	int			 pinned;	/* a pinned curve exists */
 	struct resp		 pin;		/* the pinned response */
 	struct scr_key		 drawn;		/* state the panes show */

@@ -3,10 +3,11 @@
  * bindings: each row binds keys in one table to an action, and says
  * how the help pop-up lists them.  A key is looked up in the tables
  * that apply, in order: always (Ctrl-L), then the pop-up's when one is
- * shown, the lesson's while one is played, and the screen's.  A pop-up
- * takes only its own keys: any other closes it and then does what it
- * does on the screen beneath, so that nothing typed over one is lost.
- * The ':' line and the quit question take their keys before any table.
+ * shown, the car view's while it is shown, the lesson's while one is
+ * played, and the screen's.  A pop-up takes only its own keys: any
+ * other closes it and then does what it does on the screen beneath, so
+ * that nothing typed over one is lost.  The ':' line and the quit
+ * question take their keys before any table.
  */
 
 #include "config.h"
@@ -24,6 +25,7 @@ enum scr_keytable {
 	KT_ALWAYS,	/* whatever is shown */
 	KT_SMALL,	/* the window is too small */
 	KT_POPUP,	/* a pop-up is shown */
+	KT_CAR,		/* the path and the car are shown */
 	KT_LESSON,	/* a lesson is played */
 	KT_SCREEN	/* the screen itself */
 };
@@ -242,10 +244,41 @@ key_bode(struct scr *scr, int arg)
 {
 	(void)arg;
 	scr->bode = !scr->bode;
+	scr->car = 0;
 	scr_set_status(scr, 0, "%s", scr->bode ? "Bode plots: gain and "
 	    "phase of r/df and Ay/df, 0.1 to 10 Hz (b: step responses)" :
 	    "step responses (b: Bode plots)");
 	key_mark_plots(scr);
+}
+
+/* c C: the step responses, or the path and the car. */
+static void
+key_car(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr->car = !scr->car;
+	scr->bode = 0;
+	scr->car_paused = 0;
+	scr_set_status(scr, 0, "%s", scr->car ? "the path and the car "
+	    "(Space: pause, Left/Right: step; :drive chooses the manoeuvre)" :
+	    "step responses (c: the path and the car)");
+	key_mark_plots(scr);
+}
+
+/* Space: pause the car, or let it run on. */
+static void
+key_car_pause(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr->car_paused = !scr->car_paused;
+	key_mark_plots(scr);
+}
+
+/* Left, Right: pause and step the car a frame back or on. */
+static void
+key_car_step(struct scr *scr, int dir)
+{
+	view_car_step(scr, dir);
 }
 
 /* p P: pin the curves, or unpin them. */
@@ -383,8 +416,13 @@ static const struct scr_binding scr_bindings[] = {
 	{ KT_SCREEN, { 'p', 'P' }, key_pin, 0, KH_ROW, NULL, "p P",
 	  "pin the curves to compare the next change; unpin" },
 	{ KT_SCREEN, { 'b', 'B' }, key_bode, 0, KH_ROW, NULL, "b B",
-	  "step responses or Bode plots: gain and phase of\n"
-	  "r/df and Ay/df, 0.1 to 10 Hz" },
+	  "Bode plots of r/df, Ay/df" },
+	{ KT_SCREEN, { 'c', 'C' }, key_car, 0, KH_JOIN, NULL, "c C",
+	  "the car" },
+	{ KT_CAR, { ' ' }, key_car_pause, 0, KH_NONE, NULL, NULL, NULL },
+	{ KT_CAR, { KEY_LEFT }, key_car_step, -1, KH_NONE, NULL, NULL, NULL },
+	{ KT_CAR, { KEY_RIGHT }, key_car_step, 1, KH_SHORT, "Car",
+	  "Space Left/Right", "the path and the car: pause, step 0.1 s" },
 	{ KT_ALWAYS, { CTRL('l') }, key_repaint, 0, KH_SHORT, NULL, "Ctrl-L",
 	  "repaint" },
 	{ KT_SCREEN, { '?', KEY_F(1) }, key_help, 0, KH_JOIN, NULL, "? F1",
@@ -486,6 +524,8 @@ scr_key(struct scr *scr, int c)
 		return;
 	}
 	scr_clear_status(scr);
+	if (scr->car && scr_key_run(scr, KT_CAR, c))
+		return;
 	if (scr->s->player.lesson != NULL && scr_key_run(scr, KT_LESSON, c))
 		return;
 	scr_key_run(scr, KT_SCREEN, c);

@@ -242,6 +242,16 @@ scr_frame(struct scr *scr)
 		scr_mark(scr, PANE_PLOT_R);
 		scr_mark(scr, PANE_PLOT_AY);
 	}
+	/* A new drive (:drive): show it, from its start. */
+	if (s->drive != NULL && s->drive != scr->car_drive) {
+		scr->car_drive = s->drive;
+		scr->car = 1;
+		scr->bode = 0;
+		scr->car_t = 0;
+		scr->car_paused = 0;
+		scr_mark(scr, PANE_PLOT_R);
+		scr_mark(scr, PANE_PLOT_AY);
+	}
 	if (scr->small) {
 		scr_draw_small(scr);
 		curs_set(0);
@@ -266,13 +276,17 @@ scr_frame(struct scr *scr)
 			view_info_draw(scr, pw);
 			break;
 		case PANE_PLOT_R:
-			if (scr->bode)
+			if (scr->car)
+				view_car_path_draw(scr, pw);
+			else if (scr->bode)
 				view_bode_draw(scr, pw, 0);
 			else
 				view_plot_draw(scr, pw, RESP_R);
 			break;
 		case PANE_PLOT_AY:
-			if (scr->bode)
+			if (scr->car)
+				view_car_draw(scr, pw);
+			else if (scr->bode)
 				view_bode_draw(scr, pw, 1);
 			else
 				view_plot_draw(scr, pw, RESP_AY);
@@ -345,6 +359,7 @@ screen_run(struct session *s, const struct screen_opts *opts)
 	memset(&scr, 0, sizeof scr);
 	scr.s = s;
 	scr.show_ref = 1;
+	scr.car_drive = s->drive;
 	co.mono = opts->mono;
 	co.ascii = opts->ascii;
 	if (crt_init(&co, &why) != 0) {
@@ -381,10 +396,14 @@ screen_run(struct session *s, const struct screen_opts *opts)
 		if (scr.relayout)
 			scr_layout(&scr);
 		scr_frame(&scr);
-		if ((r = crt_wait()) < 0) {
+		/* the car runs at a frame every view_car_frame_ms() */
+		if ((r = crt_wait_ms(scr.car && !scr.car_paused && !scr.small ?
+		    view_car_frame_ms() : -1)) < 0) {
 			rc = scr_terminated(&scr, SIGHUP);
 			goto out;
 		}
+		if (r == 0)
+			view_car_tick(&scr);
 		for (i = 0; !scr.quit; i++) {
 			if ((c = crt_getkey()) == ERR)
 				break;

@@ -100,7 +100,7 @@ plot_maxabs(const double *y, size_t n)
 }
 
 /* Draw a rendered plot into a pane, each cell in its owner's colour. */
-static void
+void
 view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
     const attr_t *role, int nseries)
 {

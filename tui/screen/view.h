@@ -42,6 +42,21 @@ struct plot_spec;
 void	view_plot_show(struct scr_pane_win *, const struct plot_spec *,
 	    const attr_t *role);
 
+/* Draw a rendered plot into pw, each series' cells in its role's attribute. */
+struct plot_grid;
+void	view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
+	    const attr_t *role, int nseries);
+
+/* view-car.c: the path of the manoeuvre and the car from above. */
+void	view_car_path_draw(struct scr *, struct scr_pane_win *);
+void	view_car_draw(struct scr *, struct scr_pane_win *);
+/* The next frame of the animation, when it runs. */
+void	view_car_tick(struct scr *);
+/* Pause and step the time one frame back (dir -1) or on (1). */
+void	view_car_step(struct scr *, int dir);
+/* The time between frames [ms]. */
+int	view_car_frame_ms(void);
+
 /* view-bode.c: the frequency response. */
 void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
 

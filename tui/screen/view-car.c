@@ -1,0 +1,223 @@
+/*
+ * view-car.c -- the path and the car, in place of the step responses
+ * (the c key): the path of the manoeuvre chosen with :drive (a 4 s lane
+ * change until one is) for the current law and, under it, the
+ * front-steer reference, with the car animated along both; beside it the
+ * car from above at the same instant, its wheels, velocities, slip
+ * angles and side forces.
+ *
+ * The drive is computed again whenever the state or the manoeuvre
+ * changes, so an edit redraws the path at once; the animation only
+ * moves the time.  Every number comes from drive_run() and veh_tyres().
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/model.h"
+
+#include "tui/dataset.h"
+#include "tui/drive.h"
+#include "tui/fmt.h"
+#include "tui/plot.h"
+#include "tui/util.h"
+#include "view.h"
+
+#define CAR_STEP	0.1	/* time per frame and per Left/Right [s] */
+#define CAR_LANE_T	4.0	/* the manoeuvre before any :drive [s] */
+
+/* The drive shown, and what it was computed from. */
+static struct drv_set	car_set;
+static int		car_have;	/* car_set holds a drive */
+static struct scr_key	car_key;	/* the state it was driven at */
+static struct drive_man	car_man;
+static double		car_time;	/* --time of that drive, 0: default */
+static int		car_ref;	/* it has the front-steer reference */
+static struct drv_carscale car_scale;	/* the car's, over the whole drive */
+static char		car_why[160];	/* why there is none, when !car_have */
+
+/* The manoeuvre to show: the last drive's, or a lane change. */
+static void
+car_choice(const struct session *s, struct drive_man *m, double *time)
+{
+	if (s->drive != NULL) {
+		*m = s->drive->man;
+		*time = s->drive->time;
+		return;
+	}
+	memset(m, 0, sizeof *m);
+	m->shape = DRIVE_LANE;
+	m->T = CAR_LANE_T;
+	*time = 0;
+}
+
+/* Drive again if the state or the manoeuvre changed; 0 if there is a drive. */
+static int
+car_update(struct scr *scr)
+{
+	struct session		*s = scr->s;
+	struct drive_man	 m;
+	struct law		 laws[2];
+	char			 names[2][DRV_LAWNAME], *cause = NULL;
+	double			 time;
+	int			 n;
+
+	car_choice(s, &m, &time);
+	if (car_have && memcmp(&car_key.veh, &s->veh, sizeof s->veh) == 0 &&
+	    memcmp(&car_key.law, &s->law, sizeof s->law) == 0 &&
+	    car_key.u == s->u && car_key.df == s->df &&
+	    memcmp(&car_man, &m, sizeof m) == 0 && car_time == time &&
+	    car_ref == scr->show_ref)
+		return (0);
+	if (car_have)
+		drv_free(&car_set);
+	car_have = 0;
+	car_key.veh = s->veh;
+	car_key.law = s->law;
+	car_key.u = s->u;
+	car_key.df = s->df;
+	car_man = m;
+	car_time = time;
+	car_ref = scr->show_ref;
+	laws[0] = s->law;
+	calc_law_name(&s->law, names[0], sizeof names[0]);
+	n = 1;
+	/* the reference, unless the law is front steer already */
+	if (scr->show_ref && (s->law.kind != LAW_FRONT || s->law.kr != 0 ||
+	    s->law.delay != 0 || s->law.lag != 0)) {
+		law_init(&laws[1], LAW_FRONT);
+		snprintf(names[1], sizeof names[1], "front");
+		n = 2;
+	}
+	if (drv_compute(&car_set, &s->veh, s->u, s->df, &m,
+	    drv_span(&m, s->df, time), n, laws, names, &cause) != 0) {
+		snprintf(car_why, sizeof car_why, "%s", cause);
+		free(cause);
+		return (-1);
+	}
+	car_have = 1;
+	drv_set_scale(&car_set, &car_scale);
+	if (scr->car_t > car_set.span)
+		scr->car_t = 0;
+	return (0);
+}
+
+/* Say in the pane why nothing can be drawn. */
+static void
+car_error(struct scr_pane_win *pw, const char *what, const char *why)
+{
+	wattrset(pw->win, crt_attr(CRT_ERROR));
+	mvwaddstr(pw->win, pw->h / 2, 1, what);
+	crt_addstr(pw->win, why, pw->w - 2 - (int)strlen(what));
+}
+
+/* Draw a rendered grid, or its error. */
+static void
+car_show(struct scr_pane_win *pw, struct plot_grid *g, int rc,
+    char *cause, const attr_t *role, int nseries)
+{
+	if (rc != 0) {
+		car_error(pw, "", cause);
+		free(cause);
+		return;
+	}
+	view_grid_draw(pw, g, role, nseries);
+	plot_free(g);
+}
+
+void
+view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
+{
+	struct plot_grid	 g;
+	attr_t			 role[PLOT_MAX_SERIES];
+	char			 title[96], what[64], *cause = NULL;
+	int			 rc;
+
+	werase(pw->win);
+	if (car_update(scr) != 0) {
+		car_error(pw, "no drive: ", car_why);
+		return;
+	}
+	drv_describe(&car_set.man, what, sizeof what);
+	snprintf(title, sizeof title, "%s%s", what, scr->car_paused ?
+	    " (paused)" : "");
+	role[0] = role[car_set.nlaw] = crt_attr(CRT_CURVE);
+	role[1] = role[car_set.nlaw + 1] = crt_attr(CRT_REF);
+	rc = drv_path_plot(&car_set, view_plot_width(scr, pw), pw->h,
+	    scr->ascii, title, scr->car_t, &g, &cause);
+	car_show(pw, &g, rc, cause, role, 2 * car_set.nlaw);
+}
+
+void
+view_car_draw(struct scr *scr, struct scr_pane_win *pw)
+{
+	struct plot_grid	 g;
+	struct drv_car		 c;
+	attr_t			 role[PLOT_MAX_SERIES];
+	char			 title[64], *cause = NULL;
+	int			 rc, i;
+
+	werase(pw->win);
+	if (car_update(scr) != 0) {
+		car_error(pw, "no drive: ", car_why);
+		return;
+	}
+	if (drv_car_at(&car_set, scr->car_t, &c, &cause) != 0) {
+		car_error(pw, "", cause);
+		free(cause);
+		return;
+	}
+	/* fixed widths: a frame changes only the cells that move */
+	snprintf(title, sizeof title, "t = %4.1f s", scr->car_t);
+	for (i = 0; i < PLOT_MAX_SERIES; i++)
+		role[i] = crt_attr(CRT_FRAME);
+	role[2] = crt_attr(CRT_CURVE);	/* the velocity */
+	role[5] = crt_attr(CRT_PIN);	/* the forces */
+	rc = drv_car_plot(&c, &car_set.veh, car_set.u, &car_scale,
+	    view_plot_width(scr, pw), pw->h, scr->ascii, title, 1, &g, &cause);
+	car_show(pw, &g, rc, cause, role, 6);
+}
+
+/* Move the time by dt, round the span. */
+static void
+car_move(struct scr *scr, double dt)
+{
+	double	span;
+
+	if (car_update(scr) != 0)
+		return;
+	span = car_set.span;
+	scr->car_t += dt;
+	/* to a whole number of steps, so that rounding does not creep in */
+	scr->car_t = floor(scr->car_t / CAR_STEP + 0.5) * CAR_STEP;
+	if (scr->car_t > span + 1e-9)
+		scr->car_t = 0;
+	else if (scr->car_t < -1e-9)
+		scr->car_t = floor(span / CAR_STEP + 1e-9) * CAR_STEP;
+	scr_mark(scr, PANE_PLOT_R);
+	scr_mark(scr, PANE_PLOT_AY);
+}
+
+void
+view_car_tick(struct scr *scr)
+{
+	if (scr->car && !scr->car_paused)
+		car_move(scr, CAR_STEP);
+}
+
+void
+view_car_step(struct scr *scr, int dir)
+{
+	scr->car_paused = 1;
+	car_move(scr, dir * CAR_STEP);
+}
+
+int
+view_car_frame_ms(void)
+{
+	return ((int)(CAR_STEP * 1000 + 0.5));
+}
