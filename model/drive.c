@@ -641,7 +641,8 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 	struct peak	pk[3];
 	struct smp	s;
 	double		kt[DRIVE_KNOTS], M[NZ][NZ], E[NZ][NZ], V[NG][NZ];
-	double		tau[NG], z[NZ], zn[NZ], a, b, h, t, g, kL, iu, uh6;
+	double		tau[NG], zs[2][NZ], *z, *zn, *zt, a, b, h, t, g, kL;
+	double		iu, uh6;
 	size_t		i, j, ns, n;
 	int		nk, p, r, q;
 
@@ -671,6 +672,9 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 	d.lag = l->lag > 0;
 	iu = 1 / u;
 	sys_build(v, l, u, &d.sy);
+	/* two states, swapped every step */
+	z = zs[0];
+	zn = zs[1];
 	for (i = 0; i < NZ; i++)
 		z[i] = 0;
 	pa.x = pa.y = pa.th = 0;
@@ -716,8 +720,9 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 						zn[r] += V[q][r] * g;
 				}
 			}
-			for (r = 0; r < NZ; r++)
-				z[r] = zn[r];
+			zt = z;
+			z = zn;
+			zn = zt;
 			t = j == ns ? b : a + j * h;
 			sample(&d, z, t, &s);
 			path_step(&pa, uh6, h, z[IP] + z[IB], s.Ay * iu);
