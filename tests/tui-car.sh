@@ -79,7 +79,7 @@ tui_keys :
 tui_type 'drive sine 0.5 2'
 tui_wait 'drive: sine of 0\.5 Hz, 2 periods, law front'
 ok $? ":drive prints what it drove in a pop-up"
-tui_keys q
+tui_keys Escape
 tui_wait 'sine of 0\.5 Hz, 2 periods'
 ok $? "and the car view shows that manoeuvre"
 tui_keys Space
