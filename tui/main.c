@@ -234,99 +234,98 @@ main_check_class(const struct opts *opts, const struct main_args *a)
 		main_usage_error("--csv and --watch cannot be used together");
 }
 
-/* Parse the command line; --help, --version and usage errors exit. */
+/* Take option c (with optarg); --help and --version exit. */
 static void
-main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
+main_option(int c, struct opts *opts, struct main_args *a)
 {
-	const char *env;
-	int c;
+	int r;
 
-	memset(opts, 0, sizeof *opts);
-	memset(a, 0, sizeof *a);
-	a->src = xcalloc((size_t)argc, sizeof *a->src);
-	while ((c = getopt_long(argc, argv, "c:f:ehV", main_options,
-	    NULL)) != -1) {
-		switch (c) {
-		case 'c':
-		case 'f':
-			a->src[a->nsrc].file = c == 'f';
-			a->src[a->nsrc].arg = optarg;
-			a->nsrc++;
-			break;
-		case 'e':
-			opts->exit_on_error = 1;
-			break;
-		case OPT_REPL:
-			a->repl = 1;
-			break;
-		case OPT_LESSON:
-			opts->lesson = optarg;
-			break;
-		case OPT_CHECK:
-			opts->check = 1;
-			break;
-		case OPT_ANSWERS:
-			a->answers = optarg;
-			break;
-		case OPT_LIST_LESSONS:
-			a->list = 1;
-			break;
-		case OPT_LESSON_DIR:
-			policy_add_lesson_dir(optarg);
-			break;
-		case OPT_RESUME:
-			opts->resume = 1;
-			break;
-		case OPT_RESTRICTED:
-			if (optarg != NULL && strcmp(optarg, "strict") != 0)
-				main_usage_error("--restricted takes no value "
-				    "but strict");
-			c = optarg != NULL ? RESTRICT_STRICT : RESTRICT_LAB;
-			if (c > a->restricted)
-				a->restricted = c;
-			break;
-		case OPT_REPLAY:
-			a->src[a->nsrc].file = 1;
-			a->src[a->nsrc].arg = optarg;
-			a->nsrc++;
-			a->restricted = RESTRICT_REPLAY;
-			break;
-		case OPT_RECORD:
-			opts->record = optarg;
-			break;
-		case OPT_ASCII:
-			opts->ascii = 1;
-			break;
-		case OPT_MONO:
-			opts->mono = 1;
-			break;
-		case OPT_HANDIN_DIR:
-			opts->handin = optarg;
-			break;
-		case OPT_CLASS:
-			a->class.dir = optarg;
-			break;
-		case OPT_CSV:
-			a->class.csv = 1;
-			break;
-		case OPT_WATCH:
-			a->class.watch = 1;
-			break;
-		case 'h':
-			fputs(main_usage_text, stdout);
-			exit(0);
-		case 'V':
-			printf("%s\n", PACKAGE_STRING);
-			exit(0);
-		default:
-			main_usage_error(NULL);
-		}
-	}
-	if (optind < argc) {
-		fprintf(stderr, "steerlab: unexpected argument: %s\n",
-		    argv[optind]);
+	switch (c) {
+	case 'c':
+	case 'f':
+		a->src[a->nsrc].file = c == 'f';
+		a->src[a->nsrc].arg = optarg;
+		a->nsrc++;
+		break;
+	case 'e':
+		opts->exit_on_error = 1;
+		break;
+	case OPT_REPL:
+		a->repl = 1;
+		break;
+	case OPT_LESSON:
+		opts->lesson = optarg;
+		break;
+	case OPT_CHECK:
+		opts->check = 1;
+		break;
+	case OPT_ANSWERS:
+		a->answers = optarg;
+		break;
+	case OPT_LIST_LESSONS:
+		a->list = 1;
+		break;
+	case OPT_LESSON_DIR:
+		policy_add_lesson_dir(optarg);
+		break;
+	case OPT_RESUME:
+		opts->resume = 1;
+		break;
+	case OPT_RESTRICTED:
+		if (optarg != NULL && strcmp(optarg, "strict") != 0)
+			main_usage_error("--restricted takes no value "
+			    "but strict");
+		r = optarg != NULL ? RESTRICT_STRICT : RESTRICT_LAB;
+		if (r > a->restricted)
+			a->restricted = r;
+		break;
+	case OPT_REPLAY:
+		a->src[a->nsrc].file = 1;
+		a->src[a->nsrc].arg = optarg;
+		a->nsrc++;
+		a->restricted = RESTRICT_REPLAY;
+		break;
+	case OPT_RECORD:
+		opts->record = optarg;
+		break;
+	case OPT_ASCII:
+		opts->ascii = 1;
+		break;
+	case OPT_MONO:
+		opts->mono = 1;
+		break;
+	case OPT_HANDIN_DIR:
+		opts->handin = optarg;
+		break;
+	case OPT_CLASS:
+		a->class.dir = optarg;
+		break;
+	case OPT_CSV:
+		a->class.csv = 1;
+		break;
+	case OPT_WATCH:
+		a->class.watch = 1;
+		break;
+	case 'h':
+		fputs(main_usage_text, stdout);
+		exit(0);
+	case 'V':
+		printf("%s\n", PACKAGE_STRING);
+		exit(0);
+	default:
 		main_usage_error(NULL);
 	}
+}
+
+/*
+ * Refuse options that do not go together, and take what the environment
+ * adds (NO_COLOR, STEERLAB_HANDIN) and what follows from the options.
+ */
+static void
+main_settle(struct opts *opts, struct main_args *a)
+{
+	const char *env;
+
 	if (opts->check && opts->lesson == NULL)
 		main_usage_error("--check needs --lesson NAME");
 	if (a->answers != NULL && !opts->check)
@@ -343,6 +342,26 @@ main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
 	a->class.ascii = opts->ascii;
 	a->class.mono = opts->mono;
 	opts->batch = a->nsrc > 0 || (!a->repl && !isatty(STDIN_FILENO));
+}
+
+/* Parse the command line; --help, --version and usage errors exit. */
+static void
+main_parse(int argc, char **argv, struct opts *opts, struct main_args *a)
+{
+	int c;
+
+	memset(opts, 0, sizeof *opts);
+	memset(a, 0, sizeof *a);
+	a->src = xcalloc((size_t)argc, sizeof *a->src);
+	while ((c = getopt_long(argc, argv, "c:f:ehV", main_options,
+	    NULL)) != -1)
+		main_option(c, opts, a);
+	if (optind < argc) {
+		fprintf(stderr, "steerlab: unexpected argument: %s\n",
+		    argv[optind]);
+		main_usage_error(NULL);
+	}
+	main_settle(opts, a);
 }
 
 /* Restore the resumed state and start the transcript, as asked. */
