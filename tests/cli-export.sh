@@ -102,13 +102,17 @@ check "export octave: exit 0" [ "$rc" -eq 0 ]
 check "octave: Table 1 mass" grep -q '^M = 1360; ' zs.m
 check "octave: the speed" grep -q '^u = 30; ' zs.m
 check "octave: the law ratio at 30 m/s" \
-    sh -c 'k=$(sed -n "s/^k = \([^;]*\);.*/\1/p" zs.m)
+    sh -c 'k=$(sed -n "s/^klaw = \[\([^]]*\)\]'"'"';.*/\1/p" zs.m)
 	awk -v k="$k" "BEGIN { M = 1360; a = 1.113; b = 1.427; L = a + b; u = 30
 	    z = (-b + M * a * u * u / (76470 * L)) / (a + M * b * u * u / (61170 * L))
 	    exit !(k - z < 1e-9 && z - k < 1e-9) }"'
 check "octave: builds ss and calls step" \
-    sh -c 'grep -q "ss(A, B \* \[1; 1\]" zs.m && grep -q "step(sys, t)" zs.m'
-check "octave: compares with steerlab's r" grep -q 'max(abs(steerlab_r - r))' zs.m
+    sh -c 'grep -q "sysf = ss(A, B(:, 1), C, D(:, 1))" zs.m &&
+	grep -q "step(sysf, t)" zs.m'
+check "octave: the steady state by dcgain" grep -q 'dcgain(sysf)' zs.m
+check "octave: compares with steerlab's r" \
+    sh -c 'grep -q "^steerlab_r(:, 1) = " zs.m &&
+	grep -q "abs(steerlab_r - r)" zs.m'
 # Where GNU Octave and its control package are installed, run the scripts:
 # step() on the model it builds must agree with steerlab's own numbers.
 if command -v octave >/dev/null 2>&1 &&

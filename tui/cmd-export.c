@@ -1,8 +1,9 @@
 /*
  * cmd-export.c -- export: the session's last dataset (step response,
  * sweep, virtual test or frequency response) written as CSV, as a gnuplot
- * script that draws it, or as an Octave/MATLAB script that builds the
- * same state-space model from (7) and runs step() on it.
+ * script that draws it, or as an Octave/MATLAB script that recomputes it
+ * from the state-space model (7) with the control package
+ * (export-octave.c).
  *
  * Every file goes through statefile_write_atomic() after the restricted
  * mode check.  Text that a person could have typed (a --title) reaches
@@ -25,6 +26,7 @@
 
 #include "cmd.h"
 #include "dataset.h"
+#include "export.h"
 #include "fmt.h"
 #include "policy.h"
 #include "statefile.h"
@@ -66,7 +68,7 @@ export_gnuplot_quote(struct buf *b, const char *s)
 }
 
 /* Append text as a single-quoted Octave string. */
-static void
+void
 export_quote(struct buf *b, const char *s)
 {
 	const unsigned char *p;
@@ -200,8 +202,8 @@ export_gnuplot(struct buf *b, const struct dataset *ds)
 		buf_printf(b, "unset multiplot\n");
 }
 
-/* Append a Octave/MATLAB row vector of one column. */
-static void
+/* Append an Octave/MATLAB column vector. */
+void
 export_octave_col(struct buf *b, const char *var, const double *v,
     size_t n)
 {
@@ -217,7 +219,7 @@ export_octave_col(struct buf *b, const char *var, const double *v,
 }
 
 /* Append "NAME = VALUE;  % COMMENT" with every bit of the value. */
-static void
+void
 export_octave_var(struct buf *b, const char *name, double v,
     const char *comment)
 {
@@ -275,136 +277,17 @@ export_octave_drive(struct buf *b, const struct dataset *ds)
 }
 
 /*
- * The Octave/MATLAB script: the parameters, the state-space model of (7)
- * with the law's rear path, its step response, and, for a step dataset,
- * the largest difference from steerlab's numbers.
+ * The Octave/MATLAB script: for a drive the samples and the paths, for
+ * every other result a script that recomputes it (export-octave.c).
  */
 static int
 export_octave(struct buf *b, const struct dataset *ds, char **cause)
 {
-	const struct veh_params *v = &ds->veh;
-	const char *why;
-	double k, kL, T;
-	size_t j;
-	char var[32];
-	int c;
-
 	if (ds->kind == DATASET_DRIVE) {
 		export_octave_drive(b, ds);
 		return (0);
 	}
-	if (law_ratio(&ds->law, v, ds->u, ds->df, &k, &kL, &why) != 0) {
-		xasprintf(cause, "law %s: %s", ds->lawname, why);
-		return (-1);
-	}
-	buf_printf(b, "%% %s: the linear model of SAE 880643, (7), as a "
-	    "state-space system.\n", PACKAGE_STRING);
-	buf_printf(b, "%% Run it in GNU Octave (with the control package) "
-	    "or in MATLAB;\n%% set steerlab_noplot = 1 first to skip the "
-	    "figure.\n");
-	buf_printf(b, "%% States x = [beta; r] (rad, rad/s); outputs beta "
-	    "[rad], r [rad/s], Ay [m/s^2].\n\n");
-	buf_printf(b, "if exist('OCTAVE_VERSION', 'builtin')\n"
-	    "  pkg load control\nend\n\n");
-	buf_printf(b, "titletext = ");
-	export_quote(b, ds->title);
-	buf_printf(b, ";\nlawtext = ");
-	export_quote(b, ds->lawname);
-	buf_printf(b, ";\n\n");
-	export_octave_var(b, "M", v->M, "mass [kg]");
-	export_octave_var(b, "a", v->a, "cg to front axle [m]");
-	export_octave_var(b, "b", v->b, "cg to rear axle [m]");
-	export_octave_var(b, "I", v->I, "yaw moment of inertia [kg m^2]");
-	export_octave_var(b, "Caf", v->Caf, "front cornering stiffness [N/rad]");
-	export_octave_var(b, "Car", v->Car, "rear cornering stiffness [N/rad]");
-	export_octave_var(b, "Cf", v->Cf, "front steering compliance [rad/N]");
-	export_octave_var(b, "Cr", v->Cr, "rear steering compliance [rad/N]");
-	export_octave_var(b, "u", ds->u, "forward speed [m/s]");
-	export_octave_var(b, "df", ds->df, "front steer step [rad]");
-	export_octave_var(b, "k", k, "ratio dr/df of the law at this u, df");
-	export_octave_var(b, "delay", ds->law.delay, "rear path delay [s]");
-	export_octave_var(b, "lag", ds->law.lag, "rear path lag [s]");
-	export_octave_var(b, "kr", ds->law.kr,
-	    "yaw-rate feedback [rad per rad/s]");
-	buf_printf(b, "\n");
-
-	buf_printf(b,
-	    "Cafe = Caf / (1 + Caf * Cf);   %% (6a)\n"
-	    "Care = Car / (1 + Car * Cr);   %% (6b)\n"
-	    "%% (7a) and (7b) solved for dbeta/dt and dr/dt:\n"
-	    "A = [-(Cafe + Care) / (M * u), -1 - (a * Cafe - b * Care) / "
-	    "(M * u^2);\n"
-	    "     -(a * Cafe - b * Care) / I, -(a^2 * Cafe + b^2 * Care) / "
-	    "(I * u)];\n"
-	    "Bf = [Cafe / (M * u); a * Cafe / I];    %% front steer input\n"
-	    "Br = [Care / (M * u); -b * Care / I];   %% rear steer input\n"
-	    "A = A + Br * [0 kr];                    %% dr = ... + kr r\n"
-	    "if lag > 0\n"
-	    "  %% a lag state z: dz/dt = (k df(t - delay) - z) / lag, dr = z\n"
-	    "  A = [A, Br; 0, 0, -1 / lag];\n"
-	    "  B = [Bf, [0; 0]; 0, k / lag];\n"
-	    "else\n"
-	    "  B = [Bf, k * Br];\n"
-	    "end\n"
-	    "n = size(A, 1);\n"
-	    "%% Ay = u (dbeta/dt + r)\n"
-	    "C = [eye(2), zeros(2, n - 2); u * A(1, :) + u * [0, 1, "
-	    "zeros(1, n - 2)]];\n"
-	    "D = [zeros(2, 2); u * B(1, :)];\n\n");
-
-	T = 2.5;
-	if (ds->kind == DATASET_STEP && ds->n > 1)
-		T = ds->col[ds->xcol].v[ds->n - 1];
-	if (ds->kind == DATASET_STEP)
-		export_octave_col(b, "t", ds->col[ds->xcol].v, ds->n);
-	else
-		buf_printf(b, "t = linspace(0, %.17g, 2501)';\n", T);
-	buf_printf(b,
-	    "if delay == 0\n"
-	    "  %% inputs df and k df act together: one input, step()\n"
-	    "  sys = ss(A, B * [1; 1], C, D * [1; 1]);\n"
-	    "  y = df * squeeze(step(sys, t));\n"
-	    "else\n"
-	    "  %% the rear path starts delay seconds later: the front and\n"
-	    "  %% rear step responses added, the rear one shifted by delay\n"
-	    "  yf = squeeze(step(ss(A, B(:, 1), C, D(:, 1)), t));\n"
-	    "  yr = squeeze(step(ss(A, B(:, 2), C, D(:, 2)), t));\n"
-	    "  y = df * (yf + interp1(t, yr, t - delay, 'spline', 0));\n"
-	    "end\n"
-	    "beta = y(:, 1) * 180 / pi;   %% [deg]\n"
-	    "r = y(:, 2) * 180 / pi;      %% [deg/s]\n"
-	    "Ay = y(:, 3) / %g;         %% [g]\n"
-	    "fprintf('%%s\\n', titletext);\n"
-	    "fprintf('law %%s: steady state r = %%.6g deg/s, Ay = %%.6g g\\n', "
-	    "lawtext, r(end), Ay(end));\n", MDL_G);
-
-	if (ds->kind == DATASET_STEP) {
-		buf_printf(b, "\n%% steerlab's own numbers for the same law, "
-		    "and the largest differences:\n");
-		for (j = 0; j < ds->ncol; j++) {
-			const char *nm = ds->col[j].name;
-
-			if (strcmp(nm, "r") != 0 && strcmp(nm, "Ay") != 0 &&
-			    strcmp(nm, "beta") != 0)
-				continue;
-			snprintf(var, sizeof var, "steerlab_%s", nm);
-			export_octave_col(b, var, ds->col[j].v, ds->n);
-			buf_printf(b, "fprintf('largest difference in %s: "
-			    "%%.3g %s\\n', max(abs(%s - %s)));\n", nm,
-			    ds->col[j].unit, var, nm);
-		}
-	}
-	buf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n");
-	c = 0;
-	for (j = 0; j < ds->ncol; j++) {
-		if (ds->kind == DATASET_STEP &&
-		    strcmp(ds->col[j].name, "Ay") == 0)
-			c = 1;
-	}
-	buf_printf(b, "  plot(t, %s);\n  xlabel('t [s]');\n  ylabel(%s);\n"
-	    "  title(titletext);\n  grid on;\nend\n", c ? "Ay" : "r",
-	    c ? "'Ay [g]'" : "'r [deg/s]'");
-	return (0);
+	return (export_octave_model(b, ds, cause));
 }
 
 /* Write the last dataset as csv, gnuplot or octave. */

@@ -40,6 +40,9 @@ dataset_new(enum dataset_kind kind, size_t n, const struct session *s,
 	ds->veh = s->veh;
 	ds->law = s->law;
 	calc_law_name(&s->law, ds->lawname, sizeof ds->lawname);
+	ds->nlaw = 1;
+	ds->laws[0] = s->law;
+	memcpy(ds->lawnames[0], ds->lawname, sizeof ds->lawname);
 	ds->u = s->u;
 	ds->df = s->df;
 	return (ds);
@@ -471,6 +474,10 @@ calc_finish(struct session *s, struct dataset *ds, int p,
 		calc_opts_free(o);
 		return (CMD_ERROR);
 	}
+	/* the laws it was computed for, for export */
+	ds->nlaw = o->nlaw;
+	memcpy(ds->laws, o->law, sizeof ds->laws);
+	memcpy(ds->lawnames, o->lawname, sizeof ds->lawnames);
 	dataset_retitle(ds, o->title);
 	dataset_keep(s, ds);
 	calc_opts_free(o);

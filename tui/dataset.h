@@ -7,8 +7,8 @@
  *
  * A dataset is a set of named columns of equal length, each with a unit,
  * plus the panels a plot of it shows and the state (vehicle, law, speed,
- * step) it was computed at.  A value that does not exist (t* with
- * 1 - Qk <= 0, a t90 of an unstable response) is stored as NaN; the CSV
+ * step) it was computed at.  A value that does not exist (t* where
+ * (1 - k)(1 - Qk) <= 0, a t90 of an unstable response) is stored as NaN; the CSV
  * export writes it as an empty field.
  */
 
@@ -67,6 +67,9 @@ struct dataset {
 	struct veh_params	 veh;
 	struct law		 law;
 	char			 lawname[64];	/* canonical law text */
+	int			 nlaw;		/* the laws computed: 1 + --vs */
+	struct law		 laws[DATASET_MAX_LAWS];	/* [0] is law */
+	char			 lawnames[DATASET_MAX_LAWS][64];
 	double			 u;		/* speed [m/s] */
 	double			 df;		/* front steer step [rad] */
 };
