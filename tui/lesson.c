@@ -3,8 +3,8 @@
  * what a loaded lesson tells its players.
  *
  * A lesson is found in the lesson directories (policy.c keeps them, in
- * search order) by its exact name, a unique prefix, or its name without
- * the number.  lesson-parse.c reads the file; lesson-expr.c holds the
+ * search order) by its exact name, its number, a unique prefix, its name
+ * without its number, or a unique part of it.  lesson-parse.c reads the file; lesson-expr.c holds the
  * expression language; lesson-play.c plays the steps.
  */
 
@@ -143,15 +143,44 @@ name_bare(const char *name)
 	return (name);
 }
 
+/* The ways a name may be given, in the order they are tried. */
+enum lesson_match {
+	MATCH_NUMBER,	/* "5" or "05": the lesson numbered 5 */
+	MATCH_PREFIX,	/* "05-four" */
+	MATCH_BARE,	/* "fourwheel": the name without its number */
+	MATCH_PART,	/* "wheel": any part of the name */
+	MATCH_N
+};
+
+/* Does lesson name match want the way m says? */
+static int
+lesson_match(const char *name, const char *want, enum lesson_match m)
+{
+	switch (m) {
+	case MATCH_NUMBER:
+		return (want[strspn(want, "0123456789")] == '\0' &&
+		    isdigit((unsigned char)*name) &&
+		    strtol(name, NULL, 10) == strtol(want, NULL, 10) &&
+		    strlen(want) < 6);
+	case MATCH_PREFIX:
+		return (strncmp(name, want, strlen(want)) == 0);
+	case MATCH_BARE:
+		return (strcmp(name_bare(name), want) == 0);
+	default:
+		return (strstr(name, want) != NULL);
+	}
+}
+
 /*
- * Resolve a lesson name: exact, then a unique prefix, then a unique name
- * without its number.  Returns the path and sets *found to the full name.
+ * Resolve a lesson name: exact, then by its number ("5"), a unique
+ * prefix, the name without its number, or a unique part of it.  Returns
+ * the path and sets *found to the full name.
  */
 static char *
 lesson_resolve(const char *want, char **found, char **cause)
 {
 	char **names, *path, *list = NULL, *tmp;
-	int i, n = 0, pass;
+	int i, n = 0, m;
 	const char *hit = NULL;
 
 	if ((path = lesson_find_exact(want)) != NULL) {
@@ -159,11 +188,9 @@ lesson_resolve(const char *want, char **found, char **cause)
 		return (path);
 	}
 	names = lesson_names();
-	for (pass = 0; pass < 2 && n == 0; pass++) {
+	for (m = 0; m < MATCH_N && n == 0; m++) {
 		for (i = 0; names[i] != NULL; i++) {
-			if (pass == 0 ? strncmp(names[i], want,
-			    strlen(want)) != 0 :
-			    strcmp(name_bare(names[i]), want) != 0)
+			if (*want == '\0' || !lesson_match(names[i], want, m))
 				continue;
 			hit = names[i];
 			if (list == NULL)

@@ -14,8 +14,8 @@
  * given with --lesson-dir (in order), then STEERLAB_LESSONS
  * (colon-separated), then for a program run from its build tree the
  * source tree's lessons, then the installed package data directory.  A
- * name may be abbreviated to a unique prefix ("03") or given without its
- * number ("understeer").
+ * name may be given by its number ("5", "05"), a unique prefix, without
+ * its number ("fourwheel") or as any unique part of it ("wheel").
  */
 
 #ifndef STEERLAB_LESSON_H
