@@ -70,6 +70,7 @@ trap 'tmux -S "$sock" kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
 trap 'exit 1' HUP INT TERM
 export HOME="$tmp/home" XDG_STATE_HOME="$tmp/state" LC_ALL=C.UTF-8
 mkdir -p "$HOME" "$XDG_STATE_HOME"
+mkdir -m 700 "$XDG_STATE_HOME/steerlab"	# not a first start: no welcome
 unset NO_COLOR COLUMNS LINES STEERLAB_RESTRICTED
 
 # ms_now: the wall clock in milliseconds.

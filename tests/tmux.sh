@@ -36,8 +36,10 @@ tm() {
 # tui_shell [COLS ROWS]: start the server with a shell at that size.  The
 # shell has a clean environment: the scratch HOME and XDG directories of
 # lib.sh, PATH, and the prompt; each test sets TERM and the locale on the
-# line that starts steerlab.
+# line that starts steerlab.  The state directory is made, as after a
+# first start, so that the screen opens without its welcome.
 tui_shell() {
+	mkdir -p "$XDG_STATE_HOME" && mkdir -m 700 -p "$XDG_STATE_HOME/steerlab"
 	# A new server each time: a dying one must not take the new session.
 	tm kill-server 2>/dev/null
 	TUI_NSERVER=$((TUI_NSERVER + 1))

@@ -1218,12 +1218,11 @@ sf_check_chain(const char *dir, char **cause)
 }
 
 int
-statefile_dir(char **dir, char **cause)
+statefile_dir_name(char **dir, char **cause)
 {
 	const char *xdg, *home;
 	struct passwd *pw;
-	struct stat sb;
-	char *d, *q;
+	char *d;
 
 	xdg = getenv("XDG_STATE_HOME");
 	if (xdg != NULL && xdg[0] == '/')
@@ -1242,6 +1241,18 @@ statefile_dir(char **dir, char **cause)
 		}
 		xasprintf(&d, "%s/.local/state/steerlab", home);
 	}
+	*dir = d;
+	return (0);
+}
+
+int
+statefile_dir(char **dir, char **cause)
+{
+	struct stat sb;
+	char *d, *q;
+
+	if (statefile_dir_name(&d, cause) != 0)
+		return (-1);
 	if (sf_mkdirs(d, cause) != 0) {
 		free(d);
 		return (-1);

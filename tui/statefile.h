@@ -79,6 +79,8 @@ int	statefile_load(struct session *, const char *path, char **cause);
  * or may write to (sticky ones, such as /tmp, excepted).
  */
 int	statefile_dir(char **dir, char **cause);
+/* The state directory's path as statefile_dir() gives it, made or not. */
+int	statefile_dir_name(char **dir, char **cause);
 /* An allocated path "STATEDIR/file" in the state directory. */
 int	statefile_path(const char *file, char **path, char **cause);
 

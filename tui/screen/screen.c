@@ -18,6 +18,9 @@
 
 #include "config.h"
 
+#include <sys/stat.h>
+
+#include <errno.h>
 #include <locale.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -30,6 +33,7 @@
 #include "tui/fmt.h"
 #include "tui/lawtext.h"
 #include "tui/screen.h"
+#include "tui/policy.h"
 #include "tui/statefile.h"
 #include "cmdline.h"
 #include "keys.h"
@@ -58,7 +62,9 @@ scr_draw_small(struct scr *scr)
 		mvwprintw(stdscr, y + 1, 0, "steerlab needs %dx%d.", SCR_MIN_W,
 		    SCR_MIN_H);
 	if (y + 2 < scr->rows)
-		mvwaddstr(stdscr, y + 2, 0, "Enlarge it, or q quits.");
+		mvwaddstr(stdscr, y + 2, 0, "Enlarge it, or q quits;");
+	if (y + 3 < scr->rows)
+		mvwaddstr(stdscr, y + 3, 0, "steerlab --repl works in any size.");
 	wnoutrefresh(stdscr);
 }
 
@@ -319,6 +325,44 @@ scr_frame(struct scr *scr)
 	scr->frames++;
 }
 
+/* The first start of a user, before any state: where to begin. */
+static const char scr_welcome[] =
+    "steerlab simulates the car of SAE paper 880643 (Bernard, Vanderploeg "
+    "and Shannan, 1988): a linear two-degree-of-freedom vehicle whose rear "
+    "wheels may steer too.\n\n"
+    "New here? Start with the first lesson: leave with q and run\n\n"
+    "    steerlab --lesson 00\n\n"
+    "or type :lesson 00 and Enter now. Lessons go step by step; n goes on, "
+    "N goes back.\n\n"
+    "On this screen, Tab moves between the parameters, the laws and the "
+    "readouts, + and - change the selected value, e explains it and : runs "
+    "any command.\n\n"
+    "? lists every key and q quits; Esc closes this.";
+
+/*
+ * Is this the user's first start: no state directory yet?  It is made
+ * now, so that the welcome is shown once.
+ */
+static int
+scr_first_start(const struct session *s)
+{
+	struct stat sb;
+	char *dir, *cause = NULL;
+	int first;
+
+	if (statefile_dir_name(&dir, &cause) != 0) {
+		free(cause);
+		return (0);
+	}
+	first = stat(dir, &sb) == -1 && errno == ENOENT;
+	free(dir);
+	if (first && policy_check_state(s, &cause) == 0 &&
+	    statefile_dir(&dir, &cause) == 0)
+		free(dir);
+	free(cause);
+	return (first);
+}
+
 /* A signal ended the screen: save what a hang-up would lose, and leave. */
 static int
 scr_terminated(struct scr *scr, int sig)
@@ -368,6 +412,8 @@ screen_run(struct session *s, const struct screen_opts *opts)
 	}
 	scr.ascii = !crt_utf8;
 	scr_layout(&scr);	/* the size, which the first step's output needs */
+	if (scr_first_start(s))
+		scr_popup(&scr, "Welcome to steerlab", scr_welcome);
 	if (s->opts.lesson != NULL && !s->opts.check) {
 		scr_lesson_start(&scr, s->opts.lesson);
 		scr_layout(&scr);	/* with the narration pane */
