@@ -66,7 +66,8 @@ dist_pkgdata_DATA = \
 	lessons/09-feedforward.lesson \
 	lessons/10-phase-lag.lesson \
 	lessons/11-delay.lesson \
-	lessons/12-feedback.lesson
+	lessons/12-feedback.lesson \
+	lessons/13-manoeuvres.lesson
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_drive tests/layers.sh

@@ -115,6 +115,15 @@ run -c 'drive lane-change 4 --no-plot; car 1 s --no-plot'
 check "car 1 s of a drive: the title says when" has "car at t = 1 s of the lane change of 4 s"
 check "car 1 s: df is the lane change's amplitude" [ "$(metric df)" = 1 ]
 
+# Lesson 13 reads the drive's numbers: a wrong answer fails it, the
+# perfect student passes it.
+printf 'df_zs 3 deg\n' >wrong.ans
+run --lesson "$LESSONDIR/13-manoeuvres.lesson" --check --answers wrong.ans
+check "lesson 13 with a wrong lane-change amplitude: exit 1, naming the question" \
+    sh -c '[ "$1" -ne 0 ] && printf "%s\n" "$2" | grep -q "ask df_zs"' - "$rc" "$out$err"
+run --lesson "$LESSONDIR/13-manoeuvres.lesson" --check
+check "lesson 13 played as a perfect student: exit 0" [ "$rc" -eq 0 ]
+
 # Help knows both commands.
 run -c 'help drive'
 check "help drive: the usage" has "lane-change"

@@ -18,6 +18,7 @@
 
 #include "model/model.h"
 
+#include "drive.h"
 #include "lesson-int.h"
 #include "units.h"
 #include "util.h"
@@ -36,16 +37,51 @@ static const char *const cmp_names[] = { "<", "<=", ">", ">=", "==", "!=" };
  * param_table[] and every readout of readout_table[], both in SI, and the
  * built-ins below: constants, the vehicle's weight, and spellings of
  * readouts whose table name is not a name here (t*) or that lessons
- * have long used (kL).
+ * have long used (kL), and the metrics of the last drive.
  */
 static int b_g(struct evalctx *c, double *v) { (void)c; *v = MDL_G; return (0); }
 static int b_pi(struct evalctx *c, double *v) { (void)c; *v = MDL_PI; return (0); }
 static int b_deg(struct evalctx *c, double *v) { (void)c; *v = MDL_PI / 180; return (0); }
 static int b_W(struct evalctx *c, double *v) { *v = c->s->veh.M * MDL_G; return (0); }
 
+/* The metrics of the last drive, the session's law (SI). */
+static int
+b_drive(struct evalctx *c, const char *name, double *v)
+{
+	const struct drive_metrics *m;
+
+	if (c->s->drive == NULL) {
+		xasprintf(&c->cause, "%s: no drive yet: run drive first", name);
+		return (-1);
+	}
+	m = &c->s->drive->run[0].met;
+	if (strcmp(name, "x_end") == 0)
+		*v = m->x_end;
+	else if (strcmp(name, "y_end") == 0)
+		*v = m->y_end;
+	else if (strcmp(name, "psi_end") == 0)
+		*v = m->psi_end;
+	else if (strcmp(name, "beta_peak") == 0)
+		*v = m->beta_peak;
+	else if (strcmp(name, "r_peak") == 0)
+		*v = m->r_peak;
+	else
+		*v = m->Ay_peak;
+	return (0);
+}
+static int b_x_end(struct evalctx *c, double *v) { return (b_drive(c, "x_end", v)); }
+static int b_y_end(struct evalctx *c, double *v) { return (b_drive(c, "y_end", v)); }
+static int b_psi_end(struct evalctx *c, double *v) { return (b_drive(c, "psi_end", v)); }
+static int b_beta_peak(struct evalctx *c, double *v) { return (b_drive(c, "beta_peak", v)); }
+static int b_r_peak(struct evalctx *c, double *v) { return (b_drive(c, "r_peak", v)); }
+static int b_Ay_peak(struct evalctx *c, double *v) { return (b_drive(c, "Ay_peak", v)); }
+
 static const struct builtin builtins[] = {
 	{ "g", b_g, NULL }, { "pi", b_pi, NULL }, { "deg", b_deg, NULL },
 	{ "W", b_W, NULL },
+	{ "x_end", b_x_end, NULL }, { "y_end", b_y_end, NULL },
+	{ "psi_end", b_psi_end, NULL }, { "beta_peak", b_beta_peak, NULL },
+	{ "r_peak", b_r_peak, NULL }, { "Ay_peak", b_Ay_peak, NULL },
 	{ "kL", NULL, "k_L" }, { "tstar", NULL, "t*" }, { "t_star", NULL, "t*" },
 	{ NULL, NULL, NULL }
 };
