@@ -263,7 +263,7 @@ tick
 printf 'lesson qa\nanswer 0.5\nlesson next\nanswer 0.1\nanswer 0.2\nanswer 0.3861\nhandin qa\n' |
     as "$ua" "$STEERLAB" --restricted --lesson-dir "$U/lessons" \
     --handin-dir "$lab" >"$T/qa.out" 2>&1
-printf 'lesson qa\nanswer 0.25\nlesson next\nanswer 0.3861\nhandin qa\n' |
+printf 'lesson qa\nanswer 0.4\nlesson next\nanswer 0.3861\nhandin qa\n' |
     as "$ub" "$STEERLAB" --restricted --lesson-dir "$U/lessons" \
     --handin-dir "$lab" >>"$T/qa.out" 2>&1
 check 'both students answer the questions of a lesson and hand it in' \
@@ -274,8 +274,8 @@ printf '%s\n' "$out" | grep -qE "^$ua +4/4 1/1 +2/2 0/0 0/1 " &&
 ok $? '--class: questions right at the first try, of those answered'
 run --class "$lab" --lesson qa
 printf '%s\n' "$out" | grep -qE '^kk +2 +2 +1 +0 +1 +0 +0$' &&
-    printf '%s\n' "$out" | grep -qE '^guess_k +1 +2 +0\.25 +0\.375 +0\.5$'
-ok $? '--lesson: each question by try, each prediction with its spread'
+    printf '%s\n' "$out" | grep -qE '^guess_k +1 +2 +0\.4 +0\.45 +0\.5 +0\.3861 +1$'
+ok $? '--lesson: each question by try, each prediction against the simulation'
 run --class "$lab" --csv
 printf '%s\n' "$out" | grep -qE "^$ub,.*,2,2,0,0,1,1,1\$"
 ok $? '--csv: the questions and predictions of each lesson'

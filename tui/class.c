@@ -15,6 +15,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <pwd.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -486,6 +487,9 @@ struct class_question {
 	int		 at[3];		/* right at try 1, 2, 3 or later */
 	int		 wrong, solved;
 	double		*v;		/* predictions: the values given [SI] */
+	double		*sim;		/* and the simulation's, where known */
+	int		 nsim;
+	int		 near;		/* given within 10% of the simulation */
 };
 
 /* Order numbers, for the median. */
@@ -524,10 +528,17 @@ class_questions(const struct class *c, int i, struct class_question **qp)
 				q[n].ask = a->ask;
 				q[n].v = xcalloc((size_t)c->nstudent,
 				    sizeof *q[n].v);
+				q[n].sim = xcalloc((size_t)c->nstudent,
+				    sizeof *q[n].sim);
 				n++;
 			}
 			x = &q[m];
 			x->v[x->n++] = a->value;
+			if (a->has_sim) {
+				x->sim[x->nsim++] = a->sim;
+				x->near += fabs(a->value - a->sim) <=
+				    0.1 * fabs(a->sim);
+			}
 			if (a->result == PROGRESS_RIGHT)
 				x->at[a->tries <= 1 ? 0 : a->tries == 2 ? 1 : 2]++;
 			x->wrong += a->result == PROGRESS_WRONG;
@@ -538,12 +549,20 @@ class_questions(const struct class *c, int i, struct class_question **qp)
 	return (n);
 }
 
+/* The median of n sorted values (n > 0). */
+static double
+class_median(double *v, int n)
+{
+	qsort(v, (size_t)n, sizeof *v, class_cmp_doubles);
+	return (n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2);
+}
+
 /* The class's answers to lesson i's questions and predictions. */
 static void
 class_detail_questions(const struct class *c, int i, struct out *out)
 {
 	struct class_question *q;
-	char b[3][FMT_NUMLEN];
+	char b[5][FMT_NUMLEN];
 	int m, n, any;
 
 	n = class_questions(c, i, &q);
@@ -566,19 +585,28 @@ class_detail_questions(const struct class *c, int i, struct out *out)
 			continue;
 		if (!any++)
 			out_printf(out, "\npredictions: what the class "
-			    "expected before the experiment, in SI units\n"
-			    "%-16s %4s %6s %10s %10s %10s\n", "prediction",
-			    "step", "given", "lowest", "median", "highest");
-		qsort(q[m].v, (size_t)q[m].n, sizeof *q[m].v,
-		    class_cmp_doubles);
-		out_printf(out, "%-16s %4d %6d %10s %10s %10s\n", q[m].name,
-		    q[m].step + 1, q[m].n, fmt_num(b[0], q[m].v[0]),
-		    fmt_num(b[1], q[m].n % 2 == 1 ? q[m].v[q[m].n / 2] :
-		    (q[m].v[q[m].n / 2 - 1] + q[m].v[q[m].n / 2]) / 2),
-		    fmt_num(b[2], q[m].v[q[m].n - 1]));
+			    "expected before the experiment against what the\n"
+			    "simulation gave (the median where states "
+			    "differed), in SI units\n%-16s %4s %5s %9s %9s "
+			    "%9s %10s %7s\n", "prediction", "step", "given",
+			    "lowest", "median", "highest", "simulated",
+			    "in 10%");
+		fmt_num(b[1], class_median(q[m].v, q[m].n));
+		if (q[m].nsim > 0) {
+			fmt_num(b[3], class_median(q[m].sim, q[m].nsim));
+			snprintf(b[4], sizeof b[4], "%d", q[m].near);
+		} else {
+			snprintf(b[3], sizeof b[3], "-");
+			snprintf(b[4], sizeof b[4], "-");
+		}
+		out_printf(out, "%-16s %4d %5d %9s %9s %9s %10s %7s\n",
+		    q[m].name, q[m].step + 1, q[m].n, fmt_num(b[0], q[m].v[0]),
+		    b[1], fmt_num(b[2], q[m].v[q[m].n - 1]), b[3], b[4]);
 	}
-	for (m = 0; m < n; m++)
+	for (m = 0; m < n; m++) {
 		free(q[m].v);
+		free(q[m].sim);
+	}
 	free(q);
 }
 

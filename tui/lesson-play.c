@@ -501,6 +501,22 @@ play_headless(struct evalctx *c, const struct item *it, struct out *o,
 	return (0);
 }
 
+/* The step (0-based) of l whose predict: asks for var, or -1. */
+static int
+play_predict_step(const struct lesson *l, const char *var)
+{
+	int i, j;
+
+	for (i = 0; i < l->nsteps; i++) {
+		for (j = 0; j < l->step[i].n; j++) {
+			if (l->step[i].item[j].kind == IT_PREDICT &&
+			    strcmp(l->step[i].item[j].var, var) == 0)
+				return (i);
+		}
+	}
+	return (-1);
+}
+
 /* compare: NAME with EXPR -- what the student predicted, and the model. */
 static int
 play_compare(struct evalctx *c, const struct item *it, struct out *o)
@@ -508,7 +524,7 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 	const char *unit;
 	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32];
 	double y;
-	int i;
+	int i, k;
 
 	if (expr_eval(c, it->expr, &y) != 0)
 		return (play_fail(c->l, it, o, c->cause));
@@ -522,6 +538,10 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 		return (0);
 	}
 	play_value(bx, sizeof bx, c->l->var[i].value, unit);
+	if (c->s->player.lesson == c->l &&
+	    (k = play_predict_step(c->l, it->var)) >= 0)
+		progress_compared(c->s, c->l->name, c->l->nsteps, k, it->var,
+		    y, o);
 	if (y != 0)
 		out_printf(o, "You predicted %s; the simulation gives %s "
 		    "(%.0f%% off).\n", bx, by,

@@ -42,6 +42,7 @@ struct prog_change {
 	enum progress_state	 state;		/* PROGRESS_NONE: an answer */
 	const char		*results;
 	const struct progress_answer *answer;
+	int			 sim_only;	/* only answer's sim is new */
 };
 
 /*
@@ -253,9 +254,9 @@ prog_answer_line(struct progress *p, char **w, int n)
 	const char *why;
 	int i, k;
 
-	if (n != 8)
+	if (n != 8 && n != 9)
 		return ("an answer line is: answer NAME N QUESTION KIND TRIES "
-		    "RESULT VALUE");
+		    "RESULT VALUE [SIM]");
 	if ((l = prog_find(p, w[1])) == NULL)
 		return ("an answer in a lesson not listed before it");
 	if ((i = progress_count(w[2], l->nsteps)) < 0)
@@ -278,6 +279,9 @@ prog_answer_line(struct progress *p, char **w, int n)
 	a.result = (enum progress_result)k;
 	if (units_number(w[7], &a.value, &why) != 0)
 		return ("VALUE must be a number");
+	if (n == 9 && units_number(w[8], &a.sim, &why) != 0)
+		return ("SIM must be a number");
+	a.has_sim = n == 9;
 	if (prog_find_answer(l, a.step, a.name) != NULL)
 		return ("the question is listed twice");
 	prog_put_answer(l, &a);
@@ -348,7 +352,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
     size_t len, char **cause)
 {
 	const char *q = buf, *end = buf + len, *nl, *err;
-	char *line, *w[9];
+	char *line, *w[10];
 	long lineno = 0;
 	int n, header = 0, version;
 
@@ -388,7 +392,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 			free(line);
 			continue;
 		}
-		if (n > 8) {
+		if (n > 9) {
 			err = "too many words";
 			goto bad;
 		}
@@ -416,7 +420,7 @@ progress_format(const struct progress *p)
 	const struct progress_lesson *l;
 	const struct progress_step *st;
 	const struct progress_answer *a;
-	char *s, *add;
+	char *s, *add, sim[40];
 	int i, j;
 
 	xasprintf(&s, "steerlab-progress %d\n", PROGRESS_VERSION);
@@ -438,10 +442,13 @@ progress_format(const struct progress *p)
 		}
 		for (j = 0; j < l->nanswers; j++) {
 			a = &l->answer[j];
-			xasprintf(&add, "%sanswer %s %d %s %s %d %s %.17g\n", s,
+			sim[0] = '\0';
+			if (a->has_sim)
+				snprintf(sim, sizeof sim, " %.17g", a->sim);
+			xasprintf(&add, "%sanswer %s %d %s %s %d %s %.17g%s\n", s,
 			    l->name, a->step + 1, a->name, a->ask ? "ask" :
 			    "predict", a->tries, prog_results[a->result],
-			    a->value);
+			    a->value, sim);
 			free(s);
 			s = add;
 		}
@@ -511,6 +518,7 @@ prog_update(struct progress *p, const char *name, int nsteps,
 {
 	struct progress_lesson *l;
 	struct progress_step *st;
+	struct progress_answer *a;
 	enum progress_state state = ch->state;
 	const char *results = ch->results;
 	size_t n;
@@ -525,6 +533,14 @@ prog_update(struct progress *p, const char *name, int nsteps,
 	}
 	if (l == NULL)
 		l = prog_add(p, name, nsteps);
+	if (ch->answer != NULL && ch->sim_only) {
+		if ((a = prog_find_answer(l, ch->answer->step,
+		    ch->answer->name)) != NULL) {
+			a->has_sim = 1;
+			a->sim = ch->answer->sim;
+		}
+		return;
+	}
 	l->at = ch->step;
 	if (ch->answer != NULL) {
 		prog_put_answer(l, ch->answer);
@@ -550,7 +566,7 @@ int
 progress_mark(const struct session *s, const char *name, int nsteps,
     int step, enum progress_state state, const char *results, struct out *o)
 {
-	struct prog_change ch = { step, state, results, NULL };
+	struct prog_change ch = { step, state, results, NULL, 0 };
 
 	if (state < PROGRESS_RAN || state > PROGRESS_ERROR)
 		return (0);
@@ -563,7 +579,7 @@ progress_answer(const struct session *s, const char *name, int nsteps,
     enum progress_result result, double value, struct out *o)
 {
 	struct progress_answer a;
-	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a };
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 0 };
 
 	if (!prog_name_ok(qname) || !isfinite(value))
 		return (0);
@@ -574,6 +590,22 @@ progress_answer(const struct session *s, const char *name, int nsteps,
 	a.tries = tries;
 	a.result = result;
 	a.value = value;
+	return (prog_commit(s, name, nsteps, &ch, o));
+}
+
+int
+progress_compared(const struct session *s, const char *name, int nsteps,
+    int step, const char *qname, double sim, struct out *o)
+{
+	struct progress_answer a;
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 1 };
+
+	if (!prog_name_ok(qname) || !isfinite(sim))
+		return (0);
+	memset(&a, 0, sizeof a);
+	a.step = step;
+	snprintf(a.name, sizeof a.name, "%s", qname);
+	a.sim = sim;
 	return (prog_commit(s, name, nsteps, &ch, o));
 }
 

@@ -17,11 +17,12 @@
  * expectation in order, '+' passed and '-' failed, or "." for none),
  * and one "answer" line per question the student answered:
  *
- *	answer NAME N QUESTION KIND TRIES RESULT VALUE
+ *	answer NAME N QUESTION KIND TRIES RESULT VALUE [SIM]
  *
  * (KIND predict or ask; TRIES the answers given; RESULT given for a
  * prediction, right, wrong or solved for a question; VALUE the last
- * answer in SI).
+ * answer in SI; SIM, for a prediction, what the simulation gave at the
+ * lesson's compare: line, once it ran).
  * Blank lines and lines starting with '#' are ignored.  Loading is
  * strict: any other line refuses the whole file, naming the line.  A
  * damaged file is moved aside to "progress.bad" (with a message) the next
@@ -72,6 +73,8 @@ struct progress_answer {
 	int			tries;
 	enum progress_result	result;
 	double			value;		/* the last answer [SI] */
+	int			has_sim;	/* sim is known */
+	double			sim;		/* compare: gave this [SI] */
 };
 
 /* One step of a lesson. */
@@ -127,6 +130,15 @@ int	progress_mark(const struct session *s, const char *name, int nsteps,
 int	progress_answer(const struct session *s, const char *name, int nsteps,
 	    int step, const char *qname, int ask, int tries,
 	    enum progress_result result, double value, struct out *o);
+
+/*
+ * The lesson's compare: line set the student's prediction qname of step
+ * (0-based) of lesson name beside sim, the simulation's value [SI]:
+ * record it with the prediction, and save as progress_mark does.
+ */
+int	progress_compared(const struct session *s, const char *name,
+	    int nsteps, int step, const char *qname, double sim,
+	    struct out *o);
 
 /*
  * The step (0-based) at which lesson name of nsteps steps resumes: the
