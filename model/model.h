@@ -509,10 +509,15 @@ int	mdl_update(const struct veh_params *, const struct law *, double u,
 
 /*
  * Characteristic speed: (29) for a law whose k does not depend on speed,
- * (33) for zero sideslip, else (speed tables, the phase law, feedback)
- * by search from its definition: the speed, up to MDL_U_SEARCH and below
- * u_crit, at which for fixed df the radius is twice its very-low-speed
- * value L / (df (1 - k(0))).  For the phase law k(0) is taken at MDL_U_MIN.
+ * (33) for zero sideslip (none when it lies above u_crit, where there is
+ * no steady turn), else (speed tables, the phase law, feedback) from its
+ * definition: the first speed up to MDL_U_SEARCH at which, for fixed df,
+ * the radius is twice its very-low-speed value L / (df (1 - k(0))).  The
+ * search samples every 0.5 m/s and at every knot of a speed table and
+ * between knots, skips speeds where the law has no k or the car is
+ * unstable, and follows the curvature R0 / R - 1/2, so that a radius
+ * jumping through infinity is not taken for a doubling.  For the phase
+ * law k(0) is taken at MDL_U_MIN.
  */
 int	mdl_uchar(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);

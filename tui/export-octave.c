@@ -115,13 +115,6 @@ static const char oct_metrics[] =
     "      end\n"
     "    end\n";
 
-/* Emit a row vector of the given values as "name = [...];". */
-static void
-oct_vec(struct buf *b, const char *name, const double *v, size_t n)
-{
-	export_octave_col(b, name, v, n);
-}
-
 /* The header, the vehicle, the laws and the model's effective stiffnesses. */
 static void
 oct_head(struct buf *b, const struct dataset *ds, const char *what)
@@ -164,9 +157,9 @@ oct_head(struct buf *b, const struct dataset *ds, const char *what)
 		lg[l] = ds->laws[l].lag;
 	}
 	buf_adds(b, "};\n");
-	oct_vec(b, "kr", kr, (size_t)ds->nlaw);
-	oct_vec(b, "delay", dl, (size_t)ds->nlaw);
-	oct_vec(b, "lag", lg, (size_t)ds->nlaw);
+	export_octave_col(b, "kr", kr, (size_t)ds->nlaw);
+	export_octave_col(b, "delay", dl, (size_t)ds->nlaw);
+	export_octave_col(b, "lag", lg, (size_t)ds->nlaw);
 	buf_adds(b, "\n");
 }
 
@@ -249,7 +242,7 @@ oct_step(struct buf *b, const struct dataset *ds)
 		k[l] = oct_k(ds, l, ds->u, ds->df);
 	buf_adds(b, "% the ratio k = dr/df of each law at this u and df, "
 	    "from steerlab\n");
-	oct_vec(b, "klaw", k, (size_t)ds->nlaw);
+	export_octave_col(b, "klaw", k, (size_t)ds->nlaw);
 	for (l = 0, w = 12; l < ds->nlaw; l++)
 		if ((int)strlen(ds->lawnames[l]) + 1 > w)
 			w = (int)strlen(ds->lawnames[l]) + 1;
@@ -356,7 +349,7 @@ oct_sweep(struct buf *b, const struct dataset *ds)
 		for (i = 0; i < ds->n; i++)
 			k[(size_t)l * ds->n + i] = c < 0 ? NAN : ds->col[c].v[i];
 		snprintf(name, sizeof name, "ksw(:, %d)", l + 1);
-		oct_vec(b, name, k + (size_t)l * ds->n, ds->n);
+		export_octave_col(b, name, k + (size_t)l * ds->n, ds->n);
 	}
 	free(k);
 	buf_adds(b, "% the ratio k of each law at each row is steerlab's\n");
@@ -523,7 +516,7 @@ oct_freq(struct buf *b, const struct dataset *ds)
 		k[l] = oct_k(ds, l, ds->u, ds->df);
 	buf_adds(b, "% the ratio k = dr/df of each law at this u and df, "
 	    "from steerlab\n");
-	oct_vec(b, "klaw", k, (size_t)ds->nlaw);
+	export_octave_col(b, "klaw", k, (size_t)ds->nlaw);
 	export_octave_col(b, "f", ds->col[ds->xcol].v, ds->n);
 	for (l = 0, w = 18; l < ds->nlaw; l++)
 		if ((int)strlen(ds->lawnames[l]) > w)
