@@ -41,6 +41,8 @@ check "drive --vs: 18 metric lines" \
 check "drive --vs: beta_peak.zs and y_end.honda are there" \
     sh -c '[ -n "$1" ] && [ -n "$2" ]' - "$(metric beta_peak.zs)" \
     "$(metric y_end.honda)"
+check "drive --vs honda: says the Honda curve is not measured data" \
+    has "note: the Honda curve is a teaching curve shaped to Figure 1, not measured data"
 check "drive --vs: zero sideslip has a smaller sideslip peak than front" \
     awk -v z="$(metric beta_peak.zs)" -v f="$(metric beta_peak)" \
     'BEGIN { exit !(z < f / 2) }'

@@ -112,6 +112,7 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 		    fmt_num(b2, s->df * MDL_DEG_PER_RAD));
 	}
 	out_printf(out, "%s\n", title);
+	drv_honda_note(out, o.npos >= 1 ? &s->drive->run[0].law : &s->law, 1);
 	if (!o.noplot) {
 		w = o.width > 0 ? o.width :
 		    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);

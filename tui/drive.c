@@ -17,6 +17,7 @@
 #include "dataset.h"
 #include "drive.h"
 #include "fmt.h"
+#include "out.h"
 #include "util.h"
 
 #define DRV_DT		0.01	/* step of the samples [s] */
@@ -263,6 +264,21 @@ drv_free(struct drv_set *ds)
 	for (j = 0; j < ds->nlaw; j++)
 		drv_run_free(&ds->run[j]);
 	ds->nlaw = 0;
+}
+
+/* The note, where the Honda law is used. */
+void
+drv_honda_note(struct out *out, const struct law *laws, int nlaw)
+{
+	int	j;
+
+	for (j = 0; j < nlaw; j++) {
+		if (laws[j].kind == LAW_HONDA) {
+			out_printf(out, "note: the Honda curve is a teaching "
+			    "curve shaped to Figure 1, not measured data\n");
+			return;
+		}
+	}
 }
 
 /* The value of var at time t, interpolated linearly between samples. */
