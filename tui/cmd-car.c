@@ -74,7 +74,7 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 	char			 title[256], what[64], b1[FMT_NUMLEN];
 	char			 b2[FMT_NUMLEN];
 	double			 t, u;
-	int			 i, w, h;
+	int			 w, h;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT, &o, cause) != 0)
 		return (CMD_ERROR);
@@ -114,15 +114,11 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 	out_printf(out, "%s\n", title);
 	drv_honda_note(out, o.npos >= 1 ? &s->drive->run[0].law : &s->law, 1);
 	if (!o.noplot) {
-		w = o.width > 0 ? o.width :
-		    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
-		h = o.height > 0 ? o.height : CAR_HEIGHT;
+		calc_size(&o, out, CAR_HEIGHT, &w, &h);
 		if (drv_car_plot(&c, v, u, scp, w, h, o.ascii || out->ascii,
 		    o.title, 0, &g, cause) != 0)
 			goto fail;
-		for (i = 0; i < g.height; i++)
-			out_printf(out, "%s\n", g.line[i]);
-		plot_free(&g);
+		calc_print_grid(out, &g);
 	}
 	car_values(out, &c);
 	calc_opts_free(&o);

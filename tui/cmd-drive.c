@@ -170,7 +170,7 @@ drive_plots(const struct drv_set *set, const struct dataset *ds,
     const struct calc_opts *o, struct out *out, char **cause)
 {
 	struct plot_grid	g;
-	int			p, w, h, i;
+	int			p, w, h;
 
 	for (p = 0; p < ds->npanel; p++) {
 		if (!ds->panel[p].equal) {
@@ -178,15 +178,11 @@ drive_plots(const struct drv_set *set, const struct dataset *ds,
 				return (-1);
 			continue;
 		}
-		w = o->width > 0 ? o->width :
-		    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
-		h = o->height > 0 ? o->height : DRIVE_HEIGHT;
+		calc_size(o, out, DRIVE_HEIGHT, &w, &h);
 		if (drv_path_plot(set, w, h, o->ascii || out->ascii, o->title,
 		    NAN, &g, cause) != 0)
 			return (-1);
-		for (i = 0; i < g.height; i++)
-			out_printf(out, "%s\n", g.line[i]);
-		plot_free(&g);
+		calc_print_grid(out, &g);
 	}
 	return (0);
 }

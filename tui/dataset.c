@@ -503,9 +503,7 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 	int j, any = 0;
 
 	memset(&spec, 0, sizeof spec);
-	spec.width = o->width > 0 ? o->width :
-	    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
-	spec.height = o->height > 0 ? o->height : CALC_HEIGHT;
+	calc_size(o, out, CALC_HEIGHT, &spec.width, &spec.height);
 	spec.ascii = o->ascii || out->ascii;
 	spec.title = o->title;	/* the command printed ds->title above */
 	snprintf(xlabel, sizeof xlabel, "%s [%s]", xc->name, xc->unit);
@@ -544,10 +542,29 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 
 	if (plot_render(&spec, &grid, cause) != 0)
 		return (-1);
-	for (j = 0; j < grid.height; j++)
-		out_printf(out, "%s\n", grid.line[j]);
-	plot_free(&grid);
+	calc_print_grid(out, &grid);
 	return (0);
+}
+
+/* The plot size: the options', else the output's width and height rows. */
+void
+calc_size(const struct calc_opts *o, const struct out *out, int height,
+    int *w, int *h)
+{
+	*w = o->width > 0 ? o->width :
+	    (out->width >= PLOT_MIN_WIDTH ? out->width : 80);
+	*h = o->height > 0 ? o->height : height;
+}
+
+/* Print a rendered plot and free it. */
+void
+calc_print_grid(struct out *out, struct plot_grid *g)
+{
+	int	i;
+
+	for (i = 0; i < g->height; i++)
+		out_printf(out, "%s\n", g->line[i]);
+	plot_free(g);
 }
 
 /* A column name: base, or base.LAW with the law's blanks as '_'. */

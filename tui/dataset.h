@@ -158,6 +158,11 @@ int	calc_bad(char **cause, const char *before, const char *text,
 /* A column name: base, or base.LAW with blanks and commas made '_'. */
 void	calc_colname(char *buf, size_t size, const char *base,
 	    const char *law);
+/* The plot size the options ask for, or the output's width and height rows. */
+void	calc_size(const struct calc_opts *, const struct out *, int height,
+	    int *w, int *h);
+/* Print a rendered plot and free it. */
+void	calc_print_grid(struct out *, struct plot_grid *);
 /* Print panel p of ds as a text plot with the options' size and mode. */
 int	calc_plot(const struct dataset *, int p, const struct calc_opts *,
 	    struct out *, const double *hline, int nhline, const char *note,
