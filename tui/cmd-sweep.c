@@ -140,23 +140,28 @@ sweep_table(struct out *out, const struct dataset *ds, size_t c0,
 	char buf[FMT_NUMLEN], unit[32];
 	const struct dataset_col *xc = &ds->col[ds->xcol];
 	size_t i;
-	int j;
+	int j, xw = 9, cw = 10;
 
-	out_printf(out, "%9s", xc->name);
+	/* Narrower columns where the output is narrower than the table. */
+	if (out->width > 0 && xw + SWEEP_NCOL * cw > out->width) {
+		xw = 8;
+		cw = 8;
+	}
+	out_printf(out, "%*s", xw, xc->name);
 	for (j = 0; j < SWEEP_NCOL; j++)
-		out_printf(out, "%10s", sweep_cols[j].name);
+		out_printf(out, "%*s", cw, sweep_cols[j].name);
 	out_printf(out, "\n");
 	snprintf(unit, sizeof unit, "[%s]", xc->unit);
-	out_printf(out, "%9s", unit);
+	out_printf(out, "%*s", xw, unit);
 	for (j = 0; j < SWEEP_NCOL; j++) {
 		snprintf(unit, sizeof unit, "[%s]", sweep_cols[j].unit);
-		out_printf(out, "%10s", unit);
+		out_printf(out, "%*s", cw, unit);
 	}
 	out_printf(out, "\n");
 	for (i = 0; i < ds->n; i++) {
-		out_printf(out, "%9s", fmt_num(buf, xc->v[i]));
+		out_printf(out, "%*s", xw, fmt_num(buf, xc->v[i]));
 		for (j = 0; j < SWEEP_NCOL; j++)
-			out_printf(out, "%10s",
+			out_printf(out, "%*s", cw,
 			    fmt_num(buf, ds->col[c0 + (size_t)j].v[i]));
 		out_printf(out, "\n");
 	}

@@ -1,0 +1,60 @@
+#!/bin/sh
+# tui-plots.sh -- the plots of the full screen use their rows at 80x24:
+# y axes rounded to the data, the Bode plots' frequency labels, a time
+# axis that can be held across speeds, and output tables that fit a
+# pop-up.
+. "${srcdir:-.}/tests/lib.sh"
+. "$srcdir/tests/tmux.sh"
+
+# The x tick labels of the yaw-rate plot, from the last screen.
+tui_r_xticks() {
+	sed -n '/^ *└┬/{n;p;q}' "$T/screen" | cut -c1-38 | tr -s ' '
+}
+
+tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
+tui_start xterm-256color C.UTF-8
+tui_wait 'K +2\.64[0-9]* deg/g'
+
+# Zero sideslip with the front-steer reference: two curves peaking at
+# 5.6 deg/s take an axis of 0 to 6, not 0 to 10.
+tui_keys : && tui_type 'law zs'
+tui_wait_all '^6 ┤' '^0 ┤'
+ok $? "the yaw-rate axis runs 0-6 for a peak of 5.6 deg/s"
+! grep -q '^10 ┤' "$T/screen"
+ok $? "and not to 10"
+
+# The Bode plots label 1, 5 and 10 Hz.
+tui_keys : && tui_type 'law front'
+tui_wait '\[front\]'
+tui_keys b
+tui_wait 'phase'
+tui_wait '0\.1 +0\.2 +0\.5 +1 +2 +5 +10 +0\.1 +0\.2 +0\.5 +1 +2 +5 +10'
+ok $? "both Bode plots label 1, 5 and 10 Hz"
+tui_keys b
+tui_wait_not 'phase'
+
+# T holds the time axis, so that two speeds can be compared.
+tui_wait '^ +t \[s\]'
+tui_r_xticks >"$T/ticks25"
+tui_keys T
+tui_wait 'time axis held at'
+ok $? "T holds the time axis"
+tui_keys : && tui_type 'set u 19'
+tui_wait 'u 19 m/s'
+tui_wait '^ +t \[s\]'
+tui_r_xticks >"$T/ticks19"
+cmp -s "$T/ticks25" "$T/ticks19"
+ok $? "held, the time axis at 19 m/s is the one at 25 m/s ($(cat "$T/ticks19"))"
+tui_keys T
+tui_wait 'time axis follows'
+tui_until eval '! { tui_r_xticks | cmp -s "$T/ticks25" -; }'
+ok $? "T again lets it follow the speed"
+
+# A sweep table fits its pop-up at 80 columns: one row a line.
+tui_keys : && tui_type 'sweep u 10 40 4 --no-plot'
+tui_wait '│ +10 +0 +0\.122 +0\.2391 +0 +3\.323 +0\.05911 +0 +│'
+ok $? "a sweep table does not wrap in its pop-up at 80 columns"
+tui_keys Escape q y
+tui_wait '^tui-test\$ *$'
+tm kill-server 2>/dev/null
+tap_done
