@@ -109,7 +109,7 @@ ok $? "the help lists b and the Bode plots"
 tui_keys Escape
 tui_wait_not 'steerlab keys'
 tui_keys b
-tui_wait 'yaw rate r' && tui_wait 'lateral acceleration Ay'
+tui_wait_all '^r \[deg/s\] ' 'Ay \[g\] ' '^ +t \[s\]'
 ok $? "b again brings the step responses back"
 tui_wait_not 'gain of r/df'
 ok $? "and the Bode plots go"

@@ -109,7 +109,7 @@ ok $? "the help lists c, Space and Left/Right"
 tui_keys Escape
 tui_wait_not 'steerlab keys'
 tui_keys c
-tui_wait 'yaw rate r' && tui_wait 'lateral acceleration Ay'
+tui_wait_all '^r \[deg/s\] ' 'Ay \[g\] ' '^ +t \[s\]'
 ok $? "c again brings the step responses back"
 tui_keys q
 tui_wait 'quit anyway'

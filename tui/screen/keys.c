@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tui/fmt.h"
 #include "cmdline.h"
 #include "keys.h"
 #include "play.h"
@@ -238,6 +239,22 @@ key_reference(struct scr *scr, int arg)
 	key_mark_plots(scr);
 }
 
+/* T: hold the time axis of the step responses where it is, or free it. */
+static void
+key_time_hold(struct scr *scr, int arg)
+{
+	char num[FMT_NUMLEN];
+
+	(void)arg;
+	scr->t_hold = scr->t_hold > 0.0 ? 0.0 : view_plot_span(scr);
+	if (scr->t_hold > 0.0)
+		scr_set_status(scr, 0, "time axis held at %s s, whatever the "
+		    "speed (T frees it)", fmt_num(num, scr->t_hold));
+	else
+		scr_set_status(scr, 0, "time axis follows the response again");
+	key_mark_plots(scr);
+}
+
 /* b B: the step responses or the Bode plots. */
 static void
 key_bode(struct scr *scr, int arg)
@@ -406,8 +423,7 @@ static const struct scr_binding scr_bindings[] = {
 	  "Enter", "type a value with a unit (1.2 m, 90 km/h); law\n"
 	  "pane: edit the law's points; readouts: explain" },
 	{ KT_SCREEN, { ':' }, key_command, 0, KH_ROW, NULL, ":",
-	  "any command: Tab completes, Up/Down recall,\n"
-	  "Esc or Ctrl-G cancels" },
+	  "any command (Tab completes, Esc cancels)" },
 
 	{ KT_SCREEN, { 'e' }, key_explain, 0, KH_ROW, "Look", "e",
 	  "explain the selected parameter or readout" },
@@ -415,6 +431,8 @@ static const struct scr_binding scr_bindings[] = {
 	  "show or hide the front-steer reference curves" },
 	{ KT_SCREEN, { 'p', 'P' }, key_pin, 0, KH_ROW, NULL, "p P",
 	  "pin the curves to compare the next change; unpin" },
+	{ KT_SCREEN, { 'T' }, key_time_hold, 0, KH_ROW, NULL, "T",
+	  "hold the time axis to compare speeds; again: free" },
 	{ KT_SCREEN, { 'b', 'B' }, key_bode, 0, KH_ROW, NULL, "b B",
 	  "Bode plots of r/df, Ay/df" },
 	{ KT_SCREEN, { 'c', 'C' }, key_car, 0, KH_JOIN, NULL, "c C",

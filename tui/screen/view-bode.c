@@ -120,8 +120,11 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	spec.xlog = 1;
 	spec.xlabel = "f [Hz]";
 	if (phase) {
-		spec.title = "phase of r/df, Ay/df";
-		spec.ylabel = "phase [deg]";
+		/*
+		 * No title: the legend goes on the top row, and the frequency
+		 * axis keeps a row of its own for its 1, 5 and 10 Hz labels.
+		 */
+		spec.ylabel = "phase [deg] of r/df, Ay/df";
 	} else {
 		spec.title = "gain of r/df, Ay/df";
 		spec.ylabel = "dB";

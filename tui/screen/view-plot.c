@@ -68,6 +68,12 @@ plot_span(const struct session *s)
 	return (fmin(20.0, fmax(0.5, plot_nice(5.0 / slow))));
 }
 
+double
+view_plot_span(const struct scr *scr)
+{
+	return (scr->t_hold > 0.0 ? scr->t_hold : plot_span(scr->s));
+}
+
 /* Sample one response's output var into y, in display units. */
 static void
 plot_sample(const struct resp *r, enum resp_var var, double dt, size_t n,
@@ -203,7 +209,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		spec.ylabel = "Ay [g]";
 	}
 
-	T = plot_span(s);
+	T = view_plot_span(scr);
 	n = (size_t)(2 * pw->w + 1);
 	if (n > PLOT_PTS)
 		n = PLOT_PTS;
@@ -284,6 +290,13 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		    "clipped");
 		spec.note = note;
 	}
+	/*
+	 * With more than one curve, the legend takes the title's place on
+	 * the top row (the y label names the quantity), so that the curves
+	 * keep every other row.
+	 */
+	if (spec.nseries > 1)
+		spec.title = NULL;
 
 	view_plot_show(pw, &spec, role);
 }
