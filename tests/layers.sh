@@ -6,17 +6,27 @@
 # The table: one line per layer, lowest first; a layer's number, then the
 # source files (without .c) it holds.  A file not named here is reported,
 # so a new file must be given a layer.  To check another folder, add its
-# layers and its folder to DIRS.
+# layers and its folder to DIRS.  The full screen (tui/screen) is layered
+# from its core (marks, status, pop-ups) up through the ':' line, the
+# views and lesson playback to the key table and the loop: a view never
+# calls the loop, which calls it.
 
 . "${srcdir:-$(dirname "$0")/..}/tests/lib.sh"
 
-DIRS="model"
+DIRS="model tui/screen"
 LAYERS='
 0 model/veh model/num model/preset
 1 model/sys
 2 model/law
 3 model/resp model/freq model/vtest model/drive
 4 model/mdl
+10 tui/screen/core
+11 tui/screen/cmdline
+12 tui/screen/view-panel tui/screen/view-plot
+13 tui/screen/view-readout tui/screen/view-bode tui/screen/view-narr tui/screen/view-car
+14 tui/screen/play
+15 tui/screen/keys
+16 tui/screen/screen
 '
 
 if ! command -v nm >/dev/null 2>&1; then
