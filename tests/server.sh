@@ -222,4 +222,19 @@ check "hang-up during a read: no read error" sh -c \
     '! grep -q "read error" "$1"' sh "$T/err"
 check "hang-up during a read: it ends with SIGHUP" [ "$rc" -eq 129 ]
 
+# --- Lessons by name in restricted mode --------------------------------------
+
+mkdir -p ldir
+printf 'title: outside\n== One\n> show u\n' >outside.lesson
+ln -s "$T/outside.lesson" ldir/evil.lesson
+cp outside.lesson ldir/good.lesson
+run --restricted --lesson-dir "$T/ldir" -c 'lesson evil'
+check "restricted: a lesson by name that links out of its directory is refused" \
+    sh -c '[ "$1" -eq 1 ] && grep -q "link out of them" "$2" &&
+    ! grep -q "u = 25" "$3"' sh "$rc" "$T/err" "$T/out"
+run --restricted --lesson-dir "$T/ldir" -c 'lesson good'
+check "restricted: one inside plays" has "u = 25 m/s"
+run --lesson-dir "$T/ldir" -c 'lesson evil'
+check "unrestricted: the link is followed" has "u = 25 m/s"
+
 tap_done

@@ -260,6 +260,16 @@ lesson_load(const struct session *s, const char *what, char **cause)
 			free(found);
 			return (NULL);
 		}
+		/* A link out of the lesson directories is no lesson here. */
+		if (policy_check_read(s, path, &why) != 0) {
+			free(why);
+			xasprintf(cause, "%s: restricted mode plays only lessons "
+			    "inside the lesson directories, and this one is a "
+			    "link out of them", found);
+			free(found);
+			free(path);
+			return (NULL);
+		}
 		name = found;
 	}
 	l = lesson_parse(s, path, name, cause);
