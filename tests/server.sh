@@ -237,4 +237,17 @@ check "restricted: one inside plays" has "u = 25 m/s"
 run --lesson-dir "$T/ldir" -c 'lesson evil'
 check "unrestricted: the link is followed" has "u = 25 m/s"
 
+# A lesson pack's commands write no files, unless the lesson is played
+# by its path.
+printf 'title: writer\n== One\n> save %s/pack.state\n> show u\n' "$T" \
+    >ldir/writer.lesson
+run --lesson-dir "$T/ldir" -c 'lesson writer'
+check "a lesson from a lesson directory cannot write a file" sh -c \
+    '[ ! -e pack.state ] && grep -q "a lesson from the lesson directories writes no files" "$1"' \
+    sh "$T/out"
+run -c "lesson $T/ldir/writer.lesson; save after.state"
+check "played by its path, it writes with the user's rights" \
+    [ -f pack.state ]
+check "and the session's own commands are not held back" [ -f after.state ]
+
 tap_done

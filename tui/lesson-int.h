@@ -156,6 +156,7 @@ struct step {
 struct lesson {
 	char		*name;
 	char		*path;
+	int		 by_name;	/* found in the lesson directories */
 	char		*title;
 	struct step	*step;
 	int		 nsteps, cap;

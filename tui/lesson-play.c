@@ -122,13 +122,18 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 {
 	enum cmd_retval rv;
 	char *line, *cause = NULL, *msg;
+	int pack;
 
 	if (play_interp(c, it->text, &line) != 0) {
 		play_fail(c->l, it, o, c->cause);
 		return (-1);
 	}
 	out_printf(o, "> %s%s\n", line, mark);
+	/* A lesson pack's commands write no files (policy.h). */
+	pack = c->s->lesson_cmd;
+	c->s->lesson_cmd = c->l->by_name;
 	rv = cmd_execute(c->s, line, o, &cause);
+	c->s->lesson_cmd = pack;
 	if (rv == CMD_QUIT) {
 		free(line);
 		free(cause);

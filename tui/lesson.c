@@ -225,6 +225,7 @@ lesson_load(const struct session *s, const char *what, char **cause)
 	const char *base;
 	char *path, *name, *found, *why = NULL;
 	size_t len, slen = strlen(LESSON_SUFFIX);
+	int by_name = 0;
 
 	*cause = NULL;
 	len = strlen(what);
@@ -271,8 +272,11 @@ lesson_load(const struct session *s, const char *what, char **cause)
 			return (NULL);
 		}
 		name = found;
+		by_name = 1;
 	}
 	l = lesson_parse(s, path, name, cause);
+	if (l != NULL)
+		l->by_name = by_name;
 	free(path);
 	free(name);
 	return (l);

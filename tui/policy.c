@@ -173,10 +173,14 @@ policy_check_write(const struct session *s, const char *path, char **cause)
 {
 	char *q;
 
-	if (!s->restricted)
+	if (!s->restricted && !s->lesson_cmd)
 		return (0);
 	q = policy_quote(path);
-	if (s->restricted == RESTRICT_REPLAY)
+	if (s->lesson_cmd && !s->restricted)
+		xasprintf(cause, "writing %s refused: a lesson from the lesson "
+		    "directories writes no files (play it by its path, lesson "
+		    "./FILE, to let it)", q);
+	else if (s->restricted == RESTRICT_REPLAY)
 		xasprintf(cause, "writing %s refused: replay writes no files",
 		    q);
 	else if (s->restricted == RESTRICT_LAB)

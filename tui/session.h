@@ -74,6 +74,7 @@ struct session {
 	char			preset[32];	/* last preset loaded, or "" */
 	int			dirty;		/* changed since last save */
 	int			restricted;	/* RESTRICT_*: which files it may touch */
+	int			lesson_cmd;	/* running a command of a lesson pack */
 	struct mdl_readouts	ro;		/* readouts of the current state */
 	int			ro_ok;		/* ro is valid */
 	const char		*ro_why;	/* why not, when !ro_ok */
