@@ -126,6 +126,13 @@ check "lesson 13 with a wrong lane-change amplitude: exit 1, naming the question
 run --lesson "$LESSONDIR/13-manoeuvres.lesson" --check
 check "lesson 13 played as a perfect student: exit 0" [ "$rc" -eq 0 ]
 
+# Above u_crit the car spins: said, not hidden.
+run -c 'preset oversteer; set u 60; drive lane-change 4 --no-plot'
+check "drive above u_crit: says the car is unstable" \
+    has "note: law front is unstable at this speed: the car spins"
+run -c 'preset oversteer; set u 30; drive lane-change 4 --no-plot'
+check "drive below u_crit: no such note" sh -c '! printf "%s\n" "$1" | grep -q unstable' - "$out"
+
 # Help knows both commands.
 run -c 'help drive'
 check "help drive: the usage" has "lane-change"

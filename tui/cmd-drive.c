@@ -76,6 +76,23 @@ drive_select(const char *list, int *sel, char **cause)
 	}
 }
 
+/* Say which laws leave the car unstable: its drive grows without bound. */
+static void
+drive_unstable(struct out *out, const struct session *s,
+    const struct calc_opts *o)
+{
+	struct resp	 rp;
+	const char	*why;
+	int		 j;
+
+	for (j = 0; j < o->nlaw; j++) {
+		if (resp_init(&rp, &s->veh, &o->law[j], s->u, s->df, &why) == 0 &&
+		    !rp.stable)
+			out_printf(out, "note: law %s is unstable at this "
+			    "speed: the car spins\n", o->lawname[j]);
+	}
+}
+
 /* Print the end point and the peaks of each law as NAME = VALUE UNIT. */
 static void
 drive_metrics(struct out *out, const struct drv_set *set)
@@ -224,6 +241,7 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	ds = drive_dataset(s, set, title, sel);
 	out_printf(out, "%s\n", title);
 	drv_honda_note(out, o.law, o.nlaw);
+	drive_unstable(out, s, &o);
 	if (!o.noplot && drive_plots(set, ds, &o, out, cause) != 0) {
 		dataset_free(ds);
 		drv_free(set);
