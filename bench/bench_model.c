@@ -4,7 +4,8 @@
  * Ay step responses at 2501 samples over 2.5 s), and the Figure 8 sweep
  * (three laws by 400 steer angles at 25 m/s, each with t90 of r and Ay),
  * and a 4 s lane change driven over 6 s with its path and metrics.
- * Each figure is the median of repeated runs timed with clock_gettime.
+ * Each figure is the median of repeated runs timed with clock_gettime on
+ * the thread's CPU clock.
  */
 
 #define _POSIX_C_SOURCE 200112L
@@ -18,17 +19,21 @@
 #define DEG	MDL_DEG
 #define NS	2501
 #define REPS	41
-#define DRIVE_N	601	/* samples of the lane change */
+#define DRIVE_N	400	/* room for the samples of the lane change (301, more with a delay) */
 
 static double	sink;	/* keeps the work observable */
 
-/* Seconds on the monotonic clock. */
+/*
+ * Seconds of this thread's CPU time: the work done, whatever else the
+ * machine runs meanwhile (a shared machine would otherwise count the
+ * time its other work holds the core).
+ */
 static double
 now(void)
 {
 	struct timespec	ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
 	return (ts.tv_sec + ts.tv_nsec * 1e-9);
 }
 
@@ -95,7 +100,7 @@ fig8(const struct veh_params *v)
 	}
 }
 
-/* A 4 s lane change over 6 s at 0.01 s: every output, the path, the metrics. */
+/* A 4 s lane change over 6 s at 0.02 s: every output, the path, the metrics. */
 static void
 lane_change(const struct veh_params *v, const struct law *l)
 {
@@ -107,7 +112,7 @@ lane_change(const struct veh_params *v, const struct law *l)
 	const char		*why;
 	size_t			n;
 
-	if (drive_run(v, l, 25, DEG, &m, 6, 0.01, &o, &n, &met, &why) == -1) {
+	if (drive_run(v, l, 25, DEG, &m, 6, 0.02, &o, &n, &met, &why) == -1) {
 		fprintf(stderr, "bench: %s\n", why);
 		exit(1);
 	}

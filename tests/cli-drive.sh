@@ -52,7 +52,7 @@ run -c 'drive lane-change 4 --no-plot; export csv d.csv'
 check "export after drive: exit 0" [ "$rc" -eq 0 ]
 check "export csv: the drive's columns" [ "$(head -1 d.csv)" = \
     "t [s],df [deg],dr [deg],r [deg/s],Ay [g],beta [deg],psi [deg],x [m],y [m]" ]
-check "export csv: 601 rows of 0.01 s" [ "$(wc -l <d.csv)" -eq 602 ]
+check "export csv: 301 rows of 0.02 s" [ "$(wc -l <d.csv)" -eq 302 ]
 # psi is the integral of r; the path that of u (cos, sin)(psi + beta).
 res=$(awk -F, -v u=25 'NR == 2 { t0 = $1; r0 = $4; th0 = ($6 + $7) * atan2(0, -1) / 180; next }
     NR > 2 { h = $1 - t0; psi += h * (r0 + $4) / 2
@@ -63,8 +63,9 @@ res=$(awk -F, -v u=25 'NR == 2 { t0 = $1; r0 = $4; th0 = ($6 + $7) * atan2(0, -1
 	d = y - $9; if (d < 0) d = -d; if (d > ey) ey = d
 	t0 = $1; r0 = $4; th0 = th }
     END { printf "%.3g %.3g %.3g\n", ep, ex, ey }' d.csv)
+# (the trapezoid here is itself good only to a few 1e-4 deg at h = 0.02 s)
 check "export csv: psi is the integral of r, x and y of the direction psi + beta ($res)" \
-    awk -v r="$res" 'BEGIN { split(r, e, " "); exit !(e[1] < 1e-4 && e[2] < 1e-3 && e[3] < 1e-3) }'
+    awk -v r="$res" 'BEGIN { split(r, e, " "); exit !(e[1] < 1e-3 && e[2] < 1e-3 && e[3] < 1e-3) }'
 # the lane change's front steer: one sine period of 4 s, amplitude 1 deg
 check "export csv: df at 1 s is the amplitude, at 5 s zero" \
     awk -F, '$1 == 1 { a = $2 } $1 == 5 { b = $2 } END { exit !(a > 0.99999 && a < 1.00001 && b == 0) }' d.csv
@@ -74,7 +75,7 @@ run -c 'drive sine 1 Hz 2 --no-plot --vs const:0.3; export csv s.csv'
 check "export csv --vs: 17 columns with .LAW copies" \
     sh -c 'head -1 s.csv | grep -q ",df.const_0.3 \[deg\],.*,y.const_0.3 \[m\]$"'
 check "drive --vs const:0.3: dr is 0.3 df throughout" \
-    awk -F, 'NR > 1 { d = $11 - 0.3 * $10; if (d < 0) d = -d; if (d > m) m = d } END { exit !(NR == 402 && m < 1e-9) }' s.csv
+    awk -F, 'NR > 1 { d = $11 - 0.3 * $10; if (d < 0) d = -d; if (d > m) m = d } END { exit !(NR == 202 && m < 1e-9) }' s.csv
 run -c 'drive step --time 20 --no-plot; export csv st.csv; show r_ss'
 rss=$(printf '%s\n' "$out" | awk '$1 == "r_ss" { print $3 }')
 rend=$(tail -1 st.csv | cut -d, -f4)
@@ -85,8 +86,8 @@ check "drive step: the peak is at least r_ss" \
 # A ramp reaches df at df / RATE and holds it.
 run -c 'set df 2 deg; drive ramp 4 deg/s --no-plot; export csv r.csv'
 check "drive ramp: span is the ramp plus 2 s" has "0 to 2.5 s"
-check "drive ramp 4 deg/s: df is 1 deg at 0.25 s, 2 deg from 0.5 s" \
-    awk -F, '$1 == 0.25 { a = $2 } $1 == 0.5 { b = $2 } $1 == 2.5 { c = $2 } END { exit !(a > 0.9999 && a < 1.0001 && b == 2 && c == 2) }' r.csv
+check "drive ramp 4 deg/s: df is 1.2 deg at 0.3 s, 2 deg from 0.5 s" \
+    awk -F, '$1 == 0.3 { a = $2 } $1 == 0.5 { b = $2 } $1 == 2.5 { c = $2 } END { exit !(a > 1.1999 && a < 1.2001 && b == 2 && c == 2) }' r.csv
 
 # Plots: the path with its axes, or a quantity against time; ASCII.
 run -c 'drive lane-change 4'

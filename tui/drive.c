@@ -20,8 +20,8 @@
 #include "out.h"
 #include "util.h"
 
-#define DRV_DT		0.01	/* step of the samples [s] */
-#define DRV_NMAX	10000	/* at most this many samples: longer spans step wider */
+#define DRV_DT		0.02	/* step of the samples [s]: 0.5 m at 25 m/s */
+#define DRV_NMAX	5000	/* at most this many samples: longer spans step wider */
 #define DRV_STEP_SPAN	4.0	/* default span of a step, which has no end [s] */
 #define DRV_LANE_T	4.0	/* default length of a lane change [s] */
 
