@@ -100,8 +100,14 @@ key_help(struct scr *scr, int arg)
 static void
 key_typed(struct scr *scr, const char *line, void *arg)
 {
+	const struct lesson *l = scr->s->player.lesson;
+	int step = scr->s->player.step;
+
 	(void)arg;
 	scr_run_command(scr, line, 1);
+	if (scr->s->player.lesson != NULL && (scr->s->player.lesson != l ||
+	    scr->s->player.step != step))
+		scr_step_arrived(scr);	/* :lesson NAME, next, back */
 	scr_step_ask(scr);	/* a lesson step that waits asks again */
 }
 

@@ -28,6 +28,27 @@ scr_answer_typed(struct scr *scr, const char *line, void *arg)
 }
 
 void
+scr_step_arrived(struct scr *scr)
+{
+	struct lesson_player *lp = &scr->s->player;
+
+	free(scr->step_output);
+	scr->step_output = NULL;
+	if (scr->popup_text != NULL) {
+		/* The step's transcript: the narration pane shows the text. */
+		scr->step_output = xstrdup(scr->popup_text);
+		scr_popup_close(scr);
+	}
+	free(scr->step_result);
+	scr->step_result = NULL;
+	scr->task_done = 0;
+	scr->step_ran = 1;
+	scr_set_status(scr, 0, "step %d of %d: n goes on, f shows what it "
+	    "printed", lp->step + 1, lesson_nsteps(lp->lesson));
+	scr_mark(scr, PANE_NARR);
+}
+
+void
 scr_step_ask(struct scr *scr)
 {
 	int q = lesson_player_waiting(scr->s);

@@ -16,6 +16,11 @@ void	scr_lesson_start(struct scr *, const char *name);
 void	scr_lesson_stop(struct scr *);
 /* Run the current step's commands and keep what they gave. */
 void	scr_step_run(struct scr *);
+/*
+ * A command on the ':' line has moved the lesson to another step: its
+ * narration is in the pane, what it printed is kept for f.
+ */
+void	scr_step_arrived(struct scr *);
 /* Open the answer prompt if the step waits on a question. */
 void	scr_step_ask(struct scr *);
 /* Go to step i; with check, only once the current step's task is done. */
