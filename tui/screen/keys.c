@@ -3,8 +3,8 @@
  * bindings: each row binds keys in one table to an action, and says
  * how the help pop-up lists them.  A key is looked up in the tables
  * that apply, in order: always (Ctrl-L), then the pop-up's when one is
- * shown, the car view's while it is shown, the lesson's while one is
- * played, and the screen's.  A pop-up takes only its own keys: any
+ * shown, the lesson's while one is played, the car view's while it is
+ * shown, and the screen's.  A pop-up takes only its own keys: any
  * other closes it and then does what it does on the screen beneath, so
  * that nothing typed over one is lost.  The ':' line and the quit
  * question take their keys before any table.
@@ -548,9 +548,10 @@ scr_key(struct scr *scr, int c)
 		return;
 	}
 	scr_clear_status(scr);
-	if (scr->car && scr_key_run(scr, KT_CAR, c))
-		return;
+	/* in a lesson Space goes on; the car still steps with Left, Right */
 	if (scr->s->player.lesson != NULL && scr_key_run(scr, KT_LESSON, c))
+		return;
+	if (scr->car && scr_key_run(scr, KT_CAR, c))
 		return;
 	scr_key_run(scr, KT_SCREEN, c);
 }
