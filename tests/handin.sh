@@ -189,6 +189,14 @@ lab=$U/box
 mkdir "$lab"
 chgrp "$staff" "$lab"
 chmod 3733 "$lab"
+# The students' own copy of steerlab and the lessons: the build tree may
+# be in a directory only root can enter (.ci/run's sanitizer build is).
+mkdir "$U/bin"
+cp "$STEERLAB" "$U/bin/steerlab"
+cp -R "$LESSONDIR" "$U/lessons-00"
+chmod -R a+rX "$U/bin" "$U/lessons-00"
+SL=$U/bin/steerlab
+LD0=$U/lessons-00
 
 # as USER CMD...: run CMD as USER, with a clean environment of their own.
 as() {
@@ -200,8 +208,8 @@ as() {
 }
 
 for u in "$ua" "$ub"; do
-	printf '%s\n' "$play" | as "$u" "$STEERLAB" --restricted \
-	    --lesson-dir "$LESSONDIR" --handin-dir "$lab" >"$T/$u.out" 2>&1
+	printf '%s\n' "$play" | as "$u" "$SL" --restricted \
+	    --lesson-dir "$LD0" --handin-dir "$lab" >"$T/$u.out" 2>&1
 	check "$u finishes lesson 00 and hands it in under --restricted" \
 	    grep -q "handed in as $u-00-lessons-" "$T/$u.out"
 done
@@ -226,8 +234,8 @@ as "$ub" sh -c 'for s in $3; do ln -s "$1" "$2-$s.md"; done' sh \
     "$U/$ua/notes" "$lab/$ua-00-lessons" "$(stamps 30)"
 nlinks=$(find "$lab" -type l | wc -l)
 check 'setup: the other student planted links' [ "$nlinks" -ge 30 ]
-printf '%s\n' "$play" | as "$ua" "$STEERLAB" --restricted \
-    --lesson-dir "$LESSONDIR" --handin-dir "$lab" >"$T/a2.out" 2>&1
+printf '%s\n' "$play" | as "$ua" "$SL" --restricted \
+    --lesson-dir "$LD0" --handin-dir "$lab" >"$T/a2.out" 2>&1
 rc=$?
 [ "$rc" -eq 1 ] && grep -q 'already exists in the hand-in box' "$T/a2.out" &&
     [ "$(cat "$U/$ua/notes")" = 'my own file' ] &&
@@ -261,10 +269,10 @@ EOF
 chmod -R a+rX "$U/lessons"
 tick
 printf 'lesson qa\nanswer 0.5\nlesson next\nanswer 0.1\nanswer 0.2\nanswer 0.3861\nhandin qa\n' |
-    as "$ua" "$STEERLAB" --restricted --lesson-dir "$U/lessons" \
+    as "$ua" "$SL" --restricted --lesson-dir "$U/lessons" \
     --handin-dir "$lab" >"$T/qa.out" 2>&1
 printf 'lesson qa\nanswer 0.4\nlesson next\nanswer 0.3861\nhandin qa\n' |
-    as "$ub" "$STEERLAB" --restricted --lesson-dir "$U/lessons" \
+    as "$ub" "$SL" --restricted --lesson-dir "$U/lessons" \
     --handin-dir "$lab" >>"$T/qa.out" 2>&1
 check 'both students answer the questions of a lesson and hand it in' \
     [ "$(grep -c 'handed in as' "$T/qa.out")" -eq 2 ]
@@ -284,8 +292,8 @@ ok $? '--csv: the questions and predictions of each lesson'
 lab2=$U/box2
 mkdir "$lab2"
 chmod 1733 "$lab2"
-printf '%s\n' "$play" | as "$ua" "$STEERLAB" --restricted \
-    --lesson-dir "$LESSONDIR" --handin-dir "$lab2" >/dev/null 2>&1
+printf '%s\n' "$play" | as "$ua" "$SL" --restricted \
+    --lesson-dir "$LD0" --handin-dir "$lab2" >/dev/null 2>&1
 [ "$(stat -c %a "$lab2"/* 2>/dev/null)" = 600 ]
 ok $? 'in a 1733 box the file is 0600'
 

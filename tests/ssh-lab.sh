@@ -79,7 +79,9 @@ useradd -M -d "$uhome" -s /bin/sh "$user" 2>"$T/useradd.err"
 check "a test user is added" sh -c 'id -u "$1" >/dev/null' sh "$user"
 usermod -p '*' "$user"		# not locked, and no password to log in with
 cp "$STEERLAB" "$bindir/steerlab"
+cp -R "$LESSONDIR" "$bindir/lessons"
 chmod 755 "$bindir" "$bindir/steerlab"
+chmod -R a+rX "$bindir/lessons"
 ssh-keygen -q -t ed25519 -N '' -f "$sshdir/host" >/dev/null
 ssh-keygen -q -t ed25519 -N '' -f "$sshdir/client" >/dev/null
 cp "$sshdir/client.pub" "$uhome/.ssh/authorized_keys"
@@ -107,7 +109,7 @@ PermitRootLogin no
 X11Forwarding no
 AllowTcpForwarding no
 PermitUserEnvironment no
-SetEnv STEERLAB_HANDIN=$box STEERLAB_LESSONS=$LESSONDIR
+SetEnv STEERLAB_HANDIN=$box STEERLAB_LESSONS=$bindir/lessons
 ForceCommand env LC_ALL=C.UTF-8 $bindir/steerlab --restricted
 EOF
 	/usr/sbin/sshd -D -e -f "$sshdir/config" 2>"$sshdir/log" &
