@@ -250,4 +250,44 @@ check "played by its path, it writes with the user's rights" \
     [ -f pack.state ]
 check "and the session's own commands are not held back" [ -f after.state ]
 
+# --- Memory at any terminal size ---------------------------------------------
+
+# The full screen in a 3000x3000 terminal: curses is held to a capped
+# size, so the peak stays under 16 MB, and a hang-up saves at once.
+if command -v script >/dev/null 2>&1; then
+	rm -f "$S/resume.state" "$T/quiet"
+	mkfifo "$T/quiet"
+	script -q -c "stty rows 3000 cols 3000; echo \$\$ >$T/big.pid; exec env TERM=xterm-256color LC_ALL=C.UTF-8 $STEERLAB" /dev/null \
+	    <"$T/quiet" >/dev/null 2>&1 &
+	spid=$!
+	exec 4>"$T/quiet"	# script's input: open, and silent
+	deadline=$(($(date +%s) + 20))
+	until [ -s "$T/big.pid" ] || [ "$(date +%s)" -ge "$deadline" ]; do
+		sleep 0.1
+	done
+	big=$(cat "$T/big.pid" 2>/dev/null)
+	# Started when its screen has been sized: wait for the first frame.
+	hwm=
+	until [ "$(date +%s)" -ge "$deadline" ]; do
+		hwm=$(awk '/^VmHWM/ { print $2 }' "/proc/$big/status" 2>/dev/null)
+		[ -n "$hwm" ] && [ "$hwm" -gt 3000 ] && break
+		sleep 0.1
+	done
+	sleep 1		# the first frames are drawn: the peak is reached
+	hwm=$(awk '/^VmHWM/ { print $2 }' "/proc/$big/status" 2>/dev/null)
+	check "a 3000x3000 terminal: peak memory under 16 MB (${hwm:-?} kB)" \
+	    sh -c '[ -n "$1" ] && [ "$1" -lt 16384 ]' sh "$hwm"
+	kill -HUP "$big" 2>/dev/null
+	t0=$(date +%s%N)
+	while kill -0 "$big" 2>/dev/null && [ $(( $(date +%s%N) - t0 )) -lt 5000000000 ]; do
+		sleep 0.02
+	done
+	ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+	check "... a hang-up saves and leaves within a second ($ms ms)" sh -c \
+	    '[ -f "$1" ] && [ "$2" -lt 1000 ]' sh "$S/resume.state" "$ms"
+	exec 4>&-
+	kill "$spid" 2>/dev/null
+	wait "$spid" 2>/dev/null
+fi
+
 tap_done

@@ -13,9 +13,11 @@
 
 #include "config.h"
 
+#include <sys/ioctl.h>
 #include <sys/select.h>
 
 #include <errno.h>
+#include <stdio.h>
 #include <locale.h>
 #include <poll.h>
 #include <stdlib.h>
@@ -230,6 +232,8 @@ crt_set_colours(int colour)
 	}
 }
 
+static void	crt_cap_size(void);
+
 int
 crt_init(const struct crt_opts *opts, const char **why)
 {
@@ -261,6 +265,7 @@ crt_init(const struct crt_opts *opts, const char **why)
 		sigaction(crt_signals[i], &sa, &crt_oldact[i]);
 	crt_sig_term = crt_sig_int = 0;
 
+	crt_cap_size();
 	if ((crt_screen = newterm(NULL, stdout, stdin)) == NULL) {
 		for (i = 0; i < 4; i++)
 			sigaction(crt_signals[i], &crt_oldact[i], NULL);
@@ -378,10 +383,39 @@ crt_wait_ms(int ms)
 	return (1);
 }
 
+/*
+ * Hold curses to at most CRT_ROWS_MAX x CRT_COLS_MAX cells, whatever the
+ * terminal's size: curses keeps three screens of the whole size, so a
+ * 3000x3000 terminal would cost about 750 MB (and a hang-up seconds to
+ * leave); beyond the cap the terminal stays blank.  curses takes LINES
+ * and COLUMNS from the environment over the terminal's own size, so they
+ * are set to the capped size before curses starts and before each read,
+ * where it handles a change of size.
+ */
+static void
+crt_cap_size(void)
+{
+	struct winsize ws;
+	char num[16];
+
+	if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == -1 || ws.ws_row == 0 ||
+	    ws.ws_col == 0)
+		return;
+	snprintf(num, sizeof num, "%d", ws.ws_row < CRT_ROWS_MAX ?
+	    (int)ws.ws_row : CRT_ROWS_MAX);
+	setenv("LINES", num, 1);
+	snprintf(num, sizeof num, "%d", ws.ws_col < CRT_COLS_MAX ?
+	    (int)ws.ws_col : CRT_COLS_MAX);
+	setenv("COLUMNS", num, 1);
+}
+
 int
 crt_getkey(void)
 {
-	return (crt_input != NULL ? wgetch(crt_input) : ERR);
+	if (crt_input == NULL)
+		return (ERR);
+	crt_cap_size();
+	return (wgetch(crt_input));
 }
 
 int

@@ -20,6 +20,9 @@
 #error "configure found no curses header"
 #endif
 
+#define CRT_ROWS_MAX	160	/* the most rows curses is given */
+#define CRT_COLS_MAX	400	/* the most columns */
+
 #include <signal.h>
 
 /* What a piece of the screen is, to pick its attribute. */
