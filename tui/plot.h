@@ -22,8 +22,14 @@
  * a step response from rest always shows its start.  With clip set, y
  * spans [ymin, ymax] (widened to whole ticks) instead: what lies beyond
  * is cut off, a '^' or 'v' marks where a curve leaves or enters at the
- * edge, and reference levels outside are not drawn.  Points are joined
- * in the order given; a non-finite sample breaks the line.
+ * edge, and reference levels outside are not drawn.  With box set the
+ * ranges take in that box too, so that the frames of an animation keep
+ * their axes.  With equal set (a path on the road) a metre is as long
+ * across as up, a cell taken as twice as high as wide: the shorter range
+ * is widened about its middle, the axes end at the data rather than at
+ * whole ticks, and the ticks inside are kept.  Points are joined in the
+ * order given; a non-finite sample breaks the line.  A series without a
+ * label carries no markers.
  *
  * Ticks are 1-2-5 multiples; their labels all carry the decimals the step
  * needs (0.0 0.5 1.0), or share an exponent (2e7) for very large or small
