@@ -37,13 +37,20 @@ play_fail(struct lesson *l, const struct item *it, struct out *o,
 	return (-1);
 }
 
-/* Print text wrapped at LESSON_WRAP columns, with a prefix on each line. */
+/*
+ * Print text wrapped at LESSON_WRAP columns, or at the output's width when
+ * that is narrower (a pop-up), with a prefix on each line.
+ */
 static void
 play_wrap(struct out *o, const char *prefix, const char *text)
 {
 	const char *p = text, *q, *brk;
-	size_t width = LESSON_WRAP - strlen(prefix);
+	size_t cols = LESSON_WRAP, width;
 	int first = 1;
+
+	if (o->width > 0 && (size_t)o->width < cols)
+		cols = (size_t)o->width;
+	width = cols > strlen(prefix) + 16 ? cols - strlen(prefix) : 16;
 
 	while (*p != '\0') {
 		brk = NULL;

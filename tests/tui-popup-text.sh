@@ -1,0 +1,29 @@
+#!/bin/sh
+# tui-popup-text.sh -- text in a pop-up at 80x24 is laid out for the
+# pop-up: a lesson's narration shown after an answer is wrapped at the
+# pop-up's width, not wrapped again line by line.
+. "${srcdir:-.}/tests/lib.sh"
+. "$srcdir/tests/tmux.sh"
+
+mkdir -p "$T/les"
+# Words of four columns: wrapped at 76, a line would hold 19 of them,
+# more than the pop-up's width.
+para=$(awk 'BEGIN { for (i = 1; i <= 40; i++) printf "w%02d ", i; print "" }')
+cat >"$T/les/wrap.lesson" <<EOF
+title: Text in a pop-up
+== Predict
+> preset table1
+predict: p: Any number will do.
+$para
+EOF
+
+tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
+tui_start xterm-256color C.UTF-8 --lesson-dir "$T/les" --lesson wrap
+tui_wait 'prediction:'
+tui_type 3
+tui_wait 'w40'
+ok $? "the answer's pop-up shows the narration after it"
+grep -q 'w19 w20' "$T/screen"
+ok $? "the narration is wrapped at the pop-up's width, not twice"
+
+tap_done
