@@ -1,7 +1,8 @@
 #!/bin/sh
 # tui-popup-text.sh -- text in a pop-up at 80x24 is laid out for the
 # pop-up: a lesson's narration shown after an answer is wrapped at the
-# pop-up's width, not wrapped again line by line.
+# pop-up's width, not wrapped again line by line, and the columns of a
+# sweep table never run together.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -26,4 +27,12 @@ ok $? "the answer's pop-up shows the narration after it"
 grep -q 'w19 w20' "$T/screen"
 ok $? "the narration is wrapped at the pop-up's width, not twice"
 
+# Columns of numbers as long as -0.03411 or 0.006119 stay apart.
+tui_keys Escape : && tui_type 'law zs'
+tui_keys : && tui_type 'sweep u 2 16 15'
+tui_wait '0\.006119'
+grep -Eq '1\.72 +0\.006119' "$T/screen"
+ok $? "two numbers of a sweep row never run together"
+! grep -Eq '[0-9]-0\.0' "$T/screen"
+ok $? "nor does a negative number with the one before it"
 tap_done

@@ -142,10 +142,14 @@ sweep_table(struct out *out, const struct dataset *ds, size_t c0,
 	size_t i;
 	int j, xw = 9, cw = 10;
 
-	/* Narrower columns where the output is narrower than the table. */
+	/*
+	 * Narrower columns where the output is narrower than the table; a
+	 * column is one wider than the longest number (-0.03411), so that
+	 * two numbers never run together.
+	 */
 	if (out->width > 0 && xw + SWEEP_NCOL * cw > out->width) {
 		xw = 8;
-		cw = 8;
+		cw = 9;
 	}
 	out_printf(out, "%*s", xw, xc->name);
 	for (j = 0; j < SWEEP_NCOL; j++)
