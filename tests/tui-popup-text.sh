@@ -2,7 +2,8 @@
 # tui-popup-text.sh -- text in a pop-up at 80x24 is laid out for the
 # pop-up: a lesson's narration shown after an answer is wrapped at the
 # pop-up's width, not wrapped again line by line, and the columns of a
-# sweep table never run together.
+# sweep table never run together, and a wrong answer says why on the
+# screen, with the hint from the second try, while the prompt waits.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -16,6 +17,10 @@ title: Text in a pop-up
 > preset table1
 predict: p: Any number will do.
 $para
+== Ask
+ask: q: What is two and two?
+answer: 4 within 0.1
+hint: HINT-ADD-THEM.
 EOF
 
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
@@ -35,4 +40,18 @@ grep -Eq '1\.72 +0\.006119' "$T/screen"
 ok $? "two numbers of a sweep row never run together"
 ! grep -Eq '[0-9]-0\.0' "$T/screen"
 ok $? "nor does a negative number with the one before it"
+
+# A wrong answer: "Not yet" stays on the screen under the prompt.
+tui_keys Escape : && tui_type 'lesson next'
+tui_wait '^answer:'
+tui_type 5
+tui_wait 'Not yet: 5 is not the answer'
+ok $? "a wrong answer shows Not yet while the prompt waits for the next"
+! grep -q 'HINT-ADD' "$T/screen"
+ok $? "without the hint the first time"
+tui_type 6
+tui_wait 'HINT-ADD-THEM'
+ok $? "and with it the second time"
+! grep -Eq '(^| )4( |$)' "$T/screen"
+ok $? "but never the answer"
 tap_done

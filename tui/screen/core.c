@@ -303,6 +303,8 @@ scr_run_command(struct scr *scr, const char *line, int popup)
 		if (strchr(cause, '\n') != NULL || crt_width(cause) >
 		    scr->cols - 2)
 			scr_popup(scr, "error", cause);
+		else if (popup && len > 0)
+			scr_popup(scr, cause, b.p);	/* why: "Not yet: ..." */
 		scr_set_status(scr, 1, "%s", cause);
 	} else if (len == 0)
 		scr_set_status(scr, 0, "%s", line);
