@@ -228,6 +228,8 @@ play_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
 		snprintf(buf, len, "%s gives %s", tags, val);
 	else if (n->kind == N_BUILTIN && n->ref.ro != NULL)
 		snprintf(buf, len, "%s = %s", n->name, val);
+	else if (right && (src & (SRC_PARAM | SRC_READOUT)))
+		snprintf(buf, len, "the formula gives %s", val);
 	else
 		snprintf(buf, len, "%s", val);
 }
@@ -1198,6 +1200,8 @@ player_go(struct session *s, struct out *o, int narrate)
 		p->waiting = 1;
 		p->tries = 0;
 		p->text = xstrndup(st->text, st->item[at].textend);
+		r.pending = 1;		/* played so far, not done */
+		player_mark(s, &r, o);
 		return (r.failed);
 	}
 	p->waiting = 0;
