@@ -18,6 +18,7 @@
 #include <errno.h>
 #include <limits.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -608,23 +609,35 @@ dir_task(struct parser *p, const struct dline *d)
 	return (0);
 }
 
+/*
+ * A hint: or solution: line: a question's (one each, in *field of the
+ * ask: item) after ask:, else an item of kind after task:.
+ */
+static int
+dir_block_text(struct parser *p, const struct dline *d, enum item_kind kind,
+    size_t field)
+{
+	struct item *it;
+	char **text;
+
+	if (p->block == BLOCK_ASK) {
+		text = (char **)((char *)dir_question_item(p) + field);
+		if (*text != NULL)
+			return (parse_fail(p, d->file, d->line, "%s: one for "
+			    "each question", d->kw));
+		*text = xstrdup(d->arg);
+		return (0);
+	}
+	it = parse_item(p, kind, d->file, d->line);
+	it->text = xstrdup(d->arg);
+	return (0);
+}
+
 /* hint: TEXT, for a task or a question */
 static int
 dir_hint(struct parser *p, const struct dline *d)
 {
-	struct item *it;
-
-	if (p->block == BLOCK_ASK) {
-		it = dir_question_item(p);
-		if (it->hint != NULL)
-			return (parse_fail(p, d->file, d->line, "hint: one "
-			    "for each question"));
-		it->hint = xstrdup(d->arg);
-		return (0);
-	}
-	it = parse_item(p, IT_HINT, d->file, d->line);
-	it->text = xstrdup(d->arg);
-	return (0);
+	return (dir_block_text(p, d, IT_HINT, offsetof(struct item, hint)));
 }
 
 /* Append the words of d->arg, each checked by ok(), to *list. */
@@ -694,21 +707,10 @@ dir_ran(struct parser *p, const struct dline *d)
 static int
 dir_solution(struct parser *p, const struct dline *d)
 {
-	struct item *it;
-
 	if (parse_interp(p, d->file, d->line, d->arg) != 0)
 		return (-1);
-	if (p->block == BLOCK_ASK) {
-		it = dir_question_item(p);
-		if (it->solution != NULL)
-			return (parse_fail(p, d->file, d->line, "solution: "
-			    "one for each question"));
-		it->solution = xstrdup(d->arg);
-		return (0);
-	}
-	it = parse_item(p, IT_SOLUTION, d->file, d->line);
-	it->text = xstrdup(d->arg);
-	return (0);
+	return (dir_block_text(p, d, IT_SOLUTION,
+	    offsetof(struct item, solution)));
 }
 
 /* Add NAME as a lesson variable, for a predict: or ask: */
