@@ -1,29 +1,40 @@
 #!/bin/sh
 # layers.sh -- the call graph between source files, read with nm from the
-# objects, follows the layers below: a file calls only files of its own
-# layer or of a lower one, and no files call each other in a loop.
+# objects, follows the layers below: a file of the table calls only files
+# of its own layer or of a lower one, and lies on no loop of calls, even
+# one through files the table does not name.
 #
 # The table: one line per layer, lowest first; a layer's number, then the
-# source files (without .c) it holds.  A file not named here is reported,
-# so a new file must be given a layer.  To check another folder, add its
-# layers and its folder to DIRS.  The full screen (tui/screen) is layered
-# from its core (marks, status, pop-ups) up through the ':' line, the
-# views and lesson playback to the key table and the loop: a view never
-# calls the loop, which calls it.
+# source files (without .c) it holds.  Every file of a folder in LAYERED
+# must be given a layer, so a new file there is reported until it has
+# one; in the other folders of DIRS only the files named are held to the
+# rules (the commands and the lesson interpreter call each other through
+# the command table, which is by design).  To check more, name the files
+# here, or add their folder to DIRS and LAYERED.
+#
+# model: veh <- sys <- law <- resp/freq/vtest/drive <- mdl.
+# tui: progress.c is below everything that plays lessons, so it never
+# calls back into the player (which marks progress).  The full screen
+# (tui/screen) is layered from its core (marks, status, pop-ups) up
+# through the ':' line, the views and lesson playback to the key table
+# and the loop: a view never calls the loop, which calls it.
 
 . "${srcdir:-$(dirname "$0")/..}/tests/lib.sh"
 
-DIRS="model tui/screen"
+DIRS="model tui tui/screen"
+LAYERED="model tui/screen"
 LAYERS='
 0 model/veh model/num model/preset
 1 model/sys
 2 model/law
 3 model/resp model/freq model/vtest model/drive
 4 model/mdl
+5 tui/progress
 10 tui/screen/core
 11 tui/screen/cmdline
 12 tui/screen/view-panel tui/screen/view-plot
-13 tui/screen/view-readout tui/screen/view-bode tui/screen/view-narr tui/screen/view-car
+13 tui/screen/view-readout tui/screen/view-bode tui/screen/view-narr
+13 tui/screen/view-car
 14 tui/screen/play
 15 tui/screen/keys
 16 tui/screen/screen
@@ -36,18 +47,19 @@ fi
 
 # The objects, named by their source file: automake names an object of a
 # program with per-program flags PROG-NAME.o, so the prefix is dropped.
-objs="$T/objs"
-: >"$objs"
+# A source built into two programs (tui/plot.c is in test_plot too) is
+# read once.
 for d in $DIRS; do
 	for o in "$d"/*.o; do
 		[ -f "$o" ] || continue
-		b=$(basename "$o" .o)
-		b=${b#*-}
-		[ -f "$srcdir/$d/$b.c" ] || b=$(basename "$o" .o)
-		echo "$d/$b $o" >>"$objs"
+		o0=${o##*/}
+		o0=${o0%.o}
+		b=${o0#*-}
+		[ -f "$srcdir/$d/$b.c" ] || b=$o0
+		echo "$d/$b $o"
 	done
-done
-if [ ! -s "$objs" ]; then
+done | awk '!seen[$1]++' >"$T/objs"
+if [ ! -s "$T/objs" ]; then
 	echo "1..0 # SKIP no objects in $DIRS: build first"
 	exit 0
 fi
@@ -58,7 +70,7 @@ while read -r name o; do
 	nm -P "$o" | awk -v f="$name" '
 	    $2 ~ /^[TDRBCGS]$/ { print "def", f, $1 }
 	    $2 == "U" { print "use", f, $1 }'
-done <"$objs" >"$T/syms"
+done <"$T/objs" >"$T/syms"
 awk '$1 == "def" { print $2, $3 }' "$T/syms" >"$T/defs"
 awk '$1 == "use" { print $2, $3 }' "$T/syms" >"$T/uses"
 
@@ -67,49 +79,97 @@ awk 'NR == FNR { def[$2] = $1; next }
     ($2 in def) && def[$2] != $1 { print $1, def[$2] }' \
     "$T/defs" "$T/uses" | sort -u >"$T/edges"
 
+# layer: "FILE LAYER" for each file of the table.
+printf '%s\n' "$LAYERS" | awk 'NF { for (i = 2; i <= NF; i++) print $i, $1 }' \
+    >"$T/layer"
+
+# up EDGES: the calls of EDGES from a file of the table to one of a
+# higher layer.
+up() {
+	awk 'NR == FNR { l[$1] = $2; next }
+	    ($1 in l) && ($2 in l) && l[$2] + 0 > l[$1] + 0 {
+		printf "%s (layer %s) calls %s (layer %s)\n",
+		    $1, l[$1], $2, l[$2] }' "$T/layer" "$1" || echo "awk failed"
+}
+
+# loops EDGES: each file of the table that EDGES put on a loop, with the
+# files of its loop (those it reaches that reach it back).
+loops() {
+	awk 'NR == FNR { l[$1] = 1; next }
+	    { r[$1, $2] = 1; n[$1] = n[$2] = 1 }
+	    END {
+		for (k in n)
+			for (i in n) {
+				if (!((i, k) in r))
+					continue
+				for (j in n)
+					if ((k, j) in r)
+						r[i, j] = 1
+			}
+		for (f in l) {
+			if (!((f, f) in r))
+				continue
+			s = f ":"
+			for (g in n)
+				if (g != f && (f, g) in r && (g, f) in r)
+					s = s " " g
+			print s
+		}
+	    }' "$T/layer" "$1" | sort || echo "awk failed"
+}
+
 # 0. The graph was read: the files do call one another.
 [ -s "$T/edges" ]
 ok $? "nm shows calls between the files ($(wc -l <"$T/edges") pairs)"
 
-# 1. Every file has a layer.
-printf '%s\n' "$LAYERS" | awk 'NF { for (i = 2; i <= NF; i++) print $i, $1 }' \
-    >"$T/layer"
-missing=$(awk 'NR == FNR { l[$1] = 1; next } !($1 in l) { print $1 }' \
-    "$T/layer" "$objs")
+# 1. Every file of LAYERED has a layer, and every file of the table is
+# there (a file renamed would otherwise leave its rules behind).
+missing=$(for d in $LAYERED; do
+	awk -v d="$d" 'NR == FNR { l[$1] = 1; next }
+	    index($1, d "/") == 1 && index(substr($1, length(d) + 2), "/") == 0 &&
+	    !($1 in l) { print $1 }' "$T/layer" "$T/objs"
+done)
 [ -z "$missing" ]
-ok $? "every file has a layer"
+ok $? "every file of $LAYERED has a layer"
 [ -z "$missing" ] || diag "no layer for:" $missing
+stale=$(awk 'NR == FNR { o[$1] = 1; next } !($1 in o) { print $1 }' \
+    "$T/objs" "$T/layer")
+[ -z "$stale" ]
+ok $? "every file of the table was built"
+[ -z "$stale" ] || diag "no object for:" $stale
 
 # 2. No call goes up.
-up=$(awk 'NR == FNR { l[$1] = $2; next }
-    ($1 in l) && ($2 in l) && l[$2] + 0 > l[$1] + 0 {
-	printf "%s (layer %s) calls %s (layer %s)\n", $1, l[$1], $2, l[$2] }' \
-    "$T/layer" "$T/edges") || up="awk failed"
-[ -z "$up" ]
+bad=$(up "$T/edges")
+[ -z "$bad" ]
 ok $? "no file calls a file of a higher layer"
-[ -n "$up" ] && diag "$up"
+[ -z "$bad" ] || diag "$bad"
 
-# 3. No loop: take away every file that calls no file left, or that no
-# file left calls, until none goes; what remains lies on a loop.
-loop=$(awk '{ from[NR] = $1; to[NR] = $2; out[$1]++; inc[$2]++ }
-    END {
-	do {
-		gone = 0
-		for (i = 1; i <= NR; i++) {
-			if (from[i] == "" || (out[to[i]] && inc[from[i]]))
-				continue
-			out[from[i]]--
-			inc[to[i]]--
-			from[i] = ""
-			gone = 1
-		}
-	} while (gone)
-	for (i = 1; i <= NR; i++)
-		if (from[i] != "")
-			print from[i], "->", to[i]
-    }' "$T/edges") || loop="awk failed"
-[ -z "$loop" ]
-ok $? "no files call each other in a loop"
-[ -n "$loop" ] && diag "calls on a loop:" "$loop"
+# 3. No file of the table lies on a loop.
+bad=$(loops "$T/edges")
+[ -z "$bad" ]
+ok $? "no file of the table lies on a loop of calls"
+[ -z "$bad" ] || diag "on a loop:" "$bad"
+
+# 4. The checks see a violation: progress.c calling the lesson player,
+# and a view calling the screen's loop, planted in the real graph.
+{
+	cat "$T/edges"
+	echo "tui/progress tui/lesson-play"
+	echo "tui/screen/view-plot tui/screen/screen"
+} >"$T/planted"
+bad=$(up "$T/planted")
+case $bad in
+*"tui/screen/view-plot (layer 12) calls tui/screen/screen (layer 16)"*) r=0 ;;
+*) r=1 ;;
+esac
+ok $r "a view calling screen.c is a call up"
+[ $r -eq 0 ] || diag "$bad"
+bad=$(loops "$T/planted")
+case $bad in
+*"tui/progress:"*"tui/lesson-play"*) r=0 ;;
+*) r=1 ;;
+esac
+ok $r "progress.c calling the lesson player is a loop"
+[ $r -eq 0 ] || diag "$bad"
 
 tap_done
