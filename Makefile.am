@@ -26,7 +26,7 @@ TUI_CORE_SRC = \
 	tui/cmd-freq.c tui/cmd-export.c tui/export.h tui/export-octave.c \
 	tui/drive.c tui/drive.h tui/cmd-drive.c tui/cmd-car.c
 TUI_PLOT_SRC = \
-	tui/plot.c tui/plot.h
+	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h
 TUI_SCREEN_SRC = \
 	tui/screen.h tui/crt.c tui/crt.h \
 	tui/screen/screen.c tui/screen/keys.c tui/screen/keys.h \
@@ -94,7 +94,8 @@ tests_test_model_LDADD = model/libmodel.a -lm
 tests_test_drive_SOURCES = tests/test_drive.c tests/tap.h
 tests_test_drive_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
-	tui/plot.c tui/plot.h tui/util.c tui/util.h
+	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h \
+	tui/util.c tui/util.h
 tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)

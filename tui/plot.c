@@ -7,7 +7,8 @@
  * markers, markers beat curves, curves beat reference levels, and those
  * beat the frame.  A cell shared by several series goes to the one with
  * the most dots in it, the one listed first on a tie (so series 0 is
- * drawn on top).
+ * drawn on top).  This file lays the canvas out and encodes it;
+ * plot-draw.c draws into it.
  */
 
 #include "config.h"
@@ -19,84 +20,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "plot.h"
+#include "plot-int.h"
 #include "util.h"
 
-#define TICK_MAX	64	/* ticks on one axis */
-#define LABEL_MAX	40	/* bytes of one tick label */
 #define AREA_MIN_COLS	8	/* plot area must be at least this */
 #define AREA_MIN_ROWS	3	/* room for three y ticks */
 #define AREA_SHORT_ROWS	6	/* below this the x label joins the ticks */
-#define LEGEND_GAP	3	/* spaces between legend entries */
-#define TEXT_GAP	2	/* spaces between texts on one row */
 #define STEP_TRIES	3	/* tick steps weighed against each other */
-
-/* What a cell holds, in increasing priority. */
-enum {
-	PRIO_EMPTY,
-	PRIO_FRAME,
-	PRIO_REF,
-	PRIO_CURVE,
-	PRIO_MARK,
-	PRIO_TEXT
-};
-
-struct cell {
-	uint32_t	ch;		/* code point */
-	unsigned char	owner;		/* 0, or 1 + series */
-	unsigned char	prio;
-};
-
-struct tick {
-	double	pos;			/* in axis units: value, or its log10 */
-	int	at;			/* cell in the area: column or row */
-	int	lstart;			/* first column of the label, or -1 */
-	char	label[LABEL_MAX];
-};
-
-struct axis {
-	double		lo, hi;		/* graph range in axis units */
-	int		n;
-	struct tick	t[TICK_MAX];
-};
-
-/* Where everything goes; filled by layout(). */
-struct canvas {
-	const struct plot_spec	*spec;
-	int			 W, H;
-	int			 ascii;
-	struct cell		*cell;		/* W * H */
-
-	int			 title_row;	/* rows, or -1 when absent */
-	int			 header_row;
-	int			 axis_row;
-	int			 tick_row;
-	int			 xlabel_row;
-	int			 legend_row;	/* first legend row below */
-	int			 note_row;
-	int			 legend_top;	/* legend in the header row */
-	int			 xlabel_merged;	/* x label ends tick_row */
-
-	int			 ax, ay;	/* area origin */
-	int			 C, R;		/* area size in cells */
-	int			 sx, sy;	/* dots per cell */
-	struct axis		 x, y;
-	double			 ylo, yhi;	/* y range to be ticked */
-	double			 xlo, xhi;	/* x range (log10 if log) */
-};
-
-/* The dot of a braille cell at row r (0-3), column c (0-1). */
-static const unsigned char braille_bit[4][2] = {
-	{ 0x01, 0x08 }, { 0x02, 0x10 }, { 0x04, 0x20 }, { 0x40, 0x80 }
-};
-
-#define GLYPH_VLINE	0x2502
-#define GLYPH_VTICK	0x2524
-#define GLYPH_HLINE	0x2500
-#define GLYPH_HTICK	0x252c
-#define GLYPH_CORNER	0x2514
-#define GLYPH_BRAILLE	0x2800
-#define GLYPH_SAMPLE	0x2812	/* braille line sample for a lone series */
 
 /* Decode the next code point of *sp, turning what cannot be shown into '?'. */
 static uint32_t
@@ -141,8 +71,8 @@ text_next(const char **sp, int ascii)
 }
 
 /* The width of s in cells: one per code point. */
-static int
-text_width(const char *s, int ascii)
+int
+pl_text_width(const char *s, int ascii)
 {
 	int	n = 0;
 
@@ -154,8 +84,8 @@ text_width(const char *s, int ascii)
 }
 
 /* Set a cell when p is at least its current priority. */
-static void
-cell_put(struct canvas *cv, int row, int col, uint32_t ch, int owner, int p)
+void
+pl_cell_put(struct canvas *cv, int row, int col, uint32_t ch, int owner, int p)
 {
 	struct cell	*c;
 
@@ -170,8 +100,8 @@ cell_put(struct canvas *cv, int row, int col, uint32_t ch, int owner, int p)
 }
 
 /* Write at most maxw cells of s from (row, col) as text; returns the count. */
-static int
-text_put(struct canvas *cv, int row, int col, const char *s, int maxw)
+int
+pl_text_put(struct canvas *cv, int row, int col, const char *s, int maxw)
 {
 	uint32_t	ch;
 	int		n = 0;
@@ -180,15 +110,15 @@ text_put(struct canvas *cv, int row, int col, const char *s, int maxw)
 		return (0);
 	while (n < maxw && col + n < cv->W &&
 	    (ch = text_next(&s, cv->ascii)) != 0) {
-		cell_put(cv, row, col + n, ch, 0, PRIO_TEXT);
+		pl_cell_put(cv, row, col + n, ch, 0, PRIO_TEXT);
 		n++;
 	}
 	return (n);
 }
 
 /* Whether cells [col, col + w) of row hold no text yet. */
-static int
-text_free(const struct canvas *cv, int row, int col, int w)
+int
+pl_text_free(const struct canvas *cv, int row, int col, int w)
 {
 	int	i;
 
@@ -220,8 +150,8 @@ fmt_scaled(char *buf, size_t len, long long i, int dec)
  * Format v with four significant digits as %g would in the C locale,
  * whatever LC_NUMERIC the caller has set.
  */
-static void
-fmt_value(char *buf, size_t len, double v)
+void
+pl_fmt_value(char *buf, size_t len, double v)
 {
 	const char	*dp = localeconv()->decimal_point;
 	char		 tmp[64], *p;
@@ -326,8 +256,8 @@ ticks_linear(struct axis *a, double lo, double hi, int m, int e)
 }
 
 /* The area row of value v on the y axis. */
-static int
-y_row(const struct canvas *cv, double v)
+int
+pl_y_row(const struct canvas *cv, double v)
 {
 	double	dh = (double)(cv->R * cv->sy - 1);
 	double	f = (cv->y.hi - v) / (cv->y.hi - cv->y.lo) * dh;
@@ -392,7 +322,7 @@ ticks_y(struct canvas *cv)
 			continue;
 		prev = -1;
 		for (i = 0; i < cv->y.n; i++) {
-			row = y_row(cv, cv->y.t[i].pos);
+			row = pl_y_row(cv, cv->y.t[i].pos);
 			if (row == prev)
 				break;
 			cv->y.t[i].at = prev = row;
@@ -600,7 +530,7 @@ data_ranges(struct canvas *cv, char **cause)
 			if (sp->xlog && x <= 0) {
 				char	v[32];
 
-				fmt_value(v, sizeof v, x);
+				pl_fmt_value(v, sizeof v, x);
 				xasprintf(cause, "a log x axis needs x > 0, "
 				    "but series %d has x = %s at point %zu",
 				    i + 1, v, j + 1);
@@ -667,8 +597,8 @@ data_ranges(struct canvas *cv, char **cause)
 }
 
 /* The cells of the legend pen of series i. */
-static int
-legend_pen(const struct canvas *cv, int i, uint32_t pen[2])
+int
+pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[2])
 {
 	if (cv->ascii || cv->spec->nseries > 1) {
 		pen[0] = (unsigned char)PLOT_PENS[i];
@@ -679,25 +609,26 @@ legend_pen(const struct canvas *cv, int i, uint32_t pen[2])
 }
 
 /* The width of legend entry i, or 0 when the series has no label. */
-static int
-legend_entry_width(const struct canvas *cv, int i)
+int
+pl_legend_entry_width(const struct canvas *cv, int i)
 {
 	const char	*label = cv->spec->series[i].label;
 	uint32_t	 pen[2];
 
 	if (label == NULL || *label == '\0')
 		return (0);
-	return (legend_pen(cv, i, pen) + 1 + text_width(label, cv->ascii));
+	return (pl_legend_pen(cv, i, pen) + 1 +
+	    pl_text_width(label, cv->ascii));
 }
 
 /* The width of the whole legend on one row. */
-static int
-legend_width(const struct canvas *cv)
+int
+pl_legend_width(const struct canvas *cv)
 {
 	int	i, w, total = 0;
 
 	for (i = 0; i < cv->spec->nseries; i++) {
-		if ((w = legend_entry_width(cv, i)) == 0)
+		if ((w = pl_legend_entry_width(cv, i)) == 0)
 			continue;
 		total += (total > 0 ? LEGEND_GAP : 0) + w;
 	}
@@ -711,7 +642,7 @@ legend_rows(const struct canvas *cv)
 	int	i, w, used = 0, rows = 0;
 
 	for (i = 0; i < cv->spec->nseries; i++) {
-		if ((w = legend_entry_width(cv, i)) == 0)
+		if ((w = pl_legend_entry_width(cv, i)) == 0)
 			continue;
 		if (rows == 0 || used + LEGEND_GAP + w > cv->W) {
 			rows++;
@@ -730,9 +661,9 @@ layout_rows(struct canvas *cv, char **cause)
 	int			 wy, wt, wl, row, rows, nleg, nxl, nnote;
 	int			 header;
 
-	wy = text_width(sp->ylabel, cv->ascii);
-	wt = text_width(sp->title, cv->ascii);
-	wl = legend_width(cv);
+	wy = pl_text_width(sp->ylabel, cv->ascii);
+	wt = pl_text_width(sp->title, cv->ascii);
+	wl = pl_legend_width(cv);
 	cv->title_row = cv->header_row = -1;
 	row = 0;
 	if (wt > 0 && wy > 0 && wy + TEXT_GAP + wt > cv->W)
@@ -752,8 +683,8 @@ layout_rows(struct canvas *cv, char **cause)
 	if (header)
 		cv->header_row = row++;
 	nleg = wl > 0 && !cv->legend_top ? legend_rows(cv) : 0;
-	nxl = text_width(sp->xlabel, cv->ascii) > 0;
-	nnote = text_width(sp->note, cv->ascii) > 0;
+	nxl = pl_text_width(sp->xlabel, cv->ascii) > 0;
+	nnote = pl_text_width(sp->note, cv->ascii) > 0;
 	rows = row + 2 + nxl + nleg + nnote;
 	cv->xlabel_merged = 0;
 	if (nxl && cv->H - rows < AREA_SHORT_ROWS) {
@@ -862,7 +793,7 @@ ticks_replace(struct canvas *cv)
 	for (i = n = 0, prev = -1; i < cv->y.n; i++) {
 		if (cv->y.t[i].pos < cv->y.lo || cv->y.t[i].pos > cv->y.hi)
 			continue;
-		cv->y.t[i].at = y_row(cv, cv->y.t[i].pos);
+		cv->y.t[i].at = pl_y_row(cv, cv->y.t[i].pos);
 		if (cv->y.t[i].at == prev)
 			continue;
 		prev = cv->y.t[i].at;
@@ -926,521 +857,6 @@ equalize(struct canvas *cv, char **cause)
 	cv->y.hi = cv->yhi;
 	ticks_replace(cv);
 	return (0);
-}
-
-/* The dot raster that series are drawn into, one series at a time. */
-struct raster {
-	int		 C, dw, dh, sx, sy, clip, xlog;
-	double		 x0, xs, y0, y1, ys;	/* y0, y1: the y axis ends */
-	double		 cache_lo, cache_hi;	/* x bounds of log dot column */
-	int		 cache_ix;
-	unsigned char	*mask;		/* the current series' cells */
-	unsigned char	*top, *bot;	/* clip marks per column: 1 + series */
-	int		 owner;
-	size_t		 nclipped;
-};
-
-/* Set dot (ix, iy), which lies inside the raster. */
-static void
-dot_set(struct raster *r, int ix, int iy)
-{
-	unsigned char	bit;
-
-	bit = r->sx == 1 ? 1 : braille_bit[iy & 3][ix & 1];
-	r->mask[(iy / r->sy) * r->C + ix / r->sx] |= bit;
-}
-
-/* Draw a line of dots between two dots inside the raster (Bresenham). */
-static void
-dot_line(struct raster *r, int x0, int y0, int x1, int y1)
-{
-	int	dx = abs(x1 - x0), dy = -abs(y1 - y0);
-	int	stepx = x0 < x1 ? 1 : -1, stepy = y0 < y1 ? 1 : -1;
-	int	err = dx + dy, e2;
-
-	for (;;) {
-		dot_set(r, x0, y0);
-		if (x0 == x1 && y0 == y1)
-			break;
-		e2 = 2 * err;
-		if (e2 >= dy) {
-			err += dy;
-			x0 += stepx;
-		}
-		if (e2 <= dx) {
-			err += dx;
-			y0 += stepy;
-		}
-	}
-}
-
-/* Round a dot coordinate into [0, n). */
-static int
-dot_round(double f, int n)
-{
-	int	i;
-
-	if (f < 0)
-		return (0);
-	if (f > n - 1)
-		return (n - 1);
-	i = (int)(f + 0.5);
-	return (i > n - 1 ? n - 1 : i);
-}
-
-/* Mark where a clipped curve meets the top or bottom edge. */
-static void
-clip_mark(struct raster *r, double fx, double fy)
-{
-	int	col = dot_round(fx, r->dw) / r->sx;
-
-	if (fy < 0)
-		r->top[col] = (unsigned char)r->owner;
-	else
-		r->bot[col] = (unsigned char)r->owner;
-}
-
-/*
- * Draw the segment between two mapped points (the same point for a lone
- * one), clipped to the raster's height, marking where it leaves or
- * enters.
- */
-static void
-segment(struct raster *r, double ax, double ay, double bx, double by,
-    int first)
-{
-	double	lo = -0.5, hi = r->dh - 0.5, t0, t1, ta, tb;
-	int	ain, bin;
-
-	ain = ay >= lo && ay < hi;
-	bin = by >= lo && by < hi;
-	if (ain && bin) {
-		dot_line(r, dot_round(ax, r->dw), dot_round(ay, r->dh),
-		    dot_round(bx, r->dw), dot_round(by, r->dh));
-		return;
-	}
-	if (first && !ain)
-		clip_mark(r, ax, ay);
-	if (ay == by)
-		return;
-	ta = (lo - ay) / (by - ay);
-	tb = (hi - ay) / (by - ay);
-	t0 = ta < tb ? ta : tb;
-	t1 = ta < tb ? tb : ta;
-	if (t0 < 0)
-		t0 = 0;
-	if (t1 > 1)
-		t1 = 1;
-	if (t0 > t1)
-		return;
-	dot_line(r, dot_round(ax + t0 * (bx - ax), r->dw),
-	    dot_round(ay + t0 * (by - ay), r->dh),
-	    dot_round(ax + t1 * (bx - ax), r->dw),
-	    dot_round(ay + t1 * (by - ay), r->dh));
-	if (!ain)
-		clip_mark(r, ax + t0 * (bx - ax), ay);
-	if (!bin)
-		clip_mark(r, ax + t1 * (bx - ax), by);
-}
-
-/*
- * The dot column of log axis value x (> 0).  Consecutive samples mostly
- * fall in the same column, so the column's bounds are kept and log10 is
- * only taken when x leaves them.
- */
-static double
-log_dot(struct raster *r, double x)
-{
-	double	f;
-	int	ix;
-
-	if (x >= r->cache_lo && x < r->cache_hi)
-		return (r->cache_ix);
-	f = (log10(x) - r->x0) * r->xs;
-	ix = dot_round(f, r->dw);
-	r->cache_ix = ix;
-	r->cache_lo = ix == 0 ? 0 : pow(10.0, r->x0 + (ix - 0.5) / r->xs);
-	r->cache_hi = ix == r->dw - 1 ? INFINITY :
-	    pow(10.0, r->x0 + (ix + 0.5) / r->xs);
-	return (ix);
-}
-
-/* Draw one series into r->mask, skipping points that are not finite. */
-static void
-raster_series(struct raster *r, const struct plot_series *s)
-{
-	double	px = 0, py = 0, fx, fy, x, y;
-	size_t	j;
-	int	have = 0, ix, iy, pix = 0, piy = 0;
-
-	r->cache_lo = r->cache_hi = 0;
-	for (j = 0; j < s->n; j++) {
-		x = s->x[j];
-		y = s->y[j];
-		if (!isfinite(x) || !isfinite(y)) {
-			have = 0;
-			continue;
-		}
-		fx = r->xlog ? log_dot(r, x) : (x - r->x0) * r->xs;
-		fy = (r->y1 - y) * r->ys;
-		if (!r->clip) {
-			ix = dot_round(fx, r->dw);
-			iy = dot_round(fy, r->dh);
-			if (!have)
-				dot_set(r, ix, iy);
-			else if (ix != pix || iy != piy)
-				dot_line(r, pix, piy, ix, iy);
-			pix = ix;
-			piy = iy;
-			have = 1;
-			continue;
-		}
-		if (fy < -1e9)
-			fy = -1e9;
-		else if (fy > 1e9)
-			fy = 1e9;
-		if (y > r->y1 || y < r->y0)
-			r->nclipped++;
-		if (!have)
-			segment(r, fx, fy, fx, fy, 1);
-		else
-			segment(r, px, py, fx, fy, 0);
-		px = fx;
-		py = fy;
-		have = 1;
-	}
-}
-
-/* The number of bits set in b. */
-static int
-popcount8(unsigned char b)
-{
-	int	n = 0;
-
-	for (; b != 0; b &= b - 1)
-		n++;
-	return (n);
-}
-
-/* Draw the frame: the y axis with its ticks, the x axis with its ticks. */
-static void
-draw_frame(struct canvas *cv)
-{
-	int	a = cv->ascii, r, c, i;
-
-	for (r = 0; r < cv->R; r++)
-		cell_put(cv, cv->ay + r, cv->ax - 1, a ? '|' : GLYPH_VLINE, 0,
-		    PRIO_FRAME);
-	for (i = 0; i < cv->y.n; i++)
-		cell_put(cv, cv->ay + cv->y.t[i].at, cv->ax - 1,
-		    a ? '+' : GLYPH_VTICK, 0, PRIO_FRAME);
-	cell_put(cv, cv->axis_row, cv->ax - 1, a ? '+' : GLYPH_CORNER, 0,
-	    PRIO_FRAME);
-	for (c = 0; c < cv->C; c++)
-		cell_put(cv, cv->axis_row, cv->ax + c, a ? '-' : GLYPH_HLINE, 0,
-		    PRIO_FRAME);
-	for (i = 0; i < cv->x.n; i++)
-		cell_put(cv, cv->axis_row, cv->ax + cv->x.t[i].at,
-		    a ? '+' : GLYPH_HTICK, 0, PRIO_FRAME);
-}
-
-/*
- * Draw the curves: rasterize every series, then give each area cell to
- * the series with most dots there (the earlier one on a tie) and show the
- * union of all dots, with the reference levels' dashes beneath.
- */
-static void
-draw_curves(struct canvas *cv, struct plot_grid *g)
-{
-	const struct plot_spec	*sp = cv->spec;
-	struct raster		 r;
-	size_t			 ncell = (size_t)cv->C * cv->R;
-	unsigned char		*masks, *ref, *top, *bot, bits, u;
-	int			 i, c, row, iy, best, bestn, n;
-	uint32_t		 ch;
-
-	masks = xcalloc((size_t)(sp->nseries + 1) * ncell + 2 * cv->C, 1);
-	ref = masks + (size_t)sp->nseries * ncell;
-	top = ref + ncell;
-	bot = top + cv->C;
-
-	memset(&r, 0, sizeof r);
-	r.C = cv->C;
-	r.sx = cv->sx;
-	r.sy = cv->sy;
-	r.dw = cv->C * cv->sx;
-	r.dh = cv->R * cv->sy;
-	r.clip = sp->clip;
-	r.xlog = sp->xlog;
-	r.x0 = cv->x.lo;
-	r.xs = (r.dw - 1) / (cv->x.hi - cv->x.lo);
-	r.y0 = cv->y.lo;
-	r.y1 = cv->y.hi;
-	r.ys = (r.dh - 1) / (cv->y.hi - cv->y.lo);
-	r.top = top;
-	r.bot = bot;
-	for (i = 0; i < sp->nseries; i++) {
-		r.mask = masks + (size_t)i * ncell;
-		r.owner = i + 1;
-		raster_series(&r, &sp->series[i]);
-	}
-	g->nclipped = r.nclipped;
-
-	for (i = 0; i < sp->nhlines; i++) {
-		double	v = sp->hline[i];
-
-		if (!isfinite(v) || v < cv->y.lo || v > cv->y.hi)
-			continue;
-		iy = dot_round((cv->y.hi - v) * r.ys, r.dh);
-		bits = cv->sy == 1 ? 1 :
-		    braille_bit[iy & 3][0] | braille_bit[iy & 3][1];
-		for (c = 0; c < cv->C; c++)
-			if (c % 3 != 2)
-				ref[(iy / cv->sy) * cv->C + c] |= bits;
-	}
-
-	for (row = 0; row < cv->R; row++) {
-		for (c = 0; c < cv->C; c++) {
-			size_t	k = (size_t)row * cv->C + c;
-
-			best = -1;
-			bestn = 0;
-			u = 0;
-			for (i = 0; i < sp->nseries; i++) {
-				if ((bits = masks[(size_t)i * ncell + k]) == 0)
-					continue;
-				u |= bits;
-				n = popcount8(bits);
-				if (n > bestn) {
-					best = i;
-					bestn = n;
-				}
-			}
-			if (best >= 0) {
-				ch = cv->ascii ?
-				    (unsigned char)PLOT_PENS[best] :
-				    GLYPH_BRAILLE | u | ref[k];
-				cell_put(cv, cv->ay + row, cv->ax + c, ch,
-				    best + 1, PRIO_CURVE);
-			} else if (ref[k] != 0) {
-				ch = cv->ascii ? '-' : GLYPH_BRAILLE | ref[k];
-				cell_put(cv, cv->ay + row, cv->ax + c, ch, 0,
-				    PRIO_REF);
-			}
-		}
-	}
-
-	/*
-	 * Markers name the series in UTF-8 mode, staggered between them;
-	 * a series without a label is named nowhere, so it has none.
-	 */
-	if (!cv->ascii && sp->nseries > 1) {
-		int	S = cv->C / 5 < 8 ? 8 : cv->C / 5, lo, hi;
-
-		for (i = 0; i < sp->nseries; i++) {
-			if (sp->series[i].label == NULL ||
-			    sp->series[i].label[0] == '\0')
-				continue;
-			for (c = S / 2 + i * S / sp->nseries; c < cv->C;
-			    c += S) {
-				lo = hi = -1;
-				for (row = 0; row < cv->R; row++) {
-					if (masks[(size_t)i * ncell +
-					    (size_t)row * cv->C + c] == 0)
-						continue;
-					if (lo < 0)
-						lo = row;
-					hi = row;
-				}
-				if (lo >= 0)
-					cell_put(cv, cv->ay + (lo + hi) / 2,
-					    cv->ax + c,
-					    (unsigned char)PLOT_PENS[i], i + 1,
-					    PRIO_MARK);
-			}
-		}
-	}
-
-	for (c = 0; c < cv->C; c++) {
-		if (top[c] != 0)
-			cell_put(cv, cv->ay, cv->ax + c, '^', top[c],
-			    PRIO_MARK);
-		if (bot[c] != 0)
-			cell_put(cv, cv->ay + cv->R - 1, cv->ax + c, 'v',
-			    bot[c], PRIO_MARK);
-	}
-	free(masks);
-}
-
-/* The number of cells in [col, col + w) of row owned by a series. */
-static int
-curve_cells(const struct canvas *cv, int row, int col, int w)
-{
-	int	i, n = 0;
-
-	for (i = col; i < col + w; i++)
-		if (cv->cell[row * cv->W + i].owner != 0)
-			n++;
-	return (n);
-}
-
-/*
- * Label each reference level on its row, at whichever end of the area
- * hides fewer curve cells (the right on a tie), with a space of margin.
- */
-static void
-draw_hline_labels(struct canvas *cv)
-{
-	const struct plot_spec	*sp = cv->spec;
-	char			 buf[64];
-	const char		*s;
-	int			 i, row, w, lcol, rcol, col;
-
-	for (i = 0; i < sp->nhlines; i++) {
-		double	v = sp->hline[i];
-
-		if (!isfinite(v) || v < cv->y.lo || v > cv->y.hi)
-			continue;
-		row = cv->ay + y_row(cv, v);
-		if ((s = sp->hlabel[i]) == NULL) {
-			fmt_value(buf, sizeof buf, v);
-			s = buf;
-		}
-		w = text_width(s, cv->ascii) + 1;
-		if (w > cv->C)
-			w = cv->C;
-		lcol = cv->ax;
-		rcol = cv->ax + cv->C - w;
-		if (curve_cells(cv, row, lcol, w) <
-		    curve_cells(cv, row, rcol, w))
-			col = text_free(cv, row, lcol, w) ? lcol : rcol;
-		else
-			col = text_free(cv, row, rcol, w) ? rcol : lcol;
-		if (!text_free(cv, row, col, w))
-			continue;
-		if (col == rcol) {
-			cell_put(cv, row, col, ' ', 0, PRIO_TEXT);
-			text_put(cv, row, col + 1, s, w - 1);
-		} else {
-			text_put(cv, row, col, s, w - 1);
-			cell_put(cv, row, col + w - 1, ' ', 0, PRIO_TEXT);
-		}
-	}
-}
-
-/* Draw legend entries from first on, in one row from col; returns the end. */
-static int
-draw_legend_row(struct canvas *cv, int row, int col, int first, int last)
-{
-	const struct plot_spec	*sp = cv->spec;
-	uint32_t		 pen[2];
-	int			 i, k, n, w;
-
-	for (i = first; i <= last; i++) {
-		if (legend_entry_width(cv, i) == 0)
-			continue;
-		n = legend_pen(cv, i, pen);
-		for (k = 0; k < n; k++)
-			cell_put(cv, row, col + k, pen[k], i + 1, PRIO_TEXT);
-		col += n + 1;
-		w = text_put(cv, row, col, sp->series[i].label, cv->W - col);
-		col += w + LEGEND_GAP;
-	}
-	return (col - LEGEND_GAP);
-}
-
-/* Draw the legend: at the right of the header, or wrapped at the bottom. */
-static void
-draw_legend(struct canvas *cv)
-{
-	int	i, w, used, row, first;
-
-	if (cv->legend_top) {
-		draw_legend_row(cv, cv->header_row, cv->W - legend_width(cv), 0,
-		    cv->spec->nseries - 1);
-		return;
-	}
-	if (cv->legend_row < 0)
-		return;
-	row = cv->legend_row;
-	used = 0;
-	first = 0;
-	for (i = 0; i < cv->spec->nseries; i++) {
-		if ((w = legend_entry_width(cv, i)) == 0)
-			continue;
-		if (used > 0 && used + LEGEND_GAP + w > cv->W) {
-			draw_legend_row(cv, row++, 0, first, i - 1);
-			first = i;
-			used = w;
-		} else
-			used += (used > 0 ? LEGEND_GAP : 0) + w;
-	}
-	draw_legend_row(cv, row, 0, first, cv->spec->nseries - 1);
-}
-
-/* Draw all the text: tick labels, header, title, x label, note, legend. */
-static void
-draw_text(struct canvas *cv)
-{
-	const struct plot_spec	*sp = cv->spec;
-	int			 i, w, col, lw, wy, wt, tcol, xl = -1;
-
-	lw = cv->ax - 2;
-	for (i = 0; i < cv->y.n; i++) {
-		w = (int)strlen(cv->y.t[i].label);
-		text_put(cv, cv->ay + cv->y.t[i].at, lw - w, cv->y.t[i].label,
-		    w);
-	}
-
-	w = text_width(sp->xlabel, cv->ascii);
-	if (cv->xlabel_merged && w > 0) {
-		xl = w > cv->W ? 0 : cv->W - w;
-		text_put(cv, cv->tick_row, xl, sp->xlabel, cv->W);
-	} else if (cv->xlabel_row >= 0) {
-		col = cv->ax + (cv->C - w) / 2;
-		if (col + w > cv->W)
-			col = cv->W - w;
-		text_put(cv, cv->xlabel_row, col < 0 ? 0 : col, sp->xlabel,
-		    cv->W);
-	}
-	for (i = 0; i < cv->x.n; i++) {
-		struct tick	*t = &cv->x.t[i];
-
-		w = (int)strlen(t->label);
-		if (t->lstart < 0)
-			continue;
-		if (xl >= 0 && t->lstart + w + TEXT_GAP > xl)
-			continue;
-		text_put(cv, cv->tick_row, t->lstart, t->label, w);
-	}
-
-	wy = text_width(sp->ylabel, cv->ascii);
-	wt = text_width(sp->title, cv->ascii);
-	if (cv->title_row >= 0) {
-		tcol = wt >= cv->W ? 0 : (cv->W - wt) / 2;
-		text_put(cv, cv->title_row, tcol, sp->title, cv->W);
-	}
-	if (cv->header_row >= 0) {
-		text_put(cv, cv->header_row, 0, sp->ylabel, cv->W);
-		if (wt > 0 && cv->title_row < 0) {
-			int	minc = wy > 0 ? wy + TEXT_GAP : 0;
-			int	maxc = cv->W - wt;
-
-			if (cv->legend_top)
-				maxc -= legend_width(cv) + LEGEND_GAP;
-			tcol = (cv->W - wt) / 2;
-			if (tcol > maxc)
-				tcol = maxc;
-			if (tcol < minc)
-				tcol = minc;
-			text_put(cv, cv->header_row, tcol, sp->title,
-			    cv->W - tcol);
-		}
-	}
-	draw_legend(cv);
-	if (cv->note_row >= 0)
-		text_put(cv, cv->note_row, 0, sp->note, cv->W);
-	draw_hline_labels(cv);
 }
 
 /* Encode code point c as UTF-8 at p; returns the bytes written. */
@@ -1544,9 +960,9 @@ plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 		cv.cell[i].owner = 0;
 		cv.cell[i].prio = PRIO_EMPTY;
 	}
-	draw_frame(&cv);
-	draw_curves(&cv, g);
-	draw_text(&cv);
+	pl_draw_frame(&cv);
+	pl_draw_curves(&cv, g);
+	pl_draw_text(&cv);
 
 	g->width = cv.W;
 	g->height = cv.H;
