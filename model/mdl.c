@@ -82,7 +82,7 @@ uc_next(const struct law *l, double u)
 }
 
 /* Characteristic speed for a ratio k that is known when k is speed-free. */
-int
+static int
 uchar_sys(const struct veh_params *v, const struct law *l, double df,
     double k, struct mdl_opt *o, const char **why)
 {

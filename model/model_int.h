@@ -41,8 +41,6 @@ int	resp_t90(const struct resp *, enum resp_var, struct mdl_opt *);
 /* resp_grid() without its 4-way unrolling: the reference for its test. */
 void	resp_grid_plain(const struct resp *, double dt, size_t n,
 	    double *beta, double *r, double *Ay);
-int	uchar_sys(const struct veh_params *, const struct law *, double df,
-	    double k, struct mdl_opt *, const char **why);
 
 /* num.c: a function of one variable for the root finder. */
 typedef double	(*mdl_fn)(double, const void *);

@@ -26,9 +26,11 @@
 /* Most words in a command before the one completed that matter. */
 #define COMPLETE_WORDS	(CMD_COMPLETE_MAX + 1)
 
-/* The options a steer law takes after its name. */
-static const char *const complete_law_options[] = {
-	"delay", "feedback", "lag", NULL
+/* The candidates for one word. */
+struct complete {
+	char	**cand;		/* sorted, without repeats, NULL-terminated */
+	int	  n;
+	int	  files;	/* the word may be a file name: the caller adds those */
 };
 
 /* Add s to the candidates if it starts with text. */
@@ -108,7 +110,7 @@ complete_add_kinds(struct complete *c, const char *text, unsigned what,
 		for (k = lawtext_kinds; k->name != NULL; k++)
 			complete_add(c, text, k->name);
 	if (what & CMD_C_LAW_OPTION)
-		for (o = complete_law_options; *o != NULL; o++)
+		for (o = lawtext_options; *o != NULL; o++)
 			complete_add(c, text, *o);
 	if (what & CMD_C_PRESET)
 		for (vp = veh_presets; vp->name != NULL; vp++)
@@ -170,7 +172,13 @@ complete_sort(struct complete *c)
 	c->cand[j] = NULL;
 }
 
-void
+/*
+ * The candidates for the word that starts at byte start of line and
+ * begins with text: only those starting with text.  Where the word may
+ * be a file name, c->files is set (never in restricted mode) and the
+ * caller adds the files, which readline knows how to list.
+ */
+static void
 complete_word(const struct session *s, const char *line, int start,
     const char *text, struct complete *c)
 {
@@ -210,7 +218,7 @@ done:
 	free(before);
 }
 
-void
+static void
 complete_free(struct complete *c)
 {
 	int i;

@@ -15,23 +15,6 @@
 
 #include "session.h"
 
-/* The candidates for one word. */
-struct complete {
-	char	**cand;		/* sorted, without repeats, NULL-terminated */
-	int	  n;
-	int	  files;	/* the word may be a file name: the caller adds those */
-};
-
-/*
- * The candidates for the word that starts at byte start of line and
- * begins with text: only those starting with text.  Where the word may
- * be a file name, c->files is set (never in restricted mode) and the
- * caller adds the files, which readline knows how to list.
- */
-void	complete_word(const struct session *, const char *line, int start,
-	    const char *text, struct complete *c);
-void	complete_free(struct complete *);
-
 /*
  * For readline's rl_attempted_completion_function: the matches for text,
  * the word that starts at byte start of rl_line_buffer.

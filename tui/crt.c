@@ -5,7 +5,7 @@
  * newterm() rather than initscr(), so that a terminal curses cannot drive
  * is reported instead of ending the program.  SIGHUP, SIGTERM, SIGQUIT
  * and SIGINT get handlers that only record the signal; they are blocked
- * except while crt_wait() sleeps in pselect(), so a signal can never slip
+ * except while crt_wait_ms() sleeps in pselect(), so a signal can never slip
  * in between the check of the flags and the wait.  SIGWINCH and SIGTSTP
  * are left to curses, which turns the first into KEY_RESIZE and suspends
  * and repaints on the second.
@@ -246,7 +246,7 @@ crt_init(const struct crt_opts *opts, const char **why)
 
 	/*
 	 * Handlers first: curses then leaves SIGINT and SIGTERM alone, and
-	 * the signals stay blocked except inside crt_wait().
+	 * the signals stay blocked except inside crt_wait_ms().
 	 */
 	sigemptyset(&block);
 	for (i = 0; i < 4; i++)
@@ -346,12 +346,6 @@ attr_t
 crt_attr(enum crt_role role)
 {
 	return (crt_attrs[role]);
-}
-
-int
-crt_wait(void)
-{
-	return (crt_wait_ms(-1));
 }
 
 int

@@ -79,11 +79,10 @@ void	crt_done(void);
 attr_t	crt_attr(enum crt_role);
 
 /*
- * Wait until a key can be read or a signal arrived.  Returns 1 for
- * input, 0 for a signal (see crt_signal), -1 when the terminal has gone.
+ * Wait until a key can be read, a signal arrived or ms milliseconds
+ * passed (-1: no limit).  Returns 1 for input, 0 for a signal (see
+ * crt_signal) or the time, -1 when the terminal has gone.
  */
-int	crt_wait(void);
-/* The same, returning 0 also when ms milliseconds pass first (-1: never). */
 int	crt_wait_ms(int ms);
 /* The next key if one has arrived, or ERR; never waits nor refreshes. */
 int	crt_getkey(void);

@@ -110,7 +110,7 @@ dataset_panel_add(struct dataset *ds, int p, size_t i)
 }
 
 /* Replace the title, if t is not NULL. */
-void
+static void
 dataset_retitle(struct dataset *ds, const char *t)
 {
 	if (t == NULL)
@@ -142,7 +142,7 @@ dataset_free(struct dataset *ds)
 }
 
 /* Make ds the session's last dataset, freeing the one before. */
-void
+static void
 dataset_keep(struct session *s, struct dataset *ds)
 {
 	if (s->last != ds)
@@ -153,7 +153,7 @@ dataset_keep(struct session *s, struct dataset *ds)
 /* ------------------------------------------------------------- helpers */
 
 /* A copy of user text fit for a message: short and printable. */
-char *
+static char *
 calc_quote(const char *s)
 {
 	char *q, *r;
@@ -266,7 +266,7 @@ calc_words(char *text, char ***argv)
  * ('const 0.3', 'speed-table 10:0.1 30:0.3 delay 0.05'), or the compact
  * form NAME:ARG,ARG,... (const:0.3, speed-table:10:0.1,30:0.3).
  */
-int
+static int
 calc_parse_law(const char *s, const struct veh_params *veh, struct law *l,
     char *name, size_t namesize, char **cause)
 {

@@ -89,11 +89,7 @@ int		 dataset_add_panel(struct dataset *, const char *ylabel,
 		    int xlog);
 /* Add column i to panel p (at most PLOT_MAX_SERIES). */
 void		 dataset_panel_add(struct dataset *, int p, size_t i);
-/* Replace the title (with a --title given by the user), if t is not NULL. */
-void		 dataset_retitle(struct dataset *, const char *t);
 void		 dataset_free(struct dataset *);
-/* Make ds the session's last dataset, freeing the one before. */
-void		 dataset_keep(struct session *, struct dataset *ds);
 
 /* ------------------------------------------------- the computing commands */
 
@@ -133,13 +129,6 @@ void	calc_opts_free(struct calc_opts *);
  */
 enum cmd_retval calc_finish(struct session *, struct dataset *ds, int p,
 	    struct calc_opts *, struct out *, char **cause);
-/*
- * Parse a law in the --vs syntax: front, zs, honda, const:K, phase[:F],
- * speed-table:U1:K1,U2:K2,... [m/s:-], steer-table:DF1:DR1,... [deg:deg].
- * Fills the canonical name (which holds no text of the user's).
- */
-int	calc_parse_law(const char *, const struct veh_params *, struct law *,
-	    char *name, size_t namesize, char **cause);
 /* The canonical name of a law, in the --vs syntax. */
 void	calc_law_name(const struct law *, char *name, size_t namesize);
 /* Parse a finite number strictly (no junk, nan, inf, hex, overflow). */
@@ -150,8 +139,6 @@ const struct unit *calc_unit(enum unit_dim, const char *text,
 /* Parse a count between lo and hi. */
 int	calc_count(const char *, int lo, int hi, const char *what,
 	    char **cause);
-/* An allocated copy of user text fit for a message: printable, cut. */
-char	*calc_quote(const char *);
 /* Set *cause to "BEFORE'TEXT'AFTER" with the user's TEXT quoted; -1. */
 int	calc_bad(char **cause, const char *before, const char *text,
 	    const char *after);

@@ -68,8 +68,12 @@ fmt_num_digits(char *buf, double v, int digits)
 	return (fmt_format(buf, v, digits, 1));
 }
 
-/* Format v to digits significant digits, trailing zeros kept. */
-const char *
+/*
+ * Format v to digits significant digits with trailing zeros kept, for
+ * computed readouts, so that 0.26998 shows as 0.2700 and 2.6405 as 2.640
+ * (but 0 stays "0").
+ */
+static const char *
 fmt_num_sig(char *buf, double v, int digits)
 {
 	return (fmt_format(buf, v, digits, 0));

@@ -25,11 +25,6 @@ const char	*fmt_num(char *buf, double v);
 /* The same with at least digits significant digits (1 to 17). */
 const char	*fmt_num_digits(char *buf, double v, int digits);
 /*
- * The same with trailing zeros kept, for computed readouts, so that
- * 0.26998 shows as 0.2700 and 2.6405 as 2.640 (but 0 stays "0").
- */
-const char	*fmt_num_sig(char *buf, double v, int digits);
-/*
  * An allocated "VALUE UNIT" (unit may be NULL or "" for none) or
  * "none (REASON)".
  */

@@ -89,12 +89,18 @@ lawtext_number(const char *s, const char *what, double *v, char **cause)
 	return (0);
 }
 
+const char *const lawtext_options[] = { "delay", "feedback", "lag", NULL };
+
 /* Is w one of the option words that follow a law's own arguments? */
 static int
 lawtext_is_option(const char *w)
 {
-	return (strcmp(w, "delay") == 0 || strcmp(w, "lag") == 0 ||
-	    strcmp(w, "feedback") == 0);
+	const char *const *o;
+
+	for (o = lawtext_options; *o != NULL; o++)
+		if (strcmp(w, *o) == 0)
+			return (1);
+	return (0);
 }
 
 /* Parse a table point "X:Y" into x and y, scaled to SI. */
@@ -160,63 +166,49 @@ lawtext_time(int argc, char **argv, int *i, const char *what, double *v,
 	return (0);
 }
 
-/* Parse a law command's words into a validated law. */
-int
-lawtext_parse(int argc, char **argv, struct law *out, char **cause)
+/*
+ * Read the law's own arguments (a ratio, a frequency, table points) from
+ * argv[*i] on into l, leaving *i at the first word after them; 0 or -1.
+ */
+static int
+lawtext_args(const struct lawtext_kind *k, int argc, char **argv, int *i,
+    struct law *l, char **cause)
 {
-	const struct lawtext_kind *k;
-	struct law l;
-	const char *why;
-	char *e, *names;
-	int i, have_delay = 0, have_lag = 0, have_fb = 0;
-
-	if (argc < 1) {
-		xasprintf(cause, "no law given");
-		return (-1);
-	}
-	if ((k = lawtext_find(argv[0])) == NULL) {
-		names = lawtext_names();
-		e = fmt_escape(argv[0], strlen(argv[0]));
-		xasprintf(cause, "unknown law: %s (laws: %s)", e, names);
-		free(e);
-		free(names);
-		return (-1);
-	}
-	law_init(&l, k->kind);
-
-	i = 1;
 	switch (k->kind) {
 	case LAW_CONST:
-		if (i >= argc || lawtext_is_option(argv[i])) {
+		if (*i >= argc || lawtext_is_option(argv[*i])) {
 			xasprintf(cause, "const needs a ratio: law const K");
 			return (-1);
 		}
-		if (lawtext_number(argv[i++], "K", &l.k, cause) != 0)
+		if (lawtext_number(argv[(*i)++], "K", &l->k, cause) != 0)
 			return (-1);
 		break;
 	case LAW_PHASE:
-		if (i < argc && !lawtext_is_option(argv[i])) {
-			if (lawtext_number(argv[i++], "F", &l.f_eq, cause) != 0)
+		if (*i < argc && !lawtext_is_option(argv[*i])) {
+			if (lawtext_number(argv[(*i)++], "F", &l->f_eq,
+			    cause) != 0)
 				return (-1);
-			if (i < argc && units_find(UNIT_FREQ, argv[i]) != NULL)
-				i++;
+			if (*i < argc &&
+			    units_find(UNIT_FREQ, argv[*i]) != NULL)
+				(*i)++;
 		}
 		break;
 	case LAW_SPEED_TABLE:
 	case LAW_STEER_TABLE:
-		l.n = 0;
-		for (; i < argc && !lawtext_is_option(argv[i]); i++) {
-			if (l.n == LAW_TABLE_MAX) {
-				xasprintf(cause, "a table has at most %d points",
+		l->n = 0;
+		for (; *i < argc && !lawtext_is_option(argv[*i]); (*i)++) {
+			if (l->n == LAW_TABLE_MAX) {
+				xasprintf(cause,
+				    "a table has at most %d points",
 				    LAW_TABLE_MAX);
 				return (-1);
 			}
-			if (lawtext_point(argv[i], k->kind == LAW_STEER_TABLE,
-			    &l.x[l.n], &l.y[l.n], cause) != 0)
+			if (lawtext_point(argv[*i], k->kind == LAW_STEER_TABLE,
+			    &l->x[l->n], &l->y[l->n], cause) != 0)
 				return (-1);
-			l.n++;
+			l->n++;
 		}
-		if (l.n == 0) {
+		if (l->n == 0) {
 			xasprintf(cause, "%s needs points: law %s %s", k->name,
 			    k->name, k->args);
 			return (-1);
@@ -225,16 +217,26 @@ lawtext_parse(int argc, char **argv, struct law *out, char **cause)
 	default:
 		break;
 	}
+	return (0);
+}
+
+/* Read the options (delay, lag, feedback) from argv[i] on into l; 0 or -1. */
+static int
+lawtext_opts(const struct lawtext_kind *k, int argc, char **argv, int i,
+    struct law *l, char **cause)
+{
+	int have_delay = 0, have_lag = 0, have_fb = 0;
+	char *e;
 
 	while (i < argc) {
 		if (strcmp(argv[i], "delay") == 0 && !have_delay) {
 			have_delay = 1;
-			if (lawtext_time(argc, argv, &i, "delay", &l.delay,
+			if (lawtext_time(argc, argv, &i, "delay", &l->delay,
 			    cause) != 0)
 				return (-1);
 		} else if (strcmp(argv[i], "lag") == 0 && !have_lag) {
 			have_lag = 1;
-			if (lawtext_time(argc, argv, &i, "lag", &l.lag,
+			if (lawtext_time(argc, argv, &i, "lag", &l->lag,
 			    cause) != 0)
 				return (-1);
 		} else if (strcmp(argv[i], "feedback") == 0 && !have_fb) {
@@ -244,7 +246,7 @@ lawtext_parse(int argc, char **argv, struct law *out, char **cause)
 				    "[rad per rad/s]");
 				return (-1);
 			}
-			if (lawtext_number(argv[i + 1], "feedback", &l.kr,
+			if (lawtext_number(argv[i + 1], "feedback", &l->kr,
 			    cause) != 0)
 				return (-1);
 			i += 2;
@@ -263,7 +265,36 @@ lawtext_parse(int argc, char **argv, struct law *out, char **cause)
 			return (-1);
 		}
 	}
+	return (0);
+}
 
+/* Parse a law command's words into a validated law. */
+int
+lawtext_parse(int argc, char **argv, struct law *out, char **cause)
+{
+	const struct lawtext_kind *k;
+	struct law l;
+	const char *why;
+	char *e, *names;
+	int i;
+
+	if (argc < 1) {
+		xasprintf(cause, "no law given");
+		return (-1);
+	}
+	if ((k = lawtext_find(argv[0])) == NULL) {
+		names = lawtext_names();
+		e = fmt_escape(argv[0], strlen(argv[0]));
+		xasprintf(cause, "unknown law: %s (laws: %s)", e, names);
+		free(e);
+		free(names);
+		return (-1);
+	}
+	law_init(&l, k->kind);
+	i = 1;
+	if (lawtext_args(k, argc, argv, &i, &l, cause) != 0 ||
+	    lawtext_opts(k, argc, argv, i, &l, cause) != 0)
+		return (-1);
 	if (law_validate(&l, &why) != 0) {
 		xasprintf(cause, "%s", why);
 		return (-1);

@@ -30,6 +30,12 @@ struct lawtext_kind {
  */
 extern const struct lawtext_kind lawtext_kinds[];
 
+/*
+ * The option words that may follow a law's own arguments ("delay",
+ * "lag", "feedback"), ended by NULL: for the parser and completion.
+ */
+extern const char *const lawtext_options[];
+
 /* The kind called name, or NULL. */
 const struct lawtext_kind *lawtext_find(const char *name);
 /* Every law's name as an allocated "front, const, zs, ...". */

@@ -114,8 +114,13 @@ param_range(const struct param *p)
 	return (r);
 }
 
-/* Set p to v in display units, refusing anything out of range. */
-int
+/*
+ * Set p to v (in p's display unit), check the range and the vehicle, and
+ * recompute the readouts.  On error returns -1 with *cause allocated
+ * ("M must be between 100 and 100000 kg (got -5)") and s unchanged.
+ * given, if not NULL, is how the value was typed, for the message.
+ */
+static int
 param_set(const struct param *p, struct session *s, double v,
     const char *given, char **cause)
 {

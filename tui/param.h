@@ -5,8 +5,8 @@
  * param_table[].
  *
  * Values cross this interface in the display unit (kg, m, deg, m/s...);
- * the session holds SI.  param_get()/param_set() convert with the row's
- * scale: SI = display * scale.
+ * the session holds SI.  param_get() and param_set_text() convert with
+ * the row's scale: SI = display * scale.
  */
 
 #ifndef STEERLAB_PARAM_H
@@ -42,16 +42,11 @@ double	param_get(const struct param *p, const struct session *s);
 /* An allocated "1360 kg" for p in s. */
 char	*param_format(const struct param *p, const struct session *s);
 /*
- * Set p to v (in p's display unit), check the range and the vehicle, and
- * recompute the readouts.  On error returns -1 with *cause allocated
- * ("M must be between 100 and 100000 kg (got -5)") and s unchanged.
- * given, if not NULL, is how the value was typed, for the message.
- */
-int	param_set(const struct param *p, struct session *s, double v,
-	    const char *given, char **cause);
-/*
  * Parse text (a number) and an optional unit word for p, and set it.
- * unit may be NULL.  Errors as param_set(), naming the value and range.
+ * unit may be NULL.  The range and the vehicle are checked and the
+ * readouts recomputed.  On error returns -1 with *cause allocated
+ * ("M must be between 100 and 100000 kg (got -5)"), naming the value
+ * and range, and s unchanged.
  */
 int	param_set_text(const struct param *p, struct session *s,
 	    const char *text, const char *unit, char **cause);

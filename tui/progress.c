@@ -704,7 +704,11 @@ progress_get(const struct session *s, struct progress *p, char **problem)
 	prog_copy(p, &prog_mem);
 }
 
-int
+/*
+ * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it
+ * was never played or had a different number of steps.
+ */
+static int
 progress_summary(const struct session *s, const char *name, int nsteps,
     struct progress_sum *sum)
 {

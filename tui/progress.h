@@ -153,12 +153,6 @@ int	progress_resume(const struct session *, const char *name, int nsteps);
 int	progress_count(const char *word, int max);
 
 /*
- * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it
- * was never played or had a different number of steps.
- */
-int	progress_summary(const struct session *, const char *name, int nsteps,
-	    struct progress_sum *);
-/*
  * A short allocated description for the lesson list ("3/7 steps done,
  * 12/13 checks passed, at step 4", or "finished: ..." when every step
  * is done), or NULL if never played.

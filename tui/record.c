@@ -216,7 +216,12 @@ rec_law_text(const struct law *l)
 	return (exact);
 }
 
-char *
+/*
+ * The commands that put a fresh session in the state of s (preset or
+ * vehicle, u, df, law), one per line with numbers that read back
+ * exactly; allocated.
+ */
+static char *
 record_state_commands(const struct session *s)
 {
 	const struct veh_preset *vp = NULL;

@@ -56,11 +56,5 @@ void	record_skip(void);
  */
 void	record_as(int argc, char **argv);
 
-/*
- * The commands that put a fresh session in the state of s (preset or
- * vehicle, u, df, law), one per line with numbers that read back
- * exactly; allocated.
- */
-char	*record_state_commands(const struct session *);
 
 #endif /* STEERLAB_RECORD_H */

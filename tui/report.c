@@ -333,7 +333,8 @@ rep_format(const struct session *s, const struct progress *p,
 	return (b.p);
 }
 
-char *
+/* The report of s as Markdown; allocated.  s is not changed. */
+static char *
 report_format(const struct session *s)
 {
 	struct progress p;

@@ -11,9 +11,7 @@
 #include "progress.h"
 #include "session.h"
 
-/* The report of s as Markdown; allocated.  s is not changed. */
-char	*report_format(const struct session *);
-/* The same with the lesson progress p instead of the saved one. */
+/* The report of s as Markdown with the lesson progress p; allocated. */
 char	*report_format_progress(const struct session *, const struct progress *);
 /*
  * Write the report of s to path atomically (mode 0600), refused in
