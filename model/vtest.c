@@ -135,20 +135,11 @@ slope(const double *x, const double *y, int n)
 	return (sxy / sxx);
 }
 
-/* Run a virtual test at n levels of Ay/g in (0, ay_max], on the model. */
-int
-vtest_run(const struct veh_params *v, const struct law *l,
-    enum vtest_kind kind, double arg, int n, double ay_max,
-    struct vtest_result *res, const char **why)
+/* Check the arguments of a virtual test; 0, or -1 with *why. */
+static int
+vtest_check(const struct veh_params *v, const struct law *l,
+    enum vtest_kind kind, double arg, int n, double ay_max, const char **why)
 {
-	struct fn_arg	fa;
-	struct pt	pt;
-	struct mdl_opt	uc;
-	double		ay, target, u, df, top, L, x[VTEST_MAX], yd[VTEST_MAX];
-	double		yn[VTEST_MAX], yl[VTEST_MAX], sum;
-	const char	*nok = NULL;
-	int		i, m, rc;
-
 	if (veh_validate(v, why) == -1 || law_validate(l, why) == -1)
 		return (-1);
 	if (n < 2 || n > VTEST_MAX) {
@@ -182,56 +173,93 @@ vtest_run(const struct veh_params *v, const struct law *l,
 		*why = "unknown virtual test";
 		return (-1);
 	}
+	return (0);
+}
+
+/*
+ * The speed *u and front steer *df at which the test reaches lateral
+ * acceleration target [m/s^2], and the steady state there in *pt: 0, -1
+ * with *why, or -2 with *why when the law has no k at the test's speed
+ * (the row is none).
+ */
+static int
+vtest_level(const struct veh_params *v, const struct law *l,
+    enum vtest_kind kind, double arg, double target, double *u, double *df,
+    struct pt *pt, const char **why)
+{
+	struct fn_arg	fa;
+	struct mdl_opt	uc;
+	double		top;
+	int		rc;
+
+	fa.v = v;
+	fa.l = l;
+	fa.target = target;
+	if (kind == VTEST_STEER) {
+		*df = arg;
+		fa.fixed = *df;
+		fa.vary_u = 1;
+		ucrit_sys(v, l, &uc);
+		top = uc.none == NULL ? fmin(uc.value * (1 - 1e-9),
+		    MDL_U_SEARCH) : MDL_U_SEARCH;
+		if (first_root(&fa, MDL_U_MIN, top, 300, u) == -1) {
+			*why = "constant-steer test: an Ay level is not "
+			    "reached at any stable speed (lower the top "
+			    "level or raise the steer)";
+			return (-1);
+		}
+	} else {
+		*u = kind == VTEST_SPEED ? arg : sqrt(target * arg);
+		if (*u < MDL_U_MIN) {
+			*why = "constant-radius test: the lowest Ay level "
+			    "needs a speed under 1 m/s (radius too small)";
+			return (-1);
+		}
+		fa.fixed = *u;
+		fa.vary_u = 0;
+		rc = point(v, l, *u, 0, pt, why);
+		if (rc != 0)
+			return (rc);
+		if (first_root(&fa, 0, MDL_DF_MAX, 180, df) == -1) {
+			*why = "an Ay level needs more than 45 deg of "
+			    "front steer";
+			return (-1);
+		}
+	}
+	return (point(v, l, *u, *df, pt, why) != 0 ? -1 : 0);
+}
+
+/* Run a virtual test at n levels of Ay/g in (0, ay_max], on the model. */
+int
+vtest_run(const struct veh_params *v, const struct law *l,
+    enum vtest_kind kind, double arg, int n, double ay_max,
+    struct vtest_result *res, const char **why)
+{
+	struct pt	pt;
+	double		ay, u, df, L, x[VTEST_MAX], yd[VTEST_MAX];
+	double		yn[VTEST_MAX], yl[VTEST_MAX], sum;
+	const char	*nok = NULL;
+	int		i, m, rc;
+
+	if (vtest_check(v, l, kind, arg, n, ay_max, why) != 0)
+		return (-1);
 	L = veh_L(v);
 	res->kind = kind;
 	res->arg = arg;
 	res->n = n;
-	fa.v = v;
-	fa.l = l;
 	m = 0;
 	sum = 0;
 	for (i = 0; i < n; i++) {
 		ay = ay_max * (i + 1) / n;
-		target = ay * MDL_G;
-		fa.target = target;
-		if (kind == VTEST_STEER) {
-			df = arg;
-			fa.fixed = df;
-			fa.vary_u = 1;
-			ucrit_sys(v, l, &uc);
-			top = uc.none == NULL ? fmin(uc.value * (1 - 1e-9),
-			    MDL_U_SEARCH) : MDL_U_SEARCH;
-			if (first_root(&fa, MDL_U_MIN, top, 300, &u) == -1) {
-				*why = "constant-steer test: an Ay level is not "
-				    "reached at any stable speed (lower the top "
-				    "level or raise the steer)";
-				return (-1);
-			}
-		} else {
-			u = kind == VTEST_SPEED ? arg : sqrt(target * arg);
-			if (u < MDL_U_MIN) {
-				*why = "constant-radius test: the lowest Ay level "
-				    "needs a speed under 1 m/s (radius too small)";
-				return (-1);
-			}
-			fa.fixed = u;
-			fa.vary_u = 0;
-			rc = point(v, l, u, 0, &pt, why);
-			if (rc == -2) {
-				/* no k at this speed: the row is none */
-				row_none(&res->row[i], ay, u, *why);
-				nok = *why;
-				continue;
-			}
-			if (rc == -1)
-				return (-1);
-			if (first_root(&fa, 0, MDL_DF_MAX, 180, &df) == -1) {
-				*why = "an Ay level needs more than 45 deg of "
-				    "front steer";
-				return (-1);
-			}
+		rc = vtest_level(v, l, kind, arg, ay * MDL_G, &u, &df, &pt,
+		    why);
+		if (rc == -2) {
+			/* no k at this speed: the row is none */
+			row_none(&res->row[i], ay, u, *why);
+			nok = *why;
+			continue;
 		}
-		if (point(v, l, u, df, &pt, why) != 0)
+		if (rc != 0)
 			return (-1);
 		res->row[i].none = NULL;
 		res->row[i].ay_g = u * pt.r / MDL_G;

@@ -152,6 +152,61 @@ step_clip(const struct resp *R, int nlaw, double *const *y, size_t n)
 	return (m > 0 ? 3 * m : 10 * early);
 }
 
+/*
+ * Add to ds the panel of variable v for each law of o (responses R on a
+ * grid of step dt), plot it unless o says not and print its metrics; 0,
+ * or -1 with *cause allocated.
+ */
+static int
+step_panel(struct dataset *ds, const struct step_var *v, struct calc_opts *o,
+    const struct resp *R, double dt, struct out *out, char **cause)
+{
+	struct resp_metrics m[DATASET_MAX_LAWS];
+	const char *why;
+	char ylabel[64], name[96], note[160];
+	double *y[DATASET_MAX_LAWS], *tmp[3], hl[PLOT_MAX_HLINES];
+	size_t i, col0;
+	int j, p, nhl, nunst;
+
+	snprintf(ylabel, sizeof ylabel, "%s [%s]", v->name, v->unit);
+	p = dataset_add_panel(ds, ylabel, 0);
+	col0 = ds->ncol;
+	for (j = 0; j < o->nlaw; j++) {
+		calc_colname(name, sizeof name, v->name,
+		    j == 0 ? NULL : o->lawname[j]);
+		dataset_panel_add(ds, p,
+		    dataset_add(ds, name, v->unit, o->lawname[j]));
+	}
+	nhl = nunst = 0;
+	for (j = 0; j < o->nlaw; j++) {
+		y[j] = dataset_col(ds, col0 + (size_t)j);
+		tmp[0] = tmp[1] = tmp[2] = NULL;
+		tmp[v->rv == RESP_BETA ? 0 : v->rv == RESP_R ? 1 : 2] = y[j];
+		resp_grid(&R[j], dt, STEP_N, tmp[0], tmp[1], tmp[2]);
+		for (i = 0; i < STEP_N; i++)
+			y[j][i] *= v->scale;
+		if (resp_metrics(&R[j], v->rv, &m[j], &why) != 0) {
+			xasprintf(cause, "law %s: %s", o->lawname[j], why);
+			return (-1);
+		}
+		if (m[j].ss.none == NULL && nhl < PLOT_MAX_HLINES)
+			hl[nhl++] = m[j].ss.value * v->scale;
+		if (!R[j].stable)
+			nunst++;
+	}
+	ds->panel[p].clip = step_clip(R, o->nlaw, y, STEP_N);
+	if (nunst > 0)
+		snprintf(note, sizeof note, "unstable: no steady state, "
+		    "clipped");
+	else
+		snprintf(note, sizeof note, "dashed: steady state");
+	if (!o->noplot && calc_plot(ds, p, o, out, hl, nhl, note,
+	    cause) != 0)
+		return (-1);
+	step_metrics(out, v, o, m);
+	return (0);
+}
+
 /* Compute, print and keep the step response. */
 static enum cmd_retval
 cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
@@ -159,13 +214,12 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 {
 	struct calc_opts o;
 	struct resp R[DATASET_MAX_LAWS];
-	struct resp_metrics m[DATASET_MAX_LAWS];
 	struct dataset *ds;
 	const char *why;
-	char title[256], name[96], b1[FMT_NUMLEN], b2[FMT_NUMLEN], note[160];
-	double T, dt, *t, *y[DATASET_MAX_LAWS], *tmp[3], hl[PLOT_MAX_HLINES];
-	size_t i, col0;
-	int sel, j, k, p, nhl, nunst;
+	char title[256], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	double T, dt, *t;
+	size_t i;
+	int sel, j, k;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
 	    CALC_OPT_TIME, &o, cause) != 0)
@@ -209,52 +263,12 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 
 	out_printf(out, "%s\n", title);
 	for (k = 0; k < 3; k++) {
-		const struct step_var *v = &step_vars[k];
-		char ylabel[64];
-
 		if (!(sel & (1 << k)))
 			continue;
-		snprintf(ylabel, sizeof ylabel, "%s [%s]", v->name, v->unit);
-		p = dataset_add_panel(ds, ylabel, 0);
-		col0 = ds->ncol;
-		for (j = 0; j < o.nlaw; j++) {
-			calc_colname(name, sizeof name, v->name,
-			    j == 0 ? NULL : o.lawname[j]);
-			dataset_panel_add(ds, p,
-			    dataset_add(ds, name, v->unit, o.lawname[j]));
-		}
-		nhl = nunst = 0;
-		for (j = 0; j < o.nlaw; j++) {
-			y[j] = dataset_col(ds, col0 + (size_t)j);
-			tmp[0] = tmp[1] = tmp[2] = NULL;
-			tmp[v->rv == RESP_BETA ? 0 : v->rv == RESP_R ? 1 : 2] =
-			    y[j];
-			resp_grid(&R[j], dt, STEP_N, tmp[0], tmp[1], tmp[2]);
-			for (i = 0; i < STEP_N; i++)
-				y[j][i] *= v->scale;
-			if (resp_metrics(&R[j], v->rv, &m[j], &why) != 0) {
-				xasprintf(cause, "law %s: %s", o.lawname[j],
-				    why);
-				dataset_free(ds);
-				goto fail;
-			}
-			if (m[j].ss.none == NULL && nhl < PLOT_MAX_HLINES)
-				hl[nhl++] = m[j].ss.value * v->scale;
-			if (!R[j].stable)
-				nunst++;
-		}
-		ds->panel[p].clip = step_clip(R, o.nlaw, y, STEP_N);
-		if (nunst > 0)
-			snprintf(note, sizeof note, "unstable: no steady state, "
-			    "clipped");
-		else
-			snprintf(note, sizeof note, "dashed: steady state");
-		if (!o.noplot && calc_plot(ds, p, &o, out, hl, nhl, note,
-		    cause) != 0) {
+		if (step_panel(ds, &step_vars[k], &o, R, dt, out, cause) != 0) {
 			dataset_free(ds);
 			goto fail;
 		}
-		step_metrics(out, v, &o, m);
 	}
 	return (calc_finish(s, ds, -1, &o, out, cause));
 fail:

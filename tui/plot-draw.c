@@ -236,60 +236,62 @@ pl_draw_frame(struct canvas *cv)
 		    a ? '+' : GLYPH_HTICK, 0, PRIO_FRAME);
 }
 
-/*
- * Draw the curves: rasterize every series, then give each area cell to
- * the series with most dots there (the earlier one on a tie) and show the
- * union of all dots, with the reference levels' dashes beneath.
- */
-void
-pl_draw_curves(struct canvas *cv, struct plot_grid *g)
+/* Set r up to draw into the area of cv; the masks are given per series. */
+static void
+raster_init(struct raster *r, const struct canvas *cv, unsigned char *top,
+    unsigned char *bot)
+{
+	memset(r, 0, sizeof *r);
+	r->C = cv->C;
+	r->sx = cv->sx;
+	r->sy = cv->sy;
+	r->dw = cv->C * cv->sx;
+	r->dh = cv->R * cv->sy;
+	r->clip = cv->spec->clip;
+	r->xlog = cv->spec->xlog;
+	r->x0 = cv->x.lo;
+	r->xs = (r->dw - 1) / (cv->x.hi - cv->x.lo);
+	r->y0 = cv->y.lo;
+	r->y1 = cv->y.hi;
+	r->ys = (r->dh - 1) / (cv->y.hi - cv->y.lo);
+	r->top = top;
+	r->bot = bot;
+}
+
+/* Dash the reference levels within the y range into the dots of ref. */
+static void
+refs_dash(const struct canvas *cv, const struct raster *r, unsigned char *ref)
 {
 	const struct plot_spec	*sp = cv->spec;
-	struct raster		 r;
-	size_t			 ncell = (size_t)cv->C * cv->R;
-	unsigned char		*masks, *ref, *top, *bot, bits, u;
-	int			 i, c, row, iy, best, bestn, n;
-	uint32_t		 ch;
-
-	masks = xcalloc((size_t)(sp->nseries + 1) * ncell + 2 * cv->C, 1);
-	ref = masks + (size_t)sp->nseries * ncell;
-	top = ref + ncell;
-	bot = top + cv->C;
-
-	memset(&r, 0, sizeof r);
-	r.C = cv->C;
-	r.sx = cv->sx;
-	r.sy = cv->sy;
-	r.dw = cv->C * cv->sx;
-	r.dh = cv->R * cv->sy;
-	r.clip = sp->clip;
-	r.xlog = sp->xlog;
-	r.x0 = cv->x.lo;
-	r.xs = (r.dw - 1) / (cv->x.hi - cv->x.lo);
-	r.y0 = cv->y.lo;
-	r.y1 = cv->y.hi;
-	r.ys = (r.dh - 1) / (cv->y.hi - cv->y.lo);
-	r.top = top;
-	r.bot = bot;
-	for (i = 0; i < sp->nseries; i++) {
-		r.mask = masks + (size_t)i * ncell;
-		r.owner = i + 1;
-		raster_series(&r, &sp->series[i]);
-	}
-	g->nclipped = r.nclipped;
+	unsigned char		 bits;
+	int			 i, c, iy;
 
 	for (i = 0; i < sp->nhlines; i++) {
 		double	v = sp->hline[i];
 
 		if (!isfinite(v) || v < cv->y.lo || v > cv->y.hi)
 			continue;
-		iy = dot_round((cv->y.hi - v) * r.ys, r.dh);
+		iy = dot_round((cv->y.hi - v) * r->ys, r->dh);
 		bits = cv->sy == 1 ? 1 :
 		    braille_bit[iy & 3][0] | braille_bit[iy & 3][1];
 		for (c = 0; c < cv->C; c++)
 			if (c % 3 != 2)
 				ref[(iy / cv->sy) * cv->C + c] |= bits;
 	}
+}
+
+/*
+ * Give each area cell to the series with most dots there (the earlier
+ * one on a tie), showing the union of all dots over the reference dashes.
+ */
+static void
+curves_compose(struct canvas *cv, const unsigned char *masks,
+    const unsigned char *ref, size_t ncell)
+{
+	const struct plot_spec	*sp = cv->spec;
+	unsigned char		 bits, u;
+	int			 i, c, row, best, bestn, n;
+	uint32_t		 ch;
 
 	for (row = 0; row < cv->R; row++) {
 		for (c = 0; c < cv->C; c++) {
@@ -321,38 +323,71 @@ pl_draw_curves(struct canvas *cv, struct plot_grid *g)
 			}
 		}
 	}
+}
 
-	/*
-	 * Markers name the series in UTF-8 mode, staggered between them;
-	 * a series without a label is named nowhere, so it has none.
-	 */
-	if (!cv->ascii && sp->nseries > 1) {
-		int	S = cv->C / 5 < 8 ? 8 : cv->C / 5, lo, hi;
+/*
+ * Markers name the series in UTF-8 mode, staggered between them;
+ * a series without a label is named nowhere, so it has none.
+ */
+static void
+curves_mark(struct canvas *cv, const unsigned char *masks, size_t ncell)
+{
+	const struct plot_spec	*sp = cv->spec;
+	int			 S = cv->C / 5 < 8 ? 8 : cv->C / 5;
+	int			 i, c, row, lo, hi;
 
-		for (i = 0; i < sp->nseries; i++) {
-			if (sp->series[i].label == NULL ||
-			    sp->series[i].label[0] == '\0')
-				continue;
-			for (c = S / 2 + i * S / sp->nseries; c < cv->C;
-			    c += S) {
-				lo = hi = -1;
-				for (row = 0; row < cv->R; row++) {
-					if (masks[(size_t)i * ncell +
-					    (size_t)row * cv->C + c] == 0)
-						continue;
-					if (lo < 0)
-						lo = row;
-					hi = row;
-				}
-				if (lo >= 0)
-					pl_cell_put(cv, cv->ay + (lo + hi) / 2,
-					    cv->ax + c,
-					    (unsigned char)PLOT_PENS[i], i + 1,
-					    PRIO_MARK);
+	for (i = 0; i < sp->nseries; i++) {
+		if (sp->series[i].label == NULL ||
+		    sp->series[i].label[0] == '\0')
+			continue;
+		for (c = S / 2 + i * S / sp->nseries; c < cv->C; c += S) {
+			lo = hi = -1;
+			for (row = 0; row < cv->R; row++) {
+				if (masks[(size_t)i * ncell +
+				    (size_t)row * cv->C + c] == 0)
+					continue;
+				if (lo < 0)
+					lo = row;
+				hi = row;
 			}
+			if (lo >= 0)
+				pl_cell_put(cv, cv->ay + (lo + hi) / 2,
+				    cv->ax + c, (unsigned char)PLOT_PENS[i],
+				    i + 1, PRIO_MARK);
 		}
 	}
+}
 
+/*
+ * Draw the curves: rasterize every series, then give each area cell to
+ * the series with most dots there (the earlier one on a tie) and show the
+ * union of all dots, with the reference levels' dashes beneath.
+ */
+void
+pl_draw_curves(struct canvas *cv, struct plot_grid *g)
+{
+	const struct plot_spec	*sp = cv->spec;
+	struct raster		 r;
+	size_t			 ncell = (size_t)cv->C * cv->R;
+	unsigned char		*masks, *ref, *top, *bot;
+	int			 i, c;
+
+	masks = xcalloc((size_t)(sp->nseries + 1) * ncell + 2 * cv->C, 1);
+	ref = masks + (size_t)sp->nseries * ncell;
+	top = ref + ncell;
+	bot = top + cv->C;
+
+	raster_init(&r, cv, top, bot);
+	for (i = 0; i < sp->nseries; i++) {
+		r.mask = masks + (size_t)i * ncell;
+		r.owner = i + 1;
+		raster_series(&r, &sp->series[i]);
+	}
+	g->nclipped = r.nclipped;
+	refs_dash(cv, &r, ref);
+	curves_compose(cv, masks, ref, ncell);
+	if (!cv->ascii && sp->nseries > 1)
+		curves_mark(cv, masks, ncell);
 	for (c = 0; c < cv->C; c++) {
 		if (top[c] != 0)
 			pl_cell_put(cv, cv->ay, cv->ax + c, '^', top[c],

@@ -306,82 +306,73 @@ sf_sync_dir(const char *path)
 	}
 	free(dir);
 }
-#endif /* !STEERLAB_FUZZING */
 
-int
-statefile_write_atomic(const char *path, const void *data, size_t len,
-    char **cause)
+/* Refuse path unless it names a regular file or nothing yet; 0 or -1. */
+static int
+sf_check_target(const char *path, const char *q, char **cause)
 {
-	const char *p = data;
 	struct stat sb;
-	char *tmp, *q;
-	ssize_t n;
-	size_t done;
-	unsigned int try;
-	int fd, saved;
 
-	q = policy_quote(path);
-#ifdef STEERLAB_FUZZING
-	(void)p;
-	(void)sb;
-	(void)tmp;
-	(void)n;
-	(void)done;
-	(void)try;
-	(void)fd;
-	(void)saved;
-	(void)len;
-	xasprintf(cause, "%s: file writes are compiled out of this build", q);
-	free(q);
-	return (-1);
-#else
 	if (*path == '\0' || path[strlen(path) - 1] == '/') {
 		xasprintf(cause, "%s: not a file name", q);
-		free(q);
 		return (-1);
 	}
 	if (lstat(path, &sb) == 0) {
 		if (S_ISLNK(sb.st_mode)) {
 			xasprintf(cause, "%s is a symbolic link; steerlab "
 			    "does not write through links", q);
-			free(q);
 			return (-1);
 		}
 		if (S_ISDIR(sb.st_mode)) {
 			xasprintf(cause, "%s is a directory", q);
-			free(q);
 			return (-1);
 		}
 		if (!S_ISREG(sb.st_mode)) {
 			xasprintf(cause, "%s is not a regular file", q);
-			free(q);
 			return (-1);
 		}
 	} else if (errno != ENOENT) {
 		xasprintf(cause, "%s: %s", q, strerror(errno));
-		free(q);
 		return (-1);
 	}
+	return (0);
+}
 
-	sf_remove_stale(path);
-	fd = -1;
-	tmp = NULL;
+/*
+ * Create a temporary file of mode 0600 beside path, named in *tmp; its
+ * descriptor, or -1 with *cause allocated and *tmp NULL.
+ */
+static int
+sf_open_tmp(const char *path, const char *q, char **tmp, char **cause)
+{
+	unsigned int try;
+	int fd = -1;
+
+	*tmp = NULL;
 	for (try = 0; try < 100; try++) {
-		tmp = sf_tmpname(path, try);
-		fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW |
+		*tmp = sf_tmpname(path, try);
+		fd = open(*tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW |
 		    O_CLOEXEC, 0600);
 		if (fd != -1 || errno != EEXIST)
 			break;
-		free(tmp);
-		tmp = NULL;
+		free(*tmp);
+		*tmp = NULL;
 	}
 	if (fd == -1) {
 		xasprintf(cause, "cannot write %s: %s", q,
-		    tmp == NULL ? "no free temporary name" : strerror(errno));
-		free(tmp);
-		free(q);
-		return (-1);
+		    *tmp == NULL ? "no free temporary name" : strerror(errno));
+		free(*tmp);
+		*tmp = NULL;
 	}
+	return (fd);
+}
+
+/* Write the len bytes at p to fd, through interruptions; 0, or -1 (errno). */
+static int
+sf_write_all(int fd, const char *p, size_t len)
+{
+	size_t done;
+	ssize_t n;
 
 	for (done = 0; done < len; done += (size_t)n) {
 		n = write(fd, p + done, len - done);
@@ -392,9 +383,40 @@ statefile_write_atomic(const char *path, const void *data, size_t len,
 		if (n <= 0) {
 			if (n == 0)
 				errno = ENOSPC;
-			goto fail;
+			return (-1);
 		}
 	}
+	return (0);
+}
+#endif /* !STEERLAB_FUZZING */
+
+int
+statefile_write_atomic(const char *path, const void *data, size_t len,
+    char **cause)
+{
+	char *q = policy_quote(path);
+#ifdef STEERLAB_FUZZING
+	(void)data;
+	(void)len;
+	xasprintf(cause, "%s: file writes are compiled out of this build", q);
+	free(q);
+	return (-1);
+#else
+	struct stat sb;
+	char *tmp;
+	int fd, saved;
+
+	if (sf_check_target(path, q, cause) != 0) {
+		free(q);
+		return (-1);
+	}
+	sf_remove_stale(path);
+	if ((fd = sf_open_tmp(path, q, &tmp, cause)) == -1) {
+		free(q);
+		return (-1);
+	}
+	if (sf_write_all(fd, data, len) != 0)
+		goto fail;
 #ifdef HAVE_FSYNC
 	if (fsync(fd) == -1 && errno != EINVAL)
 		goto fail;
