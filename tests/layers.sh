@@ -2,7 +2,8 @@
 # layers.sh -- the call graph between source files, read with nm from the
 # objects, follows the layers below: a file of the table calls only files
 # of its own layer or of a lower one, and lies on no loop of calls, even
-# one through files the table does not name.
+# one through files the table does not name.  No source file is over 1500
+# lines.
 #
 # The table: one line per layer, lowest first; a layer's number, then the
 # source files (without .c) it holds.  Every file of a folder in LAYERED
@@ -150,7 +151,17 @@ bad=$(loops "$T/edges")
 ok $? "no file of the table lies on a loop of calls"
 [ -z "$bad" ] || diag "on a loop:" "$bad"
 
-# 4. The checks see a violation: progress.c calling the lesson player,
+# 4. No source file is so long that it should be split along its seams.
+long=$(for d in $DIRS; do
+	for f in "$srcdir/$d"/*.c "$srcdir/$d"/*.h; do
+		[ -f "$f" ] && wc -l "$f"
+	done
+done | awk '$1 > 1500 { print $2, $1, "lines" }')
+[ -z "$long" ]
+ok $? "no source file of $DIRS is over 1500 lines"
+[ -z "$long" ] || diag "$long"
+
+# 5. The checks see a violation: progress.c calling the lesson player,
 # and a view calling the screen's loop, planted in the real graph.
 {
 	cat "$T/edges"
