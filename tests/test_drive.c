@@ -14,8 +14,8 @@
 #include "model/model.h"
 #include "tests/tap.h"
 
-#define PI	3.14159265358979323846
-#define DEG	(PI / 180)
+#define PI	MDL_PI
+#define DEG	MDL_DEG
 #define H	1e-4	/* RK4 step [s] */
 #define DT	0.01	/* drive step [s] */
 
