@@ -83,6 +83,23 @@ out=$(cat "$T/out")
 check "restricted (env): load inside STEERLAB_LESSONS works" \
     has "u = 33 m/s"
 
+# Every --lesson-dir counts, however many: with 33 of them, the lessons
+# and files of the last are found and may be read, as those of the first.
+dirs=
+for i in $(seq 1 33); do
+	mkdir -p "$T/many/d$i"
+	dirs="$dirs --lesson-dir $T/many/d$i"
+done
+cp "$lessons/lab.state" "$T/many/d33/last.state"
+cp "$LESSONDIR/00-lessons.lesson" "$T/many/d33/99-last.lesson"
+# shellcheck disable=SC2086
+runin "$(printf 'load %s\nshow u\n' "$T/many/d33/last.state")" --restricted \
+    $dirs
+check "restricted: load inside the 33rd --lesson-dir works" has "u = 33 m/s"
+# shellcheck disable=SC2086
+run --restricted $dirs --list-lessons
+check "the 33rd --lesson-dir's lessons are listed" has "99-last"
+
 # STEERLAB_RESTRICTED=0 or empty does not restrict.
 for v in 0 ''; do
 	rm -f free.state
