@@ -14,6 +14,7 @@
 
 #include "tui/cmd.h"
 #include "tui/dataset.h"
+#include "tui/drive.h"
 
 #define FUZZ_INPUT_MAX	16384	/* longer inputs teach nothing new [bytes] */
 #define FUZZ_LINES_MAX	64
@@ -60,6 +61,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	}
 	if (s.last != NULL)
 		dataset_free(s.last);
+	if (s.drive != NULL) {
+		drv_free(s.drive);
+		free(s.drive);
+	}
 	free(buf);
 	return (0);
 }

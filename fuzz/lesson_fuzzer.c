@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "tui/dataset.h"
+#include "tui/drive.h"
 #include "tui/lesson.h"
 #include "tui/policy.h"
 
@@ -96,6 +97,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	}
 	if (s.last != NULL)
 		dataset_free(s.last);
+	if (s.drive != NULL) {
+		drv_free(s.drive);
+		free(s.drive);
+	}
 	lesson_free(l);
 	return (0);
 }

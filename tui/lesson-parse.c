@@ -1260,10 +1260,12 @@ parse_finish(struct parser *p, const char *path)
 				break;
 			case IT_PREDICT:
 			case IT_ASK:
-				if (it->kind == IT_ASK && it->expr == NULL)
+				if (it->kind == IT_ASK && it->expr == NULL) {
+					free(t);
 					return (parse_fail(p, it->file,
 					    it->line, "ask: needs an answer: "
 					    "line (answer: EXPR within TOL)"));
+				}
 				xasprintf(&piece, "%s%s%s%s: %s",
 				    it->kind == IT_ASK ? "Question" :
 				    "Predict", it->unit != NULL ? " (in " : "",
