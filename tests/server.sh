@@ -290,4 +290,16 @@ if command -v script >/dev/null 2>&1; then
 	wait "$spid" 2>/dev/null
 fi
 
+# --- A lesson expression's work is bounded ---------------------------------------
+
+t='solve(zz, 0, 1, solve(yy, 0, 1, yy - zz + 0.1*sin(yy*zz)) - 0.5)'
+e=$t
+i=1
+while [ $i -lt 1000 ]; do e="$e + $t"; i=$((i + 1)); done
+printf 'title: heavy\n== One\nlet: x = %s\nexpect: x == 500 within 100\n' \
+    "$e" >ldir/heavy.lesson
+run --lesson-dir "$T/ldir" --lesson heavy --check
+check "a crafted let: of 1000 nested solves stops at the work bound" sh -c \
+    '[ "$1" -eq 1 ] && grep -q "too much work" "$2"' sh "$rc" "$T/out"
+
 tap_done

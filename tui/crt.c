@@ -30,6 +30,7 @@
 #endif
 
 #include "crt.h"
+#include "signals.h"
 #include "util.h"
 
 /* term.h, for setupterm(), last: it defines many short macros. */
@@ -143,8 +144,10 @@ static volatile sig_atomic_t	 crt_sig_int;
 static void
 crt_handler(int sig)
 {
-	if (sig == SIGINT)
+	if (sig == SIGINT) {
 		crt_sig_int = 1;
+		signals_note_interrupt();
+	}
 	else if (crt_sig_term == 0)
 		crt_sig_term = sig;
 }

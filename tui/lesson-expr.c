@@ -20,6 +20,7 @@
 
 #include "drive.h"
 #include "lesson-int.h"
+#include "signals.h"
 #include "units.h"
 #include "util.h"
 
@@ -1374,6 +1375,19 @@ expr_eval(struct evalctx *c, const struct node *n, double *v)
 	double a[EXPR_ARGS], x;
 	int i;
 
+	/* A crafted expression must not hold the session: bound its work. */
+	if (++c->work > EXPR_WORK_MAX) {
+		if (c->cause == NULL)
+			xasprintf(&c->cause, "too much work: a step's "
+			    "expressions may evaluate at most %d terms",
+			    EXPR_WORK_MAX);
+		return (-1);
+	}
+	if ((c->work & 1023) == 0 && signals_interrupted()) {
+		if (c->cause == NULL)
+			xasprintf(&c->cause, "interrupted");
+		return (-1);
+	}
 	switch (n->kind) {
 	case N_NUM:
 		*v = n->num;
@@ -1393,6 +1407,7 @@ expr_eval(struct evalctx *c, const struct node *n, double *v)
 			return (-1);
 		return (eval_bin(c, n->op, a[0], a[1], v));
 	case N_CALL:
+		c->work += EXPR_CALL_WORK;	/* a model run costs more */
 		for (i = 0; i < n->nargs; i++) {
 			if (expr_eval(c, n->arg[i], &a[i]) != 0)
 				return (-1);

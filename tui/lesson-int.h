@@ -23,6 +23,8 @@
 #define LESSON_SUFFIX	".lesson"
 #define EXPR_ARGS	4	/* most arguments a function takes */
 #define EXPR_BOUND	2	/* nested solve() variables: each costs 200 runs */
+#define EXPR_WORK_MAX	2000000	/* terms one step's expressions may evaluate */
+#define EXPR_CALL_WORK	32	/* what a function call counts for */
 
 /* ------------------------------------------------------------ expressions */
 
@@ -100,6 +102,7 @@ struct evalctx {
 	int		 nbound;
 	const char	*bname[EXPR_BOUND];
 	double		 bval[EXPR_BOUND];
+	long		 work;		/* nodes evaluated, against EXPR_WORK_MAX */
 	char		*cause;
 };
 

@@ -46,6 +46,7 @@ repl_on_sigint(int sig)
 {
 	(void)sig;
 	repl_sigint = 1;
+	signals_note_interrupt();
 }
 
 /* Complete the word that starts at start, from what came before it. */

@@ -28,6 +28,7 @@
 #include "util.h"
 
 static volatile sig_atomic_t signals_got;
+static volatile sig_atomic_t signals_int;	/* a Ctrl-C not yet acted on */
 static struct timespec	signals_when;		/* of the first signal */
 static const struct session *signals_session;	/* last seen by signals_check */
 static struct termios	signals_tty;		/* the terminal as we found it */
@@ -208,4 +209,19 @@ signals_flush_stdout(const struct session *s)
 		return (-1);
 	}
 	signals_finish(s, SIGPIPE, "output closed");
+}
+
+void
+signals_note_interrupt(void)
+{
+	signals_int = 1;
+}
+
+int
+signals_interrupted(void)
+{
+	int was = signals_int;
+
+	signals_int = 0;
+	return (was);
 }

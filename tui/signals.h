@@ -37,4 +37,12 @@ void	signals_check(const struct session *);
  */
 int	signals_flush_stdout(const struct session *);
 
+/*
+ * Ctrl-C during a long evaluation: the prompt's and the screen's SIGINT
+ * handlers note it (async-signal-safe), and a long computation asks
+ * whether one came since it last asked, to stop with "interrupted".
+ */
+void	signals_note_interrupt(void);
+int	signals_interrupted(void);
+
 #endif /* STEERLAB_SIGNALS_H */
