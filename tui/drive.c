@@ -153,29 +153,6 @@ drv_describe(const struct drive_man *m, char *buf, size_t size)
 	}
 }
 
-/* The manoeuvre as the drive command takes it. */
-void
-drv_command(const struct drive_man *m, char *buf, size_t size)
-{
-	char	b1[FMT_NUMLEN];
-
-	switch (m->shape) {
-	case DRIVE_STEP:
-		snprintf(buf, size, "step");
-		break;
-	case DRIVE_SINE:
-		snprintf(buf, size, "sine %s %d", fmt_num(b1, m->f), m->n);
-		break;
-	case DRIVE_LANE:
-		snprintf(buf, size, "lane-change %s", fmt_num(b1, m->T));
-		break;
-	case DRIVE_RAMP:
-		snprintf(buf, size, "ramp %s",
-		    fmt_num(b1, m->rate * MDL_DEG_PER_RAD));
-		break;
-	}
-}
-
 /* The time span of a drive. */
 double
 drv_span(const struct drive_man *m, double df, double time)

@@ -63,8 +63,6 @@ struct drv_set {
 int	drv_parse(int argc, char **argv, struct drive_man *, char **cause);
 /* The manoeuvre in words for a title: "lane change of 4 s". */
 void	drv_describe(const struct drive_man *, char *buf, size_t size);
-/* The manoeuvre as the drive command takes it: "lane-change 4". */
-void	drv_command(const struct drive_man *, char *buf, size_t size);
 /* The time span: time if > 0, else the manoeuvre plus 2 s (a step: 4 s). */
 double	drv_span(const struct drive_man *, double df, double time);
 /*
