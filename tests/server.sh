@@ -275,8 +275,14 @@ if command -v script >/dev/null 2>&1; then
 	done
 	sleep 1		# the first frames are drawn: the peak is reached
 	hwm=$(awk '/^VmHWM/ { print $2 }' "/proc/$big/status" 2>/dev/null)
-	check "a 3000x3000 terminal: peak memory under 16 MB (${hwm:-?} kB)" \
-	    sh -c '[ -n "$1" ] && [ "$1" -lt 16384 ]' sh "$hwm"
+	if [ -n "${ASAN_OPTIONS:-}" ]; then
+		# AddressSanitizer's shadow memory and quarantine are not ours.
+		TAP_N=$((TAP_N + 1))
+		echo "ok $TAP_N - a 3000x3000 terminal: peak memory under 16 MB # SKIP sanitizer build (${hwm:-?} kB)"
+	else
+		check "a 3000x3000 terminal: peak memory under 16 MB (${hwm:-?} kB)" \
+		    sh -c '[ -n "$1" ] && [ "$1" -lt 16384 ]' sh "$hwm"
+	fi
 	kill -HUP "$big" 2>/dev/null
 	t0=$(date +%s%N)
 	while kill -0 "$big" 2>/dev/null && [ $(( $(date +%s%N) - t0 )) -lt 5000000000 ]; do
