@@ -181,6 +181,84 @@ view_plot_pin(struct scr *scr)
 	return (1);
 }
 
+/*
+ * Sample the curves into plot_y and, when one grows without bound, clip
+ * spec to a few times the stable levels; ref is NULL when not shown.
+ */
+static void
+plot_clip(const struct scr *scr, const struct resp *now,
+    const struct resp *ref, enum resp_var var, double dt, size_t n,
+    struct plot_spec *spec)
+{
+	double lim;
+
+	plot_sample(now, var, dt, n, plot_y[CURVE_NOW]);
+	lim = 0.0;
+	if (ref != NULL) {
+		plot_sample(ref, var, dt, n, plot_y[CURVE_REF]);
+		if (ref->stable)
+			lim = fmax(lim, plot_maxabs(plot_y[CURVE_REF], n));
+	}
+	if (scr->pinned) {
+		plot_sample(&scr->pin, var, dt, n, plot_y[CURVE_PIN]);
+		if (scr->pin.stable)
+			lim = fmax(lim, plot_maxabs(plot_y[CURVE_PIN], n));
+	}
+	if (now->stable)
+		lim = fmax(lim, plot_maxabs(plot_y[CURVE_NOW], n));
+	else if (lim == 0.0)
+		lim = plot_maxabs(plot_y[CURVE_NOW], n / 3 + 1);
+	lim = lim > 0.0 ? 3.0 * lim : 1.0;
+	if (!now->stable || (ref != NULL && !ref->stable) || (scr->pinned &&
+	    !scr->pin.stable)) {
+		/* A step from rest goes the way of the steer. */
+		spec->clip = 1;
+		spec->ymin = scr->s->df >= 0.0 ? 0.0 : -lim;
+		spec->ymax = scr->s->df >= 0.0 ? lim : 0.0;
+	}
+}
+
+/*
+ * Put the sampled curves in spec, current first so that it is drawn on
+ * top, each with its colour in role, and the steady-state line.
+ */
+static void
+plot_series_add(const struct scr *scr, enum resp_var var, size_t n,
+    int have_ref, struct plot_spec *spec, attr_t *role)
+{
+	const struct session *s = scr->s;
+
+	spec->nseries = 0;
+	spec->series[spec->nseries] = (struct plot_series){ plot_t,
+	    plot_y[CURVE_NOW], n, s->law.kind == LAW_FRONT ? "front" :
+	    "4WS" };
+	role[spec->nseries++] = crt_attr(CRT_CURVE);
+	if (scr->pinned) {
+		spec->series[spec->nseries] = (struct plot_series){ plot_t,
+		    plot_y[CURVE_PIN], n, "pinned" };
+		role[spec->nseries++] = crt_attr(CRT_PIN);
+	}
+	if (have_ref) {
+		spec->series[spec->nseries] = (struct plot_series){ plot_t,
+		    plot_y[CURVE_REF], n, "front only" };
+		role[spec->nseries++] = crt_attr(CRT_REF);
+	}
+	/*
+	 * The steady state of the current law, from the readouts: a dashed
+	 * line without a label, which would hide the curve where it settles
+	 * (r_ss and Ay_ss give the value beside the plots).
+	 */
+	if (s->ro_ok && var == RESP_R && s->ro.r_ss.none == NULL) {
+		spec->nhlines = 1;
+		spec->hline[0] = s->ro.r_ss.value * MDL_DEG_PER_RAD;
+		spec->hlabel[0] = "";
+	} else if (s->ro_ok && var == RESP_AY && s->ro.Ay_ss.none == NULL) {
+		spec->nhlines = 1;
+		spec->hline[0] = s->ro.Ay_ss.value / MDL_G;
+		spec->hlabel[0] = "";
+	}
+}
+
 void
 view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 {
@@ -189,11 +267,10 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	struct resp now, ref;
 	struct law front;
 	const char *why;
-	char note[128];
 	attr_t role[PLOT_MAX_SERIES];
-	double T, dt, lim;
+	double T, dt;
 	size_t n, i;
-	int have_now, have_ref, unstable;
+	int have_now, have_ref;
 
 	werase(pw->win);
 	memset(&spec, 0, sizeof spec);
@@ -228,68 +305,10 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		return;
 	}
 
-	/* Clip what grows without bound to a few times the stable levels. */
-	unstable = !now.stable;
-	plot_sample(&now, var, dt, n, plot_y[CURVE_NOW]);
-	lim = 0.0;
-	if (have_ref) {
-		plot_sample(&ref, var, dt, n, plot_y[CURVE_REF]);
-		if (ref.stable)
-			lim = fmax(lim, plot_maxabs(plot_y[CURVE_REF], n));
-	}
-	if (scr->pinned) {
-		plot_sample(&scr->pin, var, dt, n, plot_y[CURVE_PIN]);
-		if (scr->pin.stable)
-			lim = fmax(lim, plot_maxabs(plot_y[CURVE_PIN], n));
-	}
-	if (now.stable)
-		lim = fmax(lim, plot_maxabs(plot_y[CURVE_NOW], n));
-	else if (lim == 0.0)
-		lim = plot_maxabs(plot_y[CURVE_NOW], n / 3 + 1);
-	lim = lim > 0.0 ? 3.0 * lim : 1.0;
-	if (!now.stable || (have_ref && !ref.stable) || (scr->pinned &&
-	    !scr->pin.stable)) {
-		/* A step from rest goes the way of the steer. */
-		spec.clip = 1;
-		spec.ymin = s->df >= 0.0 ? 0.0 : -lim;
-		spec.ymax = s->df >= 0.0 ? lim : 0.0;
-	}
-
-	/* The series, current first so that it is drawn on top. */
-	spec.nseries = 0;
-	spec.series[spec.nseries] = (struct plot_series){ plot_t,
-	    plot_y[CURVE_NOW], n, s->law.kind == LAW_FRONT ? "front" :
-	    "4WS" };
-	role[spec.nseries++] = crt_attr(CRT_CURVE);
-	if (scr->pinned) {
-		spec.series[spec.nseries] = (struct plot_series){ plot_t,
-		    plot_y[CURVE_PIN], n, "pinned" };
-		role[spec.nseries++] = crt_attr(CRT_PIN);
-	}
-	if (have_ref) {
-		spec.series[spec.nseries] = (struct plot_series){ plot_t,
-		    plot_y[CURVE_REF], n, "front only" };
-		role[spec.nseries++] = crt_attr(CRT_REF);
-	}
-	/*
-	 * The steady state of the current law, from the readouts: a dashed
-	 * line without a label, which would hide the curve where it settles
-	 * (r_ss and Ay_ss give the value beside the plots).
-	 */
-	if (s->ro_ok && var == RESP_R && s->ro.r_ss.none == NULL) {
-		spec.nhlines = 1;
-		spec.hline[0] = s->ro.r_ss.value * MDL_DEG_PER_RAD;
-		spec.hlabel[0] = "";
-	} else if (s->ro_ok && var == RESP_AY && s->ro.Ay_ss.none == NULL) {
-		spec.nhlines = 1;
-		spec.hline[0] = s->ro.Ay_ss.value / MDL_G;
-		spec.hlabel[0] = "";
-	}
-	if (unstable) {
-		snprintf(note, sizeof note, "UNSTABLE: grows without bound, "
-		    "clipped");
-		spec.note = note;
-	}
+	plot_clip(scr, &now, have_ref ? &ref : NULL, var, dt, n, &spec);
+	plot_series_add(scr, var, n, have_ref, &spec, role);
+	if (!now.stable)
+		spec.note = "UNSTABLE: grows without bound, clipped";
 	/*
 	 * With more than one curve, the legend takes the title's place on
 	 * the top row (the y label names the quantity), so that the curves
