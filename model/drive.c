@@ -629,6 +629,98 @@ gauss_init(const struct drv *d, double M[NZ][NZ], double h,
 	}
 }
 
+/* A drive under way: what one piece hands on to the next. */
+struct run {
+	double		zs[2][NZ];	/* two states, swapped every step */
+	double		*z;		/* the state now, in zs */
+	struct path	pa;
+	struct peak	pk[3];		/* of beta, r and Ay */
+	size_t		i;		/* the sample last written */
+};
+
+/* At rest at time 0, before the first sample. */
+static void
+run_init(struct run *rn)
+{
+	int	i;
+
+	rn->z = rn->zs[0];
+	for (i = 0; i < NZ; i++)
+		rn->z[i] = 0;
+	rn->pa.x = rn->pa.y = rn->pa.th = 0;
+	rn->pa.ec = 1;
+	rn->pa.es = 0;
+	for (i = 0; i < 3; i++) {
+		rn->pk[i].prev = rn->pk[i].best = rn->pk[i].ya =
+		    rn->pk[i].yb = rn->pk[i].yc = 0;
+		rn->pk[i].kprev = 1;
+		rn->pk[i].ok = rn->pk[i].want = 0;
+	}
+	rn->i = 0;
+}
+
+/*
+ * Step across the piece [a, b] in equal steps of at most dt, writing the
+ * samples from the one just after the knot a (over the last one written,
+ * at the same time) to b.
+ */
+static void
+run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
+    double a, double b, double dt)
+{
+	struct smp	s;
+	double		M[NZ][NZ], E[NZ][NZ], V[NG][NZ], tau[NG];
+	double		*z, *zn, *zt, h, t, g, iu, uh6;
+	size_t		i, j, ns;
+	int		r, q;
+
+	ns = steps(b - a, dt);
+	h = (b - a) / ns;
+	iu = 1 / d->u;
+	uh6 = d->u * h / 6;
+	piece_build(d, a, b, M);
+	mat_exp(M, h, E);
+	if (!d->simple)
+		gauss_init(d, M, h, tau, V);
+	z = rn->z;
+	zn = z == rn->zs[0] ? rn->zs[1] : rn->zs[0];
+	i = rn->i;
+	shape_basis(&d->sh, a, z + IE);
+	/* the values just after the knot */
+	sample(d, z, a, &s);
+	rn->pa.thd = s.Ay * iu;
+	store(o, i, a, &s, z, &rn->pa);
+	peaks_push(rn->pk, &s, 1, 0);
+	for (j = 1; j <= ns; j++) {
+		/* the exosystem moves on its own: its rows see only itself */
+		for (r = 0; r < IE; r++)
+			zn[r] = E[r][0] * z[0] + E[r][1] * z[1] +
+			    E[r][2] * z[2] + E[r][3] * z[3] +
+			    E[r][4] * z[4] + E[r][5] * z[5];
+		for (; r < NZ; r++)
+			zn[r] = E[r][4] * z[4] + E[r][5] * z[5];
+		if (!d->simple) {
+			t = a + (j - 1) * h;
+			for (q = 0; q < NG; q++) {
+				g = rear_of(d, shape_val(&d->sh,
+				    t + tau[q] - d->delay));
+				for (r = 0; r < IE; r++)
+					zn[r] += V[q][r] * g;
+			}
+		}
+		zt = z;
+		z = zn;
+		zn = zt;
+		t = j == ns ? b : a + j * h;
+		sample(d, z, t, &s);
+		path_step(&rn->pa, uh6, h, z[IP] + z[IB], s.Ay * iu);
+		store(o, ++i, t, &s, z, &rn->pa);
+		peaks_push(rn->pk, &s, 0, j == ns);
+	}
+	rn->z = z;
+	rn->i = i;
+}
+
 /* Drive the manoeuvre: see model.h. */
 int
 drive_run(const struct veh_params *v, const struct law *l, double u,
@@ -637,14 +729,10 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
     const char **why)
 {
 	struct drv	d;
-	struct path	pa;
-	struct peak	pk[3];
-	struct smp	s;
-	double		kt[DRIVE_KNOTS], M[NZ][NZ], E[NZ][NZ], V[NG][NZ];
-	double		tau[NG], zs[2][NZ], *z, *zn, *zt, a, b, h, t, g, kL;
-	double		iu, uh6;
-	size_t		i, j, ns, n;
-	int		nk, p, r, q;
+	struct run	rn;
+	double		kt[DRIVE_KNOTS], kL;
+	size_t		n;
+	int		nk, p;
 
 	if (law_check_args(v, l, u, df, why) == -1 ||
 	    drive_validate(m, why) == -1)
@@ -670,74 +758,19 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 	d.simple = m->shape == DRIVE_STEP || (l->kind != LAW_HONDA &&
 	    l->kind != LAW_STEER_TABLE);
 	d.lag = l->lag > 0;
-	iu = 1 / u;
 	sys_build(v, l, u, &d.sy);
-	/* two states, swapped every step */
-	z = zs[0];
-	zn = zs[1];
-	for (i = 0; i < NZ; i++)
-		z[i] = 0;
-	pa.x = pa.y = pa.th = 0;
-	pa.ec = 1;
-	pa.es = 0;
-	for (i = 0; i < 3; i++) {
-		pk[i].prev = pk[i].best = pk[i].ya = pk[i].yb = pk[i].yc = 0;
-		pk[i].kprev = 1;
-		pk[i].ok = pk[i].want = 0;
-	}
+	run_init(&rn);
 	nk = knots(&d.sh, d.delay, span, kt);
-	i = 0;
-	for (p = 1; p < nk; p++) {
-		a = kt[p - 1];
-		b = kt[p];
-		ns = steps(b - a, dt);
-		h = (b - a) / ns;
-		uh6 = u * h / 6;
-		piece_build(&d, a, b, M);
-		mat_exp(M, h, E);
-		if (!d.simple)
-			gauss_init(&d, M, h, tau, V);
-		shape_basis(&d.sh, a, z + IE);
-		/* the values just after the knot */
-		sample(&d, z, a, &s);
-		pa.thd = s.Ay * iu;
-		store(o, i, a, &s, z, &pa);
-		peaks_push(pk, &s, 1, 0);
-		for (j = 1; j <= ns; j++) {
-			/* the exosystem moves on its own: its rows see only itself */
-			for (r = 0; r < IE; r++)
-				zn[r] = E[r][0] * z[0] + E[r][1] * z[1] +
-				    E[r][2] * z[2] + E[r][3] * z[3] +
-				    E[r][4] * z[4] + E[r][5] * z[5];
-			for (; r < NZ; r++)
-				zn[r] = E[r][4] * z[4] + E[r][5] * z[5];
-			if (!d.simple) {
-				t = a + (j - 1) * h;
-				for (q = 0; q < NG; q++) {
-					g = rear_of(&d, shape_val(&d.sh,
-					    t + tau[q] - d.delay));
-					for (r = 0; r < IE; r++)
-						zn[r] += V[q][r] * g;
-				}
-			}
-			zt = z;
-			z = zn;
-			zn = zt;
-			t = j == ns ? b : a + j * h;
-			sample(&d, z, t, &s);
-			path_step(&pa, uh6, h, z[IP] + z[IB], s.Ay * iu);
-			store(o, ++i, t, &s, z, &pa);
-			peaks_push(pk, &s, 0, j == ns);
-		}
-	}
+	for (p = 1; p < nk; p++)
+		run_piece(&rn, &d, o, kt[p - 1], kt[p], dt);
 	*np = n;
-	met->x_end = pa.x;
-	met->y_end = pa.y;
-	met->psi_end = z[IP];
-	met->beta_peak = peak_value(&pk[0]);
-	met->r_peak = peak_value(&pk[1]);
-	met->Ay_peak = peak_value(&pk[2]);
-	if (!isfinite(pa.x) || !isfinite(pa.y) || !isfinite(z[IP]) ||
+	met->x_end = rn.pa.x;
+	met->y_end = rn.pa.y;
+	met->psi_end = rn.z[IP];
+	met->beta_peak = peak_value(&rn.pk[0]);
+	met->r_peak = peak_value(&rn.pk[1]);
+	met->Ay_peak = peak_value(&rn.pk[2]);
+	if (!isfinite(rn.pa.x) || !isfinite(rn.pa.y) || !isfinite(rn.z[IP]) ||
 	    !isfinite(met->Ay_peak)) {
 		*why = "the response grows without bound: the car is "
 		    "unstable at this speed";
