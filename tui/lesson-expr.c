@@ -677,29 +677,28 @@ xp_ident(struct xparse *x)
 }
 
 /*
- * A number: digits with an optional point and exponent, read by
- * units_number() as every number a person types is.
+ * A number: digits with an optional point and exponent, found and read
+ * by units_number_span() and units_number() as every number a person
+ * types is.
  */
 static struct node *
 xp_number(struct xparse *x)
 {
-	const char *q = x->p, *why;
+	const char *q, *why;
 	char text[EXPR_NUMLEN];
 	struct node *n;
+	size_t len;
 	double v;
 
-	q += strspn(q, "0123456789");
-	if (*q == '.')
-		q += 1 + strspn(q + 1, "0123456789");
-	if ((*q == 'e' || *q == 'E') && (isdigit((unsigned char)q[1]) ||
-	    ((q[1] == '+' || q[1] == '-') && isdigit((unsigned char)q[2]))))
-		q += 2 + strspn(q + 2, "0123456789");
-	if ((size_t)(q - x->p) >= sizeof text)
+	if ((len = units_number_span(x->p, &why)) == 0)
+		return (xp_fail(x, "bad number: %s", why));
+	if (len >= sizeof text)
 		return (xp_fail(x, "bad number%s", ": too long"));
-	memcpy(text, x->p, (size_t)(q - x->p));
-	text[q - x->p] = '\0';
+	memcpy(text, x->p, len);
+	text[len] = '\0';
 	if (units_number(text, &v, &why) != 0)
 		return (xp_fail(x, "bad number: %s", why));
+	q = x->p + len;
 	if (isalpha((unsigned char)*q) || *q == '_' || *q == '.')
 		return (xp_fail(x, "junk after a number%s", ""));
 	x->p = q;

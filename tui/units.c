@@ -110,12 +110,11 @@ units_scan(const char *s, int *nonzero, const char **why)
 }
 
 size_t
-units_number_span(const char *s)
+units_number_span(const char *s, const char **why)
 {
-	const char *why;
 	int nonzero;
 
-	return (units_scan(s, &nonzero, &why));
+	return (units_scan(s, &nonzero, why));
 }
 
 /* Parse a strict decimal number, whatever the locale. */

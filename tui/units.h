@@ -44,12 +44,13 @@ struct unit {
 int	units_number(const char *s, double *v, const char **why);
 /*
  * The length of the number at the start of s by units_number()'s grammar,
- * 0 if none: for parsers that meet numbers inside longer text (lesson
- * expressions).  Copy that many bytes and give them to units_number(),
- * which then refuses what strtod() alone would take ("0x10", "inf") or
- * misread; what follows is the caller's ("2e" spans "2").
+ * or 0 with *why saying why there is none ("not a number", "hexadecimal
+ * numbers are not accepted"): for parsers that meet numbers inside longer
+ * text (lesson expressions).  Copy that many bytes and give them to
+ * units_number() for the value; what follows is the caller's ("2e"
+ * spans "2").
  */
-size_t	units_number_span(const char *s);
+size_t	units_number_span(const char *s, const char **why);
 
 /* The SI unit of dim as written in save files ("kg m^2"; "-" for none). */
 const char *units_si(enum unit_dim dim);
