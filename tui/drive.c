@@ -552,8 +552,8 @@ car_amax(const struct drv_car *c)
 	    fmax(fmax(fabs(c->beta), fabs(c->ty.vf)), fabs(c->ty.vr))));
 }
 
-/* The scale for one car. */
-void
+/* The scale for one car: its largest angle about 20 deg, its larger force. */
+static void
 drv_car_scale(const struct drv_car *c, struct drv_carscale *sc)
 {
 	sc->enlarge = car_enlarge(car_amax(c));

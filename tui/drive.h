@@ -120,8 +120,6 @@ struct drv_carscale {
 	double	fmax;		/* the side force of the longest arrow [N] */
 };
 
-/* The scale for one car: its largest angle about 20 deg, its larger force. */
-void	drv_car_scale(const struct drv_car *, struct drv_carscale *);
 /* The scale for every instant of run 0 of a drive. */
 void	drv_set_scale(const struct drv_set *, struct drv_carscale *);
 int	drv_car_plot(const struct drv_car *, const struct veh_params *,

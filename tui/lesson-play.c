@@ -813,7 +813,12 @@ play_until(struct lesson *l, int i, struct session *s, struct out *o)
 	return (done);
 }
 
-int
+/*
+ * Check the task of step i on the student's state s: 0 when it is done,
+ * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
+ * without a task.
+ */
+static int
 lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 {
 	struct step *st;
@@ -864,7 +869,23 @@ lesson_task_solve(struct lesson *l, int i, struct session *s, struct out *o)
 
 /* ------------------------------------------------- a student's answers */
 
-struct lesson_answers *
+/* Free what lesson_answers_load made; safe on NULL. */
+static void
+lesson_answers_free(struct lesson_answers *ans)
+{
+	int i;
+
+	if (ans == NULL)
+		return;
+	for (i = 0; i < ans->n; i++)
+		free(ans->a[i].name);
+	free(ans->a);
+	free(ans->file);
+	free(ans);
+}
+
+/* Read a student's answers from path: NULL with *cause allocated on failure. */
+static struct lesson_answers *
 lesson_answers_load(const char *path, char **cause)
 {
 	struct lesson_answers *ans;
@@ -917,20 +938,6 @@ lesson_answers_load(const char *path, char **cause)
 		return (NULL);
 	}
 	return (ans);
-}
-
-void
-lesson_answers_free(struct lesson_answers *ans)
-{
-	int i;
-
-	if (ans == NULL)
-		return;
-	for (i = 0; i < ans->n; i++)
-		free(ans->a[i].name);
-	free(ans->a);
-	free(ans->file);
-	free(ans);
 }
 
 /* ------------------------------------------------------------ --check */

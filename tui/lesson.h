@@ -47,12 +47,6 @@ int	lesson_list_main(const struct session *, struct out *);
 int	lesson_check_main(struct session *, const char *name,
 	    const char *answers, struct out *);
 
-/* A student's answers read from a file. */
-struct lesson_answers;
-/* Read answers from path: NULL with *cause allocated on failure. */
-struct lesson_answers *lesson_answers_load(const char *path, char **cause);
-void	lesson_answers_free(struct lesson_answers *);
-
 /*
  * Every lesson name in the search path, sorted, each once: a
  * NULL-terminated allocated array, for listing and completion.  Free it
@@ -104,13 +98,6 @@ int		 lesson_step_task(const struct lesson *, int i);
 int		 lesson_step_play(struct lesson *, int i, struct session *,
 		     struct out *, int narrate, struct lesson_result *r);
 /*
- * Check the task of step i on the student's state s: 0 when it is done,
- * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
- * without a task.
- */
-int		 lesson_task_check(struct lesson *, int i, struct session *,
-		     struct out *);
-/*
  * Do the task of step i the way the lesson's solution: lines say, then
  * check it (headless playback proves every task can be done).
  */
@@ -138,9 +125,10 @@ void	lesson_player_stop(struct session *, struct out *);
 /* Play the current step; as lesson_step_play. */
 int	lesson_player_play(struct session *, struct out *, int narrate);
 /*
- * Check (or with solve, do) the current step's task; as
- * lesson_task_check.  At a question waiting for an answer, solve shows
- * the right answer and how it is found, then goes on with the step.
+ * Check (or with solve, do) the current step's task: 0 when it is done,
+ * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
+ * without a task.  At a question waiting for an answer, solve shows the
+ * right answer and how it is found, then goes on with the step.
  */
 int	lesson_player_check(struct session *, struct out *, int solve);
 /*

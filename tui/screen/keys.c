@@ -56,6 +56,8 @@ struct scr_binding {
 #define HELP_KEYS_W	15	/* the keys column, after the sections */
 #define HELP_SECT_W	8	/* the sections column */
 
+static char	*scr_keys_help(void);
+
 void
 scr_quit_request(struct scr *scr)
 {
@@ -570,7 +572,8 @@ scr_keys_help_text(struct buf *b, const char *help, int indent)
 	buf_adds(b, help);
 }
 
-char *
+/* The help pop-up's text, made from the key table; allocated. */
+static char *
 scr_keys_help(void)
 {
 	const struct scr_binding *k;

@@ -12,7 +12,5 @@
 void	scr_key(struct scr *, int c);
 /* Leave, or ask first when there is unsaved work. */
 void	scr_quit_request(struct scr *);
-/* The help pop-up's text, made from the key table; allocated. */
-char	*scr_keys_help(void);
 
 #endif /* STEERLAB_SCREEN_KEYS_H */

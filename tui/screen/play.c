@@ -59,7 +59,8 @@ scr_step_ask(struct scr *scr)
 	    scr_answer_typed, NULL);
 }
 
-void
+/* Run the current step's commands and keep what they gave. */
+static void
 scr_step_run(struct scr *scr)
 {
 	struct buf b = { NULL, 0, 0 };

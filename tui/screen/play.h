@@ -14,8 +14,6 @@
 void	scr_lesson_start(struct scr *, const char *name);
 /* Leave the lesson: the narration pane goes, the state stays. */
 void	scr_lesson_stop(struct scr *);
-/* Run the current step's commands and keep what they gave. */
-void	scr_step_run(struct scr *);
 /*
  * A command on the ':' line has moved the lesson to another step: its
  * narration is in the pane, what it printed is kept for f.

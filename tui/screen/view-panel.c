@@ -31,12 +31,6 @@ view_param_count(void)
 	return (n);
 }
 
-const char *
-view_param_name(int i)
-{
-	return (param_table[i].name);
-}
-
 /* The name of a parameter as shown: Greek letters when UTF-8 is on. */
 static const char *
 view_param_label(const struct param *p, char *buf, size_t len)

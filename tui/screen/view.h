@@ -14,7 +14,6 @@
 
 /* view-panel.c: parameters and the law chooser. */
 int	view_param_count(void);
-const char *view_param_name(int i);
 void	view_param_draw(struct scr *, struct scr_pane_win *);
 void	view_param_step(struct scr *, int dir, int coarse);
 void	view_param_edit(struct scr *);
