@@ -3,7 +3,8 @@
 # objects, follows the layers below: a file of the table calls only files
 # of its own layer or of a lower one, and lies on no loop of calls, even
 # one through files the table does not name.  No source file is over 1500
-# lines.
+# lines.  No file exports a symbol that no other file uses (it would be
+# static, or gone).
 #
 # The table: one line per layer, lowest first; a layer's number, then the
 # source files (without .c) it holds.  Every file of a folder in LAYERED
@@ -161,7 +162,30 @@ done | awk '$1 > 1500 { print $2, $1, "lines" }')
 ok $? "no source file of $DIRS is over 1500 lines"
 [ -z "$long" ] || diag "$long"
 
-# 5. The checks see a violation: progress.c calling the lesson player,
+# unused DEFS USES: each symbol of DEFS that no other file of USES uses,
+# with its file, leaving out main and what the harnesses of fuzz/ and
+# bench/ call (their programs are built only on request).
+unused() {
+	awk 'NR == FNR { def[$2] = $1; next }
+	    ($2 in def) && def[$2] != $1 { used[$2] = 1 }
+	    END { for (s in def) if (!(s in used) && s != "main")
+		print s, def[s] }' "$1" "$2" | sort | while read -r sym f; do
+		cat "$srcdir"/fuzz/*.c "$srcdir"/bench/*.c 2>/dev/null |
+		    grep -qw -- "$sym" || echo "$f exports $sym"
+	done
+}
+
+# 5. Every exported symbol is used by another file or by a test program.
+for o in tests/*.o; do
+	[ -f "$o" ] && nm -P "$o" | awk -v f="${o%.o}" '$2 == "U" { print f, $1 }'
+done >"$T/testuses"
+cat "$T/uses" "$T/testuses" >"$T/alluses"
+bad=$(unused "$T/defs" "$T/alluses")
+[ -z "$bad" ]
+ok $? "every symbol a file of $DIRS exports is used by another file"
+[ -z "$bad" ] || diag "$bad"
+
+# 6. The checks see a violation: progress.c calling the lesson player,
 # and a view calling the screen's loop, planted in the real graph.
 {
 	cat "$T/edges"
@@ -182,5 +206,14 @@ case $bad in
 esac
 ok $r "progress.c calling the lesson player is a loop"
 [ $r -eq 0 ] || diag "$bad"
+{
+	cat "$T/defs"
+	echo "tui/units units_planted_unused"
+} >"$T/planted"
+case $(unused "$T/planted" "$T/alluses") in
+*"tui/units exports units_planted_unused"*) r=0 ;;
+*) r=1 ;;
+esac
+ok $r "a symbol exported and used nowhere else is reported"
 
 tap_done
