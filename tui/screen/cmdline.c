@@ -133,6 +133,19 @@ cl_complete(const char *text, int start, int end)
 	return (complete_readline(cl_scr->s, text, start));
 }
 
+/* Point readline's hooks at the ':' line's functions, or back at its own. */
+static void
+cl_hooks(int ours)
+{
+	rl_prep_term_function = ours ? NULL : rl_prep_terminal;
+	rl_deprep_term_function = ours ? NULL : rl_deprep_terminal;
+	rl_getc_function = ours ? cl_getc : rl_getc;
+	rl_input_available_hook = ours ? cl_avail : NULL;
+	rl_redisplay_function = ours ? cl_redisplay : rl_redisplay;
+	rl_attempted_completion_function = ours ? cl_complete : NULL;
+	rl_completion_display_matches_hook = ours ? cl_show_matches : NULL;
+}
+
 /* Set readline up once to live inside curses. */
 static void
 cl_init(const struct scr *scr)
@@ -144,13 +157,7 @@ cl_init(const struct scr *scr)
 	rl_catch_signals = 0;
 	rl_catch_sigwinch = 0;
 	rl_change_environment = 0;
-	rl_prep_term_function = NULL;
-	rl_deprep_term_function = NULL;
-	rl_getc_function = cl_getc;
-	rl_input_available_hook = cl_avail;
-	rl_redisplay_function = cl_redisplay;
-	rl_attempted_completion_function = cl_complete;
-	rl_completion_display_matches_hook = cl_show_matches;
+	cl_hooks(1);
 	if ((cl_null = fopen("/dev/null", "w")) != NULL)
 		rl_outstream = cl_null;
 	rl_variable_bind("bell-style", "none");
@@ -337,12 +344,6 @@ cmdline_free(void)
 		fclose(cl_null);
 		cl_null = NULL;
 	}
-	rl_getc_function = rl_getc;
-	rl_input_available_hook = NULL;
-	rl_redisplay_function = rl_redisplay;
-	rl_prep_term_function = rl_prep_terminal;
-	rl_deprep_term_function = rl_deprep_terminal;
-	rl_attempted_completion_function = NULL;
-	rl_completion_display_matches_hook = NULL;
+	cl_hooks(0);
 	cl_inited = 0;
 }
