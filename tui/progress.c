@@ -573,6 +573,21 @@ progress_mark(const struct session *s, const char *name, int nsteps,
 	return (prog_commit(s, name, nsteps, &ch, o));
 }
 
+/*
+ * Start the record of question qname at step, all else zero: 0 when
+ * qname is not a name progress keeps.
+ */
+static int
+prog_answer_init(struct progress_answer *a, int step, const char *qname)
+{
+	if (!prog_name_ok(qname))
+		return (0);
+	memset(a, 0, sizeof *a);
+	a->step = step;
+	snprintf(a->name, sizeof a->name, "%s", qname);
+	return (1);
+}
+
 int
 progress_answer(const struct session *s, const char *name, int nsteps,
     int step, const char *qname, int ask, int tries,
@@ -581,11 +596,8 @@ progress_answer(const struct session *s, const char *name, int nsteps,
 	struct progress_answer a;
 	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 0 };
 
-	if (!prog_name_ok(qname) || !isfinite(value))
+	if (!isfinite(value) || !prog_answer_init(&a, step, qname))
 		return (0);
-	memset(&a, 0, sizeof a);
-	a.step = step;
-	snprintf(a.name, sizeof a.name, "%s", qname);
 	a.ask = ask;
 	a.tries = tries;
 	a.result = result;
@@ -600,11 +612,8 @@ progress_compared(const struct session *s, const char *name, int nsteps,
 	struct progress_answer a;
 	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 1 };
 
-	if (!prog_name_ok(qname) || !isfinite(sim))
+	if (!isfinite(sim) || !prog_answer_init(&a, step, qname))
 		return (0);
-	memset(&a, 0, sizeof a);
-	a.step = step;
-	snprintf(a.name, sizeof a.name, "%s", qname);
 	a.sim = sim;
 	return (prog_commit(s, name, nsteps, &ch, o));
 }
