@@ -23,6 +23,28 @@
 
 static double	sink;	/* keeps the work observable */
 
+/* The laws timed, by name. */
+static const char	*lawnames[] = { "front", "zs", "honda", "phase",
+			    "const+delay+lag+kr" };
+static const enum law_kind	lawkinds[] = { LAW_FRONT, LAW_ZS, LAW_HONDA,
+				    LAW_PHASE, LAW_CONST };
+
+/*
+ * The law lawnames[k] names; the last is the constant ratio 0.3 with a
+ * 0.05 s delay, a 0.1 s lag and yaw-rate feedback kr = 0.05.
+ */
+static void
+bench_law(struct law *l, int k)
+{
+	law_init(l, lawkinds[k]);
+	if (lawkinds[k] == LAW_CONST) {
+		l->k = 0.3;
+		l->delay = 0.05;
+		l->lag = 0.1;
+		l->kr = 0.05;
+	}
+}
+
 /*
  * Seconds of this thread's CPU time: the work done, whatever else the
  * machine runs meanwhile (a shared machine would otherwise count the
@@ -123,8 +145,7 @@ int
 main(void)
 {
 	static double		r[NS], ay[NS], beta[NS];
-	static const char	*lawnames[] = { "front", "zs", "honda",
-				    "phase", "const+delay+lag+kr" };
+	static const int	lane[] = { 0, 1, 4 };	/* lawnames[] driven */
 	const struct veh_preset	*p;
 	struct law		l;
 	struct resp		rp;
@@ -151,14 +172,7 @@ main(void)
 	    median(t, REPS) * 1e9);
 
 	for (k = 0; k < 5; k++) {
-		law_init(&l, k == 0 ? LAW_FRONT : k == 1 ? LAW_ZS :
-		    k == 2 ? LAW_HONDA : k == 3 ? LAW_PHASE : LAW_CONST);
-		if (k == 4) {
-			l.k = 0.3;
-			l.delay = 0.05;
-			l.lag = 0.1;
-			l.kr = 0.05;
-		}
+		bench_law(&l, k);
 		inner = 200;
 		for (i = 0; i < REPS; i++) {
 			t0 = now();
@@ -171,13 +185,7 @@ main(void)
 	}
 
 	for (k = 0; k < 3; k++) {
-		law_init(&l, k == 0 ? LAW_FRONT : k == 1 ? LAW_ZS : LAW_CONST);
-		if (k == 2) {
-			l.k = 0.3;
-			l.delay = 0.05;
-			l.lag = 0.1;
-			l.kr = 0.05;
-		}
+		bench_law(&l, lane[k]);
 		inner = 200;
 		for (i = 0; i < REPS; i++) {
 			t0 = now();
@@ -186,7 +194,7 @@ main(void)
 			t[i] = (now() - t0) / inner;
 		}
 		printf("lane change 4 s, %-14s %8.2f us (target < 50 us)\n",
-		    lawnames[k == 2 ? 4 : k], median(t, REPS) * 1e6);
+		    lawnames[lane[k]], median(t, REPS) * 1e6);
 	}
 	law_init(&l, LAW_HONDA);
 	for (i = 0; i < 11; i++) {
