@@ -187,6 +187,27 @@ tui_sane() {
 	return 0
 }
 
+# tui_ascii_view KEY NAME ERE...: in a new shell, steerlab in the C locale
+# shows the NAME view on KEY (every ERE at once), in plain ASCII, and q
+# leaves from it; three tests.
+tui_ascii_view() {
+	tui_key=$1
+	tui_name=$2
+	shift 2
+	tui_shell 80 24 || { ok 1 "a shell starts in tmux"; return; }
+	tui_start xterm C
+	tui_wait 'K +2\.64[0-9]* deg/g'
+	tui_keys "$tui_key"
+	tui_wait_all "$@"
+	ok $? "$tui_key shows the $tui_name view in the C locale"
+	! LC_ALL=C grep -q '[^ -~]' "$T/screen"
+	ok $? "and the screen is plain ASCII"
+	tui_keys q
+	tui_wait '^tui-test\$ *$'
+	ok $? "q quits from the $tui_name view"
+	tm kill-server 2>/dev/null
+}
+
 # tui_differ FILE FIRST LAST: do rows FIRST..LAST of the screen differ
 # from those of the screen kept in FILE?
 tui_differ() {

@@ -121,17 +121,6 @@ tui_sane
 ok $? "the terminal is sane after quitting"
 
 # Plain ASCII: the Bode view in the C locale.
-tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
-tui_start xterm C
-tui_wait 'K +2\.64[0-9]* deg/g'
-tui_keys b
-tui_wait_all 'gain of r/df' 'phase of r/df' 'lag at 1 Hz'
-ok $? "b shows the Bode plots in the C locale"
-! LC_ALL=C grep -q '[^ -~]' "$T/screen"
-ok $? "and the screen is plain ASCII"
-tui_keys q
-tui_wait '^tui-test\$ *$'
-ok $? "q quits from the Bode view"
-tm kill-server 2>/dev/null
+tui_ascii_view b Bode 'gain of r/df' 'phase of r/df' 'lag at 1 Hz'
 
 tap_done

@@ -119,17 +119,6 @@ tui_sane
 ok $? "the terminal is sane after quitting"
 
 # Plain ASCII: the car view in the C locale.
-tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
-tui_start xterm C
-tui_wait 'K +2\.64[0-9]* deg/g'
-tui_keys c
-tui_wait_all 'lane change of 4 s' 'forward \[m\]' 'angles x[0-9]+'
-ok $? "c shows the car view in the C locale"
-! LC_ALL=C grep -q '[^ -~]' "$T/screen"
-ok $? "and the screen is plain ASCII"
-tui_keys q
-tui_wait '^tui-test\$ *$'
-ok $? "q quits from the car view"
-tm kill-server 2>/dev/null
+tui_ascii_view c car 'lane change of 4 s' 'forward \[m\]' 'angles x[0-9]+'
 
 tap_done
