@@ -875,17 +875,16 @@ test_speed_table(void)
 	tap_ok(o.none != NULL, "oversteer: no u_char (%s)", o.none ? o.none : "");
 }
 
-/* Response metrics: t90, peak, overshoot, and where they do not exist. */
+/* Response metrics of a step: t90, peak, overshoot, and with df negated. */
 static void
 test_metrics(void)
 {
-	struct veh_params	v;
 	struct law		l;
 	struct resp		rp, rn;
 	struct resp_metrics	m, mn;
 	const char		*why = "";
-	double			y, t, ymax, tmax, yb;
-	int			below, ok, i, mono;
+	double			y, t, ymax, tmax;
+	int			below;
 
 	l = mklaw(LAW_FRONT, 0);
 	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
@@ -917,6 +916,20 @@ test_metrics(void)
 	tap_rel(mn.t90.value, m.t90.value, 1e-9, "negative df: same t90");
 	tap_rel(mn.tpeak.value, m.tpeak.value, 1e-9, "negative df: same peak time");
 	tap_rel(mn.peak.value, -m.peak.value, 1e-9, "negative df: peak negated");
+}
+
+/* Response metrics at their edges: at once, never, after a delay. */
+static void
+test_metrics_edges(void)
+{
+	struct veh_params	v;
+	struct law		l;
+	struct resp		rp;
+	struct resp_metrics	m;
+	const char		*why = "";
+	double			y, t, yb;
+	int			ok, i, mono;
+
 	/* Ay with the zs law starts above 90%: t90 = 0 (Figures 8b, 9) */
 	l = mklaw(LAW_ZS, 0);
 	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
@@ -1407,16 +1420,12 @@ test_vtest(void)
 	    "test above u_crit refused (%s)", why);
 }
 
-/* Every validation failure, each with its own reason. */
+/* Every vehicle validation failure, each with its own reason. */
 static void
 test_validation(void)
 {
 	static const char	*seen[64];
 	struct veh_params	v;
-	struct law		l;
-	struct mdl_readouts	ro;
-	struct resp		rp;
-	struct freq_point	fp;
 	const char		*why;
 	double			bad[3] = { 0, -1, NAN };
 	double			*f[8];
@@ -1470,6 +1479,14 @@ test_validation(void)
 	REFUSED(veh_validate_steer(50 * MDL_DEG, &why), "df = 50 deg refused");
 	tap_ok(veh_validate_steer(-45 * MDL_DEG, &why) == 0,
 	    "df = -45 deg allowed");
+}
+
+/* Every law validation failure. */
+static void
+test_law_validation(void)
+{
+	struct law	l;
+	const char	*why;
 
 	l = mklaw(LAW_CONST, NAN);
 	REFUSED(law_validate(&l, &why), "k = NaN refused: %s", why);
@@ -1522,8 +1539,20 @@ test_validation(void)
 	l.kr = 0;
 	l.kind = (enum law_kind)42;
 	REFUSED(law_validate(&l, &why), "unknown law refused: %s", why);
+}
 
-	/* every entry point refuses and says why */
+/* Every entry point refuses bad input and says why. */
+static void
+test_entry_refusals(void)
+{
+	struct veh_params	v;
+	struct law		l;
+	struct mdl_readouts	ro;
+	struct resp		rp;
+	struct freq_point	fp;
+	const char		*why;
+	int			i;
+
 	l = mklaw(LAW_FRONT, 0);
 	v = T1;
 	v.M = -1;
@@ -1580,6 +1609,7 @@ main(void)
 	test_honda();
 	test_speed_table();
 	test_metrics();
+	test_metrics_edges();
 	test_metrics_sweep();
 	test_grid();
 	test_grid_plain();
@@ -1590,6 +1620,8 @@ main(void)
 	test_vtest_nok();
 	test_vtest();
 	test_validation();
+	test_law_validation();
+	test_entry_refusals();
 	test_presets();
 	return (tap_done());
 }
