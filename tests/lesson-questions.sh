@@ -34,7 +34,8 @@ run $L --lesson questions --check --answers "$T/wrong"
 ok $? "--check --answers exits 1 naming the question and its lesson line"
 printf 'rss 4.2\nKq 0.04608 rad/g\n' >"$T/right"
 run $L --lesson questions --check --answers "$T/right"
-[ "$rc" -eq 0 ] && has "predicted 4.2 deg/s" && has "answered 2.64 deg/g: right"
+[ "$rc" -eq 0 ] && has "predicted 4.2 deg/s" &&
+    has "answered 0.04608 rad/g: right"
 ok $? "--check --answers takes right answers in any unit of their kind"
 printf 'rss 4.2\n' >"$T/none"
 run $L --lesson questions --check --answers "$T/none"
@@ -108,6 +109,46 @@ report rep.md' $L
 grep -q 'answer 4.2' tr.txt && grep -q 'Your prediction: 4.2 deg/s' tr.txt &&
     grep -q '| questions | 1 | rss | prediction | 1 | predicted | 0.0733' rep.md
 ok $? "the transcript and the report hold the student's answers"
+
+# A value is echoed as the student typed it, in plain notation, wherever
+# it is shown: never "6e+04 N/rad" for 60000.
+E="$T/echo"
+mkdir -p "$E"
+cat >"$E/echo.lesson" <<'EOF'
+title: Echoes
+> preset table1
+predict: cp N/rad: What is the front cornering stiffness?
+example: 60000 N/rad
+compare: cp with Caf
+ask: tq s: What is 12.3 ms in seconds?
+answer: 0.0123 within 1%
+EOF
+printf 'cp 60000\ntq 0.0125\n' >"$T/echoes"
+run --lesson-dir "$E" --lesson echo --check --answers "$T/echoes"
+[ "$rc" -eq 1 ] && has "predicted 60000 N/rad" &&
+    has "You predicted 60000 N/rad; the simulation gives 61170 N/rad" &&
+    has_err "answered 0.0125 s ($T/echoes:2), which is not right" &&
+    ! printf '%s\n' "$out$err" | grep -q 'e[-+]0'
+ok $? "--check --answers echoes 60000 and 0.0125 as typed"
+rm -f "$P"
+runin 'record echo.txt
+lesson echo
+answer 60000
+answer 0.0125
+answer 12.3 ms
+record off
+report echo.md' --lesson-dir "$E"
+has "Your prediction: 60000 N/rad." &&
+    has "You predicted 60000 N/rad; the simulation gives 61170 N/rad" &&
+    has "Not yet: 0.0125 s is not the answer." && has "Right: 12.3 ms." &&
+    ! printf '%s\n' "$out$err" | grep -q 'e[-+]0'
+ok $? "the prompt echoes a prediction of 60000 and answers of 0.0125 s and 12.3 ms plainly"
+grep -q 'Your prediction: 60000 N/rad' echo.txt &&
+    grep -q 'Not yet: 0.0125 s is not the answer' echo.txt &&
+    grep -q '| echo | 1 | cp | prediction | 1 | predicted | 60000 |' echo.md &&
+    grep -q '| echo | 1 | tq | question | 2 | right | 0.0123 |' echo.md &&
+    ! grep -q 'e[-+]0' echo.txt echo.md
+ok $? "the transcript and the report echo them plainly too"
 
 # Strict directives and checked tolerances.
 D="$T/bad"

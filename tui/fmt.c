@@ -68,6 +68,32 @@ fmt_num_digits(char *buf, double v, int digits)
 	return (fmt_format(buf, v, digits, 1));
 }
 
+/* The shortest plain form of v to at most digits significant digits. */
+const char *
+fmt_num_plain(char *buf, double v, int digits)
+{
+	char tmp[FMT_NUMLEN];
+	int d, exp10;
+
+	if (digits < 1)
+		digits = 1;
+	if (digits > 17)
+		digits = 17;
+	for (d = 1; d < digits; d++) {
+		snprintf(tmp, sizeof tmp, "%.*e", d - 1, v);
+		if (fabs(strtod(tmp, NULL) - v) <= 1e-12 * fabs(v))
+			break;
+	}
+	fmt_format(buf, v, d, 1);
+	if (!isfinite(v) || strchr(buf, 'e') == NULL || fabs(v) < 1e-9 ||
+	    fabs(v) >= 1e15)
+		return (buf);
+	snprintf(tmp, sizeof tmp, "%.*e", d - 1, v);
+	exp10 = atoi(strchr(tmp, 'e') + 1);
+	snprintf(buf, FMT_NUMLEN, "%.*f", exp10 < 0 ? d - 1 - exp10 : 0, v);
+	return (buf);
+}
+
 /*
  * Format v to digits significant digits with trailing zeros kept, for
  * computed readouts, so that 0.26998 shows as 0.2700 and 2.6405 as 2.640

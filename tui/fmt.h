@@ -25,6 +25,12 @@ const char	*fmt_num(char *buf, double v);
 /* The same with at least digits significant digits (1 to 17). */
 const char	*fmt_num_digits(char *buf, double v, int digits);
 /*
+ * v with the fewest significant digits, at most digits, that give it
+ * back, without an exponent from 10^-9 to 10^15: what a person typed
+ * reads as typed (60000, 0.0123, 4.2, 0.000015).
+ */
+const char	*fmt_num_plain(char *buf, double v, int digits);
+/*
  * An allocated "VALUE UNIT" (unit may be NULL or "" for none) or
  * "none (REASON)".
  */

@@ -183,22 +183,46 @@ play_covered(struct lesson *l, const char *tags)
 	}
 }
 
-/* v (SI) written in unit ("4.565 deg/s"), or plainly when unit is "". */
+/*
+ * v (SI) written in unit ("4.565 deg/s"), or plainly when unit is "";
+ * a student's value (typed) in plain notation to six digits at most
+ * ("60000 N/rad"), the model's with four at least.
+ */
 static void
-play_value(char *buf, size_t len, double v, const char *unit)
+play_value(char *buf, size_t len, double v, const char *unit, int typed)
 {
 	const struct unit *u = *unit != '\0' ? lesson_unit(unit) : NULL;
 	char num[FMT_NUMLEN];
 
-	if (u == NULL && *unit != '\0') {
+	if (u != NULL)
+		v /= u->si;
+	if (typed)
+		fmt_num_plain(num, v, 6);
+	else
+		fmt_num(num, v);
+	if (u == NULL && *unit != '\0')
 		/* A readout's own unit, such as "deg/g": shown as the model. */
-		snprintf(num, sizeof num, "%.4g", v);
 		snprintf(buf, len, "%s (SI)", num);
-		return;
-	}
-	snprintf(num, sizeof num, "%.4g", u != NULL ? v / u->si : v);
-	snprintf(buf, len, "%s%s%s", num, u != NULL ? " " : "",
-	    u != NULL ? u->name : "");
+	else
+		snprintf(buf, len, "%s%s%s", num, u != NULL ? " " : "",
+		    u != NULL ? u->name : "");
+}
+
+/*
+ * The student's answer v (SI) to it as typed: in the unit typed (NULL:
+ * the question's), every digit given ("0.04608 rad/g", "60000 N/rad").
+ */
+static void
+play_typed(char *buf, size_t len, const struct item *it, double v,
+    const struct unit *typed)
+{
+	char num[FMT_NUMLEN];
+
+	if (typed == NULL)
+		typed = it->unit;
+	fmt_num_plain(num, typed != NULL ? v / typed->si : v, 9);
+	snprintf(buf, len, "%s%s%s", num, typed != NULL ? " " : "",
+	    typed != NULL ? typed->name : "");
 }
 
 /* A difference or a tolerance (SI) in unit, to two digits. */
@@ -206,9 +230,11 @@ static void
 play_small(char *buf, size_t len, double v, const char *unit)
 {
 	const struct unit *u = *unit != '\0' ? lesson_unit(unit) : NULL;
+	char num[FMT_NUMLEN];
 
-	snprintf(buf, len, "%.2g%s%s", u != NULL ? v / u->si : v,
-	    u != NULL ? " " : "", u != NULL ? u->name : "");
+	fmt_num_digits(num, u != NULL ? v / u->si : v, 2);
+	snprintf(buf, len, "%s%s%s", num, u != NULL ? " " : "",
+	    u != NULL ? u->name : "");
 }
 
 /* What one side of a comparison is, for the student: "simulated 4.5 deg/s". */
@@ -219,7 +245,7 @@ play_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
 	char val[FMT_NUMLEN + 32];
 	int src = expr_sources(c->l, n);
 
-	play_value(val, sizeof val, v, unit);
+	play_value(val, sizeof val, v, unit, src == SRC_STUDENT);
 	if (src & SRC_SIM)
 		snprintf(buf, len, "simulated %s", val);
 	else if (src & SRC_STUDENT)
@@ -473,8 +499,7 @@ play_headless(struct evalctx *c, const struct item *it, struct out *o,
 			return (0);
 		}
 		play_set_var(c->l, it->var, v);
-		play_value(val, sizeof val, v, it->unit != NULL ?
-		    it->unit->name : "");
+		play_typed(val, sizeof val, it, v, a != NULL ? a->unit : NULL);
 		out_printf(o, "  predicted %s\n", val);
 		return (0);
 	}
@@ -492,7 +517,11 @@ play_headless(struct evalctx *c, const struct item *it, struct out *o,
 		} else
 			ok = fabs(v - right) <= tol;
 	}
-	play_value(val, sizeof val, v, it->unit != NULL ? it->unit->name : "");
+	if (a != NULL)
+		play_typed(val, sizeof val, it, v, a->unit);
+	else
+		play_value(val, sizeof val, v, it->unit != NULL ?
+		    it->unit->name : "", 0);
 	c->l->nchecks++;
 	if (ok) {
 		out_printf(o, "  answered %s: right\n", val);
@@ -546,12 +575,12 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 	unit = c->l->var[i].unit;
 	if (*unit == '\0')
 		unit = expr_unit(c->l, it->expr);
-	play_value(by, sizeof by, y, unit);
+	play_value(by, sizeof by, y, unit, 0);
 	if (!c->l->var[i].set) {
 		out_printf(o, "The simulation gives %s.\n", by);
 		return (0);
 	}
-	play_value(bx, sizeof bx, c->l->var[i].value, unit);
+	play_value(bx, sizeof bx, c->l->var[i].value, unit, 1);
 	if (c->s->player.lesson == c->l &&
 	    (k = play_predict_step(c->l, it->var)) >= 0)
 		progress_compared(c->s, c->l->name, c->l->nsteps, k, it->var,
@@ -1300,7 +1329,7 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 	}
 	if (play_answer_si(it, value, u, &v, cause) != 0)
 		return (-1);
-	play_value(val, sizeof val, v, it->unit != NULL ? it->unit->name : "");
+	play_typed(val, sizeof val, it, v, u);
 	p->tries++;
 	if (it->kind == IT_PREDICT) {
 		out_printf(o, "Your prediction: %s.\n", val);
@@ -1361,7 +1390,7 @@ player_solve_question(struct session *s, struct out *o)
 		free(text);
 	}
 	play_value(val, sizeof val, right, it->unit != NULL ? it->unit->name :
-	    "");
+	    "", 0);
 	out_printf(o, "The answer: %s.\n", val);
 	player_note_answer(s, it, PROGRESS_SOLVED, right, o);
 	return (player_answered(s, it, right, o));

@@ -250,6 +250,7 @@ rep_answers(struct buf *b, const struct progress *p)
 		"predicted", "right", "not yet right", "solution shown"
 	};
 	const struct progress_answer *a;
+	char v[FMT_NUMLEN];
 	int i, j, any = 0;
 
 	for (i = 0; i < p->n; i++) {
@@ -262,10 +263,10 @@ rep_answers(struct buf *b, const struct progress *p)
 				    "| Result | Last answer |\n"
 				    "|---|---:|---|---|---:|---|---:|\n");
 			any = 1;
-			buf_printf(b, "| %s | %d | %s | %s | %d | %s | %.6g |\n",
+			buf_printf(b, "| %s | %d | %s | %s | %d | %s | %s |\n",
 			    p->lesson[i].name, a->step + 1, a->name, a->ask ?
 			    "question" : "prediction", a->tries,
-			    results[a->result], a->value);
+			    results[a->result], fmt_num_plain(v, a->value, 6));
 		}
 	}
 }
