@@ -127,8 +127,9 @@ cl_start(struct session *s, const char *name, const char *step,
 	words[1] = (char *)(uintptr_t)name;
 	words[2] = num;
 	record_as(3, words);
-	out_printf(o, "Lesson %s: %s (%d steps)\n", lesson_name(p->lesson),
-	    lesson_title(p->lesson), lesson_nsteps(p->lesson));
+	out_printf(o, "Lesson %s: %s (%d step%s)\n", lesson_name(p->lesson),
+	    lesson_title(p->lesson), lesson_nsteps(p->lesson),
+	    lesson_nsteps(p->lesson) == 1 ? "" : "s");
 	if (p->step > 0)
 		out_printf(o, "Starting at step %d, the steps before it played "
 		    "quietly (lesson back goes back).\n", p->step + 1);
