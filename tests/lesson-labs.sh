@@ -99,6 +99,19 @@ t=$(cat "$LESSONDIR"/0[1-8]-*.lesson |
     awk '{ s += $1 } END { print s + 0 }')
 [ "$t" -gt 0 ] && [ "$t" -le 120 ]
 ok $? "lessons 01 to 08 take $t minutes, at most 120"
+all=$(cat "$LESSONDIR"/*.lesson |
+    sed -n 's/^time:[[:space:]]*\([0-9][0-9]*\).*/\1/p' |
+    awk '{ s += $1 } END { print s + 0 }')
+run --lesson-dir "$LESSONDIR" --list-lessons
+[ "$rc" -eq 0 ] && [ "$all" -gt "$t" ] &&
+    [ "$(printf '%s\n' "$out" | tail -n 1)" = \
+    "paper lessons 01-08: $t min; all: $all min" ]
+ok $? "--list-lessons ends with the paper lessons' $t min and all $all min"
+[ "$rc" -eq 0 ] || diag "$err"
+printf 'title: t\nA step.\n' >"$T/untimed.lesson"
+run --lesson-dir "$T" --list-lessons
+printf '%s\n' "$out" | tail -n 1 | grep -q "; all: $all min (and 1 without a time)$"
+ok $? "--list-lessons counts a lesson without a time: line apart"
 
 # The check can fail: without the predictions of 04 and everything the
 # student does in 08, the shortfalls are named.

@@ -12,7 +12,8 @@ N=50
 # The lessons there are, by name.
 "$STEERLAB" --list-lessons --lesson-dir "$LESSONDIR" </dev/null \
     >"$T/list" 2>"$T/list.err"
-names=$(awk 'NF > 0 { print $1 }' "$T/list")
+# The list ends with the lessons' total time after a blank line.
+names=$(awk 'NF == 0 { exit } { print $1 }' "$T/list")
 
 # One session alone, the reference: each lesson passes.
 nlessons=0

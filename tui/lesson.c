@@ -23,6 +23,10 @@
 #include "progress.h"
 #include "util.h"
 
+/* The lessons numbered so take the paper apart; the rest go around it. */
+#define LESSON_PAPER_FIRST	1
+#define LESSON_PAPER_LAST	8
+
 /* Free a NULL-terminated list of strings. */
 static void
 strv_free(char **v)
@@ -350,12 +354,25 @@ lesson_error(const struct lesson *l)
 
 /* ------------------------------------------------------ the list */
 
+/* Is name one of the lessons on the paper itself, "01-model" to "08-..."? */
+static int
+lesson_of_paper(const char *name)
+{
+	int n;
+
+	if (!isdigit((unsigned char)name[0]) ||
+	    !isdigit((unsigned char)name[1]) || name[2] != '-')
+		return (0);
+	n = (name[0] - '0') * 10 + name[1] - '0';
+	return (n >= LESSON_PAPER_FIRST && n <= LESSON_PAPER_LAST);
+}
+
 int
 lesson_list_main(const struct session *s, struct out *o)
 {
 	char **names = lesson_names(), *cause, *desc, time[32];
 	struct lesson *l;
-	int i, rv = 0;
+	int i, rv = 0, all = 0, paper = 0, npaper = 0, untimed = 0;
 
 	if (names[0] == NULL) {
 		out_printf(o, "no lessons found (looked in --lesson-dir, "
@@ -375,6 +392,12 @@ lesson_list_main(const struct session *s, struct out *o)
 			snprintf(time, sizeof time, " (%d min)", l->minutes);
 		else
 			time[0] = '\0';
+		all += l->minutes;
+		untimed += l->minutes == 0;
+		if (lesson_of_paper(l->name)) {
+			paper += l->minutes;
+			npaper++;
+		}
 		if ((desc = progress_describe(s, l->name, l->nsteps)) != NULL)
 			out_printf(o, "%-24s %s%s [%s]\n", names[i], l->title,
 			    time, desc);
@@ -384,6 +407,16 @@ lesson_list_main(const struct session *s, struct out *o)
 		lesson_free(l);
 	}
 	lesson_names_free(names);
+	if (all > 0) {
+		out_printf(o, "\n");
+		if (npaper > 0)
+			out_printf(o, "paper lessons %02d-%02d: %d min; ",
+			    LESSON_PAPER_FIRST, LESSON_PAPER_LAST, paper);
+		out_printf(o, "all: %d min", all);
+		if (untimed > 0)
+			out_printf(o, " (and %d without a time)", untimed);
+		out_printf(o, "\n");
+	}
 	return (rv);
 }
 

@@ -35,7 +35,10 @@ struct lesson_result {
 	char	checks[LESSON_CHECKS_MAX + 1];	/* '+' passed, '-' failed */
 };
 
-/* steerlab --list-lessons: print every lesson with its title; exit status. */
+/*
+ * steerlab --list-lessons: print every lesson with its title and time,
+ * then the total time of the paper's lessons and of all; exit status.
+ */
 int	lesson_list_main(const struct session *, struct out *);
 /*
  * steerlab --lesson NAME --check [--answers FILE]: play NAME headless,
