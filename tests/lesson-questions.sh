@@ -133,16 +133,19 @@ ok $? "--check --answers echoes 60000 and 0.0125 as typed"
 rm -f "$P"
 runin 'record echo.txt
 lesson echo
+answer 60 furlongs
 answer 60000
 answer 0.0125
 answer 12.3 ms
 record off
 report echo.md' --lesson-dir "$E"
 has "Your prediction: 60000 N/rad." &&
-    has "You predicted 60000 N/rad; the simulation gives 61170 N/rad" &&
+    has "You predicted 60000 N/rad; the simulation gives 61170 N/rad (1.9% off)." &&
     has "Not yet: 0.0125 s is not the answer." && has "Right: 12.3 ms." &&
     ! printf '%s\n' "$out$err" | grep -q 'e[-+]0'
 ok $? "the prompt echoes a prediction of 60000 and answers of 0.0125 s and 12.3 ms plainly"
+has_err "furlongs is not a unit; cp is in N/rad (one of: N/rad, N/deg, kN/rad, kN/deg)"
+ok $? "an answer in an unknown unit names the question's unit and the ones allowed"
 grep -q 'Your prediction: 60000 N/rad' echo.txt &&
     grep -q 'Not yet: 0.0125 s is not the answer' echo.txt &&
     grep -q '| echo | 1 | cp | prediction | 1 | predicted | 60000 |' echo.md &&

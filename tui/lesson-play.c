@@ -565,7 +565,7 @@ static int
 play_compare(struct evalctx *c, const struct item *it, struct out *o)
 {
 	const char *unit;
-	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32];
+	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32], pct[FMT_NUMLEN];
 	double y;
 	int i, k;
 
@@ -587,8 +587,8 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 		    y, o);
 	if (y != 0)
 		out_printf(o, "You predicted %s; the simulation gives %s "
-		    "(%.0f%% off).\n", bx, by,
-		    100 * fabs(c->l->var[i].value - y) / fabs(y));
+		    "(%s%% off).\n", bx, by, fmt_num_digits(pct,
+		    100 * fabs(c->l->var[i].value - y) / fabs(y), 2));
 	else
 		out_printf(o, "You predicted %s; the simulation gives %s.\n",
 		    bx, by);
@@ -1310,7 +1310,7 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 	const struct unit *u = NULL;
 	const struct item *it;
 	struct evalctx c;
-	char val[FMT_NUMLEN + 32];
+	char val[FMT_NUMLEN + 32], *list;
 	double v;
 	int rv;
 
@@ -1324,7 +1324,14 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 	if (unit != NULL && (u = lesson_unit(unit)) == NULL &&
 	    (it->unit == NULL || (u = units_find(it->unit->dim, unit)) ==
 	    NULL)) {
-		xasprintf(cause, "%s is not a unit", unit);
+		if (it->unit == NULL)
+			xasprintf(cause, "%s is not a unit", unit);
+		else {
+			list = units_list(it->unit->dim);
+			xasprintf(cause, "%s is not a unit; %s is in %s (one "
+			    "of: %s)", unit, it->var, it->unit->name, list);
+			free(list);
+		}
 		return (-1);
 	}
 	if (play_answer_si(it, value, u, &v, cause) != 0)
