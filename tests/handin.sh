@@ -11,13 +11,28 @@
 cd "$T" || exit 1
 me=$(id -un)
 
-# play: the input that finishes lesson 00 and hands it in.
+# play: the input that finishes lesson 00 and hands it in, answering its
+# question and giving its prediction.
 play='lesson 00
 lesson next
+lesson next
+answer 145.5
+answer 150
 lesson next
 lesson solve
 lesson next
 handin 00'
+# Lesson 00's steps and checks, as the lesson has them: n00 steps, c00
+# expect: lines (the checks a hand-in counts), q00 = "1/1", its one
+# question right at the first try.
+n00=$(XDG_STATE_HOME=$T/count "$STEERLAB" --lesson-dir "$LESSONDIR" \
+    --lesson 00 --check </dev/null |
+    sed -n 's/^00-lessons: \([0-9][0-9]*\) steps,.*/\1/p')
+c00=$(grep -c '^expect' "$LESSONDIR/00-lessons.lesson")
+q00=1/$(grep -c '^ask:' "$LESSONDIR/00-lessons.lesson")
+[ "${n00:-0}" -ge 2 ] && [ "$c00" -ge 1 ] && [ "$q00" = 1/1 ]
+ok $? "setup: lesson 00 has $n00 steps, $c00 checks and one question"
+d00=$(printf '%*s' "$n00" '' | tr ' ' d)
 
 # stamps N: the UTC stamps of this second and the N after it.
 stamps() {
@@ -73,8 +88,10 @@ ok $? 'handin 00 writes USER-LESSON-YYYYMMDD-HHMMSS.md'
 [ "$(stat -c %a "$box/$f")" = 600 ]
 ok $? 'in a box without set-group-ID the file is mode 0600'
 grep -q '^# Lab report' "$box/$f" && grep -q '^```steerlab-handin$' "$box/$f" &&
-    grep -q "^user $me\$" "$box/$f" && grep -q '^step 00-lessons 4 done' "$box/$f"
-ok $? 'the file holds the report and the record, with the user and steps'
+    grep -q "^user $me\$" "$box/$f" && grep -q "^step 00-lessons $n00 done" "$box/$f" &&
+    grep -q '^answer 00-lessons 3 R0 ask 1 right 145.5$' "$box/$f" &&
+    grep -q '^answer 00-lessons 3 R2 predict 1 given 150 ' "$box/$f"
+ok $? 'the file holds the report and the record, with the user, steps and answers'
 tick
 STEERLAB_HANDIN=$box runin "$play" --restricted --lesson-dir "$LESSONDIR"
 [ "$rc" -eq 0 ] && [ "$(ls "$box" | wc -l)" -eq 2 ] && has 'handed in as'
@@ -109,7 +126,7 @@ cp "$box/$f" "$cls/other.md"
 ln "$cls/other.md" "$cls/hard.md"
 run --class "$cls"
 [ "$rc" -eq 0 ] && has '1 student, 1 file read, 7 skipped' &&
-    printf '%s\n' "$out" | grep -qE "^$me +4/4 1/1 +[0-9-]+ [0-9:]+ \\(1 file\\)\$"
+    printf '%s\n' "$out" | grep -qE "^$me +$n00/$n00 $c00/$c00 $q00 +[0-9-]+ [0-9:]+ \\(1 file\\)\$"
 ok $? '--class: one row with steps done and checks passed'
 has 'link.md: a symbolic link, not followed' &&
     has 'big.md: too large' && has 'notes.md: no hand-in record' &&
@@ -120,14 +137,16 @@ ok $? '--class: links, large, malformed, forged and special files skipped'
 run --class "$cls" --csv
 [ "$rc" -eq 0 ] && printf '%s\n' "$out" | sed -n 1p |
     grep -qx 'student,last_handin,files,00-lessons steps done,00-lessons steps,00-lessons checks passed,00-lessons checks,00-lessons right at first try,00-lessons questions,00-lessons predictions' &&
-    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,4,4,1,1,0,0,0\$" &&
+    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,$n00,$n00,$c00,$c00,1,1,1\$" &&
     has_err 'skipped link.md'
 ok $? '--csv: a header and a row per student; skips on stderr'
 run --class "$cls" --lesson 00-lessons
 [ "$rc" -eq 0 ] && has 'lesson 00-lessons: handed in by 1 student' &&
-    printf '%s\n' "$out" | grep -qE "^$me +4 of 4 +1 of 1 +4 .* dddd\$" &&
-    printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0  1 of 1$'
-ok $? '--lesson: each student and each step'
+    printf '%s\n' "$out" | grep -qE "^$me +$n00 of $n00 +$c00 of $c00 +$n00 .* $d00\$" &&
+    printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0  1 of 1$' &&
+    printf '%s\n' "$out" | grep -qE '^R0 +3 +1 +1 +0 +0 +0 +0$' &&
+    printf '%s\n' "$out" | grep -qE '^R2 +3 +1 +150 +150 +150 +146\.6 +1$'
+ok $? '--lesson: each student, each step, the question and the prediction'
 run --class "$cls" --lesson 07
 [ "$rc" -eq 1 ] && has_err 'no hand-in holds lesson 07'
 ok $? '--lesson of a lesson no one handed in'
@@ -244,12 +263,12 @@ ok $? 'a link planted under the next name is refused and not followed'
 
 run --class "$lab"
 [ "$rc" -eq 0 ] && has "2 students, 2 files read, $nlinks skipped" &&
-    printf '%s\n' "$out" | grep -qE "^$ua +4/4 1/1 " &&
-    printf '%s\n' "$out" | grep -qE "^$ub +4/4 1/1 " &&
+    printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 " &&
     [ "$(printf '%s\n' "$out" | grep -c 'a symbolic link, not followed')" -eq "$nlinks" ]
 ok $? '--class: both students with their counts, the links skipped'
 run --class "$lab" --csv
-[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,4,4,1,1,0,0,0\$")" -eq 2 ]
+[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,$n00,$n00,$c00,$c00,1,1,1\$")" -eq 2 ]
 ok $? '--csv: both rows'
 
 # Questions and predictions: what each answered, and the class's spread.
@@ -277,8 +296,8 @@ printf 'lesson qa\nanswer 0.4\nlesson next\nanswer 0.3861\nhandin qa\n' |
 check 'both students answer the questions of a lesson and hand it in' \
     [ "$(grep -c 'handed in as' "$T/qa.out")" -eq 2 ]
 run --class "$lab"
-printf '%s\n' "$out" | grep -qE "^$ua +4/4 1/1 +2/2 0/0 0/1 " &&
-    printf '%s\n' "$out" | grep -qE "^$ub +4/4 1/1 +2/2 0/0 1/1 "
+printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 +2/2 0/0 0/1 " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 +2/2 0/0 1/1 "
 ok $? '--class: questions right at the first try, of those answered'
 run --class "$lab" --lesson qa
 printf '%s\n' "$out" | grep -qE '^kk +2 +2 +1 +0 +1 +0 +0$' &&

@@ -186,9 +186,10 @@ check "--resume as the user, restricted, brings u back" has "u = 27.5 m/s"
 err=$(cat "$T/err")
 [ -n "$err" ] && diag "$err"
 
-# Over ssh without a terminal, the student plays lesson 00 and hands it
-# in to the box that sshd's SetEnv names.
-printf 'lesson 00\nlesson next\nlesson next\nlesson solve\nlesson next\nhandin 00\n' |
+# Over ssh without a terminal, the student plays lesson 00, answering its
+# question and its prediction, and hands it in to the box that sshd's
+# SetEnv names.
+printf 'lesson 00\nlesson next\nlesson next\nanswer 145.5\nanswer 150\nlesson next\nlesson solve\nlesson next\nhandin 00\n' |
     ssh -p "$port" -i "$sshdir/client" -o StrictHostKeyChecking=no \
     -o UserKnownHostsFile=/dev/null -o LogLevel=ERROR -o BatchMode=yes \
     "$user@127.0.0.1" >"$T/handin.out" 2>&1

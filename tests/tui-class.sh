@@ -11,29 +11,36 @@ me=$(id -un)
 box=$T/box
 mkdir "$box"
 chmod 1733 "$box"
+# Lesson 00's steps and checks (expect: lines), as the lesson has them.
+n00=$(XDG_STATE_HOME=$T/count "$STEERLAB" --lesson-dir "$LESSONDIR" \
+    --lesson 00 --check </dev/null |
+    sed -n 's/^00-lessons: \([0-9][0-9]*\) steps,.*/\1/p')
+c00=$(grep -c '^expect' "$LESSONDIR/00-lessons.lesson")
 printf 'lesson 00\nlesson next\nhandin 00\n' |
     "$STEERLAB" --lesson-dir "$LESSONDIR" --handin-dir "$box" >/dev/null 2>&1
 f=$(ls "$box")
-check 'setup: a hand-in of two steps' [ -n "$f" ]
+[ -n "$f" ] && [ "${n00:-0}" -gt 2 ]
+ok $? "setup: a hand-in of two steps of $n00"
 
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm C "--class '$box' --watch"
-tui_wait_all 'steerlab class: ' "^$me +2/4 1/1 +[0-9-]+ [0-9:]+ \\(1 file\\)" \
+tui_wait_all 'steerlab class: ' "^$me +2/$n00 $c00/$c00 +[0-9-]+ [0-9:]+ \\(1 file\\)" \
     'q quit'
 ok $? '--watch shows the table with the student and their counts'
 
-# A later hand-in of the whole lesson arrives: the row follows by itself.
+# A later hand-in of the whole lesson arrives, its question answered right
+# at the second try: the row follows by itself.
 tick
-printf 'lesson 00\nlesson next\nlesson next\nlesson solve\nlesson next\nhandin 00\n' |
+printf 'lesson 00\nlesson next\nlesson next\nanswer 2.54\nanswer 145.5\nanswer 150\nlesson next\nlesson solve\nlesson next\nhandin 00\n' |
     "$STEERLAB" --lesson-dir "$LESSONDIR" --handin-dir "$box" >/dev/null 2>&1
-tui_wait "^$me +4/4 1/1 +[0-9-]+ [0-9:]+ \\(2 files\\)"
-ok $? 'a new hand-in shows without a key'
+tui_wait "^$me +$n00/$n00 $c00/$c00 0/1 +[0-9-]+ [0-9:]+ \\(2 files\\)"
+ok $? 'a new hand-in shows without a key, with the question answered'
 
 tui_keys Right
-tui_wait '^ 00-lessons  last hand-in'
+tui_wait '^ 00-lessons +last hand-in'
 ok $? 'Right scrolls the table sideways'
 tui_keys Left
-tui_wait '^student  00-lessons  last hand-in'
+tui_wait '^student  00-lessons +last hand-in'
 ok $? 'Left scrolls it back'
 
 tui_keys q
@@ -44,7 +51,8 @@ ok $? 'the terminal is sane again'
 
 tui_start xterm C.UTF-8 "--class '$box' --watch --lesson 00-lessons"
 tui_wait_all 'lesson 00-lessons: handed in by 1 student' \
-    "^$me +4 of 4 +1 of 1 .* dddd"
+    "^$me +$n00 of $n00 +$c00 of $c00 .* $(printf '%*s' "$n00" '' | tr ' ' d)" \
+    '^R0 +3 +1 +0 +1 +0 +0 +0'
 ok $? '--watch --lesson shows the lesson in detail'
 tui_keys C-c
 tui_wait '^tui-test\$ *$'
