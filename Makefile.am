@@ -70,7 +70,8 @@ dist_pkgdata_DATA = \
 	lessons/13-manoeuvres.lesson
 
 # Tests: TAP throughout.
-MODEL_TESTS = tests/test_model tests/test_drive tests/layers.sh
+MODEL_TESTS = tests/test_model tests/test_validate tests/test_drive \
+	tests/layers.sh
 PLOT_TESTS = tests/test_plot
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
@@ -88,10 +89,14 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
 	tests/server.sh tests/ssh-lab.sh
-check_PROGRAMS = tests/test_model tests/test_drive tests/test_plot
-tests_test_model_SOURCES = tests/test_model.c tests/tap.h
+check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
+	tests/test_plot
+tests_test_model_SOURCES = tests/test_model.c tests/fixture.h tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
-tests_test_drive_SOURCES = tests/test_drive.c tests/tap.h
+tests_test_validate_SOURCES = tests/test_validate.c tests/fixture.h \
+	tests/tap.h
+tests_test_validate_LDADD = model/libmodel.a -lm
+tests_test_drive_SOURCES = tests/test_drive.c tests/fixture.h tests/tap.h
 tests_test_drive_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h \

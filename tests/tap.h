@@ -13,7 +13,10 @@
 
 static int tap_n, tap_failed;
 
-static void
+/* The checks are static inline so that a test calling only some of them
+ * is not warned about the others. */
+
+static inline void
 tap_vreport(int ok, const char *fmt, va_list ap)
 {
 	printf("%s %d - ", ok ? "ok" : "not ok", ++tap_n);
@@ -24,7 +27,7 @@ tap_vreport(int ok, const char *fmt, va_list ap)
 }
 
 /* Pass when cond is true. */
-static int
+static inline int
 tap_ok(int cond, const char *fmt, ...)
 {
 	va_list ap;
@@ -36,7 +39,7 @@ tap_ok(int cond, const char *fmt, ...)
 }
 
 /* Pass when got is within rel (relative) of want; want 0 means absolute. */
-static int
+static inline int
 tap_rel(double got, double want, double rel, const char *fmt, ...)
 {
 	va_list ap;
@@ -55,7 +58,7 @@ tap_rel(double got, double want, double rel, const char *fmt, ...)
 }
 
 /* Pass when |got - want| <= tol. */
-static int
+static inline int
 tap_abs(double got, double want, double tol, const char *fmt, ...)
 {
 	va_list ap;
@@ -72,7 +75,7 @@ tap_abs(double got, double want, double tol, const char *fmt, ...)
 }
 
 /* Print the plan; the exit status is 0 only when every check passed. */
-static int
+static inline int
 tap_done(void)
 {
 	printf("1..%d\n", tap_n);

@@ -12,16 +12,13 @@
 #include <string.h>
 
 #include "model/model.h"
+#include "tests/fixture.h"
 #include "tests/tap.h"
 
 #define PI	MDL_PI
 #define DEG	MDL_DEG
 #define H	1e-4	/* RK4 step [s] */
 #define DT	0.01	/* drive step [s] */
-
-static const struct veh_params	T1 = {
-	1360, 1.113, 1.427, 2500, 61170, 76470, 0, 0
-};
 
 /* ------------------------------------------------ an independent model */
 
