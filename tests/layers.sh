@@ -153,13 +153,13 @@ ok $? "no file of the table lies on a loop of calls"
 [ -z "$bad" ] || diag "on a loop:" "$bad"
 
 # 4. No source file is so long that it should be split along its seams.
-long=$(for d in $DIRS; do
+long=$(for d in $DIRS tests fuzz bench; do
 	for f in "$srcdir/$d"/*.c "$srcdir/$d"/*.h; do
 		[ -f "$f" ] && wc -l "$f"
 	done
 done | awk '$1 > 1500 { print $2, $1, "lines" }')
 [ -z "$long" ]
-ok $? "no source file of $DIRS is over 1500 lines"
+ok $? "no source file of $DIRS tests fuzz bench is over 1500 lines"
 [ -z "$long" ] || diag "$long"
 
 # unused DEFS USES: each symbol of DEFS that no other file of USES uses,
