@@ -38,7 +38,7 @@ TUI_SCREEN_SRC = \
 	tui/screen/view-car.c
 TUI_LESSON_SRC = \
 	tui/lesson.c tui/lesson.h tui/lesson-int.h tui/lesson-parse.c \
-	tui/lesson-expr.c tui/lesson-play.c tui/cmd-lesson.c tui/cmd-answer.c
+	tui/lesson-expr.c tui/lesson-text.c tui/lesson-play.c tui/cmd-lesson.c tui/cmd-answer.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
 	tui/statefile.c tui/statefile.h
@@ -84,7 +84,7 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-lesson.sh tests/tui-keys.sh tests/tui-start.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
-	tests/lesson-questions.sh tests/lesson-labs.sh
+	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
@@ -105,7 +105,7 @@ tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
 EXTRA_DIST = autogen.sh setup .clang-format tests/tap.h tests/lib.sh \
-	tests/questions.lesson \
+	tests/questions.lesson tests/values.lesson \
 	tests/tmux.sh tests/layers.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
 	$(STATE_TESTS)
 TEST_EXTENSIONS = .sh

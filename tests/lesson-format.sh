@@ -76,7 +76,32 @@ err_case untilalone 2 "until: only after a task: line"
 printf 'title: t\n>\n' | lesson emptycmd
 err_case emptycmd 2 "'>' without a command"
 printf 'title: t\n> set u {1 +}\n' | lesson badinterp
-err_case badinterp 2 "in {...}: the expression ends too soon"
+err_case badinterp 2 "in {1 +}: the expression ends too soon"
+# {EXPR} in what the student reads is parsed as the lesson loads.
+printf 'title: t\n> preset table1\nThe gradient\nis {K/dg} deg/g.\n' | lesson textexpr
+err_case textexpr 4 "in {K/dg}: unknown name dg"
+printf 'title: t\nA brace { alone.\n' | lesson textopen
+err_case textopen 2 "'{' without '}' on the line (write {{ for a brace)"
+printf 'title: t\nA brace } alone.\n' | lesson textclose
+err_case textclose 2 "'}' without '{' (write }} for a brace)"
+printf 'title: t\nK is {K/deg:0} deg/g.\n' | lesson textdigits
+err_case textdigits 2 "in {K/deg:0}: the digits after ':' are 1 to 17"
+printf 'title: t\n> set u {20:3}\n' | lesson cmddigits
+err_case cmddigits 2 "in {20:3}: a command takes the value in full: no :N"
+printf 'title: t\ntask: set u to {u+}\nuntil: u > 1\nsolution: set u 2\n' | lesson tasktext
+err_case tasktext 2 "in {u+}: the expression ends too soon"
+printf 'title: t\ntask: set u\nto {2*}\nuntil: u > 1\nsolution: set u 2\n' | lesson taskmore
+err_case taskmore 3 "in {2*}: the expression ends too soon"
+printf 'title: t\ntask: set u\nhint: {nothing} m/s\nuntil: u > 1\nsolution: set u 2\n' | lesson hinttext
+err_case hinttext 3 "in {nothing}: unknown name nothing"
+printf 'title: t\nask: x: Is {K+}?\nanswer: K within 1%%\n' | lesson asktext
+err_case asktext 2 "in {K+}: the expression ends too soon"
+printf 'title: t\npredict: x m: How far at {u m/s?\n' | lesson predicttext
+err_case predicttext 2 "'{' without '}' on the line"
+printf 'title: t\nask: x: What?\nanswer: K within 1%%\nhint: {x/} it is\n' | lesson askhint
+err_case askhint 4 "in {x/}: the expression ends too soon"
+printf 'title: t\nask: x: What?\nanswer: K within 1%%\nsolution: K = {K/deg:99}\n' | lesson asksolution
+err_case asksolution 4 "in {K/deg:99}: the digits after ':' are 1 to 17"
 printf 'title: t\nfigure: no id\n' | lesson figid
 err_case figid 2 "figure: write figure ID: CAPTION"
 printf 'title: t\n\342\200\224 fine\n\001bad\n' | lesson ctrl

@@ -22,7 +22,7 @@ until: u == 30 within 1e-9
 solution: set u 30
 == A long step
 $para
-task: Now set u back to 25 m/s, as at the start of the lesson.
+task: Now set u back to {u - 5} m/s, as at the start of the lesson.
 hint: type :set u 25, or press + and - on u until it reads 25
 until: u == 25 within 1e-9
 solution: set u 25
@@ -73,10 +73,10 @@ tui_keys n
 tui_wait '2/2 A long step'
 
 # 4. A step of 700 characters is shown whole at 80x24, its task and hint
-# with it.
+# with it, its value filled in.
 tui_wait_all 'LAST-WORDS' '^ +Task: Now set u back to 25 m/s' \
     '^ +Hint: type :set u 25'
-ok $? "a 700-character step is shown whole, task and hint included"
+ok $? "a 700-character step is shown whole, task (its value filled in) and hint included"
 ! grep -q 'more: t shows' "$T/screen"
 ok $? "and nothing of it is hidden"
 

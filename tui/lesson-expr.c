@@ -1,6 +1,6 @@
 /*
  * lesson-expr.c -- the expression language of let:, expect:, until: and
- * the {EXPR} parts of commands: arithmetic over numbers, the session's
+ * the {EXPR} parts of commands and texts: arithmetic over numbers, the session's
  * parameters and readouts (in SI), earlier let: values, comparisons with
  * a tolerance joined by "and" and "or", and functions that run the model
  * (a response at a time, a virtual test's fitted slope, eigenvalues, a

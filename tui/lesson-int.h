@@ -7,6 +7,7 @@
  *	lesson.c	finding lessons by name, --list-lessons, accessors
  *	lesson-parse.c	reading a lesson file into steps
  *	lesson-expr.c	the expression language and its functions
+ *	lesson-text.c	the text a student reads, its values filled in
  *	lesson-play.c	playing a step on a session, the lesson player
  */
 
@@ -131,7 +132,6 @@ struct item {
 	char		*tags;		/* expect: "(8) (9)"; figure: "8a" */
 	char		*var;		/* let:, predict:, ask:, compare: the name */
 	struct node	*expr;		/* ask: the answer: expression */
-	size_t		 textend;	/* the step's text up to this item [bytes] */
 	int		 covers;	/* expect: compares a measurement */
 
 	/* predict: and ask: */
@@ -152,7 +152,9 @@ struct step {
 	char		*heading;
 	struct item	*item;
 	int		 n, cap;
-	char		*text;		/* narration, built after parsing */
+	char		*text;		/* its text as written */
+	char		*shown;		/* as last played, values filled in */
+	int		 shown_prev;	/* the kind of shown's last piece */
 	int		 task;		/* index of the task item, or -1 */
 };
 
@@ -212,5 +214,33 @@ int		 lesson_var_find(const struct lesson *l, const char *name,
  */
 struct lesson	*lesson_parse(const struct session *s, const char *path,
 		    const char *name, char **cause);
+
+/* lesson-text.c */
+
+/*
+ * Fill in the {EXPR} parts of a command (command set) or of a text a
+ * person reads: the value in full ("%.17g") in a command; in a text as
+ * fmt_num shows it, or to N significant digits for {EXPR:N}; "{{" and
+ * "}}" are a brace.  With c NULL the parts are only parsed, with the
+ * names of l so far (a lesson is checked as it loads); else they are
+ * evaluated on c.  0 with *res allocated (unless res is NULL), or -1
+ * with *cause allocated ("in {K/dg}: unknown name dg").
+ */
+int		 text_interp(struct lesson *l, struct evalctx *c,
+		    const char *text, int command, char **res, char **cause);
+/* The piece of a step's text item it shows with text, or NULL. */
+char		*text_piece(const struct item *it, const char *text);
+/*
+ * Append piece (taken over; NULL adds nothing) of item it to the step
+ * text *t (NULL is empty), whose last piece was an item of kind *prev.
+ */
+void		 text_add(char **t, int *prev, const struct item *it,
+		    char *piece);
+/*
+ * Print text on o wrapped at 76 columns, or at the output's width when
+ * that is narrower (a pop-up), with a prefix on its first line and the
+ * others indented as far.
+ */
+void		 text_wrap(struct out *o, const char *prefix, const char *text);
 
 #endif /* STEERLAB_LESSON_INT_H */

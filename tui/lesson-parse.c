@@ -150,29 +150,21 @@ parse_break(struct parser *p)
 	p->block = BLOCK_NONE;
 }
 
-/* Check the {EXPR} parts of a command line. */
+/*
+ * Check the {EXPR} parts of a command line (command set) or of a text
+ * the student reads, with the names known so far.
+ */
 static int
-parse_interp(struct parser *p, const char *file, int line, const char *text)
+parse_interp(struct parser *p, const char *file, int line, const char *text,
+    int command)
 {
-	const char *q = text, *end;
-	struct node *n;
-	char *inner, *why;
+	char *why;
 
-	while ((q = strchr(q, '{')) != NULL) {
-		if ((end = strchr(q, '}')) == NULL)
-			return (parse_fail(p, file, line, "'{' without '}'"));
-		inner = xstrndup(q + 1, (size_t)(end - q - 1));
-		n = expr_parse(p->l, inner, 0, &why);
-		free(inner);
-		if (n == NULL) {
-			parse_fail(p, file, line, "in {...}: %s", why);
-			free(why);
-			return (-1);
-		}
-		expr_free(n);
-		q = end + 1;
-	}
-	return (0);
+	if (text_interp(p->l, NULL, text, command, NULL, &why) == 0)
+		return (0);
+	parse_fail(p, file, line, "%s", why);
+	free(why);
+	return (-1);
 }
 
 /* Check equation tags "(8) (9)": numbers 1 to 42, each in parentheses. */
@@ -600,9 +592,13 @@ dir_figure(struct parser *p, const struct dline *d)
 static int
 dir_task(struct parser *p, const struct dline *d)
 {
-	struct item *it = parse_item(p, IT_TASK, d->file, d->line);
-	struct step *st = dir_step(p);
+	struct item *it;
+	struct step *st;
 
+	if (parse_interp(p, d->file, d->line, d->arg, 0) != 0)
+		return (-1);
+	it = parse_item(p, IT_TASK, d->file, d->line);
+	st = dir_step(p);
 	it->text = xstrdup(d->arg);
 	st->task = st->n - 1;
 	p->block = BLOCK_TASK;
@@ -637,6 +633,8 @@ dir_block_text(struct parser *p, const struct dline *d, enum item_kind kind,
 static int
 dir_hint(struct parser *p, const struct dline *d)
 {
+	if (parse_interp(p, d->file, d->line, d->arg, 0) != 0)
+		return (-1);
 	return (dir_block_text(p, d, IT_HINT, offsetof(struct item, hint)));
 }
 
@@ -707,7 +705,9 @@ dir_ran(struct parser *p, const struct dline *d)
 static int
 dir_solution(struct parser *p, const struct dline *d)
 {
-	if (parse_interp(p, d->file, d->line, d->arg) != 0)
+	/* After ask: it is a text, after task: a command. */
+	if (parse_interp(p, d->file, d->line, d->arg,
+	    p->block != BLOCK_ASK) != 0)
 		return (-1);
 	return (dir_block_text(p, d, IT_SOLUTION,
 	    offsetof(struct item, solution)));
@@ -771,7 +771,10 @@ dir_question(struct parser *p, const struct dline *d)
 			return (rv);
 		}
 	}
-	if (dir_new_var(p, d, name, u) != 0) {
+	colon = strchr(d->arg, ':') + 1;
+	colon += strspn(colon, " ");
+	if (parse_interp(p, d->file, d->line, colon, 0) != 0 ||
+	    dir_new_var(p, d, name, u) != 0) {
 		free(head);
 		return (-1);
 	}
@@ -779,8 +782,7 @@ dir_question(struct parser *p, const struct dline *d)
 	    d->line);
 	it->var = xstrdup(name);
 	it->unit = u;
-	colon = strchr(d->arg, ':') + 1;
-	it->text = xstrdup(colon + strspn(colon, " "));
+	it->text = xstrdup(colon);
 	free(head);
 	p->question = dir_step(p)->n - 1;
 	p->block = it->kind == IT_ASK ? BLOCK_ASK : BLOCK_PREDICT;
@@ -1107,7 +1109,7 @@ parse_command(struct parser *p, const char *path, int lineno, char *line)
 	if (*line == '\0')
 		return (parse_fail(p, path, lineno, "'>' without a command"));
 	parse_flush(p);
-	if (parse_interp(p, path, lineno, line) != 0)
+	if (parse_interp(p, path, lineno, line, 1) != 0)
 		return (-1);
 	it = parse_item(p, IT_CMD, path, lineno);
 	it->text = xstrdup(line);
@@ -1160,6 +1162,8 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 		    (int)strcspn(line + strspn(line, " \t"), ":"),
 		    line + strspn(line, " \t"), near));
 	line += strspn(line, " \t");
+	if (parse_interp(p, path, lineno, line, 0) != 0)
+		return (-1);
 	if (last != NULL) {
 		/* A line right under task: continues it. */
 		parse_join(&last->text, line);
@@ -1219,14 +1223,13 @@ parse_file(struct parser *p, const char *path, const char *from,
 	return (rv);
 }
 
-/* Build the narration text of each step, and check each task. */
+/* Build the text of each step as written, and check each task. */
 static int
 parse_finish(struct parser *p, const char *path)
 {
 	struct lesson *l = p->l;
 	struct step *st;
 	struct item *it, *task;
-	char *t, *piece, *tmp;
 	int i, j, nuntil, nsol, prev;
 
 	if (l->title == NULL)
@@ -1236,63 +1239,19 @@ parse_finish(struct parser *p, const char *path)
 		return (parse_fail(p, path, 1, "the lesson has no steps"));
 	for (i = 0; i < l->nsteps; i++) {
 		st = &l->step[i];
-		t = xstrdup("");
+		st->text = xstrdup("");
 		prev = -1;
 		nuntil = nsol = 0;
 		for (j = 0; j < st->n; j++) {
 			it = &st->item[j];
-			piece = NULL;
-			switch (it->kind) {
-			case IT_TEXT:
-				piece = xstrdup(it->text);
-				break;
-			case IT_CMD:
-				xasprintf(&piece, "> %s", it->text);
-				break;
-			case IT_FIGURE:
-				xasprintf(&piece, "%s: %s", it->tags, it->text);
-				break;
-			case IT_TASK:
-				xasprintf(&piece, "Task: %s", it->text);
-				break;
-			case IT_HINT:
-				xasprintf(&piece, "Hint: %s", it->text);
-				break;
-			case IT_PREDICT:
-			case IT_ASK:
-				if (it->kind == IT_ASK && it->expr == NULL) {
-					free(t);
-					return (parse_fail(p, it->file,
-					    it->line, "ask: needs an answer: "
-					    "line (answer: EXPR within TOL)"));
-				}
-				xasprintf(&piece, "%s%s%s%s: %s",
-				    it->kind == IT_ASK ? "Question" :
-				    "Predict", it->unit != NULL ? " (in " : "",
-				    it->unit != NULL ? it->unit->name : "",
-				    it->unit != NULL ? ")" : "", it->text);
-				break;
-			case IT_UNTIL:
-				nuntil++;
-				break;
-			case IT_SOLUTION:
-				nsol++;
-				break;
-			default:
-				break;
-			}
-			if (piece != NULL) {
-				xasprintf(&tmp, "%s%s%s", t, *t == '\0' ? "" :
-				    (prev == IT_CMD && it->kind == IT_CMD) ?
-				    "\n" : "\n\n", piece);
-				free(t);
-				free(piece);
-				t = tmp;
-				prev = (int)it->kind;
-			}
-			it->textend = strlen(t);
+			if (it->kind == IT_ASK && it->expr == NULL)
+				return (parse_fail(p, it->file, it->line,
+				    "ask: needs an answer: line (answer: EXPR "
+				    "within TOL)"));
+			nuntil += it->kind == IT_UNTIL;
+			nsol += it->kind == IT_SOLUTION;
+			text_add(&st->text, &prev, it, text_piece(it, it->text));
 		}
-		st->text = t;
 		if (st->task >= 0 && (nuntil == 0 || nsol == 0)) {
 			task = &st->item[st->task];
 			return (parse_fail(p, task->file, task->line,
@@ -1328,6 +1287,7 @@ lesson_free(struct lesson *l)
 		free(st->item);
 		free(st->heading);
 		free(st->text);
+		free(st->shown);
 	}
 	free(l->step);
 	for (i = 0; i < l->nfiles; i++)

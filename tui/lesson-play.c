@@ -24,8 +24,6 @@
 #include "progress.h"
 #include "util.h"
 
-#define LESSON_WRAP	76	/* transcript narration width */
-
 /* Record a run-time error at an item and show it in the transcript. */
 static int
 play_fail(struct lesson *l, const struct item *it, struct out *o,
@@ -38,69 +36,26 @@ play_fail(struct lesson *l, const struct item *it, struct out *o,
 }
 
 /*
- * Print text wrapped at LESSON_WRAP columns, or at the output's width when
- * that is narrower (a pop-up), with a prefix on each line.
+ * Fill in the {EXPR} parts of a text of item it for a person (what is
+ * its keyword, or NULL for the item's own): the text, allocated, or NULL
+ * after play_fail.
  */
-static void
-play_wrap(struct out *o, const char *prefix, const char *text)
+static char *
+play_text(struct evalctx *c, const struct item *it, const char *what,
+    const char *text, struct out *o)
 {
-	const char *p = text, *q, *brk;
-	size_t cols = LESSON_WRAP, width;
-	int first = 1;
+	char *res, *why, *msg;
 
-	if (o->width > 0 && (size_t)o->width < cols)
-		cols = (size_t)o->width;
-	width = cols > strlen(prefix) + 16 ? cols - strlen(prefix) : 16;
-
-	while (*p != '\0') {
-		brk = NULL;
-		for (q = p; *q != '\0' && *q != '\n'; q++) {
-			if (*q == ' ' && (size_t)(q - p) <= width)
-				brk = q;
-			if ((size_t)(q - p) >= width && brk != NULL)
-				break;
-		}
-		if (*q == '\0' || *q == '\n' || brk == NULL)
-			brk = q;
-		out_printf(o, "%*s%.*s\n", first ? 0 : (int)strlen(prefix),
-		    first ? prefix : "", (int)(brk - p), p);
-		first = 0;
-		p = brk;
-		if (*p == ' ' || *p == '\n')
-			p++;
+	if (text_interp(c->l, c, text, 0, &res, &why) == 0)
+		return (res);
+	if (what != NULL) {
+		xasprintf(&msg, "%s: %s", what, why);
+		free(why);
+		why = msg;
 	}
-}
-
-/* Replace each {EXPR} of a command with its value. */
-static int
-play_interp(struct evalctx *c, const char *text, char **res)
-{
-	const char *q = text, *open, *end;
-	char *out = xstrdup(""), *inner, *tmp, num[FMT_NUMLEN];
-	struct node *n;
-	double v;
-
-	while ((open = strchr(q, '{')) != NULL &&
-	    (end = strchr(open, '}')) != NULL) {
-		inner = xstrndup(open + 1, (size_t)(end - open - 1));
-		n = expr_parse(c->l, inner, 0, &c->cause);
-		free(inner);
-		if (n == NULL || expr_eval(c, n, &v) != 0) {
-			expr_free(n);
-			free(out);
-			return (-1);
-		}
-		expr_free(n);
-		snprintf(num, sizeof num, "%.17g", v);
-		xasprintf(&tmp, "%s%.*s%s", out, (int)(open - q), q, num);
-		free(out);
-		out = tmp;
-		q = end + 1;
-	}
-	xasprintf(&tmp, "%s%s", out, q);
-	free(out);
-	*res = tmp;
-	return (0);
+	play_fail(c->l, it, o, why);
+	free(why);
+	return (NULL);
 }
 
 /* Is the first command of line the expect command? */
@@ -122,17 +77,21 @@ play_is_expect(const char *line)
 	return (e != NULL && strcmp(e->name, "expect") == 0);
 }
 
-/* Run one command line; *failed counts a failed expect command. */
+/*
+ * Run one command line; *failed counts a failed expect command.  The
+ * line as run goes to *ran unless ran is NULL.
+ */
 static int
 play_cmd(struct evalctx *c, const struct item *it, struct out *o,
-    const char *mark, int *failed)
+    const char *mark, int *failed, char **ran)
 {
 	enum cmd_retval rv;
 	char *line, *cause = NULL, *msg;
 	int pack;
 
-	if (play_interp(c, it->text, &line) != 0) {
-		play_fail(c->l, it, o, c->cause);
+	if (text_interp(c->l, c, it->text, 1, &line, &cause) != 0) {
+		play_fail(c->l, it, o, cause);
+		free(cause);
 		return (-1);
 	}
 	out_printf(o, "> %s%s\n", line, mark);
@@ -164,7 +123,10 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 	}
 	if (play_is_expect(line))
 		c->l->nchecks++;
-	free(line);
+	if (ran != NULL)
+		*ran = line;
+	else
+		free(line);
 	free(cause);
 	return (0);
 }
@@ -442,16 +404,16 @@ play_grade(struct evalctx *c, const struct item *it, double v)
 	return (fabs(v - right) <= tol);
 }
 
-/* How a question is asked: "Predict (in deg/s): QUESTION". */
+/* How a question (its text filled in) is asked: "Predict (in deg/s): ...". */
 static void
-play_ask(struct out *o, const struct item *it)
+play_ask(struct out *o, const struct item *it, const char *text)
 {
 	char *prefix;
 
 	xasprintf(&prefix, "%s%s%s%s: ", it->kind == IT_PREDICT ? "Predict" :
 	    "Question", it->unit != NULL ? " (in " : "", it->unit != NULL ?
 	    it->unit->name : "", it->unit != NULL ? ")" : "");
-	play_wrap(o, prefix, it->text);
+	text_wrap(o, prefix, text);
 	free(prefix);
 }
 
@@ -469,13 +431,39 @@ play_find_answer(const struct lesson_answers *ans, const char *name)
 }
 
 /*
- * Answer question it without a person: as the perfect student, or from
- * a student's answers.  0, or -1 on an error; r->wrong counts a wrong
- * answer.
+ * Show how ask: item it is worked out, its values filled in as they are
+ * now: its solution: line, with prefix, if it has one.  The hint is
+ * filled in too (without a person it is not shown), so that headless
+ * playback finds a value that cannot be.  0, or -1 after play_fail.
  */
 static int
-play_headless(struct evalctx *c, const struct item *it, struct out *o,
-    const struct lesson_answers *ans, struct lesson_result *r)
+play_worked(struct evalctx *c, const struct item *it, struct out *o,
+    const char *prefix)
+{
+	char *text;
+
+	if (it->hint != NULL) {
+		if ((text = play_text(c, it, "hint", it->hint, o)) == NULL)
+			return (-1);
+		free(text);
+	}
+	if (it->solution == NULL)
+		return (0);
+	if ((text = play_text(c, it, "solution", it->solution, o)) == NULL)
+		return (-1);
+	text_wrap(o, prefix, text);
+	free(text);
+	return (0);
+}
+
+/*
+ * Answer question it, asked as text, without a person: as the perfect
+ * student, or from a student's answers.  0, or -1 on an error; r->wrong
+ * counts a wrong answer.
+ */
+static int
+play_headless(struct evalctx *c, const struct item *it, const char *text,
+    struct out *o, const struct lesson_answers *ans, struct lesson_result *r)
 {
 	const struct answer *a = NULL;
 	char val[FMT_NUMLEN + 32], *why = NULL;
@@ -505,6 +493,8 @@ play_headless(struct evalctx *c, const struct item *it, struct out *o,
 	}
 	if (play_right(c, it, &right, &tol) != 0)
 		return (play_fail(c->l, it, o, c->cause));
+	if (play_worked(c, it, o, "  Solution: ") != 0)
+		return (-1);
 	v = right;
 	ok = 1;
 	if (ans != &play_perfect) {
@@ -532,10 +522,10 @@ play_headless(struct evalctx *c, const struct item *it, struct out *o,
 	r->wrong++;
 	if (a == NULL)
 		xasprintf(&why, "%s:%d: ask %s: \"%s\" was not answered in %s",
-		    it->file, it->line, it->var, it->text, ans->file);
+		    it->file, it->line, it->var, text, ans->file);
 	else
 		xasprintf(&why, "%s:%d: ask %s: \"%s\" answered %s (%s:%d), "
-		    "which is not right", it->file, it->line, it->var, it->text,
+		    "which is not right", it->file, it->line, it->var, text,
 		    val, ans->file, a->line);
 	out_printf(o, "  WRONG at %s\n", why);
 	fprintf(stderr, "%s\n", why);
@@ -598,32 +588,47 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 /* ------------------------------------------------------- playing steps */
 
 /*
- * Play one item of a step: 0, 1 when it is a question to wait for (ans
- * is NULL: a person answers), or -1 on an error.
+ * Play one item of step st: 0, 1 when it is a question to wait for (ans
+ * is NULL: a person answers), or -1 on an error.  What the item shows,
+ * its values filled in now, is added to the step's shown text.
  */
 static int
-play_item(struct lesson *l, const struct step *st, int j, struct session *s,
+play_item(struct lesson *l, struct step *st, int j, struct session *s,
     struct out *o, int narrate, const struct lesson_answers *ans,
     struct lesson_result *r)
 {
 	const struct item *it = &st->item[j];
 	struct evalctx c;
-	char num[FMT_NUMLEN];
+	char num[FMT_NUMLEN], *text = NULL;
 	int rv = 0, failed = 0;
 	double v;
 
 	play_ctx(&c, l, s);
 	switch (it->kind) {
 	case IT_TEXT:
+	case IT_TASK:
+	case IT_HINT:
+	case IT_PREDICT:
+	case IT_ASK:
+		if ((text = play_text(&c, it, NULL, it->text, o)) == NULL) {
+			free(c.cause);
+			return (-1);
+		}
+		break;
+	default:
+		break;
+	}
+	switch (it->kind) {
+	case IT_TEXT:
 		if (narrate) {
 			if (j > 0 && st->item[j - 1].kind != IT_TEXT)
 				out_printf(o, "\n");
-			play_wrap(o, "", it->text);
+			text_wrap(o, "", text);
 			out_printf(o, "\n");
 		}
 		break;
 	case IT_CMD:
-		rv = play_cmd(&c, it, o, "", &failed);
+		rv = play_cmd(&c, it, o, "", &failed, &text);
 		if (rv == 0 && play_is_expect(it->text))
 			play_note(r, failed == 0);
 		break;
@@ -646,21 +651,22 @@ play_item(struct lesson *l, const struct step *st, int j, struct session *s,
 		break;
 	case IT_FIGURE:
 		out_printf(o, "%s: %s\n", it->tags, it->text);
+		text = xstrdup(it->text);
 		break;
 	case IT_TASK:
-		play_wrap(o, "Task: ", it->text);
+		text_wrap(o, "Task: ", text);
 		break;
 	case IT_HINT:
 		if (narrate)
-			play_wrap(o, "Hint: ", it->text);
+			text_wrap(o, "Hint: ", text);
 		break;
 	case IT_PREDICT:
 	case IT_ASK:
-		play_ask(o, it);
+		play_ask(o, it, text);
 		if (ans == NULL)
 			rv = 1;
 		else
-			rv = play_headless(&c, it, o, ans, r);
+			rv = play_headless(&c, it, text, o, ans, r);
 		break;
 	case IT_COMPARE:
 		rv = play_compare(&c, it, o);
@@ -669,6 +675,9 @@ play_item(struct lesson *l, const struct step *st, int j, struct session *s,
 	case IT_SOLUTION:
 		break;
 	}
+	if (rv >= 0 && text != NULL)
+		text_add(&st->shown, &st->shown_prev, it, text_piece(it, text));
+	free(text);
 	free(c.cause);
 	return (rv);
 }
@@ -682,9 +691,14 @@ play_items(struct lesson *l, int i, int from, struct session *s,
     struct out *o, int narrate, const struct lesson_answers *ans,
     struct lesson_result *r)
 {
-	const struct step *st = &l->step[i];
+	struct step *st = &l->step[i];
 	int j, rv;
 
+	if (from == 0) {
+		free(st->shown);
+		st->shown = xstrdup("");
+		st->shown_prev = -1;
+	}
 	for (j = from; j < st->n; j++) {
 		if ((rv = play_item(l, st, j, s, o, narrate, ans, r)) < 0) {
 			r->error = 1;
@@ -851,7 +865,9 @@ static int
 lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 {
 	struct step *st;
-	const char *hint = NULL;
+	const struct item *hint = NULL;
+	struct evalctx c;
+	char *text;
 	int j, done;
 
 	if (i < 0 || i >= l->nsteps || l->step[i].task < 0)
@@ -859,19 +875,29 @@ lesson_task_check(struct lesson *l, int i, struct session *s, struct out *o)
 	st = &l->step[i];
 	for (j = st->task; j < st->n && hint == NULL; j++) {
 		if (st->item[j].kind == IT_HINT)
-			hint = st->item[j].text;
+			hint = &st->item[j];
 	}
 	if ((done = play_until(l, i, s, o)) < 0)
 		return (-1);
 	if (!play_task_rules(&st->item[st->task], s, o))
 		done = 0;
-	if (done)
+	if (done) {
 		out_printf(o, "Task done.\n");
-	else if (hint != NULL)
-		out_printf(o, "Not yet: the task is not done. Hint: %s\n", hint);
-	else
+		return (0);
+	}
+	if (hint == NULL) {
 		out_printf(o, "Not yet: the task is not done.\n");
-	return (done ? 0 : 1);
+		return (1);
+	}
+	/* The hint's values are those of the student's state now. */
+	play_ctx(&c, l, s);
+	text = play_text(&c, hint, NULL, hint->text, o);
+	free(c.cause);
+	if (text == NULL)
+		return (-1);
+	out_printf(o, "Not yet: the task is not done. Hint: %s\n", text);
+	free(text);
+	return (1);
 }
 
 int
@@ -888,7 +914,8 @@ lesson_task_solve(struct lesson *l, int i, struct session *s, struct out *o)
 		if (st->item[j].kind != IT_SOLUTION)
 			continue;
 		play_ctx(&c, l, s);
-		rv = play_cmd(&c, &st->item[j], o, "   (solution)", &failed);
+		rv = play_cmd(&c, &st->item[j], o, "   (solution)", &failed,
+		    NULL);
 		free(c.cause);
 		if (rv < 0)
 			return (-1);
@@ -1154,8 +1181,6 @@ player_reset(struct lesson_player *p)
 	p->tries = 0;
 	p->failed = 0;
 	p->checks[0] = '\0';
-	free(p->text);
-	p->text = NULL;
 }
 
 int
@@ -1229,13 +1254,10 @@ player_go(struct session *s, struct out *o, int narrate)
 	p->busy = 0;
 	memcpy(p->checks, r.checks, sizeof p->checks);
 	p->failed = r.failed;
-	free(p->text);
-	p->text = NULL;
 	if (at >= 0 && at < st->n) {
 		p->pos = at;
 		p->waiting = 1;
 		p->tries = 0;
-		p->text = xstrndup(st->text, st->item[at].textend);
 		r.pending = 1;		/* played so far, not done */
 		player_mark(s, &r, o);
 		return (r.failed);
@@ -1274,9 +1296,11 @@ const char *
 lesson_player_text(const struct session *s)
 {
 	const struct lesson_player *p = &s->player;
+	const struct step *st = &p->lesson->step[p->step];
 
-	if (p->text != NULL)
-		return (p->text);
+	/* As far as it has been played, values filled in. */
+	if (st->shown != NULL)
+		return (st->shown);
 	return (lesson_step_text(p->lesson, p->step));
 }
 
@@ -1310,7 +1334,7 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 	const struct unit *u = NULL;
 	const struct item *it;
 	struct evalctx c;
-	char val[FMT_NUMLEN + 32], *list;
+	char val[FMT_NUMLEN + 32], *list, *text;
 	double v;
 	int rv;
 
@@ -1359,10 +1383,18 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 		return (player_answered(s, it, v, o));
 	}
 	player_note_answer(s, it, PROGRESS_WRONG, v, o);
-	if (p->tries >= 2 && it->hint != NULL)
+	if (p->tries >= 2 && it->hint != NULL) {
+		play_ctx(&c, p->lesson, s);
+		text = play_text(&c, it, "hint", it->hint, o);
+		free(c.cause);
+		if (text == NULL) {
+			*cause = xstrdup(p->lesson->error);
+			return (-1);
+		}
 		out_printf(o, "Not yet: %s is not the answer. Hint: %s\n", val,
-		    it->hint);
-	else
+		    text);
+		free(text);
+	} else
 		out_printf(o, "Not yet: %s is not the answer.%s\n", val,
 		    p->tries >= 2 ? "" : " Try again; lesson solve shows how.");
 	return (1);
@@ -1375,8 +1407,9 @@ player_solve_question(struct session *s, struct out *o)
 	struct lesson_player *p = &s->player;
 	const struct item *it = &p->lesson->step[p->step].item[p->pos];
 	struct evalctx c;
-	char val[FMT_NUMLEN + 32], *text;
+	char val[FMT_NUMLEN + 32];
 	double right, tol;
+	int rv;
 
 	if (it->kind == IT_PREDICT) {
 		out_printf(o, "A prediction has no right answer: give your "
@@ -1385,17 +1418,15 @@ player_solve_question(struct session *s, struct out *o)
 		return (1);
 	}
 	play_ctx(&c, p->lesson, s);
-	if (play_right(&c, it, &right, &tol) != 0 || (it->solution != NULL &&
-	    play_interp(&c, it->solution, &text) != 0)) {
+	if (play_right(&c, it, &right, &tol) != 0) {
 		play_fail(p->lesson, it, o, c.cause);
 		free(c.cause);
 		return (-1);
 	}
+	rv = play_worked(&c, it, o, "Solution: ");
 	free(c.cause);
-	if (it->solution != NULL) {
-		play_wrap(o, "Solution: ", text);
-		free(text);
-	}
+	if (rv != 0)
+		return (-1);
 	play_value(val, sizeof val, right, it->unit != NULL ? it->unit->name :
 	    "", 0);
 	out_printf(o, "The answer: %s.\n", val);

@@ -75,9 +75,10 @@ int		 lesson_nsteps(const struct lesson *);
 /* The heading in force at step i (0-based), or "" before any heading. */
 const char	*lesson_step_heading(const struct lesson *, int i);
 /*
- * The narration of step i: paragraphs separated by blank lines, each
- * paragraph one line of text (the pane wraps it), commands shown as
- * "> command" lines and a task as "Task: ...".
+ * The narration of step i as written: paragraphs separated by blank
+ * lines, each paragraph one line of text (the pane wraps it), commands
+ * shown as "> command" lines and a task as "Task: ...", with its {EXPR}
+ * parts as they are in the file (lesson_player_text fills them in).
  */
 const char	*lesson_step_text(const struct lesson *, int i);
 /*
@@ -150,7 +151,10 @@ int	lesson_player_answer(struct session *, double value, const char *unit,
 	    struct out *, char **cause);
 /* Say what the student can do next in the lesson: "[lesson next, ...]". */
 void	lesson_player_keys(const struct session *, struct out *);
-/* The current step's text as far as the student has got in it. */
+/*
+ * The current step's text as far as the student has got in it, its
+ * values filled in as each line was shown.
+ */
 const char *lesson_player_text(const struct session *);
 
 #endif /* STEERLAB_LESSON_H */

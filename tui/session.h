@@ -42,7 +42,6 @@ struct lesson_player {
 	int		 tries;		/* wrong answers to it so far */
 	int		 failed;	/* expectations of the step that failed */
 	char		 checks[LESSON_CHECKS_MAX + 1];	/* '+' and '-' */
-	char		*text;		/* the step's text up to the question */
 
 	/* The state a task started from, for its only: and ran: lines. */
 	unsigned long	 task_cmds;	/* session ncmds then */
