@@ -2,10 +2,10 @@
 # lesson-coverage.sh -- every numbered equation of the paper, (1) to (42),
 # is covered by an expect: of a lesson that --check evaluates, that holds,
 # and that compares a number measured on the simulation (a response, a
-# test's slope, a readout of the car the student changed) with an
-# independent expression; and Table 1 and Figures 1 and 5 to 9 are each
-# drawn by some lesson (a figure: or table: line followed, in the same
-# step, by a command that prints or plots).
+# test's slope, a readout of the car once the student has changed it in a
+# task) with an independent expression; and Table 1 and Figures 1 and 5
+# to 9 are each drawn by some lesson (a figure: or table: line followed,
+# in the same step, by a command that prints or plots).
 
 . "$srcdir/tests/lib.sh"
 
@@ -85,6 +85,37 @@ expect (8): r60 == r_ss within 1e-6%
 LESSON
 [ "$(equations "$T/weak" | tr '\n' ' ')" = "8 " ]
 ok $? "constants, a readout against itself and a failed check cover nothing"
+
+# A readout counts as measured only once the student has changed the car
+# in a task with only:, in any earlier step; before it, or after a task
+# that says nothing of what the student changes, it covers nothing.
+mkdir -p "$T/changed"
+cat >"$T/changed/a.lesson" <<'LESSON'
+title: a readout before and long after the student's change
+> preset table1
+expect (11): K == M*g*(b/Caf - a/Car)/(a + b) within 1e-6%
+task: Make the car heavier.
+until: M == 1500 within 1
+only: M
+solution: set M 1500
+---
+> show M
+---
+expect (12): K == M*g*(b/Caf - a/Car)/(a + b) within 1e-6%
+LESSON
+cat >"$T/changed/b.lesson" <<'LESSON'
+title: a readout after a task without only:
+> preset table1
+task: Drive faster.
+until: u == 30 within 0.1
+solution: set u 30
+---
+expect (13): K == M*g*(b/Caf - a/Car)/(a + b) within 1e-6%
+LESSON
+[ "$(equations "$T/changed" | tr '\n' ' ')" = "12 " ]
+ok $? "a readout covers only after a task with only:, in that step or any later"
+[ "$(equations "$T/changed" | tr '\n' ' ')" = "12 " ] ||
+    diag "covered: $(equations "$T/changed" | tr '\n' ' ')"
 
 # A figure: line with no command that draws it does not count.
 mkdir -p "$T/nodraw"

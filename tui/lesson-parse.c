@@ -470,16 +470,16 @@ dir_tolerance(struct parser *p, const struct dline *d, const struct node *n)
 }
 
 /*
- * Is one side of comparison a measured (a simulation, or after a task a
- * readout of the student's car) and the other an independent expression
- * of the car: not constants alone, not the same readouts again?
+ * Is one side of comparison a measured (a simulation, or once the student
+ * has changed the car a readout of it) and the other an independent
+ * expression of the car: not constants alone, not the same readouts again?
  */
 static int
-dir_measures(int a, int b, int after_task)
+dir_measures(int a, int b, int changed)
 {
 	if (a & SRC_SIM)
 		return ((b & (SRC_SIM | SRC_PARAM | SRC_READOUT)) != 0);
-	if (after_task && (a & SRC_READOUT))
+	if (changed && (a & SRC_READOUT))
 		return ((b & SRC_SIM) || ((b & SRC_PARAM) &&
 		    !(b & SRC_READOUT)));
 	return (0);
@@ -487,19 +487,36 @@ dir_measures(int a, int b, int after_task)
 
 /* Does expect: condition n compare a measured number with a formula? */
 static int
-dir_covers(const struct lesson *l, const struct node *n, int after_task)
+dir_covers(const struct lesson *l, const struct node *n, int changed)
 {
 	int a, b;
 
 	if (n->kind == N_AND || n->kind == N_OR)
-		return (dir_covers(l, n->arg[0], after_task) ||
-		    dir_covers(l, n->arg[1], after_task));
+		return (dir_covers(l, n->arg[0], changed) ||
+		    dir_covers(l, n->arg[1], changed));
 	if (n->kind != N_CMP || expr_same(n->arg[0], n->arg[1]))
 		return (0);
 	a = expr_sources(l, n->arg[0]);
 	b = expr_sources(l, n->arg[1]);
-	return (dir_measures(a, b, after_task) ||
-	    dir_measures(b, a, after_task));
+	return (dir_measures(a, b, changed) || dir_measures(b, a, changed));
+}
+
+/*
+ * Has the student changed the car, its speed or its steer by now: is
+ * there a task so far whose only: (a line, or the end of its until:)
+ * names what they change?
+ */
+static int
+dir_student_changed(const struct lesson *l)
+{
+	int i;
+
+	for (i = 0; i < l->nsteps; i++) {
+		if (l->step[i].task >= 0 &&
+		    l->step[i].item[l->step[i].task].only != NULL)
+			return (1);
+	}
+	return (0);
 }
 
 /* Cut text at its first "only:" or "ran:" clause; the clause, or NULL. */
@@ -545,7 +562,7 @@ dir_check(struct parser *p, const struct dline *d)
 		return (-1);
 	if (expect)
 		it->covers = *d->tags != '\0' && dir_covers(l, it->expr,
-		    l->nsteps > 1 && l->step[l->nsteps - 2].task >= 0);
+		    dir_student_changed(l));
 	if (only != NULL) {
 		sub.kw = "only";
 		sub.arg = only + strspn(only, " ");
