@@ -147,6 +147,11 @@ run --class "$cls" --lesson 00-lessons
     printf '%s\n' "$out" | grep -qE '^R0 +3 +1 +1 +0 +0 +0 +0$' &&
     printf '%s\n' "$out" | grep -qE '^R2 +3 +1 +150 +150 +150 +146\.6 +1$'
 ok $? '--lesson: each student, each step, the question and the prediction'
+full=$out
+run --class "$cls" --lesson 0
+[ "$rc" -eq 0 ] && [ "$out" = "$full" ] &&
+    run --class "$cls" --lesson lessons && [ "$rc" -eq 0 ] && [ "$out" = "$full" ]
+ok $? '--lesson takes a lesson by number or by part of its name, as --lesson does'
 run --class "$cls" --lesson 07
 [ "$rc" -eq 1 ] && has_err 'no hand-in holds lesson 07'
 ok $? '--lesson of a lesson no one handed in'

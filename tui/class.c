@@ -27,6 +27,7 @@
 #include "crt.h"
 #include "fmt.h"
 #include "handin.h"
+#include "lesson.h"
 #include "util.h"
 
 #define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */
@@ -621,10 +622,13 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 	int i, j, k, n = 0, nsteps = 0, count[4], passed, checks;
 	const char *r;
 
-	if ((i = class_index(c->lesson, c->nlesson, lesson)) < 0) {
-		xasprintf(cause, "no hand-in holds lesson %s", lesson);
+	i = lesson_name_pick(c->lesson, c->nlesson, lesson, cause);
+	if (i < 0) {
+		if (i == -1)
+			xasprintf(cause, "no hand-in holds lesson %s", lesson);
 		return (-1);
 	}
+	lesson = c->lesson[i];
 	for (k = 0; k < c->nstudent; k++) {
 		if ((cell = &c->student[k].cell[i])->pl != NULL) {
 			n++;

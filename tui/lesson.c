@@ -175,6 +175,39 @@ lesson_match(const char *name, const char *want, enum lesson_match m)
 	}
 }
 
+int
+lesson_name_pick(const char *const *names, int n, const char *want,
+    char **cause)
+{
+	char *list = NULL, *tmp;
+	int i, m, hits = 0, hit = -1;
+
+	for (i = 0; i < n; i++) {
+		if (strcmp(names[i], want) == 0)
+			return (i);
+	}
+	for (m = 0; m < MATCH_N && hits == 0; m++) {
+		for (i = 0; i < n; i++) {
+			if (*want == '\0' || !lesson_match(names[i], want, m))
+				continue;
+			hit = i;
+			if (list == NULL)
+				list = xstrdup(names[i]);
+			else {
+				xasprintf(&tmp, "%s, %s", list, names[i]);
+				free(list);
+				list = tmp;
+			}
+			hits++;
+		}
+	}
+	if (hits > 1)
+		xasprintf(cause, "ambiguous lesson name %s: could be %s",
+		    want, list);
+	free(list);
+	return (hits == 1 ? hit : hits > 1 ? -2 : -1);
+}
+
 /*
  * Resolve a lesson name: exact, then by its number ("5"), a unique
  * prefix, the name without its number, or a unique part of it.  Returns
@@ -183,40 +216,23 @@ lesson_match(const char *name, const char *want, enum lesson_match m)
 static char *
 lesson_resolve(const char *want, char **found, char **cause)
 {
-	char **names, *path, *list = NULL, *tmp;
-	int i, n = 0, m;
-	const char *hit = NULL;
+	char **names, *path = NULL;
+	int i, n;
 
 	if ((path = lesson_find_exact(want)) != NULL) {
 		*found = xstrdup(want);
 		return (path);
 	}
 	names = lesson_names();
-	for (m = 0; m < MATCH_N && n == 0; m++) {
-		for (i = 0; names[i] != NULL; i++) {
-			if (*want == '\0' || !lesson_match(names[i], want, m))
-				continue;
-			hit = names[i];
-			if (list == NULL)
-				list = xstrdup(names[i]);
-			else {
-				xasprintf(&tmp, "%s, %s", list, names[i]);
-				free(list);
-				list = tmp;
-			}
-			n++;
-		}
-	}
-	if (n == 1) {
-		*found = xstrdup(hit);
-		path = lesson_find_exact(hit);
-	} else if (n > 1)
-		xasprintf(cause, "ambiguous lesson name %s: could be %s",
-		    want, list);
-	else
+	for (n = 0; names[n] != NULL; n++)
+		continue;
+	if ((i = lesson_name_pick((const char *const *)names, n, want,
+	    cause)) >= 0) {
+		*found = xstrdup(names[i]);
+		path = lesson_find_exact(names[i]);
+	} else if (i == -1)
 		xasprintf(cause, "no lesson named %s (steerlab "
 		    "--list-lessons shows them)", want);
-	free(list);
 	lesson_names_free(names);
 	return (path);
 }
