@@ -1296,11 +1296,11 @@ const char *
 lesson_player_text(const struct session *s)
 {
 	const struct lesson_player *p = &s->player;
-	const struct step *st = &p->lesson->step[p->step];
 
 	/* As far as it has been played, values filled in. */
-	if (st->shown != NULL)
-		return (st->shown);
+	if (p->step >= 0 && p->step < p->lesson->nsteps &&
+	    p->lesson->step[p->step].shown != NULL)
+		return (p->lesson->step[p->step].shown);
 	return (lesson_step_text(p->lesson, p->step));
 }
 
