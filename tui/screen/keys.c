@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tui/cmd.h"
 #include "tui/fmt.h"
 #include "cmdline.h"
 #include "keys.h"
@@ -98,19 +99,59 @@ key_help(struct scr *scr, int arg)
 	free(text);
 }
 
-/* A line typed at ':' has arrived. */
+/* Is the first command of line the answer command? */
+static int
+key_is_answer(const char *line)
+{
+	const struct cmd_entry *e;
+	char word[32], *cause = NULL;
+	size_t len;
+
+	line += strspn(line, " \t");
+	len = strcspn(line, " \t;");
+	if (len == 0 || len >= sizeof word)
+		return (0);
+	memcpy(word, line, len);
+	word[len] = '\0';
+	e = cmd_find(word, &cause);
+	free(cause);
+	return (e != NULL && strcmp(e->name, "answer") == 0);
+}
+
+/*
+ * A line typed at ':' has arrived.  A question that waits opens its
+ * prompt again after an answer or on a new step; after another command
+ * (:show L while working the answer out) the status line keeps what the
+ * command said, and a reopens the prompt.
+ */
 static void
 key_typed(struct scr *scr, const char *line, void *arg)
 {
 	const struct lesson *l = scr->s->player.lesson;
-	int step = scr->s->player.step;
+	int step = scr->s->player.step, moved;
 
 	(void)arg;
 	scr_run_command(scr, line, 1);
-	if (scr->s->player.lesson != NULL && (scr->s->player.lesson != l ||
-	    scr->s->player.step != step))
+	moved = scr->s->player.lesson != NULL &&
+	    (scr->s->player.lesson != l || scr->s->player.step != step);
+	if (moved)
 		scr_step_arrived(scr);	/* :lesson NAME, next, back */
-	scr_step_ask(scr);	/* a lesson step that waits asks again */
+	if (moved || key_is_answer(line))
+		scr_step_ask(scr);	/* not yet, or the next question */
+}
+
+/* In a lesson, a: the prompt of the question that waits. */
+static void
+key_answer(struct scr *scr, int arg)
+{
+	(void)arg;
+	if (scr->s->player.lesson == NULL ||
+	    lesson_player_waiting(scr->s) == 0) {
+		scr_set_status(scr, 0, "no question waits for an answer in "
+		    "this step");
+		return;
+	}
+	scr_step_ask(scr);
 }
 
 /* ':': the command line. */
@@ -460,6 +501,8 @@ static const struct scr_binding scr_bindings[] = {
 	  "n Space", "next step (task first)" },
 	{ KT_LESSON, { 'N', KEY_BACKSPACE, 127, 8 }, key_step_back, 0,
 	  KH_JOIN, NULL, "N Backspace", "back" },
+	{ KT_LESSON, { 'a' }, key_answer, 0, KH_JOIN, NULL, "a",
+	  "answer the question" },
 	{ KT_LESSON, { 't' }, key_step_text, 0, KH_SHORT, NULL, "t",
 	  "whole step" },
 	{ KT_LESSON, { 'f' }, key_step_output, 0, KH_JOIN, NULL, "f",

@@ -196,7 +196,10 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 		return;
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
-	if (scr->s->player.lesson != NULL)
+	if (scr->s->player.lesson != NULL && lesson_player_waiting(scr->s))
+		crt_addstr(pw->win, "a answer the question  t whole step  "
+		    "e explain  : command  ? help", pw->w - 1);
+	else if (scr->s->player.lesson != NULL)
 		crt_addstr(pw->win, "n next  N back  t whole step  "
 		    "Tab pane  e explain  p pin  : command  ? help", pw->w - 1);
 	else
