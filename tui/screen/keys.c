@@ -502,7 +502,7 @@ static const struct scr_binding scr_bindings[] = {
 	{ KT_LESSON, { 'N', KEY_BACKSPACE, 127, 8 }, key_step_back, 0,
 	  KH_JOIN, NULL, "N Backspace", "back" },
 	{ KT_LESSON, { 'a' }, key_answer, 0, KH_JOIN, NULL, "a",
-	  "answer the question" },
+	  "answer" },
 	{ KT_LESSON, { 't' }, key_step_text, 0, KH_SHORT, NULL, "t",
 	  "whole step" },
 	{ KT_LESSON, { 'f' }, key_step_output, 0, KH_JOIN, NULL, "f",
