@@ -280,6 +280,12 @@ scr_out(struct scr *scr, struct out *o, struct buf *b)
 int
 scr_run_command(struct scr *scr, const char *line, int popup)
 {
+	return (scr_run_output(scr, line, popup, NULL));
+}
+
+int
+scr_run_output(struct scr *scr, const char *line, int popup, char **output)
+{
 	const struct lesson *playing = scr->s->player.lesson;
 	struct buf b = { NULL, 0, 0 };
 	struct out o;
@@ -316,7 +322,10 @@ scr_run_command(struct scr *scr, const char *line, int popup)
 	} else
 		scr_set_status(scr, 0, "%.*s", (int)strcspn(b.p, "\n"), b.p);
 	free(cause);
-	free(b.p);
+	if (output != NULL)
+		*output = b.p;
+	else
+		free(b.p);
 	if (rv == CMD_QUIT)
 		scr->quit = 1;
 	return (rv == CMD_ERROR ? -1 : 0);

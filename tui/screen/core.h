@@ -131,6 +131,9 @@ void	scr_clear_status(struct scr *);
  * set.  0, or -1 when a command failed.
  */
 int	scr_run_command(struct scr *, const char *line, int popup);
+/* The same, with what the line printed left in *output (allocated). */
+int	scr_run_output(struct scr *, const char *line, int popup,
+	    char **output);
 /* An out that collects what commands print, at the pop-up's width. */
 void	scr_out(struct scr *, struct out *, struct buf *);
 

@@ -13,16 +13,32 @@
 
 #include "cmdline.h"
 #include "play.h"
+#include "view.h"
 
 /* An answer typed at the prompt a question opened: run it as a command. */
 static void
 scr_answer_typed(struct scr *scr, const char *line, void *arg)
 {
-	char *cmd;
+	char *cmd, *output = NULL, *text;
 
 	(void)arg;
 	xasprintf(&cmd, "answer %s", line);
-	scr_run_command(scr, cmd, 1);
+	if (scr_run_output(scr, cmd, 1, &output) == 0 && output != NULL) {
+		/* The rest of the step ran: f and the narration show it. */
+		xasprintf(&text, "%s%s%s\n", scr->step_output != NULL ?
+		    scr->step_output : "", scr->step_output != NULL &&
+		    *scr->step_output != '\0' && scr->step_output[strlen(
+		    scr->step_output) - 1] != '\n' ? "\n" : "", output);
+		free(scr->step_output);
+		scr->step_output = text;
+		if (scr->popup_text != NULL &&
+		    strcmp(scr->popup_title, cmd) == 0) {
+			text = view_narr_compare_first(scr->popup_text);
+			scr_popup(scr, cmd, text);
+			free(text);
+		}
+	}
+	free(output);
 	free(cmd);
 	scr_step_ask(scr);	/* not yet, or the step's next question */
 }

@@ -53,66 +53,202 @@ narr_fit(const char *s, int w)
 	return (brk);
 }
 
-/* One wrapped line of the narration, and how it is drawn. */
-struct narr_line {
-	char	*text;		/* NULL: a blank line between paragraphs */
-	attr_t	 attr;
-	int	 task;		/* part of the task or its hint */
+/* What a line of the narration is, which decides what gives way first. */
+enum narr_kind {
+	NARR_BLANK,	/* between paragraphs: the first to go */
+	NARR_TEXT,	/* the narration and its commands */
+	NARR_NOTE,	/* what a check or a comparison found */
+	NARR_TASK,	/* the task: kept whole at the bottom */
+	NARR_HINT,	/* its hint: kept too, until the task is done */
+	NARR_END	/* "Task done" and the step's result */
 };
 
-/* The attribute of a paragraph: commands and tasks stand out. */
-static attr_t
-narr_attr(const char *para, int *task)
+/* One wrapped line of the narration, and how it is drawn. */
+struct narr_line {
+	char		*text;		/* NULL: a blank line */
+	attr_t		 attr;
+	enum narr_kind	 kind;
+};
+
+/* The lines of the narration, growing. */
+struct narr {
+	struct narr_line	*v;
+	int			 n;
+};
+
+/* Add a line (text allocated, or NULL for a blank one). */
+static void
+narr_add(struct narr *nr, char *text, attr_t attr, enum narr_kind kind)
 {
-	*task = strncmp(para, "Task:", 5) == 0 ||
-	    strncmp(para, "Hint:", 5) == 0;
-	if (strncmp(para, "> ", 2) == 0)
-		return (crt_attr(CRT_LABEL));
-	if (*task)
-		return (crt_attr(CRT_CHOSEN));
-	return (crt_attr(CRT_NORMAL));
+	nr->v = xrealloc(nr->v, (size_t)(nr->n + 1) * sizeof *nr->v);
+	nr->v[nr->n].text = text;
+	nr->v[nr->n].attr = attr;
+	nr->v[nr->n].kind = text != NULL ? kind : NARR_BLANK;
+	nr->n++;
+}
+
+/* Move the lines of from to the end of nr; from is left empty. */
+static void
+narr_take(struct narr *nr, struct narr *from)
+{
+	int i;
+
+	for (i = 0; i < from->n; i++)
+		narr_add(nr, from->v[i].text, from->v[i].attr,
+		    from->v[i].kind);
+	from->n = 0;
+}
+
+/* The kind and attribute of a paragraph: commands and tasks stand out. */
+static enum narr_kind
+narr_kind(const char *para, attr_t *attr)
+{
+	if (strncmp(para, "Task:", 5) == 0 || strncmp(para, "Hint:", 5) == 0) {
+		*attr = crt_attr(CRT_CHOSEN);
+		return (*para == 'T' ? NARR_TASK : NARR_HINT);
+	}
+	*attr = crt_attr(strncmp(para, "> ", 2) == 0 ? CRT_LABEL : CRT_NORMAL);
+	return (NARR_TEXT);
 }
 
 /*
- * Wrap text to w cells: one line per piece of a paragraph, a blank line
- * for each empty one.  Returns the number of lines in *lines (allocated).
+ * The paragraph at *p (one line of text), its commands folded: a run of
+ * "> command" lines becomes one "> a; b; c", so that the setting up of
+ * an experiment takes a row, not one a command.  Allocated; *p moves on.
  */
-static int
-narr_wrap(const char *text, int w, struct narr_line **lines)
+static char *
+narr_para(const char **p)
 {
-	const char *p, *end, *q;
-	struct narr_line *v = NULL;
+	const char *end;
+	struct buf b = { NULL, 0, 0 };
+	size_t len;
+
+	do {
+		end = strchr(*p, '\n');
+		len = end != NULL ? (size_t)(end - *p) : strlen(*p);
+		if (b.len > 0) {
+			buf_adds(&b, "; ");
+			*p += 2;	/* the "> " of the next command */
+			len -= 2;
+		}
+		buf_add(&b, *p, len);
+		*p += len + (end != NULL);
+	} while (end != NULL && strncmp(b.p, "> ", 2) == 0 &&
+	    strncmp(*p, "> ", 2) == 0);
+	if (b.p == NULL)
+		return (xstrdup(""));
+	return (b.p);
+}
+
+/*
+ * Wrap the step's text to w cells into nr: one line per piece of a
+ * paragraph, a blank line for each empty one.  Lines of the task and its
+ * hint are marked, so that they can be kept; a done task's hint goes.
+ */
+static void
+narr_wrap(struct narr *nr, const char *text, int w, int done)
+{
+	const char *p, *q;
 	char *para;
-	size_t plen, len;
+	size_t len;
 	attr_t attr;
-	int n = 0, task;
+	enum narr_kind kind;
 
 	for (p = text; *p != '\0';) {
-		end = strchr(p, '\n');
-		plen = end != NULL ? (size_t)(end - p) : strlen(p);
-		para = xstrndup(p, plen);
-		p += plen + (end != NULL);
-		attr = narr_attr(para, &task);
-		q = para;
-		do {
-			v = xrealloc(v, (size_t)(n + 1) * sizeof *v);
-			v[n].attr = attr;
-			v[n].task = task;
-			if (*q == '\0') {
-				v[n++].text = NULL;
-				break;
-			}
+		para = narr_para(&p);
+		kind = narr_kind(para, &attr);
+		if (*para == '\0')
+			narr_add(nr, NULL, attr, NARR_BLANK);
+		for (q = para; *q != '\0' && !(done && kind == NARR_HINT);) {
 			len = narr_fit(q, w);
-			v[n++].text = xstrndup(q, len);
+			narr_add(nr, xstrndup(q, len), attr, kind);
 			for (q += len; *q == ' '; q++)
 				;
-		} while (*q != '\0');
+		}
 		free(para);
 	}
-	while (n > 0 && v[n - 1].text == NULL)
-		n--;		/* no blank lines at the end */
-	*lines = v;
-	return (n);
+	while (nr->n > 0 && nr->v[nr->n - 1].kind == NARR_BLANK)
+		free(nr->v[--nr->n].text);	/* none at the end */
+}
+
+/* Is the line at p what a compare: said, the prediction beside the model? */
+static int
+narr_is_compare(const char *p)
+{
+	return (strncmp(p, "You predicted ", 14) == 0 ||
+	    strncmp(p, "The simulation gives ", 21) == 0);
+}
+
+char *
+view_narr_compare_first(const char *text)
+{
+	struct buf first = { NULL, 0, 0 }, rest = { NULL, 0, 0 };
+	const char *p, *end;
+
+	for (p = text; *p != '\0'; p = end) {
+		end = p + strcspn(p, "\n");
+		end += *end == '\n';
+		buf_add(narr_is_compare(p) ? &first : &rest, p,
+		    (size_t)(end - p));
+	}
+	if (first.len == 0) {
+		free(rest.p);
+		return (xstrdup(text));
+	}
+	if (first.p[first.len - 1] != '\n')
+		buf_adds(&first, "\n");
+	buf_adds(&first, "\n");
+	if (rest.p != NULL)
+		buf_add(&first, rest.p, rest.len);
+	free(rest.p);
+	return (first.p);
+}
+
+/*
+ * What the step's checks and comparisons found, from its transcript, as
+ * one line each: "You predicted ...; the simulation gives ..." first,
+ * for it is what the student waited for, then "ok: ..." and "FAILED: ..."
+ * in order.  A check that passed drops its "(difference ..., allowed
+ * ...)"; one that failed keeps it, less the file and line, which f shows.
+ */
+static void
+narr_notes(struct narr *nr, const char *output)
+{
+	const char *p, *end, *cut;
+	char *one;
+	int pass;
+	size_t len;
+
+	for (pass = 0; pass < 2 && output != NULL; pass++) {
+		for (p = output; *p != '\0'; p = end + (*end != '\0')) {
+			end = p + strcspn(p, "\n");
+			len = (size_t)(end - p);
+			if (narr_is_compare(p)) {
+				if (pass == 0)
+					narr_add(nr, xstrndup(p, len),
+					    crt_attr(CRT_HEAD), NARR_NOTE);
+				continue;
+			}
+			if (pass == 0)
+				continue;
+			while (*p == ' ')
+				p++;
+			len = (size_t)(end - p);
+			if (strncmp(p, "ok: ", 4) == 0) {
+				cut = strstr(p, " (difference ");
+				if (cut != NULL && cut < end)
+					len = (size_t)(cut - p);
+				narr_add(nr, xstrndup(p, len),
+				    crt_attr(CRT_NORMAL), NARR_NOTE);
+			} else if (strncmp(p, "FAILED at ", 10) == 0 &&
+			    (cut = strstr(p, ": ")) != NULL && cut < end &&
+			    (cut = strstr(cut + 2, ": ")) != NULL && cut < end) {
+				xasprintf(&one, "FAILED: %.*s", (int)(end - cut - 2),
+				    cut + 2);
+				narr_add(nr, one, crt_attr(CRT_ERROR), NARR_NOTE);
+			}
+		}
+	}
 }
 
 /* Draw line l of the narration on row y. */
@@ -123,60 +259,126 @@ narr_put(WINDOW *win, const struct narr_line *l, int y, int w)
 		return;
 	wattrset(win, l->attr);
 	wmove(win, y, 2);
-	crt_addstr(win, l->text, w);
+	scr_addfit(win, l->text, w);
 }
 
 /*
  * Draw the narration's lines in rows y to ymax - 1.  When they do not
- * all fit, the blank lines between paragraphs go first; then the start
- * of the text is shown with a note that t shows the rest, and the task
- * and its hint, which say what to do, are kept whole at the bottom.
+ * all fit, the blank lines go first; then the results of the checks
+ * that do not fit, with a note that f shows them; then the end of the
+ * text, with a note that t shows the whole step.  The task and its hint,
+ * which say what to do, and the step's result are kept whole at the
+ * bottom.
  */
 static void
-narr_text(WINDOW *win, const char *text, int y, int ymax, int w)
+narr_draw_lines(WINDOW *win, const struct narr *nr, int y, int ymax, int w)
 {
-	struct narr_line *v;
-	int n, i, nshow, ntask, first, head, rows = ymax - y;
+	int i, rows = ymax - y, ntext = 0, nnote = 0, ntail = 0;
+	int ntextshow, nnoteshow, room, more = 0;
+	char *note = NULL;
 
-	n = narr_wrap(text, w, &v);
-	nshow = 0;
-	ntask = 0;
-	first = n;	/* the first line of the task */
-	for (i = 0; i < n; i++) {
-		nshow += v[i].text != NULL;
-		if (v[i].task && v[i].text != NULL) {
-			ntask++;
-			if (first == n)
-				first = i;
+	for (i = 0; i < nr->n; i++) {
+		ntext += nr->v[i].kind == NARR_TEXT;
+		nnote += nr->v[i].kind == NARR_NOTE;
+		ntail += nr->v[i].kind > NARR_NOTE;
+	}
+	ntextshow = ntext;
+	nnoteshow = nnote;
+	if (ntext + nnote + ntail > rows) {
+		more = 1;
+		if (ntail >= rows - 1)
+			ntail = 0;	/* no room for it all: cut it too */
+		room = rows - 1 - ntail;	/* a row says what is left out */
+		if (ntext <= room) {
+			nnoteshow = room - ntext;
+			xasprintf(&note, "%d more result%s: f shows them",
+			    nnote - nnoteshow, nnote - nnoteshow == 1 ? "" :
+			    "s");
+		} else {
+			ntextshow = room;
+			nnoteshow = 0;
+			if (nnote > 0)
+				xasprintf(&note, "more: t shows the whole "
+				    "step, f its %d result%s", nnote,
+				    nnote == 1 ? "" : "s");
+			else
+				note = xstrdup("more: t shows the whole step");
 		}
 	}
-	if (n <= rows) {
-		for (i = 0; i < n; i++)
-			narr_put(win, &v[i], y++, w);
-	} else if (nshow <= rows) {
-		for (i = 0; i < n; i++)
-			if (v[i].text != NULL)
-				narr_put(win, &v[i], y++, w);
-	} else {
-		if (ntask >= rows - 1)
-			ntask = 0;	/* no room for it all: cut it too */
-		head = rows - 1 - ntask;
-		for (i = 0; i < n && head > 0; i++) {
-			if (v[i].text != NULL) {
-				narr_put(win, &v[i], y++, w);
-				head--;
-			}
+	for (i = 0; i <= nr->n && y < ymax; i++) {
+		if (note != NULL && (i == nr->n || nr->v[i].kind > NARR_NOTE)) {
+			wattrset(win, crt_attr(CRT_HEAD));
+			wmove(win, y++, 2);
+			scr_addfit(win, note, w);
+			free(note);
+			note = NULL;
 		}
-		wattrset(win, crt_attr(CRT_HEAD));
-		wmove(win, y++, 2);
-		scr_addfit(win, "more: t shows the whole step", w);
-		for (i = ntask > 0 ? first : n; i < n && y < ymax; i++)
-			if (v[i].text != NULL)
-				narr_put(win, &v[i], y++, w);
+		if (i == nr->n || y >= ymax)
+			break;
+		switch (nr->v[i].kind) {
+		case NARR_BLANK:
+			if (more || nr->n > rows)
+				continue;
+			break;
+		case NARR_TEXT:
+			if (ntextshow-- <= 0)
+				continue;
+			break;
+		case NARR_NOTE:
+			if (nnoteshow-- <= 0)
+				continue;
+			break;
+		default:
+			if (ntail == 0)
+				continue;
+			break;
+		}
+		narr_put(win, &nr->v[i], y++, w);
 	}
-	for (i = 0; i < n; i++)
-		free(v[i].text);
-	free(v);
+	free(note);
+}
+
+/*
+ * The narration of the current step in nr: its text wrapped to w cells,
+ * then what its checks found, then its task, then whether the task is
+ * done and how the step's run went.
+ */
+static void
+narr_build(struct scr *scr, struct narr *nr, int w)
+{
+	const struct lesson *l = scr->s->player.lesson;
+	struct narr text = { NULL, 0 }, notes = { NULL, 0 };
+	int i, at;
+
+	narr_wrap(&text, lesson_player_text(scr->s), w, scr->task_done);
+	narr_notes(&notes, scr->step_output);
+	for (at = 0; at < text.n && text.v[at].kind <= NARR_NOTE; at++)
+		;
+	for (i = 0; i < text.n; i++) {
+		if (i == at && notes.n > 0) {
+			/* The notes go in before the task, blank lines around. */
+			if (at > 0 && text.v[at - 1].kind != NARR_BLANK)
+				narr_add(nr, NULL, 0, NARR_BLANK);
+			narr_take(nr, &notes);
+			narr_add(nr, NULL, 0, NARR_BLANK);
+		}
+		narr_add(nr, text.v[i].text, text.v[i].attr, text.v[i].kind);
+	}
+	if (at == text.n && notes.n > 0) {
+		if (at > 0)
+			narr_add(nr, NULL, 0, NARR_BLANK);
+		narr_take(nr, &notes);
+	}
+	free(text.v);
+	free(notes.v);
+	if (scr->task_done)
+		narr_add(nr, xstrdup(scr->s->player.step + 1 <
+		    lesson_nsteps(l) ? "Task done: n goes on to the next step." :
+		    "Task done: the lesson is finished."),
+		    crt_attr(CRT_CHOSEN), NARR_END);
+	if (scr->step_result != NULL)
+		narr_add(nr, xstrdup(scr->step_result), crt_attr(CRT_ERROR),
+		    NARR_END);
 }
 
 char *
@@ -201,9 +403,9 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 {
 	WINDOW *win = pw->win;
 	const struct lesson *l = scr->s->player.lesson;
-	int step = scr->s->player.step;
+	struct narr nr = { NULL, 0 };
 	char *head;
-	int y, ymax;
+	int i, y, ymax;
 
 	werase(win);
 	if (l == NULL)
@@ -227,19 +429,11 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	/* A tall pane has room for the keys on its last row. */
 	ymax = pw->h > 20 ? pw->h - 1 : pw->h;
 text:
-	if (scr->step_result != NULL) {
-		wattrset(win, crt_attr(CRT_ERROR));
-		wmove(win, --ymax, 2);
-		scr_addfit(win, scr->step_result, pw->w - 3);
-	}
-	if (scr->task_done) {
-		wattrset(win, crt_attr(CRT_CHOSEN));
-		wmove(win, --ymax, 2);
-		scr_addfit(win, step + 1 < lesson_nsteps(l) ?
-		    "Task done: n goes on to the next step." :
-		    "Task done: the lesson is finished.", pw->w - 3);
-	}
-	narr_text(win, lesson_player_text(scr->s), y, ymax, pw->w - 3);
+	narr_build(scr, &nr, pw->w - 3);
+	narr_draw_lines(win, &nr, y, ymax, pw->w - 3);
+	for (i = 0; i < nr.n; i++)
+		free(nr.v[i].text);
+	free(nr.v);
 	if (pw->x > 0 && pw->h > 20) {
 		wattrset(win, crt_attr(CRT_UNIT));
 		wmove(win, pw->h - 1, 2);
@@ -252,22 +446,29 @@ void
 view_narr_popup(struct scr *scr)
 {
 	const struct lesson *l = scr->s->player.lesson;
-	int step = scr->s->player.step;
-	const char *heading, *text;
-	char *title, *body;
+	int i, step = scr->s->player.step;
+	struct narr notes = { NULL, 0 };
+	struct buf b = { NULL, 0, 0 };
+	const char *heading;
+	char *title;
 
 	if (l == NULL)
 		return;
 	heading = lesson_step_heading(l, step);
-	text = lesson_player_text(scr->s);
 	/* The place comes first, so that a long title is what is cut. */
 	xasprintf(&title, "step %d of %d: %s", step + 1, lesson_nsteps(l),
 	    lesson_title(l));
 	if (*heading != '\0')
-		xasprintf(&body, "%s\n\n%s", heading, text);
-	else
-		body = xstrdup(text);
-	scr_popup(scr, title, body);
+		buf_printf(&b, "%s\n\n", heading);
+	buf_adds(&b, lesson_player_text(scr->s));
+	narr_notes(&notes, scr->step_output);
+	for (i = 0; i < notes.n; i++) {
+		buf_printf(&b, "%s%s", i == 0 ? "\n\n" : "\n",
+		    notes.v[i].text);
+		free(notes.v[i].text);
+	}
+	free(notes.v);
+	scr_popup(scr, title, b.p);
 	free(title);
-	free(body);
+	free(b.p);
 }

@@ -65,6 +65,11 @@ void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
 void	view_narr_draw(struct scr *, struct scr_pane_win *);
 /* Where the lesson is: "2/5 heading  (title)"; allocated. */
 char	*view_narr_place(const struct scr *);
+/*
+ * Text with its "You predicted X; the simulation gives Y" lines first,
+ * for they are what the student waited for; allocated.
+ */
+char	*view_narr_compare_first(const char *text);
 /* The whole text of the current step in a pop-up. */
 void	view_narr_popup(struct scr *);
 

@@ -1,0 +1,104 @@
+#!/bin/sh
+# tui-narration.sh -- a lesson's narration read at 80x24: every step of
+# lesson 00 shown whole, its commands folded into one line, what its
+# checks found after the text, the task and its hint never cut; a long
+# step of another lesson with its results behind f; and a prediction's
+# comparison first, in the pop-up and in the narration.  In a UTF-8
+# locale and in plain C.
+. "${srcdir:-.}/tests/lib.sh"
+. "$srcdir/tests/tmux.sh"
+
+# no_more: is none of the narration (rows 13 to 23) left out?
+no_more() {
+	! tui_rows 13 23 | grep -q 'more: '
+}
+
+for loc in C.UTF-8 C; do
+	rm -f "$XDG_STATE_HOME/steerlab/progress"
+	tui_shell 80 24 || { ok 1 "a shell starts in tmux"; continue; }
+	tui_start xterm-256color "$loc" --lesson 00
+
+	# Step 1: the five commands that set the car up take one row.
+	tui_wait_all '^ 1/4 Welcome' \
+	    '^  > preset table1; law front; set u 25; set df 1; show K R$' \
+	    'lesson next, lesson back, lesson again, lesson stop\.'
+	ok $? "lesson 00 step 1 is whole, its commands on one line ($loc)"
+	no_more
+	ok $? "and says nothing is left out ($loc)"
+
+	# Step 2: what the check found follows the text.
+	tui_keys n
+	tui_wait_all '^ 2/4 Welcome' 'that the readouts show: r = u / R\.' \
+	    '^  ok: simulated 4\.565 deg/s; the formula gives 4\.565 deg/s$'
+	ok $? "step 2 shows what its check found after its text ($loc)"
+	no_more
+	ok $? "and nothing is left out ($loc)"
+
+	# Step 3: the task and its hint are there, and stay when it is done.
+	tui_keys n
+	tui_wait_all '^ 3/4 Welcome' 'solve shows how\.' \
+	    '^  Task: Make the car turn on a circle of 100 m radius' \
+	    '^  Hint: The radius is inversely proportional to df'
+	ok $? "step 3 shows its text, its task and its hint ($loc)"
+	no_more
+	ok $? "and nothing is left out ($loc)"
+	tui_keys : && tui_type 'set df 3.1376'
+	tui_wait_all '^  Task done: n goes on to the next step\.' \
+	    '^  Task: Make the car turn on a circle of 100 m radius'
+	ok $? "a done task says so under the task ($loc)"
+	! grep -q '^  Hint: ' "$T/screen"
+	ok $? "and its hint, no longer needed, goes ($loc)"
+
+	# Step 4, the longest of the lesson.
+	tui_keys n
+	tui_wait_all '^ 4/4 What next' '^  The lessons that follow' \
+	    'the car drawn from above\.'
+	ok $? "step 4 is shown whole ($loc)"
+	no_more
+	ok $? "and nothing is left out ($loc)"
+
+	# A long step of another lesson: 676 characters, its commands on
+	# two rows, and four results that must wait behind f.
+	tui_keys : && tui_type 'lesson 12 4'
+	tui_wait_all '^ 4/5 Feedback can also destabilise' \
+	    '^  With the sign turned round, kr < 0' \
+	    '^  > law front feedback -0\.3; set u' 'set u 25$' \
+	    '^  4 more results: f shows them$'
+	ok $? "a long step of lesson 12 is whole, its results behind f ($loc)"
+	no_more
+	ok $? "and none of its text is left out ($loc)"
+	tui_keys f
+	tui_wait 'what this step computed'
+	tui_keys Space
+	tui_wait '^ .(│|\|)   ok: u_crit = 10\.05 m/s; the formula gives 10\.05'
+	ok $? "f shows the results that did not fit ($loc)"
+	tui_keys Escape
+
+	# A prediction: what the simulation gives comes first in the
+	# pop-up, before the sweep that computes it, and then in the
+	# narration after the text, with the check.
+	tui_keys : && tui_type 'lesson 01 3'
+	tui_wait 'prediction:'
+	tui_type 0.2
+	tui_wait '┌─ answer 0\.2|\+- answer 0\.2'
+	sed -n '/answer 0\.2 /{n;p;}' "$T/screen" | grep -Eq \
+	    '^ .(│|\|) You predicted 0\.2; the simulation gives -0\.86[0-9]* \([0-9]+% off\)'
+	ok $? "the comparison is the pop-up's first line ($loc)"
+	tui_keys q
+	tui_wait_all '^  You predicted 0\.2; the simulation gives -0\.86' \
+	    '^  ok: -0\.86[0-9]*; \(1\) gives -0\.86' 'like a shorter car'
+	ok $? "and it leads the results in the narration ($loc)"
+	tui_keys f
+	tui_wait_all 'what this step computed' 'Your prediction: 0\.2'
+	ok $? "f shows what the step computed after the answer too ($loc)"
+	tui_keys Escape
+
+	tui_keys Escape q
+	tui_wait 'left the lesson'
+	tui_keys q
+	tui_wait 'quit anyway|^tui-test\$ *$'
+	grep -q 'quit anyway' "$T/screen" && tui_keys y
+	tui_wait '^tui-test\$ *$'
+	tm kill-server 2>/dev/null
+done
+tap_done
