@@ -1,10 +1,10 @@
 #!/bin/sh
 # tui-narration.sh -- a lesson's narration read at 80x24: every step of
-# lesson 00 shown whole, its commands folded into one line, what its
-# checks found after the text, the task and its hint never cut; a long
-# step of another lesson with its results behind f; and a prediction's
-# comparison first, in the pop-up and in the narration.  In a UTF-8
-# locale and in plain C.
+# lesson 00, whole but for the one too long to be, its commands folded
+# into one line, what its checks found after the text, the task and its
+# hint and the question asked never cut; a long step of another lesson
+# with its results behind f; and a prediction's comparison first, in the
+# pop-up and in the narration.  In a UTF-8 locale and in plain C.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -13,13 +13,16 @@ no_more() {
 	! tui_rows 13 23 | grep -q 'more: '
 }
 
+# The answer to step 3's question, L/df in m, from the model's L.
+R0=$("$STEERLAB" -c 'show L' | awk '{ printf "%.2f m\n", $3 / (atan2(0, -1) / 180) }')
+
 for loc in C.UTF-8 C; do
 	rm -f "$XDG_STATE_HOME/steerlab/progress"
 	tui_shell 80 24 || { ok 1 "a shell starts in tmux"; continue; }
 	tui_start xterm-256color "$loc" --lesson 00
 
 	# Step 1: the five commands that set the car up take one row.
-	tui_wait_all '^ 1/4 Welcome' \
+	tui_wait_all '^ 1/5 Welcome' \
 	    '^  > preset table1; law front; set u 25; set df 1; show K R$' \
 	    'lesson next, lesson back, lesson again, lesson stop\.'
 	ok $? "lesson 00 step 1 is whole, its commands on one line ($loc)"
@@ -28,18 +31,50 @@ for loc in C.UTF-8 C; do
 
 	# Step 2: what the check found follows the text.
 	tui_keys n
-	tui_wait_all '^ 2/4 Welcome' 'that the readouts show: r = u / R\.' \
+	tui_wait_all '^ 2/5 Welcome' 'that the readouts show: r = u / R\.' \
 	    '^  ok: simulated 4\.565 deg/s; the formula gives 4\.565 deg/s$'
 	ok $? "step 2 shows what its check found after its text ($loc)"
 	no_more
 	ok $? "and nothing is left out ($loc)"
 
-	# Step 3: the task and its hint are there, and stay when it is done.
+	# Step 3 asks a question and a prediction.  Its 944 characters wrap
+	# to 16 lines at 77 columns and the pane has 11 rows, so it cannot
+	# be whole: the question waiting is kept on the screen, and once
+	# the step has run its end, with the comparison, the note saying
+	# that t shows the rest.
 	tui_keys n
-	tui_wait_all '^ 3/4 Welcome' 'solve shows how\.' \
+	tui_wait_all '^ 3/5 Questions and predictions' \
+	    '^  Question \(in m\): What is L/df' '^answer:'
+	ok $? "step 3 shows its question when it asks it ($loc)"
+	no_more
+	ok $? "and, as far as it has got, nothing is left out ($loc)"
+	tui_type "$R0"
+	tui_wait_all '^  Predict \(in m\): On what radius will it turn at 2 m/s' \
+	    '^prediction:' '^  more: t shows the whole step$'
+	tui_keys q
+	tui_wait_all '^  Predict \(in m\): On what radius will it turn at 2 m/s' \
+	    '^  more: t shows the whole step$'
+	ok $? "the prediction asked next stays on the screen, the start cut ($loc)"
+	tui_type '150 m'
+	tui_wait 'You predicted 150 m'
+	tui_keys q
+	tui_wait_all '^  much, and why\.$' \
+	    '^  You predicted 150 m; the simulation gives [0-9.]+ m \([0-9.]+% off\)\.$' \
+	    '^  more: t shows the whole step$'
+	ok $? "after the answer: the step's end and the comparison ($loc)"
+	tui_keys t
+	tui_wait 'Some steps ask you to work a number out'
+	tui_keys Space
+	tui_wait_all 'much, and why\.' 'You predicted 150 m'
+	ok $? "and t shows the whole step, the comparison with it ($loc)"
+	tui_keys Escape
+
+	# Step 4: the task and its hint are there, and stay when it is done.
+	tui_keys n
+	tui_wait_all '^ 4/5 Tasks' 'the commands you know \(set, law, show\)\.' \
 	    '^  Task: Make the car turn on a circle of 100 m radius' \
 	    '^  Hint: The radius is inversely proportional to df'
-	ok $? "step 3 shows its text, its task and its hint ($loc)"
+	ok $? "step 4 shows its text, its task and its hint ($loc)"
 	no_more
 	ok $? "and nothing is left out ($loc)"
 	tui_keys : && tui_type 'set df 3.1376'
@@ -49,11 +84,11 @@ for loc in C.UTF-8 C; do
 	! grep -q '^  Hint: ' "$T/screen"
 	ok $? "and its hint, no longer needed, goes ($loc)"
 
-	# Step 4, the longest of the lesson.
+	# Step 5, 721 characters.
 	tui_keys n
-	tui_wait_all '^ 4/4 What next' '^  The lessons that follow' \
+	tui_wait_all '^ 5/5 What next' '^  The lessons that follow' \
 	    'the car drawn from above\.'
-	ok $? "step 4 is shown whole ($loc)"
+	ok $? "step 5, of 721 characters, is shown whole ($loc)"
 	no_more
 	ok $? "and nothing is left out ($loc)"
 

@@ -105,6 +105,7 @@ struct scr {
 	/* The lesson being played is scr->s->player. */
 	int			 step_ran;	/* the step's commands have run */
 	int			 task_done;	/* its task has been seen done */
+	int			 answered;	/* a question of it was answered */
 	int			 narr_hidden;	/* g: the plots in its place */
 	char			*step_result;	/* last run's summary */
 	char			*step_output;	/* what its commands printed */

@@ -25,6 +25,7 @@ scr_answer_typed(struct scr *scr, const char *line, void *arg)
 	xasprintf(&cmd, "answer %s", line);
 	if (scr_run_output(scr, cmd, 1, &output) == 0 && output != NULL) {
 		/* The rest of the step ran: f and the narration show it. */
+		scr->answered = 1;
 		xasprintf(&text, "%s%s%s\n", scr->step_output != NULL ?
 		    scr->step_output : "", scr->step_output != NULL &&
 		    *scr->step_output != '\0' && scr->step_output[strlen(
@@ -58,6 +59,7 @@ scr_step_arrived(struct scr *scr)
 	free(scr->step_result);
 	scr->step_result = NULL;
 	scr->task_done = 0;
+	scr->answered = 0;
 	scr->step_ran = 1;
 	scr_set_status(scr, 0, "step %d of %d: n goes on, f shows what it "
 	    "printed", lp->step + 1, lesson_nsteps(lp->lesson));
@@ -90,6 +92,7 @@ scr_step_run(struct scr *scr)
 	failed = lesson_player_play(scr->s, &o, 0);
 	scr->s->dirty = dirty;	/* what the lesson set is not the student's */
 	scr->task_done = 0;
+	scr->answered = 0;
 	free(scr->step_output);
 	scr->step_output = b.p;		/* f shows it */
 	free(scr->step_result);

@@ -57,8 +57,9 @@ narr_fit(const char *s, int w)
 enum narr_kind {
 	NARR_BLANK,	/* between paragraphs: the first to go */
 	NARR_TEXT,	/* the narration and its commands */
+	NARR_ASK,	/* a question or a prediction */
 	NARR_NOTE,	/* what a check or a comparison found */
-	NARR_TASK,	/* the task: kept whole at the bottom */
+	NARR_TASK,	/* the task, kept whole at the bottom */
 	NARR_HINT,	/* its hint: kept too, until the task is done */
 	NARR_END	/* "Task done" and the step's result */
 };
@@ -68,6 +69,7 @@ struct narr_line {
 	char		*text;		/* NULL: a blank line */
 	attr_t		 attr;
 	enum narr_kind	 kind;
+	int		 pin;		/* shown whatever else must go */
 };
 
 /* The lines of the narration, growing. */
@@ -84,6 +86,7 @@ narr_add(struct narr *nr, char *text, attr_t attr, enum narr_kind kind)
 	nr->v[nr->n].text = text;
 	nr->v[nr->n].attr = attr;
 	nr->v[nr->n].kind = text != NULL ? kind : NARR_BLANK;
+	nr->v[nr->n].pin = kind >= NARR_TASK;
 	nr->n++;
 }
 
@@ -93,9 +96,11 @@ narr_take(struct narr *nr, struct narr *from)
 {
 	int i;
 
-	for (i = 0; i < from->n; i++)
+	for (i = 0; i < from->n; i++) {
 		narr_add(nr, from->v[i].text, from->v[i].attr,
 		    from->v[i].kind);
+		nr->v[nr->n - 1].pin = from->v[i].pin;
+	}
 	from->n = 0;
 }
 
@@ -108,7 +113,8 @@ narr_kind(const char *para, attr_t *attr)
 		return (*para == 'T' ? NARR_TASK : NARR_HINT);
 	}
 	*attr = crt_attr(strncmp(para, "> ", 2) == 0 ? CRT_LABEL : CRT_NORMAL);
-	return (NARR_TEXT);
+	return (strncmp(para, "Question", 8) == 0 ||
+	    strncmp(para, "Predict", 7) == 0 ? NARR_ASK : NARR_TEXT);
 }
 
 /*
@@ -224,9 +230,11 @@ narr_notes(struct narr *nr, const char *output)
 			end = p + strcspn(p, "\n");
 			len = (size_t)(end - p);
 			if (narr_is_compare(p)) {
-				if (pass == 0)
+				if (pass == 0) {
 					narr_add(nr, xstrndup(p, len),
 					    crt_attr(CRT_HEAD), NARR_NOTE);
+					nr->v[nr->n - 1].pin = 1;
+				}
 				continue;
 			}
 			if (pass == 0)
@@ -266,29 +274,35 @@ narr_put(WINDOW *win, const struct narr_line *l, int y, int w)
  * Draw the narration's lines in rows y to ymax - 1.  When they do not
  * all fit, the blank lines go first; then the results of the checks
  * that do not fit, with a note that f shows them; then the end of the
- * text, with a note that t shows the whole step.  The task and its hint,
- * which say what to do, and the step's result are kept whole at the
- * bottom.
+ * text (its start, once the step has waited for an answer: that part
+ * has been read), with a note that t shows the whole step.  What the student must
+ * see is pinned: the task and its hint, the question waiting for an
+ * answer, the comparison with a prediction and how the step went.
  */
 static void
-narr_draw_lines(WINDOW *win, const struct narr *nr, int y, int ymax, int w)
+narr_draw_lines(WINDOW *win, const struct narr *nr, int y, int ymax, int w,
+    int read)
 {
-	int i, rows = ymax - y, ntext = 0, nnote = 0, ntail = 0;
-	int ntextshow, nnoteshow, room, more = 0;
+	int i, rows = ymax - y, ntext = 0, nnote = 0, npin = 0, room, skip = 0;
+	int ntextshow, nnoteshow, all = nr->n <= rows, show;
 	char *note = NULL;
 
 	for (i = 0; i < nr->n; i++) {
-		ntext += nr->v[i].kind == NARR_TEXT;
-		nnote += nr->v[i].kind == NARR_NOTE;
-		ntail += nr->v[i].kind > NARR_NOTE;
+		if (nr->v[i].kind == NARR_BLANK)
+			continue;
+		if (nr->v[i].pin)
+			npin++;
+		else if (nr->v[i].kind == NARR_NOTE)
+			nnote++;
+		else
+			ntext++;
 	}
+	if (npin >= rows - 1)
+		npin = 0;	/* no room for it all: cut it too */
 	ntextshow = ntext;
 	nnoteshow = nnote;
-	if (ntext + nnote + ntail > rows) {
-		more = 1;
-		if (ntail >= rows - 1)
-			ntail = 0;	/* no room for it all: cut it too */
-		room = rows - 1 - ntail;	/* a row says what is left out */
+	if (!all && npin + ntext + nnote > rows) {
+		room = rows - 1 - npin;		/* a row says what is left out */
 		if (ntext <= room) {
 			nnoteshow = room - ntext;
 			xasprintf(&note, "%d more result%s: f shows them",
@@ -297,6 +311,8 @@ narr_draw_lines(WINDOW *win, const struct narr *nr, int y, int ymax, int w)
 		} else {
 			ntextshow = room;
 			nnoteshow = 0;
+			if (read)
+				skip = ntext - room;
 			if (nnote > 0)
 				xasprintf(&note, "more: t shows the whole "
 				    "step, f its %d result%s", nnote,
@@ -306,7 +322,8 @@ narr_draw_lines(WINDOW *win, const struct narr *nr, int y, int ymax, int w)
 		}
 	}
 	for (i = 0; i <= nr->n && y < ymax; i++) {
-		if (note != NULL && (i == nr->n || nr->v[i].kind > NARR_NOTE)) {
+		if (note != NULL && (i == nr->n || nr->v[i].kind >= NARR_TASK ||
+		    (skip > 0 && i == 0))) {
 			wattrset(win, crt_attr(CRT_HEAD));
 			wmove(win, y++, 2);
 			scr_addfit(win, note, w);
@@ -315,25 +332,18 @@ narr_draw_lines(WINDOW *win, const struct narr *nr, int y, int ymax, int w)
 		}
 		if (i == nr->n || y >= ymax)
 			break;
-		switch (nr->v[i].kind) {
-		case NARR_BLANK:
-			if (more || nr->n > rows)
-				continue;
-			break;
-		case NARR_TEXT:
-			if (ntextshow-- <= 0)
-				continue;
-			break;
-		case NARR_NOTE:
-			if (nnoteshow-- <= 0)
-				continue;
-			break;
-		default:
-			if (ntail == 0)
-				continue;
-			break;
-		}
-		narr_put(win, &nr->v[i], y++, w);
+		if (nr->v[i].kind == NARR_BLANK)
+			show = all;
+		else if (nr->v[i].pin && npin > 0)
+			show = 1;
+		else if (nr->v[i].kind == NARR_NOTE && !nr->v[i].pin)
+			show = nnoteshow-- > 0;
+		else if (skip > 0)
+			show = skip-- < 0;
+		else
+			show = ntextshow-- > 0;
+		if (show)
+			narr_put(win, &nr->v[i], y++, w);
 	}
 	free(note);
 }
@@ -351,8 +361,11 @@ narr_build(struct scr *scr, struct narr *nr, int w)
 	int i, at;
 
 	narr_wrap(&text, lesson_player_text(scr->s), w, scr->task_done);
+	if (lesson_player_waiting(scr->s))
+		for (i = text.n - 1; i >= 0 && text.v[i].kind == NARR_ASK; i--)
+			text.v[i].pin = 1;	/* the question to answer */
 	narr_notes(&notes, scr->step_output);
-	for (at = 0; at < text.n && text.v[at].kind <= NARR_NOTE; at++)
+	for (at = 0; at < text.n && text.v[at].kind < NARR_TASK; at++)
 		;
 	for (i = 0; i < text.n; i++) {
 		if (i == at && notes.n > 0) {
@@ -363,6 +376,7 @@ narr_build(struct scr *scr, struct narr *nr, int w)
 			narr_add(nr, NULL, 0, NARR_BLANK);
 		}
 		narr_add(nr, text.v[i].text, text.v[i].attr, text.v[i].kind);
+		nr->v[nr->n - 1].pin = text.v[i].pin;
 	}
 	if (at == text.n && notes.n > 0) {
 		if (at > 0)
@@ -430,7 +444,8 @@ view_narr_draw(struct scr *scr, struct scr_pane_win *pw)
 	ymax = pw->h > 20 ? pw->h - 1 : pw->h;
 text:
 	narr_build(scr, &nr, pw->w - 3);
-	narr_draw_lines(win, &nr, y, ymax, pw->w - 3);
+	narr_draw_lines(win, &nr, y, ymax, pw->w - 3,
+	    lesson_player_waiting(scr->s) || scr->answered);
 	for (i = 0; i < nr.n; i++)
 		free(nr.v[i].text);
 	free(nr.v);
