@@ -899,6 +899,34 @@ test_log(void)
 	} else
 		tap_ok(0, "narrow log renders");
 
+	/*
+	 * A short pane with a legend row and a note, as the Bode view at
+	 * 80x24 with a 4WS law: a row of the curves, not the labels 5 and
+	 * 10, gives way to the x label.
+	 */
+	spec_bare(&sp, 40, 11, 1, freq, gain, N);
+	sp.xlog = 1;
+	sp.xlabel = "f [Hz]";
+	sp.ylabel = "phase [deg] of r/df, Ay/df";
+	sp.note = "lag at 1 Hz";
+	sp.nseries = 4;
+	for (i = 0; i < 4; i++)
+		sp.series[i] = (struct plot_series){ freq, gain, N,
+		    i == 0 ? "r" : i == 1 ? "Ay" : i == 2 ? "front r" :
+		    "front Ay" };
+	if (render(&sp, &g) == 0) {
+		n = x_labels(&g, v, at, 64);
+		found = 0;
+		for (i = 0; i < n; i++)
+			found += v[i] == 1 || v[i] == 5 || v[i] == 10;
+		tap_ok(found == 3 && strstr(g.line[g.area_y + g.area_h + 2],
+		    "f [Hz]") != NULL, "a short log plot with a legend row "
+		    "labels 1, 5 and 10 and keeps f [Hz] on its own row "
+		    "(%d of 3, %d rows of curves)", found, g.area_h);
+		plot_free(&g);
+	} else
+		tap_ok(0, "short log plot renders");
+
 	spec_bare(&sp, 60, 14, 1, xbad, ybad, 3);
 	sp.xlog = 1;
 	cause = NULL;

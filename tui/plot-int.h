@@ -66,6 +66,7 @@ struct canvas {
 	int			 note_row;
 	int			 legend_top;	/* legend in the header row */
 	int			 xlabel_merged;	/* x label ends tick_row */
+	int			 xlabel_own;	/* never merged: it hid ticks */
 
 	int			 ax, ay;	/* area origin */
 	int			 C, R;		/* area size in cells */

@@ -687,7 +687,7 @@ layout_rows(struct canvas *cv, char **cause)
 	nnote = pl_text_width(sp->note, cv->ascii) > 0;
 	rows = row + 2 + nxl + nleg + nnote;
 	cv->xlabel_merged = 0;
-	if (nxl && cv->H - rows < AREA_SHORT_ROWS) {
+	if (nxl && cv->H - rows < AREA_SHORT_ROWS && !cv->xlabel_own) {
 		cv->xlabel_merged = 1;
 		nxl = 0;
 		rows--;
@@ -707,6 +707,25 @@ layout_rows(struct canvas *cv, char **cause)
 	cv->legend_row = nleg ? row : -1;
 	row += nleg;
 	cv->note_row = nnote ? row : -1;
+	return (0);
+}
+
+/*
+ * Would the x label, merged at the right of the tick row, hide a tick
+ * label there (the last ones, 5 and 10 on a log axis)?
+ */
+static int
+xlabel_hides_ticks(const struct canvas *cv)
+{
+	int	i, w = pl_text_width(cv->spec->xlabel, cv->ascii), xl;
+
+	if (!cv->xlabel_merged || w == 0)
+		return (0);
+	xl = w > cv->W ? 0 : cv->W - w;
+	for (i = 0; i < cv->x.n; i++)
+		if (cv->x.t[i].lstart >= 0 && cv->x.t[i].lstart +
+		    (int)strlen(cv->x.t[i].label) + TEXT_GAP > xl)
+			return (1);
 	return (0);
 }
 
@@ -912,6 +931,19 @@ encode(const struct canvas *cv, struct plot_grid *g)
 }
 
 /* Render a plot: check, lay out, draw by priority, encode. */
+/* Find the ranges and lay the plot out, at equal scales if asked. */
+static int
+plot_lay(struct canvas *cv, char **cause)
+{
+	const struct plot_spec	*sp = cv->spec;
+
+	if (data_ranges(cv, cause) != 0 || layout(cv, cause) != 0)
+		return (-1);
+	if (sp->equal && !sp->xlog && !sp->clip && equalize(cv, cause) != 0)
+		return (-1);
+	return (0);
+}
+
 int
 plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 {
@@ -949,10 +981,14 @@ plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 	cv.ascii = sp->ascii;
 	cv.sx = cv.ascii ? 1 : 2;
 	cv.sy = cv.ascii ? 1 : 4;
-	if (data_ranges(&cv, cause) != 0 || layout(&cv, cause) != 0)
+	if (plot_lay(&cv, cause) != 0)
 		return (-1);
-	if (sp->equal && !sp->xlog && !sp->clip && equalize(&cv, cause) != 0)
-		return (-1);
+	if (xlabel_hides_ticks(&cv) && cv.R > AREA_MIN_ROWS) {
+		/* A row of the curves, rather than tick labels, makes room. */
+		cv.xlabel_own = 1;
+		if (plot_lay(&cv, cause) != 0)
+			return (-1);
+	}
 
 	cv.cell = xmalloc((size_t)cv.W * cv.H * sizeof *cv.cell);
 	for (i = 0; i < (size_t)cv.W * cv.H; i++) {
