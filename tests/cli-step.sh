@@ -181,6 +181,22 @@ check "unstable: exit 0" [ "$rc" -eq 0 ]
 check "unstable: labelled" has "unstable: no steady state"
 check "unstable: steady state none, with the reason" has "front: steady state: none (no steady state"
 
+# The setting t_end holds the time axis of step at every speed; --time
+# still wins, and 0 gives back the paper's 2.5 s.
+for u in 10 40; do
+	run -c "set t_end 4; set u $u; step r"
+	check "set t_end 4 at $u m/s: the axis ends at 4 s" \
+	    sh -c 'printf "%s\n" "$1" | grep -A1 "└" | grep -Eq " 3\.5 +4\.0$"' \
+	    sh "$out"
+done
+run -c 'set t_end 4; step r --time 1'
+check "--time 1 wins over t_end" \
+    sh -c 'printf "%s\n" "$1" | grep -A1 "└" | grep -Eq " 0\.8 +1\.0$"' sh "$out"
+run -c 'set t_end 4; set t_end 0; step r'
+check "t_end 0: the paper's 2.5 s again" \
+    sh -c 'printf "%s\n" "$1" | grep -A1 "└" | grep -Eq " 2\.0 +2\.5$"' sh "$out"
+bad 'set t_end -1' "t_end must be between 0 and 100 s"
+
 # Errors: each names what was wrong; nothing changes.
 bad 'step q' "unknown output 'q'"
 bad 'step r Ay' "too many arguments"

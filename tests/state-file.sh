@@ -9,7 +9,7 @@ cd "$T" || exit 1
 # A state unlike the starting one in every field.
 setup='set M 1500; set a 1.2; set b 1.5; set I 2500; set Caf 70000;
  set Car 60000; set Cf 1e-6; set Cr 2e-6; set u 30; set df 2;
- set f_lag 2.5; law speed-table 10:0.1 20:-0.05 30:-0.2'
+ set f_lag 2.5; set t_end 3; law speed-table 10:0.1 20:-0.05 30:-0.2'
 setup=$(printf '%s' "$setup" | tr '\n' ' ')
 
 run -c "$setup; save s1.state"
@@ -18,14 +18,15 @@ check "save says where" has "s1.state"
 check "the file exists" [ -f s1.state ]
 check "the file is mode 0600" [ "$(stat -c %a s1.state)" = 600 ]
 check "first line is the version" \
-    [ "$(head -n 1 s1.state)" = "steerlab-state 2" ]
-for f in M a b I Caf Car Cf Cr u df f_lag law law.x law.y; do
+    [ "$(head -n 1 s1.state)" = "steerlab-state 3" ]
+for f in M a b I Caf Car Cf Cr u df f_lag t_end law law.x law.y; do
 	grep -q "^$f = " s1.state
 	ok $? "the file holds $f"
 done
 check "units are written" grep -qx 'u = 30 m/s' s1.state
 check "the law is written by name" grep -qx 'law = speed-table' s1.state
 check "f_lag is written in Hz" grep -qx 'f_lag = 2.5 Hz' s1.state
+check "t_end is written in s" grep -qx 't_end = 3 s' s1.state
 
 # The same state, loaded in a new process, shows the same numbers.
 run -c "$setup; show"
@@ -73,8 +74,9 @@ check "unset fields keep the starting car" has "M = 1360 kg"
 
 # A format 1 file, from before f_lag was saved, loads with f_lag at 1 Hz,
 # whatever it was set to before.
-run -c "set f_lag 4; load hand.state; show f_lag"
+run -c "set f_lag 4; set t_end 2; load hand.state; show f_lag t_end"
 check "a file without f_lag loads it as 1 Hz" has "f_lag = 1 Hz"
+check "a file without t_end loads it as 0" has "t_end = 0 s"
 
 # A file from a newer version with only known fields still loads.
 sed 's/^steerlab-state [0-9]*$/steerlab-state 7/' s1.state >newer-ok.state

@@ -1,8 +1,8 @@
 #!/bin/sh
 # tui-plots.sh -- the plots of the full screen use their rows at 80x24:
 # y axes rounded to the data, the Bode plots' frequency labels, a time
-# axis that can be held across speeds, and output tables that fit a
-# pop-up.
+# axis that can be held across speeds (T or the setting t_end), and
+# output tables that fit a pop-up.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -23,13 +23,23 @@ ok $? "the yaw-rate axis runs 0-6 for a peak of 5.6 deg/s"
 ! grep -q '^10 ┤' "$T/screen"
 ok $? "and not to 10"
 
-# The Bode plots label 1, 5 and 10 Hz.
+# The Bode plots label 1, 5 and 10 Hz: with front steer, and with a 4WS
+# law, whose front-steer reference adds a legend row.
+bode_ticks='0\.1 +0\.2 +0\.5 +1 +2 +5 +10 +0\.1 +0\.2 +0\.5 +1 +2 +5 +10'
 tui_keys : && tui_type 'law front'
 tui_wait '\[front\]'
 tui_keys b
 tui_wait 'phase'
-tui_wait '0\.1 +0\.2 +0\.5 +1 +2 +5 +10 +0\.1 +0\.2 +0\.5 +1 +2 +5 +10'
-ok $? "both Bode plots label 1, 5 and 10 Hz"
+tui_wait_all "$bode_ticks" '^ +f \[Hz\] +f \[Hz\]$' \
+    '^dB .* \* r +# Ay +phase .* \* r +# Ay$'
+ok $? "law front: both Bode plots label 1, 5 and 10 Hz, f and the curves"
+tui_keys : && tui_type 'law honda'
+tui_wait_all "$bode_ticks" '^ +f \[Hz\] +f \[Hz\]$' \
+    '^\* r +# Ay +o front r +\+ front Ay +\* r +# Ay +o front r' \
+    'lag at 1 Hz: r 82\.4'
+ok $? "law honda: 1, 5 and 10 Hz, f and a legend of four curves in each"
+tui_keys : && tui_type 'law front'
+tui_wait '\[front\]'
 tui_keys b
 tui_wait_not 'phase'
 
@@ -49,6 +59,31 @@ tui_keys T
 tui_wait 'time axis follows'
 tui_until eval '! { tui_r_xticks | cmp -s "$T/ticks25" -; }'
 ok $? "T again lets it follow the speed"
+
+# The setting t_end holds the axis too: at 3 s whatever the speed, in
+# both plots, until it is 0 again.  T set it above and freed it.
+tui_keys : && tui_type 'show t_end'
+tui_wait '^t_end = 0 s'
+ok $? "T freed the time axis: t_end is 0 again"
+# three_s: do both time axes of the last screen end at 3 s?
+three_s() {
+	[ "$(tui_r_xticks)" = " 0 1 2 3" ] &&
+	    grep -Eq '[^0-9.]0 +1 +2 +3$' "$T/screen"
+}
+tui_keys : && tui_type 'set t_end 3'
+tui_until three_s
+ok $? "set t_end 3 ends both time axes at 3 s"
+tui_keys : && tui_type 'set u 10'
+tui_wait 'u 10 m/s'
+tui_until three_s
+ok $? "and at 10 m/s they still end at 3 s"
+tui_keys : && tui_type 'set u 40'
+tui_wait 'u 40 m/s'
+tui_until three_s
+ok $? "and at 40 m/s"
+tui_keys : && tui_type 'set t_end 0'
+tui_until eval '! three_s'
+ok $? "set t_end 0 lets the axis follow the response"
 
 # A sweep table fits its pop-up at 80 columns: one row a line.
 tui_keys : && tui_type 'sweep u 10 40 4 --no-plot'

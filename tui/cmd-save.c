@@ -23,7 +23,7 @@ const struct cmd_entry cmd_save_entry = {
 	.lower = 1,
 	.upper = 1,
 	.usage = "FILE",
-	.help = "save the vehicle, law, u, df and f_lag to FILE (atomically, mode 0600)",
+	.help = "save the vehicle, law, u, df, f_lag and t_end to FILE (atomically, mode 0600)",
 	.exec = cmd_save_exec,
 	.complete = { CMD_C_FILE }
 };

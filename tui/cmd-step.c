@@ -250,7 +250,7 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 		}
 	}
 
-	T = o.time > 0 ? o.time : STEP_T;
+	T = o.time > 0 ? o.time : s->t_end > 0 ? s->t_end : STEP_T;
 	dt = T / (STEP_N - 1);
 	snprintf(title, sizeof title, "step response: law %s, u = %s m/s, "
 	    "df = %s deg", o.lawname[0], fmt_num(b1, s->u),

@@ -64,6 +64,11 @@ const struct param param_table[] = {
 	  0.01, 20.0, 0.1, 1.0,
 	  "steer frequency at which the readouts lag_r and lag_Ay are taken",
 	  OFF(f_lag), 0, 2, "" },
+	{ "t_end", "end of the time axis", "s", UNIT_TIME, 1.0,
+	  0.0, 100.0, 0.5, 1.0,
+	  "end of the step plots' time axis, the same at every speed; "
+	  "0: each plot chooses its own",
+	  OFF(t_end), 0, 3, "" },
 	{ NULL, NULL, NULL, UNIT_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, 0, 0, 0, NULL }
 };
 

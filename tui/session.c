@@ -27,6 +27,7 @@ session_init(struct session *s)
 	s->u = 25.0;
 	s->df = MDL_DEG;
 	s->f_lag = MDL_F_EQ;
+	s->t_end = 0.0;		/* the plots choose their span */
 	session_update(s);
 }
 

@@ -70,6 +70,7 @@ struct session {
 	double			u;		/* forward speed [m/s] */
 	double			df;		/* front steer step amplitude [rad] */
 	double			f_lag;		/* frequency of the phase-lag readouts [Hz] */
+	double			t_end;		/* end of the step plots' time axis [s]; 0: from the response */
 	char			preset[32];	/* last preset loaded, or "" */
 	int			dirty;		/* changed since last save */
 	int			restricted;	/* RESTRICT_*: which files it may touch */

@@ -31,6 +31,10 @@
  *
  *	f_lag = 1 Hz			where lag_r and lag_Ay are read
  *
+ * Version 3 adds:
+ *
+ *	t_end = 0 s			the step plots' time axis; 0: free
+ *
  * The fields are not listed here but drawn from the tables: every row of
  * param_table[] whose "saved" column names the format it came in, the
  * law by its name in lawtext_kinds[], and the law's settings in

@@ -78,7 +78,6 @@ struct scr {
 	struct scr_adapt	 adapt;		/* the step of + and - */
 
 	int			 show_ref;	/* draw the front-steer reference */
-	double			 t_hold;	/* T: the time axis held [s]; 0: free */
 	int			 bode;		/* the plots show the frequency response */
 	int			 car;		/* the plots show the path and the car */
 	int			 car_paused;	/* the car stands still */

@@ -288,19 +288,28 @@ key_reference(struct scr *scr, int arg)
 	key_mark_plots(scr);
 }
 
-/* T: hold the time axis of the step responses where it is, or free it. */
+/*
+ * T: hold the time axis of the step responses where it is, or free it:
+ * the setting t_end, as :set t_end would set it.
+ */
 static void
 key_time_hold(struct scr *scr, int arg)
 {
-	char num[FMT_NUMLEN];
+	char num[FMT_NUMLEN], *line;
 
 	(void)arg;
-	scr->t_hold = scr->t_hold > 0.0 ? 0.0 : view_plot_span(scr);
-	if (scr->t_hold > 0.0)
-		scr_set_status(scr, 0, "time axis held at %s s, whatever the "
-		    "speed (T frees it)", fmt_num(num, scr->t_hold));
-	else
-		scr_set_status(scr, 0, "time axis follows the response again");
+	xasprintf(&line, "set t_end %s s", scr->s->t_end > 0.0 ? "0" :
+	    fmt_num(num, view_plot_span(scr)));
+	if (scr_run_command(scr, line, 0) == 0) {
+		if (scr->s->t_end > 0.0)
+			scr_set_status(scr, 0, "time axis held at %s s, "
+			    "whatever the speed (t_end; T frees it)",
+			    fmt_num(num, scr->s->t_end));
+		else
+			scr_set_status(scr, 0, "time axis follows the response "
+			    "again (t_end 0)");
+	}
+	free(line);
 	key_mark_plots(scr);
 }
 

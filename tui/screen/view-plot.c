@@ -71,7 +71,7 @@ plot_span(const struct session *s)
 double
 view_plot_span(const struct scr *scr)
 {
-	return (scr->t_hold > 0.0 ? scr->t_hold : plot_span(scr->s));
+	return (scr->s->t_end > 0.0 ? scr->s->t_end : plot_span(scr->s));
 }
 
 /* Sample one response's output var into y, in display units. */

@@ -34,7 +34,7 @@ void	view_readout_explain(struct scr *);
 /* view-plot.c: the step responses. */
 void	view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
 int	view_plot_pin(struct scr *);
-/* The time span of the step-response plots [s]: held (T) or the model's. */
+/* The time span of the step-response plots [s]: t_end (T) or the model's. */
 double	view_plot_span(const struct scr *);
 /* The columns a plot may fill in pw: fewer when a pane follows. */
 int	view_plot_width(const struct scr *, const struct scr_pane_win *);
