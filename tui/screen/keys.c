@@ -490,7 +490,7 @@ static const struct scr_binding scr_bindings[] = {
 	{ KT_SCREEN, { 'p', 'P' }, key_pin, 0, KH_ROW, NULL, "p P",
 	  "pin the curves to compare the next change; unpin" },
 	{ KT_SCREEN, { 'T' }, key_time_hold, 0, KH_ROW, NULL, "T",
-	  "hold the time axis to compare speeds; again: free" },
+	  "hold the time axis (t_end); again: free it" },
 	{ KT_SCREEN, { 'b', 'B' }, key_bode, 0, KH_ROW, NULL, "b B",
 	  "Bode plots of r/df, Ay/df" },
 	{ KT_SCREEN, { 'c', 'C' }, key_car, 0, KH_JOIN, NULL, "c C",
