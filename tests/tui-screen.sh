@@ -6,22 +6,28 @@
 tui_standard_checks C.UTF-8
 
 # The parameter pane at 80x24 has fewer rows than parameters: whichever
-# is selected is on the screen, the last one (f_lag) too.
+# is selected is on the screen, the last two (f_lag, t_end) too.
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm-256color C.UTF-8
 tui_wait 'K +2\.64[0-9]* deg/g'
 tui_keys j j j j j j j j j j
 tui_wait '^ f_lag +1 Hz +│'
-ok $? "Down to the last parameter shows f_lag at 80x24"
+ok $? "Down to f_lag shows it at 80x24"
 tui_keys '>'
 tui_wait '^ f_lag +2 Hz +│'
 ok $? "> steps the f_lag shown"
 tui_keys j
+tui_wait '^ t_end +0 s +│'
+ok $? "Down to the last parameter shows t_end at 80x24"
+tui_keys '>'
+tui_wait '^ t_end +1 s +│'
+ok $? "> steps the t_end shown"
+tui_keys j
 tui_wait '^ M +1360 kg +│'
-ok $? "Down from f_lag goes back to M, shown"
+ok $? "Down from t_end goes back to M, shown"
 tui_keys k
-tui_wait '^ f_lag +2 Hz +│'
-ok $? "Up from M wraps to f_lag, shown"
+tui_wait '^ t_end +1 s +│'
+ok $? "Up from M wraps to t_end, shown"
 tui_keys q y
 tui_wait '^tui-test\$ *$'
 
