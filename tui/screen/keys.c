@@ -128,15 +128,18 @@ static void
 key_typed(struct scr *scr, const char *line, void *arg)
 {
 	const struct lesson *l = scr->s->player.lesson;
-	int step = scr->s->player.step, moved;
+	int step = scr->s->player.step, moved, answer = key_is_answer(line);
 
 	(void)arg;
-	scr_run_command(scr, line, 1);
+	if (answer)
+		scr_answer_run(scr, line);
+	else
+		scr_run_command(scr, line, 1);
 	moved = scr->s->player.lesson != NULL &&
 	    (scr->s->player.lesson != l || scr->s->player.step != step);
 	if (moved)
 		scr_step_arrived(scr);	/* :lesson NAME, next, back */
-	if (moved || key_is_answer(line))
+	if (moved || answer)
 		scr_step_ask(scr);	/* not yet, or the next question */
 }
 

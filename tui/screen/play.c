@@ -15,15 +15,14 @@
 #include "play.h"
 #include "view.h"
 
-/* An answer typed at the prompt a question opened: run it as a command. */
-static void
-scr_answer_typed(struct scr *scr, const char *line, void *arg)
+int
+scr_answer_run(struct scr *scr, const char *line)
 {
-	char *cmd, *output = NULL, *text;
+	char *output = NULL, *text;
+	int rc;
 
-	(void)arg;
-	xasprintf(&cmd, "answer %s", line);
-	if (scr_run_output(scr, cmd, 1, &output) == 0 && output != NULL) {
+	rc = scr_run_output(scr, line, 1, &output);
+	if (rc == 0 && output != NULL) {
 		/* The rest of the step ran: f and the narration show it. */
 		scr->answered = 1;
 		xasprintf(&text, "%s%s%s\n", scr->step_output != NULL ?
@@ -33,13 +32,25 @@ scr_answer_typed(struct scr *scr, const char *line, void *arg)
 		free(scr->step_output);
 		scr->step_output = text;
 		if (scr->popup_text != NULL &&
-		    strcmp(scr->popup_title, cmd) == 0) {
+		    strcmp(scr->popup_title, line) == 0) {
 			text = view_narr_compare_first(scr->popup_text);
-			scr_popup(scr, cmd, text);
+			scr_popup(scr, line, text);
 			free(text);
 		}
 	}
 	free(output);
+	return (rc);
+}
+
+/* An answer typed at the prompt a question opened: run it as a command. */
+static void
+scr_answer_typed(struct scr *scr, const char *line, void *arg)
+{
+	char *cmd;
+
+	(void)arg;
+	xasprintf(&cmd, "answer %s", line);
+	scr_answer_run(scr, cmd);
 	free(cmd);
 	scr_step_ask(scr);	/* not yet, or the step's next question */
 }

@@ -19,6 +19,12 @@ void	scr_lesson_stop(struct scr *);
  * narration is in the pane, what it printed is kept for f.
  */
 void	scr_step_arrived(struct scr *);
+/*
+ * Run a line that answers the question waiting: what the rest of the
+ * step prints goes to f and the narration, the comparison with a
+ * prediction first in its pop-up.  0, or -1 when it failed.
+ */
+int	scr_answer_run(struct scr *, const char *line);
 /* Open the answer prompt if the step waits on a question. */
 void	scr_step_ask(struct scr *);
 /* Go to step i; with check, only once the current step's task is done. */
