@@ -38,6 +38,14 @@ tui_wait_all "$bode_ticks" '^ +f \[Hz\] +f \[Hz\]$' \
     '^\* r +# Ay +o front r +\+ front Ay +\* r +# Ay +o front r' \
     'lag at 1 Hz: r 82\.4'
 ok $? "law honda: 1, 5 and 10 Hz, f and a legend of four curves in each"
+# At 80x20 the panes are seven rows: the notes give way, not the plots.
+tm resize-window -t 0 -x 80 -y 20
+tui_wait_all '^dB +gain of r/df' '^\* r +# Ay +o front r +\+ front Ay +\* r'
+ok $? "at 80x20 the Bode plots of law honda are drawn, with their legend"
+! grep -q 'plot height' "$T/screen"
+ok $? "and neither is refused"
+tm resize-window -t 0 -x 80 -y 24
+tui_wait 'lag at 1 Hz: r 82\.4'
 tui_keys : && tui_type 'law front'
 tui_wait '\[front\]'
 tui_keys b

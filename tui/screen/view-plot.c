@@ -142,10 +142,20 @@ void
 view_plot_show(struct scr_pane_win *pw, const struct plot_spec *spec,
     const attr_t *role)
 {
+	struct plot_spec less = *spec;
 	struct plot_grid g;
 	char *cause = NULL;
+	int rc;
 
-	if (plot_render(spec, &g, &cause) != 0) {
+	rc = plot_render(&less, &g, &cause);
+	while (rc != 0 && less.note != NULL) {
+		/* A short pane gives up the note before the plot. */
+		free(cause);
+		cause = NULL;
+		less.note = NULL;
+		rc = plot_render(&less, &g, &cause);
+	}
+	if (rc != 0) {
 		wattrset(pw->win, crt_attr(CRT_ERROR));
 		mvwaddstr(pw->win, 0, 0, "");
 		crt_addstr(pw->win, cause, pw->w);
