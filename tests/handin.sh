@@ -90,8 +90,11 @@ ok $? 'in a box without set-group-ID the file is mode 0600'
 grep -q '^# Lab report' "$box/$f" && grep -q '^```steerlab-handin$' "$box/$f" &&
     grep -q "^user $me\$" "$box/$f" && grep -q "^step 00-lessons $n00 done" "$box/$f" &&
     grep -q '^answer 00-lessons 3 R0 ask 1 right 145.5$' "$box/$f" &&
-    grep -q '^answer 00-lessons 3 R2 predict 1 given 150 ' "$box/$f"
-ok $? 'the file holds the report and the record, with the user, steps and answers'
+    grep -q '^answer 00-lessons 3 R2 predict 1 given 150 ' "$box/$f" &&
+    grep -q '^steerlab-progress 2$' "$box/$f" &&
+    grep -qE "^lesson 00-lessons $n00 $n00 [0-9]+\$" "$box/$f" &&
+    [ "$(grep -cE "^step 00-lessons [0-9]+ done [.+-]+ [0-9]+\$" "$box/$f")" -eq "$n00" ]
+ok $? 'the file holds the report and the record, with the user, steps, times and answers'
 tick
 STEERLAB_HANDIN=$box runin "$play" --restricted --lesson-dir "$LESSONDIR"
 [ "$rc" -eq 0 ] && [ "$(ls "$box" | wc -l)" -eq 2 ] && has 'handed in as'
@@ -126,8 +129,8 @@ cp "$box/$f" "$cls/other.md"
 ln "$cls/other.md" "$cls/hard.md"
 run --class "$cls"
 [ "$rc" -eq 0 ] && has '1 student, 1 file read, 7 skipped' &&
-    printf '%s\n' "$out" | grep -qE "^$me +$n00/$n00 $c00/$c00 $q00 +[0-9-]+ [0-9:]+ \\(1 file\\)\$"
-ok $? '--class: one row with steps done and checks passed'
+    printf '%s\n' "$out" | grep -qE "^$me +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) +[0-9-]+ [0-9:]+ \\(1 file\\)\$"
+ok $? '--class: one row with steps done, checks passed and the time taken'
 has 'link.md: a symbolic link, not followed' &&
     has 'big.md: too large' && has 'notes.md: no hand-in record' &&
     has "forged.md: the record names user someone-else, but the file belongs to $me" &&
@@ -136,14 +139,14 @@ has 'link.md: a symbolic link, not followed' &&
 ok $? '--class: links, large, malformed, forged and special files skipped'
 run --class "$cls" --csv
 [ "$rc" -eq 0 ] && printf '%s\n' "$out" | sed -n 1p |
-    grep -qx 'student,last_handin,files,00-lessons steps done,00-lessons steps,00-lessons checks passed,00-lessons checks,00-lessons right at first try,00-lessons questions,00-lessons predictions' &&
-    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,$n00,$n00,$c00,$c00,1,1,1\$" &&
+    grep -qx 'student,last_handin,files,00-lessons steps done,00-lessons steps,00-lessons checks passed,00-lessons checks,00-lessons right at first try,00-lessons questions,00-lessons predictions,00-lessons minutes' &&
+    printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,[0-9: -]+,1,$n00,$n00,$c00,$c00,1,1,1,[0-9]+\\.[0-9]\$" &&
     has_err 'skipped link.md'
 ok $? '--csv: a header and a row per student; skips on stderr'
 run --class "$cls" --lesson 00-lessons
 [ "$rc" -eq 0 ] && has 'lesson 00-lessons: handed in by 1 student' &&
     printf '%s\n' "$out" | grep -qE "^$me +$n00 of $n00 +$c00 of $c00 +$n00 .* $d00\$" &&
-    printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0  1 of 1$' &&
+    printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0 +[0-9]+ (s|min)  1 of 1' &&
     printf '%s\n' "$out" | grep -qE '^R0 +3 +1 +1 +0 +0 +0 +0$' &&
     printf '%s\n' "$out" | grep -qE '^R2 +3 +1 +150 +150 +150 +146\.6 +1$'
 ok $? '--lesson: each student, each step, the question and the prediction'
@@ -155,6 +158,70 @@ ok $? '--lesson takes a lesson by number or by part of its name, as --lesson doe
 run --class "$cls" --lesson 07
 [ "$rc" -eq 1 ] && has_err 'no hand-in holds lesson 07'
 ok $? '--lesson of a lesson no one handed in'
+
+# ------------------------------------------------ times, with a break
+# A lesson of five steps: its first three were done yesterday, 2 min
+# apart then 8, and the student goes on today.  The step done after the
+# night counts 30 min; the last one, done at once, about none.
+mkdir "$T/lessons"
+{
+	echo 'title: five steps to time'
+	for i in 1 2 3 4 5; do
+		printf '== Step %s\nStep %s of five.\n> set u %s\n---\n' \
+		    "$i" "$i" "$((10 + i))"
+	done
+} | sed '$d' >"$T/lessons/timed.lesson"
+t0=$(($(date +%s) - 86400))
+XDG_STATE_HOME=$T/tstate
+mkdir -p "$XDG_STATE_HOME/steerlab"
+printf 'steerlab-progress 2\nlesson timed 5 3 %s\nstep timed 1 done . %s\nstep timed 2 done . %s\nstep timed 3 done . %s\n' \
+    "$t0" "$t0" "$((t0 + 120))" "$((t0 + 600))" >"$XDG_STATE_HOME/steerlab/progress"
+tbox=$T/tbox
+mkdir -m 1733 "$tbox"
+run --lesson-dir "$T/lessons" --handin-dir "$tbox" \
+    -c 'lesson timed; lesson next; lesson next; lesson next; lesson next; handin timed'
+XDG_STATE_HOME=$T/state
+tf=$(ls "$tbox")
+[ "$rc" -eq 0 ] && grep -qx "lesson timed 5 5 $t0" "$tbox/$tf" &&
+    grep -qx "step timed 3 done . $((t0 + 600))" "$tbox/$tf" &&
+    [ "$(sed -n 's/^step timed 4 done \. //p' "$tbox/$tf")" -ge $((t0 + 86400)) ]
+ok $? 'times: the record keeps yesterday'"'"'s start and steps, and today'"'"'s'
+run --class "$tbox"
+printf '%s\n' "$out" | grep -qE "^$me +5/5 0/0 40 min +[0-9-]+ " &&
+    has '(each step counted at most 30 min)'
+ok $? '--class: the lesson took 40 min, the night counted as 30 min'
+run --class "$tbox" --csv
+printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,.*,5,5,0,0,0,0,0,40\\.0\$"
+ok $? '--csv: the lesson'"'"'s minutes'
+run --class "$tbox" --lesson timed
+has 'handed in by 1 student, median time 40 min' &&
+    printf '%s\n' "$out" | grep -qE "^$me +5 of 5 +0 of 0 +5 +40 min\\* " &&
+    has '* a step took 30 min or more (a break, or the step held them up) and counts 30 min' &&
+    printf '%s\n' "$out" | grep -qE '^1 +1 +0 +0 +0 +0 s  0 of 0$' &&
+    printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0 +2 min  0 of 0$' &&
+    printf '%s\n' "$out" | grep -qE '^3 +1 +0 +0 +0 +8 min  0 of 0$' &&
+    printf '%s\n' "$out" | grep -qE '^4 +1 +0 +0 +0 +30 min  0 of 0  <- longest$' &&
+    printf '%s\n' "$out" | grep -qE '^5 +1 +0 +0 +0 +[01] s  0 of 0$'
+ok $? '--lesson: the student'"'"'s minutes, each step'"'"'s time, the longest marked'
+
+# A hand-in from before times were kept (progress format 1) shows "-".
+obox=$T/obox
+mkdir "$obox"
+sed -e 's/^steerlab-progress 2$/steerlab-progress 1/' \
+    -e 's/^\(lesson timed 5 5\) [0-9]*$/\1/' \
+    -e 's/^\(step timed [0-9] done \.\) [0-9]*$/\1/' "$tbox/$tf" >"$obox/$tf"
+run --class "$obox"
+[ "$rc" -eq 0 ] && printf '%s\n' "$out" | grep -qE "^$me +5/5 0/0 - +[0-9-]+ "
+ok $? '--class: an old hand-in without times shows -'
+run --class "$obox" --csv
+printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,.*,5,5,0,0,0,0,0,\$"
+ok $? '--csv: ... and no minutes'
+run --class "$obox" --lesson timed
+has 'median time -' && printf '%s\n' "$out" | grep -qE "^$me +5 of 5 +0 of 0 +5 +- " &&
+    printf '%s\n' "$out" | grep -qE '^4 +1 +0 +0 +0 +-  0 of 0$' &&
+    has 'no step times: these hand-ins were made before steerlab kept them'
+ok $? '--lesson: ... and no step times'
+
 run --class "$T/nobox"
 [ "$rc" -eq 1 ] && has_err "$T/nobox"
 ok $? '--class of a missing directory'
@@ -268,12 +335,12 @@ ok $? 'a link planted under the next name is refused and not followed'
 
 run --class "$lab"
 [ "$rc" -eq 0 ] && has "2 students, 2 files read, $nlinks skipped" &&
-    printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 " &&
-    printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 " &&
+    printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) " &&
     [ "$(printf '%s\n' "$out" | grep -c 'a symbolic link, not followed')" -eq "$nlinks" ]
 ok $? '--class: both students with their counts, the links skipped'
 run --class "$lab" --csv
-[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,$n00,$n00,$c00,$c00,1,1,1\$")" -eq 2 ]
+[ "$(printf '%s\n' "$out" | grep -cE "^($ua|$ub),[0-9: -]+,1,$n00,$n00,$c00,$c00,1,1,1,[0-9.]+\$")" -eq 2 ]
 ok $? '--csv: both rows'
 
 # Questions and predictions: what each answered, and the class's spread.
@@ -301,15 +368,15 @@ printf 'lesson qa\nanswer 0.4\nlesson next\nanswer 0.3861\nhandin qa\n' |
 check 'both students answer the questions of a lesson and hand it in' \
     [ "$(grep -c 'handed in as' "$T/qa.out")" -eq 2 ]
 run --class "$lab"
-printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 +2/2 0/0 0/1 " &&
-    printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 +2/2 0/0 1/1 "
+printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) +2/2 0/0 0/1 " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) +2/2 0/0 1/1 "
 ok $? '--class: questions right at the first try, of those answered'
 run --class "$lab" --lesson qa
 printf '%s\n' "$out" | grep -qE '^kk +2 +2 +1 +0 +1 +0 +0$' &&
     printf '%s\n' "$out" | grep -qE '^guess_k +1 +2 +0\.4 +0\.45 +0\.5 +0\.3861 +1$'
 ok $? '--lesson: each question by try, each prediction against the simulation'
 run --class "$lab" --csv
-printf '%s\n' "$out" | grep -qE "^$ub,.*,2,2,0,0,1,1,1\$"
+printf '%s\n' "$out" | grep -qE "^$ub,.*,2,2,0,0,1,1,1,[0-9.]+\$"
 ok $? '--csv: the questions and predictions of each lesson'
 
 # A box of mode 1733 (no group): the file is 0600.
@@ -320,5 +387,57 @@ printf '%s\n' "$play" | as "$ua" "$SL" --restricted \
     --lesson-dir "$LD0" --handin-dir "$lab2" >/dev/null 2>&1
 [ "$(stat -c %a "$lab2"/* 2>/dev/null)" = 600 ]
 ok $? 'in a 1733 box the file is 0600'
+
+# Two students' times over a lesson of five steps: a took 2, 8, then 30
+# (a night: counted 30) and 1 min over steps 2 to 5; b took 4, 20, 2 and
+# 1 min.  Each hands in the progress below.
+cp "$T/lessons/timed.lesson" "$U/lessons/"
+chmod a+r "$U/lessons/timed.lesson"
+t0=$(($(date +%s) - 2 * 86400))
+t1=$((t0 + 3600))
+printf 'steerlab-progress 2\nlesson timed 5 5 %s\n' "$t0" >"$T/pa"
+for d in 0 120 600 87000 87060; do
+	i=$(($(wc -l <"$T/pa") - 1))
+	echo "step timed $i done . $((t0 + d))" >>"$T/pa"
+done
+printf 'steerlab-progress 2\nlesson timed 5 5 %s\n' "$t1" >"$T/pb"
+for d in 0 240 1440 1560 1620; do
+	i=$(($(wc -l <"$T/pb") - 1))
+	echo "step timed $i done . $((t1 + d))" >>"$T/pb"
+done
+chmod a+r "$T/pa" "$T/pb"
+lab3=$U/box3
+mkdir "$lab3"
+chgrp "$staff" "$lab3"
+chmod 3733 "$lab3"
+for u in "$ua" "$ub"; do
+	p=$T/pa
+	[ "$u" = "$ub" ] && p=$T/pb
+	as "$u" sh -c 'cat >"$1"' sh "$U/$u/.local/state/steerlab/progress" <"$p"
+	printf 'handin timed\n' | as "$u" "$SL" --restricted \
+	    --lesson-dir "$U/lessons" --handin-dir "$lab3" >>"$T/times.out" 2>&1
+done
+fa3=$(ls "$lab3" | grep "^$ua-")
+[ "$(grep -c 'handed in as' "$T/times.out")" -eq 2 ] &&
+    grep -qx "step timed 4 done . $((t0 + 87000))" "$lab3/$fa3"
+ok $? 'times: both students hand in their progress with its times'
+run --class "$lab3"
+printf '%s\n' "$out" | grep -qE "^$ua +5/5 0/0 41 min +[0-9-]+ " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +5/5 0/0 27 min +[0-9-]+ "
+ok $? '--class: each student'"'"'s minutes, a'"'"'s night counted 30 min'
+run --class "$lab3" --lesson timed
+has 'lesson timed: handed in by 2 students, median time 34 min' &&
+    printf '%s\n' "$out" | grep -qE "^$ua +5 of 5 +0 of 0 +5 +41 min\\* " &&
+    printf '%s\n' "$out" | grep -qE "^$ub +5 of 5 +0 of 0 +5 +27 min +[0-9]" &&
+    printf '%s\n' "$out" | grep -qE '^1 +2 +0 +0 +0 +0 s  0 of 0$' &&
+    printf '%s\n' "$out" | grep -qE '^2 +2 +0 +0 +0 +3 min  0 of 0$' &&
+    printf '%s\n' "$out" | grep -qE '^3 +2 +0 +0 +0 +14 min  0 of 0$' &&
+    printf '%s\n' "$out" | grep -qE '^4 +2 +0 +0 +0 +16 min  0 of 0  <- longest$' &&
+    printf '%s\n' "$out" | grep -qE '^5 +2 +0 +0 +0 +1 min  0 of 0$'
+ok $? '--lesson: the median of each step, the step that held the class up marked'
+run --class "$lab3" --csv
+printf '%s\n' "$out" | grep -qE "^$ua,.*,41\\.0\$" &&
+    printf '%s\n' "$out" | grep -qE "^$ub,.*,27\\.0\$"
+ok $? '--csv: each student'"'"'s minutes'
 
 tap_done

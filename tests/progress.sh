@@ -33,14 +33,22 @@ LESSON
 L="--lesson-dir $D"
 
 # Play the first step only, at the prompt's lesson command.
+t0=$(date +%s)
 run $L -c 'lesson scratch'
+t1=$(date +%s)
 check "setup: the first step plays" has "--- scratch, step 1 of 3"
 check "progress: the file is written, mode 0600" \
     [ "$(stat -c %a "$P" 2>/dev/null)" = 600 ]
 check "progress: the first line names the format" \
-    [ "$(head -n 1 "$P")" = "steerlab-progress 1" ]
-grep -qx 'lesson scratch 3 1' "$P" && grep -qx 'step scratch 1 done +-' "$P"
+    [ "$(head -n 1 "$P")" = "steerlab-progress 2" ]
+grep -qx 'lesson scratch 3 1 [0-9]*' "$P" &&
+    grep -qx 'step scratch 1 done +- [0-9]*' "$P"
 ok $? "progress: step 1 is done, its first check passed and its second failed"
+started=$(sed -n 's/^lesson scratch 3 1 //p' "$P")
+done1=$(sed -n 's/^step scratch 1 done +- //p' "$P")
+[ "$started" -ge "$t0" ] && [ "$started" -le "$t1" ] &&
+    [ "$done1" -ge "$started" ] && [ "$done1" -le "$t1" ]
+ok $? "progress: the lesson's start and the step's done are the time of the run"
 
 # A restart sees it.
 run $L --list-lessons
@@ -62,8 +70,8 @@ prompt() {
 # Move on to the task step, leave it undone, restart: at the prompt the
 # lesson resumes there, with the state the earlier steps built.
 run $L -c 'lesson scratch; lesson next; set M 1500'
-grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 ran .' "$P"
-ok $? "progress: the task step is played but not done"
+grep -qx "lesson scratch 3 2 $started" "$P" && grep -qx 'step scratch 2 ran .' "$P"
+ok $? "progress: the task step is played but not done, and has no time"
 prompt "$(printf 'lesson scratch\nshow u M')" $L
 has "Starting at step 2, the steps before it played quietly" &&
     has "--- scratch, step 2 of 3"
@@ -86,16 +94,57 @@ ok $? "only lesson NAME takes a STEP"
 
 # Doing the task marks the step done; the last step finishes the lesson.
 run $L -c 'lesson scratch 2; set u 30; lesson check; lesson next'
-grep -qx 'step scratch 2 done .' "$P" && grep -qx 'step scratch 3 done +' "$P"
-ok $? "a task checked done marks its step done"
+grep -qx 'step scratch 2 done \. [0-9]*' "$P" &&
+    grep -qx 'step scratch 3 done + [0-9]*' "$P"
+ok $? "a task checked done marks its step done, with the time"
 run $L --list-lessons
 has "[finished: 3/3 steps done, 2/3 checks passed]"
 ok $? "the list shows a finished lesson"
 prompt "$(printf 'lesson scratch\nlesson next')" $L
 has "--- scratch, step 1 of 3" && ! has "Starting at step"
 ok $? "a finished lesson starts again from its first step"
-grep -qx 'lesson scratch 3 2' "$P" && grep -qx 'step scratch 2 done .' "$P"
-ok $? "a step once done stays done when played again"
+grep -qx "lesson scratch 3 2 $started" "$P" &&
+    grep -qx 'step scratch 2 done \. [0-9]*' "$P" &&
+    grep -qx "step scratch 1 done +- $done1" "$P"
+ok $? "a step once done stays done when played again, with its first time"
+
+# Times are kept from the first time: a lesson started and a step done a
+# day ago keep those times when they are played again the next day.
+printf 'steerlab-progress 2\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060\n' >"$P"
+run $L -c 'lesson scratch; lesson next; set u 30; lesson check'
+grep -qx 'lesson scratch 3 2 1797000000' "$P" &&
+    grep -qx 'step scratch 1 done +- 1797000060' "$P" &&
+    [ "$(sed -n 's/^step scratch 2 done \. //p' "$P")" -ge "$t0" ]
+ok $? "the next day, the lesson keeps its start and step 1 its done; step 2 is done now"
+
+# A progress file of format 1 (before times were kept) still loads: its
+# steps keep their state with no time, and the lesson takes its start
+# from the next step played.
+printf 'steerlab-progress 1\nlesson scratch 3 1\nstep scratch 1 done +-\n' >"$P"
+run $L --list-lessons
+has "[1/3 steps done, 1/2 checks passed, at step 1]"
+ok $? "a format 1 progress file loads"
+run $L -c 'lesson scratch 2; set u 30; lesson check'
+[ "$(head -n 1 "$P")" = "steerlab-progress 2" ] &&
+    grep -qx 'step scratch 1 done +-' "$P" &&
+    grep -qx 'lesson scratch 3 2 [0-9]*' "$P" &&
+    grep -qx 'step scratch 2 done \. [0-9]*' "$P"
+ok $? "... and is written as format 2, the old step without a time, the new ones with"
+
+# A later format: read when every line is one this steerlab knows;
+# otherwise left as it is, with a message, and nothing saved.
+printf 'steerlab-progress 3\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060\n' >"$P"
+run $L --list-lessons
+has "[1/3 steps done, 1/2 checks passed, at step 1]"
+ok $? "a format 3 progress file of known lines loads"
+printf 'steerlab-progress 3\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060 7\n' >"$P"
+cp "$P" "$T/newer"
+run $L -c 'lesson scratch'
+has "--- scratch, step 1 of 3" &&
+    has "progress: not saved: $P:3: a step line is: step NAME N STATE RESULTS [DONE]: the file is format 3, from a newer steerlab; this one reads format 2 and the lines it knows" &&
+    cmp -s "$P" "$T/newer" && [ ! -e "$P.bad" ]
+ok $? "a format 3 file with a line not known is not replaced nor set aside"
+
 
 # The full screen resumes a lesson too.
 if command -v tmux >/dev/null 2>&1; then
@@ -121,28 +170,32 @@ fi
 # . for a step without checks (a task).
 rm -f "$P"
 run --lesson-dir "$LESSONDIR" --lesson 01-model --check
-n=$(grep -c '^step 01-model [0-9]* done \(+*\|\.\)$' "$P")
+n=$(grep -c '^step 01-model [0-9]* done \(+*\|\.\) [0-9]*$' "$P")
 m=$(grep -c '^--- step' "$T/out")
 [ "$rc" -eq 0 ] && [ "$n" -gt 0 ] && [ "$n" -eq "$m" ]
 ok $? "--check marks each of the lesson's $m steps done, every check passed"
 
 # A lesson whose number of steps changed starts afresh.
-printf 'steerlab-progress 1\nlesson scratch 7 5\nstep scratch 5 done +\n' >"$P"
+printf 'steerlab-progress 2\nlesson scratch 7 5 1797000000\nstep scratch 5 done + 1797000060\n' >"$P"
 run $L -c 'lesson scratch'
-has "--- scratch, step 1 of 3" && grep -qx 'lesson scratch 3 1' "$P"
-ok $? "progress of a lesson that changed its number of steps is started afresh"
+has "--- scratch, step 1 of 3" &&
+    [ "$(sed -n 's/^lesson scratch 3 1 //p' "$P")" -ge "$t0" ]
+ok $? "progress of a lesson that changed its number of steps is started afresh, its start too"
 
 # A damaged file: the list still works, the next save says so, keeps the
 # damaged file aside and starts afresh.
 for bad in 'garbage' \
-    'steerlab-progress 2' \
+    'steerlab-progress 0' \
+    'steerlab-progress 1\nlesson scratch 3 1 yesterday' \
+    'steerlab-progress 2\nlesson scratch 3 1\nstep scratch 1 done + -5' \
+    'steerlab-progress 2\nlesson scratch 3 1\nstep scratch 1 done + 1234567890123' \
     'steerlab-progress 1\nlesson scratch 3 9' \
     'steerlab-progress 1\nstep scratch 1 done +' \
     'steerlab-progress 1\nlesson scratch 3 1\nstep scratch 1 finished +' \
     'steerlab-progress 1\nlesson scratch 3 1\nstep scratch 1 done +x' \
     'steerlab-progress 1\nlesson scratch 3 1\nlesson scratch 3 1' \
     'steerlab-progress 1\nlesson ../x 3 1' \
-    'steerlab-progress 1\nlesson scratch 3 1 extra'; do
+    'steerlab-progress 1\nlesson scratch 3 1 1797000000 extra'; do
 	rm -f "$P" "$P.bad"
 	printf "$bad\n" >"$P"
 	cp "$P" "$T/damaged"
@@ -152,7 +205,7 @@ for bad in 'garbage' \
 	run $L -c 'lesson scratch'
 	if [ "$r1" -eq 0 ] && [ "$rc" -eq 1 ] && has "progress: $P:" &&
 	    has "starting afresh" && cmp -s "$P.bad" "$T/damaged" &&
-	    grep -qx 'step scratch 1 done +-' "$P"; then
+	    grep -qx 'step scratch 1 done +- [0-9]*' "$P"; then
 		ok 0 "a damaged progress file is survived: $what"
 	else
 		ok 1 "a damaged progress file is survived: $what"

@@ -24,7 +24,7 @@ ok $? "setup: a hand-in of two steps of $n00"
 
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm C "--class '$box' --watch"
-tui_wait_all 'steerlab class: ' "^$me +2/$n00 $c00/$c00 +[0-9-]+ [0-9:]+ \\(1 file\\)" \
+tui_wait_all 'steerlab class: ' "^$me +2/$n00 $c00/$c00 [0-9]+ (s|min) +[0-9-]+ [0-9:]+ \\(1 file\\)" \
     'q quit'
 ok $? '--watch shows the table with the student and their counts'
 
@@ -33,7 +33,7 @@ ok $? '--watch shows the table with the student and their counts'
 tick
 printf 'lesson 00\nlesson next\nlesson next\nanswer 2.54\nanswer 145.5\nanswer 150\nlesson next\nlesson solve\nlesson next\nhandin 00\n' |
     "$STEERLAB" --lesson-dir "$LESSONDIR" --handin-dir "$box" >/dev/null 2>&1
-tui_wait "^$me +$n00/$n00 $c00/$c00 0/1 +[0-9-]+ [0-9:]+ \\(2 files\\)"
+tui_wait "^$me +$n00/$n00 $c00/$c00 0/1 [0-9]+ (s|min) +[0-9-]+ [0-9:]+ \\(2 files\\)"
 ok $? 'a new hand-in shows without a key, with the question answered'
 
 tui_keys Right

@@ -6,6 +6,14 @@
  * checked again through the descriptor, read up to HANDIN_MAX bytes and
  * parsed by handin_parse().  A student's row takes, for each lesson, the
  * latest hand-in that holds it.
+ *
+ * The time a student spent on a step runs from the step done before it
+ * (the one done last before it in time, or the lesson's start for the
+ * first) to its own first done, and counts at most CLASS_STEP_CAP: a
+ * student who stops and goes on the next day is not taken to have spent
+ * the night on the step.  A lesson's time is the sum of its steps' times,
+ * which is the time from its start to its last step done when there was
+ * no such break.
  */
 
 #include "config.h"
@@ -31,6 +39,8 @@
 #include "util.h"
 
 #define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */
+#define CLASS_STEP_CAP		(30 * 60)	/* a step's time counts at most
+						   this [s] */
 
 /* A file that was not read, and why. */
 struct class_skip {
@@ -47,6 +57,10 @@ struct class_cell {
 	int				 first, asked;	/* questions right
 							   at first try */
 	int				 predicted;	/* predictions */
+	long long			 time;		/* the lesson's time [s],
+							   -1: not known */
+	int				 capped;	/* steps counted at
+							   CLASS_STEP_CAP */
 };
 
 struct class_student {
@@ -212,17 +226,77 @@ class_add_name(const char ***list, int *n, const char *name)
 	(*list)[(*n)++] = name;
 }
 
+/* A step first done at a time, for putting the steps in the order done. */
+struct class_done {
+	long long	at;	/* [s since 1970] */
+	int		step;	/* 0-based */
+};
+
+static int
+class_cmp_done(const void *a, const void *b)
+{
+	const struct class_done *x = a, *y = b;
+
+	if (x->at != y->at)
+		return (x->at < y->at ? -1 : 1);
+	return (x->step - y->step);
+}
+
+/*
+ * The time spent on each step of pl into t (pl->nsteps of them [s], -1
+ * where not known), by the rule at the top of this file; the count of
+ * steps counted at the cap into *capped.  Returns the lesson's time [s],
+ * or -1 if no step's time is known (a record from before times were
+ * kept, or no step done).
+ */
+static long long
+class_step_times(const struct progress_lesson *pl, long long *t, int *capped)
+{
+	struct class_done *d;
+	long long prev = pl->started, sum = -1, dt;
+	int j, k, n = 0;
+
+	d = xcalloc((size_t)pl->nsteps, sizeof *d);
+	for (j = 0; j < pl->nsteps; j++) {
+		t[j] = -1;
+		if (pl->step[j].done_at > 0) {
+			d[n].at = pl->step[j].done_at;
+			d[n++].step = j;
+		}
+	}
+	qsort(d, (size_t)n, sizeof *d, class_cmp_done);
+	*capped = 0;
+	for (k = 0; k < n; k++) {
+		if (prev > 0) {
+			dt = d[k].at > prev ? d[k].at - prev : 0;
+			if (dt >= CLASS_STEP_CAP) {
+				dt = CLASS_STEP_CAP;
+				(*capped)++;
+			}
+			t[d[k].step] = dt;
+			sum = (sum < 0 ? 0 : sum) + dt;
+		}
+		prev = d[k].at;
+	}
+	free(d);
+	return (sum);
+}
+
 /* The sums of one lesson's progress in a cell. */
 static void
 class_fill(struct class_cell *cell, const struct progress_lesson *pl,
     long long written)
 {
+	long long *t;
 	const char *r;
 	int j;
 
 	memset(cell, 0, sizeof *cell);
 	cell->pl = pl;
 	cell->written = written;
+	t = xcalloc((size_t)pl->nsteps, sizeof *t);
+	cell->time = class_step_times(pl, t, &cell->capped);
+	free(t);
 	for (j = 0; j < pl->nsteps; j++) {
 		cell->done += pl->step[j].state == PROGRESS_DONE;
 		for (r = pl->step[j].results; *r != '\0'; r++) {
@@ -354,23 +428,40 @@ class_when(char *buf, size_t size, long long t)
 	return (buf);
 }
 
+/* A time taken t [s] as "45 s" or "38 min", or "-" when t < 0. */
+static const char *
+class_duration(char *buf, size_t size, double t)
+{
+	if (t < 0)
+		snprintf(buf, size, "-");
+	else if (t < 59.5)
+		snprintf(buf, size, "%.0f s", t);
+	else
+		snprintf(buf, size, "%.0f min", t / 60);
+	return (buf);
+}
+
 /*
  * A cell of the table: "done/steps passed/checks", then "first/asked"
- * in a lesson whose questions someone answered (asks), or "-".
+ * in a lesson whose questions someone answered (asks), then the time
+ * taken; or "-".
  */
 static const char *
 class_cell_text(char *buf, size_t size, const struct class_cell *cell,
     int asks)
 {
+	char t[32];
+
+	class_duration(t, sizeof t, (double)cell->time);
 	if (cell->pl == NULL)
 		snprintf(buf, size, "-");
 	else if (asks == 0)
-		snprintf(buf, size, "%d/%d %d/%d", cell->done,
-		    cell->pl->nsteps, cell->passed, cell->checks);
+		snprintf(buf, size, "%d/%d %d/%d %s", cell->done,
+		    cell->pl->nsteps, cell->passed, cell->checks, t);
 	else
-		snprintf(buf, size, "%d/%d %d/%d %d/%d", cell->done,
+		snprintf(buf, size, "%d/%d %d/%d %d/%d %s", cell->done,
 		    cell->pl->nsteps, cell->passed, cell->checks, cell->first,
-		    cell->asked);
+		    cell->asked, t);
 	return (buf);
 }
 
@@ -402,8 +493,9 @@ class_table(const struct class *c, const char *dir, struct out *out)
 		return;
 	}
 	out_printf(out, "each lesson, from the latest hand-in: steps done/steps, "
-	    "checks passed/checks,\nand where it asks questions, right at "
-	    "the first try/answered\n\n");
+	    "checks passed/checks,\nwhere it asks questions right at the "
+	    "first try/answered, and the time taken\n(each step counted at "
+	    "most %d min)\n\n", CLASS_STEP_CAP / 60);
 	cw = xcalloc((size_t)c->nlesson + 1, sizeof *cw);
 	for (k = 0; k < c->nstudent; k++) {
 		if ((w = (int)strlen(c->student[k].user)) > uw)
@@ -447,8 +539,9 @@ class_csv(const struct class *c, struct out *out)
 	for (i = 0; i < c->nlesson; i++)
 		out_printf(out, ",%s steps done,%s steps,%s checks passed,"
 		    "%s checks,%s right at first try,%s questions,"
-		    "%s predictions", c->lesson[i], c->lesson[i], c->lesson[i],
-		    c->lesson[i], c->lesson[i], c->lesson[i], c->lesson[i]);
+		    "%s predictions,%s minutes", c->lesson[i], c->lesson[i],
+		    c->lesson[i], c->lesson[i], c->lesson[i], c->lesson[i],
+		    c->lesson[i], c->lesson[i]);
 	out_printf(out, "\n");
 	for (k = 0; k < c->nstudent; k++) {
 		out_printf(out, "%s,%s,%d", c->student[k].user,
@@ -456,13 +549,15 @@ class_csv(const struct class *c, struct out *out)
 		    c->student[k].nfiles);
 		for (i = 0; i < c->nlesson; i++) {
 			cell = &c->student[k].cell[i];
-			if (cell->pl == NULL)
-				out_printf(out, ",,,,,,,");
-			else
-				out_printf(out, ",%d,%d,%d,%d,%d,%d,%d",
-				    cell->done, cell->pl->nsteps, cell->passed,
-				    cell->checks, cell->first, cell->asked,
-				    cell->predicted);
+			if (cell->pl == NULL) {
+				out_printf(out, ",,,,,,,,");
+				continue;
+			}
+			out_printf(out, ",%d,%d,%d,%d,%d,%d,%d,", cell->done,
+			    cell->pl->nsteps, cell->passed, cell->checks,
+			    cell->first, cell->asked, cell->predicted);
+			if (cell->time >= 0)
+				out_printf(out, "%.1f", cell->time / 60.0);
 		}
 		out_printf(out, "\n");
 	}
@@ -611,6 +706,102 @@ class_detail_questions(const struct class *c, int i, struct out *out)
 	free(q);
 }
 
+/*
+ * The median time the class spent on each step of lesson i (nsteps at
+ * most) into med [s], -1 where no student's is known; the step with the
+ * longest, or -1 if none took any.
+ */
+static int
+class_step_medians(const struct class *c, int i, int nsteps, double *med)
+{
+	const struct progress_lesson *pl;
+	long long *t;
+	double *v;
+	int j, k, m, capped, longest = -1;
+
+	t = xcalloc((size_t)c->nstudent * (size_t)nsteps + 1, sizeof *t);
+	v = xcalloc((size_t)c->nstudent + 1, sizeof *v);
+	for (k = 0; k < c->nstudent; k++) {
+		if ((pl = c->student[k].cell[i].pl) != NULL)
+			class_step_times(pl, t + (size_t)k * nsteps, &capped);
+	}
+	for (j = 0; j < nsteps; j++) {
+		for (k = m = 0; k < c->nstudent; k++) {
+			pl = c->student[k].cell[i].pl;
+			if (pl != NULL && j < pl->nsteps &&
+			    t[(size_t)k * nsteps + j] >= 0)
+				v[m++] = (double)t[(size_t)k * nsteps + j];
+		}
+		med[j] = m > 0 ? class_median(v, m) : -1;
+		if (med[j] > 0 && (longest < 0 || med[j] > med[longest]))
+			longest = j;
+	}
+	free(t);
+	free(v);
+	return (longest);
+}
+
+/* Lesson i's steps (nsteps at most), as the class played them. */
+static void
+class_detail_steps(const struct class *c, int i, int nsteps, struct out *out)
+{
+	const struct progress_lesson *pl;
+	double *med;
+	char t[32];
+	int j, k, count[4], passed, checks, longest, known = 0;
+	const char *r;
+
+	med = xcalloc((size_t)nsteps + 1, sizeof *med);
+	longest = class_step_medians(c, i, nsteps, med);
+	out_printf(out, "\n%-5s %5s %5s %5s %10s %7s  %s\n", "step", "done",
+	    "ran", "error", "not played", "median", "checks passed");
+	for (j = 0; j < nsteps; j++) {
+		known += med[j] >= 0;
+		memset(count, 0, sizeof count);
+		passed = checks = 0;
+		for (k = 0; k < c->nstudent; k++) {
+			pl = c->student[k].cell[i].pl;
+			if (pl == NULL || j >= pl->nsteps)
+				continue;
+			count[pl->step[j].state]++;
+			for (r = pl->step[j].results; *r != '\0'; r++) {
+				checks++;
+				passed += *r == '+';
+			}
+		}
+		out_printf(out, "%-5d %5d %5d %5d %10d %7s  %d of %d%s\n", j + 1,
+		    count[PROGRESS_DONE], count[PROGRESS_RAN],
+		    count[PROGRESS_ERROR], count[PROGRESS_NONE],
+		    class_duration(t, sizeof t, med[j]), passed, checks,
+		    j == longest ? "  <- longest" : "");
+	}
+	if (known == 0)
+		out_printf(out, "no step times: these hand-ins were made before "
+		    "steerlab kept them\n");
+	else
+		out_printf(out, "median: the time the class spent on the step, "
+		    "from the step done before it\nto this one, each counted at "
+		    "most %d min\n", CLASS_STEP_CAP / 60);
+	free(med);
+}
+
+/* The median of the students' times for lesson i [s], or -1. */
+static double
+class_lesson_median(const struct class *c, int i)
+{
+	double *v = xcalloc((size_t)c->nstudent + 1, sizeof *v), med;
+	int k, m = 0;
+
+	for (k = 0; k < c->nstudent; k++) {
+		if (c->student[k].cell[i].pl != NULL &&
+		    c->student[k].cell[i].time >= 0)
+			v[m++] = (double)c->student[k].cell[i].time;
+	}
+	med = m > 0 ? class_median(v, m) : -1;
+	free(v);
+	return (med);
+}
+
 /* One lesson in detail: each student's steps, then each step's class. */
 static int
 class_detail(const struct class *c, const char *lesson, struct out *out,
@@ -618,9 +809,8 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 {
 	const struct class_cell *cell;
 	const struct progress_lesson *pl = NULL;
-	char when[32];
-	int i, j, k, n = 0, nsteps = 0, count[4], passed, checks;
-	const char *r;
+	char when[32], t[32];
+	int i, k, n = 0, nsteps = 0, capped = 0;
 
 	i = lesson_name_pick(c->lesson, c->nlesson, lesson, cause);
 	if (i < 0) {
@@ -636,40 +826,31 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 				nsteps = cell->pl->nsteps;
 		}
 	}
-	out_printf(out, "lesson %s: handed in by %d student%s\n\n", lesson, n,
-	    n == 1 ? "" : "s");
-	out_printf(out, "%-12s %-10s %-10s %-8s %-19s  steps (d done, r ran, "
-	    "e error)\n", "student", "steps done", "checks", "at step",
-	    "handed in");
+	out_printf(out, "lesson %s: handed in by %d student%s, median time "
+	    "%s\n\n", lesson, n, n == 1 ? "" : "s", class_duration(t,
+	    sizeof t, class_lesson_median(c, i)));
+	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps (d done, r "
+	    "ran, e error)\n", "student", "steps done", "checks", "at step",
+	    "time", "handed in");
 	for (k = 0; k < c->nstudent; k++) {
 		if ((pl = (cell = &c->student[k].cell[i])->pl) == NULL)
 			continue;
-		out_printf(out, "%-12s %4d of %-3d %4d of %-3d %-8d %-19s  ",
+		class_duration(t, sizeof t, (double)cell->time);
+		if (cell->capped > 0)
+			strcat(t, "*");
+		capped += cell->capped > 0;
+		out_printf(out, "%-12s %3d of %-3d %3d of %-3d %-8d %-8s %-19s  ",
 		    c->student[k].user, cell->done, pl->nsteps, cell->passed,
-		    cell->checks, pl->at + 1, class_when(when, sizeof when,
+		    cell->checks, pl->at + 1, t, class_when(when, sizeof when,
 		    cell->written));
 		class_steps(pl, out);
 		out_printf(out, "\n");
 	}
-	out_printf(out, "\n%-5s %5s %5s %5s %10s  %s\n", "step", "done", "ran",
-	    "error", "not played", "checks passed");
-	for (j = 0; j < nsteps; j++) {
-		memset(count, 0, sizeof count);
-		passed = checks = 0;
-		for (k = 0; k < c->nstudent; k++) {
-			pl = c->student[k].cell[i].pl;
-			if (pl == NULL || j >= pl->nsteps)
-				continue;
-			count[pl->step[j].state]++;
-			for (r = pl->step[j].results; *r != '\0'; r++) {
-				checks++;
-				passed += *r == '+';
-			}
-		}
-		out_printf(out, "%-5d %5d %5d %5d %10d  %d of %d\n", j + 1,
-		    count[PROGRESS_DONE], count[PROGRESS_RAN],
-		    count[PROGRESS_ERROR], count[PROGRESS_NONE], passed, checks);
-	}
+	if (capped > 0)
+		out_printf(out, "* a step took %d min or more (a break, or the "
+		    "step held them up) and counts %d min\n", CLASS_STEP_CAP / 60,
+		    CLASS_STEP_CAP / 60);
+	class_detail_steps(c, i, nsteps, out);
 	class_detail_questions(c, i, out);
 	class_skips(c, out);
 	return (0);

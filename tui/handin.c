@@ -331,23 +331,6 @@ handin_write(const struct session *s, const char *lesson, char **file,
 
 /* ------------------------------------------------------------ reading */
 
-/* Parse a count of seconds since 1970: plain digits. */
-static int
-handin_time(const char *s, long long *t)
-{
-	long long v = 0;
-
-	if (*s == '\0' || strlen(s) > 12)
-		return (-1);
-	for (; *s != '\0'; s++) {
-		if (*s < '0' || *s > '9')
-			return (-1);
-		v = v * 10 + (*s - '0');
-	}
-	*t = v;
-	return (0);
-}
-
 /* The next line of [*q, end) into line (cut at size); 0 at the end. */
 static int
 handin_line(const char **q, const char *end, char *line, size_t size)
@@ -433,7 +416,7 @@ handin_header(struct handin *h, int i, const char *line, long lineno,
 			snprintf(h->what, sizeof h->what, "%s", v);
 		break;
 	default:
-		if ((ok = handin_time(v, &t) == 0))
+		if ((ok = progress_time(v, &t) == 0))
 			*(i == 3 ? &h->written : &h->started) = t;
 		break;
 	}

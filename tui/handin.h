@@ -17,18 +17,20 @@
  *	handed-in LESSON
  *	written EPOCH
  *	started EPOCH
- *	steerlab-progress 1
- *	lesson NAME STEPS AT
- *	step NAME N STATE RESULTS
- *	answer NAME N QUESTION KIND TRIES RESULT VALUE
+ *	steerlab-progress 2
+ *	lesson NAME STEPS AT STARTED
+ *	step NAME N STATE RESULTS DONE
+ *	answer NAME N QUESTION KIND TRIES RESULT VALUE [SIM]
  *	```
  *
  * USER comes from the password database (never from the environment);
  * written is when the file was made and started when the session began,
  * in seconds since 1970 (UTC); the lines from steerlab-progress on are
  * those of the progress file (progress.h) for the lessons handed in:
- * each step's state and checks, and each prediction and answer to a
- * question with its tries.
+ * when each lesson was first started, each step's state, checks and when
+ * it was first done, and each prediction and answer to a question with
+ * its tries.  A record of progress format 1 (from before the times were
+ * kept) reads with the times unknown.
  */
 
 #ifndef STEERLAB_HANDIN_H

@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "policy.h"
@@ -185,6 +186,23 @@ progress_count(const char *w, int max)
 	return (v <= max ? (int)v : -1);
 }
 
+int
+progress_time(const char *w, long long *t)
+{
+	long long v = 0;
+	const char *p;
+
+	if (*w == '\0' || strlen(w) > 12)
+		return (-1);
+	for (p = w; *p != '\0'; p++) {
+		if (*p < '0' || *p > '9')
+			return (-1);
+		v = v * 10 + (*p - '0');
+	}
+	*t = v;
+	return (0);
+}
+
 /* Split line into at most max blank-separated words; the count. */
 static int
 prog_words(char *line, char **w, int max)
@@ -294,11 +312,13 @@ prog_line(struct progress *p, char **w, int n)
 {
 	struct progress_lesson *l;
 	struct progress_step *st;
+	long long t = 0;
 	int steps, at, i, k;
 
 	if (strcmp(w[0], "lesson") == 0) {
-		if (n != 4)
-			return ("a lesson line is: lesson NAME STEPS AT");
+		if (n != 4 && n != 5)
+			return ("a lesson line is: lesson NAME STEPS AT "
+			    "[STARTED]");
 		if (!prog_name_ok(w[1]))
 			return ("bad lesson name");
 		if (prog_find(p, w[1]) != NULL)
@@ -313,13 +333,17 @@ prog_line(struct progress *p, char **w, int n)
 			return ("more steps in all than the 20000 kept");
 		if ((at = progress_count(w[3], steps)) < 0)
 			return ("AT must be a step from 1 to STEPS");
+		if (n == 5 && progress_time(w[4], &t) != 0)
+			return ("STARTED must be a time in seconds since 1970");
 		l = prog_add(p, w[1], steps);
 		l->at = at - 1;
+		l->started = n == 5 ? t : 0;
 		return (NULL);
 	}
 	if (strcmp(w[0], "step") == 0) {
-		if (n != 5)
-			return ("a step line is: step NAME N STATE RESULTS");
+		if (n != 5 && n != 6)
+			return ("a step line is: step NAME N STATE RESULTS "
+			    "[DONE]");
 		if ((l = prog_find(p, w[1])) == NULL)
 			return ("a step of a lesson not listed before it");
 		if ((i = progress_count(w[2], l->nsteps)) < 0)
@@ -339,6 +363,8 @@ prog_line(struct progress *p, char **w, int n)
 				    "'+' and '-'");
 			snprintf(st->results, sizeof st->results, "%s", w[4]);
 		}
+		if (n == 6 && progress_time(w[5], &st->done_at) != 0)
+			return ("DONE must be a time in seconds since 1970");
 		st->state = (enum progress_state)k;
 		return (NULL);
 	}
@@ -354,7 +380,7 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 	const char *q = buf, *end = buf + len, *nl, *err;
 	char *line, *w[10];
 	long lineno = 0;
-	int n, header = 0, version;
+	int n, header = 0, version = 0;
 
 	p->n = 0;
 	p->lesson = NULL;
@@ -380,12 +406,12 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 		if (!header) {
 			if (n != 2 || strcmp(w[0], "steerlab-progress") != 0) {
 				err = "not a progress file (the first line "
-				    "must be steerlab-progress 1)";
+				    "must be steerlab-progress VERSION)";
 				goto bad;
 			}
-			if ((version = progress_count(w[1], 1000)) < 0 ||
-			    version != PROGRESS_VERSION) {
-				err = "a progress file of another version";
+			if ((version = progress_count(w[1], 100000)) < 0) {
+				err = "the version must be a whole number "
+				    "from 1";
 				goto bad;
 			}
 			header = 1;
@@ -402,16 +428,32 @@ progress_parse(struct progress *p, const char *name, const char *buf,
 	}
 	if (!header) {
 		xasprintf(cause, "%s: empty (the first line must be "
-		    "steerlab-progress 1)", name);
+		    "steerlab-progress VERSION)", name);
 		return (-1);
 	}
 	return (0);
 
 bad:
-	xasprintf(cause, "%s:%ld: %s", name, lineno, err);
 	free(line);
 	progress_free(p);
+	if (version > PROGRESS_VERSION) {
+		xasprintf(cause, "%s:%ld: %s: the file is format %d, from a "
+		    "newer steerlab; this one reads format %d and the lines it "
+		    "knows", name, lineno, err, version, PROGRESS_VERSION);
+		return (-2);
+	}
+	xasprintf(cause, "%s:%ld: %s", name, lineno, err);
 	return (-1);
+}
+
+/* A known time t as " SECONDS" into buf, else nothing. */
+static void
+prog_stamp(char *buf, size_t size, long long t)
+{
+	if (t > 0)
+		snprintf(buf, size, " %lld", t);
+	else
+		buf[0] = '\0';
 }
 
 char *
@@ -420,23 +462,25 @@ progress_format(const struct progress *p)
 	const struct progress_lesson *l;
 	const struct progress_step *st;
 	const struct progress_answer *a;
-	char *s, *add, sim[40];
+	char *s, *add, sim[40], when[24];
 	int i, j;
 
 	xasprintf(&s, "steerlab-progress %d\n", PROGRESS_VERSION);
 	for (i = 0; i < p->n; i++) {
 		l = &p->lesson[i];
-		xasprintf(&add, "%slesson %s %d %d\n", s, l->name, l->nsteps,
-		    l->at + 1);
+		prog_stamp(when, sizeof when, l->started);
+		xasprintf(&add, "%slesson %s %d %d%s\n", s, l->name,
+		    l->nsteps, l->at + 1, when);
 		free(s);
 		s = add;
 		for (j = 0; j < l->nsteps; j++) {
 			st = &l->step[j];
 			if (st->state == PROGRESS_NONE)
 				continue;
-			xasprintf(&add, "%sstep %s %d %s %s\n", s, l->name,
+			prog_stamp(when, sizeof when, st->done_at);
+			xasprintf(&add, "%sstep %s %d %s %s%s\n", s, l->name,
 			    j + 1, prog_states[st->state],
-			    st->results[0] != '\0' ? st->results : ".");
+			    st->results[0] != '\0' ? st->results : ".", when);
 			free(s);
 			s = add;
 		}
@@ -469,7 +513,8 @@ prog_warn(struct out *o, const char *msg)
 /*
  * Read the progress file into p.  0 (p empty if there is no file yet);
  * 1 if it is damaged (*cause says how, p empty); -1 if it cannot be
- * read (*cause).
+ * read or is of a later version that cannot be read (*cause): such a
+ * file is not to be replaced.
  */
 static int
 prog_read(struct progress *p, const char *path, char **cause)
@@ -500,7 +545,7 @@ prog_read(struct progress *p, const char *path, char **cause)
 		return (-1);
 	rv = progress_parse(p, path, buf, len, cause);
 	free(buf);
-	return (rv == 0 ? 0 : 1);
+	return (rv == 0 ? 0 : rv == -2 ? -1 : 1);
 }
 
 /* Replace the copy in memory by p. */
@@ -521,6 +566,7 @@ prog_update(struct progress *p, const char *name, int nsteps,
 	struct progress_answer *a;
 	enum progress_state state = ch->state;
 	const char *results = ch->results;
+	long long now = (long long)time(NULL);
 	size_t n;
 
 	if ((l = prog_find(p, name)) != NULL && l->nsteps != nsteps) {
@@ -529,10 +575,13 @@ prog_update(struct progress *p, const char *name, int nsteps,
 		l->answer = NULL;
 		l->nanswers = 0;
 		l->nsteps = nsteps;
+		l->started = 0;
 		l->step = xcalloc((size_t)nsteps, sizeof *l->step);
 	}
 	if (l == NULL)
 		l = prog_add(p, name, nsteps);
+	if (l->started == 0)
+		l->started = now;
 	if (ch->answer != NULL && ch->sim_only) {
 		if ((a = prog_find_answer(l, ch->answer->step,
 		    ch->answer->name)) != NULL) {
@@ -547,7 +596,14 @@ prog_update(struct progress *p, const char *name, int nsteps,
 		return;
 	}
 	st = &l->step[ch->step];
-	/* A step once done stays done when it is played again. */
+	/*
+	 * A step once done stays done when it is played again, and keeps
+	 * the time it was first done (none if that was before times were
+	 * kept).
+	 */
+	if (state == PROGRESS_DONE && st->state != PROGRESS_DONE &&
+	    st->done_at == 0)
+		st->done_at = now;
 	if (!(st->state == PROGRESS_DONE && state == PROGRESS_RAN))
 		st->state = state;
 	if (results != NULL) {

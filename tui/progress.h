@@ -7,14 +7,15 @@
  *
  * The file is text:
  *
- *	steerlab-progress 1
- *	lesson NAME STEPS AT
- *	step NAME N STATE RESULTS
+ *	steerlab-progress 2
+ *	lesson NAME STEPS AT [STARTED]
+ *	step NAME N STATE RESULTS [DONE]
  *
  * One "lesson" line per lesson (STEPS: how many steps it had, AT: the
- * step played last, 1-based), then one "step" line per step played (N,
- * 1-based; STATE ran, done or error; RESULTS one character per
- * expectation in order, '+' passed and '-' failed, or "." for none),
+ * step played last, 1-based; STARTED: when a step of it was first
+ * played), then one "step" line per step played (N, 1-based; STATE ran,
+ * done or error; RESULTS one character per expectation in order, '+'
+ * passed and '-' failed, or "." for none; DONE: when it was first done),
  * and one "answer" line per question the student answered:
  *
  *	answer NAME N QUESTION KIND TRIES RESULT VALUE [SIM]
@@ -22,7 +23,18 @@
  * (KIND predict or ask; TRIES the answers given; RESULT given for a
  * prediction, right, wrong or solved for a question; VALUE the last
  * answer in SI; SIM, for a prediction, what the simulation gave at the
- * lesson's compare: line, once it ran).
+ * lesson's compare: line, once it ran).  Times are whole seconds since
+ * 1970 (UTC); a step without a task or a question is done when it is
+ * played, one with a task when the task is checked done, one with a
+ * question when the question is answered.
+ *
+ * The first line gives the format's version.  Version 2 adds STARTED and
+ * DONE to version 1, whose files load with the times unknown (a lesson
+ * of one gets its STARTED when a step of it is next played).  A field
+ * keeps its meaning in later versions, which may only add fields: this
+ * steerlab writes version 2, reads 1 and 2, and reads a later version's
+ * file when every line in it is one it knows; otherwise it says so and
+ * leaves the file as it is, saving nothing.
  * Blank lines and lines starting with '#' are ignored.  Loading is
  * strict: any other line refuses the whole file, naming the line.  A
  * damaged file is moved aside to "progress.bad" (with a message) the next
@@ -41,7 +53,7 @@
 #include "out.h"
 #include "session.h"
 
-#define PROGRESS_VERSION	1
+#define PROGRESS_VERSION	2
 #define PROGRESS_FILE		"progress"	/* in the state directory */
 #define PROGRESS_MAX		(256 * 1024)	/* largest file read [bytes] */
 #define PROGRESS_NAME_MAX	64	/* longest lesson name kept [bytes] */
@@ -81,6 +93,8 @@ struct progress_answer {
 struct progress_step {
 	enum progress_state	state;
 	char			results[PROGRESS_MAX_EXPECT + 1]; /* '+' and '-' */
+	long long		done_at;	/* first done [s since 1970],
+						   0: not known */
 };
 
 /* One lesson. */
@@ -88,6 +102,8 @@ struct progress_lesson {
 	char			 name[PROGRESS_NAME_MAX + 1];
 	int			 nsteps;
 	int			 at;	/* step played last, 0-based */
+	long long		 started;	/* first played [s since 1970],
+						   0: not known */
 	struct progress_step	*step;	/* nsteps of them */
 	struct progress_answer	*answer;	/* in the order first given */
 	int			 nanswers;
@@ -151,6 +167,11 @@ int	progress_resume(const struct session *, const char *name, int nsteps);
  * step typed after lesson NAME), or -1.
  */
 int	progress_count(const char *word, int max);
+/*
+ * A time in seconds since 1970 written as plain digits (a STARTED or
+ * DONE field, a time in a hand-in record) into *t: 0, or -1.
+ */
+int	progress_time(const char *word, long long *t);
 
 /*
  * A short allocated description for the lesson list ("3/7 steps done,
@@ -170,8 +191,9 @@ void	progress_get(const struct session *, struct progress *,
 	    char **problem);
 
 /*
- * Parse progress text (name for messages) into p; 0, or -1 with *cause
- * an allocated "NAME:LINE: message" and p empty.
+ * Parse progress text (name for messages) into p; 0, or with *cause an
+ * allocated "NAME:LINE: message" and p empty -1 if it is damaged, -2 if
+ * it is of a later version with a line this steerlab does not know.
  */
 int	progress_parse(struct progress *, const char *name, const char *buf,
 	    size_t len, char **cause);
