@@ -186,6 +186,8 @@ tf=$(ls "$tbox")
     grep -qx "step timed 3 done . $((t0 + 600))" "$tbox/$tf" &&
     [ "$(sed -n 's/^step timed 4 done \. //p' "$tbox/$tf")" -ge $((t0 + 86400)) ]
 ok $? 'times: the record keeps yesterday'"'"'s start and steps, and today'"'"'s'
+grep -q '^| timed | 5 of 5 | 0 | 0 | 40 min | 1 done, ' "$tbox/$tf"
+ok $? 'times: the report in the hand-in gives the lesson'"'"'s 40 min'
 run --class "$tbox"
 printf '%s\n' "$out" | grep -qE "^$me +5/5 0/0 40 min +[0-9-]+ " &&
     has '(each step counted at most 30 min)'

@@ -5,15 +5,8 @@
  * fstatat() (no link followed), opened with O_NOFOLLOW|O_NONBLOCK and
  * checked again through the descriptor, read up to HANDIN_MAX bytes and
  * parsed by handin_parse().  A student's row takes, for each lesson, the
- * latest hand-in that holds it.
- *
- * The time a student spent on a step runs from the step done before it
- * (the one done last before it in time, or the lesson's start for the
- * first) to its own first done, and counts at most CLASS_STEP_CAP: a
- * student who stops and goes on the next day is not taken to have spent
- * the night on the step.  A lesson's time is the sum of its steps' times,
- * which is the time from its start to its last step done when there was
- * no such break.
+ * latest hand-in that holds it, and its times are progress_times()'s:
+ * each step counted at most PROGRESS_STEP_CAP.
  */
 
 #include "config.h"
@@ -39,8 +32,6 @@
 #include "util.h"
 
 #define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */
-#define CLASS_STEP_CAP		(30 * 60)	/* a step's time counts at most
-						   this [s] */
 
 /* A file that was not read, and why. */
 struct class_skip {
@@ -60,7 +51,7 @@ struct class_cell {
 	long long			 time;		/* the lesson's time [s],
 							   -1: not known */
 	int				 capped;	/* steps counted at
-							   CLASS_STEP_CAP */
+							   PROGRESS_STEP_CAP */
 };
 
 struct class_student {
@@ -226,77 +217,18 @@ class_add_name(const char ***list, int *n, const char *name)
 	(*list)[(*n)++] = name;
 }
 
-/* A step first done at a time, for putting the steps in the order done. */
-struct class_done {
-	long long	at;	/* [s since 1970] */
-	int		step;	/* 0-based */
-};
-
-static int
-class_cmp_done(const void *a, const void *b)
-{
-	const struct class_done *x = a, *y = b;
-
-	if (x->at != y->at)
-		return (x->at < y->at ? -1 : 1);
-	return (x->step - y->step);
-}
-
-/*
- * The time spent on each step of pl into t (pl->nsteps of them [s], -1
- * where not known), by the rule at the top of this file; the count of
- * steps counted at the cap into *capped.  Returns the lesson's time [s],
- * or -1 if no step's time is known (a record from before times were
- * kept, or no step done).
- */
-static long long
-class_step_times(const struct progress_lesson *pl, long long *t, int *capped)
-{
-	struct class_done *d;
-	long long prev = pl->started, sum = -1, dt;
-	int j, k, n = 0;
-
-	d = xcalloc((size_t)pl->nsteps, sizeof *d);
-	for (j = 0; j < pl->nsteps; j++) {
-		t[j] = -1;
-		if (pl->step[j].done_at > 0) {
-			d[n].at = pl->step[j].done_at;
-			d[n++].step = j;
-		}
-	}
-	qsort(d, (size_t)n, sizeof *d, class_cmp_done);
-	*capped = 0;
-	for (k = 0; k < n; k++) {
-		if (prev > 0) {
-			dt = d[k].at > prev ? d[k].at - prev : 0;
-			if (dt >= CLASS_STEP_CAP) {
-				dt = CLASS_STEP_CAP;
-				(*capped)++;
-			}
-			t[d[k].step] = dt;
-			sum = (sum < 0 ? 0 : sum) + dt;
-		}
-		prev = d[k].at;
-	}
-	free(d);
-	return (sum);
-}
-
 /* The sums of one lesson's progress in a cell. */
 static void
 class_fill(struct class_cell *cell, const struct progress_lesson *pl,
     long long written)
 {
-	long long *t;
 	const char *r;
 	int j;
 
 	memset(cell, 0, sizeof *cell);
 	cell->pl = pl;
 	cell->written = written;
-	t = xcalloc((size_t)pl->nsteps, sizeof *t);
-	cell->time = class_step_times(pl, t, &cell->capped);
-	free(t);
+	cell->time = progress_times(pl, NULL, &cell->capped);
 	for (j = 0; j < pl->nsteps; j++) {
 		cell->done += pl->step[j].state == PROGRESS_DONE;
 		for (r = pl->step[j].results; *r != '\0'; r++) {
@@ -428,19 +360,6 @@ class_when(char *buf, size_t size, long long t)
 	return (buf);
 }
 
-/* A time taken t [s] as "45 s" or "38 min", or "-" when t < 0. */
-static const char *
-class_duration(char *buf, size_t size, double t)
-{
-	if (t < 0)
-		snprintf(buf, size, "-");
-	else if (t < 59.5)
-		snprintf(buf, size, "%.0f s", t);
-	else
-		snprintf(buf, size, "%.0f min", t / 60);
-	return (buf);
-}
-
 /*
  * A cell of the table: "done/steps passed/checks", then "first/asked"
  * in a lesson whose questions someone answered (asks), then the time
@@ -452,7 +371,7 @@ class_cell_text(char *buf, size_t size, const struct class_cell *cell,
 {
 	char t[32];
 
-	class_duration(t, sizeof t, (double)cell->time);
+	progress_duration(t, sizeof t, (double)cell->time);
 	if (cell->pl == NULL)
 		snprintf(buf, size, "-");
 	else if (asks == 0)
@@ -495,7 +414,7 @@ class_table(const struct class *c, const char *dir, struct out *out)
 	out_printf(out, "each lesson, from the latest hand-in: steps done/steps, "
 	    "checks passed/checks,\nwhere it asks questions right at the "
 	    "first try/answered, and the time taken\n(each step counted at "
-	    "most %d min)\n\n", CLASS_STEP_CAP / 60);
+	    "most %d min)\n\n", PROGRESS_STEP_CAP / 60);
 	cw = xcalloc((size_t)c->nlesson + 1, sizeof *cw);
 	for (k = 0; k < c->nstudent; k++) {
 		if ((w = (int)strlen(c->student[k].user)) > uw)
@@ -723,7 +642,7 @@ class_step_medians(const struct class *c, int i, int nsteps, double *med)
 	v = xcalloc((size_t)c->nstudent + 1, sizeof *v);
 	for (k = 0; k < c->nstudent; k++) {
 		if ((pl = c->student[k].cell[i].pl) != NULL)
-			class_step_times(pl, t + (size_t)k * nsteps, &capped);
+			progress_times(pl, t + (size_t)k * nsteps, &capped);
 	}
 	for (j = 0; j < nsteps; j++) {
 		for (k = m = 0; k < c->nstudent; k++) {
@@ -772,7 +691,7 @@ class_detail_steps(const struct class *c, int i, int nsteps, struct out *out)
 		out_printf(out, "%-5d %5d %5d %5d %10d %7s  %d of %d%s\n", j + 1,
 		    count[PROGRESS_DONE], count[PROGRESS_RAN],
 		    count[PROGRESS_ERROR], count[PROGRESS_NONE],
-		    class_duration(t, sizeof t, med[j]), passed, checks,
+		    progress_duration(t, sizeof t, med[j]), passed, checks,
 		    j == longest ? "  <- longest" : "");
 	}
 	if (known == 0)
@@ -781,7 +700,7 @@ class_detail_steps(const struct class *c, int i, int nsteps, struct out *out)
 	else
 		out_printf(out, "median: the time the class spent on the step, "
 		    "from the step done before it\nto this one, each counted at "
-		    "most %d min\n", CLASS_STEP_CAP / 60);
+		    "most %d min\n", PROGRESS_STEP_CAP / 60);
 	free(med);
 }
 
@@ -827,7 +746,7 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 		}
 	}
 	out_printf(out, "lesson %s: handed in by %d student%s, median time "
-	    "%s\n\n", lesson, n, n == 1 ? "" : "s", class_duration(t,
+	    "%s\n\n", lesson, n, n == 1 ? "" : "s", progress_duration(t,
 	    sizeof t, class_lesson_median(c, i)));
 	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps (d done, r "
 	    "ran, e error)\n", "student", "steps done", "checks", "at step",
@@ -835,7 +754,7 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 	for (k = 0; k < c->nstudent; k++) {
 		if ((pl = (cell = &c->student[k].cell[i])->pl) == NULL)
 			continue;
-		class_duration(t, sizeof t, (double)cell->time);
+		progress_duration(t, sizeof t, (double)cell->time);
 		if (cell->capped > 0)
 			strcat(t, "*");
 		capped += cell->capped > 0;
@@ -848,8 +767,8 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 	}
 	if (capped > 0)
 		out_printf(out, "* a step took %d min or more (a break, or the "
-		    "step held them up) and counts %d min\n", CLASS_STEP_CAP / 60,
-		    CLASS_STEP_CAP / 60);
+		    "step held them up) and counts %d min\n",
+		    PROGRESS_STEP_CAP / 60, PROGRESS_STEP_CAP / 60);
 	class_detail_steps(c, i, nsteps, out);
 	class_detail_questions(c, i, out);
 	class_skips(c, out);

@@ -61,6 +61,8 @@
 #define PROGRESS_MAX_LESSONS	200	/* lessons kept */
 #define PROGRESS_MAX_ALLSTEPS	20000	/* steps of all lessons kept */
 #define PROGRESS_MAX_EXPECT	64	/* expectations of a step kept */
+#define PROGRESS_STEP_CAP	(30 * 60)	/* a step's time counts at most
+						   this [s] */
 
 enum progress_state {
 	PROGRESS_NONE,		/* not played */
@@ -189,6 +191,23 @@ char	*progress_describe(const struct session *, const char *name,
  */
 void	progress_get(const struct session *, struct progress *,
 	    char **problem);
+
+/*
+ * The time spent on each step of l into t (l->nsteps of them [s], -1
+ * where not known; t may be NULL) and the count of steps that reached
+ * the cap into *capped.  A step's time runs from the step done before it
+ * (the one done last before it in time, or the lesson's start for the
+ * first) to its own first done, and counts at most PROGRESS_STEP_CAP:
+ * a student who stops and goes on the next day is not taken to have
+ * spent the night on the step where they came back.  Returns the
+ * lesson's time, the sum of its steps' (from its start to its last step
+ * done when there was no such break) [s], or -1 if no step's time is
+ * known (progress from before times were kept, or no step done).
+ */
+long long	progress_times(const struct progress_lesson *l, long long *t,
+		    int *capped);
+/* A time taken t [s] as "45 s" or "38 min", or "-" when t < 0; buf. */
+const char	*progress_duration(char *buf, size_t size, double t);
 
 /*
  * Parse progress text (name for messages) into p; 0, or with *cause an

@@ -278,7 +278,8 @@ rep_progress(struct buf *b, const struct progress *p, const char *problem)
 	struct progress_sum sum;
 	const struct progress_lesson *l;
 	const char *r;
-	int i, j, first;
+	char t[32];
+	int i, j, first, capped;
 
 	buf_printf(b, "## Lesson progress\n\n");
 	if (problem != NULL) {
@@ -291,9 +292,11 @@ rep_progress(struct buf *b, const struct progress *p, const char *problem)
 		return;
 	}
 	buf_printf(b, "Per step: done, ran (a task not yet done) or error, "
-	    "and its checks as last played, + passed and - failed.\n\n");
+	    "and its checks as last played, + passed and - failed.  The time "
+	    "runs from the lesson's start to its last step done, each step "
+	    "counted at most %d min.\n\n", PROGRESS_STEP_CAP / 60);
 	buf_printf(b, "| Lesson | Steps done | Checks passed | Checks "
-	    "failed | Steps |\n|---|---:|---:|---:|---|\n");
+	    "failed | Time | Steps |\n|---|---:|---:|---:|---:|---|\n");
 	for (i = 0; i < p->n; i++) {
 		l = &p->lesson[i];
 		memset(&sum, 0, sizeof sum);
@@ -302,8 +305,10 @@ rep_progress(struct buf *b, const struct progress *p, const char *problem)
 			for (r = l->step[j].results; *r != '\0'; r++)
 				*r == '+' ? sum.passed++ : sum.failed++;
 		}
-		buf_printf(b, "| %s | %d of %d | %d | %d | ", l->name,
-		    sum.done, l->nsteps, sum.passed, sum.failed);
+		buf_printf(b, "| %s | %d of %d | %d | %d | %s | ", l->name,
+		    sum.done, l->nsteps, sum.passed, sum.failed,
+		    progress_duration(t, sizeof t,
+		    (double)progress_times(l, NULL, &capped)));
 		first = 1;
 		for (j = 0; j < l->nsteps; j++) {
 			if (l->step[j].state == PROGRESS_NONE)
