@@ -198,7 +198,7 @@ ok $? '--csv: the lesson'"'"'s minutes'
 run --class "$tbox" --lesson timed
 has 'handed in by 1 student, median time 40 min' &&
     printf '%s\n' "$out" | grep -qE "^$me +5 of 5 +0 of 0 +5 +40 min\\* " &&
-    has '* a step took 30 min or more (a break, or the step held them up) and counts 30 min' &&
+    has '* a step took 30 min or more (a break, or it held them up): counted as 30 min' &&
     printf '%s\n' "$out" | grep -qE '^1 +1 +0 +0 +0 +0 s  0 of 0$' &&
     printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0 +2 min  0 of 0$' &&
     printf '%s\n' "$out" | grep -qE '^3 +1 +0 +0 +0 +8 min  0 of 0$' &&

@@ -766,8 +766,8 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 		out_printf(out, "\n");
 	}
 	if (capped > 0)
-		out_printf(out, "* a step took %d min or more (a break, or the "
-		    "step held them up) and counts %d min\n",
+		out_printf(out, "* a step took %d min or more (a break, or it "
+		    "held them up): counted as %d min\n",
 		    PROGRESS_STEP_CAP / 60, PROGRESS_STEP_CAP / 60);
 	class_detail_steps(c, i, nsteps, out);
 	class_detail_questions(c, i, out);
