@@ -52,8 +52,9 @@ ok $? 'the terminal is sane again'
 tui_start xterm C.UTF-8 "--class '$box' --watch --lesson 00-lessons"
 tui_wait_all 'lesson 00-lessons: handed in by 1 student' \
     "^$me +$n00 of $n00 +$c00 of $c00 .* $(printf '%*s' "$n00" '' | tr ' ' d)" \
+    '^step +done +ran +error +not played +median +checks passed$' \
     '^R0 +3 +1 +0 +1 +0 +0 +0'
-ok $? '--watch --lesson shows the lesson in detail'
+ok $? '--watch --lesson shows the lesson in detail, each step with its median time'
 tui_keys C-c
 tui_wait '^tui-test\$ *$'
 ok $? 'Ctrl-C leaves too'
