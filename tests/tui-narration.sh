@@ -13,13 +13,25 @@ no_more() {
 	! tui_rows 13 23 | grep -q 'more: '
 }
 
+# A check that fails says so in the narration too, less its file and line.
+mkdir -p "$T/les"
+cat >"$T/les/fail.lesson" <<'EOF'
+title: A failing check
+== One
+A step whose first check fails.
+> law front
+> set u 25
+expect (8): r_at(60) == 2 * u / R within 1%
+expect: K > 0
+EOF
+
 # The answer to step 3's question, L/df in m, from the model's L.
 R0=$("$STEERLAB" -c 'show L' | awk '{ printf "%.2f m\n", $3 / (atan2(0, -1) / 180) }')
 
 for loc in C.UTF-8 C; do
 	rm -f "$XDG_STATE_HOME/steerlab/progress"
 	tui_shell 80 24 || { ok 1 "a shell starts in tmux"; continue; }
-	tui_start xterm-256color "$loc" --lesson 00
+	tui_start xterm-256color "$loc" --lesson-dir "$T/les" --lesson 00
 
 	# Step 1: the five commands that set the car up take one row.
 	tui_wait_all '^ 1/5 Welcome' \
@@ -127,6 +139,11 @@ for loc in C.UTF-8 C; do
 	tui_wait_all 'what this step computed' 'Your prediction: 0\.2'
 	ok $? "f shows what the step computed after the answer too ($loc)"
 	tui_keys Escape
+
+	tui_keys : && tui_type 'lesson fail'
+	tui_wait_all '^  FAILED: simulated 4\.565 deg/s; \(8\) gives 9\.13[0-9]* deg/s' \
+	    '^  ok: K = 2\.64 deg/g > 0 deg/g$'
+	ok $? "a failed check shows what it found, the next one too ($loc)"
 
 	tui_keys Escape q
 	tui_wait 'left the lesson'

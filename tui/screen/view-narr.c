@@ -249,8 +249,8 @@ narr_notes(struct narr *nr, const char *output)
 				narr_add(nr, xstrndup(p, len),
 				    crt_attr(CRT_NORMAL), NARR_NOTE);
 			} else if (strncmp(p, "FAILED at ", 10) == 0 &&
-			    (cut = strstr(p, ": ")) != NULL && cut < end &&
-			    (cut = strstr(cut + 2, ": ")) != NULL && cut < end) {
+			    (cut = strstr(p + 10, ": ")) != NULL && cut < end) {
+				/* "FAILED at FILE:LINE: what it found" */
 				xasprintf(&one, "FAILED: %.*s", (int)(end - cut - 2),
 				    cut + 2);
 				narr_add(nr, one, crt_attr(CRT_ERROR), NARR_NOTE);
