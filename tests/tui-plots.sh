@@ -8,7 +8,7 @@
 
 # The x tick labels of the yaw-rate plot, from the last screen.
 tui_r_xticks() {
-	sed -n '/^ *└┬/{n;p;q}' "$T/screen" | cut -c1-38 | tr -s ' '
+	sed -En '/^ *(└┬|\+\+)/{n;p;q}' "$T/screen" | cut -c1-38 | tr -s ' '
 }
 
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
@@ -98,6 +98,24 @@ tui_keys : && tui_type 'sweep u 10 40 4 --no-plot'
 tui_wait '│ +10 +0 +0\.122 +0\.2391 +0 +3\.323 +0\.05911 +0 +│'
 ok $? "a sweep table does not wrap in its pop-up at 80 columns"
 tui_keys Escape q y
+tui_wait '^tui-test\$ *$'
+
+# In the C locale too, the Bode plots of law honda label 1, 5 and 10 Hz,
+# and the fixed time axis holds across speeds.
+tui_start xterm C
+tui_wait 'K +2\.64[0-9]* deg/g'
+tui_keys : && tui_type 'law honda'
+tui_keys b
+tui_wait_all "$bode_ticks" '^ +f \[Hz\] +f \[Hz\]$' \
+    '^\* r +# Ay +o front r +\+ front Ay +\* r +# Ay +o front r'
+ok $? "law honda in the C locale: 1, 5 and 10 Hz, f and the legend"
+tui_keys b : && tui_type 'set t_end 3'
+tui_until three_s
+tui_keys : && tui_type 'set u 12'
+tui_wait 'u 12 m/s'
+tui_until three_s
+ok $? "in the C locale, t_end 3 holds the axis at 12 m/s"
+tui_keys q y
 tui_wait '^tui-test\$ *$'
 tm kill-server 2>/dev/null
 tap_done
