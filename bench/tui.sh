@@ -66,7 +66,8 @@ esac
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/steerlab-tui.XXXXXX") || exit 1
 nserver=0
 sock=$tmp/tmux$nserver
-trap 'tmux -S "$sock" kill-server 2>/dev/null; rm -rf "$tmp"' EXIT
+pid= spid=
+trap 'new_server; rm -rf "$tmp"' EXIT
 trap 'exit 1' HUP INT TERM
 export HOME="$tmp/home" XDG_STATE_HOME="$tmp/state" LC_ALL=C.UTF-8
 mkdir -p "$HOME" "$XDG_STATE_HOME"
@@ -116,6 +117,12 @@ settle() {
 # next one: a server told to exit may still hold its socket for a moment,
 # and a session started on it would go down with it.
 new_server() {
+	# script does not always end when its pane goes, and steerlab would
+	# wait under it: end both.
+	[ -z "$pid" ] && [ -s "$tmp/pid" ] && pid=$(cat "$tmp/pid")
+	[ -n "$pid" ] && kill "$pid" 2>/dev/null
+	[ -n "$spid" ] && kill "$spid" 2>/dev/null
+	pid= spid=
 	tmux -S "$sock" kill-server 2>/dev/null
 	nserver=$((nserver + 1))
 	sock=$tmp/tmux$nserver
@@ -130,6 +137,7 @@ start() {
 	    "SHELL=/bin/sh TERM=screen script -f -q -T '$tmp/timing' \
 	    -O '$tmp/typescript' -c 'echo \$\$ >\"$tmp/pid\"; exec \"$steerlab\"'" ||
 	    return 1
+	spid=$(tmux -S "$sock" display-message -p '#{pane_pid}' 2>/dev/null)
 	deadline=$(($(ms_now) + 10000))
 	while ! tmux -S "$sock" capture-pane -p 2>/dev/null |
 	    grep -qF -- "$mark"; do
@@ -162,7 +170,7 @@ harness_ms() {
 		sleep 0.01
 	done
 	awk 'NR == 1 { printf "%.2f\n", $1 * 1000 }' "$tmp/timing"
-	tmux -S "$sock" kill-server 2>/dev/null
+	new_server
 	return 0
 }
 
@@ -193,7 +201,7 @@ key() {
 # quit: leave steerlab and the tmux server.
 quit() {
 	tmux -S "$sock" send-keys q 2>/dev/null
-	tmux -S "$sock" kill-server 2>/dev/null
+	new_server
 }
 
 if [ "$mode" = startup ]; then
