@@ -142,7 +142,7 @@ for loc in C.UTF-8 C; do
 
 	tui_keys : && tui_type 'lesson fail'
 	tui_wait_all '^  FAILED: simulated 4\.565 deg/s; \(8\) gives 9\.13[0-9]* deg/s' \
-	    '^  ok: K = 2\.64 deg/g > 0 deg/g$'
+	    '^  ok: K = 2\.64 deg/g > 0 deg/g$' '^  1 check FAILED$'
 	ok $? "a failed check shows what it found, the next one too ($loc)"
 
 	tui_keys Escape q

@@ -55,6 +55,17 @@ scr_answer_typed(struct scr *scr, const char *line, void *arg)
 	scr_step_ask(scr);	/* not yet, or the step's next question */
 }
 
+/* Say in the narration how many of the step's checks failed, if any. */
+static void
+scr_step_failed(struct scr *scr, int failed)
+{
+	free(scr->step_result);
+	scr->step_result = NULL;
+	if (failed > 0)
+		xasprintf(&scr->step_result, "%d check%s FAILED", failed,
+		    failed == 1 ? "" : "s");
+}
+
 void
 scr_step_arrived(struct scr *scr)
 {
@@ -67,8 +78,7 @@ scr_step_arrived(struct scr *scr)
 		scr->step_output = xstrdup(scr->popup_text);
 		scr_popup_close(scr);
 	}
-	free(scr->step_result);
-	scr->step_result = NULL;
+	scr_step_failed(scr, lp->failed);
 	scr->task_done = 0;
 	scr->answered = 0;
 	scr->step_ran = 1;
@@ -106,18 +116,14 @@ scr_step_run(struct scr *scr)
 	scr->answered = 0;
 	free(scr->step_output);
 	scr->step_output = b.p;		/* f shows it */
-	free(scr->step_result);
+	scr_step_failed(scr, failed);
 	if (failed < 0) {
 		const char *e = lesson_error(scr->s->player.lesson);
 
 		xasprintf(&scr->step_result, "error: %s", e != NULL ? e :
 		    "the step failed");
 		scr_set_status(scr, 1, "%s", scr->step_result);
-	} else if (failed > 0)
-		xasprintf(&scr->step_result, "%d check%s FAILED", failed,
-		    failed == 1 ? "" : "s");
-	else
-		scr->step_result = NULL;
+	}
 	if (failed >= 0 && b.p != NULL &&
 	    lesson_step_figure(scr->s->player.lesson, scr->s->player.step,
 	    &tags, &caption)) {
