@@ -50,6 +50,16 @@ ok $? "the next start shows no welcome"
 tui_keys q
 tui_wait '^tui-test\$ *$'
 
+# A first start straight into a lesson opens the lesson, not a welcome
+# that tells the student to leave and start lesson 00.
+rm -rf "$XDG_STATE_HOME/steerlab"
+tui_start xterm-256color C.UTF-8 --lesson-dir "$LESSONDIR" --lesson 00
+tui_wait 'A lesson is a list of steps'
+! grep -q 'Welcome to steerlab' "$T/screen"
+ok $? "a first start with --lesson shows the lesson and no welcome"
+tui_keys q
+tui_wait '^tui-test\$ *$'
+
 # 13. Below 80x20 the screen says it is too small and names --repl.
 tm resize-window -t 0 -x 60 -y 15
 tui_start xterm-256color C.UTF-8

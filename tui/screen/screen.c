@@ -415,7 +415,8 @@ screen_run(struct session *s, const struct screen_opts *opts)
 	}
 	scr.ascii = !crt_utf8;
 	scr_layout(&scr);	/* the size, which the first step's output needs */
-	if (scr_first_start(s))
+	/* A first start into a lesson needs no pointer to lesson 00. */
+	if (scr_first_start(s) && s->opts.lesson == NULL)
 		scr_popup(&scr, "Welcome to steerlab", scr_welcome);
 	if (s->opts.lesson != NULL && !s->opts.check) {
 		scr_lesson_start(&scr, s->opts.lesson);
