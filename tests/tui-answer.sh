@@ -4,7 +4,8 @@
 # away and the last line says how to bring it back, a command typed at
 # ':' while the question waits (:show u, to work the answer out) leaves
 # what it said on the status line instead of opening the prompt over
-# it, a brings the prompt back, and a right answer lets the lesson go on.
+# it, a brings the prompt back, an answer refused for its unit says why
+# in view of the prompt, and a right answer lets the lesson go on.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -37,6 +38,9 @@ for loc in C.UTF-8 C; do
 	tui_type '40'
 	tui_wait 'Not yet: 40 m/s'
 	ok $? "$loc: a wrong answer says not yet"
+	tui_keys Escape && tui_type '40 kg'
+	tui_wait_all 'answer refused' 'twice is in m/s, not kg' '^answer:'
+	ok $? "$loc: an answer in a unit of another kind says why, over the prompt"
 	tui_keys Escape Escape
 	tui_wait '^a answer the question'
 	tui_keys a && tui_type '50'

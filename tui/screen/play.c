@@ -50,7 +50,18 @@ scr_answer_typed(struct scr *scr, const char *line, void *arg)
 
 	(void)arg;
 	xasprintf(&cmd, "answer %s", line);
-	scr_answer_run(scr, cmd);
+	if (scr_answer_run(scr, cmd) != 0 && scr->popup_text == NULL &&
+	    scr->status != NULL) {
+		/*
+		 * A refused answer ("a pure number: give it without a
+		 * unit") would be lost under the prompt opened again.
+		 */
+		const char *why = scr->status;
+
+		if (strncmp(why, "answer: ", 8) == 0)
+			why += 8;
+		scr_popup(scr, "answer refused", why);
+	}
 	free(cmd);
 	scr_step_ask(scr);	/* not yet, or the step's next question */
 }
