@@ -27,6 +27,15 @@ hint: type :set u 25, or press + and - on u until it reads 25
 until: u == 25 within 1e-9
 solution: set u 25
 EOF
+cat >"$T/les/predfig.lesson" <<EOF
+title: A prediction before a figure
+== Guess first
+> preset table1
+predict: kg: What will the panel's k be?
+figure 8a: the figure that answers it
+> show k
+compare: kg with k
+EOF
 P="$XDG_STATE_HOME/steerlab/progress"
 n=$("$STEERLAB" --lesson-dir "$T/les" -c 'lesson keys 2' | sed -n '/^--- /,$p' |
     sed '1d;$d' | tr -d '\n' | wc -c)
@@ -108,6 +117,21 @@ tui_keys q
 tui_wait 'quit anyway'
 ok $? "a change the student made is asked about on quitting"
 tui_keys y
+tui_wait '^tui-test\$ *$'
+
+# A prediction asked before the step's figure waits for its answer
+# without the figure's pop-up (it would show the question under the
+# figure's caption, and no figure); the answer's pop-up shows the figure.
+tui_start xterm-256color C.UTF-8 --lesson-dir "$T/les" --lesson predfig
+tui_wait '^prediction:'
+! grep -q 'Figure 8a' "$T/screen"
+ok $? "a prediction before a figure waits without the figure's pop-up"
+tui_type '0.5'
+tui_wait_all 'You predicted 0.5' 'Figure 8a: the figure that answers it'
+ok $? "its answer shows the figure"
+tui_keys Escape q
+tui_wait 'left the lesson'
+tui_keys q
 tui_wait '^tui-test\$ *$'
 
 # 6. Entering and leaving a lesson without a change quits at once.

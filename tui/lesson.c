@@ -338,14 +338,14 @@ lesson_step_text(const struct lesson *l, int i)
 }
 
 int
-lesson_step_figure(const struct lesson *l, int i, const char **tags,
+lesson_step_figure(const struct lesson *l, int i, int n, const char **tags,
     const char **caption)
 {
 	int j;
 
 	if (i < 0 || i >= l->nsteps)
 		return (0);
-	for (j = 0; j < l->step[i].n; j++) {
+	for (j = 0; j < l->step[i].n && j < n; j++) {
 		if (l->step[i].item[j].kind == IT_FIGURE) {
 			*tags = l->step[i].item[j].tags;
 			*caption = l->step[i].item[j].text;

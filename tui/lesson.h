@@ -91,10 +91,10 @@ const char	*lesson_step_heading(const struct lesson *, int i);
  */
 const char	*lesson_step_text(const struct lesson *, int i);
 /*
- * The figure or table step i draws (its tags, "8a", and caption), or 0
- * when it draws none.
+ * The figure or table step i draws among its first n items (its tags,
+ * "8a", and caption), or 0 when they draw none.
  */
-int		 lesson_step_figure(const struct lesson *, int i,
+int		 lesson_step_figure(const struct lesson *, int i, int n,
 		     const char **tags, const char **caption);
 /* Does step i end with a task the student must do before moving on? */
 int		 lesson_step_task(const struct lesson *, int i);

@@ -7,6 +7,7 @@
 
 #include "config.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -135,10 +136,15 @@ scr_step_run(struct scr *scr)
 		    "the step failed");
 		scr_set_status(scr, 1, "%s", scr->step_result);
 	}
+	/*
+	 * What the step is about is the figure it draws: show it, once
+	 * drawn.  A prediction asked before it waits with the figure
+	 * still to come; its answer's pop-up shows the figure.
+	 */
 	if (failed >= 0 && b.p != NULL &&
 	    lesson_step_figure(scr->s->player.lesson, scr->s->player.step,
+	    lesson_player_waiting(scr->s) ? scr->s->player.pos : INT_MAX,
 	    &tags, &caption)) {
-		/* What the step is about is the figure it draws: show it. */
 		xasprintf(&title, "%s: %s", tags, caption);
 		scr_popup(scr, title, b.p);
 		free(title);
