@@ -89,6 +89,32 @@ awk -v r="$R" -v n="$presses" 'BEGIN { e = (r - 150) / 150;
 	exit !(e < 0.003 && e > -0.003 && n <= 40) }'
 ok $? "+ and - reach R = 150 m within 0.3% in 40 presses ($presses, R = $R m)"
 
+# The step of + and - on k of the const law adapts the same way: from
+# const 0 at 25 m/s, zero steady sideslip (k = 0.386) within 0.005 deg
+# in 30 presses, which steps fixed at 0.01 cannot reach at all.
+tui_beta() {
+	sed -n 's/.*\(β\|beta\)_ss  *\([-0-9.e]*\) deg$/\2/p' "$T/screen" |
+	    head -n 1
+}
+tui_keys Tab Right
+tui_wait '\[const\]'
+presses=0
+while [ "$presses" -lt 30 ]; do
+	tui_screen >"$T/screen"
+	B=$(tui_beta)
+	awk -v b="$B" 'BEGIN { exit !(b != "" && b < 0.005 && b > -0.005) }' &&
+	    break
+	if awk -v b="$B" 'BEGIN { exit !(b < 0) }'; then key=+; else key=-; fi
+	last=$(tui_status)
+	tui_keys "$key"
+	presses=$((presses + 1))
+	tui_until eval '[ "$(tui_status)" != "$last" ]' || break
+done
+B=$(tui_beta)
+awk -v b="$B" -v n="$presses" 'BEGIN {
+	exit !(b != "" && b < 0.005 && b > -0.005 && n <= 30) }'
+ok $? "+ and - on k of const reach beta_ss = 0 within 0.005 deg in 30 presses ($presses, beta_ss = $B deg)"
+
 # 8. The quit question fits the status line.
 tui_keys q
 tui_wait 'quit anyway\? y quits, other keys stay \(:save FILE keeps them\)'

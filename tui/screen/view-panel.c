@@ -109,26 +109,29 @@ view_param_set(struct scr *scr, const struct param *p, const char *value)
 }
 
 /*
- * The fine step of + and - for p, adapted to home in on a value: it
+ * The fine step of + and - for the value v of parameter `which' (k of
+ * the const law is VIEW_ADAPT_K), adapted to home in on a value: it
  * halves each time the direction turns back, and after two presses the
  * same way it doubles again, up to the coarse step.  A new parameter,
  * or a value changed some other way, starts again from the fine step.
  */
+#define VIEW_ADAPT_K	(-1)
+
 static double
-view_param_fine(struct scr *scr, const struct param *p, int dir)
+view_adapt_fine(struct scr *scr, int which, double v, double fine,
+    double coarse, int dir)
 {
 	struct scr_adapt *a = &scr->adapt;
-	double v = param_get(p, scr->s);
 
-	if (a->param != scr->psel || a->dir == 0 || v != a->value) {
-		a->param = scr->psel;
-		a->step = p->fine;
+	if (a->param != which || a->dir == 0 || v != a->value) {
+		a->param = which;
+		a->step = fine;
 		a->run = 0;
 	} else if (dir != a->dir) {
 		a->step /= 2.0;
 		a->run = 0;
-	} else if (++a->run >= 2 && a->step < p->coarse) {
-		a->step = a->step * 2.0 < p->coarse ? a->step * 2.0 : p->coarse;
+	} else if (++a->run >= 2 && a->step < coarse) {
+		a->step = a->step * 2.0 < coarse ? a->step * 2.0 : coarse;
 	}
 	a->dir = dir;
 	return (a->step);
@@ -141,7 +144,8 @@ view_param_step(struct scr *scr, int dir, int coarse)
 	char num[64], step[FMT_NUMLEN];
 	double v, d;
 
-	d = coarse ? p->coarse : view_param_fine(scr, p, dir);
+	d = coarse ? p->coarse : view_adapt_fine(scr, scr->psel,
+	    param_get(p, scr->s), p->fine, p->coarse, dir);
 	if (coarse)
 		scr->adapt.dir = 0;
 	v = param_get(p, scr->s) + dir * d;
@@ -313,7 +317,8 @@ void
 view_law_step(struct scr *scr, int dir, int coarse)
 {
 	struct law l;
-	char *text, *line, num[64];
+	char *text, *line, num[64], step[FMT_NUMLEN];
+	double d;
 
 	if (scr->s->law.kind != LAW_CONST) {
 		scr_set_status(scr, 1, "+ and - change k of the const law; "
@@ -321,13 +326,23 @@ view_law_step(struct scr *scr, int dir, int coarse)
 		return;
 	}
 	l = scr->s->law;
-	l.k += dir * (coarse ? 0.1 : 0.01);
+	d = coarse ? 0.1 : view_adapt_fine(scr, VIEW_ADAPT_K, l.k, 0.01, 0.1,
+	    dir);
+	if (coarse)
+		scr->adapt.dir = 0;
+	l.k += dir * d;
 	/* Round away the binary noise of repeated steps. */
 	snprintf(num, sizeof num, "%.12g", l.k);
 	l.k = strtod(num, NULL);
 	text = lawtext_format(&l, 6);
 	xasprintf(&line, "law %s", text);
 	scr_run_command(scr, line, 0);
+	if (!coarse && scr->status != NULL && !scr->status_err &&
+	    scr->s->law.kind == LAW_CONST) {
+		scr->adapt.value = scr->s->law.k;
+		scr_set_status(scr, 0, "%s   (step %s: it halves when you "
+		    "turn back)", line, fmt_num(step, d));
+	}
 	free(text);
 	free(line);
 }
