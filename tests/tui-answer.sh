@@ -41,6 +41,10 @@ for loc in C.UTF-8 C; do
 	tui_keys Escape && tui_type '40 kg'
 	tui_wait_all 'answer refused' 'twice is in m/s, not kg' '^answer:'
 	ok $? "$loc: an answer in a unit of another kind says why, over the prompt"
+	tui_keys Escape Enter
+	tui_wait '^answer:'
+	! grep -q 'usage: answer' "$T/screen"
+	ok $? "$loc: Enter on an empty answer keeps the prompt, without a usage message"
 	tui_keys Escape Escape
 	tui_wait '^a answer the question'
 	tui_keys a && tui_type '50'

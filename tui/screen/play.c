@@ -50,6 +50,10 @@ scr_answer_typed(struct scr *scr, const char *line, void *arg)
 	char *cmd;
 
 	(void)arg;
+	if (line[strspn(line, " \t")] == '\0') {
+		scr_step_ask(scr);	/* Enter alone: the prompt stays */
+		return;
+	}
 	xasprintf(&cmd, "answer %s", line);
 	if (scr_answer_run(scr, cmd) != 0 && scr->popup_text == NULL &&
 	    scr->status != NULL) {
