@@ -63,6 +63,16 @@ ok $? ":set u 30 typed over a pop-up runs set u 30"
 tui_wait_all 'Task done: n goes on' '^Task done: n goes on'
 ok $? "a task says Task done as soon as it is done"
 
+# A task undone again (a press too far) no longer says it is done, since
+# n would refuse to go on; done again, it says so again.
+tui_keys : && tui_type 'set u 31'
+tui_wait_all 'the task is not done any more' '^ +Hint: type :set u 30'
+! grep -q 'Task done' "$T/screen"
+ok $? "a task undone again no longer says Task done, and its hint is back"
+tui_keys : && tui_type 'set u 30'
+tui_wait_all 'Task done: n goes on' '^Task done: n goes on'
+ok $? "done again, it says Task done again"
+
 # 5. r and p are the reference and the pin, as outside a lesson.
 tui_keys r
 tui_wait 'front-steer reference (hidden|shown)'

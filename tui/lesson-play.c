@@ -1457,6 +1457,20 @@ lesson_player_check(struct session *s, struct out *o, int solve)
 	return (rv);
 }
 
+int
+lesson_player_task_holds(struct session *s, struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	int rv;
+
+	if (p->lesson == NULL || p->busy || lesson_player_waiting(s))
+		return (0);
+	p->busy = 1;
+	rv = lesson_task_check(p->lesson, p->step, s, o);
+	p->busy = 0;
+	return (rv == 0);
+}
+
 void
 lesson_player_keys(const struct session *s, struct out *o)
 {

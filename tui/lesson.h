@@ -145,6 +145,11 @@ int	lesson_player_play(struct session *, struct out *, int narrate);
  */
 int	lesson_player_check(struct session *, struct out *, int solve);
 /*
+ * Does the current step's task hold on the state now, as a check found
+ * it done once?  Nothing is recorded; o gets what is still wrong.
+ */
+int	lesson_player_task_holds(struct session *, struct out *);
+/*
  * Is the current step waiting for the answer to a question: 'p' a
  * prediction, 'a' a graded question, 0 not?
  */

@@ -254,10 +254,22 @@ scr_task_watch(struct scr *scr)
 	struct out o;
 	int rc;
 
-	if (lp->lesson == NULL || scr->task_done || lp->busy ||
+	if (lp->lesson == NULL || lp->busy ||
 	    !lesson_step_task(lp->lesson, lp->step))
 		return;
 	scr_out(scr, &o, &b);
+	if (scr->task_done) {
+		/* Undone again (a press too far): n would refuse to go on. */
+		rc = lesson_player_task_holds(scr->s, &o);
+		free(b.p);
+		if (rc)
+			return;
+		scr->task_done = 0;
+		scr_set_status(scr, 1, "the task is not done any more: n goes "
+		    "on when it is");
+		scr_mark(scr, PANE_NARR);
+		return;
+	}
 	rc = lesson_player_check(scr->s, &o, 0);	/* marks it done */
 	free(b.p);
 	if (rc != 0)
