@@ -66,28 +66,37 @@ tui_wait '┌─ show K u_char .*… ─┐'
 ok $? "a long pop-up title is cut with an ellipsis"
 tui_keys Escape
 
+# tui_home GET TARGET TOL SIGN MAX: press + when SIGN times (the value
+# GET reads off the screen less TARGET) is above 0, else -, until the
+# value is within TOL of TARGET or MAX presses are made; leaves the value
+# in $V and the presses in $presses.
+tui_home() {
+	presses=0
+	while [ "$presses" -lt "$5" ]; do
+		tui_screen >"$T/screen"
+		V=$($1)
+		awk -v v="$V" -v t="$2" -v e="$3" \
+		    'BEGIN { exit !(v != "" && v - t < e && t - v < e) }' && break
+		if awk -v v="$V" -v t="$2" -v s="$4" 'BEGIN { exit !(s * (v - t) > 0) }'
+		then key=+; else key=-; fi
+		last=$(tui_status)
+		tui_keys "$key"
+		presses=$((presses + 1))
+		tui_until eval '[ "$(tui_status)" != "$last" ]' || break
+	done
+	tui_screen >"$T/screen"
+	V=$($1)
+	awk -v v="$V" -v t="$2" -v e="$3" -v n="$presses" -v m="$5" \
+	    'BEGIN { exit !(v != "" && v - t < e && t - v < e && n <= m) }'
+}
+
 # 2. The fine step adapts: pressing + until R = 150 m is passed, then -
 # until it is passed again, and so on, reaches it within 0.3% from
 # df = 1 deg in 40 presses at most.
 tui_keys j
 tui_wait '^ (δf|df) +1 deg'
-presses=0
-last=
-while [ "$presses" -lt 40 ]; do
-	tui_screen >"$T/screen"
-	R=$(tui_R)
-	awk -v r="$R" 'BEGIN { e = (r - 150) / 150; exit !(e < 0.003 && e > -0.003) }' &&
-	    break
-	if awk -v r="$R" 'BEGIN { exit !(r > 150) }'; then key=+; else key=-; fi
-	last=$(tui_status)
-	tui_keys "$key"
-	presses=$((presses + 1))
-	tui_until eval '[ "$(tui_status)" != "$last" ]' || break
-done
-R=$(tui_R)
-awk -v r="$R" -v n="$presses" 'BEGIN { e = (r - 150) / 150;
-	exit !(e < 0.003 && e > -0.003 && n <= 40) }'
-ok $? "+ and - reach R = 150 m within 0.3% in 40 presses ($presses, R = $R m)"
+tui_home tui_R 150 0.45 1 40
+ok $? "+ and - reach R = 150 m within 0.3% in 40 presses ($presses, R = $V m)"
 
 # The step of + and - on k of the const law adapts the same way: from
 # const 0 at 25 m/s, zero steady sideslip (k = 0.386) within 0.005 deg
@@ -98,22 +107,8 @@ tui_beta() {
 }
 tui_keys Tab Right
 tui_wait '\[const\]'
-presses=0
-while [ "$presses" -lt 30 ]; do
-	tui_screen >"$T/screen"
-	B=$(tui_beta)
-	awk -v b="$B" 'BEGIN { exit !(b != "" && b < 0.005 && b > -0.005) }' &&
-	    break
-	if awk -v b="$B" 'BEGIN { exit !(b < 0) }'; then key=+; else key=-; fi
-	last=$(tui_status)
-	tui_keys "$key"
-	presses=$((presses + 1))
-	tui_until eval '[ "$(tui_status)" != "$last" ]' || break
-done
-B=$(tui_beta)
-awk -v b="$B" -v n="$presses" 'BEGIN {
-	exit !(b != "" && b < 0.005 && b > -0.005 && n <= 30) }'
-ok $? "+ and - on k of const reach beta_ss = 0 within 0.005 deg in 30 presses ($presses, beta_ss = $B deg)"
+tui_home tui_beta 0 0.005 -1 30
+ok $? "+ and - on k of const reach beta_ss = 0 within 0.005 deg in 30 presses ($presses, beta_ss = $V deg)"
 
 # 8. The quit question fits the status line.
 tui_keys q
