@@ -180,8 +180,10 @@ main(void)
 				full_update(&p->p, &l, 25, DEG, r, ay);
 			t[i] = (now() - t0) / inner;
 		}
-		printf("full update, %-18s %8.2f us (target < 20 us)\n",
-		    lawnames[k], median(t, REPS) * 1e6);
+		/* The target is the paper's laws'; the fifth goes beyond. */
+		printf("full update, %-18s %8.2f us (%s)\n", lawnames[k],
+		    median(t, REPS) * 1e6, k < 4 ? "target < 20 us" :
+		    "beyond the paper: no target");
 	}
 
 	for (k = 0; k < 3; k++) {
