@@ -60,13 +60,30 @@ for loc in C.UTF-8 C; do
 	ok $? "step 3 shows its question when it asks it ($loc)"
 	no_more
 	ok $? "and, as far as it has got, nothing is left out ($loc)"
-	tui_type "$R0"
-	tui_wait_all '^  Predict \(in m\): On what radius will it turn at 2 m/s' \
-	    '^prediction:' '^  more: t shows the whole step$'
-	tui_keys q
+	if [ "$loc" = C ]; then
+		# lesson solve on the ':' line answers the question as well.
+		tui_keys Escape :
+		tui_type 'lesson solve'
+		tui_wait 'The answer: '
+		tui_keys q
+		tui_wait_not 'The answer: '
+		tui_keys f
+		tui_wait_all 'what this step computed' 'Solution: R = L/df'
+		ok $? "after :lesson solve, f shows the solution ($loc)"
+		tui_keys q
+		tui_wait_not 'what this step computed'
+	else
+		tui_type "$R0"
+		tui_wait 'Right: '
+		tui_keys q	# the pop-up of what the answer gave
+	fi
 	tui_wait_all '^  Predict \(in m\): On what radius will it turn at 2 m/s' \
 	    '^  more: t shows the whole step$'
 	ok $? "the prediction asked next stays on the screen, the start cut ($loc)"
+	if [ "$loc" = C ]; then
+		tui_keys a	# the prompt again, which the ':' line closed
+	fi
+	tui_wait '^prediction:'
 	tui_type '150 m'
 	tui_wait 'You predicted 150 m'
 	tui_keys q

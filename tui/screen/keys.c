@@ -131,7 +131,7 @@ key_typed(struct scr *scr, const char *line, void *arg)
 	int step = scr->s->player.step, moved, answer = key_is_answer(line);
 
 	(void)arg;
-	if (answer)
+	if (lesson_player_waiting(scr->s))
 		scr_answer_run(scr, line);
 	else
 		scr_run_command(scr, line, 1);

@@ -20,9 +20,10 @@ void	scr_lesson_stop(struct scr *);
  */
 void	scr_step_arrived(struct scr *);
 /*
- * Run a line that answers the question waiting: what the rest of the
- * step prints goes to f and the narration, the comparison with a
- * prediction first in its pop-up.  0, or -1 when it failed.
+ * Run a line while a question waits: when it answers it (answer, lesson
+ * solve), what the rest of the step prints goes to f and the narration,
+ * the comparison with a prediction first in its pop-up.  0, or -1 when
+ * it failed.
  */
 int	scr_answer_run(struct scr *, const char *line);
 /* Open the answer prompt if the step waits on a question. */
