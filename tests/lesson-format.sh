@@ -42,6 +42,23 @@ play good
     has "> set u 20" && has "Task done." && has "Figure 7: a yaw-rate response"
 ok $? "a good lesson plays: steps, let:, expect:, {EXPR}, task:, figure:"
 
+# Narration indented by four spaces is a display line: an equation keeps
+# its own line and its indent, even in a run of several.
+lesson display <<'L'
+title: display lines
+== Equations
+The polynomial has
+    p2 = M u I
+    p0 = {L:3} m
+and the text goes on.
+L
+run --lesson-dir "$D" -c 'lesson display'
+printf '%s\n' "$out" | grep -qx 'The polynomial has' &&
+    printf '%s\n' "$out" | grep -qx '    p2 = M u I' &&
+    printf '%s\n' "$out" | grep -qx '    p0 = 2.54 m' &&
+    printf '%s\n' "$out" | grep -qx 'and the text goes on.'
+ok $? "display lines keep their own lines and indent, values filled in"
+
 # Parse errors: one line each, FILE:LINE: message, and exit 1.
 # err_case NAME LINE TEXT: the lesson NAME must fail to load with TEXT.
 err_case() {

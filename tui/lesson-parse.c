@@ -6,6 +6,8 @@
  * ("# ..."), a blank line (ends a paragraph), a heading ("== Title"), a
  * pause ("---"), a command ("> set u 25"), a directive ("keyword: ..."),
  * or narration (anything else).  Headings and pauses separate steps.
+ * Narration indented by four spaces is a display line (an equation):
+ * it keeps a line of its own and its indent.
  * The directives are title, include, let, expect, figure, table, task,
  * hint, until and solution.  Errors are "FILE:LINE: message".
  */
@@ -50,6 +52,7 @@ struct parser {
 	char		*para;		/* paragraph being collected */
 	const char	*para_file;
 	int		 para_line;
+	int		 para_shown;	/* its last line is a display line */
 	enum block	 block;		/* after task:, ask: or predict: */
 	int		 question;	/* the ask: or predict: item, in the step */
 	char		*stack[LESSON_DEPTH + 1];	/* real paths being read */
@@ -1145,7 +1148,8 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 	struct item *last = *task;
 	const char *near;
 	struct dline d;
-	int rv;
+	char *tmp;
+	int rv, shown;
 
 	*task = NULL;
 	if (*line == '#')
@@ -1178,6 +1182,7 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 		    "of the line, with a space before its (N))",
 		    (int)strcspn(line + strspn(line, " \t"), ":"),
 		    line + strspn(line, " \t"), near));
+	shown = strncmp(line, "    ", 4) == 0;
 	line += strspn(line, " \t");
 	if (parse_interp(p, path, lineno, line, 0) != 0)
 		return (-1);
@@ -1193,11 +1198,20 @@ parse_line(struct parser *p, const char *path, int lineno, int top,
 		    "--- or =="));
 	p->block = BLOCK_NONE;
 	if (p->para == NULL) {
-		p->para = xstrdup(line);
+		if (shown)
+			xasprintf(&p->para, "    %s", line);
+		else
+			p->para = xstrdup(line);
 		p->para_file = path;
 		p->para_line = lineno;
+	} else if (shown || p->para_shown) {
+		/* A display line stands on a line of its own. */
+		xasprintf(&tmp, "%s\n%s%s", p->para, shown ? "    " : "", line);
+		free(p->para);
+		p->para = tmp;
 	} else
 		parse_join(&p->para, line);
+	p->para_shown = shown;
 	return (0);
 }
 
