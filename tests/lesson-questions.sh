@@ -73,6 +73,7 @@ has "[answer VALUE deg/s: your prediction]" &&
     has "Your prediction: 4.2 deg/s." &&
     has "You predicted 4.2 deg/s; the simulation gives 4.565 deg/s (8% off)."
 ok $? "a prediction stops the step until answer gives it"
+
 has "Not yet: 1 deg/g is not the answer. Try again" &&
     has "Not yet: 2 deg/g is not the answer. Hint: Wf = M g b / L" &&
     has "Right: 2.64 deg/g." && ! printf '%s\n' "$out" | grep "Not yet" |
@@ -194,5 +195,21 @@ printf 'title: t\nNarration: with a colon is narration.\nNote: so is this.\n> sh
 run --lesson-dir "$D" --lesson fine --check
 [ "$rc" -eq 0 ]
 ok $? "narration that starts with a word and a colon is still narration"
+
+# Against a result of zero or near it a percentage says nothing: 0 for
+# 0.0001 deg is not "100% off", 0.5 for it not "5e+05% off".
+mkdir -p "$T/zero"
+cat >"$T/zero/zero.lesson" <<'EOF'
+title: next to nothing
+== Nothing
+predict: z deg: How far does the car turn?
+compare: z with 1e-4*deg
+EOF
+run --lesson-dir "$T/zero" -c 'lesson zero' -c 'answer 0'
+has "You predicted 0 deg; the simulation gives 0.0001 deg (off by 0.0001 deg)."
+ok $? "a prediction of 0 is given the difference, not 100% off"
+run --lesson-dir "$T/zero" -c 'lesson zero' -c 'answer 0.5'
+has "You predicted 0.5 deg; the simulation gives 0.0001 deg (off by 0.4999 deg)."
+ok $? "a result near 0 gives the difference, not a percentage in thousands"
 
 tap_done

@@ -555,8 +555,9 @@ static int
 play_compare(struct evalctx *c, const struct item *it, struct out *o)
 {
 	const char *unit;
-	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32], pct[FMT_NUMLEN];
-	double y;
+	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32], bd[FMT_NUMLEN + 32];
+	char pct[FMT_NUMLEN];
+	double x, y;
 	int i, k;
 
 	if (expr_eval(c, it->expr, &y) != 0)
@@ -575,11 +576,21 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 	    (k = play_predict_step(c->l, it->var)) >= 0)
 		progress_compared(c->s, c->l->name, c->l->nsteps, k, it->var,
 		    y, o);
-	if (y != 0)
+	x = c->l->var[i].value;
+	if (x != 0 && y != 0 && fabs(x - y) <= 10 * fabs(y))
 		out_printf(o, "You predicted %s; the simulation gives %s "
 		    "(%s%% off).\n", bx, by, fmt_num_digits(pct,
-		    100 * fabs(c->l->var[i].value - y) / fabs(y), 2));
-	else
+		    100 * fabs(x - y) / fabs(y), 2));
+	else if (x != y) {
+		/*
+		 * A prediction of zero, or a result near zero, makes a
+		 * percentage say nothing (0 for -0.0001 deg would be "100%
+		 * off", 0.1 for it "1e+05% off"): the difference does.
+		 */
+		play_value(bd, sizeof bd, fabs(x - y), unit, 0);
+		out_printf(o, "You predicted %s; the simulation gives %s "
+		    "(off by %s).\n", bx, by, bd);
+	} else
 		out_printf(o, "You predicted %s; the simulation gives %s.\n",
 		    bx, by);
 	return (0);
