@@ -35,6 +35,7 @@ predict: kg: What will the panel's k be?
 figure 8a: the figure that answers it
 > show k
 compare: kg with k
+> set u 30
 EOF
 P="$XDG_STATE_HOME/steerlab/progress"
 n=$("$STEERLAB" --lesson-dir "$T/les" -c 'lesson keys 2' | sed -n '/^--- /,$p' |
@@ -141,8 +142,11 @@ tui_wait_all 'You predicted 0.5' 'Figure 8a: the figure that answers it'
 ok $? "its answer shows the figure"
 tui_keys Escape q
 tui_wait 'left the lesson'
+! sed -n 1p "$T/screen" | grep -q 'modified'
+ok $? "what the step ran after the answer is not a change of the student's"
 tui_keys q
 tui_wait '^tui-test\$ *$'
+ok $? "so the screen quits without asking"
 
 # 6. Entering and leaving a lesson without a change quits at once.
 tui_start xterm-256color C.UTF-8 --lesson-dir "$T/les" --lesson keys

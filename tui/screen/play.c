@@ -22,13 +22,16 @@ scr_answer_run(struct scr *scr, const char *line)
 	const struct lesson_player *lp = &scr->s->player;
 	const struct lesson *l = lp->lesson;
 	char *output = NULL, *text;
-	int rc, step = lp->step, pos = lp->pos, waiting;
+	int rc, step = lp->step, pos = lp->pos, waiting, dirty;
 
 	waiting = lesson_player_waiting(scr->s);
+	dirty = scr->s->dirty;
 	rc = scr_run_output(scr, line, 1, &output);
 	if (rc == 0 && output != NULL && waiting && lp->lesson == l &&
 	    lp->step == step && (lp->pos != pos ||
 	    !lesson_player_waiting(scr->s))) {
+		/* The answer, and what the step then ran, are no change. */
+		scr->s->dirty = dirty;
 		/* The rest of the step ran: f and the narration show it. */
 		scr->answered = 1;
 		xasprintf(&text, "%s%s%s\n", scr->step_output != NULL ?
