@@ -211,5 +211,14 @@ ok $? "a prediction of 0 is given the difference, not 100% off"
 run --lesson-dir "$T/zero" -c 'lesson zero' -c 'answer 0.5'
 has "You predicted 0.5 deg; the simulation gives 0.0001 deg (off by 0.4999 deg)."
 ok $? "a result near 0 gives the difference, not a percentage in thousands"
+cat >"$T/zero/far.lesson" <<'EOF'
+title: a long way
+== Far
+ask: d m: How far is a thousand metres?
+answer: 1000 within 1%
+EOF
+run --lesson-dir "$T/zero" -c 'lesson far' -c 'answer 1 km'
+has "Right: 1 km"
+ok $? "a radius asked in m may be answered in km"
 
 tap_done

@@ -32,6 +32,7 @@ static const struct unit units_table[] = {
 	{ "m",		UNIT_LENGTH,	 1.0 },
 	{ "cm",		UNIT_LENGTH,	 0.01 },
 	{ "mm",		UNIT_LENGTH,	 0.001 },
+	{ "km",		UNIT_LENGTH,	 1000.0 },
 	{ "kg m^2",	UNIT_INERTIA,	 1.0 },
 	{ "kg*m^2",	UNIT_INERTIA,	 1.0 },
 	{ "kgm^2",	UNIT_INERTIA,	 1.0 },
