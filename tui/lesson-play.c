@@ -555,8 +555,8 @@ static int
 play_compare(struct evalctx *c, const struct item *it, struct out *o)
 {
 	const char *unit;
-	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32], bd[FMT_NUMLEN + 32];
-	char pct[FMT_NUMLEN];
+	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32], bd[FMT_NUMLEN + 48];
+	char pct[FMT_NUMLEN + 32];
 	double x, y;
 	int i, k;
 
@@ -577,22 +577,17 @@ play_compare(struct evalctx *c, const struct item *it, struct out *o)
 		progress_compared(c->s, c->l->name, c->l->nsteps, k, it->var,
 		    y, o);
 	x = c->l->var[i].value;
+	/* Next to zero a percentage says nothing: the difference does. */
 	if (x != 0 && y != 0 && fabs(x - y) <= 10 * fabs(y))
-		out_printf(o, "You predicted %s; the simulation gives %s "
-		    "(%s%% off).\n", bx, by, fmt_num_digits(pct,
+		snprintf(bd, sizeof bd, " (%s%% off)", fmt_num_digits(pct,
 		    100 * fabs(x - y) / fabs(y), 2));
 	else if (x != y) {
-		/*
-		 * A prediction of zero, or a result near zero, makes a
-		 * percentage say nothing (0 for -0.0001 deg would be "100%
-		 * off", 0.1 for it "1e+05% off"): the difference does.
-		 */
-		play_value(bd, sizeof bd, fabs(x - y), unit, 0);
-		out_printf(o, "You predicted %s; the simulation gives %s "
-		    "(off by %s).\n", bx, by, bd);
+		play_value(pct, sizeof pct, fabs(x - y), unit, 0);
+		snprintf(bd, sizeof bd, " (off by %s)", pct);
 	} else
-		out_printf(o, "You predicted %s; the simulation gives %s.\n",
-		    bx, by);
+		bd[0] = '\0';
+	out_printf(o, "You predicted %s; the simulation gives %s%s.\n", bx, by,
+	    bd);
 	return (0);
 }
 
