@@ -41,7 +41,7 @@ check "sweep csv: a value that does not exist is an empty field" \
 
 run -c 'law zs; test constant-speed 25; export csv test.csv'
 check "test csv: 11 rows of 7 columns" csv_ok test.csv 11 7
-run -c 'freq 0.1 10 9 --vs front; export csv freq.csv'
+run -c 'law zs; freq 0.1 10 9 --vs front; export csv freq.csv'
 check "freq csv: 9 rows of 13 columns" csv_ok freq.csv 9 13
 
 # gnuplot: a hostile title and file name.

@@ -357,6 +357,35 @@ out:
 	return (rc);
 }
 
+/*
+ * Add the law of --vs val to those o compares, unless it is one of them
+ * already: two curves of one law would share a name in the legend.
+ */
+static int
+calc_add_vs(const struct session *s, struct calc_opts *o, const char *val,
+    char **cause)
+{
+	int j;
+
+	if (o->nlaw == DATASET_MAX_LAWS) {
+		xasprintf(cause, "at most %d --vs laws", DATASET_MAX_LAWS - 1);
+		return (-1);
+	}
+	if (calc_parse_law(val, &s->veh, &o->law[o->nlaw],
+	    o->lawname[o->nlaw], sizeof o->lawname[0], cause) != 0)
+		return (-1);
+	for (j = 0; j < o->nlaw; j++) {
+		if (strcmp(o->lawname[j], o->lawname[o->nlaw]) == 0) {
+			xasprintf(cause, "--vs %s: that is %s; --vs adds "
+			    "another law to compare", val, j == 0 ?
+			    "the law in use" : "a law given already");
+			return (-1);
+		}
+	}
+	o->nlaw++;
+	return (0);
+}
+
 /* Parse a computing command's arguments. */
 int
 calc_parse(struct session *s, int argc, char **argv, int flags,
@@ -427,16 +456,8 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 		} else if (strncmp(a, "--title", 7) == 0) {
 			o->title = val;
 		} else if (vs) {
-			if (o->nlaw == DATASET_MAX_LAWS) {
-				xasprintf(cause, "at most %d --vs laws",
-				    DATASET_MAX_LAWS - 1);
+			if (calc_add_vs(s, o, val, cause) != 0)
 				goto fail;
-			}
-			if (calc_parse_law(val, &s->veh, &o->law[o->nlaw],
-			    o->lawname[o->nlaw], sizeof o->lawname[0],
-			    cause) != 0)
-				goto fail;
-			o->nlaw++;
 		} else if (strncmp(a, "--time", 6) == 0) {
 			if (calc_number(val, &t, "--time", cause) != 0)
 				goto fail;
