@@ -76,6 +76,14 @@ tui_wait 'phase 1 Hz delay 0.05 s +[0-9.]+' && tui_wait 'front +[0-9.]+ +[0-9.]+
 ok $? ":freq 1 Hz --vs front shows both laws in a pop-up"
 tui_keys q
 tui_wait_not 'phase below 0 is a lag'
+# A band's table fits the pop-up: each row inside its border.
+tui_keys :
+tui_type 'freq 0.1 10 5'
+tui_wait '│ +\[Hz\] +\[1/s\] +\[dB\] +\[deg\] +\[g/deg\] +\[dB\] +\[deg\] +│' &&
+    tui_wait '│ +10( +-?[0-9.]+){6} +│'
+ok $? ":freq over a band: its table fits the pop-up, a row a line"
+tui_keys q
+tui_wait_not 'Ay_phase'
 
 # Feedback moves the poles: the readouts and the plots change together.
 tui_keys :

@@ -85,29 +85,51 @@ freq_unwrap(double *v, size_t n)
 	}
 }
 
-/* Print the table of one law. */
+/*
+ * Print the table of one law: columns of 11 (10 for f), as export octave
+ * prints it too.  Where the output is narrower (a pop-up of 72 columns),
+ * a column is two wider than its longest entry instead, so that the
+ * table still fits and two numbers never run together.
+ */
 static void
 freq_table(struct out *out, const struct dataset *ds, size_t c0)
 {
-	char b[FREQ_NCOL + 1][FMT_NUMLEN], unit[16];
+	char buf[FMT_NUMLEN], unit[16];
 	size_t i;
-	int j;
+	int j, n, w[FREQ_NCOL + 1];
 
-	out_printf(out, "%10s", "f");
+	w[0] = 10;
+	for (j = 1; j <= FREQ_NCOL; j++)
+		w[j] = 11;
+	if (out->width > 0 && 10 + 11 * FREQ_NCOL > out->width) {
+		w[0] = 6;
+		for (j = 1; j <= FREQ_NCOL; j++)
+			w[j] = (int)strlen(freq_cols[j - 1].name) + 2;
+		for (i = 0; i < ds->n; i++) {
+			for (j = 0; j <= FREQ_NCOL; j++) {
+				n = (int)strlen(fmt_num(buf, ds->col[j == 0 ?
+				    ds->xcol : c0 + (size_t)j - 1].v[i])) + 2;
+				if (n > w[j])
+					w[j] = n < 11 ? n : 11;
+			}
+		}
+	}
+	out_printf(out, "%*s", w[0], "f");
 	for (j = 0; j < FREQ_NCOL; j++)
-		out_printf(out, "%11s", freq_cols[j].name);
-	out_printf(out, "\n%10s", "[Hz]");
+		out_printf(out, "%*s", w[j + 1], freq_cols[j].name);
+	out_printf(out, "\n%*s", w[0], "[Hz]");
 	for (j = 0; j < FREQ_NCOL; j++) {
 		snprintf(unit, sizeof unit, "[%s]", freq_cols[j].unit);
-		out_printf(out, "%11s", unit);
+		out_printf(out, "%*s", w[j + 1], unit);
 	}
 	out_printf(out, "\n");
 	for (i = 0; i < ds->n; i++) {
-		fmt_num(b[0], ds->col[ds->xcol].v[i]);
+		out_printf(out, "%*s", w[0], fmt_num(buf,
+		    ds->col[ds->xcol].v[i]));
 		for (j = 0; j < FREQ_NCOL; j++)
-			fmt_num(b[j + 1], ds->col[c0 + (size_t)j].v[i]);
-		out_printf(out, "%10s%11s%11s%11s%11s%11s%11s\n", b[0], b[1],
-		    b[2], b[3], b[4], b[5], b[6]);
+			out_printf(out, "%*s", w[j + 1], fmt_num(buf,
+			    ds->col[c0 + (size_t)j].v[i]));
+		out_printf(out, "\n");
 	}
 }
 
