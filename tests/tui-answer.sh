@@ -50,6 +50,8 @@ for loc in C.UTF-8 C; do
 	tui_keys a && tui_type '50'
 	tui_wait 'Right: 50 m/s'
 	ok $? "$loc: a right answer says so"
+	! grep -q '\[lesson next' "$T/screen"
+	ok $? "$loc: without the prompt's [lesson next, ...], which are keys here"
 	tui_keys Escape a
 	tui_wait '^no question waits'
 	ok $? "$loc: and then a has no question to answer"

@@ -16,6 +16,25 @@
 #include "play.h"
 #include "view.h"
 
+/*
+ * Drop the last line of text when it is the prompt's list of commands
+ * ("[lesson next, back, again, stop]"): the screen has keys for them.
+ */
+static void
+scr_drop_prompt_keys(char *text)
+{
+	size_t len = strlen(text);
+	char *p;
+
+	while (len > 0 && text[len - 1] == '\n')
+		text[--len] = '\0';
+	for (p = text + len; p > text && p[-1] != '\n'; p--)
+		;
+	if (strncmp(p, "[lesson ", 8) == 0 ||
+	    strncmp(p, "[answer VALUE", 13) == 0)
+		*p = '\0';
+}
+
 int
 scr_answer_run(struct scr *scr, const char *line)
 {
@@ -34,6 +53,7 @@ scr_answer_run(struct scr *scr, const char *line)
 		scr->s->dirty = dirty;
 		/* The rest of the step ran: f and the narration show it. */
 		scr->answered = 1;
+		scr_drop_prompt_keys(output);
 		xasprintf(&text, "%s%s%s\n", scr->step_output != NULL ?
 		    scr->step_output : "", scr->step_output != NULL &&
 		    *scr->step_output != '\0' && scr->step_output[strlen(
@@ -43,6 +63,7 @@ scr_answer_run(struct scr *scr, const char *line)
 		if (scr->popup_text != NULL &&
 		    strcmp(scr->popup_title, line) == 0) {
 			text = view_narr_compare_first(scr->popup_text);
+			scr_drop_prompt_keys(text);
 			scr_popup(scr, line, text);
 			free(text);
 		}
