@@ -299,4 +299,21 @@ run $L -c 'lesson scratch'
 check "a progress file of 100 000 steps in all is refused" \
     has "more steps in all than the 20000 kept"
 
+# A question solved before any answer is kept with 0 tries, and read
+# back: the file is not set aside as damaged.
+rm -rf "$XDG_STATE_HOME/steerlab"
+cat >"$D/solved.lesson" <<'LESSON'
+title: a question solved at once
+== One
+ask: q: What is two and two?
+answer: 4 within 0.1
+LESSON
+run $L -c 'lesson solved; lesson solve'
+grep -q '^answer solved 1 q ask 0 solved 4$' "$P"
+check "a question solved before any answer is written with 0 tries" [ $? -eq 0 ]
+run $L --list-lessons
+check "... and read back, the file kept" sh -c \
+    '[ ! -f "$1.bad" ] && printf "%s\n" "$2" | grep -q "0/1 questions right"' \
+    sh "$P" "$out"
+
 tap_done

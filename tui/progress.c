@@ -287,7 +287,10 @@ prog_answer_line(struct progress *p, char **w, int n)
 	if (strcmp(w[4], "ask") != 0 && strcmp(w[4], "predict") != 0)
 		return ("KIND must be predict or ask");
 	a.ask = w[4][0] == 'a';
-	if ((a.tries = progress_count(w[5], 100000)) < 0)
+	/* 0 tries: solved (lesson solve) before any answer. */
+	if (strcmp(w[5], "0") == 0)
+		a.tries = 0;
+	else if ((a.tries = progress_count(w[5], 100000)) < 0)
 		return ("TRIES must be a count");
 	for (k = PROGRESS_GIVEN; k <= PROGRESS_SOLVED; k++)
 		if (strcmp(w[6], prog_results[k]) == 0)
