@@ -71,7 +71,7 @@ dist_pkgdata_DATA = \
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_validate tests/test_drive \
-	tests/layers.sh
+	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
@@ -105,9 +105,9 @@ tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
-EXTRA_DIST = autogen.sh setup .clang-format tests/tap.h tests/lib.sh \
+EXTRA_DIST = autogen.sh setup tests/tap.h tests/lib.sh \
 	tests/questions.lesson tests/values.lesson \
-	tests/tmux.sh tests/layers.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
+	tests/tmux.sh tests/layers.sh tests/style.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
 	$(STATE_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

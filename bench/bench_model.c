@@ -21,12 +21,12 @@
 #define REPS	41
 #define DRIVE_N	400	/* room for the samples of the lane change (301, more with a delay) */
 
-static double	sink;	/* keeps the work observable */
+static double sink;	/* keeps the work observable */
 
 /* The laws timed, by name. */
-static const char	*lawnames[] = { "front", "zs", "honda", "phase",
+static const char *lawnames[] = { "front", "zs", "honda", "phase",
 			    "const+delay+lag+kr" };
-static const enum law_kind	lawkinds[] = { LAW_FRONT, LAW_ZS, LAW_HONDA,
+static const enum law_kind lawkinds[] = { LAW_FRONT, LAW_ZS, LAW_HONDA,
 				    LAW_PHASE, LAW_CONST };
 
 /*
@@ -53,7 +53,7 @@ bench_law(struct law *l, int k)
 static double
 now(void)
 {
-	struct timespec	ts;
+	struct timespec ts;
 
 	clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
 	return (ts.tv_sec + ts.tv_nsec * 1e-9);
@@ -63,7 +63,7 @@ now(void)
 static int
 cmp(const void *a, const void *b)
 {
-	double	x = *(const double *)a, y = *(const double *)b;
+	double x = *(const double *)a, y = *(const double *)b;
 
 	return ((x > y) - (x < y));
 }
@@ -81,9 +81,9 @@ static void
 full_update(const struct veh_params *v, const struct law *l, double u,
     double df, double *r, double *ay)
 {
-	struct mdl_readouts	ro;
-	struct resp		rp;
-	const char		*why;
+	struct mdl_readouts ro;
+	struct resp rp;
+	const char *why;
 
 	if (mdl_update(v, l, u, df, &ro, &why) == -1 ||
 	    resp_init(&rp, v, l, u, df, &why) == -1) {
@@ -98,14 +98,14 @@ full_update(const struct veh_params *v, const struct law *l, double u,
 static void
 fig8(const struct veh_params *v)
 {
-	static const enum law_kind	kinds[3] = { LAW_FRONT, LAW_ZS,
+	static const enum law_kind kinds[3] = { LAW_FRONT, LAW_ZS,
 					    LAW_HONDA };
-	struct law			l;
-	struct resp			rp;
-	struct resp_metrics		mr, ma;
-	const char			*why;
-	double				df;
-	int				i, j;
+	struct law l;
+	struct resp rp;
+	struct resp_metrics mr, ma;
+	const char *why;
+	double df;
+	int i, j;
 
 	for (i = 0; i < 3; i++) {
 		law_init(&l, kinds[i]);
@@ -126,13 +126,13 @@ fig8(const struct veh_params *v)
 static void
 lane_change(const struct veh_params *v, const struct law *l)
 {
-	static double		a[9][DRIVE_N];
-	struct drive_man	m = { DRIVE_LANE, 0, 0, 4, 0 };
-	struct drive_out	o = { DRIVE_N, a[0], a[1], a[2], a[3], a[4],
+	static double a[9][DRIVE_N];
+	struct drive_man m = { DRIVE_LANE, 0, 0, 4, 0 };
+	struct drive_out o = { DRIVE_N, a[0], a[1], a[2], a[3], a[4],
 				    a[5], a[6], a[7], a[8] };
-	struct drive_metrics	met;
-	const char		*why;
-	size_t			n;
+	struct drive_metrics met;
+	const char *why;
+	size_t n;
 
 	if (drive_run(v, l, 25, DEG, &m, 6, 0.02, &o, &n, &met, &why) == -1) {
 		fprintf(stderr, "bench: %s\n", why);
@@ -144,14 +144,14 @@ lane_change(const struct veh_params *v, const struct law *l)
 int
 main(void)
 {
-	static double		r[NS], ay[NS], beta[NS];
-	static const int	lane[] = { 0, 1, 4 };	/* lawnames[] driven */
-	const struct veh_preset	*p;
-	struct law		l;
-	struct resp		rp;
-	const char		*why;
-	double			t[REPS], t0;
-	int			i, j, k, inner;
+	static double r[NS], ay[NS], beta[NS];
+	static const int lane[] = { 0, 1, 4 };	/* lawnames[] driven */
+	const struct veh_preset *p;
+	struct law l;
+	struct resp rp;
+	const char *why;
+	double t[REPS], t0;
+	int i, j, k, inner;
 
 	p = veh_preset_find("table1");
 	law_init(&l, LAW_FRONT);

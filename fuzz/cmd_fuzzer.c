@@ -19,7 +19,7 @@
 #define FUZZ_INPUT_MAX	16384	/* longer inputs teach nothing new [bytes] */
 #define FUZZ_LINES_MAX	64
 
-int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int LLVMFuzzerTestOneInput(const uint8_t *, size_t);
 
 /* Throw command output away. */
 static void

@@ -26,7 +26,7 @@
 #define FUZZ_INPUT_MAX	65536	/* [bytes] */
 #define FUZZ_STEPS_MAX	16
 
-int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int LLVMFuzzerTestOneInput(const uint8_t *, size_t);
 
 /* Throw lesson output away. */
 static void
@@ -37,8 +37,8 @@ fuzz_discard(void *ctx, const char *s, size_t len)
 	(void)len;
 }
 
-static char	 fuzz_dir[] = "/tmp/steerlab-fuzz.XXXXXX";
-static char	 fuzz_path[64];
+static char fuzz_dir[] = "/tmp/steerlab-fuzz.XXXXXX";
+static char fuzz_path[64];
 
 /* Remove the private directory at exit. */
 static void

@@ -13,7 +13,7 @@
 
 #include "tui/statefile.h"
 
-int	LLVMFuzzerTestOneInput(const uint8_t *, size_t);
+int LLVMFuzzerTestOneInput(const uint8_t *, size_t);
 
 /* Parse data as a save file and check what the loader promises. */
 int

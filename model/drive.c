@@ -31,23 +31,23 @@
 
 /* The inputs of a manoeuvre, piece by piece, in the exosystem's basis. */
 struct shape {
-	int	sine;		/* the basis is (sin wt, cos wt), else (1, t) */
-	double	w;		/* [rad/s] */
-	int	np;		/* pieces: [t0[i], t0[i+1]) */
-	double	t0[2];
-	double	c[2][2];	/* df on piece i is c[i] . basis */
+	int sine;	/* the basis is (sin wt, cos wt), else (1, t) */
+	double w;	/* [rad/s] */
+	int np;		/* pieces: [t0[i], t0[i+1]) */
+	double t0[2];
+	double c[2][2];	/* df on piece i is c[i] . basis */
 };
 
 /* The state of one drive. */
 struct drv {
-	const struct veh_params	*v;
-	const struct law	*l;
-	struct shape		 sh;
-	struct sys		 sy;
-	double			 u, df, k, delay;
-	int			 simple;	/* the rear input is simple too */
-	int			 lag;		/* the rear path has a lag */
-	double			 cf[2], cg[2];	/* front, delayed front on this piece */
+	const struct veh_params *v;
+	const struct law *l;
+	struct shape sh;
+	struct sys sy;
+	double u, df, k, delay;
+	int simple;		/* the rear input is simple too */
+	int lag;		/* the rear path has a lag */
+	double cf[2], cg[2];	/* front, delayed front on this piece */
 };
 
 /* Check a manoeuvre's settings. */
@@ -108,7 +108,7 @@ drive_length(const struct drive_man *m, double df)
 static void
 shape_init(const struct drive_man *m, double df, struct shape *sh)
 {
-	double	t1;
+	double t1;
 
 	sh->np = 1;
 	sh->t0[0] = sh->t0[1] = 0;
@@ -158,9 +158,9 @@ shape_basis(const struct shape *sh, double t, double e[2])
 static void
 shape_coef(const struct shape *sh, double t, double d, double c[2])
 {
-	const double	*p;
-	double		 cw, sw;
-	int		 i;
+	const double *p;
+	double cw, sw;
+	int i;
 
 	c[0] = c[1] = 0;
 	if (t - d < 0)
@@ -187,7 +187,7 @@ shape_coef(const struct shape *sh, double t, double d, double c[2])
 static double
 shape_val(const struct shape *sh, double t)
 {
-	double	c[2], e[2];
+	double c[2], e[2];
 
 	shape_coef(sh, t, 0, c);
 	shape_basis(sh, t, e);
@@ -198,7 +198,7 @@ shape_val(const struct shape *sh, double t)
 double
 drive_df_at(const struct drive_man *m, double df, double t)
 {
-	struct shape	sh;
+	struct shape sh;
 
 	shape_init(m, df, &sh);
 	return (shape_val(&sh, t));
@@ -212,8 +212,8 @@ static int
 knots(const struct shape *sh, double delay, double span,
     double kt[DRIVE_KNOTS])
 {
-	double	c[2 * 2 + 2], x;
-	int	nc, i, j, nk;
+	double c[2 * 2 + 2], x;
+	int nc, i, j, nk;
 
 	nc = 0;
 	c[nc++] = span;
@@ -253,7 +253,7 @@ knots(const struct shape *sh, double delay, double span,
 static size_t
 steps(double len, double dt)
 {
-	double	m;
+	double m;
 
 	m = ceil(len / dt * (1 - 1e-12));
 	return (m < 1 ? 1 : (size_t)m);
@@ -272,11 +272,11 @@ size_t
 drive_samples(const struct drive_man *m, const struct law *l, double df,
     double span, double dt)
 {
-	struct shape	sh;
-	double		kt[DRIVE_KNOTS];
-	const char	*why;
-	size_t		n;
-	int		nk, i;
+	struct shape sh;
+	double kt[DRIVE_KNOTS];
+	const char *why;
+	size_t n;
+	int nk, i;
 
 	if (drive_validate(m, &why) == -1 || !span_ok(span, dt) ||
 	    !isfinite(l->delay) || l->delay < 0)
@@ -294,8 +294,8 @@ drive_samples(const struct drive_man *m, const struct law *l, double df,
 static void
 mat_mul(double A[NZ][NZ], double B[NZ][NZ], double C[NZ][NZ])
 {
-	double	s;
-	int	i, j, k;
+	double s;
+	int i, j, k;
 
 	for (i = 0; i < NZ; i++)
 		for (j = 0; j < NZ; j++) {
@@ -309,8 +309,8 @@ mat_mul(double A[NZ][NZ], double B[NZ][NZ], double C[NZ][NZ])
 static double
 mat_norm(double A[NZ][NZ])
 {
-	double	s, m;
-	int	i, j;
+	double s, m;
+	int i, j;
 
 	for (m = 0, i = 0; i < NZ; i++) {
 		for (s = 0, j = 0; j < NZ; j++)
@@ -329,8 +329,8 @@ mat_norm(double A[NZ][NZ])
 static void
 mat_exp(double M[NZ][NZ], double h, double E[NZ][NZ])
 {
-	double	X[NZ][NZ], T[NZ][NZ], W[NZ][NZ], nx, sc;
-	int	s, i, j, k;
+	double X[NZ][NZ], T[NZ][NZ], W[NZ][NZ], nx, sc;
+	int s, i, j, k;
 
 	nx = mat_norm(M) * h;
 	for (s = 0, sc = h; nx > 0.5 && s < 1000; s++) {
@@ -366,8 +366,8 @@ mat_exp(double M[NZ][NZ], double h, double E[NZ][NZ])
 static double
 rear_of(const struct drv *d, double df)
 {
-	double		k, kL;
-	const char	*why;
+	double k, kL;
+	const char *why;
 
 	if (df == 0 || law_ratio(d->l, d->v, d->u, df, &k, &kL, &why) == -1)
 		return (0);
@@ -378,9 +378,9 @@ rear_of(const struct drv *d, double df)
 static void
 piece_build(struct drv *d, double a, double b, double M[NZ][NZ])
 {
-	const struct sys	*sy = &d->sy;
-	double			 tm, g;
-	int			 i, j, e;
+	const struct sys *sy = &d->sy;
+	double tm, g;
+	int i, j, e;
 
 	tm = (a + b) / 2;
 	shape_coef(&d->sh, tm, 0, d->cf);
@@ -421,15 +421,15 @@ piece_build(struct drv *d, double a, double b, double M[NZ][NZ])
 
 /* The outputs of state z at time t with the current piece's inputs. */
 struct smp {
-	double	df, drff, dr, beta, r, Ay;
+	double df, drff, dr, beta, r, Ay;
 };
 
 static void
 sample(const struct drv *d, const double z[NZ], double t, struct smp *o)
 {
-	const struct sys	*sy = &d->sy;
-	const double		*e = z + IE;
-	double			 bd;
+	const struct sys *sy = &d->sy;
+	const double *e = z + IE;
+	double bd;
 
 	o->df = d->cf[0] * e[0] + d->cf[1] * e[1];
 	if (d->lag)
@@ -455,13 +455,13 @@ sample(const struct drv *d, const double z[NZ], double t, struct smp *o)
  * the parabola through the three.
  */
 struct peak {
-	double	prev;		/* the sample before */
-	int	kprev;		/* it is at a knot */
-	double	best;		/* the largest |sample| */
-	double	ya, yb, yc;	/* the best sample yb and its neighbours */
-	int	ok;		/* 0: no left neighbour on its stretch, 1: no
+	double prev;		/* the sample before */
+	int kprev;		/* it is at a knot */
+	double best;		/* the largest |sample| */
+	double ya, yb, yc;	/* the best sample yb and its neighbours */
+	int ok;		/* 0: no left neighbour on its stretch, 1: no
 				   right one yet, 2: all three */
-	int	want;		/* the next sample is yc */
+	int want;	/* the next sample is yc */
 };
 
 /* Push the sample y; knot: the inputs change form at it (or left: the
@@ -493,7 +493,7 @@ peak_push(struct peak *pk, double y, int knot, int left)
 static double
 peak_value(const struct peak *pk)
 {
-	double	den, v;
+	double den, v;
 
 	if (pk->ok != 2 || fabs(pk->ya) > pk->best || fabs(pk->yc) > pk->best)
 		return (pk->best);
@@ -508,7 +508,7 @@ peak_value(const struct peak *pk)
 static inline void
 rot(double dl, double *c, double *s)
 {
-	double	d2;
+	double d2;
 
 	if (fabs(dl) >= 0.02) {
 		*c = cos(dl);
@@ -523,9 +523,9 @@ rot(double dl, double *c, double *s)
 
 /* The path of the cg: where it is, and its direction e^{i theta}. */
 struct path {
-	double	x, y;		/* [m] */
-	double	th, thd;	/* theta = psi + beta and its rate Ay / u */
-	double	ec, es;		/* cos theta, sin theta */
+	double x, y;	/* [m] */
+	double th, thd;	/* theta = psi + beta and its rate Ay / u */
+	double ec, es;	/* cos theta, sin theta */
 };
 
 /*
@@ -536,7 +536,7 @@ struct path {
 static void
 path_step(struct path *pa, double uh6, double h, double th1, double thd1)
 {
-	double	thm, cm, sm, c1, s1, xm, ym, x1, y1;
+	double thm, cm, sm, c1, s1, xm, ym, x1, y1;
 
 	thm = (pa->th + th1) * 0.5 + h * (pa->thd - thd1) * 0.125;
 	rot(thm - pa->th, &cm, &sm);
@@ -582,8 +582,8 @@ store(const struct drive_out *o, size_t i, double t, const struct smp *s,
 static void
 peaks_push(struct peak pk[3], const struct smp *s, int knot, int left)
 {
-	const double	y[3] = { s->beta, s->r, s->Ay };
-	int		i;
+	const double y[3] = { s->beta, s->r, s->Ay };
+	int i;
 
 	for (i = 0; i < 3; i++)
 		peak_push(&pk[i], y[i], knot, left);
@@ -603,11 +603,11 @@ static void
 gauss_init(const struct drv *d, double M[NZ][NZ], double h,
     double tau[NG], double V[NG][NZ])
 {
-	static const double	x[3] = { -0.7745966692414834, 0,
+	static const double x[3] = { -0.7745966692414834, 0,
 				    0.7745966692414834 };
-	static const double	w[3] = { 5.0 / 18, 8.0 / 18, 5.0 / 18 };
-	double			E[NZ][NZ], bg[NZ], hs;
-	int			q, i, j;
+	static const double w[3] = { 5.0 / 18, 8.0 / 18, 5.0 / 18 };
+	double E[NZ][NZ], bg[NZ], hs;
+	int q, i, j;
 
 	for (i = 0; i < NZ; i++)
 		bg[i] = 0;
@@ -631,18 +631,18 @@ gauss_init(const struct drv *d, double M[NZ][NZ], double h,
 
 /* A drive under way: what one piece hands on to the next. */
 struct run {
-	double		zs[2][NZ];	/* two states, swapped every step */
-	double		*z;		/* the state now, in zs */
-	struct path	pa;
-	struct peak	pk[3];		/* of beta, r and Ay */
-	size_t		i;		/* the sample last written */
+	double zs[2][NZ];	/* two states, swapped every step */
+	double *z;		/* the state now, in zs */
+	struct path pa;
+	struct peak pk[3];	/* of beta, r and Ay */
+	size_t i;		/* the sample last written */
 };
 
 /* At rest at time 0, before the first sample. */
 static void
 run_init(struct run *rn)
 {
-	int	i;
+	int i;
 
 	rn->z = rn->zs[0];
 	for (i = 0; i < NZ; i++)
@@ -668,11 +668,11 @@ static void
 run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
     double a, double b, double dt)
 {
-	struct smp	s;
-	double		M[NZ][NZ], E[NZ][NZ], V[NG][NZ], tau[NG];
-	double		*z, *zn, *zt, h, t, g, iu, uh6;
-	size_t		i, j, ns;
-	int		r, q;
+	struct smp s;
+	double M[NZ][NZ], E[NZ][NZ], V[NG][NZ], tau[NG];
+	double *z, *zn, *zt, h, t, g, iu, uh6;
+	size_t i, j, ns;
+	int r, q;
 
 	ns = steps(b - a, dt);
 	h = (b - a) / ns;
@@ -728,11 +728,11 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
     const struct drive_out *o, size_t *np, struct drive_metrics *met,
     const char **why)
 {
-	struct drv	d;
-	struct run	rn;
-	double		kt[DRIVE_KNOTS], kL;
-	size_t		n;
-	int		nk, p;
+	struct drv d;
+	struct run rn;
+	double kt[DRIVE_KNOTS], kL;
+	size_t n;
+	int nk, p;
 
 	if (law_check_args(v, l, u, df, why) == -1 ||
 	    drive_validate(m, why) == -1)

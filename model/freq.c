@@ -14,8 +14,8 @@ int
 freq_at(const struct veh_params *v, const struct law *l, double u,
     double df, double f, struct freq_point *fp, const char **why)
 {
-	struct sys	sy;
-	double		k, kL, w, beta[2], r[2], ay[2];
+	struct sys sy;
+	double k, kL, w, beta[2], r[2], ay[2];
 
 	if (law_check_args(v, l, u, df, why) == -1)
 		return (-1);

@@ -37,7 +37,7 @@ static const double speed_k[] = { -0.3, 0, 0.15, 0.25 };
 void
 law_init(struct law *l, enum law_kind kind)
 {
-	int	i;
+	int i;
 
 	l->kind = kind;
 	l->k = 0;
@@ -65,7 +65,7 @@ law_init(struct law *l, enum law_kind kind)
 static int
 table_validate(const struct law *l, const char **why)
 {
-	int	i;
+	int i;
 
 	if (l->n < 2 || l->n > LAW_TABLE_MAX) {
 		*why = "a table needs 2 to 32 points";
@@ -88,7 +88,7 @@ table_validate(const struct law *l, const char **why)
 int
 law_validate(const struct law *l, const char **why)
 {
-	int	i;
+	int i;
 
 	switch (l->kind) {
 	case LAW_FRONT:
@@ -177,7 +177,7 @@ law_speed_dependent(const struct law *l)
 double
 law_zs_k(const struct veh_params *v, double u)
 {
-	double	L, u2;
+	double L, u2;
 
 	L = veh_L(v);
 	u2 = u * u;
@@ -199,7 +199,7 @@ sgn(double x)
 static double
 pchip_slope(const double *x, const double *y, int n, int i, int odd)
 {
-	double	h0, h1, d0, d1, w1, w2, m;
+	double h0, h1, d0, d1, w1, w2, m;
 
 	if (n == 2)
 		return ((y[1] - y[0]) / (x[1] - x[0]));
@@ -241,8 +241,8 @@ static void
 pchip_eval(const double *x, const double *y, int n, int odd, double xv,
     double *yv, double *dy)
 {
-	double	h, t, m0, m1;
-	int	lo, hi, mid;
+	double h, t, m0, m1;
+	int lo, hi, mid;
 
 	if (xv <= x[0]) {
 		*yv = y[0];
@@ -287,9 +287,9 @@ static int
 law_phase_k(const struct law *l, const struct sys *sy, double *k,
     const char **why)
 {
-	double	w, b0[2], r0[2], b1[2], r1[2], c0, c1, c2, disc, q, root[2];
-	double	best, bt[2], rt[2], re;
-	int	i, nroot, found;
+	double w, b0[2], r0[2], b1[2], r1[2], c0, c1, c2, disc, q, root[2];
+	double best, bt[2], rt[2], re;
+	int i, nroot, found;
 
 	w = 2 * MDL_PI * (l->f_eq > 0 ? l->f_eq : MDL_F_EQ);
 	freq_sys(sy, l, 0, w, b0, r0);
@@ -346,8 +346,8 @@ int
 law_ratio(const struct law *l, const struct veh_params *v, double u,
     double df, double *k, double *kL, const char **why)
 {
-	struct sys	sy;
-	double		rear, slope, a;
+	struct sys sy;
+	double rear, slope, a;
 
 	switch (l->kind) {
 	case LAW_FRONT:

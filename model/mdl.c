@@ -22,19 +22,19 @@
  * radius is twice R0, and -1/2 (no sign change) at a pole of R.
  */
 struct uc_arg {
-	const struct veh_params	*v;
-	const struct law	*l;
-	double			 df;
-	double			 R0;	/* very-low-speed radius [m] */
+	const struct veh_params *v;
+	const struct law *l;
+	double df;
+	double R0;	/* very-low-speed radius [m] */
 };
 
 /* c(u) from the simulated steady state: 0, or 1 without k, 2 unstable. */
 static int
 uc_eval(const struct uc_arg *a, double u, double *c)
 {
-	struct sys	sy;
-	double		k, kL, x[2];
-	const char	*why;
+	struct sys sy;
+	double k, kL, x[2];
+	const char *why;
 
 	*c = NAN;
 	if (law_ratio(a->l, a->v, u, a->df, &k, &kL, &why) == -1)
@@ -50,7 +50,7 @@ uc_eval(const struct uc_arg *a, double u, double *c)
 static double
 uc_fn(double u, const void *arg)
 {
-	double	c;
+	double c;
 
 	uc_eval(arg, u, &c);
 	return (c);
@@ -66,8 +66,8 @@ uc_fn(double u, const void *arg)
 static double
 uc_next(const struct law *l, double u)
 {
-	double	n, m;
-	int	i;
+	double n, m;
+	int i;
 
 	n = u + UC_STEP;
 	if (l->kind == LAW_SPEED_TABLE)
@@ -86,10 +86,10 @@ static int
 uchar_sys(const struct veh_params *v, const struct law *l, double df,
     double k, struct mdl_opt *o, const char **why)
 {
-	struct uc_arg	a;
-	struct mdl_opt	uc;
-	double		K, k0, kL, lo, hi, flo, fhi, root;
-	int		seen;
+	struct uc_arg a;
+	struct mdl_opt uc;
+	double K, k0, kL, lo, hi, flo, fhi, root;
+	int seen;
 
 	o->value = 0;
 	o->none = NULL;
@@ -184,7 +184,7 @@ int
 mdl_uchar(const struct veh_params *v, const struct law *l, double df,
     struct mdl_opt *o, const char **why)
 {
-	double	k, kL;
+	double k, kL;
 
 	if (veh_validate(v, why) == -1 || veh_validate_steer(df, why) == -1 ||
 	    law_validate(l, why) == -1)
@@ -261,7 +261,7 @@ static void
 tstar(const struct veh_params *v, const struct law *l,
     const struct resp *rp, struct mdl_readouts *ro)
 {
-	double	k0, m;
+	double k0, m;
 
 	k0 = rp->rear == RESP_REAR_WITH_FRONT ? rp->k : 0;
 	m = (v->a * ro->Caf_eff - v->b * ro->Car_eff * k0) * rp->df / v->I;
@@ -293,11 +293,11 @@ int
 mdl_update_at(const struct veh_params *v, const struct law *l, double u,
     double df, double f_lag, struct mdl_readouts *ro, const char **why)
 {
-	struct resp		rp;
-	struct sys		sy;
-	struct veh_steady	st;
-	const char		*nss, *nok;
-	double			w, beta[2], r[2], ay[2], k, kL;
+	struct resp rp;
+	struct sys sy;
+	struct veh_steady st;
+	const char *nss, *nok;
+	double w, beta[2], r[2], ay[2], k, kL;
 
 	if (!isfinite(f_lag) || f_lag <= 0 || f_lag > 1000) {
 		*why = "the phase-lag frequency must be > 0 and at most 1000 Hz";
@@ -387,8 +387,8 @@ int
 veh_steady(const struct veh_params *v, const struct law *l, double u,
     double df, struct veh_steady *st, const char **why)
 {
-	struct sys	sy;
-	double		k, kL;
+	struct sys sy;
+	double k, kL;
 
 	if (law_check_args(v, l, u, df, why) == -1)
 		return (-1);

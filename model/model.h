@@ -49,49 +49,49 @@
  * ("understeer: K > 0", "unstable above u_crit").
  */
 struct mdl_opt {
-	double		 value;
-	const char	*none;
+	double value;
+	const char *none;
 };
 
 /* ---------------------------------------------------------------- vehicle */
 
 struct veh_params {
-	double	M;	/* mass [kg] */
-	double	a;	/* cg to front axle [m] */
-	double	b;	/* cg to rear axle [m] */
-	double	I;	/* yaw moment of inertia [kg m^2] */
-	double	Caf;	/* front axle cornering stiffness C_alpha_f [N/rad] */
-	double	Car;	/* rear axle cornering stiffness C_alpha_r [N/rad] */
-	double	Cf;	/* front lateral-force steering compliance C_f [rad/N] */
-	double	Cr;	/* rear lateral-force steering compliance C_r [rad/N] */
+	double M;	/* mass [kg] */
+	double a;	/* cg to front axle [m] */
+	double b;	/* cg to rear axle [m] */
+	double I;	/* yaw moment of inertia [kg m^2] */
+	double Caf;	/* front axle cornering stiffness C_alpha_f [N/rad] */
+	double Car;	/* rear axle cornering stiffness C_alpha_r [N/rad] */
+	double Cf;	/* front lateral-force steering compliance C_f [rad/N] */
+	double Cr;	/* rear lateral-force steering compliance C_r [rad/N] */
 };
 
 /* Check that every parameter is finite and in range (> 0, or >= 0 for C_f, C_r). */
-int	veh_validate(const struct veh_params *, const char **why);
+int veh_validate(const struct veh_params *, const char **why);
 /* Check a forward speed: finite and >= MDL_U_MIN (see the low-speed limit). */
-int	veh_validate_speed(double u, const char **why);
+int veh_validate_speed(double u, const char **why);
 /* Check a front steer amplitude: finite and |df| <= MDL_DF_MAX. */
-int	veh_validate_steer(double df, const char **why);
+int veh_validate_steer(double df, const char **why);
 
-double	veh_L(const struct veh_params *);	/* wheelbase a + b [m] */
-double	veh_Wf(const struct veh_params *);	/* front static load M g b / L [N] */
-double	veh_Wr(const struct veh_params *);	/* rear static load M g a / L [N] */
-double	veh_Caf_eff(const struct veh_params *);	/* (6a) C'af = Caf / (1 + Caf C_f) */
-double	veh_Car_eff(const struct veh_params *);	/* (6b) C'ar = Car / (1 + Car C_r) */
-double	veh_K(const struct veh_params *);	/* (11) K = Wf/C'af - Wr/C'ar [rad per g] */
-double	veh_Q(const struct veh_params *);	/* (42) Q = b C'ar / (a C'af) */
+double veh_L(const struct veh_params *);	/* wheelbase a + b [m] */
+double veh_Wf(const struct veh_params *);	/* front static load M g b / L [N] */
+double veh_Wr(const struct veh_params *);	/* rear static load M g a / L [N] */
+double veh_Caf_eff(const struct veh_params *);	/* (6a) C'af = Caf / (1 + Caf C_f) */
+double veh_Car_eff(const struct veh_params *);	/* (6b) C'ar = Car / (1 + Car C_r) */
+double veh_K(const struct veh_params *);	/* (11) K = Wf/C'af - Wr/C'ar [rad per g] */
+double veh_Q(const struct veh_params *);	/* (42) Q = b C'ar / (a C'af) */
 
 /* A named vehicle: Table 1 and a few documented others (preset.c). */
 struct veh_preset {
-	const char		*name;		/* what "preset NAME" takes */
-	const char		*desc;		/* one line */
-	const char		*source;	/* where the numbers come from */
-	struct veh_params	 p;
+	const char *name;	/* what "preset NAME" takes */
+	const char *desc;	/* one line */
+	const char *source;	/* where the numbers come from */
+	struct veh_params p;
 };
 
-extern const struct veh_preset	veh_presets[];	/* ends with a NULL name */
+extern const struct veh_preset veh_presets[];	/* ends with a NULL name */
 /* The preset called name, or NULL. */
-const struct veh_preset	*veh_preset_find(const char *name);
+const struct veh_preset *veh_preset_find(const char *name);
 
 /* ------------------------------------------------------------- steer laws */
 
@@ -145,15 +145,15 @@ enum law_kind {
  * (7) and so, unlike any feed-forward law, moves the eigenvalues.
  */
 struct law {
-	enum law_kind	kind;
-	double		k;		/* ratio for LAW_CONST [-] */
-	double		f_eq;		/* LAW_PHASE: frequency of equal lags [Hz] */
-	int		n;		/* number of table points */
-	double		x[LAW_TABLE_MAX];	/* speed [m/s] or front angle [rad] */
-	double		y[LAW_TABLE_MAX];	/* ratio [-] or rear angle [rad] */
-	double		delay;		/* pure delay of the rear path [s], 0: none */
-	double		lag;		/* first-order lag time constant [s], 0: none */
-	double		kr;		/* yaw-rate feedback gain [rad per rad/s] */
+	enum law_kind kind;
+	double k;			/* ratio for LAW_CONST [-] */
+	double f_eq;			/* LAW_PHASE: frequency of equal lags [Hz] */
+	int n;				/* number of table points */
+	double x[LAW_TABLE_MAX];	/* speed [m/s] or front angle [rad] */
+	double y[LAW_TABLE_MAX];	/* ratio [-] or rear angle [rad] */
+	double delay;			/* pure delay of the rear path [s], 0: none */
+	double lag;			/* first-order lag time constant [s], 0: none */
+	double kr;			/* yaw-rate feedback gain [rad per rad/s] */
 };
 
 /*
@@ -162,30 +162,30 @@ struct law {
  * Honda curve, LAW_SPEED_TABLE an illustrative speed-sensing curve
  * (counter-phase below about 10 m/s, in phase above).
  */
-void	law_init(struct law *, enum law_kind);
+void law_init(struct law *, enum law_kind);
 /* Check a law's settings and table. */
-int	law_validate(const struct law *, const char **why);
+int law_validate(const struct law *, const char **why);
 /* Does k depend on speed (zs, speed table, phase law)? */
-int	law_speed_dependent(const struct law *);
+int law_speed_dependent(const struct law *);
 /*
  * The ratio k = delta_r / delta_f and the local ratio k_L = d delta_r /
  * d delta_f, (24), at speed u and front steer df.  At df = 0 an amplitude
  * law gives its small-angle slope for both.
  */
-int	law_ratio(const struct law *, const struct veh_params *, double u,
+int law_ratio(const struct law *, const struct veh_params *, double u,
 	    double df, double *k, double *kL, const char **why);
 /* (1) Sano's zero-sideslip ratio at speed u (u = 0 gives -b/a). */
-double	law_zs_k(const struct veh_params *, double u);
+double law_zs_k(const struct veh_params *, double u);
 
 /* ------------------------------------------------------ steady state (8-9) */
 
 struct veh_steady {
-	double	k;	/* feed-forward ratio used [-] */
-	double	dr;	/* rear steer in the steady turn, feedback included [rad] */
-	double	r;	/* yaw rate [rad/s] */
-	double	Ay;	/* lateral acceleration [m/s^2] */
-	double	beta;	/* sideslip [rad] */
-	double	R;	/* turn radius u / r, signed like r [m]; +inf is never returned: see why */
+	double k;	/* feed-forward ratio used [-] */
+	double dr;	/* rear steer in the steady turn, feedback included [rad] */
+	double r;	/* yaw rate [rad/s] */
+	double Ay;	/* lateral acceleration [m/s^2] */
+	double beta;	/* sideslip [rad] */
+	double R;	/* turn radius u / r, signed like r [m]; +inf is never returned: see why */
 };
 
 /*
@@ -194,7 +194,7 @@ struct veh_steady {
  * steady state -A^-1 B of (7) is used instead.  Fails where there is no
  * steady turn (df = 0: straight ahead; k = 1: no yaw; unstable speed).
  */
-int	veh_steady(const struct veh_params *, const struct law *, double u,
+int veh_steady(const struct veh_params *, const struct law *, double u,
 	    double df, struct veh_steady *, const char **why);
 
 /* ------------------------------------------------------- time responses */
@@ -231,32 +231,32 @@ enum resp_rear {
  * at hundreds per second.
  */
 struct resp {
-	double	u, df, dr;		/* speed [m/s], step amplitudes [rad], dr = k df */
-	double	k, kL;			/* ratio and local ratio used [-] */
-	double	A[2][2];		/* state matrix, feedback included */
-	double	bf[2], br[2];		/* input columns for delta_f and delta_r */
-	double	delay, lag;		/* rear-path dynamics [s] */
-	double	lre[2], lim[2];		/* eigenvalues of A [1/s] */
-	double	xss[2];			/* steady state of beta, r, if has_ss */
-	int	stable;			/* both eigenvalues in the left half plane */
-	int	has_ss;			/* a steady state exists (stable) */
-	double	tmax;			/* responses held beyond: growth e^600 [s] */
+	double u, df, dr;	/* speed [m/s], step amplitudes [rad], dr = k df */
+	double k, kL;		/* ratio and local ratio used [-] */
+	double A[2][2];		/* state matrix, feedback included */
+	double bf[2], br[2];	/* input columns for delta_f and delta_r */
+	double delay, lag;	/* rear-path dynamics [s] */
+	double lre[2], lim[2];	/* eigenvalues of A [1/s] */
+	double xss[2];		/* steady state of beta, r, if has_ss */
+	int stable;		/* both eigenvalues in the left half plane */
+	int has_ss;		/* a steady state exists (stable) */
+	double tmax;		/* responses held beyond: growth e^600 [s] */
 	/* the library's: */
-	double	s, p, det;		/* tr A / 2, s^2 - det A, det A */
-	double	mu;			/* -1 / lag, or 0 */
-	double	b0[2], pb0[2];		/* input acting from t = 0, and P b0 */
-	double	b1[2], pb1[2];		/* delayed or lagged rear input, P b1 */
-	enum resp_rear	rear;		/* how the rear input enters */
+	double s, p, det;	/* tr A / 2, s^2 - det A, det A */
+	double mu;		/* -1 / lag, or 0 */
+	double b0[2], pb0[2];	/* input acting from t = 0, and P b0 */
+	double b1[2], pb1[2];	/* delayed or lagged rear input, P b1 */
+	enum resp_rear rear;	/* how the rear input enters */
 };
 
 /* Prepare the step response of (7) to delta_f = df, delta_r = k df (+ kr r). */
-int	resp_init(struct resp *, const struct veh_params *, const struct law *,
+int resp_init(struct resp *, const struct veh_params *, const struct law *,
 	    double u, double df, const char **why);
 /* The exact response at time t >= 0 (t < 0 is taken as 0): any output pointer may be NULL. */
-void	resp_at(const struct resp *, double t, double *beta, double *r,
+void resp_at(const struct resp *, double t, double *beta, double *r,
 	    double *Ay);
 /* Derivatives at time t (dbeta/dt, dr/dt); at t = 0+ dr/dt is (37). */
-void	resp_rate_at(const struct resp *, double t, double *dbeta, double *dr);
+void resp_rate_at(const struct resp *, double t, double *dbeta, double *dr);
 /*
  * The exact response at t = i dt for i = 0 .. n-1, stepped with the
  * transition matrix e^{A dt}: a few multiply-adds a sample, no
@@ -264,15 +264,15 @@ void	resp_rate_at(const struct resp *, double t, double *dbeta, double *dr);
  * falls between samples is handled exactly (the state is re-seeded from
  * the closed form at the first sample after it).
  */
-void	resp_grid(const struct resp *, double dt, size_t n, double *beta,
+void resp_grid(const struct resp *, double dt, size_t n, double *beta,
 	    double *r, double *Ay);
 
 struct resp_metrics {
-	struct mdl_opt	ss;		/* steady-state value */
-	struct mdl_opt	t90;		/* first time at 90% of ss [s]; 0 if it starts there */
-	struct mdl_opt	tpeak;		/* time of the first peak above ss [s] */
-	struct mdl_opt	peak;		/* value at that peak */
-	struct mdl_opt	overshoot;	/* (peak - ss) / ss [-] */
+	struct mdl_opt ss;		/* steady-state value */
+	struct mdl_opt t90;		/* first time at 90% of ss [s]; 0 if it starts there */
+	struct mdl_opt tpeak;		/* time of the first peak above ss [s] */
+	struct mdl_opt peak;		/* value at that peak */
+	struct mdl_opt overshoot;	/* (peak - ss) / ss [-] */
 };
 
 /*
@@ -283,16 +283,16 @@ struct resp_metrics {
  * state; none where there is no steady state, where it is zero, or where
  * the response never passes it (overdamped).
  */
-int	resp_metrics(const struct resp *, enum resp_var,
+int resp_metrics(const struct resp *, enum resp_var,
 	    struct resp_metrics *, const char **why);
 
 /* ----------------------------------------------------- frequency response */
 
 struct freq_point {
-	double	f;			/* frequency [Hz] */
-	double	r_gain, r_phase;	/* r/delta_f [1/s], phase [rad] */
-	double	ay_gain, ay_phase;	/* Ay/delta_f [m/s^2 per rad], phase [rad] */
-	double	beta_gain, beta_phase;	/* beta/delta_f [-], phase [rad] */
+	double f;			/* frequency [Hz] */
+	double r_gain, r_phase;		/* r/delta_f [1/s], phase [rad] */
+	double ay_gain, ay_phase;	/* Ay/delta_f [m/s^2 per rad], phase [rad] */
+	double beta_gain, beta_phase;	/* beta/delta_f [-], phase [rad] */
 };
 
 /*
@@ -303,7 +303,7 @@ struct freq_point {
  * A including the feedback.  Phases are principal values in (-pi, pi]
  * (negative: the output lags); k = k(u, df) for an amplitude law.
  */
-int	freq_at(const struct veh_params *, const struct law *, double u,
+int freq_at(const struct veh_params *, const struct law *, double u,
 	    double df, double f, struct freq_point *, const char **why);
 
 /* ----------------------------------------------------------- virtual tests */
@@ -317,28 +317,28 @@ enum vtest_kind {
 };
 
 struct vtest_row {
-	const char	*none;	/* NULL, or why the law has no k at this row's speed */
-	double	ay_g;	/* Ay/g [-] */
-	double	u;	/* speed [m/s] */
-	double	df;	/* front steer [rad] */
-	double	dr;	/* rear steer [rad] */
-	double	kL;	/* local ratio at this point [-] */
-	double	L_R;	/* L/R [rad] */
+	const char *none;	/* NULL, or why the law has no k at this row's speed */
+	double ay_g;		/* Ay/g [-] */
+	double u;		/* speed [m/s] */
+	double df;		/* front steer [rad] */
+	double dr;		/* rear steer [rad] */
+	double kL;		/* local ratio at this point [-] */
+	double L_R;		/* L/R [rad] */
 };
 
 struct vtest_result {
-	enum vtest_kind		kind;
-	double			arg;		/* R [m], U [m/s] or DF [rad] */
-	int			n;
-	struct vtest_row	row[VTEST_MAX];
-	double			slope_df;	/* fitted d delta_f / d(Ay/g) [rad] */
-	double			slope_net;	/* fitted d(delta_f - delta_r) / d(Ay/g) [rad] */
-	double			slope_LR;	/* fitted d(L/R) / d(Ay/g) [rad] */
-	double			K_fit;		/* (15), (18), (19): slope_net - slope_LR [rad per g] */
-	double			K_front;	/* (15), (17) read on delta_f alone: slope_df - slope_LR */
-	double			K_27;		/* (27): slope_df (1 - mean k_L) - slope_LR */
-	double			kL_mean;	/* mean k_L of the rows [-] */
-	double			K_11;		/* K from (11), for comparison */
+	enum vtest_kind kind;
+	double arg;	/* R [m], U [m/s] or DF [rad] */
+	int n;
+	struct vtest_row row[VTEST_MAX];
+	double slope_df;	/* fitted d delta_f / d(Ay/g) [rad] */
+	double slope_net;	/* fitted d(delta_f - delta_r) / d(Ay/g) [rad] */
+	double slope_LR;	/* fitted d(L/R) / d(Ay/g) [rad] */
+	double K_fit;		/* (15), (18), (19): slope_net - slope_LR [rad per g] */
+	double K_front;		/* (15), (17) read on delta_f alone: slope_df - slope_LR */
+	double K_27;		/* (27): slope_df (1 - mean k_L) - slope_LR */
+	double kL_mean;		/* mean k_L of the rows [-] */
+	double K_11;		/* K from (11), for comparison */
 };
 
 /*
@@ -352,7 +352,7 @@ struct vtest_result {
  * kept and the rest NAN; the fits are over the other rows, and the test
  * fails only when fewer than two remain.
  */
-int	vtest_run(const struct veh_params *, const struct law *,
+int vtest_run(const struct veh_params *, const struct law *,
 	    enum vtest_kind, double arg, int n, double ay_max,
 	    struct vtest_result *, const char **why);
 
@@ -376,10 +376,10 @@ enum drive_shape {
 /* A manoeuvre: the shape of the front steer; its amplitude is df. */
 struct drive_man {
 	enum drive_shape shape;
-	double		 f;	/* DRIVE_SINE: frequency [Hz] */
-	int		 n;	/* DRIVE_SINE: number of full periods */
-	double		 T;	/* DRIVE_LANE: length of the lane change [s] */
-	double		 rate;	/* DRIVE_RAMP: steer rate, > 0 [rad/s] */
+	double f;	/* DRIVE_SINE: frequency [Hz] */
+	int n;		/* DRIVE_SINE: number of full periods */
+	double T;	/* DRIVE_LANE: length of the lane change [s] */
+	double rate;	/* DRIVE_RAMP: steer rate, > 0 [rad/s] */
 };
 
 /*
@@ -392,31 +392,31 @@ struct drive_man {
  * are those just after.
  */
 struct drive_out {
-	size_t	 cap;		/* room in each array */
-	double	*t, *df, *dr, *beta, *r, *Ay, *psi, *x, *y;
+	size_t cap;	/* room in each array */
+	double *t, *df, *dr, *beta, *r, *Ay, *psi, *x, *y;
 };
 
 struct drive_metrics {
-	double	x_end, y_end;	/* where the cg is at the end [m] */
-	double	psi_end;	/* heading at the end [rad] */
-	double	beta_peak;	/* largest |beta| over the span [rad] */
-	double	r_peak;		/* largest |r| [rad/s] */
-	double	Ay_peak;	/* largest |Ay| [m/s^2] */
+	double x_end, y_end;	/* where the cg is at the end [m] */
+	double psi_end;		/* heading at the end [rad] */
+	double beta_peak;	/* largest |beta| over the span [rad] */
+	double r_peak;		/* largest |r| [rad/s] */
+	double Ay_peak;		/* largest |Ay| [m/s^2] */
 };
 
 /* Check a manoeuvre's settings. */
-int	drive_validate(const struct drive_man *, const char **why);
+int drive_validate(const struct drive_man *, const char **why);
 /* How long the manoeuvre itself lasts for amplitude df [s]; 0 for a step. */
-double	drive_length(const struct drive_man *, double df);
+double drive_length(const struct drive_man *, double df);
 /* The front steer of the manoeuvre at time t (0 before t = 0) [rad]. */
-double	drive_df_at(const struct drive_man *, double df, double t);
+double drive_df_at(const struct drive_man *, double df, double t);
 /*
  * The number of samples drive_run() writes over [0, span] with steps of
  * at most dt: the span is cut at every time where the front or the
  * delayed rear input changes form, and each piece into equal steps, so
  * that no step straddles a change.  0 if the arguments are out of range.
  */
-size_t	drive_samples(const struct drive_man *, const struct law *, double df,
+size_t drive_samples(const struct drive_man *, const struct law *, double df,
 	    double span, double dt);
 /*
  * Drive the manoeuvre with amplitude df at speed u from straight running
@@ -440,17 +440,17 @@ size_t	drive_samples(const struct drive_man *, const struct law *, double df,
  * about the largest.  Fails if the response overflows (far above u_crit).
  * *n is set to the number of samples written, which is drive_samples().
  */
-int	drive_run(const struct veh_params *, const struct law *, double u,
+int drive_run(const struct veh_params *, const struct law *, double u,
 	    double df, const struct drive_man *, double span, double dt,
 	    const struct drive_out *, size_t *n, struct drive_metrics *,
 	    const char **why);
 
 /* The tyres at one instant: what the car view draws. */
 struct veh_tyres {
-	double	vf, vr;		/* directions of the axles' velocities to the body axis [rad] */
-	double	wf, wr;		/* wheel angles to the body axis, compliance steer included [rad] */
-	double	af, ar;		/* tyre slip angles w - v [rad] */
-	double	Fyf, Fyr;	/* axle side forces [N] */
+	double vf, vr;		/* directions of the axles' velocities to the body axis [rad] */
+	double wf, wr;		/* wheel angles to the body axis, compliance steer included [rad] */
+	double af, ar;		/* tyre slip angles w - v [rad] */
+	double Fyf, Fyr;	/* axle side forces [N] */
 };
 
 /*
@@ -460,33 +460,33 @@ struct veh_tyres {
  * compliance turns the wheels back, wf = df - C_f Fyf, so that the tyre
  * slip angle af = wf - vf = Fyf / Caf (and the same at the rear).
  */
-int	veh_tyres(const struct veh_params *, double u, double beta, double r,
+int veh_tyres(const struct veh_params *, double u, double beta, double r,
 	    double df, double dr, struct veh_tyres *, const char **why);
 
 /* ------------------------------------------------------------- readouts */
 
 /* Every readout the simulator shows, for one vehicle, law, u and df. */
 struct mdl_readouts {
-	const char	*k_none;	/* NULL, or why the law has no k here */
-	double		k, kL;		/* ratio and local ratio (24) [-], NAN without k */
-	double		Caf_eff, Car_eff;	/* (6a), (6b) [N/rad] */
-	double		L, Wf, Wr;	/* [m], [N], [N] */
-	double		K;		/* (11) [rad per g] */
-	double		Q;		/* (42) [-] */
-	struct mdl_opt	tstar;		/* (36)-(41) [s] */
-	struct mdl_opt	uchar;		/* (29), (33) or numeric [m/s] */
-	struct mdl_opt	ucrit;		/* (35), or closed loop with feedback [m/s] */
-	struct mdl_opt	r_ss;		/* (8) [rad/s] */
-	struct mdl_opt	Ay_ss;		/* (9) [m/s^2] */
-	struct mdl_opt	beta_ss;	/* [rad] */
-	struct mdl_opt	R;		/* (28) [m] */
-	struct mdl_opt	t90_r, t90_Ay;	/* 90% response times [s] */
-	struct mdl_opt	wn, zeta;	/* natural frequency [rad/s], damping [-] */
-	double		eig_re[2], eig_im[2];	/* eigenvalues of (7) [1/s] */
-	int		stable;
-	double		f_lag;		/* frequency of the phase readouts [Hz] */
-	struct freq_point fr;		/* frequency response at f_lag, NAN without k */
-	double		lag_r, lag_Ay;	/* phase lags of r and Ay at f_lag [rad], > 0: lags */
+	const char *k_none;		/* NULL, or why the law has no k here */
+	double k, kL;			/* ratio and local ratio (24) [-], NAN without k */
+	double Caf_eff, Car_eff;	/* (6a), (6b) [N/rad] */
+	double L, Wf, Wr;		/* [m], [N], [N] */
+	double K;			/* (11) [rad per g] */
+	double Q;			/* (42) [-] */
+	struct mdl_opt tstar;		/* (36)-(41) [s] */
+	struct mdl_opt uchar;		/* (29), (33) or numeric [m/s] */
+	struct mdl_opt ucrit;		/* (35), or closed loop with feedback [m/s] */
+	struct mdl_opt r_ss;		/* (8) [rad/s] */
+	struct mdl_opt Ay_ss;		/* (9) [m/s^2] */
+	struct mdl_opt beta_ss;		/* [rad] */
+	struct mdl_opt R;		/* (28) [m] */
+	struct mdl_opt t90_r, t90_Ay;	/* 90% response times [s] */
+	struct mdl_opt wn, zeta;	/* natural frequency [rad/s], damping [-] */
+	double eig_re[2], eig_im[2];	/* eigenvalues of (7) [1/s] */
+	int stable;
+	double f_lag;		/* frequency of the phase readouts [Hz] */
+	struct freq_point fr;	/* frequency response at f_lag, NAN without k */
+	double lag_r, lag_Ay;	/* phase lags of r and Ay at f_lag [rad], > 0: lags */
 };
 
 /*
@@ -501,10 +501,10 @@ struct mdl_readouts {
  * (K, Q, L, loads, eigenvalues, stability, wn, zeta, u_char, u_crit)
  * are given.
  */
-int	mdl_update_at(const struct veh_params *, const struct law *, double u,
+int mdl_update_at(const struct veh_params *, const struct law *, double u,
 	    double df, double f_lag, struct mdl_readouts *, const char **why);
 /* mdl_update_at() with the phase readouts at MDL_F_EQ. */
-int	mdl_update(const struct veh_params *, const struct law *, double u,
+int mdl_update(const struct veh_params *, const struct law *, double u,
 	    double df, struct mdl_readouts *, const char **why);
 
 /*
@@ -519,14 +519,14 @@ int	mdl_update(const struct veh_params *, const struct law *, double u,
  * jumping through infinity is not taken for a doubling.  For the phase
  * law k(0) is taken at MDL_U_MIN.
  */
-int	mdl_uchar(const struct veh_params *, const struct law *, double df,
+int mdl_uchar(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);
 /*
  * Critical speed: (35) u_crit = sqrt(-g L / K), none for K >= 0; with
  * yaw-rate feedback the lowest speed up to MDL_U_SEARCH where the closed
  * loop loses stability, found by search.
  */
-int	mdl_ucrit(const struct veh_params *, const struct law *, double df,
+int mdl_ucrit(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);
 
 #endif /* STEERLAB_MODEL_H */

@@ -12,39 +12,39 @@
 
 /* (7) as x' = A x + bf delta_f + br delta_r, x = (beta, r). */
 struct sys {
-	double	u;		/* speed [m/s] */
-	double	A[2][2];	/* state matrix, yaw-rate feedback folded in */
-	double	bf[2], br[2];	/* input columns per rad of delta_f, delta_r */
-	double	s, p, det;	/* tr A / 2, s^2 - det A, det A */
+	double u;		/* speed [m/s] */
+	double A[2][2];		/* state matrix, yaw-rate feedback folded in */
+	double bf[2], br[2];	/* input columns per rad of delta_f, delta_r */
+	double s, p, det;	/* tr A / 2, s^2 - det A, det A */
 };
 
 /* sys.c: (7) at one speed, and what follows from A alone. */
-void	sys_build(const struct veh_params *, const struct law *, double u,
+void sys_build(const struct veh_params *, const struct law *, double u,
 	    struct sys *);
-int	sys_stable(const struct sys *);
-void	sys_eig(const struct sys *, double re[2], double im[2]);
-int	sys_steady(const struct sys *, double df, double dr, double x[2]);
-int	steady_sys(const struct veh_params *, const struct law *,
+int sys_stable(const struct sys *);
+void sys_eig(const struct sys *, double re[2], double im[2]);
+int sys_steady(const struct sys *, double df, double dr, double x[2]);
+int steady_sys(const struct veh_params *, const struct law *,
 	    const struct sys *, double k, double df, struct veh_steady *,
 	    const char **why);
-void	freq_sys(const struct sys *, const struct law *, double k, double w,
+void freq_sys(const struct sys *, const struct law *, double k, double w,
 	    double beta[2], double r[2]);
-void	ucrit_sys(const struct veh_params *, const struct law *,
+void ucrit_sys(const struct veh_params *, const struct law *,
 	    struct mdl_opt *);
 
 /* law.c */
-int	law_check_args(const struct veh_params *, const struct law *,
+int law_check_args(const struct veh_params *, const struct law *,
 	    double u, double df, const char **why);
 
 /* resp.c, mdl.c */
-int	resp_t90(const struct resp *, enum resp_var, struct mdl_opt *);
+int resp_t90(const struct resp *, enum resp_var, struct mdl_opt *);
 /* resp_grid() without its 4-way unrolling: the reference for its test. */
-void	resp_grid_plain(const struct resp *, double dt, size_t n,
+void resp_grid_plain(const struct resp *, double dt, size_t n,
 	    double *beta, double *r, double *Ay);
 
 /* num.c: a function of one variable for the root finder. */
 typedef double	(*mdl_fn)(double, const void *);
-double	mdl_root(mdl_fn, const void *, double a, double b, double fa,
+double mdl_root(mdl_fn, const void *, double a, double b, double fa,
 	    double fb);
 
 #endif /* STEERLAB_MODEL_INT_H */

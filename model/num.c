@@ -12,8 +12,8 @@
 double
 mdl_root(mdl_fn f, const void *arg, double a, double b, double fa, double fb)
 {
-	double	c, cprev, fc, tol;
-	int	i, side;
+	double c, cprev, fc, tol;
+	int i, side;
 
 	if (fa == 0)
 		return (a);

@@ -60,7 +60,7 @@ same(const char *a, const char *b)
 const struct veh_preset *
 veh_preset_find(const char *name)
 {
-	const struct veh_preset	*p;
+	const struct veh_preset *p;
 
 	if (name == NULL)
 		return (NULL);

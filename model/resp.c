@@ -35,8 +35,8 @@
 static void
 mx_exp(double s, double p, double t, double *ec, double *es)
 {
-	double	q, z, e1, e2, c, sn, tc, ts, est;
-	int	n;
+	double q, z, e1, e2, c, sn, tc, ts, est;
+	int n;
 
 	if (t == 0) {
 		*ec = 1;
@@ -74,7 +74,7 @@ mx_exp(double s, double p, double t, double *ec, double *es)
 static double
 gfun(double l, double mu, double t)
 {
-	double	x;
+	double x;
 
 	x = (l - mu) * t;
 	if (mu == 0)
@@ -118,9 +118,9 @@ static void
 mx_int(const struct resp *rp, double t, double mu, double ec, double es,
     double *gm, double *gd)
 {
-	double	s, p, det, sn, dn, h, q, l1, l2, g1, g2, c, al, be, na, sa, sb;
-	double	em;
-	int	n;
+	double s, p, det, sn, dn, h, q, l1, l2, g1, g2, c, al, be, na, sa, sb;
+	double em;
+	int n;
 
 	if (t == 0) {
 		*gm = *gd = 0;
@@ -187,7 +187,7 @@ comb(double c, double d, const double v[2], const double pv[2], double y[2])
 static void
 amul(const struct resp *rp, const double v[2], double y[2])
 {
-	double	y0;
+	double y0;
 
 	y0 = rp->A[0][0] * v[0] + rp->A[0][1] * v[1];
 	y[1] = rp->A[1][0] * v[0] + rp->A[1][1] * v[1];
@@ -203,7 +203,7 @@ static void
 ev(const struct resp *rp, double t, int left, double x[2], double xd[2],
     double xdd[2], double xddd[2])
 {
-	double	ec, es, gm, gd, tr, em, v[2], e[2], g[2];
+	double ec, es, gm, gd, tr, em, v[2], e[2], g[2];
 
 	if (t < 0)
 		t = 0;
@@ -266,9 +266,9 @@ int
 resp_init(struct resp *rp, const struct veh_params *v, const struct law *l,
     double u, double df, const char **why)
 {
-	struct sys	sy;
-	double		k, kL;
-	int		i;
+	struct sys sy;
+	double k, kL;
+	int i;
 
 	if (law_check_args(v, l, u, df, why) == -1)
 		return (-1);
@@ -324,7 +324,7 @@ resp_init(struct resp *rp, const struct veh_params *v, const struct law *l,
 void
 resp_at(const struct resp *rp, double t, double *beta, double *r, double *Ay)
 {
-	double	x[2], xd[2], xdd[2];
+	double x[2], xd[2], xdd[2];
 
 	ev(rp, t, 0, x, xd, xdd, NULL);
 	if (beta != NULL)
@@ -339,7 +339,7 @@ resp_at(const struct resp *rp, double t, double *beta, double *r, double *Ay)
 void
 resp_rate_at(const struct resp *rp, double t, double *dbeta, double *dr)
 {
-	double	x[2], xd[2], xdd[2];
+	double x[2], xd[2], xdd[2];
 
 	ev(rp, t, 0, x, xd, xdd, NULL);
 	if (dbeta != NULL)
@@ -357,9 +357,9 @@ resp_rate_at(const struct resp *rp, double t, double *dbeta, double *dr)
  * is one state step (F, c, l at j = 4) per four samples.
  */
 struct gridseg {
-	double	P0[3][4], P1[3][4], C[3][4], G[3][4];	/* beta, r, Ay */
-	double	F[2][2], c[2], l[2];	/* the state four samples on */
-	double	em1, em4;		/* e^{mu dt}, e^{4 mu dt} */
+	double P0[3][4], P1[3][4], C[3][4], G[3][4];	/* beta, r, Ay */
+	double F[2][2], c[2], l[2];			/* the state four samples on */
+	double em1, em4;				/* e^{mu dt}, e^{4 mu dt} */
 };
 
 /* One stretch of the grid: samples i0 .. i1-1 from state x and e. */
@@ -371,8 +371,8 @@ static void
 gridseg_init(const struct resp *rp, double dt, const double b[2],
     const double pb[2], int lagged, struct gridseg *g)
 {
-	double	ec, es, gm, gd, t, F[2][2], c[2], l[2], em, wa, wb;
-	int	j, k;
+	double ec, es, gm, gd, t, F[2][2], c[2], l[2], em, wa, wb;
+	int j, k;
 
 	/* Ay = u (a00 beta + a01 r + b_beta - b1_beta e + r) */
 	wa = rp->u * rp->A[0][0];
@@ -427,11 +427,11 @@ static void
 gridseg_run(const struct gridseg *gp, double *const out[3], size_t i0,
     size_t i1, double x[2], double *ep)
 {
-	struct gridseg	g;
+	struct gridseg g;
 	double		*restrict y;
-	double		x0, x1, e, z0;
-	size_t		i;
-	int		j, k, m;
+	double x0, x1, e, z0;
+	size_t i;
+	int j, k, m;
 
 	/* A local copy: the stores below cannot alias it. */
 	g = *gp;
@@ -478,9 +478,9 @@ static void
 gridseg_run_plain(const struct gridseg *g, double *const out[3], size_t i0,
     size_t i1, double x[2], double *ep)
 {
-	double	x0, x1, e, z0;
-	size_t	i;
-	int	k;
+	double x0, x1, e, z0;
+	size_t i;
+	int k;
 
 	x0 = x[0];
 	x1 = x[1];
@@ -508,9 +508,9 @@ static void
 grid(const struct resp *rp, double dt, size_t n, double *beta, double *r,
     double *Ay, gridseg_fn run)
 {
-	struct gridseg	g;
-	double		*out[3], x[2], xd[2], xdd[2], b[2], pb[2], e, hb, hr, ha;
-	size_t		isw, i, nall;
+	struct gridseg g;
+	double *out[3], x[2], xd[2], xdd[2], b[2], pb[2], e, hb, hr, ha;
+	size_t isw, i, nall;
 
 	if (n == 0)
 		return;
@@ -585,11 +585,11 @@ resp_grid_plain(const struct resp *rp, double dt, size_t n, double *beta,
 
 /* One output normalised by its steady state, for the root finder. */
 struct ocall {
-	const struct resp	*rp;
-	enum resp_var		 var;
-	double			 ss;
-	double			 level;	/* subtracted from y / ss */
-	int			 deriv;	/* 1: d(y/ss)/dt instead */
+	const struct resp *rp;
+	enum resp_var var;
+	double ss;
+	double level;	/* subtracted from y / ss */
+	int deriv;	/* 1: d(y/ss)/dt instead */
 };
 
 /* The output y, its rate yd and, if ydd is not NULL, its 2nd derivative at t. */
@@ -597,7 +597,7 @@ static void
 out_at(const struct resp *rp, enum resp_var var, double t, int left,
     double *y, double *yd, double *ydd)
 {
-	double	x[2], xd[2], xdd[2], xddd[2];
+	double x[2], xd[2], xdd[2], xddd[2];
 
 	ev(rp, t, left, x, xd, xdd,
 	    ydd != NULL && var == RESP_AY ? xddd : NULL);
@@ -627,7 +627,7 @@ out_at(const struct resp *rp, enum resp_var var, double t, int left,
 static void
 ofd(const struct ocall *oc, double t, double *f, double *fd)
 {
-	double	y, yd, ydd;
+	double y, yd, ydd;
 
 	out_at(oc->rp, oc->var, t, 0, &y, &yd, &ydd);
 	if (oc->deriv) {
@@ -650,8 +650,8 @@ static double
 oroot(const struct ocall *oc, double a, double b, double fa, double fb,
     double x0)
 {
-	double	x, xn, f, fd, tol;
-	int	i;
+	double x, xn, f, fd, tol;
+	int i;
 
 	if (fa == 0)
 		return (a);
@@ -701,7 +701,7 @@ out_ss(const struct resp *rp, enum resp_var var)
 static void
 scales(const struct resp *rp, double *fast, double *slow, double *w)
 {
-	double	a0, a1;
+	double a0, a1;
 
 	if (rp->lim[0] != 0) {
 		*fast = hypot(rp->lre[0], rp->lim[0]);
@@ -737,10 +737,10 @@ scales(const struct resp *rp, double *fast, double *slow, double *w)
 static int
 scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
 {
-	const struct resp	*rp = oc->rp;
-	double			 w, al, be, z0, t, tp, a, b, fa, fb;
-	double			 y, yd, ydd;
-	int			 j;
+	const struct resp *rp = oc->rp;
+	double w, al, be, z0, t, tp, a, b, fa, fb;
+	double y, yd, ydd;
+	int j;
 
 	if (rp->rear != RESP_REAR_WITH_FRONT || rp->p >= 0 || !(rp->s < 0))
 		return (1);
@@ -826,10 +826,10 @@ scan_osc(struct ocall *oc, double tend, double *tev, double *yev)
 static int
 scan(struct ocall *oc, double *tev, double *yev)
 {
-	const struct resp	*rp = oc->rp;
-	double			 fast, slow, w, dt, dtmax, t, tn, tend, fa, fb;
-	double			 y, yd, r;
-	int			 left, nleft, hit, peak, k;
+	const struct resp *rp = oc->rp;
+	double fast, slow, w, dt, dtmax, t, tn, tend, fa, fb;
+	double y, yd, r;
+	int left, nleft, hit, peak, k;
 
 	peak = oc->deriv;
 	scales(rp, &fast, &slow, &w);
@@ -888,8 +888,8 @@ scan(struct ocall *oc, double *tev, double *yev)
 int
 resp_t90(const struct resp *rp, enum resp_var var, struct mdl_opt *o)
 {
-	struct ocall	oc;
-	double		y, yd, t, yv;
+	struct ocall oc;
+	double y, yd, t, yv;
 
 	o->value = 0;
 	o->none = NULL;
@@ -922,9 +922,9 @@ int
 resp_metrics(const struct resp *rp, enum resp_var var,
     struct resp_metrics *m, const char **why)
 {
-	struct ocall	oc;
-	double		t, y;
-	const char	*none;
+	struct ocall oc;
+	double t, y;
+	const char *none;
 
 	if (var != RESP_BETA && var != RESP_R && var != RESP_AY) {
 		*why = "unknown response variable";

@@ -22,7 +22,7 @@ void
 sys_build(const struct veh_params *v, const struct law *l, double u,
     struct sys *sy)
 {
-	double	c1, c2, mu;
+	double c1, c2, mu;
 
 	c1 = veh_Caf_eff(v);
 	c2 = veh_Car_eff(v);
@@ -56,7 +56,7 @@ sys_stable(const struct sys *sy)
 void
 sys_eig(const struct sys *sy, double re[2], double im[2])
 {
-	double	q;
+	double q;
 
 	if (sy->p >= 0) {
 		q = sqrt(sy->p);
@@ -92,7 +92,7 @@ snap(double sum, double size)
 int
 sys_steady(const struct sys *sy, double df, double dr, double x[2])
 {
-	double	b0, b1, s0, s1;
+	double b0, b1, s0, s1;
 
 	if (sy->det == 0)
 		return (-1);
@@ -114,7 +114,7 @@ steady_sys(const struct veh_params *v, const struct law *l,
     const struct sys *sy, double k, double df, struct veh_steady *st,
     const char **why)
 {
-	double	u, c1, c2, x[2], dr;
+	double u, c1, c2, x[2], dr;
 
 	u = sy->u;
 	if (df == 0) {
@@ -165,7 +165,7 @@ steady_sys(const struct veh_params *v, const struct law *l,
 static void
 cmul(const double a[2], const double b[2], double z[2])
 {
-	double	re;
+	double re;
 
 	re = a[0] * b[0] - a[1] * b[1];
 	z[1] = a[0] * b[1] + a[1] * b[0];
@@ -176,7 +176,7 @@ cmul(const double a[2], const double b[2], double z[2])
 static void
 cdiv(const double a[2], const double b[2], double z[2])
 {
-	double	d, re;
+	double d, re;
 
 	d = b[0] * b[0] + b[1] * b[1];
 	re = (a[0] * b[0] + a[1] * b[1]) / d;
@@ -192,8 +192,8 @@ void
 freq_sys(const struct sys *sy, const struct law *l, double k, double w,
     double beta[2], double r[2])
 {
-	double	D[2], lagc[2], one[2], B0[2], B1[2], m00[2], m11[2], det[2];
-	double	t1[2], t2[2], a01[2], a10[2];
+	double D[2], lagc[2], one[2], B0[2], B1[2], m00[2], m11[2], det[2];
+	double t1[2], t2[2], a01[2], a10[2];
 
 	/* D(jw) = e^{-jw delay} / (1 + jw lag) */
 	D[0] = cos(w * l->delay);
@@ -235,9 +235,9 @@ void
 ucrit_sys(const struct veh_params *v, const struct law *l,
     struct mdl_opt *o)
 {
-	struct sys	sy;
-	double		K, lo, hi, mid;
-	int		i;
+	struct sys sy;
+	double K, lo, hi, mid;
+	int i;
 
 	o->value = 0;
 	o->none = NULL;

@@ -109,7 +109,7 @@ veh_Car_eff(const struct veh_params *v)
 double
 veh_K(const struct veh_params *v)
 {
-	double	f, r;
+	double f, r;
 
 	f = veh_Wf(v) / veh_Caf_eff(v);
 	r = veh_Wr(v) / veh_Car_eff(v);

@@ -12,7 +12,7 @@
 
 /* One steady test point. */
 struct pt {
-	double	u, df, k, kL, dr, r;
+	double u, df, k, kL, dr, r;
 };
 
 /* The steady state at (u, df); -1 if it is unstable, -2 if the law has no k. */
@@ -20,8 +20,8 @@ static int
 point(const struct veh_params *v, const struct law *l, double u, double df,
     struct pt *pt, const char **why)
 {
-	struct sys	sy;
-	double		x[2];
+	struct sys sy;
+	double x[2];
 
 	if (law_ratio(l, v, u, df, &pt->k, &pt->kL, why) == -1)
 		return (-2);
@@ -43,27 +43,27 @@ point(const struct veh_params *v, const struct law *l, double u, double df,
 static int
 unstable(const struct veh_params *v, const struct law *l, double u)
 {
-	struct sys	sy;
+	struct sys sy;
 
 	sys_build(v, l, u, &sy);
 	return (!sys_stable(&sy));
 }
 
 struct fn_arg {
-	const struct veh_params	*v;
-	const struct law	*l;
-	double			 fixed;		/* u or df held */
-	double			 target;	/* Ay [m/s^2] */
-	int			 vary_u;
+	const struct veh_params *v;
+	const struct law *l;
+	double fixed;	/* u or df held */
+	double target;	/* Ay [m/s^2] */
+	int vary_u;
 };
 
 /* Steady Ay minus the target, with df or u varied. */
 static double
 ay_fn(double x, const void *arg)
 {
-	const struct fn_arg	*a = arg;
-	struct pt		 pt;
-	const char		*why;
+	const struct fn_arg *a = arg;
+	struct pt pt;
+	const char *why;
 
 	if (a->vary_u) {
 		if (point(a->v, a->l, x, a->fixed, &pt, &why) == -1)
@@ -83,8 +83,8 @@ ay_fn(double x, const void *arg)
 static int
 first_root(const struct fn_arg *a, double lo, double hi, int n, double *x)
 {
-	double	x0, x1, f0, f1;
-	int	i;
+	double x0, x1, f0, f1;
+	int i;
 
 	x0 = lo;
 	f0 = ay_fn(x0, a);
@@ -117,8 +117,8 @@ row_none(struct vtest_row *w, double ay, double u, const char *why)
 static double
 slope(const double *x, const double *y, int n)
 {
-	double	mx, my, sxy, sxx;
-	int	i;
+	double mx, my, sxy, sxx;
+	int i;
 
 	mx = my = 0;
 	for (i = 0; i < n; i++) {
@@ -187,10 +187,10 @@ vtest_level(const struct veh_params *v, const struct law *l,
     enum vtest_kind kind, double arg, double target, double *u, double *df,
     struct pt *pt, const char **why)
 {
-	struct fn_arg	fa;
-	struct mdl_opt	uc;
-	double		top;
-	int		rc;
+	struct fn_arg fa;
+	struct mdl_opt uc;
+	double top;
+	int rc;
 
 	fa.v = v;
 	fa.l = l;
@@ -235,11 +235,11 @@ vtest_run(const struct veh_params *v, const struct law *l,
     enum vtest_kind kind, double arg, int n, double ay_max,
     struct vtest_result *res, const char **why)
 {
-	struct pt	pt;
-	double		ay, u, df, L, x[VTEST_MAX], yd[VTEST_MAX];
-	double		yn[VTEST_MAX], yl[VTEST_MAX], sum;
-	const char	*nok = NULL;
-	int		i, m, rc;
+	struct pt pt;
+	double ay, u, df, L, x[VTEST_MAX], yd[VTEST_MAX];
+	double yn[VTEST_MAX], yl[VTEST_MAX], sum;
+	const char *nok = NULL;
+	int i, m, rc;
 
 	if (vtest_check(v, l, kind, arg, n, ay_max, why) != 0)
 		return (-1);

@@ -11,11 +11,11 @@
 
 /* Check that a call is refused; the message is formatted after the call. */
 #define REFUSED(call, ...) do {						\
-	int	refused_ = (call) == -1;				\
+	int refused_ = (call) == -1;				\
 	tap_ok(refused_, __VA_ARGS__);					\
 } while (0)
 
-static const struct veh_params	T1 = {
+static const struct veh_params T1 = {
 	1360, 1.113, 1.427, 2500, 61170, 76470, 0, 0
 };
 
@@ -23,7 +23,7 @@ static const struct veh_params	T1 = {
 static inline struct law
 mklaw(enum law_kind kind, double k)
 {
-	struct law	l;
+	struct law l;
 
 	law_init(&l, kind);
 	l.k = k;

@@ -24,17 +24,17 @@
 
 /* The manoeuvre written out again: which piece holds tm, evaluated at t. */
 struct ref {
-	struct veh_params	 v;
-	const struct law	*l;
-	struct drive_man	 m;
-	double			 u, df;
+	struct veh_params v;
+	const struct law *l;
+	struct drive_man m;
+	double u, df;
 };
 
 /* The front steer at t on the piece that holds tm (tm: mid-step). */
 static double
 ref_df(const struct ref *o, double t, double tm)
 {
-	double	t1, w;
+	double t1, w;
 
 	if (tm < 0)
 		return (0);
@@ -60,8 +60,8 @@ ref_df(const struct ref *o, double t, double tm)
 static double
 ref_rear(const struct ref *o, double df)
 {
-	double		k, kL;
-	const char	*why;
+	double k, kL;
+	const char *why;
 
 	if (df == 0)
 		return (0);
@@ -78,7 +78,7 @@ static void
 ref_rhs(const struct ref *o, double t, double tm, const double s[6],
     double ds[6], double *Ay, double *dr_out)
 {
-	double	c1, c2, M, a, b, I, u, df, ff, dr;
+	double c1, c2, M, a, b, I, u, df, ff, dr;
 
 	c1 = o->v.Caf / (1 + o->v.Caf * o->v.Cf);
 	c2 = o->v.Car / (1 + o->v.Car * o->v.Cr);
@@ -112,8 +112,8 @@ ref_rhs(const struct ref *o, double t, double tm, const double s[6],
 static void
 ref_step(const struct ref *o, double t, double s[6], double h)
 {
-	double	k1[6], k2[6], k3[6], k4[6], y[6], tm;
-	int	i;
+	double k1[6], k2[6], k3[6], k4[6], y[6], tm;
+	int i;
 
 	tm = t + h / 2;
 	ref_rhs(o, t, tm, s, k1, NULL, NULL);
@@ -134,19 +134,19 @@ ref_step(const struct ref *o, double t, double s[6], double h)
 
 /* A drive's samples, allocated for its span. */
 struct run {
-	size_t			n;
-	double			*t, *df, *dr, *beta, *r, *Ay, *psi, *x, *y;
-	struct drive_metrics	met;
-	int			rc;
-	const char		*why;
+	size_t n;
+	double *t, *df, *dr, *beta, *r, *Ay, *psi, *x, *y;
+	struct drive_metrics met;
+	int rc;
+	const char *why;
 };
 
 static void
 run_drive(struct run *R, const struct law *l, double u, double df,
     const struct drive_man *m, double span, double dt)
 {
-	struct drive_out	o;
-	size_t			cap;
+	struct drive_out o;
+	size_t cap;
 
 	cap = drive_samples(m, l, df, span, dt);
 	o.cap = cap;
@@ -188,12 +188,12 @@ static void
 check_rk4(const char *name, const struct law *l, double u, double df,
     const struct drive_man *m, double span, double tol)
 {
-	struct run	R;
-	struct ref	o;
-	double		s[6], ds[6], t, ay, dr, e[7], ymax[7], pk[3], want[7];
-	double		got[7];
-	size_t		i, step, nstep, every, ncmp;
-	int		k;
+	struct run R;
+	struct ref o;
+	double s[6], ds[6], t, ay, dr, e[7], ymax[7], pk[3], want[7];
+	double got[7];
+	size_t i, step, nstep, every, ncmp;
+	int k;
 	static const char *nm[7] = { "beta", "r", "Ay", "psi", "df", "dr",
 	    "path" };
 
@@ -284,8 +284,8 @@ check_rk4(const char *name, const struct law *l, double u, double df,
 static void
 test_vs_rk4(void)
 {
-	struct drive_man	m;
-	struct law		l;
+	struct drive_man m;
+	struct law l;
 
 	memset(&m, 0, sizeof m);
 	law_init(&l, LAW_FRONT);
@@ -342,12 +342,12 @@ test_vs_rk4(void)
 static void
 check_closed(const char *name, const struct law *l, double u, double df)
 {
-	struct drive_man	m;
-	struct resp		rp;
-	struct run		R;
-	const char		*why;
-	double			b, r, ay, e[3], ymax[3];
-	size_t			i;
+	struct drive_man m;
+	struct resp rp;
+	struct run R;
+	const char *why;
+	double b, r, ay, e[3], ymax[3];
+	size_t i;
 
 	memset(&m, 0, sizeof m);
 	m.shape = DRIVE_STEP;
@@ -377,7 +377,7 @@ check_closed(const char *name, const struct law *l, double u, double df)
 static void
 test_closed(void)
 {
-	struct law	l;
+	struct law l;
 
 	law_init(&l, LAW_FRONT);
 	check_closed("front, 25 m/s", &l, 25, 1 * DEG);
@@ -406,13 +406,13 @@ test_closed(void)
 static void
 test_circle(void)
 {
-	struct drive_man	m;
-	struct veh_steady	st;
-	struct law		l;
-	struct run		R;
-	const char		*why;
-	double			u, df, Rr, cx, cy, th, ec, er, x0, y0;
-	size_t			i, i0;
+	struct drive_man m;
+	struct veh_steady st;
+	struct law l;
+	struct run R;
+	const char *why;
+	double u, df, Rr, cx, cy, th, ec, er, x0, y0;
+	size_t i, i0;
 
 	memset(&m, 0, sizeof m);
 	m.shape = DRIVE_STEP;
@@ -461,11 +461,11 @@ test_circle(void)
 static void
 test_grid(void)
 {
-	struct drive_man	m;
-	struct law		l;
-	struct run		R;
-	size_t			i;
-	int			ok;
+	struct drive_man m;
+	struct law l;
+	struct run R;
+	size_t i;
+	int ok;
 
 	memset(&m, 0, sizeof m);
 	m.shape = DRIVE_LANE;
@@ -498,10 +498,10 @@ test_grid(void)
 static void
 test_refusals(void)
 {
-	struct drive_man	m;
-	struct law		l;
-	struct run		R;
-	const char		*why;
+	struct drive_man m;
+	struct law l;
+	struct run R;
+	const char *why;
 
 	memset(&m, 0, sizeof m);
 	law_init(&l, LAW_FRONT);
@@ -533,11 +533,11 @@ test_refusals(void)
 	run_free(&R);
 	/* far above u_crit the response overflows: refused, not Inf */
 	{
-		struct veh_params	v = T1;
-		struct drive_out	o;
-		struct drive_metrics	met;
-		double			t[2];
-		size_t			n;
+		struct veh_params v = T1;
+		struct drive_out o;
+		struct drive_metrics met;
+		double t[2];
+		size_t n;
 
 		memset(&o, 0, sizeof o);
 		o.cap = 1;

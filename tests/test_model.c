@@ -19,11 +19,11 @@
 
 /* (7) written out again, with the rear path simulated as it is defined. */
 struct ode {
-	struct veh_params	v;
-	double			u, df, k, delay, lag, kr;
-	int			sine;	/* delta_f = df sin(w t) instead of a step */
-	double			w;	/* [rad/s] */
-	int			on;	/* step input: the delayed rear step is on */
+	struct veh_params v;
+	double u, df, k, delay, lag, kr;
+	int sine;	/* delta_f = df sin(w t) instead of a step */
+	double w;	/* [rad/s] */
+	int on;		/* step input: the delayed rear step is on */
 };
 
 /* The front steer input at t (zero before 0). */
@@ -57,7 +57,7 @@ static void
 ode_rhs(const struct ode *o, double t, const double x[3], double dx[3],
     double *Ay)
 {
-	double	c1, c2, M, a, b, I, u, df, ff, dr;
+	double c1, c2, M, a, b, I, u, df, ff, dr;
 
 	c1 = o->v.Caf / (1 + o->v.Caf * o->v.Cf);	/* (6a) */
 	c2 = o->v.Car / (1 + o->v.Car * o->v.Cr);	/* (6b) */
@@ -87,8 +87,8 @@ ode_rhs(const struct ode *o, double t, const double x[3], double dx[3],
 static void
 rk4_step(const struct ode *o, double t, double x[3], double h)
 {
-	double	k1[3], k2[3], k3[3], k4[3], y[3];
-	int	i;
+	double k1[3], k2[3], k3[3], k4[3], y[3];
+	int i;
 
 	ode_rhs(o, t, x, k1, NULL);
 	for (i = 0; i < 3; i++)
@@ -113,13 +113,13 @@ static void
 check_rk4(const char *name, const struct veh_params *v,
     const struct law *l, double u, double df, double T)
 {
-	struct resp	rp;
-	struct ode	o;
-	const char	*why = "";
-	double		x[3], dx[3], h, t, ay, b, r, a, emax[3], gmax[3], ymax[3];
-	double		gb[401], gr[401], gay[401], kL, k;
-	long		i, n, every, non;
-	int		j;
+	struct resp rp;
+	struct ode o;
+	const char *why = "";
+	double x[3], dx[3], h, t, ay, b, r, a, emax[3], gmax[3], ymax[3];
+	double gb[401], gr[401], gay[401], kL, k;
+	long i, n, every, non;
+	int j;
 
 	if (!tap_ok(resp_init(&rp, v, l, u, df, &why) == 0, "%s: resp_init",
 	    name)) {
@@ -180,7 +180,7 @@ check_rk4(const char *name, const struct veh_params *v,
 static struct veh_params
 preset(const char *name)
 {
-	const struct veh_preset	*p;
+	const struct veh_preset *p;
 
 	p = veh_preset_find(name);
 	if (p == NULL) {
@@ -194,7 +194,7 @@ preset(const char *name)
 static double
 r8(const struct veh_params *v, double u, double df, double dr)
 {
-	double	L, c1, c2, Wf, Wr;
+	double L, c1, c2, Wf, Wr;
 
 	L = v->a + v->b;
 	c1 = v->Caf / (1 + v->Caf * v->Cf);
@@ -210,7 +210,7 @@ r8(const struct veh_params *v, double u, double df, double dr)
 static void
 test_table1(void)
 {
-	struct veh_params	v;
+	struct veh_params v;
 
 	tap_abs(veh_K(&T1) / MDL_DEG, 2.64, 0.005,
 	    "Table 1: K = 2.64 deg/g (11)");
@@ -235,13 +235,13 @@ test_table1(void)
 static void
 test_steady(void)
 {
-	struct law		laws[4];
-	struct resp		rp;
-	struct veh_steady	st;
-	const char		*why = "", *names[4] = { "front", "k=0.3", "zs",
+	struct law laws[4];
+	struct resp rp;
+	struct veh_steady st;
+	const char *why = "", *names[4] = { "front", "k=0.3", "zs",
 				    "honda" };
-	double			us[3] = { 10, 25, 40 }, b, r, a, k, kL, rr;
-	int			i, j;
+	double us[3] = { 10, 25, 40 }, b, r, a, k, kL, rr;
+	int i, j;
 
 	laws[0] = mklaw(LAW_FRONT, 0);
 	laws[1] = mklaw(LAW_CONST, 0.3);
@@ -278,13 +278,13 @@ test_steady(void)
 static void
 test_tstar(void)
 {
-	struct law		l;
-	struct resp		rp;
-	struct mdl_readouts	ro;
-	const char		*why = "";
-	double			ks[4] = { -0.5, 0, 0.3, 0.55 }, m, m37, r, tbar, t;
-	double			Q, b, a;
-	int			i;
+	struct law l;
+	struct resp rp;
+	struct mdl_readouts ro;
+	const char *why = "";
+	double ks[4] = { -0.5, 0, 0.3, 0.55 }, m, m37, r, tbar, t;
+	double Q, b, a;
+	int i;
 
 	Q = veh_Q(&T1);
 	l = mklaw(LAW_FRONT, 0);
@@ -321,14 +321,14 @@ test_tstar(void)
 static void
 test_zs(void)
 {
-	struct law		l;
-	struct resp		rp;
-	struct mdl_readouts	ro;
-	struct resp_metrics	m;
-	const struct veh_preset	*pr;
-	const char		*why = "";
-	double			b, u, c1, c2;
-	int			i, nz;
+	struct law l;
+	struct resp rp;
+	struct mdl_readouts ro;
+	struct resp_metrics m;
+	const struct veh_preset *pr;
+	const char *why = "";
+	double b, u, c1, c2;
+	int i, nz;
 
 	l = mklaw(LAW_ZS, 0);
 	for (i = 0; i < 4; i++) {
@@ -373,15 +373,15 @@ test_zs(void)
 static void
 test_ucrit(void)
 {
-	struct veh_params	v;
-	struct law		l;
-	struct mdl_readouts	ro;
-	struct resp		rp;
-	struct mdl_opt		o;
-	const char		*why = "";
-	static double		gb[2501], gr[2501], ga[2501];
-	double			uc, t, b, r, a;
-	int			finite, i;
+	struct veh_params v;
+	struct law l;
+	struct mdl_readouts ro;
+	struct resp rp;
+	struct mdl_opt o;
+	const char *why = "";
+	static double gb[2501], gr[2501], ga[2501];
+	double uc, t, b, r, a;
+	int finite, i;
 
 	v = preset("oversteer");
 	l = mklaw(LAW_FRONT, 0);
@@ -429,13 +429,13 @@ test_ucrit(void)
 static void
 test_eig(void)
 {
-	static const char	*what[] = { "front", "const 0.5", "zs", "honda",
+	static const char *what[] = { "front", "const 0.5", "zs", "honda",
 	    "const -0.4 with delay and lag" };
-	struct law		l[5];
-	struct mdl_readouts	ro0, ro;
-	const char		*why = "";
-	double			dev;
-	int			i;
+	struct law l[5];
+	struct mdl_readouts ro0, ro;
+	const char *why = "";
+	double dev;
+	int i;
 
 	l[0] = mklaw(LAW_FRONT, 0);
 	l[1] = mklaw(LAW_CONST, 0.5);
@@ -465,14 +465,14 @@ test_eig(void)
 static void
 test_feedback_poly(void)
 {
-	struct veh_params	v;
-	struct law		l;
-	struct mdl_readouts	ro;
-	struct mdl_opt		o;
-	const char		*why = "";
-	double			krs[3] = { 0.2, -0.05, -0.3 }, u, M, a, b, I, c1, c2;
-	double			p2, p1, p0, re, im, pr, pi, scale, kr;
-	int			i, j;
+	struct veh_params v;
+	struct law l;
+	struct mdl_readouts ro;
+	struct mdl_opt o;
+	const char *why = "";
+	double krs[3] = { 0.2, -0.05, -0.3 }, u, M, a, b, I, c1, c2;
+	double p2, p1, p0, re, im, pr, pi, scale, kr;
+	int i, j;
 
 	v = preset("table1-comp");
 	c1 = v.Caf / (1 + v.Caf * v.Cf);
@@ -528,11 +528,11 @@ test_feedback_poly(void)
 static void
 test_vs_rk4(void)
 {
-	struct veh_params	ov, cp;
-	struct law		l;
-	struct resp		rp;
-	const char		*why = "";
-	double			uc;
+	struct veh_params ov, cp;
+	struct law l;
+	struct resp rp;
+	const char *why = "";
+	double uc;
 
 	ov = preset("oversteer");
 	cp = preset("table1-comp");
@@ -583,11 +583,11 @@ test_vs_rk4(void)
 static void
 test_delay_shift(void)
 {
-	struct law	ld, lf, l0;
-	struct resp	rd, rf, r0;
-	const char	*why = "";
-	double		d, t, bd, rdl, ad, bf, rfr, af, b0, rr0, a0, bf2, rf2, af2;
-	double		err, scale;
+	struct law ld, lf, l0;
+	struct resp rd, rf, r0;
+	const char *why = "";
+	double d, t, bd, rdl, ad, bf, rfr, af, b0, rr0, a0, bf2, rf2, af2;
+	double err, scale;
 
 	d = 0.137;
 	ld = mklaw(LAW_CONST, 0.4);
@@ -625,12 +625,12 @@ static void
 check_freq(const char *name, const struct veh_params *v,
     const struct law *l, double u, double f)
 {
-	struct freq_point	fp;
-	struct ode		o;
-	const char		*why = "";
-	double			x[3], dx[3], h, t, ay, T, sr, cr, sa, ca, k, kL;
-	double			gr, pr, ga, pa, wt;
-	long			i, n, n0;
+	struct freq_point fp;
+	struct ode o;
+	const char *why = "";
+	double x[3], dx[3], h, t, ay, T, sr, cr, sa, ca, k, kL;
+	double gr, pr, ga, pa, wt;
+	long i, n, n0;
 
 	if (!tap_ok(freq_at(v, l, u, MDL_DEG, f, &fp, &why) == 0, "%s: freq_at",
 	    name))
@@ -684,12 +684,12 @@ check_freq(const char *name, const struct veh_params *v,
 static void
 test_freq(void)
 {
-	struct law		l;
-	struct freq_point	fp;
-	struct mdl_readouts	ro;
-	const char		*why = "";
-	double			k, kL;
-	int			fails;
+	struct law l;
+	struct freq_point fp;
+	struct mdl_readouts ro;
+	const char *why = "";
+	double k, kL;
+	int fails;
 
 	l = mklaw(LAW_FRONT, 0);
 	check_freq("front", &T1, &l, 25, 1);
@@ -761,14 +761,14 @@ test_freq(void)
 static void
 test_honda(void)
 {
-	static const double	fd[] = { 0, 1, 2, 3, 4, 6, 8, 10, 12, 16, 20,
+	static const double fd[] = { 0, 1, 2, 3, 4, 6, 8, 10, 12, 16, 20,
 				    25, 30 };
-	static const double	rd[] = { 0, 0.55, 1.0, 1.3, 1.45, 1.5, 1.2,
+	static const double rd[] = { 0, 0.55, 1.0, 1.3, 1.45, 1.5, 1.2,
 				    0.6, 0, -1.4, -2.8, -4.3, -5.3 };
-	struct law		l;
-	const char		*why = "";
-	double			k, kL, kn, kLn, x, y, lo, hi, h, yp, ym;
-	int			i, j, knots, mono, odd, slope;
+	struct law l;
+	const char *why = "";
+	double k, kL, kn, kLn, x, y, lo, hi, h, yp, ym;
+	int i, j, knots, mono, odd, slope;
 
 	l = mklaw(LAW_HONDA, 0);
 	tap_ok(l.n == 13 && law_validate(&l, &why) == 0, "honda table preloaded");
@@ -812,12 +812,12 @@ test_honda(void)
 static void
 test_speed_table(void)
 {
-	struct veh_params	v;
-	struct law		l, lz;
-	struct mdl_opt		o, oz;
-	const char		*why = "";
-	double			k, kL;
-	int			i;
+	struct veh_params v;
+	struct law l, lz;
+	struct mdl_opt o, oz;
+	const char *why = "";
+	double k, kL;
+	int i;
 
 	law_init(&l, LAW_SPEED_TABLE);
 	tap_ok(law_validate(&l, &why) == 0 && law_speed_dependent(&l),
@@ -859,12 +859,12 @@ test_speed_table(void)
 static void
 test_metrics(void)
 {
-	struct law		l;
-	struct resp		rp, rn;
-	struct resp_metrics	m, mn;
-	const char		*why = "";
-	double			y, t, ymax, tmax;
-	int			below;
+	struct law l;
+	struct resp rp, rn;
+	struct resp_metrics m, mn;
+	const char *why = "";
+	double y, t, ymax, tmax;
+	int below;
 
 	l = mklaw(LAW_FRONT, 0);
 	resp_init(&rp, &T1, &l, 25, MDL_DEG, &why);
@@ -902,13 +902,13 @@ test_metrics(void)
 static void
 test_metrics_edges(void)
 {
-	struct veh_params	v;
-	struct law		l;
-	struct resp		rp;
-	struct resp_metrics	m;
-	const char		*why = "";
-	double			y, t, yb;
-	int			ok, i, mono;
+	struct veh_params v;
+	struct law l;
+	struct resp rp;
+	struct resp_metrics m;
+	const char *why = "";
+	double y, t, yb;
+	int ok, i, mono;
 
 	/* Ay with the zs law starts above 90%: t90 = 0 (Figures 8b, 9) */
 	l = mklaw(LAW_ZS, 0);
@@ -980,7 +980,7 @@ test_metrics_edges(void)
 static double
 norm_out(const struct resp *rp, enum resp_var var, double ss, double t)
 {
-	double	b, r, ay;
+	double b, r, ay;
 
 	resp_at(rp, t, &b, &r, &ay);
 	return ((var == RESP_BETA ? b : var == RESP_R ? r : ay) / ss);
@@ -994,14 +994,14 @@ norm_out(const struct resp *rp, enum resp_var var, double ss, double t)
 static void
 test_metrics_sweep(void)
 {
-	static const enum resp_var	vars[3] = { RESP_BETA, RESP_R, RESP_AY };
-	static const double		us[5] = { 3, 6, 12, 25, 38 };
-	struct law			l;
-	struct resp			rp;
-	struct resp_metrics		m;
-	const char			*why = "";
-	double				h, t, y, yp, ypp, tpk, ypk;
-	int				i, j, k, n, nosc, nreal, ok90, okpk;
+	static const enum resp_var vars[3] = { RESP_BETA, RESP_R, RESP_AY };
+	static const double us[5] = { 3, 6, 12, 25, 38 };
+	struct law l;
+	struct resp rp;
+	struct resp_metrics m;
+	const char *why = "";
+	double h, t, y, yp, ypp, tpk, ypk;
+	int i, j, k, n, nosc, nreal, ok90, okpk;
 
 	ok90 = okpk = 1;
 	n = nosc = nreal = 0;
@@ -1068,11 +1068,11 @@ test_metrics_sweep(void)
 static void
 test_grid(void)
 {
-	struct law	l;
-	struct resp	rp;
-	const char	*why = "";
-	double		b[2501], r[2501], a[2501], bb, rr, aa, err, sc;
-	int		i, c;
+	struct law l;
+	struct resp rp;
+	const char *why = "";
+	double b[2501], r[2501], a[2501], bb, rr, aa, err, sc;
+	int i, c;
 
 	for (c = 0; c < 3; c++) {
 		l = mklaw(LAW_CONST, 0.3);
@@ -1105,11 +1105,11 @@ test_grid(void)
 static void
 test_tstar_sign(void)
 {
-	struct veh_params	v;
-	struct mdl_readouts	ro;
-	struct law		l;
-	const char		*why = "";
-	double			m;
+	struct veh_params v;
+	struct mdl_readouts ro;
+	struct law l;
+	const char *why = "";
+	double m;
 
 	/* oversteer preset, k = 1.1: 1 - Qk > 0 but 1 - k < 0, reversed */
 	v = preset("oversteer");
@@ -1137,10 +1137,10 @@ test_tstar_sign(void)
 static void
 test_phase_nok(void)
 {
-	struct mdl_readouts	ro;
-	struct law		l;
-	const char		*why = "";
-	int			rc;
+	struct mdl_readouts ro;
+	struct law l;
+	const char *why = "";
+	int rc;
 
 	law_init(&l, LAW_PHASE);
 	rc = mdl_update(&T1, &l, 2, MDL_DEG, &ro, &why);
@@ -1163,8 +1163,8 @@ static double
 radius_ratio(const struct veh_params *v, const struct law *l, double u,
     double R0)
 {
-	struct veh_steady	st;
-	const char		*why = "";
+	struct veh_steady st;
+	const char *why = "";
 
 	if (veh_steady(v, l, u, MDL_DEG, &st, &why) == -1)
 		return (NAN);
@@ -1175,12 +1175,12 @@ radius_ratio(const struct veh_params *v, const struct law *l, double u,
 static void
 test_uchar_edges(void)
 {
-	struct veh_params	v;
-	struct mdl_opt		o, uc;
-	struct law		l;
-	const char		*why = "";
-	double			R0, u, k, kL;
-	int			gap;
+	struct veh_params v;
+	struct mdl_opt o, uc;
+	struct law l;
+	const char *why = "";
+	double R0, u, k, kL;
+	int gap;
 
 	/* a table whose k is 0.6 only between 3 and 5 m/s */
 	law_init(&l, LAW_SPEED_TABLE);
@@ -1238,10 +1238,10 @@ test_uchar_edges(void)
 static void
 test_vtest_nok(void)
 {
-	struct vtest_result	res;
-	struct law		l;
-	const char		*why = "";
-	int			i, nnone, rc;
+	struct vtest_result res;
+	struct law l;
+	const char *why = "";
+	int i, nnone, rc;
 
 	law_init(&l, LAW_PHASE);
 	rc = vtest_run(&T1, &l, VTEST_RADIUS, 10, 11, 0.5, &res, &why);
@@ -1258,10 +1258,10 @@ test_vtest_nok(void)
 static void
 test_neutral(void)
 {
-	struct veh_params	v = { 1400, 1, 1.5, 2200, 60000, 40000, 0, 0 };
-	struct mdl_readouts	ro;
-	struct law		l;
-	const char		*why = "";
+	struct veh_params v = { 1400, 1, 1.5, 2200, 60000, 40000, 0, 0 };
+	struct mdl_readouts ro;
+	struct law l;
+	const char *why = "";
 
 	law_init(&l, LAW_FRONT);
 	mdl_update(&v, &l, 25, MDL_DEG, &ro, &why);
@@ -1283,14 +1283,14 @@ test_neutral(void)
 static void
 test_grid_plain(void)
 {
-	static const size_t	ns[] = { 1, 2, 3, 4, 5, 7, 8, 9, 2501 };
-	struct law		l;
-	struct resp		rp;
-	const char		*why = "";
-	double			b[2501], r[2501], a[2501], err, sc;
-	double			pb[2501], pr[2501], pa[2501];
-	size_t			i, j;
-	int			c, bad;
+	static const size_t ns[] = { 1, 2, 3, 4, 5, 7, 8, 9, 2501 };
+	struct law l;
+	struct resp rp;
+	const char *why = "";
+	double b[2501], r[2501], a[2501], err, sc;
+	double pb[2501], pr[2501], pa[2501];
+	size_t i, j;
+	int c, bad;
 
 	for (c = 0; c < 5; c++) {
 		l = mklaw(LAW_CONST, 0.3);
@@ -1338,13 +1338,13 @@ test_grid_plain(void)
 static void
 test_vtest(void)
 {
-	struct veh_params	v;
-	struct law		l;
-	struct vtest_result	res;
-	struct veh_steady	st;
-	const char		*why = "";
-	double			K, kL;
-	int			i, ok;
+	struct veh_params v;
+	struct law l;
+	struct vtest_result res;
+	struct veh_steady st;
+	const char *why = "";
+	double K, kL;
+	int i, ok;
 
 	K = veh_K(&T1);
 	l = mklaw(LAW_FRONT, 0);

@@ -19,13 +19,13 @@
 
 #define N	501
 
-static double	t_s[N], step1[N], step2[N], ramp[N], freq[N], gain[N];
+static double t_s[N], step1[N], step2[N], ramp[N], freq[N], gain[N];
 
 /* Fill the sample series: two step responses, a ramp, a Bode band. */
 static void
 fill(void)
 {
-	int	i;
+	int i;
 
 	for (i = 0; i < N; i++) {
 		t_s[i] = 3.0 * i / (N - 1);
@@ -73,7 +73,7 @@ spec_bare(struct plot_spec *sp, int w, int h, int ascii, const double *x,
 static int
 render(const struct plot_spec *sp, struct plot_grid *g)
 {
-	char	*cause = NULL;
+	char *cause = NULL;
 
 	if (plot_render(sp, g, &cause) != 0) {
 		printf("# render %dx%d failed: %s\n", sp->width, sp->height,
@@ -88,9 +88,9 @@ render(const struct plot_spec *sp, struct plot_grid *g)
 static long
 utf8_next(const char **sp)
 {
-	const unsigned char	*s = (const unsigned char *)*sp;
-	long			 c;
-	int			 n, i;
+	const unsigned char *s = (const unsigned char *)*sp;
+	long c;
+	int n, i;
 
 	if (s[0] < 0x80) {
 		(*sp)++;
@@ -124,8 +124,8 @@ utf8_next(const char **sp)
 static long
 cell_at(const char *s, int col)
 {
-	long	c = ' ';
-	int	i;
+	long c = ' ';
+	int i;
 
 	for (i = 0; i <= col; i++) {
 		if (*s == '\0')
@@ -144,10 +144,10 @@ cell_at(const char *s, int col)
 static const char *
 grid_fault(const struct plot_grid *g, int w, int h, int ascii)
 {
-	static char	 why[128];
-	const char	*s;
-	long		 c;
-	int		 r, n;
+	static char why[128];
+	const char *s;
+	long c;
+	int r, n;
 
 	if (g->width != w || g->height != h)
 		return ("grid size differs from the spec");
@@ -190,8 +190,8 @@ grid_fault(const struct plot_grid *g, int w, int h, int ascii)
 static int
 y_labels(const struct plot_grid *g, double *v, int *row, int max)
 {
-	char	 buf[64], *end;
-	int	 r, n = 0, len;
+	char buf[64], *end;
+	int r, n = 0, len;
 
 	for (r = g->area_y; r < g->area_y + g->area_h && n < max; r++) {
 		len = g->area_x - 1;
@@ -213,9 +213,9 @@ y_labels(const struct plot_grid *g, double *v, int *row, int max)
 static int
 x_labels(const struct plot_grid *g, double *v, int *col, int max)
 {
-	const char	*s = g->line[g->area_y + g->area_h + 1], *p;
-	char		*end;
-	int		 n = 0;
+	const char *s = g->line[g->area_y + g->area_h + 1], *p;
+	char *end;
+	int n = 0;
 
 	for (p = s; *p != '\0' && n < max;) {
 		if (*p == ' ') {
@@ -235,7 +235,7 @@ x_labels(const struct plot_grid *g, double *v, int *col, int max)
 static int
 is_125(double d)
 {
-	double	f = d / pow(10.0, floor(log10(d) + 1e-9));
+	double f = d / pow(10.0, floor(log10(d) + 1e-9));
 
 	return (fabs(f - 1) < 1e-6 || fabs(f - 2) < 1e-6 ||
 	    fabs(f - 5) < 1e-6);
@@ -249,8 +249,8 @@ is_125(double d)
 static int
 ticks_ok(const double *v, int n, double lo, double hi, int up)
 {
-	double	d, first, last;
-	int	i;
+	double d, first, last;
+	int i;
 
 	if (n < 2)
 		return (0);
@@ -271,14 +271,14 @@ ticks_ok(const double *v, int n, double lo, double hi, int up)
 static void
 test_shapes(void)
 {
-	static const int	ws[] = { 20, 21, 27, 40, 57, 76, 80, 133, 300 };
-	static const int	hs[] = { 6, 7, 8, 11, 16, 24, 50, 100 };
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	const char		*fault = NULL;
-	char			*cause;
-	size_t			wi, hi;
-	int			ascii, rendered = 0, refused = 0, rc;
+	static const int ws[] = { 20, 21, 27, 40, 57, 76, 80, 133, 300 };
+	static const int hs[] = { 6, 7, 8, 11, 16, 24, 50, 100 };
+	struct plot_spec sp;
+	struct plot_grid g;
+	const char *fault = NULL;
+	char *cause;
+	size_t wi, hi;
+	int ascii, rendered = 0, refused = 0, rc;
 
 	for (ascii = 0; ascii <= 1; ascii++) {
 		for (wi = 0; wi < sizeof ws / sizeof ws[0]; wi++) {
@@ -321,7 +321,7 @@ test_shapes(void)
 }
 
 /* A small deterministic generator for the random specs. */
-static unsigned long	rnd_state = 12345;
+static unsigned long rnd_state = 12345;
 
 /* The next pseudo-random number in [0, n). */
 static unsigned long
@@ -355,12 +355,12 @@ rnd_value(void)
 static void
 test_random(void)
 {
-	static double		x[PLOT_MAX_SERIES][40], y[PLOT_MAX_SERIES][40];
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	const char		*fault = NULL;
-	char			*cause;
-	int			iter, i, j, ok = 0, refused = 0;
+	static double x[PLOT_MAX_SERIES][40], y[PLOT_MAX_SERIES][40];
+	struct plot_spec sp;
+	struct plot_grid g;
+	const char *fault = NULL;
+	char *cause;
+	int iter, i, j, ok = 0, refused = 0;
 
 	for (iter = 0; iter < 400 && fault == NULL; iter++) {
 		memset(&sp, 0, sizeof sp);
@@ -410,11 +410,11 @@ test_random(void)
 static void
 test_modes(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	const char		*s;
-	long			c;
-	int			r, braille = 0, other = 0, ok;
+	struct plot_spec sp;
+	struct plot_grid g;
+	const char *s;
+	long c;
+	int r, braille = 0, other = 0, ok;
 
 	spec_step(&sp, 76, 20, 1);
 	sp.title = "Step \xce\xb2 response";	/* a beta, made '?' */
@@ -465,18 +465,18 @@ static void
 test_ticks(void)
 {
 	static const struct {
-		double	lo, hi;
+		double lo, hi;
 	} ranges[] = {
 		{ 0, 0.42 }, { -3.7, 12.9 }, { 1000, 1730 }, { -0.003, -0.001 },
 		{ 0.5, 1 }, { 5, 6 }, { 1e7, 3.3e7 }, { 2e-7, 9e-7 },
 		{ -1e-3, 1e-3 }, { 7, 7 }, { -0.2, 0.25 }
 	};
-	static const int	heights[] = { 6, 8, 19, 30 };
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	double			x[2] = { 0, 2.9 }, y[2], v[64], lo, hi;
-	int			at[64], i, n, h, bad = 0, zero_in = 1;
-	size_t			k, hk;
+	static const int heights[] = { 6, 8, 19, 30 };
+	struct plot_spec sp;
+	struct plot_grid g;
+	double x[2] = { 0, 2.9 }, y[2], v[64], lo, hi;
+	int at[64], i, n, h, bad = 0, zero_in = 1;
+	size_t k, hk;
 
 	for (k = 0; k < sizeof ranges / sizeof ranges[0]; k++) {
 		for (hk = 0; hk < sizeof heights / sizeof heights[0]; hk++) {
@@ -564,11 +564,11 @@ test_ticks(void)
 static void
 test_placement(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	double			x[2] = { 0, 1 }, y[2] = { 0, 1 }, want;
-	double			sx[201], sy[201];
-	int			r, c, n, row, ok = 1, mid;
+	struct plot_spec sp;
+	struct plot_grid g;
+	double x[2] = { 0, 1 }, y[2] = { 0, 1 }, want;
+	double sx[201], sy[201];
+	int r, c, n, row, ok = 1, mid;
 
 	spec_bare(&sp, 50, 14, 1, x, y, 2);
 	if (render(&sp, &g) == 0) {
@@ -605,9 +605,9 @@ test_placement(void)
 		mid = (int)floor((g.area_w - 1) / 2.0 + 0.5);
 		for (c = 0; c < g.area_w; c++) {
 			for (r = 0; r < g.area_h; r++) {
-				int	star = cell_at(g.line[g.area_y + r],
+				int star = cell_at(g.line[g.area_y + r],
 				    g.area_x + c) == '*';
-				int	want_star;
+				int want_star;
 
 				if (c < mid - 1)
 					want_star = r == g.area_h - 1;
@@ -635,11 +635,11 @@ test_placement(void)
 static void
 test_legend(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	int			r, c, ok = 1, found = 0, stars = 0;
-	long			ch;
-	char			all[8192];
+	struct plot_spec sp;
+	struct plot_grid g;
+	int r, c, ok = 1, found = 0, stars = 0;
+	long ch;
+	char all[8192];
 
 	spec_step(&sp, 76, 20, 1);
 	if (render(&sp, &g) == 0) {
@@ -720,17 +720,17 @@ test_legend(void)
 static void
 test_refusals(void)
 {
-	static const int	bad[][2] = {
+	static const int bad[][2] = {
 		{ 19, 6 }, { 20, 5 }, { 0, 0 }, { -5, 10 }, { 10, -1 },
 		{ 1001, 10 }
 	};
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	double			x[3] = { 0, 1, 2 }, y[3] = { 0, 1, 0 };
-	double			nan3[3] = { NAN, NAN, NAN };
-	char			*cause;
-	size_t			k;
-	int			ok = 1, rc;
+	struct plot_spec sp;
+	struct plot_grid g;
+	double x[3] = { 0, 1, 2 }, y[3] = { 0, 1, 0 };
+	double nan3[3] = { NAN, NAN, NAN };
+	char *cause;
+	size_t k;
+	int ok = 1, rc;
 
 	for (k = 0; k < sizeof bad / sizeof bad[0]; k++) {
 		spec_bare(&sp, bad[k][0], bad[k][1], 1, x, y, 3);
@@ -806,10 +806,10 @@ test_refusals(void)
 static void
 test_nonfinite(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	double			x[N], y[N], v[64];
-	int			at[64], i, n, r, ok = 1;
+	struct plot_spec sp;
+	struct plot_grid g;
+	double x[N], y[N], v[64];
+	int at[64], i, n, r, ok = 1;
 
 	for (i = 0; i < N; i++) {
 		x[i] = t_s[i];
@@ -850,12 +850,12 @@ test_nonfinite(void)
 static void
 test_log(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	double			one[1] = { 1 }, half[1] = { -5 }, v[64];
-	double			xbad[3] = { 0, 1, 2 }, ybad[3] = { 1, 2, 3 };
-	char			*cause;
-	int			at[64], n, i, col, found = 0, mark = 0, r, rc;
+	struct plot_spec sp;
+	struct plot_grid g;
+	double one[1] = { 1 }, half[1] = { -5 }, v[64];
+	double xbad[3] = { 0, 1, 2 }, ybad[3] = { 1, 2, 3 };
+	char *cause;
+	int at[64], n, i, col, found = 0, mark = 0, r, rc;
 
 	spec_bare(&sp, 60, 14, 1, freq, gain, N);
 	sp.xlog = 1;
@@ -941,9 +941,9 @@ test_log(void)
 static void
 test_hlines(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	int			r, labelled = 0, dashed = 0;
+	struct plot_spec sp;
+	struct plot_grid g;
+	int r, labelled = 0, dashed = 0;
 
 	spec_step(&sp, 76, 20, 1);
 	if (render(&sp, &g) == 0) {
@@ -979,11 +979,11 @@ test_hlines(void)
 static void
 test_clip(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	double			y[N], v[64];
-	size_t			k;
-	int			at[64], i, n, ok;
+	struct plot_spec sp;
+	struct plot_grid g;
+	double y[N], v[64];
+	size_t k;
+	int at[64], i, n, ok;
 
 	for (i = 0; i < N; i++)
 		y[i] = i < N / 2 ? exp(4 * t_s[i]) - 1 : 1e300 * i;
@@ -1025,8 +1025,8 @@ test_clip(void)
 	y[1] = 1e308;
 	spec_bare(&sp, 60, 14, 0, t_s, y, 2);
 	{
-		char	*cause = NULL;
-		int	 rc;
+		char *cause = NULL;
+		int rc;
 
 		rc = plot_render(&sp, &g, &cause);
 	tap_ok(rc == -1 && cause != NULL,
@@ -1040,13 +1040,13 @@ test_clip(void)
 static void
 test_determinism(void)
 {
-	static const char	*locales[] = { "de_DE.UTF-8", "fr_FR.UTF-8",
+	static const char *locales[] = { "de_DE.UTF-8", "fr_FR.UTF-8",
 	    "de_DE", "fr_FR", "ru_RU.UTF-8" };
-	struct plot_spec	sp;
-	struct plot_grid	a, b;
-	size_t			k;
-	int			r, same = 1;
-	const char		*got = NULL;
+	struct plot_spec sp;
+	struct plot_grid a, b;
+	size_t k;
+	int r, same = 1;
+	const char *got = NULL;
 
 	spec_step(&sp, 76, 20, 0);
 	sp.hline[0] = 0.3509;
@@ -1085,7 +1085,7 @@ test_determinism(void)
 static void
 print_commented(const char *s)
 {
-	const char	*nl;
+	const char *nl;
 
 	while (*s != '\0') {
 		nl = strchr(s, '\n');
@@ -1100,14 +1100,14 @@ print_commented(const char *s)
 static void
 test_golden(void)
 {
-	struct plot_spec	sp;
-	struct plot_grid	g;
-	const char		*dir = getenv("srcdir");
-	char			path[4096], got[8192], want[8192];
-	double			t[101], y1[101], y2[101];
-	size_t			n;
-	FILE			*f;
-	int			i;
+	struct plot_spec sp;
+	struct plot_grid g;
+	const char *dir = getenv("srcdir");
+	char path[4096], got[8192], want[8192];
+	double t[101], y1[101], y2[101];
+	size_t n;
+	FILE *f;
+	int i;
 
 	for (i = 0; i <= 100; i++) {
 		t[i] = i * 0.01;

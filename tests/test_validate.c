@@ -17,14 +17,14 @@
 static void
 test_validation(void)
 {
-	static const char	*seen[64];
-	struct veh_params	v;
-	const char		*why;
-	double			bad[3] = { 0, -1, NAN };
-	double			*f[8];
-	const char		*names[8] = { "M", "a", "b", "I", "Caf", "Car",
+	static const char *seen[64];
+	struct veh_params v;
+	const char *why;
+	double bad[3] = { 0, -1, NAN };
+	double *f[8];
+	const char *names[8] = { "M", "a", "b", "I", "Caf", "Car",
 				    "Cf", "Cr" };
-	int			i, j, nseen, fails, distinct;
+	int i, j, nseen, fails, distinct;
 
 	nseen = 0;
 	tap_ok(veh_validate(&T1, &why) == 0, "Table 1 is valid");
@@ -78,8 +78,8 @@ test_validation(void)
 static void
 test_law_validation(void)
 {
-	struct law	l;
-	const char	*why;
+	struct law l;
+	const char *why;
 
 	l = mklaw(LAW_CONST, NAN);
 	REFUSED(law_validate(&l, &why), "k = NaN refused: %s", why);
@@ -138,13 +138,13 @@ test_law_validation(void)
 static void
 test_entry_refusals(void)
 {
-	struct veh_params	v;
-	struct law		l;
-	struct mdl_readouts	ro;
-	struct resp		rp;
-	struct freq_point	fp;
-	const char		*why;
-	int			i;
+	struct veh_params v;
+	struct law l;
+	struct mdl_readouts ro;
+	struct resp rp;
+	struct freq_point fp;
+	const char *why;
+	int i;
 
 	l = mklaw(LAW_FRONT, 0);
 	v = T1;
@@ -165,9 +165,9 @@ test_entry_refusals(void)
 static void
 test_presets(void)
 {
-	const struct veh_preset	*p;
-	const char		*why = "";
-	int			n, ok, comp;
+	const struct veh_preset *p;
+	const char *why = "";
+	int n, ok, comp;
 
 	n = 0;
 	ok = 1;

@@ -35,42 +35,42 @@
 
 /* A file that was not read, and why. */
 struct class_skip {
-	char	*file;
-	char	*why;
+	char *file;
+	char *why;
 };
 
 /* What one student's latest hand-in of one lesson says. */
 struct class_cell {
-	const struct progress_lesson	*pl;	/* NULL: not handed in */
-	long long			 written;
-	int				 done;		/* steps done */
-	int				 passed, checks;	/* checks */
-	int				 first, asked;	/* questions right
+	const struct progress_lesson *pl;	/* NULL: not handed in */
+	long long written;
+	int done;		/* steps done */
+	int passed, checks;	/* checks */
+	int first, asked;	/* questions right
 							   at first try */
-	int				 predicted;	/* predictions */
-	long long			 time;		/* the lesson's time [s],
+	int predicted;	/* predictions */
+	long long time;		/* the lesson's time [s],
 							   -1: not known */
-	int				 capped;	/* steps counted at
+	int capped;	/* steps counted at
 							   PROGRESS_STEP_CAP */
 };
 
 struct class_student {
-	const char		*user;
-	long long		 last;		/* latest hand-in */
-	int			 nfiles;
-	struct class_cell	*cell;		/* one per lesson */
+	const char *user;
+	long long last;	/* latest hand-in */
+	int nfiles;
+	struct class_cell *cell;	/* one per lesson */
 };
 
 struct class {
-	int			 nfile;
-	struct handin		*file;
-	int			 nskip;
-	struct class_skip	*skip;
-	int			 nlesson;
-	const char		**lesson;	/* sorted */
-	int			*asks;		/* per lesson: questions answered */
-	int			 nstudent;
-	struct class_student	*student;	/* sorted by user */
+	int nfile;
+	struct handin *file;
+	int nskip;
+	struct class_skip *skip;
+	int nlesson;
+	const char **lesson;	/* sorted */
+	int *asks;		/* per lesson: questions answered */
+	int nstudent;
+	struct class_student *student;	/* sorted by user */
 };
 
 /* Note a skipped file. */
@@ -495,16 +495,16 @@ class_steps(const struct progress_lesson *pl, struct out *out)
 
 /* One question of a lesson, as the class answered it. */
 struct class_question {
-	int		 step;		/* 0-based */
-	const char	*name;
-	int		 ask;		/* graded, else a prediction */
-	int		 n;		/* students who answered */
-	int		 at[3];		/* right at try 1, 2, 3 or later */
-	int		 wrong, solved;
-	double		*v;		/* predictions: the values given [SI] */
-	double		*sim;		/* and the simulation's, where known */
-	int		 nsim;
-	int		 near;		/* given within 10% of the simulation */
+	int step;	/* 0-based */
+	const char *name;
+	int ask;	/* graded, else a prediction */
+	int n;		/* students who answered */
+	int at[3];	/* right at try 1, 2, 3 or later */
+	int wrong, solved;
+	double *v;	/* predictions: the values given [SI] */
+	double *sim;	/* and the simulation's, where known */
+	int nsim;
+	int near;	/* given within 10% of the simulation */
 };
 
 /* Order numbers, for the median. */

@@ -17,14 +17,14 @@
 #include "out.h"
 
 struct class_opts {
-	const char	*dir;		/* the hand-in box */
-	int		 csv;		/* --csv: comma-separated values */
-	const char	*lesson;	/* --lesson NAME: that lesson in detail */
-	int		 watch;		/* --watch: the full screen, refreshed */
-	int		 ascii, mono;	/* for --watch */
+	const char *dir;	/* the hand-in box */
+	int csv;		/* --csv: comma-separated values */
+	const char *lesson;	/* --lesson NAME: that lesson in detail */
+	int watch;		/* --watch: the full screen, refreshed */
+	int ascii, mono;	/* for --watch */
 };
 
 /* Run the view; the exit status (0, or 1 if the box cannot be read). */
-int	class_main(const struct class_opts *, struct out *);
+int class_main(const struct class_opts *, struct out *);
 
 #endif /* STEERLAB_CLASS_H */

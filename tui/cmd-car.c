@@ -21,7 +21,7 @@
 
 #define CAR_HEIGHT	18	/* default drawing height [rows] */
 
-static enum cmd_retval	cmd_car_exec(struct session *, int, char **,
+static enum cmd_retval cmd_car_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_car_entry = {
@@ -40,9 +40,9 @@ static void
 car_values(struct out *out, const struct drv_car *c)
 {
 	const struct {
-		const char	*name;
-		double		 v;
-		const char	*unit;
+		const char *name;
+		double v;
+		const char *unit;
 	} row[] = {
 		{ "df", c->df * MDL_DEG_PER_RAD, "deg" },
 		{ "dr", c->dr * MDL_DEG_PER_RAD, "deg" },
@@ -53,8 +53,8 @@ car_values(struct out *out, const struct drv_car *c)
 		{ "Fyf", c->ty.Fyf, "N" },
 		{ "Fyr", c->ty.Fyr, "N" },
 	};
-	char	b1[FMT_NUMLEN];
-	size_t	i;
+	char b1[FMT_NUMLEN];
+	size_t i;
 
 	for (i = 0; i < sizeof row / sizeof row[0]; i++)
 		out_printf(out, "%s = %s %s\n", row[i].name,
@@ -66,15 +66,15 @@ static enum cmd_retval
 cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
-	struct calc_opts	 o;
-	struct drv_car		 c;
-	struct plot_grid	 g;
-	struct drv_carscale	 sc, *scp = NULL;
-	const struct veh_params	*v;
-	char			 title[256], what[64], b1[FMT_NUMLEN];
-	char			 b2[FMT_NUMLEN];
-	double			 t, u;
-	int			 w, h;
+	struct calc_opts o;
+	struct drv_car c;
+	struct plot_grid g;
+	struct drv_carscale sc, *scp = NULL;
+	const struct veh_params *v;
+	char title[256], what[64], b1[FMT_NUMLEN];
+	char b2[FMT_NUMLEN];
+	double t, u;
+	int w, h;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT, &o, cause) != 0)
 		return (CMD_ERROR);

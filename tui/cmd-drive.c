@@ -22,7 +22,7 @@
 
 #define DRIVE_HEIGHT	20	/* default plot height [rows] */
 
-static enum cmd_retval	cmd_drive_exec(struct session *, int, char **,
+static enum cmd_retval cmd_drive_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_drive_entry = {
@@ -45,9 +45,9 @@ const struct cmd_entry cmd_drive_entry = {
 static int
 drive_select(const char *list, int *sel, char **cause)
 {
-	const char	*p, *e;
-	size_t		 len;
-	int		 k, found;
+	const char *p, *e;
+	size_t len;
+	int k, found;
 
 	*sel = 0;
 	for (p = list;; p = e + 1) {
@@ -81,9 +81,9 @@ static void
 drive_unstable(struct out *out, const struct session *s,
     const struct calc_opts *o)
 {
-	struct resp	 rp;
-	const char	*why;
-	int		 j;
+	struct resp rp;
+	const char *why;
+	int j;
 
 	for (j = 0; j < o->nlaw; j++) {
 		if (resp_init(&rp, &s->veh, &o->law[j], s->u, s->df, &why) == 0 &&
@@ -97,15 +97,15 @@ drive_unstable(struct out *out, const struct session *s,
 static void
 drive_metrics(struct out *out, const struct drv_set *set)
 {
-	char	name[96], b1[FMT_NUMLEN];
-	int	j, k;
+	char name[96], b1[FMT_NUMLEN];
+	int j, k;
 
 	for (j = 0; j < set->nlaw; j++) {
 		const struct drive_metrics *m = &set->run[j].met;
 		const struct {
-			const char	*name;
-			double		 v;
-			const char	*unit;
+			const char *name;
+			double v;
+			const char *unit;
 		} row[6] = {
 			{ "x_end", m->x_end, "m" },
 			{ "y_end", m->y_end, "m" },
@@ -129,10 +129,10 @@ static struct dataset *
 drive_dataset(const struct session *s, const struct drv_set *set,
     const char *title, int sel)
 {
-	struct dataset	*ds;
-	char		 name[96], ylabel[64];
-	size_t		 n, i, c0;
-	int		 j, k, p;
+	struct dataset *ds;
+	char name[96], ylabel[64];
+	size_t n, i, c0;
+	int j, k, p;
 
 	/* laws share the time grid unless their delays cut it apart */
 	n = set->run[0].n;
@@ -186,8 +186,8 @@ static int
 drive_plots(const struct drv_set *set, const struct dataset *ds,
     const struct calc_opts *o, struct out *out, char **cause)
 {
-	struct plot_grid	g;
-	int			p, w, h;
+	struct plot_grid g;
+	int p, w, h;
 
 	for (p = 0; p < ds->npanel; p++) {
 		if (!ds->panel[p].equal) {
@@ -209,13 +209,13 @@ static enum cmd_retval
 cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
-	struct calc_opts	 o;
-	struct drive_man	 man;
-	struct drv_set		*set;
-	struct dataset		*ds;
-	char			 title[256], what[64];
-	char			 b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN];
-	int			 sel;
+	struct calc_opts o;
+	struct drive_man man;
+	struct drv_set *set;
+	struct dataset *ds;
+	char title[256], what[64];
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN];
+	int sel;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
 	    CALC_OPT_TIME | CALC_OPT_SERIES, &o, cause) != 0)

@@ -23,7 +23,7 @@
 
 #define EXPECT_DIGITS	6	/* significant digits in the report */
 
-static enum cmd_retval	cmd_expect_exec(struct session *, int, char **,
+static enum cmd_retval cmd_expect_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_expect_entry = {

@@ -32,7 +32,7 @@
 #include "statefile.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_export_exec(struct session *, int, char **,
+static enum cmd_retval cmd_export_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_export_entry = {

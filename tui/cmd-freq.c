@@ -27,7 +27,7 @@
 #define FREQ_FMAX	1000.0	/* highest frequency accepted [Hz] */
 #define FREQ_NCOL	6
 
-static enum cmd_retval	cmd_freq_exec(struct session *, int, char **,
+static enum cmd_retval cmd_freq_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_freq_entry = {
@@ -43,8 +43,8 @@ const struct cmd_entry cmd_freq_entry = {
 
 /* The columns kept for each law. */
 static const struct {
-	const char	*name;
-	const char	*unit;
+	const char *name;
+	const char *unit;
 } freq_cols[FREQ_NCOL] = {
 	{ "r_gain", "1/s" },
 	{ "r_dB", "dB" },
@@ -175,11 +175,11 @@ freq_unstable(struct out *out, const struct session *s,
 
 /* A frequency response: the band, and where its columns and plots are. */
 struct freq_band {
-	double		 lo, hi;	/* the band [Hz]; lo == hi: one point */
-	int		 n;		/* points, log spaced */
-	size_t		 c0[DATASET_MAX_LAWS];	/* first column of each law */
-	int		 pg, pp;	/* the gain and phase panels */
-	const char	*none[DATASET_MAX_LAWS];	/* why a law has no k */
+	double lo, hi;				/* the band [Hz]; lo == hi: one point */
+	int n;					/* points, log spaced */
+	size_t c0[DATASET_MAX_LAWS];		/* first column of each law */
+	int pg, pp;				/* the gain and phase panels */
+	const char *none[DATASET_MAX_LAWS];	/* why a law has no k */
 };
 
 /* Read F, or FROM TO [N], and an optional frequency unit. */

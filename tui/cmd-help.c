@@ -15,7 +15,7 @@
 #include "readout.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_help_exec(struct session *, int, char **,
+static enum cmd_retval cmd_help_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_help_entry = {

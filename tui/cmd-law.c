@@ -11,7 +11,7 @@
 #include "lawtext.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_law_exec(struct session *, int, char **,
+static enum cmd_retval cmd_law_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_law_entry = {

@@ -19,7 +19,7 @@
 #include "record.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_lesson_exec(struct session *, int, char **,
+static enum cmd_retval cmd_lesson_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_lesson_entry = {

@@ -13,7 +13,7 @@
 #include "fmt.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_preset_exec(struct session *, int, char **,
+static enum cmd_retval cmd_preset_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_preset_entry = {

@@ -6,7 +6,7 @@
 
 #include "cmd.h"
 
-static enum cmd_retval	cmd_quit_exec(struct session *, int, char **,
+static enum cmd_retval cmd_quit_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_quit_entry = {

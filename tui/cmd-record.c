@@ -14,7 +14,7 @@
 #include "record.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_record_exec(struct session *, int, char **,
+static enum cmd_retval cmd_record_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_record_entry = {

@@ -12,7 +12,7 @@
 #include "report.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_report_exec(struct session *, int, char **,
+static enum cmd_retval cmd_report_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_report_entry = {

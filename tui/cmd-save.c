@@ -12,9 +12,9 @@
 #include "statefile.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_save_exec(struct session *, int, char **,
+static enum cmd_retval cmd_save_exec(struct session *, int, char **,
 			    struct out *, char **);
-static enum cmd_retval	cmd_load_exec(struct session *, int, char **,
+static enum cmd_retval cmd_load_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_save_entry = {

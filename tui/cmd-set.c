@@ -14,7 +14,7 @@
 #include "param.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_set_exec(struct session *, int, char **,
+static enum cmd_retval cmd_set_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_set_entry = {

@@ -17,7 +17,7 @@
 #include "readout.h"
 #include "util.h"
 
-static enum cmd_retval	cmd_show_exec(struct session *, int, char **,
+static enum cmd_retval cmd_show_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_show_entry = {

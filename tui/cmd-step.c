@@ -22,7 +22,7 @@
 #define STEP_N		2501	/* samples over the time window */
 #define STEP_T		2.5	/* default window [s], as in the paper */
 
-static enum cmd_retval	cmd_step_exec(struct session *, int, char **,
+static enum cmd_retval cmd_step_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_step_entry = {
@@ -40,11 +40,11 @@ const struct cmd_entry cmd_step_entry = {
 
 /* One output of the response: its name, unit and scale from SI. */
 struct step_var {
-	const char	*name;		/* column and selector name */
-	const char	*what;		/* words for the heading */
-	const char	*unit;
-	double		 scale;		/* display unit per SI unit */
-	enum resp_var	 rv;
+	const char *name;	/* column and selector name */
+	const char *what;	/* words for the heading */
+	const char *unit;
+	double scale;	/* display unit per SI unit */
+	enum resp_var rv;
 };
 
 static const struct step_var step_vars[] = {

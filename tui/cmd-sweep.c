@@ -24,7 +24,7 @@
 #define SWEEP_NMAX	500	/* most points in a sweep */
 #define SWEEP_NCOL	7
 
-static enum cmd_retval	cmd_sweep_exec(struct session *, int, char **,
+static enum cmd_retval cmd_sweep_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_sweep_entry = {
@@ -46,9 +46,9 @@ enum { COL_K, COL_TSTAR, COL_T90R, COL_T90AY, COL_RSS, COL_AYSS, COL_DR };
 
 /* The columns of a sweep: name, unit, display scale from SI. */
 static const struct {
-	const char	*name;
-	const char	*unit;
-	double		 scale;
+	const char *name;
+	const char *unit;
+	double scale;
 } sweep_cols[SWEEP_NCOL] = {
 	{ "k", "-", 1 },
 	{ "t*", "s", 1 },
@@ -207,14 +207,14 @@ sweep_compare(struct out *out, const struct dataset *ds,
 
 /* A sweep: what it runs over, and the columns it computed. */
 struct sweep {
-	const char	*var;		/* "df" or "u" */
-	int		 byu;		/* over the speed, else the steer */
-	double		 from, to;	/* the range [m/s or rad] */
-	int		 n;		/* points */
-	int		 cols[SWEEP_NCOL];	/* the plotted columns */
-	int		 ncols;
-	size_t		 c0[DATASET_MAX_LAWS];	/* first column of each law */
-	const char	*none[DATASET_MAX_LAWS][SWEEP_NCOL];	/* why not */
+	const char *var;	/* "df" or "u" */
+	int byu;		/* over the speed, else the steer */
+	double from, to;	/* the range [m/s or rad] */
+	int n;			/* points */
+	int cols[SWEEP_NCOL];	/* the plotted columns */
+	int ncols;
+	size_t c0[DATASET_MAX_LAWS];			/* first column of each law */
+	const char *none[DATASET_MAX_LAWS][SWEEP_NCOL];	/* why not */
 };
 
 /* Read the sweep's variable, range, count, unit and --plot columns. */

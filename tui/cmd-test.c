@@ -25,7 +25,7 @@
 #define TEST_NCOL	7
 #define TEST_AYSTEP	0.01	/* a lowered top Ay/g is a multiple of this */
 
-static enum cmd_retval	cmd_test_exec(struct session *, int, char **,
+static enum cmd_retval cmd_test_exec(struct session *, int, char **,
 			    struct out *, char **);
 
 const struct cmd_entry cmd_test_entry = {
@@ -44,15 +44,15 @@ const struct cmd_entry cmd_test_entry = {
 
 /* The procedures: names, the held quantity and its unit. */
 static const struct {
-	const char	*name;
-	const char	*alias;
-	enum vtest_kind	 kind;
-	const char	*held;		/* words for the title */
-	const char	*sym;
-	enum unit_dim	 dim;
-	const char	*unit;		/* default unit */
-	double		 show;		/* display unit per SI unit */
-	int		 plot;		/* default plotted column */
+	const char *name;
+	const char *alias;
+	enum vtest_kind kind;
+	const char *held;	/* words for the title */
+	const char *sym;
+	enum unit_dim dim;
+	const char *unit;	/* default unit */
+	double show;		/* display unit per SI unit */
+	int plot;		/* default plotted column */
 } test_kinds[] = {
 	{ "constant-radius", "radius", VTEST_RADIUS, "constant radius", "R",
 	    UNIT_LENGTH, "m", 1, 2 },
@@ -64,9 +64,9 @@ static const struct {
 
 /* The columns of a test. */
 static const struct {
-	const char	*name;
-	const char	*unit;
-	const char	*words;
+	const char *name;
+	const char *unit;
+	const char *words;
 } test_cols[TEST_NCOL] = {
 	{ "Ay", "g", "lateral acceleration Ay/g" },
 	{ "u", "m/s", "speed" },
@@ -332,10 +332,10 @@ test_steer_short(struct out *out, const struct session *s,
 
 /* A test as asked for: the procedure, its value and the plotted column. */
 struct test_spec {
-	int		 t;		/* index in test_kinds */
-	double		 arg;		/* the held value, SI */
-	int		 col;		/* the plotted column */
-	double		 aymax;		/* the highest Ay/g the test runs to */
+	int t;		/* index in test_kinds */
+	double arg;	/* the held value, SI */
+	int col;	/* the plotted column */
+	double aymax;	/* the highest Ay/g the test runs to */
 };
 
 /* Read the procedure, its value and unit, and the --plot column. */

@@ -59,8 +59,8 @@ const struct cmd_entry *cmd_table[] = {
 	NULL
 };
 
-static const struct cmd_hook	*cmd_hook;	/* around every command */
-static int			 cmd_nest;	/* commands running */
+static const struct cmd_hook *cmd_hook;	/* around every command */
+static int cmd_nest;			/* commands running */
 
 /* Order two names for the list of candidates. */
 static int
@@ -123,8 +123,8 @@ cmd_find(const char *name, char **cause)
 
 /* A word being built by the tokeniser. */
 struct cmd_buf {
-	char	*s;
-	size_t	 len, size;
+	char *s;
+	size_t len, size;
 };
 
 /* Append one byte to a word. */

@@ -49,16 +49,16 @@ enum cmd_complete {
 #define CMD_COMPLETE_MAX	3	/* arguments .complete describes */
 
 struct cmd_entry {
-	const char	*name;
-	const char	*alias;
-	int		 lower, upper;	/* argument count bounds; -1: no upper */
-	const char	*usage;
-	const char	*help;		/* one line, for help and the man page */
+	const char *name;
+	const char *alias;
+	int lower, upper;	/* argument count bounds; -1: no upper */
+	const char *usage;
+	const char *help;	/* one line, for help and the man page */
 	enum cmd_retval	(*exec)(struct session *, int, char **, struct out *,
 			    char **cause);
 	/* What argument i completes to is complete[i - 1]; 0: nothing. */
-	unsigned	 complete[CMD_COMPLETE_MAX];
-	const char	*words;		/* CMD_C_WORDS: blank-separated */
+	unsigned complete[CMD_COMPLETE_MAX];
+	const char *words;	/* CMD_C_WORDS: blank-separated */
 };
 
 /* Every command, ended by NULL. */
@@ -66,14 +66,14 @@ extern const struct cmd_entry *cmd_table[];
 
 /* One command's words. */
 struct cmd_words {
-	int	  argc;
-	char	**argv;		/* argc words and a NULL */
+	int argc;
+	char **argv;	/* argc words and a NULL */
 };
 
 /* A parsed line: its commands in order. */
 struct cmd_list {
-	int			 n;
-	struct cmd_words	*cmd;
+	int n;
+	struct cmd_words *cmd;
 };
 
 /*
@@ -84,10 +84,10 @@ struct cmd_list {
  * the command failed.
  */
 struct cmd_frame {
-	int		 depth;	/* 0: run at the top, not by another command */
-	struct out	*o;	/* the out the command was given */
-	struct out	 tee;	/* an out the hook may give it instead */
-	int		 on;	/* the hook acts on this command */
+	int depth;	/* 0: run at the top, not by another command */
+	struct out *o;	/* the out the command was given */
+	struct out tee;	/* an out the hook may give it instead */
+	int on;		/* the hook acts on this command */
 };
 struct cmd_hook {
 	struct out	*(*enter)(struct cmd_frame *, struct out *o);
@@ -95,9 +95,9 @@ struct cmd_hook {
 			    const char *error);
 };
 /* Set the hook, or none with NULL. */
-void	cmd_set_hook(const struct cmd_hook *);
+void cmd_set_hook(const struct cmd_hook *);
 /* How many commands are running now, one inside another. */
-int	cmd_depth(void);
+int cmd_depth(void);
 
 /* Look up a command by alias, exact name or unique prefix. */
 const struct cmd_entry *cmd_find(const char *name, char **cause);
@@ -105,8 +105,8 @@ const struct cmd_entry *cmd_find(const char *name, char **cause);
  * Split a line into commands and words.  Returns 0, or -1 with *cause
  * allocated (unbalanced quote, bad byte, line too long) and *list empty.
  */
-int	cmd_parse(const char *line, struct cmd_list *list, char **cause);
-void	cmd_list_free(struct cmd_list *);
+int cmd_parse(const char *line, struct cmd_list *list, char **cause);
+void cmd_list_free(struct cmd_list *);
 /*
  * Run one command given as words: find it, check its argument count
  * ("usage: set NAME VALUE [UNIT]"), run it.  *cause is "name: message".

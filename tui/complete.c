@@ -28,9 +28,9 @@
 
 /* The candidates for one word. */
 struct complete {
-	char	**cand;		/* sorted, without repeats, NULL-terminated */
-	int	  n;
-	int	  files;	/* the word may be a file name: the caller adds those */
+	char **cand;	/* sorted, without repeats, NULL-terminated */
+	int n;
+	int files;	/* the word may be a file name: the caller adds those */
 };
 
 /* Add s to the candidates if it starts with text. */
@@ -230,7 +230,7 @@ complete_free(struct complete *c)
 	c->n = 0;
 }
 
-static struct complete	 complete_rl;	/* the readline completion in progress */
+static struct complete complete_rl;	/* the readline completion in progress */
 
 /* Hand readline the candidates, one per call, then any file names. */
 static char *

@@ -19,9 +19,9 @@
  * For readline's rl_attempted_completion_function: the matches for text,
  * the word that starts at byte start of rl_line_buffer.
  */
-char	**complete_readline(const struct session *, const char *text,
+char **complete_readline(const struct session *, const char *text,
 	    int start);
 /* Free what the last completion kept. */
-void	complete_readline_done(void);
+void complete_readline_done(void);
 
 #endif /* STEERLAB_COMPLETE_H */

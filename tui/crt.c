@@ -48,8 +48,8 @@ static const struct crt_glyphs crt_glyphs_ascii = {
 	"|", "beta", "d", "w", "zeta", "a", "..."
 };
 
-const struct crt_glyphs	*crt_glyph = &crt_glyphs_ascii;
-int			 crt_utf8;
+const struct crt_glyphs *crt_glyph = &crt_glyphs_ascii;
+int crt_utf8;
 
 /*
  * Put the terminal in keypad mode now, not at the first key: curses
@@ -63,8 +63,8 @@ static void
 crt_keys_now(WINDOW *in)
 {
 	static const struct {
-		const char	*seq;
-		int		 key;
+		const char *seq;
+		int key;
 	} normal[] = {
 		{ "\033[A", KEY_UP }, { "\033[B", KEY_DOWN },
 		{ "\033[C", KEY_RIGHT }, { "\033[D", KEY_LEFT },
@@ -82,8 +82,8 @@ crt_keys_now(WINDOW *in)
 
 /* Colour for a role: foreground, background (-1: default), attributes. */
 struct crt_colour {
-	short	fg, bg;
-	attr_t	attr;
+	short fg, bg;
+	attr_t attr;
 };
 
 static const struct crt_colour crt_colour_table[CRT_NROLES] = {
@@ -127,18 +127,18 @@ static const attr_t crt_mono_table[CRT_NROLES] = {
 	[CRT_POPUP] = A_NORMAL
 };
 
-static attr_t			 crt_attrs[CRT_NROLES];
-static SCREEN			*crt_screen;
-static WINDOW			*crt_input;	/* a pad: reading never refreshes */
-static int			 crt_altscreen;	/* the terminal has smcup/rmcup */
-static sigset_t			 crt_waitmask;	/* the mask while waiting */
-static sigset_t			 crt_oldmask;	/* the mask before crt_init */
-static struct sigaction		 crt_oldact[4];
-static const int		 crt_signals[4] = {
+static attr_t crt_attrs[CRT_NROLES];
+static SCREEN *crt_screen;
+static WINDOW *crt_input;	/* a pad: reading never refreshes */
+static int crt_altscreen;	/* the terminal has smcup/rmcup */
+static sigset_t crt_waitmask;	/* the mask while waiting */
+static sigset_t crt_oldmask;	/* the mask before crt_init */
+static struct sigaction crt_oldact[4];
+static const int crt_signals[4] = {
 	SIGHUP, SIGTERM, SIGQUIT, SIGINT
 };
-static volatile sig_atomic_t	 crt_sig_term;	/* SIGHUP, SIGTERM or SIGQUIT */
-static volatile sig_atomic_t	 crt_sig_int;
+static volatile sig_atomic_t crt_sig_term;	/* SIGHUP, SIGTERM or SIGQUIT */
+static volatile sig_atomic_t crt_sig_int;
 
 /* Record a signal for the main loop; nothing else is safe here. */
 static void
@@ -235,7 +235,7 @@ crt_set_colours(int colour)
 	}
 }
 
-static void	crt_cap_size(void);
+static void crt_cap_size(void);
 
 int
 crt_init(const struct crt_opts *opts, const char **why)

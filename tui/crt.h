@@ -49,62 +49,62 @@ enum crt_role {
 
 /* The glyphs that differ between UTF-8 and ASCII. */
 struct crt_glyphs {
-	const char	*vline;		/* pane separator */
-	const char	*beta, *delta, *omega, *zeta, *alpha;
-	const char	*ellipsis;
+	const char *vline;	/* pane separator */
+	const char *beta, *delta, *omega, *zeta, *alpha;
+	const char *ellipsis;
 };
 
 struct crt_opts {
-	int	mono;		/* no colour, whatever the terminal has (--mono, NO_COLOR) */
-	int	ascii;		/* only ASCII glyphs */
+	int mono;	/* no colour, whatever the terminal has (--mono, NO_COLOR) */
+	int ascii;	/* only ASCII glyphs */
 };
 
 /* Set while the screen is up: the glyphs and whether output is UTF-8. */
-extern const struct crt_glyphs	*crt_glyph;
-extern int			 crt_utf8;
+extern const struct crt_glyphs *crt_glyph;
+extern int crt_utf8;
 
 /*
  * Can stdin/stdout run curses?  0 with *why (static text) when TERM is
  * unset, unknown or dumb, or cannot address the cursor.
  */
-int	crt_usable(const char **why);
+int crt_usable(const char **why);
 /*
  * Start curses on stdin/stdout, pick colours and glyphs and install the
  * signal handlers; 0, or -1 with *why.  Sets fatal_cleanup.
  */
-int	crt_init(const struct crt_opts *, const char **why);
+int crt_init(const struct crt_opts *, const char **why);
 /* Give the terminal back; safe to call twice and from fatal(). */
-void	crt_done(void);
+void crt_done(void);
 /* The attribute for a role. */
-attr_t	crt_attr(enum crt_role);
+attr_t crt_attr(enum crt_role);
 
 /*
  * Wait until a key can be read, a signal arrived or ms milliseconds
  * passed (-1: no limit).  Returns 1 for input, 0 for a signal (see
  * crt_signal) or the time, -1 when the terminal has gone.
  */
-int	crt_wait_ms(int ms);
+int crt_wait_ms(int ms);
 /* The next key if one has arrived, or ERR; never waits nor refreshes. */
-int	crt_getkey(void);
+int crt_getkey(void);
 /*
  * The terminating signal that arrived (SIGHUP, SIGTERM, SIGQUIT), or 0;
  * crt_interrupted() reports and clears a SIGINT.
  */
-int	crt_signal(void);
-int	crt_interrupted(void);
+int crt_signal(void);
+int crt_interrupted(void);
 
 /* The display width in cells of the UTF-8 (or ASCII) string s. */
-int	crt_width(const char *s);
+int crt_width(const char *s);
 /*
  * Add s to w, at most maxw cells wide, and return the cells used; the
  * string is cut on a character boundary.
  */
-int	crt_addstr(WINDOW *w, const char *s, int maxw);
+int crt_addstr(WINDOW *w, const char *s, int maxw);
 
 /*
  * Draw a frame round the edge of w in the glyph set's own characters
  * (not the alternate character set, which some terminals lack).
  */
-void	crt_box(WINDOW *w);
+void crt_box(WINDOW *w);
 
 #endif /* STEERLAB_CRT_H */

@@ -581,7 +581,7 @@ calc_size(const struct calc_opts *o, const struct out *out, int height,
 void
 calc_print_grid(struct out *out, struct plot_grid *g)
 {
-	int	i;
+	int i;
 
 	for (i = 0; i < g->height; i++)
 		out_printf(out, "%s\n", g->line[i]);

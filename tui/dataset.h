@@ -36,60 +36,60 @@ enum dataset_kind {
 };
 
 struct dataset_col {
-	char	*name;		/* short, no spaces or commas: "t", "r.front" */
-	char	*unit;		/* "s", "deg/s", "-" for a pure number */
-	char	*label;		/* legend text: "r, law front" */
-	double	*v;		/* n values, NaN where none exists */
+	char *name;	/* short, no spaces or commas: "t", "r.front" */
+	char *unit;	/* "s", "deg/s", "-" for a pure number */
+	char *label;	/* legend text: "r, law front" */
+	double *v;	/* n values, NaN where none exists */
 };
 
 /* One plot of a dataset: columns against the x column. */
 struct dataset_panel {
-	char	*ylabel;	/* with unit: "r [deg/s]" */
-	int	 xlog;		/* logarithmic x axis */
-	int	 ny;
-	size_t	 y[PLOT_MAX_SERIES];	/* column indices */
-	double	 clip;		/* text plot: y range of the data within +-clip; 0: all */
-	int	 xcol;		/* this panel's x column; -1: the dataset's */
-	int	 equal;		/* equal scales on x and y (a path) */
+	char *ylabel;	/* with unit: "r [deg/s]" */
+	int xlog;	/* logarithmic x axis */
+	int ny;
+	size_t y[PLOT_MAX_SERIES];	/* column indices */
+	double clip;			/* text plot: y range of the data within +-clip; 0: all */
+	int xcol;			/* this panel's x column; -1: the dataset's */
+	int equal;			/* equal scales on x and y (a path) */
 };
 
 struct dataset {
-	enum dataset_kind	 kind;
-	char			*title;		/* one line: what was computed */
-	size_t			 n;		/* rows */
-	size_t			 ncol;
-	struct dataset_col	*col;
-	size_t			 xcol;		/* the x column of every panel */
-	int			 npanel;
-	struct dataset_panel	 panel[DATASET_MAX_PANELS];
+	enum dataset_kind kind;
+	char *title;	/* one line: what was computed */
+	size_t n;	/* rows */
+	size_t ncol;
+	struct dataset_col *col;
+	size_t xcol;	/* the x column of every panel */
+	int npanel;
+	struct dataset_panel panel[DATASET_MAX_PANELS];
 
 	/* The state the dataset was computed at. */
-	struct veh_params	 veh;
-	struct law		 law;
-	char			 lawname[64];	/* canonical law text */
-	int			 nlaw;		/* the laws computed: 1 + --vs */
-	struct law		 laws[DATASET_MAX_LAWS];	/* [0] is law */
-	char			 lawnames[DATASET_MAX_LAWS][64];
-	double			 u;		/* speed [m/s] */
-	double			 df;		/* front steer step [rad] */
+	struct veh_params veh;
+	struct law law;
+	char lawname[64];			/* canonical law text */
+	int nlaw;				/* the laws computed: 1 + --vs */
+	struct law laws[DATASET_MAX_LAWS];	/* [0] is law */
+	char lawnames[DATASET_MAX_LAWS][64];
+	double u;	/* speed [m/s] */
+	double df;	/* front steer step [rad] */
 };
 
 /* A new empty dataset of n rows computed at the session's state. */
-struct dataset	*dataset_new(enum dataset_kind, size_t n,
+struct dataset *dataset_new(enum dataset_kind, size_t n,
 		    const struct session *, const char *title);
 /* Add a column (values zeroed) and return its index. */
-size_t		 dataset_add(struct dataset *, const char *name,
+size_t dataset_add(struct dataset *, const char *name,
 		    const char *unit, const char *label);
 /* Set every value of column i to NaN (none). */
-void		 dataset_fill_nan(struct dataset *, size_t i);
+void dataset_fill_nan(struct dataset *, size_t i);
 /* The values of column i. */
-double		*dataset_col(struct dataset *, size_t i);
+double *dataset_col(struct dataset *, size_t i);
 /* Add a panel showing the given columns; returns its index. */
-int		 dataset_add_panel(struct dataset *, const char *ylabel,
+int dataset_add_panel(struct dataset *, const char *ylabel,
 		    int xlog);
 /* Add column i to panel p (at most PLOT_MAX_SERIES). */
-void		 dataset_panel_add(struct dataset *, int p, size_t i);
-void		 dataset_free(struct dataset *);
+void dataset_panel_add(struct dataset *, int p, size_t i);
+void dataset_free(struct dataset *);
 
 /* ------------------------------------------------- the computing commands */
 
@@ -100,17 +100,17 @@ void		 dataset_free(struct dataset *);
 #define CALC_OPT_SERIES	0x08	/* --plot NAME[,NAME...] */
 
 struct calc_opts {
-	int		 width, height;	/* plot size [cells]; 0: default */
-	int		 ascii;		/* only ASCII bytes in plots */
-	int		 noplot;	/* the table only */
-	const char	*title;		/* --title, or NULL */
-	const char	*series;	/* --plot argument, or NULL */
-	double		 time;		/* --time [s]; 0: default */
-	int		 nlaw;		/* laws to compute: 1 + number of --vs */
-	struct law	 law[DATASET_MAX_LAWS];	/* [0] is the session's law */
-	char		 lawname[DATASET_MAX_LAWS][64];
-	int		 npos;		/* positional arguments left */
-	char		**pos;
+	int width, height;			/* plot size [cells]; 0: default */
+	int ascii;				/* only ASCII bytes in plots */
+	int noplot;				/* the table only */
+	const char *title;			/* --title, or NULL */
+	const char *series;			/* --plot argument, or NULL */
+	double time;				/* --time [s]; 0: default */
+	int nlaw;				/* laws to compute: 1 + number of --vs */
+	struct law law[DATASET_MAX_LAWS];	/* [0] is the session's law */
+	char lawname[DATASET_MAX_LAWS][64];
+	int npos;	/* positional arguments left */
+	char **pos;
 };
 
 /*
@@ -118,9 +118,9 @@ struct calc_opts {
  * the options allowed by flags anywhere, everything else positional.
  * Fills law[0] from the session.  On error *cause says what was wrong.
  */
-int	calc_parse(struct session *, int argc, char **argv, int flags,
+int calc_parse(struct session *, int argc, char **argv, int flags,
 	    struct calc_opts *, char **cause);
-void	calc_opts_free(struct calc_opts *);
+void calc_opts_free(struct calc_opts *);
 /*
  * End a computing command that has printed its table: plot panel p of ds
  * (none if p is -1 or --no-plot was given), give ds the --title, keep it
@@ -130,28 +130,28 @@ void	calc_opts_free(struct calc_opts *);
 enum cmd_retval calc_finish(struct session *, struct dataset *ds, int p,
 	    struct calc_opts *, struct out *, char **cause);
 /* The canonical name of a law, in the --vs syntax. */
-void	calc_law_name(const struct law *, char *name, size_t namesize);
+void calc_law_name(const struct law *, char *name, size_t namesize);
 /* Parse a finite number strictly (no junk, nan, inf, hex, overflow). */
-int	calc_number(const char *, double *, const char *what, char **cause);
+int calc_number(const char *, double *, const char *what, char **cause);
 /* The unit of dimension dim that text names; NULL with *cause if none. */
 const struct unit *calc_unit(enum unit_dim, const char *text,
 	    const char *what, char **cause);
 /* Parse a count between lo and hi. */
-int	calc_count(const char *, int lo, int hi, const char *what,
+int calc_count(const char *, int lo, int hi, const char *what,
 	    char **cause);
 /* Set *cause to "BEFORE'TEXT'AFTER" with the user's TEXT quoted; -1. */
-int	calc_bad(char **cause, const char *before, const char *text,
+int calc_bad(char **cause, const char *before, const char *text,
 	    const char *after);
 /* A column name: base, or base.LAW with blanks and commas made '_'. */
-void	calc_colname(char *buf, size_t size, const char *base,
+void calc_colname(char *buf, size_t size, const char *base,
 	    const char *law);
 /* The plot size the options ask for, or the output's width and height rows. */
-void	calc_size(const struct calc_opts *, const struct out *, int height,
+void calc_size(const struct calc_opts *, const struct out *, int height,
 	    int *w, int *h);
 /* Print a rendered plot and free it. */
-void	calc_print_grid(struct out *, struct plot_grid *);
+void calc_print_grid(struct out *, struct plot_grid *);
 /* Print panel p of ds as a text plot with the options' size and mode. */
-int	calc_plot(const struct dataset *, int p, const struct calc_opts *,
+int calc_plot(const struct dataset *, int p, const struct calc_opts *,
 	    struct out *, const double *hline, int nhline, const char *note,
 	    char **cause);
 

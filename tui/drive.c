@@ -68,9 +68,9 @@ drv_num(int argc, char **argv, int i, const char *what, const char *unit,
 int
 drv_parse(int argc, char **argv, struct drive_man *m, char **cause)
 {
-	const char	*why;
-	double		 x;
-	int		 i, k;
+	const char *why;
+	double x;
+	int i, k;
 
 	memset(m, 0, sizeof *m);
 	if (argc == 0) {
@@ -133,7 +133,7 @@ drv_parse(int argc, char **argv, struct drive_man *m, char **cause)
 void
 drv_describe(const struct drive_man *m, char *buf, size_t size)
 {
-	char	b1[FMT_NUMLEN];
+	char b1[FMT_NUMLEN];
 
 	switch (m->shape) {
 	case DRIVE_STEP:
@@ -170,7 +170,7 @@ drv_span(const struct drive_man *m, double df, double time)
 static void
 drv_run_free(struct drv_run *r)
 {
-	int	k;
+	int k;
 
 	for (k = 0; k < DRV_NVAR; k++) {
 		free(r->v[k]);
@@ -185,11 +185,11 @@ drv_compute(struct drv_set *ds, const struct veh_params *v, double u,
     double df, const struct drive_man *m, double span, int nlaw,
     const struct law *laws, char names[][DRV_LAWNAME], char **cause)
 {
-	struct drive_out	o;
-	const char		*why;
-	double			 dt;
-	size_t			 cap;
-	int			 j, k;
+	struct drive_out o;
+	const char *why;
+	double dt;
+	size_t cap;
+	int j, k;
 
 	memset(ds, 0, sizeof *ds);
 	ds->man = *m;
@@ -199,7 +199,7 @@ drv_compute(struct drv_set *ds, const struct veh_params *v, double u,
 	ds->df = df;
 	dt = fmax(DRV_DT, span / DRV_NMAX);
 	for (j = 0; j < nlaw; j++) {
-		struct drv_run	*r = &ds->run[j];
+		struct drv_run *r = &ds->run[j];
 
 		r->law = laws[j];
 		snprintf(r->lawname, sizeof r->lawname, "%s", names[j]);
@@ -236,7 +236,7 @@ fail:
 void
 drv_free(struct drv_set *ds)
 {
-	int	j;
+	int j;
 
 	for (j = 0; j < ds->nlaw; j++)
 		drv_run_free(&ds->run[j]);
@@ -247,7 +247,7 @@ drv_free(struct drv_set *ds)
 void
 drv_honda_note(struct out *out, const struct law *laws, int nlaw)
 {
-	int	j;
+	int j;
 
 	for (j = 0; j < nlaw; j++) {
 		if (laws[j].kind == LAW_HONDA) {
@@ -262,9 +262,9 @@ drv_honda_note(struct out *out, const struct law *laws, int nlaw)
 double
 drv_value(const struct drv_run *r, enum drv_var var, double t)
 {
-	const double	*tt = r->v[DRV_T], *y = r->v[var];
-	size_t		 lo, hi, mid;
-	double		 f;
+	const double *tt = r->v[DRV_T], *y = r->v[var];
+	size_t lo, hi, mid;
+	double f;
 
 	if (r->n == 0)
 		return (NAN);
@@ -289,8 +289,8 @@ drv_value(const struct drv_run *r, enum drv_var var, double t)
 
 /* Points of polylines, NaN between pieces, for one plot series. */
 struct poly {
-	double	*x, *y;
-	size_t	 n, cap;
+	double *x, *y;
+	size_t n, cap;
 };
 
 static void
@@ -335,7 +335,7 @@ static void
 outline(struct poly *p, const struct veh_params *v, double x, double y,
     double th)
 {
-	double	f = v->a + BODY_FRONT, r = -(v->b + BODY_REAR), w = BODY_HALFW;
+	double f = v->a + BODY_FRONT, r = -(v->b + BODY_REAR), w = BODY_HALFW;
 
 	poly_addrot(p, x, y, th, r, -w);
 	poly_addrot(p, x, y, th, f - w, -w);
@@ -350,7 +350,7 @@ outline(struct poly *p, const struct veh_params *v, double x, double y,
 static double
 nice_step(double d)
 {
-	double	e = pow(10, floor(log10(d))), f = d / e;
+	double e = pow(10, floor(log10(d))), f = d / e;
 
 	return ((f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * e);
 }
@@ -360,11 +360,11 @@ int
 drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
     const char *title, double tcar, struct plot_grid *g, char **cause)
 {
-	struct plot_spec	 spec;
-	struct poly		 cars[DRV_MAX_LAWS];
-	char			 note[96], b1[FMT_NUMLEN];
-	double			 len, every, t, x, y, psi;
-	int			 j, rc;
+	struct plot_spec spec;
+	struct poly cars[DRV_MAX_LAWS];
+	char note[96], b1[FMT_NUMLEN];
+	double len, every, t, x, y, psi;
+	int j, rc;
 
 	memset(&spec, 0, sizeof spec);
 	memset(cars, 0, sizeof cars);
@@ -379,7 +379,7 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	len = ds->u * ds->span;
 	every = nice_step(len / 8);
 	for (j = 0; j < ds->nlaw; j++) {
-		const struct drv_run	*r = &ds->run[j];
+		const struct drv_run *r = &ds->run[j];
 
 		spec.series[j].x = r->v[DRV_X];
 		spec.series[j].y = r->v[DRV_Y];
@@ -411,8 +411,8 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	spec.bx0 = spec.by0 = HUGE_VAL;
 	spec.bx1 = spec.by1 = -HUGE_VAL;
 	for (j = 0; j < ds->nlaw; j++) {
-		const struct drv_run	*r = &ds->run[j];
-		size_t			 i;
+		const struct drv_run *r = &ds->run[j];
+		size_t i;
 
 		for (i = 0; i < r->n; i++) {
 			spec.bx0 = fmin(spec.bx0, r->v[DRV_X][i]);
@@ -446,7 +446,7 @@ static int
 car_fill(const struct veh_params *v, double u, struct drv_car *c,
     char **cause)
 {
-	const char	*why;
+	const char *why;
 
 	if (veh_tyres(v, u, c->beta, c->r, c->df, c->dr, &c->ty, &why) != 0) {
 		xasprintf(cause, "%s", why);
@@ -470,8 +470,8 @@ int
 drv_car_at(const struct drv_set *ds, double t, struct drv_car *c,
     char **cause)
 {
-	const struct drv_run	*r = &ds->run[0];
-	char			 b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	const struct drv_run *r = &ds->run[0];
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
 
 	if (!(t >= 0 && t <= ds->span)) {
 		xasprintf(cause, "time %s s is outside the last drive (0 to "
@@ -491,8 +491,8 @@ int
 drv_car_steady(const struct veh_params *v, const struct law *l, double u,
     double df, struct drv_car *c, char **cause)
 {
-	struct veh_steady	st;
-	const char		*why;
+	struct veh_steady st;
+	const char *why;
 
 	if (veh_steady(v, l, u, df, &st, &why) != 0) {
 		xasprintf(cause, "no steady turn to draw: %s", why);
@@ -510,7 +510,7 @@ drv_car_steady(const struct veh_params *v, const struct law *l, double u,
 static void
 arrow(struct poly *p, double x0, double y0, double dx, double dy)
 {
-	double	l = hypot(dx, dy), h, th;
+	double l = hypot(dx, dy), h, th;
 
 	if (!(l > 0))
 		return;
@@ -538,7 +538,7 @@ wheel(struct poly *p, double x, double y, double th)
 static double
 car_enlarge(double amax)
 {
-	double	f;
+	double f;
 
 	f = amax > 0 ? fmax(1, floor(20 * MDL_DEG / amax)) : 1;
 	return (fmin(f, 1000));
@@ -564,11 +564,11 @@ drv_car_scale(const struct drv_car *c, struct drv_carscale *sc)
 void
 drv_set_scale(const struct drv_set *ds, struct drv_carscale *sc)
 {
-	const struct drv_run	*r = &ds->run[0];
-	struct drv_car		 c;
-	const char		*why;
-	double			 amax = 0, fm = 0;
-	size_t			 i;
+	const struct drv_run *r = &ds->run[0];
+	struct drv_car c;
+	const char *why;
+	double amax = 0, fm = 0;
+	size_t i;
 
 	for (i = 0; i < r->n; i++) {
 		c.df = r->v[DRV_DF][i];
@@ -591,13 +591,13 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
     const struct drv_carscale *scale, int width, int height, int ascii,
     const char *title, int compact, struct plot_grid *g, char **cause)
 {
-	struct plot_spec	 spec;
-	struct poly		 p[6];
-	char			 lab[6][64], note[96], ctitle[96];
-	char			 b1[FMT_NUMLEN], b2[FMT_NUMLEN];
-	struct drv_carscale	 sc;
-	double			 f, F, Fmax, vl, a, b, hw;
-	int			 i, rc;
+	struct plot_spec spec;
+	struct poly p[6];
+	char lab[6][64], note[96], ctitle[96];
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	struct drv_carscale sc;
+	double f, F, Fmax, vl, a, b, hw;
+	int i, rc;
 
 	memset(&spec, 0, sizeof spec);
 	memset(p, 0, sizeof p);
@@ -630,8 +630,8 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	/* 5: side forces, square to the wheels, the larger 1.5 a long */
 	Fmax = scale->fmax;
 	for (i = 0; i < 2 && Fmax > 0; i++) {
-		double	x = i == 0 ? a : -b;
-		double	w = f * (i == 0 ? c->ty.wf : c->ty.wr);
+		double x = i == 0 ? a : -b;
+		double w = f * (i == 0 ? c->ty.wf : c->ty.wr);
 
 		F = (i == 0 ? c->ty.Fyf : c->ty.Fyr) / Fmax * 1.5 * a;
 		arrow(&p[5], x, 0, -F * sin(w), F * cos(w));

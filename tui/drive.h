@@ -27,32 +27,32 @@ enum drv_var {
 
 /* How a quantity is named and shown. */
 struct drv_varinfo {
-	const char	*name;		/* column and --plot name: "Ay" */
-	const char	*unit;		/* display unit: "g" */
-	double		 scale;		/* display units per SI unit */
-	const char	*what;		/* in words: "lateral acceleration" */
+	const char *name;	/* column and --plot name: "Ay" */
+	const char *unit;	/* display unit: "g" */
+	double scale;		/* display units per SI unit */
+	const char *what;	/* in words: "lateral acceleration" */
 };
 
-extern const struct drv_varinfo	drv_vars[DRV_NVAR];
+extern const struct drv_varinfo drv_vars[DRV_NVAR];
 
 /* One law driven through the manoeuvre; samples in SI units. */
 struct drv_run {
-	struct law		law;
-	char			lawname[DRV_LAWNAME];
-	size_t			n;
-	double			*v[DRV_NVAR];
-	struct drive_metrics	met;
+	struct law law;
+	char lawname[DRV_LAWNAME];
+	size_t n;
+	double *v[DRV_NVAR];
+	struct drive_metrics met;
 };
 
 /* A drive of one manoeuvre for up to DRV_MAX_LAWS laws. */
 struct drv_set {
-	struct drive_man	man;
-	double			time;	/* --time as given, 0: the default span */
-	double			span;	/* [s] */
-	struct veh_params	veh;
-	double			u, df;	/* [m/s], amplitude [rad] */
-	int			nlaw;
-	struct drv_run		run[DRV_MAX_LAWS];
+	struct drive_man man;
+	double time;	/* --time as given, 0: the default span */
+	double span;	/* [s] */
+	struct veh_params veh;
+	double u, df;	/* [m/s], amplitude [rad] */
+	int nlaw;
+	struct drv_run run[DRV_MAX_LAWS];
 };
 
 /*
@@ -60,39 +60,39 @@ struct drv_set {
  * [T [s]] | ramp RATE [deg/s|rad/s].  Returns the number of words used
  * (all of them), or -1 with *cause.
  */
-int	drv_parse(int argc, char **argv, struct drive_man *, char **cause);
+int drv_parse(int argc, char **argv, struct drive_man *, char **cause);
 /* The manoeuvre in words for a title: "lane change of 4 s". */
-void	drv_describe(const struct drive_man *, char *buf, size_t size);
+void drv_describe(const struct drive_man *, char *buf, size_t size);
 /* The time span: time if > 0, else the manoeuvre plus 2 s (a step: 4 s). */
-double	drv_span(const struct drive_man *, double df, double time);
+double drv_span(const struct drive_man *, double df, double time);
 /*
  * Drive the manoeuvre for each law at the vehicle, speed and amplitude
  * given.  On failure *cause names the law and the set holds nothing.
  */
-int	drv_compute(struct drv_set *, const struct veh_params *, double u,
+int drv_compute(struct drv_set *, const struct veh_params *, double u,
 	    double df, const struct drive_man *, double span, int nlaw,
 	    const struct law *laws, char names[][DRV_LAWNAME], char **cause);
-void	drv_free(struct drv_set *);
+void drv_free(struct drv_set *);
 /* Print a note that the Honda curve is not measured data, if a law is Honda. */
 struct out;
-void	drv_honda_note(struct out *, const struct law *, int nlaw);
+void drv_honda_note(struct out *, const struct law *, int nlaw);
 /* The value of variable var of run r at time t, by linear interpolation. */
-double	drv_value(const struct drv_run *, enum drv_var, double t);
+double drv_value(const struct drv_run *, enum drv_var, double t);
 
 /*
  * The path plot: y against x with equal scales, one path per law, and
  * the car's outline at its heading: every so many metres when tcar is
  * NaN, else once per law at time tcar.  title may be NULL.
  */
-int	drv_path_plot(const struct drv_set *, int width, int height,
+int drv_path_plot(const struct drv_set *, int width, int height,
 	    int ascii, const char *title, double tcar, struct plot_grid *,
 	    char **cause);
 
 /* The car from above at one instant: what is drawn and labelled. */
 struct drv_car {
-	double	t;		/* [s], or NaN for a steady turn */
-	double	df, dr;		/* steer angles [rad] */
-	double	beta, r;	/* sideslip [rad], yaw rate [rad/s] */
+	double t;		/* [s], or NaN for a steady turn */
+	double df, dr;		/* steer angles [rad] */
+	double beta, r;		/* sideslip [rad], yaw rate [rad/s] */
 	struct veh_tyres ty;	/* slip angles and side forces */
 };
 
@@ -100,9 +100,9 @@ struct drv_car {
  * The car at time t of run 0 of the set (t within its span), or, with
  * set NULL, in the steady turn of the given state.
  */
-int	drv_car_at(const struct drv_set *, double t, struct drv_car *,
+int drv_car_at(const struct drv_set *, double t, struct drv_car *,
 	    char **cause);
-int	drv_car_steady(const struct veh_params *, const struct law *,
+int drv_car_steady(const struct veh_params *, const struct law *,
 	    double u, double df, struct drv_car *, char **cause);
 /*
  * Draw the car from above in its own frame (x forward, y to the left):
@@ -116,13 +116,13 @@ int	drv_car_steady(const struct veh_params *, const struct law *,
 /* How the car is drawn: the enlargement of its angles, the force drawn
  * longest; fixed over a drive so that an animation keeps its scale. */
 struct drv_carscale {
-	double	enlarge;	/* angles drawn this many times [-] */
-	double	fmax;		/* the side force of the longest arrow [N] */
+	double enlarge;	/* angles drawn this many times [-] */
+	double fmax;	/* the side force of the longest arrow [N] */
 };
 
 /* The scale for every instant of run 0 of a drive. */
-void	drv_set_scale(const struct drv_set *, struct drv_carscale *);
-int	drv_car_plot(const struct drv_car *, const struct veh_params *,
+void drv_set_scale(const struct drv_set *, struct drv_carscale *);
+int drv_car_plot(const struct drv_car *, const struct veh_params *,
 	    double u, const struct drv_carscale *, int width, int height,
 	    int ascii, const char *title, int compact, struct plot_grid *,
 	    char **cause);

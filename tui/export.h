@@ -12,15 +12,15 @@
 #include "util.h"
 
 /* Append text as a single-quoted Octave string. */
-void	export_quote(struct buf *, const char *);
+void export_quote(struct buf *, const char *);
 /* Append "var = [...]';", a column vector, NaN where a value is missing. */
-void	export_octave_col(struct buf *, const char *var, const double *v,
+void export_octave_col(struct buf *, const char *var, const double *v,
 	    size_t n);
 /* Append "NAME = VALUE;  % COMMENT" with every bit of the value. */
-void	export_octave_var(struct buf *, const char *name, double v,
+void export_octave_var(struct buf *, const char *name, double v,
 	    const char *comment);
 /* The Octave script that recomputes ds (not a drive); -1 and *cause if none. */
-int	export_octave_model(struct buf *, const struct dataset *ds,
+int export_octave_model(struct buf *, const struct dataset *ds,
 	    char **cause);
 
 #endif /* STEERLAB_EXPORT_H */

@@ -12,7 +12,7 @@
 #include "fmt.h"
 #include "util.h"
 
-static char	*fmt_join(const char *, const char *);
+static char *fmt_join(const char *, const char *);
 
 /*
  * Format v with at least digits significant digits; keep trailing zeros

@@ -21,34 +21,34 @@
  * Integers up to 10^9 keep every digit; 0 is "0", never "-0".  A value
  * that is not finite gives "none".  Returns buf.
  */
-const char	*fmt_num(char *buf, double v);
+const char *fmt_num(char *buf, double v);
 /* The same with at least digits significant digits (1 to 17). */
-const char	*fmt_num_digits(char *buf, double v, int digits);
+const char *fmt_num_digits(char *buf, double v, int digits);
 /*
  * v with the fewest significant digits, at most digits, that give it
  * back, without an exponent from 10^-9 to 10^15: what a person typed
  * reads as typed (60000, 0.0123, 4.2, 0.000015).
  */
-const char	*fmt_num_plain(char *buf, double v, int digits);
+const char *fmt_num_plain(char *buf, double v, int digits);
 /*
  * An allocated "VALUE UNIT" (unit may be NULL or "" for none) or
  * "none (REASON)".
  */
-char		*fmt_value(double v, const char *unit);
+char *fmt_value(double v, const char *unit);
 /* The same to 4 significant digits with zeros kept (fmt_num_sig). */
-char		*fmt_value_sig(double v, const char *unit);
-char		*fmt_none(const char *reason);
+char *fmt_value_sig(double v, const char *unit);
+char *fmt_none(const char *reason);
 /*
  * A printable, allocated copy of n bytes of s for messages: control
  * characters, backslashes and bytes that are not valid UTF-8 become \xHH
  * (or \n, \t, \\), valid UTF-8 stays as it is.
  */
-char		*fmt_escape(const char *s, size_t n);
+char *fmt_escape(const char *s, size_t n);
 /*
  * Check that s holds valid UTF-8 and no control characters (tab is
  * allowed).  Returns 0, or -1 with *cause allocated naming the bad byte
  * and its column.
  */
-int		 fmt_check_text(const char *s, size_t n, char **cause);
+int fmt_check_text(const char *s, size_t n, char **cause);
 
 #endif /* STEERLAB_FMT_H */

@@ -40,7 +40,7 @@
 #define HANDIN_DIR_FLAGS	(O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC)
 #endif
 
-static time_t	handin_started;	/* when the session began */
+static time_t handin_started;	/* when the session began */
 
 void
 handin_set_start(void)

@@ -49,15 +49,15 @@
 
 /* One hand-in's record. */
 struct handin {
-	char		user[HANDIN_USER_MAX + 1];
-	char		what[PROGRESS_NAME_MAX + 1];	/* a lesson, or "all" */
-	long long	written;	/* when it was made [s since 1970] */
-	long long	started;	/* when the session began [s since 1970] */
-	struct progress	progress;	/* of the lessons handed in */
+	char user[HANDIN_USER_MAX + 1];
+	char what[PROGRESS_NAME_MAX + 1];	/* a lesson, or "all" */
+	long long written;			/* when it was made [s since 1970] */
+	long long started;			/* when the session began [s since 1970] */
+	struct progress progress;		/* of the lessons handed in */
 };
 
 /* Note when the session began, for the records; call once at start. */
-void	handin_set_start(void);
+void handin_set_start(void);
 
 /*
  * Hand in s's work on lesson (a name or unique prefix of one played;
@@ -65,15 +65,15 @@ void	handin_set_start(void);
  * name written (without the directory), or -1 with *cause allocated and
  * nothing written.
  */
-int	handin_write(const struct session *, const char *lesson, char **file,
+int handin_write(const struct session *, const char *lesson, char **file,
 	    char **cause);
 
 /*
  * Parse the record at the end of a hand-in file's text into h.  0, or
  * -1 with *cause an allocated "line N: message" and h empty.
  */
-int	handin_parse(struct handin *h, const char *buf, size_t len,
+int handin_parse(struct handin *h, const char *buf, size_t len,
 	    char **cause);
-void	handin_free(struct handin *);
+void handin_free(struct handin *);
 
 #endif /* STEERLAB_HANDIN_H */

@@ -18,10 +18,10 @@
 #include "model/model.h"
 
 struct lawtext_kind {
-	const char	*name;		/* "speed-table" */
-	enum law_kind	 kind;
-	const char	*args;		/* usage of its arguments: "U1:K1 U2:K2 ..." */
-	const char	*text;		/* one line of help */
+	const char *name;	/* "speed-table" */
+	enum law_kind kind;
+	const char *args;	/* usage of its arguments: "U1:K1 U2:K2 ..." */
+	const char *text;	/* one line of help */
 };
 
 /*
@@ -39,7 +39,7 @@ extern const char *const lawtext_options[];
 /* The kind called name, or NULL. */
 const struct lawtext_kind *lawtext_find(const char *name);
 /* Every law's name as an allocated "front, const, zs, ...". */
-char	*lawtext_names(void);
+char *lawtext_names(void);
 /* The name of a kind ("zs"). */
 const char *lawtext_name(enum law_kind);
 /*
@@ -47,12 +47,12 @@ const char *lawtext_name(enum law_kind);
  * with law_validate().  On error returns -1 with *cause allocated and *l
  * untouched.
  */
-int	lawtext_parse(int argc, char **argv, struct law *l, char **cause);
+int lawtext_parse(int argc, char **argv, struct law *l, char **cause);
 /*
  * The law as an allocated string in the same syntax: "const 0.3 delay
  * 0.05 s".  digits is the least number of significant digits (4 for
  * show; 17 to keep every bit).
  */
-char	*lawtext_format(const struct law *l, int digits);
+char *lawtext_format(const struct law *l, int digits);
 
 #endif /* STEERLAB_LAWTEXT_H */

@@ -577,17 +577,17 @@ func_find(const char *name)
 
 /* The state of parsing one expression. */
 struct xparse {
-	const char	*s;		/* the whole text */
-	const char	*p;		/* where we are */
-	struct lesson	*l;		/* for names of earlier let: lines */
-	int		 nbound;
-	const char	*bound[EXPR_BOUND];
-	size_t		 blen[EXPR_BOUND];
-	int		 depth;		/* nesting, against EXPR_DEPTH */
-	char		*cause;
+	const char *s;		/* the whole text */
+	const char *p;		/* where we are */
+	struct lesson *l;	/* for names of earlier let: lines */
+	int nbound;
+	const char *bound[EXPR_BOUND];
+	size_t blen[EXPR_BOUND];
+	int depth;	/* nesting, against EXPR_DEPTH */
+	char *cause;
 };
 
-static struct node	*xp_expr(struct xparse *);
+static struct node *xp_expr(struct xparse *);
 
 /* Skip blanks. */
 static void
@@ -978,8 +978,8 @@ static int
 xp_cmpop(struct xparse *x)
 {
 	static const struct {
-		const char	*s;
-		int		 op;
+		const char *s;
+		int op;
 	} ops[] = {
 		{ "<=", OP_LE }, { ">=", OP_GE }, { "==", OP_EQ },
 		{ "!=", OP_NE }, { "<", OP_LT }, { ">", OP_GT }

@@ -45,19 +45,19 @@ enum block {
 
 /* The parser's state while reading one lesson and its includes. */
 struct parser {
-	struct lesson	*l;
+	struct lesson *l;
 	const struct session *s;	/* restricted mode limits includes */
-	char		*heading;	/* heading in force */
-	int		 newstep;	/* the next item starts a step */
-	char		*para;		/* paragraph being collected */
-	const char	*para_file;
-	int		 para_line;
-	int		 para_shown;	/* its last line is a display line */
-	enum block	 block;		/* after task:, ask: or predict: */
-	int		 question;	/* the ask: or predict: item, in the step */
-	char		*stack[LESSON_DEPTH + 1];	/* real paths being read */
-	int		 depth;
-	char		*cause;
+	char *heading;			/* heading in force */
+	int newstep;			/* the next item starts a step */
+	char *para;			/* paragraph being collected */
+	const char *para_file;
+	int para_line;
+	int para_shown;			/* its last line is a display line */
+	enum block block;		/* after task:, ask: or predict: */
+	int question;			/* the ask: or predict: item, in the step */
+	char *stack[LESSON_DEPTH + 1];	/* real paths being read */
+	int depth;
+	char *cause;
 };
 
 
@@ -201,7 +201,7 @@ parse_tags(struct parser *p, const char *file, int line, const char *tags)
 	return (0);
 }
 
-static int	parse_file(struct parser *, const char *, const char *, int);
+static int parse_file(struct parser *, const char *, const char *, int);
 
 /* include: FILE, relative to the including file. */
 static int
@@ -275,36 +275,36 @@ parse_let(struct parser *p, struct item *it, const char *arg)
 
 /* One directive line, split. */
 struct dline {
-	const char	*file;
-	int		 line;
-	int		 top;		/* in the lesson file, not an include */
-	const char	*kw;
-	const char	*tags;		/* between the keyword and ':' */
-	const char	*arg;		/* after ':' */
+	const char *file;
+	int line;
+	int top;	/* in the lesson file, not an include */
+	const char *kw;
+	const char *tags;	/* between the keyword and ':' */
+	const char *arg;	/* after ':' */
 };
 
-static int	dir_title(struct parser *, const struct dline *);
-static int	dir_time(struct parser *, const struct dline *);
-static int	dir_include(struct parser *, const struct dline *);
-static int	dir_let(struct parser *, const struct dline *);
-static int	dir_check(struct parser *, const struct dline *);
-static int	dir_figure(struct parser *, const struct dline *);
-static int	dir_task(struct parser *, const struct dline *);
-static int	dir_hint(struct parser *, const struct dline *);
-static int	dir_only(struct parser *, const struct dline *);
-static int	dir_ran(struct parser *, const struct dline *);
-static int	dir_solution(struct parser *, const struct dline *);
-static int	dir_question(struct parser *, const struct dline *);
-static int	dir_answer(struct parser *, const struct dline *);
-static int	dir_example(struct parser *, const struct dline *);
-static int	dir_compare(struct parser *, const struct dline *);
+static int dir_title(struct parser *, const struct dline *);
+static int dir_time(struct parser *, const struct dline *);
+static int dir_include(struct parser *, const struct dline *);
+static int dir_let(struct parser *, const struct dline *);
+static int dir_check(struct parser *, const struct dline *);
+static int dir_figure(struct parser *, const struct dline *);
+static int dir_task(struct parser *, const struct dline *);
+static int dir_hint(struct parser *, const struct dline *);
+static int dir_only(struct parser *, const struct dline *);
+static int dir_ran(struct parser *, const struct dline *);
+static int dir_solution(struct parser *, const struct dline *);
+static int dir_question(struct parser *, const struct dline *);
+static int dir_answer(struct parser *, const struct dline *);
+static int dir_example(struct parser *, const struct dline *);
+static int dir_compare(struct parser *, const struct dline *);
 
 /* The directives, and the block each belongs to. */
 static const struct directive {
-	const char	*name;
+	const char *name;
 	int		(*parse)(struct parser *, const struct dline *);
-	unsigned	 in;		/* 1 << block where it may stand */
-	int		 tags;		/* takes something before ':' */
+	unsigned in;	/* 1 << block where it may stand */
+	int tags;	/* takes something before ':' */
 } directives[] = {
 	{ "title",	dir_title,	1 << BLOCK_NONE, 0 },
 	{ "time",	dir_time,	1 << BLOCK_NONE, 0 },

@@ -340,13 +340,13 @@ play_set_var(struct lesson *l, const char *name, double v)
 
 /* A student's answers (--check --answers FILE): NAME VALUE [UNIT] lines. */
 struct lesson_answers {
-	char	*file;
-	int	 n;
+	char *file;
+	int n;
 	struct answer {
-		char		*name;
-		double		 value;	/* as written */
+		char *name;
+		double value;			/* as written */
 		const struct unit *unit;	/* as written, or NULL */
-		int		 line;
+		int line;
 	} *a;
 };
 
@@ -1004,9 +1004,9 @@ lesson_answers_load(const char *path, char **cause)
 
 /* ------------------------------------------------------------ --check */
 
-static void	player_mark(struct session *, const struct lesson_result *,
+static void player_mark(struct session *, const struct lesson_result *,
 		    struct out *);
-static void	player_task_start(struct session *);
+static void player_task_start(struct session *);
 
 /* Refuse a task that is done before the student does anything. */
 static int

@@ -28,18 +28,18 @@ struct lesson;
 
 /* What playing a step came to. */
 struct lesson_result {
-	int	error;		/* it stopped on an error (lesson_error) */
-	int	failed;		/* expectations that failed */
-	int	pending;	/* the step's task is still to do */
-	int	wrong;		/* questions answered wrongly (--answers) */
-	char	checks[LESSON_CHECKS_MAX + 1];	/* '+' passed, '-' failed */
+	int error;				/* it stopped on an error (lesson_error) */
+	int failed;				/* expectations that failed */
+	int pending;				/* the step's task is still to do */
+	int wrong;				/* questions answered wrongly (--answers) */
+	char checks[LESSON_CHECKS_MAX + 1];	/* '+' passed, '-' failed */
 };
 
 /*
  * steerlab --list-lessons: print every lesson with its title and time,
  * then the total time of the paper's lessons and of all; exit status.
  */
-int	lesson_list_main(const struct session *, struct out *);
+int lesson_list_main(const struct session *, struct out *);
 /*
  * steerlab --lesson NAME --check [--answers FILE]: play NAME headless,
  * its questions answered from FILE (lines NAME VALUE [UNIT]) or, when
@@ -47,7 +47,7 @@ int	lesson_list_main(const struct session *, struct out *);
  * predictions from their example: or left out); exit status, 1 when a
  * check fails or a question is answered wrongly.
  */
-int	lesson_check_main(struct session *, const char *name,
+int lesson_check_main(struct session *, const char *name,
 	    const char *answers, struct out *);
 
 /*
@@ -55,8 +55,8 @@ int	lesson_check_main(struct session *, const char *name,
  * NULL-terminated allocated array, for listing and completion.  Free it
  * with lesson_names_free.
  */
-char	**lesson_names(void);
-void	  lesson_names_free(char **);
+char **lesson_names(void);
+void lesson_names_free(char **);
 /*
  * Which of the n names want picks, as a lesson name is given anywhere:
  * exactly, by its number ("5", "05"), a unique prefix, the name without
@@ -64,7 +64,7 @@ void	  lesson_names_free(char **);
  * matches; -2 when several do, with *cause an allocated message naming
  * them.
  */
-int	  lesson_name_pick(const char *const *names, int n, const char *want,
+int lesson_name_pick(const char *const *names, int n, const char *want,
 	    char **cause);
 
 /*
@@ -73,31 +73,31 @@ int	  lesson_name_pick(const char *const *names, int n, const char *want,
  * are not read).  On failure returns NULL with *cause an allocated
  * "FILE:LINE: message".
  */
-struct lesson	*lesson_load(const struct session *s, const char *name_or_path,
+struct lesson *lesson_load(const struct session *s, const char *name_or_path,
 		    char **cause);
-void		 lesson_free(struct lesson *);
+void lesson_free(struct lesson *);
 
-const char	*lesson_name(const struct lesson *);	/* "03-understeer" */
-const char	*lesson_title(const struct lesson *);	/* from the title: line */
-int		 lesson_nsteps(const struct lesson *);
+const char *lesson_name(const struct lesson *);		/* "03-understeer" */
+const char *lesson_title(const struct lesson *);	/* from the title: line */
+int lesson_nsteps(const struct lesson *);
 
 /* The heading in force at step i (0-based), or "" before any heading. */
-const char	*lesson_step_heading(const struct lesson *, int i);
+const char *lesson_step_heading(const struct lesson *, int i);
 /*
  * The narration of step i as written: paragraphs separated by blank
  * lines, each paragraph one line of text (the pane wraps it), commands
  * shown as "> command" lines and a task as "Task: ...", with its {EXPR}
  * parts as they are in the file (lesson_player_text fills them in).
  */
-const char	*lesson_step_text(const struct lesson *, int i);
+const char *lesson_step_text(const struct lesson *, int i);
 /*
  * The figure or table step i draws among its first n items (its tags,
  * "8a", and caption), or 0 when they draw none.
  */
-int		 lesson_step_figure(const struct lesson *, int i, int n,
+int lesson_step_figure(const struct lesson *, int i, int n,
 		     const char **tags, const char **caption);
 /* Does step i end with a task the student must do before moving on? */
-int		 lesson_step_task(const struct lesson *, int i);
+int lesson_step_task(const struct lesson *, int i);
 
 /*
  * Run step i on s: its commands, captures and expectations in order,
@@ -108,16 +108,16 @@ int		 lesson_step_task(const struct lesson *, int i);
  * expression failed (the "FILE:LINE: message" is in the transcript and
  * in lesson_error).
  */
-int		 lesson_step_play(struct lesson *, int i, struct session *,
+int lesson_step_play(struct lesson *, int i, struct session *,
 		     struct out *, int narrate, struct lesson_result *r);
 /*
  * Do the task of step i the way the lesson's solution: lines say, then
  * check it (headless playback proves every task can be done).
  */
-int		 lesson_task_solve(struct lesson *, int i, struct session *,
+int lesson_task_solve(struct lesson *, int i, struct session *,
 		     struct out *);
 /* The last run-time error, "FILE:LINE: message", or NULL. */
-const char	*lesson_error(const struct lesson *);
+const char *lesson_error(const struct lesson *);
 
 /*
  * The session's lesson player (s->player), which the lesson command, the
@@ -131,29 +131,29 @@ const char	*lesson_error(const struct lesson *);
  * playing is left (said on o).  Returns the step (0-based), or -1 with
  * *cause allocated, the player as it was.
  */
-int	lesson_player_start(struct session *, const char *name,
+int lesson_player_start(struct session *, const char *name,
 	    const char *step, int resume, struct out *, char **cause);
 /* Leave the lesson (saying so on o unless it is NULL); the state stays. */
-void	lesson_player_stop(struct session *, struct out *);
+void lesson_player_stop(struct session *, struct out *);
 /* Play the current step; as lesson_step_play. */
-int	lesson_player_play(struct session *, struct out *, int narrate);
+int lesson_player_play(struct session *, struct out *, int narrate);
 /*
  * Check (or with solve, do) the current step's task: 0 when it is done,
  * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
  * without a task.  At a question waiting for an answer, solve shows the
  * right answer and how it is found, then goes on with the step.
  */
-int	lesson_player_check(struct session *, struct out *, int solve);
+int lesson_player_check(struct session *, struct out *, int solve);
 /*
  * Does the current step's task hold on the state now, as a check found
  * it done once?  Nothing is recorded; o gets what is still wrong.
  */
-int	lesson_player_task_holds(struct session *, struct out *);
+int lesson_player_task_holds(struct session *, struct out *);
 /*
  * Is the current step waiting for the answer to a question: 'p' a
  * prediction, 'a' a graded question, 0 not?
  */
-int	lesson_player_waiting(const struct session *);
+int lesson_player_waiting(const struct session *);
 /*
  * Answer the waiting question with value in unit (NULL: the question's
  * unit): a prediction is taken as given, a graded question is right or
@@ -161,10 +161,10 @@ int	lesson_player_waiting(const struct session *);
  * on.  0 taken, 1 not yet, -1 with *cause allocated (nothing waits, a
  * wrong unit).
  */
-int	lesson_player_answer(struct session *, double value, const char *unit,
+int lesson_player_answer(struct session *, double value, const char *unit,
 	    struct out *, char **cause);
 /* Say what the student can do next in the lesson: "[lesson next, ...]". */
-void	lesson_player_keys(const struct session *, struct out *);
+void lesson_player_keys(const struct session *, struct out *);
 /*
  * The current step's text as far as the student has got in it, its
  * values filled in as each line was shown.

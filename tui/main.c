@@ -37,8 +37,8 @@
 
 /* One -c or -f, in the order given. */
 struct source {
-	int		 file;	/* -f: arg is a file name ("-": stdin) */
-	const char	*arg;
+	int file;	/* -f: arg is a file name ("-": stdin) */
+	const char *arg;
 };
 
 static const char *main_usage_text =
@@ -208,13 +208,13 @@ main_lesson(struct session *s, struct out *o, struct batch_state *st)
 
 /* What the command line asked for beyond struct opts. */
 struct main_args {
-	struct source	*src;		/* the -c and -f, in order */
-	int		 nsrc;
-	int		 repl;		/* --repl */
-	int		 list;		/* --list-lessons */
-	int		 restricted;	/* RESTRICT_*: --restricted[=strict], --replay */
+	struct source *src;	/* the -c and -f, in order */
+	int nsrc;
+	int repl;			/* --repl */
+	int list;			/* --list-lessons */
+	int restricted;			/* RESTRICT_*: --restricted[=strict], --replay */
 	struct class_opts class;	/* --class DIR and its options */
-	const char	*answers;	/* --answers FILE */
+	const char *answers;		/* --answers FILE */
 };
 
 /* Refuse options that --class does not go with, or that need it. */

@@ -52,7 +52,7 @@ out_printf(struct out *o, const char *fmt, ...)
 	free(s);
 }
 
-static int	out_errno;	/* the first error writing stdout; 0: none */
+static int out_errno;	/* the first error writing stdout; 0: none */
 
 /* Write to stdout. */
 static void

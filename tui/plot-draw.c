@@ -22,21 +22,21 @@ static const unsigned char braille_bit[4][2] = {
 
 /* The dot raster that series are drawn into, one series at a time. */
 struct raster {
-	int		 C, dw, dh, sx, sy, clip, xlog;
-	double		 x0, xs, y0, y1, ys;	/* y0, y1: the y axis ends */
-	double		 cache_lo, cache_hi;	/* x bounds of log dot column */
-	int		 cache_ix;
-	unsigned char	*mask;		/* the current series' cells */
-	unsigned char	*top, *bot;	/* clip marks per column: 1 + series */
-	int		 owner;
-	size_t		 nclipped;
+	int C, dw, dh, sx, sy, clip, xlog;
+	double x0, xs, y0, y1, ys;	/* y0, y1: the y axis ends */
+	double cache_lo, cache_hi;	/* x bounds of log dot column */
+	int cache_ix;
+	unsigned char *mask;		/* the current series' cells */
+	unsigned char *top, *bot;	/* clip marks per column: 1 + series */
+	int owner;
+	size_t nclipped;
 };
 
 /* Set dot (ix, iy), which lies inside the raster. */
 static void
 dot_set(struct raster *r, int ix, int iy)
 {
-	unsigned char	bit;
+	unsigned char bit;
 
 	bit = r->sx == 1 ? 1 : braille_bit[iy & 3][ix & 1];
 	r->mask[(iy / r->sy) * r->C + ix / r->sx] |= bit;
@@ -46,9 +46,9 @@ dot_set(struct raster *r, int ix, int iy)
 static void
 dot_line(struct raster *r, int x0, int y0, int x1, int y1)
 {
-	int	dx = abs(x1 - x0), dy = -abs(y1 - y0);
-	int	stepx = x0 < x1 ? 1 : -1, stepy = y0 < y1 ? 1 : -1;
-	int	err = dx + dy, e2;
+	int dx = abs(x1 - x0), dy = -abs(y1 - y0);
+	int stepx = x0 < x1 ? 1 : -1, stepy = y0 < y1 ? 1 : -1;
+	int err = dx + dy, e2;
 
 	for (;;) {
 		dot_set(r, x0, y0);
@@ -70,7 +70,7 @@ dot_line(struct raster *r, int x0, int y0, int x1, int y1)
 static int
 dot_round(double f, int n)
 {
-	int	i;
+	int i;
 
 	if (f < 0)
 		return (0);
@@ -84,7 +84,7 @@ dot_round(double f, int n)
 static void
 clip_mark(struct raster *r, double fx, double fy)
 {
-	int	col = dot_round(fx, r->dw) / r->sx;
+	int col = dot_round(fx, r->dw) / r->sx;
 
 	if (fy < 0)
 		r->top[col] = (unsigned char)r->owner;
@@ -101,8 +101,8 @@ static void
 segment(struct raster *r, double ax, double ay, double bx, double by,
     int first)
 {
-	double	lo = -0.5, hi = r->dh - 0.5, t0, t1, ta, tb;
-	int	ain, bin;
+	double lo = -0.5, hi = r->dh - 0.5, t0, t1, ta, tb;
+	int ain, bin;
 
 	ain = ay >= lo && ay < hi;
 	bin = by >= lo && by < hi;
@@ -143,8 +143,8 @@ segment(struct raster *r, double ax, double ay, double bx, double by,
 static double
 log_dot(struct raster *r, double x)
 {
-	double	f;
-	int	ix;
+	double f;
+	int ix;
 
 	if (x >= r->cache_lo && x < r->cache_hi)
 		return (r->cache_ix);
@@ -161,9 +161,9 @@ log_dot(struct raster *r, double x)
 static void
 raster_series(struct raster *r, const struct plot_series *s)
 {
-	double	px = 0, py = 0, fx, fy, x, y;
-	size_t	j;
-	int	have = 0, ix, iy, pix = 0, piy = 0;
+	double px = 0, py = 0, fx, fy, x, y;
+	size_t j;
+	int have = 0, ix, iy, pix = 0, piy = 0;
 
 	r->cache_lo = r->cache_hi = 0;
 	for (j = 0; j < s->n; j++) {
@@ -207,7 +207,7 @@ raster_series(struct raster *r, const struct plot_series *s)
 static int
 popcount8(unsigned char b)
 {
-	int	n = 0;
+	int n = 0;
 
 	for (; b != 0; b &= b - 1)
 		n++;
@@ -218,7 +218,7 @@ popcount8(unsigned char b)
 void
 pl_draw_frame(struct canvas *cv)
 {
-	int	a = cv->ascii, r, c, i;
+	int a = cv->ascii, r, c, i;
 
 	for (r = 0; r < cv->R; r++)
 		pl_cell_put(cv, cv->ay + r, cv->ax - 1, a ? '|' : GLYPH_VLINE,
@@ -262,12 +262,12 @@ raster_init(struct raster *r, const struct canvas *cv, unsigned char *top,
 static void
 refs_dash(const struct canvas *cv, const struct raster *r, unsigned char *ref)
 {
-	const struct plot_spec	*sp = cv->spec;
-	unsigned char		 bits;
-	int			 i, c, iy;
+	const struct plot_spec *sp = cv->spec;
+	unsigned char bits;
+	int i, c, iy;
 
 	for (i = 0; i < sp->nhlines; i++) {
-		double	v = sp->hline[i];
+		double v = sp->hline[i];
 
 		if (!isfinite(v) || v < cv->y.lo || v > cv->y.hi)
 			continue;
@@ -288,14 +288,14 @@ static void
 curves_compose(struct canvas *cv, const unsigned char *masks,
     const unsigned char *ref, size_t ncell)
 {
-	const struct plot_spec	*sp = cv->spec;
-	unsigned char		 bits, u;
-	int			 i, c, row, best, bestn, n;
-	uint32_t		 ch;
+	const struct plot_spec *sp = cv->spec;
+	unsigned char bits, u;
+	int i, c, row, best, bestn, n;
+	uint32_t ch;
 
 	for (row = 0; row < cv->R; row++) {
 		for (c = 0; c < cv->C; c++) {
-			size_t	k = (size_t)row * cv->C + c;
+			size_t k = (size_t)row * cv->C + c;
 
 			best = -1;
 			bestn = 0;
@@ -332,9 +332,9 @@ curves_compose(struct canvas *cv, const unsigned char *masks,
 static void
 curves_mark(struct canvas *cv, const unsigned char *masks, size_t ncell)
 {
-	const struct plot_spec	*sp = cv->spec;
-	int			 S = cv->C / 5 < 8 ? 8 : cv->C / 5;
-	int			 i, c, row, lo, hi;
+	const struct plot_spec *sp = cv->spec;
+	int S = cv->C / 5 < 8 ? 8 : cv->C / 5;
+	int i, c, row, lo, hi;
 
 	for (i = 0; i < sp->nseries; i++) {
 		if (sp->series[i].label == NULL ||
@@ -366,11 +366,11 @@ curves_mark(struct canvas *cv, const unsigned char *masks, size_t ncell)
 void
 pl_draw_curves(struct canvas *cv, struct plot_grid *g)
 {
-	const struct plot_spec	*sp = cv->spec;
-	struct raster		 r;
-	size_t			 ncell = (size_t)cv->C * cv->R;
-	unsigned char		*masks, *ref, *top, *bot;
-	int			 i, c;
+	const struct plot_spec *sp = cv->spec;
+	struct raster r;
+	size_t ncell = (size_t)cv->C * cv->R;
+	unsigned char *masks, *ref, *top, *bot;
+	int i, c;
 
 	masks = xcalloc((size_t)(sp->nseries + 1) * ncell + 2 * cv->C, 1);
 	ref = masks + (size_t)sp->nseries * ncell;
@@ -403,7 +403,7 @@ pl_draw_curves(struct canvas *cv, struct plot_grid *g)
 static int
 curve_cells(const struct canvas *cv, int row, int col, int w)
 {
-	int	i, n = 0;
+	int i, n = 0;
 
 	for (i = col; i < col + w; i++)
 		if (cv->cell[row * cv->W + i].owner != 0)
@@ -418,13 +418,13 @@ curve_cells(const struct canvas *cv, int row, int col, int w)
 static void
 draw_hline_labels(struct canvas *cv)
 {
-	const struct plot_spec	*sp = cv->spec;
-	char			 buf[64];
-	const char		*s;
-	int			 i, row, w, lcol, rcol, col;
+	const struct plot_spec *sp = cv->spec;
+	char buf[64];
+	const char *s;
+	int i, row, w, lcol, rcol, col;
 
 	for (i = 0; i < sp->nhlines; i++) {
-		double	v = sp->hline[i];
+		double v = sp->hline[i];
 
 		if (!isfinite(v) || v < cv->y.lo || v > cv->y.hi)
 			continue;
@@ -459,9 +459,9 @@ draw_hline_labels(struct canvas *cv)
 static int
 draw_legend_row(struct canvas *cv, int row, int col, int first, int last)
 {
-	const struct plot_spec	*sp = cv->spec;
-	uint32_t		 pen[2];
-	int			 i, k, n, w;
+	const struct plot_spec *sp = cv->spec;
+	uint32_t pen[2];
+	int i, k, n, w;
 
 	for (i = first; i <= last; i++) {
 		if (pl_legend_entry_width(cv, i) == 0)
@@ -480,7 +480,7 @@ draw_legend_row(struct canvas *cv, int row, int col, int first, int last)
 static void
 draw_legend(struct canvas *cv)
 {
-	int	i, w, used, row, first;
+	int i, w, used, row, first;
 
 	if (cv->legend_top) {
 		draw_legend_row(cv, cv->header_row,
@@ -509,8 +509,8 @@ draw_legend(struct canvas *cv)
 void
 pl_draw_text(struct canvas *cv)
 {
-	const struct plot_spec	*sp = cv->spec;
-	int			 i, w, col, lw, wy, wt, tcol, xl = -1;
+	const struct plot_spec *sp = cv->spec;
+	int i, w, col, lw, wy, wt, tcol, xl = -1;
 
 	lw = cv->ax - 2;
 	for (i = 0; i < cv->y.n; i++) {
@@ -531,7 +531,7 @@ pl_draw_text(struct canvas *cv)
 		    cv->W);
 	}
 	for (i = 0; i < cv->x.n; i++) {
-		struct tick	*t = &cv->x.t[i];
+		struct tick *t = &cv->x.t[i];
 
 		w = (int)strlen(t->label);
 		if (t->lstart < 0)
@@ -550,8 +550,8 @@ pl_draw_text(struct canvas *cv)
 	if (cv->header_row >= 0) {
 		pl_text_put(cv, cv->header_row, 0, sp->ylabel, cv->W);
 		if (wt > 0 && cv->title_row < 0) {
-			int	minc = wy > 0 ? wy + TEXT_GAP : 0;
-			int	maxc = cv->W - wt;
+			int minc = wy > 0 ? wy + TEXT_GAP : 0;
+			int maxc = cv->W - wt;
 
 			if (cv->legend_top)
 				maxc -= pl_legend_width(cv) + LEGEND_GAP;

@@ -32,9 +32,9 @@
 static uint32_t
 text_next(const char **sp, int ascii)
 {
-	const unsigned char	*s = (const unsigned char *)*sp;
-	uint32_t		 c;
-	int			 n, i;
+	const unsigned char *s = (const unsigned char *)*sp;
+	uint32_t c;
+	int n, i;
 
 	if (s[0] == 0)
 		return (0);
@@ -74,7 +74,7 @@ text_next(const char **sp, int ascii)
 int
 pl_text_width(const char *s, int ascii)
 {
-	int	n = 0;
+	int n = 0;
 
 	if (s == NULL)
 		return (0);
@@ -87,7 +87,7 @@ pl_text_width(const char *s, int ascii)
 void
 pl_cell_put(struct canvas *cv, int row, int col, uint32_t ch, int owner, int p)
 {
-	struct cell	*c;
+	struct cell *c;
 
 	if (row < 0 || row >= cv->H || col < 0 || col >= cv->W)
 		return;
@@ -103,8 +103,8 @@ pl_cell_put(struct canvas *cv, int row, int col, uint32_t ch, int owner, int p)
 int
 pl_text_put(struct canvas *cv, int row, int col, const char *s, int maxw)
 {
-	uint32_t	ch;
-	int		n = 0;
+	uint32_t ch;
+	int n = 0;
 
 	if (s == NULL)
 		return (0);
@@ -120,7 +120,7 @@ pl_text_put(struct canvas *cv, int row, int col, const char *s, int maxw)
 int
 pl_text_free(const struct canvas *cv, int row, int col, int w)
 {
-	int	i;
+	int i;
 
 	if (col < 0 || col + w > cv->W)
 		return (0);
@@ -134,9 +134,9 @@ pl_text_free(const struct canvas *cv, int row, int col, int w)
 static void
 fmt_scaled(char *buf, size_t len, long long i, int dec)
 {
-	const char	*sign = i < 0 ? "-" : "";
-	long long	 a = i < 0 ? -i : i, p = 1;
-	int		 k;
+	const char *sign = i < 0 ? "-" : "";
+	long long a = i < 0 ? -i : i, p = 1;
+	int k;
 
 	for (k = 0; k < dec; k++)
 		p *= 10;
@@ -153,9 +153,9 @@ fmt_scaled(char *buf, size_t len, long long i, int dec)
 void
 pl_fmt_value(char *buf, size_t len, double v)
 {
-	const char	*dp = localeconv()->decimal_point;
-	char		 tmp[64], *p;
-	size_t		 dl = dp != NULL ? strlen(dp) : 0;
+	const char *dp = localeconv()->decimal_point;
+	char tmp[64], *p;
+	size_t dl = dp != NULL ? strlen(dp) : 0;
 
 	snprintf(tmp, sizeof tmp, "%.4g", v == 0 ? 0.0 : v);
 	if (dl > 0 && strcmp(dp, ".") != 0 && (p = strstr(tmp, dp)) != NULL) {
@@ -176,7 +176,7 @@ pow10i(int e)
 static void
 step_first(double d, int *m, int *e)
 {
-	double	f;
+	double f;
 
 	*e = (int)floor(log10(d));
 	f = d / pow10i(*e);
@@ -215,10 +215,10 @@ step_next(int *m, int *e)
 static int
 ticks_linear(struct axis *a, double lo, double hi, int m, int e)
 {
-	double		d = m * pow10i(e), maxabs;
-	long long	nlo, nhi, k, mant;
-	int		fixed, ex = 0, dec;
-	char		num[24];
+	double d = m * pow10i(e), maxabs;
+	long long nlo, nhi, k, mant;
+	int fixed, ex = 0, dec;
+	char num[24];
 
 	nlo = (long long)floor(lo / d + 1e-9);
 	nhi = (long long)ceil(hi / d - 1e-9);
@@ -232,7 +232,7 @@ ticks_linear(struct axis *a, double lo, double hi, int m, int e)
 		ex = (int)floor(log10(maxabs) + 1e-9);
 	a->n = 0;
 	for (k = nlo; k <= nhi; k++) {
-		struct tick	*t = &a->t[a->n++];
+		struct tick *t = &a->t[a->n++];
 
 		t->pos = (double)k * d;
 		t->lstart = -1;
@@ -259,8 +259,8 @@ ticks_linear(struct axis *a, double lo, double hi, int m, int e)
 int
 pl_y_row(const struct canvas *cv, double v)
 {
-	double	dh = (double)(cv->R * cv->sy - 1);
-	double	f = (cv->y.hi - v) / (cv->y.hi - cv->y.lo) * dh;
+	double dh = (double)(cv->R * cv->sy - 1);
+	double f = (cv->y.hi - v) / (cv->y.hi - cv->y.lo) * dh;
 
 	return ((int)floor(f + 0.5) / cv->sy);
 }
@@ -269,8 +269,8 @@ pl_y_row(const struct canvas *cv, double v)
 static int
 x_col(const struct canvas *cv, double p)
 {
-	double	dw = (double)(cv->C * cv->sx - 1);
-	double	f = (p - cv->x.lo) / (cv->x.hi - cv->x.lo) * dw;
+	double dw = (double)(cv->C * cv->sx - 1);
+	double f = (p - cv->x.lo) / (cv->x.hi - cv->x.lo) * dw;
 
 	return ((int)floor(f + 0.5) / cv->sx);
 }
@@ -284,7 +284,7 @@ static int
 ticks_better(const struct axis *a, double lo, double hi, int target,
     double *bestcov, int *bestn)
 {
-	double	cov = (hi - lo) / (a->hi - a->lo);
+	double cov = (hi - lo) / (a->hi - a->lo);
 
 	if (*bestcov >= 0 && cov < *bestcov + 1e-9 && (cov < *bestcov - 1e-9 ||
 	    abs(a->n - target) > abs(*bestn - target)))
@@ -301,10 +301,10 @@ ticks_better(const struct axis *a, double lo, double hi, int target,
 static int
 ticks_y(struct canvas *cv)
 {
-	struct axis	best;
-	double		bestcov = -1;
-	int		maxn, target, m, e, iter, i, row, prev, bestn;
-	int		found = 0;
+	struct axis best;
+	double bestcov = -1;
+	int maxn, target, m, e, iter, i, row, prev, bestn;
+	int found = 0;
 
 	maxn = (cv->R - 1) / 2 + 1;
 	if (maxn < 3)
@@ -348,7 +348,7 @@ ticks_y(struct canvas *cv)
 static int
 xlabel_place(struct canvas *cv, struct tick *t, int gap, int *used, int nused)
 {
-	int	len = (int)strlen(t->label), col = cv->ax + t->at, start, i;
+	int len = (int)strlen(t->label), col = cv->ax + t->at, start, i;
 
 	start = col - len / 2;
 	if (start + len > cv->W)
@@ -372,10 +372,10 @@ xlabel_place(struct canvas *cv, struct tick *t, int gap, int *used, int nused)
 static int
 ticks_x_linear(struct canvas *cv, int strict)
 {
-	struct axis	best;
-	double		bestcov = -1;
-	int		maxn, target, m, e, iter, i, found = 0, bestn;
-	int		used[2 * TICK_MAX], nused;
+	struct axis best;
+	double bestcov = -1;
+	int maxn, target, m, e, iter, i, found = 0, bestn;
+	int used[2 * TICK_MAX], nused;
 
 	maxn = cv->C / 6 + 1;
 	if (maxn < 3)
@@ -393,7 +393,7 @@ ticks_x_linear(struct canvas *cv, int strict)
 			continue;
 		nused = 0;
 		for (i = 0; i < cv->x.n; i++) {
-			struct tick	*t = &cv->x.t[i];
+			struct tick *t = &cv->x.t[i];
 
 			t->at = x_col(cv, t->pos);
 			if (strict && i > 0 && t->at - cv->x.t[i - 1].at < 6)
@@ -423,8 +423,8 @@ ticks_x_linear(struct canvas *cv, int strict)
 static void
 fmt_decade(char *buf, size_t len, int m, int d)
 {
-	long long	v;
-	int		i;
+	long long v;
+	int i;
 
 	if (d >= 0 && d <= 6) {
 		for (v = m, i = 0; i < d; i++)
@@ -443,9 +443,9 @@ fmt_decade(char *buf, size_t len, int m, int d)
 static int
 ticks_x_log(struct canvas *cv)
 {
-	static const int	 minor[2] = { 2, 5 };
-	int			 k0, k1, k, j, used[2 * TICK_MAX], nused = 0;
-	struct tick		*t;
+	static const int minor[2] = { 2, 5 };
+	int k0, k1, k, j, used[2 * TICK_MAX], nused = 0;
+	struct tick *t;
 
 	k0 = (int)floor(cv->xlo + 1e-9);
 	k1 = (int)ceil(cv->xhi - 1e-9);
@@ -488,7 +488,7 @@ ticks_x_log(struct canvas *cv)
 static void
 range_fix(double *lo, double *hi, int keep_zero)
 {
-	double	mag = fmax(fabs(*lo), fabs(*hi));
+	double mag = fmax(fabs(*lo), fabs(*hi));
 
 	if (*hi - *lo > mag * 1e-9)
 		return;
@@ -508,14 +508,14 @@ range_fix(double *lo, double *hi, int keep_zero)
 static int
 data_ranges(struct canvas *cv, char **cause)
 {
-	const struct plot_spec	*sp = cv->spec;
-	double			 xlo = INFINITY, xhi = -INFINITY;
-	double			 ylo = INFINITY, yhi = -INFINITY, x, y;
-	size_t			 j;
-	int			 i;
+	const struct plot_spec *sp = cv->spec;
+	double xlo = INFINITY, xhi = -INFINITY;
+	double ylo = INFINITY, yhi = -INFINITY, x, y;
+	size_t j;
+	int i;
 
 	for (i = 0; i < sp->nseries; i++) {
-		const struct plot_series	*s = &sp->series[i];
+		const struct plot_series *s = &sp->series[i];
 
 		if (s->n > 0 && (s->x == NULL || s->y == NULL)) {
 			xasprintf(cause, "series %d has %zu points but no data",
@@ -528,7 +528,7 @@ data_ranges(struct canvas *cv, char **cause)
 			if (!isfinite(x) || !isfinite(y))
 				continue;
 			if (sp->xlog && x <= 0) {
-				char	v[32];
+				char v[32];
 
 				pl_fmt_value(v, sizeof v, x);
 				xasprintf(cause, "a log x axis needs x > 0, "
@@ -612,8 +612,8 @@ pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[2])
 int
 pl_legend_entry_width(const struct canvas *cv, int i)
 {
-	const char	*label = cv->spec->series[i].label;
-	uint32_t	 pen[2];
+	const char *label = cv->spec->series[i].label;
+	uint32_t pen[2];
 
 	if (label == NULL || *label == '\0')
 		return (0);
@@ -625,7 +625,7 @@ pl_legend_entry_width(const struct canvas *cv, int i)
 int
 pl_legend_width(const struct canvas *cv)
 {
-	int	i, w, total = 0;
+	int i, w, total = 0;
 
 	for (i = 0; i < cv->spec->nseries; i++) {
 		if ((w = pl_legend_entry_width(cv, i)) == 0)
@@ -639,7 +639,7 @@ pl_legend_width(const struct canvas *cv)
 static int
 legend_rows(const struct canvas *cv)
 {
-	int	i, w, used = 0, rows = 0;
+	int i, w, used = 0, rows = 0;
 
 	for (i = 0; i < cv->spec->nseries; i++) {
 		if ((w = pl_legend_entry_width(cv, i)) == 0)
@@ -657,9 +657,9 @@ legend_rows(const struct canvas *cv)
 static int
 layout_rows(struct canvas *cv, char **cause)
 {
-	const struct plot_spec	*sp = cv->spec;
-	int			 wy, wt, wl, row, rows, nleg, nxl, nnote;
-	int			 header;
+	const struct plot_spec *sp = cv->spec;
+	int wy, wt, wl, row, rows, nleg, nxl, nnote;
+	int header;
 
 	wy = pl_text_width(sp->ylabel, cv->ascii);
 	wt = pl_text_width(sp->title, cv->ascii);
@@ -671,7 +671,7 @@ layout_rows(struct canvas *cv, char **cause)
 	header = wy > 0 || (wt > 0 && cv->title_row < 0);
 	cv->legend_top = 0;
 	if (wl > 0) {
-		int	left = wy;
+		int left = wy;
 
 		if (wt > 0 && cv->title_row < 0)
 			left = (wy > 0 ? wy + TEXT_GAP : 0) + wt;
@@ -717,7 +717,7 @@ layout_rows(struct canvas *cv, char **cause)
 static int
 xlabel_hides_ticks(const struct canvas *cv)
 {
-	int	i, w = pl_text_width(cv->spec->xlabel, cv->ascii), xl;
+	int i, w = pl_text_width(cv->spec->xlabel, cv->ascii), xl;
 
 	if (!cv->xlabel_merged || w == 0)
 		return (0);
@@ -744,8 +744,8 @@ ticks_x(struct canvas *cv)
 static int
 ticks_x_overhang(const struct canvas *cv)
 {
-	const struct tick	*t;
-	int			 i, len, over = 0, o;
+	const struct tick *t;
+	int i, len, over = 0, o;
 
 	for (i = 0; i < cv->x.n; i++) {
 		t = &cv->x.t[i];
@@ -763,7 +763,7 @@ ticks_x_overhang(const struct canvas *cv)
 static int
 layout(struct canvas *cv, char **cause)
 {
-	int	i, lw = 0, w, over;
+	int i, lw = 0, w, over;
 
 	if (layout_rows(cv, cause) != 0)
 		return (-1);
@@ -807,7 +807,7 @@ layout(struct canvas *cv, char **cause)
 static void
 ticks_replace(struct canvas *cv)
 {
-	int	i, n, prev, used[2 * TICK_MAX], nused;
+	int i, n, prev, used[2 * TICK_MAX], nused;
 
 	for (i = n = 0, prev = -1; i < cv->y.n; i++) {
 		if (cv->y.t[i].pos < cv->y.lo || cv->y.t[i].pos > cv->y.hi)
@@ -820,7 +820,7 @@ ticks_replace(struct canvas *cv)
 	}
 	cv->y.n = n;
 	for (i = n = nused = 0; i < cv->x.n; i++) {
-		struct tick	t = cv->x.t[i];
+		struct tick t = cv->x.t[i];
 
 		if (t.pos < cv->x.lo || t.pos > cv->x.hi)
 			continue;
@@ -846,8 +846,8 @@ ticks_replace(struct canvas *cv)
 static int
 equalize(struct canvas *cv, char **cause)
 {
-	double	wx, wy, mx, my, c, h;
-	int	it;
+	double wx, wy, mx, my, c, h;
+	int it;
 
 	for (it = 0;; it++) {
 		wx = (double)(cv->C * cv->sx - 1) / cv->sx;
@@ -908,13 +908,13 @@ utf8_put(char *p, uint32_t c)
 static void
 encode(const struct canvas *cv, struct plot_grid *g)
 {
-	size_t	 n, row, col, end;
-	char	*p;
+	size_t n, row, col, end;
+	char *p;
 
 	g->line = xcalloc((size_t)cv->H, sizeof *g->line);
 	g->owner = xmalloc((size_t)cv->W * cv->H);
 	for (row = 0; row < (size_t)cv->H; row++) {
-		const struct cell	*c = cv->cell + row * cv->W;
+		const struct cell *c = cv->cell + row * cv->W;
 
 		for (end = cv->W; end > 0 && c[end - 1].ch == ' '; end--)
 			continue;
@@ -935,7 +935,7 @@ encode(const struct canvas *cv, struct plot_grid *g)
 static int
 plot_lay(struct canvas *cv, char **cause)
 {
-	const struct plot_spec	*sp = cv->spec;
+	const struct plot_spec *sp = cv->spec;
 
 	if (data_ranges(cv, cause) != 0 || layout(cv, cause) != 0)
 		return (-1);
@@ -947,8 +947,8 @@ plot_lay(struct canvas *cv, char **cause)
 int
 plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 {
-	struct canvas	cv;
-	size_t		i;
+	struct canvas cv;
+	size_t i;
 
 	memset(g, 0, sizeof *g);
 	if (sp->width < PLOT_MIN_WIDTH || sp->height < PLOT_MIN_HEIGHT) {
@@ -1015,7 +1015,7 @@ plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 void
 plot_free(struct plot_grid *g)
 {
-	int	i;
+	int i;
 
 	if (g->line != NULL) {
 		for (i = 0; i < g->height; i++)

@@ -65,31 +65,31 @@
 #define PLOT_PENS	"*#o+x%@&"
 
 struct plot_series {
-	const double	*x, *y;		/* n points; NaN or Inf ones skipped */
-	size_t		 n;
-	const char	*label;		/* legend text, or NULL: not in it */
+	const double *x, *y;	/* n points; NaN or Inf ones skipped */
+	size_t n;
+	const char *label;	/* legend text, or NULL: not in it */
 };
 
 struct plot_spec {
-	int			 width, height;	/* whole plot in cells */
-	int			 ascii;		/* only ASCII bytes */
-	const char		*title;		/* or NULL */
-	const char		*xlabel;	/* with unit: "t [s]" */
-	const char		*ylabel;	/* with unit: "r [deg/s]" */
-	int			 nseries;	/* 0 to PLOT_MAX_SERIES */
-	struct plot_series	 series[PLOT_MAX_SERIES];
-	int			 nhlines;	/* dashed reference levels */
-	double			 hline[PLOT_MAX_HLINES];
-	const char		*hlabel[PLOT_MAX_HLINES]; /* NULL: value */
-	const char		*note;		/* one line under the plot */
-	int			 xlog;		/* log10 x axis: needs x > 0 */
-	int			 clip;		/* y fixed to [ymin, ymax] */
-	double			 ymin, ymax;	/* used only with clip */
-	int			 equal;		/* equal scales on x and y (a
+	int width, height;	/* whole plot in cells */
+	int ascii;		/* only ASCII bytes */
+	const char *title;	/* or NULL */
+	const char *xlabel;	/* with unit: "t [s]" */
+	const char *ylabel;	/* with unit: "r [deg/s]" */
+	int nseries;		/* 0 to PLOT_MAX_SERIES */
+	struct plot_series series[PLOT_MAX_SERIES];
+	int nhlines;	/* dashed reference levels */
+	double hline[PLOT_MAX_HLINES];
+	const char *hlabel[PLOT_MAX_HLINES];	/* NULL: value */
+	const char *note;			/* one line under the plot */
+	int xlog;				/* log10 x axis: needs x > 0 */
+	int clip;				/* y fixed to [ymin, ymax] */
+	double ymin, ymax;			/* used only with clip */
+	int equal;		/* equal scales on x and y (a
 						   cell twice as high as wide);
 						   not with xlog or clip */
-	int			 box;		/* the ranges take in at least: */
-	double			 bx0, bx1, by0, by1;	/* x and y from, to */
+	int box;			/* the ranges take in at least: */
+	double bx0, bx1, by0, by1;	/* x and y from, to */
 };
 
 /*
@@ -100,20 +100,20 @@ struct plot_spec {
  * width * height.  Text strings left NULL or empty are not shown.
  */
 struct plot_grid {
-	int		  width, height;
-	char		**line;
-	unsigned char	 *owner;	/* width * height, row-major */
-	int		  area_x, area_y;	/* first curve column, row */
-	int		  area_w, area_h;	/* and their number */
-	size_t		  nclipped;	/* with clip: samples beyond y axis */
+	int width, height;
+	char **line;
+	unsigned char *owner;	/* width * height, row-major */
+	int area_x, area_y;	/* first curve column, row */
+	int area_w, area_h;	/* and their number */
+	size_t nclipped;	/* with clip: samples beyond y axis */
 };
 
 /*
  * Render spec into grid; returns 0, or -1 with *cause an allocated
  * message (too small, bad data) and grid holding nothing to free.
  */
-int	plot_render(const struct plot_spec *, struct plot_grid *, char **cause);
+int plot_render(const struct plot_spec *, struct plot_grid *, char **cause);
 /* Free what plot_render allocated; safe on a zeroed or freed grid. */
-void	plot_free(struct plot_grid *);
+void plot_free(struct plot_grid *);
 
 #endif /* STEERLAB_PLOT_H */

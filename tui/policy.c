@@ -25,15 +25,15 @@
 
 /* A lesson directory: as given, for searching, and its real path. */
 struct policy_dir {
-	char	*path;
-	char	*real;		/* NULL while it does not exist */
+	char *path;
+	char *real;	/* NULL while it does not exist */
 };
 
 static struct policy_dir *policy_given;	/* --lesson-dir, in order */
-static int		  policy_ngiven;
+static int policy_ngiven;
 static struct policy_dir *policy_found;	/* the environment and defaults */
-static int		  policy_nfound;
-static int		  policy_ready;		/* policy_found is filled */
+static int policy_nfound;
+static int policy_ready;	/* policy_found is filled */
 
 /* Append dir to a list, once. */
 static void

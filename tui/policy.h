@@ -28,14 +28,14 @@
 #include "session.h"
 
 /* The restriction STEERLAB_RESTRICTED asks for: RESTRICT_OFF, _LAB or _STRICT. */
-int	policy_env_restricted(void);
+int policy_env_restricted(void);
 
 /*
  * Add a lesson directory (from --lesson-dir): lessons are looked for in
  * it, and restricted mode may read its files.  Call before any command
  * runs.
  */
-void	policy_add_lesson_dir(const char *dir);
+void policy_add_lesson_dir(const char *dir);
 /*
  * The i-th lesson directory (0-based) in the order lessons are looked
  * for, as it was given, or NULL past the last: the --lesson-dir ones,
@@ -45,20 +45,20 @@ void	policy_add_lesson_dir(const char *dir);
 const char *policy_lesson_dir(int i);
 
 /* May s write path?  0, or -1 with *cause allocated. */
-int	policy_check_write(const struct session *, const char *path,
+int policy_check_write(const struct session *, const char *path,
 	    char **cause);
 /*
  * May s read path?  Always 0 outside restricted mode; in restricted mode
  * only when the file's real path lies inside a lesson directory.
  */
-int	policy_check_read(const struct session *, const char *path,
+int policy_check_read(const struct session *, const char *path,
 	    char **cause);
 /*
  * A copy of user text fit for a message: in double quotes, control
  * characters, quotes and bytes that are not ASCII as \xNN escapes, cut
  * to 60 bytes with "..." after; allocated.
  */
-char	*policy_quote(const char *);
+char *policy_quote(const char *);
 
 /*
  * May s write a hand-in into the box the administrator named
@@ -67,12 +67,12 @@ char	*policy_quote(const char *);
  * which creates a new file there and never follows a link; strict mode
  * and replays write no hand-in either.  0, or -1 with *cause allocated.
  */
-int	policy_check_handin(const struct session *, char **cause);
+int policy_check_handin(const struct session *, char **cause);
 
 /*
  * May s keep its own state files (progress, resume.state, history)?  0,
  * or -1 with *cause allocated (when cause is not NULL).
  */
-int	policy_check_state(const struct session *, char **cause);
+int policy_check_state(const struct session *, char **cause);
 
 #endif /* STEERLAB_POLICY_H */

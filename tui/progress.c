@@ -29,8 +29,8 @@
 #include "units.h"
 #include "util.h"
 
-static struct progress	prog_mem;	/* the last progress seen */
-static int		prog_warned;	/* a problem has been said */
+static struct progress prog_mem;	/* the last progress seen */
+static int prog_warned;			/* a problem has been said */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
 static const char *const prog_results[] = {
@@ -39,11 +39,11 @@ static const char *const prog_results[] = {
 
 /* One change to the progress: a step's state or an answer. */
 struct prog_change {
-	int			 step;
-	enum progress_state	 state;		/* PROGRESS_NONE: an answer */
-	const char		*results;
+	int step;
+	enum progress_state state;	/* PROGRESS_NONE: an answer */
+	const char *results;
 	const struct progress_answer *answer;
-	int			 sim_only;	/* only answer's sim is new */
+	int sim_only;	/* only answer's sim is new */
 };
 
 /*
@@ -505,8 +505,8 @@ progress_format(const struct progress *p)
 
 /* A step first done at a time, for putting the steps in the order done. */
 struct prog_done {
-	long long	at;	/* [s since 1970] */
-	int		step;	/* 0-based */
+	long long at;	/* [s since 1970] */
+	int step;	/* 0-based */
 };
 
 static int
@@ -681,7 +681,7 @@ prog_update(struct progress *p, const char *name, int nsteps,
 	}
 }
 
-static int	prog_commit(const struct session *, const char *, int,
+static int prog_commit(const struct session *, const char *, int,
 		    const struct prog_change *, struct out *);
 
 int

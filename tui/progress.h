@@ -81,50 +81,50 @@ enum progress_result {
 
 /* The student's answer to one predict: or ask: */
 struct progress_answer {
-	int			step;		/* 0-based */
-	char			name[PROGRESS_NAME_MAX + 1];
-	int			ask;		/* graded, not a prediction */
-	int			tries;
-	enum progress_result	result;
-	double			value;		/* the last answer [SI] */
-	int			has_sim;	/* sim is known */
-	double			sim;		/* compare: gave this [SI] */
+	int step;	/* 0-based */
+	char name[PROGRESS_NAME_MAX + 1];
+	int ask;	/* graded, not a prediction */
+	int tries;
+	enum progress_result result;
+	double value;	/* the last answer [SI] */
+	int has_sim;	/* sim is known */
+	double sim;	/* compare: gave this [SI] */
 };
 
 /* One step of a lesson. */
 struct progress_step {
-	enum progress_state	state;
-	char			results[PROGRESS_MAX_EXPECT + 1]; /* '+' and '-' */
-	long long		done_at;	/* first done [s since 1970],
+	enum progress_state state;
+	char results[PROGRESS_MAX_EXPECT + 1];	/* '+' and '-' */
+	long long done_at;	/* first done [s since 1970],
 						   0: not known */
 };
 
 /* One lesson. */
 struct progress_lesson {
-	char			 name[PROGRESS_NAME_MAX + 1];
-	int			 nsteps;
-	int			 at;	/* step played last, 0-based */
-	long long		 started;	/* first played [s since 1970],
+	char name[PROGRESS_NAME_MAX + 1];
+	int nsteps;
+	int at;	/* step played last, 0-based */
+	long long started;	/* first played [s since 1970],
 						   0: not known */
-	struct progress_step	*step;	/* nsteps of them */
-	struct progress_answer	*answer;	/* in the order first given */
-	int			 nanswers;
+	struct progress_step *step;	/* nsteps of them */
+	struct progress_answer *answer;	/* in the order first given */
+	int nanswers;
 };
 
 /* Every lesson with progress, in the order first played. */
 struct progress {
-	int			 n;
-	struct progress_lesson	*lesson;
+	int n;
+	struct progress_lesson *lesson;
 };
 
 /* What one lesson's progress adds up to. */
 struct progress_sum {
-	int	played;		/* steps played */
-	int	done;		/* steps done */
-	int	passed, failed;	/* expectations, as last played */
-	int	at;		/* step played last, 0-based */
-	int	asked, right;	/* questions answered, and right first or later */
-	int	predicted;	/* predictions made */
+	int played;		/* steps played */
+	int done;		/* steps done */
+	int passed, failed;	/* expectations, as last played */
+	int at;			/* step played last, 0-based */
+	int asked, right;	/* questions answered, and right first or later */
+	int predicted;		/* predictions made */
 };
 
 /*
@@ -136,7 +136,7 @@ struct progress_sum {
  * directory) are said once per process, as a line on o.  0, or -1 if
  * the progress could not be saved.
  */
-int	progress_mark(const struct session *s, const char *name, int nsteps,
+int progress_mark(const struct session *s, const char *name, int nsteps,
 	    int step, enum progress_state state, const char *results,
 	    struct out *o);
 
@@ -145,7 +145,7 @@ int	progress_mark(const struct session *s, const char *name, int nsteps,
  * of step (0-based) of lesson name: record the tries so far, the result
  * and the value [SI], and save as progress_mark does.
  */
-int	progress_answer(const struct session *s, const char *name, int nsteps,
+int progress_answer(const struct session *s, const char *name, int nsteps,
 	    int step, const char *qname, int ask, int tries,
 	    enum progress_result result, double value, struct out *o);
 
@@ -154,7 +154,7 @@ int	progress_answer(const struct session *s, const char *name, int nsteps,
  * (0-based) of lesson name beside sim, the simulation's value [SI]:
  * record it with the prediction, and save as progress_mark does.
  */
-int	progress_compared(const struct session *s, const char *name,
+int progress_compared(const struct session *s, const char *name,
 	    int nsteps, int step, const char *qname, double sim,
 	    struct out *o);
 
@@ -163,24 +163,24 @@ int	progress_compared(const struct session *s, const char *name,
  * step played last, or 0 if it was never played, has a different
  * number of steps now, or was finished (every step done).
  */
-int	progress_resume(const struct session *, const char *name, int nsteps);
+int progress_resume(const struct session *, const char *name, int nsteps);
 /*
  * A count from 1 to max written as plain digits (a STEPS or AT field, a
  * step typed after lesson NAME), or -1.
  */
-int	progress_count(const char *word, int max);
+int progress_count(const char *word, int max);
 /*
  * A time in seconds since 1970 written as plain digits (a STARTED or
  * DONE field, a time in a hand-in record) into *t: 0, or -1.
  */
-int	progress_time(const char *word, long long *t);
+int progress_time(const char *word, long long *t);
 
 /*
  * A short allocated description for the lesson list ("3/7 steps done,
  * 12/13 checks passed, at step 4", or "finished: ..." when every step
  * is done), or NULL if never played.
  */
-char	*progress_describe(const struct session *, const char *name,
+char *progress_describe(const struct session *, const char *name,
 	    int nsteps);
 
 /*
@@ -189,7 +189,7 @@ char	*progress_describe(const struct session *, const char *name,
  * If the file is damaged, returns an empty progress with *problem set
  * to an allocated message (else NULL).
  */
-void	progress_get(const struct session *, struct progress *,
+void progress_get(const struct session *, struct progress *,
 	    char **problem);
 
 /*
@@ -204,20 +204,20 @@ void	progress_get(const struct session *, struct progress *,
  * done when there was no such break) [s], or -1 if no step's time is
  * known (progress from before times were kept, or no step done).
  */
-long long	progress_times(const struct progress_lesson *l, long long *t,
+long long progress_times(const struct progress_lesson *l, long long *t,
 		    int *capped);
 /* A time taken t [s] as "45 s" or "38 min", or "-" when t < 0; buf. */
-const char	*progress_duration(char *buf, size_t size, double t);
+const char *progress_duration(char *buf, size_t size, double t);
 
 /*
  * Parse progress text (name for messages) into p; 0, or with *cause an
  * allocated "NAME:LINE: message" and p empty -1 if it is damaged, -2 if
  * it is of a later version with a line this steerlab does not know.
  */
-int	progress_parse(struct progress *, const char *name, const char *buf,
+int progress_parse(struct progress *, const char *name, const char *buf,
 	    size_t len, char **cause);
 /* The file text of p; allocated. */
-char	*progress_format(const struct progress *);
-void	progress_free(struct progress *);
+char *progress_format(const struct progress *);
+void progress_free(struct progress *);
 
 #endif /* STEERLAB_PROGRESS_H */

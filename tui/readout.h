@@ -20,14 +20,14 @@ enum readout_type {
 };
 
 struct readout {
-	const char		*name;	/* as typed: "u_char" */
-	const char		*label;	/* for the TUI: "characteristic speed" */
-	const char		*unit;	/* display unit, "" for a pure number */
-	const char		*eq;	/* the paper's equation: "(29), (33)" or "" */
-	const char		*text;	/* one paragraph of explanation */
-	enum readout_type	 type;
-	size_t			 off;	/* offset in struct mdl_readouts */
-	double			 mul;	/* display = SI * mul */
+	const char *name;	/* as typed: "u_char" */
+	const char *label;	/* for the TUI: "characteristic speed" */
+	const char *unit;	/* display unit, "" for a pure number */
+	const char *eq;		/* the paper's equation: "(29), (33)" or "" */
+	const char *text;	/* one paragraph of explanation */
+	enum readout_type type;
+	size_t off;	/* offset in struct mdl_readouts */
+	double mul;	/* display = SI * mul */
 };
 
 /* Every readout, ended by a row whose name is NULL. */
@@ -40,9 +40,9 @@ const struct readout *readout_find(const char *name);
  * Returns 0, or -1 with *none a short reason when the value does not
  * exist (or the model gave no readouts at all).
  */
-int	readout_value(const struct readout *r, const struct session *s,
+int readout_value(const struct readout *r, const struct session *s,
 	    double *v, const char **none);
 /* An allocated "2.643 deg/g", "yes", or "none (understeer: K > 0)". */
-char	*readout_format(const struct readout *r, const struct session *s);
+char *readout_format(const struct readout *r, const struct session *s);
 
 #endif /* STEERLAB_READOUT_H */

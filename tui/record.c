@@ -28,18 +28,18 @@
 #include "record.h"
 #include "util.h"
 
-static int		 rec_fd = -1;	/* the transcript, or -1 */
-static char		*rec_file;	/* its path */
-static int		 rec_ncmd;	/* commands written */
-static int		 rec_skip;	/* the running command is not written */
-static char		*rec_as;	/* what to write for it instead, or NULL */
-static struct buf	 rec_out;	/* output of the top-level command */
-static int		 rec_width;	/* plot width noted last; 0: none yet */
-static int		 rec_ascii;	/* plot mode noted last */
-static int		 rec_failed;	/* a write failed: the exit status is 1 */
+static int rec_fd = -1;		/* the transcript, or -1 */
+static char *rec_file;		/* its path */
+static int rec_ncmd;		/* commands written */
+static int rec_skip;		/* the running command is not written */
+static char *rec_as;		/* what to write for it instead, or NULL */
+static struct buf rec_out;	/* output of the top-level command */
+static int rec_width;		/* plot width noted last; 0: none yet */
+static int rec_ascii;		/* plot mode noted last */
+static int rec_failed;		/* a write failed: the exit status is 1 */
 
-static struct out	*rec_enter(struct cmd_frame *, struct out *);
-static void		 rec_leave(struct cmd_frame *, int, char **,
+static struct out *rec_enter(struct cmd_frame *, struct out *);
+static void rec_leave(struct cmd_frame *, int, char **,
 			    const char *);
 
 /* The hook around every command while a transcript is kept. */

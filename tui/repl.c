@@ -34,10 +34,10 @@
 #include "statefile.h"
 #include "util.h"
 
-static volatile sig_atomic_t	repl_sigint;
-static struct session		*repl_session;	/* for completion */
-static char			*repl_line;	/* the line readline handed over */
-static int			 repl_done;	/* a line (or EOF) arrived */
+static volatile sig_atomic_t repl_sigint;
+static struct session *repl_session;	/* for completion */
+static char *repl_line;			/* the line readline handed over */
+static int repl_done;			/* a line (or EOF) arrived */
 
 
 /* Note a Ctrl-C; the loop acts on it. */

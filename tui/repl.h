@@ -21,12 +21,12 @@
 #define REPL_PROMPT		"steerlab> "
 
 /* Run the prompt on s until quit or end of input; the exit status. */
-int	repl_run(struct session *s, struct out *o);
+int repl_run(struct session *s, struct out *o);
 
 /*
  * In restricted mode, keep readline from reading any init file (inputrc)
  * now or later; call before readline first starts.  Nothing otherwise.
  */
-void	repl_readline_restrict(const struct session *);
+void repl_readline_restrict(const struct session *);
 
 #endif /* STEERLAB_REPL_H */

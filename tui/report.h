@@ -12,11 +12,11 @@
 #include "session.h"
 
 /* The report of s as Markdown with the lesson progress p; allocated. */
-char	*report_format_progress(const struct session *, const struct progress *);
+char *report_format_progress(const struct session *, const struct progress *);
 /*
  * Write the report of s to path atomically (mode 0600), refused in
  * restricted mode.  0, or -1 with *cause allocated.
  */
-int	 report_write(const struct session *, const char *path, char **cause);
+int report_write(const struct session *, const char *path, char **cause);
 
 #endif /* STEERLAB_REPORT_H */

@@ -8,8 +8,8 @@
 #include "session.h"
 
 struct screen_opts {
-	int	ascii;		/* only ASCII glyphs */
-	int	mono;		/* no colour */
+	int ascii;	/* only ASCII glyphs */
+	int mono;	/* no colour */
 };
 
 /*
@@ -17,8 +17,8 @@ struct screen_opts {
  * (TERM unset, unknown or dumb), *why says so and the caller falls back to
  * the REPL.
  */
-int	screen_usable(const char **why);
+int screen_usable(const char **why);
 /* Run the full-screen simulator on s until the user quits; exit status. */
-int	screen_run(struct session *s, const struct screen_opts *);
+int screen_run(struct session *s, const struct screen_opts *);
 
 #endif /* STEERLAB_SCREEN_H */

@@ -15,15 +15,15 @@
 
 /* What the command line asked for; all zero/NULL by default. */
 struct opts {
-	int		 resume;	/* --resume: restore the resume file first */
-	const char	*record;	/* --record FILE: keep a transcript, or NULL */
-	int		 ascii;		/* --ascii: only ASCII in plots and screen */
-	int		 mono;		/* --mono or NO_COLOR: no colour */
-	const char	*lesson;	/* --lesson NAME, or NULL */
-	int		 check;		/* --check: play the lesson headless */
-	int		 batch;		/* commands from -c, -f or a pipe */
-	int		 exit_on_error;	/* -e: stop at the first failed command */
-	const char	*handin;	/* the hand-in box (--handin-dir or
+	int resume;		/* --resume: restore the resume file first */
+	const char *record;	/* --record FILE: keep a transcript, or NULL */
+	int ascii;		/* --ascii: only ASCII in plots and screen */
+	int mono;		/* --mono or NO_COLOR: no colour */
+	const char *lesson;	/* --lesson NAME, or NULL */
+	int check;		/* --check: play the lesson headless */
+	int batch;		/* commands from -c, -f or a pipe */
+	int exit_on_error;	/* -e: stop at the first failed command */
+	const char *handin;	/* the hand-in box (--handin-dir or
 					   STEERLAB_HANDIN), or NULL */
 };
 
@@ -34,20 +34,20 @@ struct lesson;
 #define SESSION_CMDS		64	/* commands whose last run is kept */
 
 struct lesson_player {
-	struct lesson	*lesson;	/* or NULL */
-	int		 step;		/* the current step, 0-based */
-	int		 busy;		/* a step is running: lessons do not nest */
-	int		 pos;		/* the step's next item to play */
-	int		 waiting;	/* pos is a question waiting for answer */
-	int		 tries;		/* wrong answers to it so far */
-	int		 failed;	/* expectations of the step that failed */
-	char		 checks[LESSON_CHECKS_MAX + 1];	/* '+' and '-' */
+	struct lesson *lesson;			/* or NULL */
+	int step;				/* the current step, 0-based */
+	int busy;				/* a step is running: lessons do not nest */
+	int pos;				/* the step's next item to play */
+	int waiting;				/* pos is a question waiting for answer */
+	int tries;				/* wrong answers to it so far */
+	int failed;				/* expectations of the step that failed */
+	char checks[LESSON_CHECKS_MAX + 1];	/* '+' and '-' */
 
 	/* The state a task started from, for its only: and ran: lines. */
-	unsigned long	 task_cmds;	/* session ncmds then */
+	unsigned long task_cmds;	/* session ncmds then */
 	struct veh_params task_veh;
-	struct law	 task_law;
-	double		 task_u, task_df, task_f_lag;
+	struct law task_law;
+	double task_u, task_df, task_f_lag;
 };
 
 /*
@@ -65,33 +65,33 @@ enum {
 struct drv_set;		/* drive.h */
 
 struct session {
-	struct veh_params	veh;
-	struct law		law;
-	double			u;		/* forward speed [m/s] */
-	double			df;		/* front steer step amplitude [rad] */
-	double			f_lag;		/* frequency of the phase-lag readouts [Hz] */
-	double			t_end;		/* end of the step plots' time axis [s]; 0: from the response */
-	char			preset[32];	/* last preset loaded, or "" */
-	int			dirty;		/* changed since last save */
-	int			restricted;	/* RESTRICT_*: which files it may touch */
-	int			lesson_cmd;	/* running a command of a lesson pack */
-	struct mdl_readouts	ro;		/* readouts of the current state */
-	int			ro_ok;		/* ro is valid */
-	const char		*ro_why;	/* why not, when !ro_ok */
-	struct dataset		*last;		/* last table computed, for export */
-	struct drv_set		*drive;		/* last drive: for car and the car view */
-	struct opts		opts;		/* the command-line options */
-	struct lesson_player	player;		/* lesson_player_*() in lesson.h */
-	unsigned long		ncmds;		/* commands run without error */
-	unsigned long		cmd_ran[SESSION_CMDS];	/* ncmds after each */
+	struct veh_params veh;
+	struct law law;
+	double u;				/* forward speed [m/s] */
+	double df;				/* front steer step amplitude [rad] */
+	double f_lag;				/* frequency of the phase-lag readouts [Hz] */
+	double t_end;				/* end of the step plots' time axis [s]; 0: from the response */
+	char preset[32];			/* last preset loaded, or "" */
+	int dirty;				/* changed since last save */
+	int restricted;				/* RESTRICT_*: which files it may touch */
+	int lesson_cmd;				/* running a command of a lesson pack */
+	struct mdl_readouts ro;			/* readouts of the current state */
+	int ro_ok;				/* ro is valid */
+	const char *ro_why;			/* why not, when !ro_ok */
+	struct dataset *last;			/* last table computed, for export */
+	struct drv_set *drive;			/* last drive: for car and the car view */
+	struct opts opts;			/* the command-line options */
+	struct lesson_player player;		/* lesson_player_*() in lesson.h */
+	unsigned long ncmds;			/* commands run without error */
+	unsigned long cmd_ran[SESSION_CMDS];	/* ncmds after each */
 };
 
 /*
  * The paper's conditions: Table 1, front steer only, 25 m/s, 1 deg, with
  * the readouts computed (the phase lags at MDL_F_EQ).  Clears everything else, opts included.
  */
-void	session_init(struct session *);
+void session_init(struct session *);
 /* Recompute the readouts after any change of state. */
-void	session_update(struct session *);
+void session_update(struct session *);
 
 #endif /* STEERLAB_SESSION_H */

@@ -29,10 +29,10 @@
 
 static volatile sig_atomic_t signals_got;
 static volatile sig_atomic_t signals_int;	/* a Ctrl-C not yet acted on */
-static struct timespec	signals_when;		/* of the first signal */
+static struct timespec signals_when;		/* of the first signal */
 static const struct session *signals_session;	/* last seen by signals_check */
-static struct termios	signals_tty;		/* the terminal as we found it */
-static int		signals_have_tty;
+static struct termios signals_tty;		/* the terminal as we found it */
+static int signals_have_tty;
 
 static void __attribute__((noreturn)) signals_finish(const struct session *,
 		    int, const char *);

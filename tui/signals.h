@@ -21,28 +21,28 @@
 #include "session.h"
 
 /* Install the line-mode handlers; SIGPIPE is ignored. */
-void	signals_init(void);
+void signals_init(void);
 /*
  * If a SIGHUP or SIGTERM arrived: restore the terminal (fatal_cleanup,
  * then the terminal modes signals_init() found), save s to the resume
  * file (unless restricted), say so on stderr, and die of the signal.
  * Otherwise return.
  */
-void	signals_check(const struct session *);
+void signals_check(const struct session *);
 /*
  * Handle a pending signal as signals_check() does, then flush stdout; if
  * the reader has gone (EPIPE), save s to the resume file and exit.
  * Returns 0, or -1 on another error.  Calling it after every command and
  * before leaving covers a read that a signal interrupted.
  */
-int	signals_flush_stdout(const struct session *);
+int signals_flush_stdout(const struct session *);
 
 /*
  * Ctrl-C during a long evaluation: the prompt's and the screen's SIGINT
  * handlers note it (async-signal-safe), and a long computation asks
  * whether one came since it last asked, to stop with "interrupted".
  */
-void	signals_note_interrupt(void);
-int	signals_interrupted(void);
+void signals_note_interrupt(void);
+int signals_interrupted(void);
 
 #endif /* STEERLAB_SIGNALS_H */

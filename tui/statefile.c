@@ -93,11 +93,11 @@ enum sf_kind {
 };
 
 struct sf_field {
-	const char	*name;	/* as in the file: "M", "law.k" */
-	enum sf_kind	 kind;
-	enum unit_dim	 dim;	/* a number's; a list's depends on the law */
-	size_t		 off;	/* of a number's SI double in struct session */
-	int		 y;	/* a list: law.y rather than law.x */
+	const char *name;	/* as in the file: "M", "law.k" */
+	enum sf_kind kind;
+	enum unit_dim dim;	/* a number's; a list's depends on the law */
+	size_t off;		/* of a number's SI double in struct session */
+	int y;			/* a list: law.y rather than law.x */
 };
 
 #define SF_OFF(f)	offsetof(struct session, f)
@@ -118,14 +118,14 @@ static const struct sf_field sf_law_fields[] = {
 
 /* What the loader builds before it touches the session. */
 struct sf_state {
-	struct session	 s;	/* the starting values, then the file's */
-	int		 nx, ny;
-	double		 x[LAW_TABLE_MAX], y[LAW_TABLE_MAX];
-	int		 xline, yline;	/* lines of law.x, law.y */
-	int		*seen;	/* the line of each field, by index; 0: not given */
-	int		 lawid;	/* the index of the law field */
-	int		 version;
-	int		 lineno;
+	struct session s;	/* the starting values, then the file's */
+	int nx, ny;
+	double x[LAW_TABLE_MAX], y[LAW_TABLE_MAX];
+	int xline, yline;	/* lines of law.x, law.y */
+	int *seen;		/* the line of each field, by index; 0: not given */
+	int lawid;		/* the index of the law field */
+	int version;
+	int lineno;
 };
 
 /*

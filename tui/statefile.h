@@ -33,7 +33,7 @@
  * is left behind, and *cause is an allocated message.  Does not consult
  * the restricted-mode policy: callers call policy_check_write() first.
  */
-int	statefile_write_atomic(const char *path, const void *data, size_t len,
+int statefile_write_atomic(const char *path, const void *data, size_t len,
 	    char **cause);
 
 /*
@@ -42,7 +42,7 @@ int	statefile_write_atomic(const char *path, const void *data, size_t len,
  * missing file, a directory or anything that is not a regular file.
  * Does not consult the policy.
  */
-int	statefile_open_read(const char *path, struct stat *sb, char **cause);
+int statefile_open_read(const char *path, struct stat *sb, char **cause);
 
 /*
  * Read a whole regular file of at most max bytes into an allocated,
@@ -50,11 +50,11 @@ int	statefile_open_read(const char *path, struct stat *sb, char **cause);
  * devices, FIFOs and files larger than max, with *cause allocated.
  * Does not consult the policy: callers call policy_check_read() first.
  */
-int	statefile_read(const char *path, size_t max, char **data, size_t *len,
+int statefile_read(const char *path, size_t max, char **data, size_t *len,
 	    char **cause);
 
 /* The save-file text of the session's state; the result is allocated. */
-char	*statefile_format(const struct session *);
+char *statefile_format(const struct session *);
 
 /*
  * Parse save-file text (name is used in messages) into s: vehicle, law
@@ -63,12 +63,12 @@ char	*statefile_format(const struct session *);
  * "NAME:LINE: message" and s is unchanged.  On success s->dirty is 0 and
  * the readouts are recomputed.
  */
-int	statefile_parse(struct session *, const char *name, const char *buf,
+int statefile_parse(struct session *, const char *name, const char *buf,
 	    size_t len, char **cause);
 
 /* Save s to path (atomically) or load s from path; *cause on error. */
-int	statefile_save(const struct session *, const char *path, char **cause);
-int	statefile_load(struct session *, const char *path, char **cause);
+int statefile_save(const struct session *, const char *path, char **cause);
+int statefile_load(struct session *, const char *path, char **cause);
 
 /*
  * The user's state directory, $XDG_STATE_HOME/steerlab or
@@ -78,11 +78,11 @@ int	statefile_load(struct session *, const char *path, char **cause);
  * or not owned by the user, or below a directory that someone else owns
  * or may write to (sticky ones, such as /tmp, excepted).
  */
-int	statefile_dir(char **dir, char **cause);
+int statefile_dir(char **dir, char **cause);
 /* The state directory's path as statefile_dir() gives it, made or not. */
-int	statefile_dir_name(char **dir, char **cause);
+int statefile_dir_name(char **dir, char **cause);
 /* An allocated path "STATEDIR/file" in the state directory. */
-int	statefile_path(const char *file, char **path, char **cause);
+int statefile_path(const char *file, char **path, char **cause);
 
 /*
  * The resume file, STATEDIR/resume.state: saved on a hang-up, SIGTERM or
@@ -91,7 +91,7 @@ int	statefile_path(const char *file, char **path, char **cause);
  * (policy_check_state()).  A batch session not started with --resume
  * does not replace an existing save, which a person may be counting on.
  */
-int	statefile_save_resume(const struct session *, char **cause);
-int	statefile_load_resume(struct session *, char **cause);
+int statefile_save_resume(const struct session *, char **cause);
+int statefile_load_resume(struct session *, char **cause);
 
 #endif /* STEERLAB_STATEFILE_H */

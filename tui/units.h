@@ -29,9 +29,9 @@ enum unit_dim {
 };
 
 struct unit {
-	const char	*name;	/* as typed and shown: "km/h" */
-	enum unit_dim	 dim;
-	double		 si;	/* the SI value of one of this unit */
+	const char *name;	/* as typed and shown: "km/h" */
+	enum unit_dim dim;
+	double si;	/* the SI value of one of this unit */
 };
 
 /*
@@ -41,7 +41,7 @@ struct unit {
  * (including to a denormal).  Returns 0, or -1 with *why a short static
  * reason ("junk after the number").
  */
-int	units_number(const char *s, double *v, const char **why);
+int units_number(const char *s, double *v, const char **why);
 /*
  * The length of the number at the start of s by units_number()'s grammar,
  * or 0 with *why saying why there is none ("not a number", "hexadecimal
@@ -50,7 +50,7 @@ int	units_number(const char *s, double *v, const char **why);
  * units_number() for the value; what follows is the caller's ("2e"
  * spans "2").
  */
-size_t	units_number_span(const char *s, const char **why);
+size_t units_number_span(const char *s, const char **why);
 
 /* The SI unit of dim as written in save files ("kg m^2"; "-" for none). */
 const char *units_si(enum unit_dim dim);
@@ -59,6 +59,6 @@ const struct unit *units_find(enum unit_dim dim, const char *name);
 /* The i-th unit of the table, or NULL past the end (for completion). */
 const struct unit *units_at(int i);
 /* The units of dim as an allocated list: "m/s, km/h, mph". */
-char	*units_list(enum unit_dim dim);
+char *units_list(enum unit_dim dim);
 
 #endif /* STEERLAB_UNITS_H */

@@ -28,16 +28,16 @@
 
 #define CL_QUEUE	64
 
-static struct scr	*cl_scr;
-static int		 cl_inited;
-static int		 cl_on;		/* a line is being edited */
-static unsigned char	 cl_queue[CL_QUEUE];
-static int		 cl_head, cl_tail;
-static char		*cl_prompt;
-static cmdline_done_fn	 cl_done;
-static void		*cl_arg;
-static char		*cl_matches;	/* completions on show, or NULL */
-static FILE		*cl_null;	/* readline's output goes nowhere */
+static struct scr *cl_scr;
+static int cl_inited;
+static int cl_on;	/* a line is being edited */
+static unsigned char cl_queue[CL_QUEUE];
+static int cl_head, cl_tail;
+static char *cl_prompt;
+static cmdline_done_fn cl_done;
+static void *cl_arg;
+static char *cl_matches;	/* completions on show, or NULL */
+static FILE *cl_null;		/* readline's output goes nowhere */
 
 /* Hand readline the next queued byte. */
 static int

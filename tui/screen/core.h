@@ -43,110 +43,110 @@ enum scr_focus {
 };
 
 struct scr_pane_win {
-	WINDOW	*win;		/* NULL when not shown in this layout */
-	int	 y, x, h, w;
-	int	 dirty;
+	WINDOW *win;	/* NULL when not shown in this layout */
+	int y, x, h, w;
+	int dirty;
 };
 
 /* The adaptive fine step of + and - (view-panel.c). */
 struct scr_adapt {
-	int		 param;		/* the parameter it is for */
-	int		 dir;		/* the last press: 1, -1, or 0: none */
-	int		 run;		/* presses the same way since a turn */
-	double		 step;		/* the step [display unit] */
-	double		 value;		/* the value the last press gave */
+	int param;	/* the parameter it is for */
+	int dir;	/* the last press: 1, -1, or 0: none */
+	int run;	/* presses the same way since a turn */
+	double step;	/* the step [display unit] */
+	double value;	/* the value the last press gave */
 };
 
 /* What the plots were drawn from, to know when to draw them again. */
 struct scr_key {
-	struct veh_params	veh;
-	struct law		law;
-	double			u, df;
+	struct veh_params veh;
+	struct law law;
+	double u, df;
 };
 
 struct scr {
-	struct session		*s;
-	int			 ascii;		/* no UTF-8 glyphs */
-	int			 rows, cols;	/* terminal size */
-	int			 small;		/* below SCR_MIN_W x SCR_MIN_H */
-	struct scr_pane_win	 pane[PANE_N];
+	struct session *s;
+	int ascii;	/* no UTF-8 glyphs */
+	int rows, cols;	/* terminal size */
+	int small;	/* below SCR_MIN_W x SCR_MIN_H */
+	struct scr_pane_win pane[PANE_N];
 
-	enum scr_focus		 focus;
-	int			 psel;		/* selected parameter */
-	int			 lsel;		/* highlighted law */
-	int			 rsel;		/* selected readout */
-	struct scr_adapt	 adapt;		/* the step of + and - */
+	enum scr_focus focus;
+	int psel;		/* selected parameter */
+	int lsel;		/* highlighted law */
+	int rsel;		/* selected readout */
+	struct scr_adapt adapt;	/* the step of + and - */
 
-	int			 show_ref;	/* draw the front-steer reference */
-	int			 bode;		/* the plots show the frequency response */
-	int			 car;		/* the plots show the path and the car */
-	int			 car_paused;	/* the car stands still */
-	double			 car_t;		/* the car's time on the path [s] */
-	const void		*car_drive;	/* the last drive seen (s->drive) */
-	int			 pinned;	/* a pinned curve exists */
-	struct resp		 pin;		/* the pinned response */
-	struct scr_key		 drawn;		/* state the panes show */
-	int			 drawn_ok;
+	int show_ref;		/* draw the front-steer reference */
+	int bode;		/* the plots show the frequency response */
+	int car;		/* the plots show the path and the car */
+	int car_paused;		/* the car stands still */
+	double car_t;		/* the car's time on the path [s] */
+	const void *car_drive;	/* the last drive seen (s->drive) */
+	int pinned;		/* a pinned curve exists */
+	struct resp pin;	/* the pinned response */
+	struct scr_key drawn;	/* state the panes show */
+	int drawn_ok;
 
-	char			*status;	/* status text, allocated */
-	int			 status_err;	/* status is an error */
-	int			 asking_quit;	/* "quit without saving?" shown */
-	int			 quit;		/* leave the loop */
-	int			 relayout;	/* tile the screen afresh first */
+	char *status;		/* status text, allocated */
+	int status_err;		/* status is an error */
+	int asking_quit;	/* "quit without saving?" shown */
+	int quit;		/* leave the loop */
+	int relayout;		/* tile the screen afresh first */
 
 	/* A pop-up pager over the screen (help, explanations, output). */
-	WINDOW			*popup;
-	char			*popup_title;
-	char			*popup_text;
-	int			 popup_lines;
-	int			 popup_top;
+	WINDOW *popup;
+	char *popup_title;
+	char *popup_text;
+	int popup_lines;
+	int popup_top;
 
 	/* The lesson being played is scr->s->player. */
-	int			 step_ran;	/* the step's commands have run */
-	int			 task_done;	/* its task has been seen done */
-	int			 answered;	/* a question of it was answered */
-	int			 narr_hidden;	/* g: the plots in its place */
-	char			*step_result;	/* last run's summary */
-	char			*step_output;	/* what its commands printed */
+	int step_ran;		/* the step's commands have run */
+	int task_done;		/* its task has been seen done */
+	int answered;		/* a question of it was answered */
+	int narr_hidden;	/* g: the plots in its place */
+	char *step_result;	/* last run's summary */
+	char *step_output;	/* what its commands printed */
 
 	/* Measurements for STEERLAB_TTY_LOG. */
-	FILE			*log;
-	unsigned long		 frames;
+	FILE *log;
+	unsigned long frames;
 };
 
 /* Redraw pane p in the next frame. */
-void	scr_mark(struct scr *, enum scr_pane p);
+void scr_mark(struct scr *, enum scr_pane p);
 /* Redraw every pane in the next frame. */
-void	scr_mark_all(struct scr *);
+void scr_mark_all(struct scr *);
 /* The session has changed: redraw what shows it. */
-void	scr_mark_state(struct scr *);
+void scr_mark_state(struct scr *);
 /* Say something on the status line (err: in the error colour). */
-void	scr_set_status(struct scr *, int err, const char *fmt, ...)
+void scr_set_status(struct scr *, int err, const char *fmt, ...)
 	    __attribute__((format(printf, 3, 4)));
 /* Clear the status line, for the key hints. */
-void	scr_clear_status(struct scr *);
+void scr_clear_status(struct scr *);
 /*
  * Run a line of commands on the session and say on the status line what
  * came of it; output of more than one line goes in a pop-up if popup is
  * set.  0, or -1 when a command failed.
  */
-int	scr_run_command(struct scr *, const char *line, int popup);
+int scr_run_command(struct scr *, const char *line, int popup);
 /* The same, with what the line printed left in *output (allocated). */
-int	scr_run_output(struct scr *, const char *line, int popup,
+int scr_run_output(struct scr *, const char *line, int popup,
 	    char **output);
 /* An out that collects what commands print, at the pop-up's width. */
-void	scr_out(struct scr *, struct out *, struct buf *);
+void scr_out(struct scr *, struct out *, struct buf *);
 
 /* Show text in a pop-up pager over the screen. */
-void	scr_popup(struct scr *, const char *title, const char *text);
+void scr_popup(struct scr *, const char *title, const char *text);
 /* Close the pop-up and repaint what it covered. */
-void	scr_popup_close(struct scr *);
+void scr_popup_close(struct scr *);
 /* Scroll the pop-up by n lines (negative: up). */
-void	scr_popup_scroll(struct scr *, int n);
+void scr_popup_scroll(struct scr *, int n);
 /* Draw the pop-up, sized to its text and the screen. */
-void	scr_popup_draw(struct scr *);
+void scr_popup_draw(struct scr *);
 
 /* Draw s in at most maxw cells, cut with an ellipsis; the cells used. */
-int	scr_addfit(WINDOW *, const char *s, int maxw);
+int scr_addfit(WINDOW *, const char *s, int maxw);
 
 #endif /* STEERLAB_SCREEN_CORE_H */

@@ -43,21 +43,21 @@ enum scr_keyhelp {
 #define SCR_KEYS_MAX	4
 
 struct scr_binding {
-	enum scr_keytable	 table;
-	int			 key[SCR_KEYS_MAX];	/* 0 ends the list */
+	enum scr_keytable table;
+	int key[SCR_KEYS_MAX];	/* 0 ends the list */
 	void			(*fn)(struct scr *, int arg);
-	int			 arg;
-	enum scr_keyhelp	 how;
-	const char		*section;	/* a section starts here, or NULL */
-	const char		*keys;		/* the keys as the help names them */
-	const char		*help;		/* a newline continues it a row down */
+	int arg;
+	enum scr_keyhelp how;
+	const char *section;	/* a section starts here, or NULL */
+	const char *keys;	/* the keys as the help names them */
+	const char *help;	/* a newline continues it a row down */
 };
 
 #define CTRL(c)		((c) & 0x1f)
 #define HELP_KEYS_W	15	/* the keys column, after the sections */
 #define HELP_SECT_W	8	/* the sections column */
 
-static char	*scr_keys_help(void);
+static char *scr_keys_help(void);
 
 void
 scr_quit_request(struct scr *scr)

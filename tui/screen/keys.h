@@ -9,8 +9,8 @@
 #include "core.h"
 
 /* One key from the terminal (KEY_RESIZE excepted: that is the loop's). */
-void	scr_key(struct scr *, int c);
+void scr_key(struct scr *, int c);
 /* Leave, or ask first when there is unsaved work. */
-void	scr_quit_request(struct scr *);
+void scr_quit_request(struct scr *);
 
 #endif /* STEERLAB_SCREEN_KEYS_H */

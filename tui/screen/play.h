@@ -11,30 +11,30 @@
  * Start the lesson called name (or in the file name) at the step the
  * student's progress says; the status line says if it cannot.
  */
-void	scr_lesson_start(struct scr *, const char *name);
+void scr_lesson_start(struct scr *, const char *name);
 /* Leave the lesson: the narration pane goes, the state stays. */
-void	scr_lesson_stop(struct scr *);
+void scr_lesson_stop(struct scr *);
 /*
  * A command on the ':' line has moved the lesson to another step: its
  * narration is in the pane, what it printed is kept for f.
  */
-void	scr_step_arrived(struct scr *);
+void scr_step_arrived(struct scr *);
 /*
  * Run a line while a question waits: when it answers it (answer, lesson
  * solve), what the rest of the step prints goes to f and the narration,
  * the comparison with a prediction first in its pop-up.  0, or -1 when
  * it failed.
  */
-int	scr_answer_run(struct scr *, const char *line);
+int scr_answer_run(struct scr *, const char *line);
 /* Open the answer prompt if the step waits on a question. */
-void	scr_step_ask(struct scr *);
+void scr_step_ask(struct scr *);
 /* Go to step i; with check, only once the current step's task is done. */
-void	scr_step_go(struct scr *, int i, int check);
+void scr_step_go(struct scr *, int i, int check);
 
 /*
  * After a change of state: if the current step's task has just been
  * done, say so at once and record it in the student's progress.
  */
-void	scr_task_watch(struct scr *);
+void scr_task_watch(struct scr *);
 
 #endif /* STEERLAB_SCREEN_PLAY_H */

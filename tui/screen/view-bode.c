@@ -34,8 +34,8 @@
 enum { BODE_R, BODE_AY, BODE_REF_R, BODE_REF_AY, BODE_N };
 
 /* Samples shared by both panes; each pane fills them in turn. */
-static double	bode_f[BODE_PTS];
-static double	bode_y[BODE_N][BODE_PTS];
+static double bode_f[BODE_PTS];
+static double bode_y[BODE_N][BODE_PTS];
 
 /* Make a phase curve in degrees continuous: no jumps of 360 between samples. */
 static void

@@ -31,14 +31,14 @@
 #define CAR_LANE_T	4.0	/* the manoeuvre before any :drive [s] */
 
 /* The drive shown, and what it was computed from. */
-static struct drv_set	car_set;
-static int		car_have;	/* car_set holds a drive */
-static struct scr_key	car_key;	/* the state it was driven at */
-static struct drive_man	car_man;
-static double		car_time;	/* --time of that drive, 0: default */
-static int		car_ref;	/* it has the front-steer reference */
+static struct drv_set car_set;
+static int car_have;		/* car_set holds a drive */
+static struct scr_key car_key;	/* the state it was driven at */
+static struct drive_man car_man;
+static double car_time;			/* --time of that drive, 0: default */
+static int car_ref;			/* it has the front-steer reference */
 static struct drv_carscale car_scale;	/* the car's, over the whole drive */
-static char		car_why[160];	/* why there is none, when !car_have */
+static char car_why[160];		/* why there is none, when !car_have */
 
 /* The manoeuvre to show: the last drive's, or a lane change. */
 static void
@@ -59,12 +59,12 @@ car_choice(const struct session *s, struct drive_man *m, double *time)
 static int
 car_update(struct scr *scr)
 {
-	struct session		*s = scr->s;
-	struct drive_man	 m;
-	struct law		 laws[2];
-	char			 names[2][DRV_LAWNAME], *cause = NULL;
-	double			 time;
-	int			 n;
+	struct session *s = scr->s;
+	struct drive_man m;
+	struct law laws[2];
+	char names[2][DRV_LAWNAME], *cause = NULL;
+	double time;
+	int n;
 
 	car_choice(s, &m, &time);
 	if (car_have && memcmp(&car_key.veh, &s->veh, sizeof s->veh) == 0 &&
@@ -132,10 +132,10 @@ car_show(struct scr_pane_win *pw, struct plot_grid *g, int rc,
 void
 view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 {
-	struct plot_grid	 g;
-	attr_t			 role[PLOT_MAX_SERIES];
-	char			 title[96], what[64], *cause = NULL;
-	int			 rc;
+	struct plot_grid g;
+	attr_t role[PLOT_MAX_SERIES];
+	char title[96], what[64], *cause = NULL;
+	int rc;
 
 	werase(pw->win);
 	if (car_update(scr) != 0) {
@@ -155,11 +155,11 @@ view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 void
 view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 {
-	struct plot_grid	 g;
-	struct drv_car		 c;
-	attr_t			 role[PLOT_MAX_SERIES];
-	char			 title[64], *cause = NULL;
-	int			 rc, i;
+	struct plot_grid g;
+	struct drv_car c;
+	attr_t role[PLOT_MAX_SERIES];
+	char title[64], *cause = NULL;
+	int rc, i;
 
 	werase(pw->win);
 	if (car_update(scr) != 0) {
@@ -186,7 +186,7 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 static void
 car_move(struct scr *scr, double dt)
 {
-	double	span;
+	double span;
 
 	if (car_update(scr) != 0)
 		return;

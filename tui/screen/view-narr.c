@@ -66,16 +66,16 @@ enum narr_kind {
 
 /* One wrapped line of the narration, and how it is drawn. */
 struct narr_line {
-	char		*text;		/* NULL: a blank line */
-	attr_t		 attr;
-	enum narr_kind	 kind;
-	int		 pin;		/* shown whatever else must go */
+	char *text;	/* NULL: a blank line */
+	attr_t attr;
+	enum narr_kind kind;
+	int pin;	/* shown whatever else must go */
 };
 
 /* The lines of the narration, growing. */
 struct narr {
-	struct narr_line	*v;
-	int			 n;
+	struct narr_line *v;
+	int n;
 };
 
 /* Add a line (text allocated, or NULL for a blank one). */

@@ -30,8 +30,8 @@
 enum { CURVE_NOW, CURVE_REF, CURVE_PIN, CURVE_N };
 
 /* Samples shared by both plots; one frame draws them in turn. */
-static double	plot_t[PLOT_PTS];
-static double	plot_y[CURVE_N][PLOT_PTS];
+static double plot_t[PLOT_PTS];
+static double plot_y[CURVE_N][PLOT_PTS];
 
 /* The smallest 1-2-5 number at or above x. */
 static double

@@ -13,64 +13,64 @@
 #include "core.h"
 
 /* view-panel.c: parameters and the law chooser. */
-int	view_param_count(void);
-void	view_param_draw(struct scr *, struct scr_pane_win *);
-void	view_param_step(struct scr *, int dir, int coarse);
-void	view_param_edit(struct scr *);
+int view_param_count(void);
+void view_param_draw(struct scr *, struct scr_pane_win *);
+void view_param_step(struct scr *, int dir, int coarse);
+void view_param_edit(struct scr *);
 /* Explain the selected parameter in a pop-up: what it is, its equations. */
-void	view_param_explain(struct scr *);
-int	view_law_count(void);
+void view_param_explain(struct scr *);
+int view_law_count(void);
 const char *view_law_word(int i);
-void	view_law_step(struct scr *, int dir, int coarse);
-void	view_law_choose(struct scr *, int i);
-void	view_law_edit(struct scr *);
-int	view_law_index(const struct law *);
+void view_law_step(struct scr *, int dir, int coarse);
+void view_law_choose(struct scr *, int i);
+void view_law_edit(struct scr *);
+int view_law_index(const struct law *);
 
 /* view-readout.c: the law line and the readouts. */
-int	view_readout_count(void);
-void	view_info_draw(struct scr *, struct scr_pane_win *);
-void	view_readout_explain(struct scr *);
+int view_readout_count(void);
+void view_info_draw(struct scr *, struct scr_pane_win *);
+void view_readout_explain(struct scr *);
 
 /* view-plot.c: the step responses. */
-void	view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
-int	view_plot_pin(struct scr *);
+void view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
+int view_plot_pin(struct scr *);
 /* The time span of the step-response plots [s]: t_end (T) or the model's. */
-double	view_plot_span(const struct scr *);
+double view_plot_span(const struct scr *);
 /* The columns a plot may fill in pw: fewer when a pane follows. */
-int	view_plot_width(const struct scr *, const struct scr_pane_win *);
+int view_plot_width(const struct scr *, const struct scr_pane_win *);
 /* Render a plot and draw it in pw, each series in its role's attribute. */
 struct plot_spec;
-void	view_plot_show(struct scr_pane_win *, const struct plot_spec *,
+void view_plot_show(struct scr_pane_win *, const struct plot_spec *,
 	    const attr_t *role);
 
 /* Draw a rendered plot into pw, each series' cells in its role's attribute. */
 struct plot_grid;
-void	view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
+void view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
 	    const attr_t *role, int nseries);
 
 /* view-car.c: the path of the manoeuvre and the car from above. */
-void	view_car_path_draw(struct scr *, struct scr_pane_win *);
-void	view_car_draw(struct scr *, struct scr_pane_win *);
+void view_car_path_draw(struct scr *, struct scr_pane_win *);
+void view_car_draw(struct scr *, struct scr_pane_win *);
 /* The next frame of the animation, when it runs. */
-void	view_car_tick(struct scr *);
+void view_car_tick(struct scr *);
 /* Pause and step the time one frame back (dir -1) or on (1). */
-void	view_car_step(struct scr *, int dir);
+void view_car_step(struct scr *, int dir);
 /* The time between frames [ms]. */
-int	view_car_frame_ms(void);
+int view_car_frame_ms(void);
 
 /* view-bode.c: the frequency response. */
-void	view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
+void view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
 
 /* view-narr.c: lesson narration. */
-void	view_narr_draw(struct scr *, struct scr_pane_win *);
+void view_narr_draw(struct scr *, struct scr_pane_win *);
 /* Where the lesson is: "2/5 heading  (title)"; allocated. */
-char	*view_narr_place(const struct scr *);
+char *view_narr_place(const struct scr *);
 /*
  * Text with its "You predicted X; the simulation gives Y" lines first,
  * for they are what the student waited for; allocated.
  */
-char	*view_narr_compare_first(const char *text);
+char *view_narr_compare_first(const char *text);
 /* The whole text of the current step in a pop-up. */
-void	view_narr_popup(struct scr *);
+void view_narr_popup(struct scr *);
 
 #endif /* STEERLAB_SCREEN_VIEW_H */
