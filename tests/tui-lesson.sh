@@ -156,5 +156,20 @@ tui_wait 'left the lesson'
 tui_keys q
 tui_wait '^tui-test\$ *$'
 ok $? "a lesson entered and left without a change quits without asking"
+
+# 6. The same for a lesson started on the ':' line.
+tui_start xterm-256color C.UTF-8 --lesson-dir "$T/les"
+tui_wait 'deg/g'
+tui_keys Escape : && tui_type 'lesson keys'
+tui_wait 'Figure 8a'
+! sed -n 1p "$T/screen" | grep -q 'modified'
+ok $? "no [modified] on entering a lesson with :lesson"
+tui_keys Escape q
+tui_wait 'left the lesson'
+! sed -n 1p "$T/screen" | grep -q 'modified'
+ok $? "nor after leaving it"
+tui_keys q
+tui_wait '^tui-test\$ *$'
+ok $? "and q quits without asking"
 tm kill-server 2>/dev/null
 tap_done
