@@ -389,3 +389,15 @@ tui_standard_checks() {
 	ok $? "the terminal is sane after quitting"
 	tm kill-server 2>/dev/null
 }
+
+# tui_leave_lesson: leave the lesson on the screen and quit steerlab,
+# answering y if it asks about unsaved changes; back at the shell.
+tui_leave_lesson() {
+	tui_keys Escape Escape q
+	tui_wait 'left the lesson'
+	tui_keys q
+	tui_wait 'quit anyway|^tui-test\$ *$'
+	grep -q 'quit anyway' "$T/screen" && tui_keys y
+	tui_wait '^tui-test\$ *$'
+}
+

@@ -53,11 +53,6 @@ done
 diag "$ncut of $nsteps steps do not fit the pane whole, as far as they show before a question is answered"
 [ "$nsteps" -ge 90 ]
 ok $? "every step of every lesson was opened ($nsteps)"
-tui_keys Escape Escape q
-tui_wait 'left the lesson'
-tui_keys q
-tui_wait 'quit anyway|^tui-test\$ *$'
-grep -q 'quit anyway' "$T/screen" && tui_keys y
-tui_wait '^tui-test\$ *$'
+tui_leave_lesson
 tm kill-server 2>/dev/null
 tap_done

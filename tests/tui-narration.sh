@@ -162,12 +162,7 @@ for loc in C.UTF-8 C; do
 	    '^  ok: K = 2\.64 deg/g > 0 deg/g$' '^  1 check FAILED$'
 	ok $? "a failed check shows what it found, the next one too ($loc)"
 
-	tui_keys Escape q
-	tui_wait 'left the lesson'
-	tui_keys q
-	tui_wait 'quit anyway|^tui-test\$ *$'
-	grep -q 'quit anyway' "$T/screen" && tui_keys y
-	tui_wait '^tui-test\$ *$'
+	tui_leave_lesson
 	tm kill-server 2>/dev/null
 done
 tap_done

@@ -121,6 +121,24 @@ cmd_find(const char *name, char **cause)
 	return (NULL);
 }
 
+int
+cmd_line_is(const char *line, const char *name)
+{
+	const struct cmd_entry *e;
+	char word[64], *cause = NULL;
+	size_t len;
+
+	line += strspn(line, " \t");
+	len = strcspn(line, " \t;");
+	if (len == 0 || len >= sizeof word)
+		return (0);
+	memcpy(word, line, len);
+	word[len] = '\0';
+	e = cmd_find(word, &cause);
+	free(cause);
+	return (e != NULL && strcmp(e->name, name) == 0);
+}
+
 /* A word being built by the tokeniser. */
 struct cmd_buf {
 	char *s;

@@ -101,6 +101,8 @@ int cmd_depth(void);
 
 /* Look up a command by alias, exact name or unique prefix. */
 const struct cmd_entry *cmd_find(const char *name, char **cause);
+/* Is the first command of line the command name, however it is written? */
+int cmd_line_is(const char *line, const char *name);
 /*
  * Split a line into commands and words.  Returns 0, or -1 with *cause
  * allocated (unbalanced quote, bad byte, line too long) and *list empty.

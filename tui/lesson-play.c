@@ -58,25 +58,6 @@ play_text(struct evalctx *c, const struct item *it, const char *what,
 	return (NULL);
 }
 
-/* Is the first command of line the expect command? */
-static int
-play_is_expect(const char *line)
-{
-	const struct cmd_entry *e;
-	char word[64], *cause = NULL;
-	size_t len;
-
-	line += strspn(line, " \t");
-	len = strcspn(line, " \t;");
-	if (len == 0 || len >= sizeof word)
-		return (0);
-	memcpy(word, line, len);
-	word[len] = '\0';
-	e = cmd_find(word, &cause);
-	free(cause);
-	return (e != NULL && strcmp(e->name, "expect") == 0);
-}
-
 /*
  * Run one command line; *failed counts a failed expect command.  The
  * line as run goes to *ran unless ran is NULL.
@@ -107,7 +88,7 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 	}
 	if (rv == CMD_ERROR) {
 		xasprintf(&msg, "%s", cause != NULL ? cause : "failed");
-		if (play_is_expect(line)) {
+		if (cmd_line_is(line, "expect")) {
 			out_printf(o, "  FAILED at %s:%d: %s\n", it->file,
 			    it->line, msg);
 			(*failed)++;
@@ -121,7 +102,7 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 		}
 		free(msg);
 	}
-	if (play_is_expect(line))
+	if (cmd_line_is(line, "expect"))
 		c->l->nchecks++;
 	if (ran != NULL)
 		*ran = line;
@@ -635,7 +616,7 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 		break;
 	case IT_CMD:
 		rv = play_cmd(&c, it, o, "", &failed, &text);
-		if (rv == 0 && play_is_expect(it->text))
+		if (rv == 0 && cmd_line_is(it->text, "expect"))
 			play_note(r, failed == 0);
 		break;
 	case IT_LET:

@@ -99,25 +99,6 @@ key_help(struct scr *scr, int arg)
 	free(text);
 }
 
-/* Is the first command of line the answer command? */
-static int
-key_is_answer(const char *line)
-{
-	const struct cmd_entry *e;
-	char word[32], *cause = NULL;
-	size_t len;
-
-	line += strspn(line, " \t");
-	len = strcspn(line, " \t;");
-	if (len == 0 || len >= sizeof word)
-		return (0);
-	memcpy(word, line, len);
-	word[len] = '\0';
-	e = cmd_find(word, &cause);
-	free(cause);
-	return (e != NULL && strcmp(e->name, "answer") == 0);
-}
-
 /*
  * A line typed at ':' has arrived.  A question that waits opens its
  * prompt again after an answer or on a new step; after another command
@@ -128,7 +109,7 @@ static void
 key_typed(struct scr *scr, const char *line, void *arg)
 {
 	const struct lesson *l = scr->s->player.lesson;
-	int step = scr->s->player.step, moved, answer = key_is_answer(line);
+	int step = scr->s->player.step, moved, answer = cmd_line_is(line, "answer");
 
 	(void)arg;
 	if (lesson_player_waiting(scr->s))
