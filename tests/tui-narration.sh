@@ -141,7 +141,7 @@ for loc in C.UTF-8 C; do
 	# A prediction: what the simulation gives comes first in the
 	# pop-up, before the sweep that computes it, and then in the
 	# narration after the text, with the check.
-	tui_keys : && tui_type 'lesson 01 3'
+	tui_keys : && tui_type 'lesson 01 4'
 	tui_wait 'prediction:'
 	tui_type 0.2
 	tui_wait '┌─ answer 0\.2|\+- answer 0\.2'
