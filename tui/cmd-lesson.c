@@ -137,9 +137,8 @@ cl_start(struct session *s, const char *name, const char *step,
 }
 
 /* lesson [NAME [STEP] | next | back | again | check | solve | stop] */
-/* lesson NAME [STEP], next, back, again, check, solve, stop. */
 static enum cmd_retval
-cl_exec(struct session *s, int argc, char **argv, struct out *o,
+cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
 	struct lesson_player *p = &s->player;
@@ -195,17 +194,4 @@ cl_exec(struct session *s, int argc, char **argv, struct out *o,
 		return (cl_play(s, o, cause));
 	}
 	return (cl_start(s, w, argc > 2 ? argv[2] : NULL, o, cause));
-}
-
-/* What a lesson sets is not a change of the student's to save on quitting. */
-static enum cmd_retval
-cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
-    char **cause)
-{
-	enum cmd_retval rv;
-	int dirty = s->dirty;
-
-	rv = cl_exec(s, argc, argv, o, cause);
-	s->dirty = dirty;
-	return (rv);
 }

@@ -68,7 +68,7 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 {
 	enum cmd_retval rv;
 	char *line, *cause = NULL, *msg;
-	int pack;
+	int pack, dirty;
 
 	if (text_interp(c->l, c, it->text, 1, &line, &cause) != 0) {
 		play_fail(c->l, it, o, cause);
@@ -76,11 +76,16 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 		return (-1);
 	}
 	out_printf(o, "> %s%s\n", line, mark);
-	/* A lesson pack's commands write no files (policy.h). */
+	/*
+	 * A lesson pack's commands write no files (policy.h), and what a
+	 * lesson sets is not a change of the student's to save on quitting.
+	 */
 	pack = c->s->lesson_cmd;
+	dirty = c->s->dirty;
 	c->s->lesson_cmd = c->l->by_name;
 	rv = cmd_execute(c->s, line, o, &cause);
 	c->s->lesson_cmd = pack;
+	c->s->dirty = dirty;
 	if (rv == CMD_QUIT) {
 		free(line);
 		free(cause);

@@ -41,16 +41,13 @@ scr_answer_run(struct scr *scr, const char *line)
 	const struct lesson_player *lp = &scr->s->player;
 	const struct lesson *l = lp->lesson;
 	char *output = NULL, *text;
-	int rc, step = lp->step, pos = lp->pos, waiting, dirty;
+	int rc, step = lp->step, pos = lp->pos, waiting;
 
 	waiting = lesson_player_waiting(scr->s);
-	dirty = scr->s->dirty;
 	rc = scr_run_output(scr, line, 1, &output);
 	if (rc == 0 && output != NULL && waiting && lp->lesson == l &&
 	    lp->step == step && (lp->pos != pos ||
 	    !lesson_player_waiting(scr->s))) {
-		/* The answer, and what the step then ran, are no change. */
-		scr->s->dirty = dirty;
 		/* The rest of the step ran: f and the narration show it. */
 		scr->answered = 1;
 		scr_drop_prompt_keys(output);
@@ -151,12 +148,10 @@ scr_step_run(struct scr *scr)
 	struct out o;
 	const char *tags, *caption;
 	char *title;
-	int failed, dirty;
+	int failed;
 
 	scr_out(scr, &o, &b);
-	dirty = scr->s->dirty;
 	failed = lesson_player_play(scr->s, &o, 0);
-	scr->s->dirty = dirty;	/* what the lesson set is not the student's */
 	scr->task_done = 0;
 	scr->answered = 0;
 	free(scr->step_output);
@@ -246,10 +241,9 @@ void
 scr_lesson_start(struct scr *scr, const char *name)
 {
 	char *cause = NULL;
-	int at, dirty = scr->s->dirty;
+	int at;
 
 	at = lesson_player_start(scr->s, name, NULL, 1, NULL, &cause);
-	scr->s->dirty = dirty;
 	if (at < 0) {
 		scr_set_status(scr, 1, "%s", cause != NULL ? cause :
 		    "the lesson cannot be loaded");
