@@ -460,7 +460,7 @@ struct peak {
 	double best;		/* the largest |sample| */
 	double ya, yb, yc;	/* the best sample yb and its neighbours */
 	int ok;		/* 0: no left neighbour on its stretch, 1: no
-				   right one yet, 2: all three */
+			   right one yet, 2: all three */
 	int want;	/* the next sample is yc */
 };
 

@@ -43,20 +43,20 @@ struct class_skip {
 struct class_cell {
 	const struct progress_lesson *pl;	/* NULL: not handed in */
 	long long written;
-	int done;		/* steps done */
-	int passed, checks;	/* checks */
-	int first, asked;	/* questions right
-							   at first try */
-	int predicted;	/* predictions */
-	long long time;		/* the lesson's time [s],
-							   -1: not known */
-	int capped;	/* steps counted at
-							   PROGRESS_STEP_CAP */
+	int done;				/* steps done */
+	int passed, checks;			/* checks */
+	int first, asked;			/* questions right
+						   at first try */
+	int predicted;				/* predictions */
+	long long time;				/* the lesson's time [s],
+						   -1: not known */
+	int capped;				/* steps counted at
+						   PROGRESS_STEP_CAP */
 };
 
 struct class_student {
 	const char *user;
-	long long last;	/* latest hand-in */
+	long long last;			/* latest hand-in */
 	int nfiles;
 	struct class_cell *cell;	/* one per lesson */
 };
@@ -67,8 +67,8 @@ struct class {
 	int nskip;
 	struct class_skip *skip;
 	int nlesson;
-	const char **lesson;	/* sorted */
-	int *asks;		/* per lesson: questions answered */
+	const char **lesson;		/* sorted */
+	int *asks;			/* per lesson: questions answered */
 	int nstudent;
 	struct class_student *student;	/* sorted by user */
 };

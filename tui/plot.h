@@ -71,23 +71,23 @@ struct plot_series {
 };
 
 struct plot_spec {
-	int width, height;	/* whole plot in cells */
-	int ascii;		/* only ASCII bytes */
-	const char *title;	/* or NULL */
-	const char *xlabel;	/* with unit: "t [s]" */
-	const char *ylabel;	/* with unit: "r [deg/s]" */
-	int nseries;		/* 0 to PLOT_MAX_SERIES */
+	int width, height;		/* whole plot in cells */
+	int ascii;			/* only ASCII bytes */
+	const char *title;		/* or NULL */
+	const char *xlabel;		/* with unit: "t [s]" */
+	const char *ylabel;		/* with unit: "r [deg/s]" */
+	int nseries;			/* 0 to PLOT_MAX_SERIES */
 	struct plot_series series[PLOT_MAX_SERIES];
-	int nhlines;	/* dashed reference levels */
+	int nhlines;			/* dashed reference levels */
 	double hline[PLOT_MAX_HLINES];
 	const char *hlabel[PLOT_MAX_HLINES];	/* NULL: value */
-	const char *note;			/* one line under the plot */
-	int xlog;				/* log10 x axis: needs x > 0 */
-	int clip;				/* y fixed to [ymin, ymax] */
-	double ymin, ymax;			/* used only with clip */
-	int equal;		/* equal scales on x and y (a
-						   cell twice as high as wide);
-						   not with xlog or clip */
+	const char *note;		/* one line under the plot */
+	int xlog;			/* log10 x axis: needs x > 0 */
+	int clip;			/* y fixed to [ymin, ymax] */
+	double ymin, ymax;		/* used only with clip */
+	int equal;			/* equal scales on x and y (a
+					   cell twice as high as wide);
+					   not with xlog or clip */
 	int box;			/* the ranges take in at least: */
 	double bx0, bx1, by0, by1;	/* x and y from, to */
 };

@@ -96,7 +96,7 @@ struct progress_step {
 	enum progress_state state;
 	char results[PROGRESS_MAX_EXPECT + 1];	/* '+' and '-' */
 	long long done_at;	/* first done [s since 1970],
-						   0: not known */
+				   0: not known */
 };
 
 /* One lesson. */
@@ -105,7 +105,7 @@ struct progress_lesson {
 	int nsteps;
 	int at;	/* step played last, 0-based */
 	long long started;	/* first played [s since 1970],
-						   0: not known */
+				   0: not known */
 	struct progress_step *step;	/* nsteps of them */
 	struct progress_answer *answer;	/* in the order first given */
 	int nanswers;

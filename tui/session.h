@@ -24,7 +24,7 @@ struct opts {
 	int batch;		/* commands from -c, -f or a pipe */
 	int exit_on_error;	/* -e: stop at the first failed command */
 	const char *handin;	/* the hand-in box (--handin-dir or
-					   STEERLAB_HANDIN), or NULL */
+				   STEERLAB_HANDIN), or NULL */
 };
 
 struct lesson;
