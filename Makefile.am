@@ -37,16 +37,19 @@ TUI_SCREEN_SRC = \
 	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c \
 	tui/screen/view-car.c
 TUI_LESSON_SRC = \
-	tui/lesson.c tui/lesson.h tui/lesson-int.h tui/lesson-parse.c \
-	tui/lesson-expr.c tui/lesson-text.c tui/lesson-play.c tui/cmd-lesson.c tui/cmd-answer.c
+	tui/lesson/lesson.c tui/lesson/lesson.h tui/lesson/lesson-int.h \
+	tui/lesson/lesson-parse.c tui/lesson/lesson-expr.c \
+	tui/lesson/lesson-text.c tui/lesson/lesson-play.c \
+	tui/lesson/cmd-lesson.c tui/lesson/cmd-answer.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
 	tui/statefile.c tui/statefile.h
 TUI_HANDIN_SRC = \
-	tui/record.c tui/record.h tui/cmd-record.c \
-	tui/report.c tui/report.h tui/cmd-report.c \
-	tui/progress.c tui/progress.h \
-	tui/handin.c tui/handin.h tui/cmd-handin.c tui/class.c tui/class.h
+	tui/lab/record.c tui/lab/record.h tui/lab/cmd-record.c \
+	tui/lab/report.c tui/lab/report.h tui/lab/cmd-report.c \
+	tui/lab/progress.c tui/lab/progress.h \
+	tui/lab/handin.c tui/lab/handin.h tui/lab/cmd-handin.c \
+	tui/lab/class.c tui/lab/class.h
 steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
 	$(TUI_LESSON_SRC) $(TUI_STATE_SRC) $(TUI_HANDIN_SRC)
 steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)

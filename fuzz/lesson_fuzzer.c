@@ -20,7 +20,7 @@
 
 #include "tui/dataset.h"
 #include "tui/drive.h"
-#include "tui/lesson.h"
+#include "tui/lesson/lesson.h"
 #include "tui/policy.h"
 
 #define FUZZ_INPUT_MAX	65536	/* [bytes] */

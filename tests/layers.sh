@@ -23,7 +23,7 @@
 
 . "${srcdir:-$(dirname "$0")/..}/tests/lib.sh"
 
-DIRS="model tui tui/screen"
+DIRS="model tui tui/screen tui/lesson tui/lab"
 LAYERED="model tui/screen"
 LAYERS='
 0 model/veh model/num model/preset
@@ -31,7 +31,7 @@ LAYERS='
 2 model/law
 3 model/resp model/freq model/vtest model/drive
 4 model/mdl
-5 tui/progress
+5 tui/lab/progress
 10 tui/screen/core
 11 tui/screen/cmdline
 12 tui/screen/view-panel tui/screen/view-plot
@@ -189,7 +189,7 @@ ok $? "every symbol a file of $DIRS exports is used by another file"
 # and a view calling the screen's loop, planted in the real graph.
 {
 	cat "$T/edges"
-	echo "tui/progress tui/lesson-play"
+	echo "tui/lab/progress tui/lesson/lesson-play"
 	echo "tui/screen/view-plot tui/screen/screen"
 } >"$T/planted"
 bad=$(up "$T/planted")
@@ -201,7 +201,7 @@ ok $r "a view calling screen.c is a call up"
 [ $r -eq 0 ] || diag "$bad"
 bad=$(loops "$T/planted")
 case $bad in
-*"tui/progress:"*"tui/lesson-play"*) r=0 ;;
+*"tui/lab/progress:"*"tui/lesson/lesson-play"*) r=0 ;;
 *) r=1 ;;
 esac
 ok $r "progress.c calling the lesson player is a loop"

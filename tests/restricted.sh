@@ -225,7 +225,8 @@ fi
 src=$srcdir
 # (style(9) calls have no space before the parenthesis; prose does.)
 hits=$(grep -nE '\b(system|popen|execl|execlp|execle|execv|execvp|execvpe|fexecve|posix_spawnp?|fork|vfork|wordexp)\(' \
-    "$src"/tui/*.c "$src"/model/*.c 2>/dev/null |
+    "$src"/tui/*.c "$src"/tui/lesson/*.c "$src"/tui/lab/*.c \
+    "$src"/model/*.c 2>/dev/null |
     grep -vE '^[^:]+:[0-9]+:[[:space:]]*(/?\*|//)')
 check "no system, popen, exec, spawn or fork in the source" [ -z "$hits" ]
 [ -n "$hits" ] && diag "$hits"

@@ -17,9 +17,9 @@
 #include "cmd.h"
 #include "complete.h"
 #include "lawtext.h"
-#include "lesson.h"
 #include "param.h"
 #include "readout.h"
+#include "tui/lesson/lesson.h"
 #include "units.h"
 #include "util.h"
 

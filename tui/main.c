@@ -19,18 +19,18 @@
 #include <unistd.h>
 
 #include "batch.h"
-#include "class.h"
 #include "cmd.h"
-#include "handin.h"
-#include "lesson.h"
 #include "out.h"
 #include "policy.h"
-#include "record.h"
 #include "repl.h"
 #include "screen.h"
 #include "session.h"
 #include "signals.h"
 #include "statefile.h"
+#include "tui/lab/class.h"
+#include "tui/lab/handin.h"
+#include "tui/lab/record.h"
+#include "tui/lesson/lesson.h"
 #include "util.h"
 
 #define EXIT_USAGE	2

@@ -13,12 +13,12 @@
 
 #include <stdio.h>
 
+#include "model/model.h"
 #include "tui/crt.h"
-#include "tui/lesson.h"
+#include "tui/lesson/lesson.h"
 #include "tui/out.h"
 #include "tui/session.h"
 #include "tui/util.h"
-#include "model/model.h"
 
 /* Smallest usable window, in cells. */
 #define SCR_MIN_W	80

@@ -18,11 +18,11 @@
 
 #include "model/model.h"
 
-#include "drive.h"
 #include "lesson-int.h"
-#include "signals.h"
-#include "units.h"
-#include "util.h"
+#include "tui/drive.h"
+#include "tui/signals.h"
+#include "tui/units.h"
+#include "tui/util.h"
 
 #define EXPR_DEPTH	64	/* deepest nesting of parentheses and calls */
 #define EXPR_NUMLEN	64	/* longest number written in an expression */

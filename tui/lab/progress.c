@@ -23,11 +23,11 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "policy.h"
 #include "progress.h"
-#include "statefile.h"
-#include "units.h"
-#include "util.h"
+#include "tui/policy.h"
+#include "tui/statefile.h"
+#include "tui/units.h"
+#include "tui/util.h"
 
 static struct progress prog_mem;	/* the last progress seen */
 static int prog_warned;			/* a problem has been said */

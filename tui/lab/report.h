@@ -9,7 +9,7 @@
 #define STEERLAB_REPORT_H
 
 #include "progress.h"
-#include "session.h"
+#include "tui/session.h"
 
 /* The report of s as Markdown with the lesson progress p; allocated. */
 char *report_format_progress(const struct session *, const struct progress *);

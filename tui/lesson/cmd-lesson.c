@@ -14,10 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cmd.h"
 #include "lesson.h"
-#include "record.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/lab/record.h"
+#include "tui/util.h"
 
 static enum cmd_retval cmd_lesson_exec(struct session *, int, char **,
 			    struct out *, char **);

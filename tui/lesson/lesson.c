@@ -19,9 +19,9 @@
 #include <string.h>
 
 #include "lesson-int.h"
-#include "policy.h"
-#include "progress.h"
-#include "util.h"
+#include "tui/lab/progress.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 /* The lessons numbered so take the paper apart; the rest go around it. */
 #define LESSON_PAPER_FIRST	1

@@ -21,8 +21,8 @@
 #ifndef STEERLAB_LESSON_H
 #define STEERLAB_LESSON_H
 
-#include "out.h"
-#include "session.h"
+#include "tui/out.h"
+#include "tui/session.h"
 
 struct lesson;
 

@@ -21,17 +21,17 @@
 
 #include "model/model.h"
 
-#include "cmd.h"
-#include "dataset.h"
-#include "fmt.h"
-#include "lawtext.h"
-#include "param.h"
-#include "policy.h"
 #include "progress.h"
-#include "readout.h"
 #include "report.h"
-#include "statefile.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/dataset.h"
+#include "tui/fmt.h"
+#include "tui/lawtext.h"
+#include "tui/param.h"
+#include "tui/policy.h"
+#include "tui/readout.h"
+#include "tui/statefile.h"
+#include "tui/util.h"
 
 #define REPORT_PLOT_SIZE	"72x14"	/* plot size [cells] */
 

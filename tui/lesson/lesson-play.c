@@ -17,12 +17,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cmd.h"
-#include "fmt.h"
 #include "lesson-int.h"
-#include "policy.h"
-#include "progress.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/fmt.h"
+#include "tui/lab/progress.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 /* Record a run-time error at an item and show it in the transcript. */
 static int

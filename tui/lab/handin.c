@@ -26,10 +26,10 @@
 #include <unistd.h>
 
 #include "handin.h"
-#include "policy.h"
 #include "progress.h"
 #include "report.h"
-#include "util.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 /* A directory descriptor that needs only search permission, if any. */
 #if defined(O_PATH)

@@ -50,8 +50,8 @@
 #ifndef STEERLAB_PROGRESS_H
 #define STEERLAB_PROGRESS_H
 
-#include "out.h"
-#include "session.h"
+#include "tui/out.h"
+#include "tui/session.h"
 
 #define PROGRESS_VERSION	2
 #define PROGRESS_FILE		"progress"	/* in the state directory */

@@ -17,9 +17,9 @@
 #include <stddef.h>
 
 #include "lesson.h"
-#include "param.h"
-#include "readout.h"
-#include "units.h"
+#include "tui/param.h"
+#include "tui/readout.h"
+#include "tui/units.h"
 
 #define LESSON_SUFFIX	".lesson"
 #define EXPR_ARGS	4	/* most arguments a function takes */

@@ -9,10 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cmd.h"
-#include "policy.h"
 #include "record.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 static enum cmd_retval cmd_record_exec(struct session *, int, char **,
 			    struct out *, char **);

@@ -8,10 +8,10 @@
 
 #include <stdlib.h>
 
-#include "cmd.h"
 #include "handin.h"
-#include "policy.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 static enum cmd_retval cmd_handin_exec(struct session *, int, char **,
 			    struct out *, char **);

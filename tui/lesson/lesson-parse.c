@@ -26,12 +26,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "cmd.h"
-#include "fmt.h"
 #include "lesson-int.h"
-#include "policy.h"
-#include "statefile.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/fmt.h"
+#include "tui/policy.h"
+#include "tui/statefile.h"
+#include "tui/util.h"
 
 #define LESSON_DEPTH	8	/* deepest include nesting */
 

@@ -40,7 +40,7 @@
 #include <time.h>
 
 #include "progress.h"
-#include "session.h"
+#include "tui/session.h"
 
 #define HANDIN_VERSION	1
 #define HANDIN_MAX	(1024 * 1024)	/* largest hand-in file read [bytes] */

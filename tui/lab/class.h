@@ -14,7 +14,7 @@
 #ifndef STEERLAB_CLASS_H
 #define STEERLAB_CLASS_H
 
-#include "out.h"
+#include "tui/out.h"
 
 struct class_opts {
 	const char *dir;	/* the hand-in box */

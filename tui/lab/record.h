@@ -25,8 +25,8 @@
 #ifndef STEERLAB_RECORD_H
 #define STEERLAB_RECORD_H
 
-#include "out.h"
-#include "session.h"
+#include "tui/out.h"
+#include "tui/session.h"
 
 /*
  * Start a transcript in path: checks restricted mode, opens the file and

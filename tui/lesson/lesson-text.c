@@ -14,10 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmt.h"
 #include "lesson-int.h"
-#include "out.h"
-#include "util.h"
+#include "tui/fmt.h"
+#include "tui/out.h"
+#include "tui/util.h"
 
 #define LESSON_WRAP	76	/* transcript narration width */
 

@@ -20,13 +20,13 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "cmd.h"
-#include "fmt.h"
-#include "lawtext.h"
-#include "param.h"
-#include "policy.h"
 #include "record.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/fmt.h"
+#include "tui/lawtext.h"
+#include "tui/param.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 static int rec_fd = -1;		/* the transcript, or -1 */
 static char *rec_file;		/* its path */

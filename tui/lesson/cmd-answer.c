@@ -9,11 +9,11 @@
 
 #include <stdlib.h>
 
-#include "cmd.h"
 #include "lesson.h"
-#include "policy.h"
-#include "units.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/policy.h"
+#include "tui/units.h"
+#include "tui/util.h"
 
 static enum cmd_retval cmd_answer_exec(struct session *, int, char **,
 			    struct out *, char **);

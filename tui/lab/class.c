@@ -25,11 +25,11 @@
 #include <unistd.h>
 
 #include "class.h"
-#include "crt.h"
-#include "fmt.h"
 #include "handin.h"
-#include "lesson.h"
-#include "util.h"
+#include "tui/crt.h"
+#include "tui/fmt.h"
+#include "tui/lesson/lesson.h"
+#include "tui/util.h"
 
 #define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */
 

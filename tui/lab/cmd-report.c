@@ -7,10 +7,10 @@
 
 #include <stdlib.h>
 
-#include "cmd.h"
-#include "policy.h"
 #include "report.h"
-#include "util.h"
+#include "tui/cmd.h"
+#include "tui/policy.h"
+#include "tui/util.h"
 
 static enum cmd_retval cmd_report_exec(struct session *, int, char **,
 			    struct out *, char **);
