@@ -159,6 +159,47 @@ run --class "$cls" --lesson 07
 [ "$rc" -eq 1 ] && has_err 'no hand-in holds lesson 07'
 ok $? '--lesson of a lesson no one handed in'
 
+# ----------------------------------------- hostile names, any user
+# Files a student names to reach the instructor's terminal: OSC 52 (the
+# clipboard), OSC 0 (the title), ED (clear), a C1 CSI, a bidi override
+# and a newline that forges a row.  Every mode shows them escaped, one
+# skipped entry a line.
+hos=$T/hostile
+mkdir "$hos"
+cp "$box/$f" "$hos/"
+for n in '\033]52;c;cHduZWQ=\007' '\033]0;TITLE\007' '\033[2J' \
+    '\302\23331m' '\342\200\256dm.md' 'x\nrt-stu2  5of5 PASS\ny' '\177z'; do
+	: >"$hos/$(printf "$n")"
+done
+# raw: does the output hold a control byte, C1 (UTF-8), RLO, or a forged row?
+raw() {
+	printf '%s\n' "$1" | LC_ALL=C grep -q "$(printf '[\001-\010\013-\037\177]')" ||
+	    printf '%s\n' "$1" | grep -q "$(printf '\302\233\|\342\200\256')" ||
+	    printf '%s\n' "$1" | grep -q '^rt-stu2'
+}
+# shown: the escapes of each name are in the output.
+shown() {
+	printf '%s\n' "$1" | grep -qF '\x1b]52;c;cHduZWQ=\x07' &&
+	    printf '%s\n' "$1" | grep -qF '\x1b]0;TITLE\x07' &&
+	    printf '%s\n' "$1" | grep -qF '\x1b[2J' &&
+	    printf '%s\n' "$1" | grep -qF '\xc2\x9b31m' &&
+	    printf '%s\n' "$1" | grep -qF '\u202edm.md' &&
+	    printf '%s\n' "$1" | grep -qF 'x\nrt-stu2  5of5 PASS\ny' &&
+	    printf '%s\n' "$1" | grep -qF '\x7fz'
+}
+LC_ALL=C.UTF-8 run --class "$hos"
+! raw "$out" && shown "$out" && has '1 student, 1 file read, 7 skipped'
+ok $? '--class: names of skipped files escaped, one a line'
+LC_ALL=C.UTF-8 run --class "$hos" --lesson 00
+! raw "$out" && shown "$out"
+ok $? '--class --lesson: the same'
+LC_ALL=C.UTF-8 run --class "$hos" --csv
+! raw "$err" && shown "$err" && [ "$(printf '%s\n' "$err" | wc -l)" -eq 7 ]
+ok $? '--csv: its stderr the same, one line a file'
+LC_ALL=C run --class "$hos"
+! raw "$out" && has '\xe2\x80\xaedm.md'
+ok $? '--class in the C locale escapes every byte beyond ASCII'
+
 # ------------------------------------------------ times, with a break
 # A lesson of five steps: its first three were done yesterday, 2 min
 # apart then 8, and the student goes on today.  The step done after the

@@ -37,6 +37,16 @@ run $L --lesson questions --check --answers "$T/right"
 [ "$rc" -eq 0 ] && has "predicted 4.2 deg/s" &&
     has "answered 0.04608 rad/g: right"
 ok $? "--check --answers takes right answers in any unit of their kind"
+# A student's tokens reach the instructor's terminal only escaped.
+printf 'rss \033]0;ATITLE\007\n' >"$T/osc"
+run $L --lesson questions --check --answers "$T/osc"
+[ "$rc" -eq 1 ] && has_err '\x1b]0;ATITLE\x07: not a number' &&
+    ! printf '%s' "$err" | grep -q "$(printf '[\033\007]')"
+ok $? "--answers: a token with escape sequences is shown escaped"
+printf 'rss 4.2 \342\200\256g/deg\n' >"$T/bidi"
+LC_ALL=C.UTF-8 run $L --lesson questions --check --answers "$T/bidi"
+[ "$rc" -eq 1 ] && has_err '\u202eg/deg is not a unit'
+ok $? "--answers: a bidi override in a unit is shown escaped"
 printf 'rss 4.2\n' >"$T/none"
 run $L --lesson questions --check --answers "$T/none"
 [ "$rc" -eq 1 ] && has_err "was not answered in $T/none"

@@ -43,6 +43,16 @@ tui_keys Left
 tui_wait '^student  00-lessons +last hand-in'
 ok $? 'Left scrolls it back'
 
+# A file whose name holds a newline and a title sequence: one skipped
+# line, escaped, and no forged row nor title.
+: >"$box/$(printf 'x\033]0;PWNED\007\nrt-stu2  5of5 PASS\ny')"
+tui_keys r
+tui_wait 'x\\x1b\]0;PWNED\\x07\\nrt-stu2  5of5 PASS\\ny'
+[ $? -eq 0 ] && ! grep -q '^rt-stu2' "$T/screen" &&
+    [ "$(tm display-message -p '#{pane_title}')" != PWNED ]
+ok $? '--watch shows a hostile name escaped on one line, no forged row'
+rm -f "$box"/x*
+
 tui_keys q
 tui_wait '^tui-test\$ *$'
 ok $? 'q leaves'

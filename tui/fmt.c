@@ -4,6 +4,7 @@
 
 #include "config.h"
 
+#include <langinfo.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -162,13 +163,17 @@ fmt_none(const char *reason)
 	return (s);
 }
 
-/* Length of the valid UTF-8 sequence at s (at most n bytes), or 0. */
+/*
+ * Length of the valid UTF-8 sequence at s (at most n bytes), or 0; its
+ * code point in *cp.
+ */
 static size_t
-fmt_utf8_len(const unsigned char *s, size_t n)
+fmt_utf8_len(const unsigned char *s, size_t n, unsigned int *cp)
 {
 	size_t len, i;
 	unsigned int c;
 
+	*cp = s[0];
 	if (s[0] < 0x80)
 		return (1);
 	if (s[0] >= 0xc2 && s[0] <= 0xdf) {
@@ -196,43 +201,96 @@ fmt_utf8_len(const unsigned char *s, size_t n)
 	/* C1 control characters count as invalid text here. */
 	if (c >= 0x80 && c <= 0x9f)
 		return (0);
+	*cp = c;
 	return (len);
 }
 
-/* Escape n bytes of s for a message. */
-char *
-fmt_escape(const char *s, size_t n)
+/*
+ * Is c a character a terminal shows as nothing or that turns the text
+ * around: the bidi embeddings, overrides, isolates and marks, the
+ * zero-width ones and the line and paragraph separators?
+ */
+static int
+fmt_invisible(unsigned int c)
 {
-	const unsigned char *p = (const unsigned char *)s;
-	size_t i, len, o = 0;
-	char *r;
+	return ((c >= 0x200b && c <= 0x200f) || (c >= 0x2028 && c <= 0x202e) ||
+	    (c >= 0x2060 && c <= 0x206f) || c == 0xfeff);
+}
 
-	r = xmalloc(4 * n + 1);
-	for (i = 0; i < n; i += len) {
-		len = fmt_utf8_len(p + i, n - i);
-		if (len > 1) {
-			memcpy(r + o, p + i, len);
-			o += len;
+/* Is the locale's character set UTF-8? */
+static int
+fmt_utf8_locale(void)
+{
+	const char *cs = nl_langinfo(CODESET);
+
+	return (cs != NULL && (strcmp(cs, "UTF-8") == 0 ||
+	    strcmp(cs, "utf8") == 0));
+}
+
+size_t
+fmt_esc(struct buf *b, const char *s, size_t n, size_t max, int flags)
+{
+	static const char hex[] = "0123456789abcdef";
+	const unsigned char *p = (const unsigned char *)s;
+	size_t i, len;
+	unsigned int c;
+	char e[12];
+	int utf8 = (flags & FMT_ESC_ASCII) == 0 && fmt_utf8_locale();
+
+	if (max == 0 || max > n)
+		max = n;
+	for (i = 0; i < max; i += len) {
+		len = fmt_utf8_len(p + i, n - i, &c);
+		if (len > 1 && utf8 && !fmt_invisible(c)) {
+			buf_add(b, s + i, len);
+			continue;
+		}
+		if (len > 1 && utf8) {
+			snprintf(e, sizeof e, "\\u%04x", c);
+			buf_adds(b, e);
 			continue;
 		}
 		len = 1;
-		if (p[i] == '\n') {
-			memcpy(r + o, "\\n", 2);
-			o += 2;
+		if ((flags & FMT_ESC_QUOTE) != 0 && (p[i] == '"' ||
+		    p[i] == '\\'))
+			;
+		else if (p[i] == '\n') {
+			buf_adds(b, "\\n");
+			continue;
 		} else if (p[i] == '\t') {
-			memcpy(r + o, "\\t", 2);
-			o += 2;
+			buf_adds(b, "\\t");
+			continue;
 		} else if (p[i] == '\\') {
-			memcpy(r + o, "\\\\", 2);
-			o += 2;
-		} else if (p[i] < 0x20 || p[i] >= 0x7f) {
-			snprintf(r + o, 5, "\\x%02x", p[i]);
-			o += 4;
-		} else
-			r[o++] = (char)p[i];
+			buf_adds(b, "\\\\");
+			continue;
+		} else if (p[i] >= 0x20 && p[i] < 0x7f) {
+			buf_add(b, s + i, 1);
+			continue;
+		}
+		e[0] = '\\';
+		e[1] = 'x';
+		e[2] = hex[p[i] >> 4];
+		e[3] = hex[p[i] & 0xf];
+		buf_add(b, e, 4);
 	}
-	r[o] = '\0';
-	return (r);
+	return (i);
+}
+
+char *
+fmt_escape(const char *s, size_t n)
+{
+	struct buf b = { NULL, 0, 0 };
+
+	fmt_esc(&b, s, n, 0, 0);
+	if (b.p == NULL)
+		buf_adds(&b, "");
+	return (b.p);
+}
+
+char *
+fmt_esc_str(const char *s)
+{
+	return (fmt_escape(s, strlen(s)));
 }
 
 /* Refuse invalid UTF-8 and control characters, naming the first one. */
@@ -241,9 +299,10 @@ fmt_check_text(const char *s, size_t n, char **cause)
 {
 	const unsigned char *p = (const unsigned char *)s;
 	size_t i, len;
+	unsigned int c;
 
 	for (i = 0; i < n; i += len) {
-		len = fmt_utf8_len(p + i, n - i);
+		len = fmt_utf8_len(p + i, n - i, &c);
 		if (len == 0) {
 			xasprintf(cause, "invalid UTF-8 (byte \\x%02x at "
 			    "column %zu)", p[i], i + 1);
@@ -256,6 +315,11 @@ fmt_check_text(const char *s, size_t n, char **cause)
 		if (len == 1 && p[i] != '\t' && (p[i] < 0x20 || p[i] == 0x7f)) {
 			xasprintf(cause, "control character \\x%02x at "
 			    "column %zu", p[i], i + 1);
+			return (-1);
+		}
+		if (fmt_invisible(c)) {
+			xasprintf(cause, "invisible or bidi character U+%04X at "
+			    "column %zu", c, i + 1);
 			return (-1);
 		}
 	}

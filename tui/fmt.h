@@ -13,6 +13,8 @@
 
 #include "model/model.h"
 
+struct buf;
+
 #define FMT_NUMLEN	40	/* enough for any fmt_num() result */
 
 /*
@@ -39,14 +41,27 @@ char *fmt_value(double v, const char *unit);
 char *fmt_value_sig(double v, const char *unit);
 char *fmt_none(const char *reason);
 /*
- * A printable, allocated copy of n bytes of s for messages: control
- * characters, backslashes and bytes that are not valid UTF-8 become \xHH
- * (or \n, \t, \\), valid UTF-8 stays as it is.
+ * The one way text from a file or a person is shown: fmt_esc appends
+ * to b at most max bytes (0: all) of the n of s, and returns how many it
+ * took.  C0 and C1 controls, DEL, backslashes and bytes that are not
+ * valid UTF-8 become \xHH (or \n, \t, \\), the bidi and invisible
+ * format characters (U+200B-U+200F, U+2028-U+202E, U+2060-U+206F,
+ * U+FEFF) \uHHHH; a newline too, so that one entry stays one line.
+ * Valid UTF-8 stays as it is where the locale's character set is UTF-8,
+ * and is escaped byte by byte elsewhere or with FMT_ESC_ASCII.
+ * FMT_ESC_QUOTE writes '"' and '\\' as \x22 and \x5c, for text shown
+ * between quotes.  fmt_escape is an allocated copy of n bytes of s
+ * escaped, fmt_esc_str of all of s.
  */
+#define FMT_ESC_ASCII	0x1
+#define FMT_ESC_QUOTE	0x2
+size_t fmt_esc(struct buf *b, const char *s, size_t n, size_t max,
+	    int flags);
 char *fmt_escape(const char *s, size_t n);
+char *fmt_esc_str(const char *s);
 /*
  * Check that s holds valid UTF-8 and no control characters (tab is
- * allowed).  Returns 0, or -1 with *cause allocated naming the bad byte
+ * allowed) nor invisible or bidi ones.  Returns 0, or -1 with *cause allocated naming the bad byte
  * and its column.
  */
 int fmt_check_text(const char *s, size_t n, char **cause);

@@ -18,6 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fmt.h"
 #include "policy.h"
 #include "util.h"
 
@@ -141,31 +142,14 @@ policy_lesson_dir(int i)
 char *
 policy_quote(const char *s)
 {
-	static const char hex[] = "0123456789abcdef";
-	unsigned char c;
-	size_t n, i;
-	char *q;
+	struct buf b = { NULL, 0, 0 };
+	size_t n;
 
-	q = xmalloc(POLICY_QUOTE_MAX * 4 + 8);
-	n = 0;
-	q[n++] = '"';
-	for (i = 0; s[i] != '\0' && i < POLICY_QUOTE_MAX; i++) {
-		c = (unsigned char)s[i];
-		if (c < 0x20 || c >= 0x7f || c == '"' || c == '\\') {
-			q[n++] = '\\';
-			q[n++] = 'x';
-			q[n++] = hex[c >> 4];
-			q[n++] = hex[c & 0xf];
-		} else
-			q[n++] = (char)c;
-	}
-	q[n++] = '"';
-	if (s[i] != '\0') {
-		memcpy(q + n, "...", 3);
-		n += 3;
-	}
-	q[n] = '\0';
-	return (q);
+	buf_adds(&b, "\"");
+	n = fmt_esc(&b, s, strlen(s), POLICY_QUOTE_MAX, FMT_ESC_ASCII |
+	    FMT_ESC_QUOTE);
+	buf_adds(&b, s[n] != '\0' ? "\"..." : "\"");
+	return (b.p);
 }
 
 int

@@ -73,13 +73,17 @@ struct class {
 	struct class_student *student;	/* sorted by user */
 };
 
-/* Note a skipped file. */
+/*
+ * Note a skipped file, its name and the reason escaped: a student names
+ * the file, and the reason may quote what it holds.
+ */
 static void
 class_skipped(struct class *c, const char *file, char *why)
 {
 	c->skip = xrealloc(c->skip, (size_t)(c->nskip + 1) * sizeof *c->skip);
-	c->skip[c->nskip].file = xstrdup(file);
-	c->skip[c->nskip].why = why;
+	c->skip[c->nskip].file = fmt_esc_str(file);
+	c->skip[c->nskip].why = fmt_esc_str(why);
+	free(why);
 	c->nskip++;
 }
 
@@ -307,12 +311,15 @@ class_read(const char *dir, struct class *c, char **cause)
 {
 	struct dirent *de;
 	DIR *d;
+	char *q;
 	int dfd;
 
 	memset(c, 0, sizeof *c);
 	if ((dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC)) == -1 ||
 	    (d = fdopendir(dfd)) == NULL) {
-		xasprintf(cause, "%s: %s", dir, strerror(errno));
+		q = fmt_esc_str(dir);
+		xasprintf(cause, "%s: %s", q, strerror(errno));
+		free(q);
 		if (dfd != -1)
 			close(dfd);
 		return (-1);
@@ -401,12 +408,13 @@ class_skips(const struct class *c, struct out *out)
 static void
 class_table(const struct class *c, const char *dir, struct out *out)
 {
-	char cellbuf[64], when[32];
+	char cellbuf[64], when[32], *qdir = fmt_esc_str(dir);
 	int i, k, w, uw = 7, *cw;
 
 	out_printf(out, "hand-ins in %s: %d student%s, %d file%s read, %d "
-	    "skipped\n", dir, c->nstudent, c->nstudent == 1 ? "" : "s",
+	    "skipped\n", qdir, c->nstudent, c->nstudent == 1 ? "" : "s",
 	    c->nfile, c->nfile == 1 ? "" : "s", c->nskip);
+	free(qdir);
 	if (c->nstudent == 0) {
 		class_skips(c, out);
 		return;
@@ -728,13 +736,16 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 {
 	const struct class_cell *cell;
 	const struct progress_lesson *pl = NULL;
-	char when[32], t[32];
+	char when[32], t[32], *q;
 	int i, k, n = 0, nsteps = 0, capped = 0;
 
 	i = lesson_name_pick(c->lesson, c->nlesson, lesson, cause);
 	if (i < 0) {
-		if (i == -1)
-			xasprintf(cause, "no hand-in holds lesson %s", lesson);
+		if (i == -1) {
+			q = fmt_esc_str(lesson);
+			xasprintf(cause, "no hand-in holds lesson %s", q);
+			free(q);
+		}
 		return (-1);
 	}
 	lesson = c->lesson[i];
@@ -852,17 +863,18 @@ class_watch(const struct class_opts *co)
 {
 	struct crt_opts o = { co->mono, co->ascii };
 	const char *why;
-	char title[256], when[32], *text;
+	char title[256], when[32], *text, *qdir = fmt_esc_str(co->dir);
 	int key, top = 0, left = 0, n, rv;
 
 	if (crt_init(&o, &why) != 0) {
 		fprintf(stderr, "steerlab: --watch: %s\n", why);
+		free(qdir);
 		return (1);
 	}
 	text = class_text(co);
 	for (;;) {
 		snprintf(title, sizeof title, " steerlab class: %s, read at %s",
-		    co->dir, class_when(when, sizeof when,
+		    qdir, class_when(when, sizeof when,
 		    (long long)time(NULL)) + 11);
 		n = class_draw(title, text, top, left);
 		rv = crt_wait_ms(CLASS_REFRESH_MS);
@@ -893,6 +905,7 @@ class_watch(const struct class_opts *co)
 			top = 0;
 	}
 	free(text);
+	free(qdir);
 	crt_done();
 	return (0);
 }

@@ -939,17 +939,19 @@ lesson_answers_load(const char *path, char **cause)
 	struct lesson_answers *ans;
 	struct answer *a;
 	const char *why;
-	char *buf = NULL, *w[4], *q;
+	char *buf = NULL, *w[4], *q, *e;
 	size_t cap = 0;
 	int lineno = 0, n, rv = 0;
 	FILE *f;
 
 	if ((f = fopen(path, "r")) == NULL) {
-		xasprintf(cause, "%s: %s", path, strerror(errno));
+		e = fmt_esc_str(path);
+		xasprintf(cause, "%s: %s", e, strerror(errno));
+		free(e);
 		return (NULL);
 	}
 	ans = xcalloc(1, sizeof *ans);
-	ans->file = xstrdup(path);
+	ans->file = fmt_esc_str(path);	/* as every message shows it */
 	while (rv == 0 && getline(&buf, &cap, f) != -1) {
 		lineno++;
 		buf[strcspn(buf, "\r\n")] = '\0';
@@ -960,7 +962,7 @@ lesson_answers_load(const char *path, char **cause)
 			continue;
 		if (n < 2 || n > 3) {
 			xasprintf(cause, "%s:%d: a line is NAME VALUE [UNIT]",
-			    path, lineno);
+			    ans->file, lineno);
 			rv = -1;
 			break;
 		}
@@ -970,12 +972,16 @@ lesson_answers_load(const char *path, char **cause)
 		a->line = lineno;
 		a->unit = NULL;
 		if (units_number(w[1], &a->value, &why) != 0) {
-			xasprintf(cause, "%s:%d: %s: %s", path, lineno, w[1],
+			e = fmt_esc_str(w[1]);
+			xasprintf(cause, "%s:%d: %s: %s", ans->file, lineno, e,
 			    why);
+			free(e);
 			rv = -1;
 		} else if (n == 3 && (a->unit = lesson_unit(w[2])) == NULL) {
-			xasprintf(cause, "%s:%d: %s is not a unit", path,
-			    lineno, w[2]);
+			e = fmt_esc_str(w[2]);
+			xasprintf(cause, "%s:%d: %s is not a unit", ans->file,
+			    lineno, e);
+			free(e);
 			rv = -1;
 		}
 	}
