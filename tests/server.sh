@@ -197,7 +197,8 @@ check "a byte order mark before the first command is skipped" sh -c \
     '[ "$1" -eq 0 ] && grep -q "u = 25 m/s" "$2"' sh "$rc" "$T/out"
 printf 'show u\n\357\273\277show M\n' >bom2.cmds
 run -f bom2.cmds
-check "... only there" has_err "unknown command"
+check "... only there: elsewhere it is refused as invisible" \
+    has_err "bom2.cmds:2: invisible or bidi character U+FEFF at column 1"
 
 # A hang-up while batch mode waits on a pipe: saved, no read error.
 rm -f "$S/resume.state" in
