@@ -24,7 +24,8 @@ TUI_CORE_SRC = \
 	tui/out.c tui/out.h tui/util.c tui/util.h \
 	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
 	tui/cmd-freq.c tui/cmd-export.c tui/export.h tui/export-octave.c \
-	tui/drive.c tui/drive.h tui/cmd-drive.c tui/cmd-car.c
+	tui/drive.c tui/drive.h tui/cmd-drive.c tui/cmd-car.c \
+	tui/lessonname.c tui/lessonname.h
 TUI_PLOT_SRC = \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h
 TUI_SCREEN_SRC = \

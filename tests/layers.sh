@@ -20,11 +20,26 @@
 # (tui/screen) is layered from its core (marks, status, pop-ups) up
 # through the ':' line, the views and lesson playback to the key table
 # and the loop: a view never calls the loop, which calls it.
+#
+# The folders of tui are groups, in GROUPS lowest first: no file of a
+# group calls a file of a higher one.  tui/lab keeps the student's
+# record (progress, transcripts) and what is made of it (reports,
+# hand-ins, the class view), and works without the lesson player: the
+# class view reads hand-ins where no lesson is installed.  tui/lesson,
+# the player, writes that record and is played by tui/screen, which
+# neither of them calls.  The files directly in tui (the commands, the
+# table, the helpers) call and are called by all three, through the
+# command table, and belong to no group.
 
 . "${srcdir:-$(dirname "$0")/..}/tests/lib.sh"
 
 DIRS="model tui tui/screen tui/lesson tui/lab"
 LAYERED="model tui/screen"
+GROUPS='
+1 tui/lab
+2 tui/lesson
+3 tui/screen
+'
 LAYERS='
 0 model/veh model/num model/preset
 1 model/sys
@@ -120,6 +135,21 @@ loops() {
 	    }' "$T/layer" "$1" | sort || echo "awk failed"
 }
 
+# group: "FILE GROUP" for each file of a folder of GROUPS.
+printf '%s\n' "$GROUPS" | awk 'NR == FNR { if (NF) g[$2] = $1; next }
+    { d = $1; sub("/[^/]*$", "", d); if (d in g) print $1, g[d] }' \
+    - "$T/objs" >"$T/group"
+
+# across EDGES: the calls of EDGES from a file of a group to a file of a
+# higher group.
+across() {
+	awk 'NR == FNR { g[$1] = $2; next }
+	    ($1 in g) && ($2 in g) && g[$2] + 0 > g[$1] + 0 {
+		d1 = $1; sub("/[^/]*$", "", d1); d2 = $2; sub("/[^/]*$", "", d2)
+		printf "%s (%s) calls %s (%s)\n", $1, d1, $2, d2 }' \
+	    "$T/group" "$1" || echo "awk failed"
+}
+
 # 0. The graph was read: the files do call one another.
 [ -s "$T/edges" ]
 ok $? "nm shows calls between the files ($(wc -l <"$T/edges") pairs)"
@@ -140,6 +170,16 @@ stale=$(awk 'NR == FNR { o[$1] = 1; next } !($1 in o) { print $1 }' \
 ok $? "every file of the table was built"
 [ -z "$stale" ] || diag "no object for:" $stale
 
+ungrouped=$(for d in "$srcdir"/tui/*/; do
+	d=${d%/}
+	d=tui/${d##*/}
+	printf '%s\n' "$GROUPS" | awk -v d="$d" '$2 == d { f = 1 } END { exit !f }' &&
+	    case " $DIRS " in *" $d "*) true ;; *) false ;; esac || echo "$d"
+done)
+[ -z "$ungrouped" ]
+ok $? "every folder of tui is read and has a group"
+[ -z "$ungrouped" ] || diag "not in DIRS and GROUPS:" $ungrouped
+
 # 2. No call goes up.
 bad=$(up "$T/edges")
 [ -z "$bad" ]
@@ -151,6 +191,12 @@ bad=$(loops "$T/edges")
 [ -z "$bad" ]
 ok $? "no file of the table lies on a loop of calls"
 [ -z "$bad" ] || diag "on a loop:" "$bad"
+
+# 3a. No call goes from a group up to a higher one.
+bad=$(across "$T/edges")
+[ -z "$bad" ]
+ok $? "no file of $(printf '%s' "$GROUPS" | awk 'NF { printf "%s%s", s, $2; s = " < " }') calls up a group"
+[ -z "$bad" ] || diag "$bad"
 
 # 4. No source file is so long that it should be split along its seams.
 long=$(for d in $DIRS tests fuzz bench; do
@@ -206,6 +252,24 @@ case $bad in
 esac
 ok $r "progress.c calling the lesson player is a loop"
 [ $r -eq 0 ] || diag "$bad"
+{
+	cat "$T/edges"
+	echo "tui/lab/class tui/lesson/lesson"
+	echo "tui/lesson/lesson-play tui/screen/play"
+	echo "tui/lab/report tui/screen/view-narr"
+} >"$T/planted"
+bad=$(across "$T/planted")
+n=0
+for want in "tui/lab/class (tui/lab) calls tui/lesson/lesson (tui/lesson)" \
+    "tui/lesson/lesson-play (tui/lesson) calls tui/screen/play (tui/screen)" \
+    "tui/lab/report (tui/lab) calls tui/screen/view-narr (tui/screen)"; do
+	case $bad in
+	*"$want"*) n=$((n + 1)) ;;
+	esac
+done
+[ $n -eq 3 ]
+ok $? "the lab calling the player or the screen, or the player the screen, is a call up a group ($n of 3)"
+[ $n -eq 3 ] || diag "$bad"
 {
 	cat "$T/defs"
 	echo "tui/units units_planted_unused"

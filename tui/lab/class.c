@@ -28,7 +28,7 @@
 #include "handin.h"
 #include "tui/crt.h"
 #include "tui/fmt.h"
-#include "tui/lesson/lesson.h"
+#include "tui/lessonname.h"
 #include "tui/util.h"
 
 #define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */

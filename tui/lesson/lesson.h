@@ -58,16 +58,6 @@ int lesson_check_main(struct session *, const char *name,
 char **lesson_names(void);
 void lesson_names_free(char **);
 /*
- * Which of the n names want picks, as a lesson name is given anywhere:
- * exactly, by its number ("5", "05"), a unique prefix, the name without
- * its number or a unique part of it.  Returns the index; -1 when none
- * matches; -2 when several do, with *cause an allocated message naming
- * them.
- */
-int lesson_name_pick(const char *const *names, int n, const char *want,
-	    char **cause);
-
-/*
  * Load and parse a lesson by name or (outside restricted mode) by path,
  * for session s (in restricted mode, files outside the lesson directories
  * are not read).  On failure returns NULL with *cause an allocated
