@@ -76,15 +76,34 @@ refused 'a box writable by others without the sticky bit is refused' \
 chmod 0770 "$T/open"
 refused 'a box writable by its group without the sticky bit is refused' \
     "$T/open" 'writable by its group without the sticky bit'
+mkdir -m 1733 "$T/mine"
+refused 'a box of your own is refused, naming the fix' "$T/mine" \
+    'belongs to you: its owner can read and remove every hand-in, so it must belong to the instructor or to root'
+
+# Every box a hand-in goes into belongs to someone else: only root can
+# make one here.
+if [ "$(id -u)" -ne 0 ]; then
+	echo "ok $((TAP_N + 1)) - hand-ins and the class view # SKIP a box of another user needs root"
+	TAP_N=$((TAP_N + 1))
+	tap_done
+	exit
+fi
+# otherbox DIR MODE: DIR, a box of MODE that belongs to nobody.
+otherbox() {
+	mkdir "$1" && chown nobody:"$(id -g nobody)" "$1" && chmod "$2" "$1"
+}
+mkdir -m 1733 "$T/ours"
+chown nobody:"$(id -g)" "$T/ours"
+refused 'a box of one of your groups is refused, naming the fix' "$T/ours" \
+    "belongs to group $(id -gn), one of yours: every member could read the hand-ins given to it; give the box a group of instructors that no student is in (chgrp staff"
 
 box=$T/box
-mkdir "$box"
-chmod 1733 "$box"
+otherbox "$box" 1733
 runin "$play" --lesson-dir "$LESSONDIR" --handin-dir "$box"
 f=$(ls "$box")
 [ "$rc" -eq 0 ] && has "handed in as $f" &&
-    printf '%s\n' "$f" | grep -qE "^$me-00-lessons-[0-9]{8}-[0-9]{6}\.md\$"
-ok $? 'handin 00 writes USER-LESSON-YYYYMMDD-HHMMSS.md'
+    printf '%s\n' "$f" | grep -qE "^$me-00-lessons-[0-9]{8}-[0-9]{6}-[0-9a-f]{32}\.md\$"
+ok $? 'handin 00 writes USER-LESSON-YYYYMMDD-HHMMSS-RANDOM.md, 128 random bits'
 [ "$(stat -c %a "$box/$f")" = 600 ]
 ok $? 'in a box without set-group-ID the file is mode 0600'
 grep -q '^# Lab report' "$box/$f" && grep -q '^```steerlab-handin$' "$box/$f" &&
@@ -103,12 +122,19 @@ runin "save $T/saved.state" --restricted --handin-dir "$box"
 [ "$rc" -eq 1 ] && has_err 'restricted mode' && [ ! -e "$T/saved.state" ]
 ok $? 'restricted mode still refuses other writes'
 
-# A file planted under each of the next names: refused, nothing written.
+# Files planted under each of the next names as they were before the
+# random part: the hand-in goes on under a name of its own.
 for s in $(stamps 8); do
 	echo planted >"$box/$me-00-lessons-$s.md"
+	echo planted >"$box/$me-00-lessons-$s-00000000000000000000000000000000.md"
 done
-refused 'a name that exists is refused' "$box" \
-    'already exists in the hand-in box'
+runin "$play" --lesson-dir "$LESSONDIR" --handin-dir "$box"
+g=$(printf '%s\n' "$out" | sed -n 's/^handed in as \([^ ]*\) in .*/\1/p')
+[ "$rc" -eq 0 ] && [ -n "$g" ] && [ "$g" != "$f" ] &&
+    grep -q '^```steerlab-handin$' "$box/$g" &&
+    [ "$(grep -l planted "$box"/* | wc -l)" -eq 18 ]
+ok $? 'files planted under the names to come block no hand-in'
+rm -f "$box/$g"
 run --handin-dir "$box" -c 'handin 99'
 [ "$rc" -eq 1 ] && has_err 'lesson "99" has not been played'
 ok $? 'handin of a lesson not played is refused'
@@ -218,7 +244,7 @@ mkdir -p "$XDG_STATE_HOME/steerlab"
 printf 'steerlab-progress 2\nlesson timed 5 3 %s\nstep timed 1 done . %s\nstep timed 2 done . %s\nstep timed 3 done . %s\n' \
     "$t0" "$t0" "$((t0 + 120))" "$((t0 + 600))" >"$XDG_STATE_HOME/steerlab/progress"
 tbox=$T/tbox
-mkdir -m 1733 "$tbox"
+otherbox "$tbox" 1733
 run --lesson-dir "$T/lessons" --handin-dir "$tbox" \
     -c 'lesson timed; lesson next; lesson next; lesson next; lesson next; handin timed'
 XDG_STATE_HOME=$T/state
@@ -360,7 +386,8 @@ ok $? 'neither student can read the other one'"'"'s hand-in'
 ! as "$ua" ls "$lab" >/dev/null 2>&1
 ok $? 'a student cannot list the box'
 
-# The other student plants links under a's next names.
+# The other student plants links under a's next names, as they were
+# before the random part.
 echo 'my own file' >"$U/$ua/notes"
 chown "$ua" "$U/$ua/notes"
 tick
@@ -371,10 +398,13 @@ check 'setup: the other student planted links' [ "$nlinks" -ge 30 ]
 printf '%s\n' "$play" | as "$ua" "$SL" --restricted \
     --lesson-dir "$LD0" --handin-dir "$lab" >"$T/a2.out" 2>&1
 rc=$?
-[ "$rc" -eq 1 ] && grep -q 'already exists in the hand-in box' "$T/a2.out" &&
-    [ "$(cat "$U/$ua/notes")" = 'my own file' ] &&
-    [ "$(ls "$lab" | grep -c "^$ua-")" -eq $((nlinks + 1)) ]
-ok $? 'a link planted under the next name is refused and not followed'
+fa2=$(sed -n 's/^handed in as \([^ ]*\) in .*/\1/p' "$T/a2.out")
+[ "$rc" -eq 0 ] && [ -n "$fa2" ] && [ -f "$lab/$fa2" ] &&
+    [ ! -L "$lab/$fa2" ] && [ "$(cat "$U/$ua/notes")" = 'my own file' ] &&
+    [ "$(ls "$lab" | grep -c "^$ua-")" -eq $((nlinks + 2)) ]
+ok $? 'links planted under the names to come neither block nor are followed'
+# So that the counts below are of one hand-in each.
+rm -f "$lab/$fa2"
 
 run --class "$lab"
 [ "$rc" -eq 0 ] && has "2 students, 2 files read, $nlinks skipped" &&
@@ -430,6 +460,17 @@ printf '%s\n' "$play" | as "$ua" "$SL" --restricted \
     --lesson-dir "$LD0" --handin-dir "$lab2" >/dev/null 2>&1
 [ "$(stat -c %a "$lab2"/* 2>/dev/null)" = 600 ]
 ok $? 'in a 1733 box the file is 0600'
+
+# A set-group-ID box of the students' own group (users): refused.
+lab4=$U/box4
+mkdir "$lab4"
+chgrp "$(id -g "$ua")" "$lab4"
+chmod 3733 "$lab4"
+printf '%s\n' "$play" | as "$ua" "$SL" --restricted \
+    --lesson-dir "$LD0" --handin-dir "$lab4" >"$T/a4.out" 2>&1
+[ $? -eq 1 ] && grep -q "belongs to group $(id -gn "$ua"), one of yours" "$T/a4.out" &&
+    [ -z "$(ls -A "$lab4")" ]
+ok $? 'a box of the students'"'"' own group is refused, nothing written'
 
 # Two students' times over a lesson of five steps: a took 2, 8, then 30
 # (a night: counted 30) and 1 min over steps 2 to 5; b took 4, 20, 2 and

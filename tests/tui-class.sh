@@ -8,8 +8,14 @@
 . "$srcdir/tests/tmux.sh"
 
 me=$(id -un)
+# A hand-in goes only into a box of someone else's: only root makes one.
+if [ "$(id -u)" -ne 0 ]; then
+	echo "1..0 # SKIP a box of another user needs root"
+	exit 0
+fi
 box=$T/box
 mkdir "$box"
+chown nobody:"$(id -g nobody)" "$box"
 chmod 1733 "$box"
 # Lesson 00's steps and checks (expect: lines), as the lesson has them.
 n00=$(XDG_STATE_HOME=$T/count "$STEERLAB" --lesson-dir "$LESSONDIR" \

@@ -2,11 +2,13 @@
  * handin.c -- writing a hand-in into the box, and reading its record.
  *
  * The box is opened once, without following a symbolic link, and checked
- * through that descriptor: a directory, not writable by its group or by
- * others unless the sticky bit keeps students from removing each other's
- * files.  The file is then created relative to that descriptor with
- * O_CREAT|O_EXCL|O_NOFOLLOW, so that a name that exists (a file or link
- * planted under it) is refused and nothing is written.  Its mode is 0640
+ * through that descriptor: a directory, not the user's own nor of one of
+ * the user's groups, not writable by its group or by others unless the
+ * sticky bit keeps students from removing each other's files.  The file
+ * is then created relative to that descriptor with
+ * O_CREAT|O_EXCL|O_NOFOLLOW under a name with 128 random bits in it, so
+ * that nothing planted beforehand is written through or stands in the
+ * way.  Its mode is 0640
  * when the box is set-group-ID (the file takes the box's group, the
  * instructor's), else 0600: the student's own group, often every
  * student, must not be able to read it.
@@ -14,9 +16,11 @@
 
 #include "config.h"
 
+#include <sys/random.h>
 #include <sys/stat.h>
 
 #include <errno.h>
+#include <grp.h>
 #include <fcntl.h>
 #include <pwd.h>
 #include <stdio.h>
@@ -177,6 +181,48 @@ handin_text(const struct session *s, const struct progress *p,
 }
 
 /*
+ * Refuse a box (quoted q, of sb) that would let its user at the other
+ * students' hand-ins: one the user owns, or whose group is one of the
+ * user's own (every student's, often), so that a set-group-ID box gives
+ * each file to a group the students are in.  0, or -1 with *cause.
+ */
+static int
+handin_box_people(const char *q, const struct stat *sb, char **cause)
+{
+	struct group *gr;
+	gid_t *groups;
+	char gname[64];
+	int i, n, mine = 0;
+
+	if (sb->st_uid == geteuid()) {
+		xasprintf(cause, "the hand-in box %s belongs to you: its owner "
+		    "can read and remove every hand-in, so it must belong to "
+		    "the instructor or to root (chown teacher %s)", q, q);
+		return (-1);
+	}
+	if (sb->st_gid == getegid() || sb->st_gid == getgid())
+		mine = 1;
+	if (!mine && (n = getgroups(0, NULL)) > 0) {
+		groups = xcalloc((size_t)n, sizeof *groups);
+		n = getgroups(n, groups);
+		for (i = 0; i < n && !mine; i++)
+			mine = groups[i] == sb->st_gid;
+		free(groups);
+	}
+	if (!mine)
+		return (0);
+	if ((gr = getgrgid(sb->st_gid)) != NULL)
+		snprintf(gname, sizeof gname, "%s", gr->gr_name);
+	else
+		snprintf(gname, sizeof gname, "%lu", (unsigned long)sb->st_gid);
+	xasprintf(cause, "the hand-in box %s belongs to group %s, one of "
+	    "yours: every member could read the hand-ins given to it; give "
+	    "the box a group of instructors that no student is in (chgrp "
+	    "staff %s)", q, gname, q);
+	return (-1);
+}
+
+/*
  * Open the box named dir and check it: 0 with *dfd and *sb, or -1 with
  * *cause saying what is wrong with it.
  */
@@ -221,6 +267,10 @@ handin_open_box(const char *dir, int *dfd, struct stat *sb, char **cause)
 		close(*dfd);
 		goto fail;
 	}
+	if (handin_box_people(q, sb, cause) != 0) {
+		close(*dfd);
+		goto fail;
+	}
 	free(q);
 	return (0);
 fail:
@@ -241,15 +291,16 @@ handin_create(int dfd, const char *dir, const char *file, mode_t mode,
 	fd = openat(dfd, file, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW |
 	    O_CLOEXEC, mode);
 	if (fd == -1) {
+		e = errno;
 		if (errno == EEXIST)
-			xasprintf(cause, "%s already exists in the hand-in box "
-			    "(a file or link put there by someone, or a "
-			    "hand-in in the same second); nothing written", q);
+			xasprintf(cause, "%s already exists in the hand-in box; "
+			    "nothing written", q);
 		else
 			xasprintf(cause, "cannot create %s in the hand-in box "
 			    "%s: %s", q, qd, strerror(errno));
 		free(q);
 		free(qd);
+		errno = e;
 		return (-1);
 	}
 	e = fchmod(fd, mode) != 0 ? errno : 0;	/* whatever the umask */
@@ -272,7 +323,41 @@ handin_create(int dfd, const char *dir, const char *file, mode_t mode,
 	}
 	free(q);
 	free(qd);
+	errno = e;
 	return (e == 0 ? 0 : -1);
+}
+
+/*
+ * HANDIN_RANDOM bytes from the kernel's random source, in hex into rnd:
+ * the part of a hand-in's name that no one can guess, so that no one can
+ * plant a file under it beforehand or tell from the box whether someone
+ * has handed in.  0, or -1 with *cause.
+ */
+static int
+handin_random(char *rnd, char **cause)
+{
+	static const char hex[] = "0123456789abcdef";
+	unsigned char b[HANDIN_RANDOM];
+	size_t off = 0;
+	ssize_t n;
+	int i;
+
+	while (off < sizeof b) {
+		if ((n = getrandom(b + off, sizeof b - off, 0)) < 0) {
+			if (errno == EINTR)
+				continue;
+			xasprintf(cause, "no random bytes for the hand-in's "
+			    "name: %s", strerror(errno));
+			return (-1);
+		}
+		off += (size_t)n;
+	}
+	for (i = 0; i < HANDIN_RANDOM; i++) {
+		rnd[2 * i] = hex[b[i] >> 4];
+		rnd[2 * i + 1] = hex[b[i] & 0xf];
+	}
+	rnd[2 * HANDIN_RANDOM] = '\0';
+	return (0);
 }
 
 int
@@ -283,11 +368,12 @@ handin_write(const struct session *s, const char *lesson, char **file,
 	struct stat sb;
 	struct tm tm;
 	char user[HANDIN_USER_MAX + 1], what[PROGRESS_NAME_MAX + 1];
-	char stamp[32], *problem, *text;
+	char stamp[32], rnd[HANDIN_RANDOM * 2 + 1], *problem, *text;
 	time_t now;
-	int dfd, rv;
+	int dfd, rv, tries;
 
 	*file = NULL;
+	*cause = NULL;
 	if (s->opts.handin == NULL) {
 		*cause = xstrdup("no hand-in box: the administrator names one "
 		    "with STEERLAB_HANDIN=DIR or --handin-dir DIR");
@@ -315,10 +401,21 @@ handin_write(const struct session *s, const char *lesson, char **file,
 	if (gmtime_r(&now, &tm) == NULL ||
 	    strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm) == 0)
 		snprintf(stamp, sizeof stamp, "%lld", (long long)now);
-	xasprintf(file, "%s-%s-%s.md", user, what, stamp);
 	text = handin_text(s, &p, user, what, now);
-	rv = handin_create(dfd, s->opts.handin, *file,
-	    (sb.st_mode & S_ISGID) != 0 ? 0640 : 0600, text, cause);
+	rv = -1;
+	for (tries = 0; rv != 0 && tries < HANDIN_TRIES; tries++) {
+		free(*file);
+		*file = NULL;
+		free(*cause);
+		*cause = NULL;
+		if (handin_random(rnd, cause) != 0)
+			break;
+		xasprintf(file, "%s-%s-%s-%s.md", user, what, stamp, rnd);
+		rv = handin_create(dfd, s->opts.handin, *file,
+		    (sb.st_mode & S_ISGID) != 0 ? 0640 : 0600, text, cause);
+		if (rv != 0 && errno != EEXIST)
+			break;
+	}
 	close(dfd);
 	free(text);
 	progress_free(&p);

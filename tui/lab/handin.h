@@ -4,8 +4,9 @@
  * command writes a student's work, and the reading of what was handed
  * in, for the instructor's view of the class (class.h).
  *
- * A hand-in is one new file, USER-LESSON-YYYYMMDD-HHMMSS.md (the time
- * in UTC, LESSON "all" for every lesson played), created with
+ * A hand-in is one new file, USER-LESSON-YYYYMMDD-HHMMSS-RANDOM.md (the
+ * time in UTC, LESSON "all" for every lesson played, RANDOM 128 bits from
+ * getrandom in hex, a new draw if the name exists), created with
  * O_EXCL|O_NOFOLLOW so that nothing already there, a planted symbolic
  * link least of all, is ever written through.  It holds the Markdown lab
  * report of those lessons and, at its end, a machine-readable record in
@@ -46,6 +47,8 @@
 #define HANDIN_MAX	(1024 * 1024)	/* largest hand-in file read [bytes] */
 #define HANDIN_USER_MAX	32		/* longest user name [bytes] */
 #define HANDIN_FENCE	"```steerlab-handin"
+#define HANDIN_RANDOM	16		/* random bytes in a hand-in's name */
+#define HANDIN_TRIES	8		/* names tried before giving up */
 
 /* One hand-in's record. */
 struct handin {
