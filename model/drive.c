@@ -755,8 +755,8 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 	d.df = df;
 	d.delay = l->delay;
 	shape_init(m, df, &d.sh);
-	d.simple = m->shape == DRIVE_STEP || (l->kind != LAW_HONDA &&
-	    l->kind != LAW_STEER_TABLE);
+	d.simple = m->shape == DRIVE_STEP ||
+	    (law_entry_of(l->kind)->flags & LAW_F_STEER) == 0;
 	d.lag = l->lag > 0;
 	sys_build(v, l, u, &d.sy);
 	run_init(&rn);

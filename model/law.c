@@ -37,6 +37,7 @@ static const double speed_k[] = { -0.3, 0, 0.15, 0.25 };
 void
 law_init(struct law *l, enum law_kind kind)
 {
+	const struct law_entry *e = law_entry_of(kind);
 	int i;
 
 	l->kind = kind;
@@ -46,13 +47,13 @@ law_init(struct law *l, enum law_kind kind)
 	for (i = 0; i < LAW_TABLE_MAX; i++)
 		l->x[i] = l->y[i] = 0;
 	l->delay = l->lag = l->kr = 0;
-	if (kind == LAW_HONDA || kind == LAW_STEER_TABLE) {
+	if (e != NULL && e->points == LAW_PTS_STEER) {
 		l->n = sizeof(honda_front) / sizeof(honda_front[0]);
 		for (i = 0; i < l->n; i++) {
 			l->x[i] = honda_front[i] * MDL_DEG;
 			l->y[i] = honda_rear[i] * MDL_DEG;
 		}
-	} else if (kind == LAW_SPEED_TABLE) {
+	} else if (e != NULL && e->points == LAW_PTS_SPEED) {
 		l->n = sizeof(speed_u) / sizeof(speed_u[0]);
 		for (i = 0; i < l->n; i++) {
 			l->x[i] = speed_u[i];
@@ -84,50 +85,59 @@ table_validate(const struct law *l, const char **why)
 	return (0);
 }
 
-/* Check a law's settings and table. */
-int
-law_validate(const struct law *l, const char **why)
+/* Check a steer table: it starts at the origin, angles within 90 deg. */
+static int
+steer_table_validate(const struct law *l, const char **why)
 {
 	int i;
 
-	switch (l->kind) {
-	case LAW_FRONT:
-	case LAW_ZS:
+	if (table_validate(l, why) == -1)
+		return (-1);
+	if (l->x[0] != 0 || l->y[0] != 0) {
+		*why = "a steer table starts at the origin (0 -> 0): it is odd "
+		    "in the front angle";
+		return (-1);
+	}
+	for (i = 0; i < l->n; i++) {
+		if (l->x[i] > MDL_PI / 2 || fabs(l->y[i]) > MDL_PI / 2) {
+			*why = "steer table angles must be within 90 deg";
+			return (-1);
+		}
+	}
+	return (0);
+}
+
+/* Check a speed table: speeds >= 0, |k| within LAW_K_MAX. */
+static int
+speed_table_validate(const struct law *l, const char **why)
+{
+	int i;
+
+	if (table_validate(l, why) == -1)
+		return (-1);
+	for (i = 0; i < l->n; i++) {
+		if (l->x[i] < 0 || fabs(l->y[i]) > LAW_K_MAX) {
+			*why = "a speed table needs speeds >= 0 m/s and |k| <= 10";
+			return (-1);
+		}
+	}
+	return (0);
+}
+
+/* Check the argument of a law (k, f_eq), by what its row says it takes. */
+static int
+arg_validate(const struct law *l, enum law_arg arg, const char **why)
+{
+	switch (arg) {
+	case LAW_ARG_NONE:
 		break;
-	case LAW_CONST:
+	case LAW_ARG_RATIO:
 		if (!isfinite(l->k) || fabs(l->k) > LAW_K_MAX) {
 			*why = "k must be finite and between -10 and 10";
 			return (-1);
 		}
 		break;
-	case LAW_HONDA:
-	case LAW_STEER_TABLE:
-		if (table_validate(l, why) == -1)
-			return (-1);
-		if (l->x[0] != 0 || l->y[0] != 0) {
-			*why = "a steer table starts at the origin (0 -> 0): it "
-			    "is odd in the front angle";
-			return (-1);
-		}
-		for (i = 0; i < l->n; i++) {
-			if (l->x[i] > MDL_PI / 2 || fabs(l->y[i]) > MDL_PI / 2) {
-				*why = "steer table angles must be within 90 deg";
-				return (-1);
-			}
-		}
-		break;
-	case LAW_SPEED_TABLE:
-		if (table_validate(l, why) == -1)
-			return (-1);
-		for (i = 0; i < l->n; i++) {
-			if (l->x[i] < 0 || fabs(l->y[i]) > LAW_K_MAX) {
-				*why = "a speed table needs speeds >= 0 m/s and "
-				    "|k| <= 10";
-				return (-1);
-			}
-		}
-		break;
-	case LAW_PHASE:
+	case LAW_ARG_FREQ:
 		if (!isfinite(l->f_eq) || l->f_eq < LAW_F_EQ_MIN ||
 		    l->f_eq > LAW_F_EQ_MAX) {
 			*why = "f_eq (phase law frequency) must be between 0.01 "
@@ -135,9 +145,33 @@ law_validate(const struct law *l, const char **why)
 			return (-1);
 		}
 		break;
-	default:
+	}
+	return (0);
+}
+
+/* Check a law's settings and table. */
+int
+law_validate(const struct law *l, const char **why)
+{
+	const struct law_entry *e;
+
+	if ((e = law_entry_of(l->kind)) == NULL) {
 		*why = "unknown steer law";
 		return (-1);
+	}
+	if (arg_validate(l, e->arg, why) == -1)
+		return (-1);
+	switch (e->points) {
+	case LAW_PTS_NONE:
+		break;
+	case LAW_PTS_SPEED:
+		if (speed_table_validate(l, why) == -1)
+			return (-1);
+		break;
+	case LAW_PTS_STEER:
+		if (steer_table_validate(l, why) == -1)
+			return (-1);
+		break;
 	}
 	if (!isfinite(l->delay) || l->delay < 0 || l->delay > LAW_DELAY_MAX) {
 		*why = "delay must be between 0 and 2 s";
@@ -169,8 +203,18 @@ law_check_args(const struct veh_params *v, const struct law *l, double u,
 int
 law_speed_dependent(const struct law *l)
 {
-	return (l->kind == LAW_ZS || l->kind == LAW_SPEED_TABLE ||
-	    l->kind == LAW_PHASE);
+	const struct law_entry *e = law_entry_of(l->kind);
+
+	return (e != NULL && (e->flags & LAW_F_SPEED) != 0);
+}
+
+/* Does the law ever steer the rear wheels? */
+int
+law_steers_rear(const struct law *l)
+{
+	const struct law_entry *e = law_entry_of(l->kind);
+
+	return (e == NULL || (e->flags & LAW_F_ZERO) == 0 || l->kr != 0);
 }
 
 /* (1) Sano's zero-sideslip ratio at speed u. */
@@ -341,47 +385,149 @@ law_phase_k(const struct law *l, const struct sys *sy, double *k,
 	return (0);
 }
 
+/* ------------------------------------------- each kind's k(u, df), (24) */
+
+/* front: no rear steer. */
+static int
+ratio_front(const struct law *l, const struct veh_params *v, double u,
+    double df, double *k, double *kL, const char **why)
+{
+	(void)l, (void)v, (void)u, (void)df, (void)why;
+	*k = *kL = 0;
+	return (0);
+}
+
+/* const: the ratio given. */
+static int
+ratio_const(const struct law *l, const struct veh_params *v, double u,
+    double df, double *k, double *kL, const char **why)
+{
+	(void)v, (void)u, (void)df, (void)why;
+	*k = *kL = l->k;
+	return (0);
+}
+
+/* zs: (1), zero steady-state sideslip at every speed. */
+static int
+ratio_zs(const struct law *l, const struct veh_params *v, double u,
+    double df, double *k, double *kL, const char **why)
+{
+	(void)l, (void)df, (void)why;
+	*k = *kL = law_zs_k(v, u);
+	return (0);
+}
+
+/* A speed table: k against u. */
+static int
+ratio_speed_table(const struct law *l, const struct veh_params *v,
+    double u, double df, double *k, double *kL, const char **why)
+{
+	double slope;
+
+	(void)v, (void)df, (void)why;
+	pchip_eval(l->x, l->y, l->n, 0, u, k, &slope);
+	*kL = *k;
+	return (0);
+}
+
+/* A steer table (honda, steer-table): rear against front angle. */
+static int
+ratio_steer_table(const struct law *l, const struct veh_params *v,
+    double u, double df, double *k, double *kL, const char **why)
+{
+	double rear, slope, a;
+
+	(void)v, (void)u, (void)why;
+	/* Odd in df: evaluate at |df| and carry the sign. */
+	a = fabs(df);
+	if (a < 1e-12) {
+		*k = *kL = pchip_slope(l->x, l->y, l->n, 0, 1);
+		return (0);
+	}
+	pchip_eval(l->x, l->y, l->n, 1, a, &rear, &slope);
+	*k = rear / a;
+	*kL = slope;
+	return (0);
+}
+
+/* phase: the k of equal phase lags at f_eq, at this speed. */
+static int
+ratio_phase(const struct law *l, const struct veh_params *v, double u,
+    double df, double *k, double *kL, const char **why)
+{
+	struct sys sy;
+
+	(void)df;
+	sys_build(v, l, u, &sy);
+	if (law_phase_k(l, &sy, k, why) == -1)
+		return (-1);
+	*kL = *k;
+	return (0);
+}
+
+/*
+ * The kinds of law.  The Honda curve is a table of rear against front
+ * steer like a steer table's, but fixed: not given, shown or saved.
+ */
+const struct law_entry law_table[] = {
+	[LAW_FRONT] = { "front", LAW_FRONT, "",
+	    "front steer only: k = 0",
+	    LAW_F_ZERO, LAW_ARG_NONE, LAW_PTS_NONE, 0, NULL, ratio_front },
+	[LAW_CONST] = { "const", LAW_CONST, "K",
+	    "constant ratio k of rear to front steer",
+	    0, LAW_ARG_RATIO, LAW_PTS_NONE, 0, NULL, ratio_const },
+	[LAW_ZS] = { "zs", LAW_ZS, "",
+	    "zero steady-state sideslip at every speed, equation (1)",
+	    LAW_F_SPEED, LAW_ARG_NONE, LAW_PTS_NONE, 0, NULL, ratio_zs },
+	[LAW_HONDA] = { "honda", LAW_HONDA, "",
+	    "Honda's amplitude law: in phase at small steer, counter phase at "
+	    "large",
+	    LAW_F_STEER, LAW_ARG_NONE, LAW_PTS_STEER, 0,
+	    "the Honda curve is a teaching curve shaped to Figure 1, not "
+	    "measured data", ratio_steer_table },
+	[LAW_PHASE] = { "phase", LAW_PHASE, "[F [Hz]]",
+	    "k(u) that makes the phase lags of yaw rate and lateral "
+	    "acceleration equal at F Hz",
+	    LAW_F_SPEED, LAW_ARG_FREQ, LAW_PTS_NONE, MDL_U_MIN, NULL,
+	    ratio_phase },
+	[LAW_SPEED_TABLE] = { "speed-table", LAW_SPEED_TABLE,
+	    "U1:K1 U2:K2 ...",
+	    "k against speed: points of speed [m/s] and ratio, held beyond the "
+	    "ends",
+	    LAW_F_SPEED | LAW_F_USER, LAW_ARG_NONE, LAW_PTS_SPEED, 0, NULL,
+	    ratio_speed_table },
+	[LAW_STEER_TABLE] = { "steer-table", LAW_STEER_TABLE,
+	    "DF1:DR1 DF2:DR2 ...",
+	    "rear against front steer angle [deg], odd in the front angle",
+	    LAW_F_STEER | LAW_F_USER, LAW_ARG_NONE, LAW_PTS_STEER, 0, NULL,
+	    ratio_steer_table },
+	[LAW_NKINDS] = { NULL, LAW_NKINDS, NULL, NULL, 0, LAW_ARG_NONE,
+	    LAW_PTS_NONE, 0, NULL, NULL }
+};
+
+/* A row for every kind and no more: the array is one longer than that. */
+typedef char law_table_size_check[sizeof law_table / sizeof law_table[0] ==
+    LAW_NKINDS + 1 ? 1 : -1];
+
+/* The row of a kind, or NULL. */
+const struct law_entry *
+law_entry_of(enum law_kind kind)
+{
+	if ((int)kind < 0 || kind >= LAW_NKINDS || law_table[kind].ratio == NULL)
+		return (NULL);
+	return (&law_table[kind]);
+}
+
 /* The ratio k and the local ratio k_L (24) at speed u and front steer df. */
 int
 law_ratio(const struct law *l, const struct veh_params *v, double u,
     double df, double *k, double *kL, const char **why)
 {
-	struct sys sy;
-	double rear, slope, a;
+	const struct law_entry *e;
 
-	switch (l->kind) {
-	case LAW_FRONT:
-		*k = *kL = 0;
-		return (0);
-	case LAW_CONST:
-		*k = *kL = l->k;
-		return (0);
-	case LAW_ZS:
-		*k = *kL = law_zs_k(v, u);
-		return (0);
-	case LAW_SPEED_TABLE:
-		pchip_eval(l->x, l->y, l->n, 0, u, k, &slope);
-		*kL = *k;
-		return (0);
-	case LAW_HONDA:
-	case LAW_STEER_TABLE:
-		/* Odd in df: evaluate at |df| and carry the sign. */
-		a = fabs(df);
-		if (a < 1e-12) {
-			*k = *kL = pchip_slope(l->x, l->y, l->n, 0, 1);
-			return (0);
-		}
-		pchip_eval(l->x, l->y, l->n, 1, a, &rear, &slope);
-		*k = rear / a;
-		*kL = slope;
-		return (0);
-	case LAW_PHASE:
-		sys_build(v, l, u, &sy);
-		if (law_phase_k(l, &sy, k, why) == -1)
-			return (-1);
-		*kL = *k;
-		return (0);
+	if ((e = law_entry_of(l->kind)) == NULL) {
+		*why = "unknown steer law";
+		return (-1);
 	}
-	*why = "unknown steer law";
-	return (-1);
+	return (e->ratio(l, v, u, df, k, kL, why));
 }

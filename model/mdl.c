@@ -70,7 +70,7 @@ uc_next(const struct law *l, double u)
 	int i;
 
 	n = u + UC_STEP;
-	if (l->kind == LAW_SPEED_TABLE)
+	if (law_entry_of(l->kind)->points == LAW_PTS_SPEED)
 		for (i = 0; i < l->n; i++) {
 			if (l->x[i] > u && l->x[i] < n)
 				n = l->x[i];
@@ -93,6 +93,7 @@ uchar_sys(const struct veh_params *v, const struct law *l, double df,
 
 	o->value = 0;
 	o->none = NULL;
+	/* The one closed form a kind has for u_char: zs's, (33). */
 	if (l->kind == LAW_ZS && l->kr == 0) {
 		/*
 		 * (33) u_char = sqrt(g a / (Wf / C'af)).  It is the speed
@@ -128,7 +129,7 @@ uchar_sys(const struct veh_params *v, const struct law *l, double df,
 		return (0);
 	}
 	/* The definition: R(u) = 2 R(0), R(0) = L / (df (1 - k(0))). */
-	if (law_ratio(l, v, l->kind == LAW_PHASE ? MDL_U_MIN : 0, df, &k0, &kL,
+	if (law_ratio(l, v, law_entry_of(l->kind)->u_min, df, &k0, &kL,
 	    why) == -1) {
 		o->none = "the law has no k at low speed, so no low-speed radius";
 		return (0);

@@ -105,14 +105,20 @@ const struct veh_preset *veh_preset_find(const char *name);
 #define LAW_PHASE_KMIN	(-1.0)	/* LAW_PHASE looks for k in this bracket [-] */
 #define LAW_PHASE_KMAX	1.0
 
+/*
+ * The kinds of law, in the order the panel and help list them.  What
+ * each one is (its name, arguments, table, what its k depends on) is a
+ * row of law_table[]; code asks the row, not the kind.
+ */
 enum law_kind {
 	LAW_FRONT,		/* front steer only: k = 0 */
 	LAW_CONST,		/* constant ratio k */
 	LAW_ZS,			/* Sano's zero steady-state sideslip, (1) */
 	LAW_HONDA,		/* Honda amplitude law: rear angle against front angle */
+	LAW_PHASE,		/* k(u) equalising the phase lags of r and Ay */
 	LAW_SPEED_TABLE,	/* user table of k against speed */
 	LAW_STEER_TABLE,	/* user table of rear against front steer angle */
-	LAW_PHASE		/* k(u) equalising the phase lags of r and Ay */
+	LAW_NKINDS		/* not a law: how many there are */
 };
 
 /*
@@ -165,8 +171,6 @@ struct law {
 void law_init(struct law *, enum law_kind);
 /* Check a law's settings and table. */
 int law_validate(const struct law *, const char **why);
-/* Does k depend on speed (zs, speed table, phase law)? */
-int law_speed_dependent(const struct law *);
 /*
  * The ratio k = delta_r / delta_f and the local ratio k_L = d delta_r /
  * d delta_f, (24), at speed u and front steer df.  At df = 0 an amplitude
@@ -174,6 +178,56 @@ int law_speed_dependent(const struct law *);
  */
 int law_ratio(const struct law *, const struct veh_params *, double u,
 	    double df, double *k, double *kL, const char **why);
+typedef int	(*law_ratio_fn)(const struct law *, const struct veh_params *,
+		    double u, double df, double *k, double *kL,
+		    const char **why);
+
+/* What a law's k depends on, and what it is (law_entry.flags). */
+#define LAW_F_SPEED	0x1	/* k changes with the speed u */
+#define LAW_F_STEER	0x2	/* k changes with the front steer angle */
+#define LAW_F_ZERO	0x4	/* k = 0: the rear wheels steer only by feedback */
+#define LAW_F_USER	0x8	/* its table is the user's: given, shown, saved */
+
+/* The one number a law takes after its name, if any. */
+enum law_arg {
+	LAW_ARG_NONE,
+	LAW_ARG_RATIO,		/* k, required: "const K" [-] */
+	LAW_ARG_FREQ		/* f_eq, optional: "phase [F [Hz]]" [Hz] */
+};
+
+/* What a law's table x[], y[] holds, if it has one. */
+enum law_points {
+	LAW_PTS_NONE,
+	LAW_PTS_SPEED,		/* x speed [m/s], y ratio k [-] */
+	LAW_PTS_STEER		/* x front, y rear angle [rad], odd in df */
+};
+
+/*
+ * A kind of law: everything the parser, the save file, the panel, help
+ * and the report know of it, and its k(u, df).  Adding a law is a row of
+ * law_table[] (law.c) and its ratio function.
+ */
+struct law_entry {
+	const char *name;	/* "speed-table": the law command's, the file's */
+	enum law_kind kind;	/* its index in law_table[] */
+	const char *args;	/* usage of its arguments: "U1:K1 U2:K2 ..." */
+	const char *text;	/* one line of help */
+	int flags;		/* LAW_F_* */
+	enum law_arg arg;
+	enum law_points points;
+	double u_min;		/* lowest speed where it has a k [m/s] */
+	const char *note;	/* NULL, or a caution wherever it is used */
+	law_ratio_fn ratio;	/* k and k_L at u and df */
+};
+
+/* Every kind, indexed by enum law_kind, ended by a row with a NULL name. */
+extern const struct law_entry law_table[];
+/* The row of a kind, or NULL for a value that is no kind. */
+const struct law_entry *law_entry_of(enum law_kind);
+/* Does k depend on speed (zs, speed table, phase law)? */
+int law_speed_dependent(const struct law *);
+/* Does the law ever steer the rear wheels (not front steer alone)? */
+int law_steers_rear(const struct law *);
 /* (1) Sano's zero-sideslip ratio at speed u (u = 0 gives -b/a). */
 double law_zs_k(const struct veh_params *, double u);
 

@@ -112,7 +112,7 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 		    fmt_num(b2, s->df * MDL_DEG_PER_RAD));
 	}
 	out_printf(out, "%s\n", title);
-	drv_honda_note(out, o.npos >= 1 ? &s->drive->run[0].law : &s->law, 1);
+	drv_law_notes(out, o.npos >= 1 ? &s->drive->run[0].law : &s->law, 1);
 	if (!o.noplot) {
 		calc_size(&o, out, CAR_HEIGHT, &w, &h);
 		if (drv_car_plot(&c, v, u, scp, w, h, o.ascii || out->ascii,

@@ -240,7 +240,7 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	    fmt_num(b2, s->df * MDL_DEG_PER_RAD), fmt_num(b3, set->span));
 	ds = drive_dataset(s, set, title, sel);
 	out_printf(out, "%s\n", title);
-	drv_honda_note(out, o.law, o.nlaw);
+	drv_law_notes(out, o.law, o.nlaw);
 	drive_unstable(out, s, &o);
 	if (!o.noplot && drive_plots(set, ds, &o, out, cause) != 0) {
 		dataset_free(ds);

@@ -68,7 +68,7 @@ cmd_help_wrap(struct out *o, const char *text, int indent, int width)
 /* Print a heading and the names of the readouts, laws or parameters. */
 static void
 cmd_help_names(struct out *o, const char *heading, const struct readout *r,
-    const struct lawtext_kind *k)
+    const struct law_entry *k)
 {
 	const struct param *p;
 	char *list = xstrdup(""), *t;
@@ -116,7 +116,7 @@ cmd_help_list(struct out *o)
 	free(sorted);
 	cmd_help_names(o, "Parameters:", NULL, NULL);
 	cmd_help_names(o, "Readouts:", readout_table, NULL);
-	cmd_help_names(o, "Laws:", NULL, lawtext_kinds);
+	cmd_help_names(o, "Laws:", NULL, law_table);
 }
 
 /* Print one command's usage and help; for set, the parameters too. */
@@ -139,7 +139,7 @@ cmd_help_exec(struct session *s, int argc, char **argv, struct out *o,
 	const struct cmd_entry **ce, *found;
 	const struct param *p;
 	const struct readout *r;
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 	char *range, *c = NULL;
 
 	(void)s;

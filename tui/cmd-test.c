@@ -194,7 +194,7 @@ test_explain(struct out *out, const struct vtest_result *res,
 	char d[4 * FMT_NUMLEN + 16];
 	double sdf = res->slope_df / MDL_DEG, snet = res->slope_net / MDL_DEG;
 	double slr = res->slope_LR / MDL_DEG, gl, kL = 0;
-	int front = law->kind == LAW_FRONT && law->kr == 0, i;
+	int front = !law_steers_rear(law), i;
 
 	/* the slope of a quantity the test holds is zero but for rounding */
 	if (fabs(slr) <= 1e-9 * (fabs(sdf) + fabs(snet)))
@@ -273,14 +273,6 @@ test_run_all(const struct session *s, const struct calc_opts *o,
 	return (-1);
 }
 
-/* Does the law's ratio k stay the same at every speed? */
-static int
-test_k_fixed(const struct law *law)
-{
-	return (law->kind == LAW_FRONT || law->kind == LAW_CONST ||
-	    law->kind == LAW_HONDA || law->kind == LAW_STEER_TABLE);
-}
-
 /*
  * Say why a constant-steer test with this law stops short of Ay/g =
  * TEST_AYMAX: what (18) gives at the top speed of the test, and for a
@@ -325,7 +317,7 @@ test_steer_short(struct out *out, const struct session *s,
 	    "  = (%s - %s deg)/(%s deg/g) = %s.\n", fmt_num(b1, net / MDL_DEG),
 	    fmt_num(b2, lr / MDL_DEG), fmt_num(b3, K / MDL_DEG),
 	    fmt_num(b4, ro.Ay_ss.value / MDL_G));
-	if (test_k_fixed(law))
+	if (!law_speed_dependent(law))
 		out_printf(out, "  Faster still L/R -> 0, but Ay/g only "
 		    "approaches (df - dr)/K = %s.\n", fmt_num(b1, net / K));
 }

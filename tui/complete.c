@@ -85,7 +85,7 @@ complete_add_kinds(struct complete *c, const char *text, unsigned what,
     const struct cmd_entry *ce, const char *arg1)
 {
 	const struct cmd_entry **e;
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 	const struct veh_preset *vp;
 	const struct param *p;
 	const struct readout *r;
@@ -107,7 +107,7 @@ complete_add_kinds(struct complete *c, const char *text, unsigned what,
 		for (r = readout_table; r->name != NULL; r++)
 			complete_add(c, text, r->name);
 	if (what & CMD_C_LAW)
-		for (k = lawtext_kinds; k->name != NULL; k++)
+		for (k = law_table; k->name != NULL; k++)
 			complete_add(c, text, k->name);
 	if (what & CMD_C_LAW_OPTION)
 		for (o = lawtext_options; *o != NULL; o++)

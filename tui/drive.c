@@ -243,18 +243,20 @@ drv_free(struct drv_set *ds)
 	ds->nlaw = 0;
 }
 
-/* The note, where the Honda law is used. */
+/* The notes of the laws used (the Honda curve's), each once. */
 void
-drv_honda_note(struct out *out, const struct law *laws, int nlaw)
+drv_law_notes(struct out *out, const struct law *laws, int nlaw)
 {
-	int j;
+	const struct law_entry *e;
+	int i, j;
 
 	for (j = 0; j < nlaw; j++) {
-		if (laws[j].kind == LAW_HONDA) {
-			out_printf(out, "note: the Honda curve is a teaching "
-			    "curve shaped to Figure 1, not measured data\n");
-			return;
-		}
+		if ((e = law_entry_of(laws[j].kind)) == NULL || e->note == NULL)
+			continue;
+		for (i = 0; i < j && laws[i].kind != laws[j].kind; i++)
+			;
+		if (i == j)
+			out_printf(out, "note: %s\n", e->note);
 	}
 }
 

@@ -73,9 +73,9 @@ int drv_compute(struct drv_set *, const struct veh_params *, double u,
 	    double df, const struct drive_man *, double span, int nlaw,
 	    const struct law *laws, char names[][DRV_LAWNAME], char **cause);
 void drv_free(struct drv_set *);
-/* Print a note that the Honda curve is not measured data, if a law is Honda. */
+/* Print the note of each kind of law used (the Honda curve's), once. */
 struct out;
-void drv_honda_note(struct out *, const struct law *, int nlaw);
+void drv_law_notes(struct out *, const struct law *, int nlaw);
 /* The value of variable var of run r at time t, by linear interpolation. */
 double drv_value(const struct drv_run *, enum drv_var, double t);
 

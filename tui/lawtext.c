@@ -15,34 +15,13 @@
 #include "units.h"
 #include "util.h"
 
-const struct lawtext_kind lawtext_kinds[] = {
-	{ "front", LAW_FRONT, "",
-	  "front steer only: k = 0" },
-	{ "const", LAW_CONST, "K",
-	  "constant ratio k of rear to front steer" },
-	{ "zs", LAW_ZS, "",
-	  "zero steady-state sideslip at every speed, equation (1)" },
-	{ "honda", LAW_HONDA, "",
-	  "Honda's amplitude law: in phase at small steer, counter phase at "
-	  "large" },
-	{ "phase", LAW_PHASE, "[F [Hz]]",
-	  "k(u) that makes the phase lags of yaw rate and lateral "
-	  "acceleration equal at F Hz" },
-	{ "speed-table", LAW_SPEED_TABLE, "U1:K1 U2:K2 ...",
-	  "k against speed: points of speed [m/s] and ratio, held beyond the "
-	  "ends" },
-	{ "steer-table", LAW_STEER_TABLE, "DF1:DR1 DF2:DR2 ...",
-	  "rear against front steer angle [deg], odd in the front angle" },
-	{ NULL, LAW_FRONT, NULL, NULL }
-};
-
 /* Find a law kind by name. */
-const struct lawtext_kind *
+const struct law_entry *
 lawtext_find(const char *name)
 {
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 
-	for (k = lawtext_kinds; k->name != NULL; k++)
+	for (k = law_table; k->name != NULL; k++)
 		if (strcmp(k->name, name) == 0)
 			return (k);
 	return (NULL);
@@ -52,24 +31,32 @@ lawtext_find(const char *name)
 const char *
 lawtext_name(enum law_kind kind)
 {
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 
-	for (k = lawtext_kinds; k->name != NULL; k++)
-		if (k->kind == kind)
-			return (k->name);
-	return ("unknown");
+	if ((k = law_entry_of(kind)) == NULL)
+		return ("unknown");
+	return (k->name);
+}
+
+/* The names of the kinds with all of the flags, as "a, b, c"; allocated. */
+char *
+lawtext_names_with(int flags)
+{
+	const struct law_entry *k;
+	struct buf b = { NULL, 0, 0 };
+
+	buf_printf(&b, "%s", "");
+	for (k = law_table; k->name != NULL; k++)
+		if ((k->flags & flags) == flags)
+			buf_printf(&b, "%s%s", b.len > 0 ? ", " : "", k->name);
+	return (b.p);
 }
 
 /* Every law's name as an allocated "front, const, ...", for messages. */
 char *
 lawtext_names(void)
 {
-	const struct lawtext_kind *k;
-	struct buf b = { NULL, 0, 0 };
-
-	for (k = lawtext_kinds; k->name != NULL; k++)
-		buf_printf(&b, "%s%s", k == lawtext_kinds ? "" : ", ", k->name);
-	return (b.p);
+	return (lawtext_names_with(0));
 }
 
 /* Parse one number for the law, naming what it is on error. */
@@ -166,24 +153,52 @@ lawtext_time(int argc, char **argv, int *i, const char *what, double *v,
 	return (0);
 }
 
+/* Read a user table's points from argv[*i] on into l. */
+static int
+lawtext_points(const struct law_entry *k, int argc, char **argv, int *i,
+    struct law *l, char **cause)
+{
+	l->n = 0;
+	for (; *i < argc && !lawtext_is_option(argv[*i]); (*i)++) {
+		if (l->n == LAW_TABLE_MAX) {
+			xasprintf(cause, "a table has at most %d points",
+			    LAW_TABLE_MAX);
+			return (-1);
+		}
+		if (lawtext_point(argv[*i], k->points == LAW_PTS_STEER,
+		    &l->x[l->n], &l->y[l->n], cause) != 0)
+			return (-1);
+		l->n++;
+	}
+	if (l->n == 0) {
+		xasprintf(cause, "%s needs points: law %s %s", k->name,
+		    k->name, k->args);
+		return (-1);
+	}
+	return (0);
+}
+
 /*
  * Read the law's own arguments (a ratio, a frequency, table points) from
  * argv[*i] on into l, leaving *i at the first word after them; 0 or -1.
  */
 static int
-lawtext_args(const struct lawtext_kind *k, int argc, char **argv, int *i,
+lawtext_args(const struct law_entry *k, int argc, char **argv, int *i,
     struct law *l, char **cause)
 {
-	switch (k->kind) {
-	case LAW_CONST:
+	switch (k->arg) {
+	case LAW_ARG_NONE:
+		break;
+	case LAW_ARG_RATIO:
 		if (*i >= argc || lawtext_is_option(argv[*i])) {
-			xasprintf(cause, "const needs a ratio: law const K");
+			xasprintf(cause, "%s needs a ratio: law %s %s",
+			    k->name, k->name, k->args);
 			return (-1);
 		}
 		if (lawtext_number(argv[(*i)++], "K", &l->k, cause) != 0)
 			return (-1);
 		break;
-	case LAW_PHASE:
+	case LAW_ARG_FREQ:
 		if (*i < argc && !lawtext_is_option(argv[*i])) {
 			if (lawtext_number(argv[(*i)++], "F", &l->f_eq,
 			    cause) != 0)
@@ -193,36 +208,15 @@ lawtext_args(const struct lawtext_kind *k, int argc, char **argv, int *i,
 				(*i)++;
 		}
 		break;
-	case LAW_SPEED_TABLE:
-	case LAW_STEER_TABLE:
-		l->n = 0;
-		for (; *i < argc && !lawtext_is_option(argv[*i]); (*i)++) {
-			if (l->n == LAW_TABLE_MAX) {
-				xasprintf(cause,
-				    "a table has at most %d points",
-				    LAW_TABLE_MAX);
-				return (-1);
-			}
-			if (lawtext_point(argv[*i], k->kind == LAW_STEER_TABLE,
-			    &l->x[l->n], &l->y[l->n], cause) != 0)
-				return (-1);
-			l->n++;
-		}
-		if (l->n == 0) {
-			xasprintf(cause, "%s needs points: law %s %s", k->name,
-			    k->name, k->args);
-			return (-1);
-		}
-		break;
-	default:
-		break;
 	}
+	if (k->flags & LAW_F_USER)
+		return (lawtext_points(k, argc, argv, i, l, cause));
 	return (0);
 }
 
 /* Read the options (delay, lag, feedback) from argv[i] on into l; 0 or -1. */
 static int
-lawtext_opts(const struct lawtext_kind *k, int argc, char **argv, int i,
+lawtext_opts(const struct law_entry *k, int argc, char **argv, int i,
     struct law *l, char **cause)
 {
 	int have_delay = 0, have_lag = 0, have_fb = 0;
@@ -272,7 +266,7 @@ lawtext_opts(const struct lawtext_kind *k, int argc, char **argv, int i,
 int
 lawtext_parse(int argc, char **argv, struct law *out, char **cause)
 {
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 	struct law l;
 	const char *why;
 	char *e, *names;
@@ -318,34 +312,35 @@ lawtext_add(char **s, const char *fmt, const char *word)
 char *
 lawtext_format(const struct law *l, int digits)
 {
+	const struct law_entry *k;
 	char a[FMT_NUMLEN], b[FMT_NUMLEN], *pt, *s;
 	int i;
 
-	s = xstrdup(lawtext_name(l->kind));
-	switch (l->kind) {
-	case LAW_CONST:
+	if ((k = law_entry_of(l->kind)) == NULL)
+		return (xstrdup(lawtext_name(l->kind)));
+	s = xstrdup(k->name);
+	switch (k->arg) {
+	case LAW_ARG_NONE:
+		break;
+	case LAW_ARG_RATIO:
 		lawtext_add(&s, "%s %s", fmt_num_digits(a, l->k, digits));
 		break;
-	case LAW_PHASE:
+	case LAW_ARG_FREQ:
 		lawtext_add(&s, "%s %s Hz", fmt_num_digits(a, l->f_eq, digits));
 		break;
-	case LAW_SPEED_TABLE:
-	case LAW_STEER_TABLE:
-		for (i = 0; i < l->n && i < LAW_TABLE_MAX; i++) {
-			if (l->kind == LAW_STEER_TABLE) {
-				fmt_num_digits(a, l->x[i] / MDL_DEG, digits);
-				fmt_num_digits(b, l->y[i] / MDL_DEG, digits);
-			} else {
-				fmt_num_digits(a, l->x[i], digits);
-				fmt_num_digits(b, l->y[i], digits);
-			}
-			xasprintf(&pt, "%s:%s", a, b);
-			lawtext_add(&s, "%s %s", pt);
-			free(pt);
+	}
+	for (i = 0; (k->flags & LAW_F_USER) && i < l->n && i < LAW_TABLE_MAX;
+	    i++) {
+		if (k->points == LAW_PTS_STEER) {
+			fmt_num_digits(a, l->x[i] / MDL_DEG, digits);
+			fmt_num_digits(b, l->y[i] / MDL_DEG, digits);
+		} else {
+			fmt_num_digits(a, l->x[i], digits);
+			fmt_num_digits(b, l->y[i], digits);
 		}
-		break;
-	default:
-		break;
+		xasprintf(&pt, "%s:%s", a, b);
+		lawtext_add(&s, "%s %s", pt);
+		free(pt);
 	}
 	if (l->delay != 0.0)
 		lawtext_add(&s, "%s delay %s s",

@@ -17,19 +17,6 @@
 
 #include "model/model.h"
 
-struct lawtext_kind {
-	const char *name;	/* "speed-table" */
-	enum law_kind kind;
-	const char *args;	/* usage of its arguments: "U1:K1 U2:K2 ..." */
-	const char *text;	/* one line of help */
-};
-
-/*
- * Every law kind, ended by a row whose name is NULL: the one list of law
- * names, for the law command, help, completion, the screen and save files.
- */
-extern const struct lawtext_kind lawtext_kinds[];
-
 /*
  * The option words that may follow a law's own arguments ("delay",
  * "lag", "feedback"), ended by NULL: for the parser and completion.
@@ -37,9 +24,11 @@ extern const struct lawtext_kind lawtext_kinds[];
 extern const char *const lawtext_options[];
 
 /* The kind called name, or NULL. */
-const struct lawtext_kind *lawtext_find(const char *name);
+const struct law_entry *lawtext_find(const char *name);
 /* Every law's name as an allocated "front, const, zs, ...". */
 char *lawtext_names(void);
+/* The names of the kinds that have every one of flags (LAW_F_*), likewise. */
+char *lawtext_names_with(int flags);
 /* The name of a kind ("zs"). */
 const char *lawtext_name(enum law_kind);
 /*

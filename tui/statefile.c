@@ -37,7 +37,7 @@
  *
  * The fields are not listed here but drawn from the tables: every row of
  * param_table[] whose "saved" column names the format it came in, the
- * law by its name in lawtext_kinds[], and the law's settings in
+ * law by its name in law_table[], and the law's settings in
  * sf_law_fields[]; numbers are read by units_number() like typed ones.
  *
  * Units are required where the quantity has one ("-" or nothing for a
@@ -83,7 +83,7 @@
 /*
  * The fields of the file come from the tables: every parameter of
  * param_table[] with a "saved since" format, the law by its name in
- * lawtext_kinds[], and the law's own settings below.  A number is
+ * law_table[], and the law's own settings below.  A number is
  * written in the SI unit of its dimension (units_si()).
  */
 enum sf_kind {
@@ -193,11 +193,13 @@ sf_value(struct session *s, const struct sf_field *f)
 	return ((double *)((char *)s + f->off));
 }
 
-/* The dimension of a table's x or y values: by the law kind. */
+/* The dimension of a table's x or y values: by what the law's table holds. */
 static enum unit_dim
 sf_list_dim(enum law_kind kind, int y)
 {
-	if (kind == LAW_SPEED_TABLE)
+	const struct law_entry *e = law_entry_of(kind);
+
+	if (e != NULL && e->points == LAW_PTS_SPEED)
 		return (y ? UNIT_NONE : UNIT_SPEED);
 	return (UNIT_ANGLE);
 }
@@ -591,7 +593,9 @@ sf_is_word(const char *s)
 static int
 sf_is_table(enum law_kind kind)
 {
-	return (kind == LAW_SPEED_TABLE || kind == LAW_STEER_TABLE);
+	const struct law_entry *e = law_entry_of(kind);
+
+	return (e != NULL && (e->flags & LAW_F_USER) != 0);
 }
 
 /* Append one field's line, or nothing when the session has no value. */
@@ -717,7 +721,7 @@ static int
 sf_parse_word(struct sf_state *st, const struct sf_field *f, char *p,
     char **why)
 {
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 	char *tok, *q, *names;
 
 	tok = sf_token(&p);
@@ -945,6 +949,7 @@ static int
 sf_check_table(struct sf_state *st, char **why)
 {
 	struct law *l = &st->s.law;
+	char *names;
 	int i, lawline = st->seen[st->lawid];
 
 	if (st->nx != st->ny) {
@@ -954,9 +959,11 @@ sf_check_table(struct sf_state *st, char **why)
 	}
 	if (st->nx > 0) {
 		if (!sf_is_table(l->kind)) {
+			names = lawtext_names_with(LAW_F_USER);
 			xasprintf(why, "law.x and law.y belong to a table law "
-			    "(speed-table or steer-table), not %s (line %d)",
+			    "(%s), not %s (line %d)", names,
 			    lawtext_name(l->kind), st->xline);
+			free(names);
 			return (-1);
 		}
 		l->n = st->nx;

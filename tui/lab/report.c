@@ -102,7 +102,7 @@ rep_params(struct buf *b, const struct session *s)
 static void
 rep_law(struct buf *b, const struct session *s)
 {
-	const struct lawtext_kind *lk;
+	const struct law_entry *lk;
 	const struct law *l = &s->law;
 	const char *why;
 	char *text, x[FMT_NUMLEN], y[FMT_NUMLEN], r[FMT_NUMLEN];
@@ -113,13 +113,13 @@ rep_law(struct buf *b, const struct session *s)
 	text = lawtext_format(l, 4);
 	buf_printf(b, "## Steer law\n\n");
 	buf_printf(b, "`law %s`", text);
-	if ((lk = lawtext_find(lawtext_name(l->kind))) != NULL)
+	if ((lk = law_entry_of(l->kind)) != NULL)
 		buf_printf(b, ": %s", lk->text);
 	buf_printf(b, ".  The rear wheels steer delta_r = k delta_f, "
 	    "(20).\n\n");
 	free(text);
 
-	if (l->kind == LAW_SPEED_TABLE) {
+	if (lk != NULL && lk->points == LAW_PTS_SPEED) {
 		buf_printf(b, "Its table, interpolated by a monotone cubic "
 		    "and held beyond its ends:\n\n");
 		buf_printf(b, "| u [m/s] | k |\n|---:|---:|\n");
@@ -128,7 +128,7 @@ rep_law(struct buf *b, const struct session *s)
 			    fmt_num(y, l->y[j]));
 		buf_printf(b, "\n");
 	}
-	if (l->kind == LAW_STEER_TABLE || l->kind == LAW_HONDA) {
+	if (lk != NULL && lk->points == LAW_PTS_STEER) {
 		buf_printf(b, "Its table of rear against front steer angle, "
 		    "odd in the front angle:\n\n");
 		buf_printf(b, "| front [deg] | rear [deg] | ratio |\n"

@@ -109,8 +109,7 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	}
 	law_init(&front, LAW_FRONT);
 	/* A front law with feedback differs from the reference too. */
-	have_ref = scr->show_ref && (s->law.kind != LAW_FRONT ||
-	    s->law.kr != 0.0) && bode_sample(s, &front, phase, bode_y[BODE_REF_R],
+	have_ref = scr->show_ref && law_steers_rear(&s->law) && bode_sample(s, &front, phase, bode_y[BODE_REF_R],
 	    bode_y[BODE_REF_AY], &why) == 0;
 
 	memset(&spec, 0, sizeof spec);

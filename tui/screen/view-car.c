@@ -87,8 +87,7 @@ car_update(struct scr *scr)
 	calc_law_name(&s->law, names[0], sizeof names[0]);
 	n = 1;
 	/* the reference, unless the law is front steer already */
-	if (scr->show_ref && (s->law.kind != LAW_FRONT || s->law.kr != 0 ||
-	    s->law.delay != 0 || s->law.lag != 0)) {
+	if (scr->show_ref && law_steers_rear(&s->law)) {
 		law_init(&laws[1], LAW_FRONT);
 		snprintf(names[1], sizeof names[1], "front");
 		n = 2;

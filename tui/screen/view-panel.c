@@ -223,7 +223,7 @@ view_law_count(void)
 {
 	int n;
 
-	for (n = 0; lawtext_kinds[n].name != NULL; n++)
+	for (n = 0; law_table[n].name != NULL; n++)
 		;
 	return (n);
 }
@@ -231,26 +231,20 @@ view_law_count(void)
 const char *
 view_law_word(int i)
 {
-	return (lawtext_kinds[i].name);
+	return (law_table[i].name);
 }
 
 int
 view_law_index(const struct law *l)
 {
-	int i;
-
-	for (i = 0; lawtext_kinds[i].name != NULL; i++)
-		if (lawtext_kinds[i].kind == l->kind)
-			return (i);
-	return (0);
+	return (law_entry_of(l->kind) != NULL ? (int)l->kind : 0);
 }
 
 /* Is law kind i a table that needs points before it can be chosen? */
 static int
 view_law_is_table(int i)
 {
-	return (lawtext_kinds[i].kind == LAW_SPEED_TABLE ||
-	    lawtext_kinds[i].kind == LAW_STEER_TABLE);
+	return ((law_table[i].flags & LAW_F_USER) != 0);
 }
 
 /* The text of a law command for kind i, keeping the current settings. */
@@ -260,12 +254,12 @@ view_law_line(struct scr *scr, int i)
 	struct law l;
 	char *text, *line;
 
-	if (lawtext_kinds[i].kind == scr->s->law.kind)
+	if (law_table[i].kind == scr->s->law.kind)
 		l = scr->s->law;
 	else {
-		law_init(&l, lawtext_kinds[i].kind);
-		if (l.kind == LAW_CONST && scr->s->law.kind != LAW_FRONT &&
-		    scr->s->ro_ok && scr->s->ro.k_none == NULL)
+		law_init(&l, law_table[i].kind);
+		if (law_table[i].arg == LAW_ARG_RATIO && scr->s->ro_ok &&
+		    scr->s->ro.k_none == NULL)
 			l.k = scr->s->ro.k;	/* start from the ratio in force */
 	}
 	text = lawtext_format(&l, 6);
@@ -288,7 +282,7 @@ view_law_choose(struct scr *scr, int i)
 	char *line;
 
 	scr->lsel = i;
-	if (view_law_is_table(i) && lawtext_kinds[i].kind !=
+	if (view_law_is_table(i) && law_table[i].kind !=
 	    scr->s->law.kind) {
 		/* A table needs its points: offer the defaults to edit. */
 		line = view_law_line(scr, i);
@@ -320,7 +314,7 @@ view_law_step(struct scr *scr, int dir, int coarse)
 	char *text, *line, num[64], step[FMT_NUMLEN];
 	double d;
 
-	if (scr->s->law.kind != LAW_CONST) {
+	if (law_entry_of(scr->s->law.kind)->arg != LAW_ARG_RATIO) {
 		scr_set_status(scr, 1, "+ and - change k of the const law; "
 		    "Enter edits the %s law", lawtext_name(scr->s->law.kind));
 		return;
@@ -338,7 +332,7 @@ view_law_step(struct scr *scr, int dir, int coarse)
 	xasprintf(&line, "law %s", text);
 	scr_run_command(scr, line, 0);
 	if (!coarse && scr->status != NULL && !scr->status_err &&
-	    scr->s->law.kind == LAW_CONST) {
+	    law_entry_of(scr->s->law.kind)->arg == LAW_ARG_RATIO) {
 		scr->adapt.value = scr->s->law.k;
 		scr_set_status(scr, 0, "%s   (step %s: it halves when you "
 		    "turn back)", line, fmt_num(step, d));

@@ -240,8 +240,8 @@ plot_series_add(const struct scr *scr, enum resp_var var, size_t n,
 
 	spec->nseries = 0;
 	spec->series[spec->nseries] = (struct plot_series){ plot_t,
-	    plot_y[CURVE_NOW], n, s->law.kind == LAW_FRONT ? "front" :
-	    "4WS" };
+	    plot_y[CURVE_NOW], n, law_steers_rear(&s->law) ? "4WS" :
+	    "front" };
 	role[spec->nseries++] = crt_attr(CRT_CURVE);
 	if (scr->pinned) {
 		spec->series[spec->nseries] = (struct plot_series){ plot_t,
@@ -306,7 +306,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 
 	have_now = resp_init(&now, &s->veh, &s->law, s->u, s->df, &why) == 0;
 	law_init(&front, LAW_FRONT);
-	have_ref = scr->show_ref && s->law.kind != LAW_FRONT &&
+	have_ref = scr->show_ref && law_steers_rear(&s->law) &&
 	    resp_init(&ref, &s->veh, &front, s->u, s->df, &why) == 0;
 	if (!have_now) {
 		wattrset(pw->win, crt_attr(CRT_ERROR));

@@ -57,14 +57,14 @@ view_readout_label(const char *name, char *buf, size_t len)
 static void
 view_law_draw(struct scr *scr, struct scr_pane_win *pw)
 {
-	const struct lawtext_kind *k;
+	const struct law_entry *k;
 	int i, cur, room;
 	char num[FMT_NUMLEN], *text;
 	WINDOW *w = pw->win;
 
 	cur = view_law_index(&scr->s->law);
 	wmove(w, 0, 0);
-	for (i = 0; (k = &lawtext_kinds[i])->name != NULL; i++) {
+	for (i = 0; (k = &law_table[i])->name != NULL; i++) {
 		if (getcurx(w) + (int)strlen(k->name) + 3 > pw->w)
 			break;
 		wattrset(w, crt_attr(CRT_NORMAL));
