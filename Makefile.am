@@ -76,7 +76,7 @@ dist_pkgdata_DATA = \
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_validate tests/test_drive \
 	tests/layers.sh tests/style.sh
-PLOT_TESTS = tests/test_plot
+PLOT_TESTS = tests/test_plot tests/test_tables
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
@@ -95,7 +95,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
 	tests/server.sh tests/ssh-lab.sh
 check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
-	tests/test_plot
+	tests/test_plot tests/test_tables
 tests_test_model_SOURCES = tests/test_model.c tests/fixture.h tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
 tests_test_validate_SOURCES = tests/test_validate.c tests/fixture.h \
@@ -108,6 +108,14 @@ tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/util.c tui/util.h
 tests_test_plot_LDADD = -lm
 EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
+# The tables a contributor adds rows to, walked row by row: the files
+# that hold them and what those call, without the screen or readline.
+tests_test_tables_SOURCES = tests/test_tables.c tests/tap.h \
+	tui/param.c tui/param.h tui/readout.c tui/readout.h \
+	tui/lawtext.c tui/lawtext.h tui/statefile.c tui/statefile.h \
+	tui/session.c tui/session.h tui/units.c tui/units.h \
+	tui/fmt.c tui/fmt.h tui/policy.c tui/policy.h tui/util.c tui/util.h
+tests_test_tables_LDADD = model/libmodel.a -lm
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
 EXTRA_DIST = autogen.sh setup tests/tap.h tests/lib.sh \
 	tests/questions.lesson tests/values.lesson \

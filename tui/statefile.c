@@ -98,21 +98,28 @@ struct sf_field {
 	enum unit_dim dim;	/* a number's; a list's depends on the law */
 	size_t off;		/* of a number's SI double in struct session */
 	int y;			/* a list: law.y rather than law.x */
+	int since;		/* the format it came in */
 };
 
 #define SF_OFF(f)	offsetof(struct session, f)
 
-/* The words, and the law's settings after its name (all since format 1). */
-static const struct sf_field sf_preset = { "preset", SF_WORD, UNIT_NONE, 0, 0 };
-static const struct sf_field sf_law = { "law", SF_WORD, UNIT_NONE, 0, 0 };
+/*
+ * The words, and the law's settings after its name, each with the format
+ * it came in: a new field takes a new format (STATEFILE_VERSION + 1),
+ * since a reader of the formats before refuses a field it does not know.
+ */
+static const struct sf_field sf_preset = {
+	"preset", SF_WORD, UNIT_NONE, 0, 0, 1
+};
+static const struct sf_field sf_law = { "law", SF_WORD, UNIT_NONE, 0, 0, 1 };
 static const struct sf_field sf_law_fields[] = {
-	{ "law.k", SF_NUMBER, UNIT_NONE, SF_OFF(law.k), 0 },
-	{ "law.f_eq", SF_NUMBER, UNIT_FREQ, SF_OFF(law.f_eq), 0 },
-	{ "law.delay", SF_NUMBER, UNIT_TIME, SF_OFF(law.delay), 0 },
-	{ "law.lag", SF_NUMBER, UNIT_TIME, SF_OFF(law.lag), 0 },
-	{ "law.kr", SF_NUMBER, UNIT_TIME, SF_OFF(law.kr), 0 },	/* rad per rad/s */
-	{ "law.x", SF_LIST, UNIT_NONE, 0, 0 },
-	{ "law.y", SF_LIST, UNIT_NONE, 0, 1 },
+	{ "law.k", SF_NUMBER, UNIT_NONE, SF_OFF(law.k), 0, 1 },
+	{ "law.f_eq", SF_NUMBER, UNIT_FREQ, SF_OFF(law.f_eq), 0, 1 },
+	{ "law.delay", SF_NUMBER, UNIT_TIME, SF_OFF(law.delay), 0, 1 },
+	{ "law.lag", SF_NUMBER, UNIT_TIME, SF_OFF(law.lag), 0, 1 },
+	{ "law.kr", SF_NUMBER, UNIT_TIME, SF_OFF(law.kr), 0, 1 },	/* rad per rad/s */
+	{ "law.x", SF_LIST, UNIT_NONE, 0, 0, 1 },
+	{ "law.y", SF_LIST, UNIT_NONE, 0, 1, 1 },
 };
 #define SF_NLAW	(sizeof sf_law_fields / sizeof sf_law_fields[0])
 
@@ -149,6 +156,7 @@ sf_field_at(size_t i, struct sf_field *f)
 		f->dim = p->dim;
 		f->off = p->off;
 		f->y = 0;
+		f->since = p->saved;
 		return (0);
 	}
 	if (i-- == 0) {
@@ -159,6 +167,18 @@ sf_field_at(size_t i, struct sf_field *f)
 		return (-1);
 	*f = sf_law_fields[i];
 	return (0);
+}
+
+/* The name of the i-th field and the format it came in; NULL past the end. */
+const char *
+statefile_field(size_t i, int *since)
+{
+	struct sf_field f;
+
+	if (sf_field_at(i, &f) != 0)
+		return (NULL);
+	*since = f.since;
+	return (f.name);
 }
 
 /* Find a field by name: its index, or -1. */

@@ -57,6 +57,12 @@ int statefile_read(const char *path, size_t max, char **data, size_t *len,
 char *statefile_format(const struct session *);
 
 /*
+ * The name of the i-th field of the file, in the order it is written,
+ * and in *since the format it came in; NULL past the last.
+ */
+const char *statefile_field(size_t i, int *since);
+
+/*
  * Parse save-file text (name is used in messages) into s: vehicle, law
  * and table, u, df, f_lag and preset.  Fields the file does not give take the
  * paper's starting values.  On error *cause is an allocated
