@@ -9,7 +9,7 @@ noinst_LIBRARIES = model/libmodel.a
 model_libmodel_a_SOURCES = \
 	model/model.h model/model_int.h model/veh.c model/sys.c model/law.c \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
-	model/preset.c model/num.c model/drive.c
+	model/preset.c model/num.c model/drive.c model/locus.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -75,6 +75,7 @@ dist_pkgdata_DATA = \
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_validate tests/test_drive \
+	tests/test_locus \
 	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot tests/test_tables
 TUI_TESTS = \
@@ -95,6 +96,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
 	tests/server.sh tests/ssh-lab.sh
 check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
+	tests/test_locus \
 	tests/test_plot tests/test_tables
 tests_test_model_SOURCES = tests/test_model.c tests/fixture.h tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
@@ -103,6 +105,8 @@ tests_test_validate_SOURCES = tests/test_validate.c tests/fixture.h \
 tests_test_validate_LDADD = model/libmodel.a -lm
 tests_test_drive_SOURCES = tests/test_drive.c tests/fixture.h tests/tap.h
 tests_test_drive_LDADD = model/libmodel.a -lm
+tests_test_locus_SOURCES = tests/test_locus.c tests/fixture.h tests/tap.h
+tests_test_locus_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h \
 	tui/util.c tui/util.h

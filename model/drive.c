@@ -462,6 +462,7 @@ struct peak {
 	int ok;		/* 0: no left neighbour on its stretch, 1: no
 			   right one yet, 2: all three */
 	int want;	/* the next sample is yc */
+	double ext;	/* the largest |extremum| between samples, exact; -1: none found this way */
 };
 
 /* Push the sample y; knot: the inputs change form at it (or left: the
@@ -489,12 +490,18 @@ peak_push(struct peak *pk, double y, int knot, int left)
 	}
 }
 
-/* The peak, refined by the parabola through the best sample and its neighbours. */
+/*
+ * The peak: the largest of the samples and of the exact extrema between
+ * them where those were found (see xpk_step), else the best sample
+ * refined by the parabola through it and its neighbours.
+ */
 static double
 peak_value(const struct peak *pk)
 {
 	double den, v;
 
+	if (pk->ext >= 0)
+		return (pk->ext > pk->best ? pk->ext : pk->best);
 	if (pk->ok != 2 || fabs(pk->ya) > pk->best || fabs(pk->yc) > pk->best)
 		return (pk->best);
 	den = pk->ya - 2 * pk->yb + pk->yc;
@@ -590,6 +597,164 @@ peaks_push(struct peak pk[3], const struct smp *s, int knot, int left)
 }
 
 /*
+ * The exact peaks.  Where every input is simple, each output y (beta, r,
+ * Ay) on a piece is c . z(t) with z(t) = e^{M (t - t0)} z(t0), so its
+ * rate is (c M) . z: the largest |y| over a step is at an end of the
+ * step (a sample, or the value just before or after a corner of the
+ * input, which the samples hold) or at a root of the rate inside it.  A
+ * step is cut into m sub-steps short against the fastest motion of the
+ * piece (rho hs <= 1/2, rho the largest |eigenvalue| of M: the car's
+ * poles, the lag's, the sine's frequency), so that the rate changes sign
+ * at most once in each; where it does, the root is found on the Taylor
+ * series of y about the sub-step's start, whose terms d_n = c M^n z
+ * fall off like (rho hs)^n / n!.
+ */
+#define XPK_N		24	/* Taylor terms: (1/2)^24 / 24! is far below rounding */
+#define XPK_SUB_MAX	4096	/* most sub-steps of a step */
+
+struct xpk {
+	int m;			/* sub-steps a step is cut into */
+	double hs;		/* their length [s] */
+	double Es[NZ][NZ];	/* e^{M hs}, when m > 1 */
+	double c[3][NZ];	/* beta, r and Ay as c . z */
+	double g[3][NZ];	/* their rates, c M */
+};
+
+/* The Taylor coefficients of y about a sub-step's start, for the root finder. */
+struct xpk_poly {
+	double y[XPK_N + 1];	/* d_n / n! */
+};
+
+/* y'(tau), the polynomial's derivative. */
+static double
+xpk_rate(double tau, const void *arg)
+{
+	const struct xpk_poly *q = arg;
+	double s;
+	int n;
+
+	for (s = 0, n = XPK_N; n >= 1; n--)
+		s = s * tau + n * q->y[n];
+	return (s);
+}
+
+/* y(tau). */
+static double
+xpk_val(const struct xpk_poly *q, double tau)
+{
+	double s;
+	int n;
+
+	for (s = 0, n = XPK_N; n >= 0; n--)
+		s = s * tau + q->y[n];
+	return (s);
+}
+
+/* Prepare the rows and the sub-steps of a piece with generator M, steps of h. */
+static void
+xpk_init(const struct drv *d, double M[NZ][NZ], double h, struct xpk *x)
+{
+	double re[2], im[2], rho, m;
+	int i, j, o;
+
+	sys_eig(&d->sy, re, im);
+	rho = fmax(hypot(re[0], im[0]), hypot(re[1], im[1]));
+	if (d->lag)
+		rho = fmax(rho, 1 / d->l->lag);
+	if (d->sh.sine)
+		rho = fmax(rho, d->sh.w);
+	m = ceil(h * rho / 0.5);
+	x->m = m < 1 ? 1 : m > XPK_SUB_MAX ? XPK_SUB_MAX : (int)m;
+	x->hs = h / x->m;
+	if (x->m > 1)
+		mat_exp(M, x->hs, x->Es);
+	for (o = 0; o < 3; o++)
+		for (j = 0; j < NZ; j++)
+			x->c[o][j] = 0;
+	x->c[0][IB] = 1;
+	x->c[1][IR] = 1;
+	/* Ay = u (beta' + r), beta' = (M z)_IB */
+	for (j = 0; j < NZ; j++)
+		x->c[2][j] = d->u * (M[IB][j] + (j == IR));
+	for (o = 0; o < 3; o++)
+		for (j = 0; j < NZ; j++) {
+			x->g[o][j] = 0;
+			for (i = 0; i < NZ; i++)
+				x->g[o][j] += x->c[o][i] * M[i][j];
+		}
+}
+
+/* a . b over the state */
+static double
+dot(const double a[NZ], const double b[NZ])
+{
+	return (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] +
+	    a[4] * b[4] + a[5] * b[5]);
+}
+
+/* The extremum of output o in the sub-step from z, where its rate changes sign. */
+static double
+xpk_root(double M[NZ][NZ], const struct xpk *x, int o, const double z[NZ],
+    double ra, double rb)
+{
+	struct xpk_poly q;
+	double w[NZ], wn[NZ], f, tau;
+	int n, i, j;
+
+	for (i = 0; i < NZ; i++)
+		w[i] = z[i];
+	for (f = 1, n = 0; n <= XPK_N; n++) {
+		q.y[n] = dot(x->c[o], w) / f;
+		f *= n + 1;
+		for (i = 0; i < NZ; i++)
+			for (wn[i] = 0, j = 0; j < NZ; j++)
+				wn[i] += M[i][j] * w[j];
+		for (i = 0; i < NZ; i++)
+			w[i] = wn[i];
+	}
+	tau = mdl_root(xpk_rate, &q, 0, x->hs, ra, rb);
+	return (fabs(xpk_val(&q, tau)));
+}
+
+/*
+ * Offer the extrema of the three outputs over one step, from state z to
+ * zn (the next sample's state), to their peaks.
+ */
+static void
+xpk_step(double M[NZ][NZ], const struct xpk *x, const double z[NZ],
+    const double zn[NZ], struct peak pk[3])
+{
+	double za[NZ], zb[NZ], ra, rb, y;
+	int i, j, k, o;
+
+	for (i = 0; i < NZ; i++)
+		za[i] = z[i];
+	for (k = 0; k < x->m; k++) {
+		for (i = 0; i < NZ; i++) {
+			if (k == x->m - 1)
+				zb[i] = zn[i];
+			else
+				for (zb[i] = 0, j = 0; j < NZ; j++)
+					zb[i] += x->Es[i][j] * za[j];
+		}
+		for (o = 0; o < 3; o++) {
+			ra = dot(x->g[o], za);
+			rb = dot(x->g[o], zb);
+			if ((ra > 0 && rb < 0) || (ra < 0 && rb > 0)) {
+				y = xpk_root(M, x, o, za, ra, rb);
+				if (y > pk[o].ext)
+					pk[o].ext = y;
+			}
+			y = fabs(dot(x->c[o], zb));
+			if (k < x->m - 1 && y > pk[o].ext)
+				pk[o].ext = y;
+		}
+		for (i = 0; i < NZ; i++)
+			za[i] = zb[i];
+	}
+}
+
+/*
  * The Gauss-Legendre terms of a piece for the steer-angle rear input g:
  * 3 points on each of NSUB equal parts of the step (the law's table is
  * a cubic only between its knots, so its second derivative jumps there
@@ -655,6 +820,7 @@ run_init(struct run *rn)
 		    rn->pk[i].yb = rn->pk[i].yc = 0;
 		rn->pk[i].kprev = 1;
 		rn->pk[i].ok = rn->pk[i].want = 0;
+		rn->pk[i].ext = -1;
 	}
 	rn->i = 0;
 }
@@ -669,6 +835,7 @@ run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
     double a, double b, double dt)
 {
 	struct smp s;
+	struct xpk xp;
 	double M[NZ][NZ], E[NZ][NZ], V[NG][NZ], tau[NG];
 	double *z, *zn, *zt, h, t, g, iu, uh6;
 	size_t i, j, ns;
@@ -682,6 +849,8 @@ run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
 	mat_exp(M, h, E);
 	if (!d->simple)
 		gauss_init(d, M, h, tau, V);
+	else
+		xpk_init(d, M, h, &xp);
 	z = rn->z;
 	zn = z == rn->zs[0] ? rn->zs[1] : rn->zs[0];
 	i = rn->i;
@@ -708,6 +877,8 @@ run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
 					zn[r] += V[q][r] * g;
 			}
 		}
+		if (d->simple)
+			xpk_step(M, &xp, z, zn, rn->pk);
 		zt = z;
 		z = zn;
 		zn = zt;
@@ -760,6 +931,8 @@ drive_run(const struct veh_params *v, const struct law *l, double u,
 	d.lag = l->lag > 0;
 	sys_build(v, l, u, &d.sy);
 	run_init(&rn);
+	for (p = 0; p < 3; p++)
+		rn.pk[p].ext = d.simple ? 0 : -1;
 	nk = knots(&d.sh, d.delay, span, kt);
 	for (p = 1; p < nk; p++)
 		run_piece(&rn, &d, o, kt[p - 1], kt[p], dt);

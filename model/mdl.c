@@ -318,13 +318,8 @@ mdl_update_at(const struct veh_params *v, const struct law *l, double u,
 	/* A alone: eigenvalues, stability, wn, zeta, the two speeds. */
 	sys_eig(&sy, ro->eig_re, ro->eig_im);
 	ro->stable = sys_stable(&sy);
-	if (ro->stable) {
-		opt_set(&ro->wn, sqrt(sy.det), NULL);
-		opt_set(&ro->zeta, -sy.s / sqrt(sy.det), NULL);
-	} else {
-		opt_set(&ro->wn, 0, "unstable: no natural frequency");
-		opt_set(&ro->zeta, 0, "unstable: no damping ratio");
-	}
+	sys_wn_zeta(&sy, &ro->wn, &ro->zeta);
+	ro->SM = veh_SM(v);
 	ro->f_lag = f_lag;
 	ro->fr.f = f_lag;
 	k = 0;

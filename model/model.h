@@ -80,6 +80,8 @@ double veh_Caf_eff(const struct veh_params *);	/* (6a) C'af = Caf / (1 + Caf C_f
 double veh_Car_eff(const struct veh_params *);	/* (6b) C'ar = Car / (1 + Car C_r) */
 double veh_K(const struct veh_params *);	/* (11) K = Wf/C'af - Wr/C'ar [rad per g] */
 double veh_Q(const struct veh_params *);	/* (42) Q = b C'ar / (a C'af) */
+/* Static margin: the neutral-steer point behind the cg over L, of K's sign [-]. */
+double veh_SM(const struct veh_params *);
 
 /* A named vehicle: Table 1 and a few documented others (preset.c). */
 struct veh_preset {
@@ -489,9 +491,13 @@ size_t drive_samples(const struct drive_man *, const struct law *, double df,
  * angle at mid-step from its cubic Hermite interpolant (its rate is
  * Ay / u), with no trigonometric call while the angle turns slowly.
  *
- * The peaks are the largest magnitudes of the samples (and of the values
- * just before a jump), refined by a parabola through the three samples
- * about the largest.  Fails if the response overflows (far above u_crit).
+ * The peaks are those of the exact solution, whatever dt: the largest
+ * magnitude at the ends of each step (the samples, with the one-sided
+ * limits at each corner of the input, where Ay jumps) and at every root
+ * of the output's rate inside a step, found on the closed form.  For a
+ * steer-angle law, whose rear input is not of closed form, they are the
+ * largest samples refined by a parabola through the three about the
+ * largest.  Fails if the response overflows (far above u_crit).
  * *n is set to the number of samples written, which is drive_samples().
  */
 int drive_run(const struct veh_params *, const struct law *, double u,
@@ -517,6 +523,32 @@ struct veh_tyres {
 int veh_tyres(const struct veh_params *, double u, double beta, double r,
 	    double df, double dr, struct veh_tyres *, const char **why);
 
+/* ---------------------------------------------------------- the root locus */
+
+#define LOCUS_MAX	1000	/* most speeds of a locus */
+
+/* The poles of the car and law at one speed. */
+struct mdl_poles {
+	double u;			/* speed [m/s] */
+	int n;				/* 2, or 3 where the rear path has a lag */
+	double re[3], im[3];		/* poles [1/s]: (7)'s pair, larger real part (or +imaginary) first, then the lag's */
+	struct mdl_opt wn, zeta;	/* of the pair, as in the readouts (zeta < 0: unstable) */
+	int stable;			/* the pair in the open left half plane */
+};
+
+/*
+ * The poles at speed u: the eigenvalues of the state matrix of (7) with
+ * the yaw-rate feedback kr folded in (sys_build), and -1 / lag where the
+ * law's rear path has a lag (a pole of its own, fixed, always stable).
+ * The feed-forward ratio k and the delay move no pole: a delay e^{-s T}
+ * has none.
+ */
+int mdl_poles(const struct veh_params *, const struct law *, double u,
+	    struct mdl_poles *, const char **why);
+/* mdl_poles() at n (2 .. LOCUS_MAX) evenly spaced speeds from u0 to u1 > u0. */
+int mdl_locus(const struct veh_params *, const struct law *, double u0,
+	    double u1, int n, struct mdl_poles *, const char **why);
+
 /* ------------------------------------------------------------- readouts */
 
 /* Every readout the simulator shows, for one vehicle, law, u and df. */
@@ -527,6 +559,7 @@ struct mdl_readouts {
 	double L, Wf, Wr;		/* [m], [N], [N] */
 	double K;			/* (11) [rad per g] */
 	double Q;			/* (42) [-] */
+	double SM;			/* static margin, veh_SM() [-] */
 	struct mdl_opt tstar;		/* (36)-(41) [s] */
 	struct mdl_opt uchar;		/* (29), (33) or numeric [m/s] */
 	struct mdl_opt ucrit;		/* (35), or closed loop with feedback [m/s] */
@@ -535,7 +568,7 @@ struct mdl_readouts {
 	struct mdl_opt beta_ss;		/* [rad] */
 	struct mdl_opt R;		/* (28) [m] */
 	struct mdl_opt t90_r, t90_Ay;	/* 90% response times [s] */
-	struct mdl_opt wn, zeta;	/* natural frequency [rad/s], damping [-] */
+	struct mdl_opt wn, zeta;	/* of A: natural frequency [rad/s], damping [-], zeta < 0 unstable */
 	double eig_re[2], eig_im[2];	/* eigenvalues of (7) [1/s] */
 	int stable;
 	double f_lag;		/* frequency of the phase readouts [Hz] */

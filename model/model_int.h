@@ -23,6 +23,7 @@ void sys_build(const struct veh_params *, const struct law *, double u,
 	    struct sys *);
 int sys_stable(const struct sys *);
 void sys_eig(const struct sys *, double re[2], double im[2]);
+void sys_wn_zeta(const struct sys *, struct mdl_opt *wn, struct mdl_opt *zeta);
 int sys_steady(const struct sys *, double df, double dr, double x[2]);
 int steady_sys(const struct veh_params *, const struct law *,
 	    const struct sys *, double k, double df, struct veh_steady *,

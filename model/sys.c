@@ -78,6 +78,32 @@ sys_eig(const struct sys *sy, double re[2], double im[2])
 }
 
 /*
+ * The natural frequency and damping ratio of A, from its characteristic
+ * polynomial s^2 - tr A s + det A = s^2 + 2 zeta wn s + wn^2: wn =
+ * sqrt(det A), zeta = -(tr A / 2) / wn wherever det A > 0, the poles a
+ * complex pair or two real ones of one sign.  An unstable pair has zeta
+ * < 0 (complex, growing oscillation: -1 < zeta < 0; two real poles
+ * right of 0: zeta <= -1).  Where det A <= 0 a real pole lies at or
+ * right of 0 with the other left of it, and the polynomial has no such
+ * form.
+ */
+void
+sys_wn_zeta(const struct sys *sy, struct mdl_opt *wn, struct mdl_opt *zeta)
+{
+	if (sy->det > 0) {
+		wn->value = sqrt(sy->det);
+		zeta->value = -sy->s / wn->value;
+		wn->none = zeta->none = NULL;
+		return;
+	}
+	wn->value = zeta->value = 0;
+	wn->none = "a real pole at or right of 0 (det A <= 0): no natural "
+	    "frequency";
+	zeta->none = "a real pole at or right of 0 (det A <= 0): no damping "
+	    "ratio";
+}
+
+/*
  * A sum that cancels to within round-off of the size of its terms is
  * zero: the zero-sideslip law makes beta_ss vanish exactly in theory, and
  * a residue of 1e-16 would otherwise be shown and divided by.

@@ -122,3 +122,25 @@ veh_Q(const struct veh_params *v)
 {
 	return (v->b * veh_Car_eff(v) / (v->a * veh_Caf_eff(v)));
 }
+
+/*
+ * The static margin: how far the neutral-steer point lies behind the cg,
+ * over the wheelbase [-].  A side force at the neutral-steer point, x_n
+ * = L C'ar / (C'af + C'ar) behind the front axle, turns the car neither
+ * way; SM = (x_n - a) / L = (b C'ar - a C'af) / ((C'af + C'ar) L), and
+ * since K = M g (b C'ar - a C'af) / (L C'af C'ar), (11),
+ *	SM = K C'af C'ar / (M g (C'af + C'ar)):
+ * positive for an understeering car, of K's sign always (and exactly 0
+ * where K is).
+ */
+double
+veh_SM(const struct veh_params *v)
+{
+	double c1, c2;
+
+	if (veh_K(v) == 0)
+		return (0);
+	c1 = veh_Caf_eff(v);
+	c2 = veh_Car_eff(v);
+	return ((v->b * c2 - v->a * c1) / ((c1 + c2) * veh_L(v)));
+}

@@ -14,7 +14,7 @@
 # the command table, which is by design).  To check more, name the files
 # here, or add their folder to DIRS and LAYERED.
 #
-# model: veh <- sys <- law <- resp/freq/vtest/drive <- mdl.
+# model: veh <- sys <- law <- resp/freq/vtest/drive/locus <- mdl.
 # tui: progress.c is below everything that plays lessons, so it never
 # calls back into the player (which marks progress).  The full screen
 # (tui/screen) is layered from its core (marks, status, pop-ups) up
@@ -44,7 +44,7 @@ LAYERS='
 0 model/veh model/num model/preset
 1 model/sys
 2 model/law
-3 model/resp model/freq model/vtest model/drive
+3 model/resp model/freq model/vtest model/drive model/locus
 4 model/mdl
 5 tui/lab/progress
 10 tui/screen/core
