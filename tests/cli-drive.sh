@@ -129,8 +129,14 @@ check "lesson 13 played as a perfect student: exit 0" [ "$rc" -eq 0 ]
 
 # Above u_crit the car spins: said, not hidden.
 run -c 'preset oversteer; set u 60; drive lane-change 4 --no-plot'
-check "drive above u_crit: says the car is unstable" \
-    has "note: law front is unstable at this speed: the car spins"
+check "drive above u_crit: warns, naming u_crit and the pole right of 0" \
+    has "warning: law front is unstable at u = 60 m/s, above u_crit = 35.25 m/s (pole +"
+run -c 'preset oversteer; set u 60; drive lane-change 4 --size 80x20'
+check "drive above u_crit: the path plot says it is a spin" \
+    has "unstable above u_crit = 35.25 m/s (pole +"
+run -c 'law const 0.17071 feedback -0.114; set u 56.45; drive lane-change 4 --no-plot'
+check "an unstable complex pair: the warning names both poles" \
+    has "above u_crit = 38.95 m/s (poles 0.7714 +/- 3.398i 1/s)"
 run -c 'preset oversteer; set u 30; drive lane-change 4 --no-plot'
 check "drive below u_crit: no such note" sh -c '! printf "%s\n" "$1" | grep -q unstable' - "$out"
 

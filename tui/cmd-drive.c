@@ -76,21 +76,19 @@ drive_select(const char *list, int *sel, char **cause)
 	}
 }
 
-/* Say which laws leave the car unstable: its drive grows without bound. */
+/* Warn of each law that leaves the car unstable: its path is a spin. */
 static void
 drive_unstable(struct out *out, const struct session *s,
     const struct calc_opts *o)
 {
-	struct resp rp;
-	const char *why;
+	char why[128];
 	int j;
 
-	for (j = 0; j < o->nlaw; j++) {
-		if (resp_init(&rp, &s->veh, &o->law[j], s->u, s->df, &why) == 0 &&
-		    !rp.stable)
-			out_printf(out, "note: law %s is unstable at this "
-			    "speed: the car spins\n", o->lawname[j]);
-	}
+	for (j = 0; j < o->nlaw; j++)
+		if (drv_unstable(&s->veh, &o->law[j], s->u, 0, why, sizeof why))
+			out_printf(out, "warning: law %s is %s: the car spins, "
+			    "its path is not the manoeuvre\n", o->lawname[j],
+			    why);
 }
 
 /* Print the end point and the peaks of each law as NAME = VALUE UNIT. */

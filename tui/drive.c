@@ -260,6 +260,35 @@ drv_law_notes(struct out *out, const struct law *laws, int nlaw)
 	}
 }
 
+/* Why the car is unstable under law l at speed u: its pole and u_crit. */
+int
+drv_unstable(const struct veh_params *v, const struct law *l, double u,
+    int brief, char *buf, size_t size)
+{
+	char at[FMT_NUMLEN + 16];
+	struct mdl_poles po;
+	struct mdl_opt uc;
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN], pole[80];
+	const char *why;
+
+	if (mdl_poles(v, l, u, &po, &why) != 0 || po.stable)
+		return (0);
+	if (po.im[0] != 0)
+		snprintf(pole, sizeof pole, "poles %s +/- %si 1/s",
+		    fmt_num(b1, po.re[0]), fmt_num(b2, po.im[0]));
+	else
+		snprintf(pole, sizeof pole, "pole %s%s 1/s",
+		    po.re[0] > 0 ? "+" : "", fmt_num(b1, po.re[0]));
+	snprintf(at, sizeof at, brief ? "" : " at u = %s m/s", fmt_num(b3, u));
+	if (mdl_ucrit(v, l, 0, &uc, &why) == 0 && uc.none == NULL &&
+	    u >= uc.value)
+		snprintf(buf, size, "unstable%s%s above u_crit = %s m/s (%s)",
+		    at, brief ? "" : ",", fmt_num(b2, uc.value), pole);
+	else
+		snprintf(buf, size, "unstable%s (%s)", at, pole);
+	return (1);
+}
+
 /* The value of var at time t, interpolated linearly between samples. */
 double
 drv_value(const struct drv_run *r, enum drv_var var, double t)
@@ -364,7 +393,7 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 {
 	struct plot_spec spec;
 	struct poly cars[DRV_MAX_LAWS];
-	char note[96], b1[FMT_NUMLEN];
+	char note[96 + DRV_LAWNAME], why[96], b1[FMT_NUMLEN];
 	double len, every, t, x, y, psi;
 	int j, rc;
 
@@ -428,7 +457,15 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	spec.bx1 += len;
 	spec.by0 -= len;
 	spec.by1 += len;
-	if (isnan(tcar))
+	for (j = 0; j < ds->nlaw; j++)
+		if (drv_unstable(&ds->veh, &ds->run[j].law, ds->u, 1, why,
+		    sizeof why))
+			break;
+	if (j < ds->nlaw)
+		snprintf(note, sizeof note, "%s%s%s: a spin",
+		    ds->nlaw > 1 ? ds->run[j].lawname : "",
+		    ds->nlaw > 1 ? " " : "", why);
+	else if (isnan(tcar))
 		snprintf(note, sizeof note, "equal scales; the car every %s m",
 		    fmt_num(b1, every));
 	else

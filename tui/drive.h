@@ -76,6 +76,15 @@ void drv_free(struct drv_set *);
 /* Print the note of each kind of law used (the Honda curve's), once. */
 struct out;
 void drv_law_notes(struct out *, const struct law *, int nlaw);
+/*
+ * Is the car unstable under the law at speed u?  If so, 1 with buf
+ * saying so, with the pole (or pair) right of 0 and u_crit where the
+ * speed is above it: "unstable at u = 40 m/s, above u_crit = 35.25 m/s
+ * (pole +0.4103 1/s)", brief: without "at u = 40 m/s,", for a plot's
+ * note.  A drive there is a spin, not the manoeuvre.
+ */
+int drv_unstable(const struct veh_params *, const struct law *, double u,
+	    int brief, char *buf, size_t size);
 /* The value of variable var of run r at time t, by linear interpolation. */
 double drv_value(const struct drv_run *, enum drv_var, double t);
 
