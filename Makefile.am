@@ -39,8 +39,12 @@ TUI_SCREEN_SRC = \
 	tui/screen/view-car.c
 TUI_LESSON_SRC = \
 	tui/lesson/lesson.c tui/lesson/lesson.h tui/lesson/lesson-int.h \
-	tui/lesson/lesson-parse.c tui/lesson/lesson-expr.c \
+	tui/lesson/lesson-parse.c tui/lesson/lesson-parse.h \
+	tui/lesson/lesson-dir.c tui/lesson/lesson-expr.c \
+	tui/lesson/lesson-func.c tui/lesson/lesson-eval.c \
 	tui/lesson/lesson-text.c tui/lesson/lesson-play.c \
+	tui/lesson/lesson-grade.c tui/lesson/lesson-check.c \
+	tui/lesson/lesson-player.c \
 	tui/lesson/cmd-lesson.c tui/lesson/cmd-answer.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \

@@ -235,7 +235,7 @@ ok $? "every symbol a file of $DIRS exports is used by another file"
 # and a view calling the screen's loop, planted in the real graph.
 {
 	cat "$T/edges"
-	echo "tui/lab/progress tui/lesson/lesson-play"
+	echo "tui/lab/progress tui/lesson/lesson-player"
 	echo "tui/screen/view-plot tui/screen/screen"
 } >"$T/planted"
 bad=$(up "$T/planted")
@@ -247,7 +247,7 @@ ok $r "a view calling screen.c is a call up"
 [ $r -eq 0 ] || diag "$bad"
 bad=$(loops "$T/planted")
 case $bad in
-*"tui/lab/progress:"*"tui/lesson/lesson-play"*) r=0 ;;
+*"tui/lab/progress:"*"tui/lesson/lesson-player"*) r=0 ;;
 *) r=1 ;;
 esac
 ok $r "progress.c calling the lesson player is a loop"

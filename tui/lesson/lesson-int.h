@@ -5,10 +5,16 @@
  * Nothing outside lesson*.c includes it; lesson.h is the API.
  *
  *	lesson.c	finding lessons by name, --list-lessons, accessors
- *	lesson-parse.c	reading a lesson file into steps
- *	lesson-expr.c	the expression language and its functions
+ *	lesson-parse.c	reading a lesson file into steps, line by line
+ *	lesson-dir.c	its directives (lesson-parse.h is theirs)
+ *	lesson-expr.c	parsing the expression language into trees
+ *	lesson-func.c	the names and functions an expression may use
+ *	lesson-eval.c	evaluating a tree on the session
  *	lesson-text.c	the text a student reads, its values filled in
- *	lesson-play.c	playing a step on a session, the lesson player
+ *	lesson-play.c	the item walk: playing a step's items in order
+ *	lesson-grade.c	judging expectations, answers and tasks
+ *	lesson-check.c	a lesson played whole without a person (--check)
+ *	lesson-player.c	the session's lesson player
  */
 
 #ifndef STEERLAB_LESSON_INT_H
@@ -176,6 +182,21 @@ struct lesson {
 	char covered[43];	/* (N) compared with the simulation */
 };
 
+/* lesson-func.c */
+
+/* What name stands for: 0 with *ref filled, or -1 for no such name. */
+int builtin_find(const char *name, struct nameref *ref);
+/* Is name a parameter, readout or built-in? */
+int builtin_known(const char *name);
+/*
+ * The SI value of name (as ref resolves it) in the current state; -1
+ * with c->cause set when the readout does not exist here.
+ */
+int builtin_eval(struct evalctx *c, const char *name,
+		    const struct nameref *ref, double *v);
+/* The function called name, or NULL. */
+const struct func *func_find(const char *name);
+
 /* lesson-expr.c */
 
 /*
@@ -185,9 +206,6 @@ struct lesson {
  */
 struct node *expr_parse(struct lesson *l, const char *text, int cond,
 		    char **cause);
-/* Evaluate a tree on c->s; on failure -1 and c->cause says why. */
-int expr_eval(struct evalctx *c, const struct node *n,
-		    double *v);
 void expr_free(struct node *);
 /* The spelling of a comparison operator ("<=") */
 const char *expr_cmp_name(int op);
@@ -204,6 +222,12 @@ const char *expr_unit(const struct lesson *l, const struct node *n);
 /* The index of l's let: variable name (len bytes), or -1. */
 int lesson_var_find(const struct lesson *l, const char *name,
 		    size_t len);
+
+/* lesson-eval.c */
+
+/* Evaluate a tree on c->s; on failure -1 and c->cause says why. */
+int expr_eval(struct evalctx *c, const struct node *n,
+		    double *v);
 
 /* lesson-parse.c */
 
@@ -242,5 +266,90 @@ void text_add(char **t, int *prev, const struct item *it,
  * others indented as far.
  */
 void text_wrap(struct out *o, const char *prefix, const char *text);
+
+/* lesson-play.c */
+
+struct lesson_answers;
+
+/* Record a run-time error at an item and show it; -1. */
+int play_fail(struct lesson *l, const struct item *it, struct out *o,
+		    const char *msg);
+/*
+ * The text of item it (what its keyword, or NULL) with its {EXPR} parts
+ * filled in, allocated; NULL after play_fail.
+ */
+char *play_text(struct evalctx *c, const struct item *it, const char *what,
+		    const char *text, struct out *o);
+/* Set up an evaluation context. */
+void play_ctx(struct evalctx *c, struct lesson *l, struct session *s);
+/* Give lesson variable name the value v. */
+void play_set_var(struct lesson *l, const char *name, double v);
+/*
+ * Play step i from item from on, the questions answered by ans (NULL: a
+ * person answers): the index of the question it stopped at, the number
+ * of items when the step is over, or -1.
+ */
+int play_items(struct lesson *l, int i, int from, struct session *s,
+		    struct out *o, int narrate, const struct lesson_answers *ans,
+		    struct lesson_result *r);
+/* Play step i whole, the questions answered by ans; as lesson_step_play. */
+int play_step(struct lesson *l, int i, struct session *s, struct out *o,
+		    int narrate, const struct lesson_answers *ans,
+		    struct lesson_result *r);
+
+/* lesson-grade.c */
+
+/* v (SI) in unit ("4.565 deg/s"); a student's (typed) in plain digits. */
+void grade_value(char *buf, size_t len, double v, const char *unit,
+		    int typed);
+/* A student's answer v (SI) to it as typed, in unit typed (NULL: its own). */
+void grade_typed(char *buf, size_t len, const struct item *it, double v,
+		    const struct unit *typed);
+/* Evaluate an expect: or until: item; 1 passed, 0 failed, -1 error. */
+int grade_check(struct evalctx *c, const struct item *it, struct out *o,
+		    const char *word);
+/* Note one expectation's outcome in r. */
+void grade_note(struct lesson_result *r, int passed);
+/* A student's answer v in unit u (NULL: the question's) as SI; 0 or -1. */
+int grade_answer_si(const struct item *it, double v, const struct unit *u,
+		    double *si, char **cause);
+/* The right answer of ask: item it and its tolerance, both SI. */
+int grade_right(struct evalctx *c, const struct item *it, double *right,
+		    double *tol);
+/* Is answer v to ask: item it right?  1 yes, 0 no, -1 error. */
+int grade_answer(struct evalctx *c, const struct item *it, double v);
+/* Show how ask: item it is worked out (its solution: line); 0 or -1. */
+int grade_worked(struct evalctx *c, const struct item *it, struct out *o,
+		    const char *prefix);
+/* compare: NAME with EXPR: what the student predicted, and the model. */
+int grade_compare(struct evalctx *c, const struct item *it, struct out *o);
+/* Evaluate the until: lines of step i's task: 1 all hold, 0 not, -1. */
+int grade_until(struct lesson *l, int i, struct session *s, struct out *o);
+/*
+ * Check the task of step i on the student's state s: 0 done (or no
+ * task), 1 not yet (o says what is still wrong), -1 on error.
+ */
+int grade_task(struct lesson *l, int i, struct session *s, struct out *o);
+
+/* lesson-check.c */
+
+/* The perfect student: the lesson's own answers and examples. */
+extern const struct lesson_answers check_perfect;
+/*
+ * Answer question it, asked as text, without a person: as the perfect
+ * student or from a student's answers.  0, or -1 on an error; r->wrong
+ * counts a wrong answer.
+ */
+int check_answer(struct evalctx *c, const struct item *it, const char *text,
+		    struct out *o, const struct lesson_answers *ans,
+		    struct lesson_result *r);
+
+/* lesson-player.c */
+
+/* Record what the current step came to in the student's progress. */
+void player_mark(struct session *s, const struct lesson_result *r,
+		    struct out *o);
+/* The step's task starts: keep the state for its only: and ran: lines. */
+void player_task_start(struct session *s);
 
 #endif /* STEERLAB_LESSON_INT_H */

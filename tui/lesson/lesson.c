@@ -4,8 +4,8 @@
  *
  * A lesson is found in the lesson directories (policy.c keeps them, in
  * search order) by its exact name, its number, a unique prefix, its name
- * without its number, or a unique part of it (lessonname.c).  lesson-parse.c reads the file; lesson-expr.c holds the
- * expression language; lesson-play.c plays the steps.
+ * without its number, or a unique part of it (lessonname.c).  The other
+ * lesson files read, evaluate and play it (lesson-int.h lists them).
  */
 
 #include "config.h"

@@ -1,0 +1,492 @@
+/*
+ * lesson-grade.c -- judging what a student and the model did: an
+ * expect: or until: condition evaluated and each of its comparisons
+ * explained ("ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s"), an
+ * answer to an ask: graded against its tolerance, a prediction set
+ * beside the simulation (compare:), and a task checked on the student's
+ * own state (its until:, only: and ran: lines).
+ */
+
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lesson-int.h"
+#include "tui/cmd.h"
+#include "tui/fmt.h"
+#include "tui/lab/progress.h"
+#include "tui/util.h"
+
+/* Note the equations "(8) (9)" of a passed expect: as compared. */
+static void
+grade_covered(struct lesson *l, const char *tags)
+{
+	const char *q;
+	long n;
+
+	for (q = tags; (q = strchr(q, '(')) != NULL; q++) {
+		n = strtol(q + 1, NULL, 10);
+		if (n >= 1 && n <= 42)
+			l->covered[n] = 1;
+	}
+}
+
+/*
+ * v (SI) written in unit ("4.565 deg/s"), or plainly when unit is "";
+ * a student's value (typed) in plain notation to six digits at most
+ * ("60000 N/rad"), the model's with four at least.
+ */
+void
+grade_value(char *buf, size_t len, double v, const char *unit, int typed)
+{
+	const struct unit *u = *unit != '\0' ? lesson_unit(unit) : NULL;
+	char num[FMT_NUMLEN];
+
+	if (u != NULL)
+		v /= u->si;
+	if (typed)
+		fmt_num_plain(num, v, 6);
+	else
+		fmt_num(num, v);
+	if (u == NULL && *unit != '\0')
+		/* A readout's own unit, such as "deg/g": shown as the model. */
+		snprintf(buf, len, "%s (SI)", num);
+	else
+		snprintf(buf, len, "%s%s%s", num, u != NULL ? " " : "",
+		    u != NULL ? u->name : "");
+}
+
+/*
+ * The student's answer v (SI) to it as typed: in the unit typed (NULL:
+ * the question's), every digit given ("0.04608 rad/g", "60000 N/rad").
+ */
+void
+grade_typed(char *buf, size_t len, const struct item *it, double v,
+    const struct unit *typed)
+{
+	char num[FMT_NUMLEN];
+
+	if (typed == NULL)
+		typed = it->unit;
+	fmt_num_plain(num, typed != NULL ? v / typed->si : v, 9);
+	snprintf(buf, len, "%s%s%s", num, typed != NULL ? " " : "",
+	    typed != NULL ? typed->name : "");
+}
+
+/* A difference or a tolerance (SI) in unit, to two digits. */
+static void
+grade_small(char *buf, size_t len, double v, const char *unit)
+{
+	const struct unit *u = *unit != '\0' ? lesson_unit(unit) : NULL;
+	char num[FMT_NUMLEN];
+
+	fmt_num_digits(num, u != NULL ? v / u->si : v, 2);
+	snprintf(buf, len, "%s%s%s", num, u != NULL ? " " : "",
+	    u != NULL ? u->name : "");
+}
+
+/* What one side of a comparison is, for the student: "simulated 4.5 deg/s". */
+static void
+grade_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
+    double v, const char *unit, const char *tags, int right)
+{
+	char val[FMT_NUMLEN + 32];
+	int src = expr_sources(c->l, n);
+
+	grade_value(val, sizeof val, v, unit, src == SRC_STUDENT);
+	if (src & SRC_SIM)
+		snprintf(buf, len, "simulated %s", val);
+	else if (src & SRC_STUDENT)
+		snprintf(buf, len, "your %s", val);
+	else if (right && *tags != '\0')
+		snprintf(buf, len, "%s gives %s", tags, val);
+	else if (n->kind == N_BUILTIN && n->ref.ro != NULL)
+		snprintf(buf, len, "%s = %s", n->name, val);
+	else if (right && (src & (SRC_PARAM | SRC_READOUT)))
+		snprintf(buf, len, "the formula gives %s", val);
+	else
+		snprintf(buf, len, "%s", val);
+}
+
+/*
+ * Evaluate a condition and say on its own line what each comparison
+ * found, as "ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s": 1 true,
+ * 0 false, -1 error.
+ */
+static int
+grade_cond(struct evalctx *c, const struct node *n, struct out *o,
+    const char *where, const char *tags)
+{
+	char bx[FMT_NUMLEN + 64], by[FMT_NUMLEN + 64], bd[FMT_NUMLEN + 32];
+	char bt[FMT_NUMLEN + 32];
+	const char *ux, *uy;
+	double x, y, tol = 0, v;
+	int r0, r1;
+
+	if (n->kind == N_AND || n->kind == N_OR) {
+		if ((r0 = grade_cond(c, n->arg[0], o, where, tags)) < 0 ||
+		    (r1 = grade_cond(c, n->arg[1], o, where, tags)) < 0)
+			return (-1);
+		return (n->kind == N_AND ? r0 && r1 : r0 || r1);
+	}
+	if (expr_eval(c, n, &v) != 0 || expr_eval(c, n->arg[0], &x) != 0 ||
+	    expr_eval(c, n->arg[1], &y) != 0 ||
+	    (n->arg[2] != NULL && expr_eval(c, n->arg[2], &tol) != 0))
+		return (-1);
+	if (n->arg[2] != NULL && tol < 0) {
+		xasprintf(&c->cause, "the tolerance is negative (%g)", tol);
+		return (-1);
+	}
+	if (n->rel && y == 0) {
+		xasprintf(&c->cause, "a relative tolerance of 0 allows nothing: "
+		    "compare with 0 within an absolute tolerance");
+		return (-1);
+	}
+	if (n->rel)
+		tol = fabs(y) * tol / 100;
+	else if (n->arg[2] != NULL && y != 0 && tol >= fabs(y)) {
+		xasprintf(&c->cause, "the tolerance %g is as large as the "
+		    "value %g: the check cannot fail", tol, y);
+		return (-1);
+	}
+	ux = expr_unit(c->l, n->arg[0]);
+	uy = expr_unit(c->l, n->arg[1]);
+	if (*ux == '\0')
+		ux = uy;
+	if (*uy == '\0')
+		uy = ux;
+	grade_side(bx, sizeof bx, c, n->arg[0], x, ux, tags, 0);
+	grade_side(by, sizeof by, c, n->arg[1], y, uy, tags, 1);
+	out_printf(o, "  %s%s%s ", v != 0 ? "ok" : "FAILED", v != 0 ? "" :
+	    " at ", v != 0 ? ":" : where);
+	if (n->op == OP_EQ || n->op == OP_NE) {
+		grade_small(bd, sizeof bd, fabs(x - y), uy);
+		grade_small(bt, sizeof bt, tol, uy);
+		out_printf(o, "%s%s %s (difference %s, allowed %s)\n", bx,
+		    n->op == OP_EQ ? ";" : ", not", by, bd, bt);
+	} else
+		out_printf(o, "%s %s %s\n", bx, expr_cmp_name(n->op), by);
+	return (v != 0);
+}
+
+/* Evaluate an expect: or until: item; 1 passed, 0 failed, -1 error. */
+int
+grade_check(struct evalctx *c, const struct item *it, struct out *o,
+    const char *word)
+{
+	char *where;
+	int rv;
+
+	xasprintf(&where, "%s:%d:", it->file, it->line);
+	out_printf(o, "%s%s%s: %s\n", word, *it->tags != '\0' ? " " : "",
+	    it->tags, it->text);
+	rv = grade_cond(c, it->expr, o, where, it->tags);
+	free(where);
+	if (rv < 0)
+		return (play_fail(c->l, it, o, c->cause));
+	if (rv > 0 && it->covers)
+		grade_covered(c->l, it->tags);
+	return (rv);
+}
+
+/* Note one expectation's outcome in r. */
+void
+grade_note(struct lesson_result *r, int passed)
+{
+	size_t n = strlen(r->checks);
+
+	if (!passed)
+		r->failed++;
+	if (n < LESSON_CHECKS_MAX) {
+		r->checks[n] = passed ? '+' : '-';
+		r->checks[n + 1] = '\0';
+	}
+}
+
+/* The unit of question it a student's answer is in, or NULL when wrong. */
+int
+grade_answer_si(const struct item *it, double v, const struct unit *u,
+    double *si, char **cause)
+{
+	char *list;
+
+	if (u == NULL) {
+		*si = it->unit != NULL ? v * it->unit->si : v;
+		return (0);
+	}
+	if (it->unit == NULL || u->dim != it->unit->dim) {
+		if (it->unit == NULL)
+			xasprintf(cause, "%s is a pure number: give it without "
+			    "a unit", it->var);
+		else {
+			list = units_list(it->unit->dim);
+			xasprintf(cause, "%s is in %s, not %s (one of: %s)",
+			    it->var, it->unit->name, u->name, list);
+			free(list);
+		}
+		return (-1);
+	}
+	*si = v * u->si;
+	return (0);
+}
+
+/* The right answer of ask: item it and its tolerance, both SI. */
+int
+grade_right(struct evalctx *c, const struct item *it, double *right,
+    double *tol)
+{
+	if (expr_eval(c, it->expr, right) != 0 ||
+	    expr_eval(c, it->tol, tol) != 0)
+		return (-1);
+	if (it->rel)
+		*tol = fabs(*right) * *tol / 100;
+	return (0);
+}
+
+/* Is answer v to ask: item it right?  1 yes, 0 no, -1 error. */
+int
+grade_answer(struct evalctx *c, const struct item *it, double v)
+{
+	double right, tol;
+
+	if (grade_right(c, it, &right, &tol) != 0)
+		return (-1);
+	return (fabs(v - right) <= tol);
+}
+
+/*
+ * Show how ask: item it is worked out, its values filled in as they are
+ * now: its solution: line, with prefix, if it has one.  The hint is
+ * filled in too (without a person it is not shown), so that headless
+ * playback finds a value that cannot be.  0, or -1 after play_fail.
+ */
+int
+grade_worked(struct evalctx *c, const struct item *it, struct out *o,
+    const char *prefix)
+{
+	char *text;
+
+	if (it->hint != NULL) {
+		if ((text = play_text(c, it, "hint", it->hint, o)) == NULL)
+			return (-1);
+		free(text);
+	}
+	if (it->solution == NULL)
+		return (0);
+	if ((text = play_text(c, it, "solution", it->solution, o)) == NULL)
+		return (-1);
+	text_wrap(o, prefix, text);
+	free(text);
+	return (0);
+}
+
+/* The step (0-based) of l whose predict: asks for var, or -1. */
+static int
+grade_predict_step(const struct lesson *l, const char *var)
+{
+	int i, j;
+
+	for (i = 0; i < l->nsteps; i++) {
+		for (j = 0; j < l->step[i].n; j++) {
+			if (l->step[i].item[j].kind == IT_PREDICT &&
+			    strcmp(l->step[i].item[j].var, var) == 0)
+				return (i);
+		}
+	}
+	return (-1);
+}
+
+/* compare: NAME with EXPR -- what the student predicted, and the model. */
+int
+grade_compare(struct evalctx *c, const struct item *it, struct out *o)
+{
+	const char *unit;
+	char bx[FMT_NUMLEN + 32], by[FMT_NUMLEN + 32], bd[FMT_NUMLEN + 48];
+	char pct[FMT_NUMLEN + 32];
+	double x, y;
+	int i, k;
+
+	if (expr_eval(c, it->expr, &y) != 0)
+		return (play_fail(c->l, it, o, c->cause));
+	i = lesson_var_find(c->l, it->var, strlen(it->var));
+	unit = c->l->var[i].unit;
+	if (*unit == '\0')
+		unit = expr_unit(c->l, it->expr);
+	grade_value(by, sizeof by, y, unit, 0);
+	if (!c->l->var[i].set) {
+		out_printf(o, "The simulation gives %s.\n", by);
+		return (0);
+	}
+	grade_value(bx, sizeof bx, c->l->var[i].value, unit, 1);
+	if (c->s->player.lesson == c->l &&
+	    (k = grade_predict_step(c->l, it->var)) >= 0)
+		progress_compared(c->s, c->l->name, c->l->nsteps, k, it->var,
+		    y, o);
+	x = c->l->var[i].value;
+	/* Next to zero a percentage says nothing: the difference does. */
+	if (x != 0 && y != 0 && fabs(x - y) <= 10 * fabs(y))
+		snprintf(bd, sizeof bd, " (%s%% off)", fmt_num_digits(pct,
+		    100 * fabs(x - y) / fabs(y), 2));
+	else if (x != y) {
+		grade_value(pct, sizeof pct, fabs(x - y), unit, 0);
+		snprintf(bd, sizeof bd, " (off by %s)", pct);
+	} else
+		bd[0] = '\0';
+	out_printf(o, "You predicted %s; the simulation gives %s%s.\n", bx, by,
+	    bd);
+	return (0);
+}
+
+/* Are the laws the same? */
+static int
+grade_same_law(const struct law *a, const struct law *b)
+{
+	int i;
+
+	if (a->kind != b->kind || a->k != b->k || a->f_eq != b->f_eq ||
+	    a->n != b->n || a->delay != b->delay || a->lag != b->lag ||
+	    a->kr != b->kr)
+		return (0);
+	for (i = 0; i < a->n; i++) {
+		if (a->x[i] != b->x[i] || a->y[i] != b->y[i])
+			return (0);
+	}
+	return (1);
+}
+
+/* Is word w in the blank-separated list? */
+static int
+grade_listed(const char *list, const char *w)
+{
+	size_t len = strlen(w);
+	const char *q;
+
+	for (q = list; (q = strstr(q, w)) != NULL; q += len) {
+		if ((q == list || q[-1] == ' ') &&
+		    (q[len] == '\0' || q[len] == ' '))
+			return (1);
+	}
+	return (0);
+}
+
+/*
+ * Check a task's only: and ran: lines against the state it started from
+ * (s->player's task_* fields): 1 when they hold, 0 (o says why) if not.
+ */
+static int
+grade_task_rules(const struct item *task, struct session *s, struct out *o)
+{
+	const struct lesson_player *p = &s->player;
+	const struct param *par;
+	struct session then;
+	char *w, *copy, *q;
+	int ok = 1, i;
+
+	if (task->only != NULL) {
+		then = *s;
+		then.veh = p->task_veh;
+		then.u = p->task_u;
+		then.df = p->task_df;
+		then.f_lag = p->task_f_lag;
+		for (par = param_table; par->name != NULL; par++) {
+			if (param_get(par, s) != param_get(par, &then) &&
+			    !grade_listed(task->only, par->name)) {
+				out_printf(o, "  not this way: the task lets "
+				    "you change only %s, and %s changed\n",
+				    task->only, par->name);
+				ok = 0;
+			}
+		}
+		if (!grade_same_law(&s->law, &p->task_law) &&
+		    !grade_listed(task->only, "law")) {
+			out_printf(o, "  not this way: the task lets you change "
+			    "only %s, and the law changed\n", task->only);
+			ok = 0;
+		}
+	}
+	if (task->ran != NULL) {
+		copy = xstrdup(task->ran);
+		for (q = copy; (w = strsep(&q, " ")) != NULL; ) {
+			for (i = 0; cmd_table[i] != NULL; i++) {
+				if (strcmp(cmd_table[i]->name, w) == 0)
+					break;
+			}
+			if (i < SESSION_CMDS && cmd_table[i] != NULL &&
+			    s->cmd_ran[i] > p->task_cmds)
+				continue;
+			out_printf(o, "  not yet: run %s first\n", w);
+			ok = 0;
+		}
+		free(copy);
+	}
+	return (ok);
+}
+
+/* Evaluate the until: lines of step i's task: 1 all hold, 0 not, -1. */
+int
+grade_until(struct lesson *l, int i, struct session *s, struct out *o)
+{
+	struct evalctx c;
+	struct step *st = &l->step[i];
+	int j, rv, done = 1;
+
+	for (j = st->task; j < st->n; j++) {
+		if (st->item[j].kind != IT_UNTIL)
+			continue;
+		play_ctx(&c, l, s);
+		rv = grade_check(&c, &st->item[j], o, "until");
+		free(c.cause);
+		if (rv < 0)
+			return (-1);
+		if (rv == 0)
+			done = 0;
+	}
+	return (done);
+}
+
+/*
+ * Check the task of step i on the student's state s: 0 when it is done,
+ * 1 when not yet (o says what is still wrong), -1 on error; 0 for a step
+ * without a task.
+ */
+int
+grade_task(struct lesson *l, int i, struct session *s, struct out *o)
+{
+	struct step *st;
+	const struct item *hint = NULL;
+	struct evalctx c;
+	char *text;
+	int j, done;
+
+	if (i < 0 || i >= l->nsteps || l->step[i].task < 0)
+		return (0);
+	st = &l->step[i];
+	for (j = st->task; j < st->n && hint == NULL; j++) {
+		if (st->item[j].kind == IT_HINT)
+			hint = &st->item[j];
+	}
+	if ((done = grade_until(l, i, s, o)) < 0)
+		return (-1);
+	if (!grade_task_rules(&st->item[st->task], s, o))
+		done = 0;
+	if (done) {
+		out_printf(o, "Task done.\n");
+		return (0);
+	}
+	if (hint == NULL) {
+		out_printf(o, "Not yet: the task is not done.\n");
+		return (1);
+	}
+	/* The hint's values are those of the student's state now. */
+	play_ctx(&c, l, s);
+	text = play_text(&c, hint, NULL, hint->text, o);
+	free(c.cause);
+	if (text == NULL)
+		return (-1);
+	out_printf(o, "Not yet: the task is not done. Hint: %s\n", text);
+	free(text);
+	return (1);
+}

@@ -1,0 +1,397 @@
+/*
+ * lesson-player.c -- the session's lesson player, which the lesson
+ * command and the full screen move through the steps: starting a lesson
+ * where it was left (the steps before played quietly), a step played up
+ * to the question that waits for the student's answer, the answer
+ * graded, the task checked, and each outcome recorded in the student's
+ * progress.
+ */
+
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lesson-int.h"
+#include "tui/fmt.h"
+#include "tui/lab/progress.h"
+#include "tui/policy.h"
+#include "tui/util.h"
+
+/* The progress state of a step as r leaves it. */
+static enum progress_state
+player_state(const struct lesson_result *r)
+{
+	if (r->error)
+		return (PROGRESS_ERROR);
+	return (r->pending ? PROGRESS_RAN : PROGRESS_DONE);
+}
+
+/* Record what the current step came to in the student's progress. */
+void
+player_mark(struct session *s, const struct lesson_result *r, struct out *o)
+{
+	const struct lesson *l = s->player.lesson;
+
+	progress_mark(s, l->name, l->nsteps, s->player.step, player_state(r),
+	    r->checks, o);
+}
+
+/* The step's task starts: keep the state for its only: and ran: lines. */
+void
+player_task_start(struct session *s)
+{
+	struct lesson_player *p = &s->player;
+
+	p->task_cmds = s->ncmds;
+	p->task_veh = s->veh;
+	p->task_law = s->law;
+	p->task_u = s->u;
+	p->task_df = s->df;
+	p->task_f_lag = s->f_lag;
+}
+
+/* Play step i quietly and do its task the lesson's way; 0 or -1. */
+static int
+player_catch_up(struct session *s, int i)
+{
+	struct lesson_result r;
+	struct lesson *l = s->player.lesson;
+	struct out quiet;
+	int rv;
+
+	memset(&quiet, 0, sizeof quiet);
+	s->player.step = i;
+	rv = play_step(l, i, s, &quiet, 0, &check_perfect, &r);
+	player_mark(s, &r, &quiet);
+	if (rv < 0)
+		return (-1);
+	if (!r.pending)
+		return (0);
+	player_task_start(s);
+	if (lesson_task_solve(l, i, s, &quiet) != 0)
+		return (-1);
+	progress_mark(s, l->name, l->nsteps, i, PROGRESS_DONE, NULL, &quiet);
+	return (0);
+}
+
+/* Forget where the current step was. */
+static void
+player_reset(struct lesson_player *p)
+{
+	p->pos = 0;
+	p->waiting = 0;
+	p->tries = 0;
+	p->failed = 0;
+	p->checks[0] = '\0';
+}
+
+int
+lesson_player_start(struct session *s, const char *name, const char *step,
+    int resume, struct out *o, char **cause)
+{
+	struct lesson *l;
+	char *q;
+	int at = 0, n, i;
+
+	if (s->player.busy) {
+		*cause = xstrdup("a lesson cannot start or move a lesson");
+		return (-1);
+	}
+	if ((l = lesson_load(s, name, cause)) == NULL)
+		return (-1);
+	n = l->nsteps;
+	if (step != NULL) {
+		if ((at = progress_count(step, n)) < 0) {
+			q = policy_quote(step);
+			xasprintf(cause, "no step %s in %s (it has %d step%s)",
+			    q, l->name, n, n == 1 ? "" : "s");
+			free(q);
+			lesson_free(l);
+			return (-1);
+		}
+		at--;
+	} else if (resume)
+		at = progress_resume(s, l->name, n);
+	lesson_player_stop(s, o);
+	s->player.lesson = l;
+	s->player.busy = 1;
+	for (i = 0; i < at && player_catch_up(s, i) == 0; i++)
+		;
+	s->player.busy = 0;
+	s->player.step = i;
+	return (i);
+}
+
+void
+lesson_player_stop(struct session *s, struct out *o)
+{
+	if (s->player.lesson == NULL)
+		return;
+	if (o != NULL)
+		out_printf(o, "Left lesson %s.\n", s->player.lesson->name);
+	lesson_free(s->player.lesson);
+	s->player.lesson = NULL;
+	s->player.step = 0;
+	player_reset(&s->player);
+}
+
+/*
+ * Play the current step on from p->pos: up to a question, which then
+ * waits, or to its end, which is recorded.  As lesson_step_play.
+ */
+static int
+player_go(struct session *s, struct out *o, int narrate)
+{
+	struct lesson_player *p = &s->player;
+	struct lesson *l = p->lesson;
+	struct lesson_result r;
+	const struct step *st = &l->step[p->step];
+	int at;
+
+	memset(&r, 0, sizeof r);
+	memcpy(r.checks, p->checks, sizeof r.checks);
+	r.failed = p->failed;
+	p->busy = 1;
+	at = play_items(l, p->step, p->pos, s, o, narrate, NULL, &r);
+	p->busy = 0;
+	memcpy(p->checks, r.checks, sizeof p->checks);
+	p->failed = r.failed;
+	if (at >= 0 && at < st->n) {
+		p->pos = at;
+		p->waiting = 1;
+		p->tries = 0;
+		r.pending = 1;		/* played so far, not done */
+		player_mark(s, &r, o);
+		return (r.failed);
+	}
+	p->waiting = 0;
+	p->pos = 0;
+	if (r.pending)
+		player_task_start(s);
+	player_mark(s, &r, o);
+	return (at < 0 ? -1 : r.failed);
+}
+
+int
+lesson_player_play(struct session *s, struct out *o, int narrate)
+{
+	player_reset(&s->player);
+	free(s->player.lesson->error);
+	s->player.lesson->error = NULL;
+	if (s->player.step < 0 || s->player.step >= s->player.lesson->nsteps)
+		return (-1);
+	return (player_go(s, o, narrate));
+}
+
+int
+lesson_player_waiting(const struct session *s)
+{
+	const struct lesson_player *p = &s->player;
+
+	if (p->lesson == NULL || !p->waiting)
+		return (0);
+	return (p->lesson->step[p->step].item[p->pos].kind == IT_ASK ? 'a' :
+	    'p');
+}
+
+const char *
+lesson_player_text(const struct session *s)
+{
+	const struct lesson_player *p = &s->player;
+
+	/* As far as it has been played, values filled in. */
+	if (p->step >= 0 && p->step < p->lesson->nsteps &&
+	    p->lesson->step[p->step].shown != NULL)
+		return (p->lesson->step[p->step].shown);
+	return (lesson_step_text(p->lesson, p->step));
+}
+
+/* Record the answer to the waiting question in the progress. */
+static void
+player_note_answer(struct session *s, const struct item *it, int result,
+    double v, struct out *o)
+{
+	const struct lesson_player *p = &s->player;
+
+	progress_answer(s, p->lesson->name, p->lesson->nsteps, p->step,
+	    it->var, it->kind == IT_ASK, p->tries, result, v, o);
+}
+
+/* The question answered (or solved) with v: go on with the step. */
+static int
+player_answered(struct session *s, const struct item *it, double v,
+    struct out *o)
+{
+	play_set_var(s->player.lesson, it->var, v);
+	s->player.pos++;
+	s->player.waiting = 0;
+	return (player_go(s, o, 1) < 0 ? -1 : 0);
+}
+
+int
+lesson_player_answer(struct session *s, double value, const char *unit,
+    struct out *o, char **cause)
+{
+	struct lesson_player *p = &s->player;
+	const struct unit *u = NULL;
+	const struct item *it;
+	struct evalctx c;
+	char val[FMT_NUMLEN + 32], *list, *text;
+	double v;
+	int rv;
+
+	if (!lesson_player_waiting(s)) {
+		*cause = xstrdup(p->lesson == NULL ? "no lesson is playing "
+		    "(lesson NAME starts one)" : "no question is waiting for "
+		    "an answer in this step");
+		return (-1);
+	}
+	it = &p->lesson->step[p->step].item[p->pos];
+	if (unit != NULL && (u = lesson_unit(unit)) == NULL &&
+	    (it->unit == NULL || (u = units_find(it->unit->dim, unit)) ==
+	    NULL)) {
+		if (it->unit == NULL)
+			xasprintf(cause, "%s is not a unit", unit);
+		else {
+			list = units_list(it->unit->dim);
+			xasprintf(cause, "%s is not a unit; %s is in %s (one "
+			    "of: %s)", unit, it->var, it->unit->name, list);
+			free(list);
+		}
+		return (-1);
+	}
+	if (grade_answer_si(it, value, u, &v, cause) != 0)
+		return (-1);
+	grade_typed(val, sizeof val, it, v, u);
+	p->tries++;
+	if (it->kind == IT_PREDICT) {
+		out_printf(o, "Your prediction: %s.\n", val);
+		player_note_answer(s, it, PROGRESS_GIVEN, v, o);
+		return (player_answered(s, it, v, o));
+	}
+	play_ctx(&c, p->lesson, s);
+	rv = grade_answer(&c, it, v);
+	if (rv < 0) {
+		play_fail(p->lesson, it, o, c.cause);
+		free(c.cause);
+		*cause = xstrdup(p->lesson->error);
+		return (-1);
+	}
+	free(c.cause);
+	if (rv) {
+		out_printf(o, "Right: %s%s.\n", val, p->tries == 1 ?
+		    ", at the first try" : "");
+		player_note_answer(s, it, PROGRESS_RIGHT, v, o);
+		return (player_answered(s, it, v, o));
+	}
+	player_note_answer(s, it, PROGRESS_WRONG, v, o);
+	if (p->tries >= 2 && it->hint != NULL) {
+		play_ctx(&c, p->lesson, s);
+		text = play_text(&c, it, "hint", it->hint, o);
+		free(c.cause);
+		if (text == NULL) {
+			*cause = xstrdup(p->lesson->error);
+			return (-1);
+		}
+		out_printf(o, "Not yet: %s is not the answer. Hint: %s\n", val,
+		    text);
+		free(text);
+	} else
+		out_printf(o, "Not yet: %s is not the answer.%s\n", val,
+		    p->tries >= 2 ? "" : " Try again; lesson solve shows how.");
+	return (1);
+}
+
+/* lesson solve at a question: show the answer and how, and go on. */
+static int
+player_solve_question(struct session *s, struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	const struct item *it = &p->lesson->step[p->step].item[p->pos];
+	struct evalctx c;
+	char val[FMT_NUMLEN + 32];
+	double right, tol;
+	int rv;
+
+	if (it->kind == IT_PREDICT) {
+		out_printf(o, "A prediction has no right answer: give your "
+		    "best guess with answer VALUE%s%s.\n", it->unit != NULL ?
+		    " " : "", it->unit != NULL ? it->unit->name : "");
+		return (1);
+	}
+	play_ctx(&c, p->lesson, s);
+	if (grade_right(&c, it, &right, &tol) != 0) {
+		play_fail(p->lesson, it, o, c.cause);
+		free(c.cause);
+		return (-1);
+	}
+	rv = grade_worked(&c, it, o, "Solution: ");
+	free(c.cause);
+	if (rv != 0)
+		return (-1);
+	grade_value(val, sizeof val, right, it->unit != NULL ? it->unit->name :
+	    "", 0);
+	out_printf(o, "The answer: %s.\n", val);
+	player_note_answer(s, it, PROGRESS_SOLVED, right, o);
+	return (player_answered(s, it, right, o));
+}
+
+int
+lesson_player_check(struct session *s, struct out *o, int solve)
+{
+	struct lesson_player *p = &s->player;
+	int rv;
+
+	if (lesson_player_waiting(s)) {
+		if (solve)
+			return (player_solve_question(s, o));
+		out_printf(o, "Answer the question first: answer VALUE "
+		    "(lesson solve shows the answer).\n");
+		return (1);
+	}
+	p->busy = 1;
+	rv = solve ? lesson_task_solve(p->lesson, p->step, s, o) :
+	    grade_task(p->lesson, p->step, s, o);
+	p->busy = 0;
+	if (rv == 0 && lesson_step_task(p->lesson, p->step))
+		progress_mark(s, p->lesson->name, p->lesson->nsteps, p->step,
+		    PROGRESS_DONE, NULL, o);
+	return (rv);
+}
+
+int
+lesson_player_task_holds(struct session *s, struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	int rv;
+
+	if (p->lesson == NULL || p->busy || lesson_player_waiting(s))
+		return (0);
+	p->busy = 1;
+	rv = grade_task(p->lesson, p->step, s, o);
+	p->busy = 0;
+	return (rv == 0);
+}
+
+void
+lesson_player_keys(const struct session *s, struct out *o)
+{
+	const struct lesson_player *p = &s->player;
+	const struct item *it;
+
+	if (p->lesson == NULL)
+		return;
+	if (lesson_player_waiting(s)) {
+		it = &p->lesson->step[p->step].item[p->pos];
+		out_printf(o, "[answer VALUE%s%s: %s%s]\n", it->unit != NULL ?
+		    " " : "", it->unit != NULL ? it->unit->name : "",
+		    it->kind == IT_ASK ? "your answer" : "your prediction",
+		    it->kind == IT_ASK ? ".  lesson solve: show me" : "");
+	} else if (lesson_step_task(p->lesson, p->step))
+		out_printf(o, "[lesson check: is it done?  lesson solve: show "
+		    "me.  lesson next when done]\n");
+	else
+		out_printf(o, "[lesson next, back, again, stop]\n");
+}
