@@ -1,5 +1,5 @@
 ACLOCAL_AMFLAGS = -I m4
-AM_CPPFLAGS = -I$(top_srcdir) -DPKGDATADIR='"$(pkgdatadir)"' \
+AM_CPPFLAGS = -I$(top_srcdir) -DLESSONDIR='"$(lessondir)"' \
 	-DSTEERLAB_SRCDIR='"$(abs_top_srcdir)"'
 AM_CFLAGS = -std=c99 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
@@ -60,8 +60,9 @@ steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
 steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
 steerlab_LDADD = model/libmodel.a $(CURSES_LIBS) $(READLINE_LIBS) -lm
 
-# Lessons are package data.
-dist_pkgdata_DATA = \
+# Lessons are package data, in a directory of their own.
+lessondir = $(pkgdatadir)/lessons
+dist_lesson_DATA = \
 	lessons/00-lessons.lesson \
 	lessons/01-model.lesson \
 	lessons/02-motion.lesson \
@@ -189,3 +190,8 @@ CLEANFILES = doc/steerlab.1
 doc/steerlab.1: $(srcdir)/doc/steerlab.1.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) doc && \
 	sed 's/@VERSION@/$(PACKAGE_VERSION)/g' $(srcdir)/doc/steerlab.1.in >$@
+
+# The Debian packaging, so that the release tarball builds the package.
+EXTRA_DIST += debian/changelog debian/control debian/copyright \
+	debian/rules debian/source/format debian/steerlab.docs \
+	debian/steerlab.links debian/steerlab.lintian-overrides

@@ -316,9 +316,9 @@ run -c 'help handin'
 ok $? 'help handin'
 
 # ------------------------------------------- two students on one server
-if [ "$(id -u)" -ne 0 ] || ! command -v useradd >/dev/null 2>&1 ||
+if ! system_root || ! command -v useradd >/dev/null 2>&1 ||
     ! command -v setpriv >/dev/null 2>&1; then
-	echo "ok $((TAP_N + 1)) - two students # SKIP needs root, useradd, setpriv"
+	echo "ok $((TAP_N + 1)) - two students # SKIP needs root (not in a package build), useradd, setpriv"
 	TAP_N=$((TAP_N + 1))
 	tap_done
 	exit

@@ -83,6 +83,13 @@ tick() {
 	done
 }
 
+# system_root: may this test change the system as root (add users, start
+# sshd, install packages)?  Only as root, and never in a package build,
+# which sets STEERLAB_TEST_NO_SYSTEM to keep the suite off the builder.
+system_root() {
+	[ "$(id -u)" = 0 ] && [ -z "${STEERLAB_TEST_NO_SYSTEM:-}" ]
+}
+
 tap_done() {
 	echo "1..$TAP_N"
 	[ "$TAP_FAILED" -eq 0 ]

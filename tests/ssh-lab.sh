@@ -14,8 +14,8 @@
 
 . "${srcdir:-.}/tests/lib.sh"
 
-if [ "$(id -u)" != 0 ]; then
-	echo "1..0 # SKIP needs root to start sshd and add a test user"
+if ! system_root; then
+	echo "1..0 # SKIP needs root to start sshd and add a test user (and not a package build)"
 	exit 0
 fi
 if ! command -v tmux >/dev/null 2>&1; then

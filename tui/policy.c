@@ -98,7 +98,7 @@ policy_setup(void)
 		policy_push(&policy_found, &policy_nfound, dir);
 		free(dir);
 	}
-	policy_push(&policy_found, &policy_nfound, PKGDATADIR);
+	policy_push(&policy_found, &policy_nfound, LESSONDIR);
 }
 
 /* The i-th lesson directory in search order, or NULL. */

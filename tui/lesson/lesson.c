@@ -319,7 +319,7 @@ lesson_list_main(const struct session *s, struct out *o)
 
 	if (names[0] == NULL) {
 		out_printf(o, "no lessons found (looked in --lesson-dir, "
-		    "STEERLAB_LESSONS and %s)\n", PKGDATADIR);
+		    "STEERLAB_LESSONS and %s)\n", LESSONDIR);
 		lesson_names_free(names);
 		return (1);
 	}
