@@ -100,6 +100,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
 	tests/server.sh tests/ssh-lab.sh
+ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
 	tests/test_locus \
 	tests/test_plot tests/test_tables
@@ -125,18 +126,20 @@ tests_test_tables_SOURCES = tests/test_tables.c tests/tap.h \
 	tui/session.c tui/session.h tui/units.c tui/units.h \
 	tui/fmt.c tui/fmt.h tui/policy.c tui/policy.h tui/util.c tui/util.h
 tests_test_tables_LDADD = model/libmodel.a -lm
-TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS)
+TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS) \
+	$(ADMIN_TESTS)
 EXTRA_DIST = autogen.sh setup tests/tap.h tests/lib.sh \
 	tests/questions.lesson tests/values.lesson \
 	tests/tmux.sh tests/layers.sh tests/style.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
-	$(STATE_TESTS)
+	$(STATE_TESTS) $(ADMIN_TESTS)
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 SH_LOG_DRIVER = $(LOG_DRIVER)
 AM_TESTS_ENVIRONMENT = \
 	STEERLAB='$(abs_top_builddir)/steerlab'; export STEERLAB; \
 	srcdir='$(abs_top_srcdir)'; export srcdir; \
-	LESSONDIR='$(abs_top_srcdir)/lessons'; export LESSONDIR;
+	LESSONDIR='$(abs_top_srcdir)/lessons'; export LESSONDIR; \
+	LAB_SETUP='$(abs_top_builddir)/admin/steerlab-lab-setup'; export LAB_SETUP;
 
 # Benchmarks: built and run only by "make bench", never by make check.
 EXTRA_PROGRAMS = bench/bench_model
@@ -184,14 +187,28 @@ EXTRA_DIST += fuzz/cmd.dict fuzz/lesson.dict fuzz/state.dict fuzz/corpus-cmd \
 
 # The manual page, with the version filled in; cli-man.sh checks it
 # against the command table and the options.
-man_MANS = doc/steerlab.1
-EXTRA_DIST += doc/steerlab.1.in
-CLEANFILES = doc/steerlab.1
+man_MANS = doc/steerlab.1 doc/steerlab-lab-setup.8
+EXTRA_DIST += doc/steerlab.1.in doc/steerlab-lab-setup.8.in
+CLEANFILES = doc/steerlab.1 doc/steerlab-lab-setup.8
 doc/steerlab.1: $(srcdir)/doc/steerlab.1.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) doc && \
-	sed 's/@VERSION@/$(PACKAGE_VERSION)/g' $(srcdir)/doc/steerlab.1.in >$@
+	sed 's/[@]VERSION[@]/$(PACKAGE_VERSION)/g' $(srcdir)/doc/steerlab.1.in >$@
+
+# The lab server's set-up tool, with the installed paths filled in.
+sbin_SCRIPTS = admin/steerlab-lab-setup
+EXTRA_DIST += admin/steerlab-lab-setup.in
+CLEANFILES += admin/steerlab-lab-setup
+lab_subst = sed -e 's|[@]VERSION[@]|$(PACKAGE_VERSION)|g' -e 's|[@]bindir[@]|$(bindir)|g' \
+	-e 's|[@]localstatedir[@]|$(localstatedir)|g'
+admin/steerlab-lab-setup: $(srcdir)/admin/steerlab-lab-setup.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) admin && \
+	$(lab_subst) $(srcdir)/admin/steerlab-lab-setup.in >$@ && chmod +x $@
+doc/steerlab-lab-setup.8: $(srcdir)/doc/steerlab-lab-setup.8.in Makefile
+	$(AM_V_GEN)$(MKDIR_P) doc && \
+	$(lab_subst) $(srcdir)/doc/steerlab-lab-setup.8.in >$@
 
 # The Debian packaging, so that the release tarball builds the package.
 EXTRA_DIST += debian/changelog debian/control debian/copyright \
 	debian/rules debian/source/format debian/steerlab.docs \
-	debian/steerlab.links debian/steerlab.lintian-overrides
+	debian/steerlab.links debian/steerlab.lintian-overrides \
+	debian/steerlab.postinst debian/steerlab.postrm
