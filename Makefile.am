@@ -54,11 +54,51 @@ TUI_HANDIN_SRC = \
 	tui/lab/report.c tui/lab/report.h tui/lab/cmd-report.c \
 	tui/lab/progress.c tui/lab/progress.h \
 	tui/lab/handin.c tui/lab/handin.h tui/lab/cmd-handin.c \
+	tui/lab/handin-check.c tui/lab/handin-helper.h \
 	tui/lab/class.c tui/lab/class.h
-steerlab_SOURCES = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
+# All of steerlab but the one file built with the spool box's paths is
+# a library, so that the suite links a steerlab with paths of its own.
+STEERLAB_LIB_SRC = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
 	$(TUI_LESSON_SRC) $(TUI_STATE_SRC) $(TUI_HANDIN_SRC)
-steerlab_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
-steerlab_LDADD = model/libmodel.a $(CURSES_LIBS) $(READLINE_LIBS) -lm
+noinst_LIBRARIES += tui/libsteerlab.a
+tui_libsteerlab_a_SOURCES = $(STEERLAB_LIB_SRC)
+tui_libsteerlab_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
+STEERLAB_LDADD = tui/libsteerlab.a model/libmodel.a $(CURSES_LIBS) \
+	$(READLINE_LIBS) -lm
+steerlab_SOURCES = tui/lab/handin-spool.c
+steerlab_CPPFLAGS = $(AM_CPPFLAGS) $(HANDIN_PATHS)
+steerlab_LDADD = $(STEERLAB_LDADD)
+
+# The spool box's set-group-ID helper (tui/lab/steerlab-handin.c).  Its
+# path and the box's are fixed here, for steerlab and the helper alike;
+# make install run as root makes it set-group-ID to HANDIN_GROUP and the
+# box root's and that group's, mode 1770, and says how otherwise.
+HANDIN_HELPER = $(pkglibexecdir)/steerlab-handin
+HANDIN_PATHS = -DHANDIN_SPOOL='"$(HANDIN_SPOOL)"' \
+	-DHANDIN_HELPER='"$(HANDIN_HELPER)"' -DHANDIN_GROUP='"$(HANDIN_GROUP)"'
+pkglibexec_PROGRAMS = steerlab-handin
+steerlab_handin_SOURCES = tui/lab/steerlab-handin.c tui/lab/handin-check.c \
+	tui/lab/handin-helper.h
+steerlab_handin_CPPFLAGS = $(AM_CPPFLAGS) $(HANDIN_PATHS)
+install-exec-hook:
+	@h='$(DESTDIR)$(HANDIN_HELPER)'; \
+	if test -z '$(DESTDIR)' && test "`id -u`" = 0; then \
+		getent group '$(HANDIN_GROUP)' >/dev/null || \
+		    groupadd --system '$(HANDIN_GROUP)' || exit 1; \
+		chgrp '$(HANDIN_GROUP)' "$$h" && chmod 2755 "$$h" && \
+		    install -d -o root -g '$(HANDIN_GROUP)' -m 1770 \
+		    '$(HANDIN_SPOOL)' || exit 1; \
+		echo "$$h: set-group-ID $(HANDIN_GROUP); spool box" \
+		    "$(HANDIN_SPOOL): root:$(HANDIN_GROUP), mode 1770"; \
+	else \
+		echo "$$h is installed, not set-group-ID (not root, or" \
+		    "DESTDIR is set).  For the spool box, as root:"; \
+		echo "  groupadd --system $(HANDIN_GROUP)"; \
+		echo "  chgrp $(HANDIN_GROUP) $(HANDIN_HELPER)"; \
+		echo "  chmod 2755 $(HANDIN_HELPER)"; \
+		echo "  install -d -o root -g $(HANDIN_GROUP) -m 1770" \
+		    "$(HANDIN_SPOOL)"; \
+	fi
 
 # Lessons are package data, in a directory of their own.
 lessondir = $(pkgdatadir)/lessons
@@ -103,7 +143,19 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
 	tests/test_locus \
-	tests/test_plot tests/test_tables
+	tests/test_plot tests/test_tables tests/steerlab-spool \
+	tests/steerlab-handin-spool
+# A steerlab and a helper whose spool lies in SPOOLTEST, a directory of
+# /tmp for this build tree, that tests/handin.sh sets up as root.
+SPOOLTEST_PATHS = -DHANDIN_SPOOL='"$(SPOOLTEST)/box"' \
+	-DHANDIN_HELPER='"$(SPOOLTEST)/steerlab-handin"' \
+	-DHANDIN_GROUP='"steerlab-test"'
+tests_steerlab_spool_SOURCES = tui/lab/handin-spool.c
+tests_steerlab_spool_CPPFLAGS = $(AM_CPPFLAGS) $(SPOOLTEST_PATHS)
+tests_steerlab_spool_LDADD = $(STEERLAB_LDADD)
+tests_steerlab_handin_spool_SOURCES = tui/lab/steerlab-handin.c \
+	tui/lab/handin-check.c
+tests_steerlab_handin_spool_CPPFLAGS = $(AM_CPPFLAGS) $(SPOOLTEST_PATHS)
 tests_test_model_SOURCES = tests/test_model.c tests/fixture.h tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
 tests_test_validate_SOURCES = tests/test_validate.c tests/fixture.h \
@@ -139,7 +191,12 @@ AM_TESTS_ENVIRONMENT = \
 	STEERLAB='$(abs_top_builddir)/steerlab'; export STEERLAB; \
 	srcdir='$(abs_top_srcdir)'; export srcdir; \
 	LESSONDIR='$(abs_top_srcdir)/lessons'; export LESSONDIR; \
-	LAB_SETUP='$(abs_top_builddir)/admin/steerlab-lab-setup'; export LAB_SETUP;
+	LAB_SETUP='$(abs_top_builddir)/admin/steerlab-lab-setup'; export LAB_SETUP; \
+	SPOOLTEST='$(SPOOLTEST)'; export SPOOLTEST; \
+	STEERLAB_SPOOL='$(abs_top_builddir)/tests/steerlab-spool'; \
+	export STEERLAB_SPOOL; \
+	STEERLAB_SPOOL_HELPER='$(abs_top_builddir)/tests/steerlab-handin-spool'; \
+	export STEERLAB_SPOOL_HELPER;
 
 # Benchmarks: built and run only by "make bench", never by make check.
 EXTRA_PROGRAMS = bench/bench_model
@@ -161,14 +218,18 @@ FUZZ_CFLAGS = -fsanitize=fuzzer-no-link,address,undefined \
 	-fno-omit-frame-pointer
 FUZZ_LINK = -fsanitize=fuzzer,address,undefined
 noinst_LIBRARIES += fuzz/libfuzztui.a
-fuzz_libfuzztui_a_SOURCES = $(steerlab_SOURCES)
-fuzz_libfuzztui_a_CPPFLAGS = $(AM_CPPFLAGS) -DSTEERLAB_FUZZING \
+fuzz_libfuzztui_a_SOURCES = $(STEERLAB_LIB_SRC) tui/lab/handin-spool.c
+fuzz_libfuzztui_a_CPPFLAGS = $(AM_CPPFLAGS) $(HANDIN_PATHS) -DSTEERLAB_FUZZING \
 	-Dmain=steerlab_main
 fuzz_libfuzztui_a_CFLAGS = $(AM_CFLAGS) -Wno-missing-prototypes \
 	$(FUZZ_CFLAGS) $(CURSES_CFLAGS) $(READLINE_CFLAGS)
 FUZZ_LDADD = fuzz/libfuzztui.a model/libmodel.a $(CURSES_LIBS) \
 	$(READLINE_LIBS) -lm
-noinst_PROGRAMS = fuzz/cmd_fuzzer fuzz/lesson_fuzzer fuzz/state_fuzzer
+noinst_PROGRAMS = fuzz/cmd_fuzzer fuzz/lesson_fuzzer fuzz/state_fuzzer \
+	fuzz/handin_fuzzer
+fuzz_handin_fuzzer_SOURCES = fuzz/handin_fuzzer.c tui/lab/handin-check.c
+fuzz_handin_fuzzer_CFLAGS = $(AM_CFLAGS) $(FUZZ_CFLAGS)
+fuzz_handin_fuzzer_LDFLAGS = $(FUZZ_LINK)
 fuzz_cmd_fuzzer_SOURCES = fuzz/cmd_fuzzer.c
 fuzz_cmd_fuzzer_CFLAGS = $(AM_CFLAGS) $(FUZZ_CFLAGS)
 fuzz_cmd_fuzzer_LDFLAGS = $(FUZZ_LINK)
@@ -183,7 +244,7 @@ fuzz_state_fuzzer_LDFLAGS = $(FUZZ_LINK)
 fuzz_state_fuzzer_LDADD = $(FUZZ_LDADD)
 endif
 EXTRA_DIST += fuzz/cmd.dict fuzz/lesson.dict fuzz/state.dict fuzz/corpus-cmd \
-	fuzz/corpus-lesson fuzz/corpus-state
+	fuzz/corpus-lesson fuzz/corpus-state fuzz/handin.dict fuzz/corpus-handin
 
 # The manual page, with the version filled in; cli-man.sh checks it
 # against the command table and the options.

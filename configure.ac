@@ -18,6 +18,22 @@ PKG_PROG_PKG_CONFIG
 AC_SEARCH_LIBS([sqrt], [m])
 
 AC_CHECK_FUNCS([fsync nl_langinfo])
+
+dnl The spool box and the group of its set-group-ID helper, fixed at
+dnl build time (Makefile.am, tui/lab/handin-helper.h); SPOOLTEST is
+dnl where the suite, as root, sets up a spool of this build tree's own.
+AC_ARG_WITH([handin-spool],
+	[AS_HELP_STRING([--with-handin-spool=DIR],
+		[the spool box steerlab-handin writes into [LOCALSTATEDIR/spool/steerlab]])],
+	[HANDIN_SPOOL=$withval], [HANDIN_SPOOL='${localstatedir}/spool/steerlab'])
+AC_ARG_WITH([handin-group],
+	[AS_HELP_STRING([--with-handin-group=NAME],
+		[the group steerlab-handin is set-group-ID to [steerlab]])],
+	[HANDIN_GROUP=$withval], [HANDIN_GROUP=steerlab])
+AC_SUBST([HANDIN_SPOOL])
+AC_SUBST([HANDIN_GROUP])
+SPOOLTEST=/tmp/steerlab-spooltest-`pwd | cksum | cut -d' ' -f1`
+AC_SUBST([SPOOLTEST])
 AC_CHECK_HEADERS([langinfo.h])
 
 dnl ncursesw: pkg-config first, then a plain link search. A user's

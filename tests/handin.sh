@@ -327,12 +327,18 @@ fi
 ua=slh$$a
 ub=slh$$b
 staff=slh$$g
+ut=slh$$t
+spg=slh$$s
 U=$(mktemp -d /tmp/steerlab-handin.XXXXXX)
 chmod 755 "$U"
 cleanup() {
 	userdel "$ua" 2>/dev/null
 	userdel "$ub" 2>/dev/null
+	userdel "$ut" 2>/dev/null
 	groupdel "$staff" 2>/dev/null
+	groupdel "$spg" 2>/dev/null
+	[ -n "$SPOOLTEST" ] && [ -d "$SPOOLTEST" ] && [ ! -L "$SPOOLTEST" ] &&
+	    rm -rf "$SPOOLTEST"
 	rm -rf "$U" "$T"
 }
 trap cleanup EXIT
@@ -523,5 +529,130 @@ run --class "$lab3" --csv
 printf '%s\n' "$out" | grep -qE "^$ua,.*,41\\.0\$" &&
     printf '%s\n' "$out" | grep -qE "^$ub,.*,27\\.0\$"
 ok $? '--csv: each student'"'"'s minutes'
+
+# ------------------------------------- the spool box and its helper
+# The design of crontab's spool: a box of root and the helper's group,
+# mode 1770, that students cannot search, and steerlab-handin, set-group-ID
+# to that group, which writes the hand-in steerlab gives it on a pipe.
+# steerlab runs it by the path fixed at build time: this build's test
+# pair has them in $SPOOLTEST, set up here.
+if [ -z "$SPOOLTEST" ] || [ ! -x "$STEERLAB_SPOOL" ] ||
+    [ ! -x "$STEERLAB_SPOOL_HELPER" ]; then
+	echo "ok $((TAP_N + 1)) - the spool box # SKIP no spool test build"
+	TAP_N=$((TAP_N + 1))
+	tap_done
+	exit
+fi
+# An earlier run's, if it was root's and not a link.
+if [ -e "$SPOOLTEST" ] && [ ! -L "$SPOOLTEST" ] &&
+    [ "$(stat -c %u "$SPOOLTEST")" = 0 ]; then
+	rm -rf "$SPOOLTEST"
+fi
+mkdir -m 755 "$SPOOLTEST" && groupadd "$spg" &&
+    useradd -N -M -d "$U/$ut" -s /bin/sh -G "$spg" "$ut"
+check 'setup: the spool directory, its group and an instructor in it' [ $? -eq 0 ]
+spool=$SPOOLTEST/box
+mkdir "$spool"
+chgrp "$spg" "$spool"
+chmod 1770 "$spool"
+cp "$STEERLAB_SPOOL" "$U/bin/steerlab-spool"
+chmod a+rx "$U/bin/steerlab-spool"
+SLS=$U/bin/steerlab-spool
+
+# Without the helper where it was built to be: refused, saying so.
+printf '%s\n' "$play" | as "$ua" "$SLS" --restricted --lesson-dir "$LD0" \
+    --handin-dir "$spool" >"$T/s0.out" 2>&1
+[ $? -eq 1 ] && grep -qF "its helper $SPOOLTEST/steerlab-handin cannot be run" "$T/s0.out"
+ok $? 'spool: a missing helper is named, with its path, and nothing handed in'
+
+cp "$STEERLAB_SPOOL_HELPER" "$SPOOLTEST/steerlab-handin"
+chgrp "$spg" "$SPOOLTEST/steerlab-handin"
+chmod 2755 "$SPOOLTEST/steerlab-handin"
+# A steerlab-handin early in PATH is never run.
+mkdir "$U/path"
+printf '#!/bin/sh\ntouch %s/ran\n' "$U/path" >"$U/path/steerlab-handin"
+chmod 755 "$U/path" "$U/path/steerlab-handin"
+for u in "$ua" "$ub"; do
+	printf '%s\n' "$play" | as "$u" env PATH="$U/path:/usr/bin:/bin" \
+	    "$SLS" --restricted --lesson-dir "$LD0" --handin-dir "$spool" \
+	    >"$T/s-$u.out" 2>&1
+	check "spool: $u hands lesson 00 in through the helper" \
+	    grep -qE "^handed in as $u-00-lessons-[0-9]{8}-[0-9]{6}-[0-9a-f]{32}\.md" "$T/s-$u.out"
+done
+[ ! -e "$U/path/ran" ]
+ok $? 'spool: steerlab runs the helper by its built-in path, not from PATH'
+sa=$(ls "$spool" | grep "^$ua-")
+sb=$(ls "$spool" | grep "^$ub-")
+[ "$(stat -c '%a %U %G' "$spool/$sa")" = "640 $ua $spg" ] &&
+    [ "$(stat -c '%a %U %G' "$spool/$sb")" = "640 $ub $spg" ] &&
+    grep -q "^user $ua\$" "$spool/$sa" && grep -q '^# Lab report' "$spool/$sa"
+ok $? 'spool: each file is the student'"'"'s, of the helper'"'"'s group, mode 0640'
+sum0=$(cd "$spool" && sha256sum "$sa" "$sb")
+# Each student tries everything on their own hand-in and the other's.
+for f in "$sa" "$sb"; do
+	for try in 'cat "$1"' 'stat "$1"' 'ls -l "$1"' 'echo x >>"$1"' \
+	    ': >"$1"' 'touch -d 2000-01-01 "$1"' 'chmod 666 "$1"' \
+	    'mv "$1" "$1.x"' 'ln "$1" "$HOME/x"' 'rm -f "$1" && ! [ -e "$1" ]' \
+	    'ls "$(dirname "$1")"' 'cd "$(dirname "$1")"'; do
+		if as "$ua" sh -c "$try" sh "$spool/$f" >/dev/null 2>&1; then
+			ok 1 "spool: $ua cannot: $try on $f"
+			continue 2
+		fi
+	done
+	ok 0 "spool: a student can neither read, stat, change, rename, link, remove nor list, own hand-in or another's ($f)"
+done
+[ "$(cd "$spool" && sha256sum "$sa" "$sb")" = "$sum0" ] &&
+    [ "$(ls "$spool" | wc -l)" -eq 2 ]
+ok $? 'spool: both hand-ins are as they were handed in'
+as "$ut" "$SL" --class "$spool" >"$T/sclass.out" 2>&1
+grep -q '2 students, 2 files read, 0 skipped' "$T/sclass.out" &&
+    grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 " "$T/sclass.out"
+ok $? 'spool: the instructor, in the group, reads the box with --class'
+! as "$ut" rm -f "$spool/$sa" 2>/dev/null && [ -f "$spool/$sa" ]
+ok $? 'spool: the sticky bit keeps even the instructor from removing a hand-in'
+
+# The helper run by hand: it takes only what steerlab gives it.
+H=$SPOOLTEST/steerlab-handin
+hrun() {
+	hu=$1
+	shift
+	as "$hu" "$H" "$@" >"$T/h.out" 2>&1
+}
+hrun "$ua" </dev/null
+[ $? -eq 1 ] && grep -q 'usage: steerlab-handin LESSON' "$T/h.out"
+ok $? 'helper: no argument, a usage message'
+hrun "$ua" ../x <"$spool/$sa"
+[ $? -eq 1 ] && grep -q 'not a plain name' "$T/h.out"
+ok $? 'helper: a lesson name with a slash is refused'
+hrun "$ua" 00-lessons <"$T/$ua.out"
+[ $? -eq 1 ] && grep -q 'not a hand-in of this user and this lesson' "$T/h.out"
+ok $? 'helper: input that is not a hand-in is refused'
+cat "$spool/$sb" >"$T/other.md"
+chmod a+r "$T/other.md"
+hrun "$ua" 00-lessons <"$T/other.md"
+[ $? -eq 1 ] && grep -q 'not a hand-in of this user and this lesson' "$T/h.out"
+ok $? 'helper: a hand-in that names another user is refused'
+{ cat "$spool/$sa"; head -c 1048576 /dev/zero | tr '\0' x; } >"$T/big.md"
+chmod a+r "$T/big.md"
+hrun "$ua" 00-lessons <"$T/big.md"
+[ $? -eq 1 ] && grep -q 'the hand-in is over 1048576 bytes' "$T/h.out"
+ok $? 'helper: more than the size limit is refused'
+hrun "$ut" 00-lessons <"$spool/$sa"
+[ $? -eq 1 ] && grep -q "you are in the spool box's group" "$T/h.out"
+ok $? 'helper: a member of the box'"'"'s group hands nothing in'
+[ "$(ls "$spool" | wc -l)" -eq 2 ]
+ok $? 'helper: nothing written by any of these'
+chmod 1777 "$spool"
+printf '%s\n' "$play" | as "$ua" "$SLS" --lesson-dir "$LD0" \
+    --handin-dir "$spool" >"$T/s1.out" 2>&1
+[ $? -eq 1 ] && grep -q 'must belong to root and to this helper.s group, mode 1770 or 1730 (it is 1777)' "$T/s1.out"
+ok $? 'helper: a spool box others can reach is refused, naming the mode'
+chmod 1770 "$spool"
+chmod 0755 "$SPOOLTEST/steerlab-handin"
+printf '%s\n' "$play" | as "$ua" "$SLS" --lesson-dir "$LD0" \
+    --handin-dir "$spool" >"$T/s2.out" 2>&1
+[ $? -eq 1 ] && grep -q 'not set-group-ID' "$T/s2.out" &&
+    [ "$(ls "$spool" | wc -l)" -eq 2 ]
+ok $? 'helper: not set-group-ID, it says how to make it so'
 
 tap_done

@@ -220,18 +220,24 @@ else
 	done
 fi
 
-# No mode runs a shell or another program: the source calls none of the
-# functions that would.
+# No mode runs a shell or any program but the spool box's helper: the
+# source calls none of the functions that would, but for one posix_spawn
+# in tui/lab/handin-spool.c of HANDIN_HELPER, the absolute path fixed at
+# build time (tests/handin.sh runs it), with no environment.
 src=$srcdir
 # (style(9) calls have no space before the parenthesis; prose does.)
 hits=$(grep -nE '\b(system|popen|execl|execlp|execle|execv|execvp|execvpe|fexecve|posix_spawnp?|fork|vfork|wordexp)\(' \
     "$src"/tui/*.c "$src"/tui/lesson/*.c "$src"/tui/lab/*.c \
-    "$src"/model/*.c 2>/dev/null |
+    "$src"/tui/screen/*.c "$src"/model/*.c 2>/dev/null |
     grep -vE '^[^:]+:[0-9]+:[[:space:]]*(/?\*|//)')
-check "no system, popen, exec, spawn or fork in the source" [ -z "$hits" ]
-[ -n "$hits" ] && diag "$hits"
-check "the binary imports none of them" sh -c '! nm -D "$1" 2>/dev/null |
-    grep -qwE "U (system|popen|execl|execlp|execle|execv|execvp|execvpe|posix_spawn|posix_spawnp|fork|vfork|wordexp)(@.*)?"' \
+helper=$(printf '%s\n' "$hits" | grep -E '/tui/lab/handin-spool\.c:[0-9]+:[[:space:]]*e = posix_spawn\(&pid, HANDIN_HELPER, &fa, &attr, argv, envp\);$')
+other=$(printf '%s\n' "$hits" | grep -vF -- "$helper" | grep .)
+[ -z "$other" ] && [ "$(printf '%s\n' "$helper" | grep -c .)" -eq 1 ] &&
+    grep -q "char \*argv\[3\], \*envp\[1\] = { NULL };" "$src/tui/lab/handin-spool.c"
+check "no system, popen, exec or fork; one spawn, of the hand-in helper, with no environment" [ $? -eq 0 ]
+[ -n "$other" ] && diag "$other"
+check "the binary imports none of them but posix_spawn" sh -c '! nm -D "$1" 2>/dev/null |
+    grep -qwE "U (system|popen|execl|execlp|execle|execv|execvp|execvpe|posix_spawnp|fork|vfork|wordexp)(@.*)?"' \
     sh "$STEERLAB"
 
 tap_done

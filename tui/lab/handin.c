@@ -30,6 +30,7 @@
 #include <unistd.h>
 
 #include "handin.h"
+#include "handin-helper.h"
 #include "progress.h"
 #include "report.h"
 #include "tui/policy.h"
@@ -52,23 +53,6 @@ handin_set_start(void)
 	handin_started = time(NULL);
 }
 
-/* Is s a name fit for a file name part: letters, digits, '.', '_', '-'? */
-static int
-handin_word(const char *s, size_t max)
-{
-	size_t n = 0;
-
-	if (*s == '\0' || *s == '.' || *s == '-')
-		return (0);
-	for (; *s != '\0'; s++, n++) {
-		if (n >= max || !((*s >= 'a' && *s <= 'z') ||
-		    (*s >= 'A' && *s <= 'Z') || (*s >= '0' && *s <= '9') ||
-		    *s == '.' || *s == '_' || *s == '-'))
-			return (0);
-	}
-	return (1);
-}
-
 /* The user running steerlab, from the password database. */
 static int
 handin_user(char *user, char **cause)
@@ -82,7 +66,7 @@ handin_user(char *user, char **cause)
 		    (unsigned long)uid);
 		return (-1);
 	}
-	if (!handin_word(pw->pw_name, HANDIN_USER_MAX)) {
+	if (!helper_word(pw->pw_name, HANDIN_USER_MAX)) {
 		xasprintf(cause, "the user name of user id %lu is not a plain "
 		    "word of at most %d letters, digits, '.', '_' and '-'",
 		    (unsigned long)uid, HANDIN_USER_MAX);
@@ -393,6 +377,13 @@ handin_write(const struct session *s, const char *lesson, char **file,
 		progress_free(&p);
 		return (-1);
 	}
+	if (handin_spool_is(s->opts.handin)) {
+		text = handin_text(s, &p, user, what, time(NULL));
+		rv = handin_spool_write(what, text, file, cause);
+		free(text);
+		progress_free(&p);
+		return (rv);
+	}
 	if (handin_open_box(s->opts.handin, &dfd, &sb, cause) != 0) {
 		progress_free(&p);
 		return (-1);
@@ -505,11 +496,11 @@ handin_header(struct handin *h, int i, const char *line, long lineno,
 		ok = strcmp(v, "1") == 0;
 		break;
 	case 1:
-		if ((ok = handin_word(v, HANDIN_USER_MAX)))
+		if ((ok = helper_word(v, HANDIN_USER_MAX)))
 			snprintf(h->user, sizeof h->user, "%s", v);
 		break;
 	case 2:
-		if ((ok = handin_word(v, PROGRESS_NAME_MAX)))
+		if ((ok = helper_word(v, PROGRESS_NAME_MAX)))
 			snprintf(h->what, sizeof h->what, "%s", v);
 		break;
 	default:
