@@ -25,6 +25,7 @@ TUI_CORE_SRC = \
 	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
 	tui/cmd-freq.c tui/cmd-export.c tui/export.h tui/export-octave.c \
 	tui/drive.c tui/drive.h tui/cmd-drive.c tui/cmd-car.c \
+	tui/locus.c tui/locus.h tui/cmd-locus.c \
 	tui/lessonname.c tui/lessonname.h
 TUI_PLOT_SRC = \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h
@@ -127,7 +128,8 @@ TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
 	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
-	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-drive.sh
+	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-drive.sh \
+	tests/cli-locus.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
 	tests/tui-bode.sh tests/tui-car.sh tests/repl-tty.sh tests/tui-class.sh \

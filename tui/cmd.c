@@ -21,6 +21,7 @@ extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_law_entry;
 extern const struct cmd_entry cmd_lesson_entry;
 extern const struct cmd_entry cmd_load_entry;
+extern const struct cmd_entry cmd_locus_entry;
 extern const struct cmd_entry cmd_preset_entry;
 extern const struct cmd_entry cmd_quit_entry;
 extern const struct cmd_entry cmd_save_entry;
@@ -44,6 +45,7 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_law_entry,
 	&cmd_lesson_entry,
 	&cmd_load_entry,
+	&cmd_locus_entry,
 	&cmd_preset_entry,
 	&cmd_quit_entry,
 	&cmd_save_entry,

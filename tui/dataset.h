@@ -32,7 +32,8 @@ enum dataset_kind {
 	DATASET_SWEEP,		/* readouts against df or u */
 	DATASET_TEST,		/* virtual test against Ay/g */
 	DATASET_FREQ,		/* frequency response against f */
-	DATASET_DRIVE		/* a manoeuvre against time, and its path */
+	DATASET_DRIVE,		/* a manoeuvre against time, and its path */
+	DATASET_LOCUS		/* the poles against speed */
 };
 
 struct dataset_col {

@@ -505,6 +505,46 @@ draw_legend(struct canvas *cv)
 	draw_legend_row(cv, row, 0, first, cv->spec->nseries - 1);
 }
 
+/*
+ * The marks, in order, each glyph with its label beside it (right, or
+ * else left) inside the area and clear of other text: an earlier mark
+ * keeps its cells, so the marks that matter most come first.
+ */
+static void
+draw_marks(struct canvas *cv)
+{
+	const struct plot_spec *sp = cv->spec;
+	const struct plot_mark *m;
+	int i, row, col, w, at;
+	double px;
+
+	for (i = 0; i < sp->nmarks; i++) {
+		m = &sp->marks[i];
+		if (!isfinite(m->x) || !isfinite(m->y) ||
+		    (sp->xlog && !(m->x > 0)))
+			continue;
+		px = sp->xlog ? log10(m->x) : m->x;
+		col = pl_x_col(cv, px);
+		row = pl_y_row(cv, m->y);
+		if (col < 0 || col >= cv->C || row < 0 || row >= cv->R ||
+		    !pl_text_free(cv, cv->ay + row, cv->ax + col, 1))
+			continue;
+		pl_glyph_put(cv, cv->ay + row, cv->ax + col, m->glyph,
+		    m->series >= 0 ? 1 + m->series : 0);
+		if ((w = pl_text_width(m->text, cv->ascii)) == 0)
+			continue;
+		at = cv->ax + col + 1;
+		if (col + 1 + w > cv->C ||
+		    !pl_text_free(cv, cv->ay + row, at, w)) {
+			at = cv->ax + col - w;
+			if (col - w < 0 ||
+			    !pl_text_free(cv, cv->ay + row, at, w))
+				continue;
+		}
+		pl_text_put(cv, cv->ay + row, at, m->text, w);
+	}
+}
+
 /* Draw all the text: tick labels, header, title, x label, note, legend. */
 void
 pl_draw_text(struct canvas *cv)
@@ -568,4 +608,5 @@ pl_draw_text(struct canvas *cv)
 	if (cv->note_row >= 0)
 		pl_text_put(cv, cv->note_row, 0, sp->note, cv->W);
 	draw_hline_labels(cv);
+	draw_marks(cv);
 }

@@ -103,6 +103,11 @@ int pl_text_free(const struct canvas *cv, int row, int col, int w);
 void pl_fmt_value(char *buf, size_t len, double v);
 /* The area row of value v on the y axis. */
 int pl_y_row(const struct canvas *cv, double v);
+/* The area column of position p (axis units) on the x axis. */
+int pl_x_col(const struct canvas *cv, double p);
+/* Draw the first character of s at (row, col) as text owned by owner. */
+void pl_glyph_put(struct canvas *cv, int row, int col, const char *s,
+	    int owner);
 /* The cells of the legend pen of series i. */
 int pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[2]);
 /* The width of legend entry i, or 0 when the series has no label. */

@@ -116,6 +116,16 @@ pl_text_put(struct canvas *cv, int row, int col, const char *s, int maxw)
 	return (n);
 }
 
+/* Draw the first character of s at (row, col) as text owned by owner. */
+void
+pl_glyph_put(struct canvas *cv, int row, int col, const char *s, int owner)
+{
+	uint32_t ch;
+
+	if (s != NULL && (ch = text_next(&s, cv->ascii)) != 0)
+		pl_cell_put(cv, row, col, ch, owner, PRIO_TEXT);
+}
+
 /* Whether cells [col, col + w) of row hold no text yet. */
 int
 pl_text_free(const struct canvas *cv, int row, int col, int w)
@@ -266,8 +276,8 @@ pl_y_row(const struct canvas *cv, double v)
 }
 
 /* The area column of position p (axis units) on the x axis. */
-static int
-x_col(const struct canvas *cv, double p)
+int
+pl_x_col(const struct canvas *cv, double p)
 {
 	double dw = (double)(cv->C * cv->sx - 1);
 	double f = (p - cv->x.lo) / (cv->x.hi - cv->x.lo) * dw;
@@ -395,7 +405,7 @@ ticks_x_linear(struct canvas *cv, int strict)
 		for (i = 0; i < cv->x.n; i++) {
 			struct tick *t = &cv->x.t[i];
 
-			t->at = x_col(cv, t->pos);
+			t->at = pl_x_col(cv, t->pos);
 			if (strict && i > 0 && t->at - cv->x.t[i - 1].at < 6)
 				break;
 			if (!xlabel_place(cv, t, TEXT_GAP, used, nused)) {
@@ -459,7 +469,7 @@ ticks_x_log(struct canvas *cv)
 	for (k = k0; k <= k1; k++) {
 		t = &cv->x.t[cv->x.n];
 		t->pos = k;
-		t->at = x_col(cv, t->pos);
+		t->at = pl_x_col(cv, t->pos);
 		fmt_decade(t->label, sizeof t->label, 1, k);
 		t->lstart = -1;
 		cv->x.n++;
@@ -472,7 +482,7 @@ ticks_x_log(struct canvas *cv)
 		for (j = 0; j < 2; j++) {
 			t = &cv->x.t[cv->x.n];
 			t->pos = k + log10((double)minor[j]);
-			t->at = x_col(cv, t->pos);
+			t->at = pl_x_col(cv, t->pos);
 			fmt_decade(t->label, sizeof t->label, minor[j], k);
 			if (!xlabel_place(cv, t, TEXT_GAP, used, nused))
 				continue;
@@ -824,7 +834,7 @@ ticks_replace(struct canvas *cv)
 
 		if (t.pos < cv->x.lo || t.pos > cv->x.hi)
 			continue;
-		t.at = x_col(cv, t.pos);
+		t.at = pl_x_col(cv, t.pos);
 		t.lstart = -1;
 		if (xlabel_place(cv, &t, TEXT_GAP, used, nused)) {
 			used[nused++] = t.lstart;
@@ -966,6 +976,12 @@ plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 	if (sp->nseries < 0 || sp->nseries > PLOT_MAX_SERIES) {
 		xasprintf(cause, "%d series given (allowed: 0 to %d)",
 		    sp->nseries, PLOT_MAX_SERIES);
+		return (-1);
+	}
+	if (sp->nmarks < 0 || sp->nmarks > PLOT_MAX_MARKS ||
+	    (sp->nmarks > 0 && sp->marks == NULL)) {
+		xasprintf(cause, "%d marks given (allowed: 0 to %d)",
+		    sp->nmarks, PLOT_MAX_MARKS);
 		return (-1);
 	}
 	if (sp->nhlines < 0 || sp->nhlines > PLOT_MAX_HLINES) {

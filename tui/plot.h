@@ -70,6 +70,21 @@ struct plot_series {
 	const char *label;	/* legend text, or NULL: not in it */
 };
 
+/*
+ * A labelled point: its glyph drawn over the curves in the series'
+ * colour, its text beside it, at the right or else at the left, where
+ * that stays inside the area and clear of other text (else left out).
+ * Marks do not widen the ranges: one outside the area is not drawn.
+ */
+#define PLOT_MAX_MARKS	256
+
+struct plot_mark {
+	double x, y;		/* in data units */
+	const char *glyph;	/* one narrow character (UTF-8 allowed) */
+	const char *text;	/* label beside it, or NULL */
+	int series;		/* its colour: a series index, or -1 */
+};
+
 struct plot_spec {
 	int width, height;		/* whole plot in cells */
 	int ascii;			/* only ASCII bytes */
@@ -90,6 +105,8 @@ struct plot_spec {
 					   not with xlog or clip */
 	int box;			/* the ranges take in at least: */
 	double bx0, bx1, by0, by1;	/* x and y from, to */
+	int nmarks;			/* 0 to PLOT_MAX_MARKS, drawn in order */
+	const struct plot_mark *marks;
 };
 
 /*
