@@ -9,7 +9,8 @@ noinst_LIBRARIES = model/libmodel.a
 model_libmodel_a_SOURCES = \
 	model/model.h model/model_int.h model/veh.c model/sys.c model/law.c \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
-	model/preset.c model/num.c model/drive.c model/locus.c
+	model/preset.c model/num.c model/drive.c model/locus.c \
+	model/course.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -121,7 +122,7 @@ dist_lesson_DATA = \
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_validate tests/test_drive \
-	tests/test_locus \
+	tests/test_locus tests/test_course \
 	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot tests/test_tables
 TUI_TESTS = \
@@ -144,7 +145,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/server.sh tests/ssh-lab.sh
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
-	tests/test_locus \
+	tests/test_locus tests/test_course \
 	tests/test_plot tests/test_tables tests/steerlab-spool \
 	tests/steerlab-handin-spool
 # A steerlab and a helper whose spool lies in SPOOLTEST, a directory of
@@ -167,6 +168,8 @@ tests_test_drive_SOURCES = tests/test_drive.c tests/fixture.h tests/tap.h
 tests_test_drive_LDADD = model/libmodel.a -lm
 tests_test_locus_SOURCES = tests/test_locus.c tests/fixture.h tests/tap.h
 tests_test_locus_LDADD = model/libmodel.a -lm
+tests_test_course_SOURCES = tests/test_course.c tests/fixture.h tests/tap.h
+tests_test_course_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h \
 	tui/util.c tui/util.h

@@ -616,4 +616,146 @@ int mdl_uchar(const struct veh_params *, const struct law *, double df,
 int mdl_ucrit(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);
 
+/* ------------------------------------------------- the ISO 3888 courses */
+
+#define COURSE_LANES	3
+#define COURSE_SIDES	(2 * COURSE_LANES)	/* each lane's left and right line */
+#define COURSE_W_DEF	1.7	/* default vehicle width [m] */
+#define COURSE_W_MIN	1.0
+#define COURSE_W_MAX	3.0
+#define COURSE_OVERHANG	0.8	/* body ahead of the front axle, behind the rear [m] */
+#define COURSE_RUN	20.0	/* run-in before the course and run-out after it [m] */
+
+enum course_kind {
+	COURSE_3888_1,		/* ISO 3888-1, the double lane change, 110 m */
+	COURSE_3888_2,		/* ISO 3888-2, the obstacle avoidance, 61 m */
+	COURSE_NKINDS
+};
+
+/*
+ * The line the driver follows.  COURSE_CENTRE is the lanes' centre
+ * lines.  COURSE_MARGIN, beyond the standard, moves the cg only as far
+ * as the lanes' edges require: in lane A it keeps the centre (where
+ * the car starts), in lanes B and C the cg keeps a quarter of the
+ * lane's spare width (w - W) / 4 from the line nearer the lane before,
+ * half way between the centre and the place where the straight body
+ * would touch that line.  Both blend across the gaps in the same way.
+ */
+enum course_line {
+	COURSE_CENTRE,
+	COURSE_MARGIN,
+	COURSE_NLINES
+};
+
+struct course_lane {
+	double x0, x1;	/* span along the road [m] */
+	double w;	/* width [m] */
+	double yc;	/* centre line, y to the left [m] */
+	double yref;	/* the reference line's level in the lane [m] */
+};
+
+/*
+ * A course for a car of width W: x along the road from the course's
+ * start, y to the left.  The lanes (ISO 3888-1; ISO 3888-2):
+ *	A: 0-15 m, wA = 1.1 W + 0.25, centre 0;
+ *	   0-12 m, wA = 1.1 W + 0.25, centre 0;
+ *	B: 45-70 m, wB = 1.2 W + 0.25, centre wB / 2 + 3.5;
+ *	   25.5-36.5 m, wB = W + 1, centre wA / 2 + 1 + wB / 2;
+ *	C: 95-110 m, wC = 1.3 W + 0.25, centre (wC - wA) / 2;
+ *	   49-61 m, wC = 3, centre (3 - wA) / 2.
+ * The body is the rectangle from a + COURSE_OVERHANG ahead of the cg to
+ * b + COURSE_OVERHANG behind it, W wide, turned by the heading psi.
+ */
+struct course {
+	enum course_kind kind;
+	enum course_line line;
+	double W;		/* vehicle width [m] */
+	double front, rear;	/* body ahead of and behind the cg [m] */
+	double length;		/* of the course [m] */
+	double E;		/* the blends start and end E inside the lanes [m] */
+	struct course_lane lane[COURSE_LANES];
+};
+
+/* "iso3888-1", "iso3888-2"; NULL past the end. */
+const char *course_name(enum course_kind);
+/* "centre", "margin"; NULL past the end. */
+const char *course_line_name(enum course_line);
+/* Lay out a course for the vehicle v of width W [m]. */
+int course_init(struct course *, enum course_kind, enum course_line,
+	    const struct veh_params *v, double W, const char **why);
+/*
+ * The reference line y_ref(x): the lane's level inside each lane (that
+ * of A before the course, of C after it) and across each gap the blend
+ * y0 + (y1 - y0) (1 - cos(pi s)) / 2, s = (x - x0) / (x1 - x0), from E
+ * before the gap to E after it (E = 3 m on 3888-1, 0 on 3888-2).
+ */
+double course_yref(const struct course *, double x);
+/* The name of side s: "A left", "A right", "B left", ... */
+const char *course_side_name(int s);
+/* The lines' y of side s (2 i: lane i's left, 2 i + 1: its right) [m]. */
+double course_side_y(const struct course *, int s);
+
+/* A pose of the car on the road, and what else a scan follows. */
+#define COURSE_EXTRA	5	/* most other outputs whose peaks are kept */
+struct course_pose {
+	double x, y, psi;		/* cg [m], heading [rad] */
+	double extra[COURSE_EXTRA];	/* outputs whose largest |value| is kept */
+};
+typedef void	(*course_pose_fn)(const void *arg, double t,
+		    struct course_pose *);
+
+/*
+ * What a scan found: for each side the deepest a corner of the body went
+ * beyond its line while the corner's x lay within the lane (> 0: the
+ * side is touched; -HUGE_VAL: no corner was ever within the lane) [m],
+ * the largest |y - y_ref(x)| of the cg with x over the course [m], and
+ * the largest |extra[i]|.
+ */
+struct course_peaks {
+	double pen[COURSE_SIDES];
+	double dev;
+	double extra[COURSE_EXTRA];
+};
+
+/*
+ * A scan of a path, sample by sample.  The path is sampled every
+ * COURSE_DS of travel or finer; each local maximum of a figure near
+ * the largest so far is refined by golden section between its two
+ * neighbouring samples, and each instant where a corner (or the cg)
+ * enters or leaves a lane is found by bisection, so that every figure
+ * is the path's own to far better than 1 mm.  The library's fields
+ * hold the last two samples of each figure.
+ */
+#define COURSE_DS	0.25	/* longest travel between samples [m] */
+#define COURSE_NF	(4 * COURSE_SIDES + 1 + COURSE_EXTRA)
+
+struct course_scan {
+	const struct course *c;
+	course_pose_fn pose;
+	const void *arg;
+	int nf;				/* figures followed: corners, dev, extras */
+	struct course_peaks pk;		/* the result so far */
+	/* the library's: */
+	int ns;				/* samples taken */
+	double t[2];			/* times of the last two */
+	double v[2][COURSE_NF];		/* figures there */
+	double w[2][COURSE_NF];		/* where each stands against its window */
+	double best[COURSE_NF];
+};
+
+/*
+ * Start a scan at t0 with nextra (0 .. COURSE_EXTRA) extra outputs
+ * followed.  pose() must be valid from t0 on, as far back as the
+ * sample before the last one the scan was given.
+ */
+void course_scan_start(struct course_scan *, const struct course *,
+	    course_pose_fn, const void *arg, int nextra, double t0);
+/*
+ * Sample on from the last sample to t1 (the path smooth there, at
+ * least two samples a call) and update sc->pk.
+ */
+void course_scan_to(struct course_scan *, double t1);
+/* The sides touched, as a bit mask (bit s: side s); returns how many. */
+int course_hits(const struct course_peaks *, int *mask);
+
 #endif /* STEERLAB_MODEL_H */

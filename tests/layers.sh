@@ -44,7 +44,7 @@ LAYERS='
 0 model/veh model/num model/preset
 1 model/sys
 2 model/law
-3 model/resp model/freq model/vtest model/drive model/locus
+3 model/resp model/freq model/vtest model/drive model/locus model/course
 4 model/mdl
 5 tui/lab/progress
 10 tui/screen/core

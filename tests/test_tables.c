@@ -41,6 +41,7 @@ static const struct {
 	{ "law.y", 1 },
 	{ "f_lag", 2 },
 	{ "t_end", 3 },
+	{ "W", 4 },
 };
 #define NFORMATS	(sizeof formats / sizeof formats[0])
 

@@ -10,7 +10,7 @@ tui_standard_checks C.UTF-8
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm-256color C.UTF-8
 tui_wait 'K +2\.64[0-9]* deg/g'
-tui_keys j j j j j j j j j j
+tui_keys j j j j j j j j j j j
 tui_wait '^ f_lag +1 Hz +│'
 ok $? "Down to f_lag shows it at 80x24"
 tui_keys '>'

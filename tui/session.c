@@ -28,6 +28,7 @@ session_init(struct session *s)
 	s->df = MDL_DEG;
 	s->f_lag = MDL_F_EQ;
 	s->t_end = 0.0;		/* the plots choose their span */
+	s->W = COURSE_W_DEF;
 	session_update(s);
 }
 

@@ -71,6 +71,7 @@ struct session {
 	double df;				/* front steer step amplitude [rad] */
 	double f_lag;				/* frequency of the phase-lag readouts [Hz] */
 	double t_end;				/* end of the step plots' time axis [s]; 0: from the response */
+	double W;				/* vehicle width, for the courses [m] */
 	char preset[32];			/* last preset loaded, or "" */
 	int dirty;				/* changed since last save */
 	int restricted;				/* RESTRICT_*: which files it may touch */

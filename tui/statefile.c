@@ -35,6 +35,10 @@
  *
  *	t_end = 0 s			the step plots' time axis; 0: free
  *
+ * Version 4 adds:
+ *
+ *	W = 1.7 m			the vehicle's width, for the courses
+ *
  * The fields are not listed here but drawn from the tables: every row of
  * param_table[] whose "saved" column names the format it came in, the
  * law by its name in law_table[], and the law's settings in
