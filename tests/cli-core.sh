@@ -173,6 +173,29 @@ done
 [ -n "$params" ] && [ -z "$missing" ]
 ok $? "help set names every parameter, f_lag too"
 [ -z "$missing" ] || diag "help set lacks:$missing" "$out"
+# help law gives every law that help lists with its usage; help save
+# every parameter it lists, then the law's settings.
+run -c help
+laws=$(printf '%s\n' "$out" | sed -n '/^Laws:$/,$p' | grep '^  ')
+run -c 'help law'
+missing=
+for name in $laws; do
+	printf '%s\n' "$out" | grep -q "^  law $name\( \|\$\)" ||
+	    missing="$missing $name"
+done
+[ -n "$laws" ] && [ -z "$missing" ] && has '  law const K' &&
+    has '  law steer-table DF1:DR1'
+ok $? "help law gives each law with its arguments"
+[ -z "$missing" ] || diag "help law lacks:$missing" "$out"
+run -c 'help save'
+missing=
+for name in $params law law.k law.x law.y; do
+	printf '%s\n' "$out" | sed -n '/^Saved/,$p' | tr ' ' '\n' |
+	    grep -qxF -- "$name" || missing="$missing $name"
+done
+[ -n "$params" ] && [ -z "$missing" ] && has 'Saved (format '
+ok $? "help save lists every parameter and the law's fields"
+[ -z "$missing" ] || diag "help save lacks:$missing" "$out"
 # No command's usage repeats its own name ("usage: save save FILE").
 run -c help
 cmds=$(printf '%s\n' "$out" | sed -n '/^Commands/,/^Parameters:$/p' |

@@ -6,28 +6,50 @@
 tui_standard_checks C.UTF-8
 
 # The parameter pane at 80x24 has fewer rows than parameters: whichever
-# is selected is on the screen, the last two (f_lag, t_end) too.
+# is selected is on the screen, the last two too.  The parameters are
+# those help lists, in its order, which is the table's.
+params=$("$STEERLAB" -c help </dev/null | awk '/^Parameters:$/ { p = 1; next }
+    p && /^  / { for (i = 1; i <= NF; i++) print $i; next } { p = 0 }')
+np=$(printf '%s\n' "$params" | wc -l)
+first=$(printf '%s\n' "$params" | sed -n 1p)
+prev=$(printf '%s\n' "$params" | sed -n "$((np - 1))p")
+last=$(printf '%s\n' "$params" | sed -n "${np}p")
+# row NAME: an ERE for the pane's row of NAME with its starting value
+row() {
+	v=$("$STEERLAB" -c "show $1" </dev/null | sed -n "s/^$1 = //p" |
+	    sed 's/[][\.*^$+?(){}|]/\\&/g')
+	printf '^ %s +%s +│' "$1" "$v"
+}
+[ "$np" -ge 3 ] && [ -n "$(row "$last")" ]
+ok $? "help lists the $np parameters, $first to $last"
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
 tui_start xterm-256color C.UTF-8
 tui_wait 'K +2\.64[0-9]* deg/g'
-tui_keys j j j j j j j j j j j
-tui_wait '^ f_lag +1 Hz +│'
-ok $? "Down to f_lag shows it at 80x24"
+i=2
+while [ "$i" -lt "$np" ]; do
+	tui_keys j
+	i=$((i + 1))
+done
+tui_wait "$(row "$prev")"
+ok $? "Down to $prev shows it at 80x24"
 tui_keys '>'
-tui_wait '^ f_lag +2 Hz +│'
-ok $? "> steps the f_lag shown"
+tui_wait_not "$(row "$prev")" && grep -Eq "^ $prev +[^ ].* +│" "$T/screen"
+ok $? "> steps the $prev shown"
 tui_keys j
-tui_wait '^ t_end +0 s +│'
-ok $? "Down to the last parameter shows t_end at 80x24"
+tui_wait "$(row "$last")"
+ok $? "Down to the last parameter shows $last at 80x24"
 tui_keys '>'
-tui_wait '^ t_end +1 s +│'
-ok $? "> steps the t_end shown"
+tui_wait_not "$(row "$last")" && grep -Eq "^ $last +[^ ].* +│" "$T/screen"
+ok $? "> steps the $last shown"
+# the row as it is now, the stepped value in it
+lastrow="^ $last +$(sed -n "s/^ $last  *\([^ │][^│]*[^ │]\)  *│.*/\1/p" \
+    "$T/screen" | sed 's/[][\.*^$+?(){}|]/\\&/g') +│"
 tui_keys j
-tui_wait '^ M +1360 kg +│'
-ok $? "Down from t_end goes back to M, shown"
+tui_wait "$(row "$first")"
+ok $? "Down from $last goes back to $first, shown"
 tui_keys k
-tui_wait '^ t_end +1 s +│'
-ok $? "Up from M wraps to t_end, shown"
+tui_wait "$lastrow"
+ok $? "Up from $first wraps to $last, shown"
 tui_keys q y
 tui_wait '^tui-test\$ *$'
 

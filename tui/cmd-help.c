@@ -13,6 +13,7 @@
 #include "lawtext.h"
 #include "param.h"
 #include "readout.h"
+#include "statefile.h"
 #include "util.h"
 
 static enum cmd_retval cmd_help_exec(struct session *, int, char **,
@@ -97,6 +98,39 @@ cmd_help_names(struct out *o, const char *heading, const struct readout *r,
 	free(list);
 }
 
+/* Print every law with its arguments and its line of help: law_table. */
+static void
+cmd_help_laws(struct out *o)
+{
+	const struct law_entry *k;
+
+	out_printf(o, "Laws:\n");
+	for (k = law_table; k->name != NULL; k++) {
+		out_printf(o, "  law %s%s%s\n", k->name,
+		    *k->args != '\0' ? " " : "", k->args);
+		cmd_help_wrap(o, k->text, 6, o->width > 0 ? o->width : 80);
+	}
+}
+
+/* Print the fields of a save file, in the order save writes them. */
+static void
+cmd_help_saved(struct out *o)
+{
+	const char *name;
+	char *list = xstrdup(""), *t;
+	size_t i;
+	int since;
+
+	for (i = 0; (name = statefile_field(i, &since)) != NULL; i++) {
+		xasprintf(&t, "%s%s%s", list, *list ? " " : "", name);
+		free(list);
+		list = t;
+	}
+	out_printf(o, "Saved (format %d):\n", STATEFILE_VERSION);
+	cmd_help_wrap(o, list, 2, o->width > 0 ? o->width : 80);
+	free(list);
+}
+
 /* Print every command with its one-line help, then the names. */
 static void
 cmd_help_list(struct out *o)
@@ -119,7 +153,10 @@ cmd_help_list(struct out *o)
 	cmd_help_names(o, "Laws:", NULL, law_table);
 }
 
-/* Print one command's usage and help; for set, the parameters too. */
+/*
+ * Print one command's usage and help; for set the parameters, for law
+ * the laws, for save and load the fields of the file, from their tables.
+ */
 static void
 cmd_help_command(struct out *o, const struct cmd_entry *ce)
 {
@@ -129,6 +166,10 @@ cmd_help_command(struct out *o, const struct cmd_entry *ce)
 		out_printf(o, "alias: %s\n", ce->alias);
 	if (strcmp(ce->name, "set") == 0)
 		cmd_help_names(o, "Parameters:", NULL, NULL);
+	else if (strcmp(ce->name, "law") == 0)
+		cmd_help_laws(o);
+	else if (strcmp(ce->name, "save") == 0 || strcmp(ce->name, "load") == 0)
+		cmd_help_saved(o);
 }
 
 /* Explain a command, a parameter, a readout or a law by name. */

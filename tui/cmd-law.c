@@ -20,7 +20,7 @@ const struct cmd_entry cmd_law_entry = {
 	.lower = 0,
 	.upper = -1,
 	.usage = "[NAME [ARGS]] [delay T] [lag T] [feedback KR]",
-	.help = "choose the steer law (front, const, zs, honda, phase, tables)",
+	.help = "choose the steer law, or show it (help law lists the laws)",
 	.exec = cmd_law_exec,
 	.complete = { CMD_C_LAW, CMD_C_LAW_OPTION | CMD_C_MORE }
 };

@@ -1,6 +1,7 @@
 /*
- * cmd-save.c -- save FILE and load FILE: the whole state (vehicle, law
- * and its table, u, df) in the text format of statefile.c.
+ * cmd-save.c -- save FILE and load FILE: the whole state (the fields of
+ * statefile.c: the preset, the saved parameters, the law and its
+ * settings) in its text format.
  */
 
 #include "config.h"
@@ -23,7 +24,7 @@ const struct cmd_entry cmd_save_entry = {
 	.lower = 1,
 	.upper = 1,
 	.usage = "FILE",
-	.help = "save the vehicle, law, u, df, f_lag and t_end to FILE (atomically, mode 0600)",
+	.help = "save the state to FILE, atomically, mode 0600 (help save lists it)",
 	.exec = cmd_save_exec,
 	.complete = { CMD_C_FILE }
 };
