@@ -15,6 +15,8 @@ TAP_FAILED=0
 T=$(mktemp -d "${TMPDIR:-/tmp}/steerlab-test.XXXXXX")
 trap 'rm -rf "$T"' EXIT
 export HOME="$T/home" XDG_STATE_HOME="$T/state" XDG_CONFIG_HOME="$T/config"
+# tmux leaves its socket behind when its server ends: keep them in $T.
+export TMUX_TMPDIR="$T"
 mkdir -p "$HOME" "$XDG_STATE_HOME" "$XDG_CONFIG_HOME"
 export LC_ALL=C.UTF-8
 unset STEERLAB_RESTRICTED NO_COLOR COLUMNS LINES STEERLAB_LESSONS
