@@ -25,7 +25,7 @@ TUI_CORE_SRC = \
 	tui/out.c tui/out.h tui/util.c tui/util.h \
 	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
 	tui/cmd-freq.c tui/cmd-export.c tui/export.h tui/export-octave.c \
-	tui/drive.c tui/drive.h tui/cmd-drive.c tui/cmd-car.c \
+	tui/manoeuvre.c tui/manoeuvre.h tui/cmd-drive.c tui/cmd-car.c \
 	tui/locus.c tui/locus.h tui/cmd-locus.c \
 	tui/lessonname.c tui/lessonname.h
 TUI_PLOT_SRC = \

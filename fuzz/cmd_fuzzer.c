@@ -14,7 +14,7 @@
 
 #include "tui/cmd.h"
 #include "tui/dataset.h"
-#include "tui/drive.h"
+#include "tui/manoeuvre.h"
 
 #define FUZZ_INPUT_MAX	16384	/* longer inputs teach nothing new [bytes] */
 #define FUZZ_LINES_MAX	64

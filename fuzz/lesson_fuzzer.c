@@ -19,8 +19,8 @@
 #include <unistd.h>
 
 #include "tui/dataset.h"
-#include "tui/drive.h"
 #include "tui/lesson/lesson.h"
+#include "tui/manoeuvre.h"
 #include "tui/policy.h"
 
 #define FUZZ_INPUT_MAX	65536	/* [bytes] */

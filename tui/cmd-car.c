@@ -15,8 +15,8 @@
 
 #include "cmd.h"
 #include "dataset.h"
-#include "drive.h"
 #include "fmt.h"
+#include "manoeuvre.h"
 #include "util.h"
 
 #define CAR_HEIGHT	18	/* default drawing height [rows] */

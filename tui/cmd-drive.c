@@ -16,8 +16,8 @@
 
 #include "cmd.h"
 #include "dataset.h"
-#include "drive.h"
 #include "fmt.h"
+#include "manoeuvre.h"
 #include "util.h"
 
 #define DRIVE_HEIGHT	20	/* default plot height [rows] */

@@ -1,5 +1,5 @@
 /*
- * drive.c -- manoeuvres for the faces: their words, a drive of several
+ * manoeuvre.c -- manoeuvres for the faces: their words, a drive of several
  * laws, the path plot with the car's outline, and the car from above.
  * The numbers all come from the model (drive_run, veh_tyres); what is
  * here is words, units and drawing.
@@ -15,8 +15,8 @@
 #include "model/model.h"
 
 #include "dataset.h"
-#include "drive.h"
 #include "fmt.h"
+#include "manoeuvre.h"
 #include "out.h"
 #include "util.h"
 

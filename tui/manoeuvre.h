@@ -1,5 +1,5 @@
 /*
- * drive.h -- manoeuvres as the faces of steerlab use them: the words of
+ * manoeuvre.h -- manoeuvres as the faces of steerlab use them: the words of
  * a manoeuvre ("lane-change 4 s"), a drive of one manoeuvre for several
  * laws kept with the state it was computed at, the path plot with the
  * car's outline on it, and the car seen from above at one instant.
@@ -8,8 +8,8 @@
  * go through these, so they show the same numbers the same way.
  */
 
-#ifndef STEERLAB_DRIVE_H
-#define STEERLAB_DRIVE_H
+#ifndef STEERLAB_MANOEUVRE_H
+#define STEERLAB_MANOEUVRE_H
 
 #include <stddef.h>
 
@@ -136,4 +136,4 @@ int drv_car_plot(const struct drv_car *, const struct veh_params *,
 	    int ascii, const char *title, int compact, struct plot_grid *,
 	    char **cause);
 
-#endif /* STEERLAB_DRIVE_H */
+#endif /* STEERLAB_MANOEUVRE_H */

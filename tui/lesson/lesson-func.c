@@ -18,7 +18,7 @@
 #include "model/model.h"
 
 #include "lesson-int.h"
-#include "tui/drive.h"
+#include "tui/manoeuvre.h"
 #include "tui/units.h"
 #include "tui/util.h"
 

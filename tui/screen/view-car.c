@@ -21,8 +21,8 @@
 #include "model/model.h"
 
 #include "tui/dataset.h"
-#include "tui/drive.h"
 #include "tui/fmt.h"
+#include "tui/manoeuvre.h"
 #include "tui/plot.h"
 #include "tui/util.h"
 #include "view.h"
