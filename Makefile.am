@@ -4,6 +4,9 @@ AM_CPPFLAGS = -I$(top_srcdir) -DLESSONDIR='"$(lessondir)"' \
 AM_CFLAGS = -std=c99 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_CFLAGS)
 
+# ar's default "cru" makes GNU ar say "'u' modifier ignored" on every build.
+ARFLAGS = cr
+
 # The model: pure C99 on <math.h>, no I/O, no curses, no readline.
 noinst_LIBRARIES = model/libmodel.a
 model_libmodel_a_SOURCES = \

@@ -52,7 +52,7 @@ AS_IF([test -n "$CURSES_LIBS"], [have_curses=yes], [
 	])
 ])
 AS_IF([test "x$have_curses" != xyes],
-	[AC_MSG_ERROR([ncursesw not found: install libncurses-dev (Debian) or set CURSES_LIBS])])
+	[AC_MSG_ERROR([ncursesw not found: install libncurses-dev (Debian, Ubuntu), ncurses-devel (Fedora) or ncurses (Homebrew: then add its lib/pkgconfig to PKG_CONFIG_PATH), or set CURSES_CFLAGS and CURSES_LIBS])])
 save_CPPFLAGS=$CPPFLAGS
 CPPFLAGS="$CPPFLAGS $CURSES_CFLAGS"
 AC_CHECK_HEADERS([ncursesw/curses.h ncurses.h curses.h], [break])
@@ -73,7 +73,7 @@ AS_IF([test -n "$READLINE_LIBS"], [have_readline=yes], [
 	])
 ])
 AS_IF([test "x$have_readline" != xyes],
-	[AC_MSG_ERROR([GNU readline not found: install libreadline-dev (Debian) or set READLINE_LIBS])])
+	[AC_MSG_ERROR([GNU readline not found: install libreadline-dev (Debian, Ubuntu), readline-devel (Fedora) or readline (Homebrew: then add its lib/pkgconfig to PKG_CONFIG_PATH), or set READLINE_CFLAGS and READLINE_LIBS])])
 
 dnl Optional builds.
 AC_ARG_ENABLE([werror],

@@ -80,6 +80,8 @@ double veh_Caf_eff(const struct veh_params *);	/* (6a) C'af = Caf / (1 + Caf C_f
 double veh_Car_eff(const struct veh_params *);	/* (6b) C'ar = Car / (1 + Car C_r) */
 double veh_K(const struct veh_params *);	/* (11) K = Wf/C'af - Wr/C'ar [rad per g] */
 double veh_Q(const struct veh_params *);	/* (42) Q = b C'ar / (a C'af) */
+/* (17) d(L/R) / d(Ay/g) at constant speed u: g L / u^2 [rad per g]. */
+double veh_LR_slope(const struct veh_params *, double u);
 /* Static margin: the neutral-steer point behind the cg over L, of K's sign [-]. */
 double veh_SM(const struct veh_params *);
 

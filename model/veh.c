@@ -116,6 +116,17 @@ veh_K(const struct veh_params *v)
 	return (fabs(f - r) <= 1e-14 * (f + r) ? 0 : f - r);
 }
 
+/*
+ * (17) At constant speed u, L/R = L Ay / u^2, so L/R grows by g L / u^2
+ * per g of lateral acceleration [rad per g]: what a constant-speed test
+ * subtracts from its steer slope to get K.
+ */
+double
+veh_LR_slope(const struct veh_params *v, double u)
+{
+	return (MDL_G * veh_L(v) / (u * u));
+}
+
 /* (42) Q = b C'ar / (a C'af) [-]. */
 double
 veh_Q(const struct veh_params *v)

@@ -222,14 +222,36 @@ unused() {
 }
 
 # 5. Every exported symbol is used by another file or by a test program.
-for o in tests/*.o; do
-	[ -f "$o" ] && nm -P "$o" | awk -v f="${o%.o}" '$2 == "U" { print f, $1 }'
-done >"$T/testuses"
-cat "$T/uses" "$T/testuses" >"$T/alluses"
-bad=$(unused "$T/defs" "$T/alluses")
-[ -z "$bad" ]
-ok $? "every symbol a file of $DIRS exports is used by another file"
-[ -z "$bad" ] || diag "$bad"
+# The test programs count, so their objects must be there: run alone
+# after a plain make, this builds them, and says so if it cannot.
+missing=
+for c in "$srcdir"/tests/*.c; do
+	o=tests/${c##*/}
+	o=${o%.c}.o
+	[ -f "$o" ] || missing="$missing $o"
+done
+if [ -n "$missing" ] && [ -f Makefile ]; then
+	# shellcheck disable=SC2086
+	${MAKE:-make} $missing >/dev/null 2>&1
+fi
+unbuilt=
+for o in $missing; do
+	[ -f "$o" ] || unbuilt="$unbuilt $o"
+done
+if [ -n "$unbuilt" ]; then
+	TAP_N=$((TAP_N + 1))
+	echo "ok $TAP_N - every exported symbol is used # SKIP not built:$unbuilt (make check builds them)"
+else
+	for o in tests/*.o; do
+		[ -f "$o" ] && nm -P "$o" |
+		    awk -v f="${o%.o}" '$2 == "U" { print f, $1 }'
+	done >"$T/testuses"
+	cat "$T/uses" "$T/testuses" >"$T/alluses"
+	bad=$(unused "$T/defs" "$T/alluses")
+	[ -z "$bad" ]
+	ok $? "every symbol a file of $DIRS exports is used by another file"
+	[ -z "$bad" ] || diag "$bad"
+fi
 
 # 6. The checks see a violation: progress.c calling the lesson player,
 # and a view calling the screen's loop, planted in the real graph.

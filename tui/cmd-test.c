@@ -214,7 +214,7 @@ test_explain(struct out *out, const struct vtest_result *res,
 		    front ? sdf : snet, slr));
 		break;
 	case VTEST_SPEED:
-		gl = MDL_G * veh_L(veh) / (res->arg * res->arg) / MDL_DEG;
+		gl = veh_LR_slope(veh, res->arg) / MDL_DEG;
 		out_printf(out, "  speed held, so d(L/R) = gL/u^2 = %s: by %s, "
 		    "K = d(%s) - gL/u^2 = %s\n", fmt_num(b1, gl),
 		    front ? "(17)" : "(19)", front ? "df" : "df-dr",

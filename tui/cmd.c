@@ -61,6 +61,10 @@ const struct cmd_entry *cmd_table[] = {
 	NULL
 };
 
+/* cmd_ran() notes each command at its index: every one must have a slot. */
+typedef char cmd_table_fits[sizeof cmd_table / sizeof cmd_table[0] - 1 <=
+    SESSION_CMDS ? 1 : -1];
+
 static const struct cmd_hook *cmd_hook;	/* around every command */
 static int cmd_nest;			/* commands running */
 
@@ -284,7 +288,7 @@ cmd_ran(struct session *s, const struct cmd_entry *ce)
 	int i;
 
 	s->ncmds++;
-	for (i = 0; cmd_table[i] != NULL && i < SESSION_CMDS; i++) {
+	for (i = 0; i < SESSION_CMDS && cmd_table[i] != NULL; i++) {
 		if (cmd_table[i] == ce)
 			s->cmd_ran[i] = s->ncmds;
 	}

@@ -191,7 +191,8 @@ readout_value(const struct readout *r, const struct session *s, double *v,
 			*none = s->ro.k_none;
 			return (-1);
 		}
-		/* FALLTHROUGH */
+		*v = *(const double *)base * r->mul;
+		break;
 	case READOUT_DOUBLE:
 		*v = *(const double *)base * r->mul;
 		break;

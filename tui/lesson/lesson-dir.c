@@ -282,31 +282,28 @@ dir_tolerance(struct parser *p, const struct dline *d, const struct node *n)
 {
 	double v;
 
-	for (; n != NULL; n = n->arg[2]) {
-		if (n->kind == N_AND || n->kind == N_OR) {
-			if (dir_tolerance(p, d, n->arg[0]) != 0)
-				return (-1);
-			n = n->arg[1];
-		}
-		if (n->kind != N_CMP || n->arg[2] == NULL)
-			return (0);
-		v = n->arg[2]->kind == N_NUM ? n->arg[2]->num :
-		    n->arg[2]->kind == N_NEG && n->arg[2]->arg[0]->kind ==
-		    N_NUM ? -n->arg[2]->arg[0]->num : 0;
-		if (v < 0)
-			return (parse_fail(p, d->file, d->line, "%s: a "
-			    "tolerance is not negative (within %g%s)", d->kw,
-			    v, n->rel ? "%" : ""));
-		if (n->rel && v >= 100)
-			return (parse_fail(p, d->file, d->line, "%s: within "
-			    "%g%% lets any value pass: a relative tolerance is "
-			    "below 100%%", d->kw, v));
-		if (n->rel && n->arg[1]->kind == N_NUM && n->arg[1]->num == 0)
-			return (parse_fail(p, d->file, d->line, "%s: a "
-			    "percentage of 0 is 0: compare with 0 within an "
-			    "absolute tolerance", d->kw));
-		return (0);
+	/* Both sides of "and" and "or", however they nest. */
+	while (n != NULL && (n->kind == N_AND || n->kind == N_OR)) {
+		if (dir_tolerance(p, d, n->arg[0]) != 0)
+			return (-1);
+		n = n->arg[1];
 	}
+	if (n == NULL || n->kind != N_CMP || n->arg[2] == NULL)
+		return (0);
+	v = n->arg[2]->kind == N_NUM ? n->arg[2]->num :
+	    n->arg[2]->kind == N_NEG && n->arg[2]->arg[0]->kind == N_NUM ?
+	    -n->arg[2]->arg[0]->num : 0;
+	if (v < 0)
+		return (parse_fail(p, d->file, d->line, "%s: a tolerance is "
+		    "not negative (within %g%s)", d->kw, v, n->rel ? "%" : ""));
+	if (n->rel && v >= 100)
+		return (parse_fail(p, d->file, d->line, "%s: within %g%% lets "
+		    "any value pass: a relative tolerance is below 100%%",
+		    d->kw, v));
+	if (n->rel && n->arg[1]->kind == N_NUM && n->arg[1]->num == 0)
+		return (parse_fail(p, d->file, d->line, "%s: a percentage of "
+		    "0 is 0: compare with 0 within an absolute tolerance",
+		    d->kw));
 	return (0);
 }
 
