@@ -53,7 +53,7 @@ TUI_LESSON_SRC = \
 	tui/lesson/cmd-lesson.c tui/lesson/cmd-answer.c
 TUI_STATE_SRC = \
 	tui/cmd-save.c tui/policy.c tui/policy.h tui/signals.c tui/signals.h \
-	tui/statefile.c tui/statefile.h
+	tui/statefile.c tui/statefile-io.c tui/statefile.h
 TUI_HANDIN_SRC = \
 	tui/lab/record.c tui/lab/record.h tui/lab/cmd-record.c \
 	tui/lab/report.c tui/lab/report.h tui/lab/cmd-report.c \
@@ -124,8 +124,8 @@ dist_lesson_DATA = \
 	lessons/13-manoeuvres.lesson
 
 # Tests: TAP throughout.
-MODEL_TESTS = tests/test_model tests/test_validate tests/test_drive \
-	tests/test_locus tests/test_course \
+MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \
+	tests/test_drive tests/test_locus tests/test_course \
 	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot tests/test_tables
 TUI_TESTS = \
@@ -147,8 +147,8 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
 	tests/server.sh tests/ssh-lab.sh
 ADMIN_TESTS = tests/lab-setup.sh
-check_PROGRAMS = tests/test_model tests/test_validate tests/test_drive \
-	tests/test_locus tests/test_course \
+check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
+	tests/test_drive tests/test_locus tests/test_course \
 	tests/test_plot tests/test_tables tests/steerlab-spool \
 	tests/steerlab-handin-spool
 # A steerlab and a helper whose spool lies in SPOOLTEST, a directory of
@@ -164,6 +164,8 @@ tests_steerlab_handin_spool_SOURCES = tui/lab/steerlab-handin.c \
 tests_steerlab_handin_spool_CPPFLAGS = $(AM_CPPFLAGS) $(SPOOLTEST_PATHS)
 tests_test_model_SOURCES = tests/test_model.c tests/fixture.h tests/tap.h
 tests_test_model_LDADD = model/libmodel.a -lm
+tests_test_resp_SOURCES = tests/test_resp.c tests/fixture.h tests/tap.h
+tests_test_resp_LDADD = model/libmodel.a -lm
 tests_test_validate_SOURCES = tests/test_validate.c tests/fixture.h \
 	tests/tap.h
 tests_test_validate_LDADD = model/libmodel.a -lm
@@ -182,7 +184,8 @@ EXTRA_tests_test_plot_SOURCES = tests/golden/plot-step-ascii.txt
 # that hold them and what those call, without the screen or readline.
 tests_test_tables_SOURCES = tests/test_tables.c tests/tap.h \
 	tui/param.c tui/param.h tui/readout.c tui/readout.h \
-	tui/lawtext.c tui/lawtext.h tui/statefile.c tui/statefile.h \
+	tui/lawtext.c tui/lawtext.h tui/statefile.c tui/statefile-io.c \
+	tui/statefile.h \
 	tui/session.c tui/session.h tui/units.c tui/units.h \
 	tui/fmt.c tui/fmt.h tui/policy.c tui/policy.h tui/util.c tui/util.h
 tests_test_tables_LDADD = model/libmodel.a -lm

@@ -2,7 +2,7 @@
 # layers.sh -- the call graph between source files, read with nm from the
 # objects, follows the layers below: a file of the table calls only files
 # of its own layer or of a lower one, and lies on no loop of calls, even
-# one through files the table does not name.  No source file is over 1500
+# one through files the table does not name.  No source file is over 1200
 # lines.  No file exports a symbol that no other file uses (it would be
 # static, or gone).
 #
@@ -203,9 +203,9 @@ long=$(for d in $DIRS tests fuzz bench; do
 	for f in "$srcdir/$d"/*.c "$srcdir/$d"/*.h; do
 		[ -f "$f" ] && wc -l "$f"
 	done
-done | awk '$1 > 1500 { print $2, $1, "lines" }')
+done | awk '$1 > 1200 { print $2, $1, "lines" }')
 [ -z "$long" ]
-ok $? "no source file of $DIRS tests fuzz bench is over 1500 lines"
+ok $? "no source file of $DIRS tests fuzz bench is over 1200 lines"
 [ -z "$long" ] || diag "$long"
 
 # unused DEFS USES: each symbol of DEFS that no other file of USES uses,
