@@ -128,9 +128,21 @@ uchar_sys(const struct veh_params *v, const struct law *l, double df,
 		o->none = "no front steer: no turn radius";
 		return (0);
 	}
+	/*
+	 * A law whose k has no limit at standstill (the phase law, whose k
+	 * is a root of a phase condition at f_eq: below a few m/s there is
+	 * usually none, and where there is one at 1 m/s it is no limit)
+	 * has no very-low-speed radius to double: none, whatever its
+	 * delay, lag or feedback.
+	 */
+	if (law_entry_of(l->kind)->u_min > 0) {
+		o->none = "the phase law's k has no limit at standstill, so "
+		    "there is no low-speed radius to double (sweep u --plot "
+		    "rgain shows where r/df peaks)";
+		return (0);
+	}
 	/* The definition: R(u) = 2 R(0), R(0) = L / (df (1 - k(0))). */
-	if (law_ratio(l, v, law_entry_of(l->kind)->u_min, df, &k0, &kL,
-	    why) == -1) {
+	if (law_ratio(l, v, 0, df, &k0, &kL, why) == -1) {
 		o->none = "the law has no k at low speed, so no low-speed radius";
 		return (0);
 	}

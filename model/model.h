@@ -219,7 +219,7 @@ struct law_entry {
 	int flags;		/* LAW_F_* */
 	enum law_arg arg;
 	enum law_points points;
-	double u_min;		/* lowest speed where it has a k [m/s] */
+	double u_min;		/* lowest speed where it has a k [m/s]; > 0: no u_char */
 	const char *note;	/* NULL, or a caution wherever it is used */
 	law_ratio_fn ratio;	/* k and k_L at u and df */
 };
@@ -605,8 +605,10 @@ int mdl_update(const struct veh_params *, const struct law *, double u,
  * search samples every 0.5 m/s and at every knot of a speed table and
  * between knots, skips speeds where the law has no k or the car is
  * unstable, and follows the curvature R0 / R - 1/2, so that a radius
- * jumping through infinity is not taken for a doubling.  For the phase
- * law k(0) is taken at MDL_U_MIN.
+ * jumping through infinity is not taken for a doubling.  A law whose k
+ * has no limit at standstill (law_table's u_min > 0: the phase law) has
+ * no low-speed radius, so no u_char, whatever its delay, lag or
+ * feedback.
  */
 int mdl_uchar(const struct veh_params *, const struct law *, double df,
 	    struct mdl_opt *, const char **why);

@@ -42,10 +42,10 @@ ok $? "law phase at 2 m/s: k, k_L, r_ss, t*, lag_r are none, with the reason"
 # u_char is the first speed where the radius doubles: with k = 0.6 only
 # between 3 and 5 m/s that is at 3.568 m/s.
 shows 'law speed-table 3:0 4:0.6 5:0; show u_char' 'u_char = 3.568 m/s'
-# A phase law with a delay and feedback has no k over part of the range;
-# the search goes on past those speeds.
+# The phase law's k has no limit at standstill: no low-speed radius, so
+# no u_char, with a delay and feedback as without.
 shows 'law phase 2.6 delay 0.2 feedback -0.05; show u_char' \
-    'u_char = 24.84 m/s'
+    "u_char = none (the phase law's k has no limit at standstill, so there is no low-speed radius to double (sweep u --plot rgain shows where r/df peaks))"
 # Zero sideslip with feedback -5 on the oversteering preset: where
 # 1 - k_zs = 0 the radius jumps from +inf to -inf (a pole, not a root), and
 # the closed loop is unstable at every speed: no u_char; u_crit and R agree.

@@ -116,6 +116,28 @@ check "export csv: u and each law's poles, wn, zeta, stable, lag_pole" sh -c \
 n=$(wc -l <l.csv)
 check "export csv: a row per speed ($n)" [ "$n" -eq 6 ]
 
+# The static margin: K's sign, the neutral-steer point behind the cg.
+run -c 'show SM K; preset oversteer; show SM'
+check "SM of Table 1: positive, (b C'ar - a C'af) / ((C'af + C'ar) L)" \
+    has "SM = $(awk 'BEGIN { printf "%.4g", (1.427 * 76470 - 1.113 * 61170) / ((61170 + 76470) * 2.54) }')"
+check "SM of the oversteering preset: negative" sh -c \
+    'printf "%s\n" "$1" | tail -n 1 | grep -q "^SM = -0\.0"' - "$out"
+run -c 'help SM'
+check "help SM explains the neutral-steer point and K's sign" sh -c \
+    'printf "%s\n" "$1" | grep -q "neutral-steer point" && printf "%s\n" "$1" | grep -q "sign"' - "$out"
+
+# One rule for the phase law's u_char: none, whatever its dynamics.
+for l in "phase" "phase 20 Hz" "phase 20 Hz feedback 0.1" "phase 20 Hz delay 0.05"; do
+	run -c "law $l; show u_char"
+	check "law $l: u_char none, the phase law's rule" \
+	    has "u_char = none (the phase law's k has no limit at standstill"
+done
+run -c 'help u_char'
+check "help u_char says the phase law's rule" has "The phase law has none,"
+run -c 'help law'
+check "help law says why the phase law's k is limited to [-1, 1]" \
+    has "the one in [-1, 1] of"
+
 # Bad arguments: named, refused, nothing changed.
 bad 'locus 5' "locus: expected no speeds, or U0 U1 and an optional N"
 bad 'locus 10 5' "locus: locus U1 must be above U0 (got 10 to 5 m/s)"

@@ -533,7 +533,7 @@ test_uchar_edges(void)
 	struct mdl_opt o, uc;
 	struct law l;
 	const char *why = "";
-	double R0, u, k, kL;
+	double R0, k, kL;
 	int gap;
 
 	/* a table whose k is 0.6 only between 3 and 5 m/s */
@@ -550,21 +550,27 @@ test_uchar_edges(void)
 	tap_ok(radius_ratio(&T1, &l, o.value * 0.999, R0) < 2,
 	    "speed table: R < 2 R0 just below u_char (the first doubling)");
 
-	/* a phase law with delay and feedback: no k over part of the range */
+	/*
+	 * The phase law has no u_char whatever its dynamics: its k has no
+	 * limit at standstill.  At 20 Hz it has a k at 1 m/s, with and
+	 * without feedback, and still no u_char.
+	 */
 	law_init(&l, LAW_PHASE);
 	l.f_eq = 2.6;
 	l.delay = 0.2;
 	l.kr = -0.05;
 	mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
-	gap = 0;
-	for (u = 1; o.none == NULL && u < o.value; u += 0.01)
-		gap |= law_ratio(&l, &T1, u, MDL_DEG, &k, &kL, &why) == -1;
-	law_ratio(&l, &T1, MDL_U_MIN, MDL_DEG, &k, &kL, &why);
-	R0 = (T1.a + T1.b) / (MDL_DEG * (1 - k));
-	tap_ok(o.none == NULL && gap, "phase law 2.6 Hz, delay 0.2 s, kr = "
-	    "-0.05: u_char found past speeds with no k");
-	tap_rel(radius_ratio(&T1, &l, o.value, R0), 2, 1e-9,
-	    "phase law with gaps: R(u_char = %.4g m/s) = 2 R0", o.value);
+	tap_ok(o.none != NULL, "phase law 2.6 Hz, delay 0.2 s, kr = -0.05: "
+	    "no u_char (%s)", o.none ? o.none : "found");
+	l.f_eq = 20;
+	l.delay = 0;
+	for (gap = 0; gap < 2; gap++) {
+		l.kr = gap ? 0.1 : 0;
+		mdl_uchar(&T1, &l, MDL_DEG, &o, &why);
+		tap_ok(o.none != NULL && law_ratio(&l, &T1, MDL_U_MIN, MDL_DEG,
+		    &k, &kL, &why) == 0, "phase law 20 Hz, kr = %g: a k at 1 "
+		    "m/s, and no u_char", l.kr);
+	}
 
 	/* zs with feedback -5: 1 - k_zs = 0 is a pole of R, not a root */
 	v = preset("oversteer");

@@ -409,6 +409,13 @@ tr_K(const struct session *s, double *v)
 }
 
 static int
+tr_SM(const struct session *s, double *v)
+{
+	*v = veh_SM(&s->veh);
+	return (0);
+}
+
+static int
 tr_Q(const struct session *s, double *v)
 {
 	*v = veh_Q(&s->veh);
@@ -650,6 +657,7 @@ tr_Car_eff(const struct session *s, double *v)
  */
 static const struct ro_truth truths[] = {
 	{ "k", tr_k }, { "k_L", tr_kL }, { "K", tr_K }, { "Q", tr_Q },
+	{ "SM", tr_SM },
 	{ "t*", tr_tstar }, { "u_char", tr_uchar }, { "u_crit", tr_ucrit },
 	{ "r_ss", tr_r_ss }, { "Ay_ss", tr_Ay_ss }, { "beta_ss", tr_beta_ss },
 	{ "R", tr_R }, { "t90_r", tr_t90_r }, { "t90_Ay", tr_t90_Ay },

@@ -110,6 +110,13 @@ cmd_help_laws(struct out *o)
 		    *k->args != '\0' ? " " : "", k->args);
 		cmd_help_wrap(o, k->text, 6, o->width > 0 ? o->width : 80);
 	}
+	cmd_help_wrap(o, "The phase law takes, of the roots of its phase "
+	    "condition, the one in [-1, 1] of smaller |k|, and none where no "
+	    "root lies there: at k = 1 the rear wheels steer as far as the "
+	    "front and the car crabs without yawing, beyond it the yaw turns "
+	    "the other way, and no car's rear steer turns as far as its "
+	    "front. Its u_char is none, with or without delay, lag or "
+	    "feedback (help u_char).", 0, o->width > 0 ? o->width : 80);
 }
 
 /* Print the fields of a save file, in the order save writes them. */

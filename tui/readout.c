@@ -47,6 +47,16 @@ const struct readout readout_table[] = {
 	  "slows the yaw response, with Q < 1 it quickens it, and at Q = 1 "
 	  "t* does not depend on k.",
 	  READOUT_DOUBLE, OFF(Q), 1.0 },
+	{ "SM", "static margin", "", "",
+	  "The static margin: how far the neutral-steer point lies behind "
+	  "the cg, over the wheelbase L. A side force at the neutral-steer "
+	  "point, L C'ar / (C'af + C'ar) behind the front axle, turns the "
+	  "car neither way, so SM = (b C'ar - a C'af) / ((C'af + C'ar) L). "
+	  "It has K's sign, K = M g SM (C'af + C'ar) / (C'af C'ar): positive "
+	  "for an understeering car (the point behind the cg), negative for "
+	  "an oversteering one, 0 for neutral steer. Like K it is the "
+	  "vehicle's alone: rear steer does not move it.",
+	  READOUT_DOUBLE, OFF(SM), 1.0 },
 	{ "t*", "response time", "s", "(36)-(41)",
 	  "The yaw response time t* = r_ss / m, where m is the slope of the "
 	  "yaw rate just after the step (37): the time the yaw rate would "
@@ -66,10 +76,15 @@ const struct readout readout_table[] = {
 	  "zero sideslip it is sqrt(g a / (Wf/C'af)) (33), much lower, and "
 	  "holds only below u_crit, where there is a steady turn. With a "
 	  "speed-free k only an understeering vehicle has one. For speed "
-	  "tables, the phase law and yaw-rate feedback it is the first speed "
-	  "at which the radius doubles, searched over the stable speeds where "
-	  "the law has a k; a radius that jumps through infinity (where the "
-	  "steady yaw rate changes sign) is not a doubling.",
+	  "tables and yaw-rate feedback it is the first speed at which the "
+	  "radius doubles, searched over the stable speeds where the law has "
+	  "a k; a radius that jumps through infinity (where the steady yaw "
+	  "rate changes sign) is not a doubling. The phase law has none, "
+	  "with or without delay, lag or feedback: its k is a root of a "
+	  "phase condition at f_eq that has no limit at standstill, so there "
+	  "is no low-speed radius to double. For a speed-free k, u_char is "
+	  "also where the yaw-rate gain r_ss/df peaks against speed (the SAE "
+	  "definition): sweep u 1 60 60 --plot rgain shows it.",
 	  READOUT_OPT, OFF(uchar), 1.0 },
 	{ "u_crit", "critical speed", "m/s", "(35)",
 	  "The critical speed sqrt(-g L / K) of an oversteering vehicle (35): "
@@ -108,7 +123,10 @@ const struct readout readout_table[] = {
 	  READOUT_OPT, OFF(t90_Ay), 1.0 },
 	{ "wn", "natural frequency", "rad/s", "(7)",
 	  "The undamped natural frequency of the two-degree-of-freedom "
-	  "system (7): the square root of the product of its eigenvalues.",
+	  "system (7), feedback included: the square root of the product of "
+	  "its eigenvalues, det A. It exists wherever det A > 0, for an "
+	  "unstable pair too; where a real pole lies at or right of 0 with "
+	  "the other left of it (det A <= 0, above u_crit) it is none.",
 	  READOUT_OPT, OFF(wn), 1.0 },
 	{ "zeta", "damping ratio", "", "(7)",
 	  "The damping ratio of (7). Below 1 the free motion oscillates; at "
@@ -116,7 +134,10 @@ const struct readout readout_table[] = {
 	  "overshoot: the yaw rate and Ay have a numerator zero, which can "
 	  "make a well-damped step response overshoot (the oversteer preset "
 	  "at 4 m/s with law const 0.9: zeta = 1.013, yet r overshoots by "
-	  "19.9%). step prints the overshoot itself.",
+	  "19.9%). step prints the overshoot itself. zeta = -(tr A / 2) / wn "
+	  "where wn exists: below 0 the pair is unstable (between -1 and 0 "
+	  "a growing oscillation, as feedback can make it), none where wn "
+	  "is none. locus shows it against speed.",
 	  READOUT_OPT, OFF(zeta), 1.0 },
 	{ "stable", "stable", "", "(7)",
 	  "Whether both eigenvalues of (7) lie in the left half plane, so "
