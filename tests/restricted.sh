@@ -129,6 +129,57 @@ check "restricted: -c runs, its save refused" sh -c \
 run --restricted=kiosk -c 'show u'
 check "--restricted takes only strict" sh -c '[ "$1" -eq 2 ]' sh "$rc"
 
+# A lesson reads only its own files, in every mode: a pack played from
+# --lesson-dir, or a lesson played by its path, cannot include or load
+# a file outside its directory, through an absolute path, "..", or a
+# link; and a lesson hands nothing in.
+mkdir -p "$T/pack/sub" "$T/away"
+printf 'SECRET-0600-TEXT\n' >"$T/away/secret.txt"
+chmod 600 "$T/away/secret.txt"
+printf 'steerlab-state 3\nu = 37 m/s\n' >"$T/away/far.state"
+printf 'Own include text.\n' >"$T/pack/sub/own.txt"
+printf 'steerlab-state 3\nu = 36 m/s\n' >"$T/pack/sub/near.state"
+ln -s "$T/away/secret.txt" "$T/pack/sub/link.txt"
+mkles() {
+	printf 'title: %s\n== Step 1\n%s\n' "$1" "$2" >"$T/pack/$1.lesson"
+}
+mkles abs "include: $T/away/secret.txt"
+mkles dotdot 'include: sub/../../away/secret.txt'
+mkles viaLink 'include: sub/link.txt'
+mkles own 'include: sub/own.txt'
+mkles loadfar "> load $T/away/far.state"
+mkles loadup '> load sub/../../away/far.state'
+mkles loadnear "> load $T/pack/sub/near.state
+> show u"
+mkles givein '> handin'
+for l in abs dotdot viaLink; do
+	for how in "--lesson-dir $T/pack --lesson $l" "--lesson $T/pack/$l.lesson"; do
+		# shellcheck disable=SC2086
+		run $how --check
+		if [ "$rc" -ne 0 ] && has_err "a lesson reads only the files in its own directory" &&
+		    ! printf '%s\n%s\n' "$out" "$err" | grep -q SECRET; then
+			ok 0 "lesson include outside its directory refused: $l ($how)"
+		else
+			ok 1 "lesson include outside its directory refused: $l ($how)"
+			diag "rc=$rc" "$out" "$err"
+		fi
+	done
+done
+run --lesson-dir "$T/pack" --lesson own --check
+check "a lesson includes a file of its own directory" has "Own include text."
+for l in loadfar loadup; do
+	run --lesson-dir "$T/pack" --lesson "$l" --check
+	[ "$rc" -ne 0 ] && has_err "a lesson reads only the files in its own directory" &&
+	    ! has "u = 37"
+	ok $? "a lesson's load outside its directory is refused: $l"
+done
+run --lesson "$T/pack/loadnear.lesson" --check
+check "a lesson loads a file of its own directory" has "u = 36 m/s"
+mkdir -m 1733 "$T/hbox"
+run --lesson-dir "$T/pack" --handin-dir "$T/hbox" --lesson givein --check
+[ "$rc" -ne 0 ] && has_err "a lesson hands nothing in" && [ -z "$(ls -A "$T/hbox")" ]
+ok $? "a lesson's handin is refused, nothing written"
+
 # Command-line writes: --record and --resume.
 snapshot >"$T/snap.before"
 run --restricted --record rec.txt -c 'show u'
@@ -153,7 +204,7 @@ check "STEERLAB_RESTRICTED=strict: --resume refused" \
 hangup() {
 	rm -rf "$XDG_STATE_HOME/steerlab" "$T/in"
 	mkfifo "$T/in"
-	env "$@" "$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
+	$HUPDFL env "$@" "$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
 	pid=$!
 	exec 3>"$T/in"
 	printf 'set u 31\nshow u\n' >&3
@@ -163,7 +214,7 @@ hangup() {
 		sleep 0.05
 	done
 	kill -HUP "$pid"
-	wait "$pid" 2>/dev/null
+	reap "$pid"
 	exec 3>&-
 	err=$(cat "$T/err")
 }

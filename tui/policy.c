@@ -13,6 +13,7 @@
 
 #include "config.h"
 
+#include <errno.h>
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
@@ -185,6 +186,9 @@ policy_check_read(const struct session *s, const char *path, char **cause)
 	size_t len;
 	int i;
 
+	if (s->lesson_root != NULL &&
+	    policy_check_lesson_read(s->lesson_root, path, cause) != 0)
+		return (-1);
 	if (!s->restricted)
 		return (0);
 	if ((real = realpath(path, NULL)) != NULL) {
@@ -213,8 +217,42 @@ policy_check_read(const struct session *s, const char *path, char **cause)
 }
 
 int
+policy_check_lesson_read(const char *root, const char *path, char **cause)
+{
+	char *real, *q, *dir;
+	const char *slash;
+	size_t len = strlen(root);
+	int in;
+
+	if ((real = realpath(path, NULL)) == NULL && errno == ENOENT &&
+	    (slash = strrchr(path, '/')) != NULL) {
+		/* A file missing in its own directory: let the open say so. */
+		dir = xstrndup(path, slash == path ? 1 : (size_t)(slash - path));
+		real = realpath(dir, NULL);
+		free(dir);
+	}
+	in = real != NULL && strncmp(real, root, len) == 0 &&
+	    (real[len] == '/' || real[len] == '\0' ||
+	    (len == 1 && *root == '/'));
+	free(real);
+	if (in)
+		return (0);
+	/* The same words whether or not the file exists: no probing. */
+	q = policy_quote(path);
+	xasprintf(cause, "reading %s refused: a lesson reads only the files in "
+	    "its own directory (links and .. resolved)", q);
+	free(q);
+	return (-1);
+}
+
+int
 policy_check_handin(const struct session *s, char **cause)
 {
+	if (s->lesson_root != NULL) {
+		*cause = xstrdup("refused: a lesson hands nothing in (type "
+		    "handin yourself)");
+		return (-1);
+	}
 	if (s->restricted == RESTRICT_REPLAY || s->restricted ==
 	    RESTRICT_STRICT)
 		return (policy_check_state(s, cause));

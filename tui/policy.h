@@ -54,6 +54,14 @@ int policy_check_write(const struct session *, const char *path,
 int policy_check_read(const struct session *, const char *path,
 	    char **cause);
 /*
+ * Does path, its links and ".." resolved, lie inside root (a lesson's
+ * own directory, a real path)?  0, or -1 with *cause allocated.  Every
+ * include of a lesson and every file its commands read is checked so
+ * (policy_check_read() does it while a lesson's command runs).
+ */
+int policy_check_lesson_read(const char *root, const char *path,
+	    char **cause);
+/*
  * A copy of user text fit for a message: in double quotes, control
  * characters, quotes and bytes that are not ASCII as \xNN escapes, cut
  * to 60 bytes with "..." after; allocated.
@@ -68,6 +76,7 @@ char *policy_quote(const char *);
  * and replays write no hand-in either.  0, or -1 with *cause allocated.
  */
 int policy_check_handin(const struct session *, char **cause);
+
 
 /*
  * May s keep its own state files (progress, resume.state, history)?  0,

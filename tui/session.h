@@ -76,6 +76,7 @@ struct session {
 	int dirty;				/* changed since last save */
 	int restricted;				/* RESTRICT_*: which files it may touch */
 	int lesson_cmd;				/* running a command of a lesson pack */
+	const char *lesson_root;		/* running a lesson's command: its directory's real path */
 	struct mdl_readouts ro;			/* readouts of the current state */
 	int ro_ok;				/* ro is valid */
 	const char *ro_why;			/* why not, when !ro_ok */

@@ -72,7 +72,9 @@ parse_include(struct parser *p, const char *file, int line, const char *arg)
 		return (parse_fail(p, file, line, "include: nested more than "
 		    "%d deep", LESSON_DEPTH));
 	}
-	if (policy_check_read(p->s, path, &why) != 0) {
+	if (policy_check_read(p->s, path, &why) != 0 ||
+	    (p->l->root != NULL &&
+	    policy_check_lesson_read(p->l->root, path, &why) != 0)) {
 		free(path);
 		parse_fail(p, file, line, "include: %s", why);
 		free(why);

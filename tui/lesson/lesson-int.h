@@ -167,6 +167,7 @@ struct step {
 struct lesson {
 	char *name;
 	char *path;
+	char *root;	/* the real path of its directory */
 	int by_name;	/* found in the lesson directories */
 	char *title;
 	struct step *step;

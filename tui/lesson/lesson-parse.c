@@ -419,6 +419,7 @@ lesson_free(struct lesson *l)
 	free(l->var);
 	free(l->name);
 	free(l->path);
+	free(l->root);
 	free(l->title);
 	free(l->error);
 	free(l);
@@ -430,11 +431,24 @@ lesson_parse(const struct session *s, const char *path, const char *name,
 {
 	struct parser p;
 	struct lesson *l;
+	char *dir, *slash;
 
 	memset(&p, 0, sizeof p);
 	l = xcalloc(1, sizeof *l);
 	l->name = xstrdup(name);
 	l->path = xstrdup(path);
+	/* What it includes and loads must lie in its directory. */
+	dir = xstrdup(path);
+	if ((slash = strrchr(dir, '/')) != NULL)
+		*slash = '\0';
+	l->root = realpath(slash != NULL ? (*dir != '\0' ? dir : "/") : ".",
+	    NULL);
+	free(dir);
+	if (l->root == NULL) {
+		xasprintf(cause, "%s: %s", path, strerror(errno));
+		lesson_free(l);
+		return (NULL);
+	}
 	p.l = l;
 	p.s = s;
 	if (parse_file(&p, path, NULL, 0) != 0 || parse_finish(&p, path) != 0) {

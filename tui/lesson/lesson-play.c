@@ -64,6 +64,7 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
     const char *mark, int *failed, char **ran)
 {
 	enum cmd_retval rv;
+	const char *root;
 	char *line, *cause = NULL, *msg;
 	int pack, dirty;
 
@@ -78,10 +79,13 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 	 * lesson sets is not a change of the student's to save on quitting.
 	 */
 	pack = c->s->lesson_cmd;
+	root = c->s->lesson_root;
 	dirty = c->s->dirty;
 	c->s->lesson_cmd = c->l->by_name;
+	c->s->lesson_root = c->l->root;
 	rv = cmd_execute(c->s, line, o, &cause);
 	c->s->lesson_cmd = pack;
+	c->s->lesson_root = root;
 	c->s->dirty = dirty;
 	if (rv == CMD_QUIT) {
 		free(line);
