@@ -27,9 +27,12 @@ done
 
 # session I: play every lesson in turn, into out.I.
 session() {
+	# Each a student of its own, as on a lab server: one student's
+	# sessions wait for each other's progress lock (progress.sh).
+	mkdir -p "$T/st.$1"
 	for name in $names; do
-		"$STEERLAB" --lesson-dir "$LESSONDIR" --lesson "$name" \
-		    --check </dev/null >"$T/out.$1.$name" 2>&1 ||
+		XDG_STATE_HOME=$T/st.$1 "$STEERLAB" --lesson-dir "$LESSONDIR" \
+		    --lesson "$name" --check </dev/null >"$T/out.$1.$name" 2>&1 ||
 		    echo "FAILED $name" >>"$T/fail.$1"
 	done
 }

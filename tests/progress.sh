@@ -316,4 +316,68 @@ check "... and read back, the file kept" sh -c \
     '[ ! -f "$1.bad" ] && printf "%s\n" "$2" | grep -q "0/1 questions right"' \
     sh "$P" "$out"
 
+# Another session of the same user holds the progress lock: wait a few
+# seconds, saying so, then go on without saving; a hang-up during the
+# wait ends the program, its session saved, as between commands.
+rm -rf "$XDG_STATE_HOME/steerlab"
+mkdir -m 700 -p "$XDG_STATE_HOME/steerlab"
+(exec 9>"$P.lock" && flock 9 && exec sleep 60) &
+holder=$!
+deadline=$(($(date +%s) + 10))
+while flock -n "$P.lock" true && [ "$(date +%s)" -lt "$deadline" ]; do
+	sleep 0.1
+done
+start=$(date +%s)
+run --lesson-dir "$LESSONDIR" -c 'lesson 00; lesson next'
+took=$(($(date +%s) - start))
+[ "$rc" -eq 0 ] && has 'progress: waiting for another steerlab of yours' &&
+    has 'not saved: another steerlab of yours held the progress file for 5 s' &&
+    has 'step 2 of' && [ "$took" -le 15 ]
+ok $? "a held progress lock: waited for with a message, then given up ($took s)"
+rm -f "$T/hup.out"
+$HUPDFL "$STEERLAB" --lesson-dir "$LESSONDIR" -c 'lesson 00; lesson next' \
+    >"$T/hup.out" 2>"$T/hup.err" &
+pid=$!
+deadline=$(($(date +%s) + 10))
+while ! grep -q 'waiting for another steerlab' "$T/hup.out" 2>/dev/null &&
+    [ "$(date +%s)" -lt "$deadline" ]; do
+	sleep 0.1
+done
+kill -HUP "$pid" 2>/dev/null
+reap "$pid"
+hrc=$reaped
+[ "$hrc" -eq 129 ] && grep -q 'waiting for another steerlab' "$T/hup.out" &&
+    grep -q 'hang-up: session saved' "$T/hup.err" &&
+    [ -f "$XDG_STATE_HOME/steerlab/resume.state" ]
+ok $? "a hang-up while waiting for the lock ends the program, the session saved (status $hrc)"
+kill "$holder" 2>/dev/null
+reap "$holder"
+
+# A full disk: the progress cannot be written.  A batch run and the REPL
+# both say so on stderr and exit 1 (a small file system of its own, which
+# needs root).
+if [ "$(id -u)" -eq 0 ] && mkdir "$T/full" &&
+    mount -t tmpfs -o size=64k,nr_inodes=64 tmpfs "$T/full" 2>/dev/null; then
+	trap 'umount "$T/full" 2>/dev/null; rm -rf "$T"' EXIT
+	mkdir -m 700 -p "$T/full/state/steerlab"
+	dd if=/dev/zero of="$T/full/fill" bs=4k 2>/dev/null
+	XDG_STATE_HOME=$T/full/state run --lesson-dir "$LESSONDIR" \
+	    -c 'lesson 00; lesson next'
+	[ "$rc" -eq 1 ] && has_err 'progress: not saved:' &&
+	    has_err 'No space left on device'
+	ok $? "a full disk: a batch run says the progress was not saved, exit 1"
+	printf 'lesson 00\nlesson next\nquit\n' | XDG_STATE_HOME=$T/full/state \
+	    "$STEERLAB" --repl --lesson-dir "$LESSONDIR" >"$T/out" 2>"$T/err"
+	rc=$?
+	err=$(cat "$T/err")
+	[ "$rc" -eq 1 ] && has_err 'progress: not saved:' &&
+	    has_err 'No space left on device'
+	ok $? "a full disk: so does the REPL"
+	umount "$T/full"
+else
+	echo "ok $((TAP_N + 1)) - a full disk # SKIP needs root and a tmpfs"
+	echo "ok $((TAP_N + 2)) - a full disk, the REPL # SKIP needs root and a tmpfs"
+	TAP_N=$((TAP_N + 2))
+fi
+
 tap_done

@@ -29,6 +29,7 @@
 #include "statefile.h"
 #include "tui/lab/class.h"
 #include "tui/lab/handin.h"
+#include "tui/lab/progress.h"
 #include "tui/lab/record.h"
 #include "tui/lesson/lesson.h"
 #include "util.h"
@@ -472,5 +473,11 @@ main(int argc, char **argv)
 		rv = main_face(&s, &a, &o, &st);
 	}
 	free(a.src);
+	if (progress_unsaved() != NULL) {
+		fprintf(stderr, "steerlab: progress: not saved: %s\n",
+		    progress_unsaved());
+		if (rv == 0)
+			rv = 1;
+	}
 	return (rv == 0 && record_failed() ? 1 : rv);
 }

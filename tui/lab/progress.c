@@ -17,6 +17,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,12 +26,17 @@
 
 #include "progress.h"
 #include "tui/policy.h"
+#include "tui/signals.h"
 #include "tui/statefile.h"
 #include "tui/units.h"
 #include "tui/util.h"
 
 static struct progress prog_mem;	/* the last progress seen */
 static int prog_warned;			/* a problem has been said */
+static char *prog_unsaved;		/* why progress was not saved */
+static int prog_locked_out;		/* another session held the lock */
+
+#define PROG_LOCK_WAIT	5	/* seconds to wait for another session [s] */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
 static const char *const prog_results[] = {
@@ -46,18 +52,30 @@ struct prog_change {
 	int sim_only;	/* only answer's sim is new */
 };
 
+/* SIGALRM while waiting for the lock: only to end the wait in flock(). */
+static void
+prog_alarm(int sig)
+{
+	(void)sig;
+}
+
 /*
  * Lock the progress file at path against the other sessions of the same
- * user for one read-modify-write: path.lock beside it, held with flock()
- * until the descriptor is closed (the file itself is replaced by each
- * write, so it cannot hold the lock).  -1 when the lock cannot be had:
- * the change then goes ahead as it would without one.
+ * user (two ssh windows) for one read-modify-write: path.lock beside it,
+ * held with flock() until the descriptor is closed (the file itself is
+ * replaced by each write, so it cannot hold the lock).  Another session
+ * is waited for at most PROG_LOCK_WAIT seconds, saying so on o after the
+ * first; a
+ * hang-up during the wait ends the program as between commands.  The
+ * descriptor; -1 when the lock cannot be had (the change then goes ahead
+ * as it would without one); -2 when the other session held it too long.
  */
 static int
-prog_lock(const char *path)
+prog_lock(const struct session *s, const char *path, struct out *o)
 {
+	struct sigaction sa, old;
 	char *lock;
-	int fd;
+	int fd, rv, e, waited = 0;
 
 	xasprintf(&lock, "%s.lock", path);
 	fd = open(lock, O_RDWR | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC,
@@ -65,13 +83,34 @@ prog_lock(const char *path)
 	free(lock);
 	if (fd == -1)
 		return (-1);
-	while (flock(fd, LOCK_EX) == -1) {
-		if (errno != EINTR) {
-			close(fd);
-			return (-1);
+	if (flock(fd, LOCK_EX | LOCK_NB) == 0)
+		return (fd);
+	/* Wait in flock(), woken each second by an alarm to look around. */
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = prog_alarm;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGALRM, &sa, &old);
+	for (;;) {
+		alarm(1);
+		rv = flock(fd, LOCK_EX);
+		e = errno;
+		alarm(0);
+		if (rv == 0 || e != EINTR)
+			break;
+		signals_check(s);	/* a hang-up ends the program */
+		if (++waited == 1) {
+			out_printf(o, "progress: waiting for another steerlab "
+			    "of yours (it holds %s.lock)\n", path);
+			fflush(stdout);	/* said now, not after the wait */
 		}
+		if (waited >= PROG_LOCK_WAIT)
+			break;
 	}
-	return (fd);
+	sigaction(SIGALRM, &old, NULL);
+	if (rv == 0)
+		return (fd);
+	close(fd);
+	return (e == EINTR ? -2 : -1);
 }
 
 /* Is s kept from the progress file (strict, a replay, a fuzzed build)? */
@@ -566,6 +605,22 @@ progress_duration(char *buf, size_t size, double t)
 	return (buf);
 }
 
+/* Keep why the progress was lost (the first reason), for the exit. */
+static void
+prog_lost(char *cause)
+{
+	if (prog_unsaved == NULL)
+		prog_unsaved = cause;
+	else
+		free(cause);
+}
+
+const char *
+progress_unsaved(void)
+{
+	return (prog_unsaved);
+}
+
 /* Say a problem once per process, on o. */
 static void
 prog_warn(struct out *o, const char *msg)
@@ -752,7 +807,7 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 	if (!prog_name_ok(name) || nsteps < 1 || nsteps > PROGRESS_MAX_STEPS ||
 	    step < 0 || step >= nsteps)
 		return (0);
-	if (prog_memory_only(s)) {
+	if (prog_memory_only(s) || prog_locked_out) {
 		prog_update(&prog_mem, name, nsteps, ch);
 		return (0);
 	}
@@ -761,10 +816,21 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 		xasprintf(&msg, "not saved: %s", cause);
 		prog_warn(o, msg);
 		free(msg);
-		free(cause);
+		prog_lost(cause);
 		return (-1);
 	}
-	lock = prog_lock(path);
+	if ((lock = prog_lock(s, path, o)) == -2) {
+		prog_locked_out = 1;
+		prog_update(&prog_mem, name, nsteps, ch);
+		prog_warned = 0;	/* the other session may save later */
+		xasprintf(&msg, "not saved: another steerlab of yours held "
+		    "the progress file for %d s; this one goes on without "
+		    "saving it", PROG_LOCK_WAIT);
+		prog_warn(o, msg);
+		free(msg);
+		free(path);
+		return (-1);
+	}
 	rv = prog_read(&p, path, &cause);
 	if (rv < 0) {
 		/* Never overwrite a file that could not be read. */
@@ -803,7 +869,7 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 		xasprintf(&msg, "not saved: %s", cause);
 		prog_warn(o, msg);
 		free(msg);
-		free(cause);
+		prog_lost(cause);
 	}
 	free(text);
 	free(path);

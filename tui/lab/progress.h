@@ -220,4 +220,10 @@ int progress_parse(struct progress *, const char *name, const char *buf,
 char *progress_format(const struct progress *);
 void progress_free(struct progress *);
 
+/*
+ * Why a lesson's progress could not be written to the progress file (a
+ * full disk), or NULL: the program says it again at its end and exits 1.
+ */
+const char *progress_unsaved(void);
+
 #endif /* STEERLAB_PROGRESS_H */
