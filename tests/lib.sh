@@ -21,6 +21,26 @@ mkdir -p "$HOME" "$XDG_STATE_HOME" "$XDG_CONFIG_HOME"
 export LC_ALL=C.UTF-8
 unset STEERLAB_RESTRICTED NO_COLOR COLUMNS LINES STEERLAB_LESSONS
 
+# A suite run under nohup starts with SIGHUP ignored, which every child
+# inherits and no shell can undo: a program a test hangs up is started
+# through $HUPDFL, which puts SIGHUP back to its default first.
+HUPDFL=
+env --default-signal=HUP true 2>/dev/null && HUPDFL='env --default-signal=HUP'
+
+# reap PID [SECONDS]: wait for PID to end, at most SECONDS (10), then
+# KILL it; its exit status in $reaped.  A bare wait after a signal could
+# wait for ever if the signal is ignored.
+reap() {
+	reap_deadline=$(($(date +%s) + ${2:-10}))
+	while kill -0 "$1" 2>/dev/null &&
+	    [ "$(date +%s)" -lt "$reap_deadline" ]; do
+		sleep 0.05
+	done
+	kill -KILL "$1" 2>/dev/null
+	wait "$1" 2>/dev/null
+	reaped=$?
+}
+
 # ok COND-STATUS NAME: report the result of the last command.
 ok() {
 	TAP_N=$((TAP_N + 1))

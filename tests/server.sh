@@ -168,6 +168,14 @@ check "a world-writable directory above the state directory is refused" \
     has_err "others may write to it"
 check "... and nothing is saved below it" \
     [ ! -e "$T/chain/open/state/steerlab/resume.state" ]
+# A refused XDG_STATE_HOME gets nothing created in it.
+mkdir -p chain/bare
+chmod 777 chain/bare
+XDG_STATE_HOME=$T/chain/bare "$STEERLAB" -c 'set u 33' -f many.cmds \
+    2>"$T/err" | head -n 1 >/dev/null
+XDG_STATE_HOME=$T/chain/bare run --lesson-dir "$LESSONDIR" -c 'lesson 00'
+[ -z "$(ls -A "$T/chain/bare")" ] && has_err "others may write to it"
+ok $? "a refused XDG_STATE_HOME gets no directory made in it"
 chmod 1777 chain/open
 XDG_STATE_HOME=$T/chain/open/state "$STEERLAB" -c 'set u 33' -f many.cmds \
     2>/dev/null | head -n 1 >/dev/null
@@ -203,7 +211,7 @@ check "... only there: elsewhere it is refused as invisible" \
 # A hang-up while batch mode waits on a pipe: saved, no read error.
 rm -f "$S/resume.state" in
 mkfifo in
-"$STEERLAB" <in >"$T/out" 2>"$T/err" &
+$HUPDFL "$STEERLAB" <in >"$T/out" 2>"$T/err" &
 pid=$!
 exec 3>in
 echo 'set u 28' >&3
@@ -214,8 +222,8 @@ do
 	sleep 0.05
 done
 kill -HUP "$pid"
-wait "$pid"
-rc=$?
+reap "$pid"
+rc=$reaped
 exec 3>&-
 err=$(cat "$T/err")
 check "hang-up during a read: the session is saved" has_err "session saved"
@@ -258,7 +266,7 @@ check "and the session's own commands are not held back" [ -f after.state ]
 if command -v script >/dev/null 2>&1; then
 	rm -f "$S/resume.state" "$T/quiet"
 	mkfifo "$T/quiet"
-	script -q -c "stty rows 3000 cols 3000; echo \$\$ >$T/big.pid; exec env TERM=xterm-256color LC_ALL=C.UTF-8 $STEERLAB" /dev/null \
+	$HUPDFL script -q -c "stty rows 3000 cols 3000; echo \$\$ >$T/big.pid; exec $HUPDFL env TERM=xterm-256color LC_ALL=C.UTF-8 $STEERLAB" /dev/null \
 	    <"$T/quiet" >/dev/null 2>&1 &
 	spid=$!
 	exec 4>"$T/quiet"	# script's input: open, and silent
@@ -274,8 +282,14 @@ if command -v script >/dev/null 2>&1; then
 		[ -n "$hwm" ] && [ "$hwm" -gt 3000 ] && break
 		sleep 0.1
 	done
-	sleep 1		# the first frames are drawn: the peak is reached
-	hwm=$(awk '/^VmHWM/ { print $2 }' "/proc/$big/status" 2>/dev/null)
+	# The first frames are drawn when the peak holds still for 0.5 s.
+	still=0
+	until [ "$still" -ge 5 ] || [ "$(date +%s)" -ge "$deadline" ]; do
+		sleep 0.1
+		was=$hwm
+		hwm=$(awk '/^VmHWM/ { print $2 }' "/proc/$big/status" 2>/dev/null)
+		if [ "$hwm" = "$was" ]; then still=$((still + 1)); else still=0; fi
+	done
 	if [ -n "${ASAN_OPTIONS:-}" ]; then
 		# AddressSanitizer's shadow memory and quarantine are not ours.
 		TAP_N=$((TAP_N + 1))
@@ -294,7 +308,7 @@ if command -v script >/dev/null 2>&1; then
 	    '[ -f "$1" ] && [ "$2" -lt 1000 ]' sh "$S/resume.state" "$ms"
 	exec 4>&-
 	kill "$spid" 2>/dev/null
-	wait "$spid" 2>/dev/null
+	reap "$spid"
 fi
 
 # --- A lesson expression's work is bounded ---------------------------------------

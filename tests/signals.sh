@@ -66,17 +66,17 @@ batch() {
 	rm -f "$resume" "$T/in"
 	mkfifo "$T/in"
 	if [ "$how" = stdin ]; then
-		"$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
+		$HUPDFL "$STEERLAB" <"$T/in" >"$T/out" 2>"$T/err" &
 	else
-		"$STEERLAB" -f - <"$T/in" >"$T/out" 2>"$T/err" &
+		$HUPDFL "$STEERLAB" -f - <"$T/in" >"$T/out" 2>"$T/err" &
 	fi
 	pid=$!
 	exec 3>"$T/in"
 	printf 'set u 31\nlaw zs\nset df 2\nshow u\n' >&3
 	wait_for "$T/out" "u = 31 m/s"
 	kill -"$sig" "$pid"
-	wait "$pid" 2>/dev/null
-	rc=$?
+	reap "$pid"
+	rc=$reaped
 	exec 3>&-
 	err=$(cat "$T/err")
 	check "batch ($how), SIG$sig: dies of the signal" \
@@ -112,8 +112,8 @@ kill -HUP "$pid"
 printf 'set u 32\nshow u\n' >&3
 check "nohup: still running after SIGHUP" wait_for "$T/out" "u = 32 m/s"
 exec 3>&-
-wait "$pid" 2>/dev/null
-rc=$?
+reap "$pid"
+rc=$reaped
 check "nohup: ends normally at end of input" [ "$rc" -eq 0 ]
 check "nohup: no resume file" [ ! -e "$resume" ]
 

@@ -125,7 +125,7 @@ EOF
 		break
 	fi
 	kill "$sshd_pid" 2>/dev/null
-	wait "$sshd_pid" 2>/dev/null
+	reap "$sshd_pid"
 	sshd_pid=
 done
 check "sshd listens on 127.0.0.1" [ -n "$port" ]

@@ -471,6 +471,26 @@ sf_check_chain(const char *dir, char **cause)
 	return (why != NULL ? -1 : 0);
 }
 
+/*
+ * Check the chain down to the deepest directory of dir that exists, so
+ * that nothing is created below one that would be refused.
+ */
+static int
+sf_check_existing(const char *dir, char **cause)
+{
+	struct stat sb;
+	char *copy, *slash;
+	int rv;
+
+	copy = xstrdup(dir);
+	while (lstat(copy, &sb) == -1 && errno == ENOENT &&
+	    (slash = strrchr(copy, '/')) != NULL && slash != copy)
+		*slash = '\0';
+	rv = sf_check_chain(copy, cause);
+	free(copy);
+	return (rv);
+}
+
 int
 statefile_dir_name(char **dir, char **cause)
 {
@@ -507,7 +527,7 @@ statefile_dir(char **dir, char **cause)
 
 	if (statefile_dir_name(&d, cause) != 0)
 		return (-1);
-	if (sf_mkdirs(d, cause) != 0) {
+	if (sf_check_existing(d, cause) != 0 || sf_mkdirs(d, cause) != 0) {
 		free(d);
 		return (-1);
 	}
