@@ -255,14 +255,14 @@ tf=$(ls "$tbox")
 ok $? 'times: the record keeps yesterday'"'"'s start and steps, and today'"'"'s'
 grep -q '^| timed | 5 of 5 | 0 | 0 | 40 min | 1 done, ' "$tbox/$tf"
 ok $? 'times: the report in the hand-in gives the lesson'"'"'s 40 min'
-run --class "$tbox"
+run --lesson-dir "$T/lessons" --class "$tbox"
 printf '%s\n' "$out" | grep -qE "^$me +5/5 0/0 40 min +[0-9-]+ " &&
     has '(each step counted at most 30 min)'
 ok $? '--class: the lesson took 40 min, the night counted as 30 min'
-run --class "$tbox" --csv
+run --lesson-dir "$T/lessons" --class "$tbox" --csv
 printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,.*,5,5,0,0,0,0,0,40\\.0\$"
 ok $? '--csv: the lesson'"'"'s minutes'
-run --class "$tbox" --lesson timed
+run --lesson-dir "$T/lessons" --class "$tbox" --lesson timed
 has 'handed in by 1 student, median time 40 min' &&
     printf '%s\n' "$out" | grep -qE "^$me +5 of 5 +0 of 0 +5 +40 min\\* " &&
     has '* a step took 30 min or more (a break, or it held them up): counted as 30 min' &&
@@ -279,13 +279,13 @@ mkdir "$obox"
 sed -e 's/^steerlab-progress 2$/steerlab-progress 1/' \
     -e 's/^\(lesson timed 5 5\) [0-9]*$/\1/' \
     -e 's/^\(step timed [0-9] done \.\) [0-9]*$/\1/' "$tbox/$tf" >"$obox/$tf"
-run --class "$obox"
+run --lesson-dir "$T/lessons" --class "$obox"
 [ "$rc" -eq 0 ] && printf '%s\n' "$out" | grep -qE "^$me +5/5 0/0 - +[0-9-]+ "
 ok $? '--class: an old hand-in without times shows -'
-run --class "$obox" --csv
+run --lesson-dir "$T/lessons" --class "$obox" --csv
 printf '%s\n' "$out" | sed -n 2p | grep -qE "^$me,.*,5,5,0,0,0,0,0,\$"
 ok $? '--csv: ... and no minutes'
-run --class "$obox" --lesson timed
+run --lesson-dir "$T/lessons" --class "$obox" --lesson timed
 has 'median time -' && printf '%s\n' "$out" | grep -qE "^$me +5 of 5 +0 of 0 +5 +- " &&
     printf '%s\n' "$out" | grep -qE '^4 +1 +0 +0 +0 +-  0 of 0$' &&
     has 'no step times: these hand-ins were made before steerlab kept them'
@@ -446,15 +446,15 @@ printf 'lesson qa\nanswer 0.4\nlesson next\nanswer 0.3861\nhandin qa\n' |
     --handin-dir "$lab" >>"$T/qa.out" 2>&1
 check 'both students answer the questions of a lesson and hand it in' \
     [ "$(grep -c 'handed in as' "$T/qa.out")" -eq 2 ]
-run --class "$lab"
+run --lesson-dir "$U/lessons" --class "$lab"
 printf '%s\n' "$out" | grep -qE "^$ua +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) +2/2 0/0 0/1 " &&
     printf '%s\n' "$out" | grep -qE "^$ub +$n00/$n00 $c00/$c00 $q00 [0-9]+ (s|min) +2/2 0/0 1/1 "
 ok $? '--class: questions right at the first try, of those answered'
-run --class "$lab" --lesson qa
+run --lesson-dir "$U/lessons" --class "$lab" --lesson qa
 printf '%s\n' "$out" | grep -qE '^kk +2 +2 +1 +0 +1 +0 +0$' &&
     printf '%s\n' "$out" | grep -qE '^guess_k +1 +2 +0\.4 +0\.45 +0\.5 +0\.3861 +1$'
 ok $? '--lesson: each question by try, each prediction against the simulation'
-run --class "$lab" --csv
+run --lesson-dir "$U/lessons" --class "$lab" --csv
 printf '%s\n' "$out" | grep -qE "^$ub,.*,2,2,0,0,1,1,1,[0-9.]+\$"
 ok $? '--csv: the questions and predictions of each lesson'
 
@@ -511,11 +511,11 @@ fa3=$(ls "$lab3" | grep "^$ua-")
 [ "$(grep -c 'handed in as' "$T/times.out")" -eq 2 ] &&
     grep -qx "step timed 4 done . $((t0 + 87000))" "$lab3/$fa3"
 ok $? 'times: both students hand in their progress with its times'
-run --class "$lab3"
+run --lesson-dir "$U/lessons" --class "$lab3"
 printf '%s\n' "$out" | grep -qE "^$ua +5/5 0/0 41 min +[0-9-]+ " &&
     printf '%s\n' "$out" | grep -qE "^$ub +5/5 0/0 27 min +[0-9-]+ "
 ok $? '--class: each student'"'"'s minutes, a'"'"'s night counted 30 min'
-run --class "$lab3" --lesson timed
+run --lesson-dir "$U/lessons" --class "$lab3" --lesson timed
 has 'lesson timed: handed in by 2 students, median time 34 min' &&
     printf '%s\n' "$out" | grep -qE "^$ua +5 of 5 +0 of 0 +5 +41 min\\* " &&
     printf '%s\n' "$out" | grep -qE "^$ub +5 of 5 +0 of 0 +5 +27 min +[0-9]" &&
@@ -525,7 +525,7 @@ has 'lesson timed: handed in by 2 students, median time 34 min' &&
     printf '%s\n' "$out" | grep -qE '^4 +2 +0 +0 +0 +16 min  0 of 0  <- longest$' &&
     printf '%s\n' "$out" | grep -qE '^5 +2 +0 +0 +0 +1 min  0 of 0$'
 ok $? '--lesson: the median of each step, the step that held the class up marked'
-run --class "$lab3" --csv
+run --lesson-dir "$U/lessons" --class "$lab3" --csv
 printf '%s\n' "$out" | grep -qE "^$ua,.*,41\\.0\$" &&
     printf '%s\n' "$out" | grep -qE "^$ub,.*,27\\.0\$"
 ok $? '--csv: each student'"'"'s minutes'

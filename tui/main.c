@@ -462,8 +462,11 @@ main(int argc, char **argv)
 	    policy_env_restricted();
 	out_stdout(&o, opts.ascii);
 
-	if (a.class.dir != NULL)
+	if (a.class.dir != NULL) {
+		a.class.known = lesson_names();
 		rv = class_main(&a.class, &o);
+		lesson_names_free(a.class.known);
+	}
 	else if (a.list)
 		rv = lesson_list_main(&s, &o);
 	else if (opts.lesson != NULL && opts.check)

@@ -1,12 +1,11 @@
 /*
  * class.c -- the instructor's view of a hand-in box.
  *
- * The box is read in one pass: each entry is looked at with lstat-like
- * fstatat() (no link followed), opened with O_NOFOLLOW|O_NONBLOCK and
- * checked again through the descriptor, read up to HANDIN_MAX bytes and
- * parsed by handin_parse().  A student's row takes, for each lesson, the
- * latest hand-in that holds it, and its times are progress_times()'s:
- * each step counted at most PROGRESS_STEP_CAP.
+ * The box is read, within bounds and checked against the ledger, by
+ * class-read.c (class-int.h), and kept between the refreshes of --watch;
+ * this file sums and shows what it read.  A student's row takes, for
+ * each lesson, the latest hand-in that holds it, and its times are
+ * progress_times()'s: each step counted at most PROGRESS_STEP_CAP.
  */
 
 #include "config.h"
@@ -25,6 +24,7 @@
 #include <unistd.h>
 
 #include "class.h"
+#include "class-int.h"
 #include "handin.h"
 #include "tui/crt.h"
 #include "tui/fmt.h"
@@ -63,125 +63,21 @@ struct class_student {
 
 struct class {
 	int nfile;
-	struct handin *file;
+	struct handin *file;		/* the box's, shallow copies */
+	int *other;			/* per file: lessons set aside */
 	int nskip;
-	struct class_skip *skip;
+	struct class_skip *skip;	/* the box's strings */
+	int nflag;
+	struct class_skip *flag;	/* changed or removed since */
+	const char *noledger;		/* why there is no ledger */
+	char *aside;			/* lessons not in the lesson
+					   directories, or NULL */
 	int nlesson;
 	const char **lesson;		/* sorted */
 	int *asks;			/* per lesson: questions answered */
 	int nstudent;
 	struct class_student *student;	/* sorted by user */
 };
-
-/*
- * Note a skipped file, its name and the reason escaped: a student names
- * the file, and the reason may quote what it holds.
- */
-static void
-class_skipped(struct class *c, const char *file, char *why)
-{
-	c->skip = xrealloc(c->skip, (size_t)(c->nskip + 1) * sizeof *c->skip);
-	c->skip[c->nskip].file = fmt_esc_str(file);
-	c->skip[c->nskip].why = fmt_esc_str(why);
-	free(why);
-	c->nskip++;
-}
-
-/* Read the file at fd (at most HANDIN_MAX bytes); NULL if it is larger. */
-static char *
-class_slurp(int fd, size_t *len, char **why)
-{
-	char *buf = xmalloc(HANDIN_MAX + 1);
-	ssize_t n;
-
-	*len = 0;
-	while (*len <= HANDIN_MAX) {
-		n = read(fd, buf + *len, HANDIN_MAX + 1 - *len);
-		if (n < 0 && errno == EINTR)
-			continue;
-		if (n < 0) {
-			xasprintf(why, "cannot be read: %s", strerror(errno));
-			free(buf);
-			return (NULL);
-		}
-		if (n == 0)
-			return (buf);
-		*len += (size_t)n;
-	}
-	xasprintf(why, "too large: over %d bytes", HANDIN_MAX);
-	free(buf);
-	return (NULL);
-}
-
-/* Read one entry of the box into c, or note why it was skipped. */
-static void
-class_take(struct class *c, int dfd, const char *file)
-{
-	struct stat sb, fsb;
-	struct passwd *pw;
-	struct handin h;
-	size_t len;
-	char *buf, *why = NULL;
-	int fd;
-
-	if (fstatat(dfd, file, &sb, AT_SYMLINK_NOFOLLOW) != 0) {
-		xasprintf(&why, "%s", strerror(errno));
-		class_skipped(c, file, why);
-		return;
-	}
-	if (S_ISLNK(sb.st_mode) || !S_ISREG(sb.st_mode)) {
-		class_skipped(c, file, xstrdup(S_ISLNK(sb.st_mode) ?
-		    "a symbolic link, not followed" : "not a regular file"));
-		return;
-	}
-	if (sb.st_nlink != 1) {
-		xasprintf(&why, "has %lu names (hard links): whose it is is not "
-		    "clear", (unsigned long)sb.st_nlink);
-		class_skipped(c, file, why);
-		return;
-	}
-	if (sb.st_size > HANDIN_MAX) {
-		xasprintf(&why, "too large: %lld bytes, over %d",
-		    (long long)sb.st_size, HANDIN_MAX);
-		class_skipped(c, file, why);
-		return;
-	}
-	fd = openat(dfd, file, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-	if (fd == -1) {
-		xasprintf(&why, "cannot be opened: %s", strerror(errno));
-		class_skipped(c, file, why);
-		return;
-	}
-	if (fstat(fd, &fsb) != 0 || !S_ISREG(fsb.st_mode) ||
-	    fsb.st_ino != sb.st_ino || fsb.st_dev != sb.st_dev) {
-		close(fd);
-		class_skipped(c, file, xstrdup("changed while it was read"));
-		return;
-	}
-	buf = class_slurp(fd, &len, &why);
-	close(fd);
-	if (buf == NULL) {
-		class_skipped(c, file, why);
-		return;
-	}
-	if (handin_parse(&h, buf, len, &why) != 0) {
-		free(buf);
-		class_skipped(c, file, why);
-		return;
-	}
-	free(buf);
-	pw = getpwuid(fsb.st_uid);
-	if (pw == NULL || strcmp(pw->pw_name, h.user) != 0) {
-		xasprintf(&why, "the record names user %s, but the file belongs "
-		    "to %s", h.user, pw != NULL ? pw->pw_name : "an unknown "
-		    "user");
-		handin_free(&h);
-		class_skipped(c, file, why);
-		return;
-	}
-	c->file = xrealloc(c->file, (size_t)(c->nfile + 1) * sizeof *c->file);
-	c->file[c->nfile++] = h;
-}
 
 /* Order names, and skipped files by name. */
 static int
@@ -305,31 +201,75 @@ class_sum(struct class *c)
 	free(users);
 }
 
-/* Read the box dir into c; 0, or -1 with *cause if it cannot be read. */
-static int
-class_read(const char *dir, struct class *c, char **cause)
+/* Add a file and why to a list of skipped or flagged ones. */
+static void
+class_note(struct class_skip **v, int *n, char *file, char *why)
 {
-	struct dirent *de;
-	DIR *d;
-	char *q;
-	int dfd;
+	*v = xrealloc(*v, (size_t)(*n + 1) * sizeof **v);
+	(*v)[*n].file = file;
+	(*v)[*n].why = why;
+	(*n)++;
+}
+
+/* Say which hand-ins hold lessons not in the lesson directories. */
+static void
+class_aside(struct class *c)
+{
+	struct buf b = { NULL, 0, 0 };
+	int i, n = 0, files = 0;
+
+	for (i = 0; i < c->nfile; i++) {
+		if (c->other[i] == 0)
+			continue;
+		n += c->other[i];
+		files++;
+		buf_printf(&b, "%s%s (%d)", b.len > 0 ? ", " : "",
+		    c->file[i].user, c->other[i]);
+	}
+	if (n > 0)
+		xasprintf(&c->aside, "set aside: %d lesson%s in %d hand-in%s, "
+		    "not in the lesson directories (--lesson-dir DIR adds "
+		    "one): %s", n, n == 1 ? "" : "s", files, files == 1 ? "" :
+		    "s", b.p);
+	free(b.p);
+}
+
+/* What the box b holds, summed into c (which points into b). */
+static void
+class_from_box(struct class *c, struct class_box *b)
+{
+	struct class_entry *e;
+	int i;
 
 	memset(c, 0, sizeof *c);
-	if ((dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC)) == -1 ||
-	    (d = fdopendir(dfd)) == NULL) {
-		q = fmt_esc_str(dir);
-		xasprintf(cause, "%s: %s", q, strerror(errno));
-		free(q);
-		if (dfd != -1)
-			close(dfd);
-		return (-1);
+	c->file = xcalloc((size_t)b->n + 1, sizeof *c->file);
+	c->other = xcalloc((size_t)b->n + 1, sizeof *c->other);
+	for (i = 0; i < b->n; i++) {
+		e = &b->e[i];
+		if (e->ok) {
+			c->other[c->nfile] = e->other;
+			c->file[c->nfile++] = e->h;
+		} else
+			class_note(&c->skip, &c->nskip, e->name, e->why);
+		if (e->flag != NULL)
+			class_note(&c->flag, &c->nflag, e->name, e->flag);
 	}
-	while ((de = readdir(d)) != NULL) {
-		if (de->d_name[0] != '.')
-			class_take(c, dfd, de->d_name);
-	}
-	closedir(d);
+	for (i = 0; i < b->nremoved; i++)
+		class_note(&c->flag, &c->nflag, NULL, b->removed[i]);
+	c->noledger = b->noledger;
 	class_sum(c);
+	class_aside(c);
+}
+
+/* Read the box dir into b and sum it into c; 0, or -1 with *cause. */
+static int
+class_read(const char *dir, struct class_box *b, struct class *c,
+    char **cause)
+{
+	memset(c, 0, sizeof *c);
+	if (class_box_read(b, dir, cause) != 0)
+		return (-1);
+	class_from_box(c, b);
 	return (0);
 }
 
@@ -338,16 +278,13 @@ class_free(struct class *c)
 {
 	int i;
 
-	for (i = 0; i < c->nfile; i++)
-		handin_free(&c->file[i]);
-	for (i = 0; i < c->nskip; i++) {
-		free(c->skip[i].file);
-		free(c->skip[i].why);
-	}
 	for (i = 0; i < c->nstudent; i++)
 		free(c->student[i].cell);
 	free(c->file);
+	free(c->other);
 	free(c->skip);
+	free(c->flag);
+	free(c->aside);
 	free(c->lesson);
 	free(c->asks);
 	free(c->student);
@@ -391,17 +328,47 @@ class_cell_text(char *buf, size_t size, const struct class_cell *cell,
 	return (buf);
 }
 
-/* Print the skipped files with their reasons. */
+/*
+ * One skipped or flagged file and why, as a line with prefix (the
+ * file's name escaped: a student names it; why is escaped already); to
+ * out, or to stderr if out is NULL.
+ */
+static void
+class_note_line(const struct class_skip *k, const char *prefix,
+    struct out *out)
+{
+	char *q = k->file != NULL ? fmt_esc_str(k->file) : NULL;
+
+	if (out != NULL)
+		out_printf(out, "%s%s%s%s\n", prefix, q != NULL ? q : "",
+		    q != NULL ? ": " : "", k->why);
+	else
+		fprintf(stderr, "%s%s%s%s\n", prefix, q != NULL ? q : "",
+		    q != NULL ? ": " : "", k->why);
+	free(q);
+}
+
+/*
+ * Print the skipped files with their reasons, and the hand-ins flagged:
+ * changed or removed since they were first seen.
+ */
 static void
 class_skips(const struct class *c, struct out *out)
 {
 	int i;
 
-	if (c->nskip == 0)
-		return;
-	out_printf(out, "\nskipped:\n");
+	if (c->nskip > 0)
+		out_printf(out, "\nskipped:\n");
 	for (i = 0; i < c->nskip; i++)
-		out_printf(out, "  %s: %s\n", c->skip[i].file, c->skip[i].why);
+		class_note_line(&c->skip[i], "  ", out);
+	if (c->nflag > 0)
+		out_printf(out, "\nflagged:\n");
+	for (i = 0; i < c->nflag; i++)
+		class_note_line(&c->flag[i], "  ", out);
+	if (c->noledger != NULL)
+		out_printf(out, "\n%s\n", c->noledger);
+	if (c->aside != NULL)
+		out_printf(out, "\n%s\n", c->aside);
 }
 
 /* The table: a row per student, a column per lesson. */
@@ -829,7 +796,7 @@ class_draw(const char *title, const char *text, int top, int left)
 
 /* The table as text, read afresh from the box. */
 static char *
-class_text(const struct class_opts *co)
+class_text(const struct class_opts *co, struct class_box *box)
 {
 	struct class c;
 	struct buf b = { NULL, 0, 0 };
@@ -839,7 +806,7 @@ class_text(const struct class_opts *co)
 	memset(&o, 0, sizeof o);
 	o.write = buf_write;
 	o.ctx = &b;
-	if (class_read(co->dir, &c, &cause) != 0) {
+	if (class_read(co->dir, box, &c, &cause) != 0) {
 		buf_printf(&b, "cannot read the box: %s\n", cause);
 		free(cause);
 	} else {
@@ -862,16 +829,19 @@ static int
 class_watch(const struct class_opts *co)
 {
 	struct crt_opts o = { co->mono, co->ascii };
+	struct class_box box;
 	const char *why;
-	char title[256], when[32], *text, *qdir = fmt_esc_str(co->dir);
+	char title[256], when[32], *text, *qdir;
 	int key, top = 0, left = 0, n, rv;
 
 	if (crt_init(&o, &why) != 0) {
 		fprintf(stderr, "steerlab: --watch: %s\n", why);
-		free(qdir);
 		return (1);
 	}
-	text = class_text(co);
+	qdir = fmt_esc_str(co->dir);
+	memset(&box, 0, sizeof box);
+	box.known = co->known;
+	text = class_text(co, &box);
 	for (;;) {
 		snprintf(title, sizeof title, " steerlab class: %s, read at %s",
 		    qdir, class_when(when, sizeof when,
@@ -897,7 +867,7 @@ class_watch(const struct class_opts *co)
 			left -= 8;
 		else if (key == 'r' || key == KEY_RESIZE) {
 			free(text);
-			text = class_text(co);
+			text = class_text(co, &box);
 		}
 		if (top > n - (LINES - 2))
 			top = n - (LINES - 2);
@@ -906,6 +876,7 @@ class_watch(const struct class_opts *co)
 	}
 	free(text);
 	free(qdir);
+	class_box_free(&box);
 	crt_done();
 	return (0);
 }
@@ -913,15 +884,19 @@ class_watch(const struct class_opts *co)
 int
 class_main(const struct class_opts *co, struct out *out)
 {
+	struct class_box box;
 	struct class c;
 	char *cause = NULL;
 	int i, rv = 0;
 
 	if (co->watch)
 		return (class_watch(co));
-	if (class_read(co->dir, &c, &cause) != 0) {
+	memset(&box, 0, sizeof box);
+	box.known = co->known;
+	if (class_read(co->dir, &box, &c, &cause) != 0) {
 		fprintf(stderr, "steerlab: --class: %s\n", cause);
 		free(cause);
+		class_box_free(&box);
 		return (1);
 	}
 	if (co->lesson != NULL) {
@@ -933,10 +908,18 @@ class_main(const struct class_opts *co, struct out *out)
 	} else if (co->csv) {
 		class_csv(&c, out);
 		for (i = 0; i < c.nskip; i++)
-			fprintf(stderr, "steerlab: --class: skipped %s: %s\n",
-			    c.skip[i].file, c.skip[i].why);
+			class_note_line(&c.skip[i], "steerlab: --class: skipped ",
+			    NULL);
+		for (i = 0; i < c.nflag; i++)
+			class_note_line(&c.flag[i], "steerlab: --class: flagged ",
+			    NULL);
+		if (c.noledger != NULL)
+			fprintf(stderr, "steerlab: --class: %s\n", c.noledger);
+		if (c.aside != NULL)
+			fprintf(stderr, "steerlab: --class: %s\n", c.aside);
 	} else
 		class_table(&c, co->dir, out);
 	class_free(&c);
+	class_box_free(&box);
 	return (rv);
 }

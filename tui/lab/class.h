@@ -22,6 +22,8 @@ struct class_opts {
 	const char *lesson;	/* --lesson NAME: that lesson in detail */
 	int watch;		/* --watch: the full screen, refreshed */
 	int ascii, mono;	/* for --watch */
+	char **known;		/* the lessons in the lesson directories
+				   (NULL-terminated); NULL or none: all */
 };
 
 /* Run the view; the exit status (0, or 1 if the box cannot be read). */

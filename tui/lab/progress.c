@@ -170,7 +170,7 @@ prog_name_ok(const char *name)
 {
 	const char *p;
 
-	if (name == NULL || *name == '\0' || *name == '.' ||
+	if (name == NULL || *name == '\0' || *name == '.' || *name == '-' ||
 	    strlen(name) > PROGRESS_NAME_MAX)
 		return (0);
 	for (p = name; *p != '\0'; p++) {
