@@ -146,7 +146,7 @@ LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh 
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
-	tests/server.sh tests/ssh-lab.sh tests/class.sh
+	tests/server.sh tests/ssh-lab.sh tests/class.sh tests/install.sh
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course \

@@ -611,6 +611,13 @@ ok $? 'spool: the instructor, in the group, reads the box with --class'
 ! as "$ut" rm -f "$spool/$sa" 2>/dev/null && [ -f "$spool/$sa" ]
 ok $? 'spool: the sticky bit keeps even the instructor from removing a hand-in'
 
+# The helper's source: it drops the environment first, reads none of it
+# and sets no locale.
+! grep -nE '\b(getenv|secure_getenv|setlocale)\(' "$srcdir/tui/lab/steerlab-handin.c" \
+    "$srcdir/tui/lab/handin-check.c" &&
+    grep -q '^	environ = noenv;$' "$srcdir/tui/lab/steerlab-handin.c"
+ok $? 'helper: no environment read, no locale set'
+
 # The helper run by hand: it takes only what steerlab gives it.
 H=$SPOOLTEST/steerlab-handin
 hrun() {
@@ -621,6 +628,11 @@ hrun() {
 hrun "$ua" </dev/null
 [ $? -eq 1 ] && grep -q 'usage: steerlab-handin LESSON' "$T/h.out"
 ok $? 'helper: no argument, a usage message'
+if command -v script >/dev/null 2>&1; then
+	as "$ua" script -qec "$H 00-lessons" /dev/null </dev/null >"$T/h.out" 2>&1
+	grep -q 'standard input is a terminal' "$T/h.out"
+	ok $? 'helper: a terminal on standard input is refused'
+fi
 hrun "$ua" ../x <"$spool/$sa"
 [ $? -eq 1 ] && grep -q 'not a plain name' "$T/h.out"
 ok $? 'helper: a lesson name with a slash is refused'
