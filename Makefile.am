@@ -265,7 +265,10 @@ EXTRA_DIST += doc/steerlab.1.in doc/steerlab-lab-setup.8.in
 CLEANFILES = doc/steerlab.1 doc/steerlab-lab-setup.8
 doc/steerlab.1: $(srcdir)/doc/steerlab.1.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) doc && \
-	sed 's/[@]VERSION[@]/$(PACKAGE_VERSION)/g' $(srcdir)/doc/steerlab.1.in >$@
+	sed -e 's/[@]VERSION[@]/$(PACKAGE_VERSION)/g' \
+	    -e 's|[@]PKGLIBEXECDIR[@]|$(pkglibexecdir)|g' \
+	    -e 's|[@]HANDIN_SPOOL[@]|$(HANDIN_SPOOL)|g' \
+	    $(srcdir)/doc/steerlab.1.in >$@
 
 # The lab server's set-up tool, with the installed paths filled in.
 sbin_SCRIPTS = admin/steerlab-lab-setup
