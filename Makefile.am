@@ -142,6 +142,7 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
+	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \

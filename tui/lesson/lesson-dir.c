@@ -416,7 +416,27 @@ dir_check(struct parser *p, const struct dline *d)
 	return (rv);
 }
 
-/* figure ID: CAPTION, table ID: CAPTION */
+/*
+ * Is ID a course's own figure or table name: a letter, then at most 15
+ * letters, digits, '-' or '.'?
+ */
+static int
+dir_course_figure(const char *id)
+{
+	size_t n;
+
+	if (!isalpha((unsigned char)*id))
+		return (0);
+	n = strspn(id, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+	    "0123456789-.");
+	return (id[n] == '\0' && n <= 16);
+}
+
+/*
+ * figure ID: CAPTION, table ID: CAPTION.  The paper's figures are 1 to 7,
+ * 8a, 8b and 9 and its table 1; a course names its own figures with a
+ * letter first (C1, week3-b), which the paper's coverage never counts.
+ */
 static int
 dir_figure(struct parser *p, const struct dline *d)
 {
@@ -431,14 +451,22 @@ dir_figure(struct parser *p, const struct dline *d)
 		    "CAPTION, as in %s", d->kw, d->kw, fig ?
 		    "figure 8a: Yaw-rate response times" :
 		    "table 1: Parameters"));
+	if (dir_course_figure(d->tags)) {
+		it = parse_item(p, IT_FIGURE, d->file, d->line);
+		xasprintf(&it->tags, "%s %s", fig ? "Figure" : "Table",
+		    d->tags);
+		it->text = xstrdup(d->arg);
+		return (0);
+	}
 	for (i = 0; fig && figures[i] != NULL; i++) {
 		if (strcmp(figures[i], d->tags) == 0)
 			break;
 	}
 	if ((fig && figures[i] == NULL) || (!fig && strcmp(d->tags, "1") != 0))
 		return (parse_fail(p, d->file, d->line, "%s %s: the paper's "
-		    "%s", d->kw, d->tags, fig ? "figures are 1 to 7, 8a, 8b "
-		    "and 9" : "only table is table 1"));
+		    "%s; a course's own %s is named with a letter first, as "
+		    "in %s C1", d->kw, d->tags, fig ? "figures are 1 to 7, "
+		    "8a, 8b and 9" : "only table is table 1", d->kw, d->kw));
 	it = parse_item(p, IT_FIGURE, d->file, d->line);
 	xasprintf(&it->tags, "%s %s", fig ? "Figure" : "Table", d->tags);
 	it->text = xstrdup(d->arg);
@@ -653,6 +681,7 @@ dir_answer(struct parser *p, const struct dline *d)
 	struct item *it = dir_question_item(p);
 	struct node *n;
 	char *text;
+	int rel;
 
 	if (it->expr != NULL)
 		return (parse_fail(p, d->file, d->line, "answer: one for each "
@@ -676,10 +705,22 @@ dir_answer(struct parser *p, const struct dline *d)
 	free(text);
 	if (n == NULL)
 		return (-1);
-	if (n->kind != N_CMP || dir_tolerance(p, d, n) != 0) {
+	if (n->kind != N_CMP) {
 		expr_free(n);
-		return (n->kind != N_CMP ? parse_fail(p, d->file, d->line,
-		    "answer: write answer: EXPR within TOL") : -1);
+		return (parse_fail(p, d->file, d->line, "answer: write "
+		    "answer: EXPR within TOL"));
+	}
+	if (dir_tolerance(p, d, n) != 0) {
+		expr_free(n);
+		return (-1);
+	}
+	if (n->arg[2]->kind == N_NUM && n->arg[2]->num == 0) {
+		rel = n->rel;
+		expr_free(n);
+		return (parse_fail(p, d->file, d->line, "answer: within 0%s "
+		    "takes only the exact binary number, which no student "
+		    "types: give a tolerance above 0 (within 1%%, within "
+		    "0.01)", rel ? "%" : ""));
 	}
 	it->expr = n->arg[1];
 	it->tol = n->arg[2];

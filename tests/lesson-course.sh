@@ -1,0 +1,60 @@
+#!/bin/sh
+# lesson-course.sh -- what a course's own lessons need beyond the paper's:
+# figures of its own, answer tolerances that a student can meet, lesson
+# directories that are checked, and lessons told apart from the shipped
+# ones.
+
+. "$srcdir/tests/lib.sh"
+
+D="$T/course"
+mkdir -p "$D"
+
+# lesson NAME: write stdin to $D/NAME.lesson.
+lesson() { cat >"$D/$1.lesson"; }
+# play NAME: --check the lesson NAME from $D.
+play() { run --lesson-dir "$D" --lesson "$1" --check; }
+# err_case NAME LINE MESSAGE: the lesson is refused at LINE with MESSAGE.
+err_case() {
+	play "$1"
+	[ "$rc" -eq 1 ] && has_err "$D/$1.lesson:$2: $3"
+	ok $? "$1: $D/$1.lesson:$2: $3"
+	[ "$rc" -eq 1 ] && has_err "$D/$1.lesson:$2: $3" || diag "$err"
+}
+
+# A course names its own figures and tables with a letter first; they
+# play and are shown as the paper's are.
+lesson figs <<'L'
+title: a course's own figures
+== Compliance
+figure C1: Yaw rate with and without compliance
+> step r --no-plot
+table W3-b: The car of week 3
+> show M a b
+L
+play figs
+[ "$rc" -eq 0 ] && has "Figure C1: Yaw rate with and without compliance" &&
+    has "Table W3-b: The car of week 3"
+ok $? "a course's figure C1 and table W3-b play"
+
+printf 'title: t\nfigure 10: not the paper\n' | lesson fig10
+err_case fig10 2 "figure 10: the paper's figures are 1 to 7, 8a, 8b and 9; a course's own figure is named with a letter first, as in figure C1"
+printf 'title: t\ntable 2: not the paper\n' | lesson tab2
+err_case tab2 2 "table 2: the paper's only table is table 1; a course's own table is named with a letter first"
+printf 'title: t\nfigure C1/x: bad name\n' | lesson figslash
+err_case figslash 2 "figure C1/x: the paper's figures"
+
+# The coverage of the paper counts only the paper's figures: a course's
+# C1 is not the paper's Figure 1.
+run --lesson-dir "$D" --lesson figs --check
+! has "Figure 1:"
+ok $? "figure C1 is not the paper's Figure 1"
+
+# A question's tolerance of 0 takes only the exact binary number.
+printf 'title: t\nask: x deg/g: K?\nanswer: K within 0\n' | lesson within0
+err_case within0 3 "answer: within 0 takes only the exact binary number, which no student types"
+printf 'title: t\nask: x deg/g: K?\nanswer: K within 0%%\n' | lesson within0p
+err_case within0p 3 "answer: within 0% takes only the exact binary number"
+printf 'title: t\nask: x deg/g: K?\nanswer: K\n' | lesson nowithin
+err_case nowithin 3 "answer: write answer: EXPR within TOL"
+
+tap_done
