@@ -57,4 +57,44 @@ err_case within0p 3 "answer: within 0% takes only the exact binary number"
 printf 'title: t\nask: x deg/g: K?\nanswer: K\n' | lesson nowithin
 err_case nowithin 3 "answer: write answer: EXPR within TOL"
 
+# A lesson directory that does not exist is said to, at start and where
+# a lesson is not found; the defaults may be absent without a word.
+run --lesson-dir "$T/nosuch" --lesson 20 --check
+[ "$rc" -eq 1 ] &&
+    has_err "steerlab: lesson directory \"$T/nosuch\" (from --lesson-dir) is not a directory" &&
+    has_err "no lesson named 20; the lesson directory \"$T/nosuch\" (from --lesson-dir) is not a directory"
+ok $? "a mistyped --lesson-dir is named, at start and where the lesson is not found"
+mkdir -p "$T/good"
+cp "$D/figs.lesson" "$T/good/"
+export STEERLAB_LESSONS="$T/good:$T/gone"
+run --list-lessons
+unset STEERLAB_LESSONS
+[ "$rc" -eq 0 ] &&
+    has_err "lesson directory \"$T/gone\" (from STEERLAB_LESSONS) is not a directory"
+ok $? "a STEERLAB_LESSONS entry that does not exist is named"
+run --lesson-dir "$T/good" --list-lessons
+[ "$rc" -eq 0 ] && [ -z "$err" ]
+ok $? "directories that exist give no warning"
+
+# --list-lessons says where each lesson comes from, and which of the
+# shipped ones a course's lesson hides.
+mkdir -p "$T/pack"
+printf 'title: Steering compliance and understeer\ntime: 20 min\n== A\nText.\n' \
+    >"$T/pack/50-compliance.lesson"
+printf 'title: a clash\n== A\nText.\n' >"$T/pack/03-understeer.lesson"
+run --lesson-dir "$T/pack" --list-lessons
+first=$(printf '%s\n' "$out" | sed -n 1p)
+pack=$(printf '%s\n' "$out" | sed -n '2,3p')
+[ "$first" = "In \"$T/pack\" (--lesson-dir):" ] &&
+    printf '%s\n' "$pack" | grep -q '^50-compliance  *Steering compliance and understeer (20 min)$' &&
+    printf '%s\n' "$pack" | grep -q '^03-understeer  *a clash$' &&
+    has "In \"$LESSONDIR\" (the source tree):" &&
+    has "note: 03-understeer in \"$LESSONDIR\" is hidden by the one above;" &&
+    has "a course numbers its own lessons from 50, or gives them a prefix of its own"
+ok $? "--list-lessons names each directory and the shipped lesson a course's hides"
+[ "$rc" -eq 0 ] || diag "$out" "$err"
+run --lesson-dir "$T/pack" --lesson 50 --check
+[ "$rc" -eq 0 ] && has "Lesson 50-compliance"
+ok $? "a course's lesson 50 is played by its number"
+
 tap_done

@@ -12,8 +12,10 @@ N=50
 # The lessons there are, by name.
 "$STEERLAB" --list-lessons --lesson-dir "$LESSONDIR" </dev/null \
     >"$T/list" 2>"$T/list.err"
-# The list ends with the lessons' total time after a blank line.
-names=$(awk 'NF == 0 { exit } { print $1 }' "$T/list")
+# The list gives each directory's lessons under "In DIR (ORIGIN):" and
+# ends with the lessons' total time.
+names=$(awk '/^In .*:$/ || NF == 0 { next } /^paper lessons|^all:/ { exit }
+    { print $1 }' "$T/list")
 
 # One session alone, the reference: each lesson passes.
 nlessons=0

@@ -438,6 +438,29 @@ main_std_fds(void)
 	}
 }
 
+/*
+ * Say on stderr which of the lesson directories a person named does not
+ * exist: a mistyped --lesson-dir would otherwise show only as a lesson
+ * that cannot be found.
+ */
+static void
+main_warn_lesson_dirs(void)
+{
+	const char *dir;
+	char *q;
+	int i;
+
+	for (i = 0; (dir = policy_lesson_dir(i)) != NULL; i++) {
+		if (!policy_lesson_dir_missing(i))
+			continue;
+		q = policy_quote(dir);
+		fprintf(stderr, "steerlab: lesson directory %s (from %s) is "
+		    "not a directory: no lessons are read from it\n", q,
+		    policy_lesson_dir_origin(i));
+		free(q);
+	}
+}
+
 /* Parse the options, set up the session, and run the chosen face. */
 int
 main(int argc, char **argv)
@@ -461,6 +484,8 @@ main(int argc, char **argv)
 	s.restricted = a.restricted > policy_env_restricted() ? a.restricted :
 	    policy_env_restricted();
 	out_stdout(&o, opts.ascii);
+	if (a.class.dir == NULL)
+		main_warn_lesson_dirs();
 
 	if (a.class.dir != NULL) {
 		a.class.known = lesson_names();

@@ -13,6 +13,8 @@
 
 #include "config.h"
 
+#include <sys/stat.h>
+
 #include <errno.h>
 #include <limits.h>
 #include <stdlib.h>
@@ -29,6 +31,7 @@
 struct policy_dir {
 	char *path;
 	char *real;	/* NULL while it does not exist */
+	const char *origin;	/* who named it: "--lesson-dir", ... */
 };
 
 static struct policy_dir *policy_given;	/* --lesson-dir, in order */
@@ -37,9 +40,10 @@ static struct policy_dir *policy_found;	/* the environment and defaults */
 static int policy_nfound;
 static int policy_ready;	/* policy_found is filled */
 
-/* Append dir to a list, once. */
+/* Append dir, named by origin, to a list, once. */
 static void
-policy_push(struct policy_dir **v, int *n, const char *dir)
+policy_push(struct policy_dir **v, int *n, const char *dir,
+    const char *origin)
 {
 	int i;
 
@@ -52,6 +56,7 @@ policy_push(struct policy_dir **v, int *n, const char *dir)
 	*v = xrealloc(*v, (size_t)(*n + 1) * sizeof **v);
 	(*v)[*n].path = xstrdup(dir);
 	(*v)[*n].real = realpath(dir, NULL);
+	(*v)[*n].origin = origin;
 	(*n)++;
 }
 
@@ -92,14 +97,16 @@ policy_setup(void)
 	if ((env = getenv("STEERLAB_LESSONS")) != NULL) {
 		copy = xstrdup(env);
 		for (p = copy; (dir = strsep(&p, ":")) != NULL; )
-			policy_push(&policy_found, &policy_nfound, dir);
+			policy_push(&policy_found, &policy_nfound, dir,
+			    "STEERLAB_LESSONS");
 		free(copy);
 	}
 	if ((dir = policy_build_tree()) != NULL) {
-		policy_push(&policy_found, &policy_nfound, dir);
+		policy_push(&policy_found, &policy_nfound, dir,
+		    "the source tree");
 		free(dir);
 	}
-	policy_push(&policy_found, &policy_nfound, LESSONDIR);
+	policy_push(&policy_found, &policy_nfound, LESSONDIR, "installed");
 }
 
 /* The i-th lesson directory in search order, or NULL. */
@@ -129,7 +136,7 @@ policy_env_restricted(void)
 void
 policy_add_lesson_dir(const char *dir)
 {
-	policy_push(&policy_given, &policy_ngiven, dir);
+	policy_push(&policy_given, &policy_ngiven, dir, "--lesson-dir");
 }
 
 const char *
@@ -138,6 +145,26 @@ policy_lesson_dir(int i)
 	const struct policy_dir *d = policy_dir(i);
 
 	return (d != NULL ? d->path : NULL);
+}
+
+const char *
+policy_lesson_dir_origin(int i)
+{
+	const struct policy_dir *d = policy_dir(i);
+
+	return (d != NULL ? d->origin : NULL);
+}
+
+int
+policy_lesson_dir_missing(int i)
+{
+	const struct policy_dir *d = policy_dir(i);
+	struct stat sb;
+
+	if (d == NULL || (strcmp(d->origin, "--lesson-dir") != 0 &&
+	    strcmp(d->origin, "STEERLAB_LESSONS") != 0))
+		return (0);
+	return (stat(d->path, &sb) != 0 || !S_ISDIR(sb.st_mode));
 }
 
 char *

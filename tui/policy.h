@@ -43,6 +43,18 @@ void policy_add_lesson_dir(const char *dir);
  * run from its build tree, and the installed lessons.
  */
 const char *policy_lesson_dir(int i);
+/*
+ * Who named the i-th lesson directory: "--lesson-dir",
+ * "STEERLAB_LESSONS", "the source tree" or "installed"; NULL past the
+ * last.
+ */
+const char *policy_lesson_dir_origin(int i);
+/*
+ * Is the i-th lesson directory one a person named (--lesson-dir,
+ * STEERLAB_LESSONS) that is not a directory?  The defaults are allowed
+ * to be absent.
+ */
+int policy_lesson_dir_missing(int i);
 
 /* May s write path?  0, or -1 with *cause allocated. */
 int policy_check_write(const struct session *, const char *path,

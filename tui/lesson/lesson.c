@@ -27,6 +27,7 @@
 /* The lessons numbered so take the paper apart; the rest go around it. */
 #define LESSON_PAPER_FIRST	1
 #define LESSON_PAPER_LAST	8
+#define LESSON_COURSE_FIRST	50	/* a course numbers its own from here */
 
 /* Free a NULL-terminated list of strings. */
 static void
@@ -136,6 +137,41 @@ lesson_find_exact(const char *name)
 }
 
 /*
+ * Say that no lesson is named want, naming the lesson directories given
+ * that do not exist, since a mistyped one is the likely reason.
+ */
+static void
+lesson_not_found(const char *want, char **cause)
+{
+	const char *dir;
+	char *missing = NULL, *tmp, *q;
+	int i;
+
+	for (i = 0; (dir = policy_lesson_dir(i)) != NULL; i++) {
+		if (!policy_lesson_dir_missing(i))
+			continue;
+		q = policy_quote(dir);
+		if (missing == NULL)
+			xasprintf(&missing, "%s (from %s)", q,
+			    policy_lesson_dir_origin(i));
+		else {
+			xasprintf(&tmp, "%s, %s (from %s)", missing, q,
+			    policy_lesson_dir_origin(i));
+			free(missing);
+			missing = tmp;
+		}
+		free(q);
+	}
+	if (missing == NULL)
+		xasprintf(cause, "no lesson named %s (steerlab "
+		    "--list-lessons shows them)", want);
+	else
+		xasprintf(cause, "no lesson named %s; the lesson directory "
+		    "%s is not a directory", want, missing);
+	free(missing);
+}
+
+/*
  * Resolve a lesson name: exact, then by its number ("5"), a unique
  * prefix, the name without its number, or a unique part of it.  Returns
  * the path and sets *found to the full name.
@@ -158,8 +194,7 @@ lesson_resolve(const char *want, char **found, char **cause)
 		*found = xstrdup(names[i]);
 		path = lesson_find_exact(names[i]);
 	} else if (i == -1)
-		xasprintf(cause, "no lesson named %s (steerlab "
-		    "--list-lessons shows them)", want);
+		lesson_not_found(want, cause);
 	lesson_names_free(names);
 	return (path);
 }
@@ -297,6 +332,15 @@ lesson_error(const struct lesson *l)
 
 /* ------------------------------------------------------ the list */
 
+/* What the list adds up: minutes, lessons and directories shown. */
+struct lesson_totals {
+	int all;	/* minutes of every lesson */
+	int paper;	/* minutes of the paper's lessons */
+	int npaper;
+	int untimed;	/* lessons without a time: line */
+	int groups;	/* directories listed so far */
+};
+
 /* Is name one of the lessons on the paper itself, "01-model" to "08-..."? */
 static int
 lesson_of_paper(const char *name)
@@ -310,12 +354,64 @@ lesson_of_paper(const char *name)
 	return (n >= LESSON_PAPER_FIRST && n <= LESSON_PAPER_LAST);
 }
 
+/* The index of the first lesson directory with lesson name from, or -1. */
+static int
+lesson_dir_of(const char *name, int from)
+{
+	const char *dir;
+	char *path;
+	struct stat sb;
+	int i, found;
+
+	for (i = from; (dir = policy_lesson_dir(i)) != NULL; i++) {
+		xasprintf(&path, "%s/%s%s", dir, name, LESSON_SUFFIX);
+		found = stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
+		free(path);
+		if (found)
+			return (i);
+	}
+	return (-1);
+}
+
+/* One line of the list: name, title, time and the student's progress. */
+static int
+lesson_list_one(const struct session *s, struct out *o, const char *name,
+    struct lesson_totals *t)
+{
+	struct lesson *l;
+	char *cause, *desc, time[32];
+
+	if ((l = lesson_load(s, name, &cause)) == NULL) {
+		out_printf(o, "%-24s (cannot be played: %s)\n", name, cause);
+		free(cause);
+		return (1);
+	}
+	if (l->minutes > 0)
+		snprintf(time, sizeof time, " (%d min)", l->minutes);
+	else
+		time[0] = '\0';
+	t->all += l->minutes;
+	t->untimed += l->minutes == 0;
+	if (lesson_of_paper(l->name)) {
+		t->paper += l->minutes;
+		t->npaper++;
+	}
+	if ((desc = progress_describe(s, l->name, l->nsteps)) != NULL)
+		out_printf(o, "%-24s %s%s [%s]\n", name, l->title, time, desc);
+	else
+		out_printf(o, "%-24s %s%s\n", name, l->title, time);
+	free(desc);
+	lesson_free(l);
+	return (0);
+}
+
 int
 lesson_list_main(const struct session *s, struct out *o)
 {
-	char **names = lesson_names(), *cause, *desc, time[32];
-	struct lesson *l;
-	int i, rv = 0, all = 0, paper = 0, npaper = 0, untimed = 0;
+	char **names = lesson_names(), *q;
+	struct lesson_totals t = { 0, 0, 0, 0, 0 };
+	const char *dir;
+	int d, i, rv = 0, shown, hidden;
 
 	if (names[0] == NULL) {
 		out_printf(o, "no lessons found (looked in --lesson-dir, "
@@ -323,41 +419,41 @@ lesson_list_main(const struct session *s, struct out *o)
 		lesson_names_free(names);
 		return (1);
 	}
+	for (d = 0; (dir = policy_lesson_dir(d)) != NULL; d++) {
+		shown = 0;
+		for (i = 0; names[i] != NULL; i++) {
+			if (lesson_dir_of(names[i], 0) != d)
+				continue;
+			if (shown++ == 0) {
+				q = policy_quote(dir);
+				out_printf(o, "%sIn %s (%s):\n", d > 0 &&
+				    t.groups > 0 ? "\n" : "", q,
+				    policy_lesson_dir_origin(d));
+				free(q);
+				t.groups++;
+			}
+			rv |= lesson_list_one(s, o, names[i], &t);
+		}
+	}
 	for (i = 0; names[i] != NULL; i++) {
-		if ((l = lesson_load(s, names[i], &cause)) == NULL) {
-			out_printf(o, "%-24s (cannot be played: %s)\n",
-			    names[i], cause);
-			free(cause);
-			rv = 1;
+		d = lesson_dir_of(names[i], 0);
+		if ((hidden = lesson_dir_of(names[i], d + 1)) < 0)
 			continue;
-		}
-		if (l->minutes > 0)
-			snprintf(time, sizeof time, " (%d min)", l->minutes);
-		else
-			time[0] = '\0';
-		all += l->minutes;
-		untimed += l->minutes == 0;
-		if (lesson_of_paper(l->name)) {
-			paper += l->minutes;
-			npaper++;
-		}
-		if ((desc = progress_describe(s, l->name, l->nsteps)) != NULL)
-			out_printf(o, "%-24s %s%s [%s]\n", names[i], l->title,
-			    time, desc);
-		else
-			out_printf(o, "%-24s %s%s\n", names[i], l->title, time);
-		free(desc);
-		lesson_free(l);
+		q = policy_quote(policy_lesson_dir(hidden));
+		out_printf(o, "\nnote: %s in %s is hidden by the one above;\n"
+		    "a course numbers its own lessons from %d, or gives them "
+		    "a prefix of its own\n", names[i], q, LESSON_COURSE_FIRST);
+		free(q);
 	}
 	lesson_names_free(names);
-	if (all > 0) {
+	if (t.all > 0) {
 		out_printf(o, "\n");
-		if (npaper > 0)
+		if (t.npaper > 0)
 			out_printf(o, "paper lessons %02d-%02d: %d min; ",
-			    LESSON_PAPER_FIRST, LESSON_PAPER_LAST, paper);
-		out_printf(o, "all: %d min", all);
-		if (untimed > 0)
-			out_printf(o, " (and %d without a time)", untimed);
+			    LESSON_PAPER_FIRST, LESSON_PAPER_LAST, t.paper);
+		out_printf(o, "all: %d min", t.all);
+		if (t.untimed > 0)
+			out_printf(o, " (and %d without a time)", t.untimed);
 		out_printf(o, "\n");
 	}
 	return (rv);
