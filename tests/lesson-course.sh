@@ -97,4 +97,31 @@ run --lesson-dir "$T/pack" --lesson 50 --check
 [ "$rc" -eq 0 ] && has "Lesson 50-compliance"
 ok $? "a course's lesson 50 is played by its number"
 
+# A task's only: rule broken: the message says what changed, what it was
+# and the command that puts it back, whole.
+cat >"$T/good/50-comp.lesson" <<'L'
+title: compliance
+== Compliance
+> preset table1
+task: Give the front axle a steering compliance of 2 deg/kN.
+until: Cf == 2*deg/1000 within 1%
+only: Cf
+solution: set Cf 2 deg/kN
+L
+runin 'lesson 50-comp
+set a 1.2
+lesson check
+set a 1.113
+set Cf 2 deg/kN
+lesson check' --lesson-dir "$T/good"
+has "  not this way: only Cf may change: a is 1.2 m, was 1.113 m; set a 1.113 m puts it back" &&
+    has "Task done."
+ok $? "a broken only: says what changed, its old value and the command that puts it back"
+[ "$rc" -eq 0 ] || diag "$out" "$err"
+runin 'lesson 50-comp
+law zs
+lesson check' --lesson-dir "$T/good"
+has "  not this way: only Cf may change: the law is zs, was front; law front puts it back"
+ok $? "a law changed against only: says which law, and how to put it back"
+
 tap_done

@@ -17,6 +17,7 @@
 #include "lesson-int.h"
 #include "tui/cmd.h"
 #include "tui/fmt.h"
+#include "tui/lawtext.h"
 #include "tui/lab/progress.h"
 #include "tui/util.h"
 
@@ -373,16 +374,49 @@ grade_listed(const char *list, const char *w)
 }
 
 /*
- * Check a task's only: and ran: lines against the state it started from
- * (s->player's task_* fields): 1 when they hold, 0 (o says why) if not.
+ * The shortest text of v that reads back as v, so that the command that
+ * puts a value back puts back exactly the value the rule compares.
  */
-static int
-grade_task_rules(const struct item *task, struct session *s, struct out *o)
+static void
+grade_exact(char *buf, size_t len, double v)
+{
+	int prec;
+
+	for (prec = 1; prec < 17; prec++) {
+		snprintf(buf, len, "%.*g", prec, v);
+		if (strtod(buf, NULL) == v)
+			return;
+	}
+	snprintf(buf, len, "%.17g", v);
+}
+
+/*
+ * Say that parameter par changed although only: did not let it, with the
+ * value it had, the value it has and the command that puts it back.
+ */
+static void
+grade_changed(const struct param *par, const struct session *s,
+    const struct session *then, const char *only, struct out *o)
+{
+	char *now, *was, back[32];
+
+	now = param_format(par, s);
+	was = param_format(par, then);
+	grade_exact(back, sizeof back, param_get(par, then));
+	out_printf(o, "  not this way: only %s may change: %s is %s, was "
+	    "%s; set %s %s %s puts it back\n", only, par->name, now, was,
+	    par->name, back, par->unit);
+	free(now);
+	free(was);
+}
+
+int
+grade_rules(const struct item *task, struct session *s, struct out *o)
 {
 	const struct lesson_player *p = &s->player;
 	const struct param *par;
 	struct session then;
-	char *w, *copy, *q;
+	char *w, *copy, *q, *now, *was, *back;
 	int ok = 1, i;
 
 	if (task->only != NULL) {
@@ -394,16 +428,21 @@ grade_task_rules(const struct item *task, struct session *s, struct out *o)
 		for (par = param_table; par->name != NULL; par++) {
 			if (param_get(par, s) != param_get(par, &then) &&
 			    !grade_listed(task->only, par->name)) {
-				out_printf(o, "  not this way: the task lets "
-				    "you change only %s, and %s changed\n",
-				    task->only, par->name);
+				grade_changed(par, s, &then, task->only, o);
 				ok = 0;
 			}
 		}
 		if (!grade_same_law(&s->law, &p->task_law) &&
 		    !grade_listed(task->only, "law")) {
-			out_printf(o, "  not this way: the task lets you change "
-			    "only %s, and the law changed\n", task->only);
+			now = lawtext_format(&s->law, 4);
+			was = lawtext_format(&p->task_law, 4);
+			back = lawtext_format(&p->task_law, 15);
+			out_printf(o, "  not this way: only %s may change: "
+			    "the law is %s, was %s; law %s puts it back\n",
+			    task->only, now, was, back);
+			free(now);
+			free(was);
+			free(back);
 			ok = 0;
 		}
 	}
@@ -470,7 +509,7 @@ grade_task(struct lesson *l, int i, struct session *s, struct out *o)
 	}
 	if ((done = grade_until(l, i, s, o)) < 0)
 		return (-1);
-	if (!grade_task_rules(&st->item[st->task], s, o))
+	if (!grade_rules(&st->item[st->task], s, o))
 		done = 0;
 	if (done) {
 		out_printf(o, "Task done.\n");

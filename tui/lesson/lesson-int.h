@@ -331,6 +331,12 @@ int grade_until(struct lesson *l, int i, struct session *s, struct out *o);
  * task), 1 not yet (o says what is still wrong), -1 on error.
  */
 int grade_task(struct lesson *l, int i, struct session *s, struct out *o);
+/*
+ * Do the only: and ran: lines of task hold against the state the task
+ * started from (s->player's task_* fields)?  1, or 0 with o saying what
+ * broke them and, for a change only: does not allow, how to undo it.
+ */
+int grade_rules(const struct item *task, struct session *s, struct out *o);
 
 /* lesson-check.c */
 

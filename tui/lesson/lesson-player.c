@@ -375,6 +375,23 @@ lesson_player_task_holds(struct session *s, struct out *o)
 	return (rv == 0);
 }
 
+int
+lesson_player_task_broken(struct session *s, struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	const struct step *st;
+	const struct item *task;
+
+	if (p->lesson == NULL || p->busy || lesson_player_waiting(s) ||
+	    !lesson_step_task(p->lesson, p->step))
+		return (0);
+	st = &p->lesson->step[p->step];
+	task = &st->item[st->task];
+	if (task->only == NULL)
+		return (0);
+	return (!grade_rules(task, s, o));
+}
+
 void
 lesson_player_keys(const struct session *s, struct out *o)
 {

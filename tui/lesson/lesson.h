@@ -140,6 +140,12 @@ int lesson_player_check(struct session *, struct out *, int solve);
  */
 int lesson_player_task_holds(struct session *, struct out *);
 /*
+ * Has the student broken the current task's only: line (changed what it
+ * does not let them)?  1 with o saying what changed and how to put it
+ * back, 0 when not, or when no task waits.
+ */
+int lesson_player_task_broken(struct session *, struct out *);
+/*
  * Is the current step waiting for the answer to a question: 'p' a
  * prediction, 'a' a graded question, 0 not?
  */

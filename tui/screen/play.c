@@ -269,6 +269,29 @@ scr_lesson_stop(struct scr *scr)
 }
 
 
+/*
+ * Say on the status line, as soon as it is made, a change that the task's
+ * only: line does not allow, with how to put it back.
+ */
+static void
+scr_task_broken(struct scr *scr)
+{
+	struct buf b = { NULL, 0, 0 };
+	struct out o;
+	char *nl, *msg;
+
+	scr_out(scr, &o, &b);
+	if (lesson_player_task_broken(scr->s, &o) && b.p != NULL) {
+		if ((nl = strchr(b.p, '\n')) != NULL)
+			*nl = '\0';
+		msg = b.p + strspn(b.p, " ");
+		if (strncmp(msg, "not this way: ", 14) == 0)
+			msg += 14;	/* the rest fits 80 columns */
+		scr_set_status(scr, 1, "%s", msg);
+	}
+	free(b.p);
+}
+
 void
 scr_task_watch(struct scr *scr)
 {
@@ -295,8 +318,10 @@ scr_task_watch(struct scr *scr)
 	}
 	rc = lesson_player_check(scr->s, &o, 0);	/* marks it done */
 	free(b.p);
-	if (rc != 0)
+	if (rc != 0) {
+		scr_task_broken(scr);
 		return;
+	}
 	scr->task_done = 1;
 	scr_set_status(scr, 0, "Task done%s", lp->step + 1 <
 	    lesson_nsteps(lp->lesson) ? ": n goes on to the next step" :
