@@ -89,7 +89,7 @@ has "Not yet: 1 deg/g is not the answer. Try again" &&
     has "Right: 2.64 deg/g." && ! printf '%s\n' "$out" | grep "Not yet" |
     grep -q "2.64"
 ok $? "a wrong answer is not yet, with the hint from the second try, never the answer"
-has "the task lets you change only df, and M changed" &&
+has "not this way: only df may change: M is 1500 kg, was 1360 kg; set M 1360 kg puts it back" &&
     has "not yet: run step first" && has "Task done." &&
     has "That was the last step of questions."
 ok $? "a task's only: and ran: lines are checked on the student's work"

@@ -14,8 +14,8 @@ N=50
     >"$T/list" 2>"$T/list.err"
 # The list gives each directory's lessons under "In DIR (ORIGIN):" and
 # ends with the lessons' total time.
-names=$(awk '/^In .*:$/ || NF == 0 { next } /^paper lessons|^all:/ { exit }
-    { print $1 }' "$T/list")
+names=$(awk '/^In .*:$/ { lessons = 1; next } NF == 0 { lessons = 0 }
+    lessons { print $1 }' "$T/list")
 
 # One session alone, the reference: each lesson passes.
 nlessons=0

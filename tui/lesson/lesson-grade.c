@@ -384,8 +384,9 @@ grade_exact(char *buf, size_t len, double v)
 
 	for (prec = 1; prec < 17; prec++) {
 		snprintf(buf, len, "%.*g", prec, v);
-		if (strtod(buf, NULL) == v)
-			return;
+		if (strtod(buf, NULL) == v && (strchr(buf, 'e') == NULL ||
+		    fabs(v) < 1e-4))
+			return;		/* 1360, not 1.36e+03 */
 	}
 	snprintf(buf, len, "%.17g", v);
 }

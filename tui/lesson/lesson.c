@@ -373,6 +373,21 @@ lesson_dir_of(const char *name, int from)
 	return (-1);
 }
 
+/* Are lesson directories i and j one directory, named twice? */
+static int
+lesson_dir_same(int i, int j)
+{
+	char *a, *b;
+	int same;
+
+	a = realpath(policy_lesson_dir(i), NULL);
+	b = realpath(policy_lesson_dir(j), NULL);
+	same = a != NULL && b != NULL && strcmp(a, b) == 0;
+	free(a);
+	free(b);
+	return (same);
+}
+
 /* One line of the list: name, title, time and the student's progress. */
 static int
 lesson_list_one(const struct session *s, struct out *o, const char *name,
@@ -437,7 +452,11 @@ lesson_list_main(const struct session *s, struct out *o)
 	}
 	for (i = 0; names[i] != NULL; i++) {
 		d = lesson_dir_of(names[i], 0);
-		if ((hidden = lesson_dir_of(names[i], d + 1)) < 0)
+		for (hidden = lesson_dir_of(names[i], d + 1); hidden >= 0 &&
+		    lesson_dir_same(d, hidden);
+		    hidden = lesson_dir_of(names[i], hidden + 1))
+			continue;	/* the same directory, named twice */
+		if (hidden < 0)
 			continue;
 		q = policy_quote(policy_lesson_dir(hidden));
 		out_printf(o, "\nnote: %s in %s is hidden by the one above;\n"
