@@ -32,7 +32,7 @@ check "step csv: units header" \
     sh -c 'head -1 step.csv | grep -qx "t \[s\],r \[deg/s\],r.zs \[deg/s\]"'
 
 run -c 'sweep u 10 40 7 --vs honda; export csv sweep.csv'
-check "sweep csv: 7 rows of 15 columns" csv_ok sweep.csv 7 15
+check "sweep csv: 7 rows of 25 columns" csv_ok sweep.csv 7 25
 check "sweep csv: header names k and t*" \
     sh -c 'head -1 sweep.csv | grep -q "^u \[m/s\],k \[-\],t\* \[s\],t90_r \[s\]"'
 run -c 'law const 0.95; sweep u 10 40 4 --no-plot; export csv none.csv'

@@ -138,6 +138,34 @@ run -c 'help law'
 check "help law says why the phase law's k is limited to [-1, 1]" \
     has "the one in [-1, 1] of"
 
+# Gains against speed: sweep u has r_ss/df, Ay_ss/df, beta_ss/df, wn, zeta.
+run -c 'sweep u 10 40 4 --no-plot'
+g=$(printf '%s\n' "$out" | awk '/^gains/ { on = 1 } on && $1 == 20 && NF == 6 { print $2, $3, $5, $6 }')
+want=$(awk 'BEGIN { M = 1360; a = 1.113; b = 1.427; I = 2500; cf = 61170
+    cr = 76470; u = 20; L = a + b; K = M * b / (L * cf) - M * a / (L * cr)
+    r = u / (L + u * u * K)
+    a11 = -(cf + cr) / (M * u); a12 = -1 - (a * cf - b * cr) / (M * u * u)
+    a21 = -(a * cf - b * cr) / I; a22 = -(a * a * cf + b * b * cr) / (I * u)
+    det = a11 * a22 - a12 * a21
+    printf "%.4g %.4g %.4g %.4g", r, u * r / 9.81 * 3.14159265358979 / 180,
+        sqrt(det), -(a11 + a22) / 2 / sqrt(det) }')
+check "sweep u: rgain, Aygain (8), (9), wn and zeta at 20 m/s ($g; $want)" \
+    [ "$g" = "$want" ]
+run -c 'sweep u 1 60 60 --plot rgain'
+peak=$(printf '%s\n' "$out" | awk '/^gains/ { on = 1 } on && NF == 6 && $1 ~ /^[0-9]/ { if ($2 > m) { m = $2; u = $1 } } END { print u }')
+check "sweep u --plot rgain: the yaw-rate gain peaks at u_char, 23.25 m/s ($peak)" \
+    awk -v p="$peak" 'BEGIN { exit !(p >= 22.5 && p <= 24) }'
+check "sweep u --plot rgain: plotted" has "rgain [1/s]"
+run -c 'law zs; sweep u 1 60 60 --no-plot'
+peak=$(printf '%s\n' "$out" | awk '/^gains/ { on = 1 } on && NF == 6 && $1 ~ /^[0-9]/ { if ($2 > m) { m = $2; u = $1 } } END { print u }')
+check "zero sideslip: the yaw-rate gain peaks near (33), 9.44 m/s ($peak)" \
+    awk -v p="$peak" 'BEGIN { exit !(p >= 9 && p <= 10) }'
+bad 'sweep u 1 60 10 --plot wn,zeta' "different units"
+bad 'sweep u 1 60 10 --plot gain' "allowed are k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr, rgain, Aygain, bgain, wn, zeta"
+run -c 'sweep df 0 2 3 --no-plot'
+check "sweep df from 0: no gain per df at 0, said" \
+    has "rgain, Aygain, bgain none: no front steer: no gain per df"
+
 # Bad arguments: named, refused, nothing changed.
 bad 'locus 5' "locus: expected no speeds, or U0 U1 and an optional N"
 bad 'locus 10 5' "locus: locus U1 must be above U0 (got 10 to 5 m/s)"

@@ -112,7 +112,7 @@ ok $? "and the Bode curves are redrawn"
 # The keys are in the help, and b goes back.
 tui_keys '?'
 tui_wait 'steerlab keys'
-tui_wait 'b B +Bode plots of r/df, Ay/df'
+tui_wait 'b B +Bode plots'
 ok $? "the help lists b and the Bode plots"
 tui_keys Escape
 tui_wait_not 'steerlab keys'

@@ -1,9 +1,10 @@
 /*
  * cmd-sweep.c -- sweep: the readouts k, t*, t90_r, t90_Ay, r_ss and
- * Ay_ss, and the rear steer angle dr = k df, over a range of front steer
- * steps df or of speeds u, as a table and a plot of one or more columns
- * (the paper's Figures 1, 8a and 8b, and k against speed for the
- * zero-sideslip law).
+ * Ay_ss, and the rear steer angle dr = k df, then the steady-state gains
+ * per unit df and the poles' wn and zeta, over a range of front steer
+ * steps df or of speeds u, as two tables and a plot of one or more
+ * columns (the paper's Figures 1, 8a and 8b, k against speed for the
+ * zero-sideslip law, and the yaw-rate gain peaking at u_char).
  */
 
 #include "config.h"
@@ -22,7 +23,8 @@
 #include "util.h"
 
 #define SWEEP_NMAX	500	/* most points in a sweep */
-#define SWEEP_NCOL	7
+#define SWEEP_NCOL	12
+#define SWEEP_NMAIN	7	/* the columns of the first table; then the gains */
 
 static enum cmd_retval cmd_sweep_exec(struct session *, int, char **,
 			    struct out *, char **);
@@ -34,15 +36,16 @@ const struct cmd_entry cmd_sweep_entry = {
 	.upper = -1,
 	.usage = "df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
 	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
-	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr over a range of "
-	    "df or u",
+	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr and the gains "
+	    "over a range of df or u",
 	.exec = cmd_sweep_exec,
 	.complete = { CMD_C_WORDS },
 	.words = "df u"
 };
 
 /* The columns of a sweep, in the order of sweep_cols. */
-enum { COL_K, COL_TSTAR, COL_T90R, COL_T90AY, COL_RSS, COL_AYSS, COL_DR };
+enum { COL_K, COL_TSTAR, COL_T90R, COL_T90AY, COL_RSS, COL_AYSS, COL_DR,
+	COL_RGAIN, COL_AYGAIN, COL_BGAIN, COL_WN, COL_ZETA };
 
 /* The columns of a sweep: name, unit, display scale from SI. */
 static const struct {
@@ -57,6 +60,11 @@ static const struct {
 	{ "r_ss", "deg/s", 1 / MDL_DEG },
 	{ "Ay_ss", "g", 1 / MDL_G },
 	{ "dr", "deg", 1 / MDL_DEG },
+	{ "rgain", "1/s", 1 },		/* r_ss / df */
+	{ "Aygain", "g/deg", MDL_DEG / MDL_G },	/* Ay_ss / df */
+	{ "bgain", "-", 1 },		/* beta_ss / df */
+	{ "wn", "rad/s", 1 },
+	{ "zeta", "-", 1 },
 };
 
 /* The column a name (or alias) names, or -1. */
@@ -87,7 +95,8 @@ sweep_parse_series(const char *s, int *cols, char **cause)
 			*next++ = '\0';
 		if ((c = sweep_colfind(p)) < 0) {
 			n = calc_bad(cause, "unknown column ", p, "; allowed "
-			    "are k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr");
+			    "are k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr, rgain, "
+			    "Aygain, bgain, wn, zeta");
 			break;
 		}
 		if (n == SWEEP_NCOL)
@@ -132,10 +141,10 @@ sweep_seen(const char *const *why, int j)
 	return (0);
 }
 
-/* Print the table of the session's law: names, then units, then rows. */
+/* Print columns [j0, j1) of the session law's table: names, units, rows. */
 static void
-sweep_table(struct out *out, const struct dataset *ds, size_t c0,
-    const char *const *why)
+sweep_block(struct out *out, const struct dataset *ds, size_t c0, int j0,
+    int j1)
 {
 	char buf[FMT_NUMLEN], unit[32];
 	const struct dataset_col *xc = &ds->col[ds->xcol];
@@ -147,38 +156,60 @@ sweep_table(struct out *out, const struct dataset *ds, size_t c0,
 	 * column is one wider than the longest number (-0.03411), so that
 	 * two numbers never run together.
 	 */
-	if (out->width > 0 && xw + SWEEP_NCOL * cw > out->width) {
+	if (out->width > 0 && xw + (j1 - j0) * cw > out->width) {
 		xw = 8;
 		cw = 9;
 	}
 	out_printf(out, "%*s", xw, xc->name);
-	for (j = 0; j < SWEEP_NCOL; j++)
+	for (j = j0; j < j1; j++)
 		out_printf(out, "%*s", cw, sweep_cols[j].name);
 	out_printf(out, "\n");
 	snprintf(unit, sizeof unit, "[%s]", xc->unit);
 	out_printf(out, "%*s", xw, unit);
-	for (j = 0; j < SWEEP_NCOL; j++) {
+	for (j = j0; j < j1; j++) {
 		snprintf(unit, sizeof unit, "[%s]", sweep_cols[j].unit);
 		out_printf(out, "%*s", cw, unit);
 	}
 	out_printf(out, "\n");
 	for (i = 0; i < ds->n; i++) {
 		out_printf(out, "%*s", xw, fmt_num(buf, xc->v[i]));
-		for (j = 0; j < SWEEP_NCOL; j++)
+		for (j = j0; j < j1; j++)
 			out_printf(out, "%*s", cw,
 			    fmt_num(buf, ds->col[c0 + (size_t)j].v[i]));
 		out_printf(out, "\n");
 	}
-	/* one line per reason, naming every column it blanks */
-	for (j = 0; j < SWEEP_NCOL; j++) {
-		if (why[j] == NULL || sweep_seen(why, j))
+}
+
+/* One line per reason among columns [j0, j1), naming every column it blanks. */
+static void
+sweep_reasons(struct out *out, const char *const *why, int j0, int j1)
+{
+	int i, j;
+
+	for (j = j0; j < j1; j++) {
+		if (why[j] == NULL || sweep_seen(why + j0, j - j0))
 			continue;
 		out_printf(out, "  %s", sweep_cols[j].name);
-		for (i = (size_t)j + 1; i < SWEEP_NCOL; i++)
+		for (i = j + 1; i < j1; i++)
 			if (why[i] != NULL && strcmp(why[i], why[j]) == 0)
 				out_printf(out, ", %s", sweep_cols[i].name);
 		out_printf(out, " none: %s\n", why[j]);
 	}
+}
+
+/*
+ * Print the table of the session's law, then its gains: r_ss, Ay_ss and
+ * beta_ss per unit df, wn and zeta.
+ */
+static void
+sweep_table(struct out *out, const struct dataset *ds, size_t c0,
+    const char *const *why)
+{
+	sweep_block(out, ds, c0, 0, SWEEP_NMAIN);
+	sweep_reasons(out, why, 0, SWEEP_NMAIN);
+	out_printf(out, "\ngains (per unit df) and the poles' wn, zeta:\n");
+	sweep_block(out, ds, c0, SWEEP_NMAIN, SWEEP_NCOL);
+	sweep_reasons(out, why, SWEEP_NMAIN, SWEEP_NCOL);
 }
 
 /* Print the plotted columns side by side for every law. */
@@ -357,6 +388,25 @@ sweep_fill(struct dataset *ds, const struct session *s,
 			    sweep_cols[COL_RSS].scale, &sw->none[l][COL_RSS]);
 			sweep_store(&v[COL_AYSS], &ro.Ay_ss,
 			    sweep_cols[COL_AYSS].scale, &sw->none[l][COL_AYSS]);
+			/* the gains: per unit df, none with no front steer */
+			sweep_store(&v[COL_RGAIN], &ro.r_ss, 1 / df,
+			    &sw->none[l][COL_RGAIN]);
+			sweep_store(&v[COL_AYGAIN], &ro.Ay_ss,
+			    sweep_cols[COL_AYGAIN].scale / df,
+			    &sw->none[l][COL_AYGAIN]);
+			sweep_store(&v[COL_BGAIN], &ro.beta_ss, 1 / df,
+			    &sw->none[l][COL_BGAIN]);
+			sweep_store(&v[COL_WN], &ro.wn, 1, &sw->none[l][COL_WN]);
+			sweep_store(&v[COL_ZETA], &ro.zeta, 1,
+			    &sw->none[l][COL_ZETA]);
+			if (df == 0) {
+				v[COL_RGAIN] = v[COL_AYGAIN] = v[COL_BGAIN] =
+				    NAN;
+				for (j = COL_RGAIN; j <= COL_BGAIN; j++)
+					if (sw->none[l][j] == NULL)
+						sw->none[l][j] = "no front "
+						    "steer: no gain per df";
+			}
 			for (j = 0; j < SWEEP_NCOL; j++)
 				ds->col[sw->c0[l] + (size_t)j].v[i] = v[j];
 		}

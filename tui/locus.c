@@ -222,7 +222,7 @@ lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
 
 	/* the marks: u first, then u_crit, u_char, the lag, the speeds */
 	step = nice_step((set->u1 - set->u0) / 5);
-	dot = ascii ? "o" : "\xe2\x80\xa2";	/* U+2022 bullet */
+	dot = ascii ? ":" : "\xe2\x80\xa2";	/* U+2022 bullet; no pen of a series */
 	for (j = 0; j < set->nlaw; j++) {
 		const struct lcs_run *r = &set->run[j];
 
@@ -260,7 +260,7 @@ lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
 	spec.nmarks = mk->n;
 	spec.marks = mk->m;
 	n = (size_t)snprintf(note, sizeof note, "%s every %s m/s; @ u = %s "
-	    "m/s; C u_char, X u_crit", ascii ? "o" : "\xe2\x80\xa2",
+	    "m/s; C u_char, X u_crit", dot,
 	    fmt_num(b1, step), fmt_num(b2, u));
 	if (!isnan(uhid) && n < sizeof note)
 		snprintf(note + n, sizeof note - n, "; left out: u <= %s m/s",

@@ -80,6 +80,7 @@ struct scr {
 	int show_ref;		/* draw the front-steer reference */
 	int bode;		/* the plots show the frequency response */
 	int car;		/* the plots show the path and the car */
+	int locus;		/* the plots show the poles and the gain against speed */
 	int car_paused;		/* the car stands still */
 	double car_t;		/* the car's time on the path [s] */
 	const void *car_drive;	/* the last drive seen (s->drive) */

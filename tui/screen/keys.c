@@ -304,6 +304,7 @@ key_bode(struct scr *scr, int arg)
 	(void)arg;
 	scr->bode = !scr->bode;
 	scr->car = 0;
+	scr->locus = 0;
 	scr_set_status(scr, 0, "%s", scr->bode ? "Bode plots: gain and "
 	    "phase of r/df and Ay/df, 0.1 to 10 Hz (b: step responses)" :
 	    "step responses (b: Bode plots)");
@@ -317,10 +318,26 @@ key_car(struct scr *scr, int arg)
 	(void)arg;
 	scr->car = !scr->car;
 	scr->bode = 0;
+	scr->locus = 0;
 	scr->car_paused = 0;
 	scr_set_status(scr, 0, "%s", scr->car ? "the path and the car "
 	    "(Space: pause, Left/Right: step; :drive chooses the manoeuvre)" :
 	    "step responses (c: the path and the car)");
+	key_mark_plots(scr);
+}
+
+/* x X: the step responses, or the poles and the gain against speed. */
+static void
+key_locus(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr->locus = !scr->locus;
+	scr->bode = 0;
+	scr->car = 0;
+	scr_set_status(scr, 0, "%s", scr->locus ? "the poles against speed, "
+	    "1 to 60 m/s (@: at u; +/- on u moves them), and r_ss/df "
+	    "against speed (x: step responses)" : "step responses (x: the "
+	    "poles against speed)");
 	key_mark_plots(scr);
 }
 
@@ -476,9 +493,11 @@ static const struct scr_binding scr_bindings[] = {
 	{ KT_SCREEN, { 'T' }, key_time_hold, 0, KH_ROW, NULL, "T",
 	  "hold the time axis (t_end); again: free it" },
 	{ KT_SCREEN, { 'b', 'B' }, key_bode, 0, KH_ROW, NULL, "b B",
-	  "Bode plots of r/df, Ay/df" },
+	  "Bode plots" },
 	{ KT_SCREEN, { 'c', 'C' }, key_car, 0, KH_JOIN, NULL, "c C",
 	  "the car" },
+	{ KT_SCREEN, { 'x', 'X' }, key_locus, 0, KH_JOIN, NULL, "x X",
+	  "the poles" },
 	{ KT_CAR, { ' ' }, key_car_pause, 0, KH_NONE, NULL, NULL, NULL },
 	{ KT_CAR, { KEY_LEFT }, key_car_step, -1, KH_NONE, NULL, NULL, NULL },
 	{ KT_CAR, { KEY_RIGHT }, key_car_step, 1, KH_SHORT, "Car",

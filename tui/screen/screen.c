@@ -256,6 +256,7 @@ scr_frame(struct scr *scr)
 		scr->car_drive = s->drive;
 		scr->car = 1;
 		scr->bode = 0;
+		scr->locus = 0;
 		scr->car_t = 0;
 		scr->car_paused = 0;
 		scr_mark(scr, PANE_PLOT_R);
@@ -287,6 +288,8 @@ scr_frame(struct scr *scr)
 		case PANE_PLOT_R:
 			if (scr->car)
 				view_car_path_draw(scr, pw);
+			else if (scr->locus)
+				view_locus_draw(scr, pw, 0);
 			else if (scr->bode)
 				view_bode_draw(scr, pw, 0);
 			else
@@ -295,6 +298,8 @@ scr_frame(struct scr *scr)
 		case PANE_PLOT_AY:
 			if (scr->car)
 				view_car_draw(scr, pw);
+			else if (scr->locus)
+				view_locus_draw(scr, pw, 1);
 			else if (scr->bode)
 				view_bode_draw(scr, pw, 1);
 			else

@@ -61,6 +61,9 @@ int view_car_frame_ms(void);
 /* view-bode.c: the frequency response. */
 void view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
 
+/* view-locus.c: the poles (gains = 0) or the yaw-rate gain against speed. */
+void view_locus_draw(struct scr *, struct scr_pane_win *, int gains);
+
 /* view-narr.c: lesson narration. */
 void view_narr_draw(struct scr *, struct scr_pane_win *);
 /* Where the lesson is: "2/5 heading  (title)"; allocated. */
