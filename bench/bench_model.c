@@ -3,7 +3,9 @@
  * one sample of resp_grid, one full update (every readout plus the r and
  * Ay step responses at 2501 samples over 2.5 s), and the Figure 8 sweep
  * (three laws by 400 steer angles at 25 m/s, each with t90 of r and Ay),
- * and a 4 s lane change driven over 6 s with its path and metrics.
+ * a 4 s lane change driven over 6 s with its path and metrics, and the
+ * model's side of a 60-speed root locus with its plot (the poles at every
+ * speed, u_char and u_crit with the poles there).
  * Each figure is the median of repeated runs timed with clock_gettime on
  * the thread's CPU clock.
  */
@@ -141,6 +143,26 @@ lane_change(const struct veh_params *v, const struct law *l)
 	sink += met.y_end + met.beta_peak + a[8][n - 1];
 }
 
+/* The model's side of a 60-speed locus and its plot, as the locus command asks it. */
+static void
+locus60(const struct veh_params *v, const struct law *l)
+{
+	static struct mdl_poles p[60];
+	struct mdl_poles pc, px;
+	struct mdl_opt uc, ux;
+	const char *why;
+
+	if (mdl_locus(v, l, 1, 60, 60, p, &why) == -1 ||
+	    mdl_uchar(v, l, DEG, &uc, &why) == -1 ||
+	    mdl_ucrit(v, l, DEG, &ux, &why) == -1 ||
+	    (uc.none == NULL && mdl_poles(v, l, uc.value, &pc, &why) == -1) ||
+	    (ux.none == NULL && mdl_poles(v, l, ux.value, &px, &why) == -1)) {
+		fprintf(stderr, "bench: %s\n", why);
+		exit(1);
+	}
+	sink += p[59].re[0] + uc.value + ux.value;
+}
+
 int
 main(void)
 {
@@ -206,6 +228,19 @@ main(void)
 	}
 	printf("lane change 4 s, honda:        %8.2f us (quadrature)\n",
 	    median(t, 11) * 1e6);
+
+	for (k = 0; k < 5; k += 4) {
+		bench_law(&l, k);
+		inner = 200;
+		for (i = 0; i < REPS; i++) {
+			t0 = now();
+			for (j = 0; j < inner; j++)
+				locus60(&p->p, &l);
+			t[i] = (now() - t0) / inner;
+		}
+		printf("locus, 60 speeds, %-13s %8.2f us (target well under 1 ms)\n",
+		    lawnames[k], median(t, REPS) * 1e6);
+	}
 
 	for (i = 0; i < 11; i++) {
 		t0 = now();
