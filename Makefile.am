@@ -130,7 +130,7 @@ dist_lesson_DATA = \
 MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course \
 	tests/layers.sh tests/style.sh
-PLOT_TESTS = tests/test_plot tests/test_tables
+PLOT_TESTS = tests/test_plot tests/test_tables tests/test_expr
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
@@ -153,7 +153,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course \
-	tests/test_plot tests/test_tables tests/steerlab-spool \
+	tests/test_plot tests/test_tables tests/test_expr tests/steerlab-spool \
 	tests/steerlab-handin-spool
 # A steerlab and a helper whose spool lies in SPOOLTEST, a directory of
 # /tmp for this build tree, that tests/handin.sh sets up as root.
@@ -193,6 +193,18 @@ tests_test_tables_SOURCES = tests/test_tables.c tests/tap.h \
 	tui/session.c tui/session.h tui/units.c tui/units.h \
 	tui/fmt.c tui/fmt.h tui/policy.c tui/policy.h tui/util.c tui/util.h
 tests_test_tables_LDADD = model/libmodel.a -lm
+# The lesson expression language: its parser, names and functions, and
+# evaluator, with the session they read.
+tests_test_expr_SOURCES = tests/test_expr.c tests/tap.h \
+	tui/lesson/lesson-expr.c tui/lesson/lesson-func.c \
+	tui/lesson/lesson-eval.c tui/lesson/lesson-int.h \
+	tui/param.c tui/param.h tui/readout.c tui/readout.h \
+	tui/lawtext.c tui/lawtext.h tui/statefile.c tui/statefile-io.c \
+	tui/statefile.h \
+	tui/session.c tui/session.h tui/units.c tui/units.h \
+	tui/fmt.c tui/fmt.h tui/policy.c tui/policy.h tui/util.c tui/util.h \
+	tui/out.c tui/out.h tui/signals.c tui/signals.h
+tests_test_expr_LDADD = model/libmodel.a -lm
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS) \
 	$(ADMIN_TESTS)
 EXTRA_DIST = autogen.sh setup tests/tap.h tests/lib.sh \
