@@ -346,6 +346,7 @@ cmd_run(struct session *s, int argc, char **argv, struct out *o,
 	enum cmd_retval rv;
 
 	memset(&f, 0, sizeof f);
+	f.s = s;
 	f.depth = cmd_nest;
 	if (h != NULL)
 		o = h->enter(&f, o);

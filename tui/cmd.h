@@ -84,6 +84,7 @@ struct cmd_list {
  * the command failed.
  */
 struct cmd_frame {
+	struct session *s;	/* the session it runs on */
 	int depth;	/* 0: run at the top, not by another command */
 	struct out *o;	/* the out the command was given */
 	struct out tee;	/* an out the hook may give it instead */

@@ -507,5 +507,5 @@ main(int argc, char **argv)
 		if (rv == 0)
 			rv = 1;
 	}
-	return (rv == 0 && record_failed() ? 1 : rv);
+	return (rv == 0 && record_failed(&s) ? 1 : rv);
 }

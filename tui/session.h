@@ -63,6 +63,7 @@ enum {
 };
 
 struct drv_set;		/* drive.h */
+struct record;		/* lab/record.h */
 
 struct session {
 	struct veh_params veh;
@@ -82,6 +83,7 @@ struct session {
 	const char *ro_why;			/* why not, when !ro_ok */
 	struct dataset *last;			/* last table computed, for export */
 	struct drv_set *drive;			/* last drive: for car and the car view */
+	struct record *record;			/* the transcript, once one was started */
 	struct opts opts;			/* the command-line options */
 	struct lesson_player player;		/* lesson_player_*() in lesson.h */
 	unsigned long ncmds;			/* commands run without error */

@@ -34,18 +34,18 @@ static enum cmd_retval
 cmd_record_exec(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
-	const char *path = record_path();
+	const char *path = record_path(s);
 	char *q;
 	int n;
 
-	record_skip();
+	record_skip(s);
 	if (argc == 1) {
 		if (path == NULL)
 			out_printf(o, "No transcript is being kept (record "
 			    "FILE starts one).\n");
 		else {
 			q = policy_quote(path);
-			n = record_count();
+			n = record_count(s);
 			out_printf(o, "Recording to %s: %d command%s so far.\n",
 			    q, n, n == 1 ? "" : "s");
 			free(q);
@@ -58,8 +58,8 @@ cmd_record_exec(struct session *s, int argc, char **argv, struct out *o,
 			return (CMD_ERROR);
 		}
 		q = policy_quote(path);
-		n = record_count();
-		if (record_stop(cause) != 0) {
+		n = record_count(s);
+		if (record_stop(s, cause) != 0) {
 			free(q);
 			return (CMD_ERROR);
 		}

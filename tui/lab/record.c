@@ -28,15 +28,18 @@
 #include "tui/policy.h"
 #include "tui/util.h"
 
-static int rec_fd = -1;		/* the transcript, or -1 */
-static char *rec_file;		/* its path */
-static int rec_ncmd;		/* commands written */
-static int rec_skip;		/* the running command is not written */
-static char *rec_as;		/* what to write for it instead, or NULL */
-static struct buf rec_out;	/* output of the top-level command */
-static int rec_width;		/* plot width noted last; 0: none yet */
-static int rec_ascii;		/* plot mode noted last */
-static int rec_failed;		/* a write failed: the exit status is 1 */
+/* A session's transcript: made by its first record_start(), then kept. */
+struct record {
+	int fd;		/* the transcript, or -1 */
+	char *file;	/* its path */
+	int ncmd;	/* commands written */
+	int skip;	/* the running command is not written */
+	char *as;	/* what to write for it instead, or NULL */
+	struct buf out;	/* output of the top-level command */
+	int width;	/* plot width noted last; 0: none yet */
+	int ascii;	/* plot mode noted last */
+	int failed;	/* a write failed: the exit status is 1 */
+};
 
 static struct out *rec_enter(struct cmd_frame *, struct out *);
 static void rec_leave(struct cmd_frame *, int, char **,
@@ -87,7 +90,7 @@ rec_time(char *buf, size_t size)
  * that the transcript ends at its last whole entry.
  */
 static int
-rec_flush(struct buf *b, char **cause)
+rec_flush(struct record *r, struct buf *b, char **cause)
 {
 	size_t done = 0;
 	ssize_t n;
@@ -95,20 +98,20 @@ rec_flush(struct buf *b, char **cause)
 	char *q;
 	int err;
 
-	start = lseek(rec_fd, 0, SEEK_END);
+	start = lseek(r->fd, 0, SEEK_END);
 	while (done < b->len) {
-		n = write(rec_fd, b->p + done, b->len - done);
+		n = write(r->fd, b->p + done, b->len - done);
 		if (n < 0 && errno == EINTR)
 			continue;
 		if (n <= 0) {
 			err = n < 0 ? errno : ENOSPC;
 			if (done > 0 && start != (off_t)-1)
-				(void)ftruncate(rec_fd, start);
-			q = policy_quote(rec_file);
+				(void)ftruncate(r->fd, start);
+			q = policy_quote(r->file);
 			xasprintf(cause, "writing the transcript %s failed: %s",
 			    q, strerror(err));
 			free(q);
-			rec_failed = 1;
+			r->failed = 1;
 			return (-1);
 		}
 		done += (size_t)n;
@@ -118,22 +121,24 @@ rec_flush(struct buf *b, char **cause)
 }
 
 int
-record_failed(void)
+record_failed(const struct session *s)
 {
-	return (rec_failed);
+	return (s->record != NULL && s->record->failed);
 }
 
-/* Close the transcript and forget it. */
+/* Close the transcript and forget it (what failed is kept). */
 static void
-rec_close(void)
+rec_close(struct record *r)
 {
-	if (rec_fd != -1)
-		close(rec_fd);
-	rec_fd = -1;
-	free(rec_file);
-	rec_file = NULL;
-	rec_ncmd = 0;
-	rec_width = 0;
+	if (r->fd != -1)
+		close(r->fd);
+	r->fd = -1;
+	free(r->file);
+	r->file = NULL;
+	r->ncmd = 0;
+	r->width = 0;
+	free(r->out.p);
+	memset(&r->out, 0, sizeof r->out);
 	cmd_set_hook(NULL);
 }
 
@@ -334,15 +339,16 @@ fail:
 }
 
 int
-record_start(const struct session *s, const char *path, char **cause)
+record_start(struct session *s, const char *path, char **cause)
 {
 	struct buf b = { NULL, 0, 0 };
 	const struct veh_preset *vp;
+	struct record *r = s->record;
 	char when[64], *law, *state, *line;
 	int fd;
 
-	if (rec_fd != -1) {
-		line = policy_quote(rec_file);
+	if (r != NULL && r->fd != -1) {
+		line = policy_quote(r->file);
 		xasprintf(cause, "already recording to %s (record off stops "
 		    "it)", line);
 		free(line);
@@ -377,13 +383,17 @@ record_start(const struct session *s, const char *path, char **cause)
 	buf_adds(&b, state);
 	free(state);
 
-	rec_fd = fd;
+	if (r == NULL) {
+		r = s->record = xcalloc(1, sizeof *r);
+		r->fd = -1;
+	}
+	r->fd = fd;
 	cmd_set_hook(&rec_hook);
-	rec_file = xstrdup(path);
-	rec_ncmd = 0;
-	rec_width = 0;
-	if (rec_flush(&b, cause) != 0) {
-		rec_close();
+	r->file = xstrdup(path);
+	r->ncmd = 0;
+	r->width = 0;
+	if (rec_flush(r, &b, cause) != 0) {
+		rec_close(r);
 		free(b.p);
 		return (-1);
 	}
@@ -392,60 +402,63 @@ record_start(const struct session *s, const char *path, char **cause)
 }
 
 int
-record_stop(char **cause)
+record_stop(struct session *s, char **cause)
 {
 	struct buf b = { NULL, 0, 0 };
+	struct record *r = s->record;
 	char when[64], *line;
 	int rv;
 
-	if (rec_fd == -1) {
+	if (r == NULL || r->fd == -1) {
 		xasprintf(cause, "no transcript is being kept");
 		return (-1);
 	}
 	rec_time(when, sizeof when);
 	xasprintf(&line, "## stopped %s after %d command%s\n", when,
-	    rec_ncmd, rec_ncmd == 1 ? "" : "s");
+	    r->ncmd, r->ncmd == 1 ? "" : "s");
 	buf_adds(&b, line);
 	free(line);
-	rv = rec_flush(&b, cause);
+	rv = rec_flush(r, &b, cause);
 	free(b.p);
-	rec_close();
+	rec_close(r);
 	return (rv);
 }
 
 const char *
-record_path(void)
+record_path(const struct session *s)
 {
-	return (rec_file);
+	return (s->record != NULL ? s->record->file : NULL);
 }
 
 int
-record_count(void)
+record_count(const struct session *s)
 {
-	return (rec_ncmd);
+	return (s->record != NULL ? s->record->ncmd : 0);
 }
 
 void
-record_skip(void)
+record_skip(struct session *s)
 {
-	rec_skip = 1;
+	if (s->record != NULL)
+		s->record->skip = 1;
 }
 
 void
-record_as(int argc, char **argv)
+record_as(struct session *s, int argc, char **argv)
 {
 	struct buf b = { NULL, 0, 0 };
+	struct record *r = s->record;
 	int i;
 
-	if (cmd_depth() != 1 || argc < 1)
+	if (r == NULL || cmd_depth() != 1 || argc < 1)
 		return;
 	for (i = 0; i < argc; i++) {
 		if (i > 0)
 			buf_adds(&b, " ");
 		rec_add_word(&b, argv[i]);
 	}
-	free(rec_as);
-	rec_as = b.p;
+	free(r->as);
+	r->as = b.p;
 }
 
 /* struct out's write for the tee: pass on, and keep a copy. */
@@ -455,7 +468,7 @@ rec_tee_write(void *ctx, const char *s, size_t len)
 	struct cmd_frame *f = ctx;
 
 	out_write(f->o, s, len);
-	buf_add(&rec_out, s, len);
+	buf_add(&f->s->record->out, s, len);
 }
 
 /*
@@ -465,14 +478,16 @@ rec_tee_write(void *ctx, const char *s, size_t len)
 static struct out *
 rec_enter(struct cmd_frame *f, struct out *o)
 {
+	struct record *r = f->s->record;
+
 	f->o = o;
-	f->on = f->depth == 0 && rec_fd != -1;
+	f->on = f->depth == 0 && r != NULL && r->fd != -1;
 	if (!f->on)
 		return (o);
-	rec_skip = 0;
-	free(rec_as);
-	rec_as = NULL;
-	rec_out.len = 0;
+	r->skip = 0;
+	free(r->as);
+	r->as = NULL;
+	r->out.len = 0;
 	f->tee.write = rec_tee_write;
 	f->tee.ctx = f;
 	f->tee.ascii = o != NULL ? o->ascii : 0;
@@ -489,36 +504,39 @@ static void
 rec_leave(struct cmd_frame *f, int argc, char **argv, const char *error)
 {
 	struct buf b = { NULL, 0, 0 };
+	struct record *r = f->s->record;
 	char *cause = NULL, *line;
 	int i;
 
-	if (!f->on || rec_fd == -1 || rec_skip || argc < 1) {
-		rec_skip = 0;
+	if (r == NULL)
+		return;
+	if (!f->on || r->fd == -1 || r->skip || argc < 1) {
+		r->skip = 0;
 		return;
 	}
-	if (f->tee.width != rec_width || f->tee.ascii != rec_ascii) {
+	if (f->tee.width != r->width || f->tee.ascii != r->ascii) {
 		xasprintf(&line, "## plots: %d columns, %s\n", f->tee.width,
 		    f->tee.ascii ? "ASCII" : "UTF-8");
 		buf_adds(&b, line);
 		free(line);
-		rec_width = f->tee.width;
-		rec_ascii = f->tee.ascii;
+		r->width = f->tee.width;
+		r->ascii = f->tee.ascii;
 	}
-	if (rec_as != NULL)
-		buf_adds(&b, rec_as);
-	for (i = 0; rec_as == NULL && i < argc; i++) {
+	if (r->as != NULL)
+		buf_adds(&b, r->as);
+	for (i = 0; r->as == NULL && i < argc; i++) {
 		if (i > 0)
 			buf_adds(&b, " ");
 		rec_add_word(&b, argv[i]);
 	}
 	buf_adds(&b, "\n");
-	free(rec_as);
-	rec_as = NULL;
-	rec_add_lines(&b, rec_out.p, rec_out.len, "# ", "#");
+	free(r->as);
+	r->as = NULL;
+	rec_add_lines(&b, r->out.p, r->out.len, "# ", "#");
 	if (error != NULL)
 		rec_add_lines(&b, error, strlen(error), "#! ", "#!");
-	rec_out.len = 0;
-	if (rec_flush(&b, &cause) != 0) {
+	r->out.len = 0;
+	if (rec_flush(r, &b, &cause) != 0) {
 		/* On stderr as well when the output is not in front of anyone. */
 		out_printf(f->o, "record: %s; the transcript stops here\n",
 		    cause);
@@ -529,8 +547,8 @@ rec_leave(struct cmd_frame *f, int argc, char **argv, const char *error)
 			fflush(stderr);
 		}
 		free(cause);
-		rec_close();
+		rec_close(r);
 	} else
-		rec_ncmd++;
+		r->ncmd++;
 	free(b.p);
 }

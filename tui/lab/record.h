@@ -19,7 +19,8 @@
  * While a transcript is kept, a hook (cmd_set_hook) sees every command
  * that cmd_run() runs; only commands run at the top (not those a lesson
  * or another command runs) are written, the output of the inner ones
- * being part of the outer one's.  There is one transcript per process.
+ * being part of the outer one's.  A session keeps one transcript at a
+ * time (s->record).
  */
 
 #ifndef STEERLAB_RECORD_H
@@ -33,28 +34,28 @@
  * writes the header and the state of s.  Fails if a transcript is
  * already being kept.  0, or -1 with *cause allocated.
  */
-int record_start(const struct session *, const char *path, char **cause);
+int record_start(struct session *, const char *path, char **cause);
 /* Stop the transcript, with a closing comment; -1 if none was kept. */
-int record_stop(char **cause);
+int record_stop(struct session *, char **cause);
 /* The transcript's path, or NULL when none is kept. */
-const char *record_path(void);
+const char *record_path(const struct session *);
 /*
  * Has a transcript write failed (a full disk)?  It was said on stderr
  * then; the program's exit status is to be 1.
  */
-int record_failed(void);
+int record_failed(const struct session *);
 /* The number of commands written to the transcript so far. */
-int record_count(void);
+int record_count(const struct session *);
 
 /* The command being run is not to be written (record itself). */
-void record_skip(void);
+void record_skip(struct session *);
 /*
  * Write the top-level command being run as these words instead of as
  * typed: for a command whose effect depends on more than its words (a
  * lesson resumed from the student's progress), the command that does
  * the same from any state.  Ignored for a command run by another one.
  */
-void record_as(int argc, char **argv);
+void record_as(struct session *, int argc, char **argv);
 
 
 #endif /* STEERLAB_RECORD_H */

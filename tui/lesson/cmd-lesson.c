@@ -126,7 +126,7 @@ cl_start(struct session *s, const char *name, const char *step,
 	words[0] = (char *)(uintptr_t)"lesson";
 	words[1] = (char *)(uintptr_t)name;
 	words[2] = num;
-	record_as(3, words);
+	record_as(s, 3, words);
 	out_printf(o, "Lesson %s: %s (%d step%s)\n", lesson_name(p->lesson),
 	    lesson_title(p->lesson), lesson_nsteps(p->lesson),
 	    lesson_nsteps(p->lesson) == 1 ? "" : "s");
