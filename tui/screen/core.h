@@ -16,6 +16,7 @@
 #include "model/model.h"
 #include "tui/crt.h"
 #include "tui/lesson/lesson.h"
+#include "tui/manoeuvre.h"
 #include "tui/out.h"
 #include "tui/session.h"
 #include "tui/util.h"
@@ -64,6 +65,18 @@ struct scr_key {
 	double u, df;
 };
 
+/* The drive the car view shows, and what it was computed from. */
+struct scr_car {
+	struct drv_set set;
+	int have;			/* set holds a drive */
+	struct scr_key key;		/* the state it was driven at */
+	struct drive_man man;
+	double time;			/* --time of that drive, 0: default */
+	int ref;			/* it has the front-steer reference */
+	struct drv_carscale scale;	/* the car's, over the whole drive */
+	char why[160];			/* why there is none, when !have */
+};
+
 struct scr {
 	struct session *s;
 	int ascii;	/* no UTF-8 glyphs */
@@ -84,6 +97,7 @@ struct scr {
 	int car_paused;		/* the car stands still */
 	double car_t;		/* the car's time on the path [s] */
 	const void *car_drive;	/* the last drive seen (s->drive) */
+	struct scr_car cv;	/* view-car.c's drive */
 	int pinned;		/* a pinned curve exists */
 	struct resp pin;	/* the pinned response */
 	struct scr_key drawn;	/* state the panes show */

@@ -481,6 +481,7 @@ out:
 		scr.pane[i].win = NULL;	/* freed with the screen */
 	scr.popup = NULL;
 	lesson_player_stop(s, NULL);
+	view_car_free(&scr);
 	free(scr.status);
 	free(scr.popup_title);
 	free(scr.popup_text);

@@ -30,16 +30,6 @@
 #define CAR_STEP	0.1	/* time per frame and per Left/Right [s] */
 #define CAR_LANE_T	4.0	/* the manoeuvre before any :drive [s] */
 
-/* The drive shown, and what it was computed from. */
-static struct drv_set car_set;
-static int car_have;		/* car_set holds a drive */
-static struct scr_key car_key;	/* the state it was driven at */
-static struct drive_man car_man;
-static double car_time;			/* --time of that drive, 0: default */
-static int car_ref;			/* it has the front-steer reference */
-static struct drv_carscale car_scale;	/* the car's, over the whole drive */
-static char car_why[160];		/* why there is none, when !car_have */
-
 /* The manoeuvre to show: the last drive's, or a lane change. */
 static void
 car_choice(const struct session *s, struct drive_man *m, double *time)
@@ -59,6 +49,7 @@ car_choice(const struct session *s, struct drive_man *m, double *time)
 static int
 car_update(struct scr *scr)
 {
+	struct scr_car *cv = &scr->cv;
 	struct session *s = scr->s;
 	struct drive_man m;
 	struct law laws[2];
@@ -67,22 +58,22 @@ car_update(struct scr *scr)
 	int n;
 
 	car_choice(s, &m, &time);
-	if (car_have && memcmp(&car_key.veh, &s->veh, sizeof s->veh) == 0 &&
-	    memcmp(&car_key.law, &s->law, sizeof s->law) == 0 &&
-	    car_key.u == s->u && car_key.df == s->df &&
-	    memcmp(&car_man, &m, sizeof m) == 0 && car_time == time &&
-	    car_ref == scr->show_ref)
+	if (cv->have && memcmp(&cv->key.veh, &s->veh, sizeof s->veh) == 0 &&
+	    memcmp(&cv->key.law, &s->law, sizeof s->law) == 0 &&
+	    cv->key.u == s->u && cv->key.df == s->df &&
+	    memcmp(&cv->man, &m, sizeof m) == 0 && cv->time == time &&
+	    cv->ref == scr->show_ref)
 		return (0);
-	if (car_have)
-		drv_free(&car_set);
-	car_have = 0;
-	car_key.veh = s->veh;
-	car_key.law = s->law;
-	car_key.u = s->u;
-	car_key.df = s->df;
-	car_man = m;
-	car_time = time;
-	car_ref = scr->show_ref;
+	if (cv->have)
+		drv_free(&cv->set);
+	cv->have = 0;
+	cv->key.veh = s->veh;
+	cv->key.law = s->law;
+	cv->key.u = s->u;
+	cv->key.df = s->df;
+	cv->man = m;
+	cv->time = time;
+	cv->ref = scr->show_ref;
 	laws[0] = s->law;
 	calc_law_name(&s->law, names[0], sizeof names[0]);
 	n = 1;
@@ -92,15 +83,15 @@ car_update(struct scr *scr)
 		snprintf(names[1], sizeof names[1], "front");
 		n = 2;
 	}
-	if (drv_compute(&car_set, &s->veh, s->u, s->df, &m,
+	if (drv_compute(&cv->set, &s->veh, s->u, s->df, &m,
 	    drv_span(&m, s->df, time), n, laws, names, &cause) != 0) {
-		snprintf(car_why, sizeof car_why, "%s", cause);
+		snprintf(cv->why, sizeof cv->why, "%s", cause);
 		free(cause);
 		return (-1);
 	}
-	car_have = 1;
-	drv_set_scale(&car_set, &car_scale);
-	if (scr->car_t > car_set.span)
+	cv->have = 1;
+	drv_set_scale(&cv->set, &cv->scale);
+	if (scr->car_t > cv->set.span)
 		scr->car_t = 0;
 	return (0);
 }
@@ -131,6 +122,7 @@ car_show(struct scr_pane_win *pw, struct plot_grid *g, int rc,
 void
 view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 {
+	struct scr_car *cv = &scr->cv;
 	struct plot_grid g;
 	attr_t role[PLOT_MAX_SERIES];
 	char title[96], what[64], *cause = NULL;
@@ -138,22 +130,23 @@ view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 
 	werase(pw->win);
 	if (car_update(scr) != 0) {
-		car_error(pw, "no drive: ", car_why);
+		car_error(pw, "no drive: ", cv->why);
 		return;
 	}
-	drv_describe(&car_set.man, what, sizeof what);
+	drv_describe(&cv->set.man, what, sizeof what);
 	snprintf(title, sizeof title, "%s%s", what, scr->car_paused ?
 	    " (paused)" : "");
-	role[0] = role[car_set.nlaw] = crt_attr(CRT_CURVE);
-	role[1] = role[car_set.nlaw + 1] = crt_attr(CRT_REF);
-	rc = drv_path_plot(&car_set, view_plot_width(scr, pw), pw->h,
+	role[0] = role[cv->set.nlaw] = crt_attr(CRT_CURVE);
+	role[1] = role[cv->set.nlaw + 1] = crt_attr(CRT_REF);
+	rc = drv_path_plot(&cv->set, view_plot_width(scr, pw), pw->h,
 	    scr->ascii, title, scr->car_t, &g, &cause);
-	car_show(pw, &g, rc, cause, role, 2 * car_set.nlaw);
+	car_show(pw, &g, rc, cause, role, 2 * cv->set.nlaw);
 }
 
 void
 view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 {
+	struct scr_car *cv = &scr->cv;
 	struct plot_grid g;
 	struct drv_car c;
 	attr_t role[PLOT_MAX_SERIES];
@@ -162,10 +155,10 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 
 	werase(pw->win);
 	if (car_update(scr) != 0) {
-		car_error(pw, "no drive: ", car_why);
+		car_error(pw, "no drive: ", cv->why);
 		return;
 	}
-	if (drv_car_at(&car_set, scr->car_t, &c, &cause) != 0) {
+	if (drv_car_at(&cv->set, scr->car_t, &c, &cause) != 0) {
 		car_error(pw, "", cause);
 		free(cause);
 		return;
@@ -176,7 +169,7 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 		role[i] = crt_attr(CRT_FRAME);
 	role[2] = crt_attr(CRT_CURVE);	/* the velocity */
 	role[5] = crt_attr(CRT_PIN);	/* the forces */
-	rc = drv_car_plot(&c, &car_set.veh, car_set.u, &car_scale,
+	rc = drv_car_plot(&c, &cv->set.veh, cv->set.u, &cv->scale,
 	    view_plot_width(scr, pw), pw->h, scr->ascii, title, 1, &g, &cause);
 	car_show(pw, &g, rc, cause, role, 6);
 }
@@ -185,11 +178,12 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 static void
 car_move(struct scr *scr, double dt)
 {
+	struct scr_car *cv = &scr->cv;
 	double span;
 
 	if (car_update(scr) != 0)
 		return;
-	span = car_set.span;
+	span = cv->set.span;
 	scr->car_t += dt;
 	/* to a whole number of steps, so that rounding does not creep in */
 	scr->car_t = floor(scr->car_t / CAR_STEP + 0.5) * CAR_STEP;
@@ -219,4 +213,12 @@ int
 view_car_frame_ms(void)
 {
 	return ((int)(CAR_STEP * 1000 + 0.5));
+}
+
+void
+view_car_free(struct scr *scr)
+{
+	if (scr->cv.have)
+		drv_free(&scr->cv.set);
+	scr->cv.have = 0;
 }

@@ -57,6 +57,8 @@ void view_car_tick(struct scr *);
 void view_car_step(struct scr *, int dir);
 /* The time between frames [ms]. */
 int view_car_frame_ms(void);
+/* Free the car view's drive. */
+void view_car_free(struct scr *);
 
 /* view-bode.c: the frequency response. */
 void view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
