@@ -290,7 +290,10 @@ sbin_SCRIPTS = admin/steerlab-lab-setup
 EXTRA_DIST += admin/steerlab-lab-setup.in
 CLEANFILES += admin/steerlab-lab-setup
 lab_subst = sed -e 's|[@]VERSION[@]|$(PACKAGE_VERSION)|g' -e 's|[@]bindir[@]|$(bindir)|g' \
-	-e 's|[@]localstatedir[@]|$(localstatedir)|g'
+	-e 's|[@]localstatedir[@]|$(localstatedir)|g' \
+	-e 's|[@]HANDIN_SPOOL[@]|$(HANDIN_SPOOL)|g' \
+	-e 's|[@]HANDIN_HELPER[@]|$(HANDIN_HELPER)|g' \
+	-e 's|[@]HANDIN_GROUP[@]|$(HANDIN_GROUP)|g'
 admin/steerlab-lab-setup: $(srcdir)/admin/steerlab-lab-setup.in Makefile
 	$(AM_V_GEN)$(MKDIR_P) admin && \
 	$(lab_subst) $(srcdir)/admin/steerlab-lab-setup.in >$@ && chmod +x $@
@@ -302,4 +305,4 @@ doc/steerlab-lab-setup.8: $(srcdir)/doc/steerlab-lab-setup.8.in Makefile
 EXTRA_DIST += debian/changelog debian/control debian/copyright \
 	debian/rules debian/source/format debian/steerlab.docs \
 	debian/steerlab.links debian/steerlab.lintian-overrides \
-	debian/steerlab.postinst debian/steerlab.postrm
+	debian/steerlab.postinst debian/steerlab.postrm debian/steerlab.dirs

@@ -1,6 +1,7 @@
 #!/bin/sh
-# lab-setup.sh -- steerlab-lab-setup against a scratch root (--root): the
-# box's owner, group and mode, the sshd block, a second run that changes
+# lab-setup.sh -- steerlab-lab-setup against a scratch root (--root): an
+# instructor's box's owner, group and mode (and, as root, the spool box's
+# and the helper's), the sshd block, a second run that changes
 # nothing, --dry-run, --check and the drift it reports, and its refusals
 # (a file it did not write, a box in use with other modes, bad names).
 #
@@ -71,7 +72,7 @@ else
 fi
 box=/srv/steerlab/handin
 dropin=$R/etc/ssh/sshd_config.d/steerlab.conf
-args="--group $group $students $instructor"
+args="--box $box --group $group $students $instructor"
 
 # ------------------------------------------------------------ --dry-run
 setup --dry-run $args
@@ -199,23 +200,23 @@ setup --check $args
 check "--check accepts an sshd_config with the Include" [ "$rc" -eq 0 ]
 
 # ------------------------------------------------------------- refusals
-setup "bad name" "$instructor"
+setup --box $box "bad name" "$instructor"
 check "a bad group name is refused" sh -c \
     '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q "is not a group name"' sh "$rc" "$out"
-setup --box srv/box $args
+setup --box srv/box --group "$group" "$students" "$instructor"
 check "a relative box is refused" sh -c \
     '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q "is not an absolute path"' sh "$rc" "$out"
-setup --box '/srv/a box' $args
+setup --box '/srv/a box' --group "$group" "$students" "$instructor"
 check "a box with a space is refused" [ "$rc" -eq 2 ]
-setup "nosuchgroup$$" "$instructor"
+setup --box $box "nosuchgroup$$" "$instructor"
 check "a missing students' group is refused" sh -c \
     '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q "no group"' sh "$rc" "$out"
-setup --group "$group" "$students" "nosuchuser$$"
+setup --box $box --group "$group" "$students" "nosuchuser$$"
 check "a missing instructor is refused" sh -c \
     '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q "no user"' sh "$rc" "$out"
 mkdir -p "$R/srv/real"
 ln -s real "$R/srv/link"
-setup --box /srv/link $args
+setup --box /srv/link --group "$group" "$students" "$instructor"
 check "a box that is a symbolic link is refused" sh -c \
     '[ "$1" -eq 2 ] && [ -z "$(ls -A "$2")" ]' sh "$rc" "$R/srv/real"
 setup --bogus $args
@@ -235,13 +236,45 @@ if [ -n "$real" ]; then
 	check "the set-up stops while a student is in the box's group" sh -c \
 	    '[ "$1" -eq 2 ] && [ ! -e "$2/srv" ] && [ ! -e "$2/etc" ]' sh "$rc" "$R"
 	gpasswd -d "$student" "$group" >/dev/null 2>&1
-	setup --group "$group" "$students" "$student"
+	setup --box $box --group "$group" "$students" "$student"
 	check "a student as the instructor is refused" sh -c \
 	    '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q "is in group"' sh "$rc" "$out"
+	# The spool box: root's and the group's, 1770, written only by the
+	# helper, whose mode --check looks at too.
+	rm -rf "$R/srv" "$R/etc" "$R/usr"
+	setup --group "$group" "$students" "$instructor"
+	spool=$(printf '%s\n' "$out" | sed -n 's/.*: \(\/.*\): created (root:.*/\1/p')
+	check "the spool box is the default, root's and the group's, 1770" sh -c \
+	    '[ "$1" -eq 0 ] && [ -n "$2" ] && [ "$(stat -c "%U:%G %a" "$3$2")" = "root:$4 1770" ]' \
+	    sh "$rc" "$spool" "$R" "$group"
+	check "the set-up warns of a helper that is not set-group-ID" \
+	    has "not root:$group, mode 2755: hand-ins to"
+	check "the block names the spool box for hand-ins" \
+	    grep -qx "	SetEnv STEERLAB_HANDIN=$spool" "$dropin"
+	setup --check --group "$group" "$students" "$instructor"
+	check "--check names the helper's mode and the fix" sh -c \
+	    '[ "$1" -eq 1 ] && printf "%s\n" "$2" | grep -q "dpkg-statoverride --update --add root $3 2755"' \
+	    sh "$rc" "$out" "$group"
+	helper=$(printf '%s\n' "$out" | sed -n 's/.*differs: \(\/[^ ]*\) is .*2755.*/\1/p')
+	mkdir -p "$R${helper%/*}" && : >"$R$helper" &&
+	    chown "root:$group" "$R$helper" && chmod 2755 "$R$helper"
+	setup --check --group "$group" "$students" "$instructor"
+	check "--check accepts a set-group-ID helper" [ "$rc" -eq 0 ]
+	chmod 00775 "$R$spool"
+	setup --check --group "$group" "$students" "$instructor"
+	check "--check names a spool box whose mode drifted" sh -c \
+	    '[ "$1" -eq 1 ] && printf "%s\n" "$2" | grep -q "mode 775, not root:$3, mode 1770"' \
+	    sh "$rc" "$out" "$group"
 else
 	for t in "--check names a student in the box's group" \
 	    "the set-up stops while a student is in the box's group" \
-	    "a student as the instructor is refused"; do
+	    "a student as the instructor is refused" \
+	    "the spool box is the default, root's and the group's, 1770" \
+	    "the set-up warns of a helper that is not set-group-ID" \
+	    "the block names the spool box for hand-ins" \
+	    "--check names the helper's mode and the fix" \
+	    "--check accepts a set-group-ID helper" \
+	    "--check names a spool box whose mode drifted"; do
 		TAP_N=$((TAP_N + 1))
 		echo "ok $TAP_N - $t # SKIP needs root to add groups and users (and not a package build)"
 	done
