@@ -31,8 +31,8 @@ h=$T/dest/usr/local/$helper
     has '  install -d -o root -g steerlab -m 1770 '
 ok $? "make install with DESTDIR: the helper not set-group-ID, the commands for root printed"
 
-if [ "$(id -u)" -ne 0 ] || ! command -v groupadd >/dev/null 2>&1; then
-	echo "ok $((TAP_N + 1)) - make install as root # SKIP needs root and groupadd"
+if ! system_root || ! command -v groupadd >/dev/null 2>&1; then
+	echo "ok $((TAP_N + 1)) - make install as root # SKIP needs root (not in a package build) and groupadd"
 	TAP_N=$((TAP_N + 1))
 	tap_done
 	exit
