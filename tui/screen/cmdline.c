@@ -38,6 +38,8 @@ static cmdline_done_fn cl_done;
 static void *cl_arg;
 static char *cl_matches;	/* completions on show, or NULL */
 static FILE *cl_null;		/* readline's output goes nowhere */
+static int cl_selected;		/* the prefill is selected: a key replaces it */
+static const char *cl_keep;	/* keys an empty line keeps, or NULL */
 
 /* Hand readline the next queued byte. */
 static int
@@ -80,6 +82,8 @@ cl_close(struct scr *scr)
 {
 	rl_callback_handler_remove();
 	cl_on = 0;
+	cl_selected = 0;
+	cl_keep = NULL;
 	free(cl_matches);
 	cl_matches = NULL;
 	curs_set(0);
@@ -103,7 +107,7 @@ cl_accept(char *line)
 	free(line);
 }
 
-/* Show several completions on the line above the status line. */
+/* Keep several completions, one a line, for the rows above the status. */
 static void
 cl_show_matches(char **matches, int n, int maxlen)
 {
@@ -114,13 +118,13 @@ cl_show_matches(char **matches, int n, int maxlen)
 	free(cl_matches);
 	len = 1;
 	for (i = 1; i <= n; i++)
-		len += strlen(matches[i]) + 2;
+		len += strlen(matches[i]) + 1;
 	cl_matches = xmalloc(len);
 	cl_matches[0] = '\0';
 	for (i = 1; i <= n; i++) {
 		strcat(cl_matches, matches[i]);
 		if (i < n)
-			strcat(cl_matches, "  ");
+			strcat(cl_matches, "\n");
 	}
 	cl_mark(cl_scr);
 }
@@ -177,6 +181,8 @@ cmdline_open(struct scr *scr, const char *prompt, const char *prefill,
 	cl_done = done;
 	cl_arg = arg;
 	cl_head = cl_tail = 0;
+	cl_selected = 0;
+	cl_keep = NULL;
 	free(cl_prompt);
 	cl_prompt = xstrdup(prompt);
 	/* The prompt is drawn by us; readline sees none. */
@@ -187,6 +193,22 @@ cmdline_open(struct scr *scr, const char *prompt, const char *prefill,
 		rl_point = rl_end;
 	}
 	scr_mark(scr, PANE_STATUS);
+}
+
+void
+cmdline_select(struct scr *scr)
+{
+	if (cl_on && rl_end > 0) {
+		cl_selected = 1;
+		scr_mark(scr, PANE_STATUS);
+	}
+}
+
+void
+cmdline_pass(const char *keep)
+{
+	if (cl_on)
+		cl_keep = keep;
 }
 
 int
@@ -211,13 +233,36 @@ cl_push(const char *s)
 		cl_queue[cl_tail++ % CL_QUEUE] = (unsigned char)*s++;
 }
 
-void
+/*
+ * A key on a selected prefill: a printable one replaces it; any other
+ * (Left, Right, Backspace, Home, End) edits it from then on.
+ */
+static void
+cl_unselect(struct scr *scr, int key)
+{
+	cl_selected = 0;
+	scr_mark(scr, PANE_STATUS);
+	if (key >= ' ' && key <= 255 && key != 127) {
+		rl_replace_line("", 0);
+		rl_point = 0;
+	}
+}
+
+int
 cmdline_key(struct scr *scr, int key)
 {
 	char one[2];
 
 	if (!cl_on)
-		return;
+		return (1);
+	if (cl_keep != NULL && rl_end == 0 && (key == 27 || (key > ' ' &&
+	    key < 127 && strchr(cl_keep, key) == NULL) || key == ' ')) {
+		/* An empty line gives up a key that cannot start it. */
+		cmdline_cancel(scr);
+		return (key == 27);
+	}
+	if (cl_selected)
+		cl_unselect(scr, key);
 	if (cl_matches != NULL && key != '\t') {
 		free(cl_matches);
 		cl_matches = NULL;
@@ -229,7 +274,7 @@ cmdline_key(struct scr *scr, int key)
 	case 27:
 	case 7:		/* Ctrl-G, as in readline and emacs */
 		cmdline_cancel(scr);
-		return;
+		return (1);
 	case KEY_UP:
 		cl_push("\033[A");
 		break;
@@ -256,7 +301,7 @@ cmdline_key(struct scr *scr, int key)
 	case 8:
 		if (rl_end == 0) {	/* backspace on an empty line leaves it */
 			cmdline_cancel(scr);
-			return;
+			return (1);
 		}
 		cl_push("\177");
 		break;
@@ -265,12 +310,10 @@ cmdline_key(struct scr *scr, int key)
 		cl_push("\r");
 		break;
 	default:
-		if (key < 0 || key > 255)
-			return;
+		if (key <= 0 || key > 255)
+			return (1);
 		one[0] = (char)key;
 		one[1] = '\0';
-		if (key == 0)
-			return;
 		cl_push(one);
 		break;
 	}
@@ -278,6 +321,7 @@ cmdline_key(struct scr *scr, int key)
 		rl_callback_read_char();
 	if (cl_on)
 		scr_mark(scr, PANE_STATUS);
+	return (1);
 }
 
 /* The width of the first n bytes of s. */
@@ -317,7 +361,10 @@ cmdline_draw(struct scr *scr, struct scr_pane_win *p)
 		    0x80)
 			start++;
 	}
+	if (cl_selected)
+		wattrset(p->win, crt_attr(CRT_STATUS) ^ A_REVERSE);
 	crt_addstr(p->win, buf + start, room);
+	wattrset(p->win, crt_attr(CRT_STATUS));
 	cx = pw + cl_width(buf + start, point - start);
 	wmove(p->win, 0, cx < p->w ? cx : p->w - 1);
 }

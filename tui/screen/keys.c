@@ -110,18 +110,19 @@ key_typed(struct scr *scr, const char *line, void *arg)
 {
 	const struct lesson *l = scr->s->player.lesson;
 	int step = scr->s->player.step, moved, answer = cmd_line_is(line, "answer");
+	int waited = lesson_player_waiting(scr->s);
 
 	(void)arg;
-	if (lesson_player_waiting(scr->s))
-		scr_answer_run(scr, line);
+	if (waited)
+		scr_answer_run(scr, line);	/* keeps what the step prints */
 	else
 		scr_run_command(scr, line, 1);
 	moved = scr->s->player.lesson != NULL &&
 	    (scr->s->player.lesson != l || scr->s->player.step != step);
 	if (moved)
 		scr_step_arrived(scr);	/* :lesson NAME, next, back */
-	if (moved || answer)
-		scr_step_ask(scr);	/* not yet, or the next question */
+	if (moved || answer || (!waited && lesson_player_waiting(scr->s)))
+		scr_step_ask(scr);	/* not yet, the next question, again */
 }
 
 /* In a lesson, a: the prompt of the question that waits. */
@@ -593,10 +594,8 @@ scr_key(struct scr *scr, int c)
 			return;
 		scr_popup_close(scr);	/* and the key acts beneath */
 	}
-	if (cmdline_active()) {
-		cmdline_key(scr, c);
-		return;
-	}
+	if (cmdline_active() && cmdline_key(scr, c))
+		return;	/* else the line gave the key up: it acts here */
 	if (scr->asking_quit) {
 		scr->asking_quit = 0;
 		scr_mark(scr, PANE_STATUS);

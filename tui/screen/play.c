@@ -138,6 +138,8 @@ scr_step_ask(struct scr *scr)
 		return;
 	cmdline_open(scr, q == 'a' ? "answer: " : "prediction: ", NULL,
 	    scr_answer_typed, NULL);
+	/* Nothing typed yet, a key that cannot start a number acts. */
+	cmdline_pass("0123456789+-.");
 }
 
 /* Run the current step's commands and keep what they gave. */
@@ -215,9 +217,8 @@ scr_step_go(struct scr *scr, int i, int check)
 		return;
 	}
 	if (check && lesson_player_waiting(scr->s)) {
-		scr_set_status(scr, 1, "answer the question first (Esc, then "
-		    ":lesson solve shows the answer)");
-		scr_step_ask(scr);
+		scr_set_status(scr, 1, "answer the question first: a opens "
+		    "its prompt (:lesson solve shows the answer)");
 		return;
 	}
 	if (check && lesson_step_task(lp->lesson, lp->step)) {

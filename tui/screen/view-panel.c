@@ -85,11 +85,17 @@ view_param_draw(struct scr *scr, struct scr_pane_win *pw)
 		wprintw(pw->win, "%*.*s ", vw, vw, num);
 		if (i != scr->psel)
 			wattrset(pw->win, crt_attr(CRT_UNIT));
-		crt_addstr(pw->win, p->unit, pw->w - 1 - getcurx(pw->win));
+		crt_addstr(pw->win, p->unit, pw->w - 2 - getcurx(pw->win));
 		if (i == scr->psel)
 			while (getcurx(pw->win) < pw->w - 1)
 				waddch(pw->win, ' ');
 	}
+	/* Rows scrolled out of the pane are marked at its edge. */
+	wattrset(pw->win, crt_attr(CRT_HEAD));
+	if (top > 0)
+		mvwaddstr(pw->win, 1, pw->w - 2, crt_glyph->up);
+	if (param_table[i].name != NULL)
+		mvwaddstr(pw->win, y - 1, pw->w - 2, crt_glyph->down);
 	wattrset(pw->win, crt_attr(CRT_FRAME));
 	for (y = 0; y < pw->h; y++) {
 		wmove(pw->win, y, pw->w - 1);
@@ -206,16 +212,16 @@ void
 view_param_edit(struct scr *scr)
 {
 	const struct param *p = &param_table[scr->psel];
-	char *prompt, *range, num[FMT_NUMLEN];
+	char *prompt, num[FMT_NUMLEN], lo[FMT_NUMLEN], hi[FMT_NUMLEN];
 
-	range = param_range(p);
-	xasprintf(&prompt, "%s (%s; default unit %s) = ", p->name, range,
-	    p->unit);
-	/* Start from the value in force, to edit or replace (Ctrl-U). */
+	xasprintf(&prompt, "%s (%s to %s %s; typing replaces, arrows edit) "
+	    "= ", p->name, fmt_num_digits(lo, p->min, 6),
+	    fmt_num_digits(hi, p->max, 6), p->unit);
+	/* Start from the value in force, selected: to replace or edit. */
 	fmt_num(num, param_get(p, scr->s));
 	cmdline_open(scr, prompt, num, view_param_typed, (void *)p);
+	cmdline_select(scr);
 	free(prompt);
-	free(range);
 }
 
 int
