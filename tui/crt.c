@@ -42,10 +42,10 @@
 
 static const struct crt_glyphs crt_glyphs_utf8 = {
 	"\xe2\x94\x82", "\xce\xb2", "\xce\xb4", "\xcf\x89", "\xce\xb6",
-	"\xce\xb1", "\xe2\x80\xa6"
+	"\xce\xb1", "\xe2\x80\xa6", "\xe2\x96\xb2", "\xe2\x96\xbc"
 };
 static const struct crt_glyphs crt_glyphs_ascii = {
-	"|", "beta", "d", "w", "zeta", "a", "..."
+	"|", "beta", "d", "w", "zeta", "a", "...", "^", "v"
 };
 
 const struct crt_glyphs *crt_glyph = &crt_glyphs_ascii;

@@ -52,6 +52,7 @@ struct crt_glyphs {
 	const char *vline;	/* pane separator */
 	const char *beta, *delta, *omega, *zeta, *alpha;
 	const char *ellipsis;
+	const char *up, *down;	/* more rows above, below the fold */
 };
 
 struct crt_opts {
