@@ -32,8 +32,8 @@ const struct cmd_entry cmd_drive_entry = {
 	.upper = -1,
 	.usage = "step | sine F [Hz] [N] | lane-change [T [s]] | "
 	    "ramp RATE [deg/s] [--time T] [--vs LAW]... "
-	    "[--plot path|r|Ay|beta|psi|df|dr] [--size WxH] [--ascii] "
-	    "[--no-plot] [--title TEXT]",
+	    "[--plot path|r|Ay|beta|psi|df|dr] [--equal] [--size WxH] "
+	    "[--ascii] [--no-plot] [--title TEXT]",
 	.help = "drive a manoeuvre: the path on the road, where the car "
 	    "ends up and its peaks",
 	.exec = cmd_drive_exec,
@@ -216,7 +216,7 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	int sel;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
-	    CALC_OPT_TIME | CALC_OPT_SERIES, &o, cause) != 0)
+	    CALC_OPT_TIME | CALC_OPT_SERIES | CALC_OPT_EQUAL, &o, cause) != 0)
 		return (CMD_ERROR);
 	sel = 1 << DRV_T;
 	if (drv_parse(o.npos, o.pos, &man, cause) < 0 ||
@@ -232,6 +232,7 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 		return (CMD_ERROR);
 	}
 	set->time = o.time;
+	set->equal = o.equal;
 	drv_describe(&man, what, sizeof what);
 	snprintf(title, sizeof title, "drive: %s, law %s, u = %s m/s, df = %s "
 	    "deg, 0 to %s s", what, o.lawname[0], fmt_num(b1, s->u),

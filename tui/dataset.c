@@ -417,6 +417,10 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 			o->noplot = 1;
 			continue;
 		}
+		if ((flags & CALC_OPT_EQUAL) && strcmp(a, "--equal") == 0) {
+			o->equal = 1;
+			continue;
+		}
 		vs = 0;
 		if (!((flags & CALC_OPT_PLOT) &&
 		    (calc_optmatch(a, "--size", &val) ||
@@ -430,12 +434,13 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 			char *q = calc_quote(a);
 
 			xasprintf(cause, "unknown option '%s'; %s takes%s%s%s"
-			    "%s%s", q, cmd,
+			    "%s%s%s", q, cmd,
 			    (flags & CALC_OPT_PLOT) ?
 			    " --size WxH, --ascii, --no-plot, --title TEXT" : "",
 			    (flags & CALC_OPT_VS) ? ", --vs LAW" : "",
 			    (flags & CALC_OPT_TIME) ? ", --time T" : "",
 			    (flags & CALC_OPT_SERIES) ? ", --plot NAME" : "",
+			    (flags & CALC_OPT_EQUAL) ? ", --equal" : "",
 			    (flags == 0) ? " no options" : "");
 			free(q);
 			goto fail;

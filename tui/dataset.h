@@ -99,11 +99,13 @@ void dataset_free(struct dataset *);
 #define CALC_OPT_VS	0x02	/* --vs LAW, repeatable */
 #define CALC_OPT_TIME	0x04	/* --time T */
 #define CALC_OPT_SERIES	0x08	/* --plot NAME[,NAME...] */
+#define CALC_OPT_EQUAL	0x10	/* --equal: a path at equal scales */
 
 struct calc_opts {
 	int width, height;			/* plot size [cells]; 0: default */
 	int ascii;				/* only ASCII bytes in plots */
 	int noplot;				/* the table only */
+	int equal;				/* --equal */
 	const char *title;			/* --title, or NULL */
 	const char *series;			/* --plot argument, or NULL */
 	double time;				/* --time [s]; 0: default */

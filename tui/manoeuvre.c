@@ -352,28 +352,36 @@ poly_free(struct poly *p)
 	memset(p, 0, sizeof *p);
 }
 
-/* A point (px, py) of the car's frame put at (x, y) turned by th. */
+/*
+ * A point (px, py) of the car's frame put at (x, y) turned by th, on a
+ * plot whose y is drawn k times its x: the car keeps its shape there.
+ */
 static void
 poly_addrot(struct poly *p, double x, double y, double th, double px,
-    double py)
+    double py, double k)
 {
 	poly_add(p, x + px * cos(th) - py * sin(th),
-	    y + px * sin(th) + py * cos(th));
+	    y + (px * sin(th) + py * cos(th)) / k);
 }
 
-/* The body outline with a pointed nose, at (x, y), heading th. */
+/*
+ * The body outline with a pointed nose, at (x, y), heading th, on a plot
+ * whose y is drawn k times its x (1: equal scales), where the heading
+ * looks steeper and the car keeps its shape.
+ */
 static void
 outline(struct poly *p, const struct veh_params *v, double x, double y,
-    double th)
+    double psi, double k)
 {
 	double f = v->a + BODY_FRONT, r = -(v->b + BODY_REAR), w = BODY_HALFW;
+	double th = atan2(k * sin(psi), cos(psi));
 
-	poly_addrot(p, x, y, th, r, -w);
-	poly_addrot(p, x, y, th, f - w, -w);
-	poly_addrot(p, x, y, th, f, 0);
-	poly_addrot(p, x, y, th, f - w, w);
-	poly_addrot(p, x, y, th, r, w);
-	poly_addrot(p, x, y, th, r, -w);
+	poly_addrot(p, x, y, th, r, -w, k);
+	poly_addrot(p, x, y, th, f - w, -w, k);
+	poly_addrot(p, x, y, th, f, 0, k);
+	poly_addrot(p, x, y, th, f - w, w, k);
+	poly_addrot(p, x, y, th, r, w, k);
+	poly_addrot(p, x, y, th, r, -w, k);
 	poly_break(p);
 }
 
@@ -386,6 +394,35 @@ nice_step(double d)
 	return ((f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * e);
 }
 
+/*
+ * How many times larger than x to draw y, for the paths to fill a plot
+ * of width by height cells (a cell twice as high as wide): one digit
+ * and zeros (8, 20, 300), and 1 when they fill it at equal scales.
+ */
+static double
+path_stretch(const struct drv_set *ds, int width, int height)
+{
+	double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+	double k, e;
+	size_t i;
+	int j;
+
+	for (j = 0; j < ds->nlaw; j++)
+		for (i = 0; i < ds->run[j].n; i++) {
+			x0 = fmin(x0, ds->run[j].v[DRV_X][i]);
+			x1 = fmax(x1, ds->run[j].v[DRV_X][i]);
+			y0 = fmin(y0, ds->run[j].v[DRV_Y][i]);
+			y1 = fmax(y1, ds->run[j].v[DRV_Y][i]);
+		}
+	/* the rows left for the curves, and room for a car's width */
+	k = (x1 - x0) / (width - 10) * (2.0 * (height - 6)) /
+	    (y1 - y0 + 4 * BODY_HALFW);
+	if (!isfinite(k) || k < 2)
+		return (1);
+	e = pow(10, floor(log10(k)));
+	return (floor(k / e) * e);
+}
+
 /* The path plot. */
 int
 drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
@@ -393,8 +430,8 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 {
 	struct plot_spec spec;
 	struct poly cars[DRV_MAX_LAWS];
-	char note[96 + DRV_LAWNAME], why[96], b1[FMT_NUMLEN];
-	double len, every, t, x, y, psi;
+	char note[96 + DRV_LAWNAME], why[96], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	double len, every, t, x, y, psi, k;
 	int j, rc;
 
 	memset(&spec, 0, sizeof spec);
@@ -406,6 +443,8 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	spec.xlabel = "x [m]";
 	spec.ylabel = "y [m]";
 	spec.equal = 1;
+	k = ds->equal ? 1 : path_stretch(ds, width, height);
+	spec.stretch = k;
 	/* an outline every so many metres: a few cars along the path */
 	len = ds->u * ds->span;
 	every = nice_step(len / 8);
@@ -420,14 +459,14 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 			x = drv_value(r, DRV_X, tcar);
 			y = drv_value(r, DRV_Y, tcar);
 			psi = drv_value(r, DRV_PSI, tcar);
-			outline(&cars[j], &ds->veh, x, y, psi);
+			outline(&cars[j], &ds->veh, x, y, psi, k);
 			continue;
 		}
 		for (t = 0; t <= ds->span + 1e-9; t += every / ds->u) {
 			x = drv_value(r, DRV_X, t);
 			y = drv_value(r, DRV_Y, t);
 			psi = drv_value(r, DRV_PSI, t);
-			outline(&cars[j], &ds->veh, x, y, psi);
+			outline(&cars[j], &ds->veh, x, y, psi, k);
 		}
 	}
 	for (j = 0; j < ds->nlaw; j++) {
@@ -455,8 +494,8 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	len = ds->veh.a + ds->veh.b + BODY_FRONT + BODY_REAR;
 	spec.bx0 -= len;
 	spec.bx1 += len;
-	spec.by0 -= len;
-	spec.by1 += len;
+	spec.by0 -= len / k;
+	spec.by1 += len / k;
 	for (j = 0; j < ds->nlaw; j++)
 		if (drv_unstable(&ds->veh, &ds->run[j].law, ds->u, 1, why,
 		    sizeof why))
@@ -465,9 +504,15 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 		snprintf(note, sizeof note, "%s%s%s: a spin",
 		    ds->nlaw > 1 ? ds->run[j].lawname : "",
 		    ds->nlaw > 1 ? " " : "", why);
+	else if (isnan(tcar) && k > 1)
+		snprintf(note, sizeof note, "y x%s (--equal for equal scales); "
+		    "the car every %s m", fmt_num(b1, k), fmt_num(b2, every));
 	else if (isnan(tcar))
 		snprintf(note, sizeof note, "equal scales; the car every %s m",
 		    fmt_num(b1, every));
+	else if (k > 1)	/* a pane of its own: the note short */
+		snprintf(note, sizeof note, "y x%s (--equal: 1:1); car at t = "
+		    "%4.1f s", fmt_num(b1, k), tcar);
 	else
 		snprintf(note, sizeof note, "equal scales; the car at t = %4.1f "
 		    "s", tcar);
@@ -650,7 +695,7 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	}
 	f = scale->enlarge;
 	/* 0: body and axis */
-	outline(&p[0], v, 0, 0, 0);
+	outline(&p[0], v, 0, 0, 0, 1);
 	poly_add(&p[0], -(b + BODY_REAR), 0);
 	poly_add(&p[0], a + BODY_FRONT, 0);
 	poly_break(&p[0]);

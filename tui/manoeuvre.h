@@ -51,6 +51,7 @@ struct drv_set {
 	double span;	/* [s] */
 	struct veh_params veh;
 	double u, df;	/* [m/s], amplitude [rad] */
+	int equal;	/* the path at equal scales (--equal), else y larger */
 	int nlaw;
 	struct drv_run run[DRV_MAX_LAWS];
 };
@@ -89,7 +90,9 @@ int drv_unstable(const struct veh_params *, const struct law *, double u,
 double drv_value(const struct drv_run *, enum drv_var, double t);
 
 /*
- * The path plot: y against x with equal scales, one path per law, and
+ * The path plot: y against x, drawn larger than x so that the paths fill
+ * the plot (the note says how much: "y x8") unless the set asks for
+ * equal scales, one path per law, and
  * the car's outline at its heading: every so many metres when tcar is
  * NaN, else once per law at time tcar.  title may be NULL.
  */

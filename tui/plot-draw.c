@@ -326,6 +326,22 @@ curves_compose(struct canvas *cv, const unsigned char *masks,
 }
 
 /*
+ * Draw a series dotted, against the first one's solid line: each cell
+ * keeps one column of its braille dots, the left one, the right one's
+ * moved into it, so that a level line shows every other dot and a
+ * steep one stays whole.  In ASCII every cell carries the series' pen.
+ */
+static void
+curves_dot(unsigned char *mask, size_t ncell)
+{
+	size_t k;
+
+	for (k = 0; k < ncell; k++)
+		mask[k] = (unsigned char)((mask[k] & 0x47) |
+		    ((mask[k] & 0x38) >> 3) | ((mask[k] & 0x80) >> 1));
+}
+
+/*
  * Markers name the series in UTF-8 mode, staggered between them;
  * a series without a label is named nowhere, so it has none.
  */
@@ -384,6 +400,9 @@ pl_draw_curves(struct canvas *cv, struct plot_grid *g)
 		raster_series(&r, &sp->series[i]);
 	}
 	g->nclipped = r.nclipped;
+	if (!cv->ascii)
+		for (i = 1; i < sp->nseries; i++)
+			curves_dot(masks + (size_t)i * ncell, ncell);
 	refs_dash(cv, &r, ref);
 	curves_compose(cv, masks, ref, ncell);
 	if (!cv->ascii && sp->nseries > 1)
@@ -460,7 +479,7 @@ static int
 draw_legend_row(struct canvas *cv, int row, int col, int first, int last)
 {
 	const struct plot_spec *sp = cv->spec;
-	uint32_t pen[2];
+	uint32_t pen[PLOT_PEN_CELLS];
 	int i, k, n, w;
 
 	for (i = first; i <= last; i++) {

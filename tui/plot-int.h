@@ -82,7 +82,9 @@ struct canvas {
 #define GLYPH_HTICK	0x252c
 #define GLYPH_CORNER	0x2514
 #define GLYPH_BRAILLE	0x2800
-#define GLYPH_SAMPLE	0x2812	/* braille line sample for a lone series */
+#define GLYPH_SAMPLE	0x2812	/* braille line sample: a solid series */
+#define GLYPH_DOTTED	0x2802	/* the same, dotted: the later series */
+#define PLOT_PEN_CELLS	2	/* cells of a legend's pen */
 
 /* plot.c */
 
@@ -109,7 +111,8 @@ int pl_x_col(const struct canvas *cv, double p);
 void pl_glyph_put(struct canvas *cv, int row, int col, const char *s,
 	    int owner);
 /* The cells of the legend pen of series i. */
-int pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[2]);
+int pl_legend_pen(const struct canvas *cv, int i,
+    uint32_t pen[PLOT_PEN_CELLS]);
 /* The width of legend entry i, or 0 when the series has no label. */
 int pl_legend_entry_width(const struct canvas *cv, int i);
 /* The width of the whole legend on one row. */

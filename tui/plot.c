@@ -608,11 +608,17 @@ data_ranges(struct canvas *cv, char **cause)
 
 /* The cells of the legend pen of series i. */
 int
-pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[2])
+pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[PLOT_PEN_CELLS])
 {
-	if (cv->ascii || cv->spec->nseries > 1) {
+	if (cv->ascii) {
 		pen[0] = (unsigned char)PLOT_PENS[i];
 		return (1);
+	}
+	if (cv->spec->nseries > 1) {
+		/* The line, solid or dotted, and the series' marker. */
+		pen[0] = i == 0 ? GLYPH_SAMPLE : GLYPH_DOTTED;
+		pen[1] = (unsigned char)PLOT_PENS[i];
+		return (2);
 	}
 	pen[0] = pen[1] = GLYPH_SAMPLE;
 	return (2);
@@ -623,7 +629,7 @@ int
 pl_legend_entry_width(const struct canvas *cv, int i)
 {
 	const char *label = cv->spec->series[i].label;
-	uint32_t pen[2];
+	uint32_t pen[PLOT_PEN_CELLS];
 
 	if (label == NULL || *label == '\0')
 		return (0);
@@ -846,8 +852,8 @@ ticks_replace(struct canvas *cv)
 }
 
 /*
- * Equal scales: a metre as long across as up, a terminal cell taken as
- * twice as high as wide.  The data's shorter range is widened about its
+ * Equal scales: a metre as long across as up (or stretch times as long
+ * up), a terminal cell taken as twice as high as wide.  The data's shorter range is widened about its
  * middle to match the longer and the plot laid out again for the new
  * ranges (the margin and so the widths change with the ticks), twice;
  * then the axes are set to exactly those ranges, without the widening
@@ -856,12 +862,13 @@ ticks_replace(struct canvas *cv)
 static int
 equalize(struct canvas *cv, char **cause)
 {
-	double wx, wy, mx, my, c, h;
+	double wx, wy, mx, my, c, h, f;
 	int it;
 
+	f = cv->spec->stretch > 0 ? cv->spec->stretch : 1;
 	for (it = 0;; it++) {
 		wx = (double)(cv->C * cv->sx - 1) / cv->sx;
-		wy = (double)(cv->R * cv->sy - 1) * 2 / cv->sy;
+		wy = (double)(cv->R * cv->sy - 1) * 2 / cv->sy / f;
 		mx = (cv->xhi - cv->xlo) / wx;
 		my = (cv->yhi - cv->ylo) / wy;
 		if (mx > my) {

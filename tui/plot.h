@@ -27,7 +27,8 @@
  * their axes.  With equal set (a path on the road) a metre is as long
  * across as up, a cell taken as twice as high as wide: the shorter range
  * is widened about its middle, the axes end at the data rather than at
- * whole ticks, and the ticks inside are kept.  Points are joined in the
+ * whole ticks, and the ticks inside are kept; stretch draws y that many
+ * times larger than x instead (a lane change, flat at equal scales).  Points are joined in the
  * order given; a non-finite sample breaks the line.  A series without a
  * label carries no markers.
  *
@@ -103,6 +104,9 @@ struct plot_spec {
 	int equal;			/* equal scales on x and y (a
 					   cell twice as high as wide);
 					   not with xlog or clip */
+	double stretch;			/* with equal: a metre up drawn
+					   this many times one across
+					   (0 or 1: equal) */
 	int box;			/* the ranges take in at least: */
 	double bx0, bx1, by0, by1;	/* x and y from, to */
 	int nmarks;			/* 0 to PLOT_MAX_MARKS, drawn in order */

@@ -58,6 +58,7 @@ car_update(struct scr *scr)
 	int n;
 
 	car_choice(s, &m, &time);
+	cv->set.equal = s->drive != NULL && s->drive->equal;
 	if (cv->have && memcmp(&cv->key.veh, &s->veh, sizeof s->veh) == 0 &&
 	    memcmp(&cv->key.law, &s->law, sizeof s->law) == 0 &&
 	    cv->key.u == s->u && cv->key.df == s->df &&
