@@ -142,7 +142,9 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-bode.sh tests/tui-locus.sh tests/tui-car.sh tests/repl-tty.sh tests/tui-class.sh \
 	tests/tui-lesson.sh tests/tui-keys.sh tests/tui-start.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
-	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh
+	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \
+	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh \
+	tests/tui-lists.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh

@@ -93,7 +93,10 @@ check "drive ramp 4 deg/s: df is 1.2 deg at 0.3 s, 2 deg from 0.5 s" \
 run -c 'drive lane-change 4'
 check "drive: the path plot has x [m] and y [m]" sh -c \
     'printf "%s\n" "$1" | grep -q "x \[m\]" && printf "%s\n" "$1" | grep -q "^y \[m\]"' - "$out"
-check "drive: the path plot says its scales are equal" has "equal scales; the car every 20 m"
+check "drive: the path plot says how much larger y is drawn" sh -c \
+    'printf "%s\n" "$1" | grep -Eq "^y x[0-9]+ \(--equal for equal scales\); the car every 20 m$"' - "$out"
+run -c 'drive lane-change 4 --equal'
+check "drive --equal: the path plot says its scales are equal" has "equal scales; the car every 20 m"
 run -c 'drive sine 0.5 --plot r,beta --vs zs'
 check "drive --plot r,beta: both plots" sh -c \
     'printf "%s\n" "$1" | grep -q "^r \[deg/s\]" && printf "%s\n" "$1" | grep -q "^beta \[deg\]"' - "$out"

@@ -227,7 +227,7 @@ runin 'lesson next' --lesson-dir "$D"
 [ "$rc" -eq 1 ] && has_err "no lesson is playing"
 ok $? "lesson next without a lesson is refused"
 runin 'lesson' --lesson-dir "$D"
-has "good                     a small good lesson"
+printf '%s\n' "$out" | grep -A1 '^good ' | grep -qx '  a small good lesson'
 ok $? "lesson alone lists the lessons"
 
 tap_done

@@ -36,7 +36,7 @@ ok $? "the screen starts with the step responses"
 
 tui_keys c
 tui_wait_all 'lane change of 4 s' 'x \[m\]' 'forward \[m\]' \
-    'equal scales; the car at t =' 'angles x[0-9]+'
+    'y x[0-9]+ \(--equal: 1:1\); car at t =' 'angles x[0-9]+'
 ok $? "c shows the path of a 4 s lane change and the car from above"
 ! grep -q 'yaw rate r' "$T/screen"
 ok $? "the step responses give way to it"

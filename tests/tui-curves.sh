@@ -3,7 +3,7 @@
 # change's path that fills its plot.  At 80x24 with --mono, zero
 # sideslip against the front-steer reference: in a UTF-8 locale the
 # reference is drawn dotted (its level stretch one braille dot a cell)
-# against the law's solid line, and the legend shows both styles; in the
+# against the law's solid line, each with its marker; in the
 # C locale every cell of each curve carries its pen.  The path of the c
 # view and of the drive command is drawn with y larger than x, by the
 # factor its note states ("y x6"), so that it spans the plot's rows;
@@ -36,8 +36,8 @@ for loc in C.UTF-8 C; do
 		    [ "$(left_plot | tr -cd '*' | wc -c)" -ge 20 ]
 		ok $? "$loc: every cell of both curves carries its pen"
 	else
-		tui_wait_all '⠒\* 4WS +⠂# front only'
-		ok $? "$loc: the legend shows a solid and a dotted line"
+		tui_wait_all '\* 4WS +# front only'
+		ok $? "$loc: the legend names each curve by its marker"
 		left_plot | LC_ALL=C.UTF-8 grep -Eq '[⠁⠂⠄⡀⠃⠆⡄#]{10}'
 		ok $? "$loc: the reference's level stretch is dotted"
 		left_plot | LC_ALL=C.UTF-8 grep -Eq '[⠉⠒⠤⣀]{6}'

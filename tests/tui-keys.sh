@@ -56,7 +56,7 @@ tui_keys Escape
 
 # 8. The edit prompt fits whole and starts from the value in force.
 tui_keys j j Enter
-tui_wait '^u \(between 1 and 100 m/s; default unit m/s\) = 25 *$'
+tui_wait '^u \(1 to 100 m/s; typing replaces, arrows edit\) = 25 *$'
 ok $? "Enter shows the whole prompt and the value in force"
 tui_keys Escape
 

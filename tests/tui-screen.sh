@@ -15,10 +15,11 @@ first=$(printf '%s\n' "$params" | sed -n 1p)
 prev=$(printf '%s\n' "$params" | sed -n "$((np - 1))p")
 last=$(printf '%s\n' "$params" | sed -n "${np}p")
 # row NAME: an ERE for the pane's row of NAME with its starting value
+# (and the mark of rows scrolled out, on the pane's first or last row)
 row() {
 	v=$("$STEERLAB" -c "show $1" </dev/null | sed -n "s/^$1 = //p" |
 	    sed 's/[][\.*^$+?(){}|]/\\&/g')
-	printf '^ %s +%s +│' "$1" "$v"
+	printf '^ %s +%s +(▲|▼)?│' "$1" "$v"
 }
 [ "$np" -ge 3 ] && [ -n "$(row "$last")" ]
 ok $? "help lists the $np parameters, $first to $last"
@@ -33,7 +34,7 @@ done
 tui_wait "$(row "$prev")"
 ok $? "Down to $prev shows it at 80x24"
 tui_keys '>'
-tui_wait_not "$(row "$prev")" && grep -Eq "^ $prev +[^ ].* +│" "$T/screen"
+tui_wait_not "$(row "$prev")" && grep -Eq "^ $prev +[^ ].* +(▲|▼)?│" "$T/screen"
 ok $? "> steps the $prev shown"
 tui_keys j
 tui_wait "$(row "$last")"

@@ -493,7 +493,7 @@ main(int argc, char **argv)
 		lesson_names_free(a.class.known);
 	}
 	else if (a.list)
-		rv = lesson_list_main(&s, &o);
+		rv = lesson_list_main(&s, &o, 0);
 	else if (opts.lesson != NULL && opts.check)
 		rv = lesson_check_main(&s, opts.lesson, a.answers, &o);
 	else {

@@ -82,8 +82,7 @@ struct canvas {
 #define GLYPH_HTICK	0x252c
 #define GLYPH_CORNER	0x2514
 #define GLYPH_BRAILLE	0x2800
-#define GLYPH_SAMPLE	0x2812	/* braille line sample: a solid series */
-#define GLYPH_DOTTED	0x2802	/* the same, dotted: the later series */
+#define GLYPH_SAMPLE	0x2812	/* braille line sample for a lone series */
 #define PLOT_PEN_CELLS	2	/* cells of a legend's pen */
 
 /* plot.c */

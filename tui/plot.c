@@ -610,15 +610,10 @@ data_ranges(struct canvas *cv, char **cause)
 int
 pl_legend_pen(const struct canvas *cv, int i, uint32_t pen[PLOT_PEN_CELLS])
 {
-	if (cv->ascii) {
+	/* Several series: the marker each carries along its line. */
+	if (cv->ascii || cv->spec->nseries > 1) {
 		pen[0] = (unsigned char)PLOT_PENS[i];
 		return (1);
-	}
-	if (cv->spec->nseries > 1) {
-		/* The line, solid or dotted, and the series' marker. */
-		pen[0] = i == 0 ? GLYPH_SAMPLE : GLYPH_DOTTED;
-		pen[1] = (unsigned char)PLOT_PENS[i];
-		return (2);
 	}
 	pen[0] = pen[1] = GLYPH_SAMPLE;
 	return (2);

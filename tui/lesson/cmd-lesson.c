@@ -40,7 +40,8 @@ cl_list(struct session *s, struct out *o, char **cause)
 {
 	const struct lesson_player *p = &s->player;
 
-	if (lesson_list_main(s, o) != 0 && p->lesson == NULL) {
+	if (lesson_list_main(s, o, o->width > 0 ? o->width : 80) != 0 &&
+	    p->lesson == NULL) {
 		*cause = xstrdup("some lessons cannot be played (see above)");
 		return (CMD_ERROR);
 	}

@@ -388,10 +388,57 @@ lesson_dir_same(int i, int j)
 	return (same);
 }
 
-/* One line of the list: name, title, time and the student's progress. */
+/*
+ * Write s to o cut to width columns (counting a UTF-8 character once),
+ * ending in "..." where it is cut, then a newline.
+ */
+static void
+lesson_list_fit(struct out *o, const char *s, int width)
+{
+	const char *p;
+	int n = 0;
+
+	for (p = s; *p != '\0'; p++)
+		n += ((unsigned char)*p & 0xc0) != 0x80;
+	if (n <= width) {
+		out_printf(o, "%s\n", s);
+		return;
+	}
+	for (p = s, n = 0; *p != '\0' && n < width - 3; p++)
+		n += ((unsigned char)p[1] & 0xc0) != 0x80;
+	out_printf(o, "%.*s...\n", (int)(p - s), s);
+}
+
+/*
+ * A lesson within width columns: its name, time and progress on a line,
+ * and its title indented below.
+ */
+static void
+lesson_list_two(struct out *o, const char *name, const struct lesson *l,
+    const char *desc, int width)
+{
+	char time[32], *line;
+
+	if (l->minutes > 0)
+		snprintf(time, sizeof time, "  %2d min", l->minutes);
+	else
+		time[0] = '\0';
+	xasprintf(&line, "%-16s%s%s%s%s", name, time, desc != NULL ? "  [" :
+	    "", desc != NULL ? desc : "", desc != NULL ? "]" : "");
+	lesson_list_fit(o, line, width);
+	free(line);
+	xasprintf(&line, "  %s", l->title);
+	lesson_list_fit(o, line, width);
+	free(line);
+}
+
+/*
+ * One lesson of the list: name, title, time and the student's progress,
+ * on one line (width 0) or on two within width columns.
+ */
 static int
 lesson_list_one(const struct session *s, struct out *o, const char *name,
-    struct lesson_totals *t)
+    struct lesson_totals *t, int width)
 {
 	struct lesson *l;
 	char *cause, *desc, time[32];
@@ -411,7 +458,10 @@ lesson_list_one(const struct session *s, struct out *o, const char *name,
 		t->paper += l->minutes;
 		t->npaper++;
 	}
-	if ((desc = progress_describe(s, l->name, l->nsteps)) != NULL)
+	desc = progress_describe(s, l->name, l->nsteps);
+	if (width > 0)
+		lesson_list_two(o, name, l, desc, width);
+	else if (desc != NULL)
 		out_printf(o, "%-24s %s%s [%s]\n", name, l->title, time, desc);
 	else
 		out_printf(o, "%-24s %s%s\n", name, l->title, time);
@@ -421,7 +471,7 @@ lesson_list_one(const struct session *s, struct out *o, const char *name,
 }
 
 int
-lesson_list_main(const struct session *s, struct out *o)
+lesson_list_main(const struct session *s, struct out *o, int width)
 {
 	char **names = lesson_names(), *q;
 	struct lesson_totals t = { 0, 0, 0, 0, 0 };
@@ -447,7 +497,7 @@ lesson_list_main(const struct session *s, struct out *o)
 				free(q);
 				t.groups++;
 			}
-			rv |= lesson_list_one(s, o, names[i], &t);
+			rv |= lesson_list_one(s, o, names[i], &t, width);
 		}
 	}
 	for (i = 0; names[i] != NULL; i++) {

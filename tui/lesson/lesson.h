@@ -38,8 +38,10 @@ struct lesson_result {
 /*
  * steerlab --list-lessons: print every lesson with its title and time,
  * then the total time of the paper's lessons and of all; exit status.
+ * Each lesson takes one line when width is 0, else two lines that fit
+ * width columns (the lesson command's list).
  */
-int lesson_list_main(const struct session *, struct out *);
+int lesson_list_main(const struct session *, struct out *, int width);
 /*
  * steerlab --lesson NAME --check [--answers FILE]: play NAME headless,
  * its questions answered from FILE (lines NAME VALUE [UNIT]) or, when

@@ -208,21 +208,54 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 		    pw->w - 1);
 }
 
-/* The completions readline offers, on the row above the status line. */
+/*
+ * The completions readline offers, in columns on the rows above the
+ * status line, as many rows as they need up to the plots' height (then
+ * the last row says how many more there are).
+ */
 static void
 scr_draw_matches(struct scr *scr)
 {
-	const char *m;
+	const char *m, *p, *nl;
 	WINDOW *w;
+	int n, maxw, cw, ncol, nrow, down, room, i, len;
 
 	if ((m = cmdline_matches()) == NULL || scr->rows < 3)
 		return;
-	if ((w = newwin(1, scr->cols, scr->rows - 2, 0)) == NULL)
+	n = maxw = 0;
+	for (p = m; p != NULL; p = nl != NULL ? nl + 1 : NULL) {
+		nl = strchr(p, '\n');
+		len = (int)(nl != NULL ? (size_t)(nl - p) : strlen(p));
+		maxw = len > maxw ? len : maxw;
+		n++;
+	}
+	cw = maxw + 2;
+	ncol = (scr->cols - 1) / cw > 0 ? (scr->cols - 1) / cw : 1;
+	down = nrow = (n + ncol - 1) / ncol;
+	room = scr->rows - 2 - TOP_ROWS;	/* the plots' rows */
+	if (nrow > room && room >= 2) {
+		nrow = room;
+		down = room - 1;	/* the last row says how many more */
+	} else if (nrow > room)
+		down = nrow = 1;
+	if ((w = newwin(nrow, scr->cols, scr->rows - 1 - nrow, 0)) == NULL)
 		return;
 	wbkgdset(w, ' ' | crt_attr(CRT_SELECT));
 	werase(w);
 	wattrset(w, crt_attr(CRT_SELECT));
-	crt_addstr(w, m, scr->cols - 1);
+	/* Down the columns, as readline lists them. */
+	for (i = 0, p = m; p != NULL && i < n; i++, p = nl != NULL ? nl + 1 :
+	    NULL) {
+		nl = strchr(p, '\n');
+		len = (int)(nl != NULL ? (size_t)(nl - p) : strlen(p));
+		if (i >= ncol * down) {
+			mvwprintw(w, nrow - 1, 0, "... and %d more: type more "
+			    "of the word", n - i);
+			break;
+		}
+		wmove(w, i % down, (i / down) * cw);
+		waddnstr(w, p, len < scr->cols - 1 ? len : scr->cols - 1);
+	}
 	wnoutrefresh(w);
 	delwin(w);
 }
