@@ -60,6 +60,12 @@ static const struct unit units_table[] = {
 	{ "g",		UNIT_ACCEL,	 MDL_G },
 	{ "rad/g",	UNIT_GRADIENT,	 1.0 },
 	{ "deg/g",	UNIT_GRADIENT,	 MDL_DEG },
+	{ "N",		UNIT_FORCE,	 1.0 },
+	{ "kN",		UNIT_FORCE,	 1000.0 },
+	{ "rad/s^2",	UNIT_ANGACCEL,	 1.0 },
+	{ "deg/s^2",	UNIT_ANGACCEL,	 MDL_DEG },
+	{ "1/m",	UNIT_CURVATURE,	 1.0 },
+	{ "1/km",	UNIT_CURVATURE,	 0.001 },
 };
 #define NUNITS	(sizeof units_table / sizeof units_table[0])
 

@@ -25,7 +25,10 @@ enum unit_dim {
 	UNIT_FREQ,		/* Hz */
 	UNIT_RATE,		/* rad/s: yaw rate, an eigenvalue */
 	UNIT_ACCEL,		/* m/s^2 */
-	UNIT_GRADIENT		/* rad/g: an understeer gradient, a test slope */
+	UNIT_GRADIENT,		/* rad/g: an understeer gradient, a test slope */
+	UNIT_FORCE,		/* N: a tyre's side force */
+	UNIT_ANGACCEL,		/* rad/s^2: a yaw acceleration */
+	UNIT_CURVATURE		/* 1/m: the curvature 1/R of a turn */
 };
 
 struct unit {

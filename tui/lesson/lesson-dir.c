@@ -650,8 +650,8 @@ dir_question(struct parser *p, const struct dline *d)
 			*--colon = '\0';
 		if ((u = lesson_unit(unit)) == NULL) {
 			rv = parse_fail(p, d->file, d->line, "%s: %s is not a "
-			    "unit (one of those set takes, or deg/s, g, deg/g)",
-			    d->kw, unit);
+			    "unit (one of those set takes, or deg/s, g, deg/g, "
+			    "N, deg/s^2, 1/km)", d->kw, unit);
 			free(head);
 			return (rv);
 		}
