@@ -12,16 +12,20 @@ tui_start xterm-256color C.UTF-8 --lesson 00
 tui_wait '^ 1/[0-9]+ '
 
 nsteps=0
+nwant=0
 ncut=0
 for f in "$srcdir"/lessons/[0-9]*.lesson; do
 	name=$(basename "$f" .lesson)
 	# What each step holds, from headless playback: "I task ask".
 	"$STEERLAB" --lesson-dir "$srcdir/lessons" --lesson "$name" --check \
-	    2>/dev/null | awk '
+	    2>/dev/null >"$T/played"
+	nwant=$((nwant + $(sed -n "s/^$name: \([0-9]*\) steps,.*/\1/p" \
+	    "$T/played")))
+	awk '
 	    /^--- step [0-9]+ of [0-9]+/ { if (i) print i, t, q; i = $3; t = q = 0 }
 	    /^Task: / { t = 1 }
 	    /^(Question|Predict)/ { q = 1 }
-	    END { if (i) print i, t, q }' >"$T/steps"
+	    END { if (i) print i, t, q }' "$T/played" >"$T/steps"
 	n=$(wc -l <"$T/steps")
 	while read -r i task ask; do
 		nsteps=$((nsteps + 1))
@@ -51,8 +55,8 @@ for f in "$srcdir"/lessons/[0-9]*.lesson; do
 	done <"$T/steps"
 done
 diag "$ncut of $nsteps steps do not fit the pane whole, as far as they show before a question is answered"
-[ "$nsteps" -ge 90 ]
-ok $? "every step of every lesson was opened ($nsteps)"
+[ "$nsteps" -eq "$nwant" ] && [ "$nsteps" -ge 60 ]
+ok $? "every step of every lesson was opened ($nsteps of $nwant)"
 tui_leave_lesson
 tm kill-server 2>/dev/null
 tap_done
