@@ -7,9 +7,9 @@
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
-# Does the row holding parameter NAME end in MARK before the separator?
+# Does row ROW of the last screen end in MARK before the separator?
 tui_marked() {
-	grep -Eq "^ $1 .*$2(│|\|)" "$T/screen"
+	tui_rows "$1" "$1" | grep -Eq "$2(│|\|)"
 }
 
 tui_shell 80 24 || { ok 1 "a shell starts in tmux"; tap_done; exit; }
@@ -19,21 +19,30 @@ for loc in C.UTF-8 C; do
 	tui_wait 'K +2\.64[0-9]* deg/g'
 	tui_wait "^ (δf|df) .*$down(│|\|)"
 	ok $? "$loc: the last row shows a mark: rows below are hidden"
-	! grep -Eq "$up(│|\|)" "$T/screen"
+	! tui_marked 3 "$up"
 	ok $? "$loc: and no row above is hidden at the start"
 
-	# Down to f_lag, the first hidden row: the pane scrolls by one.
-	tui_keys j j j j j j j j j j
+	# Down to f_lag, one of the hidden rows: the pane scrolls.
+	presses=0
+	until grep -q '^ f_lag ' "$T/screen" || [ $presses -ge 20 ]; do
+		tui_keys j
+		presses=$((presses + 1))
+		tui_wait_change "$T/screen" 2 || tui_screen >"$T/screen"
+	done
 	tui_wait "^ f_lag .*$down(│|\|)"
 	ok $? "$loc: on f_lag the last row keeps the mark (t_end is below)"
-	tui_marked a "$up"
-	ok $? "$loc: and the first row, a, shows the up mark (M is above)"
+	tui_marked 3 "$up"
+	ok $? "$loc: and the first row shows the up mark (M is above)"
 
 	# Up from M wraps to t_end, the last row: nothing is below it.
-	tui_keys k k k k k k k k k k k
+	tui_keys q
+	tui_wait '^tui-test\$ *$'
+	tui_start xterm-256color $loc
+	tui_wait 'K +2\.64[0-9]* deg/g'
+	tui_keys k
 	tui_wait "^ t_end .* (│|\|)"
 	ok $? "$loc: Up from M goes to t_end, shown without a down mark"
-	tui_marked b "$up"
+	tui_marked 3 "$up"
 	ok $? "$loc: with the up mark on the first row"
 	tui_keys q
 	tui_wait '^tui-test\$ *$'

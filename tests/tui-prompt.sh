@@ -88,7 +88,7 @@ for loc in C.UTF-8 C; do
 	tui_wait 'left the lesson'
 
 	# The value prompt: the value selected, replaced by what is typed.
-	tui_keys v k k k
+	tui_keys v j j j j j j j j j
 	tui_wait '^ (δf|df) +1 deg'
 	tui_keys Enter
 	tui_wait '^df \(-45 to 45 deg; typing replaces, arrows edit\) = 1 *$'
