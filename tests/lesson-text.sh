@@ -79,7 +79,7 @@ never 10 'quick lane change'
 ok $? "10 no longer calls 1 Hz a quick lane change's frequency"
 says 10 'a lane change is slower, about 0.3-0.5 Hz'
 ok $? "10 says how slow a lane change is"
-says 12 'positive again above the upper root, 53.81 m/s, but the car does not become stable there' \
+says 12 'above the upper root, 53.81 m/s, p0 is positive again, but the car does not become stable there' \
     'negative already above 14.8 m/s'
 ok $? "12: the car with feedback -0.3 is not stable above 53.8 m/s"
 says 08 'at 25 m/s it starts at 39% of its steady value, well below 90%' \
@@ -105,7 +105,7 @@ says 07 'Shibahata et al. found objectionably low, as the paper reports'
 ok $? "07 attributes objectionably low to Shibahata et al."
 grep -q 'proportional to df, to small-angle accuracy' "$LESSONDIR/13-manoeuvres.lesson"
 ok $? "13: proportional to df only to small-angle accuracy"
-says 01 '|k| > 1, a rear angle larger than the front one'
+says 01 "|k| > 1 is the formula's limit: real rear steer is a few degrees"
 ok $? "01 remarks on |k| > 1"
 says 02 'Bushes are one of the tools'
 ok $? "02 no longer tunes the handling with the bushes alone"

@@ -124,7 +124,7 @@ for loc in C.UTF-8 C; do
 	# A long step of another lesson: 676 characters, its commands on
 	# two rows, and four results that must wait behind f.
 	tui_keys : && tui_type 'lesson 12 4'
-	tui_wait_all '^ 4/5 Feedback can also destabilise' \
+	tui_wait_all '^ 4/6 Feedback can also destabilise' \
 	    '^  With the sign turned round, kr < 0' \
 	    '^  > law front feedback -0\.3; set u' 'set u 25$' \
 	    '^  4 more results: f shows them$'
@@ -140,8 +140,13 @@ for loc in C.UTF-8 C; do
 
 	# A prediction: what the simulation gives comes first in the
 	# pop-up, before the sweep that computes it, and then in the
-	# narration after the text, with the check.
-	tui_keys : && tui_type 'lesson 01 4'
+	# narration after the text, the text whole.
+	# Step 1's question first, the front axle's load M g b/L in N.
+	tui_keys : && tui_type 'lesson 01 1'
+	tui_wait '^answer:'
+	tui_type "$(awk -v r="$R0" 'BEGIN { print 1360 * 9.81 * 1.427 / 2.54 }') N"
+	tui_wait 'Right: '
+	tui_keys n
 	tui_wait 'prediction:'
 	tui_type 0.2
 	tui_wait '┌─ answer 0\.2|\+- answer 0\.2'
@@ -150,7 +155,7 @@ for loc in C.UTF-8 C; do
 	ok $? "the comparison is the pop-up's first line ($loc)"
 	tui_keys q
 	tui_wait_all '^  You predicted 0\.2; the simulation gives -0\.86' \
-	    '^  ok: -0\.86[0-9]*; \(1\) gives -0\.86' 'like a shorter car'
+	    'At low speed \(1\) tends to -b/a = -1\.28' 'C.ar\)\.$'
 	ok $? "and it leads the results in the narration ($loc)"
 	tui_keys f
 	tui_wait_all 'what this step computed' 'Your prediction: 0\.2'

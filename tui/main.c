@@ -55,6 +55,8 @@ static const char *main_usage_text =
 "      --lesson=NAME      start lesson NAME (with --class: show it in detail)\n"
 "      --check            with --lesson: play it headless and check it\n"
 "      --answers=FILE     with --check: answer its questions from FILE\n"
+"      --verbose          show a lesson's checks as written, with their\n"
+"                         file and line (always so with --check)\n"
 "      --list-lessons     list the lessons and exit\n"
 "      --lesson-dir=DIR   look for lessons in DIR as well (repeatable)\n"
 "      --resume           restore the state saved when a session was cut off\n"
@@ -93,7 +95,8 @@ enum {
 	OPT_HANDIN_DIR,
 	OPT_CLASS,
 	OPT_CSV,
-	OPT_WATCH
+	OPT_WATCH,
+	OPT_VERBOSE
 };
 
 static const struct option main_options[] = {
@@ -104,6 +107,7 @@ static const struct option main_options[] = {
 	{ "lesson",		required_argument,	NULL, OPT_LESSON },
 	{ "check",		no_argument,		NULL, OPT_CHECK },
 	{ "answers",		required_argument,	NULL, OPT_ANSWERS },
+	{ "verbose",		no_argument,		NULL, OPT_VERBOSE },
 	{ "list-lessons",	no_argument,		NULL, OPT_LIST_LESSONS },
 	{ "lesson-dir",		required_argument,	NULL, OPT_LESSON_DIR },
 	{ "resume",		no_argument,		NULL, OPT_RESUME },
@@ -262,6 +266,9 @@ main_option(int c, struct opts *opts, struct main_args *a)
 		break;
 	case OPT_ANSWERS:
 		a->answers = optarg;
+		break;
+	case OPT_VERBOSE:
+		opts->verbose = 1;
 		break;
 	case OPT_LIST_LESSONS:
 		a->list = 1;

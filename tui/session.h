@@ -21,6 +21,7 @@ struct opts {
 	int mono;		/* --mono or NO_COLOR: no colour */
 	const char *lesson;	/* --lesson NAME, or NULL */
 	int check;		/* --check: play the lesson headless */
+	int verbose;		/* --verbose: a lesson's checks as written */
 	int batch;		/* commands from -c, -f or a pipe */
 	int exit_on_error;	/* -e: stop at the first failed command */
 	const char *handin;	/* the hand-in box (--handin-dir or

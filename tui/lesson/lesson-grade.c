@@ -98,7 +98,11 @@ grade_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
 	int src = expr_sources(c->l, n);
 
 	grade_value(val, sizeof val, v, unit, src == SRC_STUDENT);
-	if (src & SRC_SIM)
+	if (right && *tags != '\0' && (src & SRC_SIM) && !grade_verbose(c->s))
+		snprintf(buf, len, "%s gives %s", tags, val);	/* from a run */
+	else if (right && (src & SRC_SIM) && !grade_verbose(c->s))
+		snprintf(buf, len, "%s", val);	/* not "simulated" twice */
+	else if (src & SRC_SIM)
 		snprintf(buf, len, "simulated %s", val);
 	else if (src & SRC_STUDENT)
 		snprintf(buf, len, "your %s", val);
@@ -112,14 +116,21 @@ grade_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
 		snprintf(buf, len, "%s", val);
 }
 
+int
+grade_verbose(const struct session *s)
+{
+	return (s->opts.verbose || s->opts.check);
+}
+
 /*
  * Evaluate a condition and say on its own line what each comparison
- * found, as "ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s": 1 true,
+ * found, as "ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s", a
+ * failure as fail says ("FAILED at FILE:LINE:", "not yet:"): 1 true,
  * 0 false, -1 error.
  */
 static int
 grade_cond(struct evalctx *c, const struct node *n, struct out *o,
-    const char *where, const char *tags)
+    const char *fail, const char *tags)
 {
 	char bx[FMT_NUMLEN + 64], by[FMT_NUMLEN + 64], bd[FMT_NUMLEN + 32];
 	char bt[FMT_NUMLEN + 32];
@@ -128,8 +139,8 @@ grade_cond(struct evalctx *c, const struct node *n, struct out *o,
 	int r0, r1;
 
 	if (n->kind == N_AND || n->kind == N_OR) {
-		if ((r0 = grade_cond(c, n->arg[0], o, where, tags)) < 0 ||
-		    (r1 = grade_cond(c, n->arg[1], o, where, tags)) < 0)
+		if ((r0 = grade_cond(c, n->arg[0], o, fail, tags)) < 0 ||
+		    (r1 = grade_cond(c, n->arg[1], o, fail, tags)) < 0)
 			return (-1);
 		return (n->kind == N_AND ? r0 && r1 : r0 || r1);
 	}
@@ -161,8 +172,7 @@ grade_cond(struct evalctx *c, const struct node *n, struct out *o,
 		uy = ux;
 	grade_side(bx, sizeof bx, c, n->arg[0], x, ux, tags, 0);
 	grade_side(by, sizeof by, c, n->arg[1], y, uy, tags, 1);
-	out_printf(o, "  %s%s%s ", v != 0 ? "ok" : "FAILED", v != 0 ? "" :
-	    " at ", v != 0 ? ":" : where);
+	out_printf(o, "  %s ", v != 0 ? "ok:" : fail);
 	if (n->op == OP_EQ || n->op == OP_NE) {
 		grade_small(bd, sizeof bd, fabs(x - y), uy);
 		grade_small(bt, sizeof bt, tol, uy);
@@ -178,14 +188,18 @@ int
 grade_check(struct evalctx *c, const struct item *it, struct out *o,
     const char *word)
 {
-	char *where;
+	char *fail;
 	int rv;
 
-	xasprintf(&where, "%s:%d:", it->file, it->line);
-	out_printf(o, "%s%s%s: %s\n", word, *it->tags != '\0' ? " " : "",
-	    it->tags, it->text);
-	rv = grade_cond(c, it->expr, o, where, it->tags);
-	free(where);
+	if (grade_verbose(c->s)) {
+		xasprintf(&fail, "FAILED at %s:%d:", it->file, it->line);
+		out_printf(o, "%s%s%s: %s\n", word, *it->tags != '\0' ? " " :
+		    "", it->tags, it->text);
+	} else
+		fail = xstrdup(strcmp(word, "until") == 0 ? "not yet:" :
+		    "FAILED:");
+	rv = grade_cond(c, it->expr, o, fail, it->tags);
+	free(fail);
 	if (rv < 0)
 		return (play_fail(c->l, it, o, c->cause));
 	if (rv > 0 && it->covers)

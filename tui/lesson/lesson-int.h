@@ -306,6 +306,12 @@ void grade_value(char *buf, size_t len, double v, const char *unit,
 /* A student's answer v (SI) to it as typed, in unit typed (NULL: its own). */
 void grade_typed(char *buf, size_t len, const struct item *it, double v,
 		    const struct unit *typed);
+/*
+ * Are a lesson's checks shown as written, their let: values and the
+ * file and line of a failure too (--verbose, --check)?  Else a student
+ * sees only what each check found.
+ */
+int grade_verbose(const struct session *);
 /* Evaluate an expect: or until: item; 1 passed, 0 failed, -1 error. */
 int grade_check(struct evalctx *c, const struct item *it, struct out *o,
 		    const char *word);

@@ -94,7 +94,11 @@ play_cmd(struct evalctx *c, const struct item *it, struct out *o,
 	}
 	if (rv == CMD_ERROR) {
 		xasprintf(&msg, "%s", cause != NULL ? cause : "failed");
-		if (cmd_line_is(line, "expect")) {
+		if (cmd_line_is(line, "expect") && !grade_verbose(c->s)) {
+			out_printf(o, "  FAILED: %s\n", msg);
+			(*failed)++;
+			c->l->nfailed++;
+		} else if (cmd_line_is(line, "expect")) {
 			out_printf(o, "  FAILED at %s:%d: %s\n", it->file,
 			    it->line, msg);
 			(*failed)++;
@@ -202,7 +206,8 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 		}
 		play_set_var(l, it->var, v);
 		snprintf(num, sizeof num, "%.7g", v);
-		out_printf(o, "let %s = %s\n", it->var, num);
+		if (grade_verbose(c.s))
+			out_printf(o, "let %s = %s\n", it->var, num);
 		break;
 	case IT_EXPECT:
 		l->nchecks++;

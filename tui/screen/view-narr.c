@@ -254,6 +254,11 @@ narr_notes(struct narr *nr, const char *output)
 				xasprintf(&one, "FAILED: %.*s", (int)(end - cut - 2),
 				    cut + 2);
 				narr_add(nr, one, crt_attr(CRT_ERROR), NARR_NOTE);
+			} else if (strncmp(p, "FAILED: ", 8) == 0 ||
+			    strncmp(p, "not yet: ", 9) == 0) {
+				/* what a check found, said without its source */
+				narr_add(nr, xstrndup(p, len),
+				    crt_attr(CRT_ERROR), NARR_NOTE);
 			}
 		}
 	}
