@@ -110,6 +110,18 @@ ok $? "01 remarks on |k| > 1"
 says 02 'Bushes are one of the tools'
 ok $? "02 no longer tunes the handling with the bushes alone"
 
+# Item 5: a student sees what a check found, not its source; an author
+# asks for the source with --verbose.
+run -c 'lesson 01 2' -c 'answer 0.2' -c 'lesson next' -c 'lesson check'
+! has 'let beta_k0' && ! has 'expect (1)' && ! has 'until:' &&
+    ! has 'FAILED at' && has '  ok: simulated -0.8645; (1) gives -0.8645' &&
+    has '  not yet: 0.3861 < 0.005'
+ok $? "at the prompt a lesson's checks say what they found, without their source"
+run --verbose -c 'lesson 01 2' -c 'answer 0.2' -c 'lesson next' -c 'lesson check'
+has 'let beta_k0 = ' && has 'expect (1): beta_k0' && has 'until: abs(k) < 0.005' &&
+    printf '%s\n' "$out" | grep -q 'FAILED at .*01-model\.lesson:[0-9]*: 0\.3861 < 0\.005'
+ok $? "with --verbose they show as written, with the file and line of a failure"
+
 # Self-referential checks carry no tag.
 tagged=$(grep -hE '^expect \([0-9]+\).*(u == sqrt\(b\*Car_eff\*L/\(M\*a\)\)|radiustest_LR\(100\) == 0|k_at\(10000\) == 1/Q|k == 1/\(2\*Q - 1\)|k_at\(5\) == \(-b)' \
     "$LESSONDIR"/*.lesson)
