@@ -239,6 +239,7 @@ for o in $missing; do
 	[ -f "$o" ] || unbuilt="$unbuilt $o"
 done
 if [ -n "$unbuilt" ]; then
+	cp "$T/uses" "$T/alluses"	# for the planted check below
 	TAP_N=$((TAP_N + 1))
 	echo "ok $TAP_N - every exported symbol is used # SKIP not built:$unbuilt (make check builds them)"
 else
