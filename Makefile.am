@@ -13,7 +13,7 @@ model_libmodel_a_SOURCES = \
 	model/model.h model/model_int.h model/veh.c model/sys.c model/law.c \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
 	model/preset.c model/num.c model/drive.c model/locus.c \
-	model/course.c
+	model/course.c model/tyre.c model/ode.c model/nldrive.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -128,7 +128,7 @@ dist_lesson_DATA = \
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \
-	tests/test_drive tests/test_locus tests/test_course \
+	tests/test_drive tests/test_locus tests/test_course tests/test_tyre \
 	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot tests/test_tables tests/test_expr
 TUI_TESTS = \
@@ -156,7 +156,8 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course \
-	tests/test_plot tests/test_tables tests/test_expr tests/steerlab-spool \
+	tests/test_plot tests/test_tables tests/test_expr tests/test_tyre \
+	tests/steerlab-spool \
 	tests/steerlab-handin-spool
 # A steerlab and a helper whose spool lies in SPOOLTEST, a directory of
 # /tmp for this build tree, that tests/handin.sh sets up as root.
@@ -182,6 +183,8 @@ tests_test_locus_SOURCES = tests/test_locus.c tests/fixture.h tests/tap.h
 tests_test_locus_LDADD = model/libmodel.a -lm
 tests_test_course_SOURCES = tests/test_course.c tests/fixture.h tests/tap.h
 tests_test_course_LDADD = model/libmodel.a -lm
+tests_test_tyre_SOURCES = tests/test_tyre.c tests/fixture.h tests/tap.h
+tests_test_tyre_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h \
 	tui/util.c tui/util.h

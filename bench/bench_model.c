@@ -163,6 +163,33 @@ locus60(const struct veh_params *v, const struct law *l)
 	sink += p[59].re[0] + uc.value + ux.value;
 }
 
+/*
+ * The same on Fiala tyres at mu = 1 with 4 deg of steer (0.66 g at the
+ * peak, well into the non-linear range): the error-controlled
+ * integration, its path and peaks.
+ */
+static void
+lane_change_fiala(const struct veh_params *v, const struct law *l)
+{
+	static double a[9][DRIVE_N];
+	struct drive_man m = { DRIVE_LANE, 0, 0, 4, 0 };
+	struct drive_out o = { DRIVE_N, a[0], a[1], a[2], a[3], a[4],
+				    a[5], a[6], a[7], a[8] };
+	struct drive_metrics met;
+	struct tyre ty;
+	const char *why;
+	size_t n;
+
+	tyre_init(&ty);
+	ty.kind = TYRE_FIALA;
+	if (drive_run_tyre(v, &ty, l, 25, 4 * DEG, &m, 6, 0.02, &o, &n, &met,
+	    &why) == -1) {
+		fprintf(stderr, "bench: %s\n", why);
+		exit(1);
+	}
+	sink += met.y_end + met.beta_peak + a[8][n - 1];
+}
+
 int
 main(void)
 {
@@ -241,6 +268,16 @@ main(void)
 		printf("locus, 60 speeds, %-13s %8.2f us (target well under 1 ms)\n",
 		    lawnames[k], median(t, REPS) * 1e6);
 	}
+
+	law_init(&l, LAW_FRONT);
+	for (i = 0; i < REPS; i++) {
+		t0 = now();
+		for (j = 0; j < 20; j++)
+			lane_change_fiala(&p->p, &l);
+		t[i] = (now() - t0) / 20;
+	}
+	printf("lane change 4 s, Fiala tyres:  %8.2f us (target < 1 ms)\n",
+	    median(t, REPS) * 1e6);
 
 	for (i = 0; i < 11; i++) {
 		t0 = now();

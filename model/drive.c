@@ -974,3 +974,21 @@ veh_tyres(const struct veh_params *v, double u, double beta, double r,
 	ty->ar = ty->Fyr / v->Car;
 	return (0);
 }
+
+/* The knots of a manoeuvre, for nl_run(). */
+int
+drive_knots(const struct drive_man *m, const struct law *l, double df,
+    double span, double kt[DRIVE_KNOTS])
+{
+	struct shape sh;
+
+	shape_init(m, df, &sh);
+	return (knots(&sh, l->delay, span, kt));
+}
+
+/* The number of steps of a piece, for nl_run(). */
+size_t
+drive_steps(double len, double dt)
+{
+	return (steps(len, dt));
+}

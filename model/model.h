@@ -762,4 +762,207 @@ void course_scan_to(struct course_scan *, double t1);
 /* The sides touched, as a bit mask (bit s: side s); returns how many. */
 int course_hits(const struct course_peaks *, int *mask);
 
+/* ------------------------------------------------------ saturating tyre */
+
+#define TYRE_MU_MIN	0.1	/* lowest peak friction coefficient [-] */
+#define TYRE_MU_MAX	2.0	/* highest [-] */
+
+enum tyre_kind {
+	TYRE_LINEAR,	/* the paper's (2): Fy = -C alpha without end */
+	TYRE_FIALA	/* Fiala's brush tyre: saturates at mu W */
+};
+
+/*
+ * The tyre model of both axles, beyond the paper.  The linear tyre is
+ * (2) and ignores mu.  The Fiala tyre (a brush with a parabolic
+ * pressure, in the slip angle itself so that its slope at zero is -C
+ * exactly), with the axle's own stiffness C = Caf or Car, its static
+ * load W = Wf or Wr and mu = mu_f or mu_r:
+ *	alpha_sl = 3 mu W / C
+ *	|alpha| < alpha_sl:  Fy = -C alpha + C^2 alpha |alpha| / (3 mu W)
+ *	                         - C^3 alpha^3 / (27 mu^2 W^2)
+ *	otherwise:           Fy = -mu W sgn(alpha)
+ * equivalently |Fy| = mu W (1 - (1 - |alpha| / alpha_sl)^3).
+ */
+struct tyre {
+	enum tyre_kind kind;
+	double mu_f;	/* peak friction coefficient, front axle [-] */
+	double mu_r;	/* rear axle [-] */
+};
+
+/* The paper's tyre: linear, mu_f = mu_r = 1. */
+void tyre_init(struct tyre *);
+/* Check the kind and that mu_f, mu_r are in [TYRE_MU_MIN, TYRE_MU_MAX]. */
+int tyre_validate(const struct tyre *, const char **why);
+/* Fiala's force [N] at slip alpha [rad] for stiffness C, load W, friction mu. */
+double tyre_fiala(double C, double W, double mu, double alpha);
+/* Its slope dFy / dalpha [N/rad]: -C at 0, 0 from alpha_sl on. */
+double tyre_fiala_slope(double C, double W, double mu, double alpha);
+
+/*
+ * One axle's slip angle and force with compliance, (3)-(4): x is the
+ * direction of the axle's velocity less the steer without compliance
+ * (beta + a r/u - df at the front, beta - b r/u - dr at the rear), and
+ * alpha solves alpha = x + C_f Fy(alpha) (C_r at the rear).  For the
+ * Fiala tyre this is implicit; its root is unique (the right side falls
+ * as alpha grows) and is found by Newton's method in a bracket to
+ * 1e-12 rad.  rear: 0 for the front axle, 1 for the rear.  sat, if not
+ * NULL, is set when the axle slides (|alpha| >= alpha_sl).
+ */
+void tyre_axle(const struct veh_params *, const struct tyre *, int rear,
+	    double x, double *alpha, double *Fy, int *sat);
+
+/* A point of the handling diagram: the steady state at one Ay. */
+struct tyre_point {
+	double ay_g;		/* Ay/g [-] */
+	double H;		/* (df - dr) - L/R = alpha_r - alpha_f + C_f Fyf - C_r Fyr [rad] */
+	double K_local;		/* dH / d(Ay/g), the local understeer gradient [rad per g] */
+	double af, ar;		/* slip angles [rad] */
+	double Fyf, Fyr;	/* axle forces Wf Ay/g, Wr Ay/g [N] */
+};
+
+/*
+ * The handling diagram at Ay/g = ay_g: with beta' = r' = 0 each axle
+ * carries its share of the lateral force, Fyf = Wf Ay/g and Fyr = Wr
+ * Ay/g, which the Fiala tyre gives at |alpha| = alpha_sl (1 - (1 -
+ * |Fy| / (mu W))^(1/3)).  A property of the car and its tyres alone,
+ * not of speed or law.  Fails where |ay_g| >= mu_f or mu_r (no steady
+ * state: that axle would slide).  For the linear tyre H = K Ay/g.
+ */
+int tyre_handling(const struct veh_params *, const struct tyre *,
+	    double ay_g, struct tyre_point *, const char **why);
+
+/*
+ * Which axle saturates first as Ay grows: 1 the front (limit
+ * understeer: the car ploughs), -1 the rear (limit oversteer: it
+ * spins), 0 both at once with a neutral limit or the linear tyre.
+ */
+int tyre_limit(const struct veh_params *, const struct tyre *);
+
+/*
+ * The largest Ay/g up to which the linear K is within 10% of K_local,
+ * searched in [0, min(mu_f, mu_r)); none for the linear tyre (always)
+ * and for K = 0 (no relative measure).
+ */
+int tyre_linear_range(const struct veh_params *, const struct tyre *,
+	    struct mdl_opt *, const char **why);
+
+/*
+ * The largest steady lateral acceleration at speed u, Ay_max [g]: the
+ * top of the stable branch of steady turns from Ay = 0.  With the speed
+ * term F(Ay) = H(Ay) + (L/u^2 + kr/u) Ay (the front steer less the
+ * rear's feed-forward part, df (1 - k), that holds a steady Ay), it is
+ * min(mu_f, mu_r) where F rises all the way (a supremum: the axle is
+ * then at its limit), else where F first stops rising (beyond it no
+ * steady turn: the car spins).  None for the linear tyre.
+ */
+int tyre_Ay_max(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, struct mdl_opt *, const char **why);
+
+/*
+ * The steady turn for steer df at speed u, as veh_steady() and equal to
+ * it for the linear tyre.  For the Fiala tyre beta' = r' = 0 gives
+ * Fyf = Wf Ay/g, Fyr = Wr Ay/g, and Ay is the root of F(Ay) = df (1 - k)
+ * (see tyre_Ay_max) on the stable branch from Ay = 0; beta follows from
+ * the rear slip angle.  Fails where there is none: beyond the front or
+ * the rear axle's limit, straight ahead, k = 1, or unstable.  K_local,
+ * if not NULL, is set to the handling diagram's slope there.
+ */
+int tyre_steady(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double df, struct veh_steady *,
+	    double *K_local, const char **why);
+
+/* ------------------------------------------- the nonlinear vehicle in time */
+
+/* The state of the nonlinear car: nl_deriv() and nl_run(). */
+enum {
+	NL_BETA,	/* sideslip [rad] */
+	NL_R,		/* yaw rate [rad/s] */
+	NL_PSI,		/* heading [rad] */
+	NL_X,		/* cg along the road [m] */
+	NL_Y,		/* cg across the road [m] */
+	NL_Q,		/* the lag's output, the rear feed-forward [rad] */
+	NL_NX
+};
+
+/* One car, tyre, law and speed, prepared by nl_init(). */
+struct nl_car {
+	const struct veh_params *v;
+	const struct tyre *ty;
+	const struct law *l;
+	double u;	/* [m/s] */
+	double k;	/* feed-forward ratio of a law whose k does not depend on the steer */
+	int amp;	/* the law's k depends on the steer angle */
+};
+
+/* What the car does at one instant, besides its derivative. */
+struct nl_out {
+	double df;		/* front steer [rad] */
+	double dr;		/* rear steer, feedback included [rad] */
+	double af, ar;		/* slip angles [rad] */
+	double Fyf, Fyr;	/* axle forces [N] */
+	double Ay;		/* lateral acceleration (Fyf + Fyr) / M [m/s^2] */
+	int sat_f, sat_r;	/* the axle slides */
+};
+
+/*
+ * Prepare the car at speed u; df is the steer amplitude at which k is
+ * taken for a law whose k depends on it only through the amplitude
+ * (not the Honda or steer-table law, whose rear angle follows the
+ * front angle instant by instant).
+ */
+int nl_init(struct nl_car *, const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double df, const char **why);
+/*
+ * The derivative of the state x for front steer df now and dfd = the
+ * front steer a delay ago (df itself without delay):
+ *	M u (beta' + r) = Fyf + Fyr,  I r' = a Fyf - b Fyr,
+ *	psi' = r,  X' = u cos(psi + beta),  Y' = u sin(psi + beta),
+ *	q' = (g(dfd) - q) / lag  (0 without lag; then q is unused),
+ * where the rear steer is dr = g + kr r (q for g with a lag) and g is the
+ * law's rear angle k dfd.  The axle forces are tyre_axle()'s.  For the
+ * linear tyre this is (7) exactly.  out may be NULL.
+ */
+void nl_deriv(const struct nl_car *, const double x[NL_NX], double df,
+	    double dfd, double dx[NL_NX], struct nl_out *out);
+
+/*
+ * A front steer signal for nl_run(): its value at time t [rad] for
+ * state x.  An open-loop signal ignores x; a driver may steer on it.
+ * For the law's delay the signal is also asked for past times t - delay
+ * with x = NULL: a closed-loop driver must then answer from its own
+ * record of what it steered.  Before t = 0 the car runs straight.
+ */
+typedef double	(*nl_steer)(const void *arg, double t, const double *x);
+
+#define NL_RTOL		1e-10	/* relative tolerance of nl_run() */
+
+/*
+ * Integrate the car from straight running at rest over [0, span] with
+ * the Dormand-Prince 5(4) pair, its step controlled to a relative error
+ * of NL_RTOL a step, and restarted at each of the nk times kt[] where the
+ * signal (or its delayed copy) changes form (sorted, 0 first, span last:
+ * drive_samples() gives those of a manoeuvre).  Samples are written as
+ * drive_run() writes them (each piece cut in equal steps of at most dt,
+ * the sample at a knot the value just after) from the integrator's dense
+ * output; the peaks are the largest magnitudes of beta, r and Ay
+ * over the whole span, each step searched on its dense output.  Fails if
+ * a step falls below 1e-12 s or the state stops being finite.
+ */
+int nl_run(const struct nl_car *, nl_steer, const void *arg,
+	    const double *kt, int nk, double dt, const struct drive_out *,
+	    size_t *n, struct drive_metrics *, const char **why);
+
+/*
+ * drive_run() with a tyre: drive_run() itself for the linear tyre (the
+ * exact solution), nl_run() on the manoeuvre's shape for the Fiala tyre.
+ */
+int drive_run_tyre(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double df, const struct drive_man *,
+	    double span, double dt, const struct drive_out *, size_t *n,
+	    struct drive_metrics *, const char **why);
+/* The knots of a manoeuvre over [0, span] for nl_run(); returns how many. */
+int drive_knots(const struct drive_man *, const struct law *, double df,
+	    double span, double kt[DRIVE_KNOTS]);
+
 #endif /* STEERLAB_MODEL_H */

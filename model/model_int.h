@@ -33,6 +33,9 @@ void freq_sys(const struct sys *, const struct law *, double k, double w,
 void ucrit_sys(const struct veh_params *, const struct law *,
 	    struct mdl_opt *);
 
+/* drive.c: the number of equal steps of at most dt in a piece of length len. */
+size_t drive_steps(double len, double dt);
+
 /* law.c */
 int law_check_args(const struct veh_params *, const struct law *,
 	    double u, double df, const char **why);
@@ -47,5 +50,42 @@ void resp_grid_plain(const struct resp *, double dt, size_t n,
 typedef double	(*mdl_fn)(double, const void *);
 double mdl_root(mdl_fn, const void *, double a, double b, double fa,
 	    double fb);
+
+/*
+ * ode.c: one step of the Dormand-Prince 5(4) pair with error control
+ * and Hairer's dense output of order 4, for systems of up to ODE_NMAX
+ * equations.
+ */
+#define ODE_NMAX	8
+
+typedef void	(*ode_fn)(double t, const double *x, double *dx,
+		    const void *arg);
+
+struct ode_dp {
+	ode_fn f;
+	const void *arg;
+	int n;				/* equations */
+	double rtol;			/* relative tolerance */
+	const double *atol;		/* absolute tolerances, one each */
+	double t;			/* time of x */
+	double x[ODE_NMAX];		/* the state */
+	double dx[ODE_NMAX];		/* its derivative (first same as last) */
+	double t0, h;			/* the last step taken: [t0, t0 + h] */
+	double rc[5][ODE_NMAX];		/* its dense output */
+	long nf;			/* derivative evaluations */
+};
+
+/* Start at t with state x (n equations). */
+void ode_start(struct ode_dp *, ode_fn, const void *arg, int n, double rtol,
+	    const double *atol, double t, const double *x);
+/*
+ * Step from o->t towards tend by at most *h, shrinking the step until
+ * its error is within tolerance, and set *h to the next step proposed.
+ * Lands exactly on tend when it is within reach.  Fails if the step
+ * falls below hmin or the state stops being finite.
+ */
+int ode_step(struct ode_dp *, double tend, double *h, double hmin);
+/* The dense output at time t in the last step. */
+void ode_dense(const struct ode_dp *, double t, double *x);
 
 #endif /* STEERLAB_MODEL_INT_H */

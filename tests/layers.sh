@@ -41,11 +41,11 @@ GROUPS='
 3 tui/screen
 '
 LAYERS='
-0 model/veh model/num model/preset
+0 model/veh model/num model/preset model/ode
 1 model/sys
 2 model/law
-3 model/resp model/freq model/vtest model/drive model/locus model/course
-4 model/mdl
+3 model/resp model/freq model/vtest model/drive model/locus model/course model/tyre
+4 model/mdl model/nldrive
 5 tui/lab/progress
 10 tui/screen/core
 11 tui/screen/cmdline
