@@ -576,6 +576,8 @@ struct mdl_readouts {
 	double f_lag;		/* frequency of the phase readouts [Hz] */
 	struct freq_point fr;	/* frequency response at f_lag, NAN without k */
 	double lag_r, lag_Ay;	/* phase lags of r and Ay at f_lag [rad], > 0: lags */
+	struct mdl_opt K_local;	/* slope of the handling diagram at the steady state [rad per g] */
+	struct mdl_opt Ay_max;	/* largest steady Ay at u [m/s^2] */
 };
 
 /*
@@ -871,6 +873,18 @@ int tyre_Ay_max(const struct veh_params *, const struct tyre *,
 int tyre_steady(const struct veh_params *, const struct tyre *,
 	    const struct law *, double u, double df, struct veh_steady *,
 	    double *K_local, const char **why);
+
+/*
+ * The readouts that depend on the tyre, over those mdl_update_at() gave
+ * for the same vehicle, law, u and df: for the Fiala tyre the steady
+ * state (r_ss, Ay_ss, beta_ss, R) from tyre_steady(), none with its
+ * reason where there is none; for both K_local and Ay_max (K and none
+ * for the linear tyre).  The rest (K, u_char, u_crit, Q, t*, the
+ * eigenvalues and phase lags) stay the paper's: linearised at Ay = 0.
+ */
+int tyre_readouts(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double df, struct mdl_readouts *,
+	    const char **why);
 
 /* ------------------------------------------- the nonlinear vehicle in time */
 

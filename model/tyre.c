@@ -498,3 +498,42 @@ tyre_steady(const struct veh_params *v, const struct tyre *ty,
 		*K_local = pt.K_local;
 	return (0);
 }
+
+/* Set an optional readout. */
+static void
+opt_set(struct mdl_opt *o, double v, const char *none)
+{
+	o->value = none == NULL ? v : NAN;
+	o->none = none;
+}
+
+/* The readouts that depend on the tyre. */
+int
+tyre_readouts(const struct veh_params *v, const struct tyre *ty,
+    const struct law *l, double u, double df, struct mdl_readouts *ro,
+    const char **why)
+{
+	struct veh_steady st;
+	struct mdl_opt am;
+	const char *none;
+	double Kl;
+
+	if (tyre_validate(ty, why) == -1 ||
+	    tyre_Ay_max(v, ty, l, u, &am, why) == -1)
+		return (-1);
+	opt_set(&ro->Ay_max, am.value * MDL_G, am.none);
+	if (ty->kind != TYRE_FIALA) {
+		opt_set(&ro->K_local, ro->K, NULL);
+		return (0);
+	}
+	none = ro->k_none;
+	if (none == NULL && tyre_steady(v, ty, l, u, df, &st, &Kl,
+	    &none) == -1 && none == NULL)
+		none = "no steady turn";
+	opt_set(&ro->r_ss, st.r, none);
+	opt_set(&ro->Ay_ss, st.Ay, none);
+	opt_set(&ro->beta_ss, st.beta, none);
+	opt_set(&ro->R, st.R, none);
+	opt_set(&ro->K_local, Kl, none);
+	return (0);
+}

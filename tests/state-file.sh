@@ -18,8 +18,8 @@ check "save says where" has "s1.state"
 check "the file exists" [ -f s1.state ]
 check "the file is mode 0600" [ "$(stat -c %a s1.state)" = 600 ]
 check "first line is the version" \
-    [ "$(head -n 1 s1.state)" = "steerlab-state 4" ]
-for f in M a b I Caf Car Cf Cr W u df f_lag t_end law law.x law.y; do
+    [ "$(head -n 1 s1.state)" = "steerlab-state 5" ]
+for f in M a b I Caf Car Cf Cr W u df f_lag t_end tyre mu_f mu_r law law.x law.y; do
 	grep -q "^$f = " s1.state
 	ok $? "the file holds $f"
 done

@@ -42,6 +42,7 @@ static const struct {
 	{ "f_lag", 2 },
 	{ "t_end", 3 },
 	{ "W", 4 },
+	{ "tyre", 5 }, { "mu_f", 5 }, { "mu_r", 5 },
 };
 #define NFORMATS	(sizeof formats / sizeof formats[0])
 
@@ -249,6 +250,8 @@ test_save_load(void)
 		start = field(p, &s);
 		/* a value neither the default nor an end, with every bit */
 		v = p->min + (p->max - p->min) * 0.3183098861837907;
+		if (p->choice != NULL)	/* a choice: the word other than its start */
+			v = start == p->min ? p->max : p->min;
 		if (set_value(p, &s, v) != 0) {
 			/* the vehicle refused it: try near the default */
 			v = start * 1.0618 + 1e-3 * (p->max - p->min);
@@ -474,7 +477,44 @@ steady(const struct session *s, struct veh_steady *st)
 {
 	const char *why;
 
-	return (veh_steady(&s->veh, &s->law, s->u, s->df, st, &why));
+	struct tyre ty;
+
+	session_tyre(s, &ty);
+	return (tyre_steady(&s->veh, &ty, &s->law, s->u, s->df, st, NULL,
+	    &why));
+}
+
+static int
+tr_K_local(const struct session *s, double *v)
+{
+	struct veh_steady st;
+	struct tyre ty;
+	const char *why;
+	double Kl;
+
+	session_tyre(s, &ty);
+	if (ty.kind == TYRE_LINEAR) {
+		*v = veh_K(&s->veh) * MDL_DEG_PER_RAD;
+		return (0);
+	}
+	if (tyre_steady(&s->veh, &ty, &s->law, s->u, s->df, &st, &Kl,
+	    &why) != 0)
+		return (-1);
+	*v = Kl * MDL_DEG_PER_RAD;
+	return (0);
+}
+
+static int
+tr_Ay_max(const struct session *s, double *v)
+{
+	struct tyre ty;
+	struct mdl_opt o;
+	const char *why;
+
+	session_tyre(s, &ty);
+	if (tyre_Ay_max(&s->veh, &ty, &s->law, s->u, &o, &why) != 0)
+		return (-1);
+	return (tr_opt(&o, 1, v));
 }
 
 static int
@@ -664,7 +704,8 @@ static const struct ro_truth truths[] = {
 	{ "wn", tr_wn }, { "zeta", tr_zeta }, { "stable", tr_stable },
 	{ "lag_r", tr_lag_r }, { "lag_Ay", tr_lag_Ay }, { "L", tr_L },
 	{ "Wf", tr_Wf }, { "Wr", tr_Wr }, { "Caf_eff", tr_Caf_eff },
-	{ "Car_eff", tr_Car_eff },
+	{ "Car_eff", tr_Car_eff }, { "K_local", tr_K_local },
+	{ "Ay_max", tr_Ay_max },
 };
 #define NTRUTHS	(sizeof truths / sizeof truths[0])
 
@@ -696,10 +737,20 @@ state(struct session *s, int i)
 		s->u = 12;
 		s->df = 5 * MDL_DEG;
 		break;
+	case 4:		/* fiala tyres, the rear first: a turn near its limit */
+		s->tyre = TYRE_FIALA;
+		s->mu_r = 0.8;
+		s->df = 2.5 * MDL_DEG;
+		break;
+	case 5:		/* the same beyond the rear's limit: no steady turn */
+		s->tyre = TYRE_FIALA;
+		s->mu_r = 0.8;
+		s->df = 6 * MDL_DEG;
+		break;
 	}
 	session_update(s);
 }
-#define NSTATES	4
+#define NSTATES	6
 
 /* Each readout has its own field and shows the model function's value. */
 static void

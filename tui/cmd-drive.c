@@ -210,8 +210,9 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct calc_opts o;
 	struct drive_man man;
 	struct drv_set *set;
+	struct tyre ty;
 	struct dataset *ds;
-	char title[256], what[64];
+	char title[256], what[64], tt[64];
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN];
 	int sel;
 
@@ -225,8 +226,9 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 		return (CMD_ERROR);
 	}
 	set = xcalloc(1, sizeof *set);
-	if (drv_compute(set, &s->veh, s->u, s->df, &man, drv_span(&man, s->df,
-	    o.time), o.nlaw, o.law, o.lawname, cause) != 0) {
+	session_tyre(s, &ty);
+	if (drv_compute(set, &s->veh, &ty, s->u, s->df, &man, drv_span(&man,
+	    s->df, o.time), o.nlaw, o.law, o.lawname, cause) != 0) {
 		free(set);
 		calc_opts_free(&o);
 		return (CMD_ERROR);
@@ -234,8 +236,9 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	set->time = o.time;
 	set->equal = o.equal;
 	drv_describe(&man, what, sizeof what);
-	snprintf(title, sizeof title, "drive: %s, law %s, u = %s m/s, df = %s "
-	    "deg, 0 to %s s", what, o.lawname[0], fmt_num(b1, s->u),
+	session_tyre_text(s, tt, sizeof tt);
+	snprintf(title, sizeof title, "drive: %s, law %s%s, u = %s m/s, df = "
+	    "%s deg, 0 to %s s", what, o.lawname[0], tt, fmt_num(b1, s->u),
 	    fmt_num(b2, s->df * MDL_DEG_PER_RAD), fmt_num(b3, set->span));
 	ds = drive_dataset(s, set, title, sel);
 	out_printf(out, "%s\n", title);

@@ -181,8 +181,9 @@ drv_run_free(struct drv_run *r)
 
 /* Drive the manoeuvre for each law. */
 int
-drv_compute(struct drv_set *ds, const struct veh_params *v, double u,
-    double df, const struct drive_man *m, double span, int nlaw,
+drv_compute(struct drv_set *ds, const struct veh_params *v,
+    const struct tyre *ty, double u, double df, const struct drive_man *m,
+    double span, int nlaw,
     const struct law *laws, char names[][DRV_LAWNAME], char **cause)
 {
 	struct drive_out o;
@@ -195,6 +196,7 @@ drv_compute(struct drv_set *ds, const struct veh_params *v, double u,
 	ds->man = *m;
 	ds->span = span;
 	ds->veh = *v;
+	ds->tyre = *ty;
 	ds->u = u;
 	ds->df = df;
 	dt = fmax(DRV_DT, span / DRV_NMAX);
@@ -221,8 +223,8 @@ drv_compute(struct drv_set *ds, const struct veh_params *v, double u,
 		o.x = r->v[DRV_X];
 		o.y = r->v[DRV_Y];
 		ds->nlaw = j + 1;
-		if (drive_run(v, &laws[j], u, df, m, span, dt, &o, &r->n,
-		    &r->met, &why) != 0) {
+		if (drive_run_tyre(v, ty, &laws[j], u, df, m, span, dt, &o,
+		    &r->n, &r->met, &why) != 0) {
 			xasprintf(cause, "law %s: %s", names[j], why);
 			goto fail;
 		}

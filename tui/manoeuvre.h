@@ -50,6 +50,7 @@ struct drv_set {
 	double time;	/* --time as given, 0: the default span */
 	double span;	/* [s] */
 	struct veh_params veh;
+	struct tyre tyre;
 	double u, df;	/* [m/s], amplitude [rad] */
 	int equal;	/* the path at equal scales (--equal), else y larger */
 	int nlaw;
@@ -70,8 +71,9 @@ double drv_span(const struct drive_man *, double df, double time);
  * Drive the manoeuvre for each law at the vehicle, speed and amplitude
  * given.  On failure *cause names the law and the set holds nothing.
  */
-int drv_compute(struct drv_set *, const struct veh_params *, double u,
-	    double df, const struct drive_man *, double span, int nlaw,
+int drv_compute(struct drv_set *, const struct veh_params *,
+	    const struct tyre *, double u, double df,
+	    const struct drive_man *, double span, int nlaw,
 	    const struct law *laws, char names[][DRV_LAWNAME], char **cause);
 void drv_free(struct drv_set *);
 /* Print the note of each kind of law used (the Honda curve's), once. */

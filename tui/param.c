@@ -21,59 +21,79 @@
 
 #define OFF(f)	offsetof(struct session, f)
 
+/* The words of the tyre choice, in the order of enum tyre_kind. */
+static const char *const tyre_words[] = { "linear", "fiala", NULL };
+
 const struct param param_table[] = {
 	{ "M", "mass", "kg", UNIT_MASS, 1.0,
 	  100.0, 100000.0, 10.0, 100.0,
-	  "vehicle mass", OFF(veh.M), 1, 1, "(7a) (11)" },
+	  "vehicle mass", OFF(veh.M), 1, 1, "(7a) (11)", NULL },
 	{ "a", "cg to front axle", "m", UNIT_LENGTH, 1.0,
 	  0.1, 10.0, 0.01, 0.1,
 	  "distance from the centre of gravity to the front axle",
-	  OFF(veh.a), 1, 1, "(7) (11)" },
+	  OFF(veh.a), 1, 1, "(7) (11)", NULL },
 	{ "b", "cg to rear axle", "m", UNIT_LENGTH, 1.0,
 	  0.1, 10.0, 0.01, 0.1,
 	  "distance from the centre of gravity to the rear axle",
-	  OFF(veh.b), 1, 1, "(7) (11)" },
+	  OFF(veh.b), 1, 1, "(7) (11)", NULL },
 	{ "I", "yaw inertia", "kg m^2", UNIT_INERTIA, 1.0,
 	  10.0, 1000000.0, 10.0, 100.0,
 	  "yaw moment of inertia about the centre of gravity",
-	  OFF(veh.I), 1, 1, "(7b)" },
+	  OFF(veh.I), 1, 1, "(7b)", NULL },
 	{ "Caf", "front cornering stiffness", "N/rad", UNIT_STIFFNESS, 1.0,
 	  1000.0, 10000000.0, 500.0, 5000.0,
 	  "cornering stiffness of the front axle (both tyres)",
-	  OFF(veh.Caf), 1, 1, "(2a) (6a)" },
+	  OFF(veh.Caf), 1, 1, "(2a) (6a)", NULL },
 	{ "Car", "rear cornering stiffness", "N/rad", UNIT_STIFFNESS, 1.0,
 	  1000.0, 10000000.0, 500.0, 5000.0,
 	  "cornering stiffness of the rear axle (both tyres)",
-	  OFF(veh.Car), 1, 1, "(2b) (6b)" },
+	  OFF(veh.Car), 1, 1, "(2b) (6b)", NULL },
 	{ "Cf", "front steer compliance", "rad/N", UNIT_COMPLIANCE, 1.0,
 	  0.0, 0.001, 1e-7, 1e-6,
 	  "front steer angle per newton of front lateral force",
-	  OFF(veh.Cf), 1, 1, "(4a) (6a)" },
+	  OFF(veh.Cf), 1, 1, "(4a) (6a)", NULL },
 	{ "Cr", "rear steer compliance", "rad/N", UNIT_COMPLIANCE, 1.0,
 	  0.0, 0.001, 1e-7, 1e-6,
 	  "rear steer angle per newton of rear lateral force",
-	  OFF(veh.Cr), 1, 1, "(4b) (6b)" },
+	  OFF(veh.Cr), 1, 1, "(4b) (6b)", NULL },
 	{ "u", "speed", "m/s", UNIT_SPEED, 1.0,
 	  MDL_U_MIN, 100.0, 0.5, 5.0,
-	  "forward speed", OFF(u), 0, 1, "(7)" },
+	  "forward speed", OFF(u), 0, 1, "(7)", NULL },
 	{ "df", "front steer step", "deg", UNIT_ANGLE, MDL_DEG,
 	  -45.0, 45.0, 0.1, 1.0,
 	  "amplitude of the front steer step (road wheel angle)",
-	  OFF(df), 0, 1, "(7)" },
+	  OFF(df), 0, 1, "(7)", NULL },
 	{ "W", "vehicle width", "m", UNIT_LENGTH, 1.0,
 	  COURSE_W_MIN, COURSE_W_MAX, 0.01, 0.1,
 	  "width of the body, for the ISO 3888 courses (beyond the paper)",
-	  OFF(W), 1, 4, "" },
+	  OFF(W), 1, 4, "", NULL },
 	{ "f_lag", "phase-lag frequency", "Hz", UNIT_FREQ, 1.0,
 	  0.01, 20.0, 0.1, 1.0,
 	  "steer frequency at which the readouts lag_r and lag_Ay are taken",
-	  OFF(f_lag), 0, 2, "" },
+	  OFF(f_lag), 0, 2, "", NULL },
 	{ "t_end", "end of the time axis", "s", UNIT_TIME, 1.0,
 	  0.0, 100.0, 0.5, 1.0,
 	  "end of the step plots' time axis, the same at every speed; "
 	  "0: each plot chooses its own",
-	  OFF(t_end), 0, 3, "" },
-	{ NULL, NULL, NULL, UNIT_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, 0, 0, 0, NULL }
+	  OFF(t_end), 0, 3, "", NULL },
+	{ "tyre", "tyre model", "", UNIT_NONE, 1.0,
+	  0.0, 1.0, 1.0, 1.0,
+	  "the tyre of both axles: linear, the paper's (2), whose force grows "
+	  "without end, or fiala, Fiala's brush tyre, which saturates at "
+	  "mu W (beyond the paper: where the linear analysis ends)",
+	  OFF(tyre), 0, 5, "(2)", tyre_words },
+	{ "mu_f", "front friction", "", UNIT_NONE, 1.0,
+	  TYRE_MU_MIN, TYRE_MU_MAX, 0.01, 0.1,
+	  "peak friction coefficient of the front tyres on the road: the "
+	  "front axle's force is at most mu_f Wf (the fiala tyre only)",
+	  OFF(mu_f), 0, 5, "", NULL },
+	{ "mu_r", "rear friction", "", UNIT_NONE, 1.0,
+	  TYRE_MU_MIN, TYRE_MU_MAX, 0.01, 0.1,
+	  "peak friction coefficient of the rear tyres on the road: the rear "
+	  "axle's force is at most mu_r Wr (the fiala tyre only)",
+	  OFF(mu_r), 0, 5, "", NULL },
+	{ NULL, NULL, NULL, UNIT_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, NULL, 0, 0, 0, NULL,
+	  NULL }
 };
 
 /* Look a parameter up by its exact name. */
@@ -104,10 +124,24 @@ param_get(const struct param *p, const struct session *s)
 	return (*f / p->scale);
 }
 
-/* Format p's value with its unit. */
+/* The word of a choice's value. */
+static const char *
+param_word(const struct param *p, double v)
+{
+	int i;
+
+	for (i = 0; p->choice[i] != NULL; i++)
+		if (v == i)
+			return (p->choice[i]);
+	return ("?");
+}
+
+/* Format p's value with its unit (a choice: its word). */
 char *
 param_format(const struct param *p, const struct session *s)
 {
+	if (p->choice != NULL)
+		return (xstrdup(param_word(p, param_get(p, s))));
 	return (fmt_value(param_get(p, s), p->unit));
 }
 
@@ -116,10 +150,22 @@ char *
 param_range(const struct param *p)
 {
 	char lo[FMT_NUMLEN], hi[FMT_NUMLEN];
-	char *r;
+	char *r, *t;
+	int i;
 
-	xasprintf(&r, "between %s and %s %s", fmt_num_digits(lo, p->min, 6),
-	    fmt_num_digits(hi, p->max, 6), p->unit);
+	if (p->choice != NULL) {
+		r = xstrdup(p->choice[0]);
+		for (i = 1; p->choice[i] != NULL; i++) {
+			xasprintf(&t, "%s%s%s", r, p->choice[i + 1] == NULL ?
+			    " or " : ", ", p->choice[i]);
+			free(r);
+			r = t;
+		}
+		return (r);
+	}
+	xasprintf(&r, "between %s and %s%s%s", fmt_num_digits(lo, p->min, 6),
+	    fmt_num_digits(hi, p->max, 6), *p->unit != '\0' ? " " : "",
+	    p->unit);
 	return (r);
 }
 
@@ -137,7 +183,8 @@ param_set(const struct param *p, struct session *s, double v,
 	char buf[FMT_NUMLEN], *range;
 	const char *why;
 
-	if (!isfinite(v) || v < p->min || v > p->max) {
+	if (!isfinite(v) || v < p->min || v > p->max ||
+	    (p->choice != NULL && v != floor(v))) {
 		range = param_range(p);
 		if (given == NULL)
 			given = fmt_num_digits(buf, v, 6);
@@ -177,8 +224,22 @@ param_set_text(const struct param *p, struct session *s, const char *text,
 	char *range, *list, *given, *etext;
 	const char *why;
 	double v;
-	int rv;
+	int rv, i;
 
+	if (p->choice != NULL) {
+		for (i = 0; p->choice[i] != NULL; i++)
+			if (strcmp(text, p->choice[i]) == 0)
+				return (param_set(p, s, i, text, cause));
+		if (units_number(text, &v, &why) != 0) {
+			range = param_range(p);
+			etext = fmt_escape(text, strlen(text));
+			xasprintf(cause, "%s must be %s (got \"%s\")", p->name,
+			    range, etext);
+			free(etext);
+			free(range);
+			return (-1);
+		}
+	}
 	if (units_number(text, &v, &why) != 0) {
 		range = param_range(p);
 		etext = fmt_escape(text, strlen(text));

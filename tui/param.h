@@ -6,7 +6,9 @@
  *
  * Values cross this interface in the display unit (kg, m, deg, m/s...);
  * the session holds SI.  param_get() and param_set_text() convert with
- * the row's scale: SI = display * scale.
+ * the row's scale: SI = display * scale.  A choice (the tyre: linear or
+ * fiala) is held as the index of its word, so that every parameter is
+ * one double; it is typed and shown as the word (or typed as the index).
  */
 
 #ifndef STEERLAB_PARAM_H
@@ -30,6 +32,8 @@ struct param {
 	int vehicle;		/* part of the vehicle (clears the preset name) */
 	int saved;		/* in save files since format N; 0: never */
 	const char *eq;		/* the paper's equations it enters, or "" */
+	const char *const *choice;	/* a choice: its words, NULL-ended, the
+					   value the index of one; NULL: a number */
 };
 
 /* Every parameter, ended by a row whose name is NULL. */

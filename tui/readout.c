@@ -39,13 +39,16 @@ const struct readout readout_table[] = {
 	  "beyond the geometric L/R, needed per g of lateral acceleration "
 	  "(10). K > 0 is understeer, K < 0 oversteer, K = 0 neutral steer. "
 	  "It is a property of the vehicle alone: rear steer does not change "
-	  "K, it changes what the driver must do to get a given turn.",
+	  "K, it changes what the driver must do to get a given turn. With "
+	  "the fiala tyre this is the linearised value at Ay = 0; K_local is "
+	  "the slope at the current turn.",
 	  READOUT_DOUBLE, OFF(K), MDL_DEG_PER_RAD },
 	{ "Q", "response-time factor", "", "(42)",
 	  "Q = b C'ar / (a C'af) decides how rear steer changes the response "
 	  "time (41): with Q > 1 (an understeering car) in-phase rear steer "
 	  "slows the yaw response, with Q < 1 it quickens it, and at Q = 1 "
-	  "t* does not depend on k.",
+	  "t* does not depend on k. With the fiala tyre it is the linearised "
+	  "value at Ay = 0.",
 	  READOUT_DOUBLE, OFF(Q), 1.0 },
 	{ "SM", "static margin", "", "",
 	  "The static margin: how far the neutral-steer point lies behind "
@@ -67,7 +70,8 @@ const struct readout readout_table[] = {
 	  "may be negative, as past k = 1). Otherwise the yaw rate starts "
 	  "with zero slope or the wrong way and t* is none. A delayed or "
 	  "lagged rear steer does not act at the start, so there m is the "
-	  "front-steer slope.",
+	  "front-steer slope. With the fiala tyre it is the linearised value "
+	  "at Ay = 0.",
 	  READOUT_OPT, OFF(tstar), 1.0 },
 	{ "u_char", "characteristic speed", "m/s", "(29), (33)",
 	  "The characteristic speed: the speed at which, for a fixed front "
@@ -84,20 +88,25 @@ const struct readout readout_table[] = {
 	  "phase condition at f_eq that has no limit at standstill, so there "
 	  "is no low-speed radius to double. For a speed-free k, u_char is "
 	  "also where the yaw-rate gain r_ss/df peaks against speed (the SAE "
-	  "definition): sweep u 1 60 60 --plot rgain shows it.",
+	  "definition): sweep u 1 60 60 --plot rgain shows it. With the "
+	  "fiala tyre it is the linearised value at Ay = 0.",
 	  READOUT_OPT, OFF(uchar), 1.0 },
 	{ "u_crit", "critical speed", "m/s", "(35)",
 	  "The critical speed sqrt(-g L / K) of an oversteering vehicle (35): "
 	  "the steady-state steering sensitivity grows without bound as the "
 	  "speed approaches it, and above it the vehicle is unstable. An "
 	  "understeering or neutral vehicle has none (with yaw-rate feedback "
-	  "the closed-loop limit is used).",
+	  "the closed-loop limit is used). With the fiala tyre it is the "
+	  "linearised value at Ay = 0.",
 	  READOUT_OPT, OFF(ucrit), 1.0 },
 	{ "r_ss", "steady yaw rate", "deg/s", "(8)",
 	  "The steady-state yaw rate after the step: r = u (delta_f - "
 	  "delta_r) / (L + K u^2 / g) (8). Zero when k = 1 (the car crabs "
 	  "without yawing); none where there is no steady state (above the "
-	  "critical speed).",
+	  "critical speed). With the fiala tyre it is the steady turn of the "
+	  "saturating tyres, where each axle carries Wf Ay/g and Wr Ay/g: "
+	  "none beyond the front axle's limit (Ay/g would reach mu_f) or the "
+	  "rear's (the car spins).",
 	  READOUT_OPT, OFF(r_ss), MDL_DEG_PER_RAD },
 	{ "Ay_ss", "steady lateral acceleration", "g", "(9)",
 	  "The steady-state lateral acceleration u r of (9), in units of g.",
@@ -113,7 +122,9 @@ const struct readout readout_table[] = {
 	  READOUT_OPT, OFF(R), 1.0 },
 	{ "t90_r", "yaw-rate response time", "s", "",
 	  "The time the yaw rate takes to first reach 90% of its steady "
-	  "value after the step, as in Figures 7 to 9 of the paper.",
+	  "value after the step, as in Figures 7 to 9 of the paper. With the "
+	  "fiala tyre it stays the linearised value at Ay = 0 (drive step "
+	  "shows the saturating response).",
 	  READOUT_OPT, OFF(t90_r), 1.0 },
 	{ "t90_Ay", "lateral-acceleration response time", "s", "",
 	  "The time the lateral acceleration takes to first reach 90% of its "
@@ -179,6 +190,25 @@ const struct readout readout_table[] = {
 	  "The effective rear cornering stiffness C'ar = Car / (1 + Car Cr), "
 	  "(6b).",
 	  READOUT_DOUBLE, OFF(Car_eff), 1.0 },
+	{ "K_local", "local understeer gradient", "deg/g", "(10), (11)",
+	  "The slope of the handling diagram, d((df - dr) - L/R) / d(Ay/g), "
+	  "at the steady turn of the current u and df: the understeer "
+	  "gradient the car has there. With the linear tyre it is K at every "
+	  "Ay; with the fiala tyre it equals K at Ay = 0 and departs from it "
+	  "as an axle nears its limit: it grows without end where the front "
+	  "saturates first (limit understeer) and falls through -g L/u^2, "
+	  "where the car spins, where the rear does. None where there is no "
+	  "steady turn.",
+	  READOUT_OPT, OFF(K_local), MDL_DEG_PER_RAD },
+	{ "Ay_max", "largest steady lateral acceleration", "g", "",
+	  "The largest steady lateral acceleration at this speed with the "
+	  "fiala tyre: the top of the stable steady turns from Ay = 0. It is "
+	  "min(mu_f, mu_r) when the front axle saturates first (the car "
+	  "ploughs wider at the limit), and lower, and lower still at high "
+	  "speed, when the rear does: beyond it there is no steady turn and "
+	  "the car spins. None for the linear tyre, whose force has no limit "
+	  "(lesson 01's sweep reaches 7 g).",
+	  READOUT_OPT, OFF(Ay_max), 1.0 / MDL_G },
 	{ NULL, NULL, NULL, NULL, NULL, READOUT_DOUBLE, 0, 0.0 }
 };
 

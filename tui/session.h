@@ -74,6 +74,8 @@ struct session {
 	double f_lag;				/* frequency of the phase-lag readouts [Hz] */
 	double t_end;				/* end of the step plots' time axis [s]; 0: from the response */
 	double W;				/* vehicle width, for the courses [m] */
+	double tyre;				/* the tyre model: 0 linear, 1 fiala (param_table's choice) */
+	double mu_f, mu_r;			/* peak friction coefficients [-] */
 	char preset[32];			/* last preset loaded, or "" */
 	int dirty;				/* changed since last save */
 	int restricted;				/* RESTRICT_*: which files it may touch */
@@ -98,5 +100,12 @@ struct session {
 void session_init(struct session *);
 /* Recompute the readouts after any change of state. */
 void session_update(struct session *);
+/* The session's tyre for the model. */
+void session_tyre(const struct session *, struct tyre *);
+/*
+ * The tyre for a title: "" for the paper's linear tyre, else
+ * ", fiala tyres, mu_f = 1, mu_r = 0.8".
+ */
+void session_tyre_text(const struct session *, char *, size_t);
 
 #endif /* STEERLAB_SESSION_H */

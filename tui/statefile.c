@@ -96,6 +96,7 @@ struct sf_field {
 	size_t off;		/* of a number's SI double in struct session */
 	int y;			/* a list: law.y rather than law.x */
 	int since;		/* the format it came in */
+	const char *const *choice;	/* a parameter's words (the tyre), or NULL */
 };
 
 #define SF_OFF(f)	offsetof(struct session, f)
@@ -106,17 +107,18 @@ struct sf_field {
  * since a reader of the formats before refuses a field it does not know.
  */
 static const struct sf_field sf_preset = {
-	"preset", SF_WORD, UNIT_NONE, 0, 0, 1
+	"preset", SF_WORD, UNIT_NONE, 0, 0, 1, NULL
 };
-static const struct sf_field sf_law = { "law", SF_WORD, UNIT_NONE, 0, 0, 1 };
+static const struct sf_field sf_law = { "law", SF_WORD, UNIT_NONE, 0, 0, 1,
+    NULL };
 static const struct sf_field sf_law_fields[] = {
-	{ "law.k", SF_NUMBER, UNIT_NONE, SF_OFF(law.k), 0, 1 },
-	{ "law.f_eq", SF_NUMBER, UNIT_FREQ, SF_OFF(law.f_eq), 0, 1 },
-	{ "law.delay", SF_NUMBER, UNIT_TIME, SF_OFF(law.delay), 0, 1 },
-	{ "law.lag", SF_NUMBER, UNIT_TIME, SF_OFF(law.lag), 0, 1 },
-	{ "law.kr", SF_NUMBER, UNIT_TIME, SF_OFF(law.kr), 0, 1 },	/* rad per rad/s */
-	{ "law.x", SF_LIST, UNIT_NONE, 0, 0, 1 },
-	{ "law.y", SF_LIST, UNIT_NONE, 0, 1, 1 },
+	{ "law.k", SF_NUMBER, UNIT_NONE, SF_OFF(law.k), 0, 1, NULL },
+	{ "law.f_eq", SF_NUMBER, UNIT_FREQ, SF_OFF(law.f_eq), 0, 1, NULL },
+	{ "law.delay", SF_NUMBER, UNIT_TIME, SF_OFF(law.delay), 0, 1, NULL },
+	{ "law.lag", SF_NUMBER, UNIT_TIME, SF_OFF(law.lag), 0, 1, NULL },
+	{ "law.kr", SF_NUMBER, UNIT_TIME, SF_OFF(law.kr), 0, 1, NULL },	/* rad per rad/s */
+	{ "law.x", SF_LIST, UNIT_NONE, 0, 0, 1, NULL },
+	{ "law.y", SF_LIST, UNIT_NONE, 0, 1, 1, NULL },
 };
 #define SF_NLAW	(sizeof sf_law_fields / sizeof sf_law_fields[0])
 
@@ -149,11 +151,12 @@ sf_field_at(size_t i, struct sf_field *f)
 		if (p->saved == 0 || i-- != 0)
 			continue;
 		f->name = p->name;
-		f->kind = SF_NUMBER;
+		f->kind = p->choice != NULL ? SF_WORD : SF_NUMBER;
 		f->dim = p->dim;
 		f->off = p->off;
 		f->y = 0;
 		f->since = p->saved;
+		f->choice = p->choice;
 		return (0);
 	}
 	if (i-- == 0) {
@@ -272,7 +275,10 @@ sf_format_field(struct buf *b, const struct session *s,
 
 	switch (f->kind) {
 	case SF_WORD:
-		if (strcmp(f->name, sf_law.name) == 0)
+		if (f->choice != NULL)
+			buf_printf(b, "%s = %s\n", f->name,
+			    f->choice[(int)*sf_value((struct session *)s, f)]);
+		else if (strcmp(f->name, sf_law.name) == 0)
 			buf_printf(b, "law = %s\n", lawtext_name(l->kind));
 		else if (sf_is_word(s->preset))
 			buf_printf(b, "preset = %s\n", s->preset);
@@ -387,10 +393,23 @@ sf_parse_word(struct sf_state *st, const struct sf_field *f, char *p,
 {
 	const struct law_entry *k;
 	char *tok, *q, *names;
+	int i;
 
 	tok = sf_token(&p);
 	if (tok == NULL || sf_token(&p) != NULL || !sf_is_word(tok)) {
 		xasprintf(why, "%s: expected one word", f->name);
+		return (-1);
+	}
+	if (f->choice != NULL) {
+		for (i = 0; f->choice[i] != NULL; i++)
+			if (strcmp(tok, f->choice[i]) == 0) {
+				*sf_value(&st->s, f) = i;
+				return (0);
+			}
+		q = policy_quote(tok);
+		xasprintf(why, "%s: unknown word %s (%s or %s)", f->name, q,
+		    f->choice[0], f->choice[1]);
+		free(q);
 		return (-1);
 	}
 	if (strcmp(f->name, sf_preset.name) == 0) {

@@ -23,7 +23,7 @@
 
 #include "session.h"
 
-#define STATEFILE_VERSION	4		/* format this build writes */
+#define STATEFILE_VERSION	5		/* format this build writes */
 #define STATEFILE_MAX		(256 * 1024)	/* largest save file read [bytes] */
 
 /*

@@ -70,6 +70,7 @@ struct scr_car {
 	struct drv_set set;
 	int have;			/* set holds a drive */
 	struct scr_key key;		/* the state it was driven at */
+	struct tyre tyre;		/* and its tyre */
 	struct drive_man man;
 	double time;			/* --time of that drive, 0: default */
 	int ref;			/* it has the front-steer reference */

@@ -53,13 +53,17 @@ car_update(struct scr *scr)
 	struct session *s = scr->s;
 	struct drive_man m;
 	struct law laws[2];
+	struct tyre ty;
 	char names[2][DRV_LAWNAME], *cause = NULL;
 	double time;
 	int n;
 
 	car_choice(s, &m, &time);
 	cv->set.equal = s->drive != NULL && s->drive->equal;
+	session_tyre(s, &ty);
 	if (cv->have && memcmp(&cv->key.veh, &s->veh, sizeof s->veh) == 0 &&
+	    cv->tyre.kind == ty.kind && cv->tyre.mu_f == ty.mu_f &&
+	    cv->tyre.mu_r == ty.mu_r &&
 	    memcmp(&cv->key.law, &s->law, sizeof s->law) == 0 &&
 	    cv->key.u == s->u && cv->key.df == s->df &&
 	    memcmp(&cv->man, &m, sizeof m) == 0 && cv->time == time &&
@@ -84,7 +88,8 @@ car_update(struct scr *scr)
 		snprintf(names[1], sizeof names[1], "front");
 		n = 2;
 	}
-	if (drv_compute(&cv->set, &s->veh, s->u, s->df, &m,
+	cv->tyre = ty;
+	if (drv_compute(&cv->set, &s->veh, &ty, s->u, s->df, &m,
 	    drv_span(&m, s->df, time), n, laws, names, &cause) != 0) {
 		snprintf(cv->why, sizeof cv->why, "%s", cause);
 		free(cause);
