@@ -875,6 +875,17 @@ int tyre_steady(const struct veh_params *, const struct tyre *,
 	    double *K_local, const char **why);
 
 /*
+ * The front steer df of the steady turn at Ay/g = ay_g under the law at
+ * speed u: the root of df (1 - k(df)) = H + (L/u^2 + kr/u) Ay nearest 0
+ * (for a law whose k depends on the steer, the first along df).  What
+ * handling --front plots, df - L/R, against Ay/g.  Fails beyond an
+ * axle's limit (see tyre_handling()) or where no df within 45 deg does.
+ */
+int tyre_front_steer(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double ay_g, double *df,
+	    const char **why);
+
+/*
  * The readouts that depend on the tyre, over those mdl_update_at() gave
  * for the same vehicle, law, u and df: for the Fiala tyre the steady
  * state (r_ss, Ay_ss, beta_ss, R) from tyre_steady(), none with its

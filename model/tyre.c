@@ -537,3 +537,66 @@ tyre_readouts(const struct veh_params *v, const struct tyre *ty,
 	opt_set(&ro->K_local, Kl, none);
 	return (0);
 }
+
+/* df (1 - k(df)) - c, for the root finder of tyre_front_steer(). */
+struct fs_arg {
+	const struct veh_params *v;
+	const struct law *l;
+	double u, c;
+};
+
+static double
+fs_fn(double df, const void *p)
+{
+	const struct fs_arg *fa = p;
+	double k, kL;
+	const char *why;
+
+	if (law_ratio(fa->l, fa->v, fa->u, df, &k, &kL, &why) == -1)
+		return (NAN);
+	return (df * (1 - k) - fa->c);
+}
+
+/* The front steer of the steady turn at Ay/g = ay_g. */
+int
+tyre_front_steer(const struct veh_params *v, const struct tyre *ty,
+    const struct law *l, double u, double ay_g, double *df,
+    const char **why)
+{
+	struct tyre_point pt;
+	struct fs_arg fa;
+	double a, b, fa0, fb;
+	int i;
+
+	if (law_check_args(v, l, u, 0, why) == -1 ||
+	    tyre_handling(v, ty, ay_g, &pt, why) == -1)
+		return (-1);
+	fa.v = v;
+	fa.l = l;
+	fa.u = u;
+	/* (df - dr) - L/R = H with dr = k df + kr r, r = Ay / u */
+	fa.c = pt.H + (veh_L(v) / (u * u) + l->kr / u) * ay_g * MDL_G;
+	if (fa.c == 0) {
+		*df = 0;
+		return (0);
+	}
+	/* the first change of sign from 0 towards the sign of c */
+	a = 0;
+	fa0 = -fa.c;
+	for (i = 1; i <= AY_SCAN; i++) {
+		b = (fa.c > 0 ? MDL_DF_MAX : -MDL_DF_MAX) * i / AY_SCAN;
+		fb = fs_fn(b, &fa);
+		if (isnan(fb)) {
+			*why = "the law has no k at this speed";
+			return (-1);
+		}
+		if ((fb > 0) != (fa0 > 0) || fb == 0) {
+			*df = mdl_root(fs_fn, &fa, a, b, fa0, fb);
+			return (0);
+		}
+		a = b;
+		fa0 = fb;
+	}
+	*why = "no front steer within 45 deg gives this turn under the law";
+	return (-1);
+}

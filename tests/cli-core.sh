@@ -154,7 +154,7 @@ expect_err 'expect nosuch 1 1' 'expect: unknown name: nosuch' 'expect unknown'
 expect_err 'expect M abc 1' 'VALUE must be a number' 'expect bad value'
 
 # help and quit.
-expect_out 'help' 'set      set a parameter' 'help lists the commands'
+expect_out 'help' 'set       set a parameter' 'help lists the commands'
 expect_out 'help set' 'usage: set NAME VALUE [UNIT]' 'help COMMAND'
 # help set names every parameter that help lists, f_lag among them.
 run -c help

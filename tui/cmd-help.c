@@ -144,16 +144,22 @@ cmd_help_list(struct out *o)
 {
 	const struct cmd_entry **ce, **sorted;
 	size_t n = 0, i;
+	int w = 8;
 
-	for (ce = cmd_table; *ce != NULL; ce++)
+	/* a column as wide as the longest name, and one space more */
+	for (ce = cmd_table; *ce != NULL; ce++) {
+		if ((int)strlen((*ce)->name) >= w)
+			w = (int)strlen((*ce)->name) + 1;
 		n++;
+	}
 	sorted = xcalloc(n, sizeof *sorted);
 	memcpy(sorted, cmd_table, n * sizeof *sorted);
 	qsort(sorted, n, sizeof *sorted, cmd_help_cmp);
 	out_printf(o, "Commands (a unique prefix is enough; "
 	    "help COMMAND for more):\n");
 	for (i = 0; i < n; i++)
-		out_printf(o, "  %-8s %s\n", sorted[i]->name, sorted[i]->help);
+		out_printf(o, "  %-*s %s\n", w, sorted[i]->name,
+		    sorted[i]->help);
 	free(sorted);
 	cmd_help_names(o, "Parameters:", NULL, NULL);
 	cmd_help_names(o, "Readouts:", readout_table, NULL);

@@ -35,12 +35,13 @@ const struct cmd_entry cmd_sweep_entry = {
 	.lower = 4,
 	.upper = -1,
 	.usage = "df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
-	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT] | "
+	    "Ay FROM TO N [g] [--vs LAW]...",
 	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr and the gains "
 	    "over a range of df or u",
 	.exec = cmd_sweep_exec,
 	.complete = { CMD_C_WORDS },
-	.words = "df u"
+	.words = "df u Ay"
 };
 
 /* The columns of a sweep, in the order of sweep_cols. */
@@ -344,12 +345,14 @@ sweep_fill(struct dataset *ds, const struct session *s,
     const struct calc_opts *o, struct sweep *sw, char **cause)
 {
 	struct mdl_readouts ro;
+	struct tyre ty;
 	const char *why;
 	char b1[FMT_NUMLEN];
 	double x, u, df, *xv, v[SWEEP_NCOL];
 	size_t i;
 	int j, l;
 
+	session_tyre(s, &ty);
 	xv = dataset_col(ds, ds->xcol);
 	for (i = 0; i < (size_t)sw->n; i++) {
 		x = sw->from + (sw->to - sw->from) * (double)i /
@@ -359,7 +362,8 @@ sweep_fill(struct dataset *ds, const struct session *s,
 		df = sw->byu ? s->df : x;
 		for (l = 0; l < o->nlaw; l++) {
 			if (mdl_update(&s->veh, &o->law[l], u, df, &ro,
-			    &why) != 0) {
+			    &why) != 0 || tyre_readouts(&s->veh, &ty,
+			    &o->law[l], u, df, &ro, &why) != 0) {
 				xasprintf(cause, "law %s at %s = %s %s: %s",
 				    o->lawname[l], sw->var, fmt_num(b1, xv[i]),
 				    sw->byu ? "m/s" : "deg", why);
@@ -471,6 +475,8 @@ cmd_sweep_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct dataset *ds;
 	int p;
 
+	if (argc > 1 && strcmp(argv[1], "Ay") == 0)
+		return (cmd_handling_sweep(s, argc, argv, out, cause));
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
 	    CALC_OPT_SERIES, &o, cause) != 0)
 		return (CMD_ERROR);

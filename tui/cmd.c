@@ -17,6 +17,7 @@ extern const struct cmd_entry cmd_car_entry;
 extern const struct cmd_entry cmd_drive_entry;
 extern const struct cmd_entry cmd_expect_entry;
 extern const struct cmd_entry cmd_handin_entry;
+extern const struct cmd_entry cmd_handling_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_law_entry;
 extern const struct cmd_entry cmd_lesson_entry;
@@ -41,6 +42,7 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_drive_entry,
 	&cmd_expect_entry,
 	&cmd_handin_entry,
+	&cmd_handling_entry,
 	&cmd_help_entry,
 	&cmd_law_entry,
 	&cmd_lesson_entry,

@@ -110,6 +110,9 @@ int cmd_line_is(const char *line, const char *name);
  */
 int cmd_parse(const char *line, struct cmd_list *list, char **cause);
 void cmd_list_free(struct cmd_list *);
+/* sweep Ay (cmd-handling.c): the handling diagram as a table. */
+enum cmd_retval cmd_handling_sweep(struct session *, int argc, char **argv,
+	    struct out *, char **cause);
 /*
  * Run one command given as words: find it, check its argument count
  * ("usage: set NAME VALUE [UNIT]"), run it.  *cause is "name: message".

@@ -45,6 +45,7 @@ dataset_new(enum dataset_kind kind, size_t n, const struct session *s,
 	memcpy(ds->lawnames[0], ds->lawname, sizeof ds->lawname);
 	ds->u = s->u;
 	ds->df = s->df;
+	session_tyre(s, &ds->tyre);
 	return (ds);
 }
 

@@ -33,7 +33,8 @@ enum dataset_kind {
 	DATASET_TEST,		/* virtual test against Ay/g */
 	DATASET_FREQ,		/* frequency response against f */
 	DATASET_DRIVE,		/* a manoeuvre against time, and its path */
-	DATASET_LOCUS		/* the poles against speed */
+	DATASET_LOCUS,		/* the poles against speed */
+	DATASET_HANDLING	/* the handling diagram against Ay/g */
 };
 
 struct dataset_col {
@@ -73,6 +74,7 @@ struct dataset {
 	char lawnames[DATASET_MAX_LAWS][64];
 	double u;	/* speed [m/s] */
 	double df;	/* front steer step [rad] */
+	struct tyre tyre;
 };
 
 /* A new empty dataset of n rows computed at the session's state. */

@@ -590,6 +590,12 @@ oct_freq(struct buf *b, const struct dataset *ds)
 int
 export_octave_model(struct buf *b, const struct dataset *ds, char **cause)
 {
+	if (ds->tyre.kind == TYRE_FIALA) {
+		xasprintf(cause, "no Octave script for a result on the fiala "
+		    "tyre, whose steady state Octave's linear models do not "
+		    "give (export csv writes it)");
+		return (-1);
+	}
 	switch (ds->kind) {
 	case DATASET_STEP:
 		oct_head(b, ds, "a step response");

@@ -50,7 +50,7 @@ void
 view_param_draw(struct scr *scr, struct scr_pane_win *pw)
 {
 	const struct param *p;
-	char num[FMT_NUMLEN], lab[16];
+	char num[FMT_NUMLEN], lab[16], *word;
 	attr_t sel;
 	int i, y, vw, top;
 
@@ -81,7 +81,12 @@ view_param_draw(struct scr *scr, struct scr_pane_win *pw)
 			waddch(pw->win, ' ');
 		if (i != scr->psel)
 			wattrset(pw->win, crt_attr(CRT_NORMAL));
-		fmt_num(num, param_get(p, scr->s));
+		if (p->choice != NULL) {
+			word = param_format(p, scr->s);
+			snprintf(num, sizeof num, "%s", word);
+			free(word);
+		} else
+			fmt_num(num, param_get(p, scr->s));
 		wprintw(pw->win, "%*.*s ", vw, vw, num);
 		if (i != scr->psel)
 			wattrset(pw->win, crt_attr(CRT_UNIT));
