@@ -121,7 +121,9 @@ check "setup: 200 forged records of $size bytes" [ "$size" -gt 700000 ] &&
 rc=$?
 out=$(cat "$T/out")
 read -r kb secs <"$T/time"
-[ "$rc" -eq 0 ] && [ "$kb" -lt 32768 ] &&
+# A sanitizer build's allocator keeps freed memory in quarantine: there
+# only the bounds' messages are checked, not the peak.
+[ "$rc" -eq 0 ] && { [ "$kb" -lt 32768 ] || [ -n "${ASAN_OPTIONS:-}" ]; } &&
     has "not kept: the class view keeps at most 100000 steps" &&
     has "not read: the class view reads at most 64 MB of hand-ins in all"
 ok $? "200 forged records: read within the bounds, $kb kB peak, $secs s"
