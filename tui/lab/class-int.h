@@ -79,5 +79,7 @@ struct class_box {
  */
 int class_box_read(struct class_box *b, const char *dir, char **cause);
 void class_box_free(struct class_box *b);
+/* The time t as local "YYYY-MM-DD HH:MM:SS" into buf, which it returns. */
+const char *class_when(char *buf, size_t size, long long t);
 
 #endif /* STEERLAB_CLASS_INT_H */

@@ -44,9 +44,8 @@
 #define LEDGER_MAX	(16 * 1024 * 1024)	/* largest ledger read */
 #define LEDGER_HEAD	"steerlab-class-ledger 1\n"
 
-/* A time as local "YYYY-MM-DD HH:MM:SS" into buf. */
-static const char *
-read_when(char *buf, size_t size, long long t)
+const char *
+class_when(char *buf, size_t size, long long t)
 {
 	time_t tt = (time_t)t;
 	struct tm tm;
@@ -269,7 +268,7 @@ ledger_check(struct class_box *b, const char *dir)
 			xasprintf(&e->flag, "changed after hand-in: %s than the "
 			    "one first seen at %s", e->sha[0] != '\0' ?
 			    "its SHA-256 is another" : "it cannot be read, other",
-			    read_when(when, sizeof when, s->first));
+			    class_when(when, sizeof when, s->first));
 			continue;
 		}
 		if (!e->ok)
@@ -290,7 +289,7 @@ ledger_check(struct class_box *b, const char *dir)
 		b->removed = xrealloc(b->removed, (size_t)(b->nremoved + 1) *
 		    sizeof *b->removed);
 		xasprintf(&b->removed[b->nremoved++], "%s: removed (first seen "
-		    "at %s)", q, read_when(when, sizeof when,
+		    "at %s)", q, class_when(when, sizeof when,
 		    b->seen[i].first));
 		free(q);
 	}
@@ -447,7 +446,7 @@ read_take(struct class_box *b, int dfd, struct class_entry *e,
 	}
 	if (e->h.written > (long long)time(NULL) + CLASS_FUTURE) {
 		xasprintf(&why, "its record says it was written at %s, in the "
-		    "future", read_when(when, sizeof when, e->h.written));
+		    "future", class_when(when, sizeof when, e->h.written));
 		handin_free(&e->h);
 		read_skip(e, why);
 		return;
@@ -468,7 +467,7 @@ read_take(struct class_box *b, int dfd, struct class_entry *e,
 	e->ok = 1;
 	if ((long long)fsb.st_ctime > e->h.written + CLASS_CTIME_SLACK)
 		xasprintf(&e->flag, "changed after hand-in: its inode changed "
-		    "at %s, after its record was written", read_when(when,
+		    "at %s, after its record was written", class_when(when,
 		    sizeof when, (long long)fsb.st_ctime));
 }
 

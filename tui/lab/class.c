@@ -291,19 +291,6 @@ class_free(struct class *c)
 	memset(c, 0, sizeof *c);
 }
 
-/* A time as local "YYYY-MM-DD HH:MM:SS" into buf. */
-static const char *
-class_when(char *buf, size_t size, long long t)
-{
-	time_t tt = (time_t)t;
-	struct tm tm;
-
-	if (localtime_r(&tt, &tm) == NULL ||
-	    strftime(buf, size, "%Y-%m-%d %H:%M:%S", &tm) == 0)
-		snprintf(buf, size, "%lld", t);
-	return (buf);
-}
-
 /*
  * A cell of the table: "done/steps passed/checks", then "first/asked"
  * in a lesson whose questions someone answered (asks), then the time
