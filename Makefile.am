@@ -13,7 +13,8 @@ model_libmodel_a_SOURCES = \
 	model/model.h model/model_int.h model/veh.c model/sys.c model/law.c \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
 	model/preset.c model/num.c model/drive.c model/locus.c \
-	model/course.c model/tyre.c model/ode.c model/nldrive.c
+	model/course.c model/tyre.c model/ode.c model/nldrive.c \
+	model/driver.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -29,6 +30,7 @@ TUI_CORE_SRC = \
 	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
 	tui/cmd-freq.c tui/cmd-handling.c tui/cmd-export.c tui/export.h tui/export-octave.c \
 	tui/manoeuvre.c tui/manoeuvre.h tui/cmd-drive.c tui/cmd-car.c \
+	tui/course.c tui/course.h tui/cmd-course.c \
 	tui/locus.c tui/locus.h tui/cmd-locus.c \
 	tui/lessonname.c tui/lessonname.h
 TUI_PLOT_SRC = \
@@ -129,6 +131,7 @@ dist_lesson_DATA = \
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course tests/test_tyre \
+	tests/test_driver \
 	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot tests/test_tables tests/test_expr
 TUI_TESTS = \
@@ -155,7 +158,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/server.sh tests/ssh-lab.sh tests/class.sh tests/install.sh
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
-	tests/test_drive tests/test_locus tests/test_course \
+	tests/test_drive tests/test_locus tests/test_course tests/test_driver \
 	tests/test_plot tests/test_tables tests/test_expr tests/test_tyre \
 	tests/steerlab-spool \
 	tests/steerlab-handin-spool
@@ -183,6 +186,8 @@ tests_test_locus_SOURCES = tests/test_locus.c tests/fixture.h tests/tap.h
 tests_test_locus_LDADD = model/libmodel.a -lm
 tests_test_course_SOURCES = tests/test_course.c tests/fixture.h tests/tap.h
 tests_test_course_LDADD = model/libmodel.a -lm
+tests_test_driver_SOURCES = tests/test_driver.c tests/fixture.h tests/tap.h
+tests_test_driver_LDADD = model/libmodel.a -lm
 tests_test_tyre_SOURCES = tests/test_tyre.c tests/fixture.h tests/tap.h
 tests_test_tyre_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \

@@ -990,4 +990,100 @@ int drive_run_tyre(const struct veh_params *, const struct tyre *,
 int drive_knots(const struct drive_man *, const struct law *, double df,
 	    double span, double kt[DRIVE_KNOTS]);
 
+/* ------------------------------------------------ a driver in the loop */
+
+#define DRIVER_TP	0.4	/* default preview time [s] */
+#define DRIVER_TD	0.1	/* default lag of the driver's steer [s] */
+#define DRIVER_TP_MIN	0.05
+#define DRIVER_TP_MAX	3.0
+#define DRIVER_TD_MIN	0.01
+#define DRIVER_TD_MAX	2.0
+#define DRIVER_G_MAX	100.0	/* largest gain given [rad/m] */
+#define DRIVER_U_MAX	100.0	/* top of the fastest-speed search [m/s] */
+
+/*
+ * A single-point preview driver.  It looks T_p ahead along the car's
+ * heading from the cg, x_p = x + u T_p cos psi, y_p = y + u T_p sin psi,
+ * takes the error e_p = y_ref(x_p) - y_p and moves the front steer
+ * through a first-order lag, T_d df' = G e_p - df, the demand G e_p held
+ * within +-MDL_DF_MAX (so |df| <= 45 deg).  Unless G is given (G NAN) it
+ * is the steer of the circle through the preview point for this car's
+ * understeer, G = 2 (L + K u^2 / g) / (u T_p)^2 [rad/m], whatever the
+ * rear-steer law: a driver used to the car.
+ */
+struct driver {
+	double Tp;	/* preview time [s] */
+	double Td;	/* lag [s] */
+	double G;	/* gain [rad/m]; NAN: the car's own */
+};
+
+void driver_init(struct driver *);
+int driver_validate(const struct driver *, const char **why);
+/* The gain at speed u; fails where the car's own is not positive. */
+int driver_gain(const struct driver *, const struct veh_params *, double u,
+	    double *G, const char **why);
+
+/* What a run leaves sample by sample: drive_out's arrays and two more. */
+struct driver_out {
+	struct drive_out d;	/* t, df, dr, beta, r, Ay, psi, x, y */
+	double *yref;		/* y_ref(x) of the cg [m], or NULL */
+	double *ep;		/* the preview error e_p [m], or NULL */
+};
+
+struct driver_metrics {
+	struct course_peaks pk;	/* each side's depth, dev, the peaks */
+	int hits;		/* sides touched, 0 to 6 */
+	int mask;		/* which: bit s for side s (course_side_name) */
+	int reached;		/* the cg reached 20 m past the course */
+	int passed;		/* no side touched, and reached */
+	double dev_max;		/* largest |y - y_ref(x)| of the cg on the course [m] */
+	double df_peak, dr_peak;	/* largest |df|, |dr| [rad] */
+	double beta_peak;	/* [rad] */
+	double r_peak;		/* [rad/s] */
+	double Ay_peak;		/* [m/s^2] */
+	double G;		/* the gain used [rad/m] */
+	double t_end;		/* when the run ended [s] */
+	long nsteps;		/* integrator steps */
+};
+
+/* The most samples driver_run() writes at speed u and step dt. */
+size_t driver_samples(const struct course *, double u, double dt);
+/*
+ * Drive the course at constant speed u from x = -COURSE_RUN, y = psi =
+ * beta = r = df = 0 until the cg is COURSE_RUN past the course's end
+ * (or three times the time that takes, if the car never gets there):
+ * the car's equations nl_deriv() with the tyre and the law (delay, lag
+ * and feedback on the driver's df), the driver's df' above, integrated
+ * together by the Dormand-Prince pair of ode.c at NL_RTOL, each step no
+ * longer than the law's delay so that df a delay ago is the dense output
+ * of a step already taken.  Samples at t = i dt and at the end, if o is
+ * not NULL (driver_samples() entries each).  The cone test and every
+ * peak are the course_scan of the dense output.
+ */
+int driver_run(const struct course *, const struct driver *,
+	    const struct veh_params *, const struct tyre *, const struct law *,
+	    double u, double dt, const struct driver_out *o, size_t *n,
+	    struct driver_metrics *, const char **why);
+
+/* Called before each run of a search: speed, its index, how many at most. */
+typedef void	(*driver_progress_fn)(void *arg, double u, int i, int n);
+
+struct driver_fastest {
+	double u;		/* the fastest clean speed [m/s]; NAN: none */
+	double u_fail;		/* the first speed that failed, NAN: none */
+	const char *why_fail;	/* NULL, or why that run did not finish */
+	struct driver_metrics fail;	/* that run's, when it finished */
+	int runs;		/* runs made */
+};
+
+/*
+ * The highest speed on the grid u0, u0 + 0.25, ... <= u1 [m/s] such
+ * that every grid speed up to it passes; the search stops at the first
+ * that does not.
+ */
+int driver_fastest(const struct course *, const struct driver *,
+	    const struct veh_params *, const struct tyre *, const struct law *,
+	    double u0, double u1, driver_progress_fn, void *arg,
+	    struct driver_fastest *, const char **why);
+
 #endif /* STEERLAB_MODEL_H */
