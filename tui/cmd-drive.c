@@ -15,6 +15,7 @@
 #include "model/model.h"
 
 #include "cmd.h"
+#include "course.h"
 #include "dataset.h"
 #include "fmt.h"
 #include "manoeuvre.h"
@@ -216,6 +217,8 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN];
 	int sel;
 
+	if (argc >= 2 && strncmp(argv[1], "iso3888", 7) == 0)
+		return (cmd_course_exec(s, argc, argv, out, cause));
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
 	    CALC_OPT_TIME | CALC_OPT_SERIES | CALC_OPT_EQUAL, &o, cause) != 0)
 		return (CMD_ERROR);

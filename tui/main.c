@@ -416,6 +416,7 @@ main_face(struct session *s, const struct main_args *a, struct out *o,
 		if (screen_usable(&why)) {
 			so.ascii = s->opts.ascii;
 			so.mono = s->opts.mono;
+			s->opts.screen = 1;
 			return (screen_run(s, &so));
 		}
 		fprintf(stderr, "steerlab: %s; using the line-mode prompt\n",

@@ -24,6 +24,7 @@ struct opts {
 	int verbose;		/* --verbose: a lesson's checks as written */
 	int batch;		/* commands from -c, -f or a pipe */
 	int exit_on_error;	/* -e: stop at the first failed command */
+	int screen;		/* the full screen is up: stderr is not free */
 	const char *handin;	/* the hand-in box (--handin-dir or
 				   STEERLAB_HANDIN), or NULL */
 };
@@ -65,6 +66,7 @@ enum {
 
 struct drv_set;		/* drive.h */
 struct record;		/* lab/record.h */
+struct crs_set;		/* course.h */
 
 struct session {
 	struct veh_params veh;
@@ -87,6 +89,7 @@ struct session {
 	struct dataset *last;			/* last table computed, for export */
 	struct drv_set *drive;			/* last drive: for car and the car view */
 	struct record *record;			/* the transcript, once one was started */
+	struct crs_set *course;			/* last drive of a course: for the car view */
 	struct opts opts;			/* the command-line options */
 	struct lesson_player player;		/* lesson_player_*() in lesson.h */
 	unsigned long ncmds;			/* commands run without error */
