@@ -3,9 +3,10 @@
  * one sample of resp_grid, one full update (every readout plus the r and
  * Ay step responses at 2501 samples over 2.5 s), and the Figure 8 sweep
  * (three laws by 400 steer angles at 25 m/s, each with t90 of r and Ay),
- * a 4 s lane change driven over 6 s with its path and metrics, and the
+ * a 4 s lane change driven over 6 s with its path and metrics, the
  * model's side of a 60-speed root locus with its plot (the poles at every
- * speed, u_char and u_crit with the poles there).
+ * speed, u_char and u_crit with the poles there), one run of the ISO
+ * 3888-1 course by the preview driver and a --fastest search on it.
  * Each figure is the median of repeated runs timed with clock_gettime on
  * the thread's CPU clock.
  */
@@ -124,6 +125,48 @@ fig8(const struct veh_params *v)
 	}
 }
 
+/* One run of ISO 3888-1 at 16 m/s, Table 1 on the tyre given, no samples. */
+static void
+course_run(const struct veh_params *v, const struct tyre *ty)
+{
+	struct course c;
+	struct driver d;
+	struct law l;
+	struct driver_metrics m;
+	const char *why;
+
+	law_init(&l, LAW_FRONT);
+	driver_init(&d);
+	if (course_init(&c, COURSE_3888_1, COURSE_CENTRE, v, COURSE_W_DEF,
+	    &why) == -1 || driver_run(&c, &d, v, ty, &l, 16, 1, NULL, NULL,
+	    &m, &why) == -1) {
+		fprintf(stderr, "bench: %s\n", why);
+		exit(1);
+	}
+	sink += m.df_peak;
+}
+
+/* The fastest clean speed on ISO 3888-1 from 10 m/s, front steer. */
+static void
+course_fastest(const struct veh_params *v, const struct tyre *ty)
+{
+	struct course c;
+	struct driver d;
+	struct law l;
+	struct driver_fastest f;
+	const char *why;
+
+	law_init(&l, LAW_FRONT);
+	driver_init(&d);
+	if (course_init(&c, COURSE_3888_1, COURSE_CENTRE, v, COURSE_W_DEF,
+	    &why) == -1 || driver_fastest(&c, &d, v, ty, &l, 10, 60, NULL,
+	    NULL, &f, &why) == -1) {
+		fprintf(stderr, "bench: %s\n", why);
+		exit(1);
+	}
+	sink += f.u;
+}
+
 /* A 4 s lane change over 6 s at 0.02 s: every output, the path, the metrics. */
 static void
 lane_change(const struct veh_params *v, const struct law *l)
@@ -198,6 +241,7 @@ main(void)
 	const struct veh_preset *p;
 	struct law l;
 	struct resp rp;
+	struct tyre ty;
 	const char *why;
 	double t[REPS], t0;
 	int i, j, k, inner;
@@ -278,6 +322,28 @@ main(void)
 	}
 	printf("lane change 4 s, Fiala tyres:  %8.2f us (target < 1 ms)\n",
 	    median(t, REPS) * 1e6);
+
+	tyre_init(&ty);
+	for (k = 0; k < 2; k++) {
+		if (k == 1) {
+			ty.kind = TYRE_FIALA;
+			ty.mu_f = ty.mu_r = 1;
+		}
+		for (i = 0; i < 11; i++) {
+			t0 = now();
+			course_run(&p->p, &ty);
+			t[i] = now() - t0;
+		}
+		printf("ISO 3888-1 run, %-6s tyres:  %8.2f us (target < 1 ms)\n",
+		    k == 0 ? "linear" : "Fiala", median(t, 11) * 1e6);
+		for (i = 0; i < 5; i++) {
+			t0 = now();
+			course_fastest(&p->p, &ty);
+			t[i] = now() - t0;
+		}
+		printf("ISO 3888-1 --fastest, %-6s: %8.2f ms (target < 200 ms)\n",
+		    k == 0 ? "linear" : "Fiala", median(t, 5) * 1e3);
+	}
 
 	for (i = 0; i < 11; i++) {
 		t0 = now();

@@ -11,7 +11,7 @@
 
 #include "model/model.h"
 
-#define GOLDEN		40	/* golden-section steps of a peak */
+#define GOLDEN		28	/* golden-section steps of a peak: 1e-6 of its span */
 #define BISECT		50	/* bisections of a lane's entry or exit */
 #define SUB_MAX		256	/* most samples of one call */
 #define TOL_M		0.01	/* a sample this near the best is refined [m] */
@@ -284,31 +284,51 @@ scan_golden(struct course_scan *sc, int f, double a, double b)
 
 /*
  * Figure f where its window coordinate crosses the edge e between times
- * a (coordinate wa) and b: found by bisection, and taken just inside.
+ * a (coordinate wa) and b (wb): found by regula falsi (the Illinois
+ * variant; the coordinate is all but linear in t), and taken on the
+ * side inside the window.
  */
 static void
 scan_edge(struct course_scan *sc, int f, double a, double wa, double b,
-    double e)
+    double wb, double e)
 {
-	double v[COURSE_NF], w[COURSE_NF], lo, hi, m, in;
-	int i, sa;
+	double v[COURSE_NF], w[COURSE_NF], lo, hi, fa, fb, fm, m, in;
+	int i, side;
 
-	sa = wa > e;
-	for (i = 0; i < BISECT; i++) {
-		m = (a + b) / 2;
+	fa = wa - e;
+	fb = wb - e;
+	side = 0;
+	for (i = 0; i < BISECT && fa != fb; i++) {
+		m = b - fb * (b - a) / (fb - fa);
+		if (!(m > a && m < b))
+			m = (a + b) / 2;
 		scan_eval(sc, m, v, w);
-		if ((w[f] > e) == sa)
-			a = m;
-		else
+		fm = w[f] - e;
+		if (fabs(fm) < 1e-12) {
+			a = b = m;
+			fa = fb = fm;
+			break;
+		}
+		if ((fm > 0) == (fb > 0)) {
 			b = m;
+			fb = fm;
+			if (side == -1)
+				fa /= 2;
+			side = -1;
+		} else {
+			a = m;
+			fa = fm;
+			if (side == 1)
+				fb /= 2;
+			side = 1;
+		}
 	}
 	scan_window(sc, f, &lo, &hi);
-	/* of the two ends, the one inside the window */
-	scan_eval(sc, a, v, w);
-	in = w[f] >= lo && w[f] <= hi ? v[f] : -HUGE_VAL;
-	scan_eval(sc, b, v, w);
-	if (w[f] >= lo && w[f] <= hi)
-		in = fmax(in, v[f]);
+	/* the value at the crossing, which is the window's edge */
+	scan_eval(sc, fabs(fa) < fabs(fb) ? a : b, v, w);
+	in = v[f];
+	(void)lo;
+	(void)hi;
 	scan_keep(sc, f, in);
 }
 
@@ -329,7 +349,7 @@ scan_take(struct course_scan *sc, double t, const double *v,
 			continue;
 		inb = sc->w[1][f] >= lo && sc->w[1][f] <= hi;
 		if (inb != inc)
-			scan_edge(sc, f, sc->t[1], sc->w[1][f], t,
+			scan_edge(sc, f, sc->t[1], sc->w[1][f], t, w[f],
 			    (sc->w[1][f] < lo || w[f] < lo) ? lo : hi);
 		if (sc->ns < 2 || !inb)
 			continue;
@@ -338,7 +358,9 @@ scan_take(struct course_scan *sc, double t, const double *v,
 		vb = sc->v[1][f];
 		vc = inc ? v[f] : -HUGE_VAL;
 		tol = f <= F_DEV ? TOL_M : TOL_REL * sc->best[f];
-		if (vb >= va && vb >= vc && vb >= sc->best[f] - tol)
+		/* a peak, not a level stretch */
+		if (((vb > va && vb >= vc) || (vb >= va && vb > vc)) &&
+		    vb >= sc->best[f] - tol)
 			scan_golden(sc, f, sc->t[0], t);
 	}
 	sc->t[0] = sc->t[1];

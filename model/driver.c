@@ -22,6 +22,7 @@
 #define DRV_SPAN	3.0		/* a run gives up after this many times
 					   the time of the course at u [s] */
 #define DRV_GRID	0.25		/* the fastest clean speed's grid [m/s] */
+#define DRV_RTOL	1e-8		/* relative error of a step: peaks to 1e-7 */
 
 /* Absolute tolerances: angles and rates [rad, rad/s], positions [m]. */
 static const double drv_atol[DRV_NX] = { 1e-12, 1e-12, 1e-12, 1e-9, 1e-9,
@@ -307,7 +308,7 @@ driver_run(const struct course *c, const struct driver *d,
 	xe = c->length + COURSE_RUN;
 	tmax = drv_tmax(c, u);
 	dl = l->delay;
-	ode_start(&r.od, drv_fn, &r, DRV_NX, NL_RTOL, drv_atol, 0, x0);
+	ode_start(&r.od, drv_fn, &r, DRV_NX, DRV_RTOL, drv_atol, 0, x0);
 	r.od.t0 = 0;
 	r.od.h = 0;
 	for (k = 0; k < DRV_NX; k++) {
