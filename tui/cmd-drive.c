@@ -34,12 +34,16 @@ const struct cmd_entry cmd_drive_entry = {
 	.usage = "step | sine F [Hz] [N] | lane-change [T [s]] | "
 	    "ramp RATE [deg/s] [--time T] [--vs LAW]... "
 	    "[--plot path|r|Ay|beta|psi|df|dr] [--equal] [--size WxH] "
-	    "[--ascii] [--no-plot] [--title TEXT]",
+	    "[--ascii] [--no-plot] [--title TEXT] | iso3888-1 | iso3888-2 "
+	    "[--driver TP TD [G]] [--line centre|margin] [--fastest [U0 U1]] "
+	    "[--vs LAW]... [--plot path|df|r|Ay|beta]",
 	.help = "drive a manoeuvre: the path on the road, where the car "
-	    "ends up and its peaks",
+	    "ends up and its peaks; or an ISO 3888 course of cones with a "
+	    "preview driver that follows the lanes' centres (conservative: "
+	    "real drivers use the lanes' widths)",
 	.exec = cmd_drive_exec,
 	.complete = { CMD_C_WORDS },
-	.words = "step sine lane-change ramp"
+	.words = "step sine lane-change ramp iso3888-1 iso3888-2"
 };
 
 /* The plots --plot names, as a bit per drv_var (DRV_T: the path). */
