@@ -126,7 +126,8 @@ dist_lesson_DATA = \
 	lessons/11-delay.lesson \
 	lessons/12-feedback.lesson \
 	lessons/13-manoeuvres.lesson \
-	lessons/14-poles.lesson
+	lessons/14-poles.lesson \
+	lessons/16-driver.lesson
 
 # Tests: TAP throughout.
 MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \

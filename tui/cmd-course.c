@@ -276,6 +276,8 @@ crs_fastest(struct session *s, const struct crs_args *a,
 		pr.shown = 0;
 		calc_colname(name, sizeof name, "u_fastest",
 		    j == 0 ? NULL : o->lawname[j]);
+		if (j == 0)
+			s->u_fastest = f.u;
 		if (isnan(f.u))
 			out_printf(out, "%s = none (not clean at %s m/s)\n",
 			    name, fmt_num(b1, a->u0));
@@ -418,6 +420,7 @@ cmd_course_exec(struct session *s, int argc, char **argv, struct out *out,
 		free(s->course);
 	}
 	s->course = cs;
+	s->course_last = 1;
 	return (calc_finish(s, ds, -1, &o, out, cause));
 fail:
 	dataset_free(ds);

@@ -264,5 +264,6 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 		free(s->drive);
 	}
 	s->drive = set;
+	s->course_last = 0;
 	return (calc_finish(s, ds, -1, &o, out, cause));
 }

@@ -4,6 +4,8 @@
 
 #include "config.h"
 
+#include <math.h>
+
 #include <stdio.h>
 #include <string.h>
 
@@ -29,6 +31,7 @@ session_init(struct session *s)
 	s->f_lag = MDL_F_EQ;
 	s->t_end = 0.0;		/* the plots choose their span */
 	s->W = COURSE_W_DEF;
+	s->u_fastest = NAN;
 	s->tyre = TYRE_LINEAR;	/* the paper's tyre */
 	s->mu_f = s->mu_r = 1.0;
 	session_update(s);

@@ -90,6 +90,8 @@ struct session {
 	struct drv_set *drive;			/* last drive: for car and the car view */
 	struct record *record;			/* the transcript, once one was started */
 	struct crs_set *course;			/* last drive of a course: for the car view */
+	int course_last;			/* the last drive was of a course */
+	double u_fastest;			/* the session's law's last --fastest [m/s]; NAN: none */
 	struct opts opts;			/* the command-line options */
 	struct lesson_player player;		/* lesson_player_*() in lesson.h */
 	unsigned long ncmds;			/* commands run without error */

@@ -18,6 +18,7 @@
 #include "model/model.h"
 
 #include "lesson-int.h"
+#include "tui/course.h"
 #include "tui/manoeuvre.h"
 #include "tui/units.h"
 #include "tui/util.h"
@@ -37,12 +38,66 @@ static int b_pi(struct evalctx *c, double *v) { (void)c; *v = MDL_PI; return (0)
 static int b_deg(struct evalctx *c, double *v) { (void)c; *v = MDL_PI / 180; return (0); }
 static int b_W(struct evalctx *c, double *v) { *v = c->s->veh.M * MDL_G; return (0); }
 
+/*
+ * The figures of the last drive of a course, the session's law (SI;
+ * passed 1 or 0), and the last --fastest speed.
+ */
+static int
+b_course(struct evalctx *c, const char *name, double *v)
+{
+	const struct driver_metrics *m;
+
+	if (strcmp(name, "u_fastest") == 0) {
+		if (isnan(c->s->u_fastest)) {
+			xasprintf(&c->cause, "u_fastest: no clean speed yet: "
+			    "run drive iso3888-1 --fastest first");
+			return (-1);
+		}
+		*v = c->s->u_fastest;
+		return (0);
+	}
+	if (c->s->course == NULL) {
+		xasprintf(&c->cause, "%s: no course driven yet: run drive "
+		    "iso3888-1 first", name);
+		return (-1);
+	}
+	m = &c->s->course->run[0].met;
+	if (strcmp(name, "gates_hit") == 0)
+		*v = m->hits;
+	else if (strcmp(name, "passed") == 0)
+		*v = m->passed;
+	else if (strcmp(name, "dev_max") == 0)
+		*v = m->dev_max;
+	else if (strcmp(name, "df_peak") == 0)
+		*v = m->df_peak;
+	else if (strcmp(name, "dr_peak") == 0)
+		*v = m->dr_peak;
+	else if (strcmp(name, "beta_peak") == 0)
+		*v = m->beta_peak;
+	else if (strcmp(name, "r_peak") == 0)
+		*v = m->r_peak;
+	else if (strcmp(name, "Ay_peak") == 0)
+		*v = m->Ay_peak;
+	else
+		return (-1);
+	return (0);
+}
+static int b_gates_hit(struct evalctx *c, double *v) { return (b_course(c, "gates_hit", v)); }
+static int b_passed(struct evalctx *c, double *v) { return (b_course(c, "passed", v)); }
+static int b_dev_max(struct evalctx *c, double *v) { return (b_course(c, "dev_max", v)); }
+static int b_df_peak(struct evalctx *c, double *v) { return (b_course(c, "df_peak", v)); }
+static int b_dr_peak(struct evalctx *c, double *v) { return (b_course(c, "dr_peak", v)); }
+static int b_u_fastest(struct evalctx *c, double *v) { return (b_course(c, "u_fastest", v)); }
+
 /* The metrics of the last drive, the session's law (SI). */
 static int
 b_drive(struct evalctx *c, const char *name, double *v)
 {
 	const struct drive_metrics *m;
 
+	if (c->s->course_last && c->s->course != NULL &&
+	    b_course(c, name, v) == 0)
+		return (0);
 	if (c->s->drive == NULL) {
 		xasprintf(&c->cause, "%s: no drive yet: run drive first", name);
 		return (-1);
@@ -75,6 +130,9 @@ static const struct builtin builtins[] = {
 	{ "x_end", b_x_end, NULL }, { "y_end", b_y_end, NULL },
 	{ "psi_end", b_psi_end, NULL }, { "beta_peak", b_beta_peak, NULL },
 	{ "r_peak", b_r_peak, NULL }, { "Ay_peak", b_Ay_peak, NULL },
+	{ "gates_hit", b_gates_hit, NULL }, { "passed", b_passed, NULL },
+	{ "dev_max", b_dev_max, NULL }, { "df_peak", b_df_peak, NULL },
+	{ "dr_peak", b_dr_peak, NULL }, { "u_fastest", b_u_fastest, NULL },
 	{ "kL", NULL, "k_L" }, { "tstar", NULL, "t*" }, { "t_star", NULL, "t*" },
 	{ NULL, NULL, NULL }
 };
