@@ -44,7 +44,7 @@ TUI_SCREEN_SRC = \
 	tui/screen/view.h tui/screen/view-panel.c tui/screen/view-readout.c \
 	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c \
 	tui/screen/view-locus.c \
-	tui/screen/view-car.c
+	tui/screen/view-car.c tui/screen/view-course.c
 TUI_LESSON_SRC = \
 	tui/lesson/lesson.c tui/lesson/lesson.h tui/lesson/lesson-int.h \
 	tui/lesson/lesson-parse.c tui/lesson/lesson-parse.h \
@@ -144,7 +144,7 @@ TUI_TESTS = \
 	tests/cli-course.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
-	tests/tui-bode.sh tests/tui-locus.sh tests/tui-car.sh tests/repl-tty.sh tests/tui-class.sh \
+	tests/tui-bode.sh tests/tui-locus.sh tests/tui-car.sh tests/tui-course.sh tests/repl-tty.sh tests/tui-class.sh \
 	tests/tui-lesson.sh tests/tui-keys.sh tests/tui-start.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \

@@ -56,8 +56,11 @@ driver_validate(const struct driver *d, const char **why)
 	return (0);
 }
 
-/* The gain at speed u: G if given, else that of the circle through the point. */
-int
+/*
+ * The gain at speed u: G if given, else that of the circle through the
+ * point; fails where the car's own is not positive.
+ */
+static int
 driver_gain(const struct driver *d, const struct veh_params *v, double u,
     double *G, const char **why)
 {

@@ -1019,9 +1019,6 @@ struct driver {
 
 void driver_init(struct driver *);
 int driver_validate(const struct driver *, const char **why);
-/* The gain at speed u; fails where the car's own is not positive. */
-int driver_gain(const struct driver *, const struct veh_params *, double u,
-	    double *G, const char **why);
 
 /* What a run leaves sample by sample: drive_out's arrays and two more. */
 struct driver_out {

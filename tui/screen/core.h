@@ -14,6 +14,7 @@
 #include <stdio.h>
 
 #include "model/model.h"
+#include "tui/course.h"
 #include "tui/crt.h"
 #include "tui/lesson/lesson.h"
 #include "tui/manoeuvre.h"
@@ -78,6 +79,18 @@ struct scr_car {
 	char why[160];			/* why there is none, when !have */
 };
 
+/* The course the car view runs, and the state it was driven at. */
+struct scr_crs {
+	struct crs_set set;
+	int have;			/* set holds a run */
+	struct scr_key key;		/* the state it was driven at */
+	struct tyre tyre;		/* and its tyre */
+	struct crs_spec spec;		/* the course, line and driver */
+	double W;			/* the width it was driven at [m] */
+	int ref;			/* it has the front-steer reference */
+	char why[160];			/* why there is none, when !have */
+};
+
 struct scr {
 	struct session *s;
 	int ascii;	/* no UTF-8 glyphs */
@@ -99,6 +112,8 @@ struct scr {
 	double car_t;		/* the car's time on the path [s] */
 	const void *car_drive;	/* the last drive seen (s->drive) */
 	struct scr_car cv;	/* view-car.c's drive */
+	const void *car_course;	/* the last course seen (s->course) */
+	struct scr_crs crs;	/* view-course.c's run */
 	int pinned;		/* a pinned curve exists */
 	struct resp pin;	/* the pinned response */
 	struct scr_key drawn;	/* state the panes show */

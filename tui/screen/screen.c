@@ -285,8 +285,10 @@ scr_frame(struct scr *scr)
 		scr_mark(scr, PANE_PLOT_AY);
 	}
 	/* A new drive (:drive): show it, from its start. */
-	if (s->drive != NULL && s->drive != scr->car_drive) {
+	if ((s->drive != NULL && s->drive != scr->car_drive) ||
+	    (s->course != NULL && s->course != scr->car_course)) {
 		scr->car_drive = s->drive;
+		scr->car_course = s->course;
 		scr->car = 1;
 		scr->bode = 0;
 		scr->locus = 0;
@@ -445,6 +447,7 @@ screen_run(struct session *s, const struct screen_opts *opts)
 	scr.s = s;
 	scr.show_ref = 1;
 	scr.car_drive = s->drive;
+	scr.car_course = s->course;
 	co.mono = opts->mono;
 	co.ascii = opts->ascii;
 	if (crt_init(&co, &why) != 0) {

@@ -6,6 +6,9 @@
  * car from above at the same instant, its wheels, velocities, slip
  * angles and side forces.
  *
+ * When the last drive was of an ISO 3888 course (:drive iso3888-1),
+ * the view runs the course instead (view-course.c).
+ *
  * The drive is computed again whenever the state or the manoeuvre
  * changes, so an edit redraws the path at once; the animation only
  * moves the time.  Every number comes from drive_run() and veh_tyres().
@@ -102,29 +105,6 @@ car_update(struct scr *scr)
 	return (0);
 }
 
-/* Say in the pane why nothing can be drawn. */
-static void
-car_error(struct scr_pane_win *pw, const char *what, const char *why)
-{
-	wattrset(pw->win, crt_attr(CRT_ERROR));
-	mvwaddstr(pw->win, pw->h / 2, 1, what);
-	crt_addstr(pw->win, why, pw->w - 2 - (int)strlen(what));
-}
-
-/* Draw a rendered grid, or its error. */
-static void
-car_show(struct scr_pane_win *pw, struct plot_grid *g, int rc,
-    char *cause, const attr_t *role, int nseries)
-{
-	if (rc != 0) {
-		car_error(pw, "", cause);
-		free(cause);
-		return;
-	}
-	view_grid_draw(pw, g, role, nseries);
-	plot_free(g);
-}
-
 void
 view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 {
@@ -135,8 +115,12 @@ view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 	int rc;
 
 	werase(pw->win);
+	if (view_course_on(scr)) {
+		view_course_path_draw(scr, pw);
+		return;
+	}
 	if (car_update(scr) != 0) {
-		car_error(pw, "no drive: ", cv->why);
+		view_pane_error(pw, "no drive: ", cv->why);
 		return;
 	}
 	drv_describe(&cv->set.man, what, sizeof what);
@@ -146,7 +130,7 @@ view_car_path_draw(struct scr *scr, struct scr_pane_win *pw)
 	role[1] = role[cv->set.nlaw + 1] = crt_attr(CRT_REF);
 	rc = drv_path_plot(&cv->set, view_plot_width(scr, pw), pw->h,
 	    scr->ascii, title, scr->car_t, &g, &cause);
-	car_show(pw, &g, rc, cause, role, 2 * cv->set.nlaw);
+	view_grid_show(pw, &g, rc, cause, role, 2 * cv->set.nlaw);
 }
 
 void
@@ -160,12 +144,16 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 	int rc, i;
 
 	werase(pw->win);
+	if (view_course_on(scr)) {
+		view_course_figures_draw(scr, pw);
+		return;
+	}
 	if (car_update(scr) != 0) {
-		car_error(pw, "no drive: ", cv->why);
+		view_pane_error(pw, "no drive: ", cv->why);
 		return;
 	}
 	if (drv_car_at(&cv->set, scr->car_t, &c, &cause) != 0) {
-		car_error(pw, "", cause);
+		view_pane_error(pw, "", cause);
 		free(cause);
 		return;
 	}
@@ -177,7 +165,7 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 	role[5] = crt_attr(CRT_PIN);	/* the forces */
 	rc = drv_car_plot(&c, &cv->set.veh, cv->set.u, &cv->scale,
 	    view_plot_width(scr, pw), pw->h, scr->ascii, title, 1, &g, &cause);
-	car_show(pw, &g, rc, cause, role, 6);
+	view_grid_show(pw, &g, rc, cause, role, 6);
 }
 
 /* Move the time by dt, round the span. */
@@ -187,9 +175,14 @@ car_move(struct scr *scr, double dt)
 	struct scr_car *cv = &scr->cv;
 	double span;
 
-	if (car_update(scr) != 0)
-		return;
-	span = cv->set.span;
+	if (view_course_on(scr)) {
+		if ((span = view_course_span(scr)) < 0)
+			return;
+	} else {
+		if (car_update(scr) != 0)
+			return;
+		span = cv->set.span;
+	}
 	scr->car_t += dt;
 	/* to a whole number of steps, so that rounding does not creep in */
 	scr->car_t = floor(scr->car_t / CAR_STEP + 0.5) * CAR_STEP;
@@ -227,4 +220,5 @@ view_car_free(struct scr *scr)
 	if (scr->cv.have)
 		drv_free(&scr->cv.set);
 	scr->cv.have = 0;
+	view_course_free(scr);
 }

@@ -137,6 +137,27 @@ view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
 	}
 }
 
+void
+view_pane_error(struct scr_pane_win *pw, const char *what, const char *why)
+{
+	wattrset(pw->win, crt_attr(CRT_ERROR));
+	mvwaddstr(pw->win, pw->h / 2, 1, what);
+	crt_addstr(pw->win, why, pw->w - 2 - (int)strlen(what));
+}
+
+void
+view_grid_show(struct scr_pane_win *pw, struct plot_grid *g, int rc,
+    char *cause, const attr_t *role, int nseries)
+{
+	if (rc != 0) {
+		view_pane_error(pw, "", cause);
+		free(cause);
+		return;
+	}
+	view_grid_draw(pw, g, role, nseries);
+	plot_free(g);
+}
+
 /* Render spec and draw it into pw, or say in the pane why it cannot be. */
 void
 view_plot_show(struct scr_pane_win *pw, const struct plot_spec *spec,

@@ -47,6 +47,12 @@ void view_plot_show(struct scr_pane_win *, const struct plot_spec *,
 struct plot_grid;
 void view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
 	    const attr_t *role, int nseries);
+/* Say in the pane why nothing can be drawn: what, then why, in red. */
+void view_pane_error(struct scr_pane_win *, const char *what,
+	    const char *why);
+/* Draw a rendered grid and free it, or its error and free cause. */
+void view_grid_show(struct scr_pane_win *, struct plot_grid *, int rc,
+	    char *cause, const attr_t *role, int nseries);
 
 /* view-car.c: the path of the manoeuvre and the car from above. */
 void view_car_path_draw(struct scr *, struct scr_pane_win *);
@@ -57,8 +63,17 @@ void view_car_tick(struct scr *);
 void view_car_step(struct scr *, int dir);
 /* The time between frames [ms]. */
 int view_car_frame_ms(void);
-/* Free the car view's drive. */
+/* Free the car view's drive and course. */
 void view_car_free(struct scr *);
+
+/* view-course.c: an ISO 3888 course in the car view. */
+/* Is the view on a course (the last drive was of one)? */
+int view_course_on(const struct scr *);
+void view_course_path_draw(struct scr *, struct scr_pane_win *);
+void view_course_figures_draw(struct scr *, struct scr_pane_win *);
+/* The run's length [s], driving again if the state changed; -1: no run. */
+double view_course_span(struct scr *);
+void view_course_free(struct scr *);
 
 /* view-bode.c: the frequency response. */
 void view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
