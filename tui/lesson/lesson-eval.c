@@ -227,6 +227,7 @@ expr_eval(struct evalctx *c, const struct node *n, double *v)
 		c->cause = NULL;
 		if (!c->s->ro_ok)
 			return (builtin_eval(c, n->name, &n->ref, &x));
+		c->missing[0] = '\0';
 		*v = 0;
 		return (0);
 	case N_CMP:

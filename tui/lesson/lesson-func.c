@@ -190,10 +190,15 @@ builtin_eval(struct evalctx *c, const char *name, const struct nameref *ref,
 	if (!c->s->ro_ok) {
 		xasprintf(&c->cause, "%s: no readouts for this state (%s)",
 		    name, c->s->ro_why != NULL ? c->s->ro_why : "unknown");
+		snprintf(c->missing, sizeof c->missing, "%s has no value: %s",
+		    name, c->s->ro_why != NULL ? c->s->ro_why :
+		    "the model gives none");
 		return (-1);
 	}
 	if (readout_value(ref->ro, c->s, &x, &none) != 0) {
 		xasprintf(&c->cause, "%s does not exist here (%s)", name, none);
+		snprintf(c->missing, sizeof c->missing, "no %s %s: %s",
+		    ref->ro->label, name, none);
 		return (-1);
 	}
 	*v = x / ref->ro->mul;
@@ -326,6 +331,8 @@ fn_opt(struct evalctx *c, const char *what, const struct mdl_opt *o,
 	if (o->none != NULL) {
 		xasprintf(&c->cause, "%s: does not exist here (%s)", what,
 		    o->none);
+		snprintf(c->missing, sizeof c->missing, "%s has no value: %s",
+		    what, o->none);
 		return (-1);
 	}
 	*res = o->value;

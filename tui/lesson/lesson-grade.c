@@ -198,7 +198,13 @@ grade_check(struct evalctx *c, const struct item *it, struct out *o,
 	} else
 		fail = xstrdup(strcmp(word, "until") == 0 ? "not yet:" :
 		    "FAILED:");
+	c->missing[0] = '\0';
 	rv = grade_cond(c, it->expr, o, fail, it->tags);
+	if (rv < 0 && it->kind == IT_UNTIL && c->missing[0] != '\0') {
+		/* The student's car lacks it (no u_crit yet): not done. */
+		out_printf(o, "  %s %s\n", fail, c->missing);
+		rv = 0;
+	}
 	free(fail);
 	if (rv < 0)
 		return (play_fail(c->l, it, o, c->cause));
@@ -512,7 +518,7 @@ grade_task(struct lesson *l, int i, struct session *s, struct out *o)
 	struct step *st;
 	const struct item *hint = NULL;
 	struct evalctx c;
-	char *text;
+	char *text, *why;
 	int j, done;
 
 	if (i < 0 || i >= l->nsteps || l->step[i].task < 0)
@@ -536,10 +542,20 @@ grade_task(struct lesson *l, int i, struct session *s, struct out *o)
 	}
 	/* The hint's values are those of the student's state now. */
 	play_ctx(&c, l, s);
-	text = play_text(&c, hint, NULL, hint->text, o);
-	free(c.cause);
-	if (text == NULL)
+	if (text_interp(l, &c, hint->text, 0, &text, &why) != 0) {
+		/* A value it names has none on this car: no hint yet. */
+		if (c.missing[0] != '\0' && !grade_verbose(s)) {
+			free(why);
+			free(c.cause);
+			out_printf(o, "Not yet: the task is not done.\n");
+			return (1);
+		}
+		play_fail(l, hint, o, why);
+		free(why);
+		free(c.cause);
 		return (-1);
+	}
+	free(c.cause);
 	out_printf(o, "Not yet: the task is not done. Hint: %s\n", text);
 	free(text);
 	return (1);

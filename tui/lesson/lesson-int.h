@@ -111,6 +111,8 @@ struct evalctx {
 	double bval[EXPR_BOUND];
 	long work;	/* nodes evaluated, against EXPR_WORK_MAX */
 	char *cause;
+	/* A quantity with no value in this state, said for a student. */
+	char missing[160];
 };
 
 /* ----------------------------------------------------------------- lessons */

@@ -347,8 +347,12 @@ lesson_player_check(struct session *s, struct out *o, int solve)
 	if (lesson_player_waiting(s)) {
 		if (solve)
 			return (player_solve_question(s, o));
-		out_printf(o, "Answer the question first: answer VALUE "
-		    "(lesson solve shows the answer).\n");
+		if (p->lesson->step[p->step].item[p->pos].kind == IT_ASK)
+			out_printf(o, "Answer the question first: answer "
+			    "VALUE (lesson solve shows the answer).\n");
+		else
+			out_printf(o, "Give your prediction first: answer "
+			    "VALUE (any value: it is not graded).\n");
 		return (1);
 	}
 	p->busy = 1;
