@@ -266,7 +266,8 @@ test_names(void)
 	is("pi", MDL_PI);
 	is("deg", MDL_PI / 180);
 	is("30 * deg", 30 * (MDL_PI / 180));
-	is("W", sess.veh.M * MDL_G);
+	is("W", sess.W);	/* the width, as set W names it */
+	is("M * g", sess.veh.M * MDL_G);
 	is("u", sess.u);
 	is("df", sess.df);
 	is("M", sess.veh.M);

@@ -36,11 +36,11 @@
 static int b_g(struct evalctx *c, double *v) { (void)c; *v = MDL_G; return (0); }
 static int b_pi(struct evalctx *c, double *v) { (void)c; *v = MDL_PI; return (0); }
 static int b_deg(struct evalctx *c, double *v) { (void)c; *v = MDL_PI / 180; return (0); }
-static int b_W(struct evalctx *c, double *v) { *v = c->s->veh.M * MDL_G; return (0); }
 
 /*
  * The figures of the last drive of a course, the session's law (SI;
- * passed 1 or 0), and the last --fastest speed.
+ * passed 1 or 0), the driver's preview time and lag it was run with, and
+ * the last --fastest speed.
  */
 static int
 b_course(struct evalctx *c, const char *name, double *v)
@@ -78,6 +78,10 @@ b_course(struct evalctx *c, const char *name, double *v)
 		*v = m->r_peak;
 	else if (strcmp(name, "Ay_peak") == 0)
 		*v = m->Ay_peak;
+	else if (strcmp(name, "T_p") == 0)
+		*v = c->s->course->spec.drv.Tp;
+	else if (strcmp(name, "T_d") == 0)
+		*v = c->s->course->spec.drv.Td;
 	else
 		return (-1);
 	return (0);
@@ -88,6 +92,8 @@ static int b_dev_max(struct evalctx *c, double *v) { return (b_course(c, "dev_ma
 static int b_df_peak(struct evalctx *c, double *v) { return (b_course(c, "df_peak", v)); }
 static int b_dr_peak(struct evalctx *c, double *v) { return (b_course(c, "dr_peak", v)); }
 static int b_u_fastest(struct evalctx *c, double *v) { return (b_course(c, "u_fastest", v)); }
+static int b_T_p(struct evalctx *c, double *v) { return (b_course(c, "T_p", v)); }
+static int b_T_d(struct evalctx *c, double *v) { return (b_course(c, "T_d", v)); }
 
 /* The metrics of the last drive, the session's law (SI). */
 static int
@@ -126,13 +132,13 @@ static int b_Ay_peak(struct evalctx *c, double *v) { return (b_drive(c, "Ay_peak
 
 static const struct builtin builtins[] = {
 	{ "g", b_g, NULL }, { "pi", b_pi, NULL }, { "deg", b_deg, NULL },
-	{ "W", b_W, NULL },
 	{ "x_end", b_x_end, NULL }, { "y_end", b_y_end, NULL },
 	{ "psi_end", b_psi_end, NULL }, { "beta_peak", b_beta_peak, NULL },
 	{ "r_peak", b_r_peak, NULL }, { "Ay_peak", b_Ay_peak, NULL },
 	{ "gates_hit", b_gates_hit, NULL }, { "passed", b_passed, NULL },
 	{ "dev_max", b_dev_max, NULL }, { "df_peak", b_df_peak, NULL },
 	{ "dr_peak", b_dr_peak, NULL }, { "u_fastest", b_u_fastest, NULL },
+	{ "T_p", b_T_p, NULL }, { "T_d", b_T_d, NULL },
 	{ "kL", NULL, "k_L" }, { "tstar", NULL, "t*" }, { "t_star", NULL, "t*" },
 	{ NULL, NULL, NULL }
 };
