@@ -114,8 +114,8 @@ ok $? "02 no longer tunes the handling with the bushes alone"
 # asks for the source with --verbose.
 run -c 'lesson 01 2' -c 'answer 0.2' -c 'lesson next' -c 'lesson check'
 ! has 'let beta_k0' && ! has 'expect (1)' && ! has 'until:' &&
-    ! has 'FAILED at' && has '  ok: simulated -0.8645; (1) gives -0.8645' &&
-    has '  not yet: 0.3861 < 0.005'
+    ! has 'FAILED at' && has '  ok: simulated -0.8645; (1) gives -0.8645 (the same)' &&
+    has '  not yet: |k| = 0.3861; wanted below 0.005' && ! has '0.3861 <'
 ok $? "at the prompt a lesson's checks say what they found, without their source"
 run --verbose -c 'lesson 01 2' -c 'answer 0.2' -c 'lesson next' -c 'lesson check'
 has 'let beta_k0 = ' && has 'expect (1): beta_k0' && has 'until: abs(k) < 0.005' &&

@@ -415,7 +415,8 @@ test_units(void)
 	unit_is("df", "deg");
 	unit_is("t90r_at()", "s");
 	unit_is("speedtest(20)", "deg/g");
-	unit_is("abs(r_at(1))", "");
+	unit_is("abs(r_at(1))", "deg/s");	/* |x| is in the unit of x */
+	unit_is("max(K, 0)", "deg/g");
 	unit_is("2", "");
 
 	u = lesson_unit("deg/s");

@@ -44,7 +44,7 @@ for loc in C.UTF-8 C; do
 	# Step 2: what the check found follows the text.
 	tui_keys n
 	tui_wait_all '^ 2/5 Welcome' 'that the readouts show: r = u / R\.' \
-	    '^  ok: simulated 4\.565 deg/s; the formula gives 4\.565 deg/s$'
+	    '^  ok: r_sim = 4\.565 deg/s; the formula gives 4\.565 deg/s$'
 	ok $? "step 2 shows what its check found after its text ($loc)"
 	no_more
 	ok $? "and nothing is left out ($loc)"
@@ -134,7 +134,7 @@ for loc in C.UTF-8 C; do
 	tui_keys f
 	tui_wait 'what this step computed'
 	tui_keys Space
-	tui_wait '^ .(│|\|)   ok: u_crit = 10\.05 m/s; the formula gives 10\.05'
+	tui_wait '^ .(│|\|)   ok: u_crit = 10\.05 m/s; u_lo = 10\.05 m/s \(the same\)'
 	ok $? "f shows the results that did not fit ($loc)"
 	tui_keys Escape
 
@@ -163,8 +163,8 @@ for loc in C.UTF-8 C; do
 	tui_keys Escape
 
 	tui_keys : && tui_type 'lesson fail'
-	tui_wait_all '^  FAILED: simulated 4\.565 deg/s; \(8\) gives 9\.13[0-9]* deg/s' \
-	    '^  ok: K = 2\.64 deg/g > 0 deg/g$' '^  1 check FAILED$'
+	tui_wait_all '^  FAILED: r at 60 s = 4\.565 deg/s; \(8\) gives 9\.13[0-9]* deg/s \(50% apart, within 1%\)' \
+	    '^  ok: K = 2\.64 deg/g, above 0 deg/g$' '^  1 check FAILED$'
 	ok $? "a failed check shows what it found, the next one too ($loc)"
 
 	tui_leave_lesson

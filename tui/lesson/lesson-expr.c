@@ -629,6 +629,12 @@ expr_unit(const struct lesson *l, const struct node *n)
 		v = lesson_var_find(l, n->name, strlen(n->name));
 		return (v >= 0 && l->var[v].unit != NULL ? l->var[v].unit : "");
 	case N_CALL:
+		/* |x|, min and max are in the unit of x. */
+		if (*n->fn->unit == '\0' && n->nargs >= 1 &&
+		    (strcmp(n->fn->name, "abs") == 0 ||
+		    strcmp(n->fn->name, "min") == 0 ||
+		    strcmp(n->fn->name, "max") == 0))
+			return (expr_unit(l, n->arg[0]));
 		return (n->fn->unit);
 	case N_NEG:
 		return (expr_unit(l, n->arg[0]));

@@ -596,7 +596,7 @@ static const struct func funcs[] = {
 	{ "r_at", 1, 3, fn_r_at, "r_at(t [, u [, df]])", 1, "deg/s" },
 	{ "Ay_at", 1, 3, fn_Ay_at, "Ay_at(t [, u [, df]])", 1, "g" },
 	{ "beta_at", 1, 3, fn_beta_at, "beta_at(t [, u [, df]])", 1, "deg" },
-	{ "rdot_at", 1, 3, fn_rdot_at, "rdot_at(t [, u [, df]])", 1, "" },
+	{ "rdot_at", 1, 3, fn_rdot_at, "rdot_at(t [, u [, df]])", 1, "deg/s^2" },
 	{ "betadot_at", 1, 3, fn_betadot_at, "betadot_at(t [, u [, df]])", 1, "deg/s" },
 	{ "eig_re", 1, 3, fn_eig_re, "eig_re(1|2 [, u [, df]])", 1, "1/s" },
 	{ "eig_im", 1, 3, fn_eig_im, "eig_im(1|2 [, u [, df]])", 1, "1/s" },

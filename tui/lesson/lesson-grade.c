@@ -9,6 +9,7 @@
 
 #include "config.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -89,17 +90,117 @@ grade_small(char *buf, size_t len, double v, const char *unit)
 	    u != NULL ? u->name : "");
 }
 
+/*
+ * A function of the model at a number as a student says it: "r at 60 s",
+ * "k at 10 m/s" (its usage names the argument); 0, or -1.
+ */
+static int
+grade_call_name(char *buf, size_t len, const struct node *n)
+{
+	static const struct {
+		const char *arg, *unit;
+	} args[] = { { "t", "s" }, { "u", "m/s" }, { "f", "Hz" } };
+	const char *q = strchr(n->fn->usage, '(');
+	char num[FMT_NUMLEN];
+	size_t i, k;
+
+	if (!n->fn->sim && strcmp(n->fn->name, "k_at") != 0 &&
+	    strcmp(n->fn->name, "kL_at") != 0)
+		return (-1);
+	if (q == NULL || n->nargs != 1 || n->arg[0]->kind != N_NUM)
+		return (-1);
+	q += 1 + (q[1] == '[');
+	k = strlen(n->fn->name);
+	if (k > 3 && strcmp(n->fn->name + k - 3, "_at") == 0)
+		k -= 3;
+	for (i = 0; i < sizeof args / sizeof args[0]; i++) {
+		if (strncmp(q, args[i].arg, 1) == 0 && !isalnum((unsigned
+		    char)q[1])) {
+			fmt_num_plain(num, n->arg[0]->num, 6);
+			snprintf(buf, len, "%.*s at %s %s", (int)k,
+			    n->fn->name, num, args[i].unit);
+			return (0);
+		}
+	}
+	return (-1);
+}
+
+/*
+ * The name a student knows a side of a comparison by ("R", "|beta_ss|",
+ * "t*", "|Q - 1|"), or "" when it is a longer formula.
+ */
+static void
+grade_name(char *buf, size_t len, const struct node *n)
+{
+	char x[64], y[64];
+
+	buf[0] = '\0';
+	switch (n->kind) {
+	case N_BUILTIN:
+		snprintf(buf, len, "%s", n->ref.ro != NULL ? n->ref.ro->name :
+		    n->name);
+		break;
+	case N_VAR:
+		snprintf(buf, len, "%s", n->name);
+		break;
+	case N_NEG:
+		grade_name(x, sizeof x, n->arg[0]);
+		if (*x != '\0')
+			snprintf(buf, len, "-%.40s", x);
+		break;
+	case N_BIN:
+		if (n->op != '+' && n->op != '-')
+			break;
+		grade_name(x, sizeof x, n->arg[0]);
+		if (n->arg[1]->kind == N_NUM)
+			fmt_num_plain(y, n->arg[1]->num, 6);
+		else
+			grade_name(y, sizeof y, n->arg[1]);
+		if (*x != '\0' && *y != '\0')
+			snprintf(buf, len, "%.28s %c %.28s", x, n->op, y);
+		break;
+	case N_CALL:
+		if (strcmp(n->fn->name, "abs") == 0) {
+			grade_name(x, sizeof x, n->arg[0]);
+			if (*x != '\0')
+				snprintf(buf, len, "|%.40s|", x);
+		} else if (grade_call_name(buf, len, n) != 0)
+			buf[0] = '\0';
+		break;
+	default:
+		break;
+	}
+}
+
+/* Is n a yes/no readout (stable)? */
+static int
+grade_yesno(const struct node *n)
+{
+	return (n->kind == N_BUILTIN && n->ref.ro != NULL &&
+	    n->ref.ro->type == READOUT_BOOL);
+}
+
 /* What one side of a comparison is, for the student: "simulated 4.5 deg/s". */
 static void
 grade_side(char *buf, size_t len, struct evalctx *c, const struct node *n,
     double v, const char *unit, const char *tags, int right)
 {
-	char val[FMT_NUMLEN + 32];
+	char val[FMT_NUMLEN + 32], name[64];
 	int src = expr_sources(c->l, n);
 
 	grade_value(val, sizeof val, v, unit, src == SRC_STUDENT);
+	if (grade_verbose(c->s))
+		name[0] = '\0';
+	else
+		grade_name(name, sizeof name, n);
+	if (!grade_verbose(c->s) && grade_yesno(n))
+		snprintf(val, sizeof val, "%s", v != 0 ? "yes" : "no");
 	if (right && *tags != '\0' && (src & SRC_SIM) && !grade_verbose(c->s))
 		snprintf(buf, len, "%s gives %s", tags, val);	/* from a run */
+	else if (*name != '\0' && !grade_verbose(c->s) && (!right ||
+	    *tags == '\0'))
+		snprintf(buf, len, "%s%s = %s", src & SRC_STUDENT ? "your " :
+		    "", name, val);
 	else if (right && (src & SRC_SIM) && !grade_verbose(c->s))
 		snprintf(buf, len, "%s", val);	/* not "simulated" twice */
 	else if (src & SRC_SIM)
@@ -122,25 +223,102 @@ grade_verbose(const struct session *s)
 	return (s->opts.verbose || s->opts.check);
 }
 
+/* How a goal of a task reads: "below", "at least", "" (equal). */
+static const char *
+grade_goal_word(int op)
+{
+	switch (op) {
+	case OP_LT:
+		return ("below ");
+	case OP_LE:
+		return ("at most ");
+	case OP_GT:
+		return ("above ");
+	case OP_GE:
+		return ("at least ");
+	case OP_NE:
+		return ("other than ");
+	default:
+		return ("");
+	}
+}
+
+/*
+ * Say one comparison of a task's until: line for a student, as a goal:
+ * "R = 313.8 m; wanted 100 m (within 0.5%)", "stable = no; wanted yes".
+ */
+static void
+grade_goal(struct evalctx *c, const struct node *n, struct out *o,
+    const char *fail, const char *bx, double y, const char *uy, double tol)
+{
+	char by[FMT_NUMLEN + 32], bt[FMT_NUMLEN + 32], pct[FMT_NUMLEN];
+	double t;
+
+	if (grade_yesno(n->arg[0]) && y == 0 && (n->op == OP_GT ||
+	    n->op == OP_NE)) {
+		out_printf(o, "  %s %s; wanted yes\n", fail, bx);
+		return;
+	}
+	grade_value(by, sizeof by, y, uy, 0);
+	if (n->op != OP_EQ) {
+		out_printf(o, "  %s %s; wanted %s%s\n", fail, bx,
+		    grade_goal_word(n->op), by);
+		return;
+	}
+	if (n->rel && expr_eval(c, n->arg[2], &t) == 0)
+		snprintf(bt, sizeof bt, "%s%%", fmt_num_digits(pct, t, 2));
+	else
+		grade_small(bt, sizeof bt, tol, uy);
+	out_printf(o, "  %s %s; wanted %s (within %s)\n", fail, bx, by, bt);
+}
+
+/*
+ * How near two sides of an equality are, for a student: "0.2%, within
+ * 1%", or "0.02 m, within 0.13 m" next to zero.
+ */
+static void
+grade_near(char *buf, size_t len, struct evalctx *c, const struct node *n,
+    double x, double y, double tol, const char *uy)
+{
+	char bd[FMT_NUMLEN + 16], bt[FMT_NUMLEN + 16], pct[FMT_NUMLEN];
+	double t;
+
+	if (n->rel && y != 0 && expr_eval(c, n->arg[2], &t) == 0) {
+		fmt_num_digits(pct, 100 * fabs(x - y) / fabs(y), 2);
+		snprintf(bd, sizeof bd, "%s%%", pct);
+		fmt_num_digits(pct, t, 2);
+		snprintf(bt, sizeof bt, "%s%%", pct);
+	} else {
+		grade_small(bd, sizeof bd, fabs(x - y), uy);
+		grade_small(bt, sizeof bt, tol, uy);
+	}
+	if (fabs(x - y) <= 1e-9 * fmax(fabs(x), fabs(y)))
+		snprintf(buf, len, "the same");
+	else
+		snprintf(buf, len, "%s apart, %s %s", bd, n->op == OP_EQ ?
+		    "within" : "more than", bt);
+}
+
 /*
  * Evaluate a condition and say on its own line what each comparison
  * found, as "ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s", a
  * failure as fail says ("FAILED at FILE:LINE:", "not yet:"): 1 true,
- * 0 false, -1 error.
+ * 0 false, -1 error.  For a student, a task's goal (goal) says only
+ * what is not reached yet, as a goal.
  */
 static int
 grade_cond(struct evalctx *c, const struct node *n, struct out *o,
-    const char *fail, const char *tags)
+    const char *fail, const char *tags, int goal)
 {
-	char bx[FMT_NUMLEN + 64], by[FMT_NUMLEN + 64], bd[FMT_NUMLEN + 32];
-	char bt[FMT_NUMLEN + 32];
+	char bx[FMT_NUMLEN + 128], by[FMT_NUMLEN + 128], bd[FMT_NUMLEN + 32];
+	char bt[FMT_NUMLEN + 32], bn[2 * FMT_NUMLEN + 96];
 	const char *ux, *uy;
 	double x, y, tol = 0, v;
-	int r0, r1;
+	int r0, r1, plain = !grade_verbose(c->s);
 
 	if (n->kind == N_AND || n->kind == N_OR) {
-		if ((r0 = grade_cond(c, n->arg[0], o, fail, tags)) < 0 ||
-		    (r1 = grade_cond(c, n->arg[1], o, fail, tags)) < 0)
+		if ((r0 = grade_cond(c, n->arg[0], o, fail, tags, goal)) < 0 ||
+		    (r1 = grade_cond(c, n->arg[1], o, fail, tags, goal)) < 0)
 			return (-1);
 		return (n->kind == N_AND ? r0 && r1 : r0 || r1);
 	}
@@ -171,9 +349,24 @@ grade_cond(struct evalctx *c, const struct node *n, struct out *o,
 	if (*uy == '\0')
 		uy = ux;
 	grade_side(bx, sizeof bx, c, n->arg[0], x, ux, tags, 0);
-	grade_side(by, sizeof by, c, n->arg[1], y, uy, tags, 1);
+	if (plain && goal) {
+		/* What is reached already needs no word. */
+		if (v == 0)
+			grade_goal(c, n, o, fail, bx, y, uy, tol);
+		return (v != 0);
+	}
+	if (plain && n->op != OP_EQ && n->op != OP_NE)
+		grade_value(by, sizeof by, y, uy, 0);	/* a bound */
+	else
+		grade_side(by, sizeof by, c, n->arg[1], y, uy, tags, 1);
 	out_printf(o, "  %s ", v != 0 ? "ok:" : fail);
-	if (n->op == OP_EQ || n->op == OP_NE) {
+	if (plain && (n->op == OP_EQ || n->op == OP_NE)) {
+		grade_near(bn, sizeof bn, c, n, x, y, tol, uy);
+		out_printf(o, "%s%s %s (%s)\n", bx, n->op == OP_EQ ? ";" :
+		    ", not", by, bn);
+	} else if (plain)
+		out_printf(o, "%s, %s%s\n", bx, grade_goal_word(n->op), by);
+	else if (n->op == OP_EQ || n->op == OP_NE) {
 		grade_small(bd, sizeof bd, fabs(x - y), uy);
 		grade_small(bt, sizeof bt, tol, uy);
 		out_printf(o, "%s%s %s (difference %s, allowed %s)\n", bx,
@@ -199,7 +392,7 @@ grade_check(struct evalctx *c, const struct item *it, struct out *o,
 		fail = xstrdup(strcmp(word, "until") == 0 ? "not yet:" :
 		    "FAILED:");
 	c->missing[0] = '\0';
-	rv = grade_cond(c, it->expr, o, fail, it->tags);
+	rv = grade_cond(c, it->expr, o, fail, it->tags, it->kind == IT_UNTIL);
 	if (rv < 0 && it->kind == IT_UNTIL && c->missing[0] != '\0') {
 		/* The student's car lacks it (no u_crit yet): not done. */
 		out_printf(o, "  %s %s\n", fail, c->missing);

@@ -243,7 +243,8 @@ narr_notes(struct narr *nr, const char *output)
 				p++;
 			len = (size_t)(end - p);
 			if (strncmp(p, "ok: ", 4) == 0) {
-				cut = strstr(p, " (difference ");
+				if ((cut = strstr(p, " (difference ")) == NULL)
+					cut = strstr(p, " (the same)");
 				if (cut != NULL && cut < end)
 					len = (size_t)(cut - p);
 				narr_add(nr, xstrndup(p, len),
