@@ -576,13 +576,6 @@ for u in "$ua" "$ub"; do
 	printf '%s\n' "$play" | as "$u" env PATH="$U/path:/usr/bin:/bin" \
 	    "$SLS" --restricted --lesson-dir "$LD0" --handin-dir "$spool" \
 	    >"$T/s-$u.out" 2>&1
-	if [ -n "${ASAN_OPTIONS:-}" ]; then
-		# LeakSanitizer cannot stop a set-group-ID (non-dumpable)
-		# process at its exit; the files are checked below all the same.
-		TAP_N=$((TAP_N + 1))
-		echo "ok $TAP_N - spool: $u hands lesson 00 in through the helper # SKIP sanitizer build: a set-group-ID helper under ASan does not exit cleanly"
-		continue
-	fi
 	check "spool: $u hands lesson 00 in through the helper" \
 	    grep -qE "^handed in as $u-00-lessons-[0-9]{8}-[0-9]{6}-[0-9a-f]{32}\.md" "$T/s-$u.out"
 done

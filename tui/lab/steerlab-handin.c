@@ -41,6 +41,32 @@
 
 extern char **environ;
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HELPER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define HELPER_ASAN 1
+#endif
+
+#ifdef HELPER_ASAN
+/*
+ * LeakSanitizer stops the process's threads with ptrace to scan them at
+ * exit, which a set-group-ID process, not dumpable, does not allow: the
+ * check fails and the helper would exit 1 after its work was done.  A
+ * sanitizer build of the helper is tested for what ASan finds while it
+ * runs; its leaks are not checked.
+ */
+int __lsan_is_turned_off(void);
+
+int
+__lsan_is_turned_off(void)
+{
+	return (1);
+}
+#endif
+
 /* Say what is wrong on stderr and end with status 1. */
 static void
 helper_die(const char *fmt, ...)
