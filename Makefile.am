@@ -14,7 +14,7 @@ model_libmodel_a_SOURCES = \
 	model/resp.c model/freq.c model/mdl.c model/vtest.c \
 	model/preset.c model/num.c model/drive.c model/locus.c \
 	model/course.c model/tyre.c model/ode.c model/nldrive.c \
-	model/driver.c
+	model/driver.c model/nlstep.c
 
 # Everything that talks to a person.
 bin_PROGRAMS = steerlab
@@ -133,6 +133,7 @@ dist_lesson_DATA = \
 MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course tests/test_tyre \
 	tests/test_driver \
+	tests/test_nlstep \
 	tests/layers.sh tests/style.sh
 PLOT_TESTS = tests/test_plot tests/test_tables tests/test_expr
 TUI_TESTS = \
@@ -162,6 +163,7 @@ ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course tests/test_driver \
 	tests/test_plot tests/test_tables tests/test_expr tests/test_tyre \
+	tests/test_nlstep \
 	tests/steerlab-spool \
 	tests/steerlab-handin-spool
 # A steerlab and a helper whose spool lies in SPOOLTEST, a directory of
@@ -192,6 +194,8 @@ tests_test_driver_SOURCES = tests/test_driver.c tests/fixture.h tests/tap.h
 tests_test_driver_LDADD = model/libmodel.a -lm
 tests_test_tyre_SOURCES = tests/test_tyre.c tests/fixture.h tests/tap.h
 tests_test_tyre_LDADD = model/libmodel.a -lm
+tests_test_nlstep_SOURCES = tests/test_nlstep.c tests/fixture.h tests/tap.h
+tests_test_nlstep_LDADD = model/libmodel.a -lm
 tests_test_plot_SOURCES = tests/test_plot.c tests/tap.h \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h \
 	tui/util.c tui/util.h

@@ -1083,4 +1083,32 @@ int driver_fastest(const struct course *, const struct driver *,
 	    double u0, double u1, driver_progress_fn, void *arg,
 	    struct driver_fastest *, const char **why);
 
+/* ------------------------------------------ the step response on a tyre */
+
+/* What a step response on a tyre gives besides its samples. */
+struct nl_step {
+	int bounded;	/* it stays near its levels (no clipping needed) */
+	struct resp_metrics m[3];	/* of beta, r, Ay, by enum resp_var */
+};
+
+/*
+ * The response to a front steer step of df from straight running at
+ * speed u, sampled at t = i dt for i = 0 .. n-1 (n >= 2; any array may
+ * be NULL), with the metrics of each output.  For the linear tyre this
+ * is resp_init(), resp_grid() and resp_metrics(): the exact response of
+ * (7), bounded while stable.  For the Fiala tyre it is the nonlinear
+ * car of nl_deriv(), integrated as nl_run() integrates it (restarted at
+ * the law's delay, where the rear steer jumps: the sample there is the
+ * value just after), each sample from the dense output.  Its steady
+ * state is tyre_steady()'s (none with its reason where there is none);
+ * the 90% time and the first peak above the steady state are searched
+ * on the dense output over [0, (n - 1) dt], so none says "within the
+ * time span".  It is always bounded: the axle forces are, so nothing
+ * grows faster than in proportion to time.
+ */
+int nl_step_run(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double df, double dt, size_t n,
+	    double *beta, double *r, double *Ay, struct nl_step *,
+	    const char **why);
+
 #endif /* STEERLAB_MODEL_H */

@@ -88,4 +88,13 @@ int ode_step(struct ode_dp *, double tend, double *h, double hmin);
 /* The dense output at time t in the last step. */
 void ode_dense(const struct ode_dp *, double t, double *x);
 
+/*
+ * nldrive.c: how the nonlinear car is integrated, shared with the step
+ * response of nlstep.c.
+ */
+#define NL_HMIN		1e-12		/* smallest step [s] */
+#define NL_STEPS_MAX	2000000L	/* most steps of one run */
+/* Absolute tolerances of the state (NL_BETA ... NL_Q). */
+extern const double nl_atol[];
+
 #endif /* STEERLAB_MODEL_INT_H */

@@ -16,13 +16,10 @@
 #include "model/model.h"
 #include "model/model_int.h"
 
-#define NL_HMIN		1e-12	/* smallest step [s] */
-#define NL_STEPS_MAX	2000000L	/* most steps of one run */
 #define GOLDEN		40	/* golden-section steps of a peak */
 
 /* Absolute tolerances: angles and rates [rad, rad/s], positions [m]. */
-static const double nl_atol[NL_NX] = { 1e-12, 1e-12, 1e-12, 1e-9, 1e-9,
-				       1e-12 };
+const double nl_atol[NL_NX] = { 1e-12, 1e-12, 1e-12, 1e-9, 1e-9, 1e-12 };
 
 /* Prepare the car. */
 int

@@ -220,6 +220,32 @@ check "batch goes on after a bad step" grep -q "u = 25 m/s" "$T/out"
 check "a failed step keeps the last dataset" \
     sh -c 'head -1 keep.csv | grep -qx "t \[s\],r \[deg/s\]"'
 
+# The saturating tyre: the nonlinear car integrated; it settles on the
+# readouts' steady state; a small step is the linear one, a large one not.
+run -c 'set tyre fiala; set df 6; step all --vs zs --time 20 --no-plot; show r_ss Ay_ss; export csv f6.csv; export gnuplot f6.gp'
+check "fiala step: exit 0" [ "$rc" -eq 0 ]
+check "fiala step: the title names the tyre" has "law front, fiala tyres, mu_f = 1, mu_r = 1"
+check "fiala step: the steady r is the readout r_ss" \
+    sh -c 'rs=$(printf "%s\n" "$1" | sed -n "s/^r_ss = \([^ ]*\) .*/\1/p")
+	printf "%s\n" "$1" | grep -A4 "^yaw rate" | grep -Eq "^  front +$rs "' sh "$out"
+check "fiala step: csv and gnuplot written" test -s f6.csv -a -s f6.gp
+check "fiala step: 2501 rows of 7 numbers" \
+    awk -F, 'NR > 1 && NF == 7 { n++ } END { exit !(n == 2501) }' f6.csv
+check "fiala step: Ay settles on Ay_ss within 20 s" \
+    sh -c 'a=$(printf "%s\n" "$1" | sed -n "s/^Ay_ss = \([^ ]*\) .*/\1/p")
+	tail -1 f6.csv | awk -F, -v a="$a" "{ d = \$4 - a; exit !(d < 1e-4 && d > -1e-4) }"' sh "$out"
+run -c 'set df 6; step Ay --time 20 --no-plot; export csv l6.csv; set tyre fiala; set df 0.05; step Ay --time 20 --no-plot; export csv f005.csv; set tyre linear; step Ay --time 20 --no-plot; export csv l005.csv'
+check "6 deg: the fiala Ay is 10% or more below the linear" \
+    sh -c 'paste -d, f6.csv l6.csv | awk -F, "NR == 2501 { exit !(\$4 < 0.9 * \$9) }"'
+check "0.05 deg: fiala and linear Ay agree within 0.5% at every sample" \
+    sh -c 'paste -d, f005.csv l005.csv | awk -F, "NR > 1 { d = \$2 - \$4; if (d < 0) d = -d; if (d > m) m = d; if (\$4 > p) p = \$4 } END { exit !(p > 0 && m < 0.005 * p && m > 0) }"'
+run -c 'set tyre fiala; set df 8; set mu_r 0.6; step beta --no-plot'
+check "fiala beyond the rear limit: no steady state, with the reason" \
+    has "steady state: none (beyond the rear axle's limit"
+run -c 'set tyre fiala; step r; export octave f.m'
+check "fiala step: export octave refused, saying why" \
+    has_err "no Octave script for a result on the fiala tyre"
+
 # Determinism: the same text every time.
 "$STEERLAB" -c 'law honda; step all --vs zs' >"$T/a" 2>&1
 "$STEERLAB" -c 'law honda; step all --vs zs' >"$T/b" 2>&1

@@ -1,8 +1,9 @@
 /*
- * cmd-step.c -- step: the exact step response of (7) to a front steer
- * step of df at the current speed, for the session's law and any --vs
- * laws, as text plots with the metrics of each curve (the paper's
- * Figures 7 and 9).
+ * cmd-step.c -- step: the step response to a front steer step of df at
+ * the current speed, for the session's law and any --vs laws, as text
+ * plots with the metrics of each curve (the paper's Figures 7 and 9):
+ * the exact response of (7) on the linear tyre, the integrated
+ * nonlinear car on the saturating one (nl_step_run()).
  */
 
 #include "config.h"
@@ -129,16 +130,22 @@ step_metrics(struct out *out, const struct step_var *v,
 	}
 }
 
-/* The level beyond which unstable curves are clipped in the plot. */
+/* One law's response: its samples of each output (SI) and metrics. */
+struct step_run {
+	double *y[3];		/* by enum resp_var */
+	struct nl_step st;
+};
+
+/* The level beyond which unbounded curves are clipped in the plot. */
 static double
-step_clip(const struct resp *R, int nlaw, double *const *y, size_t n)
+step_clip(const struct step_run *R, int nlaw, double *const *y, size_t n)
 {
 	double m = 0, early = 0;
 	size_t i;
 	int j, unstable = 0;
 
 	for (j = 0; j < nlaw; j++) {
-		if (!R[j].stable) {
+		if (!R[j].st.bounded) {
 			unstable = 1;
 			for (i = 0; i < n / 10; i++)
 				early = fmax(early, fabs(y[j][i]));
@@ -153,18 +160,17 @@ step_clip(const struct resp *R, int nlaw, double *const *y, size_t n)
 }
 
 /*
- * Add to ds the panel of variable v for each law of o (responses R on a
- * grid of step dt), plot it unless o says not and print its metrics; 0,
- * or -1 with *cause allocated.
+ * Add to ds the panel of variable v for each law of o (responses R),
+ * plot it unless o says not and print its metrics; 0, or -1 with
+ * *cause allocated.
  */
 static int
 step_panel(struct dataset *ds, const struct step_var *v, struct calc_opts *o,
-    const struct resp *R, double dt, struct out *out, char **cause)
+    const struct step_run *R, struct out *out, char **cause)
 {
 	struct resp_metrics m[DATASET_MAX_LAWS];
-	const char *why;
 	char ylabel[64], name[96], note[160];
-	double *y[DATASET_MAX_LAWS], *tmp[3], hl[PLOT_MAX_HLINES];
+	double *y[DATASET_MAX_LAWS], hl[PLOT_MAX_HLINES];
 	size_t i, col0;
 	int j, p, nhl, nunst;
 
@@ -180,18 +186,12 @@ step_panel(struct dataset *ds, const struct step_var *v, struct calc_opts *o,
 	nhl = nunst = 0;
 	for (j = 0; j < o->nlaw; j++) {
 		y[j] = dataset_col(ds, col0 + (size_t)j);
-		tmp[0] = tmp[1] = tmp[2] = NULL;
-		tmp[v->rv == RESP_BETA ? 0 : v->rv == RESP_R ? 1 : 2] = y[j];
-		resp_grid(&R[j], dt, STEP_N, tmp[0], tmp[1], tmp[2]);
 		for (i = 0; i < STEP_N; i++)
-			y[j][i] *= v->scale;
-		if (resp_metrics(&R[j], v->rv, &m[j], &why) != 0) {
-			xasprintf(cause, "law %s: %s", o->lawname[j], why);
-			return (-1);
-		}
+			y[j][i] = R[j].y[v->rv][i] * v->scale;
+		m[j] = R[j].st.m[v->rv];
 		if (m[j].ss.none == NULL && nhl < PLOT_MAX_HLINES)
 			hl[nhl++] = m[j].ss.value * v->scale;
-		if (!R[j].stable)
+		if (!R[j].st.bounded)
 			nunst++;
 	}
 	ds->panel[p].clip = step_clip(R, o->nlaw, y, STEP_N);
@@ -207,16 +207,28 @@ step_panel(struct dataset *ds, const struct step_var *v, struct calc_opts *o,
 	return (0);
 }
 
+/* Free the samples of the runs. */
+static void
+step_runs_free(struct step_run *R, int nlaw)
+{
+	int j, k;
+
+	for (j = 0; j < nlaw; j++)
+		for (k = 0; k < 3; k++)
+			free(R[j].y[k]);
+}
+
 /* Compute, print and keep the step response. */
 static enum cmd_retval
 cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
     char **cause)
 {
 	struct calc_opts o;
-	struct resp R[DATASET_MAX_LAWS];
+	struct step_run R[DATASET_MAX_LAWS];
+	struct tyre ty;
 	struct dataset *ds;
 	const char *why;
-	char title[256], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+	char title[256], tt[64], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
 	double T, dt, *t;
 	size_t i;
 	int sel, j, k;
@@ -242,18 +254,25 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 		free(q);
 		goto fail;
 	}
+	T = o.time > 0 ? o.time : s->t_end > 0 ? s->t_end : STEP_T;
+	dt = T / (STEP_N - 1);
+	session_tyre(s, &ty);
+	memset(R, 0, sizeof R);
 	for (j = 0; j < o.nlaw; j++) {
-		if (resp_init(&R[j], &s->veh, &o.law[j], s->u, s->df,
-		    &why) != 0) {
+		for (k = 0; k < 3; k++)
+			R[j].y[k] = xcalloc(STEP_N, sizeof(double));
+		if (nl_step_run(&s->veh, &ty, &o.law[j], s->u, s->df, dt,
+		    STEP_N, R[j].y[RESP_BETA], R[j].y[RESP_R],
+		    R[j].y[RESP_AY], &R[j].st, &why) != 0) {
 			xasprintf(cause, "law %s: %s", o.lawname[j], why);
+			step_runs_free(R, j + 1);
 			goto fail;
 		}
 	}
 
-	T = o.time > 0 ? o.time : s->t_end > 0 ? s->t_end : STEP_T;
-	dt = T / (STEP_N - 1);
-	snprintf(title, sizeof title, "step response: law %s, u = %s m/s, "
-	    "df = %s deg", o.lawname[0], fmt_num(b1, s->u),
+	session_tyre_text(s, tt, sizeof tt);
+	snprintf(title, sizeof title, "step response: law %s%s, u = %s m/s, "
+	    "df = %s deg", o.lawname[0], tt, fmt_num(b1, s->u),
 	    fmt_num(b2, s->df / MDL_DEG));
 	ds = dataset_new(DATASET_STEP, STEP_N, s, title);
 	ds->xcol = dataset_add(ds, "t", "s", "t");
@@ -265,11 +284,13 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 	for (k = 0; k < 3; k++) {
 		if (!(sel & (1 << k)))
 			continue;
-		if (step_panel(ds, &step_vars[k], &o, R, dt, out, cause) != 0) {
+		if (step_panel(ds, &step_vars[k], &o, R, out, cause) != 0) {
 			dataset_free(ds);
+			step_runs_free(R, o.nlaw);
 			goto fail;
 		}
 	}
+	step_runs_free(R, o.nlaw);
 	return (calc_finish(s, ds, -1, &o, out, cause));
 fail:
 	calc_opts_free(&o);

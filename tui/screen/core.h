@@ -66,6 +66,15 @@ struct scr_key {
 	double u, df;
 };
 
+/* A step response the plots draw: what it is computed from. */
+struct scr_curve {
+	struct veh_params veh;
+	struct tyre ty;
+	struct law law;
+	double u;		/* speed [m/s] */
+	double df;		/* front steer step [rad] */
+};
+
 /* The drive the car view shows, and what it was computed from. */
 struct scr_car {
 	struct drv_set set;
@@ -115,7 +124,7 @@ struct scr {
 	const void *car_course;	/* the last course seen (s->course) */
 	struct scr_crs crs;	/* view-course.c's run */
 	int pinned;		/* a pinned curve exists */
-	struct resp pin;	/* the pinned response */
+	struct scr_curve pin;	/* the pinned response */
 	struct scr_key drawn;	/* state the panes show */
 	int drawn_ok;
 

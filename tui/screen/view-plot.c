@@ -1,14 +1,16 @@
 /*
  * view-plot.c -- the yaw-rate and lateral-acceleration step responses.
  *
- * The model gives the exact response of (7) on a time grid (resp_grid);
- * this file picks the time span, converts to display units, and hands
+ * The model gives the response on a time grid (nl_step_run(): the exact
+ * one of (7) on the linear tyre, the integrated nonlinear car on the
+ * saturating one); this file picks the time span, converts to display
+ * units, and hands
  * the curves to plot_render, colouring each cell by the curve that owns
  * it.  Under the current response goes the front-steer response of the
  * same car at the same speed and step, and, when pinned, an earlier
- * response kept for comparison.  Above u_crit the curves grow without
- * bound, so the plot is clipped at a few times the stable levels and
- * says so.
+ * response kept for comparison (on the tyre it was pinned with).  Above
+ * u_crit the linear curves grow without bound, so the plot is clipped
+ * at a few times the stable levels and says so.
  */
 
 #include "config.h"
@@ -74,22 +76,36 @@ view_plot_span(const struct scr *scr)
 	return (scr->s->t_end > 0.0 ? scr->s->t_end : plot_span(scr->s));
 }
 
-/* Sample one response's output var into y, in display units. */
+/* The curve of the session with law l. */
 static void
-plot_sample(const struct resp *r, enum resp_var var, double dt, size_t n,
-    double *y)
+plot_curve(const struct session *s, const struct law *l, struct scr_curve *c)
 {
+	c->veh = s->veh;
+	session_tyre(s, &c->ty);
+	c->law = *l;
+	c->u = s->u;
+	c->df = s->df;
+}
+
+/*
+ * Sample curve c's output var into y, in display units, and say whether
+ * it stays bounded; -1 with *why if there is no response.
+ */
+static int
+plot_sample(const struct scr_curve *c, enum resp_var var, double dt,
+    size_t n, double *y, int *bounded, const char **why)
+{
+	struct nl_step st;
 	size_t i;
 
-	if (var == RESP_R) {
-		resp_grid(r, dt, n, NULL, y, NULL);
-		for (i = 0; i < n; i++)
-			y[i] *= MDL_DEG_PER_RAD;
-	} else {
-		resp_grid(r, dt, n, NULL, NULL, y);
-		for (i = 0; i < n; i++)
-			y[i] /= MDL_G;
-	}
+	if (nl_step_run(&c->veh, &c->ty, &c->law, c->u, c->df, dt, n, NULL,
+	    var == RESP_R ? y : NULL, var == RESP_R ? NULL : y, &st,
+	    why) != 0)
+		return (-1);
+	for (i = 0; i < n; i++)
+		y[i] *= var == RESP_R ? MDL_DEG_PER_RAD : 1 / MDL_G;
+	*bounded = st.bounded;
+	return (0);
 }
 
 /* The largest magnitude of y[0..n-1]. */
@@ -197,17 +213,21 @@ view_plot_width(const struct scr *scr, const struct scr_pane_win *pw)
 int
 view_plot_pin(struct scr *scr)
 {
+	struct scr_curve c;
 	const char *why;
+	double y[2];
+	int bounded;
 
 	if (scr->pinned) {
 		scr->pinned = 0;
 		return (0);
 	}
-	if (resp_init(&scr->pin, &scr->s->veh, &scr->s->law, scr->s->u,
-	    scr->s->df, &why) != 0) {
+	plot_curve(scr->s, &scr->s->law, &c);
+	if (plot_sample(&c, RESP_R, 0.01, 2, y, &bounded, &why) != 0) {
 		scr_set_status(scr, 1, "cannot pin: %s", why);
 		return (-1);
 	}
+	scr->pin = c;
 	scr->pinned = 1;
 	return (1);
 }
@@ -215,38 +235,42 @@ view_plot_pin(struct scr *scr)
 /*
  * Sample the curves into plot_y and, when one grows without bound, clip
  * spec to a few times the stable levels; ref is NULL when not shown.
+ * Returns whether the current curve is bounded, or -1 with *why when it
+ * has no response (a reference or pinned curve without one is left out:
+ * *have_ref and *have_pin say which are drawn).
  */
-static void
-plot_clip(const struct scr *scr, const struct resp *now,
-    const struct resp *ref, enum resp_var var, double dt, size_t n,
-    struct plot_spec *spec)
+static int
+plot_clip(const struct scr *scr, const struct scr_curve *now,
+    const struct scr_curve *ref, enum resp_var var, double dt, size_t n,
+    struct plot_spec *spec, int *have_ref, int *have_pin, const char **why)
 {
+	const char *w2;
 	double lim;
+	int b_now, b_ref = 1, b_pin = 1;
 
-	plot_sample(now, var, dt, n, plot_y[CURVE_NOW]);
+	if (plot_sample(now, var, dt, n, plot_y[CURVE_NOW], &b_now, why) != 0)
+		return (-1);
 	lim = 0.0;
-	if (ref != NULL) {
-		plot_sample(ref, var, dt, n, plot_y[CURVE_REF]);
-		if (ref->stable)
-			lim = fmax(lim, plot_maxabs(plot_y[CURVE_REF], n));
-	}
-	if (scr->pinned) {
-		plot_sample(&scr->pin, var, dt, n, plot_y[CURVE_PIN]);
-		if (scr->pin.stable)
-			lim = fmax(lim, plot_maxabs(plot_y[CURVE_PIN], n));
-	}
-	if (now->stable)
+	*have_ref = ref != NULL && plot_sample(ref, var, dt, n,
+	    plot_y[CURVE_REF], &b_ref, &w2) == 0;
+	if (*have_ref && b_ref)
+		lim = fmax(lim, plot_maxabs(plot_y[CURVE_REF], n));
+	*have_pin = scr->pinned && plot_sample(&scr->pin, var, dt, n,
+	    plot_y[CURVE_PIN], &b_pin, &w2) == 0;
+	if (*have_pin && b_pin)
+		lim = fmax(lim, plot_maxabs(plot_y[CURVE_PIN], n));
+	if (b_now)
 		lim = fmax(lim, plot_maxabs(plot_y[CURVE_NOW], n));
 	else if (lim == 0.0)
 		lim = plot_maxabs(plot_y[CURVE_NOW], n / 3 + 1);
 	lim = lim > 0.0 ? 3.0 * lim : 1.0;
-	if (!now->stable || (ref != NULL && !ref->stable) || (scr->pinned &&
-	    !scr->pin.stable)) {
+	if (!b_now || (*have_ref && !b_ref) || (*have_pin && !b_pin)) {
 		/* A step from rest goes the way of the steer. */
 		spec->clip = 1;
 		spec->ymin = scr->s->df >= 0.0 ? 0.0 : -lim;
 		spec->ymax = scr->s->df >= 0.0 ? lim : 0.0;
 	}
+	return (b_now);
 }
 
 /*
@@ -255,7 +279,7 @@ plot_clip(const struct scr *scr, const struct resp *now,
  */
 static void
 plot_series_add(const struct scr *scr, enum resp_var var, size_t n,
-    int have_ref, struct plot_spec *spec, attr_t *role)
+    int have_ref, int have_pin, struct plot_spec *spec, attr_t *role)
 {
 	const struct session *s = scr->s;
 
@@ -264,7 +288,7 @@ plot_series_add(const struct scr *scr, enum resp_var var, size_t n,
 	    plot_y[CURVE_NOW], n, law_steers_rear(&s->law) ? "4WS" :
 	    "front" };
 	role[spec->nseries++] = crt_attr(CRT_CURVE);
-	if (scr->pinned) {
+	if (have_pin) {
 		spec->series[spec->nseries] = (struct plot_series){ plot_t,
 		    plot_y[CURVE_PIN], n, "pinned" };
 		role[spec->nseries++] = crt_attr(CRT_PIN);
@@ -295,13 +319,13 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 {
 	struct session *s = scr->s;
 	struct plot_spec spec;
-	struct resp now, ref;
+	struct scr_curve now, ref;
 	struct law front;
 	const char *why;
 	attr_t role[PLOT_MAX_SERIES];
 	double T, dt;
 	size_t n, i;
-	int have_now, have_ref;
+	int bounded, show_ref, have_ref, have_pin;
 
 	werase(pw->win);
 	memset(&spec, 0, sizeof spec);
@@ -325,20 +349,20 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	for (i = 0; i < n; i++)
 		plot_t[i] = (double)i * dt;
 
-	have_now = resp_init(&now, &s->veh, &s->law, s->u, s->df, &why) == 0;
+	plot_curve(s, &s->law, &now);
 	law_init(&front, LAW_FRONT);
-	have_ref = scr->show_ref && law_steers_rear(&s->law) &&
-	    resp_init(&ref, &s->veh, &front, s->u, s->df, &why) == 0;
-	if (!have_now) {
+	plot_curve(s, &front, &ref);
+	show_ref = scr->show_ref && law_steers_rear(&s->law);
+	bounded = plot_clip(scr, &now, show_ref ? &ref : NULL, var, dt, n,
+	    &spec, &have_ref, &have_pin, &why);
+	if (bounded == -1) {
 		wattrset(pw->win, crt_attr(CRT_ERROR));
 		mvwprintw(pw->win, pw->h / 2, 1, "no response: ");
 		crt_addstr(pw->win, why, pw->w - 15);
 		return;
 	}
-
-	plot_clip(scr, &now, have_ref ? &ref : NULL, var, dt, n, &spec);
-	plot_series_add(scr, var, n, have_ref, &spec, role);
-	if (!now.stable)
+	plot_series_add(scr, var, n, have_ref, have_pin, &spec, role);
+	if (!bounded)
 		spec.note = "UNSTABLE: grows without bound, clipped";
 	/*
 	 * With more than one curve, the legend takes the title's place on
