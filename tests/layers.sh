@@ -45,7 +45,7 @@ LAYERS='
 1 model/sys
 2 model/law
 3 model/resp model/freq model/vtest model/drive model/locus model/course model/tyre
-4 model/mdl model/nldrive model/driver
+4 model/mdl model/nldrive model/driver model/nlstep
 5 tui/lab/progress
 10 tui/screen/core
 11 tui/screen/cmdline
