@@ -35,6 +35,10 @@ for loc in C.UTF-8 C; do
 	tui_wait_all 'iso3888-1, centre line' 'x \[m\]' 'cones' \
 	    "front: passed, gates_hit 0 \\(none\\)" "dev_max $dev m"
 	ok $? "$loc: the view runs the course, with batch mode's dev_max $dev m"
+	ay=$(figure 'set u 16' Ay_peak)
+	beta=$(figure 'set u 16' beta_peak)
+	tui_wait_all "beta $beta deg" "Ay $ay g"
+	ok $? "$loc: every figure is shown whole, the last ones too (beta $beta deg, Ay $ay g)"
 	t0=$(car_t)
 	tui_until eval '[ "$(tui_screen >/dev/null; car_t)" != "$t0" ]'
 	ok $? "$loc: the car moves through the course (t was $t0 s)"

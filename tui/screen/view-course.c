@@ -144,6 +144,7 @@ view_course_figures_draw(struct scr *scr, struct scr_pane_win *pw)
 	    scr->car_t, cr->set.run[0].met.t_end,
 	    fmt_num(b[0], cr->set.run[0].met.G));
 	crs_line(pw, &row, crt_attr(CRT_HEAD), line);
+	/* four lines a law, each short enough for the half-width pane */
 	for (j = 0; j < cr->set.nlaw && row + 4 <= pw->h; j++) {
 		const struct driver_metrics *m = &cr->set.run[j].met;
 
@@ -153,13 +154,15 @@ view_course_figures_draw(struct scr *scr, struct scr_pane_win *pw)
 		    "not passed", m->hits, sides);
 		crs_line(pw, &row, crt_attr(m->passed ? CRT_CURVE :
 		    CRT_ERROR), line);
-		snprintf(line, sizeof line, " dev_max %s m, df %s, dr %s deg",
+		snprintf(line, sizeof line, " dev_max %s m, df %s deg",
 		    fmt_num(b[0], m->dev_max),
-		    fmt_num(b[1], m->df_peak * MDL_DEG_PER_RAD),
-		    fmt_num(b[2], m->dr_peak * MDL_DEG_PER_RAD));
+		    fmt_num(b[1], m->df_peak * MDL_DEG_PER_RAD));
 		crs_line(pw, &row, crt_attr(CRT_NORMAL), line);
-		snprintf(line, sizeof line, " beta %s deg, r %s deg/s, Ay %s g",
-		    fmt_num(b[3], m->beta_peak * MDL_DEG_PER_RAD),
+		snprintf(line, sizeof line, " dr %s deg, beta %s deg",
+		    fmt_num(b[2], m->dr_peak * MDL_DEG_PER_RAD),
+		    fmt_num(b[3], m->beta_peak * MDL_DEG_PER_RAD));
+		crs_line(pw, &row, crt_attr(CRT_NORMAL), line);
+		snprintf(line, sizeof line, " r %s deg/s, Ay %s g",
 		    fmt_num(b[4], m->r_peak * MDL_DEG_PER_RAD),
 		    fmt_num(b[5], m->Ay_peak / MDL_G));
 		crs_line(pw, &row, crt_attr(CRT_NORMAL), line);
