@@ -91,7 +91,9 @@ check "--driver with T_d 0 refused" has_err "T_d must be between 0.01 and 2 s"
 run -c 'drive iso3888-1 --fastest 10'
 check "--fastest with one speed refused" has_err "--fastest takes no speeds or two"
 run -c 'drive iso3888-1 --fastest 20 10'
-check "--fastest U1 < U0 refused" has_err "U1 >= U0"
+check "--fastest U1 < U0 refused, with the speeds given" \
+    has_err "must have 1 <= U0 <= U1 <= 100 m/s (got 20 to 10)"
+check "and before any output" [ -z "$out" ]
 run -c 'drive iso3888-1 --line left'
 check "--line left refused" has_err "--line needs centre"
 run -c 'drive iso3888-1 --plot psi'

@@ -94,6 +94,14 @@ crs_take(int argc, char **argv, struct crs_args *a, int *nleft,
 				    calc_number(argv[i + 2], &a->u1,
 				    "--fastest U1", cause) != 0)
 					return (-1);
+				if (!(a->u0 >= MDL_U_MIN && a->u1 >= a->u0 &&
+				    a->u1 <= DRIVER_U_MAX)) {
+					xasprintf(cause, "--fastest U0 U1: the "
+					    "speeds must have %g <= U0 <= U1 <= "
+					    "%g m/s (got %g to %g)", MDL_U_MIN,
+					    DRIVER_U_MAX, a->u0, a->u1);
+					return (-1);
+				}
 				i += 2;
 			}
 			continue;
