@@ -43,7 +43,7 @@ TUI_SCREEN_SRC = \
 	tui/screen/cmdline.c tui/screen/cmdline.h \
 	tui/screen/view.h tui/screen/view-panel.c tui/screen/view-readout.c \
 	tui/screen/view-plot.c tui/screen/view-bode.c tui/screen/view-narr.c \
-	tui/screen/view-locus.c \
+	tui/screen/view-locus.c tui/screen/view-handling.c \
 	tui/screen/view-car.c tui/screen/view-course.c
 TUI_LESSON_SRC = \
 	tui/lesson/lesson.c tui/lesson/lesson.h tui/lesson/lesson-int.h \
@@ -150,7 +150,7 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \
 	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh \
-	tests/tui-lists.sh
+	tests/tui-lists.sh tests/tui-handling.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \

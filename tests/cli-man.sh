@@ -86,7 +86,7 @@ done
 # them) has an entry in THE FULL SCREEN.
 sed -n '/^\.SH "THE FULL SCREEN"/,/^\.SH /p' "$page" >"$T/screen"
 for k in Tab Shift-Tab v l o Up Down k j Left Right + - '>' '<' PgUp PgDn \
-    Enter : e r R p P b B '?' F1 Ctrl-L Ctrl-Z q Space n t; do
+    Enter : e r R p P b B d D '?' F1 Ctrl-L Ctrl-Z q Space n t; do
 	bold "$T/screen" "$k"
 	ok $? "steerlab(1) explains the key $k"
 done

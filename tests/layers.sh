@@ -51,7 +51,7 @@ LAYERS='
 11 tui/screen/cmdline
 12 tui/screen/view-panel tui/screen/view-plot
 13 tui/screen/view-readout tui/screen/view-bode tui/screen/view-narr
-13 tui/screen/view-car tui/screen/view-locus tui/screen/view-course
+13 tui/screen/view-car tui/screen/view-locus tui/screen/view-course tui/screen/view-handling
 14 tui/screen/play
 15 tui/screen/keys
 16 tui/screen/screen

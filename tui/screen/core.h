@@ -117,6 +117,7 @@ struct scr {
 	int bode;		/* the plots show the frequency response */
 	int car;		/* the plots show the path and the car */
 	int locus;		/* the plots show the poles and the gain against speed */
+	int handling;		/* the plots show the handling diagram */
 	int car_paused;		/* the car stands still */
 	double car_t;		/* the car's time on the path [s] */
 	const void *car_drive;	/* the last drive seen (s->drive) */

@@ -306,6 +306,7 @@ key_bode(struct scr *scr, int arg)
 	scr->bode = !scr->bode;
 	scr->car = 0;
 	scr->locus = 0;
+	scr->handling = 0;
 	scr_set_status(scr, 0, "%s", scr->bode ? "Bode plots: gain and "
 	    "phase of r/df and Ay/df, 0.1 to 10 Hz (b: step responses)" :
 	    "step responses (b: Bode plots)");
@@ -320,6 +321,7 @@ key_car(struct scr *scr, int arg)
 	scr->car = !scr->car;
 	scr->bode = 0;
 	scr->locus = 0;
+	scr->handling = 0;
 	scr->car_paused = 0;
 	scr_set_status(scr, 0, "%s", scr->car ? "the path and the car "
 	    "(Space: pause, Left/Right: step; :drive chooses the manoeuvre)" :
@@ -335,10 +337,26 @@ key_locus(struct scr *scr, int arg)
 	scr->locus = !scr->locus;
 	scr->bode = 0;
 	scr->car = 0;
+	scr->handling = 0;
 	scr_set_status(scr, 0, "%s", scr->locus ? "the poles against speed, "
 	    "1 to 60 m/s (@: at u; +/- on u moves them), and r_ss/df "
 	    "against speed (x: step responses)" : "step responses (x: the "
 	    "poles against speed)");
+	key_mark_plots(scr);
+}
+
+/* d D: the step responses, or the handling diagram. */
+static void
+key_handling(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr->handling = !scr->handling;
+	scr->bode = 0;
+	scr->car = 0;
+	scr->locus = 0;
+	scr_set_status(scr, 0, "%s", scr->handling ? "the handling "
+	    "diagram and df - L/R at u (d: step responses)" : "step "
+	    "responses (d: the handling diagram)");
 	key_mark_plots(scr);
 }
 
@@ -493,12 +511,14 @@ static const struct scr_binding scr_bindings[] = {
 	  "pin the curves to compare the next change; unpin" },
 	{ KT_SCREEN, { 'T' }, key_time_hold, 0, KH_ROW, NULL, "T",
 	  "hold the time axis (t_end); again: free it" },
-	{ KT_SCREEN, { 'b', 'B' }, key_bode, 0, KH_ROW, NULL, "b B",
+	{ KT_SCREEN, { 'b', 'B' }, key_bode, 0, KH_SHORT, NULL, "b B",
 	  "Bode plots" },
 	{ KT_SCREEN, { 'c', 'C' }, key_car, 0, KH_JOIN, NULL, "c C",
 	  "the car" },
 	{ KT_SCREEN, { 'x', 'X' }, key_locus, 0, KH_JOIN, NULL, "x X",
 	  "the poles" },
+	{ KT_SCREEN, { 'd', 'D' }, key_handling, 0, KH_JOIN, NULL, "d D",
+	  "handling" },
 	{ KT_CAR, { ' ' }, key_car_pause, 0, KH_NONE, NULL, NULL, NULL },
 	{ KT_CAR, { KEY_LEFT }, key_car_step, -1, KH_NONE, NULL, NULL, NULL },
 	{ KT_CAR, { KEY_RIGHT }, key_car_step, 1, KH_SHORT, "Car",

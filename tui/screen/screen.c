@@ -292,6 +292,7 @@ scr_frame(struct scr *scr)
 		scr->car = 1;
 		scr->bode = 0;
 		scr->locus = 0;
+		scr->handling = 0;
 		scr->car_t = 0;
 		scr->car_paused = 0;
 		scr_mark(scr, PANE_PLOT_R);
@@ -325,6 +326,8 @@ scr_frame(struct scr *scr)
 				view_car_path_draw(scr, pw);
 			else if (scr->locus)
 				view_locus_draw(scr, pw, 0);
+			else if (scr->handling)
+				view_handling_draw(scr, pw, 0);
 			else if (scr->bode)
 				view_bode_draw(scr, pw, 0);
 			else
@@ -335,6 +338,8 @@ scr_frame(struct scr *scr)
 				view_car_draw(scr, pw);
 			else if (scr->locus)
 				view_locus_draw(scr, pw, 1);
+			else if (scr->handling)
+				view_handling_draw(scr, pw, 1);
 			else if (scr->bode)
 				view_bode_draw(scr, pw, 1);
 			else

@@ -81,6 +81,9 @@ void view_bode_draw(struct scr *, struct scr_pane_win *, int phase);
 /* view-locus.c: the poles (gains = 0) or the yaw-rate gain against speed. */
 void view_locus_draw(struct scr *, struct scr_pane_win *, int gains);
 
+/* view-handling.c: the handling diagram (steer = 0) or df - L/R at u. */
+void view_handling_draw(struct scr *, struct scr_pane_win *, int steer);
+
 /* view-narr.c: lesson narration. */
 void view_narr_draw(struct scr *, struct scr_pane_win *);
 /* Where the lesson is: "2/5 heading  (title)"; allocated. */
