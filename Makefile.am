@@ -142,7 +142,7 @@ TUI_TESTS = \
 	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
 	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-drive.sh \
 	tests/cli-locus.sh tests/cli-tyre.sh tests/cli-handling.sh \
-	tests/cli-course.sh
+	tests/cli-course.sh tests/cli-ylim.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
 	tests/tui-bode.sh tests/tui-locus.sh tests/tui-car.sh tests/tui-course.sh tests/repl-tty.sh tests/tui-class.sh \

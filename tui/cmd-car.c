@@ -78,6 +78,8 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT, &o, cause) != 0)
 		return (CMD_ERROR);
+	if (calc_no_ylim(&o, "the car", cause) != 0)
+		goto fail;
 	if (o.npos > 2 || (o.npos == 2 && strcmp(o.pos[1], "s") != 0)) {
 		xasprintf(cause, "usage: car %s", cmd_car_entry.usage);
 		goto fail;

@@ -34,7 +34,8 @@ const struct cmd_entry cmd_drive_entry = {
 	.usage = "step | sine F [Hz] [N] | lane-change [T [s]] | "
 	    "ramp RATE [deg/s] [--time T] [--vs LAW]... "
 	    "[--plot path|r|Ay|beta|psi|df|dr] [--equal] [--size WxH] "
-	    "[--ascii] [--no-plot] [--title TEXT] | iso3888-1 | iso3888-2 "
+	    "[--ascii] [--no-plot] [--ylim LO HI] [--title TEXT] | iso3888-1 | "
+	    "iso3888-2 "
 	    "[--driver TP TD [G]] [--line centre|margin] [--fastest [U0 U1]] "
 	    "[--vs LAW]... [--plot path|df|r|Ay|beta]",
 	.help = "drive a manoeuvre: the path on the road, where the car "

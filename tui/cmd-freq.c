@@ -36,7 +36,7 @@ const struct cmd_entry cmd_freq_entry = {
 	.lower = 0,
 	.upper = -1,
 	.usage = "[F | FROM TO [N]] [Hz] [--vs LAW]... [--size WxH] [--ascii] "
-	    "[--no-plot] [--title TEXT]",
+	    "[--no-plot] [--ylim LO HI] [--title TEXT]",
 	.help = "gain and phase of r/df and Ay/df at one frequency or over a band",
 	.exec = cmd_freq_exec
 };

@@ -34,7 +34,7 @@ const struct cmd_entry cmd_handling_entry = {
 	.lower = 0,
 	.upper = -1,
 	.usage = "[--front] [--vs LAW]... [--size WxH] [--ascii] [--no-plot] "
-	    "[--title TEXT]",
+	    "[--ylim LO HI] [--title TEXT]",
 	.help = "the handling diagram: Ay/g against (df - dr) - L/R, to the "
 	    "limit",
 	.exec = cmd_handling_exec,

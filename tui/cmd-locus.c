@@ -31,7 +31,7 @@ const struct cmd_entry cmd_locus_entry = {
 	.lower = 0,
 	.upper = -1,
 	.usage = "[U0 U1 [N]] [--vs LAW]... [--size WxH] [--ascii] "
-	    "[--no-plot] [--title TEXT]",
+	    "[--no-plot] [--ylim LO HI] [--title TEXT]",
 	.help = "the poles against speed: the root locus, 1 to 60 m/s unless "
 	    "given",
 	.exec = cmd_locus_exec
@@ -190,12 +190,17 @@ cmd_locus_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct plot_grid g;
 	struct dataset *ds;
 	char title[256], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
-	double u0, u1;
+	double u0, u1, ylim[2];
 	int n, j, w, h;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS, &o,
 	    cause) != 0)
 		return (CMD_ERROR);
+	if (o.nylim > 1) {
+		xasprintf(cause, "--ylim: locus draws one plot; give it once");
+		calc_opts_free(&o);
+		return (CMD_ERROR);
+	}
 	if (locus_args(&o, &u0, &u1, &n, cause) != 0 ||
 	    lcs_compute(&set, &s->veh, u0, u1, n, s->df, o.nlaw, o.law,
 	    o.lawname, cause) != 0) {
@@ -209,8 +214,10 @@ cmd_locus_exec(struct session *s, int argc, char **argv, struct out *out,
 		locus_table(out, &set, j);
 	if (!o.noplot) {
 		calc_size(&o, out, LOCUS_HEIGHT, &w, &h);
+		ylim[0] = o.ylo[0];
+		ylim[1] = o.yhi[0];
 		if (lcs_plot(&set, w, h, o.ascii || out->ascii, o.title, s->u,
-		    &g, cause) != 0) {
+		    o.nylim > 0 ? ylim : NULL, &g, cause) != 0) {
 			lcs_free(&set);
 			calc_opts_free(&o);
 			return (CMD_ERROR);

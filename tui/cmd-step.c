@@ -32,7 +32,7 @@ const struct cmd_entry cmd_step_entry = {
 	.lower = 0,
 	.upper = -1,
 	.usage = "[r|Ay|beta|all] [--vs LAW]... [--time T] [--size WxH] "
-	    "[--ascii] [--no-plot] [--title TEXT]",
+	    "[--ascii] [--no-plot] [--ylim LO HI] [--title TEXT]",
 	.help = "plot the step response at the current speed and df, with metrics",
 	.exec = cmd_step_exec,
 	.complete = { CMD_C_WORDS },

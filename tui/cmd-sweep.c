@@ -35,7 +35,8 @@ const struct cmd_entry cmd_sweep_entry = {
 	.lower = 4,
 	.upper = -1,
 	.usage = "df|u FROM TO N [UNIT] [--plot COL[,COL...]] [--vs LAW]... "
-	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT] | "
+	    "[--size WxH] [--ascii] [--no-plot] [--ylim LO HI] [--title TEXT] "
+	    "| "
 	    "Ay FROM TO N [g] [--vs LAW]...",
 	.help = "tabulate k, t*, t90_r, t90_Ay, r_ss, Ay_ss, dr and the gains "
 	    "over a range of df or u",

@@ -35,7 +35,7 @@ const struct cmd_entry cmd_test_entry = {
 	.upper = -1,
 	.usage = "constant-radius R [m] | constant-speed U [m/s] | "
 	    "constant-steer DF [deg] [--plot df|dr|net|LR] [--vs LAW]... "
-	    "[--size WxH] [--ascii] [--no-plot] [--title TEXT]",
+	    "[--size WxH] [--ascii] [--no-plot] [--ylim LO HI] [--title TEXT]",
 	.help = "run a virtual test procedure and recover K from it",
 	.exec = cmd_test_exec,
 	.complete = { CMD_C_WORDS },

@@ -26,6 +26,10 @@
 	"speed-table:10:0.1,30:0.3), with delay T, lag T, feedback KR"
 #define CALC_HEIGHT	20	/* default plot height [rows] */
 
+static int calc_ylim_count(const struct dataset *, const struct calc_opts *,
+		    const char *, char **);
+static int calc_ylim_index(const struct dataset *, int);
+
 /* A new empty dataset of n rows computed at the session's state. */
 struct dataset *
 dataset_new(enum dataset_kind kind, size_t n, const struct session *s,
@@ -358,6 +362,38 @@ out:
 	return (rc);
 }
 
+/* Parse --ylim LO HI, the two words at argv[i + 1] and argv[i + 2]. */
+static int
+calc_parse_ylim(int argc, char **argv, int i, struct calc_opts *o,
+    char **cause)
+{
+	double lo, hi;
+	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
+
+	if (o->nylim == DATASET_MAX_PANELS) {
+		xasprintf(cause, "--ylim: at most %d, one for each plot in the "
+		    "order drawn", DATASET_MAX_PANELS);
+		return (-1);
+	}
+	if (i + 2 >= argc) {
+		xasprintf(cause, "--ylim needs two numbers, LO and HI, in the "
+		    "unit of the plot's y axis (for example --ylim -2 10)");
+		return (-1);
+	}
+	if (calc_number(argv[i + 1], &lo, "--ylim LO", cause) != 0 ||
+	    calc_number(argv[i + 2], &hi, "--ylim HI", cause) != 0)
+		return (-1);
+	if (!(lo < hi)) {
+		xasprintf(cause, "--ylim: LO must be below HI (got %s and %s)",
+		    fmt_num(b1, lo), fmt_num(b2, hi));
+		return (-1);
+	}
+	o->ylo[o->nylim] = lo;
+	o->yhi[o->nylim] = hi;
+	o->nylim++;
+	return (0);
+}
+
 /*
  * Add the law of --vs val to those o compares, unless it is one of them
  * already: two curves of one law would share a name in the legend.
@@ -398,6 +434,7 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 
 	memset(o, 0, sizeof *o);
 	o->pos = xcalloc((size_t)argc + 1, sizeof *o->pos);
+	o->cmd = argv[0];
 	o->law[0] = s->law;
 	calc_law_name(&s->law, o->lawname[0], sizeof o->lawname[0]);
 	o->nlaw = 1;
@@ -422,6 +459,12 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 			o->equal = 1;
 			continue;
 		}
+		if ((flags & CALC_OPT_PLOT) && strcmp(a, "--ylim") == 0) {
+			if (calc_parse_ylim(argc, argv, i, o, cause) != 0)
+				goto fail;
+			i += 2;
+			continue;
+		}
 		vs = 0;
 		if (!((flags & CALC_OPT_PLOT) &&
 		    (calc_optmatch(a, "--size", &val) ||
@@ -437,7 +480,8 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 			xasprintf(cause, "unknown option '%s'; %s takes%s%s%s"
 			    "%s%s%s", q, cmd,
 			    (flags & CALC_OPT_PLOT) ?
-			    " --size WxH, --ascii, --no-plot, --title TEXT" : "",
+			    " --size WxH, --ascii, --no-plot, --title TEXT, "
+			    "--ylim LO HI" : "",
 			    (flags & CALC_OPT_VS) ? ", --vs LAW" : "",
 			    (flags & CALC_OPT_TIME) ? ", --time T" : "",
 			    (flags & CALC_OPT_SERIES) ? ", --plot NAME" : "",
@@ -501,6 +545,11 @@ calc_finish(struct session *s, struct dataset *ds, int p,
 		calc_opts_free(o);
 		return (CMD_ERROR);
 	}
+	if (calc_ylim_count(ds, o, o->cmd, cause) != 0) {
+		dataset_free(ds);
+		calc_opts_free(o);
+		return (CMD_ERROR);
+	}
 	/* the laws it was computed for, for export */
 	ds->nlaw = o->nlaw;
 	memcpy(ds->laws, o->law, sizeof ds->laws);
@@ -527,7 +576,7 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 	char xlabel[128];
 	double v;
 	size_t i;
-	int j, any = 0;
+	int j, k, any = 0;
 
 	memset(&spec, 0, sizeof spec);
 	calc_size(o, out, CALC_HEIGHT, &spec.width, &spec.height);
@@ -549,8 +598,12 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 	}
 	spec.nseries = pp->ny;
 
-	/* Clipped: the y range of what lies within the clip level. */
-	if (pp->clip > 0) {
+	if (!pp->equal && (k = calc_ylim_index(ds, p)) < o->nylim) {
+		spec.clip = 1;
+		spec.ymin = o->ylo[k];
+		spec.ymax = o->yhi[k];
+	} else if (pp->clip > 0) {
+		/* Clipped: the y range of what lies within the clip level. */
 		spec.clip = 1;
 		spec.ymin = spec.ymax = 0;
 		for (j = 0; j < pp->ny; j++) {
@@ -571,6 +624,48 @@ calc_plot(const struct dataset *ds, int p, const struct calc_opts *o,
 		return (-1);
 	calc_print_grid(out, &grid);
 	return (0);
+}
+
+/* The --ylim that panel p takes: equal-scale panels before it take none. */
+static int
+calc_ylim_index(const struct dataset *ds, int p)
+{
+	int i, k = 0;
+
+	for (i = 0; i < p && i < ds->npanel; i++) {
+		if (!ds->panel[i].equal)
+			k++;
+	}
+	return (k);
+}
+
+/* Refuse --ylim for a drawing at equal scales; 0 if not given. */
+int
+calc_no_ylim(const struct calc_opts *o, const char *what, char **cause)
+{
+	if (o->nylim == 0)
+		return (0);
+	xasprintf(cause, "--ylim: %s is drawn at equal scales and takes no y "
+	    "limits; leave out --ylim", what);
+	return (-1);
+}
+
+/* Refuse more --ylim than ds has plots with a y axis of their own. */
+static int
+calc_ylim_count(const struct dataset *ds, const struct calc_opts *o,
+    const char *cmd, char **cause)
+{
+	int n;
+
+	n = calc_ylim_index(ds, ds->npanel);
+	if (o->noplot || o->nylim <= n)
+		return (0);
+	xasprintf(cause, "--ylim: given %d time%s, but %s drew %d plot%s "
+	    "that take%s one (one --ylim a plot, in the order drawn; "
+	    "drawings at equal scales take none)", o->nylim,
+	    o->nylim == 1 ? "" : "s", cmd, n, n == 1 ? "" : "s",
+	    n == 1 ? "s" : "");
+	return (-1);
 }
 
 /* The plot size: the options', else the output's width and height rows. */

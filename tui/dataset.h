@@ -97,7 +97,8 @@ void dataset_free(struct dataset *);
 /* ------------------------------------------------- the computing commands */
 
 /* Which options a command accepts. */
-#define CALC_OPT_PLOT	0x01	/* --size, --ascii, --no-plot, --title */
+#define CALC_OPT_PLOT	0x01	/* --size, --ascii, --no-plot, --title,
+				   --ylim */
 #define CALC_OPT_VS	0x02	/* --vs LAW, repeatable */
 #define CALC_OPT_TIME	0x04	/* --time T */
 #define CALC_OPT_SERIES	0x08	/* --plot NAME[,NAME...] */
@@ -109,11 +110,15 @@ struct calc_opts {
 	int noplot;				/* the table only */
 	int equal;				/* --equal */
 	const char *title;			/* --title, or NULL */
+	int nylim;				/* --ylim given, once a plot */
+	double ylo[DATASET_MAX_PANELS];		/* their y ranges, in the */
+	double yhi[DATASET_MAX_PANELS];		/* plots' own units */
 	const char *series;			/* --plot argument, or NULL */
 	double time;				/* --time [s]; 0: default */
 	int nlaw;				/* laws to compute: 1 + number of --vs */
 	struct law law[DATASET_MAX_LAWS];	/* [0] is the session's law */
 	char lawname[DATASET_MAX_LAWS][64];
+	const char *cmd;	/* the command's name, for messages */
 	int npos;	/* positional arguments left */
 	char **pos;
 };
@@ -153,6 +158,8 @@ void calc_colname(char *buf, size_t size, const char *base,
 /* The plot size the options ask for, or the output's width and height rows. */
 void calc_size(const struct calc_opts *, const struct out *, int height,
 	    int *w, int *h);
+/* -1 with *cause if --ylim was given for what, drawn at equal scales. */
+int calc_no_ylim(const struct calc_opts *, const char *what, char **cause);
 /* Print a rendered plot and free it. */
 void calc_print_grid(struct out *, struct plot_grid *);
 /* Print panel p of ds as a text plot with the options' size and mode. */

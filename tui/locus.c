@@ -125,7 +125,8 @@ mark_poles(struct lcs_marks *mk, const struct mdl_poles *p, int series,
 /* The plot of the loci: see locus.h. */
 int
 lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
-    const char *title, double u, struct plot_grid *g, char **cause)
+    const char *title, double u, const double *ylim, struct plot_grid *g,
+    char **cause)
 {
 	struct plot_spec spec;
 	struct lcs_marks *mk;
@@ -219,6 +220,11 @@ lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
 	spec.hlabel[0] = "";
 	spec.box = 1;	/* the origin always shows */
 	spec.bx0 = spec.bx1 = spec.by0 = spec.by1 = 0;
+	if (ylim != NULL) {
+		spec.clip = 1;
+		spec.ymin = ylim[0];
+		spec.ymax = ylim[1];
+	}
 
 	/* the marks: u first, then u_crit, u_char, the lag, the speeds */
 	step = nice_step((set->u1 - set->u0) / 5);

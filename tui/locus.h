@@ -59,9 +59,10 @@ void lcs_pole_text(const struct mdl_poles *, int i, char *buf, size_t size);
  * every so many m/s labelled with its speed (the session law's only),
  * the poles at speed u (NaN: none) highlighted, at u_char and u_crit
  * marked, the lag's pole where a law has one, the real axis dashed.
- * title may be NULL.
+ * title may be NULL; ylim, if not NULL, fixes Im to [ylim[0], ylim[1]].
  */
 int lcs_plot(const struct lcs_set *, int width, int height, int ascii,
-	    const char *title, double u, struct plot_grid *, char **cause);
+	    const char *title, double u, const double *ylim,
+	    struct plot_grid *, char **cause);
 
 #endif /* STEERLAB_LOCUS_H */

@@ -74,7 +74,7 @@ locus_poles(struct scr *scr, struct scr_pane_win *pw)
 	if (nlaw > 1)
 		role[1] = role[nlaw + 1] = crt_attr(CRT_REF);
 	if (lcs_plot(&set, view_plot_width(scr, pw), pw->h, scr->ascii,
-	    "poles against speed", scr->s->u, &g, &cause) != 0) {
+	    "poles against speed", scr->s->u, NULL, &g, &cause) != 0) {
 		lcs_free(&set);
 		locus_error(pw, cause);
 		free(cause);
