@@ -101,4 +101,21 @@ grep -qxF "x = [5 10 15 20 25 30 35 40]';" "$T/x$sweep.m" &&
     grep -q '^by law:' "$T/oct$sweep"
 ok $? "sweep: the script recomputes the sweep's rows, not a step"
 
+# With no display and without steerlab_noplot, each kind of script still
+# ends cleanly: no figure where Octave cannot draw one (octave-cli has no
+# graphics toolkit), and no history saved where its folder is missing
+# (HOME is new here), which Octave 7 reports on leaving as "error:
+# ignoring const execution_exception& while preparing to exit".
+for c in 'step --no-plot' 'sweep u 5 40 4 --no-plot' \
+    'test constant-speed 25 --no-plot' 'freq 0.1 5 3 --no-plot' \
+    'drive lane-change --no-plot'; do
+	run -c "$c; export octave $T/nd.m"
+	(cd "$T" && env -u DISPLAY -u WAYLAND_DISPLAY octave-cli -q nd.m) \
+	    >"$T/ndout" 2>"$T/nderr"
+	st=$?
+	[ $st -eq 0 ] && ! grep -q 'error:' "$T/nderr" && [ -s "$T/ndout" ]
+	ok $? "${c%% *}: the script exits 0 with no display, no error"
+	[ $st -eq 0 ] || diag "exit $st" "$(cat "$T/nderr")"
+done
+
 tap_done

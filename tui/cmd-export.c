@@ -230,6 +230,32 @@ export_octave_var(struct buf *b, const char *name, double v,
 }
 
 /*
+ * Append what lets a script end cleanly where Octave has no display:
+ * steerlab_plot, the test its figure waits on (no figure with
+ * steerlab_noplot set, nor where Octave has nothing to draw it with,
+ * octave-cli with no display or graphics toolkit, where figure() fails),
+ * and no saving of the command history where its folder does not
+ * exist (a fresh account), which Octave 7 reports on leaving as "error:
+ * ignoring const execution_exception& while preparing to exit".
+ */
+void
+export_octave_ending(struct buf *b)
+{
+	buf_printf(b, "%% the figure at the end: not with steerlab_noplot set, "
+	    "nor where Octave\n%% has no window or graphics toolkit to draw "
+	    "it with (octave-cli, no display)\n"
+	    "steerlab_plot = ~exist('steerlab_noplot', 'var');\n"
+	    "if exist('OCTAVE_VERSION', 'builtin')\n"
+	    "  steerlab_plot = steerlab_plot && have_window_system() && "
+	    "...\n      ~isempty(available_graphics_toolkits());\n"
+	    "  %% Octave saves its history on leaving and, where the history's "
+	    "folder\n  %% does not exist, fails with an error as it exits: "
+	    "a script has none to save\n"
+	    "  if ~exist(fileparts(history_file()), 'dir')\n"
+	    "    history_save(false);\n  end\nend\n");
+}
+
+/*
  * The Octave/MATLAB script of a drive: every column as a vector (a name
  * like y.zs becomes y_zs) and the paths drawn with equal axes.
  */
@@ -242,11 +268,10 @@ export_octave_drive(struct buf *b, const struct dataset *ds)
 	int k, p;
 
 	buf_printf(b, "%% %s: a drive, the samples as vectors, the paths "
-	    "drawn.\n%% Run it in GNU Octave or MATLAB; set steerlab_noplot "
-	    "= 1 first to skip the figure.\n", PACKAGE_STRING);
+	    "drawn.\n%% Run it in GNU Octave or MATLAB.\n", PACKAGE_STRING);
 	buf_printf(b, "titletext = ");
 	export_quote(b, ds->title);
-	buf_printf(b, ";\n");
+	buf_printf(b, ";\nfprintf('%%s\\n', titletext);\n");
 	for (j = 0; j < ds->ncol; j++) {
 		snprintf(var, sizeof var, "%s", ds->col[j].name);
 		for (q = var; *q != '\0'; q++)
@@ -256,8 +281,8 @@ export_octave_drive(struct buf *b, const struct dataset *ds)
 		buf_printf(b, "%% %s [%s]\n", ds->col[j].name, ds->col[j].unit);
 		export_octave_col(b, var, ds->col[j].v, ds->n);
 	}
-	buf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
-	    "  hold on;\n");
+	export_octave_ending(b);
+	buf_printf(b, "\nif steerlab_plot\n  figure;\n  hold on;\n");
 	for (p = 0; p < ds->npanel; p++) {
 		pp = &ds->panel[p];
 		if (!pp->equal)

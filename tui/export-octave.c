@@ -127,10 +127,11 @@ oct_head(struct buf *b, const struct dataset *ds, const char *what)
 	    "880643, (7),\n%% with the control package, and printed as "
 	    "steerlab printed it: diff the two.\n", PACKAGE_STRING, what);
 	buf_adds(b, "% Run it in GNU Octave with the control package (or "
-	    "MATLAB with the Control\n% System Toolbox); set steerlab_noplot "
-	    "= 1 first to skip the figure.\n\n"
+	    "MATLAB with the Control\n% System Toolbox).\n\n"
 	    "if exist('OCTAVE_VERSION', 'builtin')\n"
-	    "  pkg load control\n  more off\nend\n\n");
+	    "  pkg load control\n  more off\nend\n");
+	export_octave_ending(b);
+	buf_adds(b, "\n");
 	buf_adds(b, "titletext = ");
 	export_quote(b, ds->title);
 	buf_adds(b, ";\n\n");
@@ -282,7 +283,7 @@ oct_step(struct buf *b, const struct dataset *ds)
 		    "end\n", vars[vi].name);
 		oct_compare(b, ds, vars[vi].name, vars[vi].name, vars[vi].unit);
 	}
-	buf_adds(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
+	buf_adds(b, "\nif steerlab_plot\n  figure;\n"
 	    "  plot(t, ");
 	buf_adds(b, oct_col(ds, "r", 0) >= 0 ? "r" : oct_col(ds, "Ay", 0) >= 0 ?
 	    "Ay" : "beta");
@@ -406,7 +407,7 @@ oct_sweep(struct buf *b, const struct dataset *ds)
 	oct_compare(b, ds, "r_ss", "r_ss", "deg/s");
 	oct_compare(b, ds, "Ay_ss", "Ay_ss", "g");
 	oct_compare(b, ds, "dr", "dr", "deg");
-	buf_adds(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
+	buf_adds(b, "\nif steerlab_plot\n  figure;\n"
 	    "  plot(x, r_ss);\n  legend(lawtext);\n  ylabel('r_ss [deg/s]');\n"
 	    "  title(titletext);\n  grid on;\nend\n");
 }
@@ -497,7 +498,7 @@ oct_test(struct buf *b, const struct dataset *ds)
 	    "LR = squeeze(tab(:, 6, :));\n");
 	oct_compare(b, ds, "dr", "dr", "deg");
 	oct_compare(b, ds, "L/R", "LR", "deg");
-	buf_adds(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
+	buf_adds(b, "\nif steerlab_plot\n  figure;\n"
 	    "  plot(squeeze(tab(:, 1, :)), df);\n  legend(lawtext);\n"
 	    "  xlabel('Ay [g]');\n  ylabel('df [deg]');\n"
 	    "  title(titletext);\n  grid on;\nend\n");
@@ -580,7 +581,7 @@ oct_freq(struct buf *b, const struct dataset *ds)
 		oct_compare(b, ds, "Ay_gain", "Ay_gain", "g/deg");
 		oct_compare(b, ds, "Ay_phase", "Ay_phase", "deg");
 	}
-	buf_adds(b, "\nif ~exist('steerlab_noplot', 'var') && numel(f) > 1\n"
+	buf_adds(b, "\nif steerlab_plot && numel(f) > 1\n"
 	    "  figure;\n  semilogx(f, 20 * log10(r_gain));\n"
 	    "  legend(lawtext);\n  xlabel('f [Hz]');\n  ylabel('r/df [dB]');\n"
 	    "  title(titletext);\n  grid on;\nend\n");

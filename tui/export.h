@@ -19,6 +19,8 @@ void export_octave_col(struct buf *, const char *var, const double *v,
 /* Append "NAME = VALUE;  % COMMENT" with every bit of the value. */
 void export_octave_var(struct buf *, const char *name, double v,
 	    const char *comment);
+/* Append steerlab_plot, the figure's test, and a clean exit without a display. */
+void export_octave_ending(struct buf *);
 /* The Octave script that recomputes ds (not a drive); -1 and *cause if none. */
 int export_octave_model(struct buf *, const struct dataset *ds,
 	    char **cause);
