@@ -154,62 +154,128 @@ dense_y(const struct nlr *r, const struct ode_dp *o, double t, int i)
 }
 
 /*
+ * The largest |y_i| on [lo, hi] by golden section on the dense output:
+ * of step oa before ts, of step ob from ts on (a bracket may span the
+ * boundary of two steps).
+ */
+static double
+golden(const struct nlr *r, const struct ode_dp *oa, const struct ode_dp *ob,
+    double ts, double lo, double hi, int i)
+{
+	double g, p, q, fp, fq;
+	int s;
+
+	g = (sqrt(5.0) - 1) / 2;
+	p = hi - g * (hi - lo);
+	q = lo + g * (hi - lo);
+	fp = dense_y(r, p < ts ? oa : ob, p, i);
+	fq = dense_y(r, q < ts ? oa : ob, q, i);
+	for (s = 0; s < GOLDEN; s++) {
+		if (fp > fq) {
+			hi = q;
+			q = p;
+			fq = fp;
+			p = hi - g * (hi - lo);
+			fp = dense_y(r, p < ts ? oa : ob, p, i);
+		} else {
+			lo = p;
+			p = q;
+			fp = fq;
+			q = lo + g * (hi - lo);
+			fq = dense_y(r, q < ts ? oa : ob, q, i);
+		}
+	}
+	return (fmax(fp, fq));
+}
+
+/*
+ * The peak search across the steps of one piece: a step whose end was
+ * the largest of its quarter points, near the best so far, is kept
+ * until the next shows whether the peak lies across their boundary.
+ */
+struct pkst {
+	struct ode_dp prev;	/* that step */
+	int pend[3];		/* output i waits on the next step */
+	int first;		/* no step taken yet on this piece */
+};
+
+/*
  * Search the step just taken for peaks of |beta|, |r|, |Ay|: the
- * outputs at its quarter points (y0: at its start, y4: at its end); an
- * inner point above both ends and the best so far is refined by golden
- * section on the dense output.
+ * outputs at its quarter points (y0: at its start, y4: at its end).  An
+ * inner point above both its neighbours and near the best so far is
+ * refined by golden section on the dense output between them.  Where
+ * the largest is the step's end, the peak may lie just past it: the
+ * next step decides, and if its first quarter point is lower the peak
+ * is refined across the two (at a piece's end, on the last quarter);
+ * the start of a piece's first step is refined on its first quarter.
  */
 static void
 step_peaks(const struct nlr *r, const struct ode_dp *o, const double y0[3],
-    const double y4[3], double best[3])
+    const double y4[3], double best[3], struct pkst *ps)
 {
 	struct nl_out out;
-	double yq[5][3], x[NL_NX], t, lo, hi, p, q, fp, fq, g, prev;
-	int i, j, jm, s;
+	double yq[5][3], x[NL_NX], t, h, prev;
+	int i, j, jm, near, keep;
 
-	g = (sqrt(5.0) - 1) / 2;
+	h = o->h;
 	for (i = 0; i < 3; i++) {
 		yq[0][i] = fabs(y0[i]);
 		yq[4][i] = fabs(y4[i]);
 	}
 	for (j = 1; j < 4; j++) {
-		t = o->t0 + o->h * j / 4;
+		t = o->t0 + h * j / 4;
 		ode_dense(o, t, x);
 		nlr_outputs(r, t, x, yq[j], &out);
 		for (i = 0; i < 3; i++)
 			yq[j][i] = fabs(yq[j][i]);
 	}
+	keep = 0;
 	for (i = 0; i < 3; i++) {
+		if (ps->pend[i]) {
+			ps->pend[i] = 0;
+			if (yq[1][i] <= yq[0][i])
+				best[i] = fmax(best[i], golden(r, &ps->prev, o,
+				    o->t0, ps->prev.t0 + ps->prev.h * 3 / 4,
+				    o->t0 + h / 4, i));
+		}
 		for (jm = 0, j = 1; j < 5; j++)
 			if (yq[j][i] > yq[jm][i])
 				jm = j;
 		prev = best[i];
 		best[i] = fmax(best[i], yq[jm][i]);
 		/* a peak between the quarter points is within h^2 of them */
-		if (jm == 0 || jm == 4 || yq[jm][i] < prev * (1 - 1e-3))
+		near = yq[jm][i] >= prev * (1 - 1e-3);
+		if (!near)
 			continue;
-		lo = o->t0 + o->h * (jm - 1) / 4;
-		hi = o->t0 + o->h * (jm + 1) / 4;
-		p = hi - g * (hi - lo);
-		q = lo + g * (hi - lo);
-		fp = dense_y(r, o, p, i);
-		fq = dense_y(r, o, q, i);
-		for (s = 0; s < GOLDEN; s++) {
-			if (fp > fq) {
-				hi = q;
-				q = p;
-				fq = fp;
-				p = hi - g * (hi - lo);
-				fp = dense_y(r, o, p, i);
-			} else {
-				lo = p;
-				p = q;
-				fp = fq;
-				q = lo + g * (hi - lo);
-				fq = dense_y(r, o, q, i);
-			}
+		if (jm == 4) {
+			ps->pend[i] = keep = 1;
+			continue;
 		}
-		best[i] = fmax(best[i], fmax(fp, fq));
+		if (jm == 0 && ps->first)
+			best[i] = fmax(best[i], golden(r, o, o, o->t0, o->t0,
+			    o->t0 + h / 4, i));
+		else if (jm > 0)
+			best[i] = fmax(best[i], golden(r, o, o, o->t0,
+			    o->t0 + h * (jm - 1) / 4, o->t0 + h * (jm + 1) / 4, i));
+	}
+	if (keep)
+		ps->prev = *o;
+	ps->first = 0;
+}
+
+/* At the end of a piece: a peak waiting on a next step is in the last. */
+static void
+piece_peaks(const struct nlr *r, double best[3], struct pkst *ps)
+{
+	const struct ode_dp *o = &ps->prev;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		if (!ps->pend[i])
+			continue;
+		ps->pend[i] = 0;
+		best[i] = fmax(best[i], golden(r, o, o, o->t0,
+		    o->t0 + o->h * 3 / 4, o->t0 + o->h, i));
 	}
 }
 
@@ -253,6 +319,7 @@ nl_run(const struct nl_car *c, nl_steer sig, const void *arg,
 {
 	struct nlr r;
 	struct ode_dp od;
+	struct pkst ps;
 	struct nl_out out;
 	double x[NL_NX], xs[NL_NX], best[3], y0[3], y1[3], h, hs, a, b, ts;
 	size_t i, j, ns, n;
@@ -293,6 +360,8 @@ nl_run(const struct nl_car *c, nl_steer sig, const void *arg,
 		nl_store(&r, o, i, a, x, best);
 		nlr_outputs(&r, a, x, y0, &out);
 		ode_start(&od, nlr_fn, &r, NL_NX, NL_RTOL, nl_atol, a, x);
+		ps.pend[0] = ps.pend[1] = ps.pend[2] = 0;
+		ps.first = 1;
 		j = 1;
 		while (od.t < b) {
 			if (++nsteps > NL_STEPS_MAX ||
@@ -302,7 +371,7 @@ nl_run(const struct nl_car *c, nl_steer sig, const void *arg,
 				return (-1);
 			}
 			nlr_outputs(&r, od.t, od.x, y1, &out);
-			step_peaks(&r, &od, y0, y1, best);
+			step_peaks(&r, &od, y0, y1, best, &ps);
 			for (k = 0; k < 3; k++)
 				y0[k] = y1[k];
 			for (; j <= ns; j++) {
@@ -317,6 +386,7 @@ nl_run(const struct nl_car *c, nl_steer sig, const void *arg,
 				}
 			}
 		}
+		piece_peaks(&r, best, &ps);
 		i += ns;
 		for (k = 0; k < NL_NX; k++)
 			x[k] = od.x[k];

@@ -577,6 +577,7 @@ check_rk4(const char *name, const struct ref *o, double span, double tol)
 	struct drive_out out;
 	struct nl_car c;
 	double s[6], ds[6], ay, pk[3], e[5], sc[5], want[5], got[5];
+	double ya[2][3], vx[2], v, den;
 	double kt[DRIVE_KNOTS];
 	size_t step, nstep, every, i;
 	int k, nk;
@@ -604,6 +605,10 @@ check_rk4(const char *name, const struct ref *o, double span, double tol)
 	memset(s, 0, sizeof s);
 	memset(e, 0, sizeof e);
 	pk[0] = pk[1] = pk[2] = 0;
+	/* |beta| and |r| at the last three RK4 points, and the vertex of
+	 * the parabola through them at each maximum between */
+	memset(ya, 0, sizeof ya);
+	vx[0] = vx[1] = 0;
 	nstep = (size_t)lround(span / HRK);
 	every = (size_t)lround(DT / HRK);
 	for (step = 0; step <= nstep; step++) {
@@ -611,6 +616,18 @@ check_rk4(const char *name, const struct ref *o, double span, double tol)
 		pk[0] = fmax(pk[0], fabs(s[0]));
 		pk[1] = fmax(pk[1], fabs(s[1]));
 		pk[2] = fmax(pk[2], fabs(ay));
+		for (k = 0; k < 2; k++) {
+			den = ya[0][k] - 2 * ya[1][k] + fabs(s[k]);
+			if (step >= 2 && ya[1][k] >= ya[0][k] &&
+			    ya[1][k] >= fabs(s[k]) && den < 0) {
+				v = ya[1][k] - (fabs(s[k]) - ya[0][k]) *
+				    (fabs(s[k]) - ya[0][k]) / (8 * den);
+				vx[k] = fmax(vx[k], v);
+			}
+			vx[k] = fmax(vx[k], fabs(s[k]));
+			ya[0][k] = ya[1][k];
+			ya[1][k] = fabs(s[k]);
+		}
 		if (step > 0) {
 			ref_rhs(o, step * HRK, step * HRK - HRK / 2, s, ds, &ay);
 			pk[2] = fmax(pk[2], fabs(ay));
@@ -650,6 +667,10 @@ check_rk4(const char *name, const struct ref *o, double span, double tol)
 	    pk[2] / G);
 	tap_abs(R.met.y_end, s[4], tol * o->u * span, "%s: end of the path",
 	    name);
+	/* the peaks between the steps too: not just near a sample */
+	tap_rel(R.met.beta_peak, vx[0], 1e-8, "%s: beta peak to 1e-8, "
+	    "refined between steps", name);
+	tap_rel(R.met.r_peak, vx[1], 1e-8, "%s: r peak to 1e-8", name);
 	free(R.buf);
 }
 
