@@ -28,7 +28,7 @@ TUI_CORE_SRC = \
 	tui/batch.c tui/batch.h \
 	tui/out.c tui/out.h tui/util.c tui/util.h \
 	tui/dataset.c tui/dataset.h tui/cmd-step.c tui/cmd-sweep.c tui/cmd-test.c \
-	tui/cmd-freq.c tui/cmd-handling.c tui/cmd-export.c tui/export.h tui/export-octave.c \
+	tui/cmd-freq.c tui/cmd-handling.c tui/cmd-export.c tui/export.h tui/export-octave.c tui/export-drive.c \
 	tui/manoeuvre.c tui/manoeuvre.h tui/cmd-drive.c tui/cmd-car.c \
 	tui/course.c tui/course.h tui/cmd-course.c \
 	tui/locus.c tui/locus.h tui/cmd-locus.c \
@@ -140,7 +140,7 @@ TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
 	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
-	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-drive.sh \
+	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-octave-drive.sh tests/cli-drive.sh \
 	tests/cli-locus.sh tests/cli-tyre.sh tests/cli-handling.sh \
 	tests/cli-course.sh tests/cli-ylim.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \

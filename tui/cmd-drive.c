@@ -144,6 +144,11 @@ drive_dataset(const struct session *s, const struct drv_set *set,
 		if (set->run[j].n != n)
 			n = 0;
 	ds = dataset_new(DATASET_DRIVE, n > 0 ? n : set->run[0].n, s, title);
+	ds->drive = 1;
+	ds->man = set->man;
+	ds->span = set->span;
+	for (j = 0; j < set->nlaw; j++)
+		ds->met[j] = set->run[j].met;
 	ds->xcol = dataset_add(ds, "t", "s", "t");
 	for (i = 0; i < ds->n; i++)
 		ds->col[ds->xcol].v[i] = set->run[0].v[DRV_T][i];

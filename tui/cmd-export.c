@@ -3,7 +3,7 @@
  * sweep, virtual test or frequency response) written as CSV, as a gnuplot
  * script that draws it, or as an Octave/MATLAB script that recomputes it
  * from the state-space model (7) with the control package
- * (export-octave.c).
+ * (export-octave.c), or drives a drive again (export-drive.c).
  *
  * Every file goes through statefile_write_atomic() after the restricted
  * mode check.  Text that a person could have typed (a --title) reaches
@@ -253,52 +253,6 @@ export_octave_ending(struct buf *b)
 	    "a script has none to save\n"
 	    "  if ~exist(fileparts(history_file()), 'dir')\n"
 	    "    history_save(false);\n  end\nend\n");
-}
-
-/*
- * The Octave/MATLAB script of a drive: every column as a vector (a name
- * like y.zs becomes y_zs) and the paths drawn with equal axes.
- */
-static void
-export_octave_drive(struct buf *b, const struct dataset *ds)
-{
-	const struct dataset_panel *pp;
-	char var[96], *q;
-	size_t j;
-	int k, p;
-
-	buf_printf(b, "%% %s: a drive, the samples as vectors, the paths "
-	    "drawn.\n%% Run it in GNU Octave or MATLAB.\n", PACKAGE_STRING);
-	buf_printf(b, "titletext = ");
-	export_quote(b, ds->title);
-	buf_printf(b, ";\nfprintf('%%s\\n', titletext);\n");
-	for (j = 0; j < ds->ncol; j++) {
-		snprintf(var, sizeof var, "%s", ds->col[j].name);
-		for (q = var; *q != '\0'; q++)
-			if (!(*q >= 'a' && *q <= 'z') && !(*q >= 'A' &&
-			    *q <= 'Z') && !(*q >= '0' && *q <= '9'))
-				*q = '_';
-		buf_printf(b, "%% %s [%s]\n", ds->col[j].name, ds->col[j].unit);
-		export_octave_col(b, var, ds->col[j].v, ds->n);
-	}
-	export_octave_ending(b);
-	buf_printf(b, "\nif steerlab_plot\n  figure;\n  hold on;\n");
-	for (p = 0; p < ds->npanel; p++) {
-		pp = &ds->panel[p];
-		if (!pp->equal)
-			continue;
-		for (k = 0; k < pp->ny; k++) {
-			/* y.LAW goes with x.LAW */
-			snprintf(var, sizeof var, "%s", ds->col[pp->y[k]].name);
-			for (q = var; *q != '\0'; q++)
-				if (!(*q >= 'a' && *q <= 'z') && !(*q >= 'A' &&
-				    *q <= 'Z') && !(*q >= '0' && *q <= '9'))
-					*q = '_';
-			buf_printf(b, "  plot(x%s, %s);\n", var + 1, var);
-		}
-	}
-	buf_printf(b, "  axis equal;\n  xlabel('x [m]');\n  ylabel('y [m]');\n"
-	    "  title(titletext);\n  grid on;\nend\n");
 }
 
 /*

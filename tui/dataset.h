@@ -75,6 +75,12 @@ struct dataset {
 	double u;	/* speed [m/s] */
 	double df;	/* front steer step [rad] */
 	struct tyre tyre;
+
+	/* A drive of a manoeuvre (not a course): what export recomputes. */
+	int drive;				/* man, span and met are set */
+	struct drive_man man;
+	double span;				/* [s] */
+	struct drive_metrics met[DATASET_MAX_LAWS];	/* each law's end and peaks */
 };
 
 /* A new empty dataset of n rows computed at the session's state. */

@@ -30,7 +30,7 @@
 #include "util.h"
 
 /* The number format of fmt_num(): four significant digits, more for big integers. */
-static const char oct_fmt[] =
+const char export_octave_fmt[] =
     "% steerlab's number format: 4 significant digits (every integer\n"
     "% digit up to 1e9), none where no value exists\n"
     "fmte = @(v) floor(log10(abs(str2double(sprintf('%.3e', v)))));\n"
@@ -147,7 +147,7 @@ oct_head(struct buf *b, const struct dataset *ds, const char *what)
 	export_octave_var(b, "L", veh_L(v), "wheelbase a + b [m]");
 	buf_adds(b, "Cafe = Caf / (1 + Caf * Cf);   % (6a)\n"
 	    "Care = Car / (1 + Car * Cr);   % (6b)\n\n");
-	buf_adds(b, oct_fmt);
+	buf_adds(b, export_octave_fmt);
 	buf_adds(b, "% the laws: name, yaw-rate feedback kr [rad per rad/s], "
 	    "rear delay and lag [s]\nlawtext = {");
 	for (l = 0; l < ds->nlaw; l++) {

@@ -21,6 +21,10 @@ void export_octave_var(struct buf *, const char *name, double v,
 	    const char *comment);
 /* Append steerlab_plot, the figure's test, and a clean exit without a display. */
 void export_octave_ending(struct buf *);
+/* fmtnum(), steerlab's number format, in Octave. */
+extern const char export_octave_fmt[];
+/* The Octave script of a drive: recomputed, or a course run's samples. */
+void export_octave_drive(struct buf *, const struct dataset *ds);
 /* The Octave script that recomputes ds (not a drive); -1 and *cause if none. */
 int export_octave_model(struct buf *, const struct dataset *ds,
 	    char **cause);
