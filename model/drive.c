@@ -794,6 +794,71 @@ gauss_init(const struct drv *d, double M[NZ][NZ], double h,
 	}
 }
 
+/*
+ * A steer law's peaks between samples, which the samples alone leave
+ * within (w h)^3 of it: the largest sample of output o on a piece
+ * (index jb, with both neighbours on it) is driven again from the state
+ * zb at its left neighbour, at time t0, over the two steps about it in
+ * FINE sub-steps each, with the same quadrature; the largest |y| of
+ * those is refined by the parabola through it and its neighbours.
+ */
+#define FINE	16
+
+struct fine {
+	double E[NZ][NZ];	/* e^{M hs}, hs = h / FINE */
+	double V[NG][NZ];	/* the quadrature of a sub-step */
+	double tau[NG];
+	double hs;
+};
+
+static void
+fine_init(struct drv *d, double M[NZ][NZ], double h, struct fine *f)
+{
+	f->hs = h / FINE;
+	mat_exp(M, f->hs, f->E);
+	gauss_init(d, M, f->hs, f->tau, f->V);
+}
+
+static double
+fine_peak(struct drv *d, const struct fine *f, const double zb[NZ],
+    double t0, int o)
+{
+	struct smp s;
+	double z[NZ], zn[NZ], y[2 * FINE + 1], t, g, v, den;
+	int j, q, r, c, jm;
+
+	for (r = 0; r < NZ; r++)
+		z[r] = zb[r];
+	for (jm = 0, j = 0; j <= 2 * FINE; j++) {
+		t = t0 + j * f->hs;
+		if (j > 0) {
+			for (r = 0; r < NZ; r++)
+				for (zn[r] = 0, c = 0; c < NZ; c++)
+					zn[r] += f->E[r][c] * z[c];
+			for (q = 0; q < NG; q++) {
+				g = rear_of(d, shape_val(&d->sh, t - f->hs +
+				    f->tau[q] - d->delay));
+				for (r = 0; r < IE; r++)
+					zn[r] += f->V[q][r] * g;
+			}
+			for (r = 0; r < NZ; r++)
+				z[r] = zn[r];
+		}
+		sample(d, z, t, &s);
+		y[j] = fabs(o == 0 ? s.beta : o == 1 ? s.r : s.Ay);
+		if (y[j] > y[jm])
+			jm = j;
+	}
+	v = y[jm];
+	if (jm > 0 && jm < 2 * FINE) {
+		den = y[jm - 1] - 2 * y[jm] + y[jm + 1];
+		if (den < 0)
+			v = fmax(v, y[jm] - (y[jm + 1] - y[jm - 1]) *
+			    (y[jm + 1] - y[jm - 1]) / (8 * den));
+	}
+	return (v);
+}
+
 /* A drive under way: what one piece hands on to the next. */
 struct run {
 	double zs[2][NZ];	/* two states, swapped every step */
@@ -836,10 +901,12 @@ run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
 {
 	struct smp s;
 	struct xpk xp;
+	struct fine fn;
 	double M[NZ][NZ], E[NZ][NZ], V[NG][NZ], tau[NG];
+	double zb[3][NZ], was[3];
 	double *z, *zn, *zt, h, t, g, iu, uh6;
-	size_t i, j, ns;
-	int r, q;
+	size_t i, j, ns, jb[3];
+	int r, q, nf;
 
 	ns = steps(b - a, dt);
 	h = (b - a) / ns;
@@ -860,6 +927,7 @@ run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
 	rn->pa.thd = s.Ay * iu;
 	store(o, i, a, &s, z, &rn->pa);
 	peaks_push(rn->pk, &s, 1, 0);
+	jb[0] = jb[1] = jb[2] = 0;
 	for (j = 1; j <= ns; j++) {
 		/* the exosystem moves on its own: its rows see only itself */
 		for (r = 0; r < IE; r++)
@@ -886,7 +954,26 @@ run_piece(struct run *rn, struct drv *d, const struct drive_out *o,
 		sample(d, z, t, &s);
 		path_step(&rn->pa, uh6, h, z[IP] + z[IB], s.Ay * iu);
 		store(o, ++i, t, &s, z, &rn->pa);
+		for (q = 0; q < 3; q++)
+			was[q] = rn->pk[q].best;
 		peaks_push(rn->pk, &s, 0, j == ns);
+		/* a steer law's new best sample: the state before it, zn */
+		for (q = 0; q < 3 && !d->simple; q++) {
+			if (rn->pk[q].best == was[q])
+				continue;
+			jb[q] = j < ns ? j : 0;
+			for (r = 0; r < NZ; r++)
+				zb[q][r] = zn[r];
+		}
+	}
+	for (nf = 0, q = 0; q < 3; q++) {
+		if (jb[q] == 0)
+			continue;
+		if (nf++ == 0)
+			fine_init(d, M, h, &fn);
+		g = fine_peak(d, &fn, zb[q], a + (jb[q] - 1) * h, q);
+		if (g > rn->pk[q].ext)
+			rn->pk[q].ext = g;
 	}
 	rn->z = z;
 	rn->i = i;

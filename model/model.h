@@ -497,9 +497,11 @@ size_t drive_samples(const struct drive_man *, const struct law *, double df,
  * magnitude at the ends of each step (the samples, with the one-sided
  * limits at each corner of the input, where Ay jumps) and at every root
  * of the output's rate inside a step, found on the closed form.  For a
- * steer-angle law, whose rear input is not of closed form, they are the
- * largest samples refined by a parabola through the three about the
- * largest.  Fails if the response overflows (far above u_crit).
+ * steer-angle law, whose rear input is not of closed form, the two steps
+ * about each piece's largest sample are driven again in sixteenths with
+ * the same quadrature, and the largest of those is refined by a parabola
+ * through the three about it (within about 1e-8 of the peak).  Fails if
+ * the response overflows (far above u_crit).
  * *n is set to the number of samples written, which is drive_samples().
  */
 int drive_run(const struct veh_params *, const struct law *, double u,

@@ -40,6 +40,10 @@ case_ "linear tyre, sine with delay, lag and feedback" \
     'law const 0.2 delay 0.1 lag 0.05 feedback 0.1; drive sine 1 2 --no-plot'
 case_ "linear tyre, ramp beside a delayed law" \
     "drive ramp 20 --no-plot --vs 'const 0.3 delay 0.05'"
+case_ "linear tyre, Honda's table on a lane change" \
+    'law honda; drive lane-change 3 --no-plot'
+case_ "linear tyre, a steer table beside Honda's on a sine" \
+    'law steer-table 0:0 5:1 10:1.5; drive sine 0.5 2 --no-plot --vs honda'
 case_ "fiala tyre, lane change at 0.66 g" \
     "$F; set df 4 deg; drive lane-change --no-plot"
 case_ "fiala tyre, compliance, step beside zero sideslip" \

@@ -728,6 +728,12 @@ test_drive(void)
 	o.m.T = 2;
 	o.df = 3 * DEG;
 	check_rk4("linear tyre, lane 2 s", &o, 4, 1e-6);
+	/* a steer law on it: the samples by quadrature, the peaks between */
+	o.l = &lh;
+	o.m.shape = DRIVE_SINE;
+	o.m.f = 0.5;
+	o.m.n = 2;
+	check_rk4("linear tyre, sine 0.5 Hz, Honda law", &o, 5, 1e-6);
 }
 
 /* A manoeuvre as a signal, written here. */
