@@ -142,6 +142,7 @@ TUI_TESTS = \
 	tests/cli-core.sh tests/cli-numbers.sh tests/cli-man.sh \
 	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-octave-drive.sh tests/cli-drive.sh \
 	tests/cli-locus.sh tests/cli-tyre.sh tests/cli-handling.sh \
+	tests/cli-tyre-car.sh \
 	tests/cli-course.sh tests/cli-ylim.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
@@ -150,7 +151,7 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \
 	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh \
-	tests/tui-lists.sh tests/tui-handling.sh
+	tests/tui-lists.sh tests/tui-tyre.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \

@@ -816,6 +816,20 @@ double tyre_fiala_slope(double C, double W, double mu, double alpha);
 void tyre_axle(const struct veh_params *, const struct tyre *, int rear,
 	    double x, double *alpha, double *Fy, int *sat);
 
+/*
+ * The slip angles and side forces of veh_tyres() on a tyre model:
+ * veh_tyres() itself on the linear tyre; on the Fiala tyre the axles'
+ * velocity directions vf, vr as there, each force and slip angle
+ * from tyre_axle() (af = -alpha, so that Fy = Caf af for small angles,
+ * as veh_tyres() gives them for the linear tyre), each wheel turned back
+ * by its compliance.  sat_f, sat_r (either may be NULL) are set where
+ * that axle slides: |alpha| >= alpha_sl on the Fiala tyre, never on the
+ * linear one.
+ */
+int tyre_tyres(const struct veh_params *, const struct tyre *, double u,
+	    double beta, double r, double df, double dr, struct veh_tyres *,
+	    int *sat_f, int *sat_r, const char **why);
+
 /* A point of the handling diagram: the steady state at one Ay. */
 struct tyre_point {
 	double ay_g;		/* Ay/g [-] */

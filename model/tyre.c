@@ -155,6 +155,41 @@ tyre_axle(const struct veh_params *v, const struct tyre *ty, int rear,
 		*sat = ax.fiala && fabs(al) >= 3 * ax.mu * ax.W / ax.C;
 }
 
+/* The tyres at one instant on a tyre model, and which axles slide. */
+int
+tyre_tyres(const struct veh_params *v, const struct tyre *ty, double u,
+    double beta, double r, double df, double dr, struct veh_tyres *t,
+    int *sat_f, int *sat_r, const char **why)
+{
+	double al;
+
+	if (sat_f != NULL)
+		*sat_f = 0;
+	if (sat_r != NULL)
+		*sat_r = 0;
+	if (tyre_validate(ty, why) == -1)
+		return (-1);
+	if (ty->kind != TYRE_FIALA)
+		return (veh_tyres(v, u, beta, r, df, dr, t, why));
+	if (veh_validate(v, why) == -1 || veh_validate_speed(u, why) == -1)
+		return (-1);
+	if (!isfinite(beta) || !isfinite(r) || !isfinite(df) ||
+	    !isfinite(dr)) {
+		*why = "the state must be finite";
+		return (-1);
+	}
+	t->vf = beta + v->a * r / u;
+	t->vr = beta - v->b * r / u;
+	/* (3) with (4): alpha = v - w, the wheel turned back by C Fy */
+	tyre_axle(v, ty, 0, t->vf - df, &al, &t->Fyf, sat_f);
+	t->af = -al;
+	t->wf = df - v->Cf * t->Fyf;
+	tyre_axle(v, ty, 1, t->vr - dr, &al, &t->Fyr, sat_r);
+	t->ar = -al;
+	t->wr = dr - v->Cr * t->Fyr;
+	return (0);
+}
+
 /*
  * The slip angle that carries force fy (|fy| < mu W), and the local
  * stiffness -dFy/dalpha there.  1 - (1 - f)^(1/3) is taken as

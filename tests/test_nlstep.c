@@ -8,6 +8,8 @@
  * compliance solved by bisection) to 1e-6 of each output's peak; it
  * settles on the nonlinear steady state the readouts give, its metrics
  * lie where the samples say, and it has none where no steady state is.
+ * And the tyres at an instant on either tyre (tyre_tyres()), which the
+ * car view draws, an axle at its limit marked.
  */
 
 #include <math.h>
@@ -389,6 +391,68 @@ test_none(void)
 	    "the car spins: beta %.0f deg at 4 s", F.beta[NS - 1] / DEG);
 }
 
+/*
+ * The tyres at an instant (the car view's): veh_tyres() on the linear
+ * tyre, never sliding; on the Fiala tyre the force written out, the
+ * wheel turned back by the compliance, and an axle said to slide exactly
+ * where its slip angle reaches alpha_sl = 3 mu W / C, where its force is
+ * mu W.
+ */
+static void
+test_tyres(void)
+{
+	struct tyre tl = mktyre(TYRE_LINEAR, 1, 1);
+	struct tyre tf = mktyre(TYRE_FIALA, 0.7, 1);
+	struct veh_tyres a, b;
+	struct veh_params v = T1;
+	const char *why;
+	double Wf, Wr, asf, asr, fyf, fyr, x;
+	int sf, sr, same;
+
+	v.Cf = 2e-6;
+	v.Cr = 1e-6;
+	Wf = v.M * 9.81 * v.b / (v.a + v.b);
+	Wr = v.M * 9.81 * v.a / (v.a + v.b);
+	asf = 3 * 0.7 * Wf / v.Caf;
+	asr = 3 * 1.0 * Wr / v.Car;
+	veh_tyres(&v, 20, -2 * DEG, 0.3, 10 * DEG, 1 * DEG, &a, &why);
+	sf = sr = 7;
+	tap_ok(tyre_tyres(&v, &tl, 20, -2 * DEG, 0.3, 10 * DEG, 1 * DEG, &b,
+	    &sf, &sr, &why) == 0, "tyre_tyres: linear runs (%s)", why);
+	same = memcmp(&a, &b, sizeof a) == 0;
+	tap_ok(same && sf == 0 && sr == 0, "linear: veh_tyres() to the bit, "
+	    "no axle slides");
+	/* front beyond its limit, rear within */
+	tap_ok(tyre_tyres(&v, &tf, 20, -2 * DEG, 0.3, 20 * DEG, 0, &b, &sf,
+	    &sr, &why) == 0, "tyre_tyres: fiala runs (%s)", why);
+	fyf = ref_axle(v.Caf, Wf, 0.7, v.Cf, b.vf - 20 * DEG);
+	fyr = ref_axle(v.Car, Wr, 1.0, v.Cr, b.vr);
+	tap_rel(b.Fyf, fyf, 1e-9, "fiala: Fyf is the force written out");
+	tap_rel(b.Fyr, fyr, 1e-9, "fiala: Fyr is the force written out");
+	tap_rel(b.vf, -2 * DEG + v.a * 0.3 / 20, 1e-12, "vf = beta + a r/u");
+	tap_rel(b.wf, 20 * DEG - v.Cf * b.Fyf, 1e-12,
+	    "the wheel turned back by C_f Fyf");
+	tap_rel(b.af, b.wf - b.vf, 1e-9, "af = wf - vf");
+	tap_ok(sf && fabs(b.af) >= asf && !sr && fabs(b.ar) < asr,
+	    "the front slides (af %.2f >= %.2f deg), the rear does not "
+	    "(%.2f < %.2f)", b.af / DEG, asf / DEG, b.ar / DEG, asr / DEG);
+	tap_rel(b.Fyf, 0.7 * Wf, 1e-12, "a sliding front carries mu_f Wf");
+	/* just either side of the front's limit: no compliance there */
+	v.Cf = 0;
+	x = -2 * DEG + v.a * 0.3 / 20;	/* vf: df = vf + alpha_sl slides */
+	tyre_tyres(&v, &tf, 20, -2 * DEG, 0.3, x + asf * (1 - 1e-9), 0, &b,
+	    &sf, &sr, &why);
+	tap_ok(!sf, "alpha a hair below alpha_sl: not sliding");
+	tyre_tyres(&v, &tf, 20, -2 * DEG, 0.3, x + asf * (1 + 1e-9), 0, &b,
+	    &sf, &sr, &why);
+	tap_ok(sf, "a hair beyond: sliding");
+	REFUSED(tyre_tyres(&v, &tf, 0.5, 0, 0, DEG, 0, &b, &sf, &sr, &why),
+	    "tyre_tyres: u = 0.5 refused (%s)", why);
+	tf.mu_f = 0;
+	REFUSED(tyre_tyres(&v, &tf, 20, 0, 0, DEG, 0, &b, &sf, &sr, &why),
+	    "tyre_tyres: mu_f = 0 refused (%s)", why);
+}
+
 static void
 test_refused(void)
 {
@@ -420,6 +484,7 @@ main(void)
 	test_rk4();
 	test_steady();
 	test_none();
+	test_tyres();
 	test_refused();
 	return (tap_done());
 }

@@ -59,6 +59,12 @@ car_values(struct out *out, const struct drv_car *c)
 	for (i = 0; i < sizeof row / sizeof row[0]; i++)
 		out_printf(out, "%s = %s %s\n", row[i].name,
 		    fmt_num(b1, row[i].v), row[i].unit);
+	if (c->sat_f)
+		out_printf(out, "front axle at its limit: |alpha_f| >= "
+		    "alpha_sl, it slides (Fyf = mu_f Wf)\n");
+	if (c->sat_r)
+		out_printf(out, "rear axle at its limit: |alpha_r| >= "
+		    "alpha_sl, it slides (Fyr = mu_r Wr)\n");
 }
 
 /* Draw the car and print its numbers. */
@@ -70,6 +76,7 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct drv_car c;
 	struct plot_grid g;
 	struct drv_carscale sc, *scp = NULL;
+	struct tyre ty;
 	const struct veh_params *v;
 	char title[256], what[64], b1[FMT_NUMLEN];
 	char b2[FMT_NUMLEN];
@@ -104,7 +111,8 @@ cmd_car_exec(struct session *s, int argc, char **argv, struct out *out,
 		    "%s, u = %s m/s", fmt_num(b1, t), what,
 		    s->drive->run[0].lawname, fmt_num(b2, u));
 	} else {
-		if (drv_car_steady(&s->veh, &s->law, s->u, s->df, &c,
+		session_tyre(s, &ty);
+		if (drv_car_steady(&s->veh, &ty, &s->law, s->u, s->df, &c,
 		    cause) != 0)
 			goto fail;
 		v = &s->veh;

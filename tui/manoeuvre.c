@@ -1,7 +1,7 @@
 /*
  * manoeuvre.c -- manoeuvres for the faces: their words, a drive of several
  * laws, the path plot with the car's outline, and the car from above.
- * The numbers all come from the model (drive_run, veh_tyres); what is
+ * The numbers all come from the model (drive_run, tyre_tyres); what is
  * here is words, units and drawing.
  */
 
@@ -529,12 +529,13 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 
 /* Fill the tyres of a car from its state; -1 with *cause. */
 static int
-car_fill(const struct veh_params *v, double u, struct drv_car *c,
-    char **cause)
+car_fill(const struct veh_params *v, const struct tyre *ty, double u,
+    struct drv_car *c, char **cause)
 {
 	const char *why;
 
-	if (veh_tyres(v, u, c->beta, c->r, c->df, c->dr, &c->ty, &why) != 0) {
+	if (tyre_tyres(v, ty, u, c->beta, c->r, c->df, c->dr, &c->ty,
+	    &c->sat_f, &c->sat_r, &why) != 0) {
 		xasprintf(cause, "%s", why);
 		return (-1);
 	}
@@ -569,18 +570,20 @@ drv_car_at(const struct drv_set *ds, double t, struct drv_car *c,
 	c->dr = snap(drv_value(r, DRV_DR, t), ds->df);
 	c->beta = drv_value(r, DRV_BETA, t);
 	c->r = drv_value(r, DRV_R, t);
-	return (car_fill(&ds->veh, ds->u, c, cause));
+	return (car_fill(&ds->veh, &ds->tyre, ds->u, c, cause));
 }
 
 /* The car in the steady turn of a state. */
 int
-drv_car_steady(const struct veh_params *v, const struct law *l, double u,
-    double df, struct drv_car *c, char **cause)
+drv_car_steady(const struct veh_params *v, const struct tyre *ty,
+    const struct law *l, double u, double df, struct drv_car *c,
+    char **cause)
 {
 	struct veh_steady st;
 	const char *why;
 
-	if (veh_steady(v, l, u, df, &st, &why) != 0) {
+	if ((ty->kind == TYRE_FIALA ? tyre_steady(v, ty, l, u, df, &st, NULL,
+	    &why) : veh_steady(v, l, u, df, &st, &why)) != 0) {
 		xasprintf(cause, "no steady turn to draw: %s", why);
 		return (-1);
 	}
@@ -589,7 +592,7 @@ drv_car_steady(const struct veh_params *v, const struct law *l, double u,
 	c->dr = st.dr;
 	c->beta = st.beta;
 	c->r = st.r;
-	return (car_fill(v, u, c, cause));
+	return (car_fill(v, ty, u, c, cause));
 }
 
 /* An arrow from (x0, y0) by (dx, dy), its head a quarter of its length. */
@@ -661,8 +664,8 @@ drv_set_scale(const struct drv_set *ds, struct drv_carscale *sc)
 		c.dr = r->v[DRV_DR][i];
 		c.beta = r->v[DRV_BETA][i];
 		c.r = r->v[DRV_R][i];
-		if (veh_tyres(&ds->veh, ds->u, c.beta, c.r, c.df, c.dr, &c.ty,
-		    &why) != 0)
+		if (tyre_tyres(&ds->veh, &ds->tyre, ds->u, c.beta, c.r, c.df,
+		    c.dr, &c.ty, NULL, NULL, &why) != 0)
 			continue;
 		amax = fmax(amax, car_amax(&c));
 		fm = fmax(fm, fmax(fabs(c.ty.Fyf), fabs(c.ty.Fyr)));
@@ -678,12 +681,13 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
     const char *title, int compact, struct plot_grid *g, char **cause)
 {
 	struct plot_spec spec;
-	struct poly p[6];
-	char lab[6][64], note[96], ctitle[96];
+	struct plot_mark mk[2];
+	struct poly p[DRV_CAR_NSERIES];
+	char lab[DRV_CAR_NSERIES][64], note[96], ctitle[128];
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
 	struct drv_carscale sc;
 	double f, F, Fmax, vl, a, b, hw;
-	int i, rc;
+	int i, rc, sat, nmk;
 
 	memset(&spec, 0, sizeof spec);
 	memset(p, 0, sizeof p);
@@ -701,10 +705,10 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	poly_add(&p[0], -(b + BODY_REAR), 0);
 	poly_add(&p[0], a + BODY_FRONT, 0);
 	poly_break(&p[0]);
-	/* 1: wheels, both sides of each axle */
+	/* 1: wheels, both sides of each axle; 6: an axle's that slides */
 	for (i = -1; i <= 1; i += 2) {
-		wheel(&p[1], a, i * (hw - 0.2), f * c->ty.wf);
-		wheel(&p[1], -b, i * (hw - 0.2), f * c->ty.wr);
+		wheel(&p[c->sat_f ? 6 : 1], a, i * (hw - 0.2), f * c->ty.wf);
+		wheel(&p[c->sat_r ? 6 : 1], -b, i * (hw - 0.2), f * c->ty.wr);
 	}
 	/* 2: the velocity of the cg at beta; 3, 4: the axles' velocities */
 	vl = a + b;
@@ -715,13 +719,19 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	    0.5 * vl * sin(f * c->ty.vr));
 	/* 5: side forces, square to the wheels, the larger 1.5 a long */
 	Fmax = scale->fmax;
+	nmk = 0;
 	for (i = 0; i < 2 && Fmax > 0; i++) {
 		double x = i == 0 ? a : -b;
 		double w = f * (i == 0 ? c->ty.wf : c->ty.wr);
 
 		F = (i == 0 ? c->ty.Fyf : c->ty.Fyr) / Fmax * 1.5 * a;
 		arrow(&p[5], x, 0, -F * sin(w), F * cos(w));
+		/* the force of an axle at its limit: marked at its head */
+		if (i == 0 ? c->sat_f : c->sat_r)
+			mk[nmk++] = (struct plot_mark){ x - F * sin(w),
+			    F * cos(w), "!", compact ? NULL : "limit", 6 };
 	}
+	sat = c->sat_f || c->sat_r;
 	snprintf(lab[0], sizeof lab[0], "body, beta %s deg",
 	    fmt_num(b1, c->beta * MDL_DEG_PER_RAD));
 	snprintf(lab[1], sizeof lab[1], "wheels df %s dr %s deg",
@@ -734,13 +744,19 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	    fmt_num(b1, c->ty.ar * MDL_DEG_PER_RAD));
 	snprintf(lab[5], sizeof lab[5], "forces Fyf %s N, Fyr %s N",
 	    fmt_num(b1, c->ty.Fyf), fmt_num(b2, c->ty.Fyr));
-	for (i = 0; i < 6; i++) {
+	snprintf(lab[6], sizeof lab[6], "at the limit, sliding: %s",
+	    c->sat_f && c->sat_r ? "both axles" : c->sat_f ? "front axle" :
+	    "rear axle");
+	for (i = 0; i < DRV_CAR_NSERIES; i++) {
 		spec.series[i].x = p[i].x;
 		spec.series[i].y = p[i].y;
 		spec.series[i].n = p[i].n;
 		spec.series[i].label = compact ? NULL : lab[i];
 	}
-	spec.nseries = 6;
+	/* the seventh only when an axle slides: its legend says which */
+	spec.nseries = sat ? DRV_CAR_NSERIES : DRV_CAR_NSERIES - 1;
+	spec.marks = mk;
+	spec.nmarks = nmk;
 	spec.width = width;
 	spec.height = height;
 	spec.ascii = ascii;
@@ -757,9 +773,11 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	snprintf(note, sizeof note, "angles drawn x%s; forces square to the "
 	    "wheels, to scale", fmt_num(b1, f));
 	if (compact) {
-		snprintf(ctitle, sizeof ctitle, "%s%sangles x%s",
+		snprintf(ctitle, sizeof ctitle, "%s%sangles x%s%s",
 		    title != NULL ? title : "", title != NULL ? ", " : "",
-		    fmt_num(b1, f));
+		    fmt_num(b1, f), !sat ? "" : c->sat_f && c->sat_r ?
+		    ", both slide" : c->sat_f ? ", front slides" :
+		    ", rear slides");
 		spec.title = ctitle;
 		/* fixed widths, so that an animation redraws the digits only */
 		snprintf(note, sizeof note, "af %5.2f ar %5.2f deg  F %5.0f "
@@ -768,7 +786,7 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	}
 	spec.note = note;
 	rc = plot_render(&spec, g, cause);
-	for (i = 0; i < 6; i++)
+	for (i = 0; i < DRV_CAR_NSERIES; i++)
 		poly_free(&p[i]);
 	return (rc);
 }

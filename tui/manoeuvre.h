@@ -108,6 +108,7 @@ struct drv_car {
 	double df, dr;		/* steer angles [rad] */
 	double beta, r;		/* sideslip [rad], yaw rate [rad/s] */
 	struct veh_tyres ty;	/* slip angles and side forces */
+	int sat_f, sat_r;	/* the axle slides: at or beyond alpha_sl */
 };
 
 /*
@@ -116,16 +117,19 @@ struct drv_car {
  */
 int drv_car_at(const struct drv_set *, double t, struct drv_car *,
 	    char **cause);
-int drv_car_steady(const struct veh_params *, const struct law *,
-	    double u, double df, struct drv_car *, char **cause);
+int drv_car_steady(const struct veh_params *, const struct tyre *,
+	    const struct law *, double u, double df, struct drv_car *,
+	    char **cause);
 /*
  * Draw the car from above in its own frame (x forward, y to the left):
  * body and axis, wheels at their steer angles, the velocity at the cg at
  * beta, the velocities of the axles at their slip angles to the wheels,
  * the side forces as arrows, all angles drawn enlarged (the factor is in
  * the note) so that a degree can be seen; the legend gives the values.
- * compact, for a small pane: no legend, the slip angles and forces in
- * the note and the enlargement in the title.
+ * An axle at its limit (sliding, on the fiala tyre) has its wheels drawn
+ * as a seventh series and its force marked "!".  compact, for a small
+ * pane: no legend, the slip angles and forces in the note and the
+ * enlargement (and which axle slides) in the title.
  */
 /* How the car is drawn: the enlargement of its angles, the force drawn
  * longest; fixed over a drive so that an animation keeps its scale. */
@@ -136,6 +140,7 @@ struct drv_carscale {
 
 /* The scale for every instant of run 0 of a drive. */
 void drv_set_scale(const struct drv_set *, struct drv_carscale *);
+#define DRV_CAR_NSERIES	7	/* the car's series; the last: a sliding axle's wheels */
 int drv_car_plot(const struct drv_car *, const struct veh_params *,
 	    double u, const struct drv_carscale *, int width, int height,
 	    int ascii, const char *title, int compact, struct plot_grid *,

@@ -4,14 +4,16 @@
  * change until one is) for the current law and, under it, the
  * front-steer reference, with the car animated along both; beside it the
  * car from above at the same instant, its wheels, velocities, slip
- * angles and side forces.
+ * angles and side forces, an axle at its limit (on the fiala tyre) in
+ * the pen of the UNSTABLE flag with its force marked.
  *
  * When the last drive was of an ISO 3888 course (:drive iso3888-1),
  * the view runs the course instead (view-course.c).
  *
  * The drive is computed again whenever the state or the manoeuvre
  * changes, so an edit redraws the path at once; the animation only
- * moves the time.  Every number comes from drive_run() and veh_tyres().
+ * moves the time.  Every number comes from drive_run_tyre() and
+ * tyre_tyres().
  */
 
 #include "config.h"
@@ -163,9 +165,10 @@ view_car_draw(struct scr *scr, struct scr_pane_win *pw)
 		role[i] = crt_attr(CRT_FRAME);
 	role[2] = crt_attr(CRT_CURVE);	/* the velocity */
 	role[5] = crt_attr(CRT_PIN);	/* the forces */
+	role[6] = crt_attr(CRT_UNSTABLE);	/* an axle at its limit */
 	rc = drv_car_plot(&c, &cv->set.veh, cv->set.u, &cv->scale,
 	    view_plot_width(scr, pw), pw->h, scr->ascii, title, 1, &g, &cause);
-	view_grid_show(pw, &g, rc, cause, role, 6);
+	view_grid_show(pw, &g, rc, cause, role, DRV_CAR_NSERIES);
 }
 
 /* Move the time by dt, round the span. */

@@ -1,11 +1,13 @@
 #!/bin/sh
-# tui-handling.sh -- the saturating tyre on the full screen at 80x24, in
+# tui-tyre.sh -- the saturating tyre on the full screen at 80x24, in
 # UTF-8 and in the C locale: with tyre fiala the step plots are the
 # nonlinear car's (a large df settles lower than on the linear tyre); d
 # switches the plots to the handling diagram and df - L/R at u, with the
 # turn now marked and the notes the handling command gives (the limit
 # behaviour, where K holds, Ay_max); they follow mu_r; ? lists the key on
-# one page; d switches back.
+# one page; d switches back; and the car view shows an axle at its limit
+# (its wheels in another pen, its force marked), which the car command
+# says slides at that instant, and none on the linear tyre.
 
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
@@ -86,6 +88,32 @@ for loc in C.UTF-8 C; do
 	tui_keys d
 	tui_wait_all 'yaw rate r' 't \[s\]'
 	ok $? "$loc: d switches back to the step responses"
+
+	# the car view: 20 deg on a front of mu 0.7 ploughs, the front
+	# sliding from early on (the car command says so at 2 s)
+	tui_keys :
+	tui_type 'set tyre fiala'
+	tui_keys :
+	tui_type 'set mu_f 0.7'
+	tui_keys :
+	tui_type 'set df 20'
+	tui_keys :
+	tui_type 'drive step'
+	tui_wait 'drive: step, law front, fiala tyres'
+	tui_keys Escape
+	tui_wait_all 't = +[0-9.]+ s, angles x[0-9]+, front slides' '!'
+	ok $? "$loc: the car view says the front slides and marks its force"
+	tui_keys ' '
+	tui_wait 'paused'
+	# in ASCII each series has its own mark: the sliding wheels' is @
+	if [ "$loc" = C ]; then
+		grep -q '@' "$T/screen"
+		ok $? "$loc: the sliding wheels in a pen of their own (@)"
+	fi
+	tui_keys :
+	tui_type 'set tyre linear'
+	tui_wait_not 'slides'
+	ok $? "$loc: on the linear tyre no axle has a limit"
 	tui_keys q
 	tui_wait 'quit anyway'
 	tui_keys y
