@@ -123,14 +123,16 @@ const struct readout readout_table[] = {
 	{ "t90_r", "yaw-rate response time", "s", "",
 	  "The time the yaw rate takes to first reach 90% of its steady "
 	  "value after the step, as in Figures 7 to 9 of the paper. With the "
-	  "fiala tyre it stays the linearised value at Ay = 0 (drive step "
-	  "shows the saturating response).",
+	  "fiala tyre it stays the linearised value at Ay = 0 (step and "
+	  "drive step show the saturating response and its t90).",
 	  READOUT_OPT, OFF(t90_r), 1.0 },
 	{ "t90_Ay", "lateral-acceleration response time", "s", "",
 	  "The time the lateral acceleration takes to first reach 90% of its "
 	  "steady value. Zero when the response starts at or above 90%, as "
 	  "it does with strong in-phase rear steer: the rear tyres act at "
-	  "once (Figures 8b and 9).",
+	  "once (Figures 8b and 9). With the fiala tyre it stays the "
+	  "linearised value at Ay = 0 (step shows the saturating response "
+	  "and its t90).",
 	  READOUT_OPT, OFF(t90_Ay), 1.0 },
 	{ "wn", "natural frequency", "rad/s", "(7)",
 	  "The undamped natural frequency of the two-degree-of-freedom "
