@@ -2,12 +2,13 @@
 # cli-octave-drive.sh -- export octave of a drive drives it again in
 # Octave: lsim() of (7) on the linear tyre, ode45() of the nonlinear
 # equations on the Fiala tyre (every shape, --vs laws, delay, lag,
-# feedback, compliance, a steer law's table, a sliding rear axle).  Every
+# feedback, compliance, a steer law's table, a sliding rear axle), and a
+# course run with the driver's steer integrated beside the car.  Every
 # line the script prints of its own is one steerlab printed, and each
-# peak agrees with steerlab's to 1e-6 of it, the end point to 1e-6 m and
-# 1e-6 deg.  Needs octave-cli, and the control package for the linear
-# tyre (Debian: octave, octave-control); skipped with the reason where
-# they are absent.
+# peak agrees with steerlab's to 1e-6 of it, a drive's end point to 1e-6
+# m and 1e-6 deg, a course run's end to 1e-6 s.  Needs octave-cli, and
+# the control package for the linear tyre (Debian: octave,
+# octave-control); skipped with the reason where they are absent.
 
 . "${srcdir:-.}/tests/lib.sh"
 
@@ -54,6 +55,12 @@ case_ "fiala tyre, Honda's table on a ramp" \
     "$F; set df 5 deg; drive ramp 10 --no-plot --vs honda"
 case_ "fiala tyre, the rear axle slides" \
     "$F; set mu_r 0.8; set df 3 deg; drive lane-change 2 --time 4 --no-plot"
+case_ "course: ISO 3888-1, linear tyre, the driver in the loop" \
+    'drive iso3888-1 --no-plot'
+case_ "course: ISO 3888-1, fiala tyre beside zero sideslip" \
+    "$F; set u 16; drive iso3888-1 --no-plot --vs zs"
+case_ "course: ISO 3888-2, margin line, lag and feedback, Honda's spins" \
+    "$F; set u 18; law const 0.2 lag 0.05 feedback 0.05; drive iso3888-2 --line margin --no-plot --vs honda"
 if [ $n -eq 0 ]; then
 	echo "1..0 # SKIP no case to run"
 	exit 0
@@ -86,15 +93,28 @@ while [ $i -le $n ]; do
 	missing=$(grep -vxF -f "$T/steer$i" "$T/octtab$i")
 	[ -z "$missing" ] || st=1
 	# and the numbers agree
-	big=$(awk '/^largest difference in the peaks/ { n++; if (!($(NF - 1) <= 1e-6)) print }
-	    /^largest difference in x_end/ { n++; if (!($(NF - 1) <= 1e-6)) print }
-	    /^largest difference in psi_end/ { n++; if (!($(NF - 1) <= 1e-6)) print }
-	    END { if (n != 3) print "found", n + 0, "differences" }' "$T/oct$i")
+	# (a drive: the peaks, the end point and heading; a course run: the
+	# peaks and when it ended)
+	big=$(awk '/^largest difference in / { n++; if (!($(NF - 1) <= 1e-6)) print }
+	    /^largest difference in the peaks/ { p++ }
+	    END { if (n < 2 || p != 1) print "found", n + 0, "differences" }' \
+	    "$T/oct$i")
 	[ -z "$big" ] || st=1
 	ok $st "$(cat "$T/name$i"): Octave drives it again and agrees"
 	[ $st -eq 0 ] || diag "missing from steerlab: $missing" "$big" \
 	    "$(cat "$T/oct$i")" "$(cat "$T/octerr")"
 	i=$((i + 1))
 done
+
+# A law with a rear delay makes the course's loop a delay equation: its
+# script keeps the samples and says so, and runs.
+run -c "law front delay 0.05; drive iso3888-1 --no-plot; export octave $T/dl.m"
+(cd "$T" && env -u DISPLAY octave-cli -q -H --eval "source('$T/dl.m')") \
+    >"$T/dlout" 2>"$T/dlerr"
+st=$?
+[ $st -eq 0 ] && ! grep -q 'error:' "$T/dlerr" &&
+    grep -q 'delay equation, not driven again' "$T/dl.m" &&
+    grep -q '^drive: iso3888-1' "$T/dlout"
+ok $? "course with a delayed law: the samples only, said so, and it runs"
 
 tap_done

@@ -184,6 +184,11 @@ crs_dataset(const struct session *s, const struct crs_set *cs,
 		if (cs->run[j].n < n)
 			n = cs->run[j].n;
 	ds = dataset_new(DATASET_DRIVE, n, s, title);
+	ds->course = 1;
+	ds->crs = cs->c;
+	ds->drv = cs->spec.drv;
+	for (j = 0; j < cs->nlaw; j++)
+		ds->cmet[j] = cs->run[j].met;
 	ds->xcol = dataset_add(ds, "t", "s", "t");
 	for (i = 0; i < ds->n; i++)
 		ds->col[ds->xcol].v[i] = cs->run[0].v[DRV_T][i];

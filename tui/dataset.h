@@ -81,6 +81,12 @@ struct dataset {
 	struct drive_man man;
 	double span;				/* [s] */
 	struct drive_metrics met[DATASET_MAX_LAWS];	/* each law's end and peaks */
+
+	/* A course run: the course, the driver, each law's figures. */
+	int course;				/* crs, drv and cmet are set */
+	struct course crs;
+	struct driver drv;
+	struct driver_metrics cmet[DATASET_MAX_LAWS];
 };
 
 /* A new empty dataset of n rows computed at the session's state. */

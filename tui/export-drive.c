@@ -17,8 +17,11 @@
  * law's ratio k at this speed and steer (the phase law and zero
  * sideslip are steerlab's definitions) and a steer law's table, which
  * it interpolates with pchip() mirrored to negative angles, as
- * steerlab's odd table is.  A course run (a driver in the loop) keeps
- * the samples only.
+ * steerlab's odd table is.  A course run, the driver in the loop, is
+ * integrated with ode45() on either tyre, the driver's steer a state
+ * beside the car's, to the event where the cg is past the course; where
+ * a law has a rear delay the loop is a delay equation, and the script
+ * keeps the samples only.
  */
 
 #include "config.h"
@@ -33,23 +36,24 @@
 #include "export.h"
 #include "util.h"
 
-/* The vehicle, the tyre and the manoeuvre: everything but the laws. */
+/*
+ * The head of the script, the vehicle and the tyre; lsim: the linear
+ * tyre's drive, which needs the control package.
+ */
 static void
-drv_head(struct buf *b, const struct dataset *ds)
+drv_vehicle(struct buf *b, const struct dataset *ds, const char *what,
+    int lsim)
 {
 	const struct veh_params *v = &ds->veh;
-	const struct drive_man *m = &ds->man;
 	int fiala = ds->tyre.kind == TYRE_FIALA;
 
-	buf_printf(b, "%% %s: a drive, driven again %s,\n%% and printed as "
-	    "steerlab printed it, then steerlab's numbers beside these.\n"
+	buf_printf(b, "%% %s: %s,\n%% and printed as steerlab printed it, "
+	    "then steerlab's numbers beside these.\n"
 	    "%% Run it in GNU Octave%s (or MATLAB%s).\n\n", PACKAGE_STRING,
-	    fiala ? "with ode45() on the Fiala tyre's nonlinear equations" :
-	    "with lsim() of the linear model (7)",
-	    fiala ? "" : " with the control package",
-	    fiala ? "" : " with the Control System Toolbox");
+	    what, lsim ? " with the control package" : "",
+	    lsim ? " with the Control System Toolbox" : "");
 	buf_printf(b, "if exist('OCTAVE_VERSION', 'builtin')\n%s  more off\n"
-	    "end\n", fiala ? "" : "  pkg load control\n");
+	    "end\n", lsim ? "  pkg load control\n" : "");
 	export_octave_ending(b);
 	buf_printf(b, "\ntitletext = ");
 	export_quote(b, ds->title);
@@ -65,14 +69,30 @@ drv_head(struct buf *b, const struct dataset *ds)
 	export_octave_var(b, "g", MDL_G, "gravity [m/s^2]");
 	export_octave_var(b, "L", veh_L(v), "wheelbase a + b [m]");
 	export_octave_var(b, "u", ds->u, "forward speed [m/s]");
-	export_octave_var(b, "df", ds->df, "the manoeuvre's front steer [rad]");
-	export_octave_var(b, "span", ds->span, "driven from 0 to span [s]");
+	if (ds->drive) {
+		export_octave_var(b, "df", ds->df, "the manoeuvre's front "
+		    "steer [rad]");
+		export_octave_var(b, "span", ds->span, "driven from 0 to span "
+		    "[s]");
+	}
 	if (fiala) {
 		export_octave_var(b, "mu_f", ds->tyre.mu_f,
 		    "front peak friction coefficient [-]");
 		export_octave_var(b, "mu_r", ds->tyre.mu_r,
 		    "rear peak friction coefficient [-]");
 	}
+}
+
+/* The head, the vehicle, the tyre and the manoeuvre. */
+static void
+drv_head(struct buf *b, const struct dataset *ds)
+{
+	const struct drive_man *m = &ds->man;
+	int fiala = ds->tyre.kind == TYRE_FIALA;
+
+	drv_vehicle(b, ds, fiala ? "a drive, driven again with ode45() on "
+	    "the Fiala tyre's nonlinear equations" : "a drive, driven again "
+	    "with lsim() of the linear model (7)", !fiala);
 	buf_printf(b, "\n%% the front steer on a piece of time whose middle is "
 	    "tm (tm picks the form\n%% the manoeuvre has there; t1: where "
 	    "it ends)\n");
@@ -113,7 +133,7 @@ static void
 drv_laws(struct buf *b, const struct dataset *ds)
 {
 	double kr[DATASET_MAX_LAWS], dl[DATASET_MAX_LAWS], lg[DATASET_MAX_LAWS];
-	double k[DATASET_MAX_LAWS], m[6];
+	double k[DATASET_MAX_LAWS];
 	double xt[2 * LAW_TABLE_MAX], yt[2 * LAW_TABLE_MAX], kL;
 	const struct law *l;
 	const char *why;
@@ -163,6 +183,16 @@ drv_laws(struct buf *b, const struct dataset *ds)
 		snprintf(name, sizeof name, "steertab{%d}.y", j + 1);
 		export_octave_col(b, name, yt, (size_t)n);
 	}
+}
+
+/* Steerlab's end point and peaks of a drive, a row per law. */
+static void
+drv_met(struct buf *b, const struct dataset *ds)
+{
+	double m[6];
+	char name[48];
+	int j;
+
 	buf_printf(b, "\n%% steerlab's numbers, a row per law: x_end, y_end "
 	    "[m], psi_end [rad],\n%% beta_peak [rad], r_peak [rad/s], "
 	    "Ay_peak [m/s^2]\nsteerlab_met = zeros(%d, 6);\n", ds->nlaw);
@@ -246,17 +276,24 @@ drv_linear(struct buf *b, const struct dataset *ds)
 	    "  x0 = zeros(n, 1); pk = zeros(3, 1); xy = [0, 0];\n"
 	    "  for p = 1:numel(knots) - 1\n"
 	    "    ta = knots(p); tb = knots(p + 1); tm = (ta + tb) / 2;\n"
-	    "    m = 2 * ceil((tb - ta) / (2 * h));\n"
+	    "    m = max(4, 2 * ceil((tb - ta) / (2 * h)));\n"
 	    "    tt = linspace(ta, tb, m + 1)';\n"
 	    "    [y, ~, x] = lsim(sys, [dfat(tt, tm), gat(tt, tm)], tt, x0);\n"
 	    "    x0 = x(end, :)';\n"
 	    "    Y = y(:, 1:3)';\n"
-	    "    i = find(abs(Y(:, 2:end - 1)) >= abs(Y(:, 1:end - 2)) & "
-	    "abs(Y(:, 2:end - 1)) >= abs(Y(:, 3:end)));\n"
-	    "    [row, col] = ind2sub([3, m - 1], i);\n"
 	    "    pk = max(pk, max(abs(Y), [], 2));\n"
+	    "    % at each sample above both neighbours, two further from "
+	    "the piece's ends,\n"
+	    "    % where the second differences about it agree (no corner "
+	    "of a table)\n"
+	    "    Ya = abs(Y); d2 = diff(Ya, 2, 2);\n"
+	    "    i = find(Ya(:, 3:end - 2) >= Ya(:, 2:end - 3) & Ya(:, 3:end - "
+	    "2) >= Ya(:, 4:end - 1) & ...\n"
+	    "        abs(d2(:, 1:end - 2) - d2(:, 3:end)) <= 0.5 * abs(d2(:, "
+	    "2:end - 1)));\n"
+	    "    [row, col] = ind2sub([3, m - 3], i);\n"
 	    "    for q = 1:numel(row)\n"
-	    "      c = col(q) + 1;\n"
+	    "      c = col(q) + 2;\n"
 	    "      pk(row(q)) = max(pk(row(q)), parab(Y(row(q), c - 1), "
 	    "Y(row(q), c), Y(row(q), c + 1)));\n"
 	    "    end\n"
@@ -273,10 +310,10 @@ drv_linear(struct buf *b, const struct dataset *ds)
 
 /*
  * The Fiala tyre: each axle's force at its slip angle, the slip angle
- * from the compliance equation, and ode45() of the car.
+ * from the compliance equation.
  */
 static void
-drv_fiala(struct buf *b, const struct dataset *ds)
+drv_fiala_forces(struct buf *b, const struct dataset *ds)
 {
 	const struct veh_params *v = &ds->veh;
 
@@ -323,7 +360,13 @@ drv_fiala(struct buf *b, const struct dataset *ds)
 	    "dfv and rear input gv\n"
 	    "forces = @(X, dfv, dr) fiala(slip([X(1, :) + a * X(2, :) / u - "
 	    "dfv; X(1, :) - b * X(2, :) / u - dr]));\n");
-	buf_adds(b, drv_vertex);
+}
+
+/* The Fiala tyre: ode45() of the car, piece by piece. */
+static void
+drv_fiala(struct buf *b, const struct dataset *ds)
+{
+	drv_fiala_forces(b, ds);
 	buf_printf(b, "opts = odeset('RelTol', 1e-10, 'AbsTol', 1e-12);\n"
 	    "met = zeros(%d, 6);\nfor l = 1:%d\n", ds->nlaw, ds->nlaw);
 	buf_adds(b, drv_rear);
@@ -349,24 +392,20 @@ drv_fiala(struct buf *b, const struct dataset *ds)
 	    "    Y = outs(ts, Xs, tm, gat(ts, tm));\n"
 	    "    pk = max(pk, max(abs(Y), [], 2));\n"
 	    "    % each step point above both neighbours and near the top: "
-	    "that stretch\n"
-	    "    % driven again on a fine grid, the peak refined on it\n"
+	    "the two steps\n"
+	    "    % about it driven again on a grid of 1000, within (w h / "
+	    "2000)^2 of the peak\n"
 	    "    ns = numel(ts);\n"
 	    "    for row = 1:3\n"
 	    "      ya = abs(Y(row, :));\n"
-	    "      for c = find(ya >= [0, ya(1:end - 1)] & ya >= [ya(2:end), 0] "
+	    "      for c = find(ya > [0, ya(1:end - 1)] & ya >= [ya(2:end), 0] "
 	    "& ya >= (1 - 1e-3) * pk(row))\n"
 	    "        c0 = max(c - 1, 1); c1 = min(c + 1, ns);\n"
-	    "        tf = linspace(ts(c0), ts(c1), 201);\n"
+	    "        tf = linspace(ts(c0), ts(c1), 1001);\n"
 	    "        [~, Xf] = ode45(f, tf, Xs(:, c0), opts);\n"
 	    "        Xf = Xf';\n"
 	    "        yf = outs(tf, Xf, tm, gat(tf, tm));\n"
-	    "        yf = yf(row, :);\n"
-	    "        [v, i] = max(abs(yf));\n"
-	    "        if i > 1 && i < numel(yf)\n"
-	    "          v = max(v, parab(yf(i - 1), yf(i), yf(i + 1)));\n"
-	    "        end\n"
-	    "        pk(row) = max(pk(row), v);\n"
+	    "        pk(row) = max(pk(row), max(abs(yf(row, :))));\n"
 	    "      end\n"
 	    "    end\n"
 	    "  end\n"
@@ -460,14 +499,239 @@ drv_samples(struct buf *b, const struct dataset *ds)
 	    "  title(titletext);\n  grid on;\nend\n");
 }
 
+/* ------------------------------------------------------------- a course */
+
+/* The course, the driver and the reference line y_ref(x). */
+static void
+crs_head(struct buf *b, const struct dataset *ds)
+{
+	const struct course *c = &ds->crs;
+	double x0[COURSE_LANES], x1[COURSE_LANES], yr[COURSE_LANES];
+	double G[DATASET_MAX_LAWS];
+	int i, j;
+
+	for (i = 0; i < COURSE_LANES; i++) {
+		x0[i] = c->lane[i].x0;
+		x1[i] = c->lane[i].x1;
+		yr[i] = c->lane[i].yref;
+	}
+	for (j = 0; j < ds->nlaw; j++)
+		G[j] = ds->cmet[j].G;
+	buf_printf(b, "\n%% the course: its lanes' spans [m] and the reference "
+	    "line's level in each [m];\n%% across each gap the line blends by "
+	    "(1 - cos(pi s)) / 2 from E before it to E after\n");
+	export_octave_col(b, "lanex0", x0, COURSE_LANES);
+	export_octave_col(b, "lanex1", x1, COURSE_LANES);
+	export_octave_col(b, "laney", yr, COURSE_LANES);
+	export_octave_var(b, "E", c->E, "the blends' overhang into the "
+	    "lanes [m]");
+	export_octave_var(b, "clen", c->length, "the course's length [m]");
+	export_octave_var(b, "xrun", COURSE_RUN, "run-in before it, run-out "
+	    "after it [m]");
+	buf_printf(b, "%% the driver: preview time and lag, each law's gain "
+	    "(steerlab's: the circle\n%% through the preview point unless "
+	    "given), the steer's lock\n");
+	export_octave_var(b, "Tp", ds->drv.Tp, "preview time [s]");
+	export_octave_var(b, "Td", ds->drv.Td, "the driver's lag [s]");
+	export_octave_col(b, "Gd", G, (size_t)ds->nlaw);
+	export_octave_var(b, "dfmax", MDL_DF_MAX, "the front steer's lock "
+	    "[rad]");
+	buf_printf(b, "yref = @(x) laney(1)");
+	for (i = 1; i < COURSE_LANES; i++)
+		buf_printf(b, " ...\n    + (laney(%d) - laney(%d)) * (1 - cos(pi "
+		    "* min(max((x - lanex1(%d) + E) / (lanex0(%d) - lanex1(%d) "
+		    "+ 2 * E), 0), 1))) / 2", i + 1, i, i, i + 1, i);
+	buf_printf(b, ";\nxe = clen + xrun;   %% the run ends here\n"
+	    "tmax = 3 * (clen + 2 * xrun) / u;   %% or then, if it never gets "
+	    "there\n");
+}
+
+/* Steerlab's figures of a course run, a row per law. */
+static void
+crs_laws(struct buf *b, const struct dataset *ds)
+{
+	const struct driver_metrics *m;
+	char name[48];
+	int j;
+
+	buf_printf(b, "\n%% steerlab's figures, a row per law: dev_max [m], "
+	    "df_peak, dr_peak, beta_peak [rad],\n%% r_peak [rad/s], Ay_peak "
+	    "[m/s^2], and when the run ended, t_end [s]\n"
+	    "steerlab_met = zeros(%d, 7);\n", ds->nlaw);
+	for (j = 0; j < ds->nlaw; j++) {
+		m = &ds->cmet[j];
+		snprintf(name, sizeof name, "steerlab_met(%d, :)", j + 1);
+		buf_printf(b, "%s = [%.17g, %.17g, %.17g, %.17g, %.17g, %.17g, "
+		    "%.17g];\n", name, m->dev_max, m->df_peak, m->dr_peak,
+		    m->beta_peak, m->r_peak, m->Ay_peak, m->t_end);
+	}
+}
+
+/*
+ * The closed loop: the car's state, its rear lag's q and the driver's df
+ * (T_d df' = G e_p - df, the demand within the lock, e_p the preview
+ * error), integrated with ode45() to the event x = xe; each peak over
+ * the run refined as a drive's, the deviation |y - y_ref(x)| over the
+ * course alone (0 <= x <= clen) with its values where x crosses the
+ * ends.
+ */
+static void
+crs_run(struct buf *b, const struct dataset *ds)
+{
+	if (ds->tyre.kind == TYRE_FIALA)
+		drv_fiala_forces(b, ds);
+	else
+		buf_adds(b,
+		    "\n% the linear tyre, (2) with compliance: Fy = -C' x, x "
+		    "the direction of the axle\n% less its steer, C' of (6)\n"
+		    "Cev = [Caf / (1 + Caf * Cf); Car / (1 + Car * Cr)];\n"
+		    "forces = @(X, dfv, dr) -Cev .* [X(1, :) + a * X(2, :) / u - "
+		    "dfv; X(1, :) - b * X(2, :) / u - dr];\n");
+	buf_printf(b, "opts = odeset('RelTol', 1e-10, 'AbsTol', 1e-12);\n"
+	    "oev = odeset(opts, 'Events', @(t, X) deal(X(4) - xe, 1, 1));\n"
+	    "met = zeros(%d, 7);\nsp = u * Tp;   %% the preview distance\n"
+	    "for l = 1:%d\n", ds->nlaw, ds->nlaw);
+	buf_adds(b,
+	    "  if isnan(klaw(l))\n"
+	    "    pp = pchip(steertab{l}.x, steertab{l}.y);\n"
+	    "    xe1 = steertab{l}.x(end);\n"
+	    "    gof = @(d) ppval(pp, max(min(d, xe1), -xe1));\n"
+	    "  else\n"
+	    "    gof = @(d) klaw(l) * d;\n"
+	    "  end\n"
+	    "  G = Gd(l);\n"
+	    "  rearof = @(X) (lag(l) > 0) * X(6, :) + (lag(l) == 0) * gof(X(7, "
+	    ":)) + kr(l) * X(2, :);\n"
+	    "  ep = @(X) yref(X(4, :) + sp * cos(X(3, :))) - (X(5, :) + sp * "
+	    "sin(X(3, :)));\n"
+	    "  dX = @(X, F) [(F(1, :) + F(2, :)) / (M * u) - X(2, :);\n"
+	    "      (a * F(1, :) - b * F(2, :)) / I; X(2, :);\n"
+	    "      u * cos(X(3, :) + X(1, :)); u * sin(X(3, :) + X(1, :));\n"
+	    "      (lag(l) > 0) * (gof(X(7, :)) - X(6, :)) / max(lag(l), eps);\n"
+	    "      (max(-dfmax, min(dfmax, G * ep(X))) - X(7, :)) / Td];\n"
+	    "  f = @(t, X) dX(X, forces(X, X(7, :), rearof(X)));\n"
+	    "  % the figures of states X: |df|, |dr|, |beta|, |r|, |Ay|, and "
+	    "the deviation\n"
+	    "  % from the reference line, -Inf off the course\n"
+	    "  figs = @(X) [abs(X(7, :)); abs(rearof(X)); abs(X(1:2, :));\n"
+	    "      abs(sum(forces(X, X(7, :), rearof(X)), 1)) / M];\n"
+	    "  dev = @(X) abs(X(5, :) - yref(X(4, :)));\n"
+	    "  onc = @(X) X(4, :) >= 0 & X(4, :) <= clen;\n"
+	    "  % Octave warns when an event ends the run, as it should here\n"
+	    "  ws = warning('off', 'integrate_adaptive:unexpected_termination');\n"
+	    "  sol = ode45(f, [0, tmax], [0; 0; 0; -xrun; 0; 0; 0], oev);\n"
+	    "  warning(ws);\n"
+	    "  ts = sol.x; Xs = sol.y; ns = numel(ts);\n"
+	    "  Y = [figs(Xs); dev(Xs)];\n"
+	    "  Y(6, ~onc(Xs)) = -Inf;\n"
+	    "  pk = max(Y, [], 2);\n"
+	    "  for row = 1:6\n"
+	    "    ya = Y(row, :);\n"
+	    "    % near the top, or where the cg crosses an end of the course\n"
+	    "    cand = find(ya > [-Inf, ya(1:end - 1)] & ya >= [ya(2:end), "
+	    "-Inf] & ...\n"
+	    "        ya >= (1 - 1e-3) * pk(row) & ya > 0);\n"
+	    "    if row == 6\n"
+	    "      xs = Xs(4, :);\n"
+	    "      cand = [cand, find((xs(1:end - 1) < 0 & xs(2:end) >= 0) | "
+	    "...\n"
+	    "          (xs(1:end - 1) <= clen & xs(2:end) > clen))];\n"
+	    "    end\n"
+	    "    for c = cand\n"
+	    "      c0 = max(c - 1, 1); c1 = min(c + 1, ns);\n"
+	    "      tf = linspace(ts(c0), ts(c1), 1001);\n"
+	    "      [~, Xf] = ode45(f, tf, Xs(:, c0), opts);\n"
+	    "      Xf = Xf';\n"
+	    "      if row < 6\n"
+	    "        yf = figs(Xf); yf = yf(row, :);\n"
+	    "      else\n"
+	    "        yf = dev(Xf); yf(~onc(Xf)) = -Inf;\n"
+	    "        % at an end of the course: the deviation there, "
+	    "interpolated in x\n"
+	    "        xf = Xf(4, :); dv = abs(Xf(5, :) - yref(xf));\n"
+	    "        for xb = [0, clen]\n"
+	    "          k = find(xf(1:end - 1) < xb & xf(2:end) >= xb, 1);\n"
+	    "          if ~isempty(k)\n"
+	    "            pk(6) = max(pk(6), interp1(xf(k:k + 1), dv(k:k + 1), "
+	    "xb));\n"
+	    "          end\n"
+	    "        end\n"
+	    "      end\n"
+	    "      pk(row) = max(pk(row), max(yf));\n"
+	    "    end\n"
+	    "  end\n"
+	    "  met(l, :) = [pk(6), pk(1:5)', ts(end)];\n"
+	    "end\n");
+}
+
+/* Print the figures as steerlab did, then beside steerlab's. */
+static void
+crs_print(struct buf *b, const struct dataset *ds)
+{
+	buf_adds(b, export_octave_fmt);
+	buf_printf(b,
+	    "names = {'dev_max', 'df_peak', 'dr_peak', 'beta_peak', 'r_peak', "
+	    "'Ay_peak', 't_end'};\n"
+	    "units = {'m', 'deg', 'deg', 'deg', 'deg/s', 'g', 's'};\n"
+	    "scale = [1, 180 / pi, 180 / pi, 180 / pi, 180 / pi, 1 / g, 1];\n"
+	    "fprintf('%%s\\n', titletext);\n"
+	    "for l = 1:%d\n"
+	    "  for c = 1:6\n"
+	    "    nm = names{c};\n"
+	    "    if l > 1\n"
+	    "      nm = [nm, '.', regexprep(lawtext{l}, '[ ,]', '_')];\n"
+	    "    end\n"
+	    "    fprintf('%%s = %%s %%s\\n', nm, fmtnum(met(l, c) * "
+	    "scale(c)), units{c});\n"
+	    "  end\n"
+	    "end\n"
+	    "%% steerlab's figures and these, and the largest differences: "
+	    "the peaks' relative\n%% to each peak, the time the run ended in "
+	    "seconds\n"
+	    "rel = 0; dt_end = 0;\n"
+	    "for l = 1:%d\n"
+	    "  for c = 1:7\n"
+	    "    s = steerlab_met(l, c) * scale(c); o = met(l, c) * scale(c);\n"
+	    "    if c < 7\n"
+	    "      d = abs(s - o) / max(abs(s), realmin);\n"
+	    "      rel = max(rel, d);\n"
+	    "      fprintf('steerlab %%s = %%.10g %%s, law %%s; here %%.10g: "
+	    "%%.2g of the peak\\n', names{c}, s, units{c}, lawtext{l}, o, d);\n"
+	    "    else\n"
+	    "      dt_end = max(dt_end, abs(s - o));\n"
+	    "    end\n"
+	    "  end\n"
+	    "end\n"
+	    "fprintf('largest difference in the peaks, relative: %%.3g "
+	    "-\\n', rel);\n"
+	    "fprintf('largest difference in t_end: %%.3g s\\n', dt_end);\n",
+	    ds->nlaw, ds->nlaw);
+}
+
 /* The script of a drive: see the top of the file. */
 void
 export_octave_drive(struct buf *b, const struct dataset *ds)
 {
+	int j, delayed;
+
+	for (delayed = 0, j = 0; j < ds->nlaw; j++)
+		delayed |= ds->laws[j].delay > 0;
+	if (ds->course && !delayed) {
+		drv_vehicle(b, ds, "a course run, driven again with ode45() "
+		    "with the driver in the loop", 0);
+		drv_laws(b, ds);
+		crs_head(b, ds);
+		crs_laws(b, ds);
+		crs_run(b, ds);
+		crs_print(b, ds);
+		drv_samples(b, ds);
+		return;
+	}
 	if (!ds->drive) {
 		buf_printf(b, "%% %s: a course run, the samples as vectors, "
-		    "the paths drawn.\n%% Run it in GNU Octave or MATLAB.\n",
-		    PACKAGE_STRING);
+		    "the paths drawn (a law's\n%% rear delay makes the loop "
+		    "a delay equation, not driven again here).\n%% Run it "
+		    "in GNU Octave or MATLAB.\n", PACKAGE_STRING);
 		export_octave_ending(b);
 		buf_printf(b, "titletext = ");
 		export_quote(b, ds->title);
@@ -477,6 +741,7 @@ export_octave_drive(struct buf *b, const struct dataset *ds)
 	}
 	drv_head(b, ds);
 	drv_laws(b, ds);
+	drv_met(b, ds);
 	if (ds->tyre.kind == TYRE_FIALA)
 		drv_fiala(b, ds);
 	else
