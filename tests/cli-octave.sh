@@ -108,13 +108,15 @@ ok $? "sweep: the script recomputes the sweep's rows, not a step"
 # ignoring const execution_exception& while preparing to exit".
 for c in 'step --no-plot' 'sweep u 5 40 4 --no-plot' \
     'test constant-speed 25 --no-plot' 'freq 0.1 5 3 --no-plot' \
-    'drive lane-change --no-plot'; do
+    'drive lane-change --no-plot' \
+    'set tyre fiala; drive lane-change --no-plot' \
+    'drive iso3888-1 --no-plot'; do
 	run -c "$c; export octave $T/nd.m"
 	(cd "$T" && env -u DISPLAY -u WAYLAND_DISPLAY octave-cli -q nd.m) \
 	    >"$T/ndout" 2>"$T/nderr"
 	st=$?
 	[ $st -eq 0 ] && ! grep -q 'error:' "$T/nderr" && [ -s "$T/ndout" ]
-	ok $? "${c%% *}: the script exits 0 with no display, no error"
+	ok $? "$c: the script exits 0 with no display, no error"
 	[ $st -eq 0 ] || diag "exit $st" "$(cat "$T/nderr")"
 done
 
