@@ -153,6 +153,17 @@ for loc in C.UTF-8 C; do
 	sed -n '/answer 0\.2 /{n;p;}' "$T/screen" | grep -Eq \
 	    '^ .(│|\|) You predicted 0\.2; the simulation gives -0\.86[0-9]* \([0-9]+% off\)'
 	ok $? "the comparison is the pop-up's first line ($loc)"
+	# Its explanation follows at once, in the first screen of the
+	# pop-up, and the sweep's 39 rows are cut to 12, evenly spaced.
+	sed -n '/answer 0\.2 /,$p' "$T/screen" | sed -n '3,8p' |
+	    grep -q 'At low speed (1) tends to -b/a = -1\.28'
+	ok $? "the step's explanation follows the comparison ($loc)"
+	tui_keys Space
+	tui_wait '\(12 of its 39 rows: f shows them all\)'
+	ok $? "a long sweep table shows 12 rows of 39, the rest behind f ($loc)"
+	n=$(grep -cE '^ .(│|\|) +[0-9]+ +-?0\.[0-9]+ +0\.[0-9]+' "$T/screen")
+	[ "$n" -le 12 ]
+	ok $? "no more than 12 rows of a table in the pop-up's page ($loc, $n)"
 	tui_keys q
 	tui_wait_all '^  You predicted 0\.2; the simulation gives -0\.86' \
 	    'At low speed \(1\) tends to -b/a = -1\.28' 'C.ar\)\.$'

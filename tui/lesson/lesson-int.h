@@ -163,6 +163,8 @@ struct step {
 	char *text;	/* its text as written */
 	char *shown;	/* as last played, values filled in */
 	int shown_prev;	/* the kind of shown's last piece */
+	char *explain;	/* the text right after its last compare: */
+	int explaining;	/* the items played last are that text */
 	int task;	/* index of the task item, or -1 */
 };
 

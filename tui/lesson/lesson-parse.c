@@ -409,6 +409,7 @@ lesson_free(struct lesson *l)
 		free(st->heading);
 		free(st->text);
 		free(st->shown);
+		free(st->explain);
 	}
 	free(l->step);
 	for (i = 0; i < l->nfiles; i++)

@@ -166,7 +166,7 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 {
 	const struct item *it = &st->item[j];
 	struct evalctx c;
-	char num[FMT_NUMLEN], *text = NULL;
+	char num[FMT_NUMLEN], *text = NULL, *more;
 	int rv = 0, failed = 0;
 	double v;
 
@@ -245,6 +245,18 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 	}
 	if (rv >= 0 && text != NULL)
 		text_add(&st->shown, &st->shown_prev, it, text_piece(it, text));
+	/* The narration after a compare: explains it. */
+	if (rv >= 0 && it->kind == IT_TEXT && st->explaining) {
+		xasprintf(&more, "%s%s%s", st->explain, *st->explain != '\0' ?
+		    "\n\n" : "", text);
+		free(st->explain);
+		st->explain = more;
+	} else if (rv >= 0 && it->kind == IT_COMPARE) {
+		free(st->explain);
+		st->explain = xstrdup("");
+		st->explaining = 1;
+	} else
+		st->explaining = 0;
 	free(text);
 	free(c.cause);
 	return (rv);
@@ -266,6 +278,9 @@ play_items(struct lesson *l, int i, int from, struct session *s,
 		free(st->shown);
 		st->shown = xstrdup("");
 		st->shown_prev = -1;
+		free(st->explain);
+		st->explain = NULL;
+		st->explaining = 0;
 	}
 	for (j = from; j < st->n; j++) {
 		if ((rv = play_item(l, st, j, s, o, narrate, ans, r)) < 0) {

@@ -208,6 +208,18 @@ lesson_player_text(const struct session *s)
 	return (lesson_step_text(p->lesson, p->step));
 }
 
+const char *
+lesson_player_explain(const struct session *s)
+{
+	const struct lesson_player *p = &s->player;
+	const char *e;
+
+	if (p->lesson == NULL || p->step < 0 || p->step >= p->lesson->nsteps)
+		return (NULL);
+	e = p->lesson->step[p->step].explain;
+	return (e != NULL && *e != '\0' ? e : NULL);
+}
+
 /* Record the answer to the waiting question in the progress. */
 static void
 player_note_answer(struct session *s, const struct item *it, int result,

@@ -168,5 +168,11 @@ void lesson_player_keys(const struct session *, struct out *);
  * values filled in as each line was shown.
  */
 const char *lesson_player_text(const struct session *);
+/*
+ * The narration that follows the current step's last compare: line as
+ * far as it was played, values filled in (it explains the comparison),
+ * or NULL.
+ */
+const char *lesson_player_explain(const struct session *);
 
 #endif /* STEERLAB_LESSON_H */

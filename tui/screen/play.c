@@ -59,7 +59,8 @@ scr_answer_run(struct scr *scr, const char *line)
 		scr->step_output = text;
 		if (scr->popup_text != NULL &&
 		    strcmp(scr->popup_title, line) == 0) {
-			text = view_narr_compare_first(scr->popup_text);
+			text = view_narr_answer(scr->popup_text,
+			    lesson_player_explain(scr->s));
 			scr_drop_prompt_keys(text);
 			scr_popup(scr, line, text);
 			free(text);
@@ -149,7 +150,7 @@ scr_step_run(struct scr *scr)
 	struct buf b = { NULL, 0, 0 };
 	struct out o;
 	const char *tags, *caption;
-	char *title;
+	char *title, *text;
 	int failed;
 
 	scr_out(scr, &o, &b);
@@ -176,7 +177,9 @@ scr_step_run(struct scr *scr)
 	    lesson_player_waiting(scr->s) ? scr->s->player.pos : INT_MAX,
 	    &tags, &caption)) {
 		xasprintf(&title, "%s: %s", tags, caption);
-		scr_popup(scr, title, b.p);
+		text = view_narr_cut_tables(b.p);
+		scr_popup(scr, title, text);
+		free(text);
 		free(title);
 	}
 	scr->step_ran = 1;

@@ -185,29 +185,111 @@ narr_is_compare(const char *p)
 	    strncmp(p, "The simulation gives ", 21) == 0);
 }
 
-char *
-view_narr_compare_first(const char *text)
+/* Is the line from p to end a row of numbers (of a table)? */
+static int
+narr_is_row(const char *p, const char *end)
 {
-	struct buf first = { NULL, 0, 0 }, rest = { NULL, 0, 0 };
-	const char *p, *end;
+	char *q;
+	int n = 0;
 
+	for (;;) {
+		while (p < end && *p == ' ')
+			p++;
+		if (p >= end)
+			return (n >= 2);
+		if (*p == '-' && (p + 1 >= end || p[1] == ' ')) {
+			p++;	/* a value that is missing */
+			n++;
+			continue;
+		}
+		strtod(p, &q);
+		if (q == p || (q < end && *q != ' '))
+			return (0);
+		p = q;
+		n++;
+	}
+}
+
+char *
+view_narr_cut_tables(const char *text)
+{
+	struct buf b = { NULL, 0, 0 };
+	const char *p, *end, *run[512];
+	int n, i, k, keep;
+
+	buf_adds(&b, "");
+	for (p = text; *p != '\0'; ) {
+		/* A run of rows: keep VIEW_TABLE_ROWS, evenly spaced. */
+		for (n = 0; *p != '\0' && n < 512; n++, p = end) {
+			end = p + strcspn(p, "\n");
+			if (!narr_is_row(p, end))
+				break;
+			run[n] = p;
+			end += *end == '\n';
+		}
+		keep = n > VIEW_TABLE_ROWS + 2 ? VIEW_TABLE_ROWS : n;
+		for (i = 0; i < keep; i++) {
+			k = keep == n ? i : (int)((double)i * (n - 1) /
+			    (keep - 1) + 0.5);
+			end = run[k] + strcspn(run[k], "\n");
+			buf_add(&b, run[k], (size_t)(end - run[k]));
+			buf_adds(&b, "\n");
+		}
+		if (keep < n)
+			buf_printf(&b, "(%d of its %d rows: f shows them all)\n",
+			    keep, n);
+		if (n > 0)
+			continue;
+		end = p + strcspn(p, "\n");
+		end += *end == '\n';
+		buf_add(&b, p, (size_t)(end - p));
+		p = end;
+	}
+	return (b.p);
+}
+
+char *
+view_narr_answer(const char *text, const char *explain)
+{
+	struct buf b = { NULL, 0, 0 };
+	const char *p, *end;
+	char *cut;
+	int any = 0, paras, skip;
+
+	buf_adds(&b, "");
 	for (p = text; *p != '\0'; p = end) {
 		end = p + strcspn(p, "\n");
 		end += *end == '\n';
-		buf_add(narr_is_compare(p) ? &first : &rest, p,
-		    (size_t)(end - p));
+		if (narr_is_compare(p)) {
+			buf_add(&b, p, (size_t)(end - p));
+			any = 1;
+		}
 	}
-	if (first.len == 0) {
-		free(rest.p);
-		return (xstrdup(text));
+	if (any && b.p[b.len - 1] != '\n')
+		buf_adds(&b, "\n");
+	if (explain != NULL)
+		buf_printf(&b, "%s%s\n", any ? "\n" : "", explain);
+	if (any || explain != NULL)
+		buf_adds(&b, "\n");
+	/* Its paragraphs, each ended by a blank line, follow the comparison. */
+	for (p = explain, paras = explain != NULL; p != NULL &&
+	    (p = strstr(p, "\n\n")) != NULL; p += 2)
+		paras++;
+	cut = view_narr_cut_tables(text);
+	for (p = cut, skip = 0; *p != '\0'; p = end) {
+		end = p + strcspn(p, "\n");
+		end += *end == '\n';
+		if (skip > 0) {
+			skip -= *p == '\n';
+			continue;
+		}
+		if (narr_is_compare(p))
+			skip = *end == '\n' ? paras + 1 : 0;
+		else
+			buf_add(&b, p, (size_t)(end - p));
 	}
-	if (first.p[first.len - 1] != '\n')
-		buf_adds(&first, "\n");
-	buf_adds(&first, "\n");
-	if (rest.p != NULL)
-		buf_add(&first, rest.p, rest.len);
-	free(rest.p);
-	return (first.p);
+	free(cut);
+	return (b.p);
 }
 
 /*

@@ -89,10 +89,14 @@ void view_narr_draw(struct scr *, struct scr_pane_win *);
 /* Where the lesson is: "2/5 heading  (title)"; allocated. */
 char *view_narr_place(const struct scr *);
 /*
- * Text with its "You predicted X; the simulation gives Y" lines first,
- * for they are what the student waited for; allocated.
+ * The pop-up of an answer: the comparison, then explain (the step's
+ * words on it, or NULL), then the evidence, its long tables cut to
+ * VIEW_TABLE_ROWS rows evenly spaced (f shows them whole); allocated.
  */
-char *view_narr_compare_first(const char *text);
+char *view_narr_answer(const char *text, const char *explain);
+/* Text with its tables cut as view_narr_answer cuts them; allocated. */
+char *view_narr_cut_tables(const char *text);
+#define VIEW_TABLE_ROWS	12
 /* The whole text of the current step in a pop-up. */
 void view_narr_popup(struct scr *);
 
