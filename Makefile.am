@@ -150,12 +150,12 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-lesson.sh tests/tui-keys.sh tests/tui-start.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \
-	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh \
+	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh tests/tui-hint.sh \
 	tests/tui-lists.sh tests/tui-tyre.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \
-	tests/lesson-text.sh tests/lesson-early.sh
+	tests/lesson-text.sh tests/lesson-early.sh tests/lesson-record.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \

@@ -99,6 +99,9 @@ refused 'a box of one of your groups is refused, naming the fix' "$T/ours" \
 
 box=$T/box
 otherbox "$box" 1733
+# One play of the lesson (the refused hand-ins above played it too, and a
+# lesson played again adds its tries to the record).
+rm -f "$XDG_STATE_HOME/steerlab/progress"
 runin "$play" --lesson-dir "$LESSONDIR" --handin-dir "$box"
 f=$(ls "$box")
 [ "$rc" -eq 0 ] && has "handed in as $f" &&
@@ -110,7 +113,8 @@ grep -q '^# Lab report' "$box/$f" && grep -q '^```steerlab-handin$' "$box/$f" &&
     grep -q "^user $me\$" "$box/$f" && grep -q "^step 00-lessons $n00 done" "$box/$f" &&
     grep -q '^answer 00-lessons 3 R0 ask 1 right 145.5$' "$box/$f" &&
     grep -q '^answer 00-lessons 3 R2 predict 1 given 150 ' "$box/$f" &&
-    grep -q '^steerlab-progress 2$' "$box/$f" &&
+    grep -q '^steerlab-progress 3$' "$box/$f" &&
+    grep -q '^typed 00-lessons 3 R0 145.5 m$' "$box/$f" &&
     grep -qE "^lesson 00-lessons $n00 $n00 [0-9]+\$" "$box/$f" &&
     [ "$(grep -cE "^step 00-lessons [0-9]+ done [.+-]+ [0-9]+\$" "$box/$f")" -eq "$n00" ]
 ok $? 'the file holds the report and the record, with the user, steps, times and answers'
@@ -253,7 +257,7 @@ tf=$(ls "$tbox")
     grep -qx "step timed 3 done . $((t0 + 600))" "$tbox/$tf" &&
     [ "$(sed -n 's/^step timed 4 done \. //p' "$tbox/$tf")" -ge $((t0 + 86400)) ]
 ok $? 'times: the record keeps yesterday'"'"'s start and steps, and today'"'"'s'
-grep -q '^| timed | 5 of 5 | 0 | 0 | 40 min | 1 done, ' "$tbox/$tf"
+grep -q '^| timed | 5 of 5 | 0 | 0 | 0 | 40 min | 1 done, ' "$tbox/$tf"
 ok $? 'times: the report in the hand-in gives the lesson'"'"'s 40 min'
 run --lesson-dir "$T/lessons" --class "$tbox"
 printf '%s\n' "$out" | grep -qE "^$me +5/5 0/0 40 min +[0-9-]+ " &&

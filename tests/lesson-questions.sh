@@ -84,11 +84,11 @@ has "[answer VALUE deg/s: your prediction]" &&
     has "You predicted 4.2 deg/s; the simulation gives 4.565 deg/s (8% off)."
 ok $? "a prediction stops the step until answer gives it"
 
-has "Not yet: 1 deg/g is not the answer. Try again" &&
+has "Not yet: 1 deg/g is not the answer. Hint: Wf = M g b / L" &&
     has "Not yet: 2 deg/g is not the answer. Hint: Wf = M g b / L" &&
     has "Right: 2.64 deg/g." && ! printf '%s\n' "$out" | grep "Not yet" |
     grep -q "2.64"
-ok $? "a wrong answer is not yet, with the hint from the second try, never the answer"
+ok $? "a wrong answer is not yet, with the hint from the first, never the answer"
 has "not this way: only df may change: M is 1500 kg, was 1360 kg; set M 1360 kg puts it back" &&
     has "not yet: run step first" && has "Task done." &&
     has "That was the last step of questions."
@@ -104,8 +104,9 @@ lesson next' $L
 has "Solution: Wf/C'af - Wr/C'ar = 2.6" && has "The answer: 2.64 deg/g." &&
     has "--- questions, step 3 of 3"
 ok $? "lesson solve at a question shows how and the answer, and goes on"
-grep -q '^answer questions 2 Kq ask 1 solved ' "$P"
-ok $? "a solved question is kept as solved"
+grep -q '^answer questions 2 Kq ask 4 solved ' "$P" &&
+    grep -qx 'again questions 2 Kq 2 3 right' "$P"
+ok $? "a question played again is kept as solved, its first play's 3 tries kept"
 runin 'answer 3' $L
 [ "$rc" -eq 1 ] && has_err "no lesson is playing"
 ok $? "answer without a lesson is refused"
@@ -118,7 +119,7 @@ answer 4.2
 record off
 report rep.md' $L
 grep -q 'answer 4.2' tr.txt && grep -q 'Your prediction: 4.2 deg/s' tr.txt &&
-    grep -q '| questions | 1 | rss | prediction | 1 | predicted | 0.0733' rep.md
+    grep -q '| questions | 1 | rss | prediction | 2 | 2 | predicted, 1 try | predicted | 4.2 deg/s | 0.0733' rep.md
 ok $? "the transcript and the report hold the student's answers"
 
 # A value is echoed as the student typed it, in plain notation, wherever
@@ -159,8 +160,8 @@ has_err "furlongs is not a unit; cp is in N/rad (one of: N/rad, N/deg, kN/rad, k
 ok $? "an answer in an unknown unit names the question's unit and the ones allowed"
 grep -q 'Your prediction: 60000 N/rad' echo.txt &&
     grep -q 'Not yet: 0.0125 s is not the answer' echo.txt &&
-    grep -q '| echo | 1 | cp | prediction | 1 | predicted | 60000 |' echo.md &&
-    grep -q '| echo | 1 | tq | question | 2 | right | 0.0123 |' echo.md &&
+    grep -q '| echo | 1 | cp | prediction | 1 | 1 | predicted, 1 try | predicted | 60000 N/rad | 60000 |' echo.md &&
+    grep -q '| echo | 1 | tq | question | 2 | 1 | right, 2 tries | right | 12.3 ms | 0.0123 |' echo.md &&
     ! grep -q 'e[-+]0' echo.txt echo.md
 ok $? "the transcript and the report echo them plainly too"
 

@@ -123,7 +123,7 @@ expect: K == Wf/Caf_eff - Wr/Car_eff within 1e-6%
 expect: u == 25 within 0.01
 LESSON
 run --lesson-dir "$T/lessons" -c 'lesson tiny; report progress.md'
-grep -qE '^\| tiny \| 1 of 2 \| 1 \| 0 \| [01] s \| 1 done \(\+\) \|$' progress.md
+grep -qE '^\| tiny \| 1 of 2 \| 1 \| 0 \| 0 \| [01] s \| 1 done \(\+\) \|$' progress.md
 ok $? "the report shows the lesson progress and its time"
 
 # Atomic, private, not through links; refused in restricted mode.

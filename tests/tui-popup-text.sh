@@ -3,7 +3,8 @@
 # pop-up: a lesson's narration shown after an answer is wrapped at the
 # pop-up's width, not wrapped again line by line, and the columns of a
 # sweep table never run together, and a wrong answer says why on the
-# screen, with the hint from the second try, while the prompt waits.
+# screen, with the hint from the first wrong answer, while the prompt
+# waits.
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
@@ -47,8 +48,8 @@ tui_wait '^answer:'
 tui_type 5
 tui_wait 'Not yet: 5 is not the answer'
 ok $? "a wrong answer shows Not yet while the prompt waits for the next"
-! grep -q 'HINT-ADD' "$T/screen"
-ok $? "without the hint the first time"
+grep -q 'HINT-ADD' "$T/screen"
+ok $? "with the hint from the first wrong answer"
 tui_type 6
 tui_wait 'HINT-ADD-THEM'
 ok $? "and with it the second time"

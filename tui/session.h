@@ -42,6 +42,8 @@ struct lesson_player {
 	int pos;				/* the step's next item to play */
 	int waiting;				/* pos is a question waiting for answer */
 	int tries;				/* wrong answers to it so far */
+	int hint_shown;				/* its hint has been shown */
+	int task_hints;				/* hints of the task shown */
 	int failed;				/* expectations of the step that failed */
 	char checks[LESSON_CHECKS_MAX + 1];	/* '+' and '-' */
 

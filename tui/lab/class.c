@@ -142,8 +142,7 @@ class_fill(struct class_cell *cell, const struct progress_lesson *pl,
 			continue;
 		}
 		cell->asked++;
-		cell->first += pl->answer[j].result == PROGRESS_RIGHT &&
-		    pl->answer[j].tries == 1;
+		cell->first += progress_first_try(&pl->answer[j]);
 	}
 }
 
@@ -485,7 +484,8 @@ class_questions(const struct class *c, int i, struct class_question **qp)
 	struct class_question *q = NULL, *x;
 	const struct progress_answer *a;
 	const struct progress_lesson *pl;
-	int j, k, m, n = 0;
+	enum progress_result fr;
+	int j, k, m, ft, n = 0;
 
 	for (k = 0; k < c->nstudent; k++) {
 		if ((pl = c->student[k].cell[i].pl) == NULL)
@@ -516,8 +516,10 @@ class_questions(const struct class *c, int i, struct class_question **qp)
 				x->near += fabs(a->value - a->sim) <=
 				    0.1 * fabs(a->sim);
 			}
-			if (a->result == PROGRESS_RIGHT)
-				x->at[a->tries <= 1 ? 0 : a->tries == 2 ? 1 : 2]++;
+			/* How the first play went: a replay rewrites nothing. */
+			ft = progress_first(a, &fr);
+			if (fr == PROGRESS_RIGHT)
+				x->at[ft <= 1 ? 0 : ft == 2 ? 1 : 2]++;
 			x->wrong += a->result == PROGRESS_WRONG;
 			x->solved += a->result == PROGRESS_SOLVED;
 		}
@@ -683,6 +685,49 @@ class_lesson_median(const struct class *c, int i)
 	return (med);
 }
 
+/*
+ * Each student's answers to lesson i, the last as typed: the tries over
+ * every play, the first play's result, the hints the student asked for.
+ */
+static void
+class_detail_answers(const struct class *c, int i, struct out *out)
+{
+	static const char *const results[] = {
+		"given", "right", "not yet", "shown"
+	};
+	const struct progress_lesson *pl;
+	const struct progress_answer *a;
+	enum progress_result fr;
+	char first[32], typed[2 * PROGRESS_TYPED_MAX + 2];
+	int j, k, ft, hints, any = 0;
+
+	for (k = 0; k < c->nstudent; k++) {
+		if ((pl = c->student[k].cell[i].pl) == NULL)
+			continue;
+		for (j = hints = 0; j < pl->nsteps; j++)
+			hints += pl->step[j].hints;
+		for (j = 0; j < pl->nanswers; j++) {
+			a = &pl->answer[j];
+			if (!any++)
+				out_printf(out, "\nanswers: each student's last, "
+				    "as typed; tries over every play, the first "
+				    "play's result,\nand the hints the student "
+				    "asked for in the lesson\n%-12s %-16s %4s "
+				    "%5s %5s %-12s %5s  %s\n", "student",
+				    "question", "step", "tries", "plays",
+				    "first play", "hints", "last answer");
+			ft = progress_first(a, &fr);
+			snprintf(first, sizeof first, "%s, %d", results[fr], ft);
+			snprintf(typed, sizeof typed, "%s%s%s", a->typed[0] !=
+			    '\0' ? a->typed : "-", a->unit[0] != '\0' ? " " : "",
+			    a->unit);
+			out_printf(out, "%-12s %-16s %4d %5d %5d %-12s %5d  %s\n",
+			    c->student[k].user, a->name, a->step + 1, a->tries,
+			    a->plays, first, hints, typed);
+		}
+	}
+}
+
 /* One lesson in detail: each student's steps, then each step's class. */
 static int
 class_detail(const struct class *c, const char *lesson, struct out *out,
@@ -736,6 +781,7 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 		    PROGRESS_STEP_CAP / 60, PROGRESS_STEP_CAP / 60);
 	class_detail_steps(c, i, nsteps, out);
 	class_detail_questions(c, i, out);
+	class_detail_answers(c, i, out);
 	class_skips(c, out);
 	return (0);
 }

@@ -50,6 +50,8 @@ struct prog_change {
 	const char *results;
 	const struct progress_answer *answer;
 	int sim_only;	/* only answer's sim is new */
+	const struct progress_try *try;	/* how the answer was given */
+	int hint;	/* a hint was asked for (state PROGRESS_NONE) */
 };
 
 /* SIGALRM while waiting for the lock: only to end the wait in flock(). */
@@ -342,9 +344,91 @@ prog_answer_line(struct progress *p, char **w, int n)
 	if (n == 9 && units_number(w[8], &a.sim, &why) != 0)
 		return ("SIM must be a number");
 	a.has_sim = n == 9;
+	a.plays = 1;
 	if (prog_find_answer(l, a.step, a.name) != NULL)
 		return ("the question is listed twice");
 	prog_put_answer(l, &a);
+	return (NULL);
+}
+
+/* The question of a typed or again line (w[1] to w[3]), or NULL. */
+static struct progress_answer *
+prog_line_answer(struct progress *p, char **w, const char **why)
+{
+	struct progress_lesson *l;
+	struct progress_answer *a;
+	int i;
+
+	if ((l = prog_find(p, w[1])) == NULL) {
+		*why = "a line of a lesson not listed before it";
+		return (NULL);
+	}
+	if ((i = progress_count(w[2], l->nsteps)) < 0) {
+		*why = "N must be a step of the lesson";
+		return (NULL);
+	}
+	if ((a = prog_find_answer(l, i - 1, w[3])) == NULL)
+		*why = "a line of a question not answered before it";
+	return (a);
+}
+
+/* Parse a "typed", "again" or "hints" line into p; NULL, or the error. */
+static const char *
+prog_extra_line(struct progress *p, char **w, int n)
+{
+	struct progress_lesson *l;
+	struct progress_answer *a;
+	const char *why = NULL;
+	double v;
+	int i, k;
+
+	if (strcmp(w[0], "hints") == 0) {
+		if (n != 4)
+			return ("a hints line is: hints NAME N COUNT");
+		if ((l = prog_find(p, w[1])) == NULL)
+			return ("hints of a lesson not listed before it");
+		if ((i = progress_count(w[2], l->nsteps)) < 0)
+			return ("N must be a step of the lesson");
+		if ((k = progress_count(w[3], 100000)) < 0)
+			return ("COUNT must be a count");
+		l->step[i - 1].hints = k;
+		return (NULL);
+	}
+	if (strcmp(w[0], "typed") == 0) {
+		if (n != 5 && n != 6)
+			return ("a typed line is: typed NAME N QUESTION NUMBER "
+			    "[UNIT]");
+		if ((a = prog_line_answer(p, w, &why)) == NULL)
+			return (why);
+		if (strlen(w[4]) > PROGRESS_TYPED_MAX ||
+		    units_number(w[4], &v, &why) != 0)
+			return ("NUMBER must be a number");
+		if (n == 6 && (strlen(w[5]) > PROGRESS_TYPED_MAX ||
+		    strspn(w[5], "abcdefghijklmnopqrstuvwxyz"
+		    "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/^*_-") !=
+		    strlen(w[5])))
+			return ("UNIT must be a unit");
+		snprintf(a->typed, sizeof a->typed, "%s", w[4]);
+		snprintf(a->unit, sizeof a->unit, "%s", n == 6 ? w[5] : "");
+		return (NULL);
+	}
+	if (n != 7)
+		return ("an again line is: again NAME N QUESTION PLAYS "
+		    "FIRSTTRIES FIRSTRESULT");
+	if ((a = prog_line_answer(p, w, &why)) == NULL)
+		return (why);
+	if ((a->plays = progress_count(w[4], 100000)) < 2)
+		return ("PLAYS must be a count from 2");
+	if (strcmp(w[5], "0") == 0)
+		a->first_tries = 0;
+	else if ((a->first_tries = progress_count(w[5], 100000)) < 0)
+		return ("FIRSTTRIES must be a count");
+	for (k = PROGRESS_GIVEN; k <= PROGRESS_SOLVED; k++)
+		if (strcmp(w[6], prog_results[k]) == 0)
+			break;
+	if (k > PROGRESS_SOLVED)
+		return ("FIRSTRESULT must be given, right, wrong or solved");
+	a->first_result = (enum progress_result)k;
 	return (NULL);
 }
 
@@ -412,6 +496,9 @@ prog_line(struct progress *p, char **w, int n)
 	}
 	if (strcmp(w[0], "answer") == 0)
 		return (prog_answer_line(p, w, n));
+	if (strcmp(w[0], "typed") == 0 || strcmp(w[0], "again") == 0 ||
+	    strcmp(w[0], "hints") == 0)
+		return (prog_extra_line(p, w, n));
 	return ("unknown line (lesson, step or answer expected)");
 }
 
@@ -535,6 +622,29 @@ progress_format(const struct progress *p)
 			    l->name, a->step + 1, a->name, a->ask ? "ask" :
 			    "predict", a->tries, prog_results[a->result],
 			    a->value, sim);
+			free(s);
+			s = add;
+			if (a->typed[0] != '\0') {
+				xasprintf(&add, "%styped %s %d %s %s%s%s\n", s,
+				    l->name, a->step + 1, a->name, a->typed,
+				    a->unit[0] != '\0' ? " " : "", a->unit);
+				free(s);
+				s = add;
+			}
+			if (a->plays > 1) {
+				xasprintf(&add, "%sagain %s %d %s %d %d %s\n", s,
+				    l->name, a->step + 1, a->name, a->plays,
+				    a->first_tries,
+				    prog_results[a->first_result]);
+				free(s);
+				s = add;
+			}
+		}
+		for (j = 0; j < l->nsteps; j++) {
+			if (l->step[j].hints <= 0)
+				continue;
+			xasprintf(&add, "%shints %s %d %d\n", s, l->name, j + 1,
+			    l->step[j].hints);
 			free(s);
 			s = add;
 		}
@@ -677,6 +787,87 @@ prog_remember(const struct progress *p)
 	prog_copy(&prog_mem, p);
 }
 
+/*
+ * Put answer a, given as t says, in l: its tries added to those of the
+ * plays before, a fresh try at a question already answered a new play
+ * (the first play's tries and result kept for "at the first try").
+ */
+static void
+prog_add_try(struct progress_lesson *l, const struct progress_answer *a,
+    const struct progress_try *t)
+{
+	const struct progress_answer *old = prog_find_answer(l, a->step,
+	    a->name);
+	struct progress_answer n = *a;
+
+	n.plays = 1;
+	n.tries = t->tried;
+	if (old != NULL) {
+		n.plays = old->plays;
+		n.first_tries = old->first_tries;
+		n.first_result = old->first_result;
+		n.tries = old->tries + t->tried;
+		if (t->fresh && old->result != PROGRESS_WRONG) {
+			if (old->plays == 1) {
+				n.first_tries = old->tries;
+				n.first_result = old->result;
+			}
+			n.plays = old->plays + 1;
+		}
+		if (!n.has_sim && old->has_sim) {
+			n.has_sim = 1;
+			n.sim = old->sim;
+		}
+		if (t->typed == NULL) {
+			/* lesson solve: the last answer typed stays */
+			memcpy(n.typed, old->typed, sizeof n.typed);
+			memcpy(n.unit, old->unit, sizeof n.unit);
+		}
+	}
+	if (t->typed != NULL) {
+		snprintf(n.typed, sizeof n.typed, "%s", t->typed);
+		snprintf(n.unit, sizeof n.unit, "%s", t->unit != NULL ?
+		    t->unit : "");
+		if (strlen(t->typed) > PROGRESS_TYPED_MAX ||
+		    strchr(n.typed, ' ') != NULL || strchr(n.unit, ' ') != NULL)
+			n.typed[0] = n.unit[0] = '\0';
+	}
+	prog_put_answer(l, &n);
+}
+
+int
+progress_first(const struct progress_answer *a, enum progress_result *result)
+{
+	*result = a->plays > 1 ? a->first_result : a->result;
+	return (a->plays > 1 ? a->first_tries : a->tries);
+}
+
+int
+progress_answer_get(const struct session *s, const char *name, int nsteps,
+    int step, const char *qname, struct progress_answer *a)
+{
+	struct progress p;
+	const struct progress_lesson *l;
+	const struct progress_answer *found = NULL;
+	char *problem;
+
+	progress_get(s, &p, &problem);
+	free(problem);
+	if ((l = prog_find(&p, name)) != NULL && l->nsteps == nsteps &&
+	    (found = prog_find_answer(l, step, qname)) != NULL)
+		*a = *found;
+	progress_free(&p);
+	return (found != NULL ? 0 : -1);
+}
+
+int
+progress_first_try(const struct progress_answer *a)
+{
+	enum progress_result r;
+
+	return (progress_first(a, &r) == 1 && r == PROGRESS_RIGHT);
+}
+
 /* Record one change in p. */
 static void
 prog_update(struct progress *p, const char *name, int nsteps,
@@ -711,9 +902,13 @@ prog_update(struct progress *p, const char *name, int nsteps,
 		}
 		return;
 	}
+	if (ch->hint) {
+		l->step[ch->step].hints++;
+		return;
+	}
 	l->at = ch->step;
 	if (ch->answer != NULL) {
-		prog_put_answer(l, ch->answer);
+		prog_add_try(l, ch->answer, ch->try);
 		return;
 	}
 	st = &l->step[ch->step];
@@ -743,7 +938,7 @@ int
 progress_mark(const struct session *s, const char *name, int nsteps,
     int step, enum progress_state state, const char *results, struct out *o)
 {
-	struct prog_change ch = { step, state, results, NULL, 0 };
+	struct prog_change ch = { step, state, results, NULL, 0, NULL, 0 };
 
 	if (state < PROGRESS_RAN || state > PROGRESS_ERROR)
 		return (0);
@@ -767,16 +962,15 @@ prog_answer_init(struct progress_answer *a, int step, const char *qname)
 
 int
 progress_answer(const struct session *s, const char *name, int nsteps,
-    int step, const char *qname, int ask, int tries,
+    int step, const char *qname, int ask, const struct progress_try *t,
     enum progress_result result, double value, struct out *o)
 {
 	struct progress_answer a;
-	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 0 };
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 0, t, 0 };
 
 	if (!isfinite(value) || !prog_answer_init(&a, step, qname))
 		return (0);
 	a.ask = ask;
-	a.tries = tries;
 	a.result = result;
 	a.value = value;
 	return (prog_commit(s, name, nsteps, &ch, o));
@@ -787,11 +981,22 @@ progress_compared(const struct session *s, const char *name, int nsteps,
     int step, const char *qname, double sim, struct out *o)
 {
 	struct progress_answer a;
-	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 1 };
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 1, NULL, 0 };
 
 	if (!isfinite(sim) || !prog_answer_init(&a, step, qname))
 		return (0);
 	a.sim = sim;
+	return (prog_commit(s, name, nsteps, &ch, o));
+}
+
+int
+progress_hint(const struct session *s, const char *name, int nsteps,
+    int step, struct out *o)
+{
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, NULL, 0, NULL, 1 };
+
+	if (step < 0 || step >= nsteps)
+		return (0);
 	return (prog_commit(s, name, nsteps, &ch, o));
 }
 
@@ -940,6 +1145,8 @@ progress_summary(const struct session *s, const char *name, int nsteps,
 			sum->asked++;
 			sum->right += l->answer[i].result == PROGRESS_RIGHT;
 		}
+		for (i = 0; i < l->nsteps; i++)
+			sum->hints += l->step[i].hints;
 		sum->at = l->at;
 		rv = 0;
 	}
@@ -961,7 +1168,7 @@ char *
 progress_describe(const struct session *ss, const char *name, int nsteps)
 {
 	struct progress_sum sum;
-	char *s, *q;
+	char *s, *q, *h;
 
 	if (progress_summary(ss, name, nsteps, &sum) != 0)
 		return (NULL);
@@ -969,6 +1176,12 @@ progress_describe(const struct session *ss, const char *name, int nsteps)
 		xasprintf(&q, ", %d/%d questions right", sum.right, sum.asked);
 	else
 		q = xstrdup("");
+	if (sum.hints > 0) {
+		xasprintf(&h, "%s, %d hint%s asked", q, sum.hints,
+		    sum.hints == 1 ? "" : "s");
+		free(q);
+		q = h;
+	}
 	if (sum.done == nsteps)
 		xasprintf(&s, "finished: %d/%d steps done, %d/%d checks "
 		    "passed%s", sum.done, nsteps, sum.passed,

@@ -20,16 +20,30 @@
  *
  *	answer NAME N QUESTION KIND TRIES RESULT VALUE [SIM]
  *
- * (KIND predict or ask; TRIES the answers given; RESULT given for a
- * prediction, right, wrong or solved for a question; VALUE the last
- * answer in SI; SIM, for a prediction, what the simulation gave at the
- * lesson's compare: line, once it ran).  Times are whole seconds since
+ * (KIND predict or ask; TRIES the answers given, over every play of
+ * the lesson; RESULT given for a prediction, right, wrong or solved for
+ * a question; VALUE the last answer in SI; SIM, for a prediction, what
+ * the simulation gave at the lesson's compare: line, once it ran).  After
+ * it, for the same question, optionally
+ *
+ *	typed NAME N QUESTION NUMBER [UNIT]
+ *	again NAME N QUESTION PLAYS FIRSTTRIES FIRSTRESULT
+ *
+ * the last answer as the student typed it (NUMBER as typed, UNIT the
+ * unit typed, if any), and for a question answered again when the lesson
+ * was played again, how many plays there were and the tries and result
+ * of the first (what "right at the first try" reads).  And per step
+ *
+ *	hints NAME N COUNT
+ *
+ * the hints the student asked for in step N.  Times are whole seconds since
  * 1970 (UTC); a step without a task or a question is done when it is
  * played, one with a task when the task is checked done, one with a
  * question when the question is answered.
  *
- * The first line gives the format's version.  Version 2 adds STARTED and
- * DONE to version 1, whose files load with the times unknown (a lesson
+ * The first line gives the format's version.  Version 3 adds the typed,
+ * again and hints lines to version 2, which adds STARTED and DONE to
+ * version 1, whose files load with the times unknown (a lesson
  * of one gets its STARTED when a step of it is next played).  A field
  * keeps its meaning in later versions, which may only add fields: this
  * steerlab writes version 2, reads 1 and 2, and reads a later version's
@@ -53,7 +67,8 @@
 #include "tui/out.h"
 #include "tui/session.h"
 
-#define PROGRESS_VERSION	2
+#define PROGRESS_VERSION	3
+#define PROGRESS_TYPED_MAX	32	/* longest typed number or unit kept */
 #define PROGRESS_FILE		"progress"	/* in the state directory */
 #define PROGRESS_MAX		(256 * 1024)	/* largest file read [bytes] */
 #define PROGRESS_NAME_MAX	64	/* longest lesson name kept [bytes] */
@@ -89,6 +104,11 @@ struct progress_answer {
 	double value;	/* the last answer [SI] */
 	int has_sim;	/* sim is known */
 	double sim;	/* compare: gave this [SI] */
+	char typed[PROGRESS_TYPED_MAX + 1];	/* the number as typed, or "" */
+	char unit[PROGRESS_TYPED_MAX + 1];	/* the unit typed, or "" */
+	int plays;	/* plays of the lesson that answered it, from 1 */
+	int first_tries;	/* the first play's tries (plays > 1) */
+	enum progress_result first_result;	/* and its result */
 };
 
 /* One step of a lesson. */
@@ -97,6 +117,7 @@ struct progress_step {
 	char results[PROGRESS_MAX_EXPECT + 1];	/* '+' and '-' */
 	long long done_at;	/* first done [s since 1970],
 				   0: not known */
+	int hints;	/* hints asked for */
 };
 
 /* One lesson. */
@@ -125,6 +146,7 @@ struct progress_sum {
 	int at;			/* step played last, 0-based */
 	int asked, right;	/* questions answered, and right first or later */
 	int predicted;		/* predictions made */
+	int hints;		/* hints asked for */
 };
 
 /*
@@ -140,14 +162,39 @@ int progress_mark(const struct session *s, const char *name, int nsteps,
 	    int step, enum progress_state state, const char *results,
 	    struct out *o);
 
+/* What the student did at a question, for progress_answer. */
+struct progress_try {
+	int tried;		/* an answer was given (not lesson solve) */
+	int fresh;		/* the first of this play of the lesson */
+	const char *typed;	/* the number as typed, or NULL */
+	const char *unit;	/* the unit typed, or NULL */
+};
+
 /*
  * The student answered question qname (ask: graded, else a prediction)
- * of step (0-based) of lesson name: record the tries so far, the result
- * and the value [SI], and save as progress_mark does.
+ * of step (0-based) of lesson name: add the try t to those before (a
+ * fresh try at a question answered before starts a new play of it, and
+ * the first play is kept), record the result and the value [SI], and
+ * save as progress_mark does.
  */
 int progress_answer(const struct session *s, const char *name, int nsteps,
-	    int step, const char *qname, int ask, int tries,
+	    int step, const char *qname, int ask, const struct progress_try *t,
 	    enum progress_result result, double value, struct out *o);
+/* Step (0-based) of lesson name: the student asked for a hint. */
+int progress_hint(const struct session *s, const char *name, int nsteps,
+	    int step, struct out *o);
+/*
+ * Question qname of step (0-based) of lesson name as recorded: its
+ * record into *a; 0, or -1 when it was never answered.
+ */
+int progress_answer_get(const struct session *s, const char *name,
+	    int nsteps, int step, const char *qname,
+	    struct progress_answer *a);
+/* Was question a right at the first try of the lesson's first play? */
+int progress_first_try(const struct progress_answer *a);
+/* The tries and result of the first play of question a. */
+int progress_first(const struct progress_answer *a,
+	    enum progress_result *result);
 
 /*
  * The lesson's compare: line set the student's prediction qname of step

@@ -250,23 +250,34 @@ rep_answers(struct buf *b, const struct progress *p)
 		"predicted", "right", "not yet right", "solution shown"
 	};
 	const struct progress_answer *a;
-	char v[FMT_NUMLEN];
-	int i, j, any = 0;
+	enum progress_result fr;
+	char v[FMT_NUMLEN], first[48];
+	int i, j, ft, any = 0;
 
 	for (i = 0; i < p->n; i++) {
 		for (j = 0; j < p->lesson[i].nanswers; j++) {
 			a = &p->lesson[i].answer[j];
 			if (!any)
-				buf_printf(b, "\nPredictions and answers (the "
-				    "last answer given, in SI units):\n\n"
+				buf_printf(b, "\nPredictions and answers (tries "
+				    "over every play of the lesson; the first "
+				    "play's tries and result; the last answer "
+				    "as typed, and in SI units):\n\n"
 				    "| Lesson | Step | Question | Kind | Tries "
-				    "| Result | Last answer |\n"
-				    "|---|---:|---|---|---:|---|---:|\n");
+				    "| Plays | First play | Result | Last answer "
+				    "| In SI |\n"
+				    "|---|---:|---|---|---:|---:|---|---|---:|"
+				    "---:|\n");
 			any = 1;
-			buf_printf(b, "| %s | %d | %s | %s | %d | %s | %s |\n",
-			    p->lesson[i].name, a->step + 1, a->name, a->ask ?
-			    "question" : "prediction", a->tries,
-			    results[a->result], fmt_num_plain(v, a->value, 6));
+			ft = progress_first(a, &fr);
+			snprintf(first, sizeof first, "%s, %d %s", results[fr],
+			    ft, ft == 1 ? "try" : "tries");
+			buf_printf(b, "| %s | %d | %s | %s | %d | %d | %s | %s | "
+			    "%s%s%s | %s |\n", p->lesson[i].name, a->step + 1,
+			    a->name, a->ask ? "question" : "prediction",
+			    a->tries, a->plays, first, results[a->result],
+			    a->typed[0] != '\0' ? a->typed : "-",
+			    a->unit[0] != '\0' ? " " : "", a->unit,
+			    fmt_num_plain(v, a->value, 6));
 		}
 	}
 }
@@ -296,17 +307,19 @@ rep_progress(struct buf *b, const struct progress *p, const char *problem)
 	    "runs from the lesson's start to its last step done, each step "
 	    "counted at most %d min.\n\n", PROGRESS_STEP_CAP / 60);
 	buf_printf(b, "| Lesson | Steps done | Checks passed | Checks "
-	    "failed | Time | Steps |\n|---|---:|---:|---:|---:|---|\n");
+	    "failed | Hints asked | Time | Steps |\n"
+	    "|---|---:|---:|---:|---:|---:|---|\n");
 	for (i = 0; i < p->n; i++) {
 		l = &p->lesson[i];
 		memset(&sum, 0, sizeof sum);
 		for (j = 0; j < l->nsteps; j++) {
 			sum.done += l->step[j].state == PROGRESS_DONE;
+			sum.hints += l->step[j].hints;
 			for (r = l->step[j].results; *r != '\0'; r++)
 				*r == '+' ? sum.passed++ : sum.failed++;
 		}
-		buf_printf(b, "| %s | %d of %d | %d | %d | %s | ", l->name,
-		    sum.done, l->nsteps, sum.passed, sum.failed,
+		buf_printf(b, "| %s | %d of %d | %d | %d | %d | %s | ", l->name,
+		    sum.done, l->nsteps, sum.passed, sum.failed, sum.hints,
 		    progress_duration(t, sizeof t,
 		    (double)progress_times(l, NULL, &capped)));
 		first = 1;

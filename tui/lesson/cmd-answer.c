@@ -44,7 +44,8 @@ cmd_answer_exec(struct session *s, int argc, char **argv, struct out *o,
 		free(q);
 		return (CMD_ERROR);
 	}
-	rv = lesson_player_answer(s, v, argc > 2 ? argv[2] : NULL, o, cause);
+	rv = lesson_player_answer(s, v, argv[1], argc > 2 ? argv[2] : NULL, o,
+	    cause);
 	if (rv == 0)
 		lesson_player_keys(s, o);
 	if (rv > 0) {

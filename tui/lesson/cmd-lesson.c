@@ -27,11 +27,12 @@ const struct cmd_entry cmd_lesson_entry = {
 	.alias = NULL,
 	.lower = 0,
 	.upper = 2,
-	.usage = "[NAME [STEP] | next | back | again | check | solve | stop]",
+	.usage = "[NAME [STEP] | next | back | again | check | hint | solve | "
+	    "stop]",
 	.help = "list the lessons, or play one step by step",
 	.exec = cmd_lesson_exec,
 	.complete = { CMD_C_LESSON | CMD_C_WORDS },
-	.words = "next back again check solve stop"
+	.words = "next back again check hint solve stop"
 };
 
 /* Print every lesson with its title, and where the current one is. */
@@ -137,7 +138,7 @@ cl_start(struct session *s, const char *name, const char *step,
 	return (cl_play(s, o, cause));
 }
 
-/* lesson [NAME [STEP] | next | back | again | check | solve | stop] */
+/* lesson [NAME [STEP] | next | back | again | check | hint | solve | stop] */
 static enum cmd_retval
 cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
@@ -158,6 +159,15 @@ cmd_lesson_exec(struct session *s, int argc, char **argv, struct out *o,
 		if (p->lesson == NULL)
 			out_printf(o, "No lesson is playing.\n");
 		lesson_player_stop(s, o);
+		return (CMD_OK);
+	}
+	if (strcmp(w, "hint") == 0 || strcmp(w, "h") == 0) {
+		if (argc > 2)
+			return (cl_extra(w, cause));
+		if (lesson_player_hint(s, o) < 0) {
+			*cause = xstrdup("the hint cannot be shown");
+			return (CMD_ERROR);
+		}
 		return (CMD_OK);
 	}
 	if (strcmp(w, "next") == 0 || strcmp(w, "n") == 0 ||

@@ -141,6 +141,24 @@ play_set_var(struct lesson *l, const char *name, double v)
 	l->var[i].set = 1;
 }
 
+/*
+ * Is item j of st a task's hint after its first, shown only when the
+ * student asks (lesson hint, h)?
+ */
+static int
+play_later_hint(const struct step *st, int j)
+{
+	int i;
+
+	if (st->item[j].kind != IT_HINT || st->task < 0 || j < st->task)
+		return (0);
+	for (i = st->task; i < j; i++) {
+		if (st->item[i].kind == IT_HINT)
+			return (1);
+	}
+	return (0);
+}
+
 /* How a question (its text filled in) is asked: "Predict (in deg/s): ...". */
 static void
 play_ask(struct out *o, const struct item *it, const char *text)
@@ -225,7 +243,10 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 		text_wrap(o, "Task: ", text);
 		break;
 	case IT_HINT:
-		if (narrate)
+		if (play_later_hint(st, j)) {
+			free(text);	/* shown when asked for */
+			text = NULL;
+		} else if (narrate)
 			text_wrap(o, "Hint: ", text);
 		break;
 	case IT_PREDICT:

@@ -44,6 +44,7 @@ player_task_start(struct session *s)
 {
 	struct lesson_player *p = &s->player;
 
+	p->task_hints = 1;	/* the first shows with the task */
 	p->task_cmds = s->ncmds;
 	p->task_veh = s->veh;
 	p->task_law = s->law;
@@ -83,6 +84,8 @@ player_reset(struct lesson_player *p)
 	p->pos = 0;
 	p->waiting = 0;
 	p->tries = 0;
+	p->hint_shown = 0;
+	p->task_hints = 0;
 	p->failed = 0;
 	p->checks[0] = '\0';
 }
@@ -162,6 +165,7 @@ player_go(struct session *s, struct out *o, int narrate)
 		p->pos = at;
 		p->waiting = 1;
 		p->tries = 0;
+		p->hint_shown = 0;
 		r.pending = 1;		/* played so far, not done */
 		player_mark(s, &r, o);
 		return (r.failed);
@@ -220,15 +224,36 @@ lesson_player_explain(const struct session *s)
 	return (e != NULL && *e != '\0' ? e : NULL);
 }
 
-/* Record the answer to the waiting question in the progress. */
+/*
+ * Record the answer to the waiting question in the progress: typed (the
+ * number as typed, with unit) or NULL for lesson solve.
+ */
 static void
 player_note_answer(struct session *s, const struct item *it, int result,
-    double v, struct out *o)
+    double v, const char *typed, const char *unit, struct out *o)
 {
 	const struct lesson_player *p = &s->player;
+	struct progress_try t;
 
+	struct progress_answer a;
+	enum progress_result fr;
+	int ft;
+
+	t.tried = typed != NULL;
+	t.fresh = p->tries <= 1;	/* the first of this play */
+	t.typed = typed;
+	/* As typed: in the question's unit when none was typed. */
+	t.unit = unit != NULL ? unit : it->unit != NULL ? it->unit->name : NULL;
 	progress_answer(s, p->lesson->name, p->lesson->nsteps, p->step,
-	    it->var, it->kind == IT_ASK, p->tries, result, v, o);
+	    it->var, it->kind == IT_ASK, &t, result, v, o);
+	if (it->kind != IT_ASK || result == PROGRESS_WRONG ||
+	    progress_answer_get(s, p->lesson->name, p->lesson->nsteps, p->step,
+	    it->var, &a) != 0 || a.plays < 2)
+		return;
+	ft = progress_first(&a, &fr);
+	out_printf(o, "Played again: your record keeps the first play (%d "
+	    "%s, %s).\n", ft, ft == 1 ? "try" : "tries", fr == PROGRESS_RIGHT ?
+	    "right" : fr == PROGRESS_SOLVED ? "answer shown" : "not yet right");
 }
 
 /* The question answered (or solved) with v: go on with the step. */
@@ -243,8 +268,8 @@ player_answered(struct session *s, const struct item *it, double v,
 }
 
 int
-lesson_player_answer(struct session *s, double value, const char *unit,
-    struct out *o, char **cause)
+lesson_player_answer(struct session *s, double value, const char *typed,
+    const char *unit, struct out *o, char **cause)
 {
 	struct lesson_player *p = &s->player;
 	const struct unit *u = NULL;
@@ -280,7 +305,7 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 	p->tries++;
 	if (it->kind == IT_PREDICT) {
 		out_printf(o, "Your prediction: %s.\n", val);
-		player_note_answer(s, it, PROGRESS_GIVEN, v, o);
+		player_note_answer(s, it, PROGRESS_GIVEN, v, typed, unit, o);
 		return (player_answered(s, it, v, o));
 	}
 	play_ctx(&c, p->lesson, s);
@@ -295,11 +320,12 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 	if (rv) {
 		out_printf(o, "Right: %s%s.\n", val, p->tries == 1 ?
 		    ", at the first try" : "");
-		player_note_answer(s, it, PROGRESS_RIGHT, v, o);
+		player_note_answer(s, it, PROGRESS_RIGHT, v, typed, unit, o);
 		return (player_answered(s, it, v, o));
 	}
-	player_note_answer(s, it, PROGRESS_WRONG, v, o);
-	if (p->tries >= 2 && it->hint != NULL) {
+	player_note_answer(s, it, PROGRESS_WRONG, v, typed, unit, o);
+	if (it->hint != NULL) {
+		p->hint_shown = 1;	/* from the first wrong answer on */
 		play_ctx(&c, p->lesson, s);
 		text = play_text(&c, it, "hint", it->hint, o);
 		free(c.cause);
@@ -314,6 +340,92 @@ lesson_player_answer(struct session *s, double value, const char *unit,
 		out_printf(o, "Not yet: %s is not the answer.%s\n", val,
 		    p->tries >= 2 ? "" : " Try again; lesson solve shows how.");
 	return (1);
+}
+
+/* Add a hint asked for to what the step shows, and count it. */
+static void
+player_hint_shown(struct session *s, const struct item *it, char *text,
+    struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	struct step *st = &p->lesson->step[p->step];
+
+	text_wrap(o, "Hint: ", text);
+	text_add(&st->shown, &st->shown_prev, it, text_piece(it, text));
+	free(text);
+	progress_hint(s, p->lesson->name, p->lesson->nsteps, p->step, o);
+}
+
+int
+lesson_player_hint(struct session *s, struct out *o)
+{
+	struct lesson_player *p = &s->player;
+	const struct item *it, *hint = NULL;
+	const struct step *st;
+	struct evalctx c;
+	char *text, *why;
+	int j, n = 0;
+
+	if (p->lesson == NULL) {
+		out_printf(o, "No lesson is playing: lesson NAME starts one.\n");
+		return (1);
+	}
+	st = &p->lesson->step[p->step];
+	if (lesson_player_waiting(s)) {
+		it = &st->item[p->pos];
+		if (it->kind == IT_PREDICT) {
+			out_printf(o, "A prediction has no hint: your best "
+			    "guess is what it asks for.\n");
+			return (1);
+		}
+		if (it->hint == NULL || p->hint_shown) {
+			out_printf(o, "No %shint: lesson solve shows how it is "
+			    "worked out.\n", it->hint == NULL ? "" : "more ");
+			return (1);
+		}
+		play_ctx(&c, p->lesson, s);
+		text = play_text(&c, it, "hint", it->hint, o);
+		free(c.cause);
+		if (text == NULL)
+			return (-1);
+		p->hint_shown = 1;
+		text_wrap(o, "Hint: ", text);
+		free(text);
+		progress_hint(s, p->lesson->name, p->lesson->nsteps, p->step, o);
+		return (0);
+	}
+	if (!lesson_step_task(p->lesson, p->step)) {
+		out_printf(o, "This step asks nothing of you: lesson next goes "
+		    "on.\n");
+		return (1);
+	}
+	for (j = st->task; j < st->n && hint == NULL; j++) {
+		if (st->item[j].kind == IT_HINT && n++ == p->task_hints)
+			hint = &st->item[j];
+	}
+	if (hint == NULL) {
+		out_printf(o, "No %shint: lesson solve shows one way to do "
+		    "it.\n", n > 0 ? "more " : "");
+		return (1);
+	}
+	/* Its values are those of the student's state now. */
+	play_ctx(&c, p->lesson, s);
+	if (text_interp(p->lesson, &c, hint->text, 0, &text, &why) != 0) {
+		free(c.cause);
+		if (c.missing[0] == '\0') {
+			play_fail(p->lesson, hint, o, why);
+			free(why);
+			return (-1);
+		}
+		free(why);
+		out_printf(o, "The next hint needs the car to have it: %s.\n",
+		    c.missing);
+		return (1);
+	}
+	free(c.cause);
+	p->task_hints++;
+	player_hint_shown(s, hint, text, o);
+	return (0);
 }
 
 /* lesson solve at a question: show the answer and how, and go on. */
@@ -346,7 +458,7 @@ player_solve_question(struct session *s, struct out *o)
 	grade_value(val, sizeof val, right, it->unit != NULL ? it->unit->name :
 	    "", 0);
 	out_printf(o, "The answer: %s.\n", val);
-	player_note_answer(s, it, PROGRESS_SOLVED, right, o);
+	player_note_answer(s, it, PROGRESS_SOLVED, right, NULL, NULL, o);
 	return (player_answered(s, it, right, o));
 }
 
@@ -421,10 +533,11 @@ lesson_player_keys(const struct session *s, struct out *o)
 		out_printf(o, "[answer VALUE%s%s: %s%s]\n", it->unit != NULL ?
 		    " " : "", it->unit != NULL ? it->unit->name : "",
 		    it->kind == IT_ASK ? "your answer" : "your prediction",
-		    it->kind == IT_ASK ? ".  lesson solve: show me" : "");
+		    it->kind == IT_ASK ? ".  lesson hint, lesson solve: show "
+		    "me" : "");
 	} else if (lesson_step_task(p->lesson, p->step))
-		out_printf(o, "[lesson check: is it done?  lesson solve: show "
-		    "me.  lesson next when done]\n");
+		out_printf(o, "[lesson check: is it done?  lesson hint, lesson "
+		    "solve: show me.  lesson next when done]\n");
 	else
 		out_printf(o, "[lesson next, back, again, stop]\n");
 }

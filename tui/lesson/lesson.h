@@ -155,12 +155,18 @@ int lesson_player_waiting(const struct session *);
 /*
  * Answer the waiting question with value in unit (NULL: the question's
  * unit): a prediction is taken as given, a graded question is right or
- * "not yet" (with its hint from the second try on).  The step then goes
+ * "not yet" (with its hint from the first wrong answer on).  The step then goes
  * on.  0 taken, 1 not yet, -1 with *cause allocated (nothing waits, a
  * wrong unit).
  */
-int lesson_player_answer(struct session *, double value, const char *unit,
-	    struct out *, char **cause);
+int lesson_player_answer(struct session *, double value, const char *typed,
+	    const char *unit, struct out *, char **cause);
+/*
+ * Show the next hint of the waiting question or of the step's task (the
+ * first shows with the task, the question's after a wrong answer) and
+ * count it in the progress: 0, or 1 with o saying there is none more.
+ */
+int lesson_player_hint(struct session *, struct out *);
 /* Say what the student can do next in the lesson: "[lesson next, ...]". */
 void lesson_player_keys(const struct session *, struct out *);
 /*

@@ -139,6 +139,14 @@ key_answer(struct scr *scr, int arg)
 	scr_step_ask(scr);
 }
 
+/* In a lesson, h: the next hint of the question or the task. */
+static void
+key_hint(struct scr *scr, int arg)
+{
+	(void)arg;
+	scr_hint(scr);
+}
+
 /* ':': the command line. */
 static void
 key_command(struct scr *scr, int arg)
@@ -531,11 +539,12 @@ static const struct scr_binding scr_bindings[] = {
 	  "suspend (fg: back)" },
 
 	{ KT_LESSON, { 'n', ' ' }, key_step_next, 0, KH_SHORT, "Lesson",
-	  "n Space", "next step (task first)" },
+	  "n Space", "next step" },
 	{ KT_LESSON, { 'N', KEY_BACKSPACE, 127, 8 }, key_step_back, 0,
 	  KH_JOIN, NULL, "N Backspace", "back" },
 	{ KT_LESSON, { 'a' }, key_answer, 0, KH_JOIN, NULL, "a",
 	  "answer" },
+	{ KT_LESSON, { 'h' }, key_hint, 0, KH_JOIN, NULL, "h", "hint" },
 	{ KT_LESSON, { 't' }, key_step_text, 0, KH_SHORT, NULL, "t",
 	  "whole step" },
 	{ KT_LESSON, { 'f' }, key_step_output, 0, KH_JOIN, NULL, "f",

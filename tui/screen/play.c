@@ -70,6 +70,20 @@ scr_answer_run(struct scr *scr, const char *line)
 	return (rc);
 }
 
+void
+scr_hint(struct scr *scr)
+{
+	char *output = NULL;
+	int waiting = lesson_player_waiting(scr->s);
+
+	scr_run_output(scr, "lesson hint", 0, &output);
+	/* The prompt opened again would hide the status line. */
+	if (waiting && output != NULL && *output != '\0')
+		scr_popup(scr, "hint", output);
+	free(output);
+	scr_step_ask(scr);
+}
+
 /* An answer typed at the prompt a question opened: run it as a command. */
 static void
 scr_answer_typed(struct scr *scr, const char *line, void *arg)

@@ -28,6 +28,11 @@ void scr_step_arrived(struct scr *);
 int scr_answer_run(struct scr *, const char *line);
 /* Open the answer prompt if the step waits on a question. */
 void scr_step_ask(struct scr *);
+/*
+ * The next hint (h, or hint typed at the answer prompt): a question's in
+ * a pop-up over its prompt, a task's in the narration.
+ */
+void scr_hint(struct scr *);
 /* Go to step i; with check, only once the current step's task is done. */
 void scr_step_go(struct scr *, int i, int check);
 
