@@ -32,7 +32,8 @@ TUI_CORE_SRC = \
 	tui/manoeuvre.c tui/manoeuvre.h tui/cmd-drive.c tui/cmd-car.c \
 	tui/course.c tui/course.h tui/cmd-course.c \
 	tui/locus.c tui/locus.h tui/cmd-locus.c \
-	tui/lessonname.c tui/lessonname.h
+	tui/lessonname.c tui/lessonname.h \
+	tui/pin.c tui/pin.h tui/cmd-pin.c
 TUI_PLOT_SRC = \
 	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h
 TUI_SCREEN_SRC = \
@@ -143,7 +144,7 @@ TUI_TESTS = \
 	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-octave-drive.sh tests/cli-drive.sh \
 	tests/cli-locus.sh tests/cli-tyre.sh tests/cli-handling.sh \
 	tests/cli-tyre-car.sh \
-	tests/cli-course.sh tests/cli-ylim.sh
+	tests/cli-course.sh tests/cli-ylim.sh tests/cli-pin.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
 	tests/tui-bode.sh tests/tui-locus.sh tests/tui-car.sh tests/tui-course.sh tests/repl-tty.sh tests/tui-class.sh \

@@ -54,6 +54,10 @@ case_ "constant-speed test" 'test constant-speed 25 --vs zs --no-plot'
 case_ "constant-radius test with rows without k" \
     'law phase; test constant-radius 10 --no-plot'
 case_ "frequency band" 'freq 0.1 5 6 --vs zs --no-plot'
+case_ "step against a pinned car" \
+    'set Cf 4e-6; law zs; pin soft; preset table1; law front; step all --no-plot --vs soft'
+case_ "frequency band against a pinned car" \
+    'set Cr 3e-6; pin rear; set Cr 0; freq 0.1 5 6 --vs rear --no-plot'
 case_ "one frequency, delay, lag and feedback" \
     'law front delay 0.1 lag 0.05 feedback 0.1; freq 1' nocompare
 

@@ -91,7 +91,8 @@ drive_unstable(struct out *out, const struct session *s,
 	int j;
 
 	for (j = 0; j < o->nlaw; j++)
-		if (drv_unstable(&s->veh, &o->law[j], s->u, 0, why, sizeof why))
+		if (drv_unstable(&o->veh[j], &o->law[j], s->u, 0, why,
+		    sizeof why))
 			out_printf(out, "warning: law %s is %s: the car spins, "
 			    "its path is not the manoeuvre\n", o->lawname[j],
 			    why);
@@ -230,7 +231,8 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	if (argc >= 2 && strncmp(argv[1], "iso3888", 7) == 0)
 		return (cmd_course_exec(s, argc, argv, out, cause));
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
-	    CALC_OPT_TIME | CALC_OPT_SERIES | CALC_OPT_EQUAL, &o, cause) != 0)
+	    CALC_OPT_TIME | CALC_OPT_SERIES | CALC_OPT_EQUAL | CALC_OPT_CARS,
+	    &o, cause) != 0)
 		return (CMD_ERROR);
 	sel = 1 << DRV_T;
 	if (drv_parse(o.npos, o.pos, &man, cause) < 0 ||
@@ -241,7 +243,8 @@ cmd_drive_exec(struct session *s, int argc, char **argv, struct out *out,
 	set = xcalloc(1, sizeof *set);
 	session_tyre(s, &ty);
 	if (drv_compute(set, &s->veh, &ty, s->u, s->df, &man, drv_span(&man,
-	    s->df, o.time), o.nlaw, o.law, o.lawname, cause) != 0) {
+	    s->df, o.time), o.nlaw, o.law, o.lawname, o.veh, o.tyre,
+	    cause) != 0) {
 		free(set);
 		calc_opts_free(&o);
 		return (CMD_ERROR);

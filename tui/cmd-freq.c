@@ -141,14 +141,14 @@ freq_table(struct out *out, const struct dataset *ds, size_t c0)
  */
 static void
 freq_unstable(struct out *out, const struct session *s,
-    const struct law *law, const char *lawname)
+    const struct veh_params *veh, const struct law *law, const char *lawname)
 {
 	struct mdl_readouts ro;
 	const char *why;
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
 	double re;
 
-	if (mdl_update(&s->veh, law, s->u, s->df, &ro, &why) != 0 ||
+	if (mdl_update(veh, law, s->u, s->df, &ro, &why) != 0 ||
 	    ro.stable)
 		return;
 	re = fmax(ro.eig_re[0], ro.eig_re[1]);
@@ -284,7 +284,7 @@ freq_fill(struct dataset *ds, const struct session *s,
 		    (double)i / (fb->n - 1));
 		fv[i] = f;
 		for (l = 0; l < o->nlaw; l++) {
-			if (freq_at(&s->veh, &o->law[l], s->u, s->df, f, &fp,
+			if (freq_at(&o->veh[l], &o->law[l], s->u, s->df, f, &fp,
 			    &why) != 0) {
 				/* a law with no k at this speed: none, go on */
 				if (o->nlaw == 1) {
@@ -351,7 +351,7 @@ freq_print(struct out *out, const struct session *s,
 		if (fb->none[l] != NULL)
 			out_printf(out, "  law %s: none: %s\n", o->lawname[l],
 			    fb->none[l]);
-		freq_unstable(out, s, &o->law[l], o->lawname[l]);
+		freq_unstable(out, s, &o->veh[l], &o->law[l], o->lawname[l]);
 	}
 	if (fb->n == 1) {
 		freq_point_table(out, ds, o, fb);
@@ -380,8 +380,8 @@ cmd_freq_exec(struct session *s, int argc, char **argv, struct out *out,
 	struct freq_band fb;
 	struct dataset *ds;
 
-	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS, &o,
-	    cause) != 0)
+	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
+	    CALC_OPT_CARS, &o, cause) != 0)
 		return (CMD_ERROR);
 	if (freq_parse(&o, &fb, cause) != 0) {
 		calc_opts_free(&o);

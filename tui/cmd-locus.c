@@ -193,8 +193,8 @@ cmd_locus_exec(struct session *s, int argc, char **argv, struct out *out,
 	double u0, u1, ylim[2];
 	int n, j, w, h;
 
-	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS, &o,
-	    cause) != 0)
+	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
+	    CALC_OPT_CARS, &o, cause) != 0)
 		return (CMD_ERROR);
 	if (o.nylim > 1) {
 		xasprintf(cause, "--ylim: locus draws one plot; give it once");
@@ -203,7 +203,7 @@ cmd_locus_exec(struct session *s, int argc, char **argv, struct out *out,
 	}
 	if (locus_args(&o, &u0, &u1, &n, cause) != 0 ||
 	    lcs_compute(&set, &s->veh, u0, u1, n, s->df, o.nlaw, o.law,
-	    o.lawname, cause) != 0) {
+	    o.lawname, o.veh, cause) != 0) {
 		calc_opts_free(&o);
 		return (CMD_ERROR);
 	}

@@ -14,6 +14,7 @@
 #include "fmt.h"
 #include "lawtext.h"
 #include "param.h"
+#include "pin.h"
 #include "readout.h"
 #include "util.h"
 
@@ -25,11 +26,11 @@ const struct cmd_entry cmd_show_entry = {
 	.alias = NULL,
 	.lower = 0,
 	.upper = -1,
-	.usage = "[NAME ...]",
+	.usage = "[NAME ...] | pins",
 	.help = "show parameters, the law and readouts (all of them by default)",
 	.exec = cmd_show_exec,
 	.complete = { CMD_C_PARAM | CMD_C_READOUT | CMD_C_WORDS | CMD_C_MORE },
-	.words = "law preset"
+	.words = "law preset pins"
 };
 
 /* The value of name as show prints it, allocated; NULL if unknown. */
@@ -81,6 +82,10 @@ cmd_show_exec(struct session *s, int argc, char **argv, struct out *o,
 		cmd_show_one(o, s, "preset");
 		for (r = readout_table; r->name != NULL; r++)
 			cmd_show_one(o, s, r->name);
+		return (CMD_OK);
+	}
+	if (argc == 2 && strcmp(argv[1], "pins") == 0) {
+		pin_list(o, s);
 		return (CMD_OK);
 	}
 

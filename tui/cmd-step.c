@@ -225,7 +225,6 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 {
 	struct calc_opts o;
 	struct step_run R[DATASET_MAX_LAWS];
-	struct tyre ty;
 	struct dataset *ds;
 	const char *why;
 	char title[256], tt[64], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
@@ -234,7 +233,7 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 	int sel, j, k;
 
 	if (calc_parse(s, argc, argv, CALC_OPT_PLOT | CALC_OPT_VS |
-	    CALC_OPT_TIME, &o, cause) != 0)
+	    CALC_OPT_TIME | CALC_OPT_CARS, &o, cause) != 0)
 		return (CMD_ERROR);
 	sel = 1;
 	if (o.npos > 1) {
@@ -256,13 +255,12 @@ cmd_step_exec(struct session *s, int argc, char **argv, struct out *out,
 	}
 	T = o.time > 0 ? o.time : s->t_end > 0 ? s->t_end : STEP_T;
 	dt = T / (STEP_N - 1);
-	session_tyre(s, &ty);
 	memset(R, 0, sizeof R);
 	for (j = 0; j < o.nlaw; j++) {
 		for (k = 0; k < 3; k++)
 			R[j].y[k] = xcalloc(STEP_N, sizeof(double));
-		if (nl_step_run(&s->veh, &ty, &o.law[j], s->u, s->df, dt,
-		    STEP_N, R[j].y[RESP_BETA], R[j].y[RESP_R],
+		if (nl_step_run(&o.veh[j], &o.tyre[j], &o.law[j], s->u, s->df,
+		    dt, STEP_N, R[j].y[RESP_BETA], R[j].y[RESP_R],
 		    R[j].y[RESP_AY], &R[j].st, &why) != 0) {
 			xasprintf(cause, "law %s: %s", o.lawname[j], why);
 			step_runs_free(R, j + 1);

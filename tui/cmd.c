@@ -23,6 +23,7 @@ extern const struct cmd_entry cmd_law_entry;
 extern const struct cmd_entry cmd_lesson_entry;
 extern const struct cmd_entry cmd_load_entry;
 extern const struct cmd_entry cmd_locus_entry;
+extern const struct cmd_entry cmd_pin_entry;
 extern const struct cmd_entry cmd_preset_entry;
 extern const struct cmd_entry cmd_quit_entry;
 extern const struct cmd_entry cmd_save_entry;
@@ -31,6 +32,7 @@ extern const struct cmd_entry cmd_show_entry;
 extern const struct cmd_entry cmd_step_entry;
 extern const struct cmd_entry cmd_sweep_entry;
 extern const struct cmd_entry cmd_test_entry;
+extern const struct cmd_entry cmd_unpin_entry;
 extern const struct cmd_entry cmd_export_entry;
 extern const struct cmd_entry cmd_freq_entry;
 extern const struct cmd_entry cmd_record_entry;
@@ -48,6 +50,7 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_lesson_entry,
 	&cmd_load_entry,
 	&cmd_locus_entry,
+	&cmd_pin_entry,
 	&cmd_preset_entry,
 	&cmd_quit_entry,
 	&cmd_save_entry,
@@ -56,6 +59,7 @@ const struct cmd_entry *cmd_table[] = {
 	&cmd_step_entry,
 	&cmd_sweep_entry,
 	&cmd_test_entry,
+	&cmd_unpin_entry,
 	&cmd_export_entry,
 	&cmd_freq_entry,
 	&cmd_record_entry,

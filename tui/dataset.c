@@ -17,6 +17,9 @@
 #include "dataset.h"
 #include "fmt.h"
 #include "lawtext.h"
+#include "pin.h"
+#include "policy.h"
+#include "statefile.h"
 #include "units.h"
 #include "util.h"
 
@@ -50,6 +53,9 @@ dataset_new(enum dataset_kind kind, size_t n, const struct session *s,
 	ds->u = s->u;
 	ds->df = s->df;
 	session_tyre(s, &ds->tyre);
+	ds->vehs[0] = s->veh;
+	ds->tyres[0] = ds->tyre;
+	ds->Ws[0] = s->W;
 	return (ds);
 }
 
@@ -395,27 +401,95 @@ calc_parse_ylim(int argc, char **argv, int i, struct calc_opts *o,
 }
 
 /*
- * Add the law of --vs val to those o compares, unless it is one of them
- * already: two curves of one law would share a name in the legend.
+ * The car --vs val names, if it names one: a pin's label, or a state
+ * file (a name ending in .state), read under the restricted mode's rules.
+ * 1 with *p filled, 0 if val is no car, -1 with *cause.
+ */
+static int
+calc_vs_car(const struct session *s, const char *val, struct pin *p,
+    char **cause)
+{
+	const struct pin *found;
+	struct session t;
+	const char *base;
+	size_t n = strlen(val);
+
+	if ((found = pin_find(s, val)) != NULL) {
+		*p = *found;
+		return (1);
+	}
+	if (n < 6 || strcmp(val + n - 6, ".state") != 0)
+		return (0);
+	if (policy_check_read(s, val, cause) != 0)
+		return (-1);
+	session_init(&t);
+	if (statefile_load(&t, val, cause) != 0)
+		return (-1);
+	base = strrchr(val, '/') != NULL ? strrchr(val, '/') + 1 : val;
+	pin_take(&t, "", p);
+	snprintf(p->label, sizeof p->label, "%.*s", (int)(strlen(base) - 6 <
+	    PIN_LABEL_MAX ? strlen(base) - 6 : PIN_LABEL_MAX), base);
+	if (p->label[0] == '\0')
+		snprintf(p->label, sizeof p->label, "state");
+	return (1);
+}
+
+/*
+ * Add the law, pin or state file of --vs val to those o compares, unless
+ * it is one of them already: two curves of one name would share a name
+ * in the legend.
  */
 static int
 calc_add_vs(const struct session *s, struct calc_opts *o, const char *val,
-    char **cause)
+    int flags, char **cause)
 {
-	int j;
+	struct pin p;
+	int j, n = o->nlaw, rc;
 
-	if (o->nlaw == DATASET_MAX_LAWS) {
-		xasprintf(cause, "at most %d --vs laws", DATASET_MAX_LAWS - 1);
+	if (n == DATASET_MAX_LAWS) {
+		xasprintf(cause, "at most %d --vs laws or cars",
+		    DATASET_MAX_LAWS - 1);
 		return (-1);
 	}
-	if (calc_parse_law(val, &s->veh, &o->law[o->nlaw],
-	    o->lawname[o->nlaw], sizeof o->lawname[0], cause) != 0)
+	if ((rc = calc_vs_car(s, val, &p, cause)) < 0)
 		return (-1);
-	for (j = 0; j < o->nlaw; j++) {
-		if (strcmp(o->lawname[j], o->lawname[o->nlaw]) == 0) {
+	if (rc == 1 && !(flags & CALC_OPT_CARS)) {
+		xasprintf(cause, "--vs %s: %s compares laws on the car in use; "
+		    "a pinned car or a state file is drawn by step, freq, "
+		    "drive and locus", val, o->cmd);
+		return (-1);
+	}
+	if (rc == 1) {
+		o->law[n] = p.law;
+		snprintf(o->lawname[n], sizeof o->lawname[n], "%s", p.label);
+		o->veh[n] = p.veh;
+		pin_tyre(&p, &o->tyre[n]);
+		o->W[n] = p.W;
+		o->car[n] = 1;
+	} else {
+		if (calc_parse_law(val, &s->veh, &o->law[n], o->lawname[n],
+		    sizeof o->lawname[0], cause) != 0) {
+			if (s->npins > 0 || (flags & CALC_OPT_CARS)) {
+				char *why = *cause;
+
+				xasprintf(cause, "%s%s", why, flags &
+				    CALC_OPT_CARS ? "; or a pin's label (show "
+				    "pins) or a FILE.state" : "");
+				free(why);
+			}
+			return (-1);
+		}
+		o->veh[n] = s->veh;
+		session_tyre(s, &o->tyre[n]);
+		o->W[n] = s->W;
+		o->car[n] = 0;
+	}
+	for (j = 0; j < n; j++) {
+		if (strcmp(o->lawname[j], o->lawname[n]) == 0) {
 			xasprintf(cause, "--vs %s: that is %s; --vs adds "
-			    "another law to compare", val, j == 0 ?
-			    "the law in use" : "a law given already");
+			    "another %s to compare", val, j == 0 ?
+			    "the law in use" : rc == 1 ? "a car given already" :
+			    "a law given already", rc == 1 ? "car" : "law");
 			return (-1);
 		}
 	}
@@ -437,6 +511,9 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 	o->cmd = argv[0];
 	o->law[0] = s->law;
 	calc_law_name(&s->law, o->lawname[0], sizeof o->lawname[0]);
+	o->veh[0] = s->veh;
+	session_tyre(s, &o->tyre[0]);
+	o->W[0] = s->W;
 	o->nlaw = 1;
 
 	for (i = 1; i < argc; i++) {
@@ -482,7 +559,8 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 			    (flags & CALC_OPT_PLOT) ?
 			    " --size WxH, --ascii, --no-plot, --title TEXT, "
 			    "--ylim LO HI" : "",
-			    (flags & CALC_OPT_VS) ? ", --vs LAW" : "",
+			    (flags & CALC_OPT_VS) ? (flags & CALC_OPT_CARS) ?
+			    ", --vs LAW|PIN|FILE.state" : ", --vs LAW" : "",
 			    (flags & CALC_OPT_TIME) ? ", --time T" : "",
 			    (flags & CALC_OPT_SERIES) ? ", --plot NAME" : "",
 			    (flags & CALC_OPT_EQUAL) ? ", --equal" : "",
@@ -506,7 +584,7 @@ calc_parse(struct session *s, int argc, char **argv, int flags,
 		} else if (strncmp(a, "--title", 7) == 0) {
 			o->title = val;
 		} else if (vs) {
-			if (calc_add_vs(s, o, val, cause) != 0)
+			if (calc_add_vs(s, o, val, flags, cause) != 0)
 				goto fail;
 		} else if (strncmp(a, "--time", 6) == 0) {
 			if (calc_number(val, &t, "--time", cause) != 0)
@@ -534,6 +612,53 @@ calc_opts_free(struct calc_opts *o)
 	o->pos = NULL;
 }
 
+#define CALC_NCAR	12	/* the columns of a pinned car */
+
+/* Field k of the car of series l of ds, its name and unit. */
+static double
+calc_car_field(const struct dataset *ds, int l, int k, const char **name,
+    const char **unit)
+{
+	static const char *const names[CALC_NCAR] = { "M", "a", "b", "I",
+	    "Caf", "Car", "Cf", "Cr", "W", "tyre", "mu_f", "mu_r" };
+	static const char *const units[CALC_NCAR] = { "kg", "m", "m",
+	    "kg m^2", "N/rad", "N/rad", "rad/N", "rad/N", "m", "-", "-", "-" };
+	const struct veh_params *v = &ds->vehs[l];
+	const struct tyre *t = &ds->tyres[l];
+	const double x[CALC_NCAR] = { v->M, v->a, v->b, v->I, v->Caf, v->Car,
+	    v->Cf, v->Cr, ds->Ws[l], t->kind == TYRE_FIALA, t->mu_f, t->mu_r };
+
+	*name = names[k];
+	*unit = units[k];
+	return (x[k]);
+}
+
+/*
+ * The car of each pinned series as constant columns ("Cf.rigid"), so that
+ * an export of ds carries the car each curve was computed with.
+ */
+static void
+calc_car_cols(struct dataset *ds)
+{
+	const char *base, *unit;
+	char name[96];
+	double v;
+	size_t c, r;
+	int l, k;
+
+	for (l = 1; l < ds->nlaw; l++) {
+		if (!ds->cars[l])
+			continue;
+		for (k = 0; k < CALC_NCAR; k++) {
+			v = calc_car_field(ds, l, k, &base, &unit);
+			calc_colname(name, sizeof name, base, ds->lawnames[l]);
+			c = dataset_add(ds, name, unit, ds->lawnames[l]);
+			for (r = 0; r < ds->n; r++)
+				ds->col[c].v[r] = v;
+		}
+	}
+}
+
 /* Plot panel p, retitle and keep ds, and free the options. */
 enum cmd_retval
 calc_finish(struct session *s, struct dataset *ds, int p,
@@ -554,6 +679,11 @@ calc_finish(struct session *s, struct dataset *ds, int p,
 	ds->nlaw = o->nlaw;
 	memcpy(ds->laws, o->law, sizeof ds->laws);
 	memcpy(ds->lawnames, o->lawname, sizeof ds->lawnames);
+	memcpy(ds->vehs, o->veh, sizeof ds->vehs);
+	memcpy(ds->tyres, o->tyre, sizeof ds->tyres);
+	memcpy(ds->Ws, o->W, sizeof ds->Ws);
+	memcpy(ds->cars, o->car, sizeof ds->cars);
+	calc_car_cols(ds);
 	dataset_retitle(ds, o->title);
 	dataset_keep(s, ds);
 	calc_opts_free(o);

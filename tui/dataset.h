@@ -72,6 +72,11 @@ struct dataset {
 	int nlaw;				/* the laws computed: 1 + --vs */
 	struct law laws[DATASET_MAX_LAWS];	/* [0] is law */
 	char lawnames[DATASET_MAX_LAWS][64];
+	/* The car of each law's series ([0] is veh). */
+	struct veh_params vehs[DATASET_MAX_LAWS];
+	struct tyre tyres[DATASET_MAX_LAWS];
+	double Ws[DATASET_MAX_LAWS];		/* vehicle width [m] */
+	int cars[DATASET_MAX_LAWS];		/* a car of its own (a pin) */
 	double u;	/* speed [m/s] */
 	double df;	/* front steer step [rad] */
 	struct tyre tyre;
@@ -115,6 +120,8 @@ void dataset_free(struct dataset *);
 #define CALC_OPT_TIME	0x04	/* --time T */
 #define CALC_OPT_SERIES	0x08	/* --plot NAME[,NAME...] */
 #define CALC_OPT_EQUAL	0x10	/* --equal: a path at equal scales */
+#define CALC_OPT_CARS	0x20	/* --vs PIN, --vs FILE.state: each series
+				   computed with a car of its own */
 
 struct calc_opts {
 	int width, height;			/* plot size [cells]; 0: default */
@@ -129,7 +136,12 @@ struct calc_opts {
 	double time;				/* --time [s]; 0: default */
 	int nlaw;				/* laws to compute: 1 + number of --vs */
 	struct law law[DATASET_MAX_LAWS];	/* [0] is the session's law */
-	char lawname[DATASET_MAX_LAWS][64];
+	char lawname[DATASET_MAX_LAWS][64];	/* a law, or a pin's label */
+	/* The car of each series: the session's, or a pinned one. */
+	struct veh_params veh[DATASET_MAX_LAWS];
+	struct tyre tyre[DATASET_MAX_LAWS];
+	double W[DATASET_MAX_LAWS];		/* vehicle width [m] */
+	int car[DATASET_MAX_LAWS];		/* a car of its own */
 	const char *cmd;	/* the command's name, for messages */
 	int npos;	/* positional arguments left */
 	char **pos;
@@ -138,7 +150,10 @@ struct calc_opts {
 /*
  * Parse a computing command's arguments (argv[0] is the command name):
  * the options allowed by flags anywhere, everything else positional.
- * Fills law[0] from the session.  On error *cause says what was wrong.
+ * Fills law[0] and the car of series 0 from the session; --vs gives a
+ * law on the session's car, or (with CALC_OPT_CARS) a pin's label or a
+ * state file, whose car and law make a series named by the label or the
+ * file.  On error *cause says what was wrong.
  */
 int calc_parse(struct session *, int argc, char **argv, int flags,
 	    struct calc_opts *, char **cause);

@@ -19,6 +19,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -115,6 +116,68 @@ static const char oct_metrics[] =
     "      end\n"
     "    end\n";
 
+/* Does a series of ds have a car of its own (a pinned one)? */
+static int
+oct_has_cars(const struct dataset *ds)
+{
+	int l;
+
+	for (l = 0; l < ds->nlaw; l++) {
+		if (ds->cars[l])
+			return (1);
+	}
+	return (0);
+}
+
+/* With pinned cars, the vehicle of each series, as columns. */
+static void
+oct_cars(struct buf *b, const struct dataset *ds)
+{
+	static const struct {
+		const char *name;
+		size_t off;
+	} f[] = {
+		{ "M", offsetof(struct veh_params, M) },
+		{ "a", offsetof(struct veh_params, a) },
+		{ "b", offsetof(struct veh_params, b) },
+		{ "I", offsetof(struct veh_params, I) },
+		{ "Caf", offsetof(struct veh_params, Caf) },
+		{ "Car", offsetof(struct veh_params, Car) },
+		{ "Cf", offsetof(struct veh_params, Cf) },
+		{ "Cr", offsetof(struct veh_params, Cr) },
+	};
+	double v[DATASET_MAX_LAWS];
+	char name[16];
+	size_t i;
+	int l;
+
+	if (!oct_has_cars(ds))
+		return;
+	buf_adds(b, "% the car of each series (a pinned car has its own)\n");
+	for (i = 0; i < sizeof f / sizeof f[0]; i++) {
+		for (l = 0; l < ds->nlaw; l++)
+			v[l] = *(const double *)((const char *)&ds->vehs[l] +
+			    f[i].off);
+		snprintf(name, sizeof name, "car%s", f[i].name);
+		export_octave_col(b, name, v, (size_t)ds->nlaw);
+	}
+	buf_adds(b, "\n");
+}
+
+/* The model of series l: its own car first, when the series have cars. */
+static void
+oct_add_model(struct buf *b, const struct dataset *ds)
+{
+	if (oct_has_cars(ds))
+		buf_adds(b, "    M = carM(l); a = cara(l); b = carb(l); "
+		    "I = carI(l);\n"
+		    "    Caf = carCaf(l); Car = carCar(l); Cf = carCf(l); "
+		    "Cr = carCr(l);\n"
+		    "    L = a + b; Cafe = Caf / (1 + Caf * Cf); "
+		    "Care = Car / (1 + Car * Cr);\n");
+	buf_adds(b, oct_model);
+}
+
 /* The header, the vehicle, the laws and the model's effective stiffnesses. */
 static void
 oct_head(struct buf *b, const struct dataset *ds, const char *what)
@@ -162,6 +225,7 @@ oct_head(struct buf *b, const struct dataset *ds, const char *what)
 	export_octave_col(b, "delay", dl, (size_t)ds->nlaw);
 	export_octave_col(b, "lag", lg, (size_t)ds->nlaw);
 	buf_adds(b, "\n");
+	oct_cars(b, ds);
 }
 
 /* The column called base for law l, or -1. */
@@ -216,7 +280,7 @@ oct_k(const struct dataset *ds, int l, double u, double df)
 	const char *why;
 	double k, kL;
 
-	if (law_ratio(&ds->laws[l], &ds->veh, u, df, &k, &kL, &why) != 0)
+	if (law_ratio(&ds->laws[l], &ds->vehs[l], u, df, &k, &kL, &why) != 0)
 		return (NAN);
 	return (k);
 }
@@ -265,7 +329,7 @@ oct_step(struct buf *b, const struct dataset *ds)
 		    ds->n, ds->nlaw, vars[vi].what, vars[vi].name,
 		    vars[vi].unit, vars[vi].unit);
 		buf_printf(b, "for l = 1:%d\n    kk = klaw(l);\n", ds->nlaw);
-		buf_adds(b, oct_model);
+		oct_add_model(b, ds);
 		buf_adds(b, oct_metrics);
 		buf_printf(b, "    yf = squeeze(step(sysf, t));\n"
 		    "    yr = squeeze(step(sysr, t));\n"
@@ -367,7 +431,7 @@ oct_sweep(struct buf *b, const struct dataset *ds)
 	buf_adds(b, "    kk = ksw(i, l);\n"
 	    "    if isnan(kk)\n      continue;   % the law has no k here: none\n"
 	    "    end\n");
-	buf_adds(b, oct_model);
+	oct_add_model(b, ds);
 	buf_adds(b, "    j = 2;\n");
 	buf_adds(b, oct_metrics);
 	buf_adds(b, "    rss = yss; t90r = t90;\n    j = 3;\n");
@@ -461,7 +525,7 @@ oct_test(struct buf *b, const struct dataset *ds)
 	buf_adds(b, "    u = ut(i, l); df = dft(i, l) * pi / 180; kk = kt(i, l);\n"
 	    "    if isnan(kk) || isnan(df)\n      tab(i, 1:2, l) = [ayt(i, l), u];\n"
 	    "      continue;   % the law has no k at this speed: none\n    end\n");
-	buf_adds(b, oct_model);
+	oct_add_model(b, ds);
 	buf_adds(b,
 	    "    % the steady turn: dcgain of the front and rear inputs\n"
 	    "    y = df * (dcgain(sysf) + dcgain(sysr));\n"
@@ -526,7 +590,7 @@ oct_freq(struct buf *b, const struct dataset *ds)
 	    "    kk = klaw(l);\n"
 	    "    if isnan(kk)\n      continue;   %% no k at this speed: none\n"
 	    "    end\n", ds->n, ds->nlaw, ds->nlaw);
-	buf_adds(b, oct_model);
+	oct_add_model(b, ds);
 	buf_adds(b,
 	    "    % the rear input lags by the delay: e^{-jw delay}\n"
 	    "    wv = 2 * pi * f;\n"

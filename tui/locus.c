@@ -22,7 +22,7 @@
 int
 lcs_compute(struct lcs_set *set, const struct veh_params *v, double u0,
     double u1, int n, double df, int nlaw, const struct law *laws,
-    char names[][LCS_LAWNAME], char **cause)
+    char names[][LCS_LAWNAME], const struct veh_params *vehs, char **cause)
 {
 	struct lcs_run *r;
 	const char *why;
@@ -37,15 +37,16 @@ lcs_compute(struct lcs_set *set, const struct veh_params *v, double u0,
 	for (j = 0; j < nlaw && j < LCS_MAX_LAWS; j++) {
 		r = &set->run[j];
 		r->law = laws[j];
+		r->veh = vehs != NULL ? vehs[j] : *v;
 		snprintf(r->lawname, sizeof r->lawname, "%s", names[j]);
 		r->p = xcalloc((size_t)n, sizeof *r->p);
 		set->nlaw = j + 1;
-		if (mdl_locus(v, &laws[j], u0, u1, n, r->p, &why) != 0 ||
-		    mdl_uchar(v, &laws[j], df, &r->uchar, &why) != 0 ||
-		    mdl_ucrit(v, &laws[j], df, &r->ucrit, &why) != 0 ||
-		    (r->uchar.none == NULL && mdl_poles(v, &laws[j],
+		if (mdl_locus(&r->veh, &laws[j], u0, u1, n, r->p, &why) != 0 ||
+		    mdl_uchar(&r->veh, &laws[j], df, &r->uchar, &why) != 0 ||
+		    mdl_ucrit(&r->veh, &laws[j], df, &r->ucrit, &why) != 0 ||
+		    (r->uchar.none == NULL && mdl_poles(&r->veh, &laws[j],
 		    r->uchar.value, &r->at_uchar, &why) != 0) ||
-		    (r->ucrit.none == NULL && mdl_poles(v, &laws[j],
+		    (r->ucrit.none == NULL && mdl_poles(&r->veh, &laws[j],
 		    r->ucrit.value, &r->at_ucrit, &why) != 0)) {
 			xasprintf(cause, "law %s: %s", names[j], why);
 			lcs_free(set);
@@ -232,7 +233,7 @@ lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
 	for (j = 0; j < set->nlaw; j++) {
 		const struct lcs_run *r = &set->run[j];
 
-		if (isfinite(u) && mdl_poles(&set->veh, &r->law, u, &po,
+		if (isfinite(u) && mdl_poles(&r->veh, &r->law, u, &po,
 		    &why) == 0) {
 			snprintf(text, sizeof text, "u=%s", fmt_num(b1, u));
 			mark_poles(mk, &po, j, "@", j == 0 ? text : NULL);
@@ -257,7 +258,7 @@ lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
 	for (j = 0; j < set->nlaw; j++)
 		for (us = ceil(set->u0 / step) * step; us <= set->u1 *
 		    (1 + 1e-12); us += step) {
-			if (mdl_poles(&set->veh, &set->run[j].law, us, &po,
+			if (mdl_poles(&set->run[j].veh, &set->run[j].law, us, &po,
 			    &why) != 0)
 				continue;
 			mark_poles(mk, &po, j, dot, j == 0 ?

@@ -24,6 +24,7 @@
 /* One law's locus. */
 struct lcs_run {
 	struct law law;
+	struct veh_params veh;		/* its car: the set's, or a pinned one */
 	char lawname[LCS_LAWNAME];
 	struct mdl_poles *p;		/* at each of the set's n speeds */
 	struct mdl_opt uchar, ucrit;	/* [m/s] */
@@ -48,7 +49,8 @@ struct lcs_set {
  */
 int lcs_compute(struct lcs_set *, const struct veh_params *, double u0,
 	    double u1, int n, double df, int nlaw, const struct law *laws,
-	    char names[][LCS_LAWNAME], char **cause);
+	    char names[][LCS_LAWNAME], const struct veh_params *vehs,
+	    char **cause);
 void lcs_free(struct lcs_set *);
 /* Pole i of p as text: "-3.876", "-3.876 + 4.125i". */
 void lcs_pole_text(const struct mdl_poles *, int i, char *buf, size_t size);

@@ -183,8 +183,8 @@ drv_run_free(struct drv_run *r)
 int
 drv_compute(struct drv_set *ds, const struct veh_params *v,
     const struct tyre *ty, double u, double df, const struct drive_man *m,
-    double span, int nlaw,
-    const struct law *laws, char names[][DRV_LAWNAME], char **cause)
+    double span, int nlaw, const struct law *laws, char names[][DRV_LAWNAME],
+    const struct veh_params *vehs, const struct tyre *tys, char **cause)
 {
 	struct drive_out o;
 	const char *why;
@@ -204,6 +204,8 @@ drv_compute(struct drv_set *ds, const struct veh_params *v,
 		struct drv_run *r = &ds->run[j];
 
 		r->law = laws[j];
+		r->veh = vehs != NULL ? vehs[j] : *v;
+		r->tyre = tys != NULL ? tys[j] : *ty;
 		snprintf(r->lawname, sizeof r->lawname, "%s", names[j]);
 		if ((cap = drive_samples(m, &laws[j], df, span, dt)) == 0) {
 			xasprintf(cause, "the time span must be > 0 and at "
@@ -223,7 +225,8 @@ drv_compute(struct drv_set *ds, const struct veh_params *v,
 		o.x = r->v[DRV_X];
 		o.y = r->v[DRV_Y];
 		ds->nlaw = j + 1;
-		if (drive_run_tyre(v, ty, &laws[j], u, df, m, span, dt, &o,
+		if (drive_run_tyre(&r->veh, &r->tyre, &laws[j], u, df, m, span,
+		    dt, &o,
 		    &r->n, &r->met, &why) != 0) {
 			xasprintf(cause, "law %s: %s", names[j], why);
 			goto fail;
@@ -461,14 +464,14 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 			x = drv_value(r, DRV_X, tcar);
 			y = drv_value(r, DRV_Y, tcar);
 			psi = drv_value(r, DRV_PSI, tcar);
-			outline(&cars[j], &ds->veh, x, y, psi, k);
+			outline(&cars[j], &r->veh, x, y, psi, k);
 			continue;
 		}
 		for (t = 0; t <= ds->span + 1e-9; t += every / ds->u) {
 			x = drv_value(r, DRV_X, t);
 			y = drv_value(r, DRV_Y, t);
 			psi = drv_value(r, DRV_PSI, t);
-			outline(&cars[j], &ds->veh, x, y, psi, k);
+			outline(&cars[j], &r->veh, x, y, psi, k);
 		}
 	}
 	for (j = 0; j < ds->nlaw; j++) {
@@ -499,7 +502,7 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	spec.by0 -= len / k;
 	spec.by1 += len / k;
 	for (j = 0; j < ds->nlaw; j++)
-		if (drv_unstable(&ds->veh, &ds->run[j].law, ds->u, 1, why,
+		if (drv_unstable(&ds->run[j].veh, &ds->run[j].law, ds->u, 1, why,
 		    sizeof why))
 			break;
 	if (j < ds->nlaw)

@@ -38,6 +38,8 @@ extern const struct drv_varinfo drv_vars[DRV_NVAR];
 /* One law driven through the manoeuvre; samples in SI units. */
 struct drv_run {
 	struct law law;
+	struct veh_params veh;	/* its car: the set's, or a pinned one */
+	struct tyre tyre;
 	char lawname[DRV_LAWNAME];
 	size_t n;
 	double *v[DRV_NVAR];
@@ -69,12 +71,16 @@ void drv_describe(const struct drive_man *, char *buf, size_t size);
 double drv_span(const struct drive_man *, double df, double time);
 /*
  * Drive the manoeuvre for each law at the vehicle, speed and amplitude
- * given.  On failure *cause names the law and the set holds nothing.
+ * given; law j on vehicle vehs[j] with tyre tys[j] when those are not
+ * NULL (a pinned car).  On failure *cause names the law and the set
+ * holds nothing.
  */
 int drv_compute(struct drv_set *, const struct veh_params *,
 	    const struct tyre *, double u, double df,
 	    const struct drive_man *, double span, int nlaw,
-	    const struct law *laws, char names[][DRV_LAWNAME], char **cause);
+	    const struct law *laws, char names[][DRV_LAWNAME],
+	    const struct veh_params *vehs, const struct tyre *tys,
+	    char **cause);
 void drv_free(struct drv_set *);
 /* Print the note of each kind of law used (the Honda curve's), once. */
 struct out;

@@ -66,6 +66,24 @@ enum {
 	RESTRICT_REPLAY
 };
 
+/*
+ * A pinned car (pin.h): everything of the car that a plot computes
+ * with, but not the operating point (u, df), which belongs to the
+ * experiment.
+ */
+#define SESSION_PINS	8
+#define PIN_LABEL_MAX	15	/* bytes of a label */
+
+struct pin {
+	char label[PIN_LABEL_MAX + 1];
+	struct veh_params veh;
+	struct law law;
+	double W;		/* vehicle width [m] */
+	double tyre;		/* 0 linear, 1 fiala */
+	double mu_f, mu_r;	/* peak friction coefficients [-] */
+	char preset[32];	/* the preset it was, or "" */
+};
+
 struct drv_set;		/* drive.h */
 struct record;		/* lab/record.h */
 struct crs_set;		/* course.h */
@@ -94,6 +112,8 @@ struct session {
 	struct crs_set *course;			/* last drive of a course: for the car view */
 	int course_last;			/* the last drive was of a course */
 	double u_fastest;			/* the session's law's last --fastest [m/s]; NAN: none */
+	struct pin pins[SESSION_PINS];		/* pinned cars, oldest first */
+	int npins;
 	struct opts opts;			/* the command-line options */
 	struct lesson_player player;		/* lesson_player_*() in lesson.h */
 	unsigned long ncmds;			/* commands run without error */

@@ -388,10 +388,15 @@ key_car_step(struct scr *scr, int dir)
 static void
 key_pin(struct scr *scr, int arg)
 {
+	int rc;
+
 	(void)arg;
-	if (view_plot_pin(scr) >= 0)
-		scr_set_status(scr, 0, scr->pinned ? "curves pinned: "
-		    "the next change is drawn against them" : "pin removed");
+	if ((rc = view_plot_pin(scr)) > 0)
+		scr_set_status(scr, 0, "curves pinned as %s: the next change "
+		    "is drawn against them (show pins)",
+		    scr->s->pins[scr->s->npins - 1].label);
+	else if (rc == 0)
+		scr_set_status(scr, 0, "pin removed");
 	key_mark_plots(scr);
 }
 

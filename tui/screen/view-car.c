@@ -95,7 +95,7 @@ car_update(struct scr *scr)
 	}
 	cv->tyre = ty;
 	if (drv_compute(&cv->set, &s->veh, &ty, s->u, s->df, &m,
-	    drv_span(&m, s->df, time), n, laws, names, &cause) != 0) {
+	    drv_span(&m, s->df, time), n, laws, names, NULL, NULL, &cause) != 0) {
 		snprintf(cv->why, sizeof cv->why, "%s", cause);
 		free(cause);
 		return (-1);

@@ -63,7 +63,7 @@ locus_poles(struct scr *scr, struct scr_pane_win *pw)
 
 	nlaw = locus_laws(scr, laws, names);
 	if (lcs_compute(&set, &scr->s->veh, LCS_U0, LCS_U1, LCS_N,
-	    scr->s->df, nlaw, laws, names, &cause) != 0) {
+	    scr->s->df, nlaw, laws, names, NULL, &cause) != 0) {
 		locus_error(pw, cause);
 		free(cause);
 		return;

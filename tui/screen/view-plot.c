@@ -7,8 +7,9 @@
  * units, and hands
  * the curves to plot_render, colouring each cell by the curve that owns
  * it.  Under the current response goes the front-steer response of the
- * same car at the same speed and step, and, when pinned, an earlier
- * response kept for comparison (on the tyre it was pinned with).  Above
+ * same car at the same speed and step, and the newest pinned car (p, or
+ * the pin command: its own vehicle, tyre and law) at that speed and step
+ * too, for comparison.  Above
  * u_crit the linear curves grow without bound, so the plot is clipped
  * at a few times the stable levels and says so.
  */
@@ -22,6 +23,7 @@
 
 #include "model/model.h"
 
+#include "tui/pin.h"
 #include "tui/plot.h"
 #include "tui/util.h"
 #include "view.h"
@@ -213,22 +215,20 @@ view_plot_width(const struct scr *scr, const struct scr_pane_win *pw)
 int
 view_plot_pin(struct scr *scr)
 {
-	struct scr_curve c;
-	const char *why;
-	double y[2];
-	int bounded;
+	struct session *s = scr->s;
+	char *cause = NULL;
+	int replaced;
 
-	if (scr->pinned) {
-		scr->pinned = 0;
+	if (s->npins > 0) {
+		(void)pin_remove(s, s->pins[s->npins - 1].label, &cause);
+		free(cause);
 		return (0);
 	}
-	plot_curve(scr->s, &scr->s->law, &c);
-	if (plot_sample(&c, RESP_R, 0.01, 2, y, &bounded, &why) != 0) {
-		scr_set_status(scr, 1, "cannot pin: %s", why);
+	if (pin_add(s, NULL, &replaced, &cause) == NULL) {
+		scr_set_status(scr, 1, "cannot pin: %s", cause);
+		free(cause);
 		return (-1);
 	}
-	scr->pin = c;
-	scr->pinned = 1;
 	return (1);
 }
 
@@ -290,7 +290,7 @@ plot_series_add(const struct scr *scr, enum resp_var var, size_t n,
 	role[spec->nseries++] = crt_attr(CRT_CURVE);
 	if (have_pin) {
 		spec->series[spec->nseries] = (struct plot_series){ plot_t,
-		    plot_y[CURVE_PIN], n, "pinned" };
+		    plot_y[CURVE_PIN], n, s->pins[s->npins - 1].label };
 		role[spec->nseries++] = crt_attr(CRT_PIN);
 	}
 	if (have_ref) {
@@ -353,6 +353,17 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 	law_init(&front, LAW_FRONT);
 	plot_curve(s, &front, &ref);
 	show_ref = scr->show_ref && law_steers_rear(&s->law);
+	/* The newest pin: its car at the speed and step of the moment. */
+	scr->pinned = s->npins > 0;
+	if (scr->pinned) {
+		const struct pin *p = &s->pins[s->npins - 1];
+
+		scr->pin.veh = p->veh;
+		pin_tyre(p, &scr->pin.ty);
+		scr->pin.law = p->law;
+		scr->pin.u = s->u;
+		scr->pin.df = s->df;
+	}
 	bounded = plot_clip(scr, &now, show_ref ? &ref : NULL, var, dt, n,
 	    &spec, &have_ref, &have_pin, &why);
 	if (bounded == -1) {

@@ -33,6 +33,7 @@ void view_readout_explain(struct scr *);
 
 /* view-plot.c: the step responses. */
 void view_plot_draw(struct scr *, struct scr_pane_win *, enum resp_var);
+/* p: pin the car (pin.h) as pinN, or remove the newest pin: 1, 0, -1. */
 int view_plot_pin(struct scr *);
 /* The time span of the step-response plots [s]: t_end (T) or the model's. */
 double view_plot_span(const struct scr *);
