@@ -161,6 +161,12 @@ check "octave: the vehicle of each series" \
 run -c 'step r --vs zs --no-plot' -c 'export octave q.m'
 check "octave: no car columns without a pinned car" sh -c '! grep -q carCf q.m'
 
+run -c 'set Cf 4e-6' -c 'pin soft' -c 'preset table1' \
+    -c 'drive step --vs soft --no-plot' -c 'export octave d.m'
+check "octave: a drive against a pinned car is its samples, not driven again" \
+    sh -c 'head -n 1 d.m | grep -q "a drive against a pinned car, the samples"'
+check "octave: ... with the pinned car's columns" grep -q 'Cf_soft' d.m
+
 # --- a lecturer's lesson: the car with and without compliance
 mkdir -p course
 cat >course/50-compliance.lesson <<'LESSON'

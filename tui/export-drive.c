@@ -712,10 +712,12 @@ crs_print(struct buf *b, const struct dataset *ds)
 void
 export_octave_drive(struct buf *b, const struct dataset *ds)
 {
-	int j, delayed;
+	int j, delayed, cars;
 
-	for (delayed = 0, j = 0; j < ds->nlaw; j++)
+	for (delayed = cars = 0, j = 0; j < ds->nlaw; j++) {
 		delayed |= ds->laws[j].delay > 0;
+		cars |= ds->cars[j];
+	}
 	if (ds->course && !delayed) {
 		drv_vehicle(b, ds, "a course run, driven again with ode45() "
 		    "with the driver in the loop", 0);
@@ -724,6 +726,18 @@ export_octave_drive(struct buf *b, const struct dataset *ds)
 		crs_laws(b, ds);
 		crs_run(b, ds);
 		crs_print(b, ds);
+		drv_samples(b, ds);
+		return;
+	}
+	/* A pinned car's drive is not driven again: its samples only. */
+	if (cars) {
+		buf_printf(b, "%% %s: a drive against a pinned car, the "
+		    "samples as vectors, the paths drawn.\n%% Run it in GNU "
+		    "Octave or MATLAB.\n", PACKAGE_STRING);
+		export_octave_ending(b);
+		buf_printf(b, "titletext = ");
+		export_quote(b, ds->title);
+		buf_printf(b, ";\nfprintf('%%s\\n', titletext);\n");
 		drv_samples(b, ds);
 		return;
 	}
