@@ -21,6 +21,7 @@
 #include "tui/dataset.h"
 #include "tui/lesson/lesson.h"
 #include "tui/manoeuvre.h"
+#include "tui/lab/progress.h"
 #include "tui/policy.h"
 
 #define FUZZ_INPUT_MAX	65536	/* [bytes] */
@@ -39,6 +40,8 @@ fuzz_discard(void *ctx, const char *s, size_t len)
 
 static char fuzz_dir[] = "/tmp/steerlab-fuzz.XXXXXX";
 static char fuzz_path[64];
+static struct lesson_dirs fuzz_dirs;	/* fuzz_dir, then the defaults */
+static struct progress_keep fuzz_progress;	/* kept across inputs */
 
 /* Remove the private directory at exit. */
 static void
@@ -59,7 +62,9 @@ fuzz_write(const uint8_t *data, size_t size)
 			abort();
 		snprintf(fuzz_path, sizeof fuzz_path, "%s/fuzz.lesson",
 		    fuzz_dir);
-		policy_add_lesson_dir(fuzz_dir);	/* readable when restricted */
+		/* Readable when restricted. */
+		policy_add_lesson_dir(&fuzz_dirs, fuzz_dir);
+		policy_find_lesson_dirs(&fuzz_dirs);
 		atexit(fuzz_cleanup);
 	}
 	fd = open(fuzz_path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
@@ -82,6 +87,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		return (0);
 	fuzz_write(data, size);
 	session_init(&s);
+	s.opts.dirs = fuzz_dirs;
+	s.progress = &fuzz_progress;
 	s.restricted = 1;
 	if ((l = lesson_load(&s, fuzz_path, &cause)) == NULL) {
 		free(cause);

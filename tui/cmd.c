@@ -71,9 +71,6 @@ const struct cmd_entry *cmd_table[] = {
 typedef char cmd_table_fits[sizeof cmd_table / sizeof cmd_table[0] - 1 <=
     SESSION_CMDS ? 1 : -1];
 
-static const struct cmd_hook *cmd_hook;	/* around every command */
-static int cmd_nest;			/* commands running */
-
 /* Order two names for the list of candidates. */
 static int
 cmd_cmp_names(const void *a, const void *b)
@@ -331,15 +328,15 @@ cmd_run_one(struct session *s, int argc, char **argv, struct out *o,
 }
 
 void
-cmd_set_hook(const struct cmd_hook *h)
+cmd_set_hook(struct session *s, const struct cmd_hook *h)
 {
-	cmd_hook = h;
+	s->hook = h;
 }
 
 int
-cmd_depth(void)
+cmd_depth(const struct session *s)
 {
-	return (cmd_nest);
+	return (s->cmd_nest);
 }
 
 /* Run one command, with the hook (the transcript) around it. */
@@ -347,18 +344,18 @@ enum cmd_retval
 cmd_run(struct session *s, int argc, char **argv, struct out *o,
     char **cause)
 {
-	const struct cmd_hook *h = cmd_hook;
+	const struct cmd_hook *h = s->hook;
 	struct cmd_frame f;
 	enum cmd_retval rv;
 
 	memset(&f, 0, sizeof f);
 	f.s = s;
-	f.depth = cmd_nest;
+	f.depth = s->cmd_nest;
 	if (h != NULL)
 		o = h->enter(&f, o);
-	cmd_nest++;
+	s->cmd_nest++;
 	rv = cmd_run_one(s, argc, argv, o, cause);
-	cmd_nest--;
+	s->cmd_nest--;
 	if (h != NULL)
 		h->leave(&f, argc, argv, rv == CMD_ERROR ? *cause : NULL);
 	return (rv);

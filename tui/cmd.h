@@ -95,10 +95,10 @@ struct cmd_hook {
 	void		 (*leave)(struct cmd_frame *, int argc, char **argv,
 			    const char *error);
 };
-/* Set the hook, or none with NULL. */
-void cmd_set_hook(const struct cmd_hook *);
-/* How many commands are running now, one inside another. */
-int cmd_depth(void);
+/* Set the hook of s, or none with NULL. */
+void cmd_set_hook(struct session *, const struct cmd_hook *);
+/* How many commands are running on s now, one inside another. */
+int cmd_depth(const struct session *);
 
 /* Look up a command by alias, exact name or unique prefix. */
 const struct cmd_entry *cmd_find(const char *name, char **cause);

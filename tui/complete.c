@@ -81,8 +81,9 @@ complete_add_units(struct complete *c, const char *text, const char *name)
 
 /* Add every candidate of the kinds in what. */
 static void
-complete_add_kinds(struct complete *c, const char *text, unsigned what,
-    const struct cmd_entry *ce, const char *arg1)
+complete_add_kinds(const struct session *s, struct complete *c,
+    const char *text, unsigned what, const struct cmd_entry *ce,
+    const char *arg1)
 {
 	const struct cmd_entry **e;
 	const struct law_entry *k;
@@ -118,7 +119,7 @@ complete_add_kinds(struct complete *c, const char *text, unsigned what,
 	if (what & CMD_C_UNIT)
 		complete_add_units(c, text, arg1);
 	if (what & CMD_C_LESSON) {
-		names = lesson_names();
+		names = lesson_names(&s->opts.dirs);
 		for (i = 0; names[i] != NULL; i++)
 			complete_add(c, text, names[i]);
 		lesson_names_free(names);
@@ -202,7 +203,7 @@ complete_word(const struct session *s, const char *line, int start,
 		nword++;
 	}
 	if (nword == 0) {
-		complete_add_kinds(c, text, CMD_C_COMMAND, NULL, NULL);
+		complete_add_kinds(s, c, text, CMD_C_COMMAND, NULL, NULL);
 		goto done;
 	}
 	if ((ce = cmd_find(words[0], &cause)) == NULL) {
@@ -212,7 +213,7 @@ complete_word(const struct session *s, const char *line, int start,
 	what = complete_arg(ce, nword);
 	/* File names are the caller's to add: readline knows them. */
 	c->files = (what & CMD_C_FILE) && !s->restricted;
-	complete_add_kinds(c, text, what, ce, nword > 1 ? words[1] : NULL);
+	complete_add_kinds(s, c, text, what, ce, nword > 1 ? words[1] : NULL);
 done:
 	complete_sort(c);
 	free(before);

@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "batch.h"
@@ -28,7 +29,6 @@
 #include "signals.h"
 #include "statefile.h"
 #include "tui/lab/class.h"
-#include "tui/lab/handin.h"
 #include "tui/lab/progress.h"
 #include "tui/lab/record.h"
 #include "tui/lesson/lesson.h"
@@ -274,7 +274,7 @@ main_option(int c, struct opts *opts, struct main_args *a)
 		a->list = 1;
 		break;
 	case OPT_LESSON_DIR:
-		policy_add_lesson_dir(optarg);
+		policy_add_lesson_dir(&opts->dirs, optarg);
 		break;
 	case OPT_RESUME:
 		opts->resume = 1;
@@ -327,7 +327,8 @@ main_option(int c, struct opts *opts, struct main_args *a)
 
 /*
  * Refuse options that do not go together, and take what the environment
- * adds (NO_COLOR, STEERLAB_HANDIN) and what follows from the options.
+ * adds (NO_COLOR, STEERLAB_HANDIN, the lesson directories) and what
+ * follows from the options.
  */
 static void
 main_settle(struct opts *opts, struct main_args *a)
@@ -346,6 +347,7 @@ main_settle(struct opts *opts, struct main_args *a)
 	if (opts->handin == NULL && (env = getenv("STEERLAB_HANDIN")) != NULL &&
 	    *env != '\0')
 		opts->handin = env;
+	policy_find_lesson_dirs(&opts->dirs);
 	a->class.lesson = opts->lesson;
 	a->class.ascii = opts->ascii;
 	a->class.mono = opts->mono;
@@ -452,19 +454,19 @@ main_std_fds(void)
  * that cannot be found.
  */
 static void
-main_warn_lesson_dirs(void)
+main_warn_lesson_dirs(const struct lesson_dirs *ld)
 {
 	const char *dir;
 	char *q;
 	int i;
 
-	for (i = 0; (dir = policy_lesson_dir(i)) != NULL; i++) {
-		if (!policy_lesson_dir_missing(i))
+	for (i = 0; (dir = policy_lesson_dir(ld, i)) != NULL; i++) {
+		if (!policy_lesson_dir_missing(ld, i))
 			continue;
 		q = policy_quote(dir);
 		fprintf(stderr, "steerlab: lesson directory %s (from %s) is "
 		    "not a directory: no lessons are read from it\n", q,
-		    policy_lesson_dir_origin(i));
+		    policy_lesson_dir_origin(ld, i));
 		free(q);
 	}
 }
@@ -474,6 +476,7 @@ int
 main(int argc, char **argv)
 {
 	static struct session s;
+	static struct progress_keep progress;
 	struct opts opts;
 	struct main_args a;
 	struct out o;
@@ -483,20 +486,21 @@ main(int argc, char **argv)
 	main_std_fds();
 	atexit(out_stdout_close);
 	setlocale(LC_CTYPE, "");
-	handin_set_start();
 	main_parse(argc, argv, &opts, &a);
+	opts.started = (long long)time(NULL);
 
 	session_init(&s);
 	s.opts = opts;
+	s.progress = &progress;
 	st.stop = opts.exit_on_error;
 	s.restricted = a.restricted > policy_env_restricted() ? a.restricted :
 	    policy_env_restricted();
 	out_stdout(&o, opts.ascii);
 	if (a.class.dir == NULL)
-		main_warn_lesson_dirs();
+		main_warn_lesson_dirs(&s.opts.dirs);
 
 	if (a.class.dir != NULL) {
-		a.class.known = lesson_names();
+		a.class.known = lesson_names(&s.opts.dirs);
 		rv = class_main(&a.class, &o);
 		lesson_names_free(a.class.known);
 	}
@@ -509,9 +513,9 @@ main(int argc, char **argv)
 		rv = main_face(&s, &a, &o, &st);
 	}
 	free(a.src);
-	if (progress_unsaved() != NULL) {
+	if (progress_unsaved(&s) != NULL) {
 		fprintf(stderr, "steerlab: progress: not saved: %s\n",
-		    progress_unsaved());
+		    progress_unsaved(&s));
 		if (rv == 0)
 			rv = 1;
 	}

@@ -5,10 +5,11 @@
  * writer and reader in statefile.c still refuse links, directories and
  * devices).  In restricted mode nothing is written and only files whose
  * real path (symbolic links and ".." resolved) lies inside a lesson
- * directory are read.  The lesson directories are, in the order lessons
- * are looked for: those added with policy_add_lesson_dir(), the ones in
- * STEERLAB_LESSONS, the source tree's lessons for a program run from its
- * build tree, and the installed package data directory.
+ * directory are read.  The lesson directories (a struct lesson_dirs,
+ * the session's s->opts.dirs) are, in the order lessons are looked for:
+ * those added with policy_add_lesson_dir(), the ones in STEERLAB_LESSONS,
+ * the source tree's lessons for a program run from its build tree, and
+ * the installed package data directory.
  */
 
 #include "config.h"
@@ -27,22 +28,9 @@
 
 #define POLICY_QUOTE_MAX	60	/* bytes of user text shown */
 
-/* A lesson directory: as given, for searching, and its real path. */
-struct policy_dir {
-	char *path;
-	char *real;	/* NULL while it does not exist */
-	const char *origin;	/* who named it: "--lesson-dir", ... */
-};
-
-static struct policy_dir *policy_given;	/* --lesson-dir, in order */
-static int policy_ngiven;
-static struct policy_dir *policy_found;	/* the environment and defaults */
-static int policy_nfound;
-static int policy_ready;	/* policy_found is filled */
-
 /* Append dir, named by origin, to a list, once. */
 static void
-policy_push(struct policy_dir **v, int *n, const char *dir,
+policy_push(struct lesson_dir **v, int *n, const char *dir,
     const char *origin)
 {
 	int i;
@@ -84,41 +72,39 @@ policy_build_tree(void)
 	return (dir);
 }
 
-/* Add STEERLAB_LESSONS, the build tree's lessons and the installed ones. */
-static void
-policy_setup(void)
+void
+policy_find_lesson_dirs(struct lesson_dirs *ld)
 {
 	const char *env;
 	char *copy, *p, *dir;
 
-	if (policy_ready)
+	if (ld->ready)
 		return;
-	policy_ready = 1;
+	ld->ready = 1;
 	if ((env = getenv("STEERLAB_LESSONS")) != NULL) {
 		copy = xstrdup(env);
 		for (p = copy; (dir = strsep(&p, ":")) != NULL; )
-			policy_push(&policy_found, &policy_nfound, dir,
+			policy_push(&ld->found, &ld->nfound, dir,
 			    "STEERLAB_LESSONS");
 		free(copy);
 	}
 	if ((dir = policy_build_tree()) != NULL) {
-		policy_push(&policy_found, &policy_nfound, dir,
+		policy_push(&ld->found, &ld->nfound, dir,
 		    "the source tree");
 		free(dir);
 	}
-	policy_push(&policy_found, &policy_nfound, LESSONDIR, "installed");
+	policy_push(&ld->found, &ld->nfound, LESSONDIR, "installed");
 }
 
 /* The i-th lesson directory in search order, or NULL. */
-static const struct policy_dir *
-policy_dir(int i)
+static const struct lesson_dir *
+policy_dir(const struct lesson_dirs *ld, int i)
 {
-	policy_setup();
-	if (i >= 0 && i < policy_ngiven)
-		return (&policy_given[i]);
-	i -= policy_ngiven;
-	if (i >= 0 && i < policy_nfound)
-		return (&policy_found[i]);
+	if (i >= 0 && i < ld->ngiven)
+		return (&ld->given[i]);
+	i -= ld->ngiven;
+	if (i >= 0 && i < ld->nfound)
+		return (&ld->found[i]);
 	return (NULL);
 }
 
@@ -134,31 +120,31 @@ policy_env_restricted(void)
 }
 
 void
-policy_add_lesson_dir(const char *dir)
+policy_add_lesson_dir(struct lesson_dirs *ld, const char *dir)
 {
-	policy_push(&policy_given, &policy_ngiven, dir, "--lesson-dir");
+	policy_push(&ld->given, &ld->ngiven, dir, "--lesson-dir");
 }
 
 const char *
-policy_lesson_dir(int i)
+policy_lesson_dir(const struct lesson_dirs *ld, int i)
 {
-	const struct policy_dir *d = policy_dir(i);
+	const struct lesson_dir *d = policy_dir(ld, i);
 
 	return (d != NULL ? d->path : NULL);
 }
 
 const char *
-policy_lesson_dir_origin(int i)
+policy_lesson_dir_origin(const struct lesson_dirs *ld, int i)
 {
-	const struct policy_dir *d = policy_dir(i);
+	const struct lesson_dir *d = policy_dir(ld, i);
 
 	return (d != NULL ? d->origin : NULL);
 }
 
 int
-policy_lesson_dir_missing(int i)
+policy_lesson_dir_missing(const struct lesson_dirs *ld, int i)
 {
-	const struct policy_dir *d = policy_dir(i);
+	const struct lesson_dir *d = policy_dir(ld, i);
 	struct stat sb;
 
 	if (d == NULL || (strcmp(d->origin, "--lesson-dir") != 0 &&
@@ -208,7 +194,7 @@ policy_check_write(const struct session *s, const char *path, char **cause)
 int
 policy_check_read(const struct session *s, const char *path, char **cause)
 {
-	const struct policy_dir *d;
+	const struct lesson_dir *d;
 	char *real, *q;
 	size_t len;
 	int i;
@@ -219,7 +205,7 @@ policy_check_read(const struct session *s, const char *path, char **cause)
 	if (!s->restricted)
 		return (0);
 	if ((real = realpath(path, NULL)) != NULL) {
-		for (i = 0; (d = policy_dir(i)) != NULL; i++) {
+		for (i = 0; (d = policy_dir(&s->opts.dirs, i)) != NULL; i++) {
 			if (d->real == NULL)
 				continue;
 			len = strlen(d->real);

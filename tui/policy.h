@@ -31,37 +31,43 @@
 int policy_env_restricted(void);
 
 /*
- * Add a lesson directory (from --lesson-dir): lessons are looked for in
- * it, and restricted mode may read its files.  Call before any command
- * runs.
+ * Add a lesson directory (from --lesson-dir) to ld: lessons are looked
+ * for in it, and restricted mode may read its files.  Call before any
+ * command runs.
  */
-void policy_add_lesson_dir(const char *dir);
+void policy_add_lesson_dir(struct lesson_dirs *ld, const char *dir);
 /*
- * The i-th lesson directory (0-based) in the order lessons are looked
- * for, as it was given, or NULL past the last: the --lesson-dir ones,
- * those of STEERLAB_LESSONS, the source tree's lessons/ for a program
- * run from its build tree, and the installed lessons.
+ * Add to ld, once, the lesson directories nobody gave on the command
+ * line: those of STEERLAB_LESSONS, the source tree's lessons/ for a
+ * program run from its build tree, and the installed lessons.  main()
+ * calls it once the options are read.
  */
-const char *policy_lesson_dir(int i);
+void policy_find_lesson_dirs(struct lesson_dirs *ld);
+/*
+ * The i-th lesson directory of ld (0-based) in the order lessons are
+ * looked for, as it was given, or NULL past the last: the --lesson-dir
+ * ones, then those policy_find_lesson_dirs() added.
+ */
+const char *policy_lesson_dir(const struct lesson_dirs *ld, int i);
 /*
  * Who named the i-th lesson directory: "--lesson-dir",
  * "STEERLAB_LESSONS", "the source tree" or "installed"; NULL past the
  * last.
  */
-const char *policy_lesson_dir_origin(int i);
+const char *policy_lesson_dir_origin(const struct lesson_dirs *ld, int i);
 /*
  * Is the i-th lesson directory one a person named (--lesson-dir,
  * STEERLAB_LESSONS) that is not a directory?  The defaults are allowed
  * to be absent.
  */
-int policy_lesson_dir_missing(int i);
+int policy_lesson_dir_missing(const struct lesson_dirs *ld, int i);
 
 /* May s write path?  0, or -1 with *cause allocated. */
 int policy_check_write(const struct session *, const char *path,
 	    char **cause);
 /*
  * May s read path?  Always 0 outside restricted mode; in restricted mode
- * only when the file's real path lies inside a lesson directory.
+ * only when the file's real path lies inside one of s->opts.dirs.
  */
 int policy_check_read(const struct session *, const char *path,
 	    char **cause);

@@ -6,12 +6,50 @@
  *
  * The options main() parsed from the command line live in s->opts, for
  * the code that acts on them later (resume, transcripts, the screen).
+ *
+ * All of a program's state is here or reached from here, but for what
+ * the C library, ncurses, readline and signal handling keep per process
+ * and call back into without a context pointer:
+ *
+ *	signals.c	what a handler has seen, and the terminal to give
+ *			back: a handler and atexit() reach only file scope;
+ *	repl.c,		the line handed over and the session to complete
+ *	screen/cmdline.c  for: readline's callback interface and its
+ *			completion hooks take no context; cmdline.c also
+ *			queues the keys it feeds readline, and repl.c notes
+ *			a SIGINT;
+ *	complete.c	the candidates readline's generator hands out, one
+ *			per call with no context;
+ *	crt.c		ncurses' SCREEN and input pad, the attributes of its
+ *			one terminal, and the signal masks and actions its
+ *			wait swaps in and gives back;
+ *	out.c		the first error writing stdout, which the atexit()
+ *			close reports.
  */
 
 #ifndef STEERLAB_SESSION_H
 #define STEERLAB_SESSION_H
 
 #include "model/model.h"
+
+/* A lesson directory: as it was given, and its real path (policy.h). */
+struct lesson_dir {
+	char *path;
+	char *real;		/* NULL while it does not exist */
+	const char *origin;	/* who named it: "--lesson-dir", ... */
+};
+
+/*
+ * Where lessons are looked for (policy.h): those a person gave with
+ * --lesson-dir, then the ones policy_find_lesson_dirs() adds.
+ */
+struct lesson_dirs {
+	struct lesson_dir *given;	/* --lesson-dir, in order */
+	int ngiven;
+	struct lesson_dir *found;	/* the environment and defaults */
+	int nfound;
+	int ready;			/* found is filled */
+};
 
 /* What the command line asked for; all zero/NULL by default. */
 struct opts {
@@ -27,6 +65,10 @@ struct opts {
 	int screen;		/* the full screen is up: stderr is not free */
 	const char *handin;	/* the hand-in box (--handin-dir or
 				   STEERLAB_HANDIN), or NULL */
+	struct lesson_dirs dirs;	/* --lesson-dir, STEERLAB_LESSONS and
+					   the defaults */
+	long long started;	/* when steerlab started, for a hand-in's
+				   record [s since 1970]; 0: not noted */
 };
 
 struct lesson;
@@ -87,6 +129,8 @@ struct pin {
 struct drv_set;		/* drive.h */
 struct record;		/* lab/record.h */
 struct crs_set;		/* course.h */
+struct cmd_hook;	/* cmd.h */
+struct progress_keep;	/* lab/progress.h */
 
 struct session {
 	struct veh_params veh;
@@ -114,6 +158,9 @@ struct session {
 	double u_fastest;			/* the session's law's last --fastest [m/s]; NAN: none */
 	struct pin pins[SESSION_PINS];		/* pinned cars, oldest first */
 	int npins;
+	struct progress_keep *progress;		/* beside the progress file, or NULL */
+	const struct cmd_hook *hook;		/* around every command, or NULL */
+	int cmd_nest;				/* commands running, one inside another */
 	struct opts opts;			/* the command-line options */
 	struct lesson_player player;		/* lesson_player_*() in lesson.h */
 	unsigned long ncmds;			/* commands run without error */

@@ -45,14 +45,6 @@
 #define HANDIN_DIR_FLAGS	(O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC)
 #endif
 
-static time_t handin_started;	/* when the session began */
-
-void
-handin_set_start(void)
-{
-	handin_started = time(NULL);
-}
-
 /* The user running steerlab, from the password database. */
 static int
 handin_user(char *user, char **cause)
@@ -155,8 +147,8 @@ handin_text(const struct session *s, const struct progress *p,
 	    "reads (`steerlab --class`):\n\n");
 	buf_printf(&b, "%s\nsteerlab-handin %d\nuser %s\nhanded-in %s\n"
 	    "written %lld\nstarted %lld\n", HANDIN_FENCE, HANDIN_VERSION, user,
-	    what, (long long)now, (long long)(handin_started != 0 ?
-	    handin_started : now));
+	    what, (long long)now, (long long)(s->opts.started != 0 ?
+	    s->opts.started : (long long)now));
 	buf_adds(&b, prog);
 	buf_printf(&b, "```\n");
 	free(report);

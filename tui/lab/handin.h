@@ -59,9 +59,6 @@ struct handin {
 	struct progress progress;		/* of the lessons handed in */
 };
 
-/* Note when the session began, for the records; call once at start. */
-void handin_set_start(void);
-
 /*
  * Hand in s's work on lesson (a name or unique prefix of one played;
  * NULL: every lesson played) into the box.  0 with *file the allocated

@@ -31,11 +31,6 @@
 #include "tui/units.h"
 #include "tui/util.h"
 
-static struct progress prog_mem;	/* the last progress seen */
-static int prog_warned;			/* a problem has been said */
-static char *prog_unsaved;		/* why progress was not saved */
-static int prog_locked_out;		/* another session held the lock */
-
 #define PROG_LOCK_WAIT	5	/* seconds to wait for another session [s] */
 
 static const char *const prog_states[] = { "none", "ran", "done", "error" };
@@ -717,28 +712,38 @@ progress_duration(char *buf, size_t size, double t)
 
 /* Keep why the progress was lost (the first reason), for the exit. */
 static void
-prog_lost(char *cause)
+prog_lost(const struct session *s, char *cause)
 {
-	if (prog_unsaved == NULL)
-		prog_unsaved = cause;
+	if (s->progress != NULL && s->progress->unsaved == NULL)
+		s->progress->unsaved = cause;
 	else
 		free(cause);
 }
 
 const char *
-progress_unsaved(void)
+progress_unsaved(const struct session *s)
 {
-	return (prog_unsaved);
+	return (s->progress != NULL ? s->progress->unsaved : NULL);
 }
 
-/* Say a problem once per process, on o. */
+/* Say a problem once per process (each time without a keeper), on o. */
 static void
-prog_warn(struct out *o, const char *msg)
+prog_warn(const struct session *s, struct out *o, const char *msg)
 {
-	if (prog_warned)
-		return;
-	prog_warned = 1;
+	if (s->progress != NULL) {
+		if (s->progress->warned)
+			return;
+		s->progress->warned = 1;
+	}
 	out_printf(o, "progress: %s\n", msg);
+}
+
+/* Forget that a problem was said: the next one is said again. */
+static void
+prog_unwarn(const struct session *s)
+{
+	if (s->progress != NULL)
+		s->progress->warned = 0;
 }
 
 /*
@@ -781,10 +786,12 @@ prog_read(struct progress *p, const char *path, char **cause)
 
 /* Replace the copy in memory by p. */
 static void
-prog_remember(const struct progress *p)
+prog_remember(const struct session *s, const struct progress *p)
 {
-	progress_free(&prog_mem);
-	prog_copy(&prog_mem, p);
+	if (s->progress == NULL)
+		return;
+	progress_free(&s->progress->seen);
+	prog_copy(&s->progress->seen, p);
 }
 
 /*
@@ -931,6 +938,15 @@ prog_update(struct progress *p, const char *name, int nsteps,
 	}
 }
 
+/* Record one change in the copy in memory. */
+static void
+prog_update_mem(const struct session *s, const char *name, int nsteps,
+    const struct prog_change *ch)
+{
+	if (s->progress != NULL)
+		prog_update(&s->progress->seen, name, nsteps, ch);
+}
+
 static int prog_commit(const struct session *, const char *, int,
 		    const struct prog_change *, struct out *);
 
@@ -1012,26 +1028,28 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 	if (!prog_name_ok(name) || nsteps < 1 || nsteps > PROGRESS_MAX_STEPS ||
 	    step < 0 || step >= nsteps)
 		return (0);
-	if (prog_memory_only(s) || prog_locked_out) {
-		prog_update(&prog_mem, name, nsteps, ch);
+	if (prog_memory_only(s) || (s->progress != NULL &&
+	    s->progress->locked_out)) {
+		prog_update_mem(s, name, nsteps, ch);
 		return (0);
 	}
 	if (statefile_path(PROGRESS_FILE, &path, &cause) != 0) {
-		prog_update(&prog_mem, name, nsteps, ch);
+		prog_update_mem(s, name, nsteps, ch);
 		xasprintf(&msg, "not saved: %s", cause);
-		prog_warn(o, msg);
+		prog_warn(s, o, msg);
 		free(msg);
-		prog_lost(cause);
+		prog_lost(s, cause);
 		return (-1);
 	}
 	if ((lock = prog_lock(s, path, o)) == -2) {
-		prog_locked_out = 1;
-		prog_update(&prog_mem, name, nsteps, ch);
-		prog_warned = 0;	/* the other session may save later */
+		if (s->progress != NULL)
+			s->progress->locked_out = 1;
+		prog_update_mem(s, name, nsteps, ch);
+		prog_unwarn(s);		/* the other session may save later */
 		xasprintf(&msg, "not saved: another steerlab of yours held "
 		    "the progress file for %d s; this one goes on without "
 		    "saving it", PROG_LOCK_WAIT);
-		prog_warn(o, msg);
+		prog_warn(s, o, msg);
 		free(msg);
 		free(path);
 		return (-1);
@@ -1041,9 +1059,9 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 		/* Never overwrite a file that could not be read. */
 		if (lock != -1)
 			close(lock);
-		prog_update(&prog_mem, name, nsteps, ch);
+		prog_update_mem(s, name, nsteps, ch);
 		xasprintf(&msg, "not saved: %s", cause);
-		prog_warn(o, msg);
+		prog_warn(s, o, msg);
 		free(msg);
 		free(cause);
 		free(path);
@@ -1057,24 +1075,24 @@ prog_commit(const struct session *s, const char *name, int nsteps,
 		else
 			xasprintf(&msg, "%s; starting afresh", cause);
 		/* Said even if an earlier problem was: this one is new. */
-		prog_warned = 0;
-		prog_warn(o, msg);
+		prog_unwarn(s);
+		prog_warn(s, o, msg);
 		free(msg);
 		free(bad);
 		free(cause);
 		cause = NULL;
 	}
 	prog_update(&p, name, nsteps, ch);
-	prog_remember(&p);
+	prog_remember(s, &p);
 	text = progress_format(&p);
 	rv = statefile_write_atomic(path, text, strlen(text), &cause);
 	if (lock != -1)
 		close(lock);
 	if (rv != 0) {
 		xasprintf(&msg, "not saved: %s", cause);
-		prog_warn(o, msg);
+		prog_warn(s, o, msg);
 		free(msg);
-		prog_lost(cause);
+		prog_lost(s, cause);
 	}
 	free(text);
 	free(path);
@@ -1094,7 +1112,7 @@ progress_get(const struct session *s, struct progress *p, char **problem)
 		rv = prog_read(p, path, &cause);
 		free(path);
 		if (rv == 0) {
-			prog_remember(p);
+			prog_remember(s, p);
 			return;
 		}
 		if (rv > 0) {
@@ -1103,7 +1121,10 @@ progress_get(const struct session *s, struct progress *p, char **problem)
 		}
 	}
 	*problem = cause;
-	prog_copy(p, &prog_mem);
+	if (s->progress != NULL)
+		prog_copy(p, &s->progress->seen);
+	else
+		memset(p, 0, sizeof *p);
 }
 
 /*

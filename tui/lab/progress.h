@@ -138,6 +138,19 @@ struct progress {
 	struct progress_lesson *lesson;
 };
 
+/*
+ * What a program keeps of the progress beside the file, for its session
+ * (s->progress; main() owns it): the copy in memory that strict mode,
+ * replays and a file that cannot be written fall back on, and what was
+ * said of the file's problems.
+ */
+struct progress_keep {
+	struct progress seen;	/* the last progress seen */
+	int warned;		/* a problem has been said */
+	char *unsaved;		/* why progress was not saved */
+	int locked_out;		/* another session held the lock */
+};
+
 /* What one lesson's progress adds up to. */
 struct progress_sum {
 	int played;		/* steps played */
@@ -271,6 +284,6 @@ void progress_free(struct progress *);
  * Why a lesson's progress could not be written to the progress file (a
  * full disk), or NULL: the program says it again at its end and exits 1.
  */
-const char *progress_unsaved(void);
+const char *progress_unsaved(const struct session *);
 
 #endif /* STEERLAB_PROGRESS_H */

@@ -128,8 +128,10 @@ record_failed(const struct session *s)
 
 /* Close the transcript and forget it (what failed is kept). */
 static void
-rec_close(struct record *r)
+rec_close(struct session *s)
 {
+	struct record *r = s->record;
+
 	if (r->fd != -1)
 		close(r->fd);
 	r->fd = -1;
@@ -139,7 +141,7 @@ rec_close(struct record *r)
 	r->width = 0;
 	free(r->out.p);
 	memset(&r->out, 0, sizeof r->out);
-	cmd_set_hook(NULL);
+	cmd_set_hook(s, NULL);
 }
 
 /* Is c a byte that needs no quoting in a command word? */
@@ -388,12 +390,12 @@ record_start(struct session *s, const char *path, char **cause)
 		r->fd = -1;
 	}
 	r->fd = fd;
-	cmd_set_hook(&rec_hook);
+	cmd_set_hook(s, &rec_hook);
 	r->file = xstrdup(path);
 	r->ncmd = 0;
 	r->width = 0;
 	if (rec_flush(r, &b, cause) != 0) {
-		rec_close(r);
+		rec_close(s);
 		free(b.p);
 		return (-1);
 	}
@@ -420,7 +422,7 @@ record_stop(struct session *s, char **cause)
 	free(line);
 	rv = rec_flush(r, &b, cause);
 	free(b.p);
-	rec_close(r);
+	rec_close(s);
 	return (rv);
 }
 
@@ -450,7 +452,7 @@ record_as(struct session *s, int argc, char **argv)
 	struct record *r = s->record;
 	int i;
 
-	if (r == NULL || cmd_depth() != 1 || argc < 1)
+	if (r == NULL || cmd_depth(s) != 1 || argc < 1)
 		return;
 	for (i = 0; i < argc; i++) {
 		if (i > 0)
@@ -547,7 +549,7 @@ rec_leave(struct cmd_frame *f, int argc, char **argv, const char *error)
 			fflush(stderr);
 		}
 		free(cause);
-		rec_close(r);
+		rec_close(f->s);
 	} else
 		r->ncmd++;
 	free(b.p);

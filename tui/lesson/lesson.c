@@ -65,7 +65,7 @@ strp_cmp(const void *a, const void *b)
 }
 
 char **
-lesson_names(void)
+lesson_names(const struct lesson_dirs *ld)
 {
 	char **v = NULL, *name, *path;
 	const char *dir;
@@ -75,7 +75,7 @@ lesson_names(void)
 	int i, j, n = 0;
 	DIR *d;
 
-	for (i = 0; (dir = policy_lesson_dir(i)) != NULL; i++) {
+	for (i = 0; (dir = policy_lesson_dir(ld, i)) != NULL; i++) {
 		if ((d = opendir(dir)) == NULL)
 			continue;
 		while ((de = readdir(d)) != NULL) {
@@ -120,14 +120,14 @@ lesson_names_free(char **v)
 
 /* The file of lesson name in the first directory that has it, or NULL. */
 static char *
-lesson_find_exact(const char *name)
+lesson_find_exact(const struct lesson_dirs *ld, const char *name)
 {
 	const char *dir;
 	char *path;
 	struct stat sb;
 	int i;
 
-	for (i = 0; (dir = policy_lesson_dir(i)) != NULL; i++) {
+	for (i = 0; (dir = policy_lesson_dir(ld, i)) != NULL; i++) {
 		xasprintf(&path, "%s/%s%s", dir, name, LESSON_SUFFIX);
 		if (stat(path, &sb) == 0 && S_ISREG(sb.st_mode))
 			return (path);
@@ -141,22 +141,22 @@ lesson_find_exact(const char *name)
  * that do not exist, since a mistyped one is the likely reason.
  */
 static void
-lesson_not_found(const char *want, char **cause)
+lesson_not_found(const struct lesson_dirs *ld, const char *want, char **cause)
 {
 	const char *dir;
 	char *missing = NULL, *tmp, *q;
 	int i;
 
-	for (i = 0; (dir = policy_lesson_dir(i)) != NULL; i++) {
-		if (!policy_lesson_dir_missing(i))
+	for (i = 0; (dir = policy_lesson_dir(ld, i)) != NULL; i++) {
+		if (!policy_lesson_dir_missing(ld, i))
 			continue;
 		q = policy_quote(dir);
 		if (missing == NULL)
 			xasprintf(&missing, "%s (from %s)", q,
-			    policy_lesson_dir_origin(i));
+			    policy_lesson_dir_origin(ld, i));
 		else {
 			xasprintf(&tmp, "%s, %s (from %s)", missing, q,
-			    policy_lesson_dir_origin(i));
+			    policy_lesson_dir_origin(ld, i));
 			free(missing);
 			missing = tmp;
 		}
@@ -177,24 +177,25 @@ lesson_not_found(const char *want, char **cause)
  * the path and sets *found to the full name.
  */
 static char *
-lesson_resolve(const char *want, char **found, char **cause)
+lesson_resolve(const struct lesson_dirs *ld, const char *want, char **found,
+    char **cause)
 {
 	char **names, *path = NULL;
 	int i, n;
 
-	if ((path = lesson_find_exact(want)) != NULL) {
+	if ((path = lesson_find_exact(ld, want)) != NULL) {
 		*found = xstrdup(want);
 		return (path);
 	}
-	names = lesson_names();
+	names = lesson_names(ld);
 	for (n = 0; names[n] != NULL; n++)
 		continue;
 	if ((i = lesson_name_pick((const char *const *)names, n, want,
 	    cause)) >= 0) {
 		*found = xstrdup(names[i]);
-		path = lesson_find_exact(names[i]);
+		path = lesson_find_exact(ld, names[i]);
 	} else if (i == -1)
-		lesson_not_found(want, cause);
+		lesson_not_found(ld, want, cause);
 	lesson_names_free(names);
 	return (path);
 }
@@ -237,7 +238,7 @@ lesson_load(const struct session *s, const char *what, char **cause)
 			return (NULL);
 		}
 		found = NULL;
-		path = lesson_resolve(name, &found, cause);
+		path = lesson_resolve(&s->opts.dirs, name, &found, cause);
 		free(name);
 		if (path == NULL) {
 			free(found);
@@ -356,14 +357,14 @@ lesson_of_paper(const char *name)
 
 /* The index of the first lesson directory with lesson name from, or -1. */
 static int
-lesson_dir_of(const char *name, int from)
+lesson_dir_of(const struct lesson_dirs *ld, const char *name, int from)
 {
 	const char *dir;
 	char *path;
 	struct stat sb;
 	int i, found;
 
-	for (i = from; (dir = policy_lesson_dir(i)) != NULL; i++) {
+	for (i = from; (dir = policy_lesson_dir(ld, i)) != NULL; i++) {
 		xasprintf(&path, "%s/%s%s", dir, name, LESSON_SUFFIX);
 		found = stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
 		free(path);
@@ -375,13 +376,13 @@ lesson_dir_of(const char *name, int from)
 
 /* Are lesson directories i and j one directory, named twice? */
 static int
-lesson_dir_same(int i, int j)
+lesson_dir_same(const struct lesson_dirs *ld, int i, int j)
 {
 	char *a, *b;
 	int same;
 
-	a = realpath(policy_lesson_dir(i), NULL);
-	b = realpath(policy_lesson_dir(j), NULL);
+	a = realpath(policy_lesson_dir(ld, i), NULL);
+	b = realpath(policy_lesson_dir(ld, j), NULL);
 	same = a != NULL && b != NULL && strcmp(a, b) == 0;
 	free(a);
 	free(b);
@@ -473,7 +474,8 @@ lesson_list_one(const struct session *s, struct out *o, const char *name,
 int
 lesson_list_main(const struct session *s, struct out *o, int width)
 {
-	char **names = lesson_names(), *q;
+	const struct lesson_dirs *ld = &s->opts.dirs;
+	char **names = lesson_names(ld), *q;
 	struct lesson_totals t = { 0, 0, 0, 0, 0 };
 	const char *dir;
 	int d, i, rv = 0, shown, hidden;
@@ -484,16 +486,16 @@ lesson_list_main(const struct session *s, struct out *o, int width)
 		lesson_names_free(names);
 		return (1);
 	}
-	for (d = 0; (dir = policy_lesson_dir(d)) != NULL; d++) {
+	for (d = 0; (dir = policy_lesson_dir(ld, d)) != NULL; d++) {
 		shown = 0;
 		for (i = 0; names[i] != NULL; i++) {
-			if (lesson_dir_of(names[i], 0) != d)
+			if (lesson_dir_of(ld, names[i], 0) != d)
 				continue;
 			if (shown++ == 0) {
 				q = policy_quote(dir);
 				out_printf(o, "%sIn %s (%s):\n", d > 0 &&
 				    t.groups > 0 ? "\n" : "", q,
-				    policy_lesson_dir_origin(d));
+				    policy_lesson_dir_origin(ld, d));
 				free(q);
 				t.groups++;
 			}
@@ -501,14 +503,14 @@ lesson_list_main(const struct session *s, struct out *o, int width)
 		}
 	}
 	for (i = 0; names[i] != NULL; i++) {
-		d = lesson_dir_of(names[i], 0);
-		for (hidden = lesson_dir_of(names[i], d + 1); hidden >= 0 &&
-		    lesson_dir_same(d, hidden);
-		    hidden = lesson_dir_of(names[i], hidden + 1))
+		d = lesson_dir_of(ld, names[i], 0);
+		for (hidden = lesson_dir_of(ld, names[i], d + 1); hidden >= 0 &&
+		    lesson_dir_same(ld, d, hidden);
+		    hidden = lesson_dir_of(ld, names[i], hidden + 1))
 			continue;	/* the same directory, named twice */
 		if (hidden < 0)
 			continue;
-		q = policy_quote(policy_lesson_dir(hidden));
+		q = policy_quote(policy_lesson_dir(ld, hidden));
 		out_printf(o, "\nnote: %s in %s is hidden by the one above;\n"
 		    "a course numbers its own lessons from %d, or gives them "
 		    "a prefix of its own\n", names[i], q, LESSON_COURSE_FIRST);

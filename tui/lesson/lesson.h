@@ -53,11 +53,11 @@ int lesson_check_main(struct session *, const char *name,
 	    const char *answers, struct out *);
 
 /*
- * Every lesson name in the search path, sorted, each once: a
+ * Every lesson name in the lesson directories ld, sorted, each once: a
  * NULL-terminated allocated array, for listing and completion.  Free it
  * with lesson_names_free.
  */
-char **lesson_names(void);
+char **lesson_names(const struct lesson_dirs *ld);
 void lesson_names_free(char **);
 /*
  * Load and parse a lesson by name or (outside restricted mode) by path,

@@ -33,10 +33,6 @@
 
 enum { BODE_R, BODE_AY, BODE_REF_R, BODE_REF_AY, BODE_N };
 
-/* Samples shared by both panes; each pane fills them in turn. */
-static double bode_f[BODE_PTS];
-static double bode_y[BODE_N][BODE_PTS];
-
 /* Make a phase curve in degrees continuous: no jumps of 360 between samples. */
 static void
 bode_unwrap(double *v, size_t n)
@@ -52,19 +48,19 @@ bode_unwrap(double *v, size_t n)
 
 /*
  * Fill yr, yay with the gain in dB of r/df [1/s] and Ay/df [g/deg], or
- * with their phase [deg], for law l over the band; -1 with *why if the
- * model refuses the state.
+ * with their phase [deg], for law l at the frequencies f; -1 with *why
+ * if the model refuses the state.
  */
 static int
 bode_sample(const struct session *s, const struct law *l, int phase,
-    double *yr, double *yay, const char **why)
+    const double *f, double *yr, double *yay, const char **why)
 {
 	struct freq_point fp;
 	double rg, ag;
 	size_t i;
 
 	for (i = 0; i < BODE_PTS; i++) {
-		if (freq_at(&s->veh, l, s->u, s->df, bode_f[i], &fp, why) != 0)
+		if (freq_at(&s->veh, l, s->u, s->df, f[i], &fp, why) != 0)
 			return (-1);
 		if (phase) {
 			yr[i] = fp.r_phase * MDL_DEG_PER_RAD;
@@ -93,6 +89,7 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	const char *why;
 	char note[128];
 	attr_t role[PLOT_MAX_SERIES];
+	double bode_f[BODE_PTS], bode_y[BODE_N][BODE_PTS];
 	size_t i;
 	int have_ref;
 
@@ -100,8 +97,8 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	for (i = 0; i < BODE_PTS; i++)
 		bode_f[i] = BODE_FLO * pow(BODE_FHI / BODE_FLO,
 		    (double)i / (BODE_PTS - 1));
-	if (bode_sample(s, &s->law, phase, bode_y[BODE_R], bode_y[BODE_AY],
-	    &why) != 0) {
+	if (bode_sample(s, &s->law, phase, bode_f, bode_y[BODE_R],
+	    bode_y[BODE_AY], &why) != 0) {
 		wattrset(pw->win, crt_attr(CRT_ERROR));
 		mvwprintw(pw->win, pw->h / 2, 1, "no frequency response: ");
 		crt_addstr(pw->win, why, pw->w - 25);
@@ -109,7 +106,8 @@ view_bode_draw(struct scr *scr, struct scr_pane_win *pw, int phase)
 	}
 	law_init(&front, LAW_FRONT);
 	/* A front law with feedback differs from the reference too. */
-	have_ref = scr->show_ref && law_steers_rear(&s->law) && bode_sample(s, &front, phase, bode_y[BODE_REF_R],
+	have_ref = scr->show_ref && law_steers_rear(&s->law) &&
+	    bode_sample(s, &front, phase, bode_f, bode_y[BODE_REF_R],
 	    bode_y[BODE_REF_AY], &why) == 0;
 
 	memset(&spec, 0, sizeof spec);

@@ -102,7 +102,7 @@ locus_gain(const struct session *s, const struct law *l, double u)
 static void
 locus_gains(struct scr *scr, struct scr_pane_win *pw)
 {
-	static double us[GAIN_PTS], gy[2][GAIN_PTS];
+	double us[GAIN_PTS], gy[2][GAIN_PTS];
 	struct plot_spec spec;
 	struct plot_mark mk[2];
 	struct mdl_opt uc;

@@ -33,9 +33,11 @@
 
 enum { CURVE_NOW, CURVE_REF, CURVE_PIN, CURVE_N };
 
-/* Samples shared by both plots; one frame draws them in turn. */
-static double plot_t[PLOT_PTS];
-static double plot_y[CURVE_N][PLOT_PTS];
+/* The samples of one plot, on the stack of the frame that draws it. */
+struct plot_samples {
+	double t[PLOT_PTS];
+	double y[CURVE_N][PLOT_PTS];
+};
 
 /* The smallest 1-2-5 number at or above x. */
 static double
@@ -233,36 +235,37 @@ view_plot_pin(struct scr *scr)
 }
 
 /*
- * Sample the curves into plot_y and, when one grows without bound, clip
+ * Sample the curves into ps and, when one grows without bound, clip
  * spec to a few times the stable levels; ref is NULL when not shown.
  * Returns whether the current curve is bounded, or -1 with *why when it
  * has no response (a reference or pinned curve without one is left out:
  * *have_ref and *have_pin say which are drawn).
  */
 static int
-plot_clip(const struct scr *scr, const struct scr_curve *now,
-    const struct scr_curve *ref, enum resp_var var, double dt, size_t n,
-    struct plot_spec *spec, int *have_ref, int *have_pin, const char **why)
+plot_clip(const struct scr *scr, struct plot_samples *ps,
+    const struct scr_curve *now, const struct scr_curve *ref,
+    enum resp_var var, double dt, size_t n, struct plot_spec *spec,
+    int *have_ref, int *have_pin, const char **why)
 {
 	const char *w2;
 	double lim;
 	int b_now, b_ref = 1, b_pin = 1;
 
-	if (plot_sample(now, var, dt, n, plot_y[CURVE_NOW], &b_now, why) != 0)
+	if (plot_sample(now, var, dt, n, ps->y[CURVE_NOW], &b_now, why) != 0)
 		return (-1);
 	lim = 0.0;
 	*have_ref = ref != NULL && plot_sample(ref, var, dt, n,
-	    plot_y[CURVE_REF], &b_ref, &w2) == 0;
+	    ps->y[CURVE_REF], &b_ref, &w2) == 0;
 	if (*have_ref && b_ref)
-		lim = fmax(lim, plot_maxabs(plot_y[CURVE_REF], n));
+		lim = fmax(lim, plot_maxabs(ps->y[CURVE_REF], n));
 	*have_pin = scr->pinned && plot_sample(&scr->pin, var, dt, n,
-	    plot_y[CURVE_PIN], &b_pin, &w2) == 0;
+	    ps->y[CURVE_PIN], &b_pin, &w2) == 0;
 	if (*have_pin && b_pin)
-		lim = fmax(lim, plot_maxabs(plot_y[CURVE_PIN], n));
+		lim = fmax(lim, plot_maxabs(ps->y[CURVE_PIN], n));
 	if (b_now)
-		lim = fmax(lim, plot_maxabs(plot_y[CURVE_NOW], n));
+		lim = fmax(lim, plot_maxabs(ps->y[CURVE_NOW], n));
 	else if (lim == 0.0)
-		lim = plot_maxabs(plot_y[CURVE_NOW], n / 3 + 1);
+		lim = plot_maxabs(ps->y[CURVE_NOW], n / 3 + 1);
 	lim = lim > 0.0 ? 3.0 * lim : 1.0;
 	if (!b_now || (*have_ref && !b_ref) || (*have_pin && !b_pin)) {
 		/* A step from rest goes the way of the steer. */
@@ -278,24 +281,25 @@ plot_clip(const struct scr *scr, const struct scr_curve *now,
  * top, each with its colour in role, and the steady-state line.
  */
 static void
-plot_series_add(const struct scr *scr, enum resp_var var, size_t n,
-    int have_ref, int have_pin, struct plot_spec *spec, attr_t *role)
+plot_series_add(const struct scr *scr, const struct plot_samples *ps,
+    enum resp_var var, size_t n, int have_ref, int have_pin,
+    struct plot_spec *spec, attr_t *role)
 {
 	const struct session *s = scr->s;
 
 	spec->nseries = 0;
-	spec->series[spec->nseries] = (struct plot_series){ plot_t,
-	    plot_y[CURVE_NOW], n, law_steers_rear(&s->law) ? "4WS" :
+	spec->series[spec->nseries] = (struct plot_series){ ps->t,
+	    ps->y[CURVE_NOW], n, law_steers_rear(&s->law) ? "4WS" :
 	    "front" };
 	role[spec->nseries++] = crt_attr(CRT_CURVE);
 	if (have_pin) {
-		spec->series[spec->nseries] = (struct plot_series){ plot_t,
-		    plot_y[CURVE_PIN], n, s->pins[s->npins - 1].label };
+		spec->series[spec->nseries] = (struct plot_series){ ps->t,
+		    ps->y[CURVE_PIN], n, s->pins[s->npins - 1].label };
 		role[spec->nseries++] = crt_attr(CRT_PIN);
 	}
 	if (have_ref) {
-		spec->series[spec->nseries] = (struct plot_series){ plot_t,
-		    plot_y[CURVE_REF], n, "front only" };
+		spec->series[spec->nseries] = (struct plot_series){ ps->t,
+		    ps->y[CURVE_REF], n, "front only" };
 		role[spec->nseries++] = crt_attr(CRT_REF);
 	}
 	/*
@@ -318,6 +322,7 @@ void
 view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 {
 	struct session *s = scr->s;
+	struct plot_samples samples, *ps = &samples;
 	struct plot_spec spec;
 	struct scr_curve now, ref;
 	struct law front;
@@ -347,7 +352,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		n = PLOT_PTS;
 	dt = T / (double)(n - 1);
 	for (i = 0; i < n; i++)
-		plot_t[i] = (double)i * dt;
+		ps->t[i] = (double)i * dt;
 
 	plot_curve(s, &s->law, &now);
 	law_init(&front, LAW_FRONT);
@@ -364,7 +369,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		scr->pin.u = s->u;
 		scr->pin.df = s->df;
 	}
-	bounded = plot_clip(scr, &now, show_ref ? &ref : NULL, var, dt, n,
+	bounded = plot_clip(scr, ps, &now, show_ref ? &ref : NULL, var, dt, n,
 	    &spec, &have_ref, &have_pin, &why);
 	if (bounded == -1) {
 		wattrset(pw->win, crt_attr(CRT_ERROR));
@@ -372,7 +377,7 @@ view_plot_draw(struct scr *scr, struct scr_pane_win *pw, enum resp_var var)
 		crt_addstr(pw->win, why, pw->w - 15);
 		return;
 	}
-	plot_series_add(scr, var, n, have_ref, have_pin, &spec, role);
+	plot_series_add(scr, ps, var, n, have_ref, have_pin, &spec, role);
 	if (!bounded)
 		spec.note = "UNSTABLE: grows without bound, clipped";
 	/*
