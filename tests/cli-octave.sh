@@ -60,6 +60,16 @@ case_ "frequency band against a pinned car" \
     'set Cr 3e-6; pin rear; set Cr 0; freq 0.1 5 6 --vs rear --no-plot'
 case_ "one frequency, delay, lag and feedback" \
     'law front delay 0.1 lag 0.05 feedback 0.1; freq 1' nocompare
+# The poles again with eig(): zero sideslip's are front steer's, the lag
+# adds one of its own, feedback moves them.
+case_ "root locus of three laws, with a lag" \
+    'locus 1 60 12 --no-plot --vs zs --vs "const 0.2 feedback 0.1 lag 0.05"'
+locus=$n
+# Past u_crit a real pole is right of 0: wn and zeta are none.
+case_ "root locus past u_crit" 'preset oversteer; locus --no-plot'
+ucrit=$n
+case_ "root locus of a pair that goes unstable" \
+    'law const 0.17071 feedback -0.114; locus 50 60 21 --no-plot'
 
 i=1
 : >"$T/cases.m"
@@ -101,6 +111,12 @@ grep -q '^  front delay 0.1 s  *none  *none' "$T/oct$unstable"
 ok $? "unstable step: the steady state is none, not the last sample"
 grep -q '19.86$' "$T/oct$damped"
 ok $? "Octave finds the 19.86% overshoot at zeta = 1.013 too"
+grep -q "^the lag's pole: -20 1/s at every speed$" "$T/oct$locus" &&
+    [ "$(grep -c '^  *1  *-74.6  *-119.2  *94.3  *1.028  *yes$' \
+    "$T/oct$locus")" -eq 2 ]
+ok $? "locus: eig finds the lag's pole, and zero sideslip's poles are front's"
+grep -q '^ *40  *0.2312  *-3.702  *none  *none  *no$' "$T/oct$ucrit"
+ok $? "locus: a real pole right of 0 at 40 m/s, no wn or zeta"
 grep -qxF "x = [5 10 15 20 25 30 35 40]';" "$T/x$sweep.m" &&
     grep -q '^by law:' "$T/oct$sweep"
 ok $? "sweep: the script recomputes the sweep's rows, not a step"

@@ -1,9 +1,10 @@
 /*
  * export-octave.c -- export octave for a step response, sweep, virtual
- * test or frequency response: a script for GNU Octave's control package
- * (or MATLAB's Control System Toolbox) that builds the state-space model
- * (7) of every law at every row again, recomputes what steerlab computed
- * from it (ss, step, dcgain, freqresp), prints the table steerlab printed
+ * test, frequency response or root locus: a script for GNU Octave's
+ * control package (or MATLAB's Control System Toolbox) that builds the
+ * state-space model (7) of every law at every row again, recomputes what
+ * steerlab computed from it (ss, step, dcgain, freqresp, eig), prints
+ * the table steerlab printed
  * in the same format, so that the two outputs can be diffed, and ends
  * with the largest differences from steerlab's own numbers.
  *
@@ -651,10 +652,108 @@ oct_freq(struct buf *b, const struct dataset *ds)
 	    "  title(titletext);\n  grid on;\nend\n");
 }
 
-/* The script for a step, sweep, test or frequency response dataset. */
+/*
+ * A root locus: the poles at each of steerlab's speeds again, as eig()
+ * of the same state matrix (the feedback folded in, the lag a third
+ * state), wn and zeta from their product and sum, printed as steerlab
+ * printed them.  Feed-forward (k, the delay) moves no pole: the script
+ * needs only the feedback and the lag of each law.
+ */
+static void
+oct_locus(struct buf *b, const struct dataset *ds)
+{
+	export_octave_col(b, "uu", ds->col[ds->xcol].v, ds->n);
+	buf_printf(b, "%% steerlab's text of a pole: re, or re + im i\n"
+	    "poletext = @(p) regexprep(sprintf('%%s %%s %%si', "
+	    "fmtnum(real(p)), char(43 + 2 * (imag(p) < 0)), "
+	    "fmtnum(abs(imag(p)))), ' [+-] 0i$', '');\n"
+	    "re1 = NaN(%zu, %d); im1 = re1; re2 = re1; im2 = re1;\n"
+	    "wn = re1; zeta = re1; stable = re1; lag_pole = re1;\n"
+	    "fprintf('%%s\\n', titletext);\n"
+	    "for l = 1:%d\n"
+	    "  if %d > 1\n"
+	    "    if l > 1\n      fprintf('\\n');\n    end\n"
+	    "    fprintf('law %%s:\\n', lawtext{l});\n"
+	    "  end\n", ds->n, ds->nlaw, ds->nlaw, ds->nlaw);
+	buf_adds(b,
+	    "  fprintf('%7s %18s %18s %9s %9s %7s\\n', 'u', 'lambda1', "
+	    "'lambda2', 'wn', 'zeta', 'stable');\n"
+	    "  fprintf('%7s %18s %18s %9s %9s\\n', '[m/s]', '[1/s]', "
+	    "'[1/s]', '[rad/s]', '[-]');\n"
+	    "  for i = 1:numel(uu)\n"
+	    "    u = uu(i);\n"
+	    "    A = [-(Cafe + Care) / (M * u), -1 - (a * Cafe - b * Care) / "
+	    "(M * u^2);\n"
+	    "         -(a * Cafe - b * Care) / I, -(a^2 * Cafe + b^2 * Care) / "
+	    "(I * u)];\n"
+	    "    Br = [Care / (M * u); -b * Care / I];   % rear steer input\n"
+	    "    A = A + Br * [0, kr(l)];                % dr = k df + kr r\n"
+	    "    if lag(l) > 0\n"
+	    "      A = [A, Br; 0, 0, -1 / lag(l)];      % the lag state\n"
+	    "    end\n"
+	    "    ev = eig(A);\n"
+	    "    if lag(l) > 0\n"
+	    "      % the lag's pole is the eigenvalue nearest -1/lag: take it "
+	    "out\n"
+	    "      [~, il] = min(abs(ev + 1 / lag(l)));\n"
+	    "      lag_pole(i, l) = real(ev(il));\n"
+	    "      ev(il) = [];\n"
+	    "    end\n"
+	    "    % steerlab's order: +imaginary first, or the larger real "
+	    "pole\n"
+	    "    if any(imag(ev) ~= 0)\n"
+	    "      ev = real(ev(1)) + [1i; -1i] * abs(imag(ev(1)));\n"
+	    "    else\n"
+	    "      ev = sort(real(ev), 'descend');\n"
+	    "    end\n"
+	    "    % s^2 + 2 zeta wn s + wn^2 = (s - ev(1)) (s - ev(2)), where "
+	    "the product > 0\n"
+	    "    pr = real(ev(1) * ev(2));\n"
+	    "    if pr > 0\n"
+	    "      wn(i, l) = sqrt(pr);\n"
+	    "      zeta(i, l) = -real(ev(1) + ev(2)) / (2 * wn(i, l));\n"
+	    "    end\n"
+	    "    stable(i, l) = all(real(ev) < 0);\n"
+	    "    re1(i, l) = real(ev(1)); im1(i, l) = imag(ev(1));\n"
+	    "    re2(i, l) = real(ev(2)); im2(i, l) = imag(ev(2));\n"
+	    "    yesno = {'no', 'yes'};\n"
+	    "    fprintf('%7s %18s %18s %9s %9s %7s\\n', fmtnum(u), "
+	    "poletext(ev(1)), poletext(ev(2)), fmtnum(wn(i, l)), "
+	    "fmtnum(zeta(i, l)), yesno{stable(i, l) + 1});\n"
+	    "  end\n"
+	    "  if lag(l) > 0\n"
+	    "    fprintf('the lag''s pole: %s 1/s at every speed\\n', "
+	    "fmtnum(lag_pole(1, l)));\n"
+	    "  end\n"
+	    "end\n");
+	oct_compare(b, ds, "re1", "re1", "1/s");
+	oct_compare(b, ds, "im1", "im1", "1/s");
+	oct_compare(b, ds, "re2", "re2", "1/s");
+	oct_compare(b, ds, "im2", "im2", "1/s");
+	oct_compare(b, ds, "wn", "wn", "rad/s");
+	oct_compare(b, ds, "zeta", "zeta", "-");
+	oct_compare(b, ds, "stable", "stable", "-");
+	oct_compare(b, ds, "lag_pole", "lag_pole", "1/s");
+	buf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
+	    "  %% both branches of each law, one line\n"
+	    "  plot([re1; NaN(1, %d); re2], [im1; NaN(1, %d); im2], '.-');\n"
+	    "  legend(lawtext);\n  xlabel('Re [1/s]');\n  ylabel('Im [1/s]');\n"
+	    "  title(titletext);\n  grid on;\nend\n", ds->nlaw, ds->nlaw);
+}
+
+/*
+ * The script for a step, sweep, test or frequency response dataset, or
+ * a root locus.
+ */
 int
 export_octave_model(struct buf *b, const struct dataset *ds, char **cause)
 {
+	/* The poles are the linear model's whatever the tyre: no refusal. */
+	if (ds->kind == DATASET_LOCUS) {
+		oct_head(b, ds, "a root locus");
+		oct_locus(b, ds);
+		return (0);
+	}
 	if (ds->tyre.kind == TYRE_FIALA) {
 		xasprintf(cause, "no Octave script for a result on the fiala "
 		    "tyre, whose steady state Octave's linear models do not "
