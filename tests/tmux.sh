@@ -245,7 +245,7 @@ tui_standard_checks() {
 	# The whole first frame: every readout, both plots, the parameters
 	# and the status line at the bottom.
 	set --
-	for r in 'K ' 'u_char' 'u_crit' 'Q ' 't\* ' 'k ' 'r_ss' 'Ay_ss' \
+	for r in 'K ' 'u_char' 'u_crit' 'Q ' 't\* ' 'SM ' 'Law k ' 'r_ss' 'Ay_ss' \
 	    '(β|beta)_ss' 'R ' 't90_r' 't90_Ay' '(ωn|wn) ' '(ζ|zeta) ' \
 	    'yaw rate r' 'lateral acceleration Ay' 'Caf|Cαf' 'δf|df'; do
 		set -- "$@" "(^|[ │|])$r"
@@ -332,6 +332,18 @@ tui_standard_checks() {
 	ok $? "u_crit reads none, and the line under the readouts says why"
 	! grep -q 'none (' "$T/screen"
 	ok $? "no readout is cut short with its reason"
+
+	# The static margin has a cell of its own; k is on the law's line,
+	# and the line under the readouts speaks of it from the law pane.
+	sm=$("$STEERLAB" -c 'show SM' | sed -n 's/^SM = //p')
+	tui_keys j j j
+	tui_wait_all "(^|[ │|])SM +$sm( |\$)" '[ │|]SM: static margin; e explains'
+	ok $? "SM reads $sm on 80x24, selected, with what it is under it ($loc)"
+	tui_keys l
+	tui_wait '[ │|]k: steer ratio'
+	ok $? "from the law pane the line under the readouts is about k"
+	tui_keys o k k k
+	tui_wait 'u_crit none: understeer'
 
 	# Pin, the reference, explain, help.
 	tui_keys p

@@ -21,9 +21,13 @@
 #include "tui/util.h"
 #include "view.h"
 
-/* The readouts on the screen, in order, in two columns. */
+/*
+ * The readouts on the screen, in order, in two columns.  k is on the
+ * law's line above them (with the reason for its "none" under them when
+ * the law chooser has the focus), which leaves its cell to SM.
+ */
 static const char *const view_readouts[] = {
-	"K", "u_char", "u_crit", "Q", "t*", "k", "r_ss",
+	"K", "u_char", "u_crit", "Q", "t*", "SM", "r_ss",
 	"Ay_ss", "beta_ss", "R", "t90_r", "t90_Ay", "wn", "zeta"
 };
 #define VIEW_NREADOUTS	((int)(sizeof view_readouts / sizeof view_readouts[0]))
@@ -160,9 +164,18 @@ view_readout_cell(struct scr *scr, WINDOW *w, int i, int y, int x, int cw)
 	}
 }
 
+/* The readout the line under the readouts and e are about. */
+static const struct readout *
+view_readout_current(const struct scr *scr)
+{
+	return (readout_find(scr->focus == FOCUS_LAW ? "k" :
+	    view_readouts[scr->rsel]));
+}
+
 /*
  * The line under the readouts: what the selected readout is and where
- * the paper has it, or why it does not exist in this state.
+ * the paper has it, or why it does not exist in this state; with the law
+ * chooser in focus, the law's k, whose line has no room for its reason.
  */
 static void
 view_readout_about(struct scr *scr, WINDOW *w, int y, int width)
@@ -172,7 +185,7 @@ view_readout_about(struct scr *scr, WINDOW *w, int y, int width)
 	char *text;
 	double v;
 
-	if ((r = readout_find(view_readouts[scr->rsel])) == NULL)
+	if ((r = view_readout_current(scr)) == NULL)
 		return;
 	wmove(w, y, 1);
 	if (readout_value(r, scr->s, &v, &none) != 0) {
@@ -257,7 +270,7 @@ view_readout_explain(struct scr *scr)
 	const struct readout *r;
 	char *value, *title, *body;
 
-	if ((r = readout_find(view_readouts[scr->rsel])) == NULL)
+	if ((r = view_readout_current(scr)) == NULL)
 		return;
 	value = readout_format(r, scr->s);
 	if (*r->eq != '\0')
