@@ -128,6 +128,7 @@ dist_lesson_DATA = \
 	lessons/12-feedback.lesson \
 	lessons/13-manoeuvres.lesson \
 	lessons/14-poles.lesson \
+	lessons/15-limit.lesson \
 	lessons/16-driver.lesson
 
 # Tests: TAP throughout.
