@@ -71,7 +71,7 @@ hnd_now(const struct session *s)
 static void
 hnd_diagram(struct scr *scr, struct scr_pane_win *pw)
 {
-	static double ay[HND_PTS], h[HND_PTS], lin[HND_PTS];
+	double ay[HND_PTS], h[HND_PTS], lin[HND_PTS];
 	const struct session *s = scr->s;
 	struct tyre_point pt;
 	struct plot_spec spec;
@@ -156,7 +156,7 @@ hnd_front(const struct session *s, const struct tyre *ty,
 static void
 hnd_steer(struct scr *scr, struct scr_pane_win *pw)
 {
-	static double ay[HND_PTS], x[2][HND_PTS];
+	double ay[HND_PTS], x[2][HND_PTS];
 	const struct session *s = scr->s;
 	struct plot_spec spec;
 	struct plot_mark mk;
