@@ -734,7 +734,7 @@ oct_locus(struct buf *b, const struct dataset *ds)
 	oct_compare(b, ds, "zeta", "zeta", "-");
 	oct_compare(b, ds, "stable", "stable", "-");
 	oct_compare(b, ds, "lag_pole", "lag_pole", "1/s");
-	buf_printf(b, "\nif ~exist('steerlab_noplot', 'var')\n  figure;\n"
+	buf_printf(b, "\nif steerlab_plot\n  figure;\n"
 	    "  %% both branches of each law, one line\n"
 	    "  plot([re1; NaN(1, %d); re2], [im1; NaN(1, %d); im2], '.-');\n"
 	    "  legend(lawtext);\n  xlabel('Re [1/s]');\n  ylabel('Im [1/s]');\n"
