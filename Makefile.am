@@ -61,7 +61,7 @@ TUI_STATE_SRC = \
 TUI_HANDIN_SRC = \
 	tui/lab/record.c tui/lab/record.h tui/lab/cmd-record.c \
 	tui/lab/report.c tui/lab/report.h tui/lab/cmd-report.c \
-	tui/lab/progress.c tui/lab/progress.h \
+	tui/lab/progress.c tui/lab/progress-time.c tui/lab/progress.h \
 	tui/lab/handin.c tui/lab/handin.h tui/lab/cmd-handin.c \
 	tui/lab/handin-check.c tui/lab/handin-helper.h \
 	tui/lab/class.c tui/lab/class.h tui/lab/class-int.h \
