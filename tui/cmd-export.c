@@ -41,7 +41,8 @@ const struct cmd_entry cmd_export_entry = {
 	.lower = 2,
 	.upper = 2,
 	.usage = "csv|gnuplot|octave FILE",
-	.help = "write the last step, sweep, test or freq result to a file",
+	.help = "write the last result to a file: a step, sweep, test, freq, "
+	    "drive, course, locus or handling diagram",
 	.exec = cmd_export_exec,
 	.complete = { CMD_C_WORDS, CMD_C_FILE },
 	.words = "csv gnuplot octave"
