@@ -122,27 +122,7 @@ crs_free(struct crs_set *cs)
 double
 crs_value(const struct crs_run *r, int var, double t)
 {
-	const double *tt = r->v[DRV_T], *y = r->v[var];
-	size_t lo, hi, mid;
-	double f;
-
-	if (r->n == 0)
-		return (NAN);
-	if (t <= tt[0])
-		return (y[0]);
-	if (t >= tt[r->n - 1])
-		return (y[r->n - 1]);
-	lo = 0;
-	hi = r->n - 1;
-	while (hi - lo > 1) {
-		mid = (lo + hi) / 2;
-		if (tt[mid] <= t)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	f = (t - tt[lo]) / (tt[hi] - tt[lo]);
-	return (y[lo] + f * (y[hi] - y[lo]));
+	return (drv_interp(r->v[DRV_T], r->v[var], r->n, t));
 }
 
 /* The sides of a mask in words. */

@@ -298,18 +298,24 @@ drv_unstable(const struct veh_params *v, const struct law *l, double u,
 double
 drv_value(const struct drv_run *r, enum drv_var var, double t)
 {
-	const double *tt = r->v[DRV_T], *y = r->v[var];
+	return (drv_interp(r->v[DRV_T], r->v[var], r->n, t));
+}
+
+/* y at t from n samples at increasing times tt, linearly between them. */
+double
+drv_interp(const double *tt, const double *y, size_t n, double t)
+{
 	size_t lo, hi, mid;
 	double f;
 
-	if (r->n == 0)
+	if (n == 0)
 		return (NAN);
 	if (t <= tt[0])
 		return (y[0]);
-	if (t >= tt[r->n - 1])
-		return (y[r->n - 1]);
+	if (t >= tt[n - 1])
+		return (y[n - 1]);
 	lo = 0;
-	hi = r->n - 1;
+	hi = n - 1;
 	while (hi - lo > 1) {
 		mid = (lo + hi) / 2;
 		if (tt[mid] <= t)

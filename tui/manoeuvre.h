@@ -96,6 +96,8 @@ int drv_unstable(const struct veh_params *, const struct law *, double u,
 	    int brief, char *buf, size_t size);
 /* The value of variable var of run r at time t, by linear interpolation. */
 double drv_value(const struct drv_run *, enum drv_var, double t);
+/* y at t from n samples at increasing times tt, linearly between them. */
+double drv_interp(const double *tt, const double *y, size_t n, double t);
 
 /*
  * The path plot: y against x, drawn larger than x so that the paths fill

@@ -84,15 +84,7 @@ car_update(struct scr *scr)
 	cv->man = m;
 	cv->time = time;
 	cv->ref = scr->show_ref;
-	laws[0] = s->law;
-	calc_law_name(&s->law, names[0], sizeof names[0]);
-	n = 1;
-	/* the reference, unless the law is front steer already */
-	if (scr->show_ref && law_steers_rear(&s->law)) {
-		law_init(&laws[1], LAW_FRONT);
-		snprintf(names[1], sizeof names[1], "front");
-		n = 2;
-	}
+	n = view_car_laws(scr, laws, names);
 	cv->tyre = ty;
 	if (drv_compute(&cv->set, &s->veh, &ty, s->u, s->df, &m,
 	    drv_span(&m, s->df, time), n, laws, names, NULL, NULL, &cause) != 0) {

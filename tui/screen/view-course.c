@@ -68,15 +68,7 @@ crs_update(struct scr *scr)
 	cr->tyre = ty;
 	cr->spec = s->course->spec;
 	cr->ref = scr->show_ref;
-	laws[0] = s->law;
-	calc_law_name(&s->law, names[0], sizeof names[0]);
-	n = 1;
-	/* the reference, unless the law is front steer already */
-	if (scr->show_ref && law_steers_rear(&s->law)) {
-		law_init(&laws[1], LAW_FRONT);
-		snprintf(names[1], sizeof names[1], "front");
-		n = 2;
-	}
+	n = view_car_laws(scr, laws, names);
 	if (crs_compute(&cr->set, &cr->spec, &s->veh, &ty, s->W, s->u, n,
 	    laws, names, &cause) != 0) {
 		snprintf(cr->why, sizeof cr->why, "%s", cause);

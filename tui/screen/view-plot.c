@@ -23,6 +23,7 @@
 
 #include "model/model.h"
 
+#include "tui/dataset.h"
 #include "tui/pin.h"
 #include "tui/plot.h"
 #include "tui/util.h"
@@ -155,6 +156,22 @@ view_grid_draw(struct scr_pane_win *pw, const struct plot_grid *g,
 			waddnstr(pw->win, run, (int)(p - run));
 		}
 	}
+}
+
+int
+view_car_laws(const struct scr *scr, struct law laws[2],
+    char names[2][DRV_LAWNAME])
+{
+	const struct session *s = scr->s;
+
+	laws[0] = s->law;
+	calc_law_name(&s->law, names[0], sizeof names[0]);
+	/* the reference, unless the law is front steer already */
+	if (!scr->show_ref || !law_steers_rear(&s->law))
+		return (1);
+	law_init(&laws[1], LAW_FRONT);
+	snprintf(names[1], DRV_LAWNAME, "front");
+	return (2);
 }
 
 void

@@ -48,6 +48,12 @@ void view_plot_show(struct scr_pane_win *, const struct plot_spec *,
 struct plot_grid;
 void view_grid_draw(struct scr_pane_win *, const struct plot_grid *,
 	    const attr_t *role, int nseries);
+/*
+ * The laws the car view drives: the session's and, when the reference is
+ * shown and the law steers the rear, front steer; how many.
+ */
+int view_car_laws(const struct scr *, struct law laws[2],
+	    char names[2][DRV_LAWNAME]);
 /* Say in the pane why nothing can be drawn: what, then why, in red. */
 void view_pane_error(struct scr_pane_win *, const char *what,
 	    const char *why);
