@@ -59,6 +59,8 @@ case_ "course: ISO 3888-1, linear tyre, the driver in the loop" \
     'drive iso3888-1 --no-plot'
 case_ "course: ISO 3888-1, fiala tyre beside zero sideslip" \
     "$F; set u 16; drive iso3888-1 --no-plot --vs zs"
+case_ "course: ISO 3888-1, a law with a rear delay: a delay equation" \
+    'set u 16; law const 0.2 delay 0.1; drive iso3888-1 --no-plot'
 case_ "course: ISO 3888-2, margin line, lag and feedback, Honda's spins" \
     "$F; set u 18; law const 0.2 lag 0.05 feedback 0.05; drive iso3888-2 --line margin --no-plot --vs honda"
 if [ $n -eq 0 ]; then
@@ -105,16 +107,5 @@ while [ $i -le $n ]; do
 	    "$(cat "$T/oct$i")" "$(cat "$T/octerr")"
 	i=$((i + 1))
 done
-
-# A law with a rear delay makes the course's loop a delay equation: its
-# script keeps the samples and says so, and runs.
-run -c "law front delay 0.05; drive iso3888-1 --no-plot; export octave $T/dl.m"
-(cd "$T" && env -u DISPLAY octave-cli -q -H --eval "source('$T/dl.m')") \
-    >"$T/dlout" 2>"$T/dlerr"
-st=$?
-[ $st -eq 0 ] && ! grep -q 'error:' "$T/dlerr" &&
-    grep -q 'delay equation, not driven again' "$T/dl.m" &&
-    grep -q '^drive: iso3888-1' "$T/dlout"
-ok $? "course with a delayed law: the samples only, said so, and it runs"
 
 tap_done

@@ -20,8 +20,8 @@
  * steerlab's odd table is.  A course run, the driver in the loop, is
  * integrated with ode45() on either tyre, the driver's steer a state
  * beside the car's, to the event where the cg is past the course; where
- * a law has a rear delay the loop is a delay equation, and the script
- * keeps the samples only.
+ * a law has a rear delay the loop is a delay equation, integrated a delay
+ * at a time with the driver's past steer as a spline of the steps before.
  */
 
 #include "config.h"
@@ -600,29 +600,63 @@ crs_run(struct buf *b, const struct dataset *ds)
 	    "    gof = @(d) klaw(l) * d;\n"
 	    "  end\n"
 	    "  G = Gd(l);\n"
-	    "  rearof = @(X) (lag(l) > 0) * X(6, :) + (lag(l) == 0) * gof(X(7, "
-	    ":)) + kr(l) * X(2, :);\n"
+	    "  % D: the front steer the rear follows, the driver's df or, with a "
+	    "delay, its past\n"
+	    "  rearof = @(X, D) (lag(l) > 0) * X(6, :) + (lag(l) == 0) * gof(D) "
+	    "+ kr(l) * X(2, :);\n"
 	    "  ep = @(X) yref(X(4, :) + sp * cos(X(3, :))) - (X(5, :) + sp * "
 	    "sin(X(3, :)));\n"
-	    "  dX = @(X, F) [(F(1, :) + F(2, :)) / (M * u) - X(2, :);\n"
+	    "  dX = @(X, F, D) [(F(1, :) + F(2, :)) / (M * u) - X(2, :);\n"
 	    "      (a * F(1, :) - b * F(2, :)) / I; X(2, :);\n"
 	    "      u * cos(X(3, :) + X(1, :)); u * sin(X(3, :) + X(1, :));\n"
-	    "      (lag(l) > 0) * (gof(X(7, :)) - X(6, :)) / max(lag(l), eps);\n"
+	    "      (lag(l) > 0) * (gof(D) - X(6, :)) / max(lag(l), eps);\n"
 	    "      (max(-dfmax, min(dfmax, G * ep(X))) - X(7, :)) / Td];\n"
-	    "  f = @(t, X) dX(X, forces(X, X(7, :), rearof(X)));\n"
-	    "  % the figures of states X: |df|, |dr|, |beta|, |r|, |Ay|, and "
-	    "the deviation\n"
-	    "  % from the reference line, -Inf off the course\n"
-	    "  figs = @(X) [abs(X(7, :)); abs(rearof(X)); abs(X(1:2, :));\n"
-	    "      abs(sum(forces(X, X(7, :), rearof(X)), 1)) / M];\n"
-	    "  dev = @(X) abs(X(5, :) - yref(X(4, :)));\n"
-	    "  onc = @(X) X(4, :) >= 0 & X(4, :) <= clen;\n"
+	    "  fD = @(t, X, Dt) dX(X, forces(X, X(7, :), rearof(X, Dt(t, X))), "
+	    "Dt(t, X));\n"
 	    "  % Octave warns when an event ends the run, as it should here\n"
 	    "  ws = warning('off', 'integrate_adaptive:unexpected_termination');\n"
-	    "  sol = ode45(f, [0, tmax], [0; 0; 0; -xrun; 0; 0; 0], oev);\n"
+	    "  X0 = [0; 0; 0; -xrun; 0; 0; 0];\n"
+	    "  if delay(l) == 0\n"
+	    "    Dt = @(t, X) X(7, :);\n"
+	    "    sol = ode45(@(t, X) fD(t, X, Dt), [0, tmax], X0, oev);\n"
+	    "    ts = sol.x; Xs = sol.y;\n"
+	    "  else\n"
+	    "    % a delay equation, solved a delay at a time: df before t = 0 "
+	    "is 0, and\n"
+	    "    % df(t - delay) is a spline of the step before, sampled every "
+	    "1 ms\n"
+	    "    dpast = @(pp, t0, d) @(t, X) (t > d) .* ppval(pp, max(t - d, "
+	    "t0));\n"
+	    "    ts = 0; Xs = X0; Dt = @(t, X) zeros(size(t)); t0 = 0;\n"
+	    "    while t0 < tmax\n"
+	    "      t1 = min(t0 + delay(l), tmax);\n"
+	    "      tg = linspace(t0, t1, ceil((t1 - t0) / 1e-3) + 1);\n"
+	    "      [tt, XX, te] = ode45(@(t, X) fD(t, X, Dt), tg, Xs(:, end), "
+	    "oev);\n"
+	    "      ts = [ts, tt(2:end)']; Xs = [Xs, XX(2:end, :)'];\n"
+	    "      if ~isempty(te)\n"
+	    "        break;\n"
+	    "      end\n"
+	    "      % the next step reads this one's df: a spline of it alone\n"
+	    "      k0 = find(ts >= t0 - 2e-3, 1);\n"
+	    "      Dt = dpast(spline(ts(k0:end), Xs(7, k0:end)), ts(k0), "
+	    "delay(l));\n"
+	    "      t0 = t1;\n"
+	    "    end\n"
+	    "    Dt = dpast(spline(ts, Xs(7, :)), 0, delay(l));\n"
+	    "  end\n"
 	    "  warning(ws);\n"
-	    "  ts = sol.x; Xs = sol.y; ns = numel(ts);\n"
-	    "  Y = [figs(Xs); dev(Xs)];\n"
+	    "  f = @(t, X) fD(t, X, Dt);\n"
+	    "  % the figures of states X at times t: |df|, |dr|, |beta|, |r|, "
+	    "|Ay|, and the\n"
+	    "  % deviation from the reference line, -Inf off the course\n"
+	    "  figs = @(t, X) [abs(X(7, :)); abs(rearof(X, Dt(t, X))); "
+	    "abs(X(1:2, :));\n"
+	    "      abs(sum(forces(X, X(7, :), rearof(X, Dt(t, X))), 1)) / M];\n"
+	    "  dev = @(X) abs(X(5, :) - yref(X(4, :)));\n"
+	    "  onc = @(X) X(4, :) >= 0 & X(4, :) <= clen;\n"
+	    "  ns = numel(ts);\n"
+	    "  Y = [figs(ts, Xs); dev(Xs)];\n"
 	    "  Y(6, ~onc(Xs)) = -Inf;\n"
 	    "  pk = max(Y, [], 2);\n"
 	    "  for row = 1:6\n"
@@ -643,7 +677,7 @@ crs_run(struct buf *b, const struct dataset *ds)
 	    "      [~, Xf] = ode45(f, tf, Xs(:, c0), opts);\n"
 	    "      Xf = Xf';\n"
 	    "      if row < 6\n"
-	    "        yf = figs(Xf); yf = yf(row, :);\n"
+	    "        yf = figs(tf, Xf); yf = yf(row, :);\n"
 	    "      else\n"
 	    "        yf = dev(Xf); yf(~onc(Xf)) = -Inf;\n"
 	    "        % at an end of the course: the deviation there, "
@@ -712,13 +746,11 @@ crs_print(struct buf *b, const struct dataset *ds)
 void
 export_octave_drive(struct buf *b, const struct dataset *ds)
 {
-	int j, delayed, cars;
+	int j, cars;
 
-	for (delayed = cars = 0, j = 0; j < ds->nlaw; j++) {
-		delayed |= ds->laws[j].delay > 0;
+	for (cars = 0, j = 0; j < ds->nlaw; j++)
 		cars |= ds->cars[j];
-	}
-	if (ds->course && !delayed) {
+	if (ds->course) {
 		drv_vehicle(b, ds, "a course run, driven again with ode45() "
 		    "with the driver in the loop", 0);
 		drv_laws(b, ds);
@@ -734,18 +766,6 @@ export_octave_drive(struct buf *b, const struct dataset *ds)
 		buf_printf(b, "%% %s: a drive against a pinned car, the "
 		    "samples as vectors, the paths drawn.\n%% Run it in GNU "
 		    "Octave or MATLAB.\n", PACKAGE_STRING);
-		export_octave_ending(b);
-		buf_printf(b, "titletext = ");
-		export_quote(b, ds->title);
-		buf_printf(b, ";\nfprintf('%%s\\n', titletext);\n");
-		drv_samples(b, ds);
-		return;
-	}
-	if (!ds->drive) {
-		buf_printf(b, "%% %s: a course run, the samples as vectors, "
-		    "the paths drawn (a law's\n%% rear delay makes the loop "
-		    "a delay equation, not driven again here).\n%% Run it "
-		    "in GNU Octave or MATLAB.\n", PACKAGE_STRING);
 		export_octave_ending(b);
 		buf_printf(b, "titletext = ");
 		export_quote(b, ds->title);
