@@ -209,12 +209,14 @@ ok $? "no source file of $DIRS tests fuzz bench is over 1200 lines"
 [ -z "$long" ] || diag "$long"
 
 # unused DEFS USES: each symbol of DEFS that no other file of USES uses,
-# with its file, leaving out main and what the harnesses of fuzz/ and
-# bench/ call (their programs are built only on request).
+# with its file, leaving out main, the hooks a runtime calls (__lsan_*,
+# in a sanitizer build) and what the harnesses of fuzz/ and bench/ call
+# (their programs are built only on request).
 unused() {
 	awk 'NR == FNR { def[$2] = $1; next }
 	    ($2 in def) && def[$2] != $1 { used[$2] = 1 }
-	    END { for (s in def) if (!(s in used) && s != "main")
+	    END { for (s in def) if (!(s in used) && s != "main" &&
+		s !~ /^__/)
 		print s, def[s] }' "$1" "$2" | sort | while read -r sym f; do
 		cat "$srcdir"/fuzz/*.c "$srcdir"/bench/*.c 2>/dev/null |
 		    grep -qw -- "$sym" || echo "$f exports $sym"
