@@ -18,6 +18,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "tui/course.h"
 #include "tui/dataset.h"
 #include "tui/lesson/lesson.h"
 #include "tui/manoeuvre.h"
@@ -107,6 +108,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (s.drive != NULL) {
 		drv_free(s.drive);
 		free(s.drive);
+	}
+	if (s.course != NULL) {
+		crs_free(s.course);
+		free(s.course);
 	}
 	lesson_free(l);
 	return (0);
