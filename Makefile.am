@@ -35,7 +35,7 @@ TUI_CORE_SRC = \
 	tui/lessonname.c tui/lessonname.h \
 	tui/pin.c tui/pin.h tui/cmd-pin.c
 TUI_PLOT_SRC = \
-	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h
+	tui/plot.c tui/plot-draw.c tui/plot.h tui/plot-int.h tui/plot-poly.c
 TUI_SCREEN_SRC = \
 	tui/screen.h tui/crt.c tui/crt.h \
 	tui/screen/screen.c tui/screen/keys.c tui/screen/keys.h \

@@ -148,60 +148,19 @@ crs_sides(int mask, char *buf, size_t size)
 
 /* ------------------------------------------------------------- drawing */
 
-/* Points of polylines, NaN between pieces, for one plot series. */
-struct cpoly {
-	double *x, *y;
-	size_t n, cap;
-};
-
+/* The body the cone test checks, at (x, y, th). */
 static void
-cpoly_add(struct cpoly *p, double x, double y)
-{
-	if (p->n == p->cap) {
-		p->cap = p->cap ? 2 * p->cap : 64;
-		p->x = xrealloc(p->x, p->cap * sizeof *p->x);
-		p->y = xrealloc(p->y, p->cap * sizeof *p->y);
-	}
-	p->x[p->n] = x;
-	p->y[p->n] = y;
-	p->n++;
-}
-
-static void
-cpoly_free(struct cpoly *p)
-{
-	free(p->x);
-	free(p->y);
-	memset(p, 0, sizeof *p);
-}
-
-/* A point of the body's frame at (x, y), turned by th. */
-static void
-cpoly_rot(struct cpoly *p, double x, double y, double th, double px,
-    double py)
-{
-	cpoly_add(p, x + px * cos(th) - py * sin(th),
-	    y + px * sin(th) + py * cos(th));
-}
-
-/* The body the cone test checks, with its nose marked, at (x, y, th). */
-static void
-crs_outline(struct cpoly *p, const struct course *c, double x, double y,
+crs_outline(struct plot_poly *p, const struct course *c, double x, double y,
     double th)
 {
-	double f = c->front, r = -c->rear, w = c->W / 2;
+	struct plot_body b = { c->front, c->rear, c->W / 2, 0 };
 
-	cpoly_rot(p, x, y, th, r, -w);
-	cpoly_rot(p, x, y, th, f, -w);
-	cpoly_rot(p, x, y, th, f, w);
-	cpoly_rot(p, x, y, th, r, w);
-	cpoly_rot(p, x, y, th, r, -w);
-	cpoly_add(p, NAN, NAN);
+	plot_poly_body(p, &b, x, y, th, 1);
 }
 
 /* The cones of side s: a mark every CRS_CONE metres or closer. */
 static void
-crs_cones(struct cpoly *p, const struct course *c, int s)
+crs_cones(struct plot_poly *p, const struct course *c, int s)
 {
 	const struct course_lane *l = &c->lane[s / 2];
 	double y = course_side_y(c, s);
@@ -209,8 +168,8 @@ crs_cones(struct cpoly *p, const struct course *c, int s)
 
 	n = (int)ceil((l->x1 - l->x0) / CRS_CONE);
 	for (i = 0; i <= n; i++) {
-		cpoly_add(p, l->x0 + (l->x1 - l->x0) * i / n, y);
-		cpoly_add(p, NAN, NAN);
+		plot_poly_add(p, l->x0 + (l->x1 - l->x0) * i / n, y);
+		plot_poly_break(p);
 	}
 }
 
@@ -220,7 +179,7 @@ crs_path_plot(const struct crs_set *cs, int width, int height, int ascii,
     const char *title, double tcar, struct plot_grid *g, char **cause)
 {
 	struct plot_spec spec;
-	struct cpoly cones, hit, ref, cars;
+	struct plot_poly cones, hit, ref, cars;
 	char note[128];
 	double x, every, t;
 	int j, s, mask, ns, rc;
@@ -263,30 +222,13 @@ crs_path_plot(const struct crs_set *cs, int width, int height, int ascii,
 	for (s = 0; s < COURSE_SIDES; s++)
 		crs_cones(mask & (1 << s) ? &hit : &cones, &cs->c, s);
 	for (x = -COURSE_RUN; x <= cs->c.length + COURSE_RUN; x += 0.5)
-		cpoly_add(&ref, x, course_yref(&cs->c, x));
-	spec.series[ns].x = ref.x;
-	spec.series[ns].y = ref.y;
-	spec.series[ns].n = ref.n;
-	spec.series[ns].label = cs->spec.line == COURSE_MARGIN ?
-	    "margin line" : "centre line";
-	ns++;
-	spec.series[ns].x = cones.x;
-	spec.series[ns].y = cones.y;
-	spec.series[ns].n = cones.n;
-	spec.series[ns].label = "cones";
-	ns++;
-	if (hit.n > 0) {
-		spec.series[ns].x = hit.x;
-		spec.series[ns].y = hit.y;
-		spec.series[ns].n = hit.n;
-		spec.series[ns].label = "touched";
-		ns++;
-	}
-	spec.series[ns].x = cars.x;
-	spec.series[ns].y = cars.y;
-	spec.series[ns].n = cars.n;
-	spec.series[ns].label = NULL;
-	ns++;
+		plot_poly_add(&ref, x, course_yref(&cs->c, x));
+	plot_poly_series(&spec.series[ns++], &ref,
+	    cs->spec.line == COURSE_MARGIN ? "margin line" : "centre line");
+	plot_poly_series(&spec.series[ns++], &cones, "cones");
+	if (hit.n > 0)
+		plot_poly_series(&spec.series[ns++], &hit, "touched");
+	plot_poly_series(&spec.series[ns++], &cars, NULL);
 	spec.nseries = ns;
 	spec.box = 1;
 	spec.bx0 = -COURSE_RUN;
@@ -301,9 +243,9 @@ crs_path_plot(const struct crs_set *cs, int width, int height, int ascii,
 		    "s", tcar);
 	spec.note = note;
 	rc = plot_render(&spec, g, cause);
-	cpoly_free(&cones);
-	cpoly_free(&hit);
-	cpoly_free(&ref);
-	cpoly_free(&cars);
+	plot_poly_free(&cones);
+	plot_poly_free(&hit);
+	plot_poly_free(&ref);
+	plot_poly_free(&cars);
 	return (rc);
 }

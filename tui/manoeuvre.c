@@ -329,71 +329,19 @@ drv_interp(const double *tt, const double *y, size_t n, double t)
 
 /* ------------------------------------------------------------- drawing */
 
-/* Points of polylines, NaN between pieces, for one plot series. */
-struct poly {
-	double *x, *y;
-	size_t n, cap;
-};
-
-static void
-poly_add(struct poly *p, double x, double y)
-{
-	if (p->n == p->cap) {
-		p->cap = p->cap ? 2 * p->cap : 64;
-		p->x = xrealloc(p->x, p->cap * sizeof *p->x);
-		p->y = xrealloc(p->y, p->cap * sizeof *p->y);
-	}
-	p->x[p->n] = x;
-	p->y[p->n] = y;
-	p->n++;
-}
-
-/* End the current piece. */
-static void
-poly_break(struct poly *p)
-{
-	poly_add(p, NAN, NAN);
-}
-
-static void
-poly_free(struct poly *p)
-{
-	free(p->x);
-	free(p->y);
-	memset(p, 0, sizeof *p);
-}
-
 /*
- * A point (px, py) of the car's frame put at (x, y) turned by th, on a
- * plot whose y is drawn k times its x: the car keeps its shape there.
+ * The body outline with a pointed nose, at (x, y), heading psi, on a
+ * plot whose y is drawn k times its x (1: equal scales), where the
+ * heading looks steeper and the car keeps its shape.
  */
 static void
-poly_addrot(struct poly *p, double x, double y, double th, double px,
-    double py, double k)
-{
-	poly_add(p, x + px * cos(th) - py * sin(th),
-	    y + (px * sin(th) + py * cos(th)) / k);
-}
-
-/*
- * The body outline with a pointed nose, at (x, y), heading th, on a plot
- * whose y is drawn k times its x (1: equal scales), where the heading
- * looks steeper and the car keeps its shape.
- */
-static void
-outline(struct poly *p, const struct veh_params *v, double x, double y,
+outline(struct plot_poly *p, const struct veh_params *v, double x, double y,
     double psi, double k)
 {
-	double f = v->a + BODY_FRONT, r = -(v->b + BODY_REAR), w = BODY_HALFW;
-	double th = atan2(k * sin(psi), cos(psi));
+	struct plot_body b = { v->a + BODY_FRONT, v->b + BODY_REAR,
+	    BODY_HALFW, BODY_HALFW };
 
-	poly_addrot(p, x, y, th, r, -w, k);
-	poly_addrot(p, x, y, th, f - w, -w, k);
-	poly_addrot(p, x, y, th, f, 0, k);
-	poly_addrot(p, x, y, th, f - w, w, k);
-	poly_addrot(p, x, y, th, r, w, k);
-	poly_addrot(p, x, y, th, r, -w, k);
-	poly_break(p);
+	plot_poly_body(p, &b, x, y, atan2(k * sin(psi), cos(psi)), k);
 }
 
 /* The smallest 1-2-5 multiple of a power of ten at least d. */
@@ -440,7 +388,7 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
     const char *title, double tcar, struct plot_grid *g, char **cause)
 {
 	struct plot_spec spec;
-	struct poly cars[DRV_MAX_LAWS];
+	struct plot_poly cars[DRV_MAX_LAWS];
 	char note[96 + DRV_LAWNAME], why[96], b1[FMT_NUMLEN], b2[FMT_NUMLEN];
 	double len, every, t, x, y, psi, k;
 	int j, rc;
@@ -480,12 +428,8 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 			outline(&cars[j], &r->veh, x, y, psi, k);
 		}
 	}
-	for (j = 0; j < ds->nlaw; j++) {
-		spec.series[ds->nlaw + j].x = cars[j].x;
-		spec.series[ds->nlaw + j].y = cars[j].y;
-		spec.series[ds->nlaw + j].n = cars[j].n;
-		spec.series[ds->nlaw + j].label = NULL;
-	}
+	for (j = 0; j < ds->nlaw; j++)
+		plot_poly_series(&spec.series[ds->nlaw + j], &cars[j], NULL);
 	spec.nseries = 2 * ds->nlaw;
 	/* the paths and a car's length round them, at every instant */
 	spec.box = 1;
@@ -530,7 +474,7 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	spec.note = note;
 	rc = plot_render(&spec, g, cause);
 	for (j = 0; j < ds->nlaw; j++)
-		poly_free(&cars[j]);
+		plot_poly_free(&cars[j]);
 	return (rc);
 }
 
@@ -606,7 +550,7 @@ drv_car_steady(const struct veh_params *v, const struct tyre *ty,
 
 /* An arrow from (x0, y0) by (dx, dy), its head a quarter of its length. */
 static void
-arrow(struct poly *p, double x0, double y0, double dx, double dy)
+arrow(struct plot_poly *p, double x0, double y0, double dx, double dy)
 {
 	double l = hypot(dx, dy), h, th;
 
@@ -614,22 +558,24 @@ arrow(struct poly *p, double x0, double y0, double dx, double dy)
 		return;
 	h = fmin(0.25 * l, 0.5);
 	th = atan2(dy, dx);
-	poly_add(p, x0, y0);
-	poly_add(p, x0 + dx, y0 + dy);
-	poly_break(p);
-	poly_add(p, x0 + dx - h * cos(th - 0.5), y0 + dy - h * sin(th - 0.5));
-	poly_add(p, x0 + dx, y0 + dy);
-	poly_add(p, x0 + dx - h * cos(th + 0.5), y0 + dy - h * sin(th + 0.5));
-	poly_break(p);
+	plot_poly_add(p, x0, y0);
+	plot_poly_add(p, x0 + dx, y0 + dy);
+	plot_poly_break(p);
+	plot_poly_add(p, x0 + dx - h * cos(th - 0.5),
+	    y0 + dy - h * sin(th - 0.5));
+	plot_poly_add(p, x0 + dx, y0 + dy);
+	plot_poly_add(p, x0 + dx - h * cos(th + 0.5),
+	    y0 + dy - h * sin(th + 0.5));
+	plot_poly_break(p);
 }
 
 /* A wheel of radius 0.33 m centred at (x, 0), turned by th. */
 static void
-wheel(struct poly *p, double x, double y, double th)
+wheel(struct plot_poly *p, double x, double y, double th)
 {
-	poly_add(p, x - 0.33 * cos(th), y - 0.33 * sin(th));
-	poly_add(p, x + 0.33 * cos(th), y + 0.33 * sin(th));
-	poly_break(p);
+	plot_poly_add(p, x - 0.33 * cos(th), y - 0.33 * sin(th));
+	plot_poly_add(p, x + 0.33 * cos(th), y + 0.33 * sin(th));
+	plot_poly_break(p);
 }
 
 /* The enlargement that shows the largest angle amax as about 20 deg. */
@@ -691,7 +637,7 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 {
 	struct plot_spec spec;
 	struct plot_mark mk[2];
-	struct poly p[DRV_CAR_NSERIES];
+	struct plot_poly p[DRV_CAR_NSERIES];
 	char lab[DRV_CAR_NSERIES][64], note[96], ctitle[128];
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
 	struct drv_carscale sc;
@@ -711,9 +657,9 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	f = scale->enlarge;
 	/* 0: body and axis */
 	outline(&p[0], v, 0, 0, 0, 1);
-	poly_add(&p[0], -(b + BODY_REAR), 0);
-	poly_add(&p[0], a + BODY_FRONT, 0);
-	poly_break(&p[0]);
+	plot_poly_add(&p[0], -(b + BODY_REAR), 0);
+	plot_poly_add(&p[0], a + BODY_FRONT, 0);
+	plot_poly_break(&p[0]);
 	/* 1: wheels, both sides of each axle; 6: an axle's that slides */
 	for (i = -1; i <= 1; i += 2) {
 		wheel(&p[c->sat_f ? 6 : 1], a, i * (hw - 0.2), f * c->ty.wf);
@@ -756,12 +702,9 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	snprintf(lab[6], sizeof lab[6], "at the limit, sliding: %s",
 	    c->sat_f && c->sat_r ? "both axles" : c->sat_f ? "front axle" :
 	    "rear axle");
-	for (i = 0; i < DRV_CAR_NSERIES; i++) {
-		spec.series[i].x = p[i].x;
-		spec.series[i].y = p[i].y;
-		spec.series[i].n = p[i].n;
-		spec.series[i].label = compact ? NULL : lab[i];
-	}
+	for (i = 0; i < DRV_CAR_NSERIES; i++)
+		plot_poly_series(&spec.series[i], &p[i],
+		    compact ? NULL : lab[i]);
 	/* the seventh only when an axle slides: its legend says which */
 	spec.nseries = sat ? DRV_CAR_NSERIES : DRV_CAR_NSERIES - 1;
 	spec.marks = mk;
@@ -796,6 +739,6 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	spec.note = note;
 	rc = plot_render(&spec, g, cause);
 	for (i = 0; i < DRV_CAR_NSERIES; i++)
-		poly_free(&p[i]);
+		plot_poly_free(&p[i]);
 	return (rc);
 }

@@ -137,4 +137,29 @@ int plot_render(const struct plot_spec *, struct plot_grid *, char **cause);
 /* Free what plot_render allocated; safe on a zeroed or freed grid. */
 void plot_free(struct plot_grid *);
 
+/*
+ * A polyline grown point by point, NaN between its pieces, for one
+ * series; zeroed, it is empty.  plot_poly_free gives the points back.
+ */
+struct plot_poly {
+	double *x, *y;
+	size_t n, cap;
+};
+
+/*
+ * A body seen from above: the lengths ahead of and behind its centre,
+ * its half width and the length of a pointed nose (0: square) [m].
+ */
+struct plot_body {
+	double front, rear, halfw, nose;
+};
+
+void plot_poly_add(struct plot_poly *, double x, double y);
+void plot_poly_break(struct plot_poly *);
+void plot_poly_free(struct plot_poly *);
+void plot_poly_series(struct plot_series *, const struct plot_poly *,
+	    const char *label);
+void plot_poly_body(struct plot_poly *, const struct plot_body *, double x,
+	    double y, double th, double k);
+
 #endif /* STEERLAB_PLOT_H */
