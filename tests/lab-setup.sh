@@ -199,6 +199,35 @@ printf 'Include /etc/ssh/sshd_config.d/*.conf\nPasswordAuthentication no\n' \
 setup --check $args
 check "--check accepts an sshd_config with the Include" [ "$rc" -eq 0 ]
 
+# ------------------------------------------------------ a course's lessons
+course=/srv/steerlab/course
+setup --lessons $course/ $args
+check "--lessons makes the course's directory, the instructor's, 2775" sh -c \
+    '[ "$1" -eq 0 ] && [ "$(stat -c "%U:%G %a" "$2")" = "$3:$4 2775" ]' \
+    sh "$rc" "$R$course" "$instructor" "$group"
+check "it says it created it" has "$course: created ($instructor:$group, mode 2775)"
+check "the block gives the students' sessions the lessons too" \
+    grep -qx "	SetEnv STEERLAB_HANDIN=$box STEERLAB_LESSONS=$course" "$dropin"
+check "the course's directory is noted for the purge" \
+    grep -qxF "$course" "${made:-/nonexistent}"
+setup --check --lessons $course $args
+check "--check finds the course's directory as set up" [ "$rc" -eq 0 ]
+chmod 00700 "$R$course"
+setup --check --lessons $course $args
+check "--check names a course directory the students cannot read" sh -c \
+    '[ "$1" -eq 1 ] && printf "%s\n" "$2" | grep -q "mode 700, not $3:$4, mode 2775: chown"' \
+    sh "$rc" "$out" "$instructor" "$group"
+chmod 2775 "$R$course"
+setup --lessons course $args
+check "a relative --lessons is refused" sh -c \
+    '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q -- "--lessons: \"course\" is not an absolute path"' sh "$rc" "$out"
+setup --lessons $box $args
+check "lessons in the hand-in box are refused" sh -c \
+    '[ "$1" -eq 2 ] && printf "%s\n" "$2" | grep -q "cannot be in the hand-in box"' sh "$rc" "$out"
+setup $args
+check "without --lessons the block names the box alone again" \
+    grep -qx "	SetEnv STEERLAB_HANDIN=$box" "$dropin"
+
 # ------------------------------------------------------------- refusals
 setup --box $box "bad name" "$instructor"
 check "a bad group name is refused" sh -c \
