@@ -157,7 +157,8 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \
-	tests/lesson-text.sh tests/lesson-early.sh tests/lesson-record.sh
+	tests/lesson-text.sh tests/lesson-early.sh tests/lesson-record.sh \
+	tests/lesson-readme.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
@@ -227,7 +228,7 @@ tests_test_expr_SOURCES = tests/test_expr.c tests/tap.h \
 tests_test_expr_LDADD = model/libmodel.a -lm
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS) \
 	$(ADMIN_TESTS)
-EXTRA_DIST = autogen.sh setup tests/tap.h tests/lib.sh \
+EXTRA_DIST = README.md autogen.sh setup tests/tap.h tests/lib.sh \
 	tests/questions.lesson tests/values.lesson \
 	tests/tmux.sh tests/layers.sh tests/style.sh $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) \
 	$(STATE_TESTS) $(ADMIN_TESTS)
