@@ -44,7 +44,7 @@ show Caf_eff
 answer 50407 N
 answer 50407
 lesson next
-answer 18
+answer 250
 lesson next
 set a 1.2
 lesson check
