@@ -65,7 +65,8 @@ TUI_HANDIN_SRC = \
 	tui/lab/handin.c tui/lab/handin.h tui/lab/cmd-handin.c \
 	tui/lab/handin-check.c tui/lab/handin-helper.h \
 	tui/lab/class.c tui/lab/class.h tui/lab/class-int.h \
-	tui/lab/class-read.c tui/lab/sha256.c tui/lab/sha256.h
+	tui/lab/class-read.c tui/lab/class-grade.c tui/lab/sha256.c \
+	tui/lab/sha256.h
 # All of steerlab but the one file built with the spool box's paths is
 # a library, so that the suite links a steerlab with paths of its own.
 STEERLAB_LIB_SRC = $(TUI_CORE_SRC) $(TUI_PLOT_SRC) $(TUI_SCREEN_SRC) \
@@ -162,7 +163,8 @@ LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh 
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
-	tests/server.sh tests/ssh-lab.sh tests/class.sh tests/install.sh
+	tests/server.sh tests/ssh-lab.sh tests/class.sh tests/grade.sh \
+	tests/install.sh
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course tests/test_driver \

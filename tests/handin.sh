@@ -178,8 +178,8 @@ run --class "$cls" --lesson 00-lessons
     printf '%s\n' "$out" | grep -qE "^$me +$n00 of $n00 +$c00 of $c00 +$n00 .* $d00\$" &&
     printf '%s\n' "$out" | grep -qE '^2 +1 +0 +0 +0 +[0-9]+ (s|min)  1 of 1' &&
     printf '%s\n' "$out" | grep -qE '^R0 +3 +1 +1 +0 +0 +0 +0$' &&
-    printf '%s\n' "$out" | grep -qE '^R2 +3 +1 +150 +150 +150 +146\.6 +1$'
-ok $? '--lesson: each student, each step, the question and the prediction'
+    printf '%s\n' "$out" | grep -qE '^R2 +3 +1 +150 m +150 m +150 m +146\.6 m +1$'
+ok $? '--lesson: each student, each step, the question and the prediction (in m, as asked)'
 full=$out
 run --class "$cls" --lesson 0
 [ "$rc" -eq 0 ] && [ "$out" = "$full" ] &&
@@ -299,7 +299,7 @@ run --class "$T/nobox"
 [ "$rc" -eq 1 ] && has_err "$T/nobox"
 ok $? '--class of a missing directory'
 run --csv
-[ "$rc" -eq 2 ] && has_err '--csv and --watch need --class DIR'
+[ "$rc" -eq 2 ] && has_err '--csv, --watch and --grade need --class DIR'
 ok $? '--csv without --class is a usage error'
 run --class "$cls" -c 'show u'
 [ "$rc" -eq 2 ]

@@ -69,6 +69,8 @@ static const char *main_usage_text =
 "      --csv              with --class: as comma-separated values\n"
 "      --watch            with --class: in the full screen, read again as\n"
 "                         hand-ins arrive\n"
+"      --grade            with --class and --lesson: each student's answers\n"
+"                         against the lesson's, right, wrong or not answered\n"
 "      --record=FILE      keep a transcript of the session in FILE\n"
 "      --ascii            only ASCII characters in plots and on the screen\n"
 "      --mono             no colour\n"
@@ -96,6 +98,7 @@ enum {
 	OPT_CLASS,
 	OPT_CSV,
 	OPT_WATCH,
+	OPT_GRADE,
 	OPT_VERBOSE
 };
 
@@ -120,6 +123,7 @@ static const struct option main_options[] = {
 	{ "class",		required_argument,	NULL, OPT_CLASS },
 	{ "csv",		no_argument,		NULL, OPT_CSV },
 	{ "watch",		no_argument,		NULL, OPT_WATCH },
+	{ "grade",		no_argument,		NULL, OPT_GRADE },
 	{ "help",		no_argument,		NULL, 'h' },
 	{ "version",		no_argument,		NULL, 'V' },
 	{ NULL,			0,			NULL, 0 }
@@ -227,14 +231,18 @@ static void
 main_check_class(const struct opts *opts, const struct main_args *a)
 {
 	if (a->class.dir == NULL) {
-		if (a->class.csv || a->class.watch)
-			main_usage_error("--csv and --watch need --class DIR");
+		if (a->class.csv || a->class.watch || a->class.grade)
+			main_usage_error("--csv, --watch and --grade need "
+			    "--class DIR");
 		return;
 	}
+	if (a->class.grade && (opts->lesson == NULL || a->class.csv))
+		main_usage_error("--grade needs --lesson NAME and cannot "
+		    "be used with --csv");
 	if (a->nsrc > 0 || a->repl || a->list || opts->check ||
 	    opts->resume || opts->record != NULL)
 		main_usage_error("--class goes only with --lesson, --csv, "
-		    "--watch, --ascii and --mono");
+		    "--watch, --grade, --ascii and --mono");
 	if (a->class.csv && a->class.watch)
 		main_usage_error("--csv and --watch cannot be used together");
 }
@@ -313,6 +321,9 @@ main_option(int c, struct opts *opts, struct main_args *a)
 		break;
 	case OPT_WATCH:
 		a->class.watch = 1;
+		break;
+	case OPT_GRADE:
+		a->class.grade = 1;
 		break;
 	case 'h':
 		fputs(main_usage_text, stdout);
@@ -471,6 +482,39 @@ main_warn_lesson_dirs(const struct lesson_dirs *ld)
 	}
 }
 
+/*
+ * steerlab --class DIR: the lessons in the lesson directories, and with
+ * --lesson NAME its questions as the lesson answers them (for --grade,
+ * and for showing the class's answers in the lesson's units).
+ */
+static int
+main_class(struct session *s, struct main_args *a, struct out *o)
+{
+	struct class_key key;
+	char *cause = NULL;
+	int rv, have = 0;
+
+	a->class.known = lesson_names(&s->opts.dirs);
+	if (a->class.lesson != NULL) {
+		if (lesson_key(s, a->class.lesson, &key, &cause) == 0)
+			have = 1;
+		else if (a->class.grade) {
+			fprintf(stderr, "steerlab: --class: --grade: %s\n",
+			    cause);
+			free(cause);
+			lesson_names_free(a->class.known);
+			return (1);
+		}
+		free(cause);
+	}
+	a->class.key = have ? &key : NULL;
+	rv = class_main(&a->class, o);
+	if (have)
+		class_key_free(&key);
+	lesson_names_free(a->class.known);
+	return (rv);
+}
+
 /* Parse the options, set up the session, and run the chosen face. */
 int
 main(int argc, char **argv)
@@ -499,11 +543,8 @@ main(int argc, char **argv)
 	if (a.class.dir == NULL)
 		main_warn_lesson_dirs(&s.opts.dirs);
 
-	if (a.class.dir != NULL) {
-		a.class.known = lesson_names(&s.opts.dirs);
-		rv = class_main(&a.class, &o);
-		lesson_names_free(a.class.known);
-	}
+	if (a.class.dir != NULL)
+		rv = main_class(&s, &a, &o);
 	else if (a.list)
 		rv = lesson_list_main(&s, &o, 0);
 	else if (opts.lesson != NULL && opts.check)

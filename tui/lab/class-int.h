@@ -21,6 +21,7 @@
 
 #include <time.h>
 
+#include "class.h"
 #include "handin.h"
 #include "sha256.h"
 
@@ -72,6 +73,54 @@ struct class_box {
 	long long bytes, steps, answers;	/* kept, in all */
 };
 
+/* ------------------------------------- what class.c sums of a box */
+
+/* A file that was not read, and why. */
+struct class_skip {
+	char *file;
+	char *why;
+};
+
+/* What one student's latest hand-in of one lesson says. */
+struct class_cell {
+	const struct progress_lesson *pl;	/* NULL: not handed in */
+	long long written;
+	int done;				/* steps done */
+	int passed, checks;			/* checks */
+	int first, asked;			/* questions right
+						   at first try */
+	int predicted;				/* predictions */
+	long long time;				/* the lesson's time [s],
+						   -1: not known */
+	int capped;				/* steps counted at
+						   PROGRESS_STEP_CAP */
+};
+
+struct class_student {
+	const char *user;
+	long long last;			/* latest hand-in */
+	int nfiles;
+	struct class_cell *cell;	/* one per lesson */
+};
+
+struct class {
+	int nfile;
+	struct handin *file;		/* the box's, shallow copies */
+	int *other;			/* per file: lessons set aside */
+	int nskip;
+	struct class_skip *skip;	/* the box's strings */
+	int nflag;
+	struct class_skip *flag;	/* changed or removed since */
+	const char *noledger;		/* why there is no ledger */
+	char *aside;			/* lessons not in the lesson
+					   directories, or NULL */
+	int nlesson;
+	const char **lesson;		/* sorted */
+	int *asks;			/* per lesson: questions answered */
+	int nstudent;
+	struct class_student *student;	/* sorted by user */
+};
+
 /*
  * Read (or read again) the box dir into b, which starts zeroed with
  * known set.  0, or -1 with *cause allocated if the directory cannot be
@@ -81,5 +130,15 @@ int class_box_read(struct class_box *b, const char *dir, char **cause);
 void class_box_free(struct class_box *b);
 /* The time t as local "YYYY-MM-DD HH:MM:SS" into buf, which it returns. */
 const char *class_when(char *buf, size_t size, long long t);
+
+/*
+ * class-grade.c: each student's answers to lesson i of c, graded
+ * against the lesson's own (--grade).
+ */
+void class_grade(const struct class *c, int i, const struct class_key *k,
+	    struct out *out);
+/* v [SI] in question q's unit, as "4.565 deg/s", into buf. */
+const char *class_in_unit(char *buf, size_t size, const struct class_keyq *q,
+	    double v);
 
 #endif /* STEERLAB_CLASS_INT_H */

@@ -33,52 +33,6 @@
 
 #define CLASS_REFRESH_MS	2000	/* --watch reads the box this often */
 
-/* A file that was not read, and why. */
-struct class_skip {
-	char *file;
-	char *why;
-};
-
-/* What one student's latest hand-in of one lesson says. */
-struct class_cell {
-	const struct progress_lesson *pl;	/* NULL: not handed in */
-	long long written;
-	int done;				/* steps done */
-	int passed, checks;			/* checks */
-	int first, asked;			/* questions right
-						   at first try */
-	int predicted;				/* predictions */
-	long long time;				/* the lesson's time [s],
-						   -1: not known */
-	int capped;				/* steps counted at
-						   PROGRESS_STEP_CAP */
-};
-
-struct class_student {
-	const char *user;
-	long long last;			/* latest hand-in */
-	int nfiles;
-	struct class_cell *cell;	/* one per lesson */
-};
-
-struct class {
-	int nfile;
-	struct handin *file;		/* the box's, shallow copies */
-	int *other;			/* per file: lessons set aside */
-	int nskip;
-	struct class_skip *skip;	/* the box's strings */
-	int nflag;
-	struct class_skip *flag;	/* changed or removed since */
-	const char *noledger;		/* why there is no ledger */
-	char *aside;			/* lessons not in the lesson
-					   directories, or NULL */
-	int nlesson;
-	const char **lesson;		/* sorted */
-	int *asks;			/* per lesson: questions answered */
-	int nstudent;
-	struct class_student *student;	/* sorted by user */
-};
-
 /* Order names, and skipped files by name. */
 static int
 class_cmp_names(const void *a, const void *b)
@@ -536,12 +490,33 @@ class_median(double *v, int n)
 	return (n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2);
 }
 
-/* The class's answers to lesson i's questions and predictions. */
-static void
-class_detail_questions(const struct class *c, int i, struct out *out)
+/* Question q of a lesson in the key k, or NULL. */
+static const struct class_keyq *
+class_key_find(const struct class_key *k, const struct class_question *q)
 {
+	int m;
+
+	for (m = 0; k != NULL && m < k->n; m++) {
+		if (k->q[m].step == q->step && k->q[m].ask == q->ask &&
+		    strcmp(k->q[m].name, q->name) == 0)
+			return (&k->q[m]);
+	}
+	return (NULL);
+}
+
+/*
+ * The class's answers to lesson i's questions and predictions; the
+ * predictions in the unit the lesson asks in, when its key k is known,
+ * else in SI.
+ */
+static void
+class_detail_questions(const struct class *c, int i,
+    const struct class_key *k, struct out *out)
+{
+	static const struct class_keyq si = { 0, NULL, 0, "", 1, 0, 0, 0, 0 };
+	const struct class_keyq *kq;
 	struct class_question *q;
-	char b[5][FMT_NUMLEN];
+	char b[5][FMT_NUMLEN + 40];
 	int m, n, any;
 
 	n = class_questions(c, i, &q);
@@ -566,21 +541,28 @@ class_detail_questions(const struct class *c, int i, struct out *out)
 			out_printf(out, "\npredictions: what the class "
 			    "expected before the experiment against what the\n"
 			    "simulation gave (the median where states "
-			    "differed), in SI units\n%-16s %4s %5s %9s %9s "
-			    "%9s %10s %7s\n", "prediction", "step", "given",
+			    "differed), %s\n%-12s %4s %5s %12s %12s "
+			    "%11s %11s %6s\n", k != NULL ? "in the lesson's "
+			    "units" : "in SI units (the lesson is not in the "
+			    "lesson directories)", "prediction", "step", "given",
 			    "lowest", "median", "highest", "simulated",
 			    "in 10%");
-		fmt_num(b[1], class_median(q[m].v, q[m].n));
+		if ((kq = class_key_find(k, &q[m])) == NULL)
+			kq = &si;
+		class_in_unit(b[1], sizeof b[1], kq, class_median(q[m].v,
+		    q[m].n));
 		if (q[m].nsim > 0) {
-			fmt_num(b[3], class_median(q[m].sim, q[m].nsim));
+			class_in_unit(b[3], sizeof b[3], kq,
+			    class_median(q[m].sim, q[m].nsim));
 			snprintf(b[4], sizeof b[4], "%d", q[m].near);
 		} else {
 			snprintf(b[3], sizeof b[3], "-");
 			snprintf(b[4], sizeof b[4], "-");
 		}
-		out_printf(out, "%-16s %4d %5d %9s %9s %9s %10s %7s\n",
-		    q[m].name, q[m].step + 1, q[m].n, fmt_num(b[0], q[m].v[0]),
-		    b[1], fmt_num(b[2], q[m].v[q[m].n - 1]), b[3], b[4]);
+		out_printf(out, "%-12s %4d %5d %11s %11s %11s %11s %6s\n",
+		    q[m].name, q[m].step + 1, q[m].n, class_in_unit(b[0],
+		    sizeof b[0], kq, q[m].v[0]), b[1], class_in_unit(b[2],
+		    sizeof b[2], kq, q[m].v[q[m].n - 1]), b[3], b[4]);
 	}
 	for (m = 0; m < n; m++) {
 		free(q[m].v);
@@ -730,9 +712,11 @@ class_detail_answers(const struct class *c, int i, struct out *out)
 
 /* One lesson in detail: each student's steps, then each step's class. */
 static int
-class_detail(const struct class *c, const char *lesson, struct out *out,
-    char **cause)
+class_detail(const struct class *c, const struct class_opts *co,
+    struct out *out, char **cause)
 {
+	const char *lesson = co->lesson;
+	const struct class_key *key = NULL;
 	const struct class_cell *cell;
 	const struct progress_lesson *pl = NULL;
 	char when[32], t[32], *q;
@@ -748,6 +732,16 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 		return (-1);
 	}
 	lesson = c->lesson[i];
+	if (co->key != NULL && strcmp(co->key->lesson, lesson) == 0)
+		key = co->key;
+	if (co->grade && key == NULL) {
+		q = fmt_esc_str(lesson);
+		xasprintf(cause, "--grade: lesson %s is not in the lesson "
+		    "directories, so its answers are not known (--lesson-dir "
+		    "DIR adds one)", q);
+		free(q);
+		return (-1);
+	}
 	for (k = 0; k < c->nstudent; k++) {
 		if ((cell = &c->student[k].cell[i])->pl != NULL) {
 			n++;
@@ -758,6 +752,11 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 	out_printf(out, "lesson %s: handed in by %d student%s, median time "
 	    "%s\n\n", lesson, n, n == 1 ? "" : "s", progress_duration(t,
 	    sizeof t, class_lesson_median(c, i)));
+	if (co->grade) {
+		class_grade(c, i, key, out);
+		class_skips(c, out);
+		return (0);
+	}
 	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps (d done, r "
 	    "ran, e error)\n", "student", "steps done", "checks", "at step",
 	    "time", "handed in");
@@ -780,7 +779,7 @@ class_detail(const struct class *c, const char *lesson, struct out *out,
 		    "held them up): counted as %d min\n",
 		    PROGRESS_STEP_CAP / 60, PROGRESS_STEP_CAP / 60);
 	class_detail_steps(c, i, nsteps, out);
-	class_detail_questions(c, i, out);
+	class_detail_questions(c, i, key, out);
 	class_detail_answers(c, i, out);
 	class_skips(c, out);
 	return (0);
@@ -843,7 +842,7 @@ class_text(const struct class_opts *co, struct class_box *box)
 		buf_printf(&b, "cannot read the box: %s\n", cause);
 		free(cause);
 	} else {
-		if (co->lesson == NULL || class_detail(&c, co->lesson, &o,
+		if (co->lesson == NULL || class_detail(&c, co, &o,
 		    &cause) != 0) {
 			if (cause != NULL)
 				buf_printf(&b, "%s\n\n", cause);
@@ -933,7 +932,7 @@ class_main(const struct class_opts *co, struct out *out)
 		return (1);
 	}
 	if (co->lesson != NULL) {
-		if (class_detail(&c, co->lesson, out, &cause) != 0) {
+		if (class_detail(&c, co, out, &cause) != 0) {
 			fprintf(stderr, "steerlab: --class: %s\n", cause);
 			free(cause);
 			rv = 1;

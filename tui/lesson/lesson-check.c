@@ -15,6 +15,7 @@
 
 #include "lesson-int.h"
 #include "tui/fmt.h"
+#include "tui/lab/class.h"
 #include "tui/policy.h"
 #include "tui/util.h"
 
@@ -28,10 +29,18 @@ struct lesson_answers {
 		const struct unit *unit;	/* as written, or NULL */
 		int line;
 	} *a;
+	int perfect;			/* the lesson's own answers */
+	struct check_keying *key;	/* the questions noted, or NULL */
+};
+
+/* The questions of a lesson noted as it is played (lesson_key). */
+struct check_keying {
+	struct class_key *k;
+	int step;			/* being played, 0-based */
 };
 
 /* The perfect student: the lesson's answers and examples. */
-const struct lesson_answers check_perfect = { NULL, 0, NULL };
+const struct lesson_answers check_perfect = { NULL, 0, NULL, 1, NULL };
 
 /* Find NAME in a student's answers, or NULL. */
 static const struct answer *
@@ -47,22 +56,74 @@ check_find_answer(const struct lesson_answers *ans, const char *name)
 }
 
 /*
+ * The right answer of it and its tolerance as the lesson gives them, in
+ * the question's unit: "2.64 deg/g within 1%", "0.0123 s within 0.0002 s".
+ */
+static void
+check_expected(char *buf, size_t len, const struct item *it, double right,
+    double tol)
+{
+	char r[FMT_NUMLEN + 32], t[FMT_NUMLEN + 32], pct[FMT_NUMLEN];
+	const char *unit = it->unit != NULL ? it->unit->name : "";
+
+	grade_value(r, sizeof r, right, unit, 0);
+	if (it->rel && right != 0)
+		snprintf(t, sizeof t, "%s%%", fmt_num(pct, 100 * tol /
+		    fabs(right)));
+	else
+		grade_value(t, sizeof t, tol, unit, 0);
+	snprintf(buf, len, "%s within %s", r, t);
+}
+
+/* Note question it in the key being made, if one is (lesson_key). */
+static void
+check_key_note(const struct lesson_answers *ans, const struct item *it,
+    int known, double right, double tol)
+{
+	struct class_key *k;
+	struct class_keyq *q;
+	int i;
+
+	if (ans->key == NULL)
+		return;
+	k = ans->key->k;
+	for (i = 0; i < k->n; i++) {
+		if (k->q[i].step == ans->key->step &&
+		    strcmp(k->q[i].name, it->var) == 0)
+			return;
+	}
+	k->q = xrealloc(k->q, (size_t)(k->n + 1) * sizeof *k->q);
+	q = &k->q[k->n++];
+	memset(q, 0, sizeof *q);
+	q->step = ans->key->step;
+	q->name = xstrdup(it->var);
+	q->ask = it->kind == IT_ASK;
+	q->unit = xstrdup(it->unit != NULL ? it->unit->name : "");
+	q->unit_si = it->unit != NULL ? it->unit->si : 1;
+	q->known = known;
+	q->right = right;
+	q->tol = tol;
+	q->pct = it->rel && right != 0 ? 100 * tol / fabs(right) : 0;
+}
+
+/*
  * Answer question it, asked as text, without a person: as the perfect
  * student, or from a student's answers.  0, or -1 on an error; r->wrong
- * counts a wrong answer.
+ * counts a wrong answer, r->unanswered one the student did not give.
  */
 int
 check_answer(struct evalctx *c, const struct item *it, const char *text,
     struct out *o, const struct lesson_answers *ans, struct lesson_result *r)
 {
 	const struct answer *a = NULL;
-	char val[FMT_NUMLEN + 32], *why = NULL;
+	char val[FMT_NUMLEN + 32], right_s[2 * FMT_NUMLEN + 80], *why = NULL;
 	double v, right, tol;
 	int ok;
 
-	if (ans != &check_perfect)
+	if (!ans->perfect)
 		a = check_find_answer(ans, it->var);
 	if (it->kind == IT_PREDICT) {
+		check_key_note(ans, it, 0, 0, 0);
 		if (a != NULL) {
 			if (grade_answer_si(it, a->value, a->unit, &v,
 			    &why) != 0) {
@@ -70,7 +131,7 @@ check_answer(struct evalctx *c, const struct item *it, const char *text,
 				free(why);
 				return (-1);
 			}
-		} else if (ans == &check_perfect && it->has_example)
+		} else if (ans->perfect && it->has_example)
 			v = it->example;
 		else {
 			out_printf(o, "  (no prediction)\n");
@@ -85,9 +146,10 @@ check_answer(struct evalctx *c, const struct item *it, const char *text,
 		return (play_fail(c->l, it, o, c->cause));
 	if (grade_worked(c, it, o, "  Solution: ") != 0)
 		return (-1);
+	check_key_note(ans, it, 1, right, tol);
 	v = right;
 	ok = 1;
-	if (ans != &check_perfect) {
+	if (!ans->perfect) {
 		if (a == NULL)
 			ok = 0;
 		else if (grade_answer_si(it, a->value, a->unit, &v, &why) != 0) {
@@ -102,6 +164,17 @@ check_answer(struct evalctx *c, const struct item *it, const char *text,
 	else
 		grade_value(val, sizeof val, v, it->unit != NULL ?
 		    it->unit->name : "", 0);
+	if (a == NULL && !ok) {
+		/* Not answered is not answered wrongly: no check, no fail. */
+		r->unanswered++;
+		xasprintf(&why, "%s:%d: ask %s: \"%s\" was not answered in %s",
+		    it->file, it->line, it->var, text, ans->file);
+		out_printf(o, "  NOT ANSWERED at %s\n", why);
+		fprintf(stderr, "%s\n", why);
+		free(why);
+		play_set_var(c->l, it->var, right);	/* the lesson goes on */
+		return (0);
+	}
 	c->l->nchecks++;
 	if (ok) {
 		out_printf(o, "  answered %s: right\n", val);
@@ -110,13 +183,10 @@ check_answer(struct evalctx *c, const struct item *it, const char *text,
 	}
 	c->l->nfailed++;
 	r->wrong++;
-	if (a == NULL)
-		xasprintf(&why, "%s:%d: ask %s: \"%s\" was not answered in %s",
-		    it->file, it->line, it->var, text, ans->file);
-	else
-		xasprintf(&why, "%s:%d: ask %s: \"%s\" answered %s (%s:%d), "
-		    "which is not right", it->file, it->line, it->var, text,
-		    val, ans->file, a->line);
+	check_expected(right_s, sizeof right_s, it, right, tol);
+	xasprintf(&why, "%s:%d: ask %s: \"%s\" answered %s (%s:%d), which is "
+	    "not right: the answer is %s", it->file, it->line, it->var, text,
+	    val, ans->file, a->line, right_s);
 	out_printf(o, "  WRONG at %s\n", why);
 	fprintf(stderr, "%s\n", why);
 	free(why);
@@ -248,7 +318,7 @@ lesson_check_main(struct session *s, const char *name, const char *answers,
 	struct lesson_result r;
 	struct lesson *l;
 	char *cause;
-	int i, rv, errors = 0, wrong = 0;
+	int i, rv, errors = 0, wrong = 0, unanswered = 0;
 
 	if (answers != NULL) {
 		if (policy_check_read(s, answers, &cause) != 0 ||
@@ -275,6 +345,7 @@ lesson_check_main(struct session *s, const char *name, const char *answers,
 		rv = play_step(l, i, s, o, 1, ans, &r);
 		player_mark(s, &r, o);
 		wrong += r.wrong;
+		unanswered += r.unanswered;
 		if (rv < 0) {
 			fprintf(stderr, "%s\n", l->error);
 			errors++;
@@ -304,14 +375,44 @@ lesson_check_main(struct session *s, const char *name, const char *answers,
 	    l->name, l->nsteps, l->nsteps == 1 ? "" : "s", l->nchecks,
 	    l->nchecks == 1 ? "" : "s", l->nfailed, errors,
 	    errors == 1 ? "" : "s");
-	rv = l->nfailed > 0 || errors > 0;
+	rv = l->nfailed > 0 || errors > 0 || unanswered > 0;
 	if (l->nfailed > 0)
 		fprintf(stderr, "%s: %d of %d checks failed\n", l->name,
 		    l->nfailed, l->nchecks);
 	if (wrong > 0)
 		fprintf(stderr, "%s: %d question%s answered wrongly\n",
 		    l->name, wrong, wrong == 1 ? "" : "s");
+	if (unanswered > 0)
+		fprintf(stderr, "%s: %d question%s not answered\n", l->name,
+		    unanswered, unanswered == 1 ? "" : "s");
 	lesson_player_stop(s, NULL);
 	lesson_answers_free(given);
 	return (rv);
+}
+
+/* ------------------------------------------------------ the class's key */
+
+int
+lesson_key(struct session *s, const char *name, struct class_key *k,
+    char **cause)
+{
+	struct check_keying keying = { k, 0 };
+	struct lesson_answers ans = { NULL, 0, NULL, 1, &keying };
+	struct lesson_result r;
+	struct lesson *l;
+	struct out quiet;
+	int i;
+
+	memset(k, 0, sizeof *k);
+	if ((l = lesson_load(s, name, cause)) == NULL)
+		return (-1);
+	memset(&quiet, 0, sizeof quiet);
+	k->lesson = xstrdup(l->name);
+	for (i = 0; i < l->nsteps; i++) {
+		keying.step = i;
+		if (play_step(l, i, s, &quiet, 0, &ans, &r) >= 0)
+			lesson_task_solve(l, i, s, &quiet);
+	}
+	lesson_free(l);
+	return (0);
 }

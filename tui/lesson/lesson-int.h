@@ -355,7 +355,7 @@ extern const struct lesson_answers check_perfect;
 /*
  * Answer question it, asked as text, without a person: as the perfect
  * student or from a student's answers.  0, or -1 on an error; r->wrong
- * counts a wrong answer.
+ * counts a wrong answer, r->unanswered one the student did not give.
  */
 int check_answer(struct evalctx *c, const struct item *it, const char *text,
 		    struct out *o, const struct lesson_answers *ans,

@@ -32,6 +32,7 @@ struct lesson_result {
 	int failed;				/* expectations that failed */
 	int pending;				/* the step's task is still to do */
 	int wrong;				/* questions answered wrongly (--answers) */
+	int unanswered;				/* and not answered at all */
 	char checks[LESSON_CHECKS_MAX + 1];	/* '+' passed, '-' failed */
 };
 
@@ -51,6 +52,16 @@ int lesson_list_main(const struct session *, struct out *, int width);
  */
 int lesson_check_main(struct session *, const char *name,
 	    const char *answers, struct out *);
+
+/*
+ * The questions of lesson name, their right answers and tolerances as
+ * the lesson gives them when played headless as --check plays it (the
+ * perfect student), into *k for the class view's --grade; nothing is
+ * recorded in the progress.  0, or -1 with *cause allocated.
+ */
+struct class_key;
+int lesson_key(struct session *, const char *name, struct class_key *k,
+	    char **cause);
 
 /*
  * Every lesson name in the lesson directories ld, sorted, each once: a
