@@ -88,13 +88,24 @@ if [ "$(id -u)" -ne 0 ]; then
 	exit 0
 fi
 box=$T/box
-mkdir "$box"
+mkdir "$box" "$T/student"
 chown nobody:"$(id -g nobody)" "$box"
 chmod 1733 "$box"
-printf 'lesson 50\nanswer 3 deg/g\nanswer 50407\nlesson next\nanswer 20\nhandin 50\n' |
-    STEERLAB_LESSONS=$course "$STEERLAB" --handin-dir "$box" >"$T/hand" 2>&1
+printf 'lesson 50\nanswer 3 deg/g\nanswer 40000\nanswer 50407\nlesson next\nanswer 250\nhandin 50\n' |
+    XDG_STATE_HOME=$T/student STEERLAB_LESSONS=$course \
+    "$STEERLAB" --handin-dir "$box" >"$T/hand" 2>&1
 run --lesson-dir "$course" --class "$box" --lesson 50
-[ "$rc" -eq 0 ] && has "50-compliance" && grep -q "handed in as" "$T/hand"
+[ "$rc" -eq 0 ] && has "lesson 50-compliance: handed in by 1 student" &&
+    grep -q "handed in as" "$T/hand"
 ok $? "a student hands lesson 50 in and the class view reads it"
+# The grade table's header and the question the README shows.
+me=$(id -un)
+run --lesson-dir "$course" --class "$box" --lesson 50 --grade
+want=$(sed -n '/^    Cpf, step 1: /,/^    *student /p' "$readme" | sed 's/^    //')
+[ "$rc" -eq 0 ] && [ -n "$want" ] &&
+    [ "$(printf '%s\n' "$out" | grep -A1 '^Cpf, step 1: ')" = "$want" ] &&
+    printf '%s\n' "$out" | grep -Eq "^  $me +50407 N/rad +right +2\$" &&
+    printf '%s\n' "$out" | grep -Eq "^  $me +- +not answered +0\$"
+ok $? "--grade heads the question as the README shows it, with right after 2 tries and not answered"
 
 tap_done
