@@ -49,7 +49,7 @@ TUI_SCREEN_SRC = \
 TUI_LESSON_SRC = \
 	tui/lesson/lesson.c tui/lesson/lesson.h tui/lesson/lesson-int.h \
 	tui/lesson/lesson-parse.c tui/lesson/lesson-parse.h \
-	tui/lesson/lesson-dir.c tui/lesson/lesson-expr.c \
+	tui/lesson/lesson-dir.c tui/lesson/lesson-expr.c tui/lesson/lesson-dim.c \
 	tui/lesson/lesson-func.c tui/lesson/lesson-eval.c \
 	tui/lesson/lesson-text.c tui/lesson/lesson-play.c \
 	tui/lesson/lesson-grade.c tui/lesson/lesson-check.c \
@@ -219,7 +219,7 @@ tests_test_tables_LDADD = model/libmodel.a -lm
 # The lesson expression language: its parser, names and functions, and
 # evaluator, with the session they read.
 tests_test_expr_SOURCES = tests/test_expr.c tests/tap.h \
-	tui/lesson/lesson-expr.c tui/lesson/lesson-func.c \
+	tui/lesson/lesson-expr.c tui/lesson/lesson-dim.c tui/lesson/lesson-func.c \
 	tui/lesson/lesson-eval.c tui/lesson/lesson-int.h \
 	tui/param.c tui/param.h tui/readout.c tui/readout.h \
 	tui/lawtext.c tui/lawtext.h tui/statefile.c tui/statefile-io.c \

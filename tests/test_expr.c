@@ -402,13 +402,13 @@ test_units(void)
 	unit_is("r_at(1)", "deg/s");
 	unit_is("r_at(1) + r_at(2)", "deg/s");
 	unit_is("r_at(1) - r_at(2)", "deg/s");
-	unit_is("r_at(1) * 2", "deg/s");
-	unit_is("2 * r_at(1)", "deg/s");
-	unit_is("r_at(1) / 2", "deg/s");
+	/* A bare number may be SI of anything: 1000*r/u is no rate. */
+	unit_is("r_at(1) * 2", "");
+	unit_is("2 * r_at(1)", "");
+	unit_is("r_at(1) / 2", "");
 	unit_is("-r_at(1)", "deg/s");
-	unit_is("r_at(1) * r_at(2)", "");
-	unit_is("2 / r_at(1)", "");
-	unit_is("r_at(1) + Ay_at(1)", "");
+	unit_is("r_at(1) * r_at(2)", "");	/* rad^2/s^2: none of the table */
+	unit_is("2 / r_at(1)", "");	/* 2 may be a time in SI: no guess */
 	unit_is("Ay_at(1)", "g");
 	unit_is("K", "deg/g");
 	unit_is("u", "m/s");
@@ -427,6 +427,95 @@ test_units(void)
 	    "km/h is a unit of 1/3.6 m/s");
 	tap_ok(lesson_unit("furlong") == NULL, "furlong is not a unit");
 	tap_ok(lesson_unit("DEG") == NULL, "units are case-sensitive");
+}
+
+/*
+ * The dimension of an expression, by unit arithmetic: units after
+ * numbers, what may be added and compared, and the unit a value is
+ * shown in when the lesson names none.
+ */
+static void
+test_dims(void)
+{
+	struct dim d;
+
+	/* Numbers with units are SI inside. */
+	is("145 m", 145);
+	near("90 km/h", 25, 1e-15);
+	near("4 deg/g", 4 * MDL_PI / 180, 1e-15);
+	near("0.3 deg/kN", 0.3 * MDL_PI / 180 / 1000, 1e-15);
+	near("2 kN + 500 N", 2500, 1e-15);
+	near("1 km - 1 m", 999, 1e-15);
+	near("3 kg m^2", 3, 1e-15);
+	holds("90 km/h == 25 within 1e-9", 1);
+	holds("K == K / deg * 1 deg/g within 1e-9%", 1);
+	holds("u == 90 km/h within 0.1 m/s", 1);
+	holds("u == 80 km/h within 0.1 m/s", 0);
+	holds("u > 0 m/s and R < 10 km", 1);
+	/* K is in rad/g: it adds to g L/u^2, a plain number. */
+	holds("K + g*L/u^2 > 0", 1);
+	holds("K == 4*deg within 100%", 1);
+
+	/* A comparison or sum of two dimensions is refused, naming both. */
+	fails("K == 4 m within 1%", 1, -1,
+	    "K == 4 m: K is a gradient (deg/g), 4 m is a length");
+	fails("L + 2 s", 0, -1, "L + 2 s: L is a length (m), 2 s is a time");
+	fails("r_at(1) + Ay_at(1)", 0, -1, "r_at(1) is a rate (deg/s), "
+	    "Ay_at(1) is an acceleration (g)");
+	fails("u == 25 within 1 s", 1, -1, "1 s is a time");
+	fails("max(u, 1 m)", 0, -1, "u is a speed (m/s), 1 m is a length");
+	fails("1/R > 1 deg/s", 1, -1, "1/R is a curvature (1/km), 1 deg/s is a "
+	    "rate");
+	fails("solve(z, 0 m, 1 s, z)", 0, -1, "0 m is a length");
+	fails("2 m^2", 0, -1, "a power of a unit is not a unit here");
+	fails("4deg", 0, -1, "a unit goes after a blank");
+	fails("4 furlong", 0, -1, "unexpected 'f'");
+	/* A bare number in a product may be a quantity in SI: no refusal. */
+	holds("M*a*25^2/(Car_eff*L) - b > -1000", 1);
+
+	unit_is("145 m", "m");
+	unit_is("90 km/h", "km/h");
+	unit_is("4 deg/g", "deg/g");
+	unit_is("0.3 deg/kN", "deg/kN");
+	unit_is("1/R", "1/km");		/* never deg/s */
+	unit_is("r_at(60)/u", "1/km");	/* a radian per metre is 1/m */
+	unit_is("1000*r_at(60)/u", "");	/* 1000 may be 1/km: no guess */
+	unit_is("K + g*L/u^2", "deg/g");
+	unit_is("g*L/u^2", "");
+	unit_is("K/deg", "");
+	unit_is("wn", "rad/s");
+	unit_is("eig_re(1)", "1/s");
+	unit_is("u^2/R", "g");
+	unit_is("sqrt(g*L/K)", "m/s");
+	unit_is("Caf*Cf", "");
+	unit_is("Cf", "rad/N");
+	unit_is("Cf + 0.1 deg/kN", "rad/N");
+	unit_is("0.1 deg/kN + Cf", "deg/kN");
+	unit_is("Wf/Caf_eff", "deg");
+	unit_is("atan2(1, 2)", "deg");
+	unit_is("x", "");	/* a let: of no known dimension */
+
+	/* The arithmetic itself. */
+	d = dim_of_name("deg/g");
+	tap_ok(d.kind == DIM_KNOWN && d.e[DIM_RAD] == 1 && d.e[DIM_PERG] == -1 &&
+	    d.e[DIM_KG] == 0 && d.e[DIM_M] == 0 && d.e[DIM_S] == 0,
+	    "deg/g is rad per g: a pure number to SI");
+	d = dim_of_name("N/rad");
+	tap_ok(d.e[DIM_KG] == 1 && d.e[DIM_M] == 1 && d.e[DIM_S] == -2 &&
+	    d.e[DIM_RAD] == -1, "N/rad is kg m s^-2 per radian");
+	d = dim_of_name("1/s");
+	tap_ok(d.e[DIM_S] == -1 && d.e[DIM_RAD] == 0 &&
+	    strcmp(dim_unit(&d), "1/s") == 0, "1/s carries no radian");
+	d = dim_of_name("deg/s");
+	{
+		struct dim e = dim_of_name("1/km"), f = dim_of_name("Hz");
+
+		tap_ok(!dim_agree(&d, &e), "a rate and a curvature disagree");
+		tap_ok(dim_agree(&d, &f), "a rate and a frequency agree");
+	}
+	tap_ok(strcmp(dim_unit(&d), "deg/s") == 0, "rad/s is shown in deg/s");
+	d = dim_of_name("");
+	tap_ok(strcmp(dim_unit(&d), "") == 0, "a pure number has no unit");
 }
 
 /* Every error a lesson writer can meet, with what it says. */
@@ -534,6 +623,7 @@ main(void)
 	test_names_steer_law();
 	test_functions();
 	test_units();
+	test_dims();
 	test_errors();
 	return (tap_done());
 }

@@ -270,7 +270,8 @@ dir_let(struct parser *p, const struct dline *d)
 		return (-1);
 	v = lesson_var_find(p->l, it->var, strlen(it->var));
 	p->l->var[v].src = expr_sources(p->l, it->expr);
-	p->l->var[v].unit = expr_unit(p->l, it->expr);
+	(void)expr_dim(p->l, it->expr, NULL, &p->l->var[v].dim, NULL);
+	p->l->var[v].unit = dim_unit(&p->l->var[v].dim);
 	return (0);
 }
 
@@ -622,6 +623,7 @@ dir_new_var(struct parser *p, const struct dline *d, const char *name,
 	l->var[l->nvars].name = xstrdup(name);
 	l->var[l->nvars].src = SRC_STUDENT;
 	l->var[l->nvars].unit = u != NULL ? u->name : "";
+	l->var[l->nvars].dim = dim_of_unit(u);	/* none: unknown */
 	l->nvars++;
 	return (0);
 }

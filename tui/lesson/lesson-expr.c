@@ -71,6 +71,21 @@ node_new(enum node_kind kind)
 	return (n);
 }
 
+/* Note where n (when not NULL), begun at start, is in the text. */
+static struct node *
+xp_span(struct xparse *x, struct node *n, const char *start)
+{
+	const char *end = x->p;
+
+	if (n == NULL)
+		return (NULL);
+	while (end > start && (end[-1] == ' ' || end[-1] == '\t'))
+		end--;
+	n->off = (int)(start - x->s);
+	n->len = (int)(end - start);
+	return (n);
+}
+
 void
 expr_free(struct node *n)
 {
@@ -126,15 +141,47 @@ xp_ident(struct xparse *x)
 }
 
 /*
+ * The unit written after a number at x->p, after a blank ("4 deg/g",
+ * "90 km/h"): the longest name of the unit table that is followed by
+ * neither a letter nor '^', or NULL (x->p unmoved).
+ */
+static const struct unit *
+xp_unit(struct xparse *x)
+{
+	const struct unit *u, *best = NULL;
+	const char *q = x->p;
+	size_t len, blen = 0;
+	int i;
+
+	if (*q != ' ' && *q != '\t')
+		return (NULL);
+	while (*q == ' ' || *q == '\t')
+		q++;
+	for (i = 0; (u = units_at(i)) != NULL; i++) {
+		len = strlen(u->name);
+		if (len > blen && strncmp(q, u->name, len) == 0 &&
+		    !isalnum((unsigned char)q[len]) && q[len] != '_' &&
+		    q[len] != '.') {
+			best = u;
+			blen = len;
+		}
+	}
+	if (best != NULL)
+		x->p = q + blen;
+	return (best);
+}
+
+/*
  * A number: digits with an optional point and exponent, found and read
  * by units_number_span() and units_number() as every number a person
- * types is.
+ * types is, and the unit after it if one is written: its value is SI.
  */
 static struct node *
 xp_number(struct xparse *x)
 {
 	const char *q, *why;
 	char text[EXPR_NUMLEN];
+	const struct unit *u;
 	struct node *n;
 	size_t len;
 	double v;
@@ -149,10 +196,16 @@ xp_number(struct xparse *x)
 		return (xp_fail(x, "bad number: %s", why));
 	q = x->p + len;
 	if (isalpha((unsigned char)*q) || *q == '_' || *q == '.')
-		return (xp_fail(x, "junk after a number%s", ""));
+		return (xp_fail(x, "junk after a number (a unit goes after "
+		    "a blank: 4 deg/g)%s", ""));
 	x->p = q;
+	u = xp_unit(x);
+	if (u != NULL && *x->p == '^')
+		return (xp_fail(x, "a power of a unit is not a unit here: "
+		    "write the unit of the table (m/s^2, kg m^2)%s", ""));
 	n = node_new(N_NUM);
-	n->num = v;
+	n->num = u != NULL ? v * u->si : v;
+	n->unit = u;
 	return (n);
 }
 
@@ -259,9 +312,9 @@ xp_call(struct xparse *x, const char *name, size_t len)
 	return (n);
 }
 
-/* primary := NUMBER | NAME | NAME(ARGS) | (EXPR) */
+/* primary := NUMBER [UNIT] | NAME | NAME(ARGS) | (EXPR) */
 static struct node *
-xp_primary(struct xparse *x)
+xp_primary1(struct xparse *x)
 {
 	struct node *n;
 	const char *name;
@@ -327,6 +380,17 @@ xp_primary(struct xparse *x)
 	return (n);
 }
 
+/* A primary, with where it is in the text. */
+static struct node *
+xp_primary(struct xparse *x)
+{
+	const char *start;
+
+	xp_skip(x);
+	start = x->p;
+	return (xp_span(x, xp_primary1(x), start));
+}
+
 /* power := primary [^ unary] */
 static struct node *
 xp_unary(struct xparse *x);
@@ -334,7 +398,10 @@ static struct node *
 xp_power(struct xparse *x)
 {
 	struct node *n, *p;
+	const char *start;
 
+	xp_skip(x);
+	start = x->p;
 	if ((n = xp_primary(x)) == NULL)
 		return (NULL);
 	xp_skip(x);
@@ -352,7 +419,7 @@ xp_power(struct xparse *x)
 		expr_free(p);
 		return (NULL);
 	}
-	return (p);
+	return (xp_span(x, p, start));
 }
 
 /* unary := -unary | +unary | power */
@@ -360,8 +427,10 @@ static struct node *
 xp_unary(struct xparse *x)
 {
 	struct node *n;
+	const char *start;
 
 	xp_skip(x);
+	start = x->p;
 	if (*x->p == '-' || *x->p == '+') {
 		int neg = *x->p == '-';
 
@@ -378,7 +447,7 @@ xp_unary(struct xparse *x)
 			struct node *m = node_new(N_NEG);
 
 			m->arg[0] = n;
-			n = m;
+			n = xp_span(x, m, start);
 		}
 		return (n);
 	}
@@ -390,7 +459,10 @@ static struct node *
 xp_chain(struct xparse *x, const char *ops, struct node *(*sub)(struct xparse *))
 {
 	struct node *n, *b;
+	const char *start;
 
+	xp_skip(x);
+	start = x->p;
 	if ((n = sub(x)) == NULL)
 		return (NULL);
 	for (;;) {
@@ -404,7 +476,7 @@ xp_chain(struct xparse *x, const char *ops, struct node *(*sub)(struct xparse *)
 			expr_free(b);
 			return (NULL);
 		}
-		n = b;
+		n = xp_span(x, b, start);
 	}
 }
 
@@ -450,8 +522,11 @@ static struct node *
 xp_cmp(struct xparse *x)
 {
 	struct node *n, *c;
+	const char *start;
 	int op;
 
+	xp_skip(x);
+	start = x->p;
 	if ((n = xp_expr(x)) == NULL)
 		return (NULL);
 	if ((op = xp_cmpop(x)) < 0) {
@@ -466,6 +541,7 @@ xp_cmp(struct xparse *x)
 		expr_free(c);
 		return (NULL);
 	}
+	xp_span(x, c, start);	/* "K == 4 m", without its tolerance */
 	if (xp_word(x, "within")) {
 		if ((c->arg[2] = xp_expr(x)) == NULL) {
 			expr_free(c);
@@ -546,6 +622,10 @@ expr_parse(struct lesson *l, const char *text, int cond, char **cause)
 			n = xp_fail(&x, "unexpected '%.1s'", x.p);
 		}
 	}
+	if (n != NULL && expr_dim(l, n, text, NULL, &x.cause) != 0) {
+		expr_free(n);
+		n = NULL;
+	}
 	if (n == NULL)
 		*cause = x.cause;
 	return (n);
@@ -555,7 +635,7 @@ int
 expr_name_taken(const char *name)
 {
 	static const char *const words[] = {
-		"within", "and", "or", "solve", "exists", NULL
+		"within", "and", "or", "in", "solve", "exists", NULL
 	};
 	int i;
 
@@ -603,6 +683,7 @@ expr_same(const struct node *a, const struct node *b)
 	if (a == NULL || b == NULL)
 		return (a == b);
 	if (a->kind != b->kind || a->op != b->op || a->num != b->num ||
+	    a->unit != b->unit ||
 	    a->fn != b->fn || a->nargs != b->nargs ||
 	    (a->name == NULL) != (b->name == NULL) ||
 	    (a->name != NULL && strcmp(a->name, b->name) != 0))
@@ -612,45 +693,6 @@ expr_same(const struct node *a, const struct node *b)
 			return (0);
 	}
 	return (1);
-}
-
-const char *
-expr_unit(const struct lesson *l, const struct node *n)
-{
-	const char *a, *b;
-	int v;
-
-	switch (n->kind) {
-	case N_BUILTIN:
-		if (n->ref.ro != NULL)
-			return (n->ref.ro->unit);
-		return (n->ref.par != NULL ? n->ref.par->unit : "");
-	case N_VAR:
-		v = lesson_var_find(l, n->name, strlen(n->name));
-		return (v >= 0 && l->var[v].unit != NULL ? l->var[v].unit : "");
-	case N_CALL:
-		/* |x|, min and max are in the unit of x. */
-		if (*n->fn->unit == '\0' && n->nargs >= 1 &&
-		    (strcmp(n->fn->name, "abs") == 0 ||
-		    strcmp(n->fn->name, "min") == 0 ||
-		    strcmp(n->fn->name, "max") == 0))
-			return (expr_unit(l, n->arg[0]));
-		return (n->fn->unit);
-	case N_NEG:
-		return (expr_unit(l, n->arg[0]));
-	case N_BIN:
-		a = expr_unit(l, n->arg[0]);
-		b = expr_unit(l, n->arg[1]);
-		if ((n->op == '+' || n->op == '-') && strcmp(a, b) == 0)
-			return (a);
-		if ((n->op == '*' || n->op == '/') && n->arg[1]->kind == N_NUM)
-			return (a);
-		if (n->op == '*' && n->arg[0]->kind == N_NUM)
-			return (b);
-		return ("");
-	default:
-		return ("");
-	}
 }
 
 const struct unit *

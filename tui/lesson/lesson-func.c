@@ -131,17 +131,36 @@ static int b_r_peak(struct evalctx *c, double *v) { return (b_drive(c, "r_peak",
 static int b_Ay_peak(struct evalctx *c, double *v) { return (b_drive(c, "Ay_peak", v)); }
 
 static const struct builtin builtins[] = {
-	{ "g", b_g, NULL }, { "pi", b_pi, NULL }, { "deg", b_deg, NULL },
-	{ "x_end", b_x_end, NULL }, { "y_end", b_y_end, NULL },
-	{ "psi_end", b_psi_end, NULL }, { "beta_peak", b_beta_peak, NULL },
-	{ "r_peak", b_r_peak, NULL }, { "Ay_peak", b_Ay_peak, NULL },
-	{ "gates_hit", b_gates_hit, NULL }, { "passed", b_passed, NULL },
-	{ "dev_max", b_dev_max, NULL }, { "df_peak", b_df_peak, NULL },
-	{ "dr_peak", b_dr_peak, NULL }, { "u_fastest", b_u_fastest, NULL },
-	{ "T_p", b_T_p, NULL }, { "T_d", b_T_d, NULL },
-	{ "kL", NULL, "k_L" }, { "tstar", NULL, "t*" }, { "t_star", NULL, "t*" },
-	{ NULL, NULL, NULL }
+	{ "g", b_g, NULL, "g" }, { "pi", b_pi, NULL, "" },
+	{ "deg", b_deg, NULL, "deg" },
+	{ "x_end", b_x_end, NULL, "m" }, { "y_end", b_y_end, NULL, "m" },
+	{ "psi_end", b_psi_end, NULL, "deg" },
+	{ "beta_peak", b_beta_peak, NULL, "deg" },
+	{ "r_peak", b_r_peak, NULL, "deg/s" },
+	{ "Ay_peak", b_Ay_peak, NULL, "g" },
+	{ "gates_hit", b_gates_hit, NULL, "" },
+	{ "passed", b_passed, NULL, "" },
+	{ "dev_max", b_dev_max, NULL, "m" },
+	{ "df_peak", b_df_peak, NULL, "deg" },
+	{ "dr_peak", b_dr_peak, NULL, "deg" },
+	{ "u_fastest", b_u_fastest, NULL, "m/s" },
+	{ "T_p", b_T_p, NULL, "s" }, { "T_d", b_T_d, NULL, "s" },
+	{ "kL", NULL, "k_L", "" }, { "tstar", NULL, "t*", "" },
+	{ "t_star", NULL, "t*", "" },
+	{ NULL, NULL, NULL, NULL }
 };
+
+const char *
+builtin_unit(const char *name)
+{
+	const struct builtin *b;
+
+	for (b = builtins; b->name != NULL; b++) {
+		if (strcmp(b->name, name) == 0)
+			return (b->unit);
+	}
+	return ("");
+}
 
 /* What name stands for: 0 with *ref filled, or -1 for no such name. */
 int

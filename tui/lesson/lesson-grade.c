@@ -300,6 +300,31 @@ grade_near(char *buf, size_t len, struct evalctx *c, const struct node *n,
 }
 
 /*
+ * The units the two sides of comparison n are shown in: each its own, or
+ * both the measured side's when they are of one dimension (a bare
+ * number, a formula of no unit of its own), so that they read alike; a
+ * number written with a unit keeps it ("90 km/h").
+ */
+static void
+grade_units(const struct lesson *l, const struct node *n, const char **ux,
+    const char **uy)
+{
+	struct dim dx, dy;
+
+	*ux = expr_unit(l, n->arg[0]);
+	*uy = expr_unit(l, n->arg[1]);
+	if (expr_dim(l, n->arg[0], NULL, &dx, NULL) != 0 ||
+	    expr_dim(l, n->arg[1], NULL, &dy, NULL) != 0)
+		return;
+	if (**ux != '\0' && n->arg[1]->unit == NULL &&
+	    (dy.kind != DIM_KNOWN || dy.soft || dim_agree(&dx, &dy)))
+		*uy = *ux;
+	else if (**ux == '\0' && n->arg[0]->unit == NULL &&
+	    (dx.kind != DIM_KNOWN || dx.soft))
+		*ux = *uy;	/* a guess, read in the unit it is held to */
+}
+
+/*
  * Evaluate a condition and say on its own line what each comparison
  * found, as "ok: simulated 4.565 deg/s; (8) gives 4.565 deg/s", a
  * failure as fail says ("FAILED at FILE:LINE:", "not yet:"): 1 true,
@@ -342,12 +367,7 @@ grade_cond(struct evalctx *c, const struct node *n, struct out *o,
 		    "value %g: the check cannot fail", tol, y);
 		return (-1);
 	}
-	ux = expr_unit(c->l, n->arg[0]);
-	uy = expr_unit(c->l, n->arg[1]);
-	if (*ux == '\0')
-		ux = uy;
-	if (*uy == '\0')
-		uy = ux;
+	grade_units(c->l, n, &ux, &uy);
 	grade_side(bx, sizeof bx, c, n->arg[0], x, ux, tags, 0);
 	if (plain && goal) {
 		/* What is reached already needs no word. */

@@ -8,6 +8,7 @@
  *	lesson-parse.c	reading a lesson file into steps, line by line
  *	lesson-dir.c	its directives (lesson-parse.h is theirs)
  *	lesson-expr.c	parsing the expression language into trees
+ *	lesson-dim.c	the dimension of an expression, and its unit
  *	lesson-func.c	the names and functions an expression may use
  *	lesson-eval.c	evaluating a tree on the session
  *	lesson-text.c	the text a student reads, its values filled in
@@ -73,6 +74,7 @@ struct builtin {
 	const char *name;
 	int		(*get)(struct evalctx *, double *);	/* or NULL */
 	const char *readout;					/* else: the readout this names */
+	const char *unit;	/* what its SI value is shown in, "" none */
 };
 
 /* What a name in an expression stands for: one of the three. */
@@ -82,11 +84,40 @@ struct nameref {
 	const struct readout *ro;	/* a readout */
 };
 
+/*
+ * A dimension: exponents of kg, m and s, and of two flavours SI counts
+ * as pure numbers, the radian and "per g", which pick how a value is
+ * shown (rad/s in deg/s, rad/g in deg/g).  A bare number is free: it
+ * takes the dimension of what it is added to or compared with; in a
+ * product it may be a factor or a quantity in SI (M*a*25^2, 25 m/s
+ * squared), so a product with one is soft: a guess, shown in no unit
+ * of its own and never refused (1/R is no guess: a one is a one).
+ */
+#define DIM_KG		0
+#define DIM_M		1
+#define DIM_S		2
+#define DIM_RAD		3
+#define DIM_PERG	4
+#define DIM_NBASE	3	/* the exponents that must agree */
+#define DIM_NE		5
+
+enum dim_kind { DIM_UNKNOWN, DIM_FREE, DIM_KNOWN };
+
+struct dim {
+	enum dim_kind kind;
+	int soft;	/* a bare number multiplies it: a guess */
+	int one;	/* DIM_FREE: the number 1 */
+	signed char e[DIM_NE];
+	const struct unit *hint;	/* the unit a name is shown in, or NULL */
+};
+
 struct node {
 	enum node_kind kind;
 	int op;		/* N_BIN: the character; N_CMP: cmp_op */
 	int rel;	/* N_CMP: tolerance in percent */
-	double num;
+	double num;	/* N_NUM: SI */
+	const struct unit *unit;	/* N_NUM: the unit written after it */
+	int off, len;	/* where it is in the text parsed */
 	char *name;		/* N_VAR, N_SOLVE, N_EXISTS, N_BUILTIN */
 	struct nameref ref;	/* N_BUILTIN, N_EXISTS */
 	const struct func *fn;	/* N_CALL */
@@ -101,6 +132,7 @@ struct var {
 	int set;
 	int src;		/* SRC_* of its expression */
 	const char *unit;	/* the unit it is shown in, or "" */
+	struct dim dim;		/* its dimension */
 };
 
 struct evalctx {
@@ -193,6 +225,8 @@ struct lesson {
 int builtin_find(const char *name, struct nameref *ref);
 /* Is name a parameter, readout or built-in? */
 int builtin_known(const char *name);
+/* The unit of built-in name (not a parameter or readout), or "". */
+const char *builtin_unit(const char *name);
 /*
  * The SI value of name (as ref resolves it) in the current state; -1
  * with c->cause set when the readout does not exist here.
@@ -222,11 +256,36 @@ int expr_sources(const struct lesson *l, const struct node *n);
 int expr_same(const struct node *, const struct node *);
 /* The unit called name exactly ("deg/s"), of any dimension, or NULL. */
 const struct unit *lesson_unit(const char *name);
-/* The unit n's value is naturally shown in ("deg/s"), or "" for SI. */
-const char *expr_unit(const struct lesson *l, const struct node *n);
 /* The index of l's let: variable name (len bytes), or -1. */
 int lesson_var_find(const struct lesson *l, const char *name,
 		    size_t len);
+
+/* lesson-dim.c */
+
+/* The dimension of unit u (NULL: unknown), and of the unit called name. */
+struct dim dim_of_unit(const struct unit *u);
+struct dim dim_of_name(const char *name);
+/* May values of dimensions a and b be added or compared? */
+int dim_agree(const struct dim *a, const struct dim *b);
+/*
+ * The unit a value of dimension d is shown in ("deg/s"), or "" for a
+ * pure number or a dimension that cannot be told.
+ */
+const char *dim_unit(const struct dim *d);
+/* The SI unit of d as save files write it ("rad/g"), or "" for none. */
+const char *dim_si(const struct dim *d);
+/* How a message names d: "a gradient (deg/g)", with the unit if unit. */
+void dim_say(char *buf, size_t len, const struct dim *d, int unit);
+/*
+ * The dimension of n, parsed from text (NULL: no message wanted): 0
+ * with *d (when d is not NULL), or -1 with *cause allocated when two
+ * sides of a sum or comparison differ ("K == 4 m: K is a gradient
+ * (deg/g), 4 m is a length").
+ */
+int expr_dim(const struct lesson *l, const struct node *n,
+		    const char *text, struct dim *d, char **cause);
+/* The unit n's value is shown in ("deg/s"), or "" when none can be told. */
+const char *expr_unit(const struct lesson *l, const struct node *n);
 
 /* lesson-eval.c */
 

@@ -21,6 +21,32 @@
 #include "tui/fmt.h"
 #include "tui/util.h"
 
+/*
+ * Show a let: value to a lesson's author: in SI as computed, and in the
+ * unit a student is shown it in ("let K2 = 0.04608 rad/g (2.64 deg/g)").
+ */
+static void
+play_let_shown(struct lesson *l, const struct item *it, double v,
+    struct out *o)
+{
+	const struct var *var;
+	const char *si;
+	char num[64], shown[FMT_NUMLEN + 32];
+	int i;
+
+	snprintf(num, sizeof num, "%.7g", v);
+	i = lesson_var_find(l, it->var, strlen(it->var));
+	var = &l->var[i];
+	si = dim_si(&var->dim);
+	grade_value(shown, sizeof shown, v, var->unit, 0);
+	if (*var->unit != '\0' && strcmp(var->unit, si) != 0)
+		out_printf(o, "let %s = %s%s%s (%s)\n", it->var, num,
+		    *si != '\0' ? " " : "", si, shown);
+	else
+		out_printf(o, "let %s = %s%s%s\n", it->var, num,
+		    *si != '\0' ? " " : "", si);
+}
+
 /* Record a run-time error at an item and show it in the transcript. */
 int
 play_fail(struct lesson *l, const struct item *it, struct out *o,
@@ -184,7 +210,7 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 {
 	const struct item *it = &st->item[j];
 	struct evalctx c;
-	char num[FMT_NUMLEN], *text = NULL, *more;
+	char *text = NULL, *more;
 	int rv = 0, failed = 0;
 	double v;
 
@@ -223,9 +249,8 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 			break;
 		}
 		play_set_var(l, it->var, v);
-		snprintf(num, sizeof num, "%.7g", v);
 		if (grade_verbose(c.s))
-			out_printf(o, "let %s = %s\n", it->var, num);
+			play_let_shown(l, it, v, o);
 		break;
 	case IT_EXPECT:
 		l->nchecks++;

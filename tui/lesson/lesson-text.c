@@ -61,13 +61,67 @@ text_digits(const char *inner, size_t *len)
 	return (n);
 }
 
+/*
+ * The unit of "{EXPR in UNIT}": cut " in UNIT" off inner (len bytes) and
+ * set *u, NULL when there is none; -1 with *cause when UNIT is not one.
+ */
+static int
+text_unit(char *inner, size_t *len, const struct unit **u, char **cause)
+{
+	char *q, *name, *end;
+
+	*u = NULL;
+	for (q = inner + *len; q > inner; q--) {
+		if (strncmp(q - 1, " in ", 4) == 0 && q - 1 + 4 <= inner +
+		    *len)
+			break;
+	}
+	if (q == inner)
+		return (0);
+	name = q + 3;
+	name += strspn(name, " ");
+	for (end = inner + *len; end > name && end[-1] == ' '; end--)
+		;
+	*end = '\0';
+	if ((*u = lesson_unit(name)) == NULL) {
+		xasprintf(cause, "%s is not a unit (write {EXPR in UNIT} with "
+		    "a unit such as deg/g, deg/kN, 1/km, km/h)", name);
+		return (-1);
+	}
+	*len = (size_t)(q - 1 - inner);
+	inner[*len] = '\0';
+	return (0);
+}
+
+/*
+ * May n (text), of dimension d, be shown in unit u?  0, or -1 with
+ * *cause naming both.
+ */
+static int
+text_unit_agrees(const struct dim *d, const struct unit *u, const char *text,
+    char **cause)
+{
+	struct dim du = dim_of_unit(u);
+	char sa[128], sb[128];
+
+	if (d->kind != DIM_KNOWN || d->soft || dim_agree(d, &du))
+		return (0);
+	dim_say(sa, sizeof sa, d, 1);
+	dim_say(sb, sizeof sb, &du, 0);
+	xasprintf(cause, "%s cannot be shown in %s: %s is %s, %s is %s",
+	    text, u->name, text, sa, u->name, sb);
+	return (-1);
+}
+
 int
 text_interp(struct lesson *l, struct evalctx *c, const char *text,
     int command, char **res, char **cause)
 {
 	const char *q = text, *end;
-	char *out = xstrdup(""), *inner, *why, num[FMT_NUMLEN];
+	char *out = xstrdup(""), *inner, *why, num[FMT_NUMLEN + 32];
+	const struct unit *u;
 	struct node *n;
+	struct dim d;
 	size_t len;
 	double v;
 	int digits;
@@ -103,7 +157,18 @@ text_interp(struct lesson *l, struct evalctx *c, const char *text,
 		}
 		inner[len] = '\0';
 		why = NULL;
+		if (text_unit(inner, &len, &u, &why) != 0) {
+			xasprintf(cause, "in {%s}: %s", inner, why);
+			free(why);
+			free(inner);
+			break;
+		}
 		n = expr_parse(l, inner, 0, &why);
+		if (n != NULL && u != NULL && (expr_dim(l, n, inner, &d,
+		    &why) != 0 || text_unit_agrees(&d, u, inner, &why) != 0)) {
+			expr_free(n);
+			n = NULL;
+		}
 		if (n != NULL && c != NULL && expr_eval(c, n, &v) != 0) {
 			why = c->cause != NULL ? c->cause :
 			    xstrdup("cannot be evaluated");
@@ -117,10 +182,16 @@ text_interp(struct lesson *l, struct evalctx *c, const char *text,
 			break;
 		}
 		if (c != NULL) {
+			if (u != NULL)
+				v /= u->si;
 			if (command)
 				snprintf(num, sizeof num, "%.17g", v);
 			else
 				fmt_num_digits(num, v, digits > 0 ? digits : 4);
+			if (u != NULL) {
+				strcat(num, " ");
+				strcat(num, u->name);
+			}
 			text_append(&out, num, strlen(num));
 		}
 		free(inner);
