@@ -138,7 +138,8 @@ MODEL_TESTS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_driver \
 	tests/test_nlstep \
 	tests/layers.sh tests/style.sh
-PLOT_TESTS = tests/test_plot tests/test_tables tests/test_expr
+PLOT_TESTS = tests/test_plot tests/test_tables tests/test_expr \
+	tests/test_lessonunits
 TUI_TESTS = \
 	tests/cli-step.sh tests/cli-sweep.sh tests/cli-test.sh \
 	tests/cli-export.sh tests/cli-freq.sh \
@@ -169,6 +170,7 @@ ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \
 	tests/test_drive tests/test_locus tests/test_course tests/test_driver \
 	tests/test_plot tests/test_tables tests/test_expr tests/test_tyre \
+	tests/test_lessonunits \
 	tests/test_nlstep \
 	tests/steerlab-spool \
 	tests/steerlab-handin-spool
@@ -228,6 +230,11 @@ tests_test_expr_SOURCES = tests/test_expr.c tests/tap.h \
 	tui/fmt.c tui/fmt.h tui/policy.c tui/policy.h tui/util.c tui/util.h \
 	tui/out.c tui/out.h tui/signals.c tui/signals.h
 tests_test_expr_LDADD = model/libmodel.a -lm
+# Every value every shipped lesson shows, in a unit of its dimension.
+tests_test_lessonunits_SOURCES = tests/test_lessonunits.c tests/tap.h \
+	tui/lab/handin-spool.c
+tests_test_lessonunits_CPPFLAGS = $(AM_CPPFLAGS) $(SPOOLTEST_PATHS)
+tests_test_lessonunits_LDADD = $(STEERLAB_LDADD)
 TESTS = $(MODEL_TESTS) $(PLOT_TESTS) $(TUI_TESTS) $(SCREEN_TESTS) $(LESSON_TESTS) $(STATE_TESTS) \
 	$(ADMIN_TESTS)
 EXTRA_DIST = README.md autogen.sh setup tests/tap.h tests/lib.sh \

@@ -49,6 +49,40 @@ run $L --lesson values --check --answers "$T/wrong"
 [ "$rc" -eq 1 ] && has_err "ask twice: \"What is twice 30 m/s?\" answered 7 m/s"
 ok $? "a wrong answer is reported with the question as the student read it"
 
+
+# Units: {EXPR in UNIT} shows the value in the unit named, with it; a
+# number may carry a unit; a check shows each side in its dimension's
+# unit, a let: value in SI only to --verbose.
+cat >"$T/other/units.lesson" <<'LESSON'
+title: units
+> preset table1
+> set Cf 0.2 deg/kN
+> set u 25
+Cf is {Cf in deg/kN}, u is {u in km/h:3}, {Cf} in SI.
+> set u {u in km/h}
+let: c = 1/R
+let: Kg = K
+expect: K > 0.4 deg/g and K < 40 deg/g
+expect: c == 1/R within 1e-9%
+expect: Kg == K within 1e-9%
+LESSON
+run --lesson-dir "$T/other" --lesson units --check
+[ "$rc" -eq 0 ] && has "Cf is 0.2 deg/kN, u is 90 km/h," &&
+    has "> set u 90 km/h"
+ok $? "{EXPR in UNIT} shows the value in that unit, with the unit"
+has "let c = 0.00" && has " 1/m (" && has " 1/km)" && has " rad/g (" &&
+    has " deg/g)"
+ok $? "--check gives a let: value in SI and in the unit a student sees"
+runin 'lesson units' --repl --lesson-dir "$T/other"
+has "ok: c = " && has " 1/km; " && ! has "rad/g" && ! has "1/m;" &&
+    has "ok: Kg = " && has " deg/g; "
+ok $? "a student sees let: values in their natural unit, not SI"
+has "ok: K = 4.14 deg/g, above 0.4 deg/g" && has "ok: K = 4.14 deg/g, below 40 deg/g"
+ok $? "a bound written with a unit reads in it"
+run --lesson-dir "$LESSONDIR" --lesson 06-speeds --check
+has "ok: simulated 2.063 1/km; (28) gives 2.063 1/km" && ! has "163.7 deg/s"
+ok $? "06's 1/R is shown in 1/km, from its dimension, never in deg/s"
+
 # A value that cannot be computed where it is shown stops the step there.
 printf 'title: t\nThe yaw rate is {r_at(-1)}.\n' >"$T/other/late.lesson"
 run --lesson-dir "$T/other" --lesson late --check

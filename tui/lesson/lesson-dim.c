@@ -239,6 +239,21 @@ dim_say(char *buf, size_t len, const struct dim *d, int unit)
 	snprintf(buf, len, "in %s", si);
 }
 
+int
+dim_pair(const char *ta, const struct dim *a, const char *tb,
+    const struct dim *b, char **cause)
+{
+	char sa[128], sb[128];
+
+	if (a->kind != DIM_KNOWN || b->kind != DIM_KNOWN || a->soft ||
+	    b->soft || dim_agree(a, b))
+		return (0);
+	dim_say(sa, sizeof sa, a, 1);
+	dim_say(sb, sizeof sb, b, 1);
+	xasprintf(cause, "%s is %s, %s is %s", ta, sa, tb, sb);
+	return (-1);
+}
+
 /* ------------------------------------------------- dimension of a tree */
 
 /* The state of working out the dimensions of one expression. */

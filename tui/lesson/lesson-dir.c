@@ -217,6 +217,26 @@ dir_expr(struct parser *p, const struct dline *d, const char *text, int cond)
 	return (n);
 }
 
+/*
+ * Is n (written text) of the dimension of the question or prediction
+ * var, whose unit the student answers in?  0, or -1 naming both.
+ */
+static int
+dir_dims(struct parser *p, const struct dline *d, const char *var,
+    const struct node *n, const char *text)
+{
+	struct dim dn;
+	char *why = NULL;
+	int v = lesson_var_find(p->l, var, strlen(var)), rv;
+
+	if (v < 0 || expr_dim(p->l, n, NULL, &dn, NULL) != 0 ||
+	    dim_pair(text, &dn, var, &p->l->var[v].dim, &why) == 0)
+		return (0);
+	rv = parse_fail(p, d->file, d->line, "%s: %s", d->kw, why);
+	free(why);
+	return (rv);
+}
+
 /* title: TEXT */
 static int
 dir_title(struct parser *p, const struct dline *d)
@@ -703,20 +723,26 @@ dir_answer(struct parser *p, const struct dline *d)
 		xasprintf(&cond, "0 == %s within %s", text, w + 6);
 		n = dir_expr(p, d, cond, 1);
 		free(cond);
+		while (w > text && w[-1] == ' ')
+			*--w = '\0';
 	}
-	free(text);
-	if (n == NULL)
+	if (n == NULL) {
+		free(text);
 		return (-1);
+	}
 	if (n->kind != N_CMP) {
+		free(text);
 		expr_free(n);
 		return (parse_fail(p, d->file, d->line, "answer: write "
 		    "answer: EXPR within TOL"));
 	}
 	if (dir_tolerance(p, d, n) != 0) {
+		free(text);
 		expr_free(n);
 		return (-1);
 	}
 	if (n->arg[2]->kind == N_NUM && n->arg[2]->num == 0) {
+		free(text);
 		rel = n->rel;
 		expr_free(n);
 		return (parse_fail(p, d->file, d->line, "answer: within 0%s "
@@ -724,6 +750,12 @@ dir_answer(struct parser *p, const struct dline *d)
 		    "types: give a tolerance above 0 (within 1%%, within "
 		    "0.01)", rel ? "%" : ""));
 	}
+	if (dir_dims(p, d, it->var, n->arg[1], text) != 0) {
+		free(text);
+		expr_free(n);
+		return (-1);
+	}
+	free(text);
 	it->expr = n->arg[1];
 	it->tol = n->arg[2];
 	it->rel = n->rel;
@@ -788,7 +820,7 @@ dir_compare(struct parser *p, const struct dline *d)
 	it->text = xstrdup(w + 5);
 	if ((it->expr = dir_expr(p, d, it->text, 0)) == NULL)
 		return (-1);
-	return (0);
+	return (dir_dims(p, d, it->var, it->expr, it->text));
 }
 
 /* One "keyword [tags]: rest" line. */

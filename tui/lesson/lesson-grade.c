@@ -305,7 +305,7 @@ grade_near(char *buf, size_t len, struct evalctx *c, const struct node *n,
  * number, a formula of no unit of its own), so that they read alike; a
  * number written with a unit keeps it ("90 km/h").
  */
-static void
+void
 grade_units(const struct lesson *l, const struct node *n, const char **ux,
     const char **uy)
 {

@@ -277,6 +277,12 @@ const char *dim_si(const struct dim *d);
 /* How a message names d: "a gradient (deg/g)", with the unit if unit. */
 void dim_say(char *buf, size_t len, const struct dim *d, int unit);
 /*
+ * May a value named ta, of dimension a, stand for one named tb of b (an
+ * answer for its question's unit)?  0, or -1 with *cause naming both.
+ */
+int dim_pair(const char *ta, const struct dim *a, const char *tb,
+		    const struct dim *b, char **cause);
+/*
  * The dimension of n, parsed from text (NULL: no message wanted): 0
  * with *d (when d is not NULL), or -1 with *cause allocated when two
  * sides of a sum or comparison differ ("K == 4 m: K is a gradient
@@ -378,6 +384,12 @@ int grade_verbose(const struct session *);
 /* Evaluate an expect: or until: item; 1 passed, 0 failed, -1 error. */
 int grade_check(struct evalctx *c, const struct item *it, struct out *o,
 		    const char *word);
+/*
+ * The units the two sides of comparison n are shown in: each its own,
+ * or, of one dimension, both in the unit of the side that has one.
+ */
+void grade_units(const struct lesson *l, const struct node *n,
+		    const char **ux, const char **uy);
 /* Note one expectation's outcome in r. */
 void grade_note(struct lesson_result *r, int passed);
 /* A student's answer v in unit u (NULL: the question's) as SI; 0 or -1. */
