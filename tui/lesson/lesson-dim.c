@@ -289,9 +289,10 @@ dw_clash(struct dwalk *w, const struct node *n, const struct node *na,
 }
 
 /*
- * The dimension of a sum, difference, comparison or choice of a and b:
- * a bare number takes the other's; the flavours are the first side's
- * that has any (K + g L/u^2 is a gradient).
+ * The dimension of a sum, difference, comparison or choice of a and b,
+ * refusing two that differ: a bare number or a guess takes the other's;
+ * of two flavours, the one of a side that is a quantity of the table
+ * (K + g L/u^2 is a gradient, L + K u^2/g a length).
  */
 static struct dim
 dw_sum(struct dwalk *w, const struct node *n, const struct node *na,
@@ -410,6 +411,10 @@ dw_power(struct dim a, const struct node *nb, struct dim b)
 static struct dim
 dw_call(struct dwalk *w, const struct node *n)
 {
+	static const char *const pure[] = {
+		"exp", "log", "sin", "cos", "tan", "k_at", "kL_at",
+		"betagain", NULL
+	};
 	struct dim d, a[EXPR_ARGS];
 	const char *name = n->fn->name;
 	int i;
@@ -428,9 +433,11 @@ dw_call(struct dwalk *w, const struct node *n)
 		return (dim_of_name("deg"));
 	if (*n->fn->unit != '\0')
 		return (dim_of_name(n->fn->unit));
-	memset(&d, 0, sizeof d);
-	if (!n->fn->sim || strcmp(name, "betagain") == 0)
-		d.kind = DIM_KNOWN;	/* exp, sin, k_at: a pure number */
+	memset(&d, 0, sizeof d);	/* unknown, unless a pure number */
+	for (i = 0; pure[i] != NULL; i++) {
+		if (strcmp(name, pure[i]) == 0)
+			d.kind = DIM_KNOWN;
+	}
 	return (d);
 }
 

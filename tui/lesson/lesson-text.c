@@ -71,6 +71,11 @@ text_unit(char *inner, size_t *len, const struct unit **u, char **cause)
 	char *q, *name, *end;
 
 	*u = NULL;
+	if (*len >= 3 && strcmp(inner + *len - 3, " in") == 0) {
+		xasprintf(cause, "in what unit? write {EXPR in UNIT}, such "
+		    "as {K in deg/g}");
+		return (-1);
+	}
 	for (q = inner + *len; q > inner; q--) {
 		if (strncmp(q - 1, " in ", 4) == 0 && q - 1 + 4 <= inner +
 		    *len)
@@ -122,7 +127,7 @@ text_interp(struct lesson *l, struct evalctx *c, const char *text,
 	const struct unit *u;
 	struct node *n;
 	struct dim d;
-	size_t len;
+	size_t len, whole;
 	double v;
 	int digits;
 
@@ -139,7 +144,7 @@ text_interp(struct lesson *l, struct evalctx *c, const char *text,
 			    "brace)");
 			break;
 		}
-		len = strcspn(end + 1, "{}");
+		whole = len = strcspn(end + 1, "{}");
 		if (end[1 + len] != '}') {
 			xasprintf(cause, "'{' without '}' on the line (write "
 			    "{{ for a brace)");
@@ -158,7 +163,8 @@ text_interp(struct lesson *l, struct evalctx *c, const char *text,
 		inner[len] = '\0';
 		why = NULL;
 		if (text_unit(inner, &len, &u, &why) != 0) {
-			xasprintf(cause, "in {%s}: %s", inner, why);
+			xasprintf(cause, "in {%.*s}: %s", (int)whole, end + 1,
+			    why);
 			free(why);
 			free(inner);
 			break;
@@ -176,7 +182,8 @@ text_interp(struct lesson *l, struct evalctx *c, const char *text,
 		}
 		expr_free(n);
 		if (why != NULL) {
-			xasprintf(cause, "in {%s}: %s", inner, why);
+			xasprintf(cause, "in {%.*s}: %s", (int)whole, end + 1,
+			    why);
 			free(why);
 			free(inner);
 			break;
