@@ -4,7 +4,8 @@
  * walks what a student reads: each side of each check line in the unit
  * the player shows it in, each {EXPR} of a text with the unit written
  * after it or named by "in UNIT", each question's answer against the
- * unit it is asked in and each compare: against its prediction's.  A
+ * unit it is asked in and each compare: against its prediction's; and
+ * the README's worked example of a course's own lesson.  A
  * value shown in no unit passes (that is never wrong); a guess (a
  * product with a bare number) is held to the side it is compared with.
  * Planted mistakes, which the loader lets through or refuses, show that
@@ -276,6 +277,53 @@ refused(const char *dir, const char *name, const char *text,
 	unlink(path);
 }
 
+/*
+ * The README's worked example of a course's lesson, cut out as
+ * tests/lesson-readme.sh cuts it, walked as the shipped ones are.
+ */
+static void
+walk_readme(const char *tmp)
+{
+	const char *src = getenv("srcdir");
+	char path[512], line[4096], *cause = NULL;
+	struct found f;
+	FILE *in, *out;
+	int on = 0, rv;
+
+	snprintf(path, sizeof path, "%s/README.md", src != NULL ? src : ".");
+	if ((in = fopen(path, "r")) == NULL) {
+		tap_ok(0, "the README's worked example: %s not found", path);
+		return;
+	}
+	snprintf(path, sizeof path, "%s/50-compliance.lesson", tmp);
+	if ((out = fopen(path, "w")) == NULL) {
+		perror(path);
+		exit(1);
+	}
+	while (fgets(line, sizeof line, in) != NULL) {
+		if (strncmp(line, "<!-- worked example: ", 21) == 0)
+			on = 1;
+		else if (strncmp(line, "<!-- end of the worked example", 30) == 0)
+			on = 0;
+		else if (on)
+			fputs(strncmp(line, "    ", 4) == 0 ? line + 4 : line,
+			    out);
+	}
+	fclose(in);
+	if (fclose(out) != 0) {
+		perror(path);
+		exit(1);
+	}
+	nvalues = 0;
+	rv = walk_file(path, &f, &cause);
+	if (!tap_ok(rv == 0 && nvalues > 10, "the README's worked example: "
+	    "every value shown is in a unit of its dimension (%d values)",
+	    nvalues))
+		printf("#   %s (%d in all)\n", rv < 0 ? cause : f.first, f.bad);
+	free(cause);
+	unlink(path);
+}
+
 int
 main(void)
 {
@@ -310,11 +358,13 @@ main(void)
 	closedir(dp);
 	tap_ok(n >= 10, "the walk saw every shipped lesson (%d)", n);
 
-	/* Planted mistakes: the walk, and the loader, must fail. */
 	if (mkdtemp(tmp) == NULL) {
 		perror(tmp);
 		return (1);
 	}
+	walk_readme(tmp);
+
+	/* Planted mistakes: the walk, and the loader, must fail. */
 	plant(path, sizeof path, tmp, "written",
 	    "title: t\n> preset table1\nThe curvature is {1/R} deg/s, K "
 	    "{K/deg} deg/g.\n");
