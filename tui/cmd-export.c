@@ -230,6 +230,22 @@ export_octave_var(struct buf *b, const char *name, double v,
 	buf_printf(b, "%-30s%% %s\n", line, comment);
 }
 
+/* Append the vehicle's parameters (and g, L) as Octave variables. */
+void
+export_octave_vehicle(struct buf *b, const struct veh_params *v)
+{
+	export_octave_var(b, "M", v->M, "mass [kg]");
+	export_octave_var(b, "a", v->a, "cg to front axle [m]");
+	export_octave_var(b, "b", v->b, "cg to rear axle [m]");
+	export_octave_var(b, "I", v->I, "yaw moment of inertia [kg m^2]");
+	export_octave_var(b, "Caf", v->Caf, "front cornering stiffness [N/rad]");
+	export_octave_var(b, "Car", v->Car, "rear cornering stiffness [N/rad]");
+	export_octave_var(b, "Cf", v->Cf, "front steering compliance [rad/N]");
+	export_octave_var(b, "Cr", v->Cr, "rear steering compliance [rad/N]");
+	export_octave_var(b, "g", MDL_G, "gravity [m/s^2]");
+	export_octave_var(b, "L", veh_L(v), "wheelbase a + b [m]");
+}
+
 /*
  * Append what lets a script end cleanly where Octave has no display:
  * steerlab_plot, the test its figure waits on (no figure with

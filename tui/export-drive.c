@@ -44,7 +44,6 @@ static void
 drv_vehicle(struct buf *b, const struct dataset *ds, const char *what,
     int lsim)
 {
-	const struct veh_params *v = &ds->veh;
 	int fiala = ds->tyre.kind == TYRE_FIALA;
 
 	buf_printf(b, "%% %s: %s,\n%% and printed as steerlab printed it, "
@@ -58,16 +57,7 @@ drv_vehicle(struct buf *b, const struct dataset *ds, const char *what,
 	buf_printf(b, "\ntitletext = ");
 	export_quote(b, ds->title);
 	buf_printf(b, ";\n\n");
-	export_octave_var(b, "M", v->M, "mass [kg]");
-	export_octave_var(b, "a", v->a, "cg to front axle [m]");
-	export_octave_var(b, "b", v->b, "cg to rear axle [m]");
-	export_octave_var(b, "I", v->I, "yaw moment of inertia [kg m^2]");
-	export_octave_var(b, "Caf", v->Caf, "front cornering stiffness [N/rad]");
-	export_octave_var(b, "Car", v->Car, "rear cornering stiffness [N/rad]");
-	export_octave_var(b, "Cf", v->Cf, "front steering compliance [rad/N]");
-	export_octave_var(b, "Cr", v->Cr, "rear steering compliance [rad/N]");
-	export_octave_var(b, "g", MDL_G, "gravity [m/s^2]");
-	export_octave_var(b, "L", veh_L(v), "wheelbase a + b [m]");
+	export_octave_vehicle(b, &ds->veh);
 	export_octave_var(b, "u", ds->u, "forward speed [m/s]");
 	if (ds->drive) {
 		export_octave_var(b, "df", ds->df, "the manoeuvre's front "

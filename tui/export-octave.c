@@ -183,7 +183,6 @@ oct_add_model(struct buf *b, const struct dataset *ds)
 static void
 oct_head(struct buf *b, const struct dataset *ds, const char *what)
 {
-	const struct veh_params *v = &ds->veh;
 	double kr[DATASET_MAX_LAWS], dl[DATASET_MAX_LAWS], lg[DATASET_MAX_LAWS];
 	int l;
 
@@ -199,16 +198,7 @@ oct_head(struct buf *b, const struct dataset *ds, const char *what)
 	buf_adds(b, "titletext = ");
 	export_quote(b, ds->title);
 	buf_adds(b, ";\n\n");
-	export_octave_var(b, "M", v->M, "mass [kg]");
-	export_octave_var(b, "a", v->a, "cg to front axle [m]");
-	export_octave_var(b, "b", v->b, "cg to rear axle [m]");
-	export_octave_var(b, "I", v->I, "yaw moment of inertia [kg m^2]");
-	export_octave_var(b, "Caf", v->Caf, "front cornering stiffness [N/rad]");
-	export_octave_var(b, "Car", v->Car, "rear cornering stiffness [N/rad]");
-	export_octave_var(b, "Cf", v->Cf, "front steering compliance [rad/N]");
-	export_octave_var(b, "Cr", v->Cr, "rear steering compliance [rad/N]");
-	export_octave_var(b, "g", MDL_G, "gravity [m/s^2]");
-	export_octave_var(b, "L", veh_L(v), "wheelbase a + b [m]");
+	export_octave_vehicle(b, &ds->veh);
 	buf_adds(b, "Cafe = Caf / (1 + Caf * Cf);   % (6a)\n"
 	    "Care = Car / (1 + Car * Cr);   % (6b)\n\n");
 	buf_adds(b, export_octave_fmt);

@@ -19,6 +19,8 @@ void export_octave_col(struct buf *, const char *var, const double *v,
 /* Append "NAME = VALUE;  % COMMENT" with every bit of the value. */
 void export_octave_var(struct buf *, const char *name, double v,
 	    const char *comment);
+/* Append M a b I Caf Car Cf Cr g L, the vehicle, as Octave variables. */
+void export_octave_vehicle(struct buf *, const struct veh_params *);
 /* Append steerlab_plot, the figure's test, and a clean exit without a display. */
 void export_octave_ending(struct buf *);
 /* fmtnum(), steerlab's number format, in Octave. */
