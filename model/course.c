@@ -10,6 +10,7 @@
 #include <math.h>
 
 #include "model/model.h"
+#include "model/model_int.h"
 
 #define GOLDEN		28	/* golden-section steps of a peak: 1e-6 of its span */
 #define BISECT		50	/* bisections of a lane's entry or exit */
@@ -252,34 +253,29 @@ scan_keep(struct course_scan *sc, int f, double v)
 		sc->best[f] = v;
 }
 
+/* Figure f of a scan at a time, for the peak finder. */
+struct scan_at {
+	const struct course_scan *sc;
+	int f;
+};
+
+static double
+scan_fn(double t, const void *arg)
+{
+	const struct scan_at *at = arg;
+
+	return (scan_one(at->sc, at->f, t));
+}
+
 /* Golden section for figure f's largest value on [a, b]. */
 static void
 scan_golden(struct course_scan *sc, int f, double a, double b)
 {
-	double g, p, q, fp, fq;
-	int i;
+	struct scan_at at = { sc, f };
+	double v;
 
-	g = (sqrt(5.0) - 1) / 2;
-	p = b - g * (b - a);
-	q = a + g * (b - a);
-	fp = scan_one(sc, f, p);
-	fq = scan_one(sc, f, q);
-	for (i = 0; i < GOLDEN; i++) {
-		if (fp > fq) {
-			b = q;
-			q = p;
-			fq = fp;
-			p = b - g * (b - a);
-			fp = scan_one(sc, f, p);
-		} else {
-			a = p;
-			p = q;
-			fp = fq;
-			q = a + g * (b - a);
-			fq = scan_one(sc, f, q);
-		}
-	}
-	scan_keep(sc, f, fmax(fp, fq));
+	mdl_golden(scan_fn, &at, a, b, GOLDEN, &v);
+	scan_keep(sc, f, v);
 }
 
 /*

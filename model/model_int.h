@@ -50,6 +50,9 @@ void resp_grid_plain(const struct resp *, double dt, size_t n,
 typedef double	(*mdl_fn)(double, const void *);
 double mdl_root(mdl_fn, const void *, double a, double b, double fa,
 	    double fb);
+/* num.c: the maximum of f on [lo, hi] by golden section: its argument. */
+double mdl_golden(mdl_fn, const void *, double lo, double hi, int steps,
+	    double *vmax);
 
 /*
  * ode.c: one step of the Dormand-Prince 5(4) pair with error control

@@ -153,6 +153,22 @@ dense_y(const struct nlr *r, const struct ode_dp *o, double t, int i)
 	return (fabs(y[i]));
 }
 
+/* |y_i| at a time, of step oa before ts and of step ob from ts on. */
+struct dense_at {
+	const struct nlr *r;
+	const struct ode_dp *oa, *ob;
+	double ts;
+	int i;
+};
+
+static double
+dense_fn(double t, const void *arg)
+{
+	const struct dense_at *at = arg;
+
+	return (dense_y(at->r, t < at->ts ? at->oa : at->ob, t, at->i));
+}
+
 /*
  * The largest |y_i| on [lo, hi] by golden section on the dense output:
  * of step oa before ts, of step ob from ts on (a bracket may span the
@@ -162,30 +178,11 @@ static double
 golden(const struct nlr *r, const struct ode_dp *oa, const struct ode_dp *ob,
     double ts, double lo, double hi, int i)
 {
-	double g, p, q, fp, fq;
-	int s;
+	struct dense_at at = { r, oa, ob, ts, i };
+	double v;
 
-	g = (sqrt(5.0) - 1) / 2;
-	p = hi - g * (hi - lo);
-	q = lo + g * (hi - lo);
-	fp = dense_y(r, p < ts ? oa : ob, p, i);
-	fq = dense_y(r, q < ts ? oa : ob, q, i);
-	for (s = 0; s < GOLDEN; s++) {
-		if (fp > fq) {
-			hi = q;
-			q = p;
-			fq = fp;
-			p = hi - g * (hi - lo);
-			fp = dense_y(r, p < ts ? oa : ob, p, i);
-		} else {
-			lo = p;
-			p = q;
-			fp = fq;
-			q = lo + g * (hi - lo);
-			fq = dense_y(r, q < ts ? oa : ob, q, i);
-		}
-	}
-	return (fmax(fp, fq));
+	mdl_golden(dense_fn, &at, lo, hi, GOLDEN, &v);
+	return (v);
 }
 
 /*

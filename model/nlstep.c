@@ -92,35 +92,27 @@ watch_t90(const struct watch *w, double lo, double hi, int i)
 	return (hi);
 }
 
+/* Output i of a watch at a time, for the peak finder. */
+struct watch_at {
+	const struct watch *w;
+	int i;
+};
+
+static double
+watch_zfn(double t, const void *arg)
+{
+	const struct watch_at *at = arg;
+
+	return (watch_z(at->w, t, at->i));
+}
+
 /* The maximum of output i over [lo, hi] by golden section: its time. */
 static double
 watch_peak(const struct watch *w, double lo, double hi, int i, double *zmax)
 {
-	double g, p, q, fp, fq;
-	int k;
+	struct watch_at at = { w, i };
 
-	g = (sqrt(5.0) - 1) / 2;
-	p = hi - g * (hi - lo);
-	q = lo + g * (hi - lo);
-	fp = watch_z(w, p, i);
-	fq = watch_z(w, q, i);
-	for (k = 0; k < GOLDEN; k++) {
-		if (fp > fq) {
-			hi = q;
-			q = p;
-			fq = fp;
-			p = hi - g * (hi - lo);
-			fp = watch_z(w, p, i);
-		} else {
-			lo = p;
-			p = q;
-			fp = fq;
-			q = lo + g * (hi - lo);
-			fq = watch_z(w, q, i);
-		}
-	}
-	*zmax = fmax(fp, fq);
-	return (fp > fq ? p : q);
+	return (mdl_golden(watch_zfn, &at, lo, hi, GOLDEN, zmax));
 }
 
 /*

@@ -1,7 +1,9 @@
 /*
  * num.c -- the one root finder of the model: the Illinois variant of
  * regula falsi on a bracket, which keeps the bracket of bisection and
- * converges superlinearly on the smooth closed forms it is given.
+ * converges superlinearly on the smooth closed forms it is given; and
+ * the one peak finder, a golden section, that refines a maximum seen
+ * between samples of an integration on its dense output.
  */
 
 #include <math.h>
@@ -48,4 +50,40 @@ mdl_root(mdl_fn f, const void *arg, double a, double b, double fa, double fb)
 		}
 	}
 	return (c);
+}
+
+/*
+ * The largest value of f on [lo, hi] by steps of golden section, for
+ * f with one maximum there: its argument, and the value in *vmax.  Each
+ * step narrows the bracket by 0.618 at the cost of one value of f.
+ */
+double
+mdl_golden(mdl_fn f, const void *arg, double lo, double hi, int steps,
+    double *vmax)
+{
+	double g, p, q, fp, fq;
+	int k;
+
+	g = (sqrt(5.0) - 1) / 2;
+	p = hi - g * (hi - lo);
+	q = lo + g * (hi - lo);
+	fp = f(p, arg);
+	fq = f(q, arg);
+	for (k = 0; k < steps; k++) {
+		if (fp > fq) {
+			hi = q;
+			q = p;
+			fq = fp;
+			p = hi - g * (hi - lo);
+			fp = f(p, arg);
+		} else {
+			lo = p;
+			p = q;
+			fp = fq;
+			q = lo + g * (hi - lo);
+			fq = f(q, arg);
+		}
+	}
+	*vmax = fmax(fp, fq);
+	return (fp > fq ? p : q);
 }
