@@ -49,15 +49,6 @@ hnd_level(const struct tyre *ty, int i)
 	return (y);
 }
 
-/* Say in the pane why nothing can be drawn. */
-static void
-hnd_error(struct scr_pane_win *pw, const char *why)
-{
-	wattrset(pw->win, crt_attr(CRT_ERROR));
-	mvwprintw(pw->win, pw->h / 2, 1, "no diagram: ");
-	crt_addstr(pw->win, why, pw->w - 14);
-}
-
 /* The |Ay|/g of the steady turn now, or -1 where there is none. */
 static double
 hnd_now(const struct session *s)
@@ -87,19 +78,14 @@ hnd_diagram(struct scr *scr, struct scr_pane_win *pw)
 	for (i = 0; i < HND_PTS; i++) {
 		ay[i] = hnd_level(&ty, i);
 		if (tyre_handling(&s->veh, &ty, ay[i], &pt, &why) != 0) {
-			hnd_error(pw, why);
+			view_pane_error(pw, "no diagram: ", why);
 			return;
 		}
 		h[i] = pt.H * MDL_DEG_PER_RAD;
 		lin[i] = K * ay[i] * MDL_DEG_PER_RAD;
 	}
-	memset(&spec, 0, sizeof spec);
-	spec.width = view_plot_width(scr, pw);
-	spec.height = pw->h;
-	spec.ascii = scr->ascii;
-	spec.title = "handling diagram";
-	spec.xlabel = "(df - dr) - L/R [deg]";
-	spec.ylabel = "Ay/g";
+	view_plot_spec(scr, pw, &spec, "handling diagram",
+	    "(df - dr) - L/R [deg]", "Ay/g");
 	spec.series[0] = (struct plot_series){ h, ay, HND_PTS, "car" };
 	role[0] = crt_attr(CRT_CURVE);
 	spec.nseries = 1;
@@ -173,13 +159,8 @@ hnd_steer(struct scr *scr, struct scr_pane_win *pw)
 	for (i = 0; i < HND_PTS; i++)
 		ay[i] = hnd_level(&ty, i);
 	hnd_front(s, &ty, &s->law, ay, x[0]);
-	memset(&spec, 0, sizeof spec);
-	spec.width = view_plot_width(scr, pw);
-	spec.height = pw->h;
-	spec.ascii = scr->ascii;
-	spec.title = "df - L/R at u";
-	spec.xlabel = "df - L/R [deg]";
-	spec.ylabel = "Ay/g";
+	view_plot_spec(scr, pw, &spec, "df - L/R at u", "df - L/R [deg]",
+	    "Ay/g");
 	spec.series[0] = (struct plot_series){ x[0], ay, HND_PTS,
 	    law_steers_rear(&s->law) ? "4WS" : "front" };
 	role[0] = crt_attr(CRT_CURVE);

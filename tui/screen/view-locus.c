@@ -15,7 +15,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "model/model.h"
 
@@ -41,15 +40,6 @@ locus_laws(const struct scr *scr, struct law laws[2],
 	return (2);
 }
 
-/* Say in the pane why nothing can be drawn. */
-static void
-locus_error(struct scr_pane_win *pw, const char *why)
-{
-	wattrset(pw->win, crt_attr(CRT_ERROR));
-	mvwprintw(pw->win, pw->h / 2, 1, "no locus: ");
-	crt_addstr(pw->win, why, pw->w - 12);
-}
-
 /* The root locus, the poles at u highlighted. */
 static void
 locus_poles(struct scr *scr, struct scr_pane_win *pw)
@@ -64,7 +54,7 @@ locus_poles(struct scr *scr, struct scr_pane_win *pw)
 	nlaw = locus_laws(scr, laws, names);
 	if (lcs_compute(&set, &scr->s->veh, LCS_U0, LCS_U1, LCS_N,
 	    scr->s->df, nlaw, laws, names, NULL, &cause) != 0) {
-		locus_error(pw, cause);
+		view_pane_error(pw, "no locus: ", cause);
 		free(cause);
 		return;
 	}
@@ -76,7 +66,7 @@ locus_poles(struct scr *scr, struct scr_pane_win *pw)
 	if (lcs_plot(&set, view_plot_width(scr, pw), pw->h, scr->ascii,
 	    "poles against speed", scr->s->u, NULL, &g, &cause) != 0) {
 		lcs_free(&set);
-		locus_error(pw, cause);
+		view_pane_error(pw, "no locus: ", cause);
 		free(cause);
 		return;
 	}
@@ -118,13 +108,8 @@ locus_gains(struct scr *scr, struct scr_pane_win *pw)
 		for (j = 0; j < nlaw; j++)
 			gy[j][i] = locus_gain(scr->s, &laws[j], us[i]);
 	}
-	memset(&spec, 0, sizeof spec);
-	spec.width = view_plot_width(scr, pw);
-	spec.height = pw->h;
-	spec.ascii = scr->ascii;
-	spec.title = "yaw-rate gain";
-	spec.xlabel = "u [m/s]";
-	spec.ylabel = "r_ss/df [1/s]";
+	view_plot_spec(scr, pw, &spec, "yaw-rate gain", "u [m/s]",
+	    "r_ss/df [1/s]");
 	for (j = 0; j < nlaw; j++) {
 		spec.series[j] = (struct plot_series){ us, gy[j], GAIN_PTS,
 		    names[j] };

@@ -224,6 +224,21 @@ view_plot_show(struct scr_pane_win *pw, const struct plot_spec *spec,
 	plot_free(&g);
 }
 
+/* Start spec as a plot that fills pw, in the screen's character set. */
+void
+view_plot_spec(const struct scr *scr, const struct scr_pane_win *pw,
+    struct plot_spec *spec, const char *title, const char *xlabel,
+    const char *ylabel)
+{
+	memset(spec, 0, sizeof *spec);
+	spec->width = view_plot_width(scr, pw);
+	spec->height = pw->h;
+	spec->ascii = scr->ascii;
+	spec->title = title;
+	spec->xlabel = xlabel;
+	spec->ylabel = ylabel;
+}
+
 /* The plot's width: blank columns keep its text off the pane beside it. */
 int
 view_plot_width(const struct scr *scr, const struct scr_pane_win *pw)

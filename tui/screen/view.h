@@ -41,6 +41,10 @@ double view_plot_span(const struct scr *);
 int view_plot_width(const struct scr *, const struct scr_pane_win *);
 /* Render a plot and draw it in pw, each series in its role's attribute. */
 struct plot_spec;
+/* A zeroed spec to fill pw, with its title and axis labels. */
+void view_plot_spec(const struct scr *, const struct scr_pane_win *,
+	    struct plot_spec *, const char *title, const char *xlabel,
+	    const char *ylabel);
 void view_plot_show(struct scr_pane_win *, const struct plot_spec *,
 	    const attr_t *role);
 
