@@ -22,54 +22,6 @@
 #define HRK	1e-4	/* RK4 step [s] */
 #define DT	0.01	/* drive sample step [s] */
 
-static struct tyre
-mktyre(enum tyre_kind kind, double mu_f, double mu_r)
-{
-	struct tyre ty;
-
-	ty.kind = kind;
-	ty.mu_f = mu_f;
-	ty.mu_r = mu_r;
-	return (ty);
-}
-
-/* ------------------------------------------------- the force written out */
-
-/* |Fy| = mu W (1 - (1 - |alpha| / alpha_sl)^3), opposite to alpha. */
-static double
-ref_force(double C, double W, double mu, double al)
-{
-	double asl, x, f;
-
-	asl = 3 * mu * W / C;
-	x = fabs(al) / asl;
-	f = x >= 1 ? mu * W : mu * W * (1 - (1 - x) * (1 - x) * (1 - x));
-	return (al > 0 ? -f : al < 0 ? f : 0);
-}
-
-/* alpha = x + cc F(alpha) by bisection to rounding. */
-static double
-ref_slip(double C, double W, double mu, double cc, double x, double *fy)
-{
-	double lo, hi, m;
-	int i;
-
-	lo = x - cc * mu * W - 1e-9;
-	hi = x + cc * mu * W + 1e-9;
-	for (i = 0; i < 200 && hi - lo > 0; i++) {
-		m = (lo + hi) / 2;
-		if (m == lo || m == hi)
-			break;
-		if (m - cc * ref_force(C, W, mu, m) - x > 0)
-			hi = m;
-		else
-			lo = m;
-	}
-	m = (lo + hi) / 2;
-	*fy = ref_force(C, W, mu, m);
-	return (m);
-}
-
 static void
 test_force(void)
 {
