@@ -353,6 +353,25 @@ nice_step(double d)
 	return ((f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * e);
 }
 
+/* The box round every law's path: x from x0 to x1, y from y0 to y1. */
+static void
+path_box(const struct drv_set *ds, double *x0, double *x1, double *y0,
+    double *y1)
+{
+	size_t i;
+	int j;
+
+	*x0 = *y0 = HUGE_VAL;
+	*x1 = *y1 = -HUGE_VAL;
+	for (j = 0; j < ds->nlaw; j++)
+		for (i = 0; i < ds->run[j].n; i++) {
+			*x0 = fmin(*x0, ds->run[j].v[DRV_X][i]);
+			*x1 = fmax(*x1, ds->run[j].v[DRV_X][i]);
+			*y0 = fmin(*y0, ds->run[j].v[DRV_Y][i]);
+			*y1 = fmax(*y1, ds->run[j].v[DRV_Y][i]);
+		}
+}
+
 /*
  * How many times larger than x to draw y, for the paths to fill a plot
  * of width by height cells (a cell twice as high as wide): one digit
@@ -361,18 +380,9 @@ nice_step(double d)
 static double
 path_stretch(const struct drv_set *ds, int width, int height)
 {
-	double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
-	double k, e;
-	size_t i;
-	int j;
+	double x0, x1, y0, y1, k, e;
 
-	for (j = 0; j < ds->nlaw; j++)
-		for (i = 0; i < ds->run[j].n; i++) {
-			x0 = fmin(x0, ds->run[j].v[DRV_X][i]);
-			x1 = fmax(x1, ds->run[j].v[DRV_X][i]);
-			y0 = fmin(y0, ds->run[j].v[DRV_Y][i]);
-			y1 = fmax(y1, ds->run[j].v[DRV_Y][i]);
-		}
+	path_box(ds, &x0, &x1, &y0, &y1);
 	/* the rows left for the curves, and room for a car's width */
 	k = (x1 - x0) / (width - 10) * (2.0 * (height - 6)) /
 	    (y1 - y0 + 4 * BODY_HALFW);
@@ -433,19 +443,7 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	spec.nseries = 2 * ds->nlaw;
 	/* the paths and a car's length round them, at every instant */
 	spec.box = 1;
-	spec.bx0 = spec.by0 = HUGE_VAL;
-	spec.bx1 = spec.by1 = -HUGE_VAL;
-	for (j = 0; j < ds->nlaw; j++) {
-		const struct drv_run *r = &ds->run[j];
-		size_t i;
-
-		for (i = 0; i < r->n; i++) {
-			spec.bx0 = fmin(spec.bx0, r->v[DRV_X][i]);
-			spec.bx1 = fmax(spec.bx1, r->v[DRV_X][i]);
-			spec.by0 = fmin(spec.by0, r->v[DRV_Y][i]);
-			spec.by1 = fmax(spec.by1, r->v[DRV_Y][i]);
-		}
-	}
+	path_box(ds, &spec.bx0, &spec.bx1, &spec.by0, &spec.by1);
 	len = ds->veh.a + ds->veh.b + BODY_FRONT + BODY_REAR;
 	spec.bx0 -= len;
 	spec.bx1 += len;
