@@ -184,17 +184,11 @@ crs_path_plot(const struct crs_set *cs, int width, int height, int ascii,
 	double x, every, t;
 	int j, s, mask, ns, rc;
 
-	memset(&spec, 0, sizeof spec);
 	memset(&cones, 0, sizeof cones);
 	memset(&hit, 0, sizeof hit);
 	memset(&ref, 0, sizeof ref);
 	memset(&cars, 0, sizeof cars);
-	spec.width = width;
-	spec.height = height;
-	spec.ascii = ascii;
-	spec.title = title;
-	spec.xlabel = "x [m]";
-	spec.ylabel = "y [m]";
+	plot_spec_init(&spec, width, height, ascii, title, "x [m]", "y [m]");
 	ns = 0;
 	for (j = 0; j < cs->nlaw; j++) {
 		const struct crs_run *r = &cs->run[j];

@@ -139,14 +139,9 @@ lcs_plot(const struct lcs_set *set, int width, int height, int ascii,
 	size_t i, n, m;
 	int j, rc;
 
-	memset(&spec, 0, sizeof spec);
 	mk = xcalloc(1, sizeof *mk);
-	spec.width = width;
-	spec.height = height;
-	spec.ascii = ascii;
-	spec.title = title;
-	spec.xlabel = "Re [1/s]";
-	spec.ylabel = "Im [1/s]";
+	plot_spec_init(&spec, width, height, ascii, title, "Re [1/s]",
+	    "Im [1/s]");
 	n = (size_t)set->n;
 	ymax = 0;
 	/*

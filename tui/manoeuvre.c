@@ -403,14 +403,8 @@ drv_path_plot(const struct drv_set *ds, int width, int height, int ascii,
 	double len, every, t, x, y, psi, k;
 	int j, rc;
 
-	memset(&spec, 0, sizeof spec);
 	memset(cars, 0, sizeof cars);
-	spec.width = width;
-	spec.height = height;
-	spec.ascii = ascii;
-	spec.title = title;
-	spec.xlabel = "x [m]";
-	spec.ylabel = "y [m]";
+	plot_spec_init(&spec, width, height, ascii, title, "x [m]", "y [m]");
 	spec.equal = 1;
 	k = ds->equal ? 1 : path_stretch(ds, width, height);
 	spec.stretch = k;
@@ -642,7 +636,8 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	double f, F, Fmax, vl, a, b, hw;
 	int i, rc, sat, nmk;
 
-	memset(&spec, 0, sizeof spec);
+	plot_spec_init(&spec, width, height, ascii, title, "forward [m]",
+	    "left [m]");
 	memset(p, 0, sizeof p);
 	a = v->a;
 	b = v->b;
@@ -707,12 +702,6 @@ drv_car_plot(const struct drv_car *c, const struct veh_params *v, double u,
 	spec.nseries = sat ? DRV_CAR_NSERIES : DRV_CAR_NSERIES - 1;
 	spec.marks = mk;
 	spec.nmarks = nmk;
-	spec.width = width;
-	spec.height = height;
-	spec.ascii = ascii;
-	spec.title = title;
-	spec.xlabel = "forward [m]";
-	spec.ylabel = "left [m]";
 	spec.equal = 1;
 	/* one frame for every instant: what is drawn stays inside it */
 	spec.box = 1;

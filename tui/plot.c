@@ -956,6 +956,20 @@ plot_lay(struct canvas *cv, char **cause)
 	return (0);
 }
 
+/* Start spec as a plot of width by height cells with its texts. */
+void
+plot_spec_init(struct plot_spec *spec, int width, int height, int ascii,
+    const char *title, const char *xlabel, const char *ylabel)
+{
+	memset(spec, 0, sizeof *spec);
+	spec->width = width;
+	spec->height = height;
+	spec->ascii = ascii;
+	spec->title = title;
+	spec->xlabel = xlabel;
+	spec->ylabel = ylabel;
+}
+
 int
 plot_render(const struct plot_spec *sp, struct plot_grid *g, char **cause)
 {

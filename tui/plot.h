@@ -129,6 +129,9 @@ struct plot_grid {
 	size_t nclipped;	/* with clip: samples beyond y axis */
 };
 
+/* A zeroed spec of width by height cells, its title and axis labels. */
+void plot_spec_init(struct plot_spec *, int width, int height, int ascii,
+	    const char *title, const char *xlabel, const char *ylabel);
 /*
  * Render spec into grid; returns 0, or -1 with *cause an allocated
  * message (too small, bad data) and grid holding nothing to free.

@@ -230,13 +230,8 @@ view_plot_spec(const struct scr *scr, const struct scr_pane_win *pw,
     struct plot_spec *spec, const char *title, const char *xlabel,
     const char *ylabel)
 {
-	memset(spec, 0, sizeof *spec);
-	spec->width = view_plot_width(scr, pw);
-	spec->height = pw->h;
-	spec->ascii = scr->ascii;
-	spec->title = title;
-	spec->xlabel = xlabel;
-	spec->ylabel = ylabel;
+	plot_spec_init(spec, view_plot_width(scr, pw), pw->h, scr->ascii,
+	    title, xlabel, ylabel);
 }
 
 /* The plot's width: blank columns keep its text off the pane beside it. */
