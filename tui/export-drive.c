@@ -403,16 +403,14 @@ drv_fiala(struct buf *b, const struct dataset *ds)
 	    "end\n");
 }
 
-/* Print the numbers as steerlab did, then beside steerlab's. */
+/*
+ * Print the first six columns of met, law by law, as steerlab prints
+ * them: names, units and scale say what and in what unit.
+ */
 static void
-drv_print(struct buf *b, const struct dataset *ds)
+drv_print_met(struct buf *b, int nlaw)
 {
-	buf_adds(b, export_octave_fmt);
 	buf_printf(b,
-	    "names = {'x_end', 'y_end', 'psi_end', 'beta_peak', 'r_peak', "
-	    "'Ay_peak'};\n"
-	    "units = {'m', 'm', 'deg', 'deg', 'deg/s', 'g'};\n"
-	    "scale = [1, 1, 180 / pi, 180 / pi, 180 / pi, 1 / g];\n"
 	    "fprintf('%%s\\n', titletext);\n"
 	    "for l = 1:%d\n"
 	    "  for c = 1:6\n"
@@ -423,7 +421,20 @@ drv_print(struct buf *b, const struct dataset *ds)
 	    "    fprintf('%%s = %%s %%s\\n', nm, fmtnum(met(l, c) * "
 	    "scale(c)), units{c});\n"
 	    "  end\n"
-	    "end\n", ds->nlaw);
+	    "end\n", nlaw);
+}
+
+/* Print the numbers as steerlab did, then beside steerlab's. */
+static void
+drv_print(struct buf *b, const struct dataset *ds)
+{
+	buf_adds(b, export_octave_fmt);
+	buf_adds(b,
+	    "names = {'x_end', 'y_end', 'psi_end', 'beta_peak', 'r_peak', "
+	    "'Ay_peak'};\n"
+	    "units = {'m', 'm', 'deg', 'deg', 'deg/s', 'g'};\n"
+	    "scale = [1, 1, 180 / pi, 180 / pi, 180 / pi, 1 / g];\n");
+	drv_print_met(b, ds->nlaw);
 	buf_printf(b,
 	    "%% steerlab's peaks and these, and the largest differences: the "
 	    "peaks' relative\n%% to each peak, the end point's in metres and "
@@ -693,22 +704,13 @@ static void
 crs_print(struct buf *b, const struct dataset *ds)
 {
 	buf_adds(b, export_octave_fmt);
-	buf_printf(b,
+	buf_adds(b,
 	    "names = {'dev_max', 'df_peak', 'dr_peak', 'beta_peak', 'r_peak', "
 	    "'Ay_peak', 't_end'};\n"
 	    "units = {'m', 'deg', 'deg', 'deg', 'deg/s', 'g', 's'};\n"
-	    "scale = [1, 180 / pi, 180 / pi, 180 / pi, 180 / pi, 1 / g, 1];\n"
-	    "fprintf('%%s\\n', titletext);\n"
-	    "for l = 1:%d\n"
-	    "  for c = 1:6\n"
-	    "    nm = names{c};\n"
-	    "    if l > 1\n"
-	    "      nm = [nm, '.', regexprep(lawtext{l}, '[ ,]', '_')];\n"
-	    "    end\n"
-	    "    fprintf('%%s = %%s %%s\\n', nm, fmtnum(met(l, c) * "
-	    "scale(c)), units{c});\n"
-	    "  end\n"
-	    "end\n"
+	    "scale = [1, 180 / pi, 180 / pi, 180 / pi, 180 / pi, 1 / g, 1];\n");
+	drv_print_met(b, ds->nlaw);
+	buf_printf(b,
 	    "%% steerlab's figures and these, and the largest differences: "
 	    "the peaks' relative\n%% to each peak, the time the run ended in "
 	    "seconds\n"
@@ -729,7 +731,7 @@ crs_print(struct buf *b, const struct dataset *ds)
 	    "fprintf('largest difference in the peaks, relative: %%.3g "
 	    "-\\n', rel);\n"
 	    "fprintf('largest difference in t_end: %%.3g s\\n', dt_end);\n",
-	    ds->nlaw, ds->nlaw);
+	    ds->nlaw);
 }
 
 /* The script of a drive: see the top of the file. */
