@@ -41,12 +41,12 @@ cmd_help_cmp(const void *a, const void *b)
 	return (strcmp((*x)->name, (*y)->name));
 }
 
-/* Print text indented, wrapped to fit width columns. */
+/* Print text indented, wrapped to the output's width (80 if it has none). */
 static void
-cmd_help_wrap(struct out *o, const char *text, int indent, int width)
+cmd_help_wrap(struct out *o, const char *text, int indent)
 {
 	const char *p = text, *end, *brk;
-	int room = width - indent;
+	int room = (o->width > 0 ? o->width : 80) - indent;
 
 	if (room < 20)
 		room = 20;
@@ -66,35 +66,36 @@ cmd_help_wrap(struct out *o, const char *text, int indent, int width)
 	}
 }
 
+/* Add name to a list of names, a space between them. */
+static void
+cmd_help_add(char **list, const char *name)
+{
+	char *t;
+
+	xasprintf(&t, "%s%s%s", *list, **list ? " " : "", name);
+	free(*list);
+	*list = t;
+}
+
 /* Print a heading and the names of the readouts, laws or parameters. */
 static void
 cmd_help_names(struct out *o, const char *heading, const struct readout *r,
     const struct law_entry *k)
 {
 	const struct param *p;
-	char *list = xstrdup(""), *t;
+	char *list = xstrdup("");
 
-	if (r != NULL) {
-		for (; r->name != NULL; r++) {
-			xasprintf(&t, "%s%s%s", list, *list ? " " : "", r->name);
-			free(list);
-			list = t;
-		}
-	} else if (k != NULL) {
-		for (; k->name != NULL; k++) {
-			xasprintf(&t, "%s%s%s", list, *list ? " " : "", k->name);
-			free(list);
-			list = t;
-		}
-	} else {
-		for (p = param_table; p->name != NULL; p++) {
-			xasprintf(&t, "%s%s%s", list, *list ? " " : "", p->name);
-			free(list);
-			list = t;
-		}
-	}
+	if (r != NULL)
+		for (; r->name != NULL; r++)
+			cmd_help_add(&list, r->name);
+	else if (k != NULL)
+		for (; k->name != NULL; k++)
+			cmd_help_add(&list, k->name);
+	else
+		for (p = param_table; p->name != NULL; p++)
+			cmd_help_add(&list, p->name);
 	out_printf(o, "%s\n", heading);
-	cmd_help_wrap(o, list, 2, o->width > 0 ? o->width : 80);
+	cmd_help_wrap(o, list, 2);
 	free(list);
 }
 
@@ -108,7 +109,7 @@ cmd_help_laws(struct out *o)
 	for (k = law_table; k->name != NULL; k++) {
 		out_printf(o, "  law %s%s%s\n", k->name,
 		    *k->args != '\0' ? " " : "", k->args);
-		cmd_help_wrap(o, k->text, 6, o->width > 0 ? o->width : 80);
+		cmd_help_wrap(o, k->text, 6);
 	}
 	cmd_help_wrap(o, "The phase law takes, of the roots of its phase "
 	    "condition, the one in [-1, 1] of smaller |k|, and none where no "
@@ -116,7 +117,7 @@ cmd_help_laws(struct out *o)
 	    "front and the car crabs without yawing, beyond it the yaw turns "
 	    "the other way, and no car's rear steer turns as far as its "
 	    "front. Its u_char is none, with or without delay, lag or "
-	    "feedback (help u_char).", 0, o->width > 0 ? o->width : 80);
+	    "feedback (help u_char).", 0);
 }
 
 /* Print the fields of a save file, in the order save writes them. */
@@ -124,17 +125,14 @@ static void
 cmd_help_saved(struct out *o)
 {
 	const char *name;
-	char *list = xstrdup(""), *t;
+	char *list = xstrdup("");
 	size_t i;
 	int since;
 
-	for (i = 0; (name = statefile_field(i, &since)) != NULL; i++) {
-		xasprintf(&t, "%s%s%s", list, *list ? " " : "", name);
-		free(list);
-		list = t;
-	}
+	for (i = 0; (name = statefile_field(i, &since)) != NULL; i++)
+		cmd_help_add(&list, name);
 	out_printf(o, "Saved (format %d):\n", STATEFILE_VERSION);
-	cmd_help_wrap(o, list, 2, o->width > 0 ? o->width : 80);
+	cmd_help_wrap(o, list, 2);
 	free(list);
 }
 
@@ -217,7 +215,7 @@ cmd_help_exec(struct session *s, int argc, char **argv, struct out *o,
 		    *p->eq == '\0' ? "" : strchr(p->eq, ' ') != NULL ?
 		    ", equations " : ", equation ", p->eq);
 		xasprintf(&c, "%s; %s.", p->text, range);
-		cmd_help_wrap(o, c, 2, o->width > 0 ? o->width : 80);
+		cmd_help_wrap(o, c, 2);
 		free(c);
 		c = NULL;
 		free(range);
@@ -228,7 +226,7 @@ cmd_help_exec(struct session *s, int argc, char **argv, struct out *o,
 		    *r->unit != '\0' ? " [" : "", r->unit,
 		    *r->unit != '\0' ? "]" : "", r->label,
 		    *r->eq != '\0' ? ", equation " : "", r->eq);
-		cmd_help_wrap(o, r->text, 2, o->width > 0 ? o->width : 80);
+		cmd_help_wrap(o, r->text, 2);
 		return (CMD_OK);
 	}
 	if ((k = lawtext_find(argv[1])) != NULL) {
