@@ -64,8 +64,8 @@ handling_front(int argc, char **argv, int *nargc, int *front)
 }
 
 /* The levels' top: the first axle's limit, or 1 g. */
-static double
-handling_top(const struct tyre *ty)
+double
+cmd_handling_top(const struct tyre *ty)
 {
 	if (ty->kind != TYRE_FIALA)
 		return (HANDLING_LIN);
@@ -104,9 +104,9 @@ handling_fill(struct dataset *ds, const struct session *s,
 	for (i = 0; i < ds->n; i++) {
 		y = y0 + (y1 - y0) * (double)i / (double)(ds->n - 1);
 		/* the limit itself slides: the last row a hair below it */
-		lim = ty->kind == TYRE_FIALA && y >= handling_top(ty);
+		lim = ty->kind == TYRE_FIALA && y >= cmd_handling_top(ty);
 		if (lim)
-			y = handling_top(ty) * (1 - 1e-12);
+			y = cmd_handling_top(ty) * (1 - 1e-12);
 		if (tyre_handling(&s->veh, ty, y, &pt, &why) != 0) {
 			xasprintf(cause, "at Ay/g = %g: %s", y, why);
 			return (-1);
@@ -300,8 +300,8 @@ cmd_handling_exec(struct session *s, int argc, char **argv,
 		return (CMD_ERROR);
 	}
 	session_tyre(s, &ty);
-	rv = handling_run(s, &o, front, 0, handling_top(&ty), HANDLING_N, out,
-	    cause);
+	rv = handling_run(s, &o, front, 0, cmd_handling_top(&ty), HANDLING_N,
+	    out, cause);
 	free(v);
 	return (rv);
 }

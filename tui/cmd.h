@@ -114,6 +114,11 @@ void cmd_list_free(struct cmd_list *);
 enum cmd_retval cmd_handling_sweep(struct session *, int argc, char **argv,
 	    struct out *, char **cause);
 /*
+ * The top of the handling diagram's levels of Ay/g, for the command and
+ * the screen alike: the first axle's limit on the fiala tyre, else 1 g.
+ */
+double cmd_handling_top(const struct tyre *);
+/*
  * Run one command given as words: find it, check its argument count
  * ("usage: set NAME VALUE [UNIT]"), run it.  *cause is "name: message".
  */

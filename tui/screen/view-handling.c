@@ -21,28 +21,19 @@
 
 #include "model/model.h"
 
+#include "tui/cmd.h"
 #include "tui/fmt.h"
 #include "tui/plot.h"
 #include "tui/util.h"
 #include "view.h"
 
 #define HND_PTS		61	/* levels of Ay/g */
-#define HND_LIN		1.0	/* top of the levels for the linear tyre [g] */
-
-/* The levels' top: the first axle's limit, or 1 g. */
-static double
-hnd_top(const struct tyre *ty)
-{
-	if (ty->kind != TYRE_FIALA)
-		return (HND_LIN);
-	return (fmin(ty->mu_f, ty->mu_r));
-}
 
 /* Level i of Ay/g; the limit itself slides, so the last a hair below. */
 static double
 hnd_level(const struct tyre *ty, int i)
 {
-	double y = hnd_top(ty) * i / (HND_PTS - 1);
+	double y = cmd_handling_top(ty) * i / (HND_PTS - 1);
 
 	if (ty->kind == TYRE_FIALA && i == HND_PTS - 1)
 		y *= 1 - 1e-12;
