@@ -479,6 +479,9 @@ test_dims(void)
 	unit_is("0.3 deg/kN", "deg/kN");
 	unit_is("1/R", "1/km");		/* never deg/s */
 	unit_is("r_at(60)/u", "1/km");	/* a radian per metre is 1/m */
+	unit_is("u/r_at(60)", "m");	/* a metre per radian is a radius */
+	unit_is("L/df", "m");
+	unit_is("Ay_ss/df", "");	/* but a gain per radian is no g */
 	unit_is("1000*r_at(60)/u", "");	/* 1000 may be 1/km: no guess */
 	unit_is("K + g*L/u^2", "deg/g");
 	unit_is("g*L/u^2", "");

@@ -167,6 +167,10 @@ dim_unit(const struct dim *d)
 	if (plain[DIM_RAD] > 0)
 		plain[DIM_RAD] = 0;	/* a per-radian stays one: Ay/df */
 	plain[DIM_PERG] = 0;
+	/* But a length per radian is a radius, an arc over its angle: u/r. */
+	if (plain[DIM_RAD] == -1 && dim_same(plain, (signed char [DIM_NE]){
+	    0, 1, 0, -1, 0 }, 1))
+		plain[DIM_RAD] = 0;
 	for (pass = 0; pass < 2; pass++) {
 		if (dim_same(pass ? plain : d->e, (signed char [DIM_NE]){ 0 },
 		    1))
