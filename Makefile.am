@@ -61,8 +61,9 @@ TUI_STATE_SRC = \
 TUI_HANDIN_SRC = \
 	tui/lab/record.c tui/lab/record.h tui/lab/cmd-record.c \
 	tui/lab/report.c tui/lab/report.h tui/lab/cmd-report.c \
-	tui/lab/progress.c tui/lab/progress-time.c tui/lab/progress.h \
-	tui/lab/handin.c tui/lab/handin.h tui/lab/cmd-handin.c \
+	tui/lab/progress.c tui/lab/progress-time.c tui/lab/progress-sum.c \
+	tui/lab/progress.h \
+	tui/lab/handin.c tui/lab/handin.h tui/cmd-handin.c \
 	tui/lab/handin-check.c tui/lab/handin-helper.h \
 	tui/lab/class.c tui/lab/class.h tui/lab/class-int.h \
 	tui/lab/class-read.c tui/lab/class-grade.c tui/lab/sha256.c \
@@ -165,6 +166,7 @@ STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \
 	tests/server.sh tests/ssh-lab.sh tests/class.sh tests/grade.sh \
+	tests/changed.sh \
 	tests/install.sh
 ADMIN_TESTS = tests/lab-setup.sh
 check_PROGRAMS = tests/test_model tests/test_resp tests/test_validate \

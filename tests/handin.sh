@@ -113,7 +113,8 @@ grep -q '^# Lab report' "$box/$f" && grep -q '^```steerlab-handin$' "$box/$f" &&
     grep -q "^user $me\$" "$box/$f" && grep -q "^step 00-lessons $n00 done" "$box/$f" &&
     grep -q '^answer 00-lessons 3 R0 ask 1 right 145.5$' "$box/$f" &&
     grep -q '^answer 00-lessons 3 R2 predict 1 given 150 ' "$box/$f" &&
-    grep -q '^steerlab-progress 3$' "$box/$f" &&
+    grep -q '^steerlab-progress 4$' "$box/$f" &&
+    grep -qE '^content 00-lessons [0-9a-f]{16}$' "$box/$f" &&
     grep -q '^typed 00-lessons 3 R0 145.5 m$' "$box/$f" &&
     grep -qE "^lesson 00-lessons $n00 $n00 [0-9]+\$" "$box/$f" &&
     [ "$(grep -cE "^step 00-lessons [0-9]+ done [.+-]+ [0-9]+\$" "$box/$f")" -eq "$n00" ]

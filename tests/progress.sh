@@ -40,7 +40,7 @@ check "setup: the first step plays" has "--- scratch, step 1 of 3"
 check "progress: the file is written, mode 0600" \
     [ "$(stat -c %a "$P" 2>/dev/null)" = 600 ]
 check "progress: the first line names the format" \
-    [ "$(head -n 1 "$P")" = "steerlab-progress 3" ]
+    [ "$(head -n 1 "$P")" = "steerlab-progress 4" ]
 grep -qx 'lesson scratch 3 1 [0-9]*' "$P" &&
     grep -qx 'step scratch 1 done +- [0-9]*' "$P"
 ok $? "progress: step 1 is done, its first check passed and its second failed"
@@ -125,25 +125,25 @@ run $L --list-lessons
 has "[1/3 steps done, 1/2 checks passed, at step 1]"
 ok $? "a format 1 progress file loads"
 run $L -c 'lesson scratch 2; set u 30; lesson check'
-[ "$(head -n 1 "$P")" = "steerlab-progress 3" ] &&
+[ "$(head -n 1 "$P")" = "steerlab-progress 4" ] &&
     grep -qx 'step scratch 1 done +-' "$P" &&
     grep -qx 'lesson scratch 3 2 [0-9]*' "$P" &&
     grep -qx 'step scratch 2 done \. [0-9]*' "$P"
-ok $? "... and is written as format 3, the old step without a time, the new ones with"
+ok $? "... and is written as format 4, the old step without a time, the new ones with"
 
 # A later format: read when every line is one this steerlab knows;
 # otherwise left as it is, with a message, and nothing saved.
-printf 'steerlab-progress 4\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060\n' >"$P"
+printf 'steerlab-progress 5\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060\n' >"$P"
 run $L --list-lessons
 has "[1/3 steps done, 1/2 checks passed, at step 1]"
-ok $? "a format 4 progress file of known lines loads"
-printf 'steerlab-progress 4\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060 7\n' >"$P"
+ok $? "a format 5 progress file of known lines loads"
+printf 'steerlab-progress 5\nlesson scratch 3 1 1797000000\nstep scratch 1 done +- 1797000060 7\n' >"$P"
 cp "$P" "$T/newer"
 run $L -c 'lesson scratch'
 has "--- scratch, step 1 of 3" &&
-    has "progress: not saved: $P:3: a step line is: step NAME N STATE RESULTS [DONE]: the file is format 4, from a newer steerlab; this one reads format 3 and the lines it knows" &&
+    has "progress: not saved: $P:3: a step line is: step NAME N STATE RESULTS [DONE]: the file is format 5, from a newer steerlab; this one reads format 4 and the lines it knows" &&
     cmp -s "$P" "$T/newer" && [ ! -e "$P.bad" ]
-ok $? "a format 4 file with a line not known is not replaced nor set aside"
+ok $? "a format 5 file with a line not known is not replaced nor set aside"
 
 
 # The full screen resumes a lesson too.

@@ -491,10 +491,25 @@ static int
 main_class(struct session *s, struct main_args *a, struct out *o)
 {
 	struct class_key key;
-	char *cause = NULL;
-	int rv, have = 0;
+	struct lesson *l;
+	char *cause = NULL, **sha;
+	int i, n, rv, have = 0;
 
 	a->class.known = lesson_names(&s->opts.dirs);
+	/* What each lesson is now, to tell records of an earlier version. */
+	for (n = 0; a->class.known[n] != NULL; n++)
+		continue;
+	sha = xcalloc((size_t)n + 1, sizeof *sha);
+	for (i = 0; i < n; i++) {
+		if ((l = lesson_load(s, a->class.known[i], &cause)) != NULL) {
+			sha[i] = xstrdup(lesson_sha(l));
+			lesson_free(l);
+		} else
+			sha[i] = xstrdup("");
+		free(cause);
+		cause = NULL;
+	}
+	a->class.known_sha = sha;
 	if (a->class.lesson != NULL) {
 		if (lesson_key(s, a->class.lesson, &key, &cause) == 0)
 			have = 1;
@@ -502,15 +517,20 @@ main_class(struct session *s, struct main_args *a, struct out *o)
 			fprintf(stderr, "steerlab: --class: --grade: %s\n",
 			    cause);
 			free(cause);
-			lesson_names_free(a->class.known);
-			return (1);
+			cause = NULL;
+			rv = 1;
+			goto out;
 		}
 		free(cause);
 	}
 	a->class.key = have ? &key : NULL;
 	rv = class_main(&a->class, o);
+out:
 	if (have)
 		class_key_free(&key);
+	for (i = 0; i < n; i++)
+		free(sha[i]);
+	free(sha);
 	lesson_names_free(a->class.known);
 	return (rv);
 }

@@ -64,6 +64,7 @@ struct class_box {
 	int n;
 	struct class_entry *e;	/* sorted by name */
 	char **known;		/* the lesson directories' lessons, or NULL */
+	char **known_sha;	/* each one's content, or NULL */
 	char key[17];		/* the box in the ledger */
 	int nseen;
 	struct class_seen *seen;
@@ -94,6 +95,8 @@ struct class_cell {
 						   -1: not known */
 	int capped;				/* steps counted at
 						   PROGRESS_STEP_CAP */
+	int changed;				/* played before the
+						   lesson changed */
 };
 
 struct class_student {
@@ -112,6 +115,7 @@ struct class {
 	int nflag;
 	struct class_skip *flag;	/* changed or removed since */
 	const char *noledger;		/* why there is no ledger */
+	char **known, **known_sha;	/* the box's */
 	char *aside;			/* lessons not in the lesson
 					   directories, or NULL */
 	int nlesson;

@@ -100,6 +100,26 @@ class_fill(struct class_cell *cell, const struct progress_lesson *pl,
 	}
 }
 
+/*
+ * Was the record pl played before its lesson changed: is its content
+ * another than the lesson's in the lesson directories, both known?
+ */
+static int
+class_changed(const struct class *c, const struct progress_lesson *pl)
+{
+	int i;
+
+	if (c->known == NULL || c->known_sha == NULL ||
+	    strlen(pl->sha) != PROGRESS_SHA_LEN)
+		return (0);
+	for (i = 0; c->known[i] != NULL; i++) {
+		if (strcmp(c->known[i], pl->name) == 0)
+			return (strlen(c->known_sha[i]) == PROGRESS_SHA_LEN &&
+			    strcmp(c->known_sha[i], pl->sha) != 0);
+	}
+	return (0);
+}
+
 /* Build the students' rows and the lesson columns from the files read. */
 static void
 class_sum(struct class *c)
@@ -113,8 +133,9 @@ class_sum(struct class *c)
 	for (i = 0; i < c->nfile; i++) {
 		class_add_name(&users, &c->nstudent, c->file[i].user);
 		for (j = 0; j < c->file[i].progress.n; j++)
-			class_add_name(&c->lesson, &c->nlesson,
-			    c->file[i].progress.lesson[j].name);
+			if (!c->file[i].progress.lesson[j].old)
+				class_add_name(&c->lesson, &c->nlesson,
+				    c->file[i].progress.lesson[j].name);
 	}
 	if (c->nstudent > 0)
 		qsort(users, (size_t)c->nstudent, sizeof *users,
@@ -139,12 +160,17 @@ class_sum(struct class *c)
 		if (h->written > st->last)
 			st->last = h->written;
 		for (j = 0; j < h->progress.n; j++) {
+			if (h->progress.lesson[j].old)
+				continue;	/* an earlier version's */
 			l = class_index(c->lesson, c->nlesson,
 			    h->progress.lesson[j].name);
 			cell = &st->cell[l];
-			if (cell->pl == NULL || h->written >= cell->written)
+			if (cell->pl == NULL || h->written >= cell->written) {
 				class_fill(cell, &h->progress.lesson[j],
 				    h->written);
+				cell->changed = class_changed(c,
+				    &h->progress.lesson[j]);
+			}
 		}
 	}
 	for (k = 0; k < c->nstudent; k++) {
@@ -210,6 +236,8 @@ class_from_box(struct class *c, struct class_box *b)
 	for (i = 0; i < b->nremoved; i++)
 		class_note(&c->flag, &c->nflag, NULL, b->removed[i]);
 	c->noledger = b->noledger;
+	c->known = b->known;
+	c->known_sha = b->known_sha;
 	class_sum(c);
 	class_aside(c);
 }
@@ -265,6 +293,8 @@ class_cell_text(char *buf, size_t size, const struct class_cell *cell,
 		snprintf(buf, size, "%d/%d %d/%d %d/%d %s", cell->done,
 		    cell->pl->nsteps, cell->passed, cell->checks, cell->first,
 		    cell->asked, t);
+	if (cell->pl != NULL && cell->changed)
+		snprintf(buf + strlen(buf), size - strlen(buf), " (changed)");
 	return (buf);
 }
 
@@ -316,7 +346,7 @@ static void
 class_table(const struct class *c, const char *dir, struct out *out)
 {
 	char cellbuf[64], when[32], *qdir = fmt_esc_str(dir);
-	int i, k, w, uw = 7, *cw;
+	int i, k, w, uw = 7, *cw, changed = 0;
 
 	out_printf(out, "hand-ins in %s: %d student%s, %d file%s read, %d "
 	    "skipped\n", qdir, c->nstudent, c->nstudent == 1 ? "" : "s",
@@ -356,7 +386,14 @@ class_table(const struct class *c, const char *dir, struct out *out)
 		out_printf(out, "  %s (%d file%s)\n", class_when(when,
 		    sizeof when, c->student[k].last), c->student[k].nfiles,
 		    c->student[k].nfiles == 1 ? "" : "s");
+		for (i = 0; i < c->nlesson; i++)
+			changed += c->student[k].cell[i].pl != NULL &&
+			    c->student[k].cell[i].changed;
 	}
+	if (changed > 0)
+		out_printf(out, "\n(changed): the lesson changed since the "
+		    "student played it; the counts are\nof the version played, "
+		    "not of the lesson as it is now\n");
 	free(cw);
 	class_skips(c, out);
 }
@@ -710,7 +747,84 @@ class_detail_answers(const struct class *c, int i, struct out *out)
 	}
 }
 
-/* One lesson in detail: each student's steps, then each step's class. */
+/*
+ * Lesson i of c as now: c's rows with the records of lesson i played
+ * before it changed left out (so that they count in none of the class's
+ * sums), into *cur, which shares c's but for its students' cells; the
+ * students left out are listed in *aside ("bob, carol"), NULL if none.
+ */
+static void
+class_current(const struct class *c, int i, struct class *cur, char **aside)
+{
+	struct buf b = { NULL, 0, 0 };
+	struct class_cell *cell;
+	int k;
+
+	*cur = *c;
+	cur->student = xcalloc((size_t)c->nstudent + 1, sizeof *cur->student);
+	for (k = 0; k < c->nstudent; k++) {
+		cur->student[k] = c->student[k];
+		cur->student[k].cell = xcalloc((size_t)c->nlesson + 1,
+		    sizeof *cell);
+		memcpy(cur->student[k].cell, c->student[k].cell,
+		    (size_t)c->nlesson * sizeof *cell);
+		cell = &cur->student[k].cell[i];
+		if (cell->pl != NULL && cell->changed) {
+			buf_printf(&b, "%s%s", b.len > 0 ? ", " : "",
+			    c->student[k].user);
+			cell->pl = NULL;
+		}
+	}
+	*aside = b.p;
+}
+
+static void
+class_current_free(struct class *cur)
+{
+	int k;
+
+	for (k = 0; k < cur->nstudent; k++)
+		free(cur->student[k].cell);
+	free(cur->student);
+}
+
+/* Each student's row of lesson i of c: steps, checks, time, hand-in. */
+static void
+class_detail_rows(const struct class *c, int i, struct out *out)
+{
+	const struct class_cell *cell;
+	const struct progress_lesson *pl;
+	char when[32], t[32];
+	int k, capped = 0;
+
+	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps (d done, r "
+	    "ran, e error)\n", "student", "steps done", "checks", "at step",
+	    "time", "handed in");
+	for (k = 0; k < c->nstudent; k++) {
+		if ((pl = (cell = &c->student[k].cell[i])->pl) == NULL)
+			continue;
+		progress_duration(t, sizeof t, (double)cell->time);
+		if (cell->capped > 0)
+			strcat(t, "*");
+		capped += cell->capped > 0;
+		out_printf(out, "%-12s %3d of %-3d %3d of %-3d %-8d %-8s %-19s  ",
+		    c->student[k].user, cell->done, pl->nsteps, cell->passed,
+		    cell->checks, pl->at + 1, t, class_when(when, sizeof when,
+		    cell->written));
+		class_steps(pl, out);
+		out_printf(out, "%s\n", cell->changed ? "  (changed)" : "");
+	}
+	if (capped > 0)
+		out_printf(out, "* a step took %d min or more (a break, or it "
+		    "held them up): counted as %d min\n",
+		    PROGRESS_STEP_CAP / 60, PROGRESS_STEP_CAP / 60);
+}
+
+/*
+ * One lesson in detail: each student's steps, then each step's class;
+ * or with --grade each student's answers.  A student who played the
+ * lesson before it changed is named, and counted in none of the sums.
+ */
 static int
 class_detail(const struct class *c, const struct class_opts *co,
     struct out *out, char **cause)
@@ -718,9 +832,9 @@ class_detail(const struct class *c, const struct class_opts *co,
 	const char *lesson = co->lesson;
 	const struct class_key *key = NULL;
 	const struct class_cell *cell;
-	const struct progress_lesson *pl = NULL;
-	char when[32], t[32], *q;
-	int i, k, n = 0, nsteps = 0, capped = 0;
+	struct class cur;
+	char t[32], *q, *aside;
+	int i, k, n = 0, nsteps = 0;
 
 	i = lesson_name_pick(c->lesson, c->nlesson, lesson, cause);
 	if (i < 0) {
@@ -742,46 +856,33 @@ class_detail(const struct class *c, const struct class_opts *co,
 		free(q);
 		return (-1);
 	}
-	for (k = 0; k < c->nstudent; k++) {
-		if ((cell = &c->student[k].cell[i])->pl != NULL) {
+	class_current(c, i, &cur, &aside);
+	for (k = 0; k < cur.nstudent; k++) {
+		if ((cell = &cur.student[k].cell[i])->pl != NULL) {
 			n++;
 			if (cell->pl->nsteps > nsteps)
 				nsteps = cell->pl->nsteps;
 		}
 	}
 	out_printf(out, "lesson %s: handed in by %d student%s, median time "
-	    "%s\n\n", lesson, n, n == 1 ? "" : "s", progress_duration(t,
-	    sizeof t, class_lesson_median(c, i)));
-	if (co->grade) {
-		class_grade(c, i, key, out);
-		class_skips(c, out);
-		return (0);
+	    "%s\n", lesson, n, n == 1 ? "" : "s", progress_duration(t,
+	    sizeof t, class_lesson_median(&cur, i)));
+	if (aside != NULL)
+		out_printf(out, "changed since they played it, so counted "
+		    "here in nothing: %s\n", aside);
+	out_printf(out, "\n");
+	if (co->grade)
+		class_grade(&cur, i, key, out);
+	else {
+		class_detail_rows(c, i, out);
+		if (nsteps > 0)
+			class_detail_steps(&cur, i, nsteps, out);
+		class_detail_questions(&cur, i, key, out);
+		class_detail_answers(&cur, i, out);
 	}
-	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps (d done, r "
-	    "ran, e error)\n", "student", "steps done", "checks", "at step",
-	    "time", "handed in");
-	for (k = 0; k < c->nstudent; k++) {
-		if ((pl = (cell = &c->student[k].cell[i])->pl) == NULL)
-			continue;
-		progress_duration(t, sizeof t, (double)cell->time);
-		if (cell->capped > 0)
-			strcat(t, "*");
-		capped += cell->capped > 0;
-		out_printf(out, "%-12s %3d of %-3d %3d of %-3d %-8d %-8s %-19s  ",
-		    c->student[k].user, cell->done, pl->nsteps, cell->passed,
-		    cell->checks, pl->at + 1, t, class_when(when, sizeof when,
-		    cell->written));
-		class_steps(pl, out);
-		out_printf(out, "\n");
-	}
-	if (capped > 0)
-		out_printf(out, "* a step took %d min or more (a break, or it "
-		    "held them up): counted as %d min\n",
-		    PROGRESS_STEP_CAP / 60, PROGRESS_STEP_CAP / 60);
-	class_detail_steps(c, i, nsteps, out);
-	class_detail_questions(c, i, key, out);
-	class_detail_answers(c, i, out);
 	class_skips(c, out);
+	free(aside);
+	class_current_free(&cur);
 	return (0);
 }
 
@@ -873,6 +974,7 @@ class_watch(const struct class_opts *co)
 	qdir = fmt_esc_str(co->dir);
 	memset(&box, 0, sizeof box);
 	box.known = co->known;
+	box.known_sha = co->known_sha;
 	text = class_text(co, &box);
 	for (;;) {
 		snprintf(title, sizeof title, " steerlab class: %s, read at %s",
@@ -925,6 +1027,7 @@ class_main(const struct class_opts *co, struct out *out)
 		return (class_watch(co));
 	memset(&box, 0, sizeof box);
 	box.known = co->known;
+	box.known_sha = co->known_sha;
 	if (class_read(co->dir, &box, &c, &cause) != 0) {
 		fprintf(stderr, "steerlab: --class: %s\n", cause);
 		free(cause);

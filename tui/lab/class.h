@@ -49,6 +49,8 @@ struct class_opts {
 	int ascii, mono;	/* for --watch */
 	char **known;		/* the lessons in the lesson directories
 				   (NULL-terminated); NULL or none: all */
+	char **known_sha;	/* each one's content as progress keeps
+				   it ("" not known), or NULL */
 };
 
 void class_key_free(struct class_key *);

@@ -337,6 +337,37 @@ handin_random(char *rnd, char **cause)
 }
 
 int
+handin_lessons(const struct session *s, const char *lesson,
+    struct progress *p, char *what, char **cause)
+{
+	char *problem;
+	int i, n;
+
+	progress_get(s, p, &problem);
+	if (problem != NULL) {
+		xasprintf(cause, "the lesson progress cannot be read: %s",
+		    problem);
+		free(problem);
+		progress_free(p);
+		return (-1);
+	}
+	/* An earlier version's record stays in the progress, not handed in. */
+	for (i = n = 0; i < p->n; i++) {
+		if (p->lesson[i].old) {
+			free(p->lesson[i].step);
+			free(p->lesson[i].answer);
+		} else
+			p->lesson[n++] = p->lesson[i];
+	}
+	p->n = n;
+	if (handin_select(p, lesson, what, cause) != 0) {
+		progress_free(p);
+		return (-1);
+	}
+	return (0);
+}
+
+int
 handin_write(const struct session *s, const char *lesson, char **file,
     char **cause)
 {
@@ -344,7 +375,7 @@ handin_write(const struct session *s, const char *lesson, char **file,
 	struct stat sb;
 	struct tm tm;
 	char user[HANDIN_USER_MAX + 1], what[PROGRESS_NAME_MAX + 1];
-	char stamp[32], rnd[HANDIN_RANDOM * 2 + 1], *problem, *text;
+	char stamp[32], rnd[HANDIN_RANDOM * 2 + 1], *text;
 	time_t now;
 	int dfd, rv, tries;
 
@@ -357,18 +388,8 @@ handin_write(const struct session *s, const char *lesson, char **file,
 	}
 	if (policy_check_handin(s, cause) != 0 || handin_user(user, cause) != 0)
 		return (-1);
-	progress_get(s, &p, &problem);
-	if (problem != NULL) {
-		xasprintf(cause, "the lesson progress cannot be read: %s",
-		    problem);
-		free(problem);
-		progress_free(&p);
+	if (handin_lessons(s, lesson, &p, what, cause) != 0)
 		return (-1);
-	}
-	if (handin_select(&p, lesson, what, cause) != 0) {
-		progress_free(&p);
-		return (-1);
-	}
 	if (handin_spool_is(s->opts.handin)) {
 		text = handin_text(s, &p, user, what, time(NULL));
 		rv = handin_spool_write(what, text, file, cause);

@@ -60,6 +60,14 @@ struct handin {
 };
 
 /*
+ * The progress that handing in lesson (as for handin_write) hands in,
+ * into *p (free with progress_free), its name (or "all") into what
+ * (PROGRESS_NAME_MAX + 1 bytes): 0, or -1 with *cause allocated.  An
+ * earlier version's record of a lesson is not handed in.
+ */
+int handin_lessons(const struct session *, const char *lesson,
+	    struct progress *p, char *what, char **cause);
+/*
  * Hand in s's work on lesson (a name or unique prefix of one played;
  * NULL: every lesson played) into the box.  0 with *file the allocated
  * name written (without the directory), or -1 with *cause allocated and

@@ -47,6 +47,7 @@ struct prog_change {
 	int sim_only;	/* only answer's sim is new */
 	const struct progress_try *try;	/* how the answer was given */
 	int hint;	/* a hint was asked for (state PROGRESS_NONE) */
+	const char *sha;	/* the lesson's content, or NULL: not known */
 };
 
 /* SIGALRM while waiting for the lock: only to end the wait in flock(). */
@@ -179,16 +180,30 @@ prog_name_ok(const char *name)
 	return (1);
 }
 
-/* The lesson called name in p, or NULL. */
-static struct progress_lesson *
-prog_find(const struct progress *p, const char *name)
+struct progress_lesson *
+progress_find(const struct progress *p, const char *name)
 {
 	int i;
 
-	for (i = 0; i < p->n; i++)
-		if (strcmp(p->lesson[i].name, name) == 0)
+	for (i = p->n - 1; i >= 0; i--)
+		if (!p->lesson[i].old && strcmp(p->lesson[i].name, name) == 0)
 			return (&p->lesson[i]);
 	return (NULL);
+}
+
+/* Is sha a content kept, PROGRESS_SHA_LEN lowercase hex digits? */
+static int
+prog_sha_ok(const char *sha)
+{
+	return (sha != NULL && strlen(sha) == PROGRESS_SHA_LEN &&
+	    strspn(sha, "0123456789abcdef") == PROGRESS_SHA_LEN);
+}
+
+int
+progress_changed(const struct progress_lesson *l, int nsteps, const char *sha)
+{
+	return (l->nsteps != nsteps || (prog_sha_ok(sha) &&
+	    prog_sha_ok(l->sha) && strcmp(l->sha, sha) != 0));
 }
 
 /* Add a lesson of nsteps unplayed steps to p; returns it. */
@@ -311,7 +326,7 @@ prog_answer_line(struct progress *p, char **w, int n)
 	if (n != 8 && n != 9)
 		return ("an answer line is: answer NAME N QUESTION KIND TRIES "
 		    "RESULT VALUE [SIM]");
-	if ((l = prog_find(p, w[1])) == NULL)
+	if ((l = progress_find(p, w[1])) == NULL)
 		return ("an answer in a lesson not listed before it");
 	if ((i = progress_count(w[2], l->nsteps)) < 0)
 		return ("N must be a step of the lesson");
@@ -354,7 +369,7 @@ prog_line_answer(struct progress *p, char **w, const char **why)
 	struct progress_answer *a;
 	int i;
 
-	if ((l = prog_find(p, w[1])) == NULL) {
+	if ((l = progress_find(p, w[1])) == NULL) {
 		*why = "a line of a lesson not listed before it";
 		return (NULL);
 	}
@@ -380,7 +395,7 @@ prog_extra_line(struct progress *p, char **w, int n)
 	if (strcmp(w[0], "hints") == 0) {
 		if (n != 4)
 			return ("a hints line is: hints NAME N COUNT");
-		if ((l = prog_find(p, w[1])) == NULL)
+		if ((l = progress_find(p, w[1])) == NULL)
 			return ("hints of a lesson not listed before it");
 		if ((i = progress_count(w[2], l->nsteps)) < 0)
 			return ("N must be a step of the lesson");
@@ -442,8 +457,20 @@ prog_line(struct progress *p, char **w, int n)
 			    "[STARTED]");
 		if (!prog_name_ok(w[1]))
 			return ("bad lesson name");
-		if (prog_find(p, w[1]) != NULL)
-			return ("the lesson is listed twice");
+		/* A second record: the first is of an earlier version. */
+		if ((l = progress_find(p, w[1])) != NULL) {
+			if (l->sha[0] == '\0')
+				return ("the lesson is listed twice (without a "
+				    "content line, which an earlier version's "
+				    "record needs)");
+			for (i = 0; i < p->n; i++)
+				if (p->lesson[i].old &&
+				    strcmp(p->lesson[i].name, w[1]) == 0)
+					return ("the lesson is listed three "
+					    "times (one earlier version is "
+					    "kept)");
+			l->old = 1;
+		}
 		if (p->n >= PROGRESS_MAX_LESSONS)
 			return ("more lessons than the 200 kept");
 		if ((steps = progress_count(w[2], PROGRESS_MAX_STEPS)) < 0)
@@ -465,7 +492,7 @@ prog_line(struct progress *p, char **w, int n)
 		if (n != 5 && n != 6)
 			return ("a step line is: step NAME N STATE RESULTS "
 			    "[DONE]");
-		if ((l = prog_find(p, w[1])) == NULL)
+		if ((l = progress_find(p, w[1])) == NULL)
 			return ("a step of a lesson not listed before it");
 		if ((i = progress_count(w[2], l->nsteps)) < 0)
 			return ("N must be a step of the lesson");
@@ -489,12 +516,24 @@ prog_line(struct progress *p, char **w, int n)
 		st->state = (enum progress_state)k;
 		return (NULL);
 	}
+	if (strcmp(w[0], "content") == 0) {
+		if (n != 3)
+			return ("a content line is: content NAME SHA");
+		if ((l = progress_find(p, w[1])) == NULL)
+			return ("the content of a lesson not listed before it");
+		if (l->sha[0] != '\0')
+			return ("the lesson's content is listed twice");
+		if (strcmp(w[2], "-") != 0 && !prog_sha_ok(w[2]))
+			return ("SHA must be 16 hex digits or -");
+		snprintf(l->sha, sizeof l->sha, "%s", w[2]);
+		return (NULL);
+	}
 	if (strcmp(w[0], "answer") == 0)
 		return (prog_answer_line(p, w, n));
 	if (strcmp(w[0], "typed") == 0 || strcmp(w[0], "again") == 0 ||
 	    strcmp(w[0], "hints") == 0)
 		return (prog_extra_line(p, w, n));
-	return ("unknown line (lesson, step or answer expected)");
+	return ("unknown line (lesson, content, step or answer expected)");
 }
 
 int
@@ -597,6 +636,12 @@ progress_format(const struct progress *p)
 		    l->nsteps, l->at + 1, when);
 		free(s);
 		s = add;
+		if (l->sha[0] != '\0' || l->old) {
+			xasprintf(&add, "%scontent %s %s\n", s, l->name,
+			    l->sha[0] != '\0' ? l->sha : "-");
+			free(s);
+			s = add;
+		}
 		for (j = 0; j < l->nsteps; j++) {
 			st = &l->step[j];
 			if (st->state == PROGRESS_NONE)
@@ -788,7 +833,7 @@ progress_first(const struct progress_answer *a, enum progress_result *result)
 
 int
 progress_answer_get(const struct session *s, const char *name, int nsteps,
-    int step, const char *qname, struct progress_answer *a)
+    const char *sha, int step, const char *qname, struct progress_answer *a)
 {
 	struct progress p;
 	const struct progress_lesson *l;
@@ -797,7 +842,8 @@ progress_answer_get(const struct session *s, const char *name, int nsteps,
 
 	progress_get(s, &p, &problem);
 	free(problem);
-	if ((l = prog_find(&p, name)) != NULL && l->nsteps == nsteps &&
+	if ((l = progress_find(&p, name)) != NULL &&
+	    !progress_changed(l, nsteps, sha) &&
 	    (found = prog_find_answer(l, step, qname)) != NULL)
 		*a = *found;
 	progress_free(&p);
@@ -810,6 +856,55 @@ progress_first_try(const struct progress_answer *a)
 	enum progress_result r;
 
 	return (progress_first(a, &r) == 1 && r == PROGRESS_RIGHT);
+}
+
+/* Drop record i of p. */
+static void
+prog_drop(struct progress *p, int i)
+{
+	free(p->lesson[i].step);
+	free(p->lesson[i].answer);
+	memmove(&p->lesson[i], &p->lesson[i + 1], (size_t)(p->n - i - 1) *
+	    sizeof *p->lesson);
+	p->n--;
+}
+
+/*
+ * The record of lesson name in p for the version of nsteps steps and
+ * content sha: the one there, or a new one when there is none or it is
+ * of another version, which is then kept as the earlier version's (the
+ * one kept before dropped) while the bounds allow.
+ */
+static struct progress_lesson *
+prog_current(struct progress *p, const char *name, int nsteps,
+    const char *sha)
+{
+	struct progress_lesson *l;
+	int i, k;
+
+	if ((l = progress_find(p, name)) != NULL &&
+	    progress_changed(l, nsteps, sha)) {
+		for (i = 0; i < p->n; i++) {
+			if (p->lesson[i].old &&
+			    strcmp(p->lesson[i].name, name) == 0) {
+				prog_drop(p, i);
+				break;
+			}
+		}
+		l = progress_find(p, name);
+		for (i = 0, k = nsteps; i < p->n; i++)
+			k += p->lesson[i].nsteps;
+		if (p->n < PROGRESS_MAX_LESSONS && k <= PROGRESS_MAX_ALLSTEPS)
+			l->old = 1;
+		else
+			prog_drop(p, (int)(l - p->lesson));
+		l = NULL;
+	}
+	if (l == NULL)
+		l = prog_add(p, name, nsteps);
+	if (l->sha[0] == '\0' && prog_sha_ok(sha))
+		snprintf(l->sha, sizeof l->sha, "%s", sha);
+	return (l);
 }
 
 /* Record one change in p. */
@@ -825,17 +920,7 @@ prog_update(struct progress *p, const char *name, int nsteps,
 	long long now = (long long)time(NULL);
 	size_t n;
 
-	if ((l = prog_find(p, name)) != NULL && l->nsteps != nsteps) {
-		free(l->step);
-		free(l->answer);
-		l->answer = NULL;
-		l->nanswers = 0;
-		l->nsteps = nsteps;
-		l->started = 0;
-		l->step = xcalloc((size_t)nsteps, sizeof *l->step);
-	}
-	if (l == NULL)
-		l = prog_add(p, name, nsteps);
+	l = prog_current(p, name, nsteps, ch->sha);
 	if (l->started == 0)
 		l->started = now;
 	if (ch->answer != NULL && ch->sim_only) {
@@ -889,9 +974,10 @@ static int prog_commit(const struct session *, const char *, int,
 
 int
 progress_mark(const struct session *s, const char *name, int nsteps,
-    int step, enum progress_state state, const char *results, struct out *o)
+    const char *sha, int step, enum progress_state state, const char *results,
+    struct out *o)
 {
-	struct prog_change ch = { step, state, results, NULL, 0, NULL, 0 };
+	struct prog_change ch = { step, state, results, NULL, 0, NULL, 0, sha };
 
 	if (state < PROGRESS_RAN || state > PROGRESS_ERROR)
 		return (0);
@@ -915,11 +1001,12 @@ prog_answer_init(struct progress_answer *a, int step, const char *qname)
 
 int
 progress_answer(const struct session *s, const char *name, int nsteps,
-    int step, const char *qname, int ask, const struct progress_try *t,
-    enum progress_result result, double value, struct out *o)
+    const char *sha, int step, const char *qname, int ask,
+    const struct progress_try *t, enum progress_result result, double value,
+    struct out *o)
 {
 	struct progress_answer a;
-	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 0, t, 0 };
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 0, t, 0, sha };
 
 	if (!isfinite(value) || !prog_answer_init(&a, step, qname))
 		return (0);
@@ -934,7 +1021,8 @@ progress_compared(const struct session *s, const char *name, int nsteps,
     int step, const char *qname, double sim, struct out *o)
 {
 	struct progress_answer a;
-	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 1, NULL, 0 };
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, &a, 1, NULL, 0,
+	    NULL };
 
 	if (!isfinite(sim) || !prog_answer_init(&a, step, qname))
 		return (0);
@@ -944,9 +1032,10 @@ progress_compared(const struct session *s, const char *name, int nsteps,
 
 int
 progress_hint(const struct session *s, const char *name, int nsteps,
-    int step, struct out *o)
+    const char *sha, int step, struct out *o)
 {
-	struct prog_change ch = { step, PROGRESS_NONE, NULL, NULL, 0, NULL, 1 };
+	struct prog_change ch = { step, PROGRESS_NONE, NULL, NULL, 0, NULL, 1,
+	    sha };
 
 	if (step < 0 || step >= nsteps)
 		return (0);
@@ -1062,92 +1151,4 @@ progress_get(const struct session *s, struct progress *p, char **problem)
 		prog_copy(p, &s->progress->seen);
 	else
 		memset(p, 0, sizeof *p);
-}
-
-/*
- * The sum of lesson name's progress; 0, or -1 (and *sum zeroed) when it
- * was never played or had a different number of steps.
- */
-static int
-progress_summary(const struct session *s, const char *name, int nsteps,
-    struct progress_sum *sum)
-{
-	struct progress p;
-	const struct progress_lesson *l;
-	const char *r;
-	char *problem;
-	int i, rv = -1;
-
-	memset(sum, 0, sizeof *sum);
-	progress_get(s, &p, &problem);
-	free(problem);
-	if ((l = prog_find(&p, name)) != NULL && l->nsteps == nsteps) {
-		for (i = 0; i < l->nsteps; i++) {
-			if (l->step[i].state == PROGRESS_NONE)
-				continue;
-			sum->played++;
-			if (l->step[i].state == PROGRESS_DONE)
-				sum->done++;
-			for (r = l->step[i].results; *r != '\0'; r++) {
-				if (*r == '+')
-					sum->passed++;
-				else
-					sum->failed++;
-			}
-		}
-		for (i = 0; i < l->nanswers; i++) {
-			if (!l->answer[i].ask) {
-				sum->predicted++;
-				continue;
-			}
-			sum->asked++;
-			sum->right += l->answer[i].result == PROGRESS_RIGHT;
-		}
-		for (i = 0; i < l->nsteps; i++)
-			sum->hints += l->step[i].hints;
-		sum->at = l->at;
-		rv = 0;
-	}
-	progress_free(&p);
-	return (rv);
-}
-
-int
-progress_resume(const struct session *s, const char *name, int nsteps)
-{
-	struct progress_sum sum;
-
-	if (progress_summary(s, name, nsteps, &sum) != 0 || sum.done == nsteps)
-		return (0);
-	return (sum.at);
-}
-
-char *
-progress_describe(const struct session *ss, const char *name, int nsteps)
-{
-	struct progress_sum sum;
-	char *s, *q, *h;
-
-	if (progress_summary(ss, name, nsteps, &sum) != 0)
-		return (NULL);
-	if (sum.asked > 0)
-		xasprintf(&q, ", %d/%d questions right", sum.right, sum.asked);
-	else
-		q = xstrdup("");
-	if (sum.hints > 0) {
-		xasprintf(&h, "%s, %d hint%s asked", q, sum.hints,
-		    sum.hints == 1 ? "" : "s");
-		free(q);
-		q = h;
-	}
-	if (sum.done == nsteps)
-		xasprintf(&s, "finished: %d/%d steps done, %d/%d checks "
-		    "passed%s", sum.done, nsteps, sum.passed,
-		    sum.passed + sum.failed, q);
-	else
-		xasprintf(&s, "%d/%d steps done, %d/%d checks passed%s, at "
-		    "step %d", sum.done, nsteps, sum.passed,
-		    sum.passed + sum.failed, q, sum.at + 1);
-	free(q);
-	return (s);
 }

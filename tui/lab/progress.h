@@ -36,12 +36,24 @@
  *
  *	hints NAME N COUNT
  *
- * the hints the student asked for in step N.  Times are whole seconds since
+ * the hints the student asked for in step N.  And per lesson, after its
+ * lesson line,
+ *
+ *	content NAME SHA
+ *
+ * the first 16 hex digits of the SHA-256 of the lesson's text (its
+ * includes in with it) when it was played, "-" when not known.  A lesson
+ * whose content changed since starts a record afresh, and the record of
+ * the version played before is kept: a second lesson line of the same
+ * NAME, after the first's content line, starts the new record, and the
+ * lines after it are the new one's.  At most one earlier record of a
+ * lesson is kept.  Times are whole seconds since
  * 1970 (UTC); a step without a task or a question is done when it is
  * played, one with a task when the task is checked done, one with a
  * question when the question is answered.
  *
- * The first line gives the format's version.  Version 3 adds the typed,
+ * The first line gives the format's version.  Version 4 adds the
+ * content lines to version 3, which adds the typed,
  * again and hints lines to version 2, which adds STARTED and DONE to
  * version 1, whose files load with the times unknown (a lesson
  * of one gets its STARTED when a step of it is next played).  A field
@@ -67,7 +79,8 @@
 #include "tui/out.h"
 #include "tui/session.h"
 
-#define PROGRESS_VERSION	3
+#define PROGRESS_VERSION	4
+#define PROGRESS_SHA_LEN	16	/* hex digits of a lesson's SHA-256 kept */
 #define PROGRESS_TYPED_MAX	32	/* longest typed number or unit kept */
 #define PROGRESS_FILE		"progress"	/* in the state directory */
 #define PROGRESS_MAX		(256 * 1024)	/* largest file read [bytes] */
@@ -123,6 +136,9 @@ struct progress_step {
 /* One lesson. */
 struct progress_lesson {
 	char name[PROGRESS_NAME_MAX + 1];
+	char sha[PROGRESS_SHA_LEN + 1];	/* its content when played: hex,
+					   "-" or "" not known */
+	int old;	/* the record of an earlier version, kept */
 	int nsteps;
 	int at;	/* step played last, 0-based */
 	long long started;	/* first played [s since 1970],
@@ -163,16 +179,18 @@ struct progress_sum {
 };
 
 /*
- * Step (0-based) of lesson name, which has nsteps steps, was played or
- * its task was checked: record its state and, unless results is NULL
+ * Step (0-based) of lesson name, which has nsteps steps and the content
+ * sha (PROGRESS_SHA_LEN hex digits, or NULL when not known), was played
+ * or its task was checked: record its state and, unless results is NULL
  * (keep those of the last run), its expectations ('+' passed, '-'
  * failed, in order), then save (in memory only when s is restricted).
- * A lesson whose number of steps changed starts afresh.  Problems (a damaged file, an unwritable state
+ * A lesson whose number of steps or content changed starts afresh, the
+ * record of the version played before kept (progress_find skips it).  Problems (a damaged file, an unwritable state
  * directory) are said once per process, as a line on o.  0, or -1 if
  * the progress could not be saved.
  */
 int progress_mark(const struct session *s, const char *name, int nsteps,
-	    int step, enum progress_state state, const char *results,
+	    const char *sha, int step, enum progress_state state, const char *results,
 	    struct out *o);
 
 /* What the student did at a question, for progress_answer. */
@@ -191,17 +209,17 @@ struct progress_try {
  * save as progress_mark does.
  */
 int progress_answer(const struct session *s, const char *name, int nsteps,
-	    int step, const char *qname, int ask, const struct progress_try *t,
+	    const char *sha, int step, const char *qname, int ask, const struct progress_try *t,
 	    enum progress_result result, double value, struct out *o);
 /* Step (0-based) of lesson name: the student asked for a hint. */
 int progress_hint(const struct session *s, const char *name, int nsteps,
-	    int step, struct out *o);
+	    const char *sha, int step, struct out *o);
 /*
  * Question qname of step (0-based) of lesson name as recorded: its
  * record into *a; 0, or -1 when it was never answered.
  */
 int progress_answer_get(const struct session *s, const char *name,
-	    int nsteps, int step, const char *qname,
+	    int nsteps, const char *sha, int step, const char *qname,
 	    struct progress_answer *a);
 /* Was question a right at the first try of the lesson's first play? */
 int progress_first_try(const struct progress_answer *a);
@@ -219,11 +237,13 @@ int progress_compared(const struct session *s, const char *name,
 	    struct out *o);
 
 /*
- * The step (0-based) at which lesson name of nsteps steps resumes: the
- * step played last, or 0 if it was never played, has a different
- * number of steps now, or was finished (every step done).
+ * The step (0-based) at which lesson name of nsteps steps and content
+ * sha resumes: the step played last, or 0 if it was never played, has a
+ * different number of steps or content now, or was finished (every step
+ * done).
  */
-int progress_resume(const struct session *, const char *name, int nsteps);
+int progress_resume(const struct session *, const char *name, int nsteps,
+	    const char *sha);
 /*
  * A count from 1 to max written as plain digits (a STEPS or AT field, a
  * step typed after lesson NAME), or -1.
@@ -238,10 +258,24 @@ int progress_time(const char *word, long long *t);
 /*
  * A short allocated description for the lesson list ("3/7 steps done,
  * 12/13 checks passed, at step 4", or "finished: ..." when every step
- * is done), or NULL if never played.
+ * is done; "changed since you played it" when the record is of another
+ * number of steps or content than sha), or NULL if never played.
  */
 char *progress_describe(const struct session *, const char *name,
-	    int nsteps);
+	    int nsteps, const char *sha);
+/*
+ * The record of lesson name in p (the current one, not an earlier
+ * version's), or NULL.
+ */
+struct progress_lesson *progress_find(const struct progress *,
+	    const char *name);
+/*
+ * Is the record l of another version of a lesson than the one of nsteps
+ * steps and content sha (NULL: not known)?  A record whose content is
+ * not known is judged by its number of steps alone.
+ */
+int progress_changed(const struct progress_lesson *l, int nsteps,
+	    const char *sha);
 
 /*
  * The progress of every lesson (a copy of the saved one, or in restricted

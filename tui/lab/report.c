@@ -271,8 +271,10 @@ rep_answers(struct buf *b, const struct progress *p)
 			ft = progress_first(a, &fr);
 			snprintf(first, sizeof first, "%s, %d %s", results[fr],
 			    ft, ft == 1 ? "try" : "tries");
-			buf_printf(b, "| %s | %d | %s | %s | %d | %d | %s | %s | "
-			    "%s%s%s | %s |\n", p->lesson[i].name, a->step + 1,
+			buf_printf(b, "| %s%s | %d | %s | %s | %d | %d | %s | "
+			    "%s | %s%s%s | %s |\n", p->lesson[i].name,
+			    p->lesson[i].old ? " (earlier version)" : "",
+			    a->step + 1,
 			    a->name, a->ask ? "question" : "prediction",
 			    a->tries, a->plays, first, results[a->result],
 			    a->typed[0] != '\0' ? a->typed : "-",
@@ -318,8 +320,9 @@ rep_progress(struct buf *b, const struct progress *p, const char *problem)
 			for (r = l->step[j].results; *r != '\0'; r++)
 				*r == '+' ? sum.passed++ : sum.failed++;
 		}
-		buf_printf(b, "| %s | %d of %d | %d | %d | %d | %s | ", l->name,
-		    sum.done, l->nsteps, sum.passed, sum.failed, sum.hints,
+		buf_printf(b, "| %s%s | %d of %d | %d | %d | %d | %s | ",
+		    l->name, l->old ? " (earlier version)" : "", sum.done,
+		    l->nsteps, sum.passed, sum.failed, sum.hints,
 		    progress_duration(t, sizeof t,
 		    (double)progress_times(l, NULL, &capped)));
 		first = 1;

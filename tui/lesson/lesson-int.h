@@ -27,6 +27,7 @@
 #include "tui/param.h"
 #include "tui/readout.h"
 #include "tui/units.h"
+#include "tui/lab/progress.h"
 
 #define LESSON_SUFFIX	".lesson"
 #define EXPR_ARGS	4	/* most arguments a function takes */
@@ -217,6 +218,7 @@ struct lesson {
 	int nfailed;
 	int minutes;		/* time: the expected time, or 0 */
 	char covered[43];	/* (N) compared with the simulation */
+	char sha[PROGRESS_SHA_LEN + 1];	/* of its text, as progress keeps it */
 };
 
 /* lesson-func.c */

@@ -28,6 +28,7 @@
 #include "lesson-int.h"
 #include "lesson-parse.h"
 #include "tui/fmt.h"
+#include "tui/lab/sha256.h"
 #include "tui/statefile.h"
 #include "tui/util.h"
 
@@ -323,6 +324,7 @@ parse_file(struct parser *p, const char *path, const char *from,
 	while (rv == 0 && (n = getline(&buf, &cap, f)) != -1) {
 		lineno++;
 		len = (size_t)n;
+		buf_add(&p->text, buf, len);
 		while (len > 0 && (buf[len - 1] == '\n' ||
 		    buf[len - 1] == '\r' || buf[len - 1] == ' ' ||
 		    buf[len - 1] == '\t'))
@@ -432,7 +434,7 @@ lesson_parse(const struct session *s, const char *path, const char *name,
 {
 	struct parser p;
 	struct lesson *l;
-	char *dir, *slash;
+	char *dir, *slash, hex[SHA256_HEX + 1];
 
 	memset(&p, 0, sizeof p);
 	l = xcalloc(1, sizeof *l);
@@ -456,10 +458,16 @@ lesson_parse(const struct session *s, const char *path, const char *name,
 		*cause = p.cause;
 		free(p.para);
 		free(p.heading);
+		free(p.text.p);
 		lesson_free(l);
 		return (NULL);
 	}
 	free(p.heading);
+	/* Its content, the included files in with it, as its record knows it. */
+	sha256_hex(p.text.p != NULL ? p.text.p : "", p.text.len, hex);
+	memcpy(l->sha, hex, PROGRESS_SHA_LEN);
+	l->sha[PROGRESS_SHA_LEN] = '\0';
+	free(p.text.p);
 	return (l);
 }
 

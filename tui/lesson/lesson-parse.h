@@ -8,6 +8,7 @@
 #define STEERLAB_LESSON_PARSE_H
 
 #include "lesson-int.h"
+#include "tui/util.h"
 
 #define LESSON_DEPTH	8	/* deepest include nesting */
 
@@ -34,6 +35,7 @@ struct parser {
 	char *stack[LESSON_DEPTH + 1];	/* real paths being read */
 	int depth;
 	char *cause;
+	struct buf text;		/* every line read, for l->sha */
 };
 
 /* One directive line, split. */

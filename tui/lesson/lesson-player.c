@@ -34,7 +34,7 @@ player_mark(struct session *s, const struct lesson_result *r, struct out *o)
 {
 	const struct lesson *l = s->player.lesson;
 
-	progress_mark(s, l->name, l->nsteps, s->player.step, player_state(r),
+	progress_mark(s, l->name, l->nsteps, l->sha, s->player.step, player_state(r),
 	    r->checks, o);
 }
 
@@ -73,7 +73,8 @@ player_catch_up(struct session *s, int i)
 	player_task_start(s);
 	if (lesson_task_solve(l, i, s, &quiet) != 0)
 		return (-1);
-	progress_mark(s, l->name, l->nsteps, i, PROGRESS_DONE, NULL, &quiet);
+	progress_mark(s, l->name, l->nsteps, l->sha, i, PROGRESS_DONE, NULL,
+	    &quiet);
 	return (0);
 }
 
@@ -116,7 +117,7 @@ lesson_player_start(struct session *s, const char *name, const char *step,
 		}
 		at--;
 	} else if (resume)
-		at = progress_resume(s, l->name, n);
+		at = progress_resume(s, l->name, n, l->sha);
 	lesson_player_stop(s, o);
 	s->player.lesson = l;
 	s->player.busy = 1;
@@ -244,11 +245,11 @@ player_note_answer(struct session *s, const struct item *it, int result,
 	t.typed = typed;
 	/* As typed: in the question's unit when none was typed. */
 	t.unit = unit != NULL ? unit : it->unit != NULL ? it->unit->name : NULL;
-	progress_answer(s, p->lesson->name, p->lesson->nsteps, p->step,
-	    it->var, it->kind == IT_ASK, &t, result, v, o);
+	progress_answer(s, p->lesson->name, p->lesson->nsteps, p->lesson->sha,
+	    p->step, it->var, it->kind == IT_ASK, &t, result, v, o);
 	if (it->kind != IT_ASK || result == PROGRESS_WRONG ||
-	    progress_answer_get(s, p->lesson->name, p->lesson->nsteps, p->step,
-	    it->var, &a) != 0 || a.plays < 2)
+	    progress_answer_get(s, p->lesson->name, p->lesson->nsteps,
+	    p->lesson->sha, p->step, it->var, &a) != 0 || a.plays < 2)
 		return;
 	ft = progress_first(&a, &fr);
 	out_printf(o, "Played again: your record keeps the first play (%d "
@@ -353,7 +354,8 @@ player_hint_shown(struct session *s, const struct item *it, char *text,
 	text_wrap(o, "Hint: ", text);
 	text_add(&st->shown, &st->shown_prev, it, text_piece(it, text));
 	free(text);
-	progress_hint(s, p->lesson->name, p->lesson->nsteps, p->step, o);
+	progress_hint(s, p->lesson->name, p->lesson->nsteps, p->lesson->sha,
+	    p->step, o);
 }
 
 int
@@ -391,7 +393,8 @@ lesson_player_hint(struct session *s, struct out *o)
 		p->hint_shown = 1;
 		text_wrap(o, "Hint: ", text);
 		free(text);
-		progress_hint(s, p->lesson->name, p->lesson->nsteps, p->step, o);
+		progress_hint(s, p->lesson->name, p->lesson->nsteps,
+		    p->lesson->sha, p->step, o);
 		return (0);
 	}
 	if (!lesson_step_task(p->lesson, p->step)) {
@@ -484,8 +487,8 @@ lesson_player_check(struct session *s, struct out *o, int solve)
 	    grade_task(p->lesson, p->step, s, o);
 	p->busy = 0;
 	if (rv == 0 && lesson_step_task(p->lesson, p->step))
-		progress_mark(s, p->lesson->name, p->lesson->nsteps, p->step,
-		    PROGRESS_DONE, NULL, o);
+		progress_mark(s, p->lesson->name, p->lesson->nsteps,
+		    p->lesson->sha, p->step, PROGRESS_DONE, NULL, o);
 	return (rv);
 }
 

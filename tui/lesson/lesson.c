@@ -278,6 +278,12 @@ lesson_title(const struct lesson *l)
 	return (l->title);
 }
 
+const char *
+lesson_sha(const struct lesson *l)
+{
+	return (l->sha);
+}
+
 int
 lesson_nsteps(const struct lesson *l)
 {
@@ -459,7 +465,7 @@ lesson_list_one(const struct session *s, struct out *o, const char *name,
 		t->paper += l->minutes;
 		t->npaper++;
 	}
-	desc = progress_describe(s, l->name, l->nsteps);
+	desc = progress_describe(s, l->name, l->nsteps, l->sha);
 	if (width > 0)
 		lesson_list_two(o, name, l, desc, width);
 	else if (desc != NULL)

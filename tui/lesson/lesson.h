@@ -83,6 +83,8 @@ void lesson_free(struct lesson *);
 const char *lesson_name(const struct lesson *);		/* "03-understeer" */
 const char *lesson_title(const struct lesson *);	/* from the title: line */
 int lesson_nsteps(const struct lesson *);
+/* The first hex digits of the SHA-256 of its text, as progress keeps it. */
+const char *lesson_sha(const struct lesson *);
 
 /* The heading in force at step i (0-based), or "" before any heading. */
 const char *lesson_step_heading(const struct lesson *, int i);
