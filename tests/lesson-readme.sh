@@ -108,4 +108,18 @@ want=$(sed -n '/^    Cpf, step 1: /,/^    *student /p' "$readme" | sed 's/^    /
     printf '%s\n' "$out" | grep -Eq "^  $me +- +not answered +0\$"
 ok $? "--grade heads the question as the README shows it, with right after 2 tries and not answered"
 
+
+# 6. Changed: the student's list and the class view say so.
+echo "One more line." >>"$course/50-compliance.lesson"
+XDG_STATE_HOME=$T/student "$STEERLAB" --lesson-dir "$course" --list-lessons \
+    >"$T/list" 2>&1
+grep -q "^50-compliance .*\[changed since you played it: it starts afresh, the record of the version you played kept\]" "$T/list"
+ok $? "an edited lesson reads as changed in the student's --list-lessons, as the README says"
+run --lesson-dir "$course" --class "$box"
+printf '%s\n' "$out" | grep -Eq "^$me +2/5 2/2 0/1 .*\(changed\)"
+ok $? "and the class view marks the hand-in (changed)"
+run --lesson-dir "$course" --class "$box" --lesson 50 --grade
+has "changed since they played it, so counted here in nothing: $me"
+ok $? "--grade names the student and counts them in nothing"
+
 tap_done
