@@ -729,8 +729,8 @@ class_detail_answers(const struct class *c, int i, struct out *out)
 			a = &pl->answer[j];
 			if (!any++)
 				out_printf(out, "\nanswers: each student's last, "
-				    "as typed; tries over every play, the first "
-				    "play's result,\nand the hints the student "
+				    "as typed; tries over every play, the\nfirst "
+				    "play's result, and the hints the student "
 				    "asked for in the lesson\n%-12s %-16s %4s "
 				    "%5s %5s %-12s %5s  %s\n", "student",
 				    "question", "step", "tries", "plays",
@@ -797,9 +797,8 @@ class_detail_rows(const struct class *c, int i, struct out *out)
 	char when[32], t[32];
 	int k, capped = 0;
 
-	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps (d done, r "
-	    "ran, e error)\n", "student", "steps done", "checks", "at step",
-	    "time", "handed in");
+	out_printf(out, "%-12s %-10s %-10s %-8s %-8s %-19s  steps\n",
+	    "student", "steps done", "checks", "at step", "time", "handed in");
 	for (k = 0; k < c->nstudent; k++) {
 		if ((pl = (cell = &c->student[k].cell[i])->pl) == NULL)
 			continue;
@@ -814,6 +813,7 @@ class_detail_rows(const struct class *c, int i, struct out *out)
 		class_steps(pl, out);
 		out_printf(out, "%s\n", cell->changed ? "  (changed)" : "");
 	}
+	out_printf(out, "steps: d done, r ran, e an error, . not played\n");
 	if (capped > 0)
 		out_printf(out, "* a step took %d min or more (a break, or it "
 		    "held them up): counted as %d min\n",

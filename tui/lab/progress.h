@@ -58,7 +58,7 @@
  * version 1, whose files load with the times unknown (a lesson
  * of one gets its STARTED when a step of it is next played).  A field
  * keeps its meaning in later versions, which may only add fields: this
- * steerlab writes version 2, reads 1 and 2, and reads a later version's
+ * steerlab writes version 4, reads 1 to 4, and reads a later version's
  * file when every line in it is one it knows; otherwise it says so and
  * leaves the file as it is, saving nothing.
  * Blank lines and lines starting with '#' are ignored.  Loading is
