@@ -156,7 +156,7 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \
 	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh tests/tui-hint.sh \
-	tests/tui-lists.sh tests/tui-tyre.sh
+	tests/tui-lists.sh tests/tui-tyre.sh tests/tui-trap.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \

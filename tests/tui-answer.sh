@@ -27,7 +27,7 @@ for loc in C.UTF-8 C; do
 	tui_wait '^answer:'
 	ok $? "$loc: the question opens the answer prompt"
 	tui_keys Escape
-	tui_wait '^a answer the question'
+	tui_wait '^a or a number: answer'
 	ok $? "$loc: put away, the last line says a answers"
 	tui_keys : && tui_type 'show u'
 	tui_wait '^u = 25 m/s'
@@ -46,7 +46,7 @@ for loc in C.UTF-8 C; do
 	! grep -q 'usage: answer' "$T/screen"
 	ok $? "$loc: Enter on an empty answer keeps the prompt, without a usage message"
 	tui_keys Escape Escape
-	tui_wait '^a answer the question'
+	tui_wait '^a or a number: answer'
 	tui_keys a && tui_type '50'
 	tui_wait 'Right: 50 m/s'
 	ok $? "$loc: a right answer says so"

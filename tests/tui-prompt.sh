@@ -67,7 +67,7 @@ for loc in C.UTF-8 C; do
 	tui_keys a
 	tui_wait '^answer: *$'
 	tui_keys Escape
-	tui_wait '^a answer the question'
+	tui_wait '^a or a number: answer'
 	ok $? "$loc: one Esc closes the prompt, the key hints back"
 
 	# q on the empty prompt leaves the lesson.

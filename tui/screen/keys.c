@@ -99,6 +99,22 @@ key_help(struct scr *scr, int arg)
 	free(text);
 }
 
+/* Does line play the lesson's step again (lesson again, lesson r)? */
+static int
+key_line_again(const char *line)
+{
+	size_t len;
+
+	if (!cmd_line_is(line, "lesson"))
+		return (0);
+	line += strspn(line, " \t");
+	line += strcspn(line, " \t;");
+	line += strspn(line, " \t");
+	len = strcspn(line, " \t;");
+	return ((len == 5 && strncmp(line, "again", 5) == 0) ||
+	    (len == 1 && *line == 'r'));
+}
+
 /*
  * A line typed at ':' has arrived.  A question that waits opens its
  * prompt again after an answer or on a new step; after another command
@@ -118,9 +134,10 @@ key_typed(struct scr *scr, const char *line, void *arg)
 	else
 		scr_run_command(scr, line, 1);
 	moved = scr->s->player.lesson != NULL &&
-	    (scr->s->player.lesson != l || scr->s->player.step != step);
+	    (scr->s->player.lesson != l || scr->s->player.step != step ||
+	    key_line_again(line));
 	if (moved)
-		scr_step_arrived(scr);	/* :lesson NAME, next, back */
+		scr_step_arrived(scr);	/* :lesson NAME, next, back, again */
 	if (moved || answer || (!waited && lesson_player_waiting(scr->s)))
 		scr_step_ask(scr);	/* not yet, the next question, again */
 }
@@ -638,6 +655,9 @@ scr_key(struct scr *scr, int c)
 		return;
 	}
 	scr_clear_status(scr);
+	/* a digit while a question waits is the start of its answer */
+	if (scr->s->player.lesson != NULL && scr_step_ask_key(scr, c))
+		return;
 	/* in a lesson Space goes on; the car still steps with Left, Right */
 	if (scr->s->player.lesson != NULL && scr_key_run(scr, KT_LESSON, c))
 		return;

@@ -154,7 +154,20 @@ scr_step_ask(struct scr *scr)
 	cmdline_open(scr, q == 'a' ? "answer: " : "prediction: ", NULL,
 	    scr_answer_typed, NULL);
 	/* Nothing typed yet, a key that cannot start a number acts. */
-	cmdline_pass("0123456789+-.");
+	cmdline_pass(SCR_NUMBER_START);
+}
+
+int
+scr_step_ask_key(struct scr *scr, int c)
+{
+	if (c <= 0 || c > 127 || strchr(SCR_NUMBER_START, c) == NULL ||
+	    cmdline_active() || lesson_player_waiting(scr->s) == 0)
+		return (0);
+	scr_step_ask(scr);
+	if (!cmdline_active())
+		return (0);
+	cmdline_key(scr, c);
+	return (1);
 }
 
 /* Run the current step's commands and keep what they gave. */

@@ -26,8 +26,16 @@ void scr_step_arrived(struct scr *);
  * it failed.
  */
 int scr_answer_run(struct scr *, const char *line);
+/* The keys that can start a number, and so an answer. */
+#define SCR_NUMBER_START	"0123456789+-."
 /* Open the answer prompt if the step waits on a question. */
 void scr_step_ask(struct scr *);
+/*
+ * While a question waits with its prompt put away, a key that can start
+ * a number opens the prompt with that key typed, rather than changing
+ * the car (. is a coarse step up); 1 when it did.
+ */
+int scr_step_ask_key(struct scr *, int c);
 /*
  * The next hint (h, or hint typed at the answer prompt): a question's in
  * a pop-up over its prompt, a task's in the narration.

@@ -197,7 +197,7 @@ scr_draw_status(struct scr *scr, struct scr_pane_win *pw)
 	}
 	wattrset(pw->win, crt_attr(CRT_UNIT));
 	if (scr->s->player.lesson != NULL && lesson_player_waiting(scr->s))
-		crt_addstr(pw->win, "a answer the question  t whole step  "
+		crt_addstr(pw->win, "a or a number: answer  t whole step  "
 		    "e explain  : command  ? help", pw->w - 1);
 	else if (scr->s->player.lesson != NULL)
 		crt_addstr(pw->win, "n next  N back  t whole step  "
