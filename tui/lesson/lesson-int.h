@@ -199,6 +199,7 @@ struct step {
 	char *explain;	/* the text right after its last compare: */
 	int explaining;	/* the items played last are that text */
 	int task;	/* index of the task item, or -1 */
+	size_t task_end; /* shown's length up to its task, hints after */
 };
 
 struct lesson {

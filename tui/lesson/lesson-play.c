@@ -291,6 +291,8 @@ play_item(struct lesson *l, struct step *st, int j, struct session *s,
 	}
 	if (rv >= 0 && text != NULL)
 		text_add(&st->shown, &st->shown_prev, it, text_piece(it, text));
+	if (rv >= 0 && it->kind == IT_TASK)
+		st->task_end = strlen(st->shown);	/* its hints follow */
 	/* The narration after a compare: explains it. */
 	if (rv >= 0 && it->kind == IT_TEXT && st->explaining) {
 		xasprintf(&more, "%s%s%s", st->explain, *st->explain != '\0' ?

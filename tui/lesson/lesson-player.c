@@ -431,6 +431,49 @@ lesson_player_hint(struct session *s, struct out *o)
 	return (0);
 }
 
+int
+lesson_player_hints_now(struct session *s)
+{
+	struct lesson_player *p = &s->player;
+	struct step *st;
+	struct evalctx c;
+	char *shown, *text, *why;
+	int j, n, prev = IT_TASK, rv = 0;
+
+	if (p->lesson == NULL || p->busy || p->waiting ||
+	    !lesson_step_task(p->lesson, p->step))
+		return (0);
+	st = &p->lesson->step[p->step];
+	if (st->shown == NULL || st->task_end == 0 ||
+	    st->task_end > strlen(st->shown))
+		return (0);
+	/* The task as shown, then its hints shown so far, filled in now. */
+	shown = xstrndup(st->shown, st->task_end);
+	for (j = st->task, n = 0; j < st->n && n < p->task_hints; j++) {
+		if (st->item[j].kind != IT_HINT)
+			continue;
+		n++;
+		play_ctx(&c, p->lesson, s);
+		rv = text_interp(p->lesson, &c, st->item[j].text, 0, &text,
+		    &why);
+		free(c.cause);
+		free(why);
+		if (rv != 0)
+			break;	/* the car has not what it needs: as it was */
+		text_add(&shown, &prev, &st->item[j], text_piece(&st->item[j],
+		    text));
+		free(text);
+	}
+	if (rv != 0 || strcmp(shown, st->shown) == 0) {
+		free(shown);
+		return (0);
+	}
+	free(st->shown);
+	st->shown = shown;
+	st->shown_prev = prev;
+	return (1);
+}
+
 /* lesson solve at a question: show the answer and how, and go on. */
 static int
 player_solve_question(struct session *s, struct out *o)

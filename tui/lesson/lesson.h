@@ -188,6 +188,12 @@ void lesson_player_keys(const struct session *, struct out *);
  */
 const char *lesson_player_text(const struct session *);
 /*
+ * While the step's task is being done, fill in the values of its hints
+ * shown so far again from the state now ("K is {K/deg} deg/g" follows
+ * the car); 1 when that changed what the step shows.
+ */
+int lesson_player_hints_now(struct session *);
+/*
  * The narration that follows the current step's last compare: line as
  * far as it was played, values filled in (it explains the comparison),
  * or NULL.

@@ -334,6 +334,8 @@ scr_task_watch(struct scr *scr)
 	if (lp->lesson == NULL || lp->busy ||
 	    !lesson_step_task(lp->lesson, lp->step))
 		return;
+	if (lesson_player_hints_now(scr->s))
+		scr_mark(scr, PANE_NARR);	/* a hint's values follow the car */
 	scr_out(scr, &o, &b);
 	if (scr->task_done) {
 		/* Undone again (a press too far): n would refuse to go on. */
