@@ -44,7 +44,7 @@ for loc in C.UTF-8 C; do
 	tui_keys Escape
 	tui_wait_not 'Right: 1\.5'
 	tui_keys : && tui_type 'lesson again'
-	tui_wait_all '^answer: *$' 'step 1 of 2'
+	tui_wait '^answer: *$'
 	! grep -Eq '\[answer VALUE|^ *--- ' "$T/screen"
 	ok $? "$loc: :lesson again plays the step again, its transcript kept for f"
 	tui_keys Escape

@@ -111,8 +111,11 @@ key_line_again(const char *line)
 	line += strcspn(line, " \t;");
 	line += strspn(line, " \t");
 	len = strcspn(line, " \t;");
-	return ((len == 5 && strncmp(line, "again", 5) == 0) ||
-	    (len == 1 && *line == 'r'));
+	if (!((len == 5 && strncmp(line, "again", 5) == 0) ||
+	    (len == 1 && *line == 'r')))
+		return (0);
+	line += len;
+	return (line[strspn(line, " \t")] == '\0');	/* nothing after it */
 }
 
 /*
@@ -129,15 +132,19 @@ key_typed(struct scr *scr, const char *line, void *arg)
 	int waited = lesson_player_waiting(scr->s);
 
 	(void)arg;
+	if (l != NULL && key_line_again(line)) {
+		/* As n plays a step: its figure shown, its transcript f's. */
+		scr_step_go(scr, step, 0);
+		return;
+	}
 	if (waited)
 		scr_answer_run(scr, line);	/* keeps what the step prints */
 	else
 		scr_run_command(scr, line, 1);
 	moved = scr->s->player.lesson != NULL &&
-	    (scr->s->player.lesson != l || scr->s->player.step != step ||
-	    key_line_again(line));
+	    (scr->s->player.lesson != l || scr->s->player.step != step);
 	if (moved)
-		scr_step_arrived(scr);	/* :lesson NAME, next, back, again */
+		scr_step_arrived(scr);	/* :lesson NAME, next, back */
 	if (moved || answer || (!waited && lesson_player_waiting(scr->s)))
 		scr_step_ask(scr);	/* not yet, the next question, again */
 }
