@@ -93,9 +93,9 @@ drive_unstable(struct out *out, const struct session *s,
 	for (j = 0; j < o->nlaw; j++)
 		if (drv_unstable(&o->veh[j], &o->law[j], s->u, 0, why,
 		    sizeof why))
-			out_printf(out, "warning: law %s is %s: the car spins, "
-			    "its path is not the manoeuvre\n", o->lawname[j],
-			    why);
+			out_printf(out, "warning: %s %s is %s: the car spins, "
+			    "its path is not the manoeuvre\n",
+			    calc_row_kind(o, j), o->lawname[j], why);
 }
 
 /* Print the end point and the peaks of each law as NAME = VALUE UNIT. */

@@ -134,15 +134,18 @@ freq_table(struct out *out, const struct dataset *ds, size_t c0)
 }
 
 /*
- * Say when a law leaves the car unstable at the session's speed: the
+ * Say when series l of o, a law or a pinned car, is unstable at the
+ * session's speed: the
  * transfer function still has a value at s = j 2 pi f, but a sinusoidal
  * steer gives no steady oscillation to measure it on, since the free
  * response grows.
  */
 static void
 freq_unstable(struct out *out, const struct session *s,
-    const struct veh_params *veh, const struct law *law, const char *lawname)
+    const struct calc_opts *o, int l)
 {
+	const struct veh_params *veh = &o->veh[l];
+	const struct law *law = &o->law[l];
 	struct mdl_readouts ro;
 	const char *why;
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN];
@@ -152,8 +155,8 @@ freq_unstable(struct out *out, const struct session *s,
 	    ro.stable)
 		return;
 	re = fmax(ro.eig_re[0], ro.eig_re[1]);
-	out_printf(out, "  note: law %s is unstable at u = %s m/s", lawname,
-	    fmt_num(b1, s->u));
+	out_printf(out, "  note: %s %s is unstable at u = %s m/s",
+	    calc_row_kind(o, l), o->lawname[l], fmt_num(b1, s->u));
 	if (ro.ucrit.none == NULL)
 		out_printf(out, " (u_crit = %s m/s)", fmt_num(b1,
 		    ro.ucrit.value));
@@ -324,8 +327,8 @@ freq_point_table(struct out *out, const struct dataset *ds,
 	for (l = 0, lw = 18; l < o->nlaw; l++)
 		if ((int)strlen(o->lawname[l]) > lw)
 			lw = (int)strlen(o->lawname[l]);
-	out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "law",
-	    "r/df", "r/df", "r phase", "Ay/df", "Ay/df", "Ay phase");
+	out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw,
+	    calc_rows_head(o), "r/df", "r/df", "r phase", "Ay/df", "Ay/df", "Ay phase");
 	out_printf(out, "  %-*s %9s %7s %9s %9s %7s %9s\n", lw, "",
 	    "[1/s]", "[dB]", "[deg]", "[g/deg]", "[dB]", "[deg]");
 	for (l = 0; l < o->nlaw; l++) {
@@ -349,9 +352,9 @@ freq_print(struct out *out, const struct session *s,
 	out_printf(out, "%s\n", ds->title);
 	for (l = 0; l < o->nlaw; l++) {
 		if (fb->none[l] != NULL)
-			out_printf(out, "  law %s: none: %s\n", o->lawname[l],
-			    fb->none[l]);
-		freq_unstable(out, s, &o->veh[l], &o->law[l], o->lawname[l]);
+			out_printf(out, "  %s %s: none: %s\n",
+			    calc_row_kind(o, l), o->lawname[l], fb->none[l]);
+		freq_unstable(out, s, o, l);
 	}
 	if (fb->n == 1) {
 		freq_point_table(out, ds, o, fb);
@@ -359,7 +362,8 @@ freq_print(struct out *out, const struct session *s,
 	}
 	for (l = 0; l < o->nlaw; l++) {
 		if (o->nlaw > 1)
-			out_printf(out, "law %s\n", o->lawname[l]);
+			out_printf(out, "%s %s\n", calc_row_kind(o, l),
+			    o->lawname[l]);
 		freq_table(out, ds, fb->c0[l]);
 	}
 	for (j = 0; !o->noplot && j < 2; j++) {

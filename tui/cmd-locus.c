@@ -75,14 +75,16 @@ locus_args(const struct calc_opts *o, double *u0, double *u1, int *n,
 
 /* Print one law's table, then u_char, u_crit and the lag's pole. */
 static void
-locus_table(struct out *out, const struct lcs_set *set, int j)
+locus_table(struct out *out, const struct lcs_set *set, int j,
+    const char *kind)
 {
 	const struct lcs_run *r = &set->run[j];
 	char b1[FMT_NUMLEN], b2[FMT_NUMLEN], b3[FMT_NUMLEN], p0[64], p1[64];
 	int i;
 
 	if (set->nlaw > 1)
-		out_printf(out, "%slaw %s:\n", j > 0 ? "\n" : "", r->lawname);
+		out_printf(out, "%s%s %s:\n", j > 0 ? "\n" : "", kind,
+		    r->lawname);
 	out_printf(out, "%7s %18s %18s %9s %9s %7s\n", "u", "lambda1",
 	    "lambda2", "wn", "zeta", "stable");
 	out_printf(out, "%7s %18s %18s %9s %9s\n", "[m/s]", "[1/s]",
@@ -211,7 +213,7 @@ cmd_locus_exec(struct session *s, int argc, char **argv, struct out *out,
 	    "speeds", o.lawname[0], fmt_num(b1, u0), fmt_num(b2, u1), n);
 	out_printf(out, "%s\n", title);
 	for (j = 0; j < set.nlaw; j++)
-		locus_table(out, &set, j);
+		locus_table(out, &set, j, calc_row_kind(&o, j));
 	if (!o.noplot) {
 		calc_size(&o, out, LOCUS_HEIGHT, &w, &h);
 		ylim[0] = o.ylo[0];

@@ -99,8 +99,9 @@ step_metrics(struct out *out, const struct step_var *v,
 		if ((int)strlen(o->lawname[i]) + 1 > w)
 			w = (int)strlen(o->lawname[i]) + 1;
 	}
-	out_printf(out, "  %-*s%10s%10s%11s%10s%11s\n", w, "law", "steady",
-	    "t90", "peak at", "peak", "overshoot");
+	/* "law or car" fits the 12 columns: no law is pinned car or file */
+	out_printf(out, "  %-*s%10s%10s%11s%10s%11s\n", w, calc_rows_head(o),
+	    "steady", "t90", "peak at", "peak", "overshoot");
 	snprintf(unit, sizeof unit, "[%s]", v->unit);
 	out_printf(out, "  %-*s%10s%10s%11s%10s%11s\n", w, "", unit, "[s]",
 	    "[s]", unit, "[%]");

@@ -612,6 +612,23 @@ calc_opts_free(struct calc_opts *o)
 	o->pos = NULL;
 }
 
+const char *
+calc_row_kind(const struct calc_opts *o, int l)
+{
+	return (o->car[l] ? "car" : "law");
+}
+
+const char *
+calc_rows_head(const struct calc_opts *o)
+{
+	int l;
+
+	for (l = 0; l < o->nlaw; l++)
+		if (o->car[l])
+			return ("law or car");
+	return ("law");
+}
+
 #define CALC_NCAR	12	/* the columns of a pinned car */
 
 /* Field k of the car of series l of ds, its name and unit. */

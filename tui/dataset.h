@@ -159,6 +159,13 @@ int calc_parse(struct session *, int argc, char **argv, int flags,
 	    struct calc_opts *, char **cause);
 void calc_opts_free(struct calc_opts *);
 /*
+ * What series l of o is, as a line about it names it: "law" (on the car
+ * in use) or "car" (a pinned car or a state file, with its own law).
+ */
+const char *calc_row_kind(const struct calc_opts *, int l);
+/* The heading of a column of series names: "law", or "law or car". */
+const char *calc_rows_head(const struct calc_opts *);
+/*
  * End a computing command that has printed its table: plot panel p of ds
  * (none if p is -1 or --no-plot was given), give ds the --title, keep it
  * as the session's last dataset and free the options.  On a plot error
