@@ -148,7 +148,7 @@ TUI_TESTS = \
 	tests/cli-beyond.sh tests/cli-edges.sh tests/cli-octave.sh tests/cli-octave-drive.sh tests/cli-drive.sh \
 	tests/cli-locus.sh tests/cli-tyre.sh tests/cli-handling.sh \
 	tests/cli-tyre-car.sh \
-	tests/cli-course.sh tests/cli-ylim.sh tests/cli-pin.sh
+	tests/cli-course.sh tests/cli-ylim.sh tests/cli-pin.sh tests/cli-rows.sh
 SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-signals.sh \
 	tests/tui-bode.sh tests/tui-locus.sh tests/tui-car.sh tests/tui-course.sh tests/repl-tty.sh tests/tui-class.sh \
@@ -156,12 +156,13 @@ SCREEN_TESTS = tests/tui-screen.sh tests/tui-ascii.sh tests/tui-terms.sh \
 	tests/tui-plots.sh tests/server-tty.sh tests/tui-popup-text.sh \
 	tests/tui-answer.sh tests/tui-narration.sh tests/tui-lesson-walk.sh \
 	tests/tui-prompt.sh tests/tui-fold.sh tests/tui-curves.sh tests/tui-hint.sh \
-	tests/tui-lists.sh tests/tui-tyre.sh tests/tui-trap.sh
+	tests/tui-lists.sh tests/tui-tyre.sh tests/tui-trap.sh \
+	tests/tui-live-hint.sh
 LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh \
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \
 	tests/lesson-text.sh tests/lesson-early.sh tests/lesson-record.sh \
-	tests/lesson-readme.sh
+	tests/lesson-readme.sh tests/lesson-goal.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \

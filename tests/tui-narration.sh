@@ -113,11 +113,13 @@ for loc in C.UTF-8 C; do
 	! grep -q '^  Hint: ' "$T/screen"
 	ok $? "and its hint, no longer needed, goes ($loc)"
 
-	# Step 5, 721 characters.
+	# Step 5, 676 characters: every lesson to 16, named.
 	tui_keys n
 	tui_wait_all '^ 5/5 What next' '^  The lessons that follow' \
-	    'the car drawn from above\.'
-	ok $? "step 5, of 721 characters, is shown whole ($loc)"
+	    'Lessons 09 to 16 go beyond the paper' '14 the poles' \
+	    'tyres that saturate, the car at the limit; 16 a driver' \
+	    'among cones\.'
+	ok $? "step 5, of 676 characters, names lessons 01 to 16, whole ($loc)"
 	no_more
 	ok $? "and nothing is left out ($loc)"
 

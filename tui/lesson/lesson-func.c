@@ -130,6 +130,29 @@ static int b_beta_peak(struct evalctx *c, double *v) { return (b_drive(c, "beta_
 static int b_r_peak(struct evalctx *c, double *v) { return (b_drive(c, "r_peak", v)); }
 static int b_Ay_peak(struct evalctx *c, double *v) { return (b_drive(c, "Ay_peak", v)); }
 
+/*
+ * dr: the rear steer angle delta_r = k delta_f, (20), at the state now.
+ * The model keeps k, not the product, so the lessons name it here: a
+ * goal on it reads "dr = 0.55 deg; wanted -1 deg", not a bare number.
+ */
+
+static int
+b_dr(struct evalctx *c, double *v)
+{
+	session_update(c->s);
+	if (!c->s->ro_ok || c->s->ro.k_none != NULL) {
+		xasprintf(&c->cause, "dr does not exist here (%s)",
+		    !c->s->ro_ok ? (c->s->ro_why != NULL ? c->s->ro_why :
+		    "no readouts") : c->s->ro.k_none);
+		snprintf(c->missing, sizeof c->missing, "no rear steer angle "
+		    "dr: %s", !c->s->ro_ok ? "the model gives none" :
+		    c->s->ro.k_none);
+		return (-1);
+	}
+	*v = c->s->ro.k * c->s->df;
+	return (0);
+}
+
 static const struct builtin builtins[] = {
 	{ "g", b_g, NULL, "g" }, { "pi", b_pi, NULL, "" },
 	{ "deg", b_deg, NULL, "deg" },
@@ -145,6 +168,7 @@ static const struct builtin builtins[] = {
 	{ "dr_peak", b_dr_peak, NULL, "deg" },
 	{ "u_fastest", b_u_fastest, NULL, "m/s" },
 	{ "T_p", b_T_p, NULL, "s" }, { "T_d", b_T_d, NULL, "s" },
+	{ "dr", b_dr, NULL, "deg" },
 	{ "kL", NULL, "k_L", "" }, { "tstar", NULL, "t*", "" },
 	{ "t_star", NULL, "t*", "" },
 	{ NULL, NULL, NULL, NULL }
