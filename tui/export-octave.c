@@ -211,6 +211,11 @@ oct_head(struct buf *b, const struct dataset *ds, const char *what)
 		dl[l] = ds->laws[l].delay;
 		lg[l] = ds->laws[l].lag;
 	}
+	buf_adds(b, "};\n% what each series is: a law on the car, or a car of "
+	    "its own\nkindtext = {");
+	for (l = 0; l < ds->nlaw; l++)
+		buf_printf(b, "%s'%s'", l > 0 ? ", " : "", ds->cars[l] ? "car" :
+		    "law");
 	buf_adds(b, "};\n");
 	export_octave_col(b, "kr", kr, (size_t)ds->nlaw);
 	export_octave_col(b, "delay", dl, (size_t)ds->nlaw);
@@ -264,6 +269,18 @@ oct_compare(struct buf *b, const struct dataset *ds, const char *base,
 	    base, unit);
 }
 
+/* The heading of the series column: "law", or "law or car" with a car. */
+static const char *
+oct_rows_head(const struct dataset *ds)
+{
+	int l;
+
+	for (l = 0; l < ds->nlaw; l++)
+		if (ds->cars[l])
+			return ("law or car");
+	return ("law");
+}
+
 /* The ratio k of law l at speed u and steer df, NaN where it has none. */
 static double
 oct_k(const struct dataset *ds, int l, double u, double df)
@@ -312,13 +329,13 @@ oct_step(struct buf *b, const struct dataset *ds)
 		    "j = %d; scale = %.17g;\n%s = zeros(%zu, %d);\n"
 		    "fprintf('%s %s: steady state, time to 90%%%% of it, first "
 		    "peak, overshoot\\n');\n"
-		    "fprintf('  %%-*s%%10s%%10s%%11s%%10s%%11s\\n', w, 'law', "
+		    "fprintf('  %%-*s%%10s%%10s%%11s%%10s%%11s\\n', w, '%s', "
 		    "'steady', 't90', 'peak at', 'peak', 'overshoot');\n"
 		    "fprintf('  %%-*s%%10s%%10s%%11s%%10s%%11s\\n', w, '', "
 		    "'[%s]', '[s]', '[s]', '[%s]', '[%%]');\n",
 		    vars[vi].name, vars[vi].j, vars[vi].scale, vars[vi].name,
 		    ds->n, ds->nlaw, vars[vi].what, vars[vi].name,
-		    vars[vi].unit, vars[vi].unit);
+		    oct_rows_head(ds), vars[vi].unit, vars[vi].unit);
 		buf_printf(b, "for l = 1:%d\n    kk = klaw(l);\n", ds->nlaw);
 		oct_add_model(b, ds);
 		buf_adds(b, oct_metrics);
@@ -602,7 +619,7 @@ oct_freq(struct buf *b, const struct dataset *ds)
 	buf_adds(b, "fprintf('%s\\n', titletext);\n");
 	if (ds->n == 1)
 		buf_printf(b, "fprintf('  %%-*s %%9s %%7s %%9s %%9s %%7s %%9s\\n', "
-		    "%d, 'law', 'r/df', 'r/df', 'r phase', 'Ay/df', 'Ay/df', "
+		    "%d, '%s', 'r/df', 'r/df', 'r phase', 'Ay/df', 'Ay/df', "
 		    "'Ay phase');\n"
 		    "fprintf('  %%-*s %%9s %%7s %%9s %%9s %%7s %%9s\\n', %d, '', "
 		    "'[1/s]', '[dB]', '[deg]', '[g/deg]', '[dB]', '[deg]');\n"
@@ -612,13 +629,14 @@ oct_freq(struct buf *b, const struct dataset *ds)
 		    "  fprintf('  %%-*s %%9s %%7s %%9s %%9s %%7s %%9s\\n', %d, "
 		    "lawtext{l}, v{:});\nend\n"
 		    "fprintf('  phase below 0 is a lag behind the steer\\n');\n",
-		    w, w, ds->nlaw, w);
+		    w, oct_rows_head(ds), w, ds->nlaw, w);
 	else
 		buf_printf(b, "names = {'r_gain', 'r_dB', 'r_phase', 'Ay_gain', "
 		    "'Ay_dB', 'Ay_phase'};\n"
 		    "units = {'1/s', 'dB', 'deg', 'g/deg', 'dB', 'deg'};\n"
 		    "for l = 1:%d\n"
-		    "  if %d > 1\n    fprintf('law %%s\\n', lawtext{l});\n  end\n"
+		    "  if %d > 1\n    fprintf('%%s %%s\\n', kindtext{l}, "
+		    "lawtext{l});\n  end\n"
 		    "  fprintf('%%10s', 'f');\n  fprintf('%%11s', names{:});\n"
 		    "  fprintf('\\n%%10s', '[Hz]');\n"
 		    "  for c = 1:6\n    fprintf('%%11s', ['[' units{c} ']']);\n"
@@ -663,12 +681,12 @@ oct_locus(struct buf *b, const struct dataset *ds)
 	    "for l = 1:%d\n"
 	    "  if %d > 1\n"
 	    "    if l > 1\n      fprintf('\\n');\n    end\n"
-	    "    fprintf('law %%s:\\n', lawtext{l});\n"
+	    "    fprintf('%%s %%s:\\n', kindtext{l}, lawtext{l});\n"
 	    "  end\n", ds->n, ds->nlaw, ds->nlaw, ds->nlaw);
 	buf_adds(b,
-	    "  fprintf('%7s %18s %18s %9s %9s %7s\\n', 'u', 'lambda1', "
+	    "  fprintf('%6s %17s %17s %8s %8s %6s\\n', 'u', 'lambda1', "
 	    "'lambda2', 'wn', 'zeta', 'stable');\n"
-	    "  fprintf('%7s %18s %18s %9s %9s\\n', '[m/s]', '[1/s]', "
+	    "  fprintf('%6s %17s %17s %8s %8s\\n', '[m/s]', '[1/s]', "
 	    "'[1/s]', '[rad/s]', '[-]');\n"
 	    "  for i = 1:numel(uu)\n"
 	    "    u = uu(i);\n"
@@ -707,7 +725,7 @@ oct_locus(struct buf *b, const struct dataset *ds)
 	    "    re1(i, l) = real(ev(1)); im1(i, l) = imag(ev(1));\n"
 	    "    re2(i, l) = real(ev(2)); im2(i, l) = imag(ev(2));\n"
 	    "    yesno = {'no', 'yes'};\n"
-	    "    fprintf('%7s %18s %18s %9s %9s %7s\\n', fmtnum(u), "
+	    "    fprintf('%6s %17s %17s %8s %8s %6s\\n', fmtnum(u), "
 	    "poletext(ev(1)), poletext(ev(2)), fmtnum(wn(i, l)), "
 	    "fmtnum(zeta(i, l)), yesno{stable(i, l) + 1});\n"
 	    "  end\n"
