@@ -162,7 +162,7 @@ LESSON_TESTS = tests/lessons.sh tests/lesson-coverage.sh tests/lesson-format.sh 
 	tests/lesson-course.sh \
 	tests/lesson-questions.sh tests/lesson-labs.sh tests/lesson-values.sh \
 	tests/lesson-text.sh tests/lesson-early.sh tests/lesson-record.sh \
-	tests/lesson-readme.sh tests/lesson-goal.sh
+	tests/lesson-readme.sh tests/lesson-goal.sh tests/lesson-beyond.sh
 STATE_TESTS = tests/state-file.sh tests/state-atomic.sh tests/restricted.sh \
 	tests/badinput.sh tests/signals.sh tests/load.sh \
 	tests/record.sh tests/report.sh tests/progress.sh tests/handin.sh \

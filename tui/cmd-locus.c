@@ -85,16 +85,17 @@ locus_table(struct out *out, const struct lcs_set *set, int j,
 	if (set->nlaw > 1)
 		out_printf(out, "%s%s %s:\n", j > 0 ? "\n" : "", kind,
 		    r->lawname);
-	out_printf(out, "%7s %18s %18s %9s %9s %7s\n", "u", "lambda1",
+	/* 67 columns: the table fits a lesson's pop-up at 80x24 */
+	out_printf(out, "%6s %17s %17s %8s %8s %6s\n", "u", "lambda1",
 	    "lambda2", "wn", "zeta", "stable");
-	out_printf(out, "%7s %18s %18s %9s %9s\n", "[m/s]", "[1/s]",
+	out_printf(out, "%6s %17s %17s %8s %8s\n", "[m/s]", "[1/s]",
 	    "[1/s]", "[rad/s]", "[-]");
 	for (i = 0; i < set->n; i++) {
 		const struct mdl_poles *p = &r->p[i];
 
 		lcs_pole_text(p, 0, p0, sizeof p0);
 		lcs_pole_text(p, 1, p1, sizeof p1);
-		out_printf(out, "%7s %18s %18s %9s %9s %7s\n",
+		out_printf(out, "%6s %17s %17s %8s %8s %6s\n",
 		    fmt_num(b1, p->u), p0, p1,
 		    p->wn.none == NULL ? fmt_num(b2, p->wn.value) : "none",
 		    p->zeta.none == NULL ? fmt_num(b3, p->zeta.value) :
