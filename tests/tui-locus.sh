@@ -44,8 +44,8 @@ for loc in C.UTF-8 C; do
 	tui_keys :
 	tui_type 'law front feedback 0.1'
 	tui_wait 'front'
-	grep -q '\* law' "$T/screen" && grep -q 'front' "$T/screen"
-	ok $? "$loc: with feedback the law's locus and front steer's are drawn"
+	grep -Eq '\* 4WS +# front' "$T/screen" && ! grep -q '\* law' "$T/screen"
+	ok $? "$loc: with feedback the 4WS locus and front steer's are drawn, named"
 
 	tui_keys '?'
 	tui_wait 'steerlab keys'

@@ -32,7 +32,9 @@ locus_laws(const struct scr *scr, struct law laws[2],
     char names[][LCS_LAWNAME])
 {
 	laws[0] = scr->s->law;
-	snprintf(names[0], LCS_LAWNAME, "law");
+	/* named as the step responses name it, not "law" */
+	snprintf(names[0], LCS_LAWNAME, "%s", law_steers_rear(&scr->s->law) ?
+	    "4WS" : "front");
 	if (!scr->show_ref || !law_steers_rear(&scr->s->law))
 		return (1);
 	law_init(&laws[1], LAW_FRONT);
