@@ -56,6 +56,15 @@ ok $? "16: 1 Hz is not called the lane change's frequency"
 grep -q '^hint: At df = {df/deg' "$LESSONDIR/15-limit.lesson"
 ok $? "15: the task's hint names the df its values are for, as they follow it"
 
+# Left on ice (lesson 15 left at its last question), 16 sets its road.
+runin 'set tyre fiala
+set mu_f 0.3
+set mu_r 0.3
+lesson 16-driver 5
+'
+check "16 sets mu itself: after an icy road it still reaches step 5" \
+    has "Starting at step 5"
+
 run -c 'preset oversteer' -c 'locus 10 60 6 --no-plot'
 w=$(printf '%s\n' "$out" | awk '/^ +u +lambda1/ { t = 1 } t && /^ +[0-9[]/ {
     if (length($0) > m) m = length($0) } END { print m + 0 }')
