@@ -58,6 +58,11 @@ for loc in C.UTF-8 C; do
 	done
 	tui_wait_all '^ M +1360 kg' '(^| )u +25 m/s'
 	ok $? "$loc: the car is as the step left it"
+	tui_keys '?'
+	tui_wait 'a 0-9 +answer'
+	ok $? "$loc: the keys' help says a digit answers"
+	tui_keys Escape
+	tui_wait_not 'steerlab keys'
 	tui_leave_lesson
 done
 tm kill-server 2>/dev/null

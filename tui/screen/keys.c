@@ -571,7 +571,7 @@ static const struct scr_binding scr_bindings[] = {
 	  "n Space", "next step" },
 	{ KT_LESSON, { 'N', KEY_BACKSPACE, 127, 8 }, key_step_back, 0,
 	  KH_JOIN, NULL, "N Backspace", "back" },
-	{ KT_LESSON, { 'a' }, key_answer, 0, KH_JOIN, NULL, "a",
+	{ KT_LESSON, { 'a' }, key_answer, 0, KH_JOIN, NULL, "a 0-9",
 	  "answer" },
 	{ KT_LESSON, { 'h' }, key_hint, 0, KH_JOIN, NULL, "h", "hint" },
 	{ KT_LESSON, { 't' }, key_step_text, 0, KH_SHORT, NULL, "t",
