@@ -53,7 +53,7 @@ grep -q 'rad/g\. u T_p' "$LESSONDIR/16-driver.lesson"
 ok $? "16: the hint gives K in rad/g, not rad"
 ! grep -q 'lane change at about 1 Hz' "$LESSONDIR/16-driver.lesson"
 ok $? "16: 1 Hz is not called the lane change's frequency"
-grep -q '^hint: At df = {df/deg' "$LESSONDIR/15-limit.lesson"
+grep -Eq '^hint: At df = [{]df( in deg|/deg)' "$LESSONDIR/15-limit.lesson"
 ok $? "15: the task's hint names the df its values are for, as they follow it"
 
 # Left on ice (lesson 15 left at its last question), 16 sets its road.
