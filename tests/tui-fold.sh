@@ -7,6 +7,21 @@
 . "${srcdir:-.}/tests/lib.sh"
 . "$srcdir/tests/tmux.sh"
 
+# tui_moved: poll until the pane, with its attributes, differs from
+# $T/attr, which it then holds: a move of the selection changes only its
+# highlight, which the text alone does not show.
+tui_moved() {
+	tui_deadline=$(($(date +%s) + TUI_DEADLINE))
+	while tm capture-pane -e -p -t 0 | cmp -s - "$T/attr"; do
+		if [ "$(date +%s)" -ge "$tui_deadline" ]; then
+			diag "waited for the selection to move"
+			return 1
+		fi
+		sleep 0.05	# poll interval
+	done
+	tm capture-pane -e -p -t 0 >"$T/attr"
+}
+
 # Does row ROW of the last screen end in MARK before the separator?
 tui_marked() {
 	tui_rows "$1" "$1" | grep -Eq "$2(│|\|)"
@@ -24,10 +39,12 @@ for loc in C.UTF-8 C; do
 
 	# Down to f_lag, one of the hidden rows: the pane scrolls.
 	presses=0
+	tm capture-pane -e -p -t 0 >"$T/attr"
 	until grep -q '^ f_lag ' "$T/screen" || [ $presses -ge 20 ]; do
 		tui_keys j
 		presses=$((presses + 1))
-		tui_wait_change "$T/screen" 2 || tui_screen >"$T/screen"
+		tui_moved
+		tui_screen >"$T/screen"
 	done
 	tui_wait "^ f_lag .*$down(│|\|)"
 	ok $? "$loc: on f_lag the last row keeps the mark (t_end is below)"
