@@ -24,9 +24,12 @@ tui_start xterm-256color C.UTF-8 --lesson-dir "$LESSONDIR" --lesson 5
 tui_wait 'Four-wheel steer'
 ok $? "--lesson 5 starts 05-fourwheel in the full screen"
 tui_keys Escape : && tui_type 'lesson stop'
-tui_wait 'left the lesson|stopped|stop'
+tui_wait 'Left lesson 05-fourwheel'
+ok $? ":lesson stop leaves it"
+# The panel names the understeer gradient in any case: wait for the
+# lesson's own first step.
 tui_keys : && tui_type 'lesson understeer'
-tui_wait 'understeer gradient'
+tui_wait '^ 1/[0-9]+ A steady turn'
 ok $? ":lesson understeer starts 03-understeer"
 tui_keys Escape q q y
 tui_wait '^tui-test\$ *$'
