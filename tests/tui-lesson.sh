@@ -56,7 +56,7 @@ ok $? "no [modified] on entering a lesson"
 # 1. Keys typed over the figure are not lost: the first closes it and
 # does what it does beneath, so the whole command runs.
 tui_keys : && tui_type 'set u 30'
-tui_wait_not 'Figure 8a'
+tui_wait_not '(─|-) Figure 8a'	# the pop-up's title, not the pane's line
 tui_wait '^ u +30 m/s'
 ok $? ":set u 30 typed over a pop-up runs set u 30"
 
@@ -116,7 +116,7 @@ ok $? ":lesson check knows the lesson on the screen"
 tui_keys Escape N
 tui_wait 'Figure 8a'
 tui_keys Escape
-tui_wait_not 'Figure 8a'
+tui_wait_not '(─|-) Figure 8a'	# the pop-up's title, not the pane's line
 tui_keys : && tui_type 'lesson again'
 tui_wait 'k = 0'
 ok $? ":lesson again runs the step again"

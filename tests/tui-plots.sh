@@ -49,7 +49,7 @@ tui_wait 'lag at 1 Hz: r 82\.4'
 tui_keys : && tui_type 'law front'
 tui_wait '\[front\]'
 tui_keys b
-tui_wait_not 'phase'
+tui_wait_not '^ +f \[Hz\]'	# the Bode plots' axis (the law list says phase)
 
 # T holds the time axis, so that two speeds can be compared.
 tui_wait '^ +t \[s\]'
