@@ -551,7 +551,7 @@ main(int argc, char **argv)
 	atexit(out_stdout_close);
 	setlocale(LC_CTYPE, "");
 	main_parse(argc, argv, &opts, &a);
-	opts.started = (long long)time(NULL);
+	opts.started = util_now();
 
 	session_init(&s);
 	s.opts = opts;

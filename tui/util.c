@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "util.h"
 
@@ -146,4 +147,14 @@ void
 buf_write(void *ctx, const char *s, size_t len)
 {
 	buf_add(ctx, s, len);
+}
+
+long long
+util_now(void)
+{
+	struct timespec ts;
+
+	if (clock_gettime(CLOCK_REALTIME, &ts) != 0)
+		return ((long long)time(NULL));
+	return ((long long)ts.tv_sec);
 }

@@ -34,6 +34,14 @@ void buf_printf(struct buf *, const char *, ...)
 void buf_write(void *ctx, const char *, size_t);
 
 /*
+ * The time now in whole seconds since 1970, read as date(1) reads it.
+ * time() may read the kernel's coarse clock, which at the turn of a
+ * second can be a tick behind: a time recorded by it could then fall
+ * before one that date +%s gave a moment earlier.
+ */
+long long util_now(void);
+
+/*
  * Called by fatal() before it prints, to give the terminal back; the
  * screen code sets it while curses is active.
  */

@@ -917,7 +917,7 @@ prog_update(struct progress *p, const char *name, int nsteps,
 	struct progress_answer *a;
 	enum progress_state state = ch->state;
 	const char *results = ch->results;
-	long long now = (long long)time(NULL);
+	long long now = util_now();
 	size_t n;
 
 	l = prog_current(p, name, nsteps, ch->sha);
