@@ -77,8 +77,9 @@ ok $? "the last step draws the car with and without compliance"
 
 # 4. Handed out: listed under its directory.
 run --lesson-dir "$course" --list-lessons
-has "In \"$course\" (--lesson-dir):" && has "50-compliance"
-ok $? "--list-lessons lists the lesson under the course's directory"
+has "In \"$course\" (--lesson-dir):" && has "50-compliance" &&
+    [ "$(printf '%s\n' "$out" | grep -n '^In "' | head -n 1 | cut -d: -f2-)" = "In \"$course\" (--lesson-dir):" ]
+ok $? "--list-lessons lists the lesson under the course's directory, before the shipped ones"
 
 # 5. Handed in by students, read back by the instructor.
 if [ "$(id -u)" -ne 0 ]; then
