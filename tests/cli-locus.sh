@@ -177,4 +177,11 @@ bad 'locus 1 60 10 20' "locus: expected no speeds"
 run -c 'locus 10 5; show u'
 check "a refused locus changes nothing" has "u = 25 m/s"
 
+# A speed range of 1e31 m/s puts u_char's mark some 1e30 cells off the
+# plot, which once overflowed the conversion to a column (the command
+# fuzzer found it; the sanitizer build catches it).
+run -c 'locus 2 8888888888888888888888888888888'
+[ "$rc" -eq 0 ] && has "Re [1/s]" && [ -z "$err" ]
+ok $? "a locus to 1e31 m/s is drawn, its far marks left out"
+
 tap_done

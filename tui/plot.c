@@ -265,6 +265,19 @@ ticks_linear(struct axis *a, double lo, double hi, int m, int e)
 	return (0);
 }
 
+/*
+ * A sub-cell position far outside any area held to one that still is,
+ * so that it converts to an int: a mark a thousand million cells away
+ * is as far out of the plot as one at 1e30 (locus 2 1e30 put one there).
+ */
+static double
+pl_clamp_sub(double f)
+{
+	if (!(f > -1e9))
+		return (-1e9);
+	return (f < 1e9 ? f : 1e9);
+}
+
 /* The area row of value v on the y axis. */
 int
 pl_y_row(const struct canvas *cv, double v)
@@ -272,7 +285,7 @@ pl_y_row(const struct canvas *cv, double v)
 	double dh = (double)(cv->R * cv->sy - 1);
 	double f = (cv->y.hi - v) / (cv->y.hi - cv->y.lo) * dh;
 
-	return ((int)floor(f + 0.5) / cv->sy);
+	return ((int)floor(pl_clamp_sub(f) + 0.5) / cv->sy);
 }
 
 /* The area column of position p (axis units) on the x axis. */
@@ -282,7 +295,7 @@ pl_x_col(const struct canvas *cv, double p)
 	double dw = (double)(cv->C * cv->sx - 1);
 	double f = (p - cv->x.lo) / (cv->x.hi - cv->x.lo) * dw;
 
-	return ((int)floor(f + 0.5) / cv->sx);
+	return ((int)floor(pl_clamp_sub(f) + 0.5) / cv->sx);
 }
 
 /*
